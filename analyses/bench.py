@@ -1,0 +1,131 @@
+"""``landscape bench``: how much of an evaluation is physics, and how much is our Python.
+
+The question a user asks is "how close to bare pybullet does the evaluation loop run?". The
+answer is measured in one run, on the same body, settings and genomes:
+
+1. **Loop.** Every genome is evaluated as evolution would evaluate it. The time spent building
+   worlds is measured apart, so the loop's rate counts only the stepping loop.
+2. **Raw.** The same genomes are evaluated again with the world's step function wrapped in a
+   timer. Evaluation is deterministic, so this second pass takes exactly the same physics steps
+   through exactly the same states, and the summed step times are the bare ``stepSimulation``
+   cost of that same work.
+
+``ratio`` is raw time over loop time (1.0 would mean the loop adds nothing to the physics), and
+``overhead_us`` is what the loop adds per step. Evaluations per second include building worlds.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+import pybullet as pb
+
+from landscape.problem import BipedProblem
+
+
+@dataclass(frozen=True)
+class SimulationBench:
+    """One measurement of the evaluation loop against bare physics steps.
+
+    Attributes:
+        problem: The problem's name.
+        genomes: Genomes evaluated in each pass.
+        steps: Physics steps taken in each pass.
+        loop_steps_per_s: Steps per second of the evaluation loop (world building excluded).
+        raw_steps_per_s: Steps per second of the bare ``stepSimulation`` calls in the same work.
+        ratio: ``loop_steps_per_s / raw_steps_per_s``.
+        overhead_us: Loop time per step beyond the physics step, microseconds.
+        build_ms: Time to reset and build one world, milliseconds.
+        evaluations_per_s: Whole evaluations per second, world building included.
+    """
+
+    problem: str
+    genomes: int
+    steps: int
+    loop_steps_per_s: float
+    raw_steps_per_s: float
+    ratio: float
+    overhead_us: float
+    build_ms: float
+    evaluations_per_s: float
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-ready dict."""
+        return asdict(self)
+
+
+def bench_simulation(
+    problem: BipedProblem,
+    genomes: Sequence[np.ndarray],
+    *,
+    progress: Callable[[int], None] | None = None,
+) -> SimulationBench:
+    """Measures the evaluation loop against bare physics on the same genomes.
+
+    Args:
+        problem: The biped problem to measure.
+        genomes: The genomes to evaluate (each pass evaluates all of them).
+        progress: Called with 1 after each evaluation, for a progress bar.
+
+    Returns:
+        The measurement.
+    """
+    sim = problem.simulator
+    build = sim.build_world
+    built = [0.0]
+    clock = time.perf_counter
+
+    def timed_build(*args: Any, **kwargs: Any) -> Any:
+        t = clock()
+        out = build(*args, **kwargs)
+        built[0] += clock() - t
+        return out
+
+    stepped = [0.0]
+    bare = pb.stepSimulation
+
+    def timed_step(client: int) -> None:
+        t = clock()
+        bare(client)
+        stepped[0] += clock() - t
+
+    def one_pass() -> tuple[float, int, list[float]]:
+        t = clock()
+        steps, fitness = 0, []
+        for g in genomes:
+            e = problem.evaluate(g)
+            steps += e.steps
+            fitness.append(e.fitness)
+            if progress is not None:
+                progress(1)
+        return clock() - t, steps, fitness
+
+    problem.evaluate(genomes[0])  # warm up the client and the caches
+    sim.build_world = timed_build  # type: ignore[method-assign]
+    try:
+        total, steps, fitness = one_pass()
+        build_time = built[0]
+        loop = total - build_time
+        sim.step_function = timed_step
+        _, raw_steps, raw_fitness = one_pass()
+    finally:
+        sim.step_function = bare
+        sim.build_world = build  # type: ignore[method-assign]
+    if raw_steps != steps or raw_fitness != fitness:
+        raise RuntimeError("the timed pass did not repeat the untimed one: evaluation is not deterministic")
+    raw = stepped[0]
+    return SimulationBench(
+        problem=problem.name,
+        genomes=len(genomes),
+        steps=steps,
+        loop_steps_per_s=steps / loop,
+        raw_steps_per_s=steps / raw,
+        ratio=raw / loop,
+        overhead_us=(loop - raw) / steps * 1e6,
+        build_ms=build_time / len(genomes) * 1e3,
+        evaluations_per_s=len(genomes) / total,
+    )

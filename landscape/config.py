@@ -1,0 +1,103 @@
+"""Physics and evaluation settings of the biped, with the reason for each value.
+
+Evolved genomes do not transfer between time steps or solver settings (measured on a prototype):
+fix a :class:`SimConfig` for a study and store it with every result (``SimConfig.to_dict``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from typing import Any, Literal
+
+FallRule = Literal["upright", "literal"]
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Everything that decides the fitness of a genome, apart from the genome.
+
+    Attributes:
+        max_steps: The paper evaluates for up to 2000 time steps.
+        time_step: Seconds per step. 1/240 s is pybullet's native step; at 1/100 s the prototype
+            evolved side-lying crawlers and shuffles, at 1/240 s upright stepping.
+        solver_iterations: Constraint solver iterations per step. 20 gave the most upright
+            stepping on the prototype; 10 is faster but lets the feet sink and slide, 50 costs
+            twice as much for no change in the gaits found.
+        gravity: m/s^2, Earth's.
+        friction: Lateral friction of every surface. 1 (rubber on concrete) lets a foot push off
+            without sliding.
+        restitution: No bounce: the paper's bodies do not bounce.
+        servo_force: Maximum torque of each joint servo, N m. 20 N m lifts a 0.4 m, 2 kg leg
+            briskly but cannot hold a 7 kg body rigid in a large lean, so balance has to come
+            from stepping rather than from stiffness.
+        servo_time_constant: Seconds for a servo to close about 63 % of an error when unloaded
+            (pybullet's position gain is ``time_step / servo_time_constant``). 0.2 s is a human
+            joint's order of magnitude: fast enough to step at 1-2 Hz.
+        weight_scale: A synapse weight is ``weight_scale * gene``. The paper's genes are in
+            [-1, 1]; weights equal to the genes gave networks too weak to do more than fall, 4 x
+            gene gave varied gaits. A reading of the paper, kept configurable.
+        fall_rule: How "the waist passes below the knees" is read. ``"upright"`` (default)
+            halts when the waist centre is less than ``upright_margin`` ul above the mean knee
+            centre height: standing that gap is 8 ul, a maximal stride with an upright waist keeps
+            it above 7, and a body lying on its back, front or side brings it to about 1 or less,
+            which the literal reading misses. ``"literal"`` halts only when the waist centre is
+            below both knee centres.
+        upright_margin: See ``fall_rule``; 4 ul is half a thigh (the thigh 60 degrees from
+            vertical).
+        twist_limit_deg: The paper halts when the waist twists more than 90 degrees away from
+            north (measured on the waist's forward axis projected on the ground).
+        upright_height: A step counts as upright in the gait summary when the waist centre is at
+            least this high, ul (three quarters of its standing 18 ul).
+        touch_tolerance: A foot's touch sensor reads +1 when the foot's lowest point is within
+            this many ul of the ground (0.05 ul = 2.5 mm). Read from the body's geometry (the
+            ground is the plane z = 0) rather than from Bullet's contact manifold, which keeps
+            points up to 0.02 m (0.4 ul) apart and so would report a lifted foot as touching.
+        blowup_limit: Halt as a physics blow-up when any coordinate of the waist exceeds this many
+            ul from the start, or any value turns NaN.
+    """
+
+    max_steps: int = 2000
+    time_step: float = 1.0 / 240.0
+    solver_iterations: int = 20
+    gravity: float = 9.81
+    friction: float = 1.0
+    restitution: float = 0.0
+    servo_force: float = 20.0
+    servo_time_constant: float = 0.2
+    weight_scale: float = 4.0
+    fall_rule: FallRule = "upright"
+    upright_margin: float = 4.0
+    twist_limit_deg: float = 90.0
+    upright_height: float = 13.5
+    touch_tolerance: float = 0.05
+    blowup_limit: float = 1000.0
+
+    def __post_init__(self) -> None:
+        if self.max_steps < 1:
+            raise ValueError(f"max_steps is {self.max_steps}; expected a positive number of steps")
+        if not 0 < self.time_step <= 0.05:
+            raise ValueError(f"time_step is {self.time_step} s; expected a value in (0, 0.05]")
+        if self.solver_iterations < 1:
+            raise ValueError(f"solver_iterations is {self.solver_iterations}; expected at least 1")
+        if self.servo_force <= 0 or self.servo_time_constant <= 0 or self.weight_scale <= 0:
+            raise ValueError("servo_force, servo_time_constant and weight_scale must be positive")
+        if self.fall_rule not in ("upright", "literal"):
+            raise ValueError(f"fall_rule is {self.fall_rule!r}; expected 'upright' or 'literal'")
+
+    @property
+    def position_gain(self) -> float:
+        """pybullet's ``positionGain`` for a servo with :attr:`servo_time_constant`."""
+        return self.time_step / self.servo_time_constant
+
+    def to_dict(self) -> dict[str, Any]:
+        """The settings as plain JSON-ready values."""
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> SimConfig:
+        """Rebuilds settings from :meth:`to_dict`; unknown keys are refused."""
+        known = {f.name for f in fields(cls)}
+        unknown = set(data) - known
+        if unknown:
+            raise ValueError(f"unknown SimConfig keys {sorted(unknown)}; expected some of {sorted(known)}")
+        return cls(**data)

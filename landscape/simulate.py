@@ -1,0 +1,268 @@
+"""The evaluation loop: one fresh pybullet world per evaluation, stepped under a controller.
+
+Each evaluation resets the world (``resetSimulation``), re-applies every physics setting (which
+``resetSimulation`` silently clears), and builds the ground and the body anew. On pybullet 3.2.7
+that was bit-exact in every trial across clients, processes and pools, while reusing a world
+through ``restoreState`` or the ``reset*`` calls was not (stale contact points survive).
+
+One step of the loop, in order: the controller reads the sensors of the current state and sets
+the six servo targets; the world steps; the new state is sensed once, and that one reading
+serves the halt checks, the gait summary and the next controller update.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+import pybullet as pb
+
+from landscape.biped import BipedHandle, build_biped
+from landscape.config import SimConfig
+from landscape.evaluation import Evaluation, GaitSummary, Halt
+from landscape.kinematics import HeightModel
+from landscape.morphology import HIP_HEIGHT, Morphology
+from landscape.units import UL_IN_M
+
+
+class Policy(Protocol):
+    """Anything that drives the six servos: the paper's network, or a fixed pose."""
+
+    def reset(self) -> None:
+        """Called once before the first step."""
+
+    def act(self, touch_left: float, touch_right: float, angles: list[float]) -> list[float]:
+        """Returns six desired joint angles (radians) from the sensors."""
+
+
+@dataclass(frozen=True)
+class StartPose:
+    """Where the body starts, if not standing still on the ground.
+
+    Attributes:
+        lean: Rotation of the whole straight-legged body about the lateral axis through the feet's
+            ground contact, radians; positive leans north.
+        yaw: Rotation about the vertical axis, radians; ``pi`` faces the body south.
+        roll: Rotation of the whole body about the north axis through the ground under the
+            waist, radians (``pi / 2`` lays it on its side, off the ground at first).
+        lift: Extra height of the whole body, ul.
+        velocity: Initial velocity of the waist, ul/s (east, north, up).
+    """
+
+    lean: float = 0.0
+    yaw: float = 0.0
+    roll: float = 0.0
+    lift: float = 0.0
+    velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def base_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+        """The waist's position (m) and orientation for this start."""
+        orn = pb.getQuaternionFromEuler((self.lean * -1.0, 0.0, 0.0))
+        orn = pb.multiplyTransforms((0, 0, 0), pb.getQuaternionFromEuler((0.0, self.roll, self.yaw)), (0, 0, 0), orn)[1]
+        waist = pb.rotateVector(orn, (0.0, 0.0, HIP_HEIGHT * UL_IN_M))
+        return (waist[0], waist[1], waist[2] + self.lift * UL_IN_M), orn
+
+
+class Simulator:
+    """A pybullet client that evaluates bodies under policies; one per process.
+
+    Args:
+        config: The physics and evaluation settings.
+    """
+
+    def __init__(self, config: SimConfig) -> None:
+        self.config = config
+        self._client: int | None = None
+        self.step_function = pb.stepSimulation
+        """What steps the world; ``landscape bench`` swaps in a timed wrapper."""
+
+    @property
+    def client(self) -> int:
+        """The pybullet client id, connected on first use."""
+        if self._client is None:
+            self._client = pb.connect(pb.DIRECT)
+        return self._client
+
+    def close(self) -> None:
+        """Disconnects the pybullet client."""
+        if self._client is not None:
+            pb.disconnect(self._client)
+            self._client = None
+
+    def __getstate__(self) -> dict[str, object]:
+        return {"config": self.config, "_client": None, "step_function": pb.stepSimulation}
+
+    def build_world(self, morphology: Morphology, start: StartPose | None = None) -> tuple[int, BipedHandle]:
+        """Resets the world and builds the ground and the body.
+
+        Returns:
+            The ground's body id and the biped.
+        """
+        c, cfg = self.client, self.config
+        pb.resetSimulation(physicsClientId=c)
+        pb.setGravity(0.0, 0.0, -cfg.gravity, physicsClientId=c)
+        pb.setPhysicsEngineParameter(
+            fixedTimeStep=cfg.time_step,
+            numSolverIterations=cfg.solver_iterations,
+            numSubSteps=0,
+            deterministicOverlappingPairs=1,
+            physicsClientId=c,
+        )
+        plane = pb.createMultiBody(0.0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
+        pb.changeDynamics(plane, -1, lateralFriction=cfg.friction, restitution=cfg.restitution, physicsClientId=c)
+        if start is None:
+            biped = build_biped(c, morphology, cfg)
+        else:
+            position, orientation = start.base_pose()
+            biped = build_biped(c, morphology, cfg, base_position=position, base_orientation=orientation)
+            v = [x * UL_IN_M for x in start.velocity]
+            pb.resetBaseVelocity(biped.body, linearVelocity=v, physicsClientId=c)
+        return plane, biped
+
+    def run(
+        self,
+        morphology: Morphology,
+        policy: Policy,
+        *,
+        trajectory: bool = False,
+        start: StartPose | None = None,
+        max_steps: int | None = None,
+    ) -> Evaluation:
+        """Evaluates a body under a policy until a halt or the last step.
+
+        Args:
+            morphology: The body.
+            policy: What drives the servos.
+            trajectory: Also return the centre of mass after every step.
+            start: A start other than standing still.
+            max_steps: Overrides ``config.max_steps``.
+
+        Returns:
+            The evaluation; fitness is the centre of mass's northern displacement in ul.
+        """
+        cfg = self.config
+        c = self.client
+        _, h = self.build_world(morphology, start)
+        body, joints = h.body, list(h.joints)
+        links = list(range(len(h.masses) - 1))
+        fk = HeightModel(morphology).heights
+        limit = cfg.blowup_limit * UL_IN_M
+        margin = cfg.upright_margin * UL_IN_M
+        upright_z = cfg.upright_height * UL_IN_M
+        touch_z = cfg.touch_tolerance * UL_IN_M
+        literal = cfg.fall_rule == "literal"
+        cos_twist = math.cos(math.radians(cfg.twist_limit_deg))
+        twist_bound = max(cos_twist, 0.0)  # |horizontal forward| <= 1, so a cheap pre-test
+        n_steps = cfg.max_steps if max_steps is None else max_steps
+        forces = [cfg.servo_force] * 6
+        kp = [cfg.position_gain] * 6
+        kd = [1.0] * 6
+        zeros = [0.0] * 6
+        step = self.step_function
+        joint_states = pb.getJointStates
+        base_pose = pb.getBasePositionAndOrientation
+        motors = pb.setJointMotorControlArray
+        position_control = pb.POSITION_CONTROL
+        first = operator.itemgetter(0)
+
+        start_com = self.centre_of_mass(h)
+        path = [start_com] if trajectory else None
+        policy.reset()
+        act = policy.act
+        (wx, wy, wz), q = base_pose(body, c)
+        angles = [s[0] for s in joint_states(body, joints, c)]
+        _, _, foot_l, foot_r, lowest = fk(wz, q, angles)
+        down_l, down_r = foot_l < touch_z, foot_r < touch_z
+        touch_l = 1.0 if down_l else -1.0
+        touch_r = 1.0 if down_r else -1.0
+        touchdowns_l = touchdowns_r = alternating = single = upright = 0
+        last_touchdown = 0  # -1 left, +1 right, 0 none yet
+        halt: Halt = "completed"
+        steps = 0
+        for steps in range(1, n_steps + 1):  # noqa: B007 (steps is read after the loop)
+            motors(body, joints, position_control, act(touch_l, touch_r, angles), zeros, forces, kp, kd, c)
+            step(c)
+            (wx, wy, wz), q = base_pose(body, c)
+            angles = list(map(first, joint_states(body, joints, c)))
+            knee_l, knee_r, foot_l, foot_r, com_z = fk(wz, q, angles)
+            if path is not None:
+                path.append(self.centre_of_mass(h))
+            if com_z < lowest:
+                lowest = com_z
+            now_l = foot_l < touch_z
+            now_r = foot_r < touch_z
+            if now_l is not down_l or now_r is not down_r:
+                if now_l and not down_l:
+                    touchdowns_l += 1
+                    alternating += last_touchdown == 1
+                    last_touchdown = -1
+                if now_r and not down_r:
+                    touchdowns_r += 1
+                    alternating += last_touchdown == -1
+                    last_touchdown = 1
+                down_l, down_r = now_l, now_r
+                touch_l = 1.0 if now_l else -1.0
+                touch_r = 1.0 if now_r else -1.0
+            if now_l is not now_r:
+                single += 1
+            if wz >= upright_z:
+                upright += 1
+            # Halts: one fast test that every healthy step passes (NaN fails it too), then,
+            # only when it fails, the halt by name, most severe first.
+            qx, qy, qz, qw = q
+            fy = 1.0 - 2.0 * (qx * qx + qz * qz)
+            fallen = (wz < min(knee_l, knee_r)) if literal else (wz - 0.5 * (knee_l + knee_r) < margin)
+            if (
+                (now_l or now_r)
+                and fy >= twist_bound
+                and not fallen
+                and -limit < wx < limit
+                and -limit < wy < limit
+                and -limit < wz < limit
+                and com_z == com_z
+            ):
+                continue
+            if not (-limit < wx < limit and -limit < wy < limit and -limit < wz < limit and com_z == com_z):
+                halt = "blowup"
+                break
+            if fallen:
+                halt = "fallen"
+                break
+            if fy < cos_twist * math.hypot(2.0 * (qx * qy - qw * qz), fy):
+                halt = "twisted"
+                break
+            if not (now_l or now_r):
+                halt = "feet_off_ground"
+                break
+        end = self.centre_of_mass(h)
+        gait = GaitSummary(
+            touchdowns_left=touchdowns_l,
+            touchdowns_right=touchdowns_r,
+            alternating_touchdowns=alternating,
+            single_support_share=single / steps if steps else 0.0,
+            steps_upright=upright,
+            lowest_com_height=lowest / UL_IN_M,
+        )
+        fitness = (end[1] - start_com[1]) / UL_IN_M
+        if not math.isfinite(fitness):
+            fitness, halt = 0.0, "blowup"
+        traj = None if path is None else np.asarray(path) / UL_IN_M
+        return Evaluation(fitness=fitness, steps=steps, halt=halt, gait=gait, trajectory=traj)
+
+    def centre_of_mass(self, biped: BipedHandle) -> tuple[float, float, float]:
+        """The whole body's centre of mass from pybullet's link states, m."""
+        c = self.client
+        (bx, by, bz), _ = pb.getBasePositionAndOrientation(biped.body, c)
+        states = pb.getLinkStates(biped.body, list(range(len(biped.masses) - 1)), 0, 0, c)
+        m_base = biped.masses[0]
+        x, y, z = m_base * bx, m_base * by, m_base * bz
+        for m, s in zip(biped.masses[1:], states, strict=True):
+            px, py, pz = s[0]
+            x += m * px
+            y += m * py
+            z += m * pz
+        inv = 1.0 / sum(biped.masses)
+        return x * inv, y * inv, z * inv

@@ -1,0 +1,29 @@
+"""The physical scale of the biped: one place that turns the paper's units into SI.
+
+The paper gives every length in ``ul`` (the radius of a knee or hip sphere) and every mass in
+``um`` (the mass of a knee or hip sphere). The simulator needs metres and kilograms, so the
+project fixes one scale here and nowhere else. Fitness is reported back in ``ul``, as the paper
+does (its walkers reach 15 to 23 ul).
+
+With 1 ul = 0.05 m the standing biped is 0.95 m tall; with 1 um = 1 kg it weighs 7.25 kg. That is
+a child-sized walker, for which 20 N m hip and knee servos are strong enough to step but too weak
+to hold a straight-legged body against a large lean (see ``landscape.config``).
+"""
+
+from __future__ import annotations
+
+UL_IN_M: float = 0.05
+"""Metres in one ``ul``."""
+
+UM_IN_KG: float = 1.0
+"""Kilograms in one ``um``."""
+
+
+def ul_to_m(value: float) -> float:
+    """Converts a length from ``ul`` to metres."""
+    return value * UL_IN_M
+
+
+def m_to_ul(value: float) -> float:
+    """Converts a length from metres to ``ul``."""
+    return value / UL_IN_M
