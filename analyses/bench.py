@@ -10,7 +10,8 @@ answer is measured in one run, on the same body, settings and genomes:
    through exactly the same states, and the summed step times are the bare ``stepSimulation``
    cost of that same work.
 
-``ratio`` is raw time over loop time (1.0 would mean the loop adds nothing to the physics), and
+Passes alternate (loop, raw, loop, raw, ...) and the medians are reported. ``ratio`` is raw
+time over loop time (1.0 would mean the loop adds nothing to the physics), and
 ``overhead_us`` is what the loop adds per step. Evaluations per second include building worlds.
 """
 
@@ -35,9 +36,13 @@ class SimulationBench:
         problem: The problem's name.
         genomes: Genomes evaluated in each pass.
         steps: Physics steps taken in each pass.
+        repeats: Pairs of passes measured; the rates are medians over them.
         loop_steps_per_s: Steps per second of the evaluation loop (world building excluded).
         raw_steps_per_s: Steps per second of the bare ``stepSimulation`` calls in the same work.
-        ratio: ``loop_steps_per_s / raw_steps_per_s``.
+        ratio: Raw step time over loop time (median over pairs of passes): the share of the loop
+            spent in physics.
+        ratio_min: The lowest ratio of any pair of passes.
+        ratio_max: The highest.
         overhead_us: Loop time per step beyond the physics step, microseconds.
         build_ms: Time to reset and build one world, milliseconds.
         evaluations_per_s: Whole evaluations per second, world building included.
@@ -46,9 +51,12 @@ class SimulationBench:
     problem: str
     genomes: int
     steps: int
+    repeats: int
     loop_steps_per_s: float
     raw_steps_per_s: float
     ratio: float
+    ratio_min: float
+    ratio_max: float
     overhead_us: float
     build_ms: float
     evaluations_per_s: float
@@ -62,6 +70,7 @@ def bench_simulation(
     problem: BipedProblem,
     genomes: Sequence[np.ndarray],
     *,
+    repeats: int = 5,
     progress: Callable[[int], None] | None = None,
 ) -> SimulationBench:
     """Measures the evaluation loop against bare physics on the same genomes.
@@ -69,6 +78,8 @@ def bench_simulation(
     Args:
         problem: The biped problem to measure.
         genomes: The genomes to evaluate (each pass evaluates all of them).
+        repeats: Pairs of passes (loop, then raw); the medians over pairs are reported, which
+            keeps a noisy machine from deciding the answer.
         progress: Called with 1 after each evaluation, for a progress bar.
 
     Returns:
@@ -105,27 +116,44 @@ def bench_simulation(
         return clock() - t, steps, fitness
 
     problem.evaluate(genomes[0])  # warm up the client and the caches
-    sim.build_world = timed_build  # type: ignore[method-assign]
+    loops, raws, builds, totals = [], [], [], []
+    reference: tuple[int, list[float]] | None = None
     try:
-        total, steps, fitness = one_pass()
-        build_time = built[0]
-        loop = total - build_time
-        sim.step_function = timed_step
-        _, raw_steps, raw_fitness = one_pass()
+        for _ in range(repeats):
+            sim.build_world = timed_build  # type: ignore[method-assign]
+            sim.step_function = bare
+            built[0] = 0.0
+            total, steps, fitness = one_pass()
+            builds.append(built[0])
+            totals.append(total)
+            loops.append(total - built[0])
+            sim.step_function = timed_step
+            stepped[0] = 0.0
+            _, raw_steps, raw_fitness = one_pass()
+            raws.append(stepped[0])
+            for got in ((steps, fitness), (raw_steps, raw_fitness)):
+                if reference is None:
+                    reference = got
+                elif got != reference:
+                    raise RuntimeError("a pass did not repeat the first one: evaluation is not deterministic")
     finally:
         sim.step_function = bare
         sim.build_world = build  # type: ignore[method-assign]
-    if raw_steps != steps or raw_fitness != fitness:
-        raise RuntimeError("the timed pass did not repeat the untimed one: evaluation is not deterministic")
-    raw = stepped[0]
+    assert reference is not None
+    steps = reference[0]
+    loop, raw = float(np.median(loops)), float(np.median(raws))
+    ratios = [r / lo for r, lo in zip(raws, loops, strict=True)]
     return SimulationBench(
         problem=problem.name,
         genomes=len(genomes),
         steps=steps,
+        repeats=repeats,
         loop_steps_per_s=steps / loop,
         raw_steps_per_s=steps / raw,
-        ratio=raw / loop,
-        overhead_us=(loop - raw) / steps * 1e6,
-        build_ms=build_time / len(genomes) * 1e3,
-        evaluations_per_s=len(genomes) / total,
+        ratio=float(np.median(ratios)),
+        ratio_min=float(np.min(ratios)),
+        ratio_max=float(np.max(ratios)),
+        overhead_us=float(np.median([(lo - r) / steps * 1e6 for r, lo in zip(raws, loops, strict=True)])),
+        build_ms=float(np.median(builds)) / len(genomes) * 1e3,
+        evaluations_per_s=len(genomes) / float(np.median(totals)),
     )

@@ -13,7 +13,8 @@ rather than left to Bullet, which would approximate a compound by its bounding b
 Joint ranges follow SPEC (Table 1 over the text): hip roll +-pi/10 (frontal plane), hip pitch
 +-pi/7 (sagittal plane), knee -pi/2 to 0. Signs: positive hip pitch swings the foot north,
 negative knee angle folds the foot back (south), positive hip roll swings the foot west (-x).
-Self-collision is off (pybullet's default): the legs can pass through each other.
+With ``SimConfig.self_collision`` (the default) one leg collides with the other, so the feet
+and shanks cannot pass through each other; no other pair of the body's links collides.
 """
 
 from __future__ import annotations
@@ -46,7 +47,6 @@ JOINT_RANGES: tuple[tuple[float, float], ...] = (HIP_ROLL_RANGE, HIP_PITCH_RANGE
 
 _LINKS = ("hip", "thigh", "shank", "foot")
 _AXES = {"hip": (0, 1, 0), "thigh": (1, 0, 0), "shank": (1, 0, 0), "foot": (0, 0, 0)}
-FLAGS = 0
 _TO_X = pb.getQuaternionFromEuler((0.0, math.pi / 2, 0.0))
 _TO_Y = pb.getQuaternionFromEuler((math.pi / 2, 0.0, 0.0))
 
@@ -170,7 +170,7 @@ def build_biped(
         linkParentIndices=parents,
         linkJointTypes=types,
         linkJointAxis=axes,
-        flags=FLAGS,
+        flags=pb.URDF_USE_SELF_COLLISION if config.self_collision else 0,
         physicsClientId=client,
     )
     for link, name in enumerate(["waist", *names], start=-1):
@@ -182,6 +182,16 @@ def build_biped(
             restitution=config.restitution,
             physicsClientId=client,
         )
+    if config.self_collision:
+        # Only one leg against the other collides: the waist overlaps the hip sockets and the
+        # thighs' tops by construction, and the links of one leg cannot reach each other within
+        # the joint ranges, so those pairs are switched off rather than left to lock the legs.
+        ids = {name: i for i, name in enumerate(names)}
+        for a in ["waist", *names]:
+            for b in names:
+                la, lb = ids.get(a, -1), ids[b]
+                if la < lb and not (a.startswith("left") and b.startswith("right")):
+                    pb.setCollisionFilterPair(body, body, la, lb, 0, physicsClientId=client)
     joints = tuple(names.index(f"{side}_{link}") for side in ("left", "right") for link in ("hip", "thigh", "shank"))
     for j, (low, high) in zip(joints, JOINT_RANGES, strict=True):
         pb.changeDynamics(body, j, jointLowerLimit=low, jointUpperLimit=high, physicsClientId=client)

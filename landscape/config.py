@@ -52,6 +52,9 @@ class SimConfig:
             this many ul of the ground (0.05 ul = 2.5 mm). Read from the body's geometry (the
             ground is the plane z = 0) rather than from Bullet's contact manifold, which keeps
             points up to 0.02 m (0.4 ul) apart and so would report a lifted foot as touching.
+        self_collision: Whether one leg collides with the other. Hip roll lets each foot swing
+            about 5 ul inward, as far as the 5 ul gap between the feet, so without it the feet and
+            shanks could pass through each other, which no body can.
         blowup_limit: Halt as a physics blow-up when any coordinate of the waist exceeds this many
             ul from the start, or any value turns NaN.
     """
@@ -70,6 +73,7 @@ class SimConfig:
     twist_limit_deg: float = 90.0
     upright_height: float = 13.5
     touch_tolerance: float = 0.05
+    self_collision: bool = True
     blowup_limit: float = 1000.0
 
     def __post_init__(self) -> None:

@@ -119,8 +119,8 @@ def _heights(model: HeightModel) -> Callable[..., tuple[float, ...]]:
             + m_shank * (kz_l + kz_r - d_shank * (s2_l + s2_r))
             + m_foot * (fz_l + fz_r)
         ) * inv_mass
-        foot_l = fz_l - foot_r * sqrt(max(0.0, 1.0 - a0_l * a0_l)) - foot_b * abs(a0_l)
-        foot_rr = fz_r - foot_r * sqrt(max(0.0, 1.0 - a0_r * a0_r)) - foot_b * abs(a0_r)
+        foot_l = fz_l - foot_r * sqrt(abs(1.0 - a0_l * a0_l)) - foot_b * abs(a0_l)
+        foot_rr = fz_r - foot_r * sqrt(abs(1.0 - a0_r * a0_r)) - foot_b * abs(a0_r)
         return kz_l, kz_r, foot_l, foot_rr, com
 
     return heights

@@ -13,7 +13,6 @@ serves the halt checks, the gait summary and the next controller update.
 from __future__ import annotations
 
 import math
-import operator
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -166,14 +165,13 @@ class Simulator:
         base_pose = pb.getBasePositionAndOrientation
         motors = pb.setJointMotorControlArray
         position_control = pb.POSITION_CONTROL
-        first = operator.itemgetter(0)
 
         start_com = self.centre_of_mass(h)
         path = [start_com] if trajectory else None
         policy.reset()
         act = policy.act
         (wx, wy, wz), q = base_pose(body, c)
-        angles = [s[0] for s in joint_states(body, joints, c)]
+        angles = tuple(s[0] for s in joint_states(body, joints, c))
         _, _, foot_l, foot_r, lowest = fk(wz, q, angles)
         down_l, down_r = foot_l < touch_z, foot_r < touch_z
         touch_l = 1.0 if down_l else -1.0
@@ -186,7 +184,10 @@ class Simulator:
             motors(body, joints, position_control, act(touch_l, touch_r, angles), zeros, forces, kp, kd, c)
             step(c)
             (wx, wy, wz), q = base_pose(body, c)
-            angles = list(map(first, joint_states(body, joints, c)))
+            (q0, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _), (q4, _, _, _), (q5, _, _, _) = joint_states(
+                body, joints, c
+            )
+            angles = (q0, q1, q2, q3, q4, q5)
             knee_l, knee_r, foot_l, foot_r, com_z = fk(wz, q, angles)
             if path is not None:
                 path.append(self.centre_of_mass(h))
@@ -253,10 +254,14 @@ class Simulator:
         return Evaluation(fitness=fitness, steps=steps, halt=halt, gait=gait, trajectory=traj)
 
     def centre_of_mass(self, biped: BipedHandle) -> tuple[float, float, float]:
-        """The whole body's centre of mass from pybullet's link states, m."""
+        """The whole body's centre of mass from pybullet's link states, m.
+
+        Forward kinematics is recomputed: the link transforms pybullet caches during a step lag the
+        base by one step.
+        """
         c = self.client
         (bx, by, bz), _ = pb.getBasePositionAndOrientation(biped.body, c)
-        states = pb.getLinkStates(biped.body, list(range(len(biped.masses) - 1)), 0, 0, c)
+        states = pb.getLinkStates(biped.body, list(range(len(biped.masses) - 1)), 0, 1, c)
         m_base = biped.masses[0]
         x, y, z = m_base * bx, m_base * by, m_base * bz
         for m, s in zip(biped.masses[1:], states, strict=True):
