@@ -1,0 +1,1 @@
+"""Analyses of fitness landscapes, and the ``landscape`` command line."""

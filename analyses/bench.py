@@ -23,8 +23,8 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
-import pybullet as pb
 
+from landscape._pybullet import pb
 from landscape.problem import BipedProblem
 
 

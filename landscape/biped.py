@@ -23,8 +23,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
+from landscape._pybullet import pb
 from landscape.config import SimConfig
 from landscape.morphology import HIP_HEIGHT, Morphology, Part
 from landscape.units import UL_IN_M, UM_IN_KG

@@ -90,7 +90,7 @@ class SimConfig:
 
     @property
     def position_gain(self) -> float:
-        """pybullet's ``positionGain`` for a servo with :attr:`servo_time_constant`."""
+        """Pybullet's ``positionGain`` for a servo with :attr:`servo_time_constant`."""
         return self.time_step / self.servo_time_constant
 
     def to_dict(self) -> dict[str, Any]:

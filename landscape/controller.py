@@ -82,7 +82,9 @@ class Controller:
         folded = hidden.copy()
         folded[:, 2:8] = hidden[:, 2:8] * scale
         folded[:, 8] = hidden[:, 8] - folded[:, 2:8] @ mid
-        outputs = [(*row, 0.5 * (lo + hi), 0.5 * (hi - lo)) for row, (lo, hi) in zip(output.tolist(), ranges, strict=True)]
+        outputs = [
+            (*row, 0.5 * (lo + hi), 0.5 * (hi - lo)) for row, (lo, hi) in zip(output.tolist(), ranges, strict=True)
+        ]
         self.hidden = [0.0, 0.0, 0.0]
         self.act = _network(self, folded.tolist(), outputs)
 

@@ -238,5 +238,6 @@ class Morphology:
         inertia = np.zeros(3)
         for p, c in zip(parts, centres, strict=True):
             d = c - com
-            inertia += p.inertia() + p.mass * np.array([d[1] ** 2 + d[2] ** 2, d[0] ** 2 + d[2] ** 2, d[0] ** 2 + d[1] ** 2])
+            shift = np.array([d[1] ** 2 + d[2] ** 2, d[0] ** 2 + d[2] ** 2, d[0] ** 2 + d[1] ** 2])
+            inertia += p.inertia() + p.mass * shift
         return mass, com - np.asarray(origin, dtype=float), inertia

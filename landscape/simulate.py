@@ -17,8 +17,8 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
-import pybullet as pb
 
+from landscape._pybullet import pb
 from landscape.biped import BipedHandle, build_biped
 from landscape.config import SimConfig
 from landscape.evaluation import Evaluation, GaitSummary, Halt
@@ -146,7 +146,7 @@ class Simulator:
         c = self.client
         _, h = self.build_world(morphology, start)
         body, joints = h.body, list(h.joints)
-        links = list(range(len(h.masses) - 1))
+        list(range(len(h.masses) - 1))
         fk = HeightModel(morphology).heights
         limit = cfg.blowup_limit * UL_IN_M
         margin = cfg.upright_margin * UL_IN_M

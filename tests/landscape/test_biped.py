@@ -85,10 +85,11 @@ def test_link_masses_and_kinematics_match_pybullet(blocks):
         (_, _, wz), q = pb.getBasePositionAndOrientation(h.body, c)
         angles = [s[0] for s in pb.getJointStates(h.body, list(h.joints), c)]
         knee_l, knee_r, foot_l, foot_r, com = fk(wz, q, angles)
+        # pybullet reports link frames in single precision: agreement to 1e-6 m
         states = pb.getLinkStates(h.body, list(range(8)), 0, 1, c)
-        assert knee_l == pytest.approx(states[h.shanks[0]][4][2], abs=1e-6)  # pybullet reports link frames in single precision
-        assert knee_r == pytest.approx(states[h.shanks[1]][4][2], abs=1e-6)  # pybullet reports link frames in single precision
-        assert com == pytest.approx(sim.centre_of_mass(h)[2], abs=1e-6)  # pybullet reports link frames in single precision
+        assert knee_l == pytest.approx(states[h.shanks[0]][4][2], abs=1e-6)
+        assert knee_r == pytest.approx(states[h.shanks[1]][4][2], abs=1e-6)
+        assert com == pytest.approx(sim.centre_of_mass(h)[2], abs=1e-6)
         for foot, got in zip(h.feet, (foot_l, foot_r), strict=True):
             assert got == pytest.approx(_lowest_rim_point(states[foot]), abs=1e-5)
 

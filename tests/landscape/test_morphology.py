@@ -70,7 +70,8 @@ def test_segment_inertia_matches_point_cloud():
     x, m = np.vstack(pts), np.concatenate(w)
     c = m @ x / m.sum()
     d = x - c
-    brute = np.array([m @ (d[:, 1] ** 2 + d[:, 2] ** 2), m @ (d[:, 0] ** 2 + d[:, 2] ** 2), m @ (d[:, 0] ** 2 + d[:, 1] ** 2)])
+    sq = d**2
+    brute = np.array([m @ (sq[:, 1] + sq[:, 2]), m @ (sq[:, 0] + sq[:, 2]), m @ (sq[:, 0] + sq[:, 1])])
     assert mass == pytest.approx(m.sum())
     assert com == pytest.approx(c, abs=1e-2)
     assert inertia == pytest.approx(brute, rel=0.03)
