@@ -10,7 +10,9 @@ answer is measured in one run, on the same body, settings and genomes:
    through exactly the same states, and the summed step times are the bare ``stepSimulation``
    cost of that same work.
 
-Passes alternate (loop, raw, loop, raw, ...) and the medians are reported. ``ratio`` is raw
+The two evaluations of each genome run back to back (loop, raw, loop, raw, ...), so a burst of
+load from elsewhere on the machine falls on both alike; a pass covers every genome once each
+way, and the medians over passes are reported. ``ratio`` is raw
 time over loop time (1.0 would mean the loop adds nothing to the physics), and
 ``overhead_us`` is what the loop adds per step. Evaluations per second include building worlds.
 """
@@ -104,43 +106,45 @@ def bench_simulation(
         bare(client)
         stepped[0] += clock() - t
 
-    def one_pass() -> tuple[float, int, list[float]]:
-        t = clock()
-        steps, fitness = 0, []
-        for g in genomes:
-            e = problem.evaluate(g)
-            steps += e.steps
-            fitness.append(e.fitness)
-            if progress is not None:
-                progress(1)
-        return clock() - t, steps, fitness
-
     problem.evaluate(genomes[0])  # warm up the client and the caches
     loops, raws, builds, totals = [], [], [], []
-    reference: tuple[int, list[float]] | None = None
+    reference: list[tuple[str, int]] | None = None
+    sim.build_world = timed_build  # type: ignore[method-assign]
     try:
         for _ in range(repeats):
-            sim.build_world = timed_build  # type: ignore[method-assign]
-            sim.step_function = bare
-            built[0] = 0.0
-            total, steps, fitness = one_pass()
-            builds.append(built[0])
+            loop = raw = build_time = total = 0.0
+            seen = []
+            for g in genomes:
+                sim.step_function = bare
+                built[0] = 0.0
+                t = clock()
+                e = problem.evaluate(g)
+                dt = clock() - t
+                total += dt
+                build_time += built[0]
+                loop += dt - built[0]
+                sim.step_function = timed_step
+                stepped[0] = 0.0
+                again = problem.evaluate(g)
+                raw += stepped[0]
+                if (again.fitness, again.steps) != (e.fitness, e.steps):
+                    raise RuntimeError("a timed evaluation did not repeat the untimed one: not deterministic")
+                seen.append((e.fitness.hex(), e.steps))
+                if progress is not None:
+                    progress(2)
+            if reference is None:
+                reference = seen
+            elif seen != reference:
+                raise RuntimeError("a pass did not repeat the first one: evaluation is not deterministic")
+            loops.append(loop)
+            raws.append(raw)
+            builds.append(build_time)
             totals.append(total)
-            loops.append(total - built[0])
-            sim.step_function = timed_step
-            stepped[0] = 0.0
-            _, raw_steps, raw_fitness = one_pass()
-            raws.append(stepped[0])
-            for got in ((steps, fitness), (raw_steps, raw_fitness)):
-                if reference is None:
-                    reference = got
-                elif got != reference:
-                    raise RuntimeError("a pass did not repeat the first one: evaluation is not deterministic")
     finally:
         sim.step_function = bare
         sim.build_world = build  # type: ignore[method-assign]
     assert reference is not None
-    steps = reference[0]
+    steps = sum(n for _, n in reference)
     loop, raw = float(np.median(loops)), float(np.median(raws))
     ratios = [r / lo for r, lo in zip(raws, loops, strict=True)]
     return SimulationBench(

@@ -161,7 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("agents", help="the paper's four agents and a sample of their landscapes (main job)",
                        description="Evaluate the four agents of Table 2: body, fall baseline, zero genome, "
                                    "and random genomes with their halts and gaits.")
-    p.add_argument("--samples", type=_positive, default=20, help="random genomes per run set (default 20)")
+    p.add_argument("--samples", type=_positive, default=50, help="random genomes per run set (default 50)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random genomes (default 0)")
     p.add_argument("--steps", type=_positive, help="maximum steps per evaluation (default 2000)")
     p.add_argument("--json", action="store_true", help="print JSON")

@@ -60,10 +60,11 @@ class Controller:
         act: ``act(touch_left, touch_right, angles) -> targets``, one network update: the touch
             inputs are +1.0 (foot on the ground) or -1.0, ``angles`` the six joint angles in
             radians; it returns the six desired joint angles, each inside its joint's range.
-        hidden: The three hidden neurons' current values.
+        reset: ``reset()`` clears the hidden state (all neurons at 0).
     """
 
     act: Callable[[float, float, Sequence[float]], list[float]]
+    reset: Callable[[], None]
 
     def __init__(self, weights: Sequence[float], ranges: Sequence[tuple[float, float]]) -> None:
         w = np.asarray(weights, dtype=np.float64)
@@ -85,21 +86,24 @@ class Controller:
         outputs = [
             (*row, 0.5 * (lo + hi), 0.5 * (hi - lo)) for row, (lo, hi) in zip(output.tolist(), ranges, strict=True)
         ]
-        self.hidden = [0.0, 0.0, 0.0]
-        self.act = _network(self, folded.tolist(), outputs)
+        self.act, self.reset, self._hidden = _network(folded.tolist(), outputs)
 
-    def reset(self) -> None:
-        """Clears the hidden state (all neurons at 0)."""
-        self.hidden = [0.0, 0.0, 0.0]
+    @property
+    def hidden(self) -> list[float]:
+        """The three hidden neurons' current values."""
+        return self._hidden()
 
 
 def _network(
-    owner: Controller, hidden: list[list[float]], outputs: list[tuple[float, ...]]
-) -> Callable[[float, float, Sequence[float]], list[float]]:
+    hidden: list[list[float]], outputs: list[tuple[float, ...]]
+) -> tuple[Callable[[float, float, Sequence[float]], list[float]], Callable[[], None], Callable[[], list[float]]]:
     """The network step as a closure over its 60 weights (the hot path, kept flat).
 
-    Every weight is a local of the closure, so one step is straight-line float arithmetic
-    without indexing. The hidden state lives on ``owner.hidden``.
+    Every weight, and the hidden state, is a variable of the closure, so one step is
+    straight-line float arithmetic without indexing or attribute lookups.
+
+    Returns:
+        ``(act, reset, state)``: one update, clearing the hidden state, and reading it.
     """
     (a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11) = hidden[0]
     (b0, b1, b2, b3, b4, b5, b6, b7, b8, b9, b10, b11) = hidden[1]
@@ -107,17 +111,18 @@ def _network(
     ((u0, v0, w0, x0, m0, s0), (u1, v1, w1, x1, m1, s1), (u2, v2, w2, x2, m2, s2),
      (u3, v3, w3, x3, m3, s3), (u4, v4, w4, x4, m4, s4), (u5, v5, w5, x5, m5, s5)) = outputs
     tanh = math.tanh
+    h0 = h1 = h2 = 0.0
 
     def act(tl: float, tr: float, angles: Sequence[float]) -> list[float]:
+        nonlocal h0, h1, h2
         q0, q1, q2, q3, q4, q5 = angles
-        h0, h1, h2 = owner.hidden
         n0 = tanh(a0 * tl + a1 * tr + a2 * q0 + a3 * q1 + a4 * q2 + a5 * q3 + a6 * q4 + a7 * q5 + a8
                   + a9 * h0 + a10 * h1 + a11 * h2)
         n1 = tanh(b0 * tl + b1 * tr + b2 * q0 + b3 * q1 + b4 * q2 + b5 * q3 + b6 * q4 + b7 * q5 + b8
                   + b9 * h0 + b10 * h1 + b11 * h2)
         n2 = tanh(c0 * tl + c1 * tr + c2 * q0 + c3 * q1 + c4 * q2 + c5 * q3 + c6 * q4 + c7 * q5 + c8
                   + c9 * h0 + c10 * h1 + c11 * h2)
-        owner.hidden = [n0, n1, n2]
+        h0, h1, h2 = n0, n1, n2
         return [
             m0 + s0 * tanh(u0 * n0 + v0 * n1 + w0 * n2 + x0),
             m1 + s1 * tanh(u1 * n0 + v1 * n1 + w1 * n2 + x1),
@@ -127,4 +132,11 @@ def _network(
             m5 + s5 * tanh(u5 * n0 + v5 * n1 + w5 * n2 + x5),
         ]
 
-    return act
+    def reset() -> None:
+        nonlocal h0, h1, h2
+        h0 = h1 = h2 = 0.0
+
+    def state() -> list[float]:
+        return [h0, h1, h2]
+
+    return act, reset, state
