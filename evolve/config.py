@@ -1,0 +1,72 @@
+"""Settings of the paper's genetic algorithm."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class GAConfig:
+    """The GA of Bongard & Paul (2001), section 2; the defaults are the paper's.
+
+    Each generation keeps the ``elites`` fittest individuals unchanged (they are not evaluated
+    again), and fills the rest of the population with ``2 * crossover_pairs`` children of
+    one-point crossings and ``mutants`` mutated copies. Every parent is drawn by a tournament of
+    ``tournament`` among the elites.
+
+    Attributes:
+        population: Individuals per generation (300).
+        generations: Generations after the initial one (300).
+        elites: Survivors per generation (150).
+        crossover_pairs: Pairwise one-point crossings per generation (38, giving 76 children).
+        mutants: Mutated copies per generation (74).
+        tournament: Tournament size (3).
+        mutations_mean: Mean point mutations per mutant (5): each locus is replaced, by a new
+            uniform gene in [-1, 1], with probability ``mutations_mean / genome_length``; a mutant
+            that drew none gets one at a uniformly chosen locus, so no mutant is a clone.
+    """
+
+    population: int = 300
+    generations: int = 300
+    elites: int = 150
+    crossover_pairs: int = 38
+    mutants: int = 74
+    tournament: int = 3
+    mutations_mean: float = 5.0
+
+    def __post_init__(self) -> None:
+        if self.population < 4:
+            raise ValueError(f"population is {self.population}; expected at least 4")
+        if self.generations < 0:
+            raise ValueError(f"generations is {self.generations}; expected 0 or more")
+        if not 1 <= self.elites < self.population:
+            raise ValueError(f"elites is {self.elites}; expected 1 to population - 1")
+        if self.crossover_pairs < 0 or self.mutants < 0:
+            raise ValueError("crossover_pairs and mutants must not be negative")
+        if self.elites + 2 * self.crossover_pairs + self.mutants != self.population:
+            raise ValueError(
+                f"elites + 2 * crossover_pairs + mutants = {self.elites + 2 * self.crossover_pairs + self.mutants}; "
+                f"it must equal the population ({self.population})"
+            )
+        if self.tournament < 1:
+            raise ValueError(f"tournament is {self.tournament}; expected at least 1")
+        if self.mutations_mean <= 0:
+            raise ValueError(f"mutations_mean is {self.mutations_mean}; expected a positive number")
+
+    @classmethod
+    def scaled(cls, population: int, **overrides: Any) -> GAConfig:
+        """The paper's proportions for another population size.
+
+        Half the population survives; 38/300 of it is crossover pairs (rounded); mutants fill
+        the rest. Any field can be overridden; if elites or pairs are, mutants follow.
+        """
+        elites = overrides.pop("elites", population // 2)
+        pairs = overrides.pop("crossover_pairs", round(population * 38 / 300))
+        pairs = min(pairs, (population - elites) // 2)
+        mutants = overrides.pop("mutants", population - elites - 2 * pairs)
+        return cls(population=population, elites=elites, crossover_pairs=pairs, mutants=mutants, **overrides)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The settings as JSON-ready values."""
+        return asdict(self)
