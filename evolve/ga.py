@@ -109,7 +109,9 @@ class GenerationStats:
     seconds: float
 
 
-def _population(con: sqlite3.Connection, run: int, generation: int, top: int) -> tuple[list[int], np.ndarray, np.ndarray]:
+def _population(
+    con: sqlite3.Connection, run: int, generation: int, top: int
+) -> tuple[list[int], np.ndarray, np.ndarray]:
     rows = con.execute(
         "SELECT i.id, i.genome, i.fitness FROM populations p JOIN individuals i ON i.id = p.individual "
         "WHERE p.run = ? AND p.generation = ? AND p.rank < ? ORDER BY p.rank",

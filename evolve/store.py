@@ -236,7 +236,7 @@ def write_generation(
         )
         con.executemany(
             "INSERT INTO mutations VALUES (?, ?, ?, ?, ?)",
-            [(i, locus, kind, old, new) for i, b in zip(ids, born, strict=True) for locus, kind, old, new in b.mutations],
+            [(i, *m) for i, b in zip(ids, born, strict=True) for m in b.mutations],
         )
         members = list(survivors) + [(i, b.fitness) for i, b in zip(ids, born, strict=True)]
         ranked = sorted(members, key=lambda m: (-m[1], m[0]))

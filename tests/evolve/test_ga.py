@@ -1,0 +1,90 @@
+import json
+import sqlite3
+
+import numpy as np
+import pytest
+
+from evolve import GAConfig, SerialExecutor
+from evolve.operators import mutate, one_point_crossover, tournament
+from evolve.store import blob_to_genome
+from tests.evolve.helpers import GA, SPEC, dump, evolve_store
+
+
+def test_paper_defaults_and_scaled_proportions():
+    ga = GAConfig()
+    assert (ga.population, ga.generations, ga.elites, ga.crossover_pairs, ga.mutants, ga.tournament) == (
+        300, 300, 150, 38, 74, 3)
+    small = GAConfig.scaled(100)
+    assert (small.elites, small.crossover_pairs, small.mutants) == (50, 13, 24)
+    with pytest.raises(ValueError, match="must equal the population"):
+        GAConfig(population=300, mutants=70)
+
+
+def test_operators():
+    rng = np.random.default_rng(0)
+    fit = np.array([0.0, 5.0, 1.0])
+    wins = [tournament(rng, fit, 3) for _ in range(200)]
+    assert np.bincount(wins, minlength=3)[1] > 100  # the fittest wins most tournaments
+    a, b = np.zeros(10), np.ones(10)
+    c1, c2, point = one_point_crossover(rng, a, b)
+    assert 1 <= point <= 9 and (c1[:point] == 0).all() and (c1[point:] == 1).all() and (c2 + c1 == 1).all()
+    counts = []
+    for _ in range(2000):
+        child, muts = mutate(rng, np.zeros(60), 5.0)
+        counts.append(len(muts))
+        assert all(child[m.locus] == m.new and m.old == 0.0 for m in muts)
+        assert np.count_nonzero(child) == len(muts)
+    assert min(counts) >= 1 and abs(np.mean(counts) - 5.0) < 0.2
+
+
+def test_every_genome_rebuilds_from_its_parents_and_log(tmp_path):
+    path = tmp_path / "s.db"
+    evolve_store(path, SerialExecutor(SPEC), runs=2)
+    con = sqlite3.connect(path)
+    genomes = {i: blob_to_genome(g) for i, g in con.execute("SELECT id, genome FROM individuals")}
+    muts = {}
+    for ind, locus, kind, old, new in con.execute("SELECT * FROM mutations"):
+        muts.setdefault(ind, []).append((locus, kind, old, new))
+    layout = SPEC.build().layout
+    checked = 0
+    for i, origin, p1, p2, point in con.execute(
+            "SELECT id, origin, parent1, parent2, crossover_point FROM individuals WHERE origin != 'initial'"):
+        if origin == "crossover":
+            rebuilt = np.concatenate([genomes[p1][:point], genomes[p2][point:]])
+            assert i not in muts
+        else:
+            rebuilt = genomes[p1].copy()
+            for locus, kind, old, new in muts[i]:
+                assert rebuilt[locus] == old and kind == layout.kinds[locus]
+                rebuilt[locus] = new
+        assert np.array_equal(rebuilt, genomes[i])
+        checked += 1
+    assert checked == 2 * GA.generations * (GA.population - GA.elites)
+
+
+def test_logged_evaluations_replay(tmp_path):
+    path = tmp_path / "s.db"
+    evolve_store(path, SerialExecutor(SPEC))
+    problem = SPEC.build()
+    con = sqlite3.connect(path)
+    rows = con.execute("SELECT genome, fitness, steps, halt, gait FROM individuals ORDER BY id DESC LIMIT 6")
+    for blob, fitness, steps, halt, gait in rows:
+        e = problem.evaluate(blob_to_genome(blob))
+        assert (e.fitness, e.steps, e.halt) == (fitness, steps, halt)
+        assert json.loads(gait) == e.gait.__dict__
+
+
+def test_populations_keep_elites_and_rank_by_fitness(tmp_path):
+    path = tmp_path / "s.db"
+    evolve_store(path, SerialExecutor(SPEC))
+    d = dump(path)
+    con = sqlite3.connect(path)
+    for g in range(GA.generations + 1):
+        fit = [f for (f,) in con.execute(
+            "SELECT i.fitness FROM populations p JOIN individuals i ON i.id = p.individual "
+            "WHERE p.run = 0 AND p.generation = ? ORDER BY p.rank", (g,))]
+        assert len(fit) == GA.population and fit == sorted(fit, reverse=True)
+    best = [con.execute("SELECT MAX(i.fitness) FROM populations p JOIN individuals i ON i.id = p.individual "
+                        "WHERE p.generation = ?", (g,)).fetchone()[0] for g in range(GA.generations + 1)]
+    assert best == sorted(best)  # elitism: the best never gets worse
+    assert d["runs"][0][6:] == ("completed", GA.generations)
