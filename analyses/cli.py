@@ -188,6 +188,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=_positive, help="maximum steps per evaluation (default 2000)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_bench)
+
+    from analyses.cli_evolve import add_commands
+
+    add_commands(sub, _positive, _run_set)
     return parser
 
 

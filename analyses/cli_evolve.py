@@ -1,0 +1,205 @@
+"""The evolution commands: ``landscape evolve``, ``landscape runs``, ``landscape replay``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sqlite3
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from tqdm import tqdm
+
+from evolve.config import GAConfig
+from evolve.executors import DaskExecutor, PoolExecutor, ProblemSpec, SerialExecutor
+from evolve.ga import GenerationStats, create_runs, evolve_run
+from evolve.store import StoreError, blob_to_genome, open_store
+from landscape.config import SimConfig
+from landscape.problem import make_problem
+
+
+class _RefusedError(ValueError):
+    """A command refused before touching the store."""
+
+
+def _spec_of_run(con: sqlite3.Connection, run: int) -> ProblemSpec:
+    (problem_json,) = con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
+    problem = json.loads(problem_json)
+    return ProblemSpec(make_problem, (problem["run_set"], SimConfig.from_dict(problem["config"])))
+
+
+def _executor(args: argparse.Namespace, spec: ProblemSpec) -> Any:
+    if args.scheduler is not None:
+        return DaskExecutor(spec, scheduler=args.scheduler)
+    if args.dask_workers is not None:
+        return DaskExecutor(spec, workers=args.dask_workers)
+    if args.workers > 1:
+        return PoolExecutor(spec, args.workers)
+    return SerialExecutor(spec)
+
+
+def cmd_evolve(args: argparse.Namespace) -> int:
+    """Evolves (or resumes) runs of one run set into a lineage store."""
+    path = Path(args.db)
+    if args.resume and args.force:
+        raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
+    if args.resume:
+        con = open_store(path, mode="append")
+        runs = [r for (r,) in con.execute("SELECT run FROM runs WHERE status != 'completed' ORDER BY run")]
+        if not runs:
+            print(f"{path}: every run is completed; nothing to resume")
+            return 0
+    else:
+        config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
+        ga = GAConfig.scaled(args.population, generations=args.generations)
+        problem = make_problem(args.run_set, config)
+        con = open_store(path, mode="overwrite" if args.force else "create")
+        runs = create_runs(con, args.runs, run_set=args.run_set, seed=args.seed, problem=problem.describe(), ga=ga)
+    total = 0
+    for r in runs:
+        (ga_json, done) = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
+        total += GAConfig(**json.loads(ga_json)).generations - done
+    bar = tqdm(total=total, desc="evolve", unit="gen", file=sys.stderr, dynamic_ncols=True, disable=None)
+    spent = [0, 0.0]
+
+    def tick(s: GenerationStats) -> None:
+        spent[0] += s.evaluations
+        spent[1] += s.seconds
+        bar.set_postfix_str(f"run {s.run} gen {s.generation} best {s.best:.2f} mean {s.mean:.2f} "
+                            f"{spent[0] / max(spent[1], 1e-9):.0f} eval/s")
+        bar.update(1)
+
+    try:
+        for r in runs:
+            spec = _spec_of_run(con, r)
+            executor = _executor(args, spec)
+            try:
+                evolve_run(con, r, spec.build().layout, executor, on_generation=tick)
+            finally:
+                executor.close()
+    except KeyboardInterrupt:
+        with con:
+            con.execute("UPDATE runs SET status = 'stopped' WHERE status = 'running'")
+        bar.close()
+        print(f"stopped; continue with: landscape evolve --db {path} --resume", file=sys.stderr)
+        return 130
+    bar.close()
+    _print_runs(con, runs)
+    con.close()
+    return 0
+
+
+def _run_rows(con: sqlite3.Connection, runs: list[int] | None = None) -> list[dict[str, Any]]:
+    out = []
+    for run, run_set, seed, status, done, seconds in con.execute(
+            "SELECT run, run_set, seed, status, generations_completed, seconds FROM runs ORDER BY run"):
+        if runs is not None and run not in runs:
+            continue
+        best = con.execute(
+            "SELECT i.id, i.fitness, i.steps, i.halt, i.gait FROM populations p JOIN individuals i "
+            "ON i.id = p.individual WHERE p.run = ? AND p.generation = ? AND p.rank = 0", (run, done)).fetchone()
+        row: dict[str, Any] = {"run": run, "run_set": run_set, "seed": seed, "status": status,
+                               "generations_completed": done, "seconds": seconds,
+                               "best_individual": None, "best_fitness": None}
+        if best is not None:
+            gait = json.loads(best[4]) if best[4] else None
+            row.update(best_individual=best[0], best_fitness=best[1], best_steps=best[2], best_halt=best[3],
+                       best_alternating_touchdowns=None if gait is None else gait["alternating_touchdowns"],
+                       best_steps_upright=None if gait is None else gait["steps_upright"])
+        out.append(row)
+    return out
+
+
+def _print_runs(con: sqlite3.Connection, runs: list[int] | None = None) -> None:
+    rows = _run_rows(con, runs)
+    print("run  set  seed  status     gens  best id   best     steps  halt             alt  upright")
+    for r in rows:
+        if r["best_individual"] is None:
+            print(f"{r['run']:<4} {r['run_set']:<4} {r['seed']:<5} {r['status']:<10} {r['generations_completed']:<5}")
+            continue
+        print(f"{r['run']:<4} {r['run_set']:<4} {r['seed']:<5} {r['status']:<10} {r['generations_completed']:<5} "
+              f"{r['best_individual']:<9} {r['best_fitness']:<8.3f} {r['best_steps']:<6} {r['best_halt']:<16} "
+              f"{r['best_alternating_touchdowns']!s:<4} {r['best_steps_upright']}")
+
+
+def cmd_runs(args: argparse.Namespace) -> int:
+    """Lists the runs of a store."""
+    con = open_store(args.db, mode="read")
+    try:
+        if args.json:
+            print(json.dumps(_run_rows(con), indent=2))
+        else:
+            _print_runs(con)
+    finally:
+        con.close()
+    return 0
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    """Re-simulates one logged individual and compares with its logged fitness."""
+    from analyses.cli import _write_trajectory
+
+    con = open_store(args.db, mode="read")
+    try:
+        row = con.execute("SELECT run, genome, fitness, steps, halt FROM individuals WHERE id = ?",
+                          (args.individual,)).fetchone()
+        if row is None:
+            (n,) = con.execute("SELECT COUNT(*) FROM individuals").fetchone()
+            raise _RefusedError(f"no individual {args.individual} in {args.db} (ids run from 0 to {n - 1})")
+        run, blob, logged, steps, halt = row
+        problem = _spec_of_run(con, run).build()
+    finally:
+        con.close()
+    t = time.perf_counter()
+    e = problem.evaluate(blob_to_genome(blob), trajectory=args.trajectory is not None)
+    seconds = time.perf_counter() - t
+    if args.trajectory is not None:
+        _write_trajectory(Path(args.trajectory), e.trajectory)
+    match = e.fitness == logged and e.steps == steps and e.halt == halt
+    out = {"individual": args.individual, "run": run, "logged_fitness": logged, "replayed_fitness": e.fitness,
+           "logged_steps": steps, "replayed_steps": e.steps, "logged_halt": halt, "replayed_halt": e.halt,
+           "match": match, "seconds": seconds}
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        verdict = "identical" if match else "DIFFERENT"
+        print(f"individual {args.individual} (run {run}): logged {logged!r}, replayed {e.fitness!r}: {verdict}")
+    return 0 if match else 1
+
+
+def add_commands(sub: Any, positive: Any, run_set: Any) -> None:
+    """Registers the evolution commands on the CLI's subparsers."""
+    p = sub.add_parser("evolve", help="evolve runs of a run set into a lineage store",
+                       description="The paper's GA; every individual and mutation goes to an SQLite store.")
+    p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
+    p.add_argument("--runs", type=positive, default=1, help="independent runs (seeds derived from --seed)")
+    p.add_argument("--population", type=positive, default=300, help="population (default 300, the paper's)")
+    p.add_argument("--generations", type=int, default=300, help="generations after the initial one (default 300)")
+    p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")
+    where.add_argument("--scheduler", metavar="ADDR", help="address of a running Dask scheduler")
+    where.add_argument("--dask-workers", type=positive, metavar="N", help="start a local Dask cluster of N workers")
+    p.add_argument("--db", required=True, metavar="FILE", help="the lineage store (SQLite)")
+    p.add_argument("--resume", action="store_true", help="continue the unfinished runs of an existing store")
+    p.add_argument("--force", action="store_true", help="replace an existing store")
+    p.set_defaults(func=cmd_evolve)
+
+    p = sub.add_parser("runs", help="the runs of a lineage store", description="List the runs of a store.")
+    p.add_argument("db", metavar="DB", help="the lineage store")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_runs)
+
+    p = sub.add_parser("replay", help="re-simulate a logged individual",
+                       description="Re-simulate one individual with its run's stored physics and compare.")
+    p.add_argument("db", metavar="DB", help="the lineage store")
+    p.add_argument("--individual", type=int, required=True, metavar="ID", help="individual id")
+    p.add_argument("--trajectory", metavar="OUT.csv", help="write the centre of mass path (ul) as CSV")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_replay)
+
+
+__all__ = ["StoreError", "add_commands"]
