@@ -5,17 +5,7 @@ import json
 import pytest
 
 from analyses.cli import main
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def one_line_error(err):
-    lines = [x for x in err.strip().splitlines() if x.strip()]
-    return len(lines) == 1 and "error" in lines[0] and "Traceback" not in err
+from tests.analyses.helpers import one_line_error, run
 
 
 @pytest.fixture(scope="module")
