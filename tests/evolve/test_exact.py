@@ -12,23 +12,31 @@ from evolve import DaskExecutor, PoolExecutor, SerialExecutor
 from tests.evolve.helpers import SPEC, dump, evolve_store
 
 
-def test_serial_pool_and_dask_stores_are_identical(tmp_path):
-    evolve_store(tmp_path / "serial.db", SerialExecutor(SPEC))
+@pytest.fixture(scope="module")
+def serial_store(tmp_path_factory):
+    path = tmp_path_factory.mktemp("exact") / "serial.db"
+    evolve_store(path, SerialExecutor(SPEC))
+    return dump(path)
+
+
+def test_pool_store_equals_serial(tmp_path, serial_store):
     pool = PoolExecutor(SPEC, 2)
     try:
         evolve_store(tmp_path / "pool.db", pool)
     finally:
         pool.close()
-    pytest.importorskip("dask.distributed")
+    assert serial_store["individuals"]
+    assert dump(tmp_path / "pool.db") == serial_store
+
+
+def test_dask_local_cluster_store_equals_serial(tmp_path, serial_store):
     dask = DaskExecutor(SPEC, workers=2)
     try:
+        assert dask.workers == 2
         evolve_store(tmp_path / "dask.db", dask)
     finally:
         dask.close()
-    serial = dump(tmp_path / "serial.db")
-    assert serial["individuals"]
-    assert dump(tmp_path / "pool.db") == serial
-    assert dump(tmp_path / "dask.db") == serial
+    assert dump(tmp_path / "dask.db") == serial_store
 
 
 RUNNER = """
@@ -64,3 +72,13 @@ def test_sigkill_mid_run_then_resume_equals_an_unbroken_run(tmp_path):
     assert 3 <= killed_at < 8
     subprocess.run([sys.executable, "-c", RUNNER, str(broken), "append"], check=True, env=env, capture_output=True)
     assert dump(broken) == dump(whole)
+
+
+def test_a_worker_that_misses_the_canary_is_refused():
+    from evolve.executors import CanaryError, _evaluate_chunk, canary_genome
+
+    problem = SPEC.build()
+    right = problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
+    assert _evaluate_chunk(SPEC, right, [canary_genome(63)])[0].fitness.hex() == right
+    with pytest.raises(CanaryError, match="differ from the coordinator"):
+        _evaluate_chunk(SPEC, (1.5).hex(), [canary_genome(63)])
