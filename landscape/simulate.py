@@ -146,7 +146,6 @@ class Simulator:
         c = self.client
         _, h = self.build_world(morphology, start)
         body, joints = h.body, list(h.joints)
-        list(range(len(h.masses) - 1))
         fk = HeightModel(morphology).heights
         limit = cfg.blowup_limit * UL_IN_M
         margin = cfg.upright_margin * UL_IN_M
