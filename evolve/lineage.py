@@ -1,0 +1,137 @@
+"""Reading a lineage store: runs, per-generation statistics, individuals and their ancestry.
+
+Read-only (the store is opened with SQLite's ``mode=ro``). Tables come back as pandas
+DataFrames, single records as frozen dataclasses.
+
+Example:
+    >>> lin = Lineage("s.db")                                   # doctest: +SKIP
+    >>> lin.generation_stats(0).plot(x="generation", y=["best", "mean"])  # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from evolve.store import StoreError, blob_to_genome, open_store
+
+
+@dataclass(frozen=True)
+class Individual:
+    """One logged individual.
+
+    Attributes:
+        id: Its id in the store.
+        run: Its run.
+        generation: The generation it was born in.
+        origin: ``initial``, ``crossover`` or ``mutation``.
+        parent1: First parent's id (the source of loci below the crossover point), or ``None``.
+        parent2: Second parent's id, or ``None``.
+        crossover_point: For a crossover child, the first locus taken from ``parent2``.
+        genome: Its genome.
+        fitness: Its logged fitness, ul.
+        steps: Physics steps of its evaluation.
+        halt: Why its evaluation stopped.
+        gait: Its gait summary, as logged.
+        mutations: ``(locus, kind, old, new)`` of each point mutation it carries.
+    """
+
+    id: int
+    run: int
+    generation: int
+    origin: str
+    parent1: int | None
+    parent2: int | None
+    crossover_point: int | None
+    genome: np.ndarray
+    fitness: float
+    steps: int
+    halt: str
+    gait: dict[str, Any] | None
+    mutations: tuple[tuple[int, str, float, float], ...]
+
+
+class Lineage:
+    """A read-only view of a lineage store.
+
+    Args:
+        path: The SQLite store.
+
+    Raises:
+        StoreError: If the file is missing, not a store, corrupt or of another schema.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self._con = open_store(self.path, mode="read")
+
+    def close(self) -> None:
+        """Closes the store."""
+        self._con.close()
+
+    def __enter__(self) -> Lineage:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def runs(self) -> pd.DataFrame:
+        """One row per run: run, run set, seed, status, generations completed, seconds."""
+        return pd.read_sql_query(
+            "SELECT run, run_set, seed, status, generations_completed, seconds, created, updated FROM runs "
+            "ORDER BY run", self._con)
+
+    def generation_stats(self, run: int) -> pd.DataFrame:
+        """Best, mean and median fitness of each generation's population of one run."""
+        self._check_run(run)
+        df = pd.read_sql_query(
+            "SELECT p.generation, i.fitness FROM populations p JOIN individuals i ON i.id = p.individual "
+            "WHERE p.run = ?", self._con, params=(run,))
+        out = df.groupby("generation")["fitness"].agg(best="max", mean="mean", median="median").reset_index()
+        return out
+
+    def individual(self, individual_id: int) -> Individual:
+        """One individual with its genome and mutations."""
+        row = self._con.execute(
+            "SELECT id, run, generation, origin, parent1, parent2, crossover_point, genome, fitness, steps, halt, "
+            "gait FROM individuals WHERE id = ?", (int(individual_id),)).fetchone()
+        if row is None:
+            raise StoreError(f"no individual {individual_id} in {self.path}")
+        muts = tuple(self._con.execute(
+            "SELECT locus, kind, old, new FROM mutations WHERE individual = ? ORDER BY locus", (row[0],)).fetchall())
+        return Individual(*row[:7], blob_to_genome(row[7]), row[8], row[9], row[10],
+                          None if row[11] is None else json.loads(row[11]), muts)
+
+    def ancestry(self, individual_id: int) -> list[Individual]:
+        """The line from an individual back to the initial population, following ``parent1``.
+
+        Each step's operator is its ``origin``; a crossover step's other parent is ``parent2``.
+        The list starts with the individual itself and ends with an initial individual.
+        """
+        line = [self.individual(individual_id)]
+        while line[-1].parent1 is not None:
+            line.append(self.individual(line[-1].parent1))
+        return line
+
+    def best(self, run: int, generation: int | None = None) -> Individual:
+        """The fittest individual of a run's generation (the last completed one by default)."""
+        self._check_run(run)
+        if generation is None:
+            (generation,) = self._con.execute(
+                "SELECT generations_completed FROM runs WHERE run = ?", (run,)).fetchone()
+        row = self._con.execute(
+            "SELECT individual FROM populations WHERE run = ? AND generation = ? AND rank = 0",
+            (run, generation)).fetchone()
+        if row is None:
+            raise StoreError(f"run {run} of {self.path} has no generation {generation}")
+        return self.individual(row[0])
+
+    def _check_run(self, run: int) -> None:
+        if self._con.execute("SELECT 1 FROM runs WHERE run = ?", (run,)).fetchone() is None:
+            runs = [r for (r,) in self._con.execute("SELECT run FROM runs ORDER BY run")]
+            raise StoreError(f"no run {run} in {self.path}; its runs are {runs}")
