@@ -13,6 +13,7 @@ serves the halt checks, the gait summary and the next controller update.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -33,7 +34,7 @@ class Policy(Protocol):
     def reset(self) -> None:
         """Called once before the first step."""
 
-    def act(self, touch_left: float, touch_right: float, angles: list[float]) -> list[float]:
+    def act(self, touch_left: float, touch_right: float, angles: Sequence[float]) -> list[float]:
         """Returns six desired joint angles (radians) from the sensors."""
 
 
