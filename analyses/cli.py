@@ -115,29 +115,6 @@ def _write_trajectory(path: Path, trajectory: np.ndarray | None) -> None:
         raise CliError(f"cannot write trajectory to {str(path)!r}: {exc.strerror}") from None
 
 
-def cmd_bench(args: argparse.Namespace) -> int:
-    """``landscape bench``: the evaluation loop against bare physics steps."""
-    from analyses.bench import bench_simulation
-
-    problem = _problem(args.run_set, args.steps)
-    rng = np.random.default_rng(args.seed)
-    genomes = [problem.layout.random(rng) for _ in range(args.genomes)]
-    with _progress(2 * args.genomes * args.repeats, "bench") as bar:
-        result = bench_simulation(problem, genomes, repeats=args.repeats, progress=bar.update)
-    if args.json:
-        _print_json(result.to_dict())
-        return 0
-    print(f"{result.problem}: {result.genomes} random genomes (seed {args.seed}), {result.steps} steps a pass, "
-          f"median of {result.repeats} interleaved passes")
-    print(f"evaluation loop   {result.loop_steps_per_s:10.0f} steps/s")
-    print(f"bare stepSimulation {result.raw_steps_per_s:8.0f} steps/s")
-    print(f"ratio             {result.ratio:10.3f}   (loop / raw; 1.0 = no overhead)")
-    print(f"overhead          {result.overhead_us:10.2f} us per step")
-    print(f"world build       {result.build_ms:10.2f} ms per evaluation")
-    print(f"evaluations       {result.evaluations_per_s:10.1f} per second (world building included)")
-    return 0
-
-
 def cmd_agents(args: argparse.Namespace) -> int:
     """``landscape agents``: the four agents of Table 2 and a sample of their landscapes."""
     from analyses.agents import format_agents, summarize_agents
@@ -178,20 +155,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--trajectory", metavar="OUT.csv", help="write the centre of mass path (ul) as CSV")
     p.set_defaults(func=cmd_evaluate)
 
-    p = sub.add_parser("bench", help="speed of the evaluation loop against bare physics",
-                       description="Measure, on the same body, settings and genomes, the evaluation loop "
-                                   "against bare stepSimulation calls.")
-    p.add_argument("--run-set", type=_run_set, default=2, help="1-4 (default 2)")
-    p.add_argument("--genomes", type=_positive, default=40, help="random genomes per pass (default 40)")
-    p.add_argument("--repeats", type=_positive, default=5, help="interleaved pass pairs; medians are reported")
-    p.add_argument("--seed", type=int, default=0, help="seed of the genomes (default 0)")
-    p.add_argument("--steps", type=_positive, help="maximum steps per evaluation (default 2000)")
-    p.add_argument("--json", action="store_true", help="print JSON")
-    p.set_defaults(func=cmd_bench)
-
     from analyses.cli_evolve import add_commands
 
     add_commands(sub, _positive, _run_set)
+    from analyses.cli_lineage import add_lineage_command
+
+    add_lineage_command(sub)
+    from analyses.cli_bench import add_bench_command
+
+    add_bench_command(sub, _positive, _run_set)
     return parser
 
 

@@ -101,7 +101,8 @@ class Lineage:
             "SELECT id, run, generation, origin, parent1, parent2, crossover_point, genome, fitness, steps, halt, "
             "gait FROM individuals WHERE id = ?", (int(individual_id),)).fetchone()
         if row is None:
-            raise StoreError(f"no individual {individual_id} in {self.path}")
+            (n,) = self._con.execute("SELECT COUNT(*) FROM individuals").fetchone()
+            raise StoreError(f"no individual {individual_id} in {self.path} (its ids run from 0 to {n - 1})")
         muts = tuple(self._con.execute(
             "SELECT locus, kind, old, new FROM mutations WHERE individual = ? ORDER BY locus", (row[0],)).fetchall())
         return Individual(*row[:7], blob_to_genome(row[7]), row[8], row[9], row[10],

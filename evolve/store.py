@@ -26,6 +26,7 @@ generation in progress. Nothing is pickled.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import sqlite3
 from collections.abc import Iterator, Sequence
@@ -86,6 +87,30 @@ CREATE TABLE populations (
     PRIMARY KEY (run, generation, rank)
 );
 """
+
+
+# Every column whose value the seed and config decide: all but the wall-clock times.
+CONTENT_COLUMNS = {
+    "runs": "run, run_set, seed, problem, ga, versions, status, generations_completed",
+    "individuals": "*",
+    "mutations": "*",
+    "populations": "*",
+}
+
+
+def content_rows(con: sqlite3.Connection) -> dict[str, list[tuple[Any, ...]]]:
+    """The store's content (every table, wall-clock times left out), in key order."""
+    return {t: con.execute(f"SELECT {cols} FROM {t} ORDER BY 1, 2").fetchall() for t, cols in CONTENT_COLUMNS.items()}
+
+
+def content_digest(con: sqlite3.Connection) -> str:
+    """A SHA-256 of :func:`content_rows`: equal digests mean the same lineage, bit for bit."""
+    h = hashlib.sha256()
+    for table, rows in content_rows(con).items():
+        h.update(table.encode())
+        for row in rows:
+            h.update(repr(row).encode())
+    return h.hexdigest()
 
 
 class StoreError(ValueError):

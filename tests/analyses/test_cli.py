@@ -83,12 +83,33 @@ def test_unwritable_trajectory_is_one_line(capsys, tmp_path):
 
 
 def test_bench_json_keys(capsys):
-    code, out, _ = run(capsys, "bench", "--genomes", "2", "--repeats", "1", "--steps", "60", "--json")
+    code, out, _ = run(capsys, "bench", "--part", "simulation", "--genomes", "2", "--repeats", "1", "--steps", "60",
+                       "--json")
     assert code == 0
-    data = json.loads(out)
+    data = json.loads(out)["simulation"]
     assert {"loop_steps_per_s", "raw_steps_per_s", "ratio", "overhead_us", "evaluations_per_s"} <= set(data)
     assert 0 < data["ratio"] <= 1.0
     assert data["raw_steps_per_s"] >= data["loop_steps_per_s"]
+
+
+def test_bench_ga_counts_and_identity(capsys):
+    code, out, _ = run(capsys, "bench", "--part", "ga", "--population", "8", "--generations", "2", "--steps", "60",
+                       "--executors", "pool", "--ga-repeats", "2", "--json")
+    assert code == 0
+    data = json.loads(out)["ga"]
+    assert [e["executor"] for e in data["executors"]] == ["serial", "pool"]
+    assert data["evaluations"] == 8 + 2 * 4 and 0 < data["steps"] <= 60 * data["evaluations"]
+    for e in data["executors"]:
+        assert e["identical"] is True
+        assert 0 < e["bookkeeping_share"] < 1 and e["evaluation_s"] < e["wall_s"]
+    assert data["executors"][0]["speedup"] == 1.0
+
+
+def test_bench_rejects_unknown_executor(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(["bench", "--part", "ga", "--executors", "pool,mpi"])
+    err = capsys.readouterr().err
+    assert exit_.value.code == 2 and one_line_error(err) and "mpi" in err
 
 
 def test_agents_main_job(capsys):

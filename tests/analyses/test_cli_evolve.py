@@ -1,5 +1,6 @@
 """The evolution commands, end to end on a tiny evolution."""
 
+import itertools
 import json
 
 import pytest
@@ -31,6 +32,26 @@ def test_replay_matches(capsys, store):
     assert code == 0 and data["match"] is True and data["logged_fitness"] == data["replayed_fitness"]
 
 
+def test_lineage_walks_back_to_the_initial_population(capsys, store):
+    import sqlite3
+
+    con = sqlite3.connect(store)
+    (best,) = con.execute("SELECT MAX(id) FROM individuals").fetchone()  # born in the last generation
+    con.close()
+    code, out, _ = run(capsys, "lineage", str(store), "--individual", str(best), "--json")
+    steps = json.loads(out)
+    assert code == 0 and steps[0]["origin"] == "initial" and steps[-1]["individual"] == best and len(steps) >= 2
+    assert all(s["run"] == 1 for s in steps)
+    for prev, s in itertools.pairwise(steps):
+        assert s["parent1"] == prev["individual"] and s["generation"] > prev["generation"]
+        assert s["gain"] == s["fitness"] - prev["fitness"]
+        assert (s["crossover_point"] is not None) == (s["origin"] == "crossover")
+        assert (len(s["mutations"]) > 0) == (s["origin"] == "mutation")
+    code, text, _ = run(capsys, "lineage", str(store), "--individual", str(best))
+    assert code == 0 and len([x for x in text.splitlines() if x.strip()]) == 1 + len(steps) + sum(
+        len(s["mutations"]) for s in steps)
+
+
 def test_existing_store_is_not_overwritten(capsys, store):
     before = store.read_bytes()
     code, _, err = run(capsys, "evolve", "--db", str(store), "--population", "8", "--generations", "1")
@@ -42,7 +63,7 @@ def test_foreign_and_corrupt_files_are_refused_and_untouched(capsys, tmp_path):
     junk = tmp_path / "junk.db"
     junk.write_bytes(b"not a database at all" * 10)
     for argv in (["runs", str(junk)], ["evolve", "--db", str(junk), "--force", "--population", "8"],
-                 ["replay", str(junk), "--individual", "0"]):
+                 ["replay", str(junk), "--individual", "0"], ["lineage", str(junk), "--individual", "0"]):
         code, _, err = run(capsys, *argv)
         assert code == 2 and one_line_error(err) and "not an SQLite database" in err
         assert junk.read_bytes() == b"not a database at all" * 10
@@ -51,6 +72,8 @@ def test_foreign_and_corrupt_files_are_refused_and_untouched(capsys, tmp_path):
 def test_unknown_individual_and_missing_store(capsys, store, tmp_path):
     code, _, err = run(capsys, "replay", str(store), "--individual", "100000")
     assert code == 2 and one_line_error(err) and "no individual 100000" in err
+    code, _, err = run(capsys, "lineage", str(store), "--individual", "100000")
+    assert code == 2 and one_line_error(err) and "no individual 100000" in err and "ids run from 0" in err
     code, _, err = run(capsys, "runs", str(tmp_path / "none.db"))
     assert code == 2 and one_line_error(err) and "does not exist" in err
 

@@ -3,18 +3,12 @@
 import sqlite3
 
 from evolve import GAConfig, ProblemSpec, create_runs, evolve_run, open_store
+from evolve.store import content_rows
 from landscape import SimConfig, make_problem
 
 SPEC = ProblemSpec(make_problem, (2, SimConfig(max_steps=120)))
 GA = GAConfig.scaled(12, generations=4)
 
-# every column but wall-clock times
-TABLES = {
-    "runs": "run, run_set, seed, problem, ga, versions, status, generations_completed",
-    "individuals": "*",
-    "mutations": "*",
-    "populations": "*",
-}
 
 
 def evolve_store(path, executor, *, runs=1, seed=7, ga=GA):
@@ -27,6 +21,6 @@ def evolve_store(path, executor, *, runs=1, seed=7, ga=GA):
 
 def dump(path):
     con = sqlite3.connect(path)
-    out = {t: con.execute(f"SELECT {cols} FROM {t} ORDER BY 1, 2").fetchall() for t, cols in TABLES.items()}
+    out = content_rows(con)
     con.close()
     return out
