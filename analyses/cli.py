@@ -164,6 +164,9 @@ def build_parser() -> argparse.ArgumentParser:
     from analyses.cli_bench import add_bench_command
 
     add_bench_command(sub, _positive, _run_set)
+    from analyses.cli_compare import add_compare_command
+
+    add_compare_command(sub, _positive)
     return parser
 
 

@@ -40,6 +40,49 @@ def _executor(args: argparse.Namespace, spec: ProblemSpec) -> Any:
     return SerialExecutor(spec)
 
 
+def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argparse.Namespace, path: Path) -> int:
+    """Evolves runs of a store one after another with a progress bar; returns the exit status.
+
+    One executor serves consecutive runs of the same problem. On Ctrl-C the running runs are
+    marked stopped (their last committed generation stays) and the resume command is printed.
+    """
+    total = 0
+    for r in runs:
+        (ga_json, done) = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
+        total += GAConfig(**json.loads(ga_json)).generations - done
+    bar = tqdm(total=total, desc="evolve", unit="gen", file=sys.stderr, dynamic_ncols=True, disable=None)
+    spent = [0, 0.0]
+
+    def tick(s: GenerationStats) -> None:
+        spent[0] += s.evaluations
+        spent[1] += s.seconds
+        bar.set_postfix_str(f"run {s.run} gen {s.generation} best {s.best:.2f} mean {s.mean:.2f} "
+                            f"{spent[0] / max(spent[1], 1e-9):.0f} eval/s")
+        bar.update(1)
+
+    executor: Any = None
+    current: ProblemSpec | None = None
+    try:
+        for r in runs:
+            spec = _spec_of_run(con, r)
+            if executor is None or spec != current:
+                if executor is not None:
+                    executor.close()
+                executor, current = _executor(args, spec), spec
+            evolve_run(con, r, spec.build().layout, executor, on_generation=tick)
+    except KeyboardInterrupt:
+        with con:
+            con.execute("UPDATE runs SET status = 'stopped' WHERE status = 'running'")
+        bar.close()
+        print(f"stopped; continue with: landscape {args.command} --db {path} --resume", file=sys.stderr)
+        return 130
+    finally:
+        if executor is not None:
+            executor.close()
+    bar.close()
+    return 0
+
+
 def cmd_evolve(args: argparse.Namespace) -> int:
     """Evolves (or resumes) runs of one run set into a lineage store."""
     path = Path(args.db)
@@ -57,35 +100,9 @@ def cmd_evolve(args: argparse.Namespace) -> int:
         problem = make_problem(args.run_set, config)
         con = open_store(path, mode="overwrite" if args.force else "create")
         runs = create_runs(con, args.runs, run_set=args.run_set, seed=args.seed, problem=problem.describe(), ga=ga)
-    total = 0
-    for r in runs:
-        (ga_json, done) = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
-        total += GAConfig(**json.loads(ga_json)).generations - done
-    bar = tqdm(total=total, desc="evolve", unit="gen", file=sys.stderr, dynamic_ncols=True, disable=None)
-    spent = [0, 0.0]
-
-    def tick(s: GenerationStats) -> None:
-        spent[0] += s.evaluations
-        spent[1] += s.seconds
-        bar.set_postfix_str(f"run {s.run} gen {s.generation} best {s.best:.2f} mean {s.mean:.2f} "
-                            f"{spent[0] / max(spent[1], 1e-9):.0f} eval/s")
-        bar.update(1)
-
-    try:
-        for r in runs:
-            spec = _spec_of_run(con, r)
-            executor = _executor(args, spec)
-            try:
-                evolve_run(con, r, spec.build().layout, executor, on_generation=tick)
-            finally:
-                executor.close()
-    except KeyboardInterrupt:
-        with con:
-            con.execute("UPDATE runs SET status = 'stopped' WHERE status = 'running'")
-        bar.close()
-        print(f"stopped; continue with: landscape evolve --db {path} --resume", file=sys.stderr)
-        return 130
-    bar.close()
+    code = evolve_with_progress(con, runs, args, path)
+    if code:
+        return code
     _print_runs(con, runs)
     con.close()
     return 0

@@ -1,0 +1,144 @@
+"""Comparing run sets from a lineage store: the final best of each run, medians, walkers, a test.
+
+The paper's first claim is that set 2 (variable morphology) finds better gaits than set 1
+(fixed). :func:`compare_runs` reads every run of a store and gives, per run set, each run's
+final best individual with its halt and gait, whether it is a real walker (see
+``GaitSummary.is_walk``), the median final best, the fall-only baseline, and a one-sided
+Mann-Whitney U test of each later run set against the first.
+"""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+from scipy import stats
+
+from landscape.baseline import fall_baseline
+from landscape.config import SimConfig
+from landscape.evaluation import GaitSummary
+from landscape.problem import make_problem
+
+
+@dataclass(frozen=True)
+class RunBest:
+    """The best individual of a run's last completed generation.
+
+    Attributes:
+        run: The run.
+        run_set: Its run set.
+        seed: The experiment seed.
+        status: ``running``, ``stopped`` or ``completed``.
+        generations_completed: Its last committed generation.
+        individual: The best individual's id.
+        fitness: Its fitness, ul.
+        steps: Its evaluation's steps.
+        max_steps: The steps it was allowed.
+        halt: Why its evaluation stopped.
+        alternating_touchdowns: Touchdowns of the foot other than the last one down.
+        steps_upright: Steps with the waist upright.
+        walker: Whether it is a real walker: every step, upright throughout, stepping alternately.
+    """
+
+    run: int
+    run_set: int
+    seed: int
+    status: str
+    generations_completed: int
+    individual: int
+    fitness: float
+    steps: int
+    max_steps: int
+    halt: str
+    alternating_touchdowns: int
+    steps_upright: int
+    walker: bool
+
+
+@dataclass(frozen=True)
+class RunSetComparison:
+    """One run set's runs.
+
+    Attributes:
+        run_set: The run set.
+        runs: Each run's final best, in run order.
+        median_best: Median over runs of the final best fitness, ul.
+        best: The best final fitness of any run, ul.
+        walkers: Runs whose final best is a real walker.
+        fall_baseline: The fall-only baseline of its body, ul.
+        mann_whitney_p: One-sided p that this set's final bests exceed the first set's (None
+            for the first set, or with fewer than 2 runs in either).
+    """
+
+    run_set: int
+    runs: tuple[RunBest, ...]
+    median_best: float
+    best: float
+    walkers: int
+    fall_baseline: float
+    mann_whitney_p: float | None
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-ready dict."""
+        return asdict(self)
+
+
+def final_bests(con: sqlite3.Connection) -> list[RunBest]:
+    """The final best individual of every run of a store that has an evaluated generation."""
+    out = []
+    for run, run_set, seed, status, done, problem_json in con.execute(
+            "SELECT run, run_set, seed, status, generations_completed, problem FROM runs ORDER BY run").fetchall():
+        row = con.execute(
+            "SELECT i.id, i.fitness, i.steps, i.halt, i.gait FROM populations p JOIN individuals i "
+            "ON i.id = p.individual WHERE p.run = ? AND p.generation = ? AND p.rank = 0", (run, done)).fetchone()
+        if row is None:
+            continue
+        ident, fitness, steps, halt, gait_json = row
+        max_steps = int(json.loads(problem_json)["config"]["max_steps"])
+        gait = GaitSummary(**json.loads(gait_json))
+        out.append(RunBest(run=run, run_set=run_set, seed=seed, status=status, generations_completed=done,
+                           individual=ident, fitness=fitness, steps=steps, max_steps=max_steps, halt=halt,
+                           alternating_touchdowns=gait.alternating_touchdowns, steps_upright=gait.steps_upright,
+                           walker=gait.is_walk(steps, max_steps)))
+    return out
+
+
+def compare_runs(con: sqlite3.Connection) -> list[RunSetComparison]:
+    """Per run set (in number order), its runs' final bests and the test against the first set."""
+    bests = final_bests(con)
+    sets = sorted({b.run_set for b in bests})
+    configs = {r: json.loads(p)["config"] for r, p in con.execute("SELECT run_set, problem FROM runs")}
+    first = [b.fitness for b in bests if b.run_set == sets[0]] if sets else []
+    out = []
+    for s in sets:
+        runs = tuple(b for b in bests if b.run_set == s)
+        values = [b.fitness for b in runs]
+        p = None
+        if s != sets[0] and len(values) >= 2 and len(first) >= 2:
+            p = float(stats.mannwhitneyu(values, first, alternative="greater").pvalue)
+        baseline = fall_baseline(make_problem(s, SimConfig.from_dict(configs[s]))).fitness
+        out.append(RunSetComparison(run_set=s, runs=runs, median_best=float(np.median(values)), best=max(values),
+                                    walkers=sum(b.walker for b in runs), fall_baseline=baseline,
+                                    mann_whitney_p=p))
+    return out
+
+
+def format_comparison(sets: list[RunSetComparison]) -> str:
+    """The comparison as text: a table of runs per run set, then the medians and the test."""
+    lines = []
+    for c in sets:
+        lines.append(f"run set {c.run_set}: {len(c.runs)} runs, fall-only baseline {c.fall_baseline:.2f} ul")
+        lines.append(f"  {'run':>4} {'gens':>5} {'best id':>8} {'fitness':>8} {'steps':>6} {'halt':<16} "
+                     f"{'alt':>4} {'upright':>7}  walker")
+        for b in c.runs:
+            lines.append(f"  {b.run:>4} {b.generations_completed:>5} {b.individual:>8} {b.fitness:>8.2f} "
+                         f"{b.steps:>6} {b.halt:<16} {b.alternating_touchdowns:>4} {b.steps_upright:>7}  "
+                         f"{'yes' if b.walker else 'no'}")
+        test = "" if c.mann_whitney_p is None else (
+            f"; above run set {sets[0].run_set}: one-sided Mann-Whitney p = {c.mann_whitney_p:.3g}")
+        lines.append(f"  median final best {c.median_best:.2f} ul, best {c.best:.2f} ul, "
+                     f"walkers {c.walkers}/{len(c.runs)}{test}")
+    return "\n".join(lines)
