@@ -9,8 +9,8 @@ from pathlib import Path
 from typing import Any
 
 from analyses.compare import compare_runs, format_comparison
-from evolve.config import GAConfig
 from evolve.ga import create_runs
+from evolve.lineage import Lineage
 from evolve.store import open_store
 from landscape.config import SimConfig
 from landscape.problem import make_problem
@@ -28,17 +28,17 @@ def _run_sets(value: str) -> tuple[int, ...]:
 
 def cmd_compare(args: argparse.Namespace) -> int:
     """Evolves (or resumes) the runs of each run set into one store, then compares them."""
-    from analyses.cli_evolve import _RefusedError, evolve_with_progress
+    from analyses.cli_evolve import _RefusedError, evolve_with_progress, ga_from_args, resume_runs
 
     path = Path(args.db)
     if args.resume and args.force:
         raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
     if args.resume:
         con = open_store(path, mode="append")
-        runs = [r for (r,) in con.execute("SELECT run FROM runs WHERE status != 'completed' ORDER BY run")]
+        runs = resume_runs(con, args)
     else:
         config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
-        ga = GAConfig.scaled(args.population, generations=args.generations)
+        ga = ga_from_args(args)
         con = open_store(path, mode="overwrite" if args.force else "create")
         runs = []
         for s in args.run_sets:
@@ -46,11 +46,12 @@ def cmd_compare(args: argparse.Namespace) -> int:
             runs += create_runs(con, args.runs, run_set=s, seed=args.seed, problem=problem.describe(), ga=ga)
     try:
         code = evolve_with_progress(con, runs, args, path) if runs else 0
-        if code:
-            return code
-        result = compare_runs(con)
     finally:
         con.close()
+    if code:
+        return code
+    with Lineage(path) as lin:
+        result = compare_runs([lin])
     if args.json:
         print(json.dumps([c.to_dict() for c in result], indent=2, allow_nan=False))
     else:
@@ -67,9 +68,9 @@ def add_compare_command(sub: Any, positive: Any) -> None:
                     "median per run set, and a one-sided Mann-Whitney test against the first set.")
     p.add_argument("--run-sets", type=_run_sets, default=(1, 2), help="comma-separated (default 1,2)")
     p.add_argument("--runs", type=positive, default=4, help="runs per run set (default 4)")
-    p.add_argument("--population", type=positive, default=60, help="population (default 60)")
-    p.add_argument("--generations", type=int, default=30, help="generations after the initial one (default 30)")
-    p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    from analyses.cli_evolve import add_ga_arguments
+
+    add_ga_arguments(p, positive, population=60, generations=30)
     p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
     p.add_argument("--workers", type=positive, default=os.cpu_count() or 1,
                    help=f"local worker processes (default {os.cpu_count() or 1}, this machine's cores; "

@@ -14,7 +14,7 @@ from tqdm import tqdm
 
 from evolve.config import GAConfig
 from evolve.executors import DaskExecutor, PoolExecutor, ProblemSpec, SerialExecutor
-from evolve.ga import GenerationStats, create_runs, evolve_run
+from evolve.ga import GenerationStats, create_runs, evolve_run, extend_runs
 from evolve.store import StoreError, blob_to_genome, open_store
 from landscape.config import SimConfig
 from landscape.problem import make_problem
@@ -38,6 +38,39 @@ def _executor(args: argparse.Namespace, spec: ProblemSpec) -> Any:
     if args.workers > 1:
         return PoolExecutor(spec, args.workers)
     return SerialExecutor(spec)
+
+
+def add_ga_arguments(p: argparse.ArgumentParser, positive: Any, *, population: int, generations: int) -> None:
+    """The GA's settings as flags; unset ones keep the paper's proportions (``GAConfig.scaled``)."""
+    g = p.add_argument_group("genetic algorithm")
+    g.add_argument("--population", type=positive, default=population, help=f"population (default {population})")
+    g.add_argument("--generations", type=int, metavar="G",
+                   help=f"generations after the initial one (default {generations}); with --resume, "
+                        "raises the last generation of every run to G (exact: the longer run is the same run)")
+    g.add_argument("--elites", type=positive, help="survivors per generation (default half the population)")
+    g.add_argument("--crossover-pairs", type=int, metavar="N", help="one-point crossings per generation "
+                   "(default 38/300 of the population); mutants fill the rest")
+    g.add_argument("--tournament", type=positive, help="tournament size (default 3)")
+    g.add_argument("--mutations", type=float, metavar="MEAN", help="mean point mutations per mutant (default 5)")
+    g.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    p.set_defaults(default_generations=generations)
+
+
+def ga_from_args(args: argparse.Namespace) -> GAConfig:
+    """The GA config of the flags of :func:`add_ga_arguments`."""
+    over: dict[str, Any] = {"generations": args.default_generations if args.generations is None else args.generations}
+    for flag, name in (("elites", "elites"), ("crossover_pairs", "crossover_pairs"), ("tournament", "tournament"),
+                       ("mutations", "mutations_mean")):
+        if getattr(args, flag) is not None:
+            over[name] = getattr(args, flag)
+    return GAConfig.scaled(args.population, **over)
+
+
+def resume_runs(con: sqlite3.Connection, args: argparse.Namespace) -> list[int]:
+    """The runs a ``--resume`` continues, after raising their last generation if ``--generations`` asks."""
+    if args.generations is not None:
+        return extend_runs(con, [r for (r,) in con.execute("SELECT run FROM runs ORDER BY run")], args.generations)
+    return [r for (r,) in con.execute("SELECT run FROM runs WHERE status != 'completed' ORDER BY run")]
 
 
 def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argparse.Namespace, path: Path) -> int:
@@ -90,13 +123,13 @@ def cmd_evolve(args: argparse.Namespace) -> int:
         raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
     if args.resume:
         con = open_store(path, mode="append")
-        runs = [r for (r,) in con.execute("SELECT run FROM runs WHERE status != 'completed' ORDER BY run")]
+        runs = resume_runs(con, args)
         if not runs:
             print(f"{path}: every run is completed; nothing to resume")
             return 0
     else:
         config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
-        ga = GAConfig.scaled(args.population, generations=args.generations)
+        ga = ga_from_args(args)
         problem = make_problem(args.run_set, config)
         con = open_store(path, mode="overwrite" if args.force else "create")
         runs = create_runs(con, args.runs, run_set=args.run_set, seed=args.seed, problem=problem.describe(), ga=ga)
@@ -192,9 +225,7 @@ def add_commands(sub: Any, positive: Any, run_set: Any) -> None:
                        description="The paper's GA; every individual and mutation goes to an SQLite store.")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
     p.add_argument("--runs", type=positive, default=1, help="independent runs (seeds derived from --seed)")
-    p.add_argument("--population", type=positive, default=300, help="population (default 300, the paper's)")
-    p.add_argument("--generations", type=int, default=300, help="generations after the initial one (default 300)")
-    p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    add_ga_arguments(p, positive, population=300, generations=300)
     p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")

@@ -9,14 +9,14 @@ Mann-Whitney U test of each later run set against the first.
 
 from __future__ import annotations
 
-import json
-import sqlite3
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
 from scipy import stats
 
+from evolve.lineage import Lineage
 from landscape.baseline import fall_baseline
 from landscape.config import SimConfig
 from landscape.evaluation import GaitSummary
@@ -28,7 +28,8 @@ class RunBest:
     """The best individual of a run's last completed generation.
 
     Attributes:
-        run: The run.
+        store: The store it is in.
+        run: The run (numbered within its store).
         run_set: Its run set.
         seed: The experiment seed.
         status: ``running``, ``stopped`` or ``completed``.
@@ -43,6 +44,7 @@ class RunBest:
         walker: Whether it is a real walker: every step, upright throughout, stepping alternately.
     """
 
+    store: str
     run: int
     run_set: int
     seed: int
@@ -86,31 +88,33 @@ class RunSetComparison:
         return asdict(self)
 
 
-def final_bests(con: sqlite3.Connection) -> list[RunBest]:
+def final_bests(lineage: Lineage) -> list[RunBest]:
     """The final best individual of every run of a store that has an evaluated generation."""
     out = []
-    for run, run_set, seed, status, done, problem_json in con.execute(
-            "SELECT run, run_set, seed, status, generations_completed, problem FROM runs ORDER BY run").fetchall():
-        row = con.execute(
-            "SELECT i.id, i.fitness, i.steps, i.halt, i.gait FROM populations p JOIN individuals i "
-            "ON i.id = p.individual WHERE p.run = ? AND p.generation = ? AND p.rank = 0", (run, done)).fetchone()
-        if row is None:
+    for row in lineage.runs().itertuples():
+        if row.generations_completed < 0:
             continue
-        ident, fitness, steps, halt, gait_json = row
-        max_steps = int(json.loads(problem_json)["config"]["max_steps"])
-        gait = GaitSummary(**json.loads(gait_json))
-        out.append(RunBest(run=run, run_set=run_set, seed=seed, status=status, generations_completed=done,
-                           individual=ident, fitness=fitness, steps=steps, max_steps=max_steps, halt=halt,
-                           alternating_touchdowns=gait.alternating_touchdowns, steps_upright=gait.steps_upright,
-                           walker=gait.is_walk(steps, max_steps)))
+        best = lineage.best(row.run)
+        max_steps = int(lineage.problem(row.run)["config"]["max_steps"])
+        gait = GaitSummary(**best.gait) if best.gait else None
+        out.append(RunBest(
+            store=str(lineage.path), run=row.run, run_set=row.run_set, seed=row.seed, status=row.status,
+            generations_completed=row.generations_completed, individual=best.id, fitness=best.fitness,
+            steps=best.steps, max_steps=max_steps, halt=best.halt,
+            alternating_touchdowns=-1 if gait is None else gait.alternating_touchdowns,
+            steps_upright=-1 if gait is None else gait.steps_upright,
+            walker=gait is not None and gait.is_walk(best.steps, max_steps)))
     return out
 
 
-def compare_runs(con: sqlite3.Connection) -> list[RunSetComparison]:
-    """Per run set (in number order), its runs' final bests and the test against the first set."""
-    bests = final_bests(con)
+def compare_runs(lineages: Sequence[Lineage]) -> list[RunSetComparison]:
+    """Per run set (in number order) of one or more stores: final bests and the test against the first set."""
+    bests, configs = [], {}
+    for lin in lineages:
+        for b in final_bests(lin):
+            bests.append(b)
+            configs.setdefault(b.run_set, lin.problem(b.run)["config"])
     sets = sorted({b.run_set for b in bests})
-    configs = {r: json.loads(p)["config"] for r, p in con.execute("SELECT run_set, problem FROM runs")}
     first = [b.fitness for b in bests if b.run_set == sets[0]] if sets else []
     out = []
     for s in sets:

@@ -97,6 +97,30 @@ def create_runs(con: sqlite3.Connection, n: int, *, run_set: int | None, seed: i
     return runs
 
 
+def extend_runs(con: sqlite3.Connection, runs: list[int], generations: int) -> list[int]:
+    """Raises the last generation of runs to ``generations``; returns the runs left to evolve.
+
+    Exact: generation ``g`` draws only from ``(seed, run, g)`` and the population before it, so
+    a run extended from 120 to 300 generations equals a run configured for 300 from the start.
+
+    Raises:
+        ValueError: If a run has already completed more generations than asked for.
+    """
+    with con:
+        for r in runs:
+            ga_json, done = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
+            ga = json.loads(ga_json)
+            if generations < done:
+                raise ValueError(f"run {r} has completed {done} generations; --generations {generations} would "
+                                 "cut it short (a store is never truncated)")
+            if generations != ga["generations"]:
+                ga["generations"] = generations
+                GAConfig(**ga)  # still a valid config
+                status = "completed" if done == generations else "stopped"
+                con.execute("UPDATE runs SET ga = ?, status = ? WHERE run = ?", (json.dumps(ga), status, r))
+    return [r for (r,) in con.execute("SELECT run FROM runs WHERE status != 'completed' ORDER BY run")]
+
+
 @dataclass(frozen=True)
 class GenerationStats:
     """What the progress bar shows after each generation."""

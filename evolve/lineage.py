@@ -86,6 +86,12 @@ class Lineage:
             "SELECT run, run_set, seed, status, generations_completed, seconds, created, updated FROM runs "
             "ORDER BY run", self._con)
 
+    def problem(self, run: int) -> dict[str, Any]:
+        """The run's problem as stored: name, run set, genome length and the full physics config."""
+        self._check_run(run)
+        (text,) = self._con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
+        return json.loads(text)
+
     def generation_stats(self, run: int) -> pd.DataFrame:
         """Best, mean and median fitness of each generation's population of one run."""
         self._check_run(run)

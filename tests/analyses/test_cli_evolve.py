@@ -90,3 +90,24 @@ def test_newer_schema_is_refused(capsys, tmp_path, store):
     con.close()
     code, _, err = run(capsys, "runs", str(newer))
     assert code == 2 and one_line_error(err) and "newer" in err
+
+
+def test_ga_flags_are_stored_and_resume_extends(capsys, tmp_path):
+    path = tmp_path / "g.db"
+    code, _, _ = run(capsys, "evolve", "--run-set", "1", "--population", "10", "--generations", "1", "--elites", "4",
+                     "--crossover-pairs", "1", "--mutations", "2", "--tournament", "2", "--steps", "60",
+                     "--db", str(path))
+    assert code == 0
+    import sqlite3
+
+    con = sqlite3.connect(path)
+    (ga,) = con.execute("SELECT ga FROM runs").fetchone()
+    con.close()
+    assert json.loads(ga) == {"population": 10, "generations": 1, "elites": 4, "crossover_pairs": 1, "mutants": 4,
+                              "tournament": 2, "mutations_mean": 2.0}
+    code, _, err = run(capsys, "evolve", "--db", str(path), "--resume", "--generations", "0")
+    assert code == 2 and one_line_error(err) and "cut it short" in err
+    code, _, _ = run(capsys, "evolve", "--db", str(path), "--resume", "--generations", "3")
+    assert code == 0
+    rows = json.loads(run(capsys, "runs", str(path), "--json")[1])
+    assert rows[0]["generations_completed"] == 3 and rows[0]["status"] == "completed"

@@ -82,3 +82,22 @@ def test_a_worker_that_misses_the_canary_is_refused():
     assert _evaluate_chunk(SPEC, right, [canary_genome(63)])[0].fitness.hex() == right
     with pytest.raises(CanaryError, match="differ from the coordinator"):
         _evaluate_chunk(SPEC, (1.5).hex(), [canary_genome(63)])
+
+
+def test_extending_a_completed_run_equals_a_longer_run(tmp_path, serial_store):
+    from dataclasses import replace
+
+    from evolve import open_store
+    from evolve.ga import evolve_run, extend_runs
+    from tests.evolve.helpers import GA
+
+    short = tmp_path / "short.db"
+    evolve_store(short, SerialExecutor(SPEC), ga=replace(GA, generations=2))
+    con = open_store(short, mode="append")
+    with pytest.raises(ValueError, match="cut it short"):
+        extend_runs(con, [0], 1)
+    assert extend_runs(con, [0], GA.generations) == [0]
+    evolve_run(con, 0, SPEC.build().layout, SerialExecutor(SPEC))
+    assert extend_runs(con, [0], GA.generations) == []
+    con.close()
+    assert dump(short) == serial_store
