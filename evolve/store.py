@@ -21,16 +21,20 @@ Schema version 1 (``meta.schema_version``), written in WAL mode. Tables:
   ties go to the older id).
 
 A generation is written in one transaction, so a run killed at any moment loses at most the
-generation in progress. Nothing is pickled.
+generation in progress. Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock``
+while its connection is open, so a second process cannot write (or replace) a store that is
+being evolved; the lock dies with its process.
 """
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
+import os
 import sqlite3
 from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from contextlib import closing, contextmanager
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
@@ -180,25 +184,24 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
             corrupt, or has another schema version. Nothing is changed in that case.
     """
     p = Path(path)
+    if mode not in ("read", "append", "create", "overwrite"):
+        raise ValueError(f"mode is {mode!r}; expected read, append, create or overwrite")
     if mode in ("read", "append") and not p.exists():
         raise StoreError(f"{p} does not exist; evolve a store first with 'landscape evolve --db {p}'")
     if mode == "create" and p.exists():
         raise StoreError(f"{p} already exists; pass --resume to continue it or --force to replace it")
-    if mode == "overwrite" and p.exists():
-        if p.stat().st_size:
-            with _connect(p, read_only=True) as probe:
-                _check_is_ours(probe, p)  # never replace a file that is not a store of ours
-        for suffix in ("", "-wal", "-shm"):
-            Path(str(p) + suffix).unlink(missing_ok=True)
-    if mode in ("create", "overwrite"):
-        con = _connect(p, read_only=False)
-        con.execute("PRAGMA journal_mode = WAL")
-        with con:
-            con.executescript(_SCHEMA)
-            con.executemany("INSERT INTO meta VALUES (?, ?)",
-                            [("application", APPLICATION), ("schema_version", str(SCHEMA_VERSION))])
-        return con
-    con = _connect(p, read_only=mode == "read")
+    if mode == "read":
+        con = _open(p, read_only=True)
+    else:
+        key = _lock(p)  # before anything is changed: a store being written is never replaced
+        try:
+            con = _open_writable(p, mode)
+        except BaseException:
+            _unlock(key)
+            raise
+        con.lock_key = key  # type: ignore[attr-defined]
+        if mode in ("create", "overwrite"):
+            return con
     try:
         _check_is_ours(con, p)
     except StoreError:
@@ -207,10 +210,76 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
     return con
 
 
-def _connect(path: Path, *, read_only: bool) -> sqlite3.Connection:
+def _open_writable(p: Path, mode: str) -> sqlite3.Connection:
+    if mode == "create" and p.exists():
+        raise StoreError(f"{p} already exists; pass --resume to continue it or --force to replace it")
+    if mode == "overwrite" and p.exists():
+        if p.stat().st_size:
+            with closing(_open(p, read_only=True)) as probe:
+                _check_is_ours(probe, p)  # never replace a file that is not a store of ours
+        for suffix in ("", "-wal", "-shm"):
+            Path(str(p) + suffix).unlink(missing_ok=True)
+    con = _open(p, read_only=False)
+    if mode in ("create", "overwrite"):
+        con.execute("PRAGMA journal_mode = WAL")
+        with con:
+            con.executescript(_SCHEMA)
+            con.executemany("INSERT INTO meta VALUES (?, ?)",
+                            [("application", APPLICATION), ("schema_version", str(SCHEMA_VERSION))])
+    return con
+
+
+# Writers hold an exclusive advisory lock on ``<store>.lock`` while their connection is open, so
+# two processes never evolve the same store at once. The kernel drops the lock when its process
+# dies, even by SIGKILL, so a killed run can always be resumed.
+_LOCKS: dict[str, tuple[int, int]] = {}  # resolved store path -> (lock file descriptor, connections)
+
+
+def _lock(path: Path) -> str:
+    key = str(path.resolve())
+    if key in _LOCKS:
+        fd, n = _LOCKS[key]
+        _LOCKS[key] = (fd, n + 1)
+        return key
+    fd = os.open(key + ".lock", os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
+        os.close(fd)
+        raise StoreError(f"{path} is being written by process {holder}; wait for it to finish or stop it, "
+                         "then pass --resume") from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, str(os.getpid()).encode(), 0)
+    _LOCKS[key] = (fd, 1)
+    return key
+
+
+def _unlock(key: str) -> None:
+    fd, n = _LOCKS[key]
+    if n > 1:
+        _LOCKS[key] = (fd, n - 1)
+        return
+    del _LOCKS[key]
+    os.close(fd)  # releases the lock; the file stays, empty of meaning, for the next writer
+
+
+class _WriterConnection(sqlite3.Connection):
+    """A connection that holds the store's writer lock until it is closed."""
+
+    lock_key: str | None = None
+
+    def close(self) -> None:
+        super().close()
+        if self.lock_key is not None:
+            key, self.lock_key = self.lock_key, None
+            _unlock(key)
+
+
+def _open(path: Path, *, read_only: bool) -> sqlite3.Connection:
     uri = f"file:{path}?mode=ro" if read_only else f"file:{path}"
     try:
-        con = sqlite3.connect(uri, uri=True)
+        con = sqlite3.connect(uri, uri=True, factory=sqlite3.Connection if read_only else _WriterConnection)
     except sqlite3.OperationalError as exc:
         raise StoreError(f"cannot open {path}: {exc}") from None
     con.execute("PRAGMA foreign_keys = ON")

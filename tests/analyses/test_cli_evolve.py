@@ -111,3 +111,26 @@ def test_ga_flags_are_stored_and_resume_extends(capsys, tmp_path):
     assert code == 0
     rows = json.loads(run(capsys, "runs", str(path), "--json")[1])
     assert rows[0]["generations_completed"] == 3 and rows[0]["status"] == "completed"
+
+
+def test_a_store_being_written_is_refused_to_a_second_process(store):
+    import os
+    import subprocess
+    import sys
+
+    from evolve import open_store
+
+    before = store.read_bytes()
+    con = open_store(store, mode="append")  # this process now writes the store
+    try:
+        for argv in (["--resume"], ["--force", "--population", "8"]):
+            out = subprocess.run([sys.executable, "-m", "analyses.cli", "evolve", "--db", str(store), *argv],
+                                 capture_output=True, text=True)
+            assert out.returncode == 2 and one_line_error(out.stderr)
+            assert f"being written by process {os.getpid()}" in out.stderr
+        assert store.read_bytes() == before
+    finally:
+        con.close()
+    out = subprocess.run([sys.executable, "-m", "analyses.cli", "evolve", "--db", str(store), "--resume"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0 and "nothing to resume" in out.stdout
