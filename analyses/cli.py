@@ -167,6 +167,9 @@ def build_parser() -> argparse.ArgumentParser:
     from analyses.cli_compare import add_compare_command
 
     add_compare_command(sub, _positive)
+    from analyses.cli_report import add_report_command
+
+    add_report_command(sub)
     return parser
 
 

@@ -225,7 +225,7 @@ def add_commands(sub: Any, positive: Any, run_set: Any) -> None:
                        description="The paper's GA; every individual and mutation goes to an SQLite store.")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
     p.add_argument("--runs", type=positive, default=1, help="independent runs (seeds derived from --seed)")
-    add_ga_arguments(p, positive, population=300, generations=300)
+    add_ga_arguments(p, positive, population=300, generations=299)
     p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")

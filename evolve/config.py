@@ -17,7 +17,8 @@ class GAConfig:
 
     Attributes:
         population: Individuals per generation (300).
-        generations: Generations after the initial one (300).
+        generations: Generations after the initial one (299: the paper's 300 generations count the
+            initial population, so a full run evaluates 300 + 299 * 150 = 45,150 individuals).
         elites: Survivors per generation (150).
         crossover_pairs: Pairwise one-point crossings per generation (38, giving 76 children).
         mutants: Mutated copies per generation (74).
@@ -28,7 +29,7 @@ class GAConfig:
     """
 
     population: int = 300
-    generations: int = 300
+    generations: int = 299
     elites: int = 150
     crossover_pairs: int = 38
     mutants: int = 74
@@ -66,6 +67,11 @@ class GAConfig:
         pairs = min(pairs, (population - elites) // 2)
         mutants = overrides.pop("mutants", population - elites - 2 * pairs)
         return cls(population=population, elites=elites, crossover_pairs=pairs, mutants=mutants, **overrides)
+
+    @property
+    def evaluations(self) -> int:
+        """Evaluations in a whole run: the initial population, then the new individuals of each generation."""
+        return self.population + self.generations * (self.population - self.elites)
 
     def to_dict(self) -> dict[str, Any]:
         """The settings as JSON-ready values."""

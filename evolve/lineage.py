@@ -92,6 +92,24 @@ class Lineage:
         (text,) = self._con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
         return json.loads(text)
 
+    def ga(self, run: int) -> dict[str, Any]:
+        """The run's GA config as stored."""
+        self._check_run(run)
+        (text,) = self._con.execute("SELECT ga FROM runs WHERE run = ?", (run,)).fetchone()
+        return json.loads(text)
+
+    def individuals(self, run: int | None = None) -> pd.DataFrame:
+        """Every individual of one run (or of all runs), without genomes.
+
+        Columns: id, run, generation, origin, parent1, parent2, crossover_point, fitness, steps, halt.
+        """
+        if run is not None:
+            self._check_run(run)
+        where, params = ("WHERE run = ?", (run,)) if run is not None else ("", ())
+        return pd.read_sql_query(
+            "SELECT id, run, generation, origin, parent1, parent2, crossover_point, fitness, steps, halt "
+            f"FROM individuals {where} ORDER BY id", self._con, params=params)
+
     def generation_stats(self, run: int) -> pd.DataFrame:
         """Best, mean and median fitness of each generation's population of one run."""
         self._check_run(run)

@@ -13,7 +13,8 @@ from tests.evolve.helpers import GA, SPEC, dump, evolve_store
 def test_paper_defaults_and_scaled_proportions():
     ga = GAConfig()
     assert (ga.population, ga.generations, ga.elites, ga.crossover_pairs, ga.mutants, ga.tournament) == (
-        300, 300, 150, 38, 74, 3)
+        300, 299, 150, 38, 74, 3)
+    assert ga.evaluations == 45_150  # the full protocol: 300 generations, the initial one included
     small = GAConfig.scaled(100)
     assert (small.elites, small.crossover_pairs, small.mutants) == (50, 13, 24)
     with pytest.raises(ValueError, match="must equal the population"):

@@ -1,0 +1,170 @@
+"""An evolution report from lineage stores: Fig. 2, each run's final best and gait, and timings.
+
+``landscape report-evolution DB [DB ...] --out DIR`` writes into ``DIR``:
+
+* ``fitness.png``: best and mean fitness per generation, one line per run (the paper's Fig. 2);
+* ``README.md``: per run set, each run's final best with its halt and gait, whether it is a real
+  walker, the median, the fall-only baseline, a one-sided Mann-Whitney test against the first
+  run set, and the measured evaluation rates with the wall time they imply for one run of the
+  paper's full protocol;
+* ``summary.json``: the same numbers.
+
+The time model is fitted over the runs: evaluation seconds = a * evaluations + b * steps (world
+building, and stepping), by non-negative least squares. One full-protocol run (300 + 299 * 150 =
+45,150 evaluations) is then priced at the mean evaluation length seen, at the length seen in the
+last tenth of the generations, and at the 2000-step ceiling.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.optimize import nnls
+
+from analyses.compare import RunSetComparison, compare_runs
+from analyses.fig_evolution import evolution_curves, plot_evolution
+from evolve.config import GAConfig
+from evolve.lineage import Lineage
+
+FULL_PROTOCOL_EVALUATIONS = GAConfig().evaluations  # 300 + 299 * 150 = 45,150
+
+
+@dataclass(frozen=True)
+class RunCost:
+    """What one run cost: evaluations, steps and evaluation seconds."""
+
+    store: str
+    run: int
+    run_set: int
+    evaluations: int
+    steps: int
+    late_mean_steps: float
+    seconds: float
+
+
+@dataclass(frozen=True)
+class TimeEstimate:
+    """The fitted time model and the wall time of one full-protocol run it implies (one core).
+
+    Attributes:
+        seconds_per_evaluation: ``a``, the fixed cost of an evaluation (world building), s.
+        seconds_per_step: ``b``, s.
+        mean_steps: Mean steps per evaluation over all runs.
+        late_mean_steps: Mean steps per evaluation over the last tenth of the generations.
+        full_run_minutes: Minutes for 45,150 evaluations at ``mean_steps``, ``late_mean_steps``
+            and 2000 steps.
+    """
+
+    seconds_per_evaluation: float
+    seconds_per_step: float
+    mean_steps: float
+    late_mean_steps: float
+    full_run_minutes: dict[str, float]
+
+
+def run_costs(lineage: Lineage) -> list[RunCost]:
+    """Evaluations, steps and seconds of each run of a store."""
+    runs = lineage.runs()
+    inds = lineage.individuals()
+    out = []
+    for row in runs.itertuples():
+        if row.generations_completed < 0:
+            continue
+        mine = inds[inds["run"] == row.run]
+        late_from = row.generations_completed - max(1, (row.generations_completed + 1) // 10) + 1
+        late = mine.loc[mine["generation"] >= late_from, "steps"].mean()
+        out.append(RunCost(store=str(lineage.path), run=row.run, run_set=row.run_set, evaluations=len(mine),
+                           steps=int(mine["steps"].sum()), late_mean_steps=float(late), seconds=float(row.seconds)))
+    return out
+
+
+def estimate_time(costs: Sequence[RunCost]) -> TimeEstimate:
+    """Fits seconds = a * evaluations + b * steps over runs and prices one full-protocol run."""
+    a_matrix = np.array([[c.evaluations, c.steps] for c in costs], dtype=float)
+    seconds = np.array([c.seconds for c in costs])
+    (a, b), _ = nnls(a_matrix, seconds)
+    evals = sum(c.evaluations for c in costs)
+    mean_steps = sum(c.steps for c in costs) / evals
+    late = float(np.mean([c.late_mean_steps for c in costs]))
+    minutes = {label: FULL_PROTOCOL_EVALUATIONS * (a + b * m) / 60
+               for label, m in (("mean", mean_steps), ("late", late), ("ceiling", 2000.0))}
+    return TimeEstimate(float(a), float(b), float(mean_steps), late, minutes)
+
+
+def _run_table(sets: list[RunSetComparison]) -> list[str]:
+    lines = ["| run set | store | run | generations | best id | fitness (ul) | steps | halt | alternating "
+             "touchdowns | steps upright | real walker |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in sets:
+        for b in c.runs:
+            lines.append(f"| {b.run_set} | `{Path(b.store).name}` | {b.run} | {b.generations_completed} | "
+                         f"{b.individual} | {b.fitness:.2f} | {b.steps} | {b.halt} | {b.alternating_touchdowns} | "
+                         f"{b.steps_upright} | {'yes' if b.walker else 'no'} |")
+    return lines
+
+
+def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "Evolution report",
+                 command: str | None = None) -> dict[str, Any]:
+    """Writes the report for the stores into ``out``; returns its summary (as in ``summary.json``)."""
+    lineages = [Lineage(p) for p in paths]
+    try:
+        sets = compare_runs(lineages)
+        curves = evolution_curves(lineages)
+        costs = [c for lin in lineages for c in run_costs(lin)]
+        gas = {json.dumps(lin.ga(int(r)), sort_keys=True) for lin in lineages for r in lin.runs()["run"]}
+    finally:
+        for lin in lineages:
+            lin.close()
+    if not sets:
+        raise ValueError("the stores hold no evaluated generation; evolve first")
+    directory = Path(out)
+    directory.mkdir(parents=True, exist_ok=True)
+    plot_evolution(curves, directory / "fitness.png", baselines={c.run_set: c.fall_baseline for c in sets})
+    estimate = estimate_time(costs)
+    summary = {"stores": [str(p) for p in paths], "ga": [json.loads(g) for g in sorted(gas)],
+               "run_sets": [c.to_dict() for c in sets], "costs": [asdict(c) for c in costs],
+               "time_estimate": asdict(estimate)}
+    (directory / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=False) + "\n")
+    lines = [f"# {title}", ""]
+    if command:
+        lines += ["Generated by:", "", "```sh", command, "```", ""]
+    lines += [f"GA: {', '.join(_ga_text(json.loads(g)) for g in sorted(gas))}.", "",
+              "![best and mean fitness per generation](fitness.png)", "", "## Final best of each run", ""]
+    lines += _run_table(sets)
+    lines += ["", "A real walker lasts every step of its evaluation, keeps its waist upright throughout, "
+              "and makes at least 4 alternating touchdowns.", "", "## Per run set", ""]
+    lines += ["| run set | runs | median final best (ul) | best (ul) | real walkers | fall-only baseline (ul) | "
+              "one-sided Mann-Whitney p vs first set |", "|---|---|---|---|---|---|---|"]
+    for c in sets:
+        p = "" if c.mann_whitney_p is None else f"{c.mann_whitney_p:.3g}"
+        lines.append(f"| {c.run_set} | {len(c.runs)} | {c.median_best:.2f} | {c.best:.2f} | {c.walkers} | "
+                     f"{c.fall_baseline:.2f} | {p} |")
+    walkers = [b for c in sets for b in c.runs if b.walker]
+    lines += ["", "Best distance: " + (f"{max(b.fitness for b in walkers):.2f} ul by a real walker; "
+                                       if walkers else "no real walker; ")
+              + f"{max(c.best for c in sets):.2f} ul by any final best.", ""]
+    total_evals = sum(c.evaluations for c in costs)
+    total_s = sum(c.seconds for c in costs)
+    m = estimate.full_run_minutes
+    lines += ["## Time", "",
+              f"{total_evals:,} evaluations took {total_s / 60:.1f} min of evaluation time "
+              f"({total_evals / total_s:.1f} evaluations/s on one core, {estimate.mean_steps:.0f} steps each on "
+              f"average; {estimate.late_mean_steps:.0f} in the last tenth of the generations).",
+              f"Fitted: {estimate.seconds_per_evaluation * 1e3:.2f} ms per evaluation plus "
+              f"{estimate.seconds_per_step * 1e6:.1f} us per step.",
+              f"One run of the paper's full protocol ({FULL_PROTOCOL_EVALUATIONS:,} evaluations) on one core: "
+              f"{m['mean']:.0f} min at the mean length, {m['late']:.0f} min at the late length, "
+              f"{m['ceiling']:.0f} min if every evaluation lasts 2000 steps.", ""]
+    (directory / "README.md").write_text("\n".join(lines))
+    return summary
+
+
+def _ga_text(ga: dict[str, Any]) -> str:
+    g = GAConfig(**ga)
+    return (f"population {g.population}, {g.generations} generations, {g.elites} elites, "
+            f"{g.crossover_pairs} crossings, {g.mutants} mutants, tournaments of {g.tournament}, "
+            f"{g.mutations_mean:g} mutations per mutant")
