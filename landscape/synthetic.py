@@ -6,6 +6,9 @@
   (the extradimensional bypass) climbs monotonically from A to B.
 * :func:`rugged_problem` is a separable sum of bumps with exactly ``k`` local optima per locus,
   so ``k ** n`` local optima in all, at known places, and one global optimum.
+* :func:`multilinear_problem` is a polynomial with planted additive and epistatic terms, so the
+  effect of any set of mutations, and every interaction among them, is known exactly
+  (:meth:`Multilinear.interaction`).
 """
 
 from __future__ import annotations
@@ -183,3 +186,78 @@ def rugged_optima(problem: FunctionProblem) -> np.ndarray:
     params = problem.config.parameters
     one = Bumps(k=params["k"], slope=params["slope"]).optima()
     return np.array(list(itertools.product(one, repeat=params["n_loci"])))
+
+
+@dataclass(frozen=True)
+class Multilinear:
+    """``f(g) = sum over terms T of c_T * prod over i in T of g_i``: planted additive and epistatic terms.
+
+    Attributes:
+        terms: ``(loci, coefficient)`` pairs; the loci of a term are distinct. A one-locus term
+            is additive, a longer one epistatic.
+    """
+
+    terms: tuple[tuple[tuple[int, ...], float], ...]
+
+    def __call__(self, g: np.ndarray) -> float:
+        """The polynomial at ``g``."""
+        return float(sum(c * np.prod([g[i] for i in loci]) for loci, c in self.terms))
+
+    def interaction(self, parent: np.ndarray, edits: dict[int, float], subset: tuple[int, ...]) -> float:
+        """The exact interaction term of a subset of point edits, measured from the parent.
+
+        With edits ``i -> parent[i] + d_i``, expanding each product shows that the Moebius term
+        of a subset ``S`` of the edited loci is the sum, over the polynomial's terms ``T`` that
+        contain ``S``, of ``c_T * prod over S of d_i * prod over T - S of parent[j]``.
+
+        Args:
+            parent: The parent genome.
+            edits: The new gene at each edited locus.
+            subset: The edited loci whose joint interaction is wanted.
+        """
+        s = set(subset)
+        total = 0.0
+        for loci, c in self.terms:
+            t = set(loci)
+            if s <= t:
+                total += c * float(np.prod([edits[i] - parent[i] for i in s])) * float(
+                    np.prod([parent[j] for j in t - s]))
+        return total
+
+
+def multilinear_problem(n_control: int = 6, n_morphology: int = 2, *, seed: int = 0, order: int = 3,
+                        terms: int = 24) -> FunctionProblem:
+    """A random multilinear polynomial over the genome, with terms up to ``order`` loci.
+
+    Every locus has an additive term; ``terms`` further terms of 2 to ``order`` loci, each mixing
+    loci at random (so some pair a morphological locus with control loci), carry the epistasis.
+    The polynomial is in ``problem.config.parameters["terms"]`` and is rebuilt by
+    :func:`multilinear_of`.
+
+    Args:
+        n_control: Control loci.
+        n_morphology: Morphological loci.
+        seed: Seed of the coefficients and of which loci interact.
+        order: The longest term.
+        terms: Epistatic terms.
+    """
+    layout = GenomeLayout.interleaved(
+        [Locus(f"c{i}", "control", -1.0, 1.0) for i in range(n_control)],
+        [Locus(f"m{i}", "morphology", -1.0, 1.0) for i in range(n_morphology)],
+    )
+    n = len(layout)
+    rng = np.random.default_rng(seed)
+    planted: list[tuple[tuple[int, ...], float]] = [((i,), float(rng.normal())) for i in range(n)]
+    for _ in range(terms):
+        k = int(rng.integers(2, order + 1))
+        loci = tuple(sorted(int(i) for i in rng.choice(n, size=min(k, n), replace=False)))
+        planted.append((loci, float(rng.normal())))
+    poly = Multilinear(tuple(planted))
+    config = FunctionConfig(description="a multilinear polynomial with planted additive and epistatic terms",
+                            parameters={"terms": [[list(t), c] for t, c in poly.terms], "seed": seed})
+    return FunctionProblem(poly, layout, name=f"multilinear-{n}-seed{seed}", config=config)
+
+
+def multilinear_of(problem: FunctionProblem) -> Multilinear:
+    """The polynomial of a :func:`multilinear_problem`."""
+    return Multilinear(tuple((tuple(t), float(c)) for t, c in problem.config.parameters["terms"]))
