@@ -170,6 +170,9 @@ def build_parser() -> argparse.ArgumentParser:
     from analyses.cli_report import add_report_command
 
     add_report_command(sub)
+    from analyses.cli_knockout import add_knockout_command
+
+    add_knockout_command(sub, _positive, _run_set)
     return parser
 
 

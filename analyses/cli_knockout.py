@@ -1,0 +1,179 @@
+"""``landscape knockout``: Fig. 5 on any logged child, or over every improvement of every run."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from tqdm import tqdm
+
+from analyses.eval_cache import CachedEvaluator, EvaluationCache, cache_path_for
+from analyses.knockout_study import (
+    KnockoutEvent,
+    improvements,
+    knockout_events,
+    mutants,
+    summarize,
+    write_events_csv,
+)
+from evolve.executors import ProblemSpec
+from evolve.lineage import Lineage
+from evolve.store import StoreError
+
+
+class _Evaluators:
+    """One cached evaluator (and executor) per problem, closed together; a progress bar over all."""
+
+    def __init__(self, args: argparse.Namespace, cache: EvaluationCache) -> None:
+        self.args, self.cache = args, cache
+        self.made: list[tuple[Any, CachedEvaluator]] = []
+        self.bar = tqdm(desc="knockout", unit="genome", file=sys.stderr, dynamic_ncols=True, disable=None)
+
+    def __call__(self, spec: ProblemSpec) -> CachedEvaluator:
+        from analyses.cli_evolve import _executor
+
+        executor: Any = None
+
+        def evaluate_many(genomes: list[Any]) -> list[Any]:
+            nonlocal executor
+            if executor is None:  # started only if something must be simulated
+                executor = _executor(self.args, spec)
+                self.made.append((executor, ev))
+            return executor.map(genomes)
+
+        description = spec.build().describe()
+        ev = CachedEvaluator(self.cache, description, evaluate_many, progress=self.bar.update)
+        self.made.append((None, ev))
+        return ev
+
+    @property
+    def counts(self) -> tuple[int, int]:
+        evs = {id(ev): ev for _, ev in self.made}.values()
+        return sum(e.simulated for e in evs), sum(e.from_cache for e in evs)
+
+    def close(self) -> None:
+        self.bar.close()
+        for executor, _ in self.made:
+            if executor is not None:
+                executor.close()
+
+
+def _print_single(e: KnockoutEvent) -> None:
+    k = e.knockout
+    print(f"individual {e.individual} (run {e.run}, set {e.run_set}, generation {e.generation}, {e.origin} of "
+          f"{e.parent1}{'' if e.parent2 is None else ' x ' + str(e.parent2)}): "
+          f"{k.morphology_edits} morphological and {k.control_edits} control edits")
+    print(f"  parent {k.parent_fitness:.3f}  child {k.child_fitness:.3f}  gain {k.gain:+.3f}")
+    print(f"  morphology undone {k.morphology_undone_fitness:.3f}  control undone {k.control_undone_fitness:.3f}")
+    print(f"  gain = morphology {k.morphology_part:+.3f} + control {k.control_part:+.3f} "
+          f"+ interaction {k.interaction:+.3f}  ({k.label} epistasis)")
+    print(f"  as in the paper: morphology contributed {k.paper_morphology_contribution:+.3f}, "
+          f"control {k.paper_control_contribution:+.3f}")
+    print(f"  {'edit':<34} {'kind':<11} {'alone':>9} {'undone':>9} {'additive':>9} {'in child':>9}")
+    for x in k.edits:
+        print(f"  {x.name[:34]:<34} {x.kind:<11} {x.alone_fitness:>9.3f} {x.undone_fitness:>9.3f} "
+              f"{x.additive:>+9.3f} {x.in_child:>+9.3f}")
+
+
+def _knock_store(args: argparse.Namespace, db: str) -> tuple[list[KnockoutEvent], int, int, Path]:
+    cache_path = Path(args.cache) if args.cache else cache_path_for(db)
+    with Lineage(db) as lin:
+        if lin.individuals().empty:
+            raise StoreError(f"{db} holds no individuals; evolve into it first")
+        if args.individual is not None:
+            ids = [args.individual]
+        elif args.improvements:
+            ids = improvements(lin, args.run_set)
+        else:
+            ids = mutants(lin, args.run_set)
+        cache = EvaluationCache(cache_path)
+        evaluators = _Evaluators(args, cache)
+        try:
+            events = knockout_events(lin, ids, evaluators, max_subset_edits=args.max_subset_edits)
+        finally:
+            evaluators.close()
+            cache.close()
+    simulated, found = evaluators.counts
+    return events, simulated, found, cache_path
+
+
+def cmd_knockout(args: argparse.Namespace) -> int:
+    """Knocks out one child, every improvement, or every mutant of one or more stores."""
+    if args.individual is not None and len(args.db) != 1:
+        raise ValueError("--individual takes one store; pass a single DB")
+    events: list[KnockoutEvent] = []
+    caches: list[dict[str, Any]] = []
+    for db in args.db:
+        ev, simulated, found, cache_path = _knock_store(args, db)
+        events += ev
+        caches.append({"path": str(cache_path), "simulated": simulated, "from_cache": found})
+    focus = max(events, key=lambda e: e.knockout.morphology_part) if events else None
+    if focus is not None and (args.plot is not None or args.report is not None):
+        from analyses.knockout_report import fig5_paths, write_knockout_report
+
+        cache = EvaluationCache(Path(args.cache) if args.cache else cache_path_for(focus.store))
+        try:
+            if args.report is not None:
+                write_knockout_report(events, focus, Path(args.report), cache,
+                                      command="landscape " + " ".join(sys.argv[1:]))
+            if args.plot is not None:
+                fig5_paths(focus, cache, Path(args.plot))
+        finally:
+            cache.close()
+    if args.out is not None:
+        write_events_csv(Path(args.out), events)
+    summary = [s.__dict__ for s in summarize(events)]
+    lines = [f"cache {c['path']}: {c['simulated']} genomes simulated, {c['from_cache']} found in the cache"
+             for c in caches]
+    if args.json:
+        data: dict[str, Any] = events[0].to_dict() if args.individual is not None else {
+            "events": [e.to_dict() for e in events], "summary": summary}
+        data["cache"] = caches[0] if len(caches) == 1 else caches
+        print(json.dumps(data, indent=2, allow_nan=False))
+        for line in lines:
+            print(line, file=sys.stderr)
+        return 0
+    if args.individual is not None:
+        _print_single(events[0])
+    else:
+        for s in summary:
+            ms = "n/a" if s["morphology_share"] is None else f"{s['morphology_share']:.1%}"
+            pi = "n/a" if s["positive_interaction_share"] is None else f"{s['positive_interaction_share']:.0%}"
+            print(f"run set {s['run_set']}: {s['events']} events, total gain {s['total_gain']:.2f} ul, "
+                  f"morphology share {ms}; {s['events_with_both']} with both kinds, positive "
+                  f"morphology x control interaction in {pi}; labels {s['labels']}")
+    for line in lines:
+        print(line)
+    return 0
+
+
+def add_knockout_command(sub: Any, positive: Any, run_set: Any) -> None:
+    """Registers ``landscape knockout`` on the CLI's subparsers."""
+    p = sub.add_parser(
+        "knockout", help="what each mutation, and morphology, contributed to a child (Fig. 5)",
+        description="Re-evaluate a child with its morphological edits undone, its control edits undone, each "
+                    "edit undone and each alone, and every subset of up to --max-subset-edits edits; "
+                    "decompose its gain into morphology, control and their interaction. Evaluations are "
+                    "cached beside the store.")
+    p.add_argument("db", nargs="+", metavar="DB", help="lineage stores (only read); --individual takes one")
+    what = p.add_mutually_exclusive_group(required=True)
+    what.add_argument("--individual", type=int, metavar="ID", help="one mutant or crossover child")
+    what.add_argument("--improvements", action="store_true", help="every new best-so-far of every run")
+    what.add_argument("--mutants", action="store_true", help="every mutant")
+    p.add_argument("--run-set", type=run_set, help="only runs of this run set")
+    p.add_argument("--max-subset-edits", type=int, default=10, metavar="N",
+                   help="evaluate every subset of a child's edits when it has at most N (default 10)")
+    p.add_argument("--plot", metavar="OUT.png", help="Fig. 5: paths of parent, child and child with morphology "
+                   "undone (for many events, the one with the largest morphology part)")
+    p.add_argument("--out", metavar="TABLE.csv", help="write the events as CSV")
+    p.add_argument("--report", metavar="DIR", help="write README.md, fig5.png, events.csv and summary.json")
+    p.add_argument("--cache", metavar="FILE", help="the evaluation cache (default: DB's stem + .cache.db)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")
+    where.add_argument("--scheduler", metavar="ADDR", help="address of a running Dask scheduler")
+    where.add_argument("--dask-workers", type=positive, metavar="N", help="start a local Dask cluster of N workers")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_knockout)
