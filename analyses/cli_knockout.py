@@ -45,9 +45,14 @@ class _Evaluators:
             return executor.map(genomes)
 
         description = spec.build().describe()
-        ev = CachedEvaluator(self.cache, description, evaluate_many, progress=self.bar.update)
+        ev = CachedEvaluator(self.cache, description, evaluate_many, progress=self.bar.update,
+                             announce=self._grow)
         self.made.append((None, ev))
         return ev
+
+    def _grow(self, n: int) -> None:
+        self.bar.total = (self.bar.total or 0) + n
+        self.bar.refresh()
 
     @property
     def counts(self) -> tuple[int, int]:

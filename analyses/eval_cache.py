@@ -122,16 +122,20 @@ class CachedEvaluator:
         description: The problem's description (``problem.describe()``).
         evaluate_many: Evaluates a list of genomes in order (an executor's ``map``).
         progress: Called with the number of genomes done, for a progress bar.
+        announce: Called with the number of distinct genomes a call to :meth:`evaluate` will
+            deliver, before it starts (a progress bar's total).
         batch: Genomes per call to ``evaluate_many`` (and per commit to the cache).
     """
 
     def __init__(self, cache: EvaluationCache, description: dict[str, Any],
                  evaluate_many: Callable[[list[np.ndarray]], list[Evaluation]], *,
-                 progress: Callable[[int], None] | None = None, batch: int = 64) -> None:
+                 progress: Callable[[int], None] | None = None,
+                 announce: Callable[[int], None] | None = None, batch: int = 64) -> None:
         self.cache = cache
         self.key = problem_key(description)
         self.evaluate_many = evaluate_many
         self.progress = progress
+        self.announce = announce
         self.batch = batch
         self.simulated = 0
         self.from_cache = 0
@@ -154,6 +158,8 @@ class CachedEvaluator:
             else:
                 found[b] = e
         self.from_cache += len(found)
+        if self.announce is not None:
+            self.announce(len(found) + len(missing))
         if self.progress is not None and found:
             self.progress(len(found))
         todo = list(missing.items())
