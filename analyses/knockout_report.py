@@ -2,6 +2,8 @@
 
 ``landscape knockout DB [DB ...] --improvements --report DIR`` writes into ``DIR``:
 ``README.md``, ``fig5.png`` (the paths of the event with the largest morphology part),
+``fig5-paper-style.png`` (of the event with the largest morphology contribution as the paper
+measured it, child minus child with morphology undone, when that is another event),
 ``events.csv`` and ``summary.json``. Trajectories come from the evaluation cache when it has
 them, and are simulated (and cached) otherwise.
 """
@@ -106,5 +108,22 @@ def write_knockout_report(events: Sequence[KnockoutEvent], focus: KnockoutEvent,
         old = ", ".join(f"{v:+.3f}" for v in x.old[:3]) + (" ..." if len(x.old) > 3 else "")
         new = ", ".join(f"{v:+.3f}" for v in x.new[:3]) + (" ..." if len(x.new) > 3 else "")
         lines.append(f"| {x.name} | {x.kind} | {old} | {new} | {x.additive:+.2f} | {x.in_child:+.2f} |")
+    top = sorted(events, key=lambda e: e.knockout.paper_morphology_contribution, reverse=True)[:5]
+    lines += ["", "## The largest paper-style morphology contributions", "",
+              "The paper measured morphology's contribution as the child minus the child with its morphology "
+              "undone; by that measure the top events are:", "",
+              "| store | run | generation | individual | origin | edits (morphology + control) | parent | child | "
+              "morphology undone | contributed | morphology part | interaction | label |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for e in top:
+        t = e.knockout
+        lines.append(f"| `{Path(e.store).name}` | {e.run} | {e.generation} | {e.individual} | {e.origin} | "
+                     f"{t.morphology_edits} + {t.control_edits} | {t.parent_fitness:.2f} | {t.child_fitness:.2f} | "
+                     f"{t.morphology_undone_fitness:.2f} | {t.paper_morphology_contribution:+.2f} | "
+                     f"{t.morphology_part:+.2f} | {t.interaction:+.2f} | {t.label} |")
+    if top and top[0] is not focus:
+        fig5_paths(top[0], cache, out / "fig5-paper-style.png")
+        lines += ["", f"The first of them, individual {top[0].individual}:", "",
+                  "![paths of parent, child and child with morphology undone](fig5-paper-style.png)"]
     (out / "README.md").write_text("\n".join(lines) + "\n")
     return summary
