@@ -33,18 +33,18 @@ def cmd_compare(args: argparse.Namespace) -> int:
     path = Path(args.db)
     if args.resume and args.force:
         raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
-    if args.resume:
-        con = open_store(path, mode="append")
-        runs = resume_runs(con, args)
-    else:
+    if not args.resume:
         config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
         ga = ga_from_args(args)
-        con = open_store(path, mode="overwrite" if args.force else "create")
-        runs = []
-        for s in args.run_sets:
-            problem = make_problem(s, config)
-            runs += create_runs(con, args.runs, run_set=s, seed=args.seed, problem=problem.describe(), ga=ga)
+        problems = [make_problem(s, config) for s in args.run_sets]
+    con = open_store(path, mode="append" if args.resume else "overwrite" if args.force else "create")
     try:
+        if args.resume:
+            runs = resume_runs(con, args)
+        else:
+            runs = []
+            for s, problem in zip(args.run_sets, problems, strict=True):
+                runs += create_runs(con, args.runs, run_set=s, seed=args.seed, problem=problem.describe(), ga=ga)
         code = evolve_with_progress(con, runs, args, path) if runs else 0
     finally:
         con.close()

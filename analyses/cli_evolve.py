@@ -121,23 +121,26 @@ def cmd_evolve(args: argparse.Namespace) -> int:
     path = Path(args.db)
     if args.resume and args.force:
         raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
-    if args.resume:
-        con = open_store(path, mode="append")
-        runs = resume_runs(con, args)
-        if not runs:
-            print(f"{path}: every run is completed; nothing to resume")
-            return 0
-    else:
+    if not args.resume:
         config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
         ga = ga_from_args(args)
         problem = make_problem(args.run_set, config)
-        con = open_store(path, mode="overwrite" if args.force else "create")
-        runs = create_runs(con, args.runs, run_set=args.run_set, seed=args.seed, problem=problem.describe(), ga=ga)
-    code = evolve_with_progress(con, runs, args, path)
-    if code:
-        return code
-    _print_runs(con, runs)
-    con.close()
+    con = open_store(path, mode="append" if args.resume else "overwrite" if args.force else "create")
+    try:
+        if args.resume:
+            runs = resume_runs(con, args)
+            if not runs:
+                print(f"{path}: every run is completed; nothing to resume")
+                return 0
+        else:
+            runs = create_runs(con, args.runs, run_set=args.run_set, seed=args.seed, problem=problem.describe(),
+                               ga=ga)
+        code = evolve_with_progress(con, runs, args, path)
+        if code:
+            return code
+        _print_runs(con, runs)
+    finally:
+        con.close()
     return 0
 
 

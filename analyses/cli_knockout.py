@@ -116,13 +116,17 @@ def cmd_knockout(args: argparse.Namespace) -> int:
         events += ev
         caches.append({"path": str(cache_path), "simulated": simulated, "from_cache": found})
     focus = max(events, key=lambda e: e.knockout.morphology_part) if events else None
+    if focus is None and (args.plot is not None or args.report is not None):
+        raise ValueError("no events to plot or report (no run improved, or no mutant matched); nothing written")
     if focus is not None and (args.plot is not None or args.report is not None):
         from analyses.knockout_report import fig5_paths, write_knockout_report
 
         cache = EvaluationCache(Path(args.cache) if args.cache else cache_path_for(focus.store))
         try:
             if args.report is not None:
-                write_knockout_report(events, focus, Path(args.report), cache,
+                selection = "individual" if args.individual is not None else (
+                    "improvements" if args.improvements else "mutants")
+                write_knockout_report(events, focus, Path(args.report), cache, selection=selection,
                                       command="landscape " + " ".join(sys.argv[1:]))
             if args.plot is not None:
                 fig5_paths(focus, cache, Path(args.plot))

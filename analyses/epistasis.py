@@ -60,12 +60,16 @@ def sign_label(f00: float, f10: float, f01: float, f11: float, *, tol: float = 1
         f10: Only the first group (morphology) applied.
         f01: Only the second group (control) applied.
         f11: Both applied (the child).
-        tol: Interactions no larger than this in magnitude count as none.
+        tol: Interactions no larger than this in magnitude count as none, and effects no larger
+            than this have no sign.
     """
     if abs(f11 - f10 - f01 + f00) <= tol:
         return "none"
-    first_flips = (f10 - f00) * (f11 - f01) < 0
-    second_flips = (f01 - f00) * (f11 - f10) < 0
+    def flips(before: float, after: float) -> bool:  # a real change of sign, not float noise about 0
+        return abs(before) > tol and abs(after) > tol and before * after < 0
+
+    first_flips = flips(f10 - f00, f11 - f01)
+    second_flips = flips(f01 - f00, f11 - f10)
     if first_flips and second_flips:
         return "reciprocal sign"
     if first_flips or second_flips:

@@ -66,8 +66,13 @@ class EvaluationCache:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         fresh = not self.path.exists() or self.path.stat().st_size == 0
+        if not self.path.parent.is_dir():
+            raise StoreError(f"cannot create the evaluation cache {self.path}: its directory does not exist")
         try:
             self._con = sqlite3.connect(self.path, timeout=30)
+        except sqlite3.Error as exc:
+            raise StoreError(f"cannot open the evaluation cache {self.path}: {exc}; pass another --cache") from None
+        try:
             if fresh:
                 self._con.execute("PRAGMA journal_mode = WAL")
                 with self._con:
@@ -76,8 +81,9 @@ class EvaluationCache:
                                           [("application", APPLICATION), ("schema_version", str(SCHEMA_VERSION))])
             meta = dict(self._con.execute("SELECT key, value FROM meta").fetchall())
         except sqlite3.DatabaseError:
+            self._con.close()
             raise StoreError(f"{self.path} is not an evaluation cache (corrupt or another kind of file); "
-                             "pass another --cache or remove it") from None
+                             "pass another --cache") from None
         if meta.get("application") != APPLICATION:
             self._con.close()
             raise StoreError(f"{self.path} is not an evaluation cache; pass another --cache")

@@ -49,7 +49,9 @@ class RunCost:
 
 @dataclass(frozen=True)
 class TimeEstimate:
-    """The fitted time model and the wall time of one full-protocol run it implies (one core).
+    """The fitted time model and the wall time of one full-protocol run it implies.
+
+    Times are evaluation wall times of the runs' executors: one core for runs evolved serially.
 
     Attributes:
         seconds_per_evaluation: ``a``, the fixed cost of an evaluation (world building), s.
@@ -151,12 +153,14 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
     total_s = sum(c.seconds for c in costs)
     m = estimate.full_run_minutes
     lines += ["## Time", "",
-              f"{total_evals:,} evaluations took {total_s / 60:.1f} min of evaluation time "
-              f"({total_evals / total_s:.1f} evaluations/s on one core, {estimate.mean_steps:.0f} steps each on "
+              f"{total_evals:,} evaluations took {total_s / 60:.1f} min of evaluation wall time "
+              f"({total_evals / total_s:.1f} evaluations/s per run's executor, one core for a serial run; "
+              f"{estimate.mean_steps:.0f} steps each on "
               f"average; {estimate.late_mean_steps:.0f} in the last tenth of the generations).",
               f"Fitted: {estimate.seconds_per_evaluation * 1e3:.2f} ms per evaluation plus "
               f"{estimate.seconds_per_step * 1e6:.1f} us per step.",
-              f"One run of the paper's full protocol ({FULL_PROTOCOL_EVALUATIONS:,} evaluations) on one core: "
+              f"One run of the paper's full protocol ({FULL_PROTOCOL_EVALUATIONS:,} evaluations) on the same "
+              "executor (one core, if these runs were serial): "
               f"{m['mean']:.0f} min at the mean length, {m['late']:.0f} min at the late length, "
               f"{m['ceiling']:.0f} min if every evaluation lasts 2000 steps.", ""]
     (directory / "README.md").write_text("\n".join(lines))

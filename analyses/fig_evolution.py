@@ -73,7 +73,11 @@ def plot_evolution(curves: pd.DataFrame, out: str | Path, *, baselines: dict[int
             ax.legend(loc="upper left", fontsize=8, frameon=False)
     fig.tight_layout()
     path = Path(out)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=130)
+    except OSError as exc:
+        raise ValueError(f"cannot write the figure {path}: {exc.strerror}") from None
+    finally:
+        plt.close(fig)
     return path

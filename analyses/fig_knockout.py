@@ -45,7 +45,11 @@ def plot_paths(paths: Sequence[tuple[str, np.ndarray, float]], out: str | Path, 
         ax.set_title(title, fontsize=9)
     fig.tight_layout()
     path = Path(out)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=130)
+    except OSError as exc:
+        raise ValueError(f"cannot write the figure {path}: {exc.strerror}") from None
+    finally:
+        plt.close(fig)
     return path

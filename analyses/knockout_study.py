@@ -20,6 +20,7 @@ import numpy as np
 from analyses.eval_cache import CachedEvaluator
 from analyses.knockout import Edit, Knockout, apply, decompose, plan, segment_edits
 from evolve.executors import ProblemSpec
+from evolve.ga import versions
 from evolve.lineage import Individual, Lineage
 from evolve.store import StoreError
 from landscape.config import SimConfig
@@ -99,6 +100,8 @@ class KnockoutEvent:
 def layout_of_run(lineage: Lineage, run: int) -> GenomeLayout:
     """The genome layout of a run's problem (without building the problem)."""
     problem = lineage.problem(run)
+    if problem.get("run_set") not in RUN_SETS:
+        raise StoreError(f"run {run} of {lineage.path} is not a biped run set; knockouts need one of 1-4")
     return biped_layout(RUN_SETS[problem["run_set"]], SimConfig.from_dict(problem["config"]))
 
 
@@ -181,8 +184,12 @@ def knockout_events(lineage: Lineage, ids: Sequence[int],
     fitness: dict[int, dict[int, float]] = {}
     for spec, members in by_spec.values():
         ev = evaluator_for(spec)
-        ev.seed([g for j in members for g in (jobs[j][0].genome, jobs[j][1].genome)],
-                [e for j in members for e in (_logged(jobs[j][0]), _logged(jobs[j][1]))])
+        now = versions()
+        same = [j for j in members if all(lineage.versions(jobs[j][0].run).get(k) == now.get(k)
+                                          for k in ("pybullet", "numpy"))]
+        # a logged evaluation stands in for a simulation only under the versions it was made with
+        ev.seed([g for j in same for g in (jobs[j][0].genome, jobs[j][1].genome)],
+                [e for j in same for e in (_logged(jobs[j][0]), _logged(jobs[j][1]))])
         wanted = [(j, m) for j in members for m in jobs[j][3]]
         results = ev.evaluate([apply(jobs[j][1].genome, jobs[j][2], m) for j, m in wanted])
         for (j, m), e in zip(wanted, results, strict=True):

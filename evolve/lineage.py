@@ -92,6 +92,12 @@ class Lineage:
         (text,) = self._con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
         return json.loads(text)
 
+    def versions(self, run: int) -> dict[str, str]:
+        """The package versions the run was evolved with."""
+        self._check_run(run)
+        (text,) = self._con.execute("SELECT versions FROM runs WHERE run = ?", (run,)).fetchone()
+        return json.loads(text)
+
     def ga(self, run: int) -> dict[str, Any]:
         """The run's GA config as stored."""
         self._check_run(run)

@@ -159,10 +159,16 @@ def _check_is_ours(con: sqlite3.Connection, path: Path) -> None:
         raise StoreError(f"{path} is not an SQLite database (corrupt or another kind of file)") from None
     if "meta" not in tables:
         raise StoreError(f"{path} is not a landscape lineage store (no meta table); pass another --db")
-    meta = dict(con.execute("SELECT key, value FROM meta").fetchall())
+    try:
+        meta = dict(con.execute("SELECT key, value FROM meta").fetchall())
+    except sqlite3.DatabaseError:
+        raise StoreError(f"{path} is not a landscape lineage store (its meta table is not ours)") from None
     if meta.get("application") != APPLICATION:
         raise StoreError(f"{path} is not a landscape lineage store (application {meta.get('application')!r})")
-    version = int(meta.get("schema_version", "0"))
+    try:
+        version = int(meta.get("schema_version", "0"))
+    except ValueError:
+        raise StoreError(f"{path} has an unreadable schema version {meta.get('schema_version')!r}") from None
     if version > SCHEMA_VERSION:
         raise StoreError(
             f"{path} has schema version {version}, newer than this landscape's {SCHEMA_VERSION}; upgrade landscape"
@@ -204,7 +210,7 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
             return con
     try:
         _check_is_ours(con, p)
-    except StoreError:
+    except BaseException:
         con.close()
         raise
     return con
@@ -232,16 +238,18 @@ def _open_writable(p: Path, mode: str) -> sqlite3.Connection:
 # Writers hold an exclusive advisory lock on ``<store>.lock`` while their connection is open, so
 # two processes never evolve the same store at once. The kernel drops the lock when its process
 # dies, even by SIGKILL, so a killed run can always be resumed.
-_LOCKS: dict[str, tuple[int, int]] = {}  # resolved store path -> (lock file descriptor, connections)
+_LOCKS: dict[str, int] = {}  # resolved store path -> lock file descriptor (one writer per store)
 
 
 def _lock(path: Path) -> str:
     key = str(path.resolve())
     if key in _LOCKS:
-        fd, n = _LOCKS[key]
-        _LOCKS[key] = (fd, n + 1)
-        return key
-    fd = os.open(key + ".lock", os.O_RDWR | os.O_CREAT, 0o644)
+        raise StoreError(f"{path} is already open for writing in this process; close that connection first")
+    try:
+        fd = os.open(key + ".lock", os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise StoreError(f"cannot write beside {path}: {exc.strerror}; check the directory exists and is "
+                         "writable") from None
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
@@ -251,16 +259,12 @@ def _lock(path: Path) -> str:
                          "then pass --resume") from None
     os.ftruncate(fd, 0)
     os.pwrite(fd, str(os.getpid()).encode(), 0)
-    _LOCKS[key] = (fd, 1)
+    _LOCKS[key] = fd
     return key
 
 
 def _unlock(key: str) -> None:
-    fd, n = _LOCKS[key]
-    if n > 1:
-        _LOCKS[key] = (fd, n - 1)
-        return
-    del _LOCKS[key]
+    fd = _LOCKS.pop(key)
     os.close(fd)  # releases the lock; the file stays, empty of meaning, for the next writer
 
 
@@ -277,7 +281,7 @@ class _WriterConnection(sqlite3.Connection):
 
 
 def _open(path: Path, *, read_only: bool) -> sqlite3.Connection:
-    uri = f"file:{path}?mode=ro" if read_only else f"file:{path}"
+    uri = path.resolve().as_uri() + ("?mode=ro" if read_only else "")  # as_uri escapes '#', '?' and '%'
     try:
         con = sqlite3.connect(uri, uri=True, factory=sqlite3.Connection if read_only else _WriterConnection)
     except sqlite3.OperationalError as exc:
