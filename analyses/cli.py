@@ -17,6 +17,8 @@ from typing import Any, NoReturn
 import numpy as np
 from tqdm import tqdm
 
+from analyses.progress import progress_bar
+
 EXIT_USAGE = 2
 
 
@@ -32,8 +34,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _progress(total: int, desc: str) -> tqdm:
-    return tqdm(total=total, desc=desc, unit="eval", file=sys.stderr, leave=False, dynamic_ncols=True,
-                disable=None)
+    return progress_bar(total, desc, "eval", leave=False)
 
 
 def _print_json(data: Any) -> None:

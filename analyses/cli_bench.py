@@ -10,6 +10,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from analyses.progress import progress_bar
+
 _EXECUTORS = ("serial", "pool", "dask")
 
 
@@ -22,7 +24,7 @@ def _executors(value: str) -> tuple[str, ...]:
 
 
 def _bar(total: int, desc: str, unit: str) -> tqdm:
-    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False, dynamic_ncols=True, disable=None)
+    return progress_bar(total, desc, unit, leave=False)
 
 
 def _simulation(args: argparse.Namespace) -> dict[str, Any]:

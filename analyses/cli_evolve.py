@@ -10,8 +10,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from tqdm import tqdm
-
+from analyses.progress import progress_bar
 from evolve.config import GAConfig
 from evolve.executors import DaskExecutor, PoolExecutor, ProblemSpec, SerialExecutor
 from evolve.ga import GenerationStats, create_runs, evolve_run, extend_runs
@@ -83,7 +82,7 @@ def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argpars
     for r in runs:
         (ga_json, done) = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
         total += GAConfig(**json.loads(ga_json)).generations - done
-    bar = tqdm(total=total, desc="evolve", unit="gen", file=sys.stderr, dynamic_ncols=True, disable=None)
+    bar = progress_bar(total, "evolve", "gen")
     spent = [0, 0.0]
 
     def tick(s: GenerationStats) -> None:

@@ -8,8 +8,6 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from tqdm import tqdm
-
 from analyses.eval_cache import CachedEvaluator, EvaluationCache, cache_path_for
 from analyses.knockout_study import (
     KnockoutEvent,
@@ -19,6 +17,7 @@ from analyses.knockout_study import (
     summarize,
     write_events_csv,
 )
+from analyses.progress import progress_bar
 from evolve.executors import ProblemSpec
 from evolve.lineage import Lineage
 from evolve.store import StoreError
@@ -30,7 +29,7 @@ class _Evaluators:
     def __init__(self, args: argparse.Namespace, cache: EvaluationCache) -> None:
         self.args, self.cache = args, cache
         self.made: list[tuple[Any, CachedEvaluator]] = []
-        self.bar = tqdm(desc="knockout", unit="genome", file=sys.stderr, dynamic_ncols=True, disable=None)
+        self.bar = progress_bar(None, "knockout", "genome")
 
     def __call__(self, spec: ProblemSpec) -> CachedEvaluator:
         from analyses.cli_evolve import _executor
