@@ -12,7 +12,6 @@ from analyses.compare import compare_runs, format_comparison
 from evolve.ga import create_runs
 from evolve.lineage import Lineage
 from evolve.store import open_store
-from landscape.config import SimConfig
 from landscape.problem import make_problem
 
 
@@ -28,13 +27,13 @@ def _run_sets(value: str) -> tuple[int, ...]:
 
 def cmd_compare(args: argparse.Namespace) -> int:
     """Evolves (or resumes) the runs of each run set into one store, then compares them."""
-    from analyses.cli_evolve import _RefusedError, evolve_with_progress, ga_from_args, resume_runs
+    from analyses.cli_evolve import _RefusedError, evolve_with_progress, ga_from_args, resume_runs, sim_config_from_args
 
     path = Path(args.db)
     if args.resume and args.force:
         raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
     if not args.resume:
-        config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
+        config = sim_config_from_args(args)
         ga = ga_from_args(args)
         problems = [make_problem(s, config) for s in args.run_sets]
     con = open_store(path, mode="append" if args.resume else "overwrite" if args.force else "create")

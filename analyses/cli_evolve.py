@@ -52,7 +52,33 @@ def add_ga_arguments(p: argparse.ArgumentParser, positive: Any, *, population: i
     g.add_argument("--tournament", type=positive, help="tournament size (default 3)")
     g.add_argument("--mutations", type=float, metavar="MEAN", help="mean point mutations per mutant (default 5)")
     g.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    g.add_argument("--physics", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a SimConfig setting, e.g. --physics servo_force=40 (repeatable; stored with "
+                        "the run)")
     p.set_defaults(default_generations=generations)
+
+
+def _physics_value(key: str, text: str, default: Any) -> Any:
+    if isinstance(default, bool):
+        if text.lower() not in ("true", "false", "1", "0"):
+            raise ValueError(f"--physics {key}={text}: expected true or false")
+        return text.lower() in ("true", "1")
+    try:
+        return type(default)(text)
+    except ValueError:
+        raise ValueError(f"--physics {key}={text}: expected a {type(default).__name__}") from None
+
+
+def sim_config_from_args(args: argparse.Namespace) -> SimConfig:
+    """The physics of the flags: defaults, ``--steps``, then each ``--physics KEY=VALUE``."""
+    base = SimConfig().to_dict()
+    over: dict[str, Any] = {} if args.steps is None else {"max_steps": args.steps}
+    for item in args.physics:
+        key, sep, text = item.partition("=")
+        if not sep or key not in base:
+            raise ValueError(f"--physics {item!r}: expected KEY=VALUE with KEY one of {', '.join(sorted(base))}")
+        over[key] = _physics_value(key, text, base[key])
+    return SimConfig(**(base | over))
 
 
 def ga_from_args(args: argparse.Namespace) -> GAConfig:
@@ -121,7 +147,7 @@ def cmd_evolve(args: argparse.Namespace) -> int:
     if args.resume and args.force:
         raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
     if not args.resume:
-        config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
+        config = sim_config_from_args(args)
         ga = ga_from_args(args)
         problem = make_problem(args.run_set, config)
     con = open_store(path, mode="append" if args.resume else "overwrite" if args.force else "create")

@@ -134,3 +134,23 @@ def test_a_store_being_written_is_refused_to_a_second_process(store):
     out = subprocess.run([sys.executable, "-m", "analyses.cli", "evolve", "--db", str(store), "--resume"],
                          capture_output=True, text=True)
     assert out.returncode == 0 and "nothing to resume" in out.stdout
+
+
+def test_physics_overrides_are_stored_and_bad_ones_refused(capsys, tmp_path):
+    path = tmp_path / "p.db"
+    code, _, _ = run(capsys, "evolve", "--run-set", "1", "--population", "8", "--generations", "0", "--steps", "40",
+                     "--physics", "servo_force=40", "--physics", "self_collision=false", "--db", str(path))
+    assert code == 0
+    rows = json.loads(run(capsys, "runs", str(path), "--json")[1])
+    assert rows[0]["generations_completed"] == 0
+    import sqlite3
+
+    con = sqlite3.connect(path)
+    config = json.loads(con.execute("SELECT problem FROM runs").fetchone()[0])["config"]
+    con.close()
+    assert config["servo_force"] == 40.0 and config["self_collision"] is False and config["max_steps"] == 40
+    for bad, says in (("servo=3", "expected KEY=VALUE"), ("servo_force=abc", "expected a float"),
+                      ("self_collision=maybe", "true or false"), ("servo_force=-1", "must be positive")):
+        code, _, err = run(capsys, "evolve", "--run-set", "1", "--physics", bad, "--db", str(tmp_path / "x.db"))
+        assert code == 2 and one_line_error(err) and says in err
+    assert not (tmp_path / "x.db").exists()
