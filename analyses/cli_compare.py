@@ -69,7 +69,7 @@ def add_compare_command(sub: Any, positive: Any) -> None:
     p.add_argument("--runs", type=positive, default=4, help="runs per run set (default 4)")
     from analyses.cli_evolve import add_ga_arguments
 
-    add_ga_arguments(p, positive, population=60, generations=30)
+    add_ga_arguments(p, positive, population=100, generations=40)
     p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
     p.add_argument("--workers", type=positive, default=os.cpu_count() or 1,
                    help=f"local worker processes (default {os.cpu_count() or 1}, this machine's cores; "
