@@ -136,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="landscape", description="Fitness landscapes of the Bongard & Paul (2001) biped.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
 
-    p = sub.add_parser("agents", help="the paper's four agents and a sample of their landscapes (main job)",
+    p = sub.add_parser("agents", help="the paper's four agents and a sample of their landscapes",
                        description="Evaluate the four agents of Table 2: body, fall baseline, zero genome, "
                                    "and random genomes with their halts and gaits.")
     p.add_argument("--samples", type=_positive, default=50, help="random genomes per run set (default 50)")
