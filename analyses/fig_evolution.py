@@ -2,7 +2,8 @@
 
 A grid with one column per run set and two rows: (top) the best fitness of each run's
 population per generation, (bottom) its mean fitness, as in the paper's Fig. 2 a-d. A thick line
-gives the median over runs, and a dashed line the run set's fall-only baseline.
+gives the median over runs (up to the last generation every run has reached), and a dashed line
+the run set's fall-only baseline.
 """
 
 from __future__ import annotations
@@ -59,7 +60,8 @@ def plot_evolution(curves: pd.DataFrame, out: str | Path, *, baselines: dict[int
             ax = axes[i][j]
             for _, g in groups:
                 ax.plot(g["generation"], g[col], lw=0.8, alpha=0.6)
-            med = part.groupby("generation")[col].median()
+            by_gen = part.groupby("generation")[col]
+            med = by_gen.median()[by_gen.count() == len(groups)]  # only where every run has got to
             ax.plot(med.index, med.values, color="black", lw=2.2, label=f"median of {len(groups)} runs")
             if baselines and s in baselines:
                 ax.axhline(baselines[s], color="grey", ls="--", lw=1, label=f"fall baseline {baselines[s]:.2f}")
