@@ -69,8 +69,12 @@ def segment_edits(parent1: np.ndarray, child: np.ndarray, layout: GenomeLayout) 
         loci = [int(i) for i in idx if differ[i]]
         if loci:
             out.append(Edit(kind, tuple(loci), tuple(float(parent1[i]) for i in loci),
-                            tuple(float(child[i]) for i in loci), f"{kind} segment ({len(loci)} loci)"))
+                            tuple(float(child[i]) for i in loci), _segment_name(kind, len(loci))))
     return out
+
+
+def _segment_name(kind: str, n: int) -> str:
+    return f"{kind} segment ({n} {'locus' if n == 1 else 'loci'})"
 
 
 def apply(parent: np.ndarray, edits: Sequence[Edit], mask: int) -> np.ndarray:

@@ -106,7 +106,9 @@ def write_knockout_report(events: Sequence[KnockoutEvent], focus: KnockoutEvent,
                      f"{pos} | {', '.join(f'{n} {c}' for n, c in sorted(s.labels.items())) or '-'} |")
     lines += ["", f"## The most Fig.-5-like event: individual {focus.individual}", "",
               f"`{Path(focus.store).name}`, run {focus.run} (set {focus.run_set}), generation {focus.generation}, "
-              f"{focus.origin} of {focus.parent1}: the event with the largest morphology part.", "",
+              f"{focus.origin} of {focus.parent1}"
+              f"{'' if focus.parent2 is None else ' x ' + str(focus.parent2)}: the event with the largest morphology "
+              "part.", "",
               "![paths of parent, child and child with morphology undone](fig5.png)", "",
               "| | this event | paper, Fig. 5 |", "|---|---|---|"]
     for field, label in (("parent_fitness", "parent"), ("child_fitness", "child"), ("gain", "gain"),
