@@ -9,10 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from analyses.compare import compare_runs, format_comparison
-from evolve.ga import create_runs
 from evolve.lineage import Lineage
-from evolve.store import open_store
-from landscape.problem import make_problem
 
 
 def _run_sets(value: str) -> tuple[int, ...]:
@@ -27,23 +24,11 @@ def _run_sets(value: str) -> tuple[int, ...]:
 
 def cmd_compare(args: argparse.Namespace) -> int:
     """Evolves (or resumes) the runs of each run set into one store, then compares them."""
-    from analyses.cli_evolve import _RefusedError, evolve_with_progress, ga_from_args, resume_runs, sim_config_from_args
+    from analyses.cli_evolve import evolve_with_progress, start_runs
 
     path = Path(args.db)
-    if args.resume and args.force:
-        raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
-    if not args.resume:
-        config = sim_config_from_args(args)
-        ga = ga_from_args(args)
-        problems = [make_problem(s, config) for s in args.run_sets]
-    con = open_store(path, mode="append" if args.resume else "overwrite" if args.force else "create")
+    con, runs = start_runs(args, args.run_sets)
     try:
-        if args.resume:
-            runs = resume_runs(con, args)
-        else:
-            runs = []
-            for s, problem in zip(args.run_sets, problems, strict=True):
-                runs += create_runs(con, args.runs, run_set=s, seed=args.seed, problem=problem.describe(), ga=ga)
         code = evolve_with_progress(con, runs, args, path) if runs else 0
     finally:
         con.close()

@@ -7,6 +7,7 @@ import json
 import sqlite3
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -141,25 +142,39 @@ def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argpars
     return 0
 
 
+def start_runs(args: argparse.Namespace, run_sets: Sequence[int]) -> tuple[sqlite3.Connection, list[int]]:
+    """Opens the store as ``--resume``/``--force`` ask and returns it with the runs to evolve.
+
+    A new store gets ``--runs`` runs of each run set; a resumed one, its unfinished runs
+    (raised to ``--generations`` if given). The store is closed again if anything fails.
+    """
+    if args.resume and args.force:
+        raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
+    if not args.resume:  # everything the flags say is checked before the store is touched
+        config = sim_config_from_args(args)
+        ga = ga_from_args(args)
+        problems = [make_problem(s, config) for s in run_sets]
+    con = open_store(Path(args.db), mode="append" if args.resume else "overwrite" if args.force else "create")
+    try:
+        if args.resume:
+            return con, resume_runs(con, args)
+        runs: list[int] = []
+        for s, problem in zip(run_sets, problems, strict=True):
+            runs += create_runs(con, args.runs, run_set=s, seed=args.seed, problem=problem.describe(), ga=ga)
+        return con, runs
+    except BaseException:
+        con.close()
+        raise
+
+
 def cmd_evolve(args: argparse.Namespace) -> int:
     """Evolves (or resumes) runs of one run set into a lineage store."""
     path = Path(args.db)
-    if args.resume and args.force:
-        raise _RefusedError("--resume continues a store and --force replaces it; pass one of them")
-    if not args.resume:
-        config = sim_config_from_args(args)
-        ga = ga_from_args(args)
-        problem = make_problem(args.run_set, config)
-    con = open_store(path, mode="append" if args.resume else "overwrite" if args.force else "create")
+    con, runs = start_runs(args, [args.run_set])
     try:
-        if args.resume:
-            runs = resume_runs(con, args)
-            if not runs:
-                print(f"{path}: every run is completed; nothing to resume")
-                return 0
-        else:
-            runs = create_runs(con, args.runs, run_set=args.run_set, seed=args.seed, problem=problem.describe(),
-                               ga=ga)
+        if not runs:
+            print(f"{path}: every run is completed; nothing to resume")
+            return 0
         code = evolve_with_progress(con, runs, args, path)
         if code:
             return code

@@ -17,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from analyses.figure_io import save_figure
 from evolve.lineage import Lineage
 
 _MORPHOLOGY = {1: "fixed morphology", 2: "variable morphology", 3: "fixed blocks", 4: "variable blocks"}
@@ -74,12 +75,4 @@ def plot_evolution(curves: pd.DataFrame, out: str | Path, *, baselines: dict[int
                 ax.set_xlabel("generation")
             ax.legend(loc="upper left", fontsize=8, frameon=False)
     fig.tight_layout()
-    path = Path(out)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=130)
-    except OSError as exc:
-        raise ValueError(f"cannot write the figure {path}: {exc.strerror}") from None
-    finally:
-        plt.close(fig)
-    return path
+    return save_figure(fig, out)

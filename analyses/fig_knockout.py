@@ -15,6 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from analyses.figure_io import save_figure
+
 _STYLES = {"parent": ("0.72", 2.4), "child": ("0.38", 2.0), "child, morphology undone": ("black", 1.4),
            "child, control undone": ("tab:blue", 1.2)}
 
@@ -44,12 +46,4 @@ def plot_paths(paths: Sequence[tuple[str, np.ndarray, float]], out: str | Path, 
     if title:
         ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    path = Path(out)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=130)
-    except OSError as exc:
-        raise ValueError(f"cannot write the figure {path}: {exc.strerror}") from None
-    finally:
-        plt.close(fig)
-    return path
+    return save_figure(fig, out)
