@@ -24,29 +24,31 @@ from evolve.store import StoreError
 
 
 class _Evaluators:
-    """One cached evaluator (and executor) per problem, closed together; a progress bar over all."""
+    """One cached evaluator per problem, with one progress bar over all.
+
+    Each problem's executor starts only if something must be simulated; all close together.
+    """
 
     def __init__(self, args: argparse.Namespace, cache: EvaluationCache) -> None:
         self.args, self.cache = args, cache
-        self.made: list[tuple[Any, CachedEvaluator]] = []
+        self.evaluators: list[CachedEvaluator] = []
+        self.executors: list[Any] = []
         self.bar = progress_bar(None, "knockout", "genome")
 
     def __call__(self, spec: ProblemSpec) -> CachedEvaluator:
         from analyses.cli_evolve import _executor
 
-        executor: Any = None
+        started: list[Any] = []
 
         def evaluate_many(genomes: list[Any]) -> list[Any]:
-            nonlocal executor
-            if executor is None:  # started only if something must be simulated
-                executor = _executor(self.args, spec)
-                self.made.append((executor, ev))
-            return executor.map(genomes)
+            if not started:
+                started.append(_executor(self.args, spec))
+                self.executors.append(started[0])
+            return started[0].map(genomes)
 
-        description = spec.build().describe()
-        ev = CachedEvaluator(self.cache, description, evaluate_many, progress=self.bar.update,
+        ev = CachedEvaluator(self.cache, spec.build().describe(), evaluate_many, progress=self.bar.update,
                              announce=self._grow)
-        self.made.append((None, ev))
+        self.evaluators.append(ev)
         return ev
 
     def _grow(self, n: int) -> None:
@@ -55,14 +57,12 @@ class _Evaluators:
 
     @property
     def counts(self) -> tuple[int, int]:
-        evs = {id(ev): ev for _, ev in self.made}.values()
-        return sum(e.simulated for e in evs), sum(e.from_cache for e in evs)
+        return sum(e.simulated for e in self.evaluators), sum(e.from_cache for e in self.evaluators)
 
     def close(self) -> None:
         self.bar.close()
-        for executor, _ in self.made:
-            if executor is not None:
-                executor.close()
+        for executor in self.executors:
+            executor.close()
 
 
 def _print_single(e: KnockoutEvent) -> None:
