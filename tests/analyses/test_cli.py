@@ -82,14 +82,19 @@ def test_unwritable_trajectory_is_one_line(capsys, tmp_path):
     assert code == 2 and one_line_error(err) and "cannot write trajectory" in err
 
 
-def test_bench_json_keys(capsys):
+def test_bench_counts_the_steps_it_times(capsys):
+    # no timing is asserted (a loaded machine decides those); the work measured must be exact
     code, out, _ = run(capsys, "bench", "--part", "simulation", "--genomes", "2", "--repeats", "1", "--steps", "60",
-                       "--json")
+                       "--seed", "3", "--json")
     assert code == 0
     data = json.loads(out)["simulation"]
     assert {"loop_steps_per_s", "raw_steps_per_s", "ratio", "overhead_us", "evaluations_per_s"} <= set(data)
-    assert 0 < data["ratio"] <= 1.0
-    assert data["raw_steps_per_s"] >= data["loop_steps_per_s"]
+    from landscape import SimConfig, make_problem
+
+    problem = make_problem(2, SimConfig(max_steps=60))
+    rng = np.random.default_rng(3)
+    assert data["steps"] == sum(problem.evaluate(problem.layout.random(rng)).steps for _ in range(2))
+    assert data["genomes"] == 2 and data["repeats"] == 1 and data["ratio"] > 0
 
 
 def test_bench_ga_counts_and_identity(capsys):
