@@ -13,7 +13,7 @@ from typing import Any
 
 from analyses.progress import progress_bar
 from evolve.config import GAConfig
-from evolve.executors import DaskExecutor, PoolExecutor, ProblemSpec, SerialExecutor
+from evolve.executors import DaskExecutor, PoolExecutor, ProblemSpec, SerialExecutor, stored_problem_spec
 from evolve.ga import GenerationStats, create_runs, evolve_run, extend_runs
 from evolve.store import StoreError, blob_to_genome, open_store
 from landscape.config import SimConfig
@@ -26,11 +26,19 @@ class _RefusedError(ValueError):
 
 def _spec_of_run(con: sqlite3.Connection, run: int) -> ProblemSpec:
     (problem_json,) = con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
-    problem = json.loads(problem_json)
-    return ProblemSpec(make_problem, (problem["run_set"], SimConfig.from_dict(problem["config"])))
+    return stored_problem_spec(json.loads(problem_json))
 
 
-def _executor(args: argparse.Namespace, spec: ProblemSpec) -> Any:
+def add_executor_arguments(p: argparse.ArgumentParser, positive: Any) -> None:
+    """Where evaluations run: ``--workers``, ``--scheduler`` or ``--dask-workers`` (see :func:`executor_for`)."""
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")
+    where.add_argument("--scheduler", metavar="ADDR", help="address of a running Dask scheduler")
+    where.add_argument("--dask-workers", type=positive, metavar="N", help="start a local Dask cluster of N workers")
+
+
+def executor_for(args: argparse.Namespace, spec: ProblemSpec) -> Any:
+    """The executor the flags of :func:`add_executor_arguments` ask for."""
     if args.scheduler is not None:
         return DaskExecutor(spec, scheduler=args.scheduler)
     if args.dask_workers is not None:
@@ -127,7 +135,7 @@ def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argpars
             if executor is None or spec != current:
                 if executor is not None:
                     executor.close()
-                executor, current = _executor(args, spec), spec
+                executor, current = executor_for(args, spec), spec
             evolve_run(con, r, spec.build().layout, executor, on_generation=tick)
     except KeyboardInterrupt:
         with con:
@@ -270,10 +278,7 @@ def add_commands(sub: Any, positive: Any, run_set: Any) -> None:
     p.add_argument("--runs", type=positive, default=1, help="independent runs (seeds derived from --seed)")
     add_ga_arguments(p, positive, population=300, generations=299)
     p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")
-    where.add_argument("--scheduler", metavar="ADDR", help="address of a running Dask scheduler")
-    where.add_argument("--dask-workers", type=positive, metavar="N", help="start a local Dask cluster of N workers")
+    add_executor_arguments(p, positive)
     p.add_argument("--db", required=True, metavar="FILE", help="the lineage store (SQLite)")
     p.add_argument("--resume", action="store_true", help="continue the unfinished runs of an existing store")
     p.add_argument("--force", action="store_true", help="replace an existing store")

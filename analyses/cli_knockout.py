@@ -36,13 +36,13 @@ class _Evaluators:
         self.bar = progress_bar(None, "knockout", "genome")
 
     def __call__(self, spec: ProblemSpec) -> CachedEvaluator:
-        from analyses.cli_evolve import _executor
+        from analyses.cli_evolve import executor_for
 
         started: list[Any] = []
 
         def evaluate_many(genomes: list[Any]) -> list[Any]:
             if not started:
-                started.append(_executor(self.args, spec))
+                started.append(executor_for(self.args, spec))
                 self.executors.append(started[0])
             return started[0].map(genomes)
 
@@ -179,9 +179,8 @@ def add_knockout_command(sub: Any, positive: Any, run_set: Any) -> None:
     p.add_argument("--out", metavar="TABLE.csv", help="write the events as CSV")
     p.add_argument("--report", metavar="DIR", help="write README.md, fig5.png, events.csv and summary.json")
     p.add_argument("--cache", metavar="FILE", help="the evaluation cache (default: DB's stem + .cache.db)")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")
-    where.add_argument("--scheduler", metavar="ADDR", help="address of a running Dask scheduler")
-    where.add_argument("--dask-workers", type=positive, metavar="N", help="start a local Dask cluster of N workers")
+    from analyses.cli_evolve import add_executor_arguments
+
+    add_executor_arguments(p, positive)
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_knockout)

@@ -19,20 +19,19 @@ import numpy as np
 
 from analyses.eval_cache import CachedEvaluator
 from analyses.knockout import Edit, Knockout, apply, decompose, plan, segment_edits
-from evolve.executors import ProblemSpec
+from evolve.executors import ProblemSpec, stored_problem_spec
 from evolve.ga import versions
 from evolve.lineage import Individual, Lineage
 from evolve.store import StoreError
 from landscape.config import SimConfig
 from landscape.evaluation import Evaluation, GaitSummary
 from landscape.genome import GenomeLayout
-from landscape.problem import RUN_SETS, biped_layout, make_problem
+from landscape.problem import RUN_SETS, biped_layout
 
 
 def spec_of_run(lineage: Lineage, run: int) -> ProblemSpec:
     """The recipe of a run's problem, with the physics stored with the run."""
-    problem = lineage.problem(run)
-    return ProblemSpec(make_problem, (problem["run_set"], SimConfig.from_dict(problem["config"])))
+    return stored_problem_spec(lineage.problem(run))
 
 
 def improvements(lineage: Lineage, run_set: int | None = None) -> list[int]:

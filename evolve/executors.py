@@ -15,7 +15,9 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from landscape.config import SimConfig
 from landscape.evaluation import Evaluation
+from landscape.problem import make_problem
 
 
 @dataclass(frozen=True)
@@ -35,6 +37,11 @@ class ProblemSpec:
     def build(self) -> Any:
         """Makes the problem."""
         return self.factory(*self.args, **self.kwargs)
+
+
+def stored_problem_spec(problem: dict[str, Any]) -> ProblemSpec:
+    """The recipe of a run's problem from its stored description (run set and full physics)."""
+    return ProblemSpec(make_problem, (problem["run_set"], SimConfig.from_dict(problem["config"])))
 
 
 class CanaryError(RuntimeError):
