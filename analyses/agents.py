@@ -115,7 +115,7 @@ def summarize_agents(
                 best=float(fitness.max()),
                 median=float(np.median(fitness)),
                 halts=dict(Counter(e.halt for e in evals)),
-                walkers=sum(e.gait is not None and e.gait.is_walk(e.steps, max_steps) for e in evals),
+                walkers=sum(e.gait is not None and e.gait.is_walk(e.steps, max_steps, e.fitness) for e in evals),
                 mean_steps=float(np.mean([e.steps for e in evals])),
             )
         )

@@ -41,7 +41,8 @@ class RunBest:
         halt: Why its evaluation stopped.
         alternating_touchdowns: Touchdowns of the foot other than the last one down.
         steps_upright: Steps with the waist upright.
-        walker: Whether it is a real walker: every step, upright throughout, stepping alternately.
+        walker: Whether it is a real walker: every step, upright throughout, stepping alternately,
+            going north (``GaitSummary.is_walk``).
     """
 
     store: str
@@ -103,7 +104,7 @@ def final_bests(lineage: Lineage) -> list[RunBest]:
             steps=best.steps, max_steps=max_steps, halt=best.halt,
             alternating_touchdowns=-1 if gait is None else gait.alternating_touchdowns,
             steps_upright=-1 if gait is None else gait.steps_upright,
-            walker=gait is not None and gait.is_walk(best.steps, max_steps)))
+            walker=gait is not None and gait.is_walk(best.steps, max_steps, best.fitness)))
     return out
 
 

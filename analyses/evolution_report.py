@@ -30,6 +30,7 @@ from analyses.compare import RunSetComparison, compare_runs
 from analyses.fig_evolution import evolution_curves, plot_evolution
 from evolve.config import GAConfig
 from evolve.lineage import Lineage
+from landscape.evaluation import WALK_MIN_DISTANCE
 
 FULL_PROTOCOL_EVALUATIONS = GAConfig().evaluations  # 300 + 299 * 150 = 45,150
 
@@ -138,7 +139,8 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
               "![best and mean fitness per generation](fitness.png)", "", "## Final best of each run", ""]
     lines += _run_table(sets)
     lines += ["", "A real walker lasts every step of its evaluation, keeps its waist upright throughout, "
-              "and makes at least 4 alternating touchdowns.", "", "## Per run set", ""]
+              "makes at least 4 alternating touchdowns, and ends at least "
+              f"{WALK_MIN_DISTANCE:g} ul north of its start.", "", "## Per run set", ""]
     lines += ["| run set | runs | median final best (ul) | best (ul) | real walkers | fall-only baseline (ul) | "
               "one-sided Mann-Whitney p vs first set |", "|---|---|---|---|---|---|---|"]
     for c in sets:

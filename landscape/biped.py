@@ -179,6 +179,7 @@ def build_biped(
             link,
             localInertiaDiagonal=inertia[name][2],
             lateralFriction=config.friction,
+            spinningFriction=config.spinning_friction * UL_IN_M,
             restitution=config.restitution,
             physicsClientId=client,
         )

@@ -27,6 +27,14 @@ class SimConfig:
         friction: Lateral friction of every surface. 1 (rubber on concrete) lets a foot push off
             without sliding.
         restitution: No bounce: the paper's bodies do not bounce.
+        spinning_friction: Torsional friction of the body's contacts with the ground, ul: the
+            largest twisting torque a contact resists is this length times its normal force.
+            Bullet models a foot on its rim, or rolling, by one contact point (measured: 86-88 %
+            of the grounded foot-steps of two study walkers), and a point resists no twist, so
+            without this the stance foot pivots freely and gaits turn (those walkers turned 45-66
+            degrees off north). A rubber foot pressing a line 3 ul wide resists ``friction * 3 / 4`` =
+            0.75 ul. Off (0) by default, so the stored studies keep their physics; turn it on
+            with ``--physics spinning_friction=0.75``.
         servo_force: Maximum torque of each joint servo, N m. 20 N m lifts a 0.4 m, 2 kg leg
             briskly but cannot hold a 7 kg body rigid in a large lean, so balance has to come
             from stepping rather than from stiffness.
@@ -65,6 +73,7 @@ class SimConfig:
     gravity: float = 9.81
     friction: float = 1.0
     restitution: float = 0.0
+    spinning_friction: float = 0.0
     servo_force: float = 20.0
     servo_time_constant: float = 0.2
     weight_scale: float = 4.0
@@ -99,9 +108,18 @@ class SimConfig:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> SimConfig:
-        """Rebuilds settings from :meth:`to_dict`; unknown keys are refused."""
+        """Rebuilds settings from :meth:`to_dict`; unknown keys are refused.
+
+        A key missing from ``data`` takes the value it had before the field existed
+        (:data:`LEGACY_VALUES`), else the field's default, so a stored config rebuilds the physics
+        it was written with.
+        """
         known = {f.name for f in fields(cls)}
         unknown = set(data) - known
         if unknown:
             raise ValueError(f"unknown SimConfig keys {sorted(unknown)}; expected some of {sorted(known)}")
-        return cls(**data)
+        return cls(**{**LEGACY_VALUES, **data})
+
+
+LEGACY_VALUES: dict[str, Any] = {"spinning_friction": 0.0}
+"""Fields added after stores were first written, with the value a config without them meant."""

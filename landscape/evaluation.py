@@ -17,6 +17,12 @@ waist turned more than 90 degrees away from north. ``blowup``: the physics produ
 runaway values. ``none``: a problem without a simulation (a synthetic function)."""
 
 
+WALK_MIN_DISTANCE = 4.0
+"""Northern displacement a real walker must make, ul: one foot length (the rocker's diameter).
+Without it, bodies that step in place for every step pass (the walking study found five, at
+-0.5 to 1.8 ul, among 270,900 evaluations)."""
+
+
 @dataclass(frozen=True)
 class GaitSummary:
     """How the body moved: what fitness alone cannot tell (a walk from a lunge or a crawl).
@@ -37,15 +43,25 @@ class GaitSummary:
     steps_upright: int
     lowest_com_height: float
 
-    def is_walk(self, steps: int, max_steps: int, *, min_alternations: int = 4) -> bool:
-        """A real walker: lasted every step, upright throughout, stepping alternately.
+    def is_walk(
+        self, steps: int, max_steps: int, distance: float, *, min_alternations: int = 4,
+        min_distance: float = WALK_MIN_DISTANCE,
+    ) -> bool:
+        """A real walker: lasted every step, upright throughout, stepping alternately, going north.
 
         Args:
             steps: The evaluation's steps.
             max_steps: The steps it was allowed.
+            distance: Its northern displacement, ul (a biped's fitness).
             min_alternations: Alternating touchdowns needed (4 is two full strides).
+            min_distance: Northern displacement needed, ul; see :data:`WALK_MIN_DISTANCE`.
         """
-        return steps == max_steps and self.steps_upright == steps and self.alternating_touchdowns >= min_alternations
+        return (
+            steps == max_steps
+            and self.steps_upright == steps
+            and self.alternating_touchdowns >= min_alternations
+            and distance >= min_distance
+        )
 
 
 @dataclass(frozen=True)

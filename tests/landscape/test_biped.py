@@ -124,3 +124,23 @@ def test_self_collision_keeps_the_feet_apart():
         gaps[on] = right[0][0] - left[1][0]
     assert gaps[True] > -0.005  # touching, not overlapping (within the collision margins)
     assert gaps[False] < -0.02  # without it the feet pass into each other
+
+
+def test_spinning_friction_reaches_every_link_and_resists_twist():
+    """The setting is a length in ul on every link, and a spinning body standing on one foot slows."""
+    spins = {}
+    for spin in (0.0, 0.75):
+        sim = Simulator(SimConfig(spinning_friction=spin))
+        _, h = sim.build_world(Morphology())
+        c = sim.client
+        for link in range(-1, len(h.masses) - 1):
+            assert pb.getDynamicsInfo(h.body, link, physicsClientId=c)[7] == pytest.approx(spin * UL_IN_M)
+        # The right foot is held up, so the body turns on the left foot's contact alone.
+        pb.resetJointState(h.body, h.joints[5], -1.2, physicsClientId=c)
+        pb.resetBaseVelocity(h.body, [0, 0, 0], [0, 0, 2.0], physicsClientId=c)
+        for _ in range(120):
+            pb.setJointMotorControlArray(h.body, list(h.joints), pb.POSITION_CONTROL, [0, 0, 0, 0, 0, -1.2],
+                                         [0.0] * 6, [20.0] * 6, [0.02] * 6, [1.0] * 6, c)
+            pb.stepSimulation(c)
+        spins[spin] = abs(pb.getBaseVelocity(h.body, physicsClientId=c)[1][2])
+    assert spins[0.75] < 0.5 * spins[0.0]  # measured: 0.19 against 0.89 rad/s
