@@ -30,14 +30,19 @@ class SimConfig:
         spinning_friction: Torsional friction of the body's contacts with the ground, ul: the
             largest twisting torque a contact resists is this length times its normal force.
             Bullet models a foot on its rim, or rolling, by one contact point (measured: 86-88 %
-            of the grounded foot-steps of two study walkers), and a point resists no twist, so
-            without this the stance foot pivots freely and gaits turn (those walkers turned 45-66
-            degrees off north). A rubber foot pressing a line 3 ul wide resists ``friction * 3 / 4`` =
-            0.75 ul. Off (0) by default, so the stored studies keep their physics; turn it on
-            with ``--physics spinning_friction=0.75``.
-        servo_force: Maximum torque of each joint servo, N m. 20 N m lifts a 0.4 m, 2 kg leg
-            briskly but cannot hold a 7 kg body rigid in a large lean, so balance has to come
-            from stepping rather than from stiffness.
+            of the grounded foot-steps of two walkers of the first study), and a point resists no
+            twist, so without this the stance foot pivots freely and gaits turn (those walkers
+            turned 45-66 degrees off north). A rubber foot pressing a line 3 ul wide resists
+            ``friction * 3 / 4`` = 0.75 ul. Stores written before this setting existed read it as
+            0 (:data:`LEGACY_VALUES`).
+        servo_force: Maximum torque of each joint servo, N m. 60 N m is about the weight of the
+            whole body (7.25 kg) at a leg's length (0.8 m), so a servo can brake a swinging leg
+            within a step and push the body up from a crouch, but cannot hold it against a fall:
+            with no ankle, the rocker feet pass no torque to the ground. The first study used
+            20 N m, under which no forward gait lasted past about 1100 steps (270,900
+            evaluations) and no touch-reset oscillator searched by differential evolution past
+            1005; at 60 N m such an oscillator lasted all 2000 steps and evolution found real
+            walkers (``reports/walking``).
         servo_time_constant: Seconds for a servo to close about 63 % of an error when unloaded
             (pybullet's position gain is ``time_step / servo_time_constant``). 0.2 s is a human
             joint's order of magnitude: fast enough to step at 1-2 Hz.
@@ -73,8 +78,8 @@ class SimConfig:
     gravity: float = 9.81
     friction: float = 1.0
     restitution: float = 0.0
-    spinning_friction: float = 0.0
-    servo_force: float = 20.0
+    spinning_friction: float = 0.75
+    servo_force: float = 60.0
     servo_time_constant: float = 0.2
     weight_scale: float = 4.0
     fall_rule: FallRule = "upright"

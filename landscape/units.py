@@ -6,8 +6,9 @@ project fixes one scale here and nowhere else. Fitness is reported back in ``ul`
 does (its walkers reach 15 to 23 ul).
 
 With 1 ul = 0.05 m the standing biped is 0.95 m tall; with 1 um = 1 kg it weighs 7.25 kg. That is
-a child-sized walker, for which 20 N m hip and knee servos are strong enough to step but too weak
-to hold a straight-legged body against a large lean (see ``landscape.config``).
+a child-sized walker, whose 60 N m hip and knee servos can brake a leg within a step but cannot
+hold the body against a fall, as its rocker feet pass no torque to the ground (see
+``landscape.config``).
 """
 
 from __future__ import annotations

@@ -34,7 +34,7 @@ def test_joint_limits_hold_under_targets_beyond_range(sign, lift):
         angles.append([s[0] for s in pb.getJointStates(h.body, list(h.joints), c)])
     angles = np.array(angles)
     lo, hi = np.array(JOINT_RANGES).T
-    tol = 0.01  # radians: Bullet's limit constraint is soft by a hair
+    tol = 0.02  # radians: Bullet's limit is soft; a 60 N m servo pushing 2.5 rad past it sinks 0.014 in
     assert np.all(angles >= lo - tol) and np.all(angles <= hi + tol)
     if lift > 0:  # in free fall nothing resists: every joint reaches the limit it is driven to
         pushed = hi if sign > 0 else lo
