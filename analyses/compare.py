@@ -43,6 +43,8 @@ class RunBest:
         steps_upright: Steps with the waist upright.
         walker: Whether it is a real walker: every step, upright throughout, stepping alternately,
             going north (``GaitSummary.is_walk``).
+        walker_evaluations: Evaluations of the run, at any generation, that are real walkers.
+        best_walker: The fittest of those, ul, or ``None``.
     """
 
     store: str
@@ -59,6 +61,8 @@ class RunBest:
     alternating_touchdowns: int
     steps_upright: int
     walker: bool
+    walker_evaluations: int = 0
+    best_walker: float | None = None
 
 
 @dataclass(frozen=True)
@@ -98,13 +102,15 @@ def final_bests(lineage: Lineage) -> list[RunBest]:
         best = lineage.best(row.run)
         max_steps = int(lineage.problem(row.run)["config"]["max_steps"])
         gait = GaitSummary(**best.gait) if best.gait else None
+        walks = lineage.real_walkers(row.run)
         out.append(RunBest(
             store=str(lineage.path), run=row.run, run_set=row.run_set, seed=row.seed, status=row.status,
             generations_completed=row.generations_completed, individual=best.id, fitness=best.fitness,
             steps=best.steps, max_steps=max_steps, halt=best.halt,
             alternating_touchdowns=-1 if gait is None else gait.alternating_touchdowns,
             steps_upright=-1 if gait is None else gait.steps_upright,
-            walker=gait is not None and gait.is_walk(best.steps, max_steps, best.fitness)))
+            walker=gait is not None and gait.is_walk(best.steps, max_steps, best.fitness),
+            walker_evaluations=len(walks), best_walker=float(walks["fitness"].iloc[0]) if len(walks) else None))
     return out
 
 
@@ -144,6 +150,7 @@ def format_comparison(sets: list[RunSetComparison]) -> str:
                          f"{'yes' if b.walker else 'no'}")
         test = "" if c.mann_whitney_p is None else (
             f"; above run set {sets[0].run_set}: one-sided Mann-Whitney p = {c.mann_whitney_p:.3g}")
+        evaluations = sum(b.walker_evaluations for b in c.runs)
         lines.append(f"  median final best {c.median_best:.2f} ul, best {c.best:.2f} ul, "
-                     f"walkers {c.walkers}/{len(c.runs)}{test}")
+                     f"walkers {c.walkers}/{len(c.runs)} (real-walker evaluations {evaluations}){test}")
     return "\n".join(lines)

@@ -102,12 +102,14 @@ def estimate_time(costs: Sequence[RunCost]) -> TimeEstimate:
 
 def _run_table(sets: list[RunSetComparison]) -> list[str]:
     lines = ["| run set | store | run | generations | best id | fitness (ul) | steps | halt | alternating "
-             "touchdowns | steps upright | real walker |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "touchdowns | steps upright | real walker | real-walker evaluations (fittest, ul) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in sets:
         for b in c.runs:
+            walks = str(b.walker_evaluations) + ("" if b.best_walker is None else f" ({b.best_walker:.2f})")
             lines.append(f"| {b.run_set} | `{Path(b.store).name}` | {b.run} | {b.generations_completed} | "
                          f"{b.individual} | {b.fitness:.2f} | {b.steps} | {b.halt} | {b.alternating_touchdowns} | "
-                         f"{b.steps_upright} | {'yes' if b.walker else 'no'} |")
+                         f"{b.steps_upright} | {'yes' if b.walker else 'no'} | {walks} |")
     return lines
 
 
@@ -144,7 +146,8 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
     lines += _run_table(sets)
     lines += ["", "A real walker lasts every step of its evaluation, keeps its waist upright throughout, "
               "makes at least 4 alternating touchdowns, and ends at least "
-              f"{WALK_MIN_DISTANCE:g} ul north of its start.", "", "## Per run set", ""]
+              f"{WALK_MIN_DISTANCE:g} ul north of its start. Real-walker evaluations counts every "
+              "individual of the run, at any generation, that is one.", "", "## Per run set", ""]
     lines += ["| run set | runs | median final best (ul) | best (ul) | real walkers | fall-only baseline (ul) | "
               "one-sided Mann-Whitney p vs first set |", "|---|---|---|---|---|---|---|"]
     for c in sets:

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from evolve.store import StoreError, blob_to_genome, open_store
+from landscape.evaluation import WALK_MIN_DISTANCE, GaitSummary
 
 
 @dataclass(frozen=True)
@@ -115,6 +116,24 @@ class Lineage:
         return pd.read_sql_query(
             "SELECT id, run, generation, origin, parent1, parent2, crossover_point, fitness, steps, halt "
             f"FROM individuals {where} ORDER BY id", self._con, params=params)
+
+    def real_walkers(self, run: int) -> pd.DataFrame:
+        """The run's evaluations that are real walkers (``GaitSummary.is_walk``), fittest first.
+
+        Columns: id, generation, fitness, steps, alternating_touchdowns. Empty for a problem
+        without a body.
+        """
+        max_steps = self.problem(run).get("config", {}).get("max_steps")
+        rows = [] if max_steps is None else self._con.execute(
+            "SELECT id, generation, fitness, steps, gait FROM individuals "
+            "WHERE run = ? AND steps = ? AND fitness >= ? AND gait IS NOT NULL ORDER BY fitness DESC, id",
+            (run, int(max_steps), WALK_MIN_DISTANCE)).fetchall()
+        walks = []
+        for ident, generation, fitness, steps, text in rows:
+            gait = GaitSummary(**json.loads(text))
+            if gait.is_walk(steps, int(max_steps), fitness):
+                walks.append((ident, generation, fitness, steps, gait.alternating_touchdowns))
+        return pd.DataFrame(walks, columns=["id", "generation", "fitness", "steps", "alternating_touchdowns"])
 
     def generation_stats(self, run: int) -> pd.DataFrame:
         """Best, mean and median fitness of each generation's population of one run."""

@@ -40,3 +40,31 @@ def test_best_and_ancestry(lineage):
             assert np.array_equal(rebuilt, child.genome)
     with pytest.raises(StoreError, match="no individual"):
         lineage.individual(10**6)
+
+
+def test_real_walkers_are_found_by_their_logged_gait(tmp_path):
+    """Rows edited into walkers are found, fittest first; near misses and other runs are not."""
+    import json
+    import sqlite3
+
+    path = tmp_path / "w.db"
+    evolve_store(path, SerialExecutor(SPEC), runs=2)
+    with Lineage(path) as lin:
+        assert lin.real_walkers(0).empty  # these short random evaluations never walk
+        max_steps = lin.problem(0)["config"]["max_steps"]
+        (a, b, c, d) = lin.individuals(0)["id"].tolist()[:4]
+        other = lin.individuals(1)["id"].iloc[0]
+    gait = {"touchdowns_left": 3, "touchdowns_right": 3, "alternating_touchdowns": 5,
+            "single_support_share": 0.5, "steps_upright": max_steps, "lowest_com_height": 9.0}
+    edits = [(a, 12.0, gait), (b, 20.0, gait), (c, 30.0, {**gait, "alternating_touchdowns": 3}),
+             (d, 3.0, gait), (other, 40.0, gait)]
+    con = sqlite3.connect(path)
+    with con:
+        for ident, fitness, g in edits:
+            con.execute("UPDATE individuals SET fitness = ?, steps = ?, gait = ? WHERE id = ?",
+                        (fitness, max_steps, json.dumps(g), int(ident)))
+    con.close()
+    with Lineage(path) as lin:
+        walks = lin.real_walkers(0)
+    assert walks["id"].tolist() == [b, a] and walks["fitness"].tolist() == [20.0, 12.0]
+    assert (walks["alternating_touchdowns"] == 5).all()
