@@ -3,10 +3,11 @@
 ``landscape report-evolution DB [DB ...] --out DIR`` writes into ``DIR``:
 
 * ``fitness.png``: best and mean fitness per generation, one line per run (the paper's Fig. 2);
-* ``README.md``: per run set, each run's final best with its halt and gait, whether it is a real
-  walker, the median, the fall-only baseline, a one-sided Mann-Whitney test against the first
-  run set, and the measured evaluation rates with the wall time they imply for one run of the
-  paper's full protocol;
+* ``README.md``: the GA and physics settings stored with the runs; per run set, each run's final
+  best with its halt and gait, whether it is a real walker, how many of the run's evaluations
+  were real walkers, the median, the fall-only baseline, a one-sided Mann-Whitney test against
+  the first run set, and the measured evaluation rates with the wall time they imply for one run
+  of the paper's full protocol;
 * ``summary.json``: the same numbers.
 
 The time model is fitted over the runs: evaluation seconds = a * evaluations + b * steps (world
@@ -148,16 +149,14 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
               "makes at least 4 alternating touchdowns, and ends at least "
               f"{WALK_MIN_DISTANCE:g} ul north of its start. Real-walker evaluations counts every "
               "individual of the run, at any generation, that is one.", "", "## Per run set", ""]
-    lines += ["| run set | runs | median final best (ul) | best (ul) | real walkers | fall-only baseline (ul) | "
-              "one-sided Mann-Whitney p vs first set |", "|---|---|---|---|---|---|---|"]
+    lines += ["| run set | runs | median final best (ul) | best (ul) | final bests that are real walkers | "
+              "real-walker evaluations | fall-only baseline (ul) | one-sided Mann-Whitney p vs first set |",
+              "|---|---|---|---|---|---|---|---|"]
     for c in sets:
         p = "" if c.mann_whitney_p is None else f"{c.mann_whitney_p:.3g}"
         lines.append(f"| {c.run_set} | {len(c.runs)} | {c.median_best:.2f} | {c.best:.2f} | {c.walkers} | "
-                     f"{c.fall_baseline:.2f} | {p} |")
-    walkers = [b for c in sets for b in c.runs if b.walker]
-    lines += ["", "Best distance: " + (f"{max(b.fitness for b in walkers):.2f} ul by a real walker; "
-                                       if walkers else "no real walker; ")
-              + f"{max(c.best for c in sets):.2f} ul by any final best.", ""]
+                     f"{sum(b.walker_evaluations for b in c.runs)} | {c.fall_baseline:.2f} | {p} |")
+    lines += ["", "Best distance: " + _best_distance_text([b for c in sets for b in c.runs]), ""]
     total_evals = sum(c.evaluations for c in costs)
     total_s = sum(c.seconds for c in costs)
     m = estimate.full_run_minutes
@@ -174,6 +173,19 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
               f"{m['ceiling']:.0f} min if every evaluation lasts 2000 steps.", ""]
     (directory / "README.md").write_text("\n".join(lines))
     return summary
+
+
+def _best_distance_text(runs: list[Any]) -> str:
+    """The best distance of any final best, of a final best that walks, and of any walker at all."""
+    finals = [b.fitness for b in runs if b.walker]
+    anywhere = [b.best_walker for b in runs if b.best_walker is not None]
+    text = f"{max(b.fitness for b in runs):.2f} ul by any final best; "
+    text += f"{max(finals):.2f} ul by a final best that is a real walker; " if finals else (
+        "no final best is a real walker; ")
+    text += (f"{max(anywhere):.2f} ul by the fittest real walker evaluated in any generation "
+             f"({sum(b.walker_evaluations for b in runs)} real-walker evaluations)." if anywhere else
+             "no real walker was evaluated in any generation.")
+    return text
 
 
 def _physics_of(problem: dict[str, Any]) -> str | None:

@@ -28,13 +28,15 @@ class SimConfig:
             without sliding.
         restitution: No bounce: the paper's bodies do not bounce.
         spinning_friction: Torsional friction of the body's contacts with the ground, ul: the
-            largest twisting torque a contact resists is this length times its normal force.
+            largest twisting torque a contact resists is this length times ``friction`` times
+            its normal force (Bullet multiplies the body's spinning friction by the ground's
+            lateral friction, and the ground has no spinning friction of its own).
             Bullet models a foot on its rim, or rolling, by one contact point (measured: 86-88 %
             of the grounded foot-steps of two walkers of the first study), and a point resists no
             twist, so without this the stance foot pivots freely and gaits turn (those walkers
-            turned 45-66 degrees off north). A rubber foot pressing a line 3 ul wide resists
-            ``friction * 3 / 4`` = 0.75 ul. Stores written before this setting existed read it as
-            0 (:data:`LEGACY_VALUES`).
+            turned 45-66 degrees off north). A foot pressing evenly on a line 3 ul wide resists a
+            twist of ``friction * N * 3/4 ul`` (N its load), hence 0.75 ul. Stores written before
+            this setting existed read it as 0 (:data:`LEGACY_VALUES`).
         servo_force: Maximum torque of each joint servo, N m. 60 N m is about the weight of the
             whole body (7.25 kg) at a leg's length (0.8 m), so a servo can brake a swinging leg
             within a step and push the body up from a crouch, but cannot hold it against a fall:
@@ -100,6 +102,8 @@ class SimConfig:
             raise ValueError(f"solver_iterations is {self.solver_iterations}; expected at least 1")
         if self.servo_force <= 0 or self.servo_time_constant <= 0 or self.weight_scale <= 0:
             raise ValueError("servo_force, servo_time_constant and weight_scale must be positive")
+        if self.spinning_friction < 0:
+            raise ValueError(f"spinning_friction is {self.spinning_friction} ul; expected 0 or more")
         if self.fall_rule not in ("upright", "literal"):
             raise ValueError(f"fall_rule is {self.fall_rule!r}; expected 'upright' or 'literal'")
 

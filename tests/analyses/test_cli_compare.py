@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from analyses.cli import main
+from landscape.evaluation import WALK_MIN_DISTANCE
 from tests.analyses.helpers import one_line_error, run
 
 ARGS = ["--runs", "2", "--population", "8", "--generations", "2", "--steps", "80", "--workers", "1"]
@@ -32,7 +33,8 @@ def test_compare_reports_each_run_and_the_median(capsys, compared):
                                  "WHERE p.run = ? AND p.generation = 2", (r["run"],)).fetchone()
             assert r["fitness"] == top and r["generations_completed"] == 2 and r["status"] == "completed"
             assert r["walker"] == (r["steps"] == r["max_steps"] == 80 and r["steps_upright"] == r["steps"]
-                                   and r["alternating_touchdowns"] >= 4)
+                                   and r["alternating_touchdowns"] >= 4 and r["fitness"] >= WALK_MIN_DISTANCE)
+            assert r["walker_evaluations"] == 0 and r["best_walker"] is None  # nothing walks in 80 steps
     con.close()
     assert sets[0]["mann_whitney_p"] is None and 0 < sets[1]["mann_whitney_p"] <= 1
 
