@@ -61,8 +61,8 @@ class RunBest:
     alternating_touchdowns: int
     steps_upright: int
     walker: bool
-    walker_evaluations: int = 0
-    best_walker: float | None = None
+    walker_evaluations: int
+    best_walker: float | None
 
 
 @dataclass(frozen=True)

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import nnls
 
-from analyses.compare import RunSetComparison, compare_runs
+from analyses.compare import RunBest, RunSetComparison, compare_runs
 from analyses.fig_evolution import evolution_curves, plot_evolution
 from evolve.config import GAConfig
 from evolve.lineage import Lineage
@@ -175,7 +175,7 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
     return summary
 
 
-def _best_distance_text(runs: list[Any]) -> str:
+def _best_distance_text(runs: list[RunBest]) -> str:
     """The best distance of any final best, of a final best that walks, and of any walker at all."""
     finals = [b.fitness for b in runs if b.walker]
     anywhere = [b.best_walker for b in runs if b.best_walker is not None]

@@ -43,9 +43,9 @@ class SimConfig:
             with no ankle, the rocker feet pass no torque to the ground. The first study used
             20 N m, under which no forward gait lasted past about 1100 steps (270,900
             evaluations) and no touch-reset oscillator searched by differential evolution past
-            1005; at 60 N m such an oscillator lasted all 2000 steps, and one of four
-            full-protocol runs evolved gaits of 1400-1800 steps and real walkers
-            (``reports/walking``).
+            1005; at 60 N m such an oscillator lasted all 2000 steps, and of six full-protocol
+            runs two evolved gaits of more than 20 ul lasting over 1200 steps (up to 1371 and 2000),
+            and three evaluated real walkers (``reports/walking``).
         servo_time_constant: Seconds for a servo to close about 63 % of an error when unloaded
             (pybullet's position gain is ``time_step / servo_time_constant``). 0.2 s is a human
             joint's order of magnitude: fast enough to step at 1-2 Hz.
