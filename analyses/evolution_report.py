@@ -13,7 +13,10 @@
 The time model is fitted over the runs: evaluation seconds = a * evaluations + b * steps (world
 building, and stepping), by non-negative least squares. One full-protocol run (300 + 299 * 150 =
 45,150 evaluations) is then priced at the mean evaluation length seen, at the length seen in the
-last tenth of the generations, and at the 2000-step ceiling.
+last tenth of the generations, and at the 2000-step ceiling. A run whose genomes are evaluated from
+several starts (``SimConfig.starts``) simulates each genome that many times; the model counts its
+simulations, with the scoring start's steps standing in for every start's (they are not stored), and
+the price is given per start count.
 """
 
 from __future__ import annotations
@@ -39,7 +42,11 @@ FULL_PROTOCOL_EVALUATIONS = GAConfig().evaluations  # 300 + 299 * 150 = 45,150
 
 @dataclass(frozen=True)
 class RunCost:
-    """What one run cost: evaluations, steps and evaluation seconds."""
+    """What one run cost: evaluations, steps and evaluation seconds.
+
+    ``starts`` is how many simulations each evaluation took (``SimConfig.starts``); ``steps`` counts
+    the scoring start's steps only.
+    """
 
     store: str
     run: int
@@ -48,6 +55,7 @@ class RunCost:
     steps: int
     late_mean_steps: float
     seconds: float
+    starts: int
 
 
 @dataclass(frozen=True)
@@ -83,14 +91,17 @@ def run_costs(lineage: Lineage) -> list[RunCost]:
         mine = inds[inds["run"] == row.run]
         late_from = row.generations_completed - max(1, (row.generations_completed + 1) // 10) + 1
         late = mine.loc[mine["generation"] >= late_from, "steps"].mean()
+        problem = lineage.problem(int(row.run))
+        starts = SimConfig.from_dict(problem["config"]).starts if "run_set" in problem else 1
         out.append(RunCost(store=str(lineage.path), run=row.run, run_set=row.run_set, evaluations=len(mine),
-                           steps=int(mine["steps"].sum()), late_mean_steps=float(late), seconds=float(row.seconds)))
+                           steps=int(mine["steps"].sum()), late_mean_steps=float(late), seconds=float(row.seconds),
+                           starts=starts))
     return out
 
 
 def estimate_time(costs: Sequence[RunCost]) -> TimeEstimate:
-    """Fits seconds = a * evaluations + b * steps over runs and prices one full-protocol run."""
-    a_matrix = np.array([[c.evaluations, c.steps] for c in costs], dtype=float)
+    """Fits seconds = a * simulations + b * steps over runs and prices one full-protocol run of one start."""
+    a_matrix = np.array([[c.evaluations * c.starts, c.steps * c.starts] for c in costs], dtype=float)
     seconds = np.array([c.seconds for c in costs])
     (a, b), _ = nnls(a_matrix, seconds)
     evals = sum(c.evaluations for c in costs)
@@ -170,7 +181,10 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
               f"One run of the paper's full protocol ({FULL_PROTOCOL_EVALUATIONS:,} evaluations) on the same "
               "executor (one core, if these runs were serial): "
               f"{m['mean']:.0f} min at the mean length, {m['late']:.0f} min at the late length, "
-              f"{m['ceiling']:.0f} min if every evaluation lasts 2000 steps.", ""]
+              f"{m['ceiling']:.0f} min if every evaluation lasts 2000 steps."]
+    for k in sorted({c.starts for c in costs} - {1}):
+        lines.append(f"With {k} starts per evaluation (as some of these runs), {k} times as long.")
+    lines += [""]
     (directory / "README.md").write_text("\n".join(lines))
     return summary
 
@@ -201,7 +215,9 @@ def _physics_text(config: dict[str, Any]) -> str:
             f"spinning friction {config['spinning_friction']:g} ul, friction {config['friction']:g}, "
             f"time step 1/{1 / config['time_step']:.0f} s, {config['solver_iterations']} solver iterations, "
             f"weight scale {config['weight_scale']:g}, {config['max_steps']} steps, fall rule "
-            f"{config['fall_rule']!r}")
+            f"{config['fall_rule']!r}"
+            + ("" if config["starts"] == 1 else f", fitness the lower median of {config['starts']} starts "
+               f"(standing, then leaning +-{config['start_lean']:g} rad)"))
 
 
 def _ga_text(ga: dict[str, Any]) -> str:

@@ -73,6 +73,19 @@ class SimConfig:
             shanks could pass through each other, which no body can.
         blowup_limit: Halt as a physics blow-up when any coordinate of the waist exceeds this many
             ul from the start, or any value turns NaN.
+        starts: How many starts a genome is evaluated from; its fitness is the lower median of
+            their distances, and its steps, halt and gait are those of that start's evaluation
+            (:mod:`landscape.starts`). 1 (default) is the paper's protocol: one evaluation from
+            standing still. The biped's gaits are chaotic, and one deterministic start rewards
+            luck: the final bests of ten full-protocol runs (``reports/walking``) lost a median
+            45 % of their fitness when the start was leaned 0.0001-0.001 rad (fitness 59.0 ul
+            fell to 8.5-27 ul), so the best of 45,150 evaluations is the luckiest trajectory, a
+            fall after 800-1800 steps, and never one of the rarer walkers, whose distance
+            survives such a lean. 3 starts (standing, then leaning ``+start_lean`` and
+            ``-start_lean``) rank those walkers above the lucky falls; it costs 3 evaluations.
+        start_lean: The lean of the extra starts, radians north (the k-th pair leans
+            ``+-k * start_lean``); 0.001 rad (0.06 degrees) moves the waist 0.02 ul, far less
+            than any gait's own variation, yet enough for a chaotic gait to diverge.
     """
 
     max_steps: int = 2000
@@ -92,6 +105,8 @@ class SimConfig:
     touch_tolerance: float = 0.05
     self_collision: bool = True
     blowup_limit: float = 1000.0
+    starts: int = 1
+    start_lean: float = 1e-3
 
     def __post_init__(self) -> None:
         if self.max_steps < 1:
@@ -104,6 +119,10 @@ class SimConfig:
             raise ValueError("servo_force, servo_time_constant and weight_scale must be positive")
         if self.spinning_friction < 0:
             raise ValueError(f"spinning_friction is {self.spinning_friction} ul; expected 0 or more")
+        if self.starts < 1:
+            raise ValueError(f"starts is {self.starts}; expected at least 1 (1 is the paper's single start)")
+        if not 0 < self.start_lean <= 0.1:
+            raise ValueError(f"start_lean is {self.start_lean} rad; expected a small lean in (0, 0.1]")
         if self.fall_rule not in ("upright", "literal"):
             raise ValueError(f"fall_rule is {self.fall_rule!r}; expected 'upright' or 'literal'")
 
@@ -131,5 +150,5 @@ class SimConfig:
         return cls(**{**LEGACY_VALUES, **data})
 
 
-LEGACY_VALUES: dict[str, Any] = {"spinning_friction": 0.0}
+LEGACY_VALUES: dict[str, Any] = {"spinning_friction": 0.0, "starts": 1}
 """Fields added after stores were first written, with the value a config without them meant."""

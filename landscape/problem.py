@@ -25,6 +25,7 @@ from landscape.morphology import (
     Morphology,
 )
 from landscape.simulate import Simulator, StartPose
+from landscape.starts import evaluate_from_starts
 
 
 @runtime_checkable
@@ -122,12 +123,13 @@ class BipedProblem:
     def evaluate(
         self, genome: object, *, trajectory: bool = False, start: StartPose | None = None
     ) -> Evaluation:
-        """Simulates one genome.
+        """Simulates one genome, from each of ``config.starts`` starts (:mod:`landscape.starts`).
 
         Args:
             genome: ``len(self.layout)`` genes in [-1, 1].
-            trajectory: Also return the centre of mass path.
-            start: A start other than standing still (for constructed cases and baselines).
+            trajectory: Also return the centre of mass path (of the start that scores).
+            start: One start other than standing still (for constructed cases and baselines); it
+                replaces the config's starts.
 
         Raises:
             ValueError: On a genome of the wrong length, with NaN, or outside [-1, 1].
@@ -135,7 +137,12 @@ class BipedProblem:
         g = self.layout.validate(genome)
         weights, values = self.layout.decode(g)
         body = Morphology.from_parameters(values, blocks=self.run_set.blocks)
-        return self.simulator.run(body, Controller(weights, JOINT_RANGES), trajectory=trajectory, start=start)
+        policy = Controller(weights, JOINT_RANGES)
+        if start is not None:
+            return self.simulator.run(body, policy, trajectory=trajectory, start=start)
+        return evaluate_from_starts(
+            self.config, lambda pose: self.simulator.run(body, policy, trajectory=trajectory, start=pose)
+        )
 
     def describe(self) -> dict[str, Any]:
         """Name, run set, genome length and the full config, JSON-ready, for stores."""

@@ -40,8 +40,8 @@ def test_report_files_and_numbers(capsys, tmp_path):
 def test_time_model_recovers_known_costs(tmp_path):
     from analyses.evolution_report import RunCost
 
-    costs = [RunCost("s", r, 1, n, k, 0.0, 0.005 * n + 40e-6 * k) for r, (n, k) in
-             enumerate([(100, 30_000), (200, 150_000), (150, 200_000)])]
+    costs = [RunCost("s", r, 1, n, k, 0.0, s * (0.005 * n + 40e-6 * k), s) for r, (n, k, s) in
+             enumerate([(100, 30_000, 1), (200, 150_000, 1), (150, 200_000, 3)])]
     est = estimate_time(costs)
     assert abs(est.seconds_per_evaluation - 0.005) < 1e-9 and abs(est.seconds_per_step - 40e-6) < 1e-12
     assert abs(est.full_run_minutes["ceiling"] - 45_150 * (0.005 + 40e-6 * 2000) / 60) < 1e-6
