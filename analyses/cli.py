@@ -174,6 +174,9 @@ def build_parser() -> argparse.ArgumentParser:
     from analyses.cli_knockout import add_knockout_command
 
     add_knockout_command(sub, _positive, _run_set)
+    from analyses.cli_robustness import add_robustness_command
+
+    add_robustness_command(sub)
     return parser
 
 

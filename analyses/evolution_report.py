@@ -4,7 +4,8 @@
 
 * ``fitness.png``: best and mean fitness per generation, one line per run (the paper's Fig. 2);
 * ``README.md``: the GA and physics settings stored with the runs; per run set, each run's final
-  best with its halt and gait, whether it is a real walker, how many of the run's evaluations
+  best with its halt and gait, whether it is a real walker, the median fitness it keeps from
+  imperceptibly leaned starts (:mod:`analyses.start_robustness`), how many of the run's evaluations
   were real walkers, the median, the fall-only baseline, a one-sided Mann-Whitney test against
   the first run set, and the measured evaluation rates with the wall time they imply for one run
   of the paper's full protocol;
@@ -32,6 +33,7 @@ from scipy.optimize import nnls
 
 from analyses.compare import RunBest, RunSetComparison, compare_runs
 from analyses.fig_evolution import evolution_curves, plot_evolution
+from analyses.start_robustness import LEANS, StartRobustness, final_best_robustness
 from evolve.config import GAConfig
 from evolve.lineage import Lineage
 from landscape.config import SimConfig
@@ -112,16 +114,20 @@ def estimate_time(costs: Sequence[RunCost]) -> TimeEstimate:
     return TimeEstimate(float(a), float(b), float(mean_steps), late, minutes)
 
 
-def _run_table(sets: list[RunSetComparison]) -> list[str]:
+def _run_table(sets: list[RunSetComparison], robust: dict[tuple[str, int], StartRobustness]) -> list[str]:
     lines = ["| run set | store | run | generations | best id | fitness (ul) | steps | halt | alternating "
-             "touchdowns | steps upright | real walker | real-walker evaluations (fittest, ul) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "touchdowns | steps upright | real walker | leaned starts: median (kept), walkers | "
+             "real-walker evaluations (fittest, ul) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in sets:
         for b in c.runs:
             walks = str(b.walker_evaluations) + ("" if b.best_walker is None else f" ({b.best_walker:.2f})")
+            r = robust[(b.store, b.run)]
+            kept = "" if np.isnan(r.kept) else f" ({r.kept:.2f})"
             lines.append(f"| {b.run_set} | `{Path(b.store).name}` | {b.run} | {b.generations_completed} | "
                          f"{b.individual} | {b.fitness:.2f} | {b.steps} | {b.halt} | {b.alternating_touchdowns} | "
-                         f"{b.steps_upright} | {'yes' if b.walker else 'no'} | {walks} |")
+                         f"{b.steps_upright} | {'yes' if b.walker else 'no'} | {r.median:.2f}{kept}, "
+                         f"{r.leaned_walkers}/{len(r.leans)} | {walks} |")
     return lines
 
 
@@ -135,6 +141,7 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
         costs = [c for lin in lineages for c in run_costs(lin)]
         gas = {json.dumps(lin.ga(int(r)), sort_keys=True) for lin in lineages for r in lin.runs()["run"]}
         physics = {_physics_of(lin.problem(int(r))) for lin in lineages for r in lin.runs()["run"]} - {None}
+        robust = {(r.store, r.run): r for lin in lineages for r in final_best_robustness(lin)}
     finally:
         for lin in lineages:
             lin.close()
@@ -147,6 +154,7 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
     summary = {"stores": [str(p) for p in paths], "ga": [json.loads(g) for g in sorted(gas)],
                "physics": [json.loads(c) for c in sorted(physics)],
                "run_sets": [c.to_dict() for c in sets], "costs": [asdict(c) for c in costs],
+               "leaned_starts": [r.to_dict() for r in robust.values()],
                "time_estimate": asdict(estimate)}
     (directory / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=False) + "\n")
     lines = [f"# {title}", ""]
@@ -155,18 +163,24 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
     lines += [f"GA: {', '.join(_ga_text(json.loads(g)) for g in sorted(gas))}.", ""]
     lines += [f"Physics: {_physics_text(json.loads(c))}." for c in sorted(physics)] + [""]
     lines += ["![best and mean fitness per generation](fitness.png)", "", "## Final best of each run", ""]
-    lines += _run_table(sets)
+    lines += _run_table(sets, robust)
     lines += ["", "A real walker lasts every step of its evaluation, keeps its waist upright throughout, "
               "makes at least 4 alternating touchdowns, and ends at least "
               f"{WALK_MIN_DISTANCE:g} ul north of its start. Real-walker evaluations counts every "
-              "individual of the run, at any generation, that is one.", "", "## Per run set", ""]
+              "individual of the run, at any generation, that is one. Leaned starts: the final best "
+              f"evaluated again from {len(LEANS)} starts leaned {', '.join(f'{x:g}' for x in LEANS)} rad, "
+              "one start each; the median of their distances, the share of the logged fitness it keeps, "
+              "and how many were real walkers (`landscape robustness`).", "", "## Per run set", ""]
     lines += ["| run set | runs | median final best (ul) | best (ul) | final bests that are real walkers | "
-              "real-walker evaluations | fall-only baseline (ul) | one-sided Mann-Whitney p vs first set |",
-              "|---|---|---|---|---|---|---|---|"]
+              "median share kept from leaned starts | real-walker evaluations | fall-only baseline (ul) | "
+              "one-sided Mann-Whitney p vs first set |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for c in sets:
         p = "" if c.mann_whitney_p is None else f"{c.mann_whitney_p:.3g}"
+        kept = [robust[(b.store, b.run)].kept for b in c.runs]
+        kept_text = "" if all(np.isnan(kept)) else f"{np.nanmedian(kept):.2f}"
         lines.append(f"| {c.run_set} | {len(c.runs)} | {c.median_best:.2f} | {c.best:.2f} | {c.walkers} | "
-                     f"{sum(b.walker_evaluations for b in c.runs)} | {c.fall_baseline:.2f} | {p} |")
+                     f"{kept_text} | {sum(b.walker_evaluations for b in c.runs)} | {c.fall_baseline:.2f} | {p} |")
     lines += ["", "Best distance: " + _best_distance_text([b for c in sets for b in c.runs]), ""]
     total_evals = sum(c.evaluations for c in costs)
     total_s = sum(c.seconds for c in costs)
