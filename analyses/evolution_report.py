@@ -230,8 +230,9 @@ def _physics_text(config: dict[str, Any]) -> str:
             f"time step 1/{1 / config['time_step']:.0f} s, {config['solver_iterations']} solver iterations, "
             f"weight scale {config['weight_scale']:g}, {config['max_steps']} steps, fall rule "
             f"{config['fall_rule']!r}"
-            + ("" if config["starts"] == 1 else f", fitness the lower median of {config['starts']} starts "
-               f"(standing, then leaning +-{config['start_lean']:g} rad)"))
+            + (", fitness from one start (standing still)" if config["starts"] == 1 else
+               f", fitness the lower median of {config['starts']} starts (standing, then leaning "
+               f"+-{config['start_lean']:g} rad)"))
 
 
 def _ga_text(ga: dict[str, Any]) -> str:
