@@ -63,19 +63,19 @@ def _positive(value: str) -> int:
     return n
 
 
-def _problem(run_set: int, steps: int | None) -> Any:
-    from landscape.config import SimConfig
+def _problem_of_flags(args: argparse.Namespace) -> Any:
+    """The run set's problem under ``--steps`` and each ``--physics KEY=VALUE``."""
+    from analyses.cli_evolve import sim_config_from_args
     from landscape.problem import make_problem
 
-    config = SimConfig() if steps is None else SimConfig(max_steps=steps)
-    return make_problem(run_set, config)
+    return make_problem(args.run_set, sim_config_from_args(args))
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     """``landscape evaluate``: fitness, steps, halt and gait of one genome."""
     from analyses.genome_io import read_genome
 
-    problem = _problem(args.run_set, args.steps)
+    problem = _problem_of_flags(args)
     if args.genome is not None:
         genome = read_genome(args.genome)
         source = str(args.genome)
@@ -152,6 +152,8 @@ def build_parser() -> argparse.ArgumentParser:
     src.add_argument("--genome", metavar="FILE", help="genome file: plain text or JSON numbers")
     src.add_argument("--random", metavar="SEED", type=int, help="evaluate a random genome from this seed")
     p.add_argument("--steps", type=_positive, help="maximum steps (default 2000)")
+    p.add_argument("--physics", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a SimConfig setting, e.g. --physics starts=3 (repeatable)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--trajectory", metavar="OUT.csv", help="write the centre of mass path (ul) as CSV")
     p.set_defaults(func=cmd_evaluate)

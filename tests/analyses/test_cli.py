@@ -21,6 +21,19 @@ def test_evaluate_random_json(capsys):
     assert data["config"]["max_steps"] == 150
 
 
+def test_evaluate_takes_physics_overrides(capsys):
+    from landscape import SimConfig, make_problem
+
+    code, out, _ = run(capsys, "evaluate", "--run-set", "1", "--random", "3", "--steps", "300",
+                       "--physics", "starts=3", "--physics", "servo_force=40", "--json")
+    data = json.loads(out)
+    problem = make_problem(1, SimConfig(max_steps=300, starts=3, servo_force=40.0))
+    expected = problem.evaluate(problem.layout.random(np.random.default_rng(3)))
+    assert code == 0 and data["config"]["starts"] == 3 and data["fitness"] == expected.fitness
+    code, _, err = run(capsys, "evaluate", "--run-set", "1", "--random", "3", "--physics", "starts=0")
+    assert code == 2 and one_line_error(err) and "starts" in err
+
+
 def test_evaluate_text_and_json_files_agree(capsys, tmp_path):
     g = np.random.default_rng(1).uniform(-1, 1, 60)
     text = tmp_path / "g.txt"
