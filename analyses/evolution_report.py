@@ -197,7 +197,8 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
               f"{m['mean']:.0f} min at the mean length, {m['late']:.0f} min at the late length, "
               f"{m['ceiling']:.0f} min if every evaluation lasts 2000 steps."]
     for k in sorted({c.starts for c in costs} - {1}):
-        lines.append(f"With {k} starts per evaluation (as some of these runs), {k} times as long.")
+        n = sum(c.starts == k for c in costs)
+        lines.append(f"With {k} starts per evaluation (as {n} of these {len(costs)} runs), {k} times as long.")
     lines += [""]
     (directory / "README.md").write_text("\n".join(lines))
     return summary

@@ -63,7 +63,8 @@ def plot_evolution(curves: pd.DataFrame, out: str | Path, *, baselines: dict[int
                 ax.plot(g["generation"], g[col], lw=0.8, alpha=0.6)
             by_gen = part.groupby("generation")[col]
             med = by_gen.median()[by_gen.count() == len(groups)]  # only where every run has got to
-            ax.plot(med.index, med.values, color="black", lw=2.2, label=f"median of {len(groups)} runs")
+            name = "the run" if len(groups) == 1 else f"median of {len(groups)} runs"
+            ax.plot(med.index, med.values, color="black", lw=2.2, label=name)
             if baselines and s in baselines:
                 ax.axhline(baselines[s], color="grey", ls="--", lw=1, label=f"fall baseline {baselines[s]:.2f}")
             ax.grid(alpha=0.3)

@@ -76,5 +76,6 @@ def test_a_multi_start_store_says_so_and_is_costed_per_simulation(capsys, tmp_pa
     code, _, _ = run(capsys, "report-evolution", str(db), "--out", str(tmp_path / "r"), "--no-command")
     readme = (tmp_path / "r" / "README.md").read_text()
     summary = json.loads((tmp_path / "r" / "summary.json").read_text())
-    assert code == 0 and "lower median of 3 starts" in readme and "With 3 starts per evaluation" in readme
+    assert code == 0 and "lower median of 3 starts" in readme
+    assert "With 3 starts per evaluation (as 1 of these 1 runs)" in readme
     assert [c["starts"] for c in summary["costs"]] == [3]
