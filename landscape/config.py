@@ -77,12 +77,13 @@ class SimConfig:
             their distances, and its steps, halt and gait are those of that start's evaluation
             (:mod:`landscape.starts`). 1 (default) is the paper's protocol: one evaluation from
             standing still. The biped's gaits are chaotic, and one deterministic start rewards
-            luck: the final bests of ten full-protocol runs (``reports/walking``) lost a median
-            45 % of their fitness when the start was leaned 0.0001-0.001 rad (fitness 59.0 ul
-            fell to 8.5-27 ul), so the best of 45,150 evaluations is the luckiest trajectory, a
-            fall after 800-1800 steps, and never one of the rarer walkers, whose distance
-            survives such a lean. 3 starts (standing, then leaning ``+start_lean`` and
-            ``-start_lean``) rank those walkers above the lucky falls; it costs 3 evaluations.
+            luck: leaned 0.0001-0.001 rad, the final bests of ten full-protocol runs kept a median
+            of 50 % (22-80 %) of their fitness (the best, 59.0 ul, kept 8.5-49.0 ul;
+            ``landscape robustness``, ``reports/walking``). With 3 starts (standing, then leaning
+            ``+start_lean`` and ``-start_lean``; 3 evaluations' cost) the final bests of one run
+            per run set kept 87 % and 94 %: the score is then the gait's, not its luck. It did not
+            make walking the optimum: those bests, too, go 35.0 and 41.6 ul and halt after 820
+            and 1088 steps, and neither run evaluated a real walker (``reports/walking-three-starts``).
         start_lean: The lean of the extra starts, radians north (the k-th pair leans
             ``+-k * start_lean``); 0.001 rad (0.06 degrees) moves the waist 0.02 ul, far less
             than any gait's own variation, yet enough for a chaotic gait to diverge.
