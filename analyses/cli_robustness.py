@@ -32,6 +32,8 @@ def cmd_robustness(args: argparse.Namespace) -> int:
                 rows.append(start_robustness(lin, args.individual, leans))
             else:
                 rows.extend(final_best_robustness(lin, leans))
+    if not rows:
+        raise ValueError(f"{', '.join(args.db)}: no run holds an evaluated generation; evolve first")
     if args.json:
         print(json.dumps([r.to_dict() for r in rows], indent=2, allow_nan=False))
     else:
@@ -41,6 +43,8 @@ def cmd_robustness(args: argparse.Namespace) -> int:
 
 def add_robustness_command(sub: Any) -> None:
     """Registers ``landscape robustness`` on the CLI's subparsers."""
+    from analyses.start_robustness import LEANS
+
     p = sub.add_parser("robustness", help="each final best's fitness from imperceptibly leaned starts",
                        description="Re-evaluate each run's final best (or one individual) from starts leaned by "
                                    "tiny angles, under the run's stored physics, and report the median distance "
@@ -48,6 +52,6 @@ def add_robustness_command(sub: Any) -> None:
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
     p.add_argument("--individual", type=int, metavar="ID", help="one individual instead of the final bests")
     p.add_argument("--lean", type=_lean, action="append", metavar="RAD",
-                   help="a start lean in radians (repeatable; default 1e-4, -1e-4, 1e-3, -1e-3)")
+                   help=f"a start lean in radians (repeatable; default {', '.join(f'{x:g}' for x in LEANS)})")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_robustness)

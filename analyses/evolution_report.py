@@ -67,7 +67,8 @@ class TimeEstimate:
     Times are evaluation wall times of the runs' executors: one core for runs evolved serially.
 
     Attributes:
-        seconds_per_evaluation: ``a``, the fixed cost of an evaluation (world building), s.
+        seconds_per_evaluation: ``a``, the fixed cost of a simulation (world building), s; an
+            evaluation from ``starts`` starts is that many simulations.
         seconds_per_step: ``b``, s.
         mean_steps: Mean steps per evaluation over all runs.
         late_mean_steps: Mean steps per evaluation over the last tenth of the generations.
@@ -190,8 +191,8 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
               f"({total_evals / total_s:.1f} evaluations/s per run's executor, one core for a serial run; "
               f"{estimate.mean_steps:.0f} steps each on "
               f"average; {estimate.late_mean_steps:.0f} in the last tenth of the generations).",
-              f"Fitted: {estimate.seconds_per_evaluation * 1e3:.2f} ms per evaluation plus "
-              f"{estimate.seconds_per_step * 1e6:.1f} us per step.",
+              f"Fitted: {estimate.seconds_per_evaluation * 1e3:.2f} ms per simulation (one start of one "
+              f"evaluation) plus {estimate.seconds_per_step * 1e6:.1f} us per step.",
               f"One run of the paper's full protocol ({FULL_PROTOCOL_EVALUATIONS:,} evaluations) on the same "
               "executor (one core, if these runs were serial): "
               f"{m['mean']:.0f} min at the mean length, {m['late']:.0f} min at the late length, "

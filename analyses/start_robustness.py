@@ -11,17 +11,21 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from evolve.executors import stored_problem_spec
 from evolve.lineage import Lineage
+from evolve.store import StoreError
 from landscape.evaluation import Evaluation
 from landscape.simulate import StartPose
+from landscape.starts import start_poses
 
-LEANS: tuple[float, ...] = (1e-4, -1e-4, 1e-3, -1e-3)
-"""Default start leans, radians north: 0.006 and 0.06 degrees, each way."""
+LEANS: tuple[float, ...] = (1e-4, -1e-4, 5e-4, -5e-4)
+"""Default start leans, radians north: 0.006 and 0.03 degrees, each way (none of them a start that
+a run with the default ``start_lean`` scores itself)."""
 
 
 @dataclass(frozen=True)
@@ -73,10 +77,26 @@ def leaned_evaluations(problem: Any, genome: np.ndarray, leans: Sequence[float] 
 
 
 def start_robustness(lineage: Lineage, individual: int, leans: Sequence[float] = LEANS) -> StartRobustness:
-    """The start robustness of one logged individual, under its run's stored physics."""
+    """The start robustness of one logged individual, under its run's stored physics.
+
+    Raises:
+        StoreError: If the individual's run is not a biped run, or a lean is one of the starts the
+            run scores itself (``SimConfig.starts``), which would test the genome on its own data.
+    """
     ind = lineage.individual(individual)
-    problem = stored_problem_spec(lineage.problem(ind.run)).build()
-    evs = leaned_evaluations(problem, ind.genome, leans)
+    stored = lineage.problem(ind.run)
+    if "run_set" not in stored:
+        raise StoreError(f"run {ind.run} of {lineage.path} is not a biped run; start robustness needs a body to lean")
+    problem = stored_problem_spec(stored).build()
+    try:
+        own = {p.lean for p in start_poses(problem.config) if p is not None}
+        same = sorted(own.intersection(float(x) for x in leans))
+        if same:
+            raise StoreError(f"lean {same[0]:g} rad is one of the starts run {ind.run} scores itself; "
+                             "choose other --lean values")
+        evs = leaned_evaluations(problem, ind.genome, leans)
+    finally:
+        problem.simulator.close()
     max_steps = problem.config.max_steps
     fit = tuple(e.fitness for e in evs)
     median = float(np.median(fit))
@@ -100,7 +120,7 @@ def format_robustness(rows: Sequence[StartRobustness]) -> str:
              f"{'kept':>5}  {'leaned range':>17}  walkers"]
     for r in rows:
         kept = "" if np.isnan(r.kept) else f"{r.kept:.2f}"
-        lines.append(f"{r.store.rsplit('/', 1)[-1]:<24} {r.run:>3} {r.individual:>7} {r.fitness:>8.2f} "
+        lines.append(f"{Path(r.store).name:<24} {r.run:>3} {r.individual:>7} {r.fitness:>8.2f} "
                      f"{r.steps:>5}  {r.median:>13.2f} {kept:>5}  "
                      f"[{min(r.leaned_fitness):7.2f}, {max(r.leaned_fitness):7.2f}]  "
                      f"{r.leaned_walkers}/{len(r.leans)}")

@@ -77,13 +77,13 @@ class SimConfig:
             their distances, and its steps, halt and gait are those of that start's evaluation
             (:mod:`landscape.starts`). 1 (default) is the paper's protocol: one evaluation from
             standing still. The biped's gaits are chaotic, and one deterministic start rewards
-            luck: leaned 0.0001-0.001 rad, the final bests of ten full-protocol runs kept a median
-            of 50 % (22-80 %) of their fitness (the best, 59.0 ul, kept 8.5-49.0 ul;
-            ``landscape robustness``, ``reports/walking``). With 3 starts (standing, then leaning
-            ``+start_lean`` and ``-start_lean``; 3 evaluations' cost) the final bests of one run
-            per run set kept 87 % and 94 %: the score is then the gait's, not its luck. It did not
-            make walking the optimum: those bests, too, go 35.0 and 41.6 ul and halt after 820
-            and 1088 steps, and neither run evaluated a real walker (``reports/walking-three-starts``).
+            luck: leaned 0.0001-0.0005 rad, the final bests of ten full-protocol runs kept a median
+            of 59 % (25-80 %) of their fitness (the best, 59.0 ul, kept 10.9-48.9 ul;
+            ``landscape robustness``, ``reports/walking``). Three starts (standing, then leaning
+            ``+start_lean`` and ``-start_lean``; 3 evaluations' cost) did not change that much:
+            the final bests of one run per run set kept 77 % and 70 % from those other leans,
+            go 41.6 and 35.0 ul, halt after 1088 and 820 steps, and neither run evaluated a real
+            walker (``reports/walking-three-starts``).
         start_lean: The lean of the extra starts, radians north (the k-th pair leans
             ``+-k * start_lean``); 0.001 rad (0.06 degrees) moves the waist 0.02 ul, far less
             than any gait's own variation, yet enough for a chaotic gait to diverge.
@@ -122,8 +122,9 @@ class SimConfig:
             raise ValueError(f"spinning_friction is {self.spinning_friction} ul; expected 0 or more")
         if self.starts < 1:
             raise ValueError(f"starts is {self.starts}; expected at least 1 (1 is the paper's single start)")
-        if not 0 < self.start_lean <= 0.1:
-            raise ValueError(f"start_lean is {self.start_lean} rad; expected a small lean in (0, 0.1]")
+        if not 0 < self.start_lean <= 0.1 or (self.starts // 2) * self.start_lean > 0.1:
+            raise ValueError(f"start_lean is {self.start_lean} rad with {self.starts} starts; expected small leans, "
+                             "the largest ((starts // 2) * start_lean) at most 0.1 rad")
         if self.fall_rule not in ("upright", "literal"):
             raise ValueError(f"fall_rule is {self.fall_rule!r}; expected 'upright' or 'literal'")
 

@@ -46,8 +46,39 @@ def test_cli_gives_every_runs_final_best(capsys, store):
     rows = json.loads(out)
     assert code == 0 and {r["run"]: r["individual"] for r in rows} == bests
     assert all(r["leans"] == [0.001] and len(r["leaned_fitness"]) == 1 for r in rows)
-    code, out, _ = run(capsys, "robustness", str(store), "--individual", "3")
-    assert code == 0 and len(out.strip().splitlines()) == 2 and " 3 " in out.splitlines()[1]
+    code, out, _ = run(capsys, "robustness", str(store), "--individual", "3", "--json")
+    assert code == 0 and [r["individual"] for r in json.loads(out)] == [3]
+
+
+def test_a_lean_that_a_multi_start_run_scores_itself_is_refused(capsys, tmp_path):
+    db = tmp_path / "m.db"
+    assert main(["evolve", "--run-set", "1", "--population", "8", "--generations", "1", "--steps", "80",
+                 "--physics", "starts=3", "--db", str(db)]) == 0
+    capsys.readouterr()
+    code, _, err = run(capsys, "robustness", str(db), "--lean", "0.001")
+    assert code == 2 and one_line_error(err) and "scores itself" in err
+    code, out, _ = run(capsys, "robustness", str(db), "--json")  # the default leans are other starts
+    assert code == 0 and len(json.loads(out)) == 1
+
+
+def test_a_store_of_a_function_problem_or_without_generations_is_refused(capsys, tmp_path):
+    from evolve import GAConfig, ProblemSpec, SerialExecutor, create_runs, evolve_run, open_store
+
+    fn = tmp_path / "f.db"
+    con = open_store(fn, mode="create")
+    problem = bypass_problem()
+    ga = GAConfig.scaled(8, generations=1)
+    for r in create_runs(con, 1, run_set=None, seed=1, problem=problem.describe(), ga=ga):
+        evolve_run(con, r, problem.layout, SerialExecutor(ProblemSpec(bypass_problem, ())))
+    con.close()
+    code, _, err = run(capsys, "robustness", str(fn))
+    assert code == 2 and one_line_error(err) and "not a biped run" in err
+    empty = tmp_path / "e.db"
+    con = open_store(empty, mode="create")
+    create_runs(con, 1, run_set=1, seed=1, problem={"run_set": 1, "config": {}}, ga=GAConfig.scaled(8))
+    con.close()
+    code, _, err = run(capsys, "robustness", str(empty))
+    assert code == 2 and one_line_error(err) and "evolve first" in err
 
 
 @pytest.mark.parametrize("argv", [["--lean", "0"], ["--lean", "x"], ["--individual", "10000"]])

@@ -35,16 +35,26 @@ def test_lower_median_picks_the_middle_or_the_worse_and_breaks_ties_by_start():
         lower_median([])
 
 
-@pytest.mark.parametrize("bad", [{"starts": 0}, {"start_lean": 0.0}, {"start_lean": 0.5}])
+@pytest.mark.parametrize("bad", [{"starts": 0}, {"start_lean": 0.0}, {"start_lean": 0.5},
+                                 {"starts": 5, "start_lean": 0.06}])
 def test_bad_start_settings_are_refused(bad):
     with pytest.raises(ValueError, match="start"):
         dataclasses.replace(SHORT, **bad)
 
 
 def test_a_stored_config_without_starts_means_one_start():
-    d = SHORT.to_dict()
-    del d["starts"], d["start_lean"]
+    d = dataclasses.replace(SHORT, starts=3).to_dict()
+    del d["starts"]
     assert SimConfig.from_dict(d).starts == 1
+
+
+def test_one_start_is_the_plain_simulation_to_the_bit():
+    problem = make_problem(2, SHORT)
+    g = np.random.default_rng(8).uniform(-1, 1, len(problem.layout))
+    direct = problem.simulator.run(problem.morphology(g), problem.controller(g))
+    got = problem.evaluate(g)
+    assert (got.fitness.hex(), got.steps, got.halt, got.gait) == (direct.fitness.hex(), direct.steps, direct.halt,
+                                                                 direct.gait)
 
 
 def test_three_starts_score_the_median_start_with_its_own_steps_and_gait():
