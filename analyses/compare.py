@@ -17,6 +17,7 @@ import numpy as np
 from scipy import stats
 
 from evolve.lineage import Lineage
+from evolve.store import StoreError
 from landscape.baseline import fall_baseline
 from landscape.config import SimConfig
 from landscape.evaluation import GaitSummary
@@ -99,8 +100,11 @@ def final_bests(lineage: Lineage) -> list[RunBest]:
     for row in lineage.runs().itertuples():
         if row.generations_completed < 0:
             continue
+        problem = lineage.problem(row.run)
+        if "run_set" not in problem:
+            raise StoreError(f"run {row.run} of {lineage.path} is not a biped run; this compares the biped's run sets")
         best = lineage.best(row.run)
-        max_steps = int(lineage.problem(row.run)["config"]["max_steps"])
+        max_steps = int(problem["config"]["max_steps"])
         gait = GaitSummary(**best.gait) if best.gait else None
         walks = lineage.real_walkers(row.run)
         out.append(RunBest(

@@ -73,6 +73,8 @@ def test_a_store_of_a_function_problem_or_without_generations_is_refused(capsys,
     con.close()
     code, _, err = run(capsys, "robustness", str(fn))
     assert code == 2 and one_line_error(err) and "not a biped run" in err
+    code, _, err = run(capsys, "report-evolution", str(fn), "--out", str(tmp_path / "r"))
+    assert code == 2 and one_line_error(err) and "not a biped run" in err and not (tmp_path / "r").exists()
     empty = tmp_path / "e.db"
     con = open_store(empty, mode="create")
     create_runs(con, 1, run_set=1, seed=1, problem={"run_set": 1, "config": {}}, ga=GAConfig.scaled(8))
