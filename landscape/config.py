@@ -20,9 +20,18 @@ class SimConfig:
         max_steps: The paper evaluates for up to 2000 time steps.
         time_step: Seconds per step. 1/240 s is pybullet's native step; at 1/100 s the prototype
             evolved side-lying crawlers and shuffles, at 1/240 s upright stepping.
-        solver_iterations: Constraint solver iterations per step. 20 gave the most upright
-            stepping on the prototype; 10 is faster but lets the feet sink and slide, 50 costs
-            twice as much for no change in the gaits found.
+        solver_iterations: Constraint solver iterations per step. At 20 (the value of the first
+            studies) the servo constraints do not converge: on a pinned waist a straight leg driven
+            to +pi/7 overshot to 24.9 degrees at 0.3 s and rang (19.9 at 0.5 s), and with both
+            legs driven a hip stalled for 0.25 s and then went 6.7 degrees past its stop. At 100,
+            200 and 1000 iterations the motion agrees within 0.5 degrees and rises smoothly (18.3
+            at 0.3 s, 23.4 at 0.5 s), so 100 is the servo this config describes; it costs 1.45x
+            per step. Under 20, no final best of twelve full-protocol runs was a real walker
+            (``reports/walking``, ``reports/walking-three-starts``). Under 100, of one run per
+            run set, set 1's final best walks 80.14 ul in all 2000 steps, upright, with 30
+            alternating touchdowns, and keeps 94 % of that from leaned starts; its first real
+            walker came at generation 165 and 9,719 of its evaluations were real walkers. Set 2's
+            run found none (``reports/walking-converged-servos``). 10 lets the feet sink and slide.
         gravity: m/s^2, Earth's.
         friction: Lateral friction of every surface. 1 (rubber on concrete) lets a foot push off
             without sliding.
@@ -91,7 +100,7 @@ class SimConfig:
 
     max_steps: int = 2000
     time_step: float = 1.0 / 240.0
-    solver_iterations: int = 20
+    solver_iterations: int = 100
     gravity: float = 9.81
     friction: float = 1.0
     restitution: float = 0.0
