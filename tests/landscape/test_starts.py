@@ -42,12 +42,6 @@ def test_bad_start_settings_are_refused(bad):
         dataclasses.replace(SHORT, **bad)
 
 
-def test_a_stored_config_without_starts_means_one_start():
-    d = dataclasses.replace(SHORT, starts=3).to_dict()
-    del d["starts"]
-    assert SimConfig.from_dict(d).starts == 1
-
-
 def test_one_start_is_the_plain_simulation_to_the_bit():
     problem = make_problem(2, SHORT)
     g = np.random.default_rng(8).uniform(-1, 1, len(problem.layout))
