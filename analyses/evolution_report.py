@@ -33,7 +33,7 @@ from scipy.optimize import nnls
 
 from analyses.compare import RunBest, RunSetComparison, compare_runs
 from analyses.fig_evolution import evolution_curves, plot_evolution
-from analyses.start_robustness import LEANS, StartRobustness, final_best_robustness
+from analyses.start_robustness import LEANS, StartRobustness, start_robustness
 from evolve.config import GAConfig
 from evolve.lineage import Lineage
 from landscape.config import SimConfig
@@ -142,7 +142,8 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
         costs = [c for lin in lineages for c in run_costs(lin)]
         gas = {json.dumps(lin.ga(int(r)), sort_keys=True) for lin in lineages for r in lin.runs()["run"]}
         physics = {_physics_of(lin.problem(int(r))) for lin in lineages for r in lin.runs()["run"]} - {None}
-        robust = {(r.store, r.run): r for lin in lineages for r in final_best_robustness(lin)}
+        by_path = {str(lin.path): lin for lin in lineages}
+        robust = {(b.store, b.run): start_robustness(by_path[b.store], b.individual) for c in sets for b in c.runs}
     finally:
         for lin in lineages:
             lin.close()
