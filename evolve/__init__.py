@@ -1,29 +1,46 @@
-"""The paper's GA with a complete lineage log: evolve, store, resume, in parallel.
+"""The paper's GA with a complete lineage log, and the one evaluation path analyses use.
 
-Public names: :class:`GAConfig`, :class:`Lineage` (reading a store), :class:`Individual`,
-:func:`evolve_run`, :func:`create_runs`, :func:`breed`,
-:func:`generation_rng`, :func:`open_store`, :class:`StoreError`, and the executors
-:class:`SerialExecutor`, :class:`PoolExecutor`, :class:`DaskExecutor` with :class:`ProblemSpec`.
+Public names:
+
+* The GA: :class:`GAConfig`, :func:`breed`, :func:`evolve_run`, :func:`generation_rng`.
+* Runs of a store: :func:`create_runs`, :func:`extend_runs`, :func:`resume_targets`,
+  :func:`evolve_runs`.
+* The store: :func:`open_store` (:mod:`evolve.store`), :class:`Lineage` (reading it),
+  :class:`Individual`.
+* Evaluations: :class:`Evaluator` (cached, on any executor), :class:`EvaluationCache`,
+  :func:`cache_path_for`, :class:`Where` and the executors :class:`SerialExecutor`,
+  :class:`PoolExecutor`, :class:`DaskExecutor`.
+* Files: :class:`FileKind` (is this SQLite file ours, and of which schema).
 """
 
+from evolve.cache import EvaluationCache, cache_path_for
 from evolve.config import GAConfig
-from evolve.executors import DaskExecutor, PoolExecutor, ProblemSpec, SerialExecutor
-from evolve.ga import breed, create_runs, evolve_run, generation_rng
+from evolve.evaluator import Evaluator
+from evolve.executors import DaskExecutor, PoolExecutor, SerialExecutor, Where
+from evolve.ga import breed, evolve_run, generation_rng
 from evolve.lineage import Individual, Lineage
-from evolve.store import StoreError, open_store
+from evolve.runs import create_runs, evolve_runs, extend_runs, resume_targets
+from evolve.sqlite_file import FileKind
+from evolve.store import open_store
 
 __all__ = [
     "DaskExecutor",
+    "EvaluationCache",
+    "Evaluator",
+    "FileKind",
     "GAConfig",
     "Individual",
     "Lineage",
     "PoolExecutor",
-    "ProblemSpec",
     "SerialExecutor",
-    "StoreError",
+    "Where",
     "breed",
+    "cache_path_for",
     "create_runs",
     "evolve_run",
+    "evolve_runs",
+    "extend_runs",
     "generation_rng",
     "open_store",
+    "resume_targets",
 ]

@@ -1,47 +1,39 @@
 """Where evaluations run: in this process, in a local process pool, or on a Dask cluster.
 
 Every executor maps genomes to evaluations in order, so the GA sees the same results whatever
-runs them. Workers build their own problem (and so their own pybullet client) from a
-:class:`ProblemSpec`, and before their first evaluation each evaluates a canary genome and must
-reproduce the coordinator's fitness to the last bit; a worker that does not is refused.
+runs them. The serial executor evaluates the problem it is given; workers rebuild their own
+problem (and so their own pybullet client) from its description (:func:`landscape.rebuild`), and
+before their first evaluation each evaluates a canary genome and must reproduce the
+coordinator's fitness to the last bit; a worker that does not is refused. :class:`Where` names an
+executor (the command line's ``--workers``, ``--scheduler``, ``--dask-workers``) and starts it.
 """
 
 from __future__ import annotations
 
+import json
 import multiprocessing as mp
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any, Protocol
 
 import numpy as np
 
-from landscape.config import SimConfig
+from landscape.errors import InputError
 from landscape.evaluation import Evaluation
-from landscape.problem import make_problem
+from landscape.registry import normalize, rebuild
 
 
-@dataclass(frozen=True)
-class ProblemSpec:
-    """A picklable recipe for a problem: a module-level factory and its arguments.
+def worker_description(problem: Any) -> dict[str, Any]:
+    """The description workers rebuild the problem from, checked to name a factory.
 
-    Attributes:
-        factory: A module-level callable returning the problem (e.g. ``landscape.make_problem``).
-        args: Its positional arguments.
-        kwargs: Its keyword arguments.
+    Raises:
+        InputError: If the problem cannot be rebuilt in another process.
     """
-
-    factory: Callable[..., Any]
-    args: tuple[Any, ...] = ()
-    kwargs: dict[str, Any] = field(default_factory=dict)
-
-    def build(self) -> Any:
-        """Makes the problem."""
-        return self.factory(*self.args, **self.kwargs)
-
-
-def stored_problem_spec(problem: dict[str, Any]) -> ProblemSpec:
-    """The recipe of a run's problem from its stored description (run set and full physics)."""
-    return ProblemSpec(make_problem, (problem["run_set"], SimConfig.from_dict(problem["config"])))
+    description = problem.describe()
+    if normalize(description).get("factory") is None:
+        raise InputError(f"problem {problem.name!r} cannot run on worker processes: it cannot be rebuilt from its "
+                         "description; register its function with @landscape.register_function, or use one worker")
+    return description
 
 
 class CanaryError(RuntimeError):
@@ -56,11 +48,11 @@ def canary_genome(length: int) -> np.ndarray:
 _WORKER: dict[str, Any] = {}
 
 
-def _worker_problem(spec: ProblemSpec, expected: str) -> Any:
-    """The problem of this worker process, built and canary-checked once per spec."""
-    key = repr((spec, expected))
+def _worker_problem(description: dict[str, Any], expected: str) -> Any:
+    """The problem of this worker process, rebuilt and canary-checked once per description."""
+    key = json.dumps([description, expected], sort_keys=True)
     if _WORKER.get("key") != key:
-        problem = spec.build()
+        problem = rebuild(description)
         got = problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
         if got != expected:
             raise CanaryError(
@@ -72,8 +64,8 @@ def _worker_problem(spec: ProblemSpec, expected: str) -> Any:
     return _WORKER["problem"]
 
 
-def _evaluate_chunk(spec: ProblemSpec, expected: str, genomes: list[np.ndarray]) -> list[Evaluation]:
-    problem = _worker_problem(spec, expected)
+def _evaluate_chunk(description: dict[str, Any], expected: str, genomes: list[np.ndarray]) -> list[Evaluation]:
+    problem = _worker_problem(description, expected)
     return [problem.evaluate(g) for g in genomes]
 
 
@@ -90,12 +82,12 @@ class Executor(Protocol):
 
 
 class SerialExecutor:
-    """Evaluates in this process."""
+    """Evaluates the problem it is given, in this process."""
 
     workers = 1
 
-    def __init__(self, spec: ProblemSpec) -> None:
-        self.problem = spec.build()
+    def __init__(self, problem: Any) -> None:
+        self.problem = problem
 
     def map(self, genomes: Sequence[np.ndarray]) -> list[Evaluation]:
         """Evaluates every genome here."""
@@ -114,24 +106,23 @@ class PoolExecutor:
     """A local pool of worker processes, each with its own pybullet client.
 
     Args:
-        spec: The problem recipe.
+        problem: The problem (its workers rebuild it from its description).
         workers: Worker processes.
         chunks_per_worker: Tasks per worker per map; more balances better, fewer costs less.
     """
 
-    def __init__(self, spec: ProblemSpec, workers: int, *, chunks_per_worker: int = 4) -> None:
+    def __init__(self, problem: Any, workers: int, *, chunks_per_worker: int = 4) -> None:
         if workers < 1:
             raise ValueError(f"workers is {workers}; expected at least 1")
-        self.spec = spec
+        self.description = worker_description(problem)
         self.workers = workers
         self.chunks = workers * chunks_per_worker
-        problem = spec.build()
         self.expected = problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
         self._pool = mp.get_context("spawn").Pool(workers)
 
     def map(self, genomes: Sequence[np.ndarray]) -> list[Evaluation]:
         """Evaluates every genome on the pool."""
-        tasks = [(self.spec, self.expected, c) for c in _chunks(genomes, self.chunks)]
+        tasks = [(self.description, self.expected, c) for c in _chunks(genomes, self.chunks)]
         return [e for part in self._pool.starmap(_evaluate_chunk, tasks) for e in part]
 
     def close(self) -> None:
@@ -144,19 +135,18 @@ class DaskExecutor:
     """A Dask distributed cluster: an existing scheduler, or a local cluster of processes.
 
     Args:
-        spec: The problem recipe.
+        problem: The problem (its workers rebuild it from its description).
         scheduler: Address of an existing scheduler (``tcp://host:8786``), or ``None`` for a
             local cluster of ``workers`` single-threaded processes.
         workers: Workers of the local cluster.
     """
 
-    def __init__(self, spec: ProblemSpec, *, scheduler: str | None = None, workers: int = 2) -> None:
+    def __init__(self, problem: Any, *, scheduler: str | None = None, workers: int = 2) -> None:
         try:
             from dask.distributed import Client, LocalCluster
         except ImportError:
-            raise ValueError("Dask is not installed; install it with: pip install 'landscape[dask]'") from None
-        self.spec = spec
-        problem = spec.build()
+            raise InputError("Dask is not installed; install it with: pip install 'landscape[dask]'") from None
+        self.description = worker_description(problem)
         self.expected = problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
         self._cluster = None
         if scheduler is None:
@@ -170,7 +160,7 @@ class DaskExecutor:
     def map(self, genomes: Sequence[np.ndarray]) -> list[Evaluation]:
         """Evaluates every genome on the cluster."""
         chunks = _chunks(genomes, self.workers * 4)
-        futures = [self._client.submit(_evaluate_chunk, self.spec, self.expected, c, pure=False) for c in chunks]
+        futures = [self._client.submit(_evaluate_chunk, self.description, self.expected, c, pure=False) for c in chunks]
         return [e for part in self._client.gather(futures) for e in part]
 
     def close(self) -> None:
@@ -178,3 +168,28 @@ class DaskExecutor:
         self._client.close()
         if self._cluster is not None:
             self._cluster.close()
+
+
+@dataclass(frozen=True)
+class Where:
+    """Where evaluations run: the command line's executor flags, as a value.
+
+    Attributes:
+        workers: Local worker processes (1: in this process).
+        scheduler: Address of a running Dask scheduler (``tcp://host:8786``), or ``None``.
+        dask_workers: Workers of a local Dask cluster to start, or ``None``.
+    """
+
+    workers: int = 1
+    scheduler: str | None = None
+    dask_workers: int | None = None
+
+    def start(self, problem: Any) -> Executor:
+        """Starts the executor these settings name, for ``problem``."""
+        if self.scheduler is not None:
+            return DaskExecutor(problem, scheduler=self.scheduler)
+        if self.dask_workers is not None:
+            return DaskExecutor(problem, workers=self.dask_workers)
+        if self.workers > 1:
+            return PoolExecutor(problem, self.workers)
+        return SerialExecutor(problem)

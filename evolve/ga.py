@@ -11,20 +11,18 @@ after any generation resumes to exactly the lineage it would have had.
 from __future__ import annotations
 
 import json
-import platform
 import sqlite3
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from importlib import metadata
-from typing import Any
 
 import numpy as np
 
 from evolve.config import GAConfig
 from evolve.executors import Executor
 from evolve.operators import Mutation, mutate, one_point_crossover, tournament
-from evolve.store import NewIndividual, blob_to_genome, now, write_generation
+from evolve.records import blob_to_genome, gait_to_dict
+from evolve.store import NewIndividual, write_generation
 from landscape.genome import GenomeLayout
 
 
@@ -69,56 +67,6 @@ def breed(
         child, muts = mutate(rng, genomes[i], ga.mutations_mean)
         out.append(Offspring("mutation", ids[i], None, None, child, tuple(muts)))
     return out
-
-
-def versions() -> dict[str, str]:
-    """Versions of Python and of the packages that decide a fitness."""
-    out = {"python": platform.python_version(), "machine": platform.machine()}
-    for name in ("landscape", "pybullet", "numpy"):
-        try:
-            out[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            out[name] = "unknown"
-    return out
-
-
-def create_runs(con: sqlite3.Connection, n: int, *, run_set: int | None, seed: int, problem: dict[str, Any],
-                ga: GAConfig) -> list[int]:
-    """Adds ``n`` runs to a store (none evaluated yet) and returns their numbers."""
-    with con:
-        (top,) = con.execute("SELECT COALESCE(MAX(run), -1) FROM runs").fetchone()
-        runs = list(range(top + 1, top + 1 + n))
-        stamp = now()
-        con.executemany(
-            "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, 'stopped', -1, ?, ?, 0.0)",
-            [(r, run_set, seed, json.dumps(problem), json.dumps(ga.to_dict()), json.dumps(versions()), stamp, stamp)
-             for r in runs],
-        )
-    return runs
-
-
-def extend_runs(con: sqlite3.Connection, runs: list[int], generations: int) -> list[int]:
-    """Raises the last generation of runs to ``generations``; returns the runs left to evolve.
-
-    Exact: generation ``g`` draws only from ``(seed, run, g)`` and the population before it, so
-    a run extended from 120 to 300 generations equals a run configured for 300 from the start.
-
-    Raises:
-        ValueError: If a run has already completed more generations than asked for.
-    """
-    with con:
-        for r in runs:
-            ga_json, done = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
-            ga = json.loads(ga_json)
-            if generations < done:
-                raise ValueError(f"run {r} has completed {done} generations; --generations {generations} would "
-                                 "cut it short (a store is never truncated)")
-            if generations != ga["generations"]:
-                ga["generations"] = generations
-                GAConfig(**ga)  # still a valid config
-                status = "completed" if done == generations else "stopped"
-                con.execute("UPDATE runs SET ga = ?, status = ? WHERE run = ?", (json.dumps(ga), status, r))
-    return [r for (r,) in con.execute("SELECT run FROM runs WHERE status != 'completed' ORDER BY run")]
 
 
 @dataclass(frozen=True)
@@ -182,7 +130,7 @@ def evolve_run(
             NewIndividual(
                 origin=b.origin, parent1=b.parent1, parent2=b.parent2, crossover_point=b.crossover_point,
                 genome=b.genome, fitness=e.fitness, steps=e.steps, halt=e.halt,
-                gait=None if e.gait is None else dict(e.gait.__dict__),
+                gait=gait_to_dict(e.gait),
                 mutations=[(m.locus, kinds[m.locus], m.old, m.new) for m in b.mutations],
             )
             for b, e in zip(bred, evaluations, strict=True)

@@ -18,8 +18,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from evolve.store import StoreError, blob_to_genome, open_store
-from landscape.evaluation import WALK_MIN_DISTANCE, GaitSummary
+from evolve.records import blob_to_genome, gait_from_json
+from evolve.store import open_store
+from landscape.errors import InputError
+from landscape.evaluation import WALK_MIN_DISTANCE, Evaluation, GaitSummary
+from landscape.registry import normalize, physics_of, rebuild, run_set_of
 
 
 @dataclass(frozen=True)
@@ -56,6 +59,12 @@ class Individual:
     gait: dict[str, Any] | None
     mutations: tuple[tuple[int, str, float, float], ...]
 
+    @property
+    def evaluation(self) -> Evaluation:
+        """Its logged evaluation (fitness, steps, halt, gait), as the problem returned it."""
+        return Evaluation(fitness=self.fitness, steps=self.steps, halt=self.halt,  # type: ignore[arg-type]
+                          gait=None if self.gait is None else GaitSummary(**self.gait))
+
 
 class Lineage:
     """A read-only view of a lineage store.
@@ -64,7 +73,7 @@ class Lineage:
         path: The SQLite store.
 
     Raises:
-        StoreError: If the file is missing, not a store, corrupt or of another schema.
+        InputError: If the file is missing, not a store, corrupt or of another schema.
     """
 
     def __init__(self, path: str | Path) -> None:
@@ -82,16 +91,41 @@ class Lineage:
         self.close()
 
     def runs(self) -> pd.DataFrame:
-        """One row per run: run, run set, seed, status, generations completed, seconds."""
-        return pd.read_sql_query(
-            "SELECT run, run_set, seed, status, generations_completed, seconds, created, updated FROM runs "
+        """One row per run.
+
+        Columns: run, problem (its name), run_set (``None`` unless the problem is a biped), seed,
+        status, generations_completed, seconds, created, updated.
+        """
+        df = pd.read_sql_query(
+            "SELECT run, problem, seed, status, generations_completed, seconds, created, updated FROM runs "
             "ORDER BY run", self._con)
+        described = [json.loads(text) for text in df["problem"]]
+        df["problem"] = [d.get("name") for d in described]
+        df.insert(2, "run_set", pd.Series([run_set_of(d) for d in described], index=df.index, dtype=object))
+        return df
 
     def problem(self, run: int) -> dict[str, Any]:
-        """The run's problem as stored: name, run set, genome length and the full physics config."""
+        """The run's problem as stored (its description, in today's form: :func:`landscape.registry.normalize`)."""
         self._check_run(run)
         (text,) = self._con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
-        return json.loads(text)
+        return normalize(json.loads(text))
+
+    def rebuild(self, run: int) -> Any:
+        """The run's problem, built again from its description (it evaluates as the run did)."""
+        return rebuild(self.problem(run))
+
+    def run_set(self, run: int) -> int | None:
+        """The paper's run set of a biped run; ``None`` for any other problem."""
+        return run_set_of(self.problem(run))
+
+    def group(self, run: int) -> int | str:
+        """What reports group a run by: its run set for a biped, else its problem's name."""
+        run_set = self.run_set(run)
+        return run_set if run_set is not None else str(self.problem(run)["name"])
+
+    def physics(self, run: int) -> dict[str, Any] | None:
+        """The stored physics settings of a biped run; ``None`` for any other problem."""
+        return physics_of(self.problem(run))
 
     def versions(self, run: int) -> dict[str, str]:
         """The package versions the run was evolved with."""
@@ -123,14 +157,14 @@ class Lineage:
         Columns: id, generation, fitness, steps, alternating_touchdowns. Empty for a problem
         without a body.
         """
-        max_steps = self.problem(run).get("config", {}).get("max_steps")
+        max_steps = (self.physics(run) or {}).get("max_steps")
         rows = [] if max_steps is None else self._con.execute(
             "SELECT id, generation, fitness, steps, gait FROM individuals "
             "WHERE run = ? AND steps = ? AND fitness >= ? AND gait IS NOT NULL ORDER BY fitness DESC, id",
             (run, int(max_steps), WALK_MIN_DISTANCE)).fetchall()
         walks = []
         for ident, generation, fitness, steps, text in rows:
-            gait = GaitSummary(**json.loads(text))
+            gait = gait_from_json(text)
             if gait.is_walk(steps, int(max_steps), fitness):
                 walks.append((ident, generation, fitness, steps, gait.alternating_touchdowns))
         return pd.DataFrame(walks, columns=["id", "generation", "fitness", "steps", "alternating_touchdowns"])
@@ -151,7 +185,7 @@ class Lineage:
             "gait FROM individuals WHERE id = ?", (int(individual_id),)).fetchone()
         if row is None:
             (n,) = self._con.execute("SELECT COUNT(*) FROM individuals").fetchone()
-            raise StoreError(f"no individual {individual_id} in {self.path} (its ids run from 0 to {n - 1})")
+            raise InputError(f"no individual {individual_id} in {self.path} (its ids run from 0 to {n - 1})")
         muts = tuple(self._con.execute(
             "SELECT locus, kind, old, new FROM mutations WHERE individual = ? ORDER BY locus", (row[0],)).fetchall())
         return Individual(*row[:7], blob_to_genome(row[7]), row[8], row[9], row[10],
@@ -178,10 +212,10 @@ class Lineage:
             "SELECT individual FROM populations WHERE run = ? AND generation = ? AND rank = 0",
             (run, generation)).fetchone()
         if row is None:
-            raise StoreError(f"run {run} of {self.path} has no generation {generation}")
+            raise InputError(f"run {run} of {self.path} has no generation {generation}")
         return self.individual(row[0])
 
     def _check_run(self, run: int) -> None:
         if self._con.execute("SELECT 1 FROM runs WHERE run = ?", (run,)).fetchone() is None:
             runs = [r for (r,) in self._con.execute("SELECT run FROM runs ORDER BY run")]
-            raise StoreError(f"no run {run} in {self.path}; its runs are {runs}")
+            raise InputError(f"no run {run} in {self.path}; its runs are {runs}")

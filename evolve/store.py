@@ -1,12 +1,13 @@
 """The lineage store: one SQLite file holding every individual, mutation and population.
 
-Schema version 1 (``meta.schema_version``), written in WAL mode. Tables:
+Schema version 2 (``meta.schema_version``), written in WAL mode. Tables:
 
 * ``meta(key, value)``: ``application`` = ``landscape-lineage``, ``schema_version``.
-* ``runs``: one row per run: ``run`` (0, 1, ... in the store), ``run_set``, ``seed`` (the
+* ``runs``: one row per run: ``run`` (0, 1, ... in the store), ``seed`` (the
   experiment's seed; generation ``g`` of run ``r`` draws from ``SeedSequence(seed,
-  spawn_key=(r, g))``), ``problem`` (JSON: name, run set, genome length and the full physics
-  config), ``ga`` (JSON GA config), ``versions`` (JSON package versions), ``status``
+  spawn_key=(r, g))``), ``problem`` (JSON: the problem's description, from which
+  :func:`landscape.rebuild` makes it again; for the biped, its run set and full physics),
+  ``ga`` (JSON GA config), ``versions`` (JSON package versions), ``status``
   (``running``, ``stopped`` or ``completed``), ``generations_completed`` (-1 before the initial
   population is in; the initial population is generation 0), ``created``, ``updated`` (UTC ISO
   times), ``seconds`` (evaluation wall time so far).
@@ -20,6 +21,10 @@ Schema version 1 (``meta.schema_version``), written in WAL mode. Tables:
 * ``populations``: which individuals form each generation, with their ``rank`` (0 = fittest;
   ties go to the older id).
 
+Version 1 stores (written before any problem but the biped could be stored) also have a
+``runs.run_set`` column, and their problem JSON has no ``factory``; they are read and resumed as
+they are, never rewritten (the run set is read from the problem JSON in both versions).
+
 A generation is written in one transaction, so a run killed at any moment loses at most the
 generation in progress. Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock``
 while its connection is open, so a second process cannot write (or replace) a store that is
@@ -30,7 +35,6 @@ from __future__ import annotations
 
 import fcntl
 import hashlib
-import json
 import os
 import sqlite3
 from collections.abc import Iterator, Sequence
@@ -42,14 +46,17 @@ from typing import Any
 
 import numpy as np
 
-APPLICATION = "landscape-lineage"
-SCHEMA_VERSION = 1
+from evolve.records import gait_to_json, genome_to_blob
+from evolve.sqlite_file import FileKind
+from landscape.errors import InputError
+
+LINEAGE_STORE = FileKind(application="landscape-lineage", what="a landscape lineage store", fix="pass another --db",
+                         schema_version=2, readable=(1, 2))
 
 _SCHEMA = """
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE runs (
     run INTEGER PRIMARY KEY,
-    run_set INTEGER,
     seed INTEGER NOT NULL,
     problem TEXT NOT NULL,
     ga TEXT NOT NULL,
@@ -93,18 +100,15 @@ CREATE TABLE populations (
 """
 
 
-# Every column whose value the seed and config decide: all but the wall-clock times.
-CONTENT_COLUMNS = {
-    "runs": "run, run_set, seed, problem, ga, versions, status, generations_completed",
-    "individuals": "*",
-    "mutations": "*",
-    "populations": "*",
-}
+WALL_CLOCK_COLUMNS = frozenset({"created", "updated", "seconds"})
+"""The columns of ``runs`` that the seed and config do not decide."""
 
 
 def content_rows(con: sqlite3.Connection) -> dict[str, list[tuple[Any, ...]]]:
     """The store's content (every table, wall-clock times left out), in key order."""
-    return {t: con.execute(f"SELECT {cols} FROM {t} ORDER BY 1, 2").fetchall() for t, cols in CONTENT_COLUMNS.items()}
+    run_columns = [r[1] for r in con.execute("PRAGMA table_info(runs)") if r[1] not in WALL_CLOCK_COLUMNS]
+    tables = {"runs": ", ".join(run_columns), "individuals": "*", "mutations": "*", "populations": "*"}
+    return {t: con.execute(f"SELECT {cols} FROM {t} ORDER BY 1, 2").fetchall() for t, cols in tables.items()}
 
 
 def content_digest(con: sqlite3.Connection) -> str:
@@ -115,20 +119,6 @@ def content_digest(con: sqlite3.Connection) -> str:
         for row in rows:
             h.update(repr(row).encode())
     return h.hexdigest()
-
-
-class StoreError(ValueError):
-    """A store that cannot be used as asked; the message says why and what to do."""
-
-
-def genome_to_blob(genome: np.ndarray) -> bytes:
-    """A genome as float64 little-endian bytes."""
-    return np.asarray(genome, dtype="<f8").tobytes()
-
-
-def blob_to_genome(blob: bytes) -> np.ndarray:
-    """The inverse of :func:`genome_to_blob`."""
-    return np.frombuffer(blob, dtype="<f8").astype(np.float64)
 
 
 def now() -> str:
@@ -152,31 +142,6 @@ class NewIndividual:
     mutations: Sequence[tuple[int, str, float, float]] = ()
 
 
-def _check_is_ours(con: sqlite3.Connection, path: Path) -> None:
-    try:
-        tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
-    except sqlite3.DatabaseError:
-        raise StoreError(f"{path} is not an SQLite database (corrupt or another kind of file)") from None
-    if "meta" not in tables:
-        raise StoreError(f"{path} is not a landscape lineage store (no meta table); pass another --db")
-    try:
-        meta = dict(con.execute("SELECT key, value FROM meta").fetchall())
-    except sqlite3.DatabaseError:
-        raise StoreError(f"{path} is not a landscape lineage store (its meta table is not ours)") from None
-    if meta.get("application") != APPLICATION:
-        raise StoreError(f"{path} is not a landscape lineage store (application {meta.get('application')!r})")
-    try:
-        version = int(meta.get("schema_version", "0"))
-    except ValueError:
-        raise StoreError(f"{path} has an unreadable schema version {meta.get('schema_version')!r}") from None
-    if version > SCHEMA_VERSION:
-        raise StoreError(
-            f"{path} has schema version {version}, newer than this landscape's {SCHEMA_VERSION}; upgrade landscape"
-        )
-    if version < SCHEMA_VERSION:
-        raise StoreError(f"{path} has schema version {version}; this landscape reads only {SCHEMA_VERSION}")
-
-
 def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
     """Opens a lineage store.
 
@@ -186,16 +151,16 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
             ``"create"`` (must not exist) or ``"overwrite"`` (replaced if it exists).
 
     Raises:
-        StoreError: If the file is missing, exists when it must not, is not a store of ours, is
+        InputError: If the file is missing, exists when it must not, is not a store of ours, is
             corrupt, or has another schema version. Nothing is changed in that case.
     """
     p = Path(path)
     if mode not in ("read", "append", "create", "overwrite"):
         raise ValueError(f"mode is {mode!r}; expected read, append, create or overwrite")
     if mode in ("read", "append") and not p.exists():
-        raise StoreError(f"{p} does not exist; evolve a store first with 'landscape evolve --db {p}'")
+        raise InputError(f"{p} does not exist; evolve a store first with 'landscape evolve --db {p}'")
     if mode == "create" and p.exists():
-        raise StoreError(f"{p} already exists; pass --resume to continue it or --force to replace it")
+        raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
     if mode == "read":
         con = _open(p, read_only=True)
     else:
@@ -209,7 +174,7 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
         if mode in ("create", "overwrite"):
             return con
     try:
-        _check_is_ours(con, p)
+        LINEAGE_STORE.check(con, p)
     except BaseException:
         con.close()
         raise
@@ -218,20 +183,17 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
 
 def _open_writable(p: Path, mode: str) -> sqlite3.Connection:
     if mode == "create" and p.exists():
-        raise StoreError(f"{p} already exists; pass --resume to continue it or --force to replace it")
+        raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
     if mode == "overwrite" and p.exists():
         if p.stat().st_size:
             with closing(_open(p, read_only=True)) as probe:
-                _check_is_ours(probe, p)  # never replace a file that is not a store of ours
+                LINEAGE_STORE.check(probe, p)  # never replace a file that is not a store of ours
         for suffix in ("", "-wal", "-shm"):
             Path(str(p) + suffix).unlink(missing_ok=True)
     con = _open(p, read_only=False)
     if mode in ("create", "overwrite"):
         con.execute("PRAGMA journal_mode = WAL")
-        with con:
-            con.executescript(_SCHEMA)
-            con.executemany("INSERT INTO meta VALUES (?, ?)",
-                            [("application", APPLICATION), ("schema_version", str(SCHEMA_VERSION))])
+        LINEAGE_STORE.create(con, _SCHEMA)
     return con
 
 
@@ -244,18 +206,18 @@ _LOCKS: dict[str, int] = {}  # resolved store path -> lock file descriptor (one 
 def _lock(path: Path) -> str:
     key = str(path.resolve())
     if key in _LOCKS:
-        raise StoreError(f"{path} is already open for writing in this process; close that connection first")
+        raise InputError(f"{path} is already open for writing in this process; close that connection first")
     try:
         fd = os.open(key + ".lock", os.O_RDWR | os.O_CREAT, 0o644)
     except OSError as exc:
-        raise StoreError(f"cannot write beside {path}: {exc.strerror}; check the directory exists and is "
+        raise InputError(f"cannot write beside {path}: {exc.strerror}; check the directory exists and is "
                          "writable") from None
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
         holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
         os.close(fd)
-        raise StoreError(f"{path} is being written by process {holder}; wait for it to finish or stop it, "
+        raise InputError(f"{path} is being written by process {holder}; wait for it to finish or stop it, "
                          "then pass --resume") from None
     os.ftruncate(fd, 0)
     os.pwrite(fd, str(os.getpid()).encode(), 0)
@@ -285,7 +247,7 @@ def _open(path: Path, *, read_only: bool) -> sqlite3.Connection:
     try:
         con = sqlite3.connect(uri, uri=True, factory=sqlite3.Connection if read_only else _WriterConnection)
     except sqlite3.OperationalError as exc:
-        raise StoreError(f"cannot open {path}: {exc}") from None
+        raise InputError(f"cannot open {path}: {exc}") from None
     con.execute("PRAGMA foreign_keys = ON")
     return con
 
@@ -328,7 +290,7 @@ def write_generation(
             "INSERT INTO individuals VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
             [
                 (i, run, generation, b.origin, b.parent1, b.parent2, b.crossover_point, genome_to_blob(b.genome),
-                 b.fitness, b.steps, b.halt, None if b.gait is None else json.dumps(b.gait))
+                 b.fitness, b.steps, b.halt, gait_to_json(b.gait))
                 for i, b in zip(ids, born, strict=True)
             ],
         )

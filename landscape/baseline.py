@@ -1,8 +1,8 @@
 """Baselines that fitness alone cannot be told apart from: how far a body gets by falling.
 
-Random genomes score up to 12-14 ul, nearly all by falling forward, and evolved dives reach 16-20
-ul, overlapping the paper's walkers (15-23 ul). A study must therefore report the fall-only
-baseline beside its fitnesses, and the gait summary beside both.
+Random genomes score nearly all their distance by falling forward, and evolved dives go as far as
+the paper's walkers (15-23 ul). A study must therefore report the fall-only baseline beside its
+fitnesses, and the gait summary beside both. Measured: docs/physics.md, section fall_baseline.
 """
 
 from __future__ import annotations

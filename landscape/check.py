@@ -15,6 +15,7 @@ import numpy as np
 
 from landscape.evaluation import HALTS, Evaluation, GaitSummary
 from landscape.genome import GenomeLayout
+from landscape.registry import rebuild
 
 
 class ProblemCheckError(AssertionError):
@@ -99,6 +100,25 @@ def _check_refuses(evaluate: Callable[[object], object], n: int) -> None:
             raise ProblemCheckError(f"a genome {what} was accepted; it must raise ValueError")
 
 
+def _check_rebuild(problem: object, genomes: list[np.ndarray], results: list[Evaluation]) -> None:
+    """The description survives JSON and rebuilds a problem that evaluates to the same bits."""
+    description = problem.describe()  # type: ignore[attr-defined]
+    try:
+        text = json.dumps(description, allow_nan=False)
+    except (TypeError, ValueError) as exc:
+        raise ProblemCheckError(f"describe() is not JSON-ready: {exc}") from None
+    _require(json.loads(text) == description, "describe() does not survive a JSON round trip unchanged")
+    try:
+        twin = rebuild(json.loads(text))
+    except ValueError as exc:
+        raise ProblemCheckError(f"the problem cannot be rebuilt from its description: {exc}") from None
+    _require(twin.describe() == description, "the rebuilt problem describes itself differently")
+    for i, (g, e) in enumerate(zip(genomes, results, strict=True)):
+        other = twin.evaluate(g)
+        _require(_same(other, e), f"genome {i}: the rebuilt problem gave {other.fitness!r}, the original "
+                 f"{e.fitness!r}; rebuild(describe()) must evaluate to the same bits")
+
+
 def check_problem(problem: object, *, samples: int = 3, seed: int = 0) -> list[str]:
     """Checks that a problem keeps the :class:`~landscape.problem.Problem` protocol.
 
@@ -114,7 +134,7 @@ def check_problem(problem: object, *, samples: int = 3, seed: int = 0) -> list[s
         ProblemCheckError: On the first check that fails, saying what was wrong.
     """
     passed: list[str] = []
-    for attr in ("name", "layout", "config", "evaluate"):
+    for attr in ("name", "layout", "config", "evaluate", "describe"):
         _require(hasattr(problem, attr), f"problem has no {attr!r}")
     name = problem.name  # type: ignore[attr-defined]
     _require(isinstance(name, str) and bool(name), f"name {name!r} must be a non-empty string")
@@ -144,6 +164,9 @@ def check_problem(problem: object, *, samples: int = 3, seed: int = 0) -> list[s
     for i, (a, b) in enumerate(zip(results, again, strict=True)):
         _require(_same(a, b), f"genome {i} evaluated twice gave {a.fitness!r} then {b.fitness!r}: not exact")
     passed.append("exact repeat, in another order")
+
+    _check_rebuild(problem, genomes, results)
+    passed.append("rebuilt from its description")
 
     g = genomes[-1]
     with_path = evaluate(g, trajectory=True)

@@ -1,7 +1,8 @@
 """Physics and evaluation settings of the biped, with the reason for each value.
 
-Evolved genomes do not transfer between time steps or solver settings (measured on a prototype):
-fix a :class:`SimConfig` for a study and store it with every result (``SimConfig.to_dict``).
+Evolved genomes do not transfer between time steps or solver settings, so fix a :class:`SimConfig`
+for a study and store it with every result (``SimConfig.to_dict``). Measured: docs/physics.md,
+section genome_transfer.
 """
 
 from __future__ import annotations
@@ -16,22 +17,16 @@ FallRule = Literal["upright", "literal"]
 class SimConfig:
     """Everything that decides the fitness of a genome, apart from the genome.
 
+    The measurements behind these values, each with the physics it was measured under, are in
+    ``docs/physics.md``.
+
     Attributes:
         max_steps: The paper evaluates for up to 2000 time steps.
-        time_step: Seconds per step. 1/240 s is pybullet's native step; at 1/100 s the prototype
-            evolved side-lying crawlers and shuffles, at 1/240 s upright stepping.
-        solver_iterations: Constraint solver iterations per step. At 20 (the value of the first
-            studies) the servo constraints do not converge: on a pinned waist a straight leg driven
-            to +pi/7 overshot to 24.9 degrees at 0.3 s and rang (19.9 at 0.5 s), and with both
-            legs driven a hip stalled for 0.25 s and then went 6.7 degrees past its stop. At 100,
-            200 and 1000 iterations the motion agrees within 0.5 degrees and rises smoothly (18.3
-            at 0.3 s, 23.4 at 0.5 s), so 100 is the servo this config describes; it costs 1.45x
-            per step. Under 20, no final best of twelve full-protocol runs was a real walker
-            (``reports/walking``, ``reports/walking-three-starts``). Under 100, of one run per
-            run set, set 1's final best walks 80.14 ul in all 2000 steps, upright, with 30
-            alternating touchdowns, and keeps 94 % of that from leaned starts; its first real
-            walker came at generation 165 and 9,719 of its evaluations were real walkers. Set 2's
-            run found none (``reports/walking-converged-servos``). 10 lets the feet sink and slide.
+        time_step: Seconds per step. 1/240 s is pybullet's native step, and fine enough for upright
+            stepping rather than crawling. Measured: docs/physics.md, section time_step.
+        solver_iterations: Constraint solver iterations per step. 100 lets the servo constraints
+            converge: fewer overshoot and ring, more change nothing. Measured: docs/physics.md,
+            section solver_iterations.
         gravity: m/s^2, Earth's.
         friction: Lateral friction of every surface. 1 (rubber on concrete) lets a foot push off
             without sliding.
@@ -39,28 +34,23 @@ class SimConfig:
         spinning_friction: Torsional friction of the body's contacts with the ground, ul: the
             largest twisting torque a contact resists is this length times ``friction`` times
             its normal force (Bullet multiplies the body's spinning friction by the ground's
-            lateral friction, and the ground has no spinning friction of its own).
-            Bullet models a foot on its rim, or rolling, by one contact point (measured: 86-88 %
-            of the grounded foot-steps of two walkers of the first study), and a point resists no
-            twist, so without this the stance foot pivots freely and gaits turn (those walkers
-            turned 45-66 degrees off north). A foot pressing evenly on a line 3 ul wide resists a
-            twist of ``friction * N * 3/4 ul`` (N its load), hence 0.75 ul. Stores written before
-            this setting existed read it as 0 (:data:`LEGACY_VALUES`).
+            lateral friction, and the ground has no spinning friction of its own). Bullet models a
+            foot on its rim, or rolling, by one contact point, which resists no twist, so without
+            this the stance foot pivots and gaits turn; a foot pressing evenly on a line 3 ul wide
+            resists ``friction * N * 3/4 ul`` (N its load), hence 0.75 ul. Stores written before
+            this setting existed read it as 0 (:data:`LEGACY_VALUES`). Measured: docs/physics.md,
+            section spinning_friction.
         servo_force: Maximum torque of each joint servo, N m. 60 N m is about the weight of the
             whole body (7.25 kg) at a leg's length (0.8 m), so a servo can brake a swinging leg
             within a step and push the body up from a crouch, but cannot hold it against a fall:
-            with no ankle, the rocker feet pass no torque to the ground. The first study used
-            20 N m, under which no forward gait lasted past about 1100 steps (270,900
-            evaluations) and no touch-reset oscillator searched by differential evolution past
-            1005; at 60 N m such an oscillator lasted all 2000 steps, and of six full-protocol
-            runs two evolved gaits of more than 20 ul lasting over 1200 steps (up to 1371 and 2000),
-            and three evaluated real walkers (``reports/walking``).
+            with no ankle, the rocker feet pass no torque to the ground. Measured: docs/physics.md,
+            section servo_force.
         servo_time_constant: Seconds for a servo to close about 63 % of an error when unloaded
             (pybullet's position gain is ``time_step / servo_time_constant``). 0.2 s is a human
             joint's order of magnitude: fast enough to step at 1-2 Hz.
-        weight_scale: A synapse weight is ``weight_scale * gene``. The paper's genes are in
-            [-1, 1]; weights equal to the genes gave networks too weak to do more than fall, 4 x
-            gene gave varied gaits. A reading of the paper, kept configurable.
+        weight_scale: A synapse weight is ``weight_scale * gene`` (the paper's genes are in
+            [-1, 1]); weights equal to the genes are too weak to do more than fall. A reading of
+            the paper, kept configurable. Measured: docs/physics.md, section weight_scale.
         fall_rule: How "the waist passes below the knees" is read. ``"upright"`` (default)
             halts when the waist centre is less than ``upright_margin`` ul above the mean knee
             centre height: standing that gap is 8 ul, a maximal stride with an upright waist keeps
@@ -85,17 +75,13 @@ class SimConfig:
         starts: How many starts a genome is evaluated from; its fitness is the lower median of
             their distances, and its steps, halt and gait are those of that start's evaluation
             (:mod:`landscape.starts`). 1 (default) is the paper's protocol: one evaluation from
-            standing still. The biped's gaits are chaotic, and one deterministic start rewards
-            luck: leaned 0.0001-0.0005 rad, the final bests of ten full-protocol runs kept a median
-            of 59 % (25-80 %) of their fitness (the best, 59.0 ul, kept 10.9-48.9 ul;
-            ``landscape robustness``, ``reports/walking``). Three starts (standing, then leaning
-            ``+start_lean`` and ``-start_lean``; 3 evaluations' cost) did not change that much:
-            the final bests of one run per run set kept 77 % and 70 % from those other leans,
-            go 41.6 and 35.0 ul, halt after 1088 and 820 steps, and neither run evaluated a real
-            walker (``reports/walking-three-starts``).
+            standing still. The biped's gaits are chaotic, so one deterministic start rewards
+            luck; with several, a genome scores what it reaches from most of them, at one
+            evaluation's cost each. Measured: docs/physics.md, section starts.
         start_lean: The lean of the extra starts, radians north (the k-th pair leans
             ``+-k * start_lean``); 0.001 rad (0.06 degrees) moves the waist 0.02 ul, far less
-            than any gait's own variation, yet enough for a chaotic gait to diverge.
+            than any gait's own variation, yet enough for a chaotic gait to diverge. Measured:
+            docs/physics.md, section starts.
     """
 
     max_steps: int = 2000

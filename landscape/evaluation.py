@@ -19,8 +19,8 @@ runaway values. ``none``: a problem without a simulation (a synthetic function).
 
 WALK_MIN_DISTANCE = 4.0
 """Northern displacement a real walker must make, ul: one foot length (the rocker's diameter).
-Without it, bodies that step in place for every step pass (the first walking study,
-``reports/walking-first-physics``, found five, at -0.5 to 1.8 ul, among 270,900 evaluations)."""
+Without it, bodies that step in place for every step pass. Measured: docs/physics.md, section
+walk_min_distance."""
 
 
 @dataclass(frozen=True)

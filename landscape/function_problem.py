@@ -10,7 +10,8 @@ from typing import Any
 import numpy as np
 
 from landscape.evaluation import Evaluation
-from landscape.genome import GenomeLayout
+from landscape.genome import GenomeLayout, Locus
+from landscape.registry import function_key, is_registered, register_problem, registered_function
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,10 @@ class FunctionProblem:
         layout: The genome layout, marking which loci are morphological.
         name: A short identifier.
         config: What the function is; see :class:`FunctionConfig`.
+        recipe: ``(factory, args)`` of a registered factory that builds this problem (the
+            synthetic landscapes give theirs); ``None`` describes it by its function, which must
+            then be registered (:func:`landscape.register_function`) for the problem to be
+            rebuilt in another process or from a store.
 
     Example:
         >>> from landscape.genome import GenomeLayout, Locus
@@ -54,11 +59,13 @@ class FunctionProblem:
         *,
         name: str,
         config: FunctionConfig | None = None,
+        recipe: tuple[str, dict[str, Any]] | None = None,
     ) -> None:
         self.function = function
         self.layout = layout
         self.name = name
         self.config = config if config is not None else FunctionConfig()
+        self.recipe = recipe
 
     def __repr__(self) -> str:
         return f"FunctionProblem(name={self.name!r}, genome_length={len(self.layout)})"
@@ -85,5 +92,22 @@ class FunctionProblem:
         return Evaluation(fitness=fitness, steps=0, halt="none")
 
     def describe(self) -> dict[str, Any]:
-        """Name, genome length and config, JSON-ready, for stores."""
-        return {"name": self.name, "genome_length": len(self.layout), "config": self.config.to_dict()}
+        """The recipe (:func:`landscape.rebuild`), JSON-ready, for stores.
+
+        ``factory`` is ``None`` when the problem cannot be rebuilt (its function is a lambda or
+        was not registered): such a problem runs in this process only, and is never cached.
+        """
+        if self.recipe is not None:
+            factory, args = self.recipe
+        else:
+            factory = "function" if is_registered(self.function) else None
+            args = {"function": function_key(self.function),
+                    "layout": [[x.name, x.kind, x.low, x.high] for x in self.layout.loci],
+                    "name": self.name, "config": self.config.to_dict()}
+        return {"factory": factory, "args": args, "name": self.name, "genome_length": len(self.layout)}
+
+
+@register_problem("function")
+def _function(function: str, layout: list[list[Any]], name: str, config: dict[str, Any]) -> FunctionProblem:
+    return FunctionProblem(registered_function(function), GenomeLayout(tuple(Locus(*x) for x in layout)), name=name,
+                           config=FunctionConfig(**config))

@@ -24,6 +24,7 @@ from landscape.morphology import (
     RADIUS_RANGE,
     Morphology,
 )
+from landscape.registry import register_problem
 from landscape.simulate import Simulator, StartPose
 from landscape.starts import evaluate_from_starts
 
@@ -145,13 +146,9 @@ class BipedProblem:
         )
 
     def describe(self) -> dict[str, Any]:
-        """Name, run set, genome length and the full config, JSON-ready, for stores."""
-        return {
-            "name": self.name,
-            "run_set": self.run_set.number,
-            "genome_length": len(self.layout),
-            "config": self.config.to_dict(),
-        }
+        """The recipe (:func:`landscape.rebuild`): the run set and the full physics, JSON-ready, for stores."""
+        return {"factory": "biped", "args": {"run_set": self.run_set.number, "config": self.config.to_dict()},
+                "name": self.name, "genome_length": len(self.layout)}
 
 
 def make_problem(run_set: int, config: SimConfig | None = None) -> BipedProblem:
@@ -167,3 +164,8 @@ def make_problem(run_set: int, config: SimConfig | None = None) -> BipedProblem:
     if isinstance(run_set, bool) or not isinstance(run_set, (int, np.integer)) or int(run_set) not in RUN_SETS:
         raise ValueError(f"unknown run set {run_set!r}; expected one of 1, 2, 3, 4 (Table 2)")
     return BipedProblem(RUN_SETS[int(run_set)], config)
+
+
+@register_problem("biped")
+def _biped(run_set: int, config: dict[str, Any] | None = None) -> BipedProblem:
+    return make_problem(run_set, None if config is None else SimConfig.from_dict(config))

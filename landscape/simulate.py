@@ -1,9 +1,10 @@
 """The evaluation loop: one fresh pybullet world per evaluation, stepped under a controller.
 
 Each evaluation resets the world (``resetSimulation``), re-applies every physics setting (which
-``resetSimulation`` silently clears), and builds the ground and the body anew. On pybullet 3.2.7
-that was bit-exact in every trial across clients, processes and pools, while reusing a world
-through ``restoreState`` or the ``reset*`` calls was not (stale contact points survive).
+``resetSimulation`` silently clears), and builds the ground and the body anew, so that it repeats
+bit for bit across clients, processes and pools; reusing a world through ``restoreState`` or the
+``reset*`` calls does not (stale contact points survive). Measured: docs/physics.md, section
+fresh_world.
 
 One step of the loop, in order: the controller reads the sensors of the current state and sets
 the six servo targets; the world steps; the new state is sensed once, and that one reading

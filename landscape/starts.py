@@ -1,9 +1,10 @@
 """Evaluating a genome from several imperceptibly different starts (``SimConfig.starts``).
 
-The biped's gaits are chaotic: a start leaned 0.0005 rad south turns the 59 ul best of a full run into
-a fall at 10.9 ul. With one deterministic start, as in the paper, selection among tens of
-thousands of evaluations favours lucky trajectories (the winner's curse); with several starts, a
-genome scores what it reaches from most of them.
+The biped's gaits are chaotic: an imperceptibly leaned start can turn the best gait of a full run
+into an early fall (measured: docs/physics.md, section lean_sensitivity). With one deterministic
+start, as in the paper, selection among tens of thousands of evaluations favours lucky
+trajectories (the winner's curse); with several starts, a genome scores what it reaches from most
+of them.
 
 The score is the *lower median* of the starts' distances, and the evaluation returned is that
 start's own, so fitness, steps, halt, gait and trajectory always describe one real simulated

@@ -15,13 +15,15 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 from scipy.optimize import minimize_scalar
 
 from landscape.function_problem import FunctionConfig, FunctionProblem
 from landscape.genome import GenomeLayout, Locus
+from landscape.registry import register_problem
 
 
 @dataclass(frozen=True)
@@ -112,7 +114,16 @@ def bypass_problem(n_control: int = 2, n_morphology: int = 1, *, bypass: Bypass 
             "ridge_width": shape.ridge_width,
         },
     )
-    return FunctionProblem(fitness, layout, name=f"bypass-{n_control}c{n_morphology}m", config=config)
+    recipe = ("bypass", {"n_control": n_control, "n_morphology": n_morphology, "bypass": asdict(shape),
+                         "penalty": penalty})
+    return FunctionProblem(fitness, layout, name=f"bypass-{n_control}c{n_morphology}m", config=config, recipe=recipe)
+
+
+@register_problem("bypass")
+def _bypass(n_control: int = 2, n_morphology: int = 1, bypass: dict[str, Any] | None = None,
+            penalty: float = 0.05) -> FunctionProblem:
+    return bypass_problem(n_control, n_morphology, bypass=None if bypass is None else Bypass(**bypass),
+                          penalty=penalty)
 
 
 @dataclass(frozen=True)
@@ -178,7 +189,11 @@ def rugged_problem(n_control: int = 3, n_morphology: int = 1, *, k: int = 3, slo
         description=f"separable sum of {k} rising bumps per locus: exactly {k}**{n} = {k**n} local optima",
         parameters={"k": k, "slope": slope, "n_loci": n, "n_optima": k**n},
     )
-    return FunctionProblem(fitness, layout, name=f"rugged-{n}x{k}", config=config)
+    recipe = ("rugged", {"n_control": n_control, "n_morphology": n_morphology, "k": k, "slope": slope})
+    return FunctionProblem(fitness, layout, name=f"rugged-{n}x{k}", config=config, recipe=recipe)
+
+
+register_problem("rugged")(rugged_problem)
 
 
 def rugged_optima(problem: FunctionProblem) -> np.ndarray:
@@ -255,7 +270,12 @@ def multilinear_problem(n_control: int = 6, n_morphology: int = 2, *, seed: int 
     poly = Multilinear(tuple(planted))
     config = FunctionConfig(description="a multilinear polynomial with planted additive and epistatic terms",
                             parameters={"terms": [[list(t), c] for t, c in poly.terms], "seed": seed})
-    return FunctionProblem(poly, layout, name=f"multilinear-{n}-seed{seed}", config=config)
+    recipe = ("multilinear", {"n_control": n_control, "n_morphology": n_morphology, "seed": seed, "order": order,
+                              "terms": terms})
+    return FunctionProblem(poly, layout, name=f"multilinear-{n}-seed{seed}", config=config, recipe=recipe)
+
+
+register_problem("multilinear")(multilinear_problem)
 
 
 def multilinear_of(problem: FunctionProblem) -> Multilinear:

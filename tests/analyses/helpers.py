@@ -1,6 +1,6 @@
 """Running the CLI in-process, and what a good error looks like."""
 
-from analyses.cli import main
+from analyses.cli.main import main
 
 
 def run(capsys, *argv):

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from analyses.cli import main
+from analyses.cli.main import main
 from tests.analyses.helpers import one_line_error, run
 
 

@@ -6,7 +6,7 @@ import sqlite3
 import numpy as np
 import pytest
 
-from analyses.cli import main
+from analyses.cli.main import main
 from landscape.evaluation import WALK_MIN_DISTANCE
 from tests.analyses.helpers import one_line_error, run
 

@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from analyses.cli import main
+from analyses.cli.main import main
 from tests.analyses.helpers import one_line_error, run
 
 
@@ -146,7 +146,7 @@ def test_physics_overrides_are_stored_and_bad_ones_refused(capsys, tmp_path):
     import sqlite3
 
     con = sqlite3.connect(path)
-    config = json.loads(con.execute("SELECT problem FROM runs").fetchone()[0])["config"]
+    config = json.loads(con.execute("SELECT problem FROM runs").fetchone()[0])["args"]["config"]
     con.close()
     assert config["servo_force"] == 40.0 and config["self_collision"] is False and config["max_steps"] == 40
     for bad, says in (("servo=3", "expected KEY=VALUE"), ("servo_force=abc", "expected a float"),

@@ -5,7 +5,7 @@ import sqlite3
 
 import pytest
 
-from analyses.cli import main
+from analyses.cli.main import main
 from tests.analyses.helpers import one_line_error, run
 
 
@@ -84,7 +84,7 @@ def test_refusals_leave_the_store_alone(capsys, store, tmp_path):
     from landscape import make_problem
 
     con = open_store(empty, mode="create")
-    create_runs(con, 1, run_set=2, seed=0, problem=make_problem(2).describe(), ga=GAConfig.scaled(8))
+    create_runs(con, 1, seed=0, problem=make_problem(2).describe(), ga=GAConfig.scaled(8))
     con.close()
     code, _, err = run(capsys, "knockout", str(empty), "--improvements")
     assert code == 2 and one_line_error(err) and "holds no individuals" in err
@@ -108,7 +108,7 @@ def test_report_and_plot_of_the_most_fig5_like_event(capsys, store, tmp_path):
     assert f"individual {summary['fig5_like']['individual']}" in readme and "| 15.03 |" in readme
     assert len((report / "events.csv").read_text().strip().splitlines()) == 1 + len(data["events"])
     # the paths are cached with the fitnesses, so a second report need not simulate them
-    from analyses.eval_cache import EvaluationCache
+    from evolve.cache import EvaluationCache
 
     c = EvaluationCache(cache)
     (with_paths,) = c._con.execute("SELECT COUNT(*) FROM evaluations WHERE trajectory IS NOT NULL").fetchone()

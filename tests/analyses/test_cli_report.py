@@ -5,8 +5,8 @@ import sqlite3
 
 import numpy as np
 
-from analyses.cli import main
-from analyses.evolution_report import estimate_time, run_costs
+from analyses.cli.main import main
+from analyses.evolution.report import estimate_time, run_costs
 from evolve.lineage import Lineage
 from landscape.config import SimConfig
 from tests.analyses.helpers import one_line_error, run
@@ -41,7 +41,7 @@ def test_report_files_and_numbers(capsys, tmp_path):
 
 
 def test_time_model_recovers_known_costs(tmp_path):
-    from analyses.evolution_report import RunCost
+    from analyses.evolution.report import RunCost
 
     costs = [RunCost("s", r, 1, n, k, 0.0, s * (0.005 * n + 40e-6 * k), s) for r, (n, k, s) in
              enumerate([(100, 30_000, 1), (200, 150_000, 1), (150, 200_000, 3)])]
@@ -62,7 +62,7 @@ def test_run_costs_of_an_unevaluated_run_are_skipped(tmp_path):
 
     db = tmp_path / "e.db"
     con = open_store(db, mode="create")
-    create_runs(con, 1, run_set=1, seed=0, problem=make_problem(1).describe(), ga=GAConfig.scaled(8))
+    create_runs(con, 1, seed=0, problem=make_problem(1).describe(), ga=GAConfig.scaled(8))
     con.close()
     with Lineage(db) as lin:
         assert run_costs(lin) == []

@@ -5,8 +5,8 @@ import itertools
 import numpy as np
 import pytest
 
-from analyses.epistasis import moebius, sign_label
-from analyses.knockout import Edit, apply, decompose, mutation_edits, plan, segment_edits
+from analyses.knockout.edits import Edit, apply, decompose, mutation_edits, plan, segment_edits
+from analyses.knockout.epistasis import moebius, sign_label
 from landscape.synthetic import multilinear_of, multilinear_problem
 
 

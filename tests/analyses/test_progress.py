@@ -2,7 +2,7 @@
 
 import os
 
-from analyses import progress
+from analyses.output import progress
 
 
 def test_a_sizeless_terminal_gets_a_visible_bar(monkeypatch):

@@ -5,9 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from analyses.cli import main
-from analyses.start_robustness import leaned_evaluations, start_robustness
-from evolve.executors import stored_problem_spec
+from analyses.cli.main import main
+from analyses.evolution.robustness import leaned_evaluations, start_robustness
 from evolve.lineage import Lineage
 from landscape import StartPose, bypass_problem
 from tests.analyses.helpers import one_line_error, run
@@ -25,7 +24,7 @@ def test_leaned_starts_are_the_problem_evaluated_from_those_starts(store):
     with Lineage(store) as lin:
         best = lin.best(1)
         r = start_robustness(lin, best.id, leans=(0.002, -0.002, 0.01))
-        problem = stored_problem_spec(lin.problem(1)).build()
+        problem = lin.rebuild(1)
     direct = [problem.evaluate(best.genome, start=StartPose(lean=x)) for x in (0.002, -0.002, 0.01)]
     assert r.leaned_fitness == tuple(e.fitness for e in direct)
     assert r.leaned_steps == tuple(e.steps for e in direct)
@@ -62,22 +61,20 @@ def test_a_lean_that_a_multi_start_run_scores_itself_is_refused(capsys, tmp_path
 
 
 def test_a_store_of_a_function_problem_or_without_generations_is_refused(capsys, tmp_path):
-    from evolve import GAConfig, ProblemSpec, SerialExecutor, create_runs, evolve_run, open_store
+    from evolve import GAConfig, SerialExecutor, create_runs, evolve_run, open_store
 
     fn = tmp_path / "f.db"
     con = open_store(fn, mode="create")
     problem = bypass_problem()
     ga = GAConfig.scaled(8, generations=1)
-    for r in create_runs(con, 1, run_set=None, seed=1, problem=problem.describe(), ga=ga):
-        evolve_run(con, r, problem.layout, SerialExecutor(ProblemSpec(bypass_problem, ())))
+    for r in create_runs(con, 1, seed=1, problem=problem.describe(), ga=ga):
+        evolve_run(con, r, problem.layout, SerialExecutor(problem))
     con.close()
     code, _, err = run(capsys, "robustness", str(fn))
     assert code == 2 and one_line_error(err) and "not a biped run" in err
-    code, _, err = run(capsys, "report-evolution", str(fn), "--out", str(tmp_path / "r"))
-    assert code == 2 and one_line_error(err) and "not a biped run" in err and not (tmp_path / "r").exists()
     empty = tmp_path / "e.db"
     con = open_store(empty, mode="create")
-    create_runs(con, 1, run_set=1, seed=1, problem={"run_set": 1, "config": {}}, ga=GAConfig.scaled(8))
+    create_runs(con, 1, seed=1, problem={"run_set": 1, "config": {}}, ga=GAConfig.scaled(8))
     con.close()
     code, _, err = run(capsys, "robustness", str(empty))
     assert code == 2 and one_line_error(err) and "evolve first" in err

@@ -1,20 +1,24 @@
-"""Small evolutions for the evolve tests, and a whole-store comparison."""
+"""Small evolutions for the evolve tests, and a whole-store comparison.
+
+``SYNTHETIC`` (a rugged landscape, microseconds an evaluation) serves every test of the GA and
+the store that is not about the biped; ``BIPED`` (run set 2, 120 steps) serves the biped's
+exactness and identity tests.
+"""
 
 import sqlite3
 
-from evolve import GAConfig, ProblemSpec, create_runs, evolve_run, open_store
+from evolve import GAConfig, create_runs, evolve_run, open_store
 from evolve.store import content_rows
-from landscape import SimConfig, make_problem
+from landscape import SimConfig, make_problem, rugged_problem
 
-SPEC = ProblemSpec(make_problem, (2, SimConfig(max_steps=120)))
+BIPED = make_problem(2, SimConfig(max_steps=120))
+SYNTHETIC = rugged_problem(8, 2, k=3)
 GA = GAConfig.scaled(12, generations=4)
 
 
-
-def evolve_store(path, executor, *, runs=1, seed=7, ga=GA):
+def evolve_store(path, executor, *, problem=BIPED, runs=1, seed=7, ga=GA):
     con = open_store(path, mode="create")
-    problem = SPEC.build()
-    for r in create_runs(con, runs, run_set=2, seed=seed, problem=problem.describe(), ga=ga):
+    for r in create_runs(con, runs, seed=seed, problem=problem.describe(), ga=ga):
         evolve_run(con, r, problem.layout, executor)
     con.close()
 

@@ -9,18 +9,18 @@ import time
 import pytest
 
 from evolve import DaskExecutor, PoolExecutor, SerialExecutor
-from tests.evolve.helpers import SPEC, dump, evolve_store
+from tests.evolve.helpers import BIPED, dump, evolve_store
 
 
 @pytest.fixture(scope="module")
 def serial_store(tmp_path_factory):
     path = tmp_path_factory.mktemp("exact") / "serial.db"
-    evolve_store(path, SerialExecutor(SPEC))
+    evolve_store(path, SerialExecutor(BIPED))
     return dump(path)
 
 
 def test_pool_store_equals_serial(tmp_path, serial_store):
-    pool = PoolExecutor(SPEC, 2)
+    pool = PoolExecutor(BIPED, 2)
     try:
         evolve_store(tmp_path / "pool.db", pool)
     finally:
@@ -30,7 +30,7 @@ def test_pool_store_equals_serial(tmp_path, serial_store):
 
 
 def test_dask_local_cluster_store_equals_serial(tmp_path, serial_store):
-    dask = DaskExecutor(SPEC, workers=2)
+    dask = DaskExecutor(BIPED, workers=2)
     try:
         assert dask.workers == 2
         evolve_store(tmp_path / "dask.db", dask)
@@ -42,16 +42,16 @@ def test_dask_local_cluster_store_equals_serial(tmp_path, serial_store):
 RUNNER = """
 import sys
 from evolve import GAConfig, SerialExecutor, create_runs, evolve_run, open_store
-from tests.evolve.helpers import SPEC
+from tests.evolve.helpers import BIPED
 path, mode = sys.argv[1], sys.argv[2]
 ga = GAConfig.scaled(12, generations=8)
 con = open_store(path, mode=mode)
-problem = SPEC.build()
+problem = BIPED
 if mode == "create":
-    create_runs(con, 1, run_set=2, seed=3, problem=problem.describe(), ga=ga)
+    create_runs(con, 1, seed=3, problem=problem.describe(), ga=ga)
 def tick(stats):
     print(stats.generation, flush=True)
-evolve_run(con, 0, problem.layout, SerialExecutor(SPEC), on_generation=tick)
+evolve_run(con, 0, problem.layout, SerialExecutor(BIPED), on_generation=tick)
 """
 
 
@@ -68,7 +68,7 @@ def test_sigkill_mid_run_then_resume_equals_an_unbroken_run(tmp_path):
             break
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    killed_at = dump(broken)["runs"][0][7]
+    killed_at = dump(broken)["runs"][0][6]
     assert 3 <= killed_at < 8
     subprocess.run([sys.executable, "-c", RUNNER, str(broken), "append"], check=True, env=env, capture_output=True)
     assert dump(broken) == dump(whole)
@@ -77,27 +77,27 @@ def test_sigkill_mid_run_then_resume_equals_an_unbroken_run(tmp_path):
 def test_a_worker_that_misses_the_canary_is_refused():
     from evolve.executors import CanaryError, _evaluate_chunk, canary_genome
 
-    problem = SPEC.build()
-    right = problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
-    assert _evaluate_chunk(SPEC, right, [canary_genome(63)])[0].fitness.hex() == right
+    right = BIPED.evaluate(canary_genome(len(BIPED.layout))).fitness.hex()
+    assert _evaluate_chunk(BIPED.describe(), right, [canary_genome(63)])[0].fitness.hex() == right
     with pytest.raises(CanaryError, match="differ from the coordinator"):
-        _evaluate_chunk(SPEC, (1.5).hex(), [canary_genome(63)])
+        _evaluate_chunk(BIPED.describe(), (1.5).hex(), [canary_genome(63)])
 
 
 def test_extending_a_completed_run_equals_a_longer_run(tmp_path, serial_store):
     from dataclasses import replace
 
     from evolve import open_store
-    from evolve.ga import evolve_run, extend_runs
+    from evolve.ga import evolve_run
+    from evolve.runs import extend_runs
     from tests.evolve.helpers import GA
 
     short = tmp_path / "short.db"
-    evolve_store(short, SerialExecutor(SPEC), ga=replace(GA, generations=2))
+    evolve_store(short, SerialExecutor(BIPED), ga=replace(GA, generations=2))
     con = open_store(short, mode="append")
     with pytest.raises(ValueError, match="cut it short"):
         extend_runs(con, [0], 1)
     assert extend_runs(con, [0], GA.generations) == [0]
-    evolve_run(con, 0, SPEC.build().layout, SerialExecutor(SPEC))
+    evolve_run(con, 0, BIPED.layout, SerialExecutor(BIPED))
     assert extend_runs(con, [0], GA.generations) == []
     con.close()
     assert dump(short) == serial_store

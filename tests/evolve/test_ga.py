@@ -6,8 +6,9 @@ import pytest
 
 from evolve import GAConfig, SerialExecutor
 from evolve.operators import mutate, one_point_crossover, tournament
-from evolve.store import blob_to_genome
-from tests.evolve.helpers import GA, SPEC, dump, evolve_store
+from evolve.records import blob_to_genome
+from landscape import SimConfig, make_problem
+from tests.evolve.helpers import BIPED, GA, SYNTHETIC, dump, evolve_store
 
 
 def test_paper_defaults_and_scaled_proportions():
@@ -40,13 +41,13 @@ def test_operators():
 
 def test_every_genome_rebuilds_from_its_parents_and_log(tmp_path):
     path = tmp_path / "s.db"
-    evolve_store(path, SerialExecutor(SPEC), runs=2)
+    evolve_store(path, SerialExecutor(SYNTHETIC), problem=SYNTHETIC, runs=2)
     con = sqlite3.connect(path)
     genomes = {i: blob_to_genome(g) for i, g in con.execute("SELECT id, genome FROM individuals")}
     muts = {}
     for ind, locus, kind, old, new in con.execute("SELECT * FROM mutations"):
         muts.setdefault(ind, []).append((locus, kind, old, new))
-    layout = SPEC.build().layout
+    layout = SYNTHETIC.layout
     checked = 0
     for i, origin, p1, p2, point in con.execute(
             "SELECT id, origin, parent1, parent2, crossover_point FROM individuals WHERE origin != 'initial'"):
@@ -65,8 +66,8 @@ def test_every_genome_rebuilds_from_its_parents_and_log(tmp_path):
 
 def test_logged_evaluations_replay(tmp_path):
     path = tmp_path / "s.db"
-    evolve_store(path, SerialExecutor(SPEC))
-    problem = SPEC.build()
+    evolve_store(path, SerialExecutor(BIPED))
+    problem = make_problem(2, SimConfig(max_steps=120))  # another instance: the log replays from scratch
     con = sqlite3.connect(path)
     rows = con.execute("SELECT genome, fitness, steps, halt, gait FROM individuals ORDER BY id DESC LIMIT 6")
     for blob, fitness, steps, halt, gait in rows:
@@ -77,7 +78,7 @@ def test_logged_evaluations_replay(tmp_path):
 
 def test_populations_keep_elites_and_rank_by_fitness(tmp_path):
     path = tmp_path / "s.db"
-    evolve_store(path, SerialExecutor(SPEC))
+    evolve_store(path, SerialExecutor(SYNTHETIC), problem=SYNTHETIC)
     d = dump(path)
     con = sqlite3.connect(path)
     for g in range(GA.generations + 1):
@@ -88,4 +89,4 @@ def test_populations_keep_elites_and_rank_by_fitness(tmp_path):
     best = [con.execute("SELECT MAX(i.fitness) FROM populations p JOIN individuals i ON i.id = p.individual "
                         "WHERE p.generation = ?", (g,)).fetchone()[0] for g in range(GA.generations + 1)]
     assert best == sorted(best)  # elitism: the best never gets worse
-    assert d["runs"][0][6:] == ("completed", GA.generations)
+    assert d["runs"][0][5:] == ("completed", GA.generations)

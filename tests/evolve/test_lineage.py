@@ -3,14 +3,15 @@ import itertools
 import numpy as np
 import pytest
 
-from evolve import Lineage, SerialExecutor, StoreError
-from tests.evolve.helpers import GA, SPEC, evolve_store
+from evolve import Lineage, SerialExecutor
+from landscape import InputError
+from tests.evolve.helpers import BIPED, GA, SYNTHETIC, evolve_store
 
 
 @pytest.fixture(scope="module")
 def lineage(tmp_path_factory):
     path = tmp_path_factory.mktemp("lin") / "s.db"
-    evolve_store(path, SerialExecutor(SPEC), runs=2)
+    evolve_store(path, SerialExecutor(SYNTHETIC), problem=SYNTHETIC, runs=2)
     with Lineage(path) as lin:
         yield lin
 
@@ -21,7 +22,7 @@ def test_runs_and_generation_stats(lineage):
     stats = lineage.generation_stats(1)
     assert stats["generation"].tolist() == list(range(GA.generations + 1))
     assert (stats["best"] >= stats["mean"]).all() and stats["best"].is_monotonic_increasing
-    with pytest.raises(StoreError, match="no run 5"):
+    with pytest.raises(InputError, match="no run 5"):
         lineage.generation_stats(5)
 
 
@@ -38,7 +39,7 @@ def test_best_and_ancestry(lineage):
                 assert rebuilt[locus] == old
                 rebuilt[locus] = new
             assert np.array_equal(rebuilt, child.genome)
-    with pytest.raises(StoreError, match="no individual"):
+    with pytest.raises(InputError, match="no individual"):
         lineage.individual(10**6)
 
 
@@ -48,10 +49,10 @@ def test_real_walkers_are_found_by_their_logged_gait(tmp_path):
     import sqlite3
 
     path = tmp_path / "w.db"
-    evolve_store(path, SerialExecutor(SPEC), runs=2)
+    evolve_store(path, SerialExecutor(BIPED), runs=2)
     with Lineage(path) as lin:
         assert lin.real_walkers(0).empty  # these short random evaluations never walk
-        max_steps = lin.problem(0)["config"]["max_steps"]
+        max_steps = lin.physics(0)["max_steps"]
         (a, b, c, d) = lin.individuals(0)["id"].tolist()[:4]
         other = lin.individuals(1)["id"].iloc[0]
     gait = {"touchdowns_left": 3, "touchdowns_right": 3, "alternating_touchdowns": 5,

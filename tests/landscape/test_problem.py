@@ -6,6 +6,7 @@ from landscape.check import ProblemCheckError
 from landscape.config import SimConfig
 from landscape.evaluation import Evaluation
 from landscape.problem import Problem
+from landscape.registry import register_problem
 from landscape.synthetic import bypass_problem, rugged_problem
 
 
@@ -13,13 +14,13 @@ from landscape.synthetic import bypass_problem, rugged_problem
 def test_check_problem_passes_for_every_run_set(problems, run_set):
     p = problems[run_set]
     assert isinstance(p, Problem)
-    assert len(check_problem(p, samples=1)) == 6
+    assert len(check_problem(p, samples=1)) == 7
     assert p.describe()["genome_length"] == {1: 60, 2: 63, 3: 60, 4: 68}[run_set]
 
 
 @pytest.mark.parametrize("factory", [bypass_problem, rugged_problem, lambda: rugged_problem(1, 0, k=5)])
 def test_check_problem_passes_for_synthetic_problems(factory):
-    assert len(check_problem(factory())) == 6
+    assert len(check_problem(factory())) == 7
 
 
 @pytest.mark.parametrize("bad", [0, 5, -1, "2", 2.0, True, None])
@@ -63,15 +64,24 @@ def test_check_problem_catches_a_nondeterministic_problem():
         check_problem(noisy)
 
 
+class Lax:
+    """Evaluates anything: the last check must catch it."""
+
+    name = "lax"
+    layout = _layout()
+    config = SimConfig()
+
+    def evaluate(self, genome, *, trajectory=False):
+        return Evaluation(fitness=0.0, steps=0, halt="none")
+
+    def describe(self):
+        return {"factory": "test-lax", "args": {}, "name": "lax", "genome_length": 2}
+
+
+register_problem("test-lax")(Lax)
+
+
 def test_check_problem_catches_a_problem_that_accepts_bad_genomes():
-    class Lax:
-        name = "lax"
-        layout = _layout()
-        config = SimConfig()
-
-        def evaluate(self, genome, *, trajectory=False):
-            return Evaluation(fitness=0.0, steps=0, halt="none")
-
     with pytest.raises(ProblemCheckError, match="was accepted"):
         check_problem(Lax())
 
@@ -85,6 +95,9 @@ def test_check_problem_catches_bad_fields():
         def evaluate(self, genome, *, trajectory=False):
             self.layout.validate(genome)
             return Evaluation(fitness=float("nan"), steps=0, halt="none")
+
+        def describe(self):
+            return {}
 
     with pytest.raises(ProblemCheckError, match="finite"):
         check_problem(NaNFitness())

@@ -5,8 +5,8 @@ import sqlite3
 import numpy as np
 import pytest
 
-from evolve import GAConfig, ProblemSpec, SerialExecutor, create_runs, evolve_run, open_store
-from evolve.store import blob_to_genome
+from evolve import GAConfig, SerialExecutor, create_runs, evolve_run, open_store
+from evolve.records import blob_to_genome
 from landscape import SimConfig, StartPose, make_problem
 from landscape.evaluation import Evaluation
 from landscape.starts import lower_median, start_poses
@@ -69,17 +69,16 @@ def test_three_starts_score_the_median_start_with_its_own_steps_and_gait():
 
 def test_an_evolution_with_three_starts_replays_from_its_store(tmp_path):
     cfg = dataclasses.replace(SimConfig(max_steps=120), starts=3)
-    spec = ProblemSpec(make_problem, (2, cfg))
-    problem = spec.build()
+    problem = make_problem(2, cfg)
     path = tmp_path / "s.db"
     con = open_store(path, mode="create")
-    for r in create_runs(con, 1, run_set=2, seed=5, problem=problem.describe(), ga=GAConfig.scaled(8, generations=2)):
-        evolve_run(con, r, problem.layout, SerialExecutor(spec))
+    for r in create_runs(con, 1, seed=5, problem=problem.describe(), ga=GAConfig.scaled(8, generations=2)):
+        evolve_run(con, r, problem.layout, SerialExecutor(problem))
     con.close()
     con = sqlite3.connect(path)
     stored = json.loads(con.execute("SELECT problem FROM runs").fetchone()[0])
-    assert stored["config"]["starts"] == 3
-    rebuilt = make_problem(2, SimConfig.from_dict(stored["config"]))
+    assert stored["args"]["config"]["starts"] == 3
+    rebuilt = make_problem(2, SimConfig.from_dict(stored["args"]["config"]))
     rows = con.execute("SELECT genome, fitness, steps, halt FROM individuals ORDER BY id DESC LIMIT 5").fetchall()
     for blob, fitness, steps, halt in rows:
         e = rebuilt.evaluate(blob_to_genome(blob))

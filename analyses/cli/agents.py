@@ -1,0 +1,34 @@
+"""``landscape agents``: the four agents of Table 2 and a sample of their landscapes."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from analyses.agents.summary import format_agents, summarize_agents
+from analyses.cli.args import positive, print_json, progress
+from landscape.config import SimConfig
+
+
+def run(args: argparse.Namespace) -> int:
+    """Evaluates the zero genome, the fall baseline and random genomes of each agent."""
+    config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
+    with progress(4 * args.samples, "agents") as bar:
+        rows = summarize_agents(samples=args.samples, seed=args.seed, config=config, progress=bar.update)
+    if args.json:
+        print_json([r.to_dict() for r in rows])
+    else:
+        print(format_agents(rows))
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape agents``."""
+    p = sub.add_parser("agents", help="the paper's four agents and a sample of their landscapes",
+                       description="Evaluate the four agents of Table 2: body, fall baseline, zero genome, "
+                                   "and random genomes with their halts and gaits.")
+    p.add_argument("--samples", type=positive, default=50, help="random genomes per run set (default 50)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random genomes (default 0)")
+    p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=run)

@@ -1,0 +1,227 @@
+"""What the commands share: the parser, argument types, flag groups, and small printers.
+
+Every user error is :class:`landscape.InputError` (a ``ValueError``): :func:`analyses.cli.main.main`
+prints it as one line, ``landscape <command>: error: ...``, and exits 2. Argument types raise
+``argparse.ArgumentTypeError``, which argparse prints the same way.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import shlex
+import sys
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+from tqdm import tqdm
+
+from analyses.output.progress import progress_bar
+from evolve.config import GAConfig
+from evolve.executors import Where
+from landscape.config import SimConfig
+from landscape.errors import InputError
+from landscape.problem import RUN_SETS, make_problem
+from landscape.registry import rebuild, registered_problems
+
+EXIT_USAGE = 2
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line."""
+
+    def error(self, message: str) -> NoReturn:
+        """Prints the usage error as one line and exits 2."""
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def positive(value: str) -> int:
+    """A whole number of at least 1."""
+    try:
+        n = int(value)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{value!r} is not a positive whole number")
+    return n
+
+
+def run_set(value: str) -> int:
+    """One of the paper's run sets, 1-4."""
+    try:
+        n = int(value)
+    except ValueError:
+        n = -1
+    if n not in RUN_SETS:
+        raise argparse.ArgumentTypeError(f"unknown run set {value!r}; expected 1, 2, 3 or 4 (Table 2)")
+    return n
+
+
+def run_sets(value: str) -> tuple[int, ...]:
+    """Distinct run sets, comma-separated (``1,2``)."""
+    try:
+        sets = tuple(int(v) for v in value.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{value!r}: expected run sets like 1,2") from None
+    if not sets or any(s not in RUN_SETS for s in sets) or len(set(sets)) != len(sets):
+        raise argparse.ArgumentTypeError(f"{value!r}: expected distinct run sets from 1-4, like 1,2")
+    return sets
+
+
+def lean(value: str) -> float:
+    """A small non-zero start lean, radians."""
+    try:
+        x = float(value)
+    except ValueError:
+        x = float("nan")
+    if not (math.isfinite(x) and 0 < abs(x) <= 0.1):
+        raise argparse.ArgumentTypeError(f"lean {value!r}: expected a small non-zero angle in radians, |lean| <= 0.1")
+    return x
+
+
+_CLI_FACTORIES = ("bypass", "rugged", "multilinear")  # the registered problems whose arguments are flat
+
+
+def problem_spec(value: str) -> tuple[str, dict[str, Any]]:
+    """``NAME[:KEY=VALUE,...]``: a registered synthetic problem and its arguments (JSON values)."""
+    name, _, rest = value.partition(":")
+    known = [n for n in registered_problems() if n in _CLI_FACTORIES]
+    if name not in known:
+        raise argparse.ArgumentTypeError(f"unknown problem {name!r}; expected one of {', '.join(known)} "
+                                         "(for the biped, use --run-set)")
+    args: dict[str, Any] = {}
+    for item in filter(None, rest.split(",")):
+        key, sep, text = item.partition("=")
+        if not sep or not key:
+            raise argparse.ArgumentTypeError(f"{item!r} in {value!r}: expected KEY=VALUE, e.g. {name}:n_control=4")
+        try:
+            args[key] = json.loads(text)
+        except json.JSONDecodeError:
+            args[key] = text
+    return name, args
+
+
+def add_executor_arguments(p: argparse.ArgumentParser) -> None:
+    """Where evaluations run: ``--workers``, ``--scheduler`` or ``--dask-workers`` (see :func:`where_of`)."""
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")
+    where.add_argument("--scheduler", metavar="ADDR", help="address of a running Dask scheduler")
+    where.add_argument("--dask-workers", type=positive, metavar="N", help="start a local Dask cluster of N workers")
+
+
+def where_of(args: argparse.Namespace) -> Where:
+    """The executor the flags of :func:`add_executor_arguments` ask for."""
+    return Where(workers=args.workers, scheduler=args.scheduler, dask_workers=args.dask_workers)
+
+
+def add_physics_arguments(p: argparse.ArgumentParser | Any, *, steps_help: str = "maximum steps per evaluation "
+                          "(default 2000)") -> None:
+    """``--steps`` and ``--physics KEY=VALUE`` (see :func:`sim_config_of`)."""
+    p.add_argument("--steps", type=positive, help=steps_help)
+    p.add_argument("--physics", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a SimConfig setting, e.g. --physics servo_force=40 (repeatable; stored with "
+                        "the run)")
+
+
+def add_ga_arguments(p: argparse.ArgumentParser, *, population: int, generations: int) -> None:
+    """The GA's settings as flags; unset ones keep the paper's proportions (``GAConfig.scaled``)."""
+    g = p.add_argument_group("genetic algorithm")
+    g.add_argument("--population", type=positive, default=population, help=f"population (default {population})")
+    g.add_argument("--generations", type=int, metavar="G",
+                   help=f"generations after the initial one (default {generations}); with --resume, "
+                        "raises the last generation of every run to G (exact: the longer run is the same run)")
+    g.add_argument("--elites", type=positive, help="survivors per generation (default half the population)")
+    g.add_argument("--crossover-pairs", type=int, metavar="N", help="one-point crossings per generation "
+                   "(default 38/300 of the population); mutants fill the rest")
+    g.add_argument("--tournament", type=positive, help="tournament size (default 3)")
+    g.add_argument("--mutations", type=float, metavar="MEAN", help="mean point mutations per mutant (default 5)")
+    add_physics_arguments(g)
+    p.set_defaults(default_generations=generations)
+
+
+def _physics_value(key: str, text: str, default: Any) -> Any:
+    if isinstance(default, bool):
+        if text.lower() not in ("true", "false", "1", "0"):
+            raise InputError(f"--physics {key}={text}: expected true or false")
+        return text.lower() in ("true", "1")
+    try:
+        return type(default)(text)
+    except ValueError:
+        raise InputError(f"--physics {key}={text}: expected a {type(default).__name__}") from None
+
+
+def sim_config_of(args: argparse.Namespace) -> SimConfig:
+    """The physics of the flags: defaults, ``--steps``, then each ``--physics KEY=VALUE``."""
+    base = SimConfig().to_dict()
+    over: dict[str, Any] = {} if args.steps is None else {"max_steps": args.steps}
+    for item in args.physics:
+        key, sep, text = item.partition("=")
+        if not sep or key not in base:
+            raise InputError(f"--physics {item!r}: expected KEY=VALUE with KEY one of {', '.join(sorted(base))}")
+        over[key] = _physics_value(key, text, base[key])
+    return SimConfig(**(base | over))
+
+
+def ga_of(args: argparse.Namespace) -> GAConfig:
+    """The GA config of the flags of :func:`add_ga_arguments`."""
+    over: dict[str, Any] = {"generations": args.default_generations if args.generations is None else args.generations}
+    for flag, name in (("elites", "elites"), ("crossover_pairs", "crossover_pairs"), ("tournament", "tournament"),
+                       ("mutations", "mutations_mean")):
+        if getattr(args, flag) is not None:
+            over[name] = getattr(args, flag)
+    return GAConfig.scaled(args.population, **over)
+
+
+def biped_of(args: argparse.Namespace, number: int) -> Any:
+    """The run set's problem under ``--steps`` and each ``--physics KEY=VALUE``."""
+    return make_problem(number, sim_config_of(args))
+
+
+def synthetic_of(args: argparse.Namespace) -> Any:
+    """The problem ``--problem NAME[:ARGS]`` names (physics flags do not apply to it)."""
+    if args.steps is not None or args.physics:
+        raise InputError("--steps and --physics set the biped's physics; they do not apply to --problem")
+    name, kwargs = args.problem
+    return rebuild({"factory": name, "args": kwargs})
+
+
+def progress(total: int | None, desc: str, unit: str = "eval") -> tqdm:
+    """A progress bar that disappears when done."""
+    return progress_bar(total, desc, unit, leave=False)
+
+
+def print_json(data: Any) -> None:
+    """Prints indented JSON (no NaN)."""
+    print(json.dumps(data, indent=2, allow_nan=False))
+
+
+def command_line() -> str:
+    """The command line as typed, for a report to record."""
+    return "landscape " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+
+
+def write_trajectory(path: Path, trajectory: np.ndarray | None) -> None:
+    """Writes a centre-of-mass path as CSV (exact floats).
+
+    Raises:
+        InputError: If the problem has no path, or the file cannot be written.
+    """
+    if trajectory is None:
+        raise InputError("this problem has no trajectory to write")
+    try:
+        with path.open("w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["step", "east_ul", "north_ul", "up_ul"])
+            for i, (x, y, z) in enumerate(trajectory):
+                w.writerow([i, repr(float(x)), repr(float(y)), repr(float(z))])
+    except OSError as exc:
+        raise InputError(f"cannot write trajectory to {str(path)!r}: {exc.strerror}") from None
+
+
+def cpu_count() -> int:
+    """This machine's cores (the main job's default workers)."""
+    return os.cpu_count() or 1

@@ -1,0 +1,105 @@
+"""``landscape bench``: the evaluation loop against bare physics, and the GA against its evaluations."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+import numpy as np
+
+from analyses.bench.ga import bench_ga, format_ga_bench
+from analyses.bench.simulation import bench_simulation
+from analyses.cli.args import positive, progress, run_set
+from evolve.config import GAConfig
+from landscape.config import SimConfig
+from landscape.problem import make_problem
+
+_EXECUTORS = ("serial", "pool", "dask")
+
+
+def _executors(value: str) -> tuple[str, ...]:
+    names = tuple(v.strip() for v in value.split(",") if v.strip())
+    bad = [n for n in names if n not in _EXECUTORS]
+    if bad or not names:
+        raise argparse.ArgumentTypeError(f"{value!r}: pick from {', '.join(_EXECUTORS)}, comma-separated")
+    return names
+
+
+def _simulation(args: argparse.Namespace) -> dict[str, Any]:
+    problem = make_problem(args.run_set, SimConfig() if args.steps is None else SimConfig(max_steps=args.steps))
+    rng = np.random.default_rng(args.seed)
+    genomes = [problem.layout.random(rng) for _ in range(args.genomes)]
+    with progress(2 * args.genomes * args.repeats, "bench simulation", "eval") as bar:
+        result = bench_simulation(problem, genomes, repeats=args.repeats, progress=bar.update)
+    if not args.json:
+        print(f"{result.problem}: {result.genomes} random genomes (seed {args.seed}), {result.steps} steps a pass, "
+              f"median of {result.repeats} interleaved passes")
+        print(f"evaluation loop   {result.loop_steps_per_s:10.0f} steps/s")
+        print(f"bare stepSimulation {result.raw_steps_per_s:8.0f} steps/s")
+        print(f"ratio             {result.ratio:10.3f}   (raw / loop time; 1.0 = no overhead; "
+              f"{result.ratio_min:.3f}-{result.ratio_max:.3f} over passes)")
+        print(f"overhead          {result.overhead_us:10.2f} us per step")
+        print(f"world build       {result.build_ms:10.2f} ms per evaluation")
+        print(f"evaluations       {result.evaluations_per_s:10.1f} per second (world building included)")
+    return result.to_dict()
+
+
+def _ga(args: argparse.Namespace) -> dict[str, Any]:
+    names = args.executors
+    if "dask" in names:
+        try:
+            import dask.distributed  # noqa: F401
+        except ImportError:
+            names = tuple(n for n in names if n != "dask")
+            print("bench: Dask is not installed (pip install 'landscape[dask]'); measuring without it",
+                  file=sys.stderr)
+    problem = make_problem(args.run_set, SimConfig() if args.steps is None else SimConfig(max_steps=args.steps))
+    ga = GAConfig.scaled(args.population, generations=args.generations)
+    n_exec = len(set(names) | {"serial"})
+    with progress(args.ga_repeats * n_exec, "bench ga", "run") as bar:
+        result = bench_ga(problem, ga, workers=args.workers, repeats=args.ga_repeats, seed=args.seed,
+                          executors=names, progress=bar.update)
+    if not args.json:
+        print(format_ga_bench(result))
+    return result.to_dict()
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the chosen parts of the benchmark; JSON has one key per part."""
+    out: dict[str, Any] = {}
+    if args.part in ("all", "simulation"):
+        out["simulation"] = _simulation(args)
+    if args.part == "all" and not args.json:
+        print()
+    if args.part in ("all", "ga"):
+        out["ga"] = _ga(args)
+    if args.json:
+        print(json.dumps(out, indent=2, allow_nan=False))
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape bench``."""
+    p = sub.add_parser(
+        "bench", help="speed: the evaluation loop against bare physics; the GA against its evaluations",
+        description="simulation: the evaluation loop against bare stepSimulation calls on the same genomes. "
+                    "ga: one small evolution run serially, on a process pool and on Dask, for the share of "
+                    "bookkeeping and logging in a run and the speed-up of the workers.")
+    p.add_argument("--part", choices=("all", "simulation", "ga"), default="all", help="what to measure (default all)")
+    p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
+    p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the genomes and of the evolution (default 0)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    s = p.add_argument_group("simulation")
+    s.add_argument("--genomes", type=positive, default=40, help="random genomes per pass (default 40)")
+    s.add_argument("--repeats", type=positive, default=5, help="interleaved pass pairs; medians are reported")
+    g = p.add_argument_group("ga")
+    g.add_argument("--population", type=positive, default=100, help="population of the evolution (default 100)")
+    g.add_argument("--generations", type=int, default=4, help="generations after the initial one (default 4)")
+    g.add_argument("--workers", type=positive, default=2, help="workers of the pool and of Dask (default 2)")
+    g.add_argument("--executors", type=_executors, default=_EXECUTORS,
+                   help="comma-separated, from serial,pool,dask (default all; serial is always measured)")
+    g.add_argument("--ga-repeats", type=positive, default=3, help="timed evolutions per executor (default 3)")
+    p.set_defaults(func=run)

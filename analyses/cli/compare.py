@@ -1,0 +1,54 @@
+"""``landscape compare``: the main job. Evolve run sets side by side and compare their final bests."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from analyses.cli.args import add_ga_arguments, biped_of, cpu_count, positive, run_sets
+from analyses.cli.evolve import evolve_with_progress, start_runs
+from analyses.evolution.compare import compare_runs, format_comparison
+from evolve.lineage import Lineage
+
+
+def run(args: argparse.Namespace) -> int:
+    """Evolves (or resumes) the runs of each run set into one store, then compares them."""
+    path = Path(args.db)
+    problems = None if args.resume else [biped_of(args, s) for s in args.run_sets]
+    con, runs = start_runs(args, problems)
+    try:
+        code = evolve_with_progress(con, runs, args, path) if runs else 0
+    finally:
+        con.close()
+    if code:
+        return code
+    with Lineage(path) as lin:
+        result = compare_runs([lin])
+    if args.json:
+        print(json.dumps([c.to_dict() for c in result], indent=2, allow_nan=False))
+    else:
+        print(format_comparison(result))
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape compare``."""
+    p = sub.add_parser(
+        "compare", help="evolve run sets side by side and compare their final bests (the main job)",
+        description="Evolve R runs of each run set (default sets 1 and 2: fixed against variable morphology) "
+                    "into one lineage store, then print each run's final best with its halt and gait, the "
+                    "median per run set, and a one-sided Mann-Whitney test against the first set.")
+    p.add_argument("--run-sets", type=run_sets, default=(1, 2), help="comma-separated (default 1,2)")
+    p.add_argument("--runs", type=positive, default=4, help="runs per run set (default 4)")
+    add_ga_arguments(p, population=100, generations=40)
+    p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
+    p.add_argument("--workers", type=positive, default=cpu_count(),
+                   help=f"local worker processes (default {cpu_count()}, this machine's cores; "
+                        "results do not depend on it)")
+    p.add_argument("--db", default="compare.db", metavar="FILE", help="the lineage store (default compare.db)")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted comparison")
+    p.add_argument("--force", action="store_true", help="replace an existing store")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=run, scheduler=None, dask_workers=None)

@@ -1,0 +1,171 @@
+"""``landscape knockout``: Fig. 5 on any logged child, or over every improvement of every run."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from analyses.cli.args import add_executor_arguments, command_line, run_set, where_of
+from analyses.knockout.report import fig5_paths, write_knockout_report
+from analyses.knockout.study import (
+    KnockoutEvent,
+    improvements,
+    knockout_events,
+    mutants,
+    summarize,
+    write_events_csv,
+)
+from analyses.output.progress import progress_bar
+from analyses.output.tables import group_name
+from evolve.cache import EvaluationCache, cache_path_for
+from evolve.evaluator import Evaluator
+from evolve.lineage import Lineage
+from landscape.errors import InputError
+
+
+class _Evaluators:
+    """One cached evaluator per problem, with one progress bar over all; all close together."""
+
+    def __init__(self, args: argparse.Namespace, cache: EvaluationCache) -> None:
+        self.where, self.cache = where_of(args), cache
+        self.evaluators: list[Evaluator] = []
+        self.bar = progress_bar(None, "knockout", "genome")
+
+    def __call__(self, problem: Any) -> Evaluator:
+        ev = Evaluator(problem, self.cache, where=self.where, progress=self.bar.update, announce=self._grow)
+        self.evaluators.append(ev)
+        return ev
+
+    def _grow(self, n: int) -> None:
+        self.bar.total = (self.bar.total or 0) + n
+        self.bar.refresh()
+
+    @property
+    def counts(self) -> tuple[int, int]:
+        return sum(e.simulated for e in self.evaluators), sum(e.from_cache for e in self.evaluators)
+
+    def close(self) -> None:
+        self.bar.close()
+        for ev in self.evaluators:
+            ev.close()
+
+
+def _print_single(e: KnockoutEvent) -> None:
+    k = e.knockout
+    where = f"set {e.run_set}" if isinstance(e.run_set, int) else group_name(e.run_set)
+    print(f"individual {e.individual} (run {e.run}, {where}, generation {e.generation}, {e.origin} of "
+          f"{e.parent1}{'' if e.parent2 is None else ' x ' + str(e.parent2)}): "
+          f"{k.morphology_edits} morphological and {k.control_edits} control edits")
+    print(f"  parent {k.parent_fitness:.3f}  child {k.child_fitness:.3f}  gain {k.gain:+.3f}")
+    print(f"  morphology undone {k.morphology_undone_fitness:.3f}  control undone {k.control_undone_fitness:.3f}")
+    print(f"  gain = morphology {k.morphology_part:+.3f} + control {k.control_part:+.3f} "
+          f"+ interaction {k.interaction:+.3f}  ({k.label} epistasis)")
+    print(f"  as in the paper: morphology contributed {k.paper_morphology_contribution:+.3f}, "
+          f"control {k.paper_control_contribution:+.3f}")
+    print(f"  {'edit':<34} {'kind':<11} {'alone':>9} {'undone':>9} {'additive':>9} {'in child':>9}")
+    for x in k.edits:
+        print(f"  {x.name[:34]:<34} {x.kind:<11} {x.alone_fitness:>9.3f} {x.undone_fitness:>9.3f} "
+              f"{x.additive:>+9.3f} {x.in_child:>+9.3f}")
+
+
+def _knock_store(args: argparse.Namespace, db: str) -> tuple[list[KnockoutEvent], int, int, Path]:
+    cache_path = Path(args.cache) if args.cache else cache_path_for(db)
+    with Lineage(db) as lin:
+        if lin.individuals().empty:
+            raise InputError(f"{db} holds no individuals; evolve into it first")
+        if args.individual is not None:
+            ids = [args.individual]
+        elif args.improvements:
+            ids = improvements(lin, args.run_set)
+        else:
+            ids = mutants(lin, args.run_set)
+        cache = EvaluationCache(cache_path)
+        evaluators = _Evaluators(args, cache)
+        try:
+            events = knockout_events(lin, ids, evaluators, max_subset_edits=args.max_subset_edits)
+        finally:
+            evaluators.close()
+            cache.close()
+    simulated, found = evaluators.counts
+    return events, simulated, found, cache_path
+
+
+def run(args: argparse.Namespace) -> int:
+    """Knocks out one child, every improvement, or every mutant of one or more stores."""
+    if args.individual is not None and len(args.db) != 1:
+        raise InputError("--individual takes one store; pass a single DB")
+    events: list[KnockoutEvent] = []
+    caches: list[dict[str, Any]] = []
+    for db in args.db:
+        ev, simulated, found, cache_path = _knock_store(args, db)
+        events += ev
+        caches.append({"path": str(cache_path), "simulated": simulated, "from_cache": found})
+    focus = max(events, key=lambda e: e.knockout.morphology_part) if events else None
+    if focus is None and (args.plot is not None or args.report is not None):
+        raise InputError("no events to plot or report (no run improved, or no mutant matched); nothing written")
+    if focus is not None and (args.plot is not None or args.report is not None):
+        cache = EvaluationCache(Path(args.cache) if args.cache else cache_path_for(focus.store))
+        try:
+            if args.report is not None:
+                selection = "individual" if args.individual is not None else (
+                    "improvements" if args.improvements else "mutants")
+                write_knockout_report(events, focus, Path(args.report), cache, selection=selection,
+                                      command=command_line())
+            if args.plot is not None:
+                fig5_paths(focus, cache, Path(args.plot))
+        finally:
+            cache.close()
+    if args.out is not None:
+        write_events_csv(Path(args.out), events)
+    summary = [s.__dict__ for s in summarize(events)]
+    lines = [f"cache {c['path']}: {c['simulated']} genomes simulated, {c['from_cache']} found in the cache"
+             for c in caches]
+    if args.json:
+        data: dict[str, Any] = events[0].to_dict() if args.individual is not None else {
+            "events": [e.to_dict() for e in events], "summary": summary}
+        data["cache"] = caches[0] if len(caches) == 1 else caches
+        print(json.dumps(data, indent=2, allow_nan=False))
+        for line in lines:
+            print(line, file=sys.stderr)
+        return 0
+    if args.individual is not None:
+        _print_single(events[0])
+    else:
+        for s in summary:
+            ms = "n/a" if s["morphology_share"] is None else f"{s['morphology_share']:.1%}"
+            pi = "n/a" if s["positive_interaction_share"] is None else f"{s['positive_interaction_share']:.0%}"
+            print(f"{group_name(s['run_set'])}: {s['events']} events, total gain {s['total_gain']:.2f} ul, "
+                  f"morphology share {ms}; {s['events_with_both']} with both kinds, positive "
+                  f"morphology x control interaction in {pi}; labels {s['labels']}")
+    for line in lines:
+        print(line)
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape knockout``."""
+    p = sub.add_parser(
+        "knockout", help="what each mutation, and morphology, contributed to a child (Fig. 5)",
+        description="Re-evaluate a child with its morphological edits undone, its control edits undone, each "
+                    "edit undone and each alone, and every subset of up to --max-subset-edits edits; "
+                    "decompose its gain into morphology, control and their interaction. Evaluations are "
+                    "cached beside the store.")
+    p.add_argument("db", nargs="+", metavar="DB", help="lineage stores (only read); --individual takes one")
+    what = p.add_mutually_exclusive_group(required=True)
+    what.add_argument("--individual", type=int, metavar="ID", help="one mutant or crossover child")
+    what.add_argument("--improvements", action="store_true", help="every new best-so-far of every run")
+    what.add_argument("--mutants", action="store_true", help="every mutant")
+    p.add_argument("--run-set", type=run_set, help="only runs of this run set")
+    p.add_argument("--max-subset-edits", type=int, default=10, metavar="N",
+                   help="evaluate every subset of a child's edits when it has at most N (default 10)")
+    p.add_argument("--plot", metavar="OUT.png", help="Fig. 5: paths of parent, child and child with morphology "
+                   "undone (for many events, the one with the largest morphology part)")
+    p.add_argument("--out", metavar="TABLE.csv", help="write the events as CSV")
+    p.add_argument("--report", metavar="DIR", help="write README.md, fig5.png, events.csv and summary.json")
+    p.add_argument("--cache", metavar="FILE", help="the evaluation cache (default: DB's stem + .cache.db)")
+    add_executor_arguments(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=run)

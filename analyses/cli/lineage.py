@@ -1,0 +1,85 @@
+"""``landscape lineage``: an individual's ancestry, step by step, back to the initial population."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+from evolve.lineage import Individual, Lineage
+
+
+def _step(ind: Individual, parent: Individual | None) -> dict[str, Any]:
+    """One step of the line: the individual, how it was made, and what it gained over its parent."""
+    gait = ind.gait or {}
+    return {
+        "individual": ind.id,
+        "run": ind.run,
+        "generation": ind.generation,
+        "origin": ind.origin,
+        "parent1": ind.parent1,
+        "parent2": ind.parent2,
+        "crossover_point": ind.crossover_point,
+        "fitness": ind.fitness,
+        "gain": None if parent is None else ind.fitness - parent.fitness,
+        "steps": ind.steps,
+        "halt": ind.halt,
+        "alternating_touchdowns": gait.get("alternating_touchdowns"),
+        "steps_upright": gait.get("steps_upright"),
+        "mutations": [{"locus": locus, "kind": kind, "old": old, "new": new}
+                      for locus, kind, old, new in ind.mutations],
+    }
+
+
+def ancestry_steps(lineage: Lineage, individual_id: int) -> list[dict[str, Any]]:
+    """The ancestry of one individual, oldest first, one dict per step.
+
+    The line follows ``parent1`` (a crossover child's source of the loci before its crossover
+    point; a mutant's only parent). ``gain`` is the fitness over the previous step.
+    """
+    line = lineage.ancestry(individual_id)[::-1]
+    return [_step(ind, line[i - 1] if i else None) for i, ind in enumerate(line)]
+
+
+def _operator(s: dict[str, Any]) -> str:
+    if s["origin"] == "initial":
+        return "initial"
+    if s["origin"] == "crossover":
+        return f"crossover {s['parent1']} x {s['parent2']} at {s['crossover_point']}"
+    n = len(s["mutations"])
+    return f"mutation of {s['parent1']} ({n} {'locus' if n == 1 else 'loci'})"
+
+
+def format_steps(steps: list[dict[str, Any]]) -> str:
+    """A readable table of the steps, with each mutation on its own line beneath its step."""
+    lines = [f"{'gen':>4} {'id':>8} {'fitness':>9} {'gain':>8} {'steps':>5} {'halt':<16} {'alt':>3}  operator"]
+    for s in steps:
+        gain = "" if s["gain"] is None else f"{s['gain']:+.3f}"
+        alt = "" if s["alternating_touchdowns"] is None else s["alternating_touchdowns"]
+        lines.append(f"{s['generation']:>4} {s['individual']:>8} {s['fitness']:>9.3f} {gain:>8} {s['steps']:>5} "
+                     f"{s['halt']:<16} {alt!s:>3}  {_operator(s)}")
+        for m in s["mutations"]:
+            lines.append(f"{'':>44}locus {m['locus']:>3} {m['kind']:<11} {m['old']:+.4f} -> {m['new']:+.4f}")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Prints the ancestry of one individual."""
+    with Lineage(args.db) as lin:
+        steps = ancestry_steps(lin, args.individual)
+    if args.json:
+        print(json.dumps(steps, indent=2))
+    else:
+        print(format_steps(steps))
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape lineage``."""
+    p = sub.add_parser("lineage", help="the ancestry of a logged individual, step by step",
+                       description="Follow an individual back to the initial population: each step's operator, "
+                                   "parents, crossover point, mutations and fitness.")
+    p.add_argument("db", metavar="DB", help="the lineage store")
+    p.add_argument("--individual", type=int, required=True, metavar="ID", help="individual id")
+    p.add_argument("--json", action="store_true", help="print JSON (a list of steps, oldest first)")
+    p.set_defaults(func=run)

@@ -1,0 +1,60 @@
+"""The ``landscape`` command line: one module per command, registered here in help order.
+
+Every command has ``--help``. Errors are one line on stderr (``landscape <command>: error:
+...``) and a non-zero exit, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable, Sequence
+
+from analyses.cli import (
+    agents,
+    bench,
+    compare,
+    evaluate,
+    evolve,
+    knockout,
+    lineage,
+    replay,
+    report_evolution,
+    robustness,
+    runs,
+)
+from analyses.cli.args import EXIT_USAGE, Parser
+
+COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness)
+"""The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every command."""
+    parser = Parser(prog="landscape", description="Fitness landscapes of the Bongard & Paul (2001) biped.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
+    for command in COMMANDS:
+        command.add_command(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Runs the command line; returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    func: Callable[[argparse.Namespace], int] = args.func
+    prog = f"landscape {args.command}"
+    try:
+        return func(args)
+    except ValueError as exc:  # landscape.InputError, and every ValueError a bad input raises
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

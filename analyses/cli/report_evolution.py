@@ -1,0 +1,39 @@
+"""``landscape report-evolution``: Fig. 2, final bests, walkers and timings of lineage stores."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+from analyses.cli.args import command_line
+from analyses.evolution.report import write_report
+from analyses.output.tables import group_name
+
+
+def run(args: argparse.Namespace) -> int:
+    """Writes the evolution report of the stores into a directory."""
+    command = command_line() if args.record_command else None
+    summary = write_report(args.db, args.out, title=args.title, command=command)
+    if args.json:
+        print(json.dumps(summary, indent=2, allow_nan=False))
+    else:
+        for c in summary["run_sets"]:
+            print(f"{group_name(c['run_set'])}: {len(c['runs'])} runs, median final best {c['median_best']:.2f} ul, "
+                  f"best {c['best']:.2f} ul, real walkers {c['walkers']}")
+        print(f"wrote {args.out}/README.md, fitness.png, summary.json")
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape report-evolution``."""
+    p = sub.add_parser("report-evolution", help="an evolution report: Fig. 2, final bests and gaits, timings",
+                       description="Write README.md, fitness.png (the paper's Fig. 2) and summary.json for one or "
+                                   "more lineage stores.")
+    p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
+    p.add_argument("--out", required=True, metavar="DIR", help="the report's directory (created if missing)")
+    p.add_argument("--title", default="Evolution report", help="the report's title")
+    p.add_argument("--no-command", dest="record_command", action="store_false",
+                   help="do not write the generating command into the report")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(func=run)

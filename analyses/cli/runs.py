@@ -1,0 +1,59 @@
+"""``landscape runs``: the runs of a store, each with its final best, halt and gait."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+from evolve.lineage import Lineage
+
+
+def run_rows(lineage: Lineage, runs: list[int] | None = None) -> list[dict[str, Any]]:
+    """One dict per run (of ``runs``, if given): its settings, status and final best."""
+    out = []
+    for r in lineage.runs().itertuples():
+        if runs is not None and r.run not in runs:
+            continue
+        row: dict[str, Any] = {"run": r.run, "run_set": lineage.group(r.run), "seed": r.seed, "status": r.status,
+                               "generations_completed": r.generations_completed, "seconds": r.seconds,
+                               "best_individual": None, "best_fitness": None}
+        if r.generations_completed >= 0:
+            best = lineage.best(r.run)
+            gait = best.gait
+            row.update(best_individual=best.id, best_fitness=best.fitness, best_steps=best.steps, best_halt=best.halt,
+                       best_alternating_touchdowns=None if gait is None else gait["alternating_touchdowns"],
+                       best_steps_upright=None if gait is None else gait["steps_upright"])
+        out.append(row)
+    return out
+
+
+def print_runs(lineage: Lineage, runs: list[int] | None = None) -> None:
+    """Prints :func:`run_rows` as a table."""
+    print("run  set  seed  status     gens  best id   best     steps  halt             alt  upright")
+    for r in run_rows(lineage, runs):
+        head = (f"{r['run']:<4} {r['run_set']!s:<4} {r['seed']:<5} {r['status']:<10} "
+                f"{r['generations_completed']:<5}")
+        if r["best_individual"] is None:
+            print(head)
+            continue
+        print(f"{head} {r['best_individual']:<9} {r['best_fitness']:<8.3f} {r['best_steps']:<6} "
+              f"{r['best_halt']:<16} {r['best_alternating_touchdowns']!s:<4} {r['best_steps_upright']}")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Lists the runs of a store."""
+    with Lineage(args.db) as lin:
+        if args.json:
+            print(json.dumps(run_rows(lin), indent=2))
+        else:
+            print_runs(lin)
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape runs``."""
+    p = sub.add_parser("runs", help="the runs of a lineage store", description="List the runs of a store.")
+    p.add_argument("db", metavar="DB", help="the lineage store")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=run)

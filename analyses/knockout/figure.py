@@ -1,0 +1,49 @@
+"""Fig. 5 of the paper for any knockout: centre-of-mass paths seen from above, north up.
+
+The parent in light grey, the child in dark grey and the child with its morphology undone in
+black, as in the paper, with their fitnesses in the legend.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from analyses.output.figures import save_figure
+
+_STYLES = {"parent": ("0.72", 2.4), "child": ("0.38", 2.0), "child, morphology undone": ("black", 1.4),
+           "child, control undone": ("tab:blue", 1.2)}
+
+
+def plot_paths(paths: Sequence[tuple[str, np.ndarray, float]], out: str | Path, *, title: str = "") -> Path:
+    """Draws the paths (east on x, north on y, ul) and saves the figure (PNG or SVG by suffix).
+
+    Args:
+        paths: ``(label, trajectory, fitness)``; a trajectory is ``(steps + 1, 3)`` (east, north, up).
+        out: The figure's path.
+        title: A title.
+
+    Returns:
+        The path written.
+    """
+    fig, ax = plt.subplots(figsize=(5.2, 6.2))
+    for label, traj, fitness in paths:
+        color, width = _STYLES.get(label, (None, 1.2))
+        t = np.asarray(traj)
+        ax.plot(t[:, 0], t[:, 1], color=color, lw=width, label=f"{label}: {fitness:.2f} ul")
+        ax.plot(t[-1, 0], t[-1, 1], "o", color=color, ms=4)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("east (ul)")
+    ax.set_ylabel("north (ul)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    if title:
+        ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    return save_figure(fig, out)

@@ -1,0 +1,222 @@
+"""Knockouts over lineage stores: one individual, every improvement of every run, or every mutant.
+
+An *improvement* is a generation whose best individual is fitter than the previous generation's
+best (the new best is then always newly born). Each event's child is knocked out against its
+first parent (a mutant's only parent), with the edits of :mod:`analyses.knockout`. All the
+genomes that the events of one problem need are gathered, cut down to the distinct ones, looked up
+in the evaluation cache, and only the missing ones are simulated, on any executor.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analyses.knockout.edits import Edit, Knockout, apply, decompose, plan, segment_edits
+from analyses.output.tables import group_order, write_csv
+from evolve.evaluator import Evaluator
+from evolve.lineage import Individual, Lineage
+from evolve.provenance import FITNESS_PACKAGES, versions
+from landscape.errors import InputError
+from landscape.genome import GenomeLayout
+
+
+def improvements(lineage: Lineage, run_set: int | None = None) -> list[int]:
+    """Ids of every new best-so-far of every run (of one biped run set, if given), in run and generation order."""
+    runs = lineage.runs()
+    if run_set is not None:
+        runs = runs[runs["run_set"] == run_set]
+    out = []
+    for row in runs.itertuples():
+        if row.generations_completed < 1:
+            continue
+        best = lineage.best(row.run, 0).fitness
+        for g in range(1, row.generations_completed + 1):
+            top = lineage.best(row.run, g)
+            if top.fitness > best:
+                out.append(top.id)
+                best = top.fitness
+    return out
+
+
+def mutants(lineage: Lineage, run_set: int | None = None) -> list[int]:
+    """Ids of every mutant (of one run set, if given)."""
+    ind = lineage.individuals()
+    ind = ind[ind["origin"] == "mutation"]
+    if run_set is not None:
+        runs = lineage.runs()
+        ind = ind[ind["run"].isin(runs.loc[runs["run_set"] == run_set, "run"])]
+    return [int(i) for i in ind["id"]]
+
+
+@dataclass(frozen=True)
+class KnockoutEvent:
+    """One knocked-out child and where it sits in its store.
+
+    Attributes:
+        store: The lineage store.
+        run_set: Its run set (for a problem other than the biped, the problem's name).
+        run: Its run.
+        generation: The generation it was born in.
+        individual: Its id.
+        origin: ``mutation`` or ``crossover``.
+        parent1: The parent knocked against.
+        parent2: The other parent of a crossover child.
+        knockout: The decomposition.
+    """
+
+    store: str
+    run_set: int | str
+    run: int
+    generation: int
+    individual: int
+    origin: str
+    parent1: int
+    parent2: int | None
+    knockout: Knockout
+
+    def to_dict(self) -> dict[str, Any]:
+        """Flat JSON: the event's place, then every field of the knockout."""
+        k = self.knockout.to_dict()
+        head = asdict(self)
+        head.pop("knockout")
+        return head | k
+
+
+def edits_of(child: Individual, parent: Individual, layout: GenomeLayout) -> list[Edit]:
+    """A child's edits over its first parent: its logged mutations, or its crossover segments.
+
+    Args:
+        child: The child.
+        parent: Its first parent.
+        layout: The genome layout of their run's problem.
+
+    Raises:
+        InputError: If the parent and edits do not rebuild the child's genome.
+    """
+    if child.origin == "mutation":
+        edits = [Edit(kind, (locus,), (old,), (new,), f"locus {locus} ({layout.names[locus]})")
+                 for locus, kind, old, new in child.mutations]
+    else:
+        edits = segment_edits(parent.genome, child.genome, layout)
+    if not np.array_equal(apply(parent.genome, edits, (1 << len(edits)) - 1), child.genome):
+        raise InputError(f"individual {child.id}: its logged parent and edits do not rebuild its genome; "
+                         "the store is inconsistent")
+    return edits
+
+
+# the columns of the events table (per-edit effects and interaction terms are in the JSON only)
+TABLE_COLUMNS = ("store", "run_set", "run", "generation", "individual", "origin", "parent1", "parent2",
+                 "parent_fitness", "child_fitness", "gain", "morphology_undone_fitness", "control_undone_fitness",
+                 "morphology_part", "control_part", "interaction", "label", "paper_morphology_contribution",
+                 "paper_control_contribution", "morphology_edits", "control_edits", "evaluations")
+
+
+def write_events_csv(path: Path, events: Sequence[KnockoutEvent]) -> None:
+    """Writes the events as CSV (floats exactly, by ``repr``)."""
+    write_csv(path, TABLE_COLUMNS, [[e.to_dict()[c] for c in TABLE_COLUMNS] for e in events])
+
+
+def knockout_events(lineage: Lineage, ids: Sequence[int], evaluator_for: Callable[[Any], Evaluator], *,
+                    max_subset_edits: int = 10, tol: float = 1e-9) -> list[KnockoutEvent]:
+    """Knocks out each child against its parent; genomes are evaluated in one batch per problem.
+
+    Args:
+        lineage: The store.
+        ids: The children (mutants or crossover children).
+        evaluator_for: The cached evaluator of a problem (called once per distinct problem).
+        max_subset_edits: Children with at most this many edits get every subset evaluated.
+        tol: Interactions no larger than this count as none in the labels.
+
+    Raises:
+        InputError: For an unknown id, an initial individual, or an inconsistent log.
+    """
+    problems: dict[int, Any] = {}  # run -> its problem, rebuilt once
+    jobs = []
+    for i in ids:
+        child = lineage.individual(i)
+        if child.parent1 is None:
+            raise InputError(f"individual {i} is from the initial population; it has no parent to knock out against")
+        parent = lineage.individual(child.parent1)
+        if child.run not in problems:
+            problems[child.run] = lineage.rebuild(child.run)
+        edits = edits_of(child, parent, problems[child.run].layout)
+        jobs.append((child, parent, edits, plan(edits, max_subset_edits=max_subset_edits)))
+    groups: list[tuple[dict[str, Any], Any, list[int]]] = []  # one per distinct problem description
+    for j, (child, _, _, _) in enumerate(jobs):
+        description = lineage.problem(child.run)
+        group = next((g for g in groups if g[0] == description), None)
+        if group is None:
+            group = (description, problems[child.run], [])
+            groups.append(group)
+        group[2].append(j)
+    fitness: dict[int, dict[int, float]] = {}
+    now = versions()
+    for _, problem, members in groups:
+        ev = evaluator_for(problem)
+        same = [j for j in members if all(lineage.versions(jobs[j][0].run).get(k) == now.get(k)
+                                          for k in FITNESS_PACKAGES)]
+        # a logged evaluation stands in for a simulation only under the versions it was made with
+        ev.seed([g for j in same for g in (jobs[j][0].genome, jobs[j][1].genome)],
+                [e for j in same for e in (jobs[j][0].evaluation, jobs[j][1].evaluation)])
+        wanted = [(j, m) for j in members for m in jobs[j][3]]
+        results = ev.evaluate([apply(jobs[j][1].genome, jobs[j][2], m) for j, m in wanted])
+        for (j, m), e in zip(wanted, results, strict=True):
+            fitness.setdefault(j, {})[m] = e.fitness
+    out = []
+    for j, (child, parent, edits, _) in enumerate(jobs):
+        k = decompose(edits, fitness[j], tol=tol)
+        out.append(KnockoutEvent(store=str(lineage.path), run_set=lineage.group(child.run),
+                                 run=child.run, generation=child.generation, individual=child.id,
+                                 origin=child.origin, parent1=parent.id, parent2=child.parent2, knockout=k))
+    return out
+
+
+@dataclass(frozen=True)
+class KnockoutSummary:
+    """The knockouts of one run set.
+
+    Attributes:
+        run_set: The run set.
+        events: Knocked-out children.
+        total_gain: Sum of their gains.
+        morphology_share: Sum of morphology parts over the total gain.
+        paper_morphology_share: Sum of the paper's morphology contributions (child - morphology
+            undone) over the total gain.
+        events_with_both: Events with morphological and control edits.
+        positive_interaction_share: Share of those with a positive morphology x control interaction.
+        labels: Events by sign-epistasis label (events with both kinds only).
+    """
+
+    run_set: int | str
+    events: int
+    total_gain: float
+    morphology_share: float | None
+    paper_morphology_share: float | None
+    events_with_both: int
+    positive_interaction_share: float | None
+    labels: dict[str, int]
+
+
+def summarize(events: Sequence[KnockoutEvent]) -> list[KnockoutSummary]:
+    """One summary per run set, in run-set order."""
+    out = []
+    for s in sorted({e.run_set for e in events}, key=group_order):
+        ks = [e.knockout for e in events if e.run_set == s]
+        total = float(sum(k.gain for k in ks))
+        both = [k for k in ks if k.morphology_edits and k.control_edits]
+        labels: dict[str, int] = {}
+        for k in both:
+            labels[k.label] = labels.get(k.label, 0) + 1
+        out.append(KnockoutSummary(
+            run_set=s, events=len(ks), total_gain=total,
+            morphology_share=float(sum(k.morphology_part for k in ks)) / total if total else None,
+            paper_morphology_share=float(sum(k.paper_morphology_contribution for k in ks)) / total if total else None,
+            events_with_both=len(both),
+            positive_interaction_share=sum(k.interaction > 0 for k in both) / len(both) if both else None,
+            labels=labels))
+    return out

@@ -1,0 +1,38 @@
+"""Tables every analysis writes: CSV with exact floats, and how a group of runs is named and ordered."""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from landscape.errors import InputError
+
+
+def write_csv(path: str | Path, columns: Sequence[str], rows: Iterable[Sequence[Any]]) -> Path:
+    """Writes a CSV table, floats by ``repr`` so that they read back to the same bits.
+
+    Raises:
+        InputError: If the file cannot be written; the message says why.
+    """
+    p = Path(path)
+    try:
+        with p.open("w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(columns)
+            for row in rows:
+                w.writerow([repr(x) if isinstance(x, float) else x for x in row])
+    except OSError as exc:
+        raise InputError(f"cannot write {p}: {exc.strerror}") from None
+    return p
+
+
+def group_order(group: int | str) -> tuple[int, int | str]:
+    """Sort key of run groups: the biped's run sets in number order, then other problems by name."""
+    return (0, group) if isinstance(group, int) else (1, group)
+
+
+def group_name(group: int | str) -> str:
+    """``run set 2`` for a biped run set, ``problem bypass-2c1m`` for any other problem."""
+    return f"run set {group}" if isinstance(group, int) else f"problem {group}"

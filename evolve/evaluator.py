@@ -1,0 +1,116 @@
+"""One evaluation path for every analysis: genomes in, evaluations out, cached, on any executor.
+
+:class:`Evaluator` takes a problem, a cache (a file, or ``":memory:"``) and a :class:`Where`. Its
+:meth:`Evaluator.evaluate` returns the evaluations of the genomes in their order, and simulates
+only the distinct genomes that the cache lacks under the same problem description and package
+versions; the rest come from the cache. Evaluation is deterministic, so the result is the same
+bits whichever executor ran it, and however many workers. The executor starts on the first
+genome that must be simulated, so an analysis whose answers are all cached starts no workers.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evolve.cache import MEMORY, EvaluationCache, problem_key
+from evolve.executors import Executor, Where
+from evolve.records import genome_to_blob
+from landscape.evaluation import Evaluation
+
+
+class Evaluator:
+    """Evaluates genomes of one problem through a cache, simulating only what it lacks.
+
+    Args:
+        problem: The problem (its description keys the cache).
+        cache: An open :class:`EvaluationCache` (shared; not closed here), a path, or
+            ``":memory:"`` (the default: nothing is kept after :meth:`close`).
+        where: Where simulations run (default: in this process).
+        progress: Called with the number of genomes done, for a progress bar.
+        announce: Called with the number of distinct genomes a call to :meth:`evaluate` will
+            deliver, before it starts (a progress bar's total).
+        batch: Genomes per call to the executor (and per commit to the cache).
+
+    Attributes:
+        simulated: Genomes simulated so far.
+        from_cache: Genomes found in the cache so far.
+    """
+
+    def __init__(self, problem: Any, cache: EvaluationCache | str | Path = MEMORY, *, where: Where | None = None,
+                 progress: Callable[[int], None] | None = None, announce: Callable[[int], None] | None = None,
+                 batch: int = 64) -> None:
+        self.problem = problem
+        self.key = problem_key(problem.describe())
+        self._own_cache = not isinstance(cache, EvaluationCache)
+        self.cache = EvaluationCache(cache) if self._own_cache else cache  # type: ignore[arg-type]
+        self.where = where if where is not None else Where()
+        self.progress = progress
+        self.announce = announce
+        self.batch = batch
+        self.simulated = 0
+        self.from_cache = 0
+        self._executor: Executor | None = None
+
+    def __enter__(self) -> Evaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Stops the executor if one was started, and closes a cache this evaluator opened."""
+        if self._executor is not None:
+            self._executor.close()
+            self._executor = None
+        if self._own_cache:
+            self.cache.close()
+
+    def seed(self, genomes: Sequence[np.ndarray], evaluations: Sequence[Evaluation]) -> None:
+        """Adds evaluations known from elsewhere (a lineage log), without simulating them."""
+        self.cache.put(self.key, genomes, evaluations)
+
+    def _simulate(self, genomes: list[np.ndarray], trajectory: bool) -> list[Evaluation]:
+        if trajectory:  # paths are wanted for a figure or two: this process draws them
+            return [self.problem.evaluate(g, trajectory=True) for g in genomes]
+        if self._executor is None:
+            self._executor = self.where.start(self.problem)
+        return self._executor.map(genomes)
+
+    def evaluate(self, genomes: Sequence[np.ndarray], *, trajectory: bool = False) -> list[Evaluation]:
+        """Evaluations of the genomes, in order; each distinct missing genome is simulated once.
+
+        Args:
+            genomes: Genomes of the problem's layout.
+            trajectory: Also give each evaluation's centre-of-mass path (simulated in this
+                process when the cache holds the evaluation without it).
+        """
+        found: dict[bytes, Evaluation] = {}
+        missing: dict[bytes, np.ndarray] = {}
+        for g in genomes:
+            b = genome_to_blob(g)
+            if b in found or b in missing:
+                continue
+            e = self.cache.get(self.key, g, trajectory=trajectory)
+            if e is None:
+                missing[b] = np.asarray(g, dtype=np.float64)
+            else:
+                found[b] = e
+        self.from_cache += len(found)
+        if self.announce is not None:
+            self.announce(len(found) + len(missing))
+        if self.progress is not None and found:
+            self.progress(len(found))
+        todo = list(missing.items())
+        for i in range(0, len(todo), self.batch):
+            part = todo[i:i + self.batch]
+            done = self._simulate([g for _, g in part], trajectory)
+            self.cache.put(self.key, [g for _, g in part], done)
+            found.update({b: e for (b, _), e in zip(part, done, strict=True)})
+            self.simulated += len(part)
+            if self.progress is not None:
+                self.progress(len(part))
+        return [found[genome_to_blob(g)] for g in genomes]

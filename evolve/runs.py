@@ -1,0 +1,123 @@
+"""The runs of a store: adding them, raising their last generation, and evolving them in turn.
+
+:func:`create_runs` adds runs of a problem (none evaluated yet); :func:`resume_targets` gives the
+runs a ``--resume`` continues, after :func:`extend_runs` if the last generation is raised;
+:func:`evolve_runs` evolves them one after another, on one executor for consecutive runs of the
+same problem, and on Ctrl-C marks every running run stopped before passing the interrupt on.
+"""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+from collections.abc import Callable
+from typing import Any
+
+from evolve.config import GAConfig
+from evolve.executors import Executor
+from evolve.ga import GenerationStats, evolve_run
+from evolve.provenance import versions
+from evolve.store import now
+from landscape.errors import InputError
+from landscape.registry import rebuild
+
+
+def create_runs(con: sqlite3.Connection, n: int, *, seed: int, problem: dict[str, Any], ga: GAConfig) -> list[int]:
+    """Adds ``n`` runs of a problem (its description) to a store, none evaluated yet; returns their numbers."""
+    with con:
+        (top,) = con.execute("SELECT COALESCE(MAX(run), -1) FROM runs").fetchone()
+        runs = list(range(top + 1, top + 1 + n))
+        stamp = now()
+        con.executemany(
+            "INSERT INTO runs (run, seed, problem, ga, versions, status, generations_completed, created, updated, "
+            "seconds) VALUES (?, ?, ?, ?, ?, 'stopped', -1, ?, ?, 0.0)",
+            [(r, seed, json.dumps(problem), json.dumps(ga.to_dict()), json.dumps(versions()), stamp, stamp)
+             for r in runs],
+        )
+    return runs
+
+
+def extend_runs(con: sqlite3.Connection, runs: list[int], generations: int) -> list[int]:
+    """Raises the last generation of runs to ``generations``; returns the runs left to evolve.
+
+    Exact: generation ``g`` draws only from ``(seed, run, g)`` and the population before it, so
+    a run extended from 120 to 300 generations equals a run configured for 300 from the start.
+
+    Raises:
+        InputError: If a run has already completed more generations than asked for.
+    """
+    with con:
+        for r in runs:
+            ga_json, done = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
+            ga = json.loads(ga_json)
+            if generations < done:
+                raise InputError(f"run {r} has completed {done} generations; --generations {generations} would "
+                                 "cut it short (a store is never truncated)")
+            if generations != ga["generations"]:
+                ga["generations"] = generations
+                GAConfig(**ga)  # still a valid config
+                status = "completed" if done == generations else "stopped"
+                con.execute("UPDATE runs SET ga = ?, status = ? WHERE run = ?", (json.dumps(ga), status, r))
+    return unfinished_runs(con)
+
+
+def unfinished_runs(con: sqlite3.Connection) -> list[int]:
+    """The runs of a store that have not completed, in order."""
+    return [r for (r,) in con.execute("SELECT run FROM runs WHERE status != 'completed' ORDER BY run")]
+
+
+def resume_targets(con: sqlite3.Connection, generations: int | None = None) -> list[int]:
+    """The runs a resume continues, after raising every run's last generation to ``generations`` if given."""
+    if generations is not None:
+        return extend_runs(con, [r for (r,) in con.execute("SELECT run FROM runs ORDER BY run")], generations)
+    return unfinished_runs(con)
+
+
+def generations_left(con: sqlite3.Connection, runs: list[int]) -> int:
+    """Generations still to evolve over the runs (a progress bar's total)."""
+    total = 0
+    for r in runs:
+        ga_json, done = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
+        total += GAConfig(**json.loads(ga_json)).generations - done
+    return total
+
+
+def run_problem(con: sqlite3.Connection, run: int) -> dict[str, Any]:
+    """The stored description of a run's problem."""
+    (text,) = con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
+    return json.loads(text)
+
+
+def evolve_runs(con: sqlite3.Connection, runs: list[int], start: Callable[[Any], Executor], *,
+                on_generation: Callable[[GenerationStats], None] | None = None) -> None:
+    """Evolves runs of a store one after another, each to its last generation.
+
+    Args:
+        con: The store, writable.
+        runs: The runs, in the order to evolve them.
+        start: Starts an executor for a problem (``Where.start``); one executor serves consecutive
+            runs of the same problem, and every executor is closed at the end.
+        on_generation: Called after each generation is committed.
+
+    Raises:
+        KeyboardInterrupt: After marking every running run stopped (its last committed generation
+            stays, and ``--resume`` continues it exactly).
+    """
+    executor: Executor | None = None
+    current: dict[str, Any] | None = None
+    try:
+        for r in runs:
+            description = run_problem(con, r)
+            problem = rebuild(description)
+            if executor is None or description != current:
+                if executor is not None:
+                    executor.close()
+                executor, current = start(problem), description
+            evolve_run(con, r, problem.layout, executor, on_generation=on_generation)
+    except KeyboardInterrupt:
+        with con:
+            con.execute("UPDATE runs SET status = 'stopped' WHERE status = 'running'")
+        raise
+    finally:
+        if executor is not None:
+            executor.close()
