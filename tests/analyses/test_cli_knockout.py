@@ -17,6 +17,15 @@ def store(tmp_path_factory):
     return path
 
 
+@pytest.fixture(scope="module")
+def synthetic_store(tmp_path_factory):
+    """The same evolution on a multilinear landscape: knockouts of every mutant cost microseconds."""
+    path = tmp_path_factory.mktemp("ko") / "m.db"
+    assert main(["evolve", "--problem", "multilinear:n_control=8,n_morphology=3,seed=1", "--runs", "2",
+                 "--population", "12", "--generations", "4", "--mutations", "4", "--db", str(path)]) == 0
+    return path
+
+
 def _logged(path):
     con = sqlite3.connect(path)
     out = {i: (f, o, p) for i, f, o, p in con.execute("SELECT id, fitness, origin, parent1 FROM individuals")}
@@ -24,7 +33,8 @@ def _logged(path):
     return out
 
 
-def test_every_mutant_adds_up_and_replays_its_parent_and_child(capsys, store, tmp_path):
+def test_every_mutant_adds_up_and_replays_its_parent_and_child(capsys, synthetic_store, tmp_path):
+    store = synthetic_store
     cache = tmp_path / "c.db"
     code, out, err = run(capsys, "knockout", str(store), "--mutants", "--cache", str(cache), "--json")
     data = json.loads(out)

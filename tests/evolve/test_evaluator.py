@@ -93,9 +93,9 @@ def test_foreign_files_are_refused_and_left_alone(tmp_path):
     assert junk.read_bytes() == b"not sqlite" * 20
     store = tmp_path / "runs.db"
     open_store(store, mode="create").close()
-    with pytest.raises(InputError, match="is not an evaluation cache .application 'landscape-lineage'.; pass another"):
+    with pytest.raises(InputError, match=r"is not an evaluation cache .application 'landscape-lineage'.; pass another"):
         EvaluationCache(store)
-    with pytest.raises(InputError, match="is not a landscape lineage store .application 'landscape-evaluation"):
+    with pytest.raises(InputError, match=r"is not a landscape lineage store .application 'landscape-evaluation"):
         cache = tmp_path / "c.db"
         EvaluationCache(cache).close()
         open_store(cache, mode="read")
