@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from evolve.provenance import FITNESS_PACKAGES, versions
-from evolve.records import blob_to_genome, gait_from_json, gait_to_json, genome_to_blob
+from evolve.records import blob_to_genome, evaluation_from_row, evaluation_row, genome_to_blob
 from evolve.sqlite_file import FileKind
 from landscape.errors import InputError
 from landscape.evaluation import Evaluation
@@ -106,13 +106,12 @@ class EvaluationCache:
             (problem, genome_to_blob(genome))).fetchone()
         if row is None or (trajectory and row[4] is None):
             return None
-        fitness, steps, halt, gait, traj = row
-        return Evaluation(fitness=fitness, steps=steps, halt=halt, gait=gait_from_json(gait),
-                          trajectory=None if traj is None else blob_to_genome(traj).reshape(-1, 3))
+        *columns, traj = row
+        return evaluation_from_row(*columns, trajectory=None if traj is None else blob_to_genome(traj).reshape(-1, 3))
 
     def put(self, problem: str, genomes: Sequence[np.ndarray], evaluations: Sequence[Evaluation]) -> None:
         """Stores evaluations (a trajectory, when present, replaces an entry without one)."""
-        rows = [(problem, genome_to_blob(g), e.fitness, e.steps, e.halt, gait_to_json(e.gait),
+        rows = [(problem, genome_to_blob(g), *evaluation_row(e),
                  None if e.trajectory is None else genome_to_blob(np.asarray(e.trajectory).ravel()))
                 for g, e in zip(genomes, evaluations, strict=True)]
         with self._con:

@@ -18,10 +18,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from evolve.records import blob_to_genome, gait_from_json
+from evolve.records import blob_to_genome, evaluation_from_row, gait_from_json
 from evolve.store import open_store
 from landscape.errors import InputError
-from landscape.evaluation import WALK_MIN_DISTANCE, Evaluation, GaitSummary
+from landscape.evaluation import WALK_MIN_DISTANCE, Evaluation
 from landscape.registry import normalize, physics_of, rebuild, run_set_of
 
 
@@ -62,8 +62,7 @@ class Individual:
     @property
     def evaluation(self) -> Evaluation:
         """Its logged evaluation (fitness, steps, halt, gait), as the problem returned it."""
-        return Evaluation(fitness=self.fitness, steps=self.steps, halt=self.halt,  # type: ignore[arg-type]
-                          gait=None if self.gait is None else GaitSummary(**self.gait))
+        return evaluation_from_row(self.fitness, self.steps, self.halt, self.gait)
 
 
 class Lineage:

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from landscape.evaluation import GaitSummary
+from landscape.evaluation import Evaluation, GaitSummary
 
 
 def genome_to_blob(genome: np.ndarray) -> bytes:
@@ -39,3 +39,15 @@ def gait_to_json(gait: GaitSummary | dict[str, Any] | None) -> str | None:
 def gait_from_json(text: str | None) -> GaitSummary | None:
     """The inverse of :func:`gait_to_json`."""
     return None if text is None else GaitSummary(**json.loads(text))
+
+
+def evaluation_row(e: Evaluation) -> tuple[float, int, str, str | None]:
+    """The columns ``fitness, steps, halt, gait`` that stores and caches keep of an evaluation."""
+    return e.fitness, e.steps, e.halt, gait_to_json(e.gait)
+
+
+def evaluation_from_row(fitness: float, steps: int, halt: str, gait: str | dict[str, Any] | None,
+                        trajectory: np.ndarray | None = None) -> Evaluation:
+    """The evaluation a stored row holds (``gait`` as stored JSON, or already a dict)."""
+    summary = GaitSummary(**gait) if isinstance(gait, dict) else gait_from_json(gait)
+    return Evaluation(fitness=fitness, steps=steps, halt=halt, gait=summary, trajectory=trajectory)  # type: ignore[arg-type]

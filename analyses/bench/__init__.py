@@ -1,13 +1,15 @@
 """The benchmarks of ``landscape bench``: the evaluation loop against bare physics; the GA against its evaluations."""
 
-from analyses.bench.ga import ExecutorBench, GABench, bench_ga, format_ga_bench
-from analyses.bench.simulation import SimulationBench, bench_simulation
+from analyses.output.lazy import lazy_exports
 
-__all__ = [
-    "ExecutorBench",
-    "GABench",
-    "SimulationBench",
-    "bench_ga",
-    "bench_simulation",
-    "format_ga_bench",
-]
+_WHERE = {
+    "ExecutorBench": "ga",
+    "GABench": "ga",
+    "SimulationBench": "simulation",
+    "bench_ga": "ga",
+    "bench_simulation": "simulation",
+    "format_ga_bench": "ga",
+}
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
+__all__ = sorted(_WHERE)

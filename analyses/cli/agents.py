@@ -5,13 +5,17 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from analyses.agents.summary import format_agents, summarize_agents
 from analyses.cli.args import positive, print_json, progress
 from landscape.config import SimConfig
 
 
 def run(args: argparse.Namespace) -> int:
     """Evaluates the zero genome, the fall baseline and random genomes of each agent."""
+    from analyses.agents.summary import (  # imported when the command runs: --help stays fast
+        format_agents,
+        summarize_agents,
+    )
+
     config = SimConfig() if args.steps is None else SimConfig(max_steps=args.steps)
     with progress(4 * args.samples, "agents") as bar:
         rows = summarize_agents(samples=args.samples, seed=args.seed, config=config, progress=bar.update)

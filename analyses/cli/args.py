@@ -39,23 +39,24 @@ class Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
+def _whole(value: str) -> int | None:
+    try:
+        return int(value)
+    except ValueError:
+        return None
+
+
 def positive(value: str) -> int:
     """A whole number of at least 1."""
-    try:
-        n = int(value)
-    except ValueError:
-        n = 0
-    if n < 1:
+    n = _whole(value)
+    if n is None or n < 1:
         raise argparse.ArgumentTypeError(f"{value!r} is not a positive whole number")
     return n
 
 
 def run_set(value: str) -> int:
     """One of the paper's run sets, 1-4."""
-    try:
-        n = int(value)
-    except ValueError:
-        n = -1
+    n = _whole(value)
     if n not in RUN_SETS:
         raise argparse.ArgumentTypeError(f"unknown run set {value!r}; expected 1, 2, 3 or 4 (Table 2)")
     return n

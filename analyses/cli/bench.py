@@ -11,10 +11,8 @@ import numpy as np
 
 from analyses.bench.ga import bench_ga, format_ga_bench
 from analyses.bench.simulation import bench_simulation
-from analyses.cli.args import positive, progress, run_set
+from analyses.cli.args import biped_of, positive, progress, run_set
 from evolve.config import GAConfig
-from landscape.config import SimConfig
-from landscape.problem import make_problem
 
 _EXECUTORS = ("serial", "pool", "dask")
 
@@ -28,7 +26,7 @@ def _executors(value: str) -> tuple[str, ...]:
 
 
 def _simulation(args: argparse.Namespace) -> dict[str, Any]:
-    problem = make_problem(args.run_set, SimConfig() if args.steps is None else SimConfig(max_steps=args.steps))
+    problem = biped_of(args, args.run_set)
     rng = np.random.default_rng(args.seed)
     genomes = [problem.layout.random(rng) for _ in range(args.genomes)]
     with progress(2 * args.genomes * args.repeats, "bench simulation", "eval") as bar:
@@ -55,7 +53,7 @@ def _ga(args: argparse.Namespace) -> dict[str, Any]:
             names = tuple(n for n in names if n != "dask")
             print("bench: Dask is not installed (pip install 'landscape[dask]'); measuring without it",
                   file=sys.stderr)
-    problem = make_problem(args.run_set, SimConfig() if args.steps is None else SimConfig(max_steps=args.steps))
+    problem = biped_of(args, args.run_set)
     ga = GAConfig.scaled(args.population, generations=args.generations)
     n_exec = len(set(names) | {"serial"})
     with progress(args.ga_repeats * n_exec, "bench ga", "run") as bar:
@@ -102,4 +100,4 @@ def add_command(sub: Any) -> None:
     g.add_argument("--executors", type=_executors, default=_EXECUTORS,
                    help="comma-separated, from serial,pool,dask (default all; serial is always measured)")
     g.add_argument("--ga-repeats", type=positive, default=3, help="timed evolutions per executor (default 3)")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, physics=[])

@@ -9,12 +9,16 @@ from typing import Any
 
 from analyses.cli.args import add_ga_arguments, biped_of, cpu_count, positive, run_sets
 from analyses.cli.evolve import evolve_with_progress, start_runs
-from analyses.evolution.compare import compare_runs, format_comparison
 from evolve.lineage import Lineage
 
 
 def run(args: argparse.Namespace) -> int:
     """Evolves (or resumes) the runs of each run set into one store, then compares them."""
+    from analyses.evolution.compare import (  # imported when the command runs: --help stays fast
+        compare_runs,
+        format_comparison,
+    )
+
     path = Path(args.db)
     problems = None if args.resume else [biped_of(args, s) for s in args.run_sets]
     con, runs = start_runs(args, problems)

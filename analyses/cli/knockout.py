@@ -9,7 +9,6 @@ from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import add_executor_arguments, command_line, run_set, where_of
-from analyses.knockout.report import fig5_paths, write_knockout_report
 from analyses.knockout.study import (
     KnockoutEvent,
     improvements,
@@ -107,6 +106,8 @@ def run(args: argparse.Namespace) -> int:
     if focus is None and (args.plot is not None or args.report is not None):
         raise InputError("no events to plot or report (no run improved, or no mutant matched); nothing written")
     if focus is not None and (args.plot is not None or args.report is not None):
+        from analyses.knockout.report import fig5_paths, write_knockout_report  # matplotlib, only when drawing
+
         cache = EvaluationCache(Path(args.cache) if args.cache else cache_path_for(focus.store))
         try:
             if args.report is not None:

@@ -7,12 +7,13 @@ import json
 from typing import Any
 
 from analyses.cli.args import command_line
-from analyses.evolution.report import write_report
 from analyses.output.tables import group_name
 
 
 def run(args: argparse.Namespace) -> int:
     """Writes the evolution report of the stores into a directory."""
+    from analyses.evolution.report import write_report  # matplotlib loads only when a report is made
+
     command = command_line() if args.record_command else None
     summary = write_report(args.db, args.out, title=args.title, command=command)
     if args.json:

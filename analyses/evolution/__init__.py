@@ -5,35 +5,28 @@ Modules: :mod:`~analyses.evolution.compare` (final bests, medians, Mann-Whitney)
 keeps from leaned starts), :mod:`~analyses.evolution.report` (``landscape report-evolution``).
 """
 
-from analyses.evolution.compare import RunBest, RunSetComparison, compare_runs, final_bests, format_comparison
-from analyses.evolution.figure import evolution_curves, plot_evolution
-from analyses.evolution.report import RunCost, TimeEstimate, estimate_time, run_costs, write_report
-from analyses.evolution.robustness import (
-    LEANS,
-    StartRobustness,
-    final_best_robustness,
-    format_robustness,
-    leaned_evaluations,
-    start_robustness,
-)
+from analyses.output.lazy import lazy_exports
 
-__all__ = [
-    "LEANS",
-    "RunBest",
-    "RunCost",
-    "RunSetComparison",
-    "StartRobustness",
-    "TimeEstimate",
-    "compare_runs",
-    "estimate_time",
-    "evolution_curves",
-    "final_best_robustness",
-    "final_bests",
-    "format_comparison",
-    "format_robustness",
-    "leaned_evaluations",
-    "plot_evolution",
-    "run_costs",
-    "start_robustness",
-    "write_report",
-]
+_WHERE = {
+    "LEANS": "robustness",
+    "RunBest": "compare",
+    "RunCost": "report",
+    "RunSetComparison": "compare",
+    "StartRobustness": "robustness",
+    "TimeEstimate": "report",
+    "compare_runs": "compare",
+    "estimate_time": "report",
+    "evolution_curves": "figure",
+    "final_best_robustness": "robustness",
+    "final_bests": "compare",
+    "format_comparison": "compare",
+    "format_robustness": "robustness",
+    "leaned_evaluations": "robustness",
+    "plot_evolution": "figure",
+    "run_costs": "report",
+    "start_robustness": "robustness",
+    "write_report": "report",
+}
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
+__all__ = sorted(_WHERE)

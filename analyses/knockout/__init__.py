@@ -6,41 +6,31 @@ Modules: :mod:`~analyses.knockout.edits` (edits, the plan of subsets, the decomp
 :mod:`~analyses.knockout.figure` (Fig. 5), :mod:`~analyses.knockout.report` (the report folder).
 """
 
-from analyses.knockout.edits import Edit, EditEffect, Knockout, apply, decompose, mutation_edits, plan, segment_edits
-from analyses.knockout.epistasis import moebius, sign_label
-from analyses.knockout.figure import plot_paths
-from analyses.knockout.report import fig5_paths, write_knockout_report
-from analyses.knockout.study import (
-    KnockoutEvent,
-    KnockoutSummary,
-    edits_of,
-    improvements,
-    knockout_events,
-    mutants,
-    summarize,
-    write_events_csv,
-)
+from analyses.output.lazy import lazy_exports
 
-__all__ = [
-    "Edit",
-    "EditEffect",
-    "Knockout",
-    "KnockoutEvent",
-    "KnockoutSummary",
-    "apply",
-    "decompose",
-    "edits_of",
-    "fig5_paths",
-    "improvements",
-    "knockout_events",
-    "moebius",
-    "mutants",
-    "mutation_edits",
-    "plan",
-    "plot_paths",
-    "segment_edits",
-    "sign_label",
-    "summarize",
-    "write_events_csv",
-    "write_knockout_report",
-]
+_WHERE = {
+    "Edit": "edits",
+    "EditEffect": "edits",
+    "Knockout": "edits",
+    "KnockoutEvent": "study",
+    "KnockoutSummary": "study",
+    "apply": "edits",
+    "decompose": "edits",
+    "edits_of": "study",
+    "fig5_paths": "report",
+    "improvements": "study",
+    "knockout_events": "study",
+    "moebius": "epistasis",
+    "mutants": "study",
+    "mutation_edits": "edits",
+    "plan": "edits",
+    "plot_paths": "figure",
+    "segment_edits": "edits",
+    "sign_label": "epistasis",
+    "summarize": "study",
+    "write_events_csv": "study",
+    "write_knockout_report": "report",
+}
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
+__all__ = sorted(_WHERE)

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
+from landscape.errors import InputError
+
 
 def read_genome(path: str | Path) -> np.ndarray:
     """Reads one genome from a file.
@@ -17,32 +19,32 @@ def read_genome(path: str | Path) -> np.ndarray:
     ``"genome"`` list.
 
     Raises:
-        ValueError: If the file is missing, unreadable, or holds anything but numbers. The
+        InputError: If the file is missing, unreadable, or holds anything but numbers. The
             message names the file and the problem.
     """
     p = Path(path)
     try:
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ValueError(f"genome file {str(p)!r} does not exist") from None
+        raise InputError(f"genome file {str(p)!r} does not exist") from None
     except (OSError, UnicodeDecodeError) as exc:
-        raise ValueError(f"cannot read genome file {str(p)!r}: {exc}") from None
+        raise InputError(f"cannot read genome file {str(p)!r}: {exc}") from None
     stripped = text.strip()
     if not stripped:
-        raise ValueError(f"genome file {str(p)!r} is empty")
+        raise InputError(f"genome file {str(p)!r} is empty")
     if stripped[0] in "[{":
         try:
             data = json.loads(stripped)
         except json.JSONDecodeError as exc:
-            raise ValueError(f"genome file {str(p)!r} is not valid JSON ({exc.msg}, line {exc.lineno})") from None
+            raise InputError(f"genome file {str(p)!r} is not valid JSON ({exc.msg}, line {exc.lineno})") from None
         if isinstance(data, dict):
             if "genome" not in data:
-                raise ValueError(f"genome file {str(p)!r} is a JSON object without a 'genome' list")
+                raise InputError(f"genome file {str(p)!r} is a JSON object without a 'genome' list")
             data = data["genome"]
         if not isinstance(data, list) or not all(
             isinstance(x, (int, float)) and not isinstance(x, bool) for x in data
         ):
-            raise ValueError(f"genome file {str(p)!r} must hold a JSON list of numbers")
+            raise InputError(f"genome file {str(p)!r} must hold a JSON list of numbers")
         return np.array(data, dtype=np.float64)
     body = "\n".join(line for line in stripped.splitlines() if not line.lstrip().startswith("#"))
     values = []
@@ -50,5 +52,5 @@ def read_genome(path: str | Path) -> np.ndarray:
         try:
             values.append(float(token))
         except ValueError:
-            raise ValueError(f"genome file {str(p)!r} holds {token!r}, which is not a number") from None
+            raise InputError(f"genome file {str(p)!r} holds {token!r}, which is not a number") from None
     return np.array(values, dtype=np.float64)
