@@ -115,6 +115,9 @@ def evolve_runs(con: sqlite3.Connection, runs: list[int], start: Callable[[Any],
                 executor, current = start(problem), description
             evolve_run(con, r, problem.layout, executor, on_generation=on_generation)
     except KeyboardInterrupt:
+        if executor is not None:  # the workers stop now, not after their tasks
+            executor.terminate()
+            executor = None
         with con:
             con.execute("UPDATE runs SET status = 'stopped' WHERE status = 'running'")
         raise

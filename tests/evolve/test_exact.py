@@ -75,12 +75,12 @@ def test_sigkill_mid_run_then_resume_equals_an_unbroken_run(tmp_path):
 
 
 def test_a_worker_that_misses_the_canary_is_refused():
-    from evolve.executors import CanaryError, _evaluate_chunk, canary_genome
+    from evolve.workers import CanaryError, canary_genome, evaluate_chunk
 
     right = BIPED.evaluate(canary_genome(len(BIPED.layout))).fitness.hex()
-    assert _evaluate_chunk(BIPED.describe(), right, [canary_genome(63)])[0].fitness.hex() == right
+    assert evaluate_chunk(BIPED.describe(), right, [canary_genome(63)])[0].fitness.hex() == right
     with pytest.raises(CanaryError, match="differ from the coordinator"):
-        _evaluate_chunk(BIPED.describe(), (1.5).hex(), [canary_genome(63)])
+        evaluate_chunk(BIPED.describe(), (1.5).hex(), [canary_genome(63)])
 
 
 def test_extending_a_completed_run_equals_a_longer_run(tmp_path, serial_store):

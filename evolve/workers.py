@@ -1,0 +1,82 @@
+"""What runs in a worker process: the problem rebuilt from its description, checked by a canary.
+
+Before its first evaluation each worker evaluates a canary genome and must reproduce the
+coordinator's fitness to the last bit; a worker that does not is refused (:class:`CanaryError`).
+A replacement worker (after one died) is a new process and is checked again.
+"""
+
+from __future__ import annotations
+
+import json
+import signal
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from landscape.errors import InputError
+from landscape.evaluation import Evaluation
+from landscape.registry import normalize, rebuild
+
+
+def worker_description(problem: Any) -> dict[str, Any]:
+    """The description workers rebuild the problem from, checked to name a factory.
+
+    Raises:
+        InputError: If the problem cannot be rebuilt in another process.
+    """
+    description = problem.describe()
+    if normalize(description).get("factory") is None:
+        raise InputError(f"problem {problem.name!r} cannot run on worker processes: it cannot be rebuilt from its "
+                         "description; register its function with @landscape.register_function, or use one worker")
+    return description
+
+
+class CanaryError(RuntimeError):
+    """A worker computed a different fitness for the canary genome than the coordinator."""
+
+
+def canary_genome(length: int) -> np.ndarray:
+    """A fixed genome every worker must evaluate to the coordinator's bits."""
+    return np.random.default_rng(20011234).uniform(-1.0, 1.0, length)
+
+
+def canary_fitness(problem: Any) -> str:
+    """The canary's fitness under ``problem``, as hex (what every worker must reproduce)."""
+    return problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
+
+
+_WORKER: dict[str, Any] = {}
+
+
+def _worker_problem(description: dict[str, Any], expected: str) -> Any:
+    """The problem of this worker process, rebuilt and canary-checked once per description."""
+    key = json.dumps([description, expected], sort_keys=True)
+    if _WORKER.get("key") != key:
+        problem = rebuild(description)
+        got = canary_fitness(problem)
+        if got != expected:
+            raise CanaryError(
+                f"worker computed canary fitness {got}, the coordinator {expected}: this worker's pybullet or "
+                "numpy build or CPU features differ from the coordinator's, so its results would not replay; "
+                "install the same package versions on every worker"
+            )
+        _WORKER.update(key=key, problem=problem)
+    return _WORKER["problem"]
+
+
+def evaluate_chunk(description: dict[str, Any], expected: str, genomes: list[np.ndarray]) -> list[Evaluation]:
+    """A worker's task: evaluate genomes of the described problem, in order."""
+    problem = _worker_problem(description, expected)
+    return [problem.evaluate(g) for g in genomes]
+
+
+def ignore_interrupts() -> None:
+    """A worker ignores Ctrl-C: the coordinator alone decides to stop, and stops the workers."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def chunks(genomes: Sequence[np.ndarray], n: int) -> list[list[np.ndarray]]:
+    """The genomes cut into at most ``n`` consecutive tasks of nearly equal size."""
+    size = max(1, -(-len(genomes) // n))
+    return [list(genomes[i:i + size]) for i in range(0, len(genomes), size)]

@@ -1,0 +1,81 @@
+"""The real CLI on 2 workers: Ctrl-C stops it in seconds and leaves nothing behind; a killed worker changes nothing."""
+
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+
+import psutil
+
+from evolve.store import content_digest
+
+EVOLVE = [sys.executable, "-m", "analyses.cli", "evolve", "--run-set", "2", "--steps", "300", "--population", "24"]
+
+
+def _generation(db):
+    try:
+        con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+        row = con.execute("SELECT MIN(generations_completed) FROM runs").fetchone()
+        con.close()
+        return -1 if row is None or row[0] is None else row[0]
+    except sqlite3.Error:
+        return -1
+
+
+def _wait_for_generation(db, g, proc, timeout=60):
+    t = time.monotonic()
+    while _generation(db) < g:
+        assert proc.poll() is None and time.monotonic() - t < timeout, "the run ended or stalled before generation g"
+        time.sleep(0.05)
+
+
+def _workers(pid):
+    return [c for c in psutil.Process(pid).children(recursive=True)]
+
+
+def _gone(processes, timeout=5.0):
+    t = time.monotonic()
+    while time.monotonic() - t < timeout:
+        alive = [p for p in processes if p.is_running() and p.status() != psutil.STATUS_ZOMBIE]
+        if not alive:
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def test_ctrl_c_stops_within_seconds_marks_the_run_and_leaves_no_worker(tmp_path):
+    db = tmp_path / "s.db"
+    proc = subprocess.Popen([*EVOLVE, "--generations", "40", "--workers", "2", "--db", str(db)], start_new_session=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    _wait_for_generation(db, 1, proc)
+    children = _workers(proc.pid)
+    assert len(children) >= 2
+    t = time.monotonic()
+    os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C does: to the whole process group
+    _, err = proc.communicate(timeout=30)
+    assert time.monotonic() - t < 5 and proc.returncode == 130
+    assert [line for line in err.splitlines() if line.strip()] == [
+        f"stopped; continue with: landscape evolve --db {db} --resume"]  # one line, no traceback
+    assert _gone(children)
+    con = sqlite3.connect(db)
+    assert con.execute("SELECT status FROM runs").fetchone() == ("stopped",)
+    con.close()
+
+
+def test_a_killed_worker_is_replaced_and_the_store_is_the_serial_one(tmp_path):
+    serial, pooled = tmp_path / "serial.db", tmp_path / "pool.db"
+    subprocess.run([*EVOLVE, "--generations", "4", "--db", str(serial)], check=True, capture_output=True)
+    proc = subprocess.Popen([*EVOLVE, "--generations", "4", "--workers", "2", "--db", str(pooled)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    _wait_for_generation(pooled, 0, proc)
+    workers = [c for c in _workers(proc.pid) if "spawn_main" in " ".join(c.cmdline())]
+    assert len(workers) == 2
+    workers[0].kill()
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    a, b = sqlite3.connect(serial), sqlite3.connect(pooled)
+    assert content_digest(a) == content_digest(b)
+    a.close()
+    b.close()
