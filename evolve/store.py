@@ -26,19 +26,19 @@ Version 1 stores (written before any problem but the biped could be stored) also
 they are, never rewritten (the run set is read from the problem JSON in both versions).
 
 A generation is written in one transaction, so a run killed at any moment loses at most the
-generation in progress. Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock``
-while its connection is open, so a second process cannot write (or replace) a store that is
-being evolved; the lock dies with its process.
+generation in progress, and each committed generation is checkpointed into the ``.db`` file at
+once, so the ``.db`` alone (copied without its ``-wal``) holds every finished generation.
+Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock`` while its connection is
+open (:mod:`evolve.lock`), so a second process cannot write (or replace) a store that is being
+evolved; the lock dies with its process.
 """
 
 from __future__ import annotations
 
-import fcntl
 import hashlib
-import os
 import sqlite3
 from collections.abc import Iterator, Sequence
-from contextlib import closing, contextmanager
+from contextlib import closing, contextmanager, suppress
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
@@ -46,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from evolve.lock import acquire, release
 from evolve.records import gait_to_json, genome_to_blob
 from evolve.sqlite_file import FileKind
 from landscape.errors import InputError
@@ -150,34 +151,36 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
         mode: ``"read"`` (must exist, opened read-only), ``"append"`` (must exist),
             ``"create"`` (must not exist) or ``"overwrite"`` (replaced if it exists).
 
+    A writer's store is in WAL mode while it is open (readers can read it meanwhile), every
+    generation is checkpointed into the ``.db`` file as it is committed, and the store goes back to
+    a single file (rollback journal) when the writer closes it. A reader never leaves ``-wal`` or
+    ``-shm`` files behind, and a refused open leaves no file beside the path.
+
     Raises:
-        InputError: If the file is missing, exists when it must not, is not a store of ours, is
-            corrupt, or has another schema version. Nothing is changed in that case.
+        InputError: If the file is missing, exists when it must not, is a directory, is not a store
+            of ours, is corrupt, or has another schema version. Nothing is changed in that case.
     """
     p = Path(path)
     if mode not in ("read", "append", "create", "overwrite"):
         raise ValueError(f"mode is {mode!r}; expected read, append, create or overwrite")
+    if p.is_dir():
+        raise InputError(f"{p} is a directory, not a store; pass a store's file, e.g. {p / 'runs.db'}")
     if mode in ("read", "append") and not p.exists():
         raise InputError(f"{p} does not exist; evolve a store first with 'landscape evolve --db {p}'")
     if mode == "create" and p.exists():
         raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
+    if mode != "create" and p.exists() and (mode != "overwrite" or p.stat().st_size):
+        with closing(_open_reader(p)) as probe:  # is it ours? asked before any file is made beside it
+            LINEAGE_STORE.check(probe, p)
     if mode == "read":
-        con = _open(p, read_only=True)
-    else:
-        key = _lock(p)  # before anything is changed: a store being written is never replaced
-        try:
-            con = _open_writable(p, mode)
-        except BaseException:
-            _unlock(key)
-            raise
-        con.lock_key = key  # type: ignore[attr-defined]
-        if mode in ("create", "overwrite"):
-            return con
+        return _open_reader(p)
+    key = acquire(p)  # before anything is changed: a store being written is never replaced
     try:
-        LINEAGE_STORE.check(con, p)
+        con = _open_writable(p, mode)
     except BaseException:
-        con.close()
+        release(key)
         raise
+    con.lock_key = key  # type: ignore[attr-defined]
     return con
 
 
@@ -185,71 +188,86 @@ def _open_writable(p: Path, mode: str) -> sqlite3.Connection:
     if mode == "create" and p.exists():
         raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
     if mode == "overwrite" and p.exists():
-        if p.stat().st_size:
-            with closing(_open(p, read_only=True)) as probe:
-                LINEAGE_STORE.check(probe, p)  # never replace a file that is not a store of ours
         for suffix in ("", "-wal", "-shm"):
             Path(str(p) + suffix).unlink(missing_ok=True)
     con = _open(p, read_only=False)
+    con.execute("PRAGMA journal_mode = WAL")
     if mode in ("create", "overwrite"):
-        con.execute("PRAGMA journal_mode = WAL")
         LINEAGE_STORE.create(con, _SCHEMA)
     return con
 
 
-# Writers hold an exclusive advisory lock on ``<store>.lock`` while their connection is open, so
-# two processes never evolve the same store at once. The kernel drops the lock when its process
-# dies, even by SIGKILL, so a killed run can always be resumed.
-_LOCKS: dict[str, int] = {}  # resolved store path -> lock file descriptor (one writer per store)
-
-
-def _lock(path: Path) -> str:
-    key = str(path.resolve())
-    if key in _LOCKS:
-        raise InputError(f"{path} is already open for writing in this process; close that connection first")
-    try:
-        fd = os.open(key + ".lock", os.O_RDWR | os.O_CREAT, 0o644)
-    except OSError as exc:
-        raise InputError(f"cannot write beside {path}: {exc.strerror}; check the directory exists and is "
-                         "writable") from None
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
-        os.close(fd)
-        raise InputError(f"{path} is being written by process {holder}; wait for it to finish or stop it, "
-                         "then pass --resume") from None
-    os.ftruncate(fd, 0)
-    os.pwrite(fd, str(os.getpid()).encode(), 0)
-    _LOCKS[key] = fd
-    return key
-
-
-def _unlock(key: str) -> None:
-    fd = _LOCKS.pop(key)
-    os.close(fd)  # releases the lock; the file stays, empty of meaning, for the next writer
-
-
 class _WriterConnection(sqlite3.Connection):
-    """A connection that holds the store's writer lock until it is closed."""
+    """A connection that holds the store's writer lock until it is closed, and leaves one file behind."""
 
     lock_key: str | None = None
 
     def close(self) -> None:
+        with suppress(sqlite3.Error):  # back to a single file; refused (harmless) while a reader has it open
+            self.execute("PRAGMA journal_mode = DELETE")
         super().close()
         if self.lock_key is not None:
             key, self.lock_key = self.lock_key, None
-            _unlock(key)
+            release(key)
 
 
-def _open(path: Path, *, read_only: bool) -> sqlite3.Connection:
-    uri = path.resolve().as_uri() + ("?mode=ro" if read_only else "")  # as_uri escapes '#', '?' and '%'
+def _in_wal_mode(path: Path) -> bool:
+    """Whether the file's header says WAL (bytes 18-19 of an SQLite header are 2 in WAL mode)."""
+    with path.open("rb") as f:
+        header = f.read(20)
+    return len(header) == 20 and header[:16] == b"SQLite format 3\x00" and header[18] == 2
+
+
+def _open_reader(path: Path) -> sqlite3.Connection:
+    """A read-only connection that creates no ``-wal``/``-shm`` file.
+
+    A store in WAL mode with neither file beside it has no writer (a writer in WAL mode keeps
+    both while it is connected): it is read as immutable, which makes SQLite create neither. An
+    old store left in WAL mode by an earlier version is such a file.
+    """
+    quiet = _in_wal_mode(path) and not any(Path(str(path) + s).exists() for s in ("-wal", "-shm"))
+    return _open(path, read_only=True, immutable=quiet)
+
+
+def _open(path: Path, *, read_only: bool, immutable: bool = False) -> sqlite3.Connection:
+    query = ("?mode=ro" + ("&immutable=1" if immutable else "")) if read_only else ""
+    uri = path.resolve().as_uri() + query  # as_uri escapes '#', '?' and '%'
     try:
         con = sqlite3.connect(uri, uri=True, factory=sqlite3.Connection if read_only else _WriterConnection)
     except sqlite3.OperationalError as exc:
         raise InputError(f"cannot open {path}: {exc}") from None
     con.execute("PRAGMA foreign_keys = ON")
     return con
+
+
+def backup(source: str | Path, target: str | Path) -> Path:
+    """Copies a store into a new single file, consistently, even while a run is writing the source.
+
+    SQLite's online backup copies a snapshot of the committed generations; the copy is a store in
+    its own right (one file, no ``-wal``), checked before it is returned.
+
+    Raises:
+        InputError: If the source is not a store of ours, or the target exists (nothing is
+            overwritten) or cannot be written.
+    """
+    src, dst = Path(source), Path(target)
+    if dst.exists():
+        raise InputError(f"{dst} already exists; a backup never overwrites: choose a new name")
+    if not dst.parent.is_dir():
+        raise InputError(f"cannot write {dst}: its directory does not exist")
+    with closing(open_store(src, mode="read")) as con:
+        try:
+            out = sqlite3.connect(dst)
+        except sqlite3.Error as exc:
+            raise InputError(f"cannot write {dst}: {exc}") from None
+        try:
+            con.backup(out)
+            out.execute("PRAGMA journal_mode = DELETE")
+        finally:
+            out.close()
+    with closing(open_store(dst, mode="read")):
+        pass  # open_store checked that the copy is a store of ours
+    return dst
 
 
 @contextmanager
@@ -306,4 +324,5 @@ def write_generation(
             "UPDATE runs SET generations_completed = ?, status = ?, updated = ?, seconds = seconds + ? WHERE run = ?",
             (generation, "completed" if completed else "running", now(), seconds, run),
         )
+    con.execute("PRAGMA wal_checkpoint(PASSIVE)")  # the .db file alone holds every finished generation
     return ids

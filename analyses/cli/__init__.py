@@ -1,7 +1,7 @@
 """The ``landscape`` command line (``analyses.cli:main`` is the console script).
 
 One module per command (``agents``, ``evaluate``, ``evolve``, ``runs``, ``replay``, ``lineage``,
-``bench``, ``compare``, ``report_evolution``, ``knockout``, ``robustness``), each with
+``bench``, ``compare``, ``report_evolution``, ``knockout``, ``robustness``, ``backup``), each with
 ``add_command`` and ``run``; :mod:`analyses.cli.args` holds the parser, the argument types and the
 flag groups they share; :mod:`analyses.cli.main` registers them. Public name: :func:`main`.
 """

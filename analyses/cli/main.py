@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 
 from analyses.cli import (
     agents,
+    backup,
     bench,
     compare,
     evaluate,
@@ -25,7 +26,8 @@ from analyses.cli import (
 )
 from analyses.cli.args import EXIT_USAGE, Parser
 
-COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness)
+COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
+            backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

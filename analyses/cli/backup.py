@@ -1,0 +1,31 @@
+"""``landscape backup``: a consistent single-file copy of a store, even while a run is writing it."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from evolve.lineage import Lineage
+from evolve.store import backup
+
+
+def run(args: argparse.Namespace) -> int:
+    """Copies the store through SQLite's backup API and says what the copy holds."""
+    backup(args.src, args.dst)
+    with Lineage(args.dst) as lin:
+        runs = lin.runs()
+        individuals = len(lin.individuals())
+    print(f"{args.dst}: {len(runs)} runs, {individuals} individuals (generations "
+          f"{', '.join(str(g) for g in runs['generations_completed'])} completed)")
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape backup``."""
+    p = sub.add_parser("backup", help="copy a store safely, even while a run is writing it",
+                       description="Copy a lineage store into a new single file through SQLite's backup API: a "
+                                   "consistent snapshot of every committed generation, safe while a run is writing "
+                                   "the source (copying the .db file by hand may miss what is still in its -wal).")
+    p.add_argument("src", metavar="SRC", help="the lineage store")
+    p.add_argument("dst", metavar="DST", help="the copy (must not exist)")
+    p.set_defaults(func=run)

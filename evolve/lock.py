@@ -1,0 +1,71 @@
+"""The writer lock of a store: one process writes a store at a time, and a reader can tell if one is.
+
+A writer holds an exclusive advisory lock (``flock``) on ``<store>.lock`` while its connection is
+open, and writes its process id into it. The kernel drops the lock when its process dies, even by
+SIGKILL, so a killed run can always be resumed, and a run that reads ``running`` while nobody
+holds its lock was interrupted.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import os
+from pathlib import Path
+
+from landscape.errors import InputError
+
+_HELD: dict[str, int] = {}  # resolved store path -> lock file descriptor (one writer per store)
+
+
+def lock_path(store: Path) -> Path:
+    """The lock file beside a store."""
+    return Path(str(store.resolve()) + ".lock")
+
+
+def acquire(store: Path) -> str:
+    """Takes the writer lock of a store; returns the key that :func:`release` takes.
+
+    Raises:
+        InputError: If this process or another one already writes the store, or the lock file
+            cannot be made.
+    """
+    key = str(store.resolve())
+    if key in _HELD:
+        raise InputError(f"{store} is already open for writing in this process; close that connection first")
+    try:
+        fd = os.open(key + ".lock", os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise InputError(f"cannot write beside {store}: {exc.strerror}; check the directory exists and is "
+                         "writable") from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
+        os.close(fd)
+        raise InputError(f"{store} is being written by process {holder}; wait for it to finish or stop it, "
+                         "then pass --resume") from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, str(os.getpid()).encode(), 0)
+    _HELD[key] = fd
+    return key
+
+
+def release(key: str) -> None:
+    """Releases a lock :func:`acquire` took (the file stays, empty of meaning, for the next writer)."""
+    os.close(_HELD.pop(key))
+
+
+def being_written(store: Path) -> bool:
+    """Whether a process (this one included) holds the store's writer lock; never creates the lock file."""
+    path = lock_path(store)
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except FileNotFoundError:
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return True
+    finally:
+        os.close(fd)  # closing also drops the shared lock, if it was taken
+    return False
