@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -25,7 +26,10 @@ class GAConfig:
         tournament: Tournament size (3).
         mutations_mean: Mean point mutations per mutant (5): each locus is replaced, by a new
             uniform gene in [-1, 1], with probability ``mutations_mean / genome_length``; a mutant
-            that drew none gets one at a uniformly chosen locus, so no mutant is a clone.
+            that drew none gets one at a uniformly chosen locus, so no mutant is a clone. The
+            realised mean is therefore :func:`realised_mutations` (5.006 for the paper's 5 on 63
+            loci, 1.37 for 1): the paper's "on average five" is kept as its operator, not rescaled,
+            so every store resumes exactly as it began.
     """
 
     population: int = 300
@@ -52,8 +56,8 @@ class GAConfig:
             )
         if self.tournament < 1:
             raise ValueError(f"tournament is {self.tournament}; expected at least 1")
-        if self.mutations_mean <= 0:
-            raise ValueError(f"mutations_mean is {self.mutations_mean}; expected a positive number")
+        if not (math.isfinite(self.mutations_mean) and self.mutations_mean > 0):
+            raise ValueError(f"mutations_mean is {self.mutations_mean}; expected a positive finite number")
 
     @classmethod
     def scaled(cls, population: int, **overrides: Any) -> GAConfig:
@@ -63,8 +67,11 @@ class GAConfig:
         the rest. Any field can be overridden; if elites or pairs are, mutants follow.
         """
         elites = overrides.pop("elites", population // 2)
-        pairs = overrides.pop("crossover_pairs", round(population * 38 / 300))
-        pairs = min(pairs, (population - elites) // 2)
+        most = max(0, (population - elites) // 2)
+        if "crossover_pairs" in overrides and overrides["crossover_pairs"] > most:
+            raise ValueError(f"crossover_pairs is {overrides['crossover_pairs']}; population {population} with "
+                             f"{elites} elites has room for at most {most} (2 children each)")
+        pairs = min(overrides.pop("crossover_pairs", round(population * 38 / 300)), most)
         mutants = overrides.pop("mutants", population - elites - 2 * pairs)
         return cls(population=population, elites=elites, crossover_pairs=pairs, mutants=mutants, **overrides)
 
@@ -76,3 +83,13 @@ class GAConfig:
     def to_dict(self) -> dict[str, Any]:
         """The settings as JSON-ready values."""
         return asdict(self)
+
+
+def realised_mutations(mean: float, loci: int) -> float:
+    """The mean number of mutations a mutant carries: ``mean`` plus the chance of drawing none.
+
+    Each of ``loci`` loci mutates with probability ``p = min(1, mean / loci)``; a mutant that drew
+    none gets one, which adds ``(1 - p) ** loci`` to the mean.
+    """
+    p = min(1.0, mean / loci)
+    return loci * p + (1.0 - p) ** loci

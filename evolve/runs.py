@@ -53,6 +53,9 @@ def extend_runs(con: sqlite3.Connection, runs: list[int], generations: int) -> l
             if generations < done:
                 raise InputError(f"run {r} has completed {done} generations; --generations {generations} would "
                                  "cut it short (a store is never truncated)")
+            if generations < ga["generations"]:
+                raise InputError(f"run {r} is set to {ga['generations']} generations; --generations {generations} "
+                                 "would lower it (it only raises)")
             if generations != ga["generations"]:
                 ga["generations"] = generations
                 GAConfig(**ga)  # still a valid config

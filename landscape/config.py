@@ -7,6 +7,7 @@ section genome_transfer.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, fields
 from typing import Any, Literal
 
@@ -105,6 +106,10 @@ class SimConfig:
     start_lean: float = 1e-3
 
     def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and not math.isfinite(value):
+                raise ValueError(f"{f.name} is {value}; expected a finite number")
         if self.max_steps < 1:
             raise ValueError(f"max_steps is {self.max_steps}; expected a positive number of steps")
         if not 0 < self.time_step <= 0.05:

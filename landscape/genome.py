@@ -155,7 +155,7 @@ class GenomeLayout:
         if out.size:
             i = int(out[0])
             raise ValueError(
-                f"gene {i} ({self.loci[i].name}) is {g[i]!r}; every gene must lie in [-1, 1]"
+                f"gene {i} ({self.loci[i].name}) is {float(g[i])!r}; every gene must lie in [-1, 1]"
             )
         g.setflags(write=False)
         return g

@@ -54,6 +54,25 @@ def positive(value: str) -> int:
     return n
 
 
+def non_negative(value: str) -> int:
+    """A whole number of 0 or more (a seed, a count that may be zero)."""
+    n = _whole(value)
+    if n is None or n < 0:
+        raise argparse.ArgumentTypeError(f"{value!r} is not a whole number of 0 or more")
+    return n
+
+
+def positive_float(value: str) -> float:
+    """A finite number above 0 (NaN and infinity are refused)."""
+    try:
+        x = float(value)
+    except ValueError:
+        x = float("nan")
+    if not (math.isfinite(x) and x > 0):
+        raise argparse.ArgumentTypeError(f"{value!r} is not a finite number above 0")
+    return x
+
+
 def run_set(value: str) -> int:
     """One of the paper's run sets, 1-4."""
     n = _whole(value)
@@ -131,17 +150,20 @@ def add_physics_arguments(p: argparse.ArgumentParser | Any, *, steps_help: str =
 def add_ga_arguments(p: argparse.ArgumentParser, *, population: int, generations: int) -> None:
     """The GA's settings as flags; unset ones keep the paper's proportions (``GAConfig.scaled``)."""
     g = p.add_argument_group("genetic algorithm")
-    g.add_argument("--population", type=positive, default=population, help=f"population (default {population})")
-    g.add_argument("--generations", type=int, metavar="G",
+    g.add_argument("--population", type=positive, help=f"population (default {population})")
+    g.add_argument("--generations", type=non_negative, metavar="G",
                    help=f"generations after the initial one (default {generations}); with --resume, "
                         "raises the last generation of every run to G (exact: the longer run is the same run)")
     g.add_argument("--elites", type=positive, help="survivors per generation (default half the population)")
-    g.add_argument("--crossover-pairs", type=int, metavar="N", help="one-point crossings per generation "
-                   "(default 38/300 of the population); mutants fill the rest")
+    g.add_argument("--crossover-pairs", type=non_negative, metavar="N", help="one-point crossings per generation "
+                   "(default 38/300 of the population, at most half the non-elites); mutants fill the rest")
     g.add_argument("--tournament", type=positive, help="tournament size (default 3)")
-    g.add_argument("--mutations", type=float, metavar="MEAN", help="mean point mutations per mutant (default 5)")
+    g.add_argument("--mutations", type=positive_float, metavar="MEAN",
+                   help="mean point mutations per mutant (default 5, at most the genome length); a mutant that "
+                        "draws none gets one, so the realised mean is MEAN + (1 - MEAN/n)^n on n loci: 5.006 for "
+                        "5 on 63 loci, 1.36 for 1")
     add_physics_arguments(g)
-    p.set_defaults(default_generations=generations)
+    p.set_defaults(default_generations=generations, default_population=population)
 
 
 def _physics_value(key: str, text: str, default: Any) -> Any:
@@ -155,8 +177,8 @@ def _physics_value(key: str, text: str, default: Any) -> Any:
         raise InputError(f"--physics {key}={text}: expected a {type(default).__name__}") from None
 
 
-def sim_config_of(args: argparse.Namespace) -> SimConfig:
-    """The physics of the flags: defaults, ``--steps``, then each ``--physics KEY=VALUE``."""
+def physics_overrides(args: argparse.Namespace) -> dict[str, Any]:
+    """The settings ``--steps`` and each ``--physics KEY=VALUE`` ask for (only those)."""
     base = SimConfig().to_dict()
     over: dict[str, Any] = {} if args.steps is None else {"max_steps": args.steps}
     for item in args.physics:
@@ -164,7 +186,15 @@ def sim_config_of(args: argparse.Namespace) -> SimConfig:
         if not sep or key not in base:
             raise InputError(f"--physics {item!r}: expected KEY=VALUE with KEY one of {', '.join(sorted(base))}")
         over[key] = _physics_value(key, text, base[key])
-    return SimConfig(**(base | over))
+    return over
+
+
+def sim_config_of(args: argparse.Namespace) -> SimConfig:
+    """The physics of the flags: defaults, ``--steps``, then each ``--physics KEY=VALUE``."""
+    try:
+        return SimConfig(**(SimConfig().to_dict() | physics_overrides(args)))
+    except ValueError as exc:
+        raise InputError(f"--physics: {exc}") from None
 
 
 def ga_of(args: argparse.Namespace) -> GAConfig:
@@ -174,7 +204,14 @@ def ga_of(args: argparse.Namespace) -> GAConfig:
                        ("mutations", "mutations_mean")):
         if getattr(args, flag) is not None:
             over[name] = getattr(args, flag)
-    return GAConfig.scaled(args.population, **over)
+    try:
+        return GAConfig.scaled(args.population or args.default_population, **over)
+    except ValueError as exc:  # name the flags, not the fields
+        text = str(exc)
+        field, _, rest = text.partition(" ")
+        flags = {"crossover_pairs": "--crossover-pairs", "mutations_mean": "--mutations", "elites": "--elites",
+                 "generations": "--generations", "tournament": "--tournament", "population": "--population"}
+        raise InputError(f"{flags.get(field, field)} {rest}") from None
 
 
 def biped_of(args: argparse.Namespace, number: int) -> Any:

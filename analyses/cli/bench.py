@@ -11,7 +11,7 @@ import numpy as np
 
 from analyses.bench.ga import bench_ga, format_ga_bench
 from analyses.bench.simulation import bench_simulation
-from analyses.cli.args import biped_of, positive, progress, run_set
+from analyses.cli.args import biped_of, non_negative, positive, progress, run_set
 from evolve.config import GAConfig
 
 _EXECUTORS = ("serial", "pool", "dask")
@@ -88,14 +88,14 @@ def add_command(sub: Any) -> None:
     p.add_argument("--part", choices=("all", "simulation", "ga"), default="all", help="what to measure (default all)")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
     p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the genomes and of the evolution (default 0)")
+    p.add_argument("--seed", type=non_negative, default=0, help="seed of the genomes and of the evolution (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON")
     s = p.add_argument_group("simulation")
     s.add_argument("--genomes", type=positive, default=40, help="random genomes per pass (default 40)")
     s.add_argument("--repeats", type=positive, default=5, help="interleaved pass pairs; medians are reported")
     g = p.add_argument_group("ga")
     g.add_argument("--population", type=positive, default=100, help="population of the evolution (default 100)")
-    g.add_argument("--generations", type=int, default=4, help="generations after the initial one (default 4)")
+    g.add_argument("--generations", type=non_negative, default=4, help="generations after the initial one (default 4)")
     g.add_argument("--workers", type=positive, default=2, help="workers of the pool and of Dask (default 2)")
     g.add_argument("--executors", type=_executors, default=_EXECUTORS,
                    help="comma-separated, from serial,pool,dask (default all; serial is always measured)")

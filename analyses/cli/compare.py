@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import add_ga_arguments, biped_of, cpu_count, positive, run_sets
+from analyses.cli.args import add_ga_arguments, biped_of, cpu_count, non_negative, positive, run_sets
 from analyses.cli.evolve import evolve_with_progress, start_runs
 from evolve.lineage import Lineage
 
@@ -20,7 +20,7 @@ def run(args: argparse.Namespace) -> int:
     )
 
     path = Path(args.db)
-    problems = None if args.resume else [biped_of(args, s) for s in args.run_sets]
+    problems = None if args.resume else [biped_of(args, s) for s in args.run_sets or (1, 2)]
     con, runs = start_runs(args, problems)
     try:
         code = evolve_with_progress(con, runs, args, path) if runs else 0
@@ -44,10 +44,10 @@ def add_command(sub: Any) -> None:
         description="Evolve R runs of each run set (default sets 1 and 2: fixed against variable morphology) "
                     "into one lineage store, then print each run's final best with its halt and gait, the "
                     "median per run set, and a one-sided Mann-Whitney test against the first set.")
-    p.add_argument("--run-sets", type=run_sets, default=(1, 2), help="comma-separated (default 1,2)")
-    p.add_argument("--runs", type=positive, default=4, help="runs per run set (default 4)")
+    p.add_argument("--run-sets", type=run_sets, help="comma-separated (default 1,2)")
+    p.add_argument("--runs", type=positive, help="runs per run set (default 4)")
     add_ga_arguments(p, population=100, generations=40)
-    p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
+    p.add_argument("--seed", type=non_negative, help="experiment seed (default 0)")
     p.add_argument("--workers", type=positive, default=cpu_count(),
                    help=f"local worker processes (default {cpu_count()}, this machine's cores; "
                         "results do not depend on it)")
@@ -55,4 +55,4 @@ def add_command(sub: Any) -> None:
     p.add_argument("--resume", action="store_true", help="continue an interrupted comparison")
     p.add_argument("--force", action="store_true", help="replace an existing store")
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.set_defaults(func=run, scheduler=None, dask_workers=None)
+    p.set_defaults(func=run, scheduler=None, dask_workers=None, default_runs=4)

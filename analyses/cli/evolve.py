@@ -17,6 +17,8 @@ from analyses.cli.args import (
     add_ga_arguments,
     biped_of,
     ga_of,
+    non_negative,
+    physics_overrides,
     positive,
     problem_spec,
     run_set,
@@ -41,18 +43,85 @@ def start_runs(args: argparse.Namespace, problems: list[Any] | None) -> tuple[sq
     """
     if args.resume and args.force:
         raise InputError("--resume continues a store and --force replaces it; pass one of them")
-    ga = None if args.resume else ga_of(args)  # every flag is checked before the store is touched
+    if args.resume:  # every flag is checked before the store is touched
+        check_resume_flags(args, Path(args.db))
+    else:
+        ga = ga_of(args)
+        for problem in problems or []:
+            n = len(problem.layout)
+            if ga.mutations_mean > n:
+                raise InputError(f"--mutations {ga.mutations_mean:g} is more than the {n} loci of {problem.name}; "
+                                 f"expected at most {n}")
     con = open_store(Path(args.db), mode="append" if args.resume else "overwrite" if args.force else "create")
     try:
         if args.resume:
             return con, resume_targets(con, args.generations)
         runs: list[int] = []
         for problem in problems or []:
-            runs += create_runs(con, args.runs, seed=args.seed, problem=problem.describe(), ga=ga)
+            runs += create_runs(con, args.runs or args.default_runs, seed=args.seed or 0, problem=problem.describe(),
+                                ga=ga)
         return con, runs
     except BaseException:
         con.close()
         raise
+
+
+_GA_FLAGS = (("population", "--population", "population"), ("elites", "--elites", "elites"),
+             ("crossover_pairs", "--crossover-pairs", "crossover_pairs"), ("tournament", "--tournament", "tournament"),
+             ("mutations", "--mutations", "mutations_mean"))
+
+
+def resume_conflicts(args: argparse.Namespace, path: Path) -> list[str]:
+    """Every flag given with ``--resume`` whose value differs from what the store was made with."""
+    with Lineage(path) as lin:
+        table = lin.runs()
+        runs = [int(r) for r in table["run"]]
+        out: list[str] = []
+
+        def differ(flag: str, given: Any, stored: list[Any]) -> None:
+            values = sorted({str(v) for v in stored})
+            if given is not None and any(v != given for v in stored):
+                out.append(f"{flag} {given} (the store has {', '.join(values)})")
+
+        if getattr(args, "run_set", None) is not None:
+            differ("--run-set", args.run_set, [lin.run_set(r) for r in runs])
+        if getattr(args, "run_sets", None) is not None:
+            stored = sorted({lin.run_set(r) for r in runs}, key=str)
+            if sorted(args.run_sets) != stored:
+                out.append(f"--run-sets {','.join(map(str, args.run_sets))} (the store has "
+                           f"{','.join(map(str, stored))})")
+        if getattr(args, "problem", None) is not None:
+            wanted = synthetic_of(args).describe()
+            differ("--problem", wanted["name"], [lin.problem(r).get("name") for r in runs])
+        differ("--seed", args.seed, [int(s) for s in table["seed"]])
+        if args.runs is not None:
+            per = [sum(lin.group(r) == lin.group(q) for r in runs) for q in runs]
+            differ("--runs", args.runs, per)
+        for attr, flag, field in _GA_FLAGS:
+            differ(flag, getattr(args, attr), [lin.ga(r)[field] for r in runs])
+        if args.generations is not None:
+            below = [r for r in runs if args.generations < lin.ga(r)["generations"]]
+            if below:
+                out.append(f"--generations {args.generations} is below the {lin.ga(below[0])['generations']} run "
+                           f"{below[0]} is set to (--generations only raises)")
+        for key, value in physics_overrides(args).items():
+            flag = "--steps" if key == "max_steps" and args.steps == value else f"--physics {key}"
+            differ(flag, value, [(lin.physics(r) or {}).get(key, "no physics") for r in runs])
+    return out
+
+
+def check_resume_flags(args: argparse.Namespace, path: Path) -> None:
+    """Refuses a ``--resume`` whose flags contradict the store, naming each one.
+
+    Raises:
+        InputError: Listing every flag that differs (a resumed run is the run the store began).
+    """
+    if not path.exists():
+        return  # open_store says it is missing
+    conflicts = resume_conflicts(args, path)
+    if conflicts:
+        raise InputError(f"--resume continues {path} as it was made, but {'; '.join(conflicts)}; drop these flags "
+                         "to continue it, or evolve a new store")
 
 
 def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argparse.Namespace, path: Path) -> int:
@@ -86,7 +155,7 @@ def run(args: argparse.Namespace) -> int:
     path = Path(args.db)
     problems = None
     if not args.resume:
-        problems = [synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set)]
+        problems = [synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)]
     con, runs = start_runs(args, problems)
     try:
         if not runs:
@@ -107,15 +176,15 @@ def add_command(sub: Any) -> None:
     p = sub.add_parser("evolve", help="evolve runs of a run set into a lineage store",
                        description="The paper's GA; every individual and mutation goes to an SQLite store.")
     what = p.add_mutually_exclusive_group()
-    what.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
+    what.add_argument("--run-set", type=run_set, help="1-4 (default 2)")
     what.add_argument("--problem", type=problem_spec, metavar="NAME[:ARGS]",
                       help="a synthetic problem instead of the biped, e.g. bypass:n_control=60,n_morphology=3 "
                            "(bypass, rugged or multilinear; ARGS are its keyword arguments)")
-    p.add_argument("--runs", type=positive, default=1, help="independent runs (seeds derived from --seed)")
+    p.add_argument("--runs", type=positive, help="independent runs (seeds derived from --seed; default 1)")
     add_ga_arguments(p, population=300, generations=299)
-    p.add_argument("--seed", type=int, default=0, help="experiment seed (default 0)")
+    p.add_argument("--seed", type=non_negative, help="experiment seed (default 0)")
     add_executor_arguments(p)
     p.add_argument("--db", required=True, metavar="FILE", help="the lineage store (SQLite)")
     p.add_argument("--resume", action="store_true", help="continue the unfinished runs of an existing store")
     p.add_argument("--force", action="store_true", help="replace an existing store")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, default_runs=1)

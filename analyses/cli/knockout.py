@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import add_executor_arguments, command_line, run_set, where_of
+from analyses.cli.args import add_executor_arguments, command_line, non_negative, run_set, where_of
 from analyses.knockout.study import (
     KnockoutEvent,
     improvements,
@@ -160,7 +160,7 @@ def add_command(sub: Any) -> None:
     what.add_argument("--improvements", action="store_true", help="every new best-so-far of every run")
     what.add_argument("--mutants", action="store_true", help="every mutant")
     p.add_argument("--run-set", type=run_set, help="only runs of this run set")
-    p.add_argument("--max-subset-edits", type=int, default=10, metavar="N",
+    p.add_argument("--max-subset-edits", type=non_negative, default=10, metavar="N",
                    help="evaluate every subset of a child's edits when it has at most N (default 10)")
     p.add_argument("--plot", metavar="OUT.png", help="Fig. 5: paths of parent, child and child with morphology "
                    "undone (for many events, the one with the largest morphology part)")

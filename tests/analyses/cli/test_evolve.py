@@ -106,7 +106,7 @@ def test_ga_flags_are_stored_and_resume_extends(capsys, tmp_path):
     assert json.loads(ga) == {"population": 10, "generations": 1, "elites": 4, "crossover_pairs": 1, "mutants": 4,
                               "tournament": 2, "mutations_mean": 2.0}
     code, _, err = run(capsys, "evolve", "--db", str(path), "--resume", "--generations", "0")
-    assert code == 2 and one_line_error(err) and "cut it short" in err
+    assert code == 2 and one_line_error(err) and "only raises" in err
     code, _, _ = run(capsys, "evolve", "--db", str(path), "--resume", "--generations", "3")
     assert code == 0
     rows = json.loads(run(capsys, "runs", str(path), "--json")[1])
@@ -120,8 +120,8 @@ def test_a_store_being_written_is_refused_to_a_second_process(store):
 
     from evolve import open_store
 
+    con = open_store(store, mode="append")  # this process now writes the store (in WAL mode)
     before = store.read_bytes()
-    con = open_store(store, mode="append")  # this process now writes the store
     try:
         for argv in (["--resume"], ["--force", "--population", "8"]):
             out = subprocess.run([sys.executable, "-m", "analyses.cli", "evolve", "--db", str(store), *argv],

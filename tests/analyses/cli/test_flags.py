@@ -1,0 +1,61 @@
+"""Flags: a resume that contradicts its store, non-finite and out-of-range values, messages that name the flag."""
+
+import pytest
+
+from tests.analyses.helpers import one_line_error, run
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    from analyses.cli.main import main
+
+    path = tmp_path_factory.mktemp("flags") / "s.db"
+    assert main(["evolve", "--run-set", "2", "--population", "24", "--generations", "1", "--steps", "40",
+                 "--db", str(path)]) == 0
+    return path
+
+
+def _refused(capsys, *argv):
+    try:
+        code, _, err = run(capsys, *argv)
+    except SystemExit as exc:  # argparse's own usage errors
+        code, err = exc.code, capsys.readouterr().err
+    assert code == 2 and one_line_error(err), err
+    return err
+
+
+def test_a_resume_that_contradicts_the_store_names_every_flag_and_changes_nothing(capsys, store):
+    before = store.read_bytes()
+    err = _refused(capsys, "evolve", "--db", str(store), "--resume", "--run-set", "3", "--population", "30",
+                   "--steps", "100", "--seed", "99", "--physics", "servo_force=40")
+    for part in ("--run-set 3 (the store has 2)", "--population 30 (the store has 24)", "--steps 100 (the store has 40)",
+                 "--seed 99 (the store has 0)", "--physics servo_force 40.0 (the store has 60.0)"):
+        assert part in err
+    err = _refused(capsys, "evolve", "--db", str(store), "--resume", "--generations", "0")
+    assert "only raises" in err
+    assert store.read_bytes() == before
+    code, out, _ = run(capsys, "evolve", "--db", str(store), "--resume", "--run-set", "2", "--population", "24",
+                       "--steps", "40")  # agreeing flags are fine
+    assert code == 0 and "nothing to resume" in out
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["--mutations", "nan"], "not a finite number above 0"),
+    (["--mutations", "inf"], "not a finite number above 0"),
+    (["--mutations", "64"], "more than the 63 loci"),
+    (["--population", "60", "--crossover-pairs", "20"], "room for at most 15"),
+    (["--physics", "servo_force=nan"], "servo_force is nan; expected a finite number"),
+    (["--seed", "-3"], "argument --seed"),
+    (["--generations", "-1"], "argument --generations"),
+])
+def test_bad_values_are_refused_before_a_store_is_made(capsys, tmp_path, argv, message):
+    err = _refused(capsys, "evolve", "--db", str(tmp_path / "x.db"), "--steps", "20", *argv)
+    assert message in err and not list(tmp_path.iterdir())
+
+
+def test_evaluate_messages_name_the_flag_and_print_plain_numbers(capsys, tmp_path):
+    assert "argument --random" in _refused(capsys, "evaluate", "--run-set", "1", "--random", "-1")
+    g = tmp_path / "g.txt"
+    g.write_text(" ".join(["0"] * 59 + ["2.0"]))
+    err = _refused(capsys, "evaluate", "--run-set", "1", "--genome", str(g))
+    assert "is 2.0; every gene must lie in [-1, 1]" in err and "np.float64" not in err
