@@ -28,8 +28,9 @@ def test_a_resume_that_contradicts_the_store_names_every_flag_and_changes_nothin
     before = store.read_bytes()
     err = _refused(capsys, "evolve", "--db", str(store), "--resume", "--run-set", "3", "--population", "30",
                    "--steps", "100", "--seed", "99", "--physics", "servo_force=40")
-    for part in ("--run-set 3 (the store has 2)", "--population 30 (the store has 24)", "--steps 100 (the store has 40)",
-                 "--seed 99 (the store has 0)", "--physics servo_force 40.0 (the store has 60.0)"):
+    for part in ("--run-set 3 (the store has 2)", "--population 30 (the store has 24)",
+                 "--steps 100 (the store has 40)", "--seed 99 (the store has 0)",
+                 "--physics servo_force 40.0 (the store has 60.0)"):
         assert part in err
     err = _refused(capsys, "evolve", "--db", str(store), "--resume", "--generations", "0")
     assert "only raises" in err
