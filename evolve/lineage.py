@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from evolve.lock import being_written
 from evolve.records import blob_to_genome, evaluation_from_row, gait_from_json
 from evolve.store import open_store
 from landscape.errors import InputError
@@ -93,7 +94,9 @@ class Lineage:
         """One row per run.
 
         Columns: run, problem (its name), run_set (``None`` unless the problem is a biped), seed,
-        status, generations_completed, seconds, created, updated.
+        status (``completed``, ``stopped``, ``running``, or ``interrupted`` for a run that reads
+        ``running`` while no process holds the store's lock), generations_completed, seconds,
+        created, updated.
         """
         df = pd.read_sql_query(
             "SELECT run, problem, seed, status, generations_completed, seconds, created, updated FROM runs "
@@ -101,7 +104,21 @@ class Lineage:
         described = [json.loads(text) for text in df["problem"]]
         df["problem"] = [d.get("name") for d in described]
         df.insert(2, "run_set", pd.Series([run_set_of(d) for d in described], index=df.index, dtype=object))
+        running = df["status"] == "running"
+        if running.any() and not being_written(self.path):
+            df.loc[running, "status"] = "interrupted"
         return df
+
+    def incomplete(self) -> list[tuple[int, str, int]]:
+        """``(run, status, last committed generation)`` of every run that has not completed.
+
+        ``status`` is ``stopped`` (Ctrl-C, or a batch that could not finish), ``interrupted`` (it
+        reads ``running`` but no process holds the store's lock: the process was killed) or
+        ``running`` (a process is writing it now).
+        """
+        table = self.runs()
+        return [(int(r.run), str(r.status), int(r.generations_completed)) for r in table.itertuples()
+                if r.status != "completed"]
 
     def problem(self, run: int) -> dict[str, Any]:
         """The run's problem as stored (its description, in today's form: :func:`landscape.registry.normalize`)."""

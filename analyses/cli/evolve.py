@@ -49,7 +49,7 @@ def start_runs(args: argparse.Namespace, problems: list[Any] | None) -> tuple[sq
         ga = ga_of(args)
         for problem in problems or []:
             n = len(problem.layout)
-            if ga.mutations_mean > n:
+            if args.mutations is not None and ga.mutations_mean > n:
                 raise InputError(f"--mutations {ga.mutations_mean:g} is more than the {n} loci of {problem.name}; "
                                  f"expected at most {n}")
     con = open_store(Path(args.db), mode="append" if args.resume else "overwrite" if args.force else "create")

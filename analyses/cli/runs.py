@@ -6,6 +6,7 @@ import argparse
 import json
 from typing import Any
 
+from analyses.output.tables import incomplete_text
 from evolve.lineage import Lineage
 
 
@@ -42,12 +43,14 @@ def print_runs(lineage: Lineage, runs: list[int] | None = None) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Lists the runs of a store."""
+    """Lists the runs of a store, and says what to do about those that have not completed."""
     with Lineage(args.db) as lin:
         if args.json:
             print(json.dumps(run_rows(lin), indent=2))
         else:
             print_runs(lin)
+            for run_, status, generation in lin.incomplete():
+                print(incomplete_text(args.db, run_, status, generation))
     return 0
 
 

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 from scipy import stats
 
-from analyses.output.tables import group_name, group_order
+from analyses.output.tables import group_name, group_order, incomplete_text
 from evolve.lineage import Lineage
 from landscape.baseline import fall_baseline
 from landscape.evaluation import GaitSummary
@@ -157,4 +157,6 @@ def format_comparison(sets: list[RunSetComparison]) -> str:
         evaluations = sum(b.walker_evaluations for b in c.runs)
         lines.append(f"  median final best {c.median_best:.2f} ul, best {c.best:.2f} ul, "
                      f"walkers {c.walkers}/{len(c.runs)} (real-walker evaluations {evaluations}){test}")
+    for b in (b for c in sets for b in c.runs if b.status != "completed"):
+        lines.append("note: " + incomplete_text(b.store, b.run, b.status, b.generations_completed))
     return "\n".join(lines)

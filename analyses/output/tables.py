@@ -36,3 +36,14 @@ def group_order(group: int | str) -> tuple[int, int | str]:
 def group_name(group: int | str) -> str:
     """``run set 2`` for a biped run set, ``problem bypass-2c1m`` for any other problem."""
     return f"run set {group}" if isinstance(group, int) else f"problem {group}"
+
+
+def incomplete_text(store: str | Path, run: int, status: str, generation: int) -> str:
+    """One sentence on a run that has not completed, with what to do about it."""
+    resume = f"continue it with: landscape evolve --db {store} --resume"
+    if status == "interrupted":
+        return (f"run {run} of {store} was interrupted after generation {generation} (no process holds its lock); "
+                f"{resume}")
+    if status == "running":
+        return f"run {run} of {store} is being written now (generation {generation} so far)"
+    return f"run {run} of {store} was stopped after generation {generation}; {resume}"

@@ -79,3 +79,29 @@ def test_a_killed_worker_is_replaced_and_the_store_is_the_serial_one(tmp_path):
     assert content_digest(a) == content_digest(b)
     a.close()
     b.close()
+
+
+def test_a_killed_run_reads_interrupted_everywhere_and_its_db_alone_holds_it(capsys, tmp_path):
+    import shutil
+
+    from tests.analyses.helpers import run
+
+    db = tmp_path / "k.db"
+    proc = subprocess.Popen([sys.executable, "-m", "analyses.cli", "evolve", "--problem", "rugged:n_control=6",
+                             "--population", "20", "--generations", "100000", "--db", str(db)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    _wait_for_generation(db, 3, proc)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    alone = tmp_path / "alone"
+    alone.mkdir()
+    shutil.copy(db, alone / "k.db")  # the .db without its -wal, as people copy a store
+    for path in (db, alone / "k.db"):
+        code, out, _ = run(capsys, "runs", str(path))
+        g = _generation(path)
+        assert code == 0 and g >= 3 and " interrupted " in out
+        assert f"was interrupted after generation {g} (no process holds its lock)" in out
+    assert _generation(alone / "k.db") == _generation(db)
+    code, _, _ = run(capsys, "report-evolution", str(db), "--out", str(tmp_path / "r"))
+    top = (tmp_path / "r" / "README.md").read_text().splitlines()[2]
+    assert code == 0 and top.startswith("**Incomplete:** run 0 of") and "interrupted after generation" in top
