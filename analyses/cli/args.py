@@ -14,6 +14,7 @@ import math
 import os
 import shlex
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -23,6 +24,7 @@ from tqdm import tqdm
 from analyses.output.progress import progress_bar
 from evolve.config import GAConfig
 from evolve.executors import Where
+from evolve.lineage import Lineage
 from landscape.config import SimConfig
 from landscape.errors import InputError
 from landscape.problem import RUN_SETS, make_problem
@@ -263,3 +265,42 @@ def write_trajectory(path: Path, trajectory: np.ndarray | None) -> None:
 def cpu_count() -> int:
     """This machine's cores (the main job's default workers)."""
     return os.cpu_count() or 1
+
+
+def check_stores(paths: Sequence[str], *, run_set: int | None = None) -> None:
+    """Every store opens as ours and none is given twice (by any path), before any work starts.
+
+    Args:
+        paths: The stores.
+        run_set: A ``--run-set`` filter, which must match a run of at least one store.
+
+    Raises:
+        InputError: Naming the store that is not ours, the store given twice, or the filter that
+            matches nothing.
+    """
+    held: set[int | str] = set()
+    for i, p in enumerate(paths):
+        with Lineage(p) as lin:
+            held |= {lin.group(int(r)) for r in lin.runs()["run"]}
+        for q in paths[:i]:
+            if os.path.samefile(p, q):
+                raise InputError(f"{q} and {p} are the same store; give each store once")
+    if run_set is not None and run_set not in held:
+        sets = ", ".join(str(g) for g in sorted(held, key=str)) or "none"
+        raise InputError(f"--run-set {run_set} matches no run of {', '.join(paths)} (they hold: {sets})")
+
+
+def check_output(path: str | Path, *, directory: bool) -> None:
+    """An output path can be written: refused before any work, not after it.
+
+    Raises:
+        InputError: If a directory is asked for where a file is (or the reverse), or the folder to
+            write into does not exist.
+    """
+    p = Path(path)
+    if directory and p.exists() and not p.is_dir():
+        raise InputError(f"cannot write the report into {p}: it is a file; pass another --out")
+    if not directory and p.is_dir():
+        raise InputError(f"cannot write {p}: it is a directory; pass a file name")
+    if not directory and not p.parent.is_dir():
+        raise InputError(f"cannot write {p}: its directory {p.parent} does not exist")

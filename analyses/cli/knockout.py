@@ -8,9 +8,18 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import add_executor_arguments, command_line, non_negative, run_set, where_of
+from analyses.cli.args import (
+    add_executor_arguments,
+    check_output,
+    check_stores,
+    command_line,
+    non_negative,
+    run_set,
+    where_of,
+)
 from analyses.knockout.study import (
     KnockoutEvent,
+    fig5_focus,
     improvements,
     knockout_events,
     mutants,
@@ -73,8 +82,6 @@ def _print_single(e: KnockoutEvent) -> None:
 def _knock_store(args: argparse.Namespace, db: str) -> tuple[list[KnockoutEvent], int, int, Path]:
     cache_path = Path(args.cache) if args.cache else cache_path_for(db)
     with Lineage(db) as lin:
-        if lin.individuals().empty:
-            raise InputError(f"{db} holds no individuals; evolve into it first")
         if args.individual is not None:
             ids = [args.individual]
         elif args.improvements:
@@ -96,13 +103,21 @@ def run(args: argparse.Namespace) -> int:
     """Knocks out one child, every improvement, or every mutant of one or more stores."""
     if args.individual is not None and len(args.db) != 1:
         raise InputError("--individual takes one store; pass a single DB")
+    check_stores(args.db, run_set=args.run_set)  # every input, before anything is simulated
+    for db in args.db:
+        with Lineage(db) as lin:
+            if lin.individuals().empty:
+                raise InputError(f"{db} holds no individuals; evolve into it first")
+    for out, is_dir in ((args.report, True), (args.plot, False), (args.out, False)):
+        if out is not None:
+            check_output(out, directory=is_dir)
     events: list[KnockoutEvent] = []
     caches: list[dict[str, Any]] = []
     for db in args.db:
         ev, simulated, found, cache_path = _knock_store(args, db)
         events += ev
         caches.append({"path": str(cache_path), "simulated": simulated, "from_cache": found})
-    focus = max(events, key=lambda e: e.knockout.morphology_part) if events else None
+    focus = fig5_focus(events)
     if focus is None and (args.plot is not None or args.report is not None):
         raise InputError("no events to plot or report (no run improved, or no mutant matched); nothing written")
     if focus is not None and (args.plot is not None or args.report is not None):
@@ -163,7 +178,8 @@ def add_command(sub: Any) -> None:
     p.add_argument("--max-subset-edits", type=non_negative, default=10, metavar="N",
                    help="evaluate every subset of a child's edits when it has at most N (default 10)")
     p.add_argument("--plot", metavar="OUT.png", help="Fig. 5: paths of parent, child and child with morphology "
-                   "undone (for many events, the one with the largest morphology part)")
+                   "undone (for many events: of the paper's kind, a mutant with both kinds of edit, if any is, the "
+                   "one with the largest morphology part)")
     p.add_argument("--out", metavar="TABLE.csv", help="write the events as CSV")
     p.add_argument("--report", metavar="DIR", help="write README.md, fig5.png, events.csv and summary.json")
     p.add_argument("--cache", metavar="FILE", help="the evaluation cache (default: DB's stem + .cache.db)")

@@ -6,7 +6,7 @@ import argparse
 import json
 from typing import Any
 
-from analyses.cli.args import command_line
+from analyses.cli.args import check_output, check_stores, command_line
 from analyses.output.tables import group_name
 
 
@@ -14,6 +14,8 @@ def run(args: argparse.Namespace) -> int:
     """Writes the evolution report of the stores into a directory."""
     from analyses.evolution.report import write_report  # matplotlib loads only when a report is made
 
+    check_stores(args.db)
+    check_output(args.out, directory=True)
     command = command_line() if args.record_command else None
     summary = write_report(args.db, args.out, title=args.title, command=command)
     if args.json:

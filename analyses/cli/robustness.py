@@ -6,7 +6,7 @@ import argparse
 import json
 from typing import Any
 
-from analyses.cli.args import lean
+from analyses.cli.args import check_stores, lean
 from analyses.evolution.robustness import LEANS, final_best_robustness, format_robustness, start_robustness
 from evolve.lineage import Lineage
 from landscape.errors import InputError
@@ -17,6 +17,7 @@ def run(args: argparse.Namespace) -> int:
     leans = tuple(args.lean) if args.lean else LEANS
     if args.individual is not None and len(args.db) != 1:
         raise InputError("--individual needs exactly one store")
+    check_stores(args.db)
     rows = []
     for path in args.db:
         with Lineage(path) as lin:

@@ -1,7 +1,9 @@
 """Fig. 5 of the paper for any knockout: centre-of-mass paths seen from above, north up.
 
 The parent in light grey, the child in dark grey and the child with its morphology undone in
-black, as in the paper, with their fitnesses in the legend.
+black, as in the paper, with their fitnesses in the legend. Each is drawn in its own dash pattern,
+so paths that coincide (a child whose morphology undone is its parent, say) stay visible, and the
+legend says which path another one repeats exactly.
 """
 
 from __future__ import annotations
@@ -14,11 +16,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
 
 from analyses.output.figures import save_figure
 
-_STYLES = {"parent": ("0.72", 2.4), "child": ("0.38", 2.0), "child, morphology undone": ("black", 1.4),
-           "child, control undone": ("tab:blue", 1.2)}
+_STYLES = {"parent": ("0.72", 3.2, "-"), "child": ("0.38", 2.0, "--"), "child, morphology undone": ("black", 1.4, ":"),
+           "child, control undone": ("tab:blue", 1.2, "-.")}
 
 
 def plot_paths(paths: Sequence[tuple[str, np.ndarray, float]], out: str | Path, *, title: str = "") -> Path:
@@ -32,11 +35,20 @@ def plot_paths(paths: Sequence[tuple[str, np.ndarray, float]], out: str | Path, 
     Returns:
         The path written.
     """
+    return save_figure(draw_paths(paths, title=title), out)
+
+
+def draw_paths(paths: Sequence[tuple[str, np.ndarray, float]], *, title: str = "") -> Figure:
+    """The figure of :func:`plot_paths`, not yet saved."""
     fig, ax = plt.subplots(figsize=(5.2, 6.2))
+    drawn: list[tuple[str, np.ndarray]] = []
     for label, traj, fitness in paths:
-        color, width = _STYLES.get(label, (None, 1.2))
+        color, width, dashes = _STYLES.get(label, (None, 1.2, "-"))
         t = np.asarray(traj)
-        ax.plot(t[:, 0], t[:, 1], color=color, lw=width, label=f"{label}: {fitness:.2f} ul")
+        same = next((other for other, u in drawn if u.shape == t.shape and np.array_equal(u, t)), None)
+        text = f"{label}: {fitness:.2f} ul" + ("" if same is None else f" (the same path as the {same})")
+        ax.plot(t[:, 0], t[:, 1], color=color, lw=width, ls=dashes, label=text)
+        drawn.append((label, t))
         ax.plot(t[-1, 0], t[-1, 1], "o", color=color, ms=4)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("east (ul)")
@@ -46,4 +58,4 @@ def plot_paths(paths: Sequence[tuple[str, np.ndarray, float]], out: str | Path, 
     if title:
         ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    return save_figure(fig, out)
+    return fig

@@ -220,3 +220,14 @@ def summarize(events: Sequence[KnockoutEvent]) -> list[KnockoutSummary]:
             positive_interaction_share=sum(k.interaction > 0 for k in both) / len(both) if both else None,
             labels=labels))
     return out
+
+
+def paper_kind(event: KnockoutEvent) -> bool:
+    """Whether an event is of the kind the paper's Fig. 5 shows: a mutant with morphological and control edits."""
+    return event.origin == "mutation" and event.knockout.morphology_edits > 0 and event.knockout.control_edits > 0
+
+
+def fig5_focus(events: Sequence[KnockoutEvent]) -> KnockoutEvent | None:
+    """The event to draw as Fig. 5: of the paper's kind if any is, the one with the largest morphology part."""
+    pool = [e for e in events if paper_kind(e)] or list(events)
+    return max(pool, key=lambda e: e.knockout.morphology_part) if pool else None

@@ -99,9 +99,11 @@ def test_a_killed_run_reads_interrupted_everywhere_and_its_db_alone_holds_it(cap
     for path in (db, alone / "k.db"):
         code, out, _ = run(capsys, "runs", str(path))
         g = _generation(path)
-        assert code == 0 and g >= 3 and " interrupted " in out
+        assert code == 0 and g >= 2 and " interrupted " in out
         assert f"was interrupted after generation {g} (no process holds its lock)" in out
-    assert _generation(alone / "k.db") == _generation(db)
+    # every generation is checkpointed into the .db as it is committed; a kill between a commit and
+    # its checkpoint (or a reader holding the file then) leaves that one generation in the -wal only
+    assert _generation(db) - 1 <= _generation(alone / "k.db") <= _generation(db)
     code, _, _ = run(capsys, "report-evolution", str(db), "--out", str(tmp_path / "r"))
     top = (tmp_path / "r" / "README.md").read_text().splitlines()[2]
     assert code == 0 and top.startswith("**Incomplete:** run 0 of") and "interrupted after generation" in top

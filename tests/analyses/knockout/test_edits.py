@@ -113,3 +113,19 @@ def test_fig5_numbers_map_onto_the_fields():
     assert k.paper_control_contribution == pytest.approx(5.84)
     assert k.morphology_undone_fitness == 20.87 and k.control_undone_fitness == 14.0
     assert k.label == "sign"  # morphology hurts the parent (-1.03) but helps the child (+2.3)
+
+
+def test_fig5_paths_that_coincide_stay_distinguishable():
+    import matplotlib.pyplot as plt
+
+    from analyses.knockout.figure import draw_paths
+
+    t = np.column_stack([np.linspace(0, 1, 50), np.linspace(0, 5, 50), np.full(50, 9.0)])
+    moved = t + np.array([0.0, 1.0, 0.0])
+    fig = draw_paths([("parent", t, 5.0), ("child", moved, 6.0), ("child, morphology undone", t.copy(), 5.0)])
+    ax = fig.axes[0]
+    texts = [x.get_text() for x in ax.get_legend().get_texts()]
+    assert texts[2] == "child, morphology undone: 5.00 ul (the same path as the parent)"
+    styles = {str(line.get_linestyle()) for line in ax.get_lines() if len(line.get_xdata()) > 1}
+    assert len(styles) == 3  # three dash patterns: a path drawn over another still shows
+    plt.close(fig)

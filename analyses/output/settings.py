@@ -1,0 +1,36 @@
+"""How a report states the settings its numbers were made under: the GA and the biped's physics."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from evolve.config import GAConfig
+from landscape.config import SimConfig
+
+
+def physics_json(physics: dict[str, Any] | None) -> str | None:
+    """A biped run's full physics settings as sorted JSON (older stores' missing keys filled in)."""
+    if physics is None:
+        return None
+    return json.dumps(SimConfig.from_dict(physics).to_dict(), sort_keys=True)
+
+
+def physics_text(config: dict[str, Any]) -> str:
+    """The settings a reader compares between studies, in words."""
+    return (f"servos {config['servo_force']:g} N m with time constant {config['servo_time_constant']:g} s, "
+            f"spinning friction {config['spinning_friction']:g} ul, friction {config['friction']:g}, "
+            f"time step 1/{1 / config['time_step']:.0f} s, {config['solver_iterations']} solver iterations, "
+            f"weight scale {config['weight_scale']:g}, {config['max_steps']} steps, fall rule "
+            f"{config['fall_rule']!r}"
+            + (", fitness from one start (standing still)" if config["starts"] == 1 else
+               f", fitness the lower median of {config['starts']} starts (standing, then leaning "
+               f"+-{config['start_lean']:g} rad)"))
+
+
+def ga_text(ga: dict[str, Any]) -> str:
+    """A run's GA settings, in words."""
+    g = GAConfig(**ga)
+    return (f"population {g.population}, {g.generations} generations, {g.elites} elites, "
+            f"{g.crossover_pairs} crossings, {g.mutants} mutants, tournaments of {g.tournament}, "
+            f"{g.mutations_mean:g} mutations per mutant")
