@@ -22,7 +22,7 @@ from evolve.config import GAConfig
 from evolve.executors import Executor
 from evolve.operators import Mutation, mutate, one_point_crossover, tournament
 from evolve.records import blob_to_genome, gait_to_dict
-from evolve.store import NewIndividual, write_generation
+from evolve.store import NewIndividual, checkpoint, write_generation
 from landscape.genome import GenomeLayout
 
 
@@ -71,7 +71,11 @@ def breed(
 
 @dataclass(frozen=True)
 class GenerationStats:
-    """What the progress bar shows after each generation."""
+    """What the progress bar (and ``landscape bench``) sees after each generation.
+
+    ``seconds`` is the evaluation wall time; ``checkpoint_seconds`` the time to copy the
+    generation into the ``.db`` file.
+    """
 
     run: int
     generation: int
@@ -79,6 +83,7 @@ class GenerationStats:
     mean: float
     evaluations: int
     seconds: float
+    checkpoint_seconds: float = 0.0
 
 
 def _population(
@@ -107,7 +112,7 @@ def evolve_run(
         run: The run number.
         layout: The problem's genome layout (for mutation kinds).
         executor: Where evaluations run.
-        on_generation: Called after each generation is committed.
+        on_generation: Called after each generation is committed and checkpointed.
     """
     seed, ga_json, done = con.execute(
         "SELECT seed, ga, generations_completed FROM runs WHERE run = ?", (run,)
@@ -136,6 +141,10 @@ def evolve_run(
             for b, e in zip(bred, evaluations, strict=True)
         ]
         write_generation(con, run, g, survivors, born, seconds, completed=g == ga.generations)
+        t = time.perf_counter()
+        checkpoint(con)
+        checkpoint_seconds = time.perf_counter() - t
         if on_generation is not None:
             values = [f for _, f in survivors] + [e.fitness for e in evaluations]
-            on_generation(GenerationStats(run, g, max(values), float(np.mean(values)), len(bred), seconds))
+            on_generation(GenerationStats(run, g, max(values), float(np.mean(values)), len(bred), seconds,
+                                          checkpoint_seconds))

@@ -17,7 +17,7 @@ from evolve.config import GAConfig
 from evolve.executors import Executor
 from evolve.ga import GenerationStats, evolve_run
 from evolve.provenance import versions
-from evolve.store import now
+from evolve.store import checkpoint, now
 from landscape.errors import InputError
 from landscape.registry import rebuild
 
@@ -34,6 +34,7 @@ def create_runs(con: sqlite3.Connection, n: int, *, seed: int, problem: dict[str
             [(r, seed, json.dumps(problem), json.dumps(ga.to_dict()), json.dumps(versions()), stamp, stamp)
              for r in runs],
         )
+    checkpoint(con)
     return runs
 
 

@@ -194,6 +194,7 @@ def _open_writable(p: Path, mode: str) -> sqlite3.Connection:
     con.execute("PRAGMA journal_mode = WAL")
     if mode in ("create", "overwrite"):
         LINEAGE_STORE.create(con, _SCHEMA)
+        checkpoint(con)  # a new store is a store on its own, before its -wal
     return con
 
 
@@ -287,7 +288,7 @@ def write_generation(
     *,
     completed: bool,
 ) -> list[int]:
-    """Writes one generation in one transaction.
+    """Writes one generation in one transaction (:func:`checkpoint` then copies it into the ``.db``).
 
     Args:
         con: The store.
@@ -324,5 +325,13 @@ def write_generation(
             "UPDATE runs SET generations_completed = ?, status = ?, updated = ?, seconds = seconds + ? WHERE run = ?",
             (generation, "completed" if completed else "running", now(), seconds, run),
         )
-    con.execute("PRAGMA wal_checkpoint(PASSIVE)")  # the .db file alone holds every finished generation
     return ids
+
+
+def checkpoint(con: sqlite3.Connection) -> None:
+    """Copies what is committed in the ``-wal`` into the ``.db`` file, so that the file alone holds it.
+
+    PASSIVE: it never waits for a reader, so it never stalls a run; what a reader's snapshot still
+    needs stays in the ``-wal`` until the next checkpoint.
+    """
+    con.execute("PRAGMA wal_checkpoint(PASSIVE)")

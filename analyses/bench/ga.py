@@ -46,6 +46,8 @@ class ExecutorBench:
         wall_s: Median wall time of the evolution, s.
         evaluation_s: Median time inside ``map``, s.
         bookkeeping_share: Median of (wall - evaluation) / wall: the GA and its logging.
+        checkpoint_share: Median of checkpoint time / wall: copying each committed generation
+            from the ``-wal`` into the ``.db`` file (part of the bookkeeping).
         evaluations_per_s: Evaluations over the median wall time.
         speedup: Median over repeats of serial wall time over this executor's wall time.
         identical: Whether every one of its stores had the serial store's content digest.
@@ -57,6 +59,7 @@ class ExecutorBench:
     wall_s: float
     evaluation_s: float
     bookkeeping_share: float
+    checkpoint_share: float
     evaluations_per_s: float
     speedup: float
     identical: bool
@@ -106,6 +109,7 @@ def _evolve_once(problem: Any, ga: GAConfig, executor: Any, directory: Path, see
     for suffix in ("", "-wal", "-shm"):
         Path(str(path) + suffix).unlink(missing_ok=True)
     return {"wall": wall, "evaluation": sum(s.seconds for s in stats),
+            "checkpoint": sum(s.checkpoint_seconds for s in stats),
             "evaluations": sum(s.evaluations for s in stats), "steps": int(steps), "digest": digest}
 
 
@@ -174,6 +178,7 @@ def bench_ga(
             wall_s=wall,
             evaluation_s=float(np.median([r["evaluation"] for r in rs])),
             bookkeeping_share=float(np.median([(r["wall"] - r["evaluation"]) / r["wall"] for r in rs])),
+            checkpoint_share=float(np.median([r["checkpoint"] / r["wall"] for r in rs])),
             evaluations_per_s=rs[0]["evaluations"] / wall,
             speedup=float(np.median([s["wall"] / r["wall"] for s, r in zip(serial, rs, strict=True)])),
             identical=all(r["digest"] == serial[0]["digest"] for r in rs),
@@ -188,9 +193,10 @@ def format_ga_bench(b: GABench) -> str:
     lines = [f"{b.problem}: one evolution of population {b.population}, {b.generations} generations "
              f"({b.evaluations} evaluations, {b.steps} steps), median of {b.repeats} interleaved repeats",
              f"{'executor':<9} {'workers':>7} {'startup s':>9} {'wall s':>8} {'eval s':>8} {'bookkeeping':>11} "
-             f"{'evals/s':>8} {'speed-up':>8}  identical"]
+             f"{'checkpoint':>10} {'evals/s':>8} {'speed-up':>8}  identical"]
     for r in b.executors:
         lines.append(f"{r.executor:<9} {r.workers:>7} {r.startup_s:>9.2f} {r.wall_s:>8.2f} {r.evaluation_s:>8.2f} "
-                     f"{r.bookkeeping_share:>10.2%} {r.evaluations_per_s:>8.1f} {r.speedup:>7.2f}x  "
+                     f"{r.bookkeeping_share:>10.2%} {r.checkpoint_share:>10.3%} {r.evaluations_per_s:>8.1f} "
+                     f"{r.speedup:>7.2f}x  "
                      f"{'yes' if r.identical else 'NO'}")
     return "\n".join(lines)

@@ -73,6 +73,13 @@ def run(args: argparse.Namespace) -> int:
         print()
     if args.part in ("all", "ga"):
         out["ga"] = _ga(args)
+    if args.part == "crash":  # not in "all": it is an audit of stops, not a speed
+        from analyses.bench.crash import crash_test, format_crash_test
+
+        with progress(args.kills, "bench crash", "kill") as bar:
+            out["crash"] = crash_test(args.kills, seed=args.seed, progress=bar.update)
+        if not args.json:
+            print(format_crash_test(out["crash"]))
     if args.json:
         print(json.dumps(out, indent=2, allow_nan=False))
     return 0
@@ -84,8 +91,10 @@ def add_command(sub: Any) -> None:
         "bench", help="speed: the evaluation loop against bare physics; the GA against its evaluations",
         description="simulation: the evaluation loop against bare stepSimulation calls on the same genomes. "
                     "ga: one small evolution run serially, on a process pool and on Dask, for the share of "
-                    "bookkeeping and logging in a run and the speed-up of the workers.")
-    p.add_argument("--part", choices=("all", "simulation", "ga"), default="all", help="what to measure (default all)")
+                    "bookkeeping and logging in a run and the speed-up of the workers. crash: SIGKILL a real "
+                    "evolve at random moments, resume it, and compare the store with an unbroken run.")
+    p.add_argument("--part", choices=("all", "simulation", "ga", "crash"), default="all",
+                   help="what to measure (default all: simulation and ga; crash is the SIGKILL audit)")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
     p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the genomes and of the evolution (default 0)")
@@ -100,4 +109,7 @@ def add_command(sub: Any) -> None:
     g.add_argument("--executors", type=_executors, default=_EXECUTORS,
                    help="comma-separated, from serial,pool,dask (default all; serial is always measured)")
     g.add_argument("--ga-repeats", type=positive, default=3, help="timed evolutions per executor (default 3)")
+    c = p.add_argument_group("crash")
+    c.add_argument("--kills", type=positive, default=20, help="SIGKILLs at random moments, every other one on 2 "
+                   "workers, each resumed and compared with an unbroken run (default 20)")
     p.set_defaults(func=run, physics=[])
