@@ -87,10 +87,10 @@ def test_a_killed_run_reads_interrupted_everywhere_and_its_db_alone_holds_it(cap
     from tests.analyses.helpers import run
 
     db = tmp_path / "k.db"
-    proc = subprocess.Popen([sys.executable, "-m", "analyses.cli", "evolve", "--problem", "rugged:n_control=6",
-                             "--population", "20", "--generations", "100000", "--db", str(db)],
+    proc = subprocess.Popen([*EVOLVE, "--generations", "40", "--db", str(db)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     _wait_for_generation(db, 3, proc)
+    time.sleep(0.3)  # into the next generation's evaluations: a kill during a checkpoint could tear a copy
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     alone = tmp_path / "alone"
@@ -99,7 +99,7 @@ def test_a_killed_run_reads_interrupted_everywhere_and_its_db_alone_holds_it(cap
     for path in (db, alone / "k.db"):
         code, out, _ = run(capsys, "runs", str(path))
         g = _generation(path)
-        assert code == 0 and g >= 2 and " interrupted " in out
+        assert code == 0 and g >= 2 and " interrupted " in out, out
         assert f"was interrupted after generation {g} (no process holds its lock)" in out
     # every generation is checkpointed into the .db as it is committed; a kill between a commit and
     # its checkpoint (or a reader holding the file then) leaves that one generation in the -wal only
