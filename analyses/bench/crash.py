@@ -27,7 +27,7 @@ import numpy as np
 
 from evolve.store import content_digest
 
-EVOLVE = ("--run-set", "2", "--steps", "200", "--population", "24", "--generations", "8", "--seed", "5")
+EVOLVE = ("--run-set", "2", "--steps", "200", "--population", "24", "--generations", "12", "--seed", "5")
 """The evolution every kill interrupts: small, but long enough (seconds) to be killed anywhere."""
 
 
@@ -109,7 +109,7 @@ def crash_test(kills: int = 20, *, seed: int = 0, progress: Callable[[int], None
             workers = 2 if k % 2 else 1
             db = d / f"kill{k}.db"
             extra = ("--workers", "2") if workers == 2 else ()
-            after = float(rng.uniform(0.2, unbroken_s[workers]))
+            after = float(rng.uniform(0.25, 1.0) * unbroken_s[workers])  # mostly mid-run, some at start-up
             proc = _evolve(db, *extra)
             time.sleep(after)
             proc.send_signal(signal.SIGKILL)
@@ -135,7 +135,7 @@ def format_crash_test(result: dict[str, Any]) -> str:
     kills = result["kills"]
     lines = [f"landscape evolve {result['evolution']}: unbroken {result['unbroken_s']:.1f} s serially, "
              f"{result['unbroken_2_workers_s']:.1f} s on 2 workers (the same store); {len(kills)} SIGKILLs, each "
-             "at a uniform moment of its executor's unbroken time",
+             "at a uniform moment of the last three quarters of its executor's unbroken time",
              f"{'kill':>4} {'workers':>7} {'after s':>8} {'generation':>10} {'.db alone':>9} {'.db ok':>6}  identical"]
     for i, k in enumerate(kills):
         lines.append(f"{i:>4} {k['workers']:>7} {k['after_s']:>8.2f} {k['generation']:>10} "

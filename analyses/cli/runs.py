@@ -31,9 +31,9 @@ def run_rows(lineage: Lineage, runs: list[int] | None = None) -> list[dict[str, 
 
 def print_runs(lineage: Lineage, runs: list[int] | None = None) -> None:
     """Prints :func:`run_rows` as a table."""
-    print("run  set  seed  status     gens  best id   best     steps  halt             alt  upright")
+    print("run  set  seed  status      gens  best id   best     steps  halt             alt  upright")
     for r in run_rows(lineage, runs):
-        head = (f"{r['run']:<4} {r['run_set']!s:<4} {r['seed']:<5} {r['status']:<10} "
+        head = (f"{r['run']:<4} {r['run_set']!s:<4} {r['seed']:<5} {r['status']:<11} "
                 f"{r['generations_completed']:<5}")
         if r["best_individual"] is None:
             print(head)

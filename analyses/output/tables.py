@@ -41,6 +41,8 @@ def group_name(group: int | str) -> str:
 def incomplete_text(store: str | Path, run: int, status: str, generation: int) -> str:
     """One sentence on a run that has not completed, with what to do about it."""
     resume = f"continue it with: landscape evolve --db {store} --resume"
+    if generation < 0 and status != "running":
+        return f"run {run} of {store} has not started (no generation evaluated yet); {resume}"
     if status == "interrupted":
         return (f"run {run} of {store} was interrupted after generation {generation} (no process holds its lock); "
                 f"{resume}")
