@@ -58,13 +58,21 @@ class Evaluator:
     def __enter__(self) -> Evaluator:
         return self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
+    def __exit__(self, kind: object, *exc: object) -> None:
+        self.close(now=kind is not None)
 
-    def close(self) -> None:
-        """Stops the executor if one was started, and closes a cache this evaluator opened."""
+    def close(self, *, now: bool = False) -> None:
+        """Stops the executor if one was started, and closes a cache this evaluator opened.
+
+        Args:
+            now: Kill the workers at once (leaving on an error or a Ctrl-C) instead of letting
+                them finish their tasks.
+        """
         if self._executor is not None:
-            self._executor.close()
+            if now:
+                self._executor.terminate()
+            else:
+                self._executor.close()
             self._executor = None
         if self._own_cache:
             self.cache.close()

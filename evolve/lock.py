@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import fcntl
 import os
+import time
 from pathlib import Path
 
 from landscape.errors import InputError
@@ -37,13 +38,18 @@ def acquire(store: Path) -> str:
     except OSError as exc:
         raise InputError(f"cannot write beside {store}: {exc.strerror}; check the directory exists and is "
                          "writable") from None
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
-        os.close(fd)
-        raise InputError(f"{store} is being written by process {holder}; wait for it to finish or stop it, "
-                         "then pass --resume") from None
+    for attempt in range(20):  # a reader's status probe (being_written) holds the lock for microseconds
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            break
+        except BlockingIOError:
+            if attempt < 19:
+                time.sleep(0.005)
+                continue
+            holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
+            os.close(fd)
+            raise InputError(f"{store} is being written by process {holder}; wait for it to finish or stop it, "
+                             "then pass --resume") from None
     os.ftruncate(fd, 0)
     os.pwrite(fd, str(os.getpid()).encode(), 0)
     _HELD[key] = fd

@@ -14,15 +14,26 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import signal
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from typing import Any
 
 import numpy as np
 
 from evolve.workers import canary_fitness, chunks, evaluate_chunk, ignore_interrupts, worker_description
 from landscape.evaluation import Evaluation
+
+
+@contextmanager
+def _sigint_ignored() -> Iterator[None]:
+    """SIGINT ignored while worker processes are spawned, so that they inherit the disposition."""
+    handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, handler)
 
 
 class WorkersDiedError(RuntimeError):
@@ -54,14 +65,30 @@ class PoolExecutor:
         self._pool = self._start()
 
     def _start(self) -> ProcessPoolExecutor:
-        """A new pool with every worker started while SIGINT is ignored (spawned children inherit that)."""
-        previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        """A new pool, every worker started while SIGINT is ignored (spawned children inherit that).
+
+        A Ctrl-C that arrives meanwhile is held, and raised once the coordinator's handler is back.
+        """
+        interrupted: list[int] = []
+        previous = signal.signal(signal.SIGINT, lambda *_: interrupted.append(1))
+        pool = None
         try:
-            pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=ignore_interrupts)
-            for f in [pool.submit(int, 0) for _ in range(self.workers)]:  # start every worker now
+            with _sigint_ignored():
+                pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
+                                           initializer=ignore_interrupts)
+                warm = [pool.submit(int, 0) for _ in range(self.workers)]  # start every worker now
+            for f in warm:
                 f.result()
+        except BrokenProcessPool:
+            if pool is not None:
+                pool.shutdown(wait=False, cancel_futures=True)
+            raise WorkersDiedError("a worker process died while starting (killed, or out of memory?); free memory "
+                                   "or use fewer --workers") from None
         finally:
             signal.signal(signal.SIGINT, previous)
+        if interrupted:
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise KeyboardInterrupt
         return pool
 
     @property

@@ -194,10 +194,14 @@ def _open_writable(p: Path, mode: str) -> sqlite3.Connection:
         for suffix in ("", "-wal", "-shm"):
             Path(str(p) + suffix).unlink(missing_ok=True)
     con = _open(p, read_only=False)
-    con.execute("PRAGMA journal_mode = WAL")
-    if mode in ("create", "overwrite"):
-        LINEAGE_STORE.create(con, _SCHEMA)
-        checkpoint(con)  # a new store is a store on its own, before its -wal
+    try:
+        con.execute("PRAGMA journal_mode = WAL")
+        if mode in ("create", "overwrite"):
+            LINEAGE_STORE.create(con, _SCHEMA)
+            checkpoint(con)  # a new store is a store on its own, before its -wal
+    except sqlite3.Error as exc:
+        sqlite3.Connection.close(con)  # the writer lock is released by open_store
+        raise InputError(f"cannot write {p}: {exc}") from None
     return con
 
 
@@ -227,7 +231,10 @@ def _open_reader(path: Path) -> sqlite3.Connection:
 
     A store in WAL mode with neither file beside it has no writer (a writer in WAL mode keeps
     both while it is connected): it is read as immutable, which makes SQLite create neither. An
-    old store left in WAL mode by an earlier version is such a file.
+    old store left in WAL mode by an earlier version is such a file (a writer of this version
+    leaves the store in rollback mode, read with SQLite's locks). An immutable read takes no lock:
+    a writer that resumes the store while such a read is still going could be read half-written,
+    so do not resume an old store while a long read of it (a report, a backup) runs.
     """
     quiet = _in_wal_mode(path) and not any(Path(str(path) + s).exists() for s in ("-wal", "-shm"))
     return _open(path, read_only=True, immutable=quiet)

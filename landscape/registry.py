@@ -67,14 +67,19 @@ def register_function(function: F) -> F:
 
     A description names the function by ``module:qualname``; :func:`rebuild` imports the module
     and accepts the function only if it was registered, so a store can never make this process call
-    an arbitrary function.
+    an unregistered function. Importing the module does run its top-level code: rebuild only
+    descriptions from stores you trust, as with any plugin.
 
     Raises:
-        ValueError: For a lambda or a nested function, which no other process can import.
+        ValueError: For a lambda, a nested function, or one defined in the script being run
+            (``__main__``), which no other process can import.
     """
     key = function_key(function)
     if "<" in key:
         raise ValueError(f"{key} cannot be registered: only a module-level function can be imported again")
+    if key.startswith(("__main__:", "__mp_main__:")):
+        raise ValueError(f"{key} cannot be registered: a worker or a later command cannot import the script being "
+                         "run; define the function in a module and import it")
     _FUNCTIONS[key] = function
     return function
 

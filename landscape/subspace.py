@@ -17,7 +17,7 @@ import numpy as np
 
 from landscape.evaluation import Evaluation
 from landscape.genome import GenomeLayout
-from landscape.registry import rebuild, register_problem
+from landscape.registry import normalize, rebuild, register_problem
 
 
 class Subspace:
@@ -82,8 +82,10 @@ class Subspace:
 
     def describe(self) -> dict[str, Any]:
         """The whole problem's description, the held loci and their genes (exact: JSON floats round-trip)."""
-        return {"factory": "subspace",
-                "args": {"problem": self.problem.describe(), "loci": [int(i) for i in self.loci],
+        inner = self.problem.describe()
+        rebuildable = normalize(inner).get("factory") is not None  # a subspace of what cannot be rebuilt cannot be
+        return {"factory": "subspace" if rebuildable else None,
+                "args": {"problem": inner, "loci": [int(i) for i in self.loci],
                          "values": [float(v) for v in self.values], "label": self.label},
                 "name": self.name, "genome_length": len(self.layout)}
 

@@ -31,6 +31,7 @@ from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
 from evolve.runs import create_runs, evolve_runs, generations_left, resume_targets
 from evolve.store import open_store
+from landscape.config import SimConfig
 from landscape.errors import InputError
 
 
@@ -91,8 +92,12 @@ def resume_conflicts(args: argparse.Namespace, path: Path) -> list[str]:
                 out.append(f"--run-sets {','.join(map(str, args.run_sets))} (the store has "
                            f"{','.join(map(str, stored))})")
         if getattr(args, "problem", None) is not None:
-            wanted = synthetic_of(args).describe()
-            differ("--problem", wanted["name"], [lin.problem(r).get("name") for r in runs])
+            wanted = synthetic_of(args).describe()  # compared whole: two problems may share a name
+            stored = [lin.problem(r) for r in runs]
+            if any(d != wanted for d in stored):
+                given = ",".join(f"{k}={v}" for k, v in args.problem[1].items())
+                out.append(f"--problem {args.problem[0]}{':' + given if given else ''} (the store has "
+                           f"{', '.join(sorted({_recipe(d) for d in stored}))})")
         differ("--seed", args.seed, [int(s) for s in table["seed"]])
         if args.runs is not None:
             per = [sum(lin.group(r) == lin.group(q) for r in runs) for q in runs]
@@ -106,8 +111,17 @@ def resume_conflicts(args: argparse.Namespace, path: Path) -> list[str]:
                            f"{below[0]} is set to (--generations only raises)")
         for key, value in physics_overrides(args).items():
             flag = "--steps" if key == "max_steps" and args.steps == value else f"--physics {key}"
-            differ(flag, value, [(lin.physics(r) or {}).get(key, "no physics") for r in runs])
+            stored_physics = [lin.physics(r) for r in runs]  # older stores' missing keys read as they meant
+            differ(flag, value, [SimConfig.from_dict(p).to_dict()[key] if p is not None else "no physics"
+                                 for p in stored_physics])
     return out
+
+
+def _recipe(description: dict[str, Any]) -> str:
+    """A stored problem as ``factory:key=value,...``, as ``--problem`` would name it."""
+    args = description.get("args") or {}
+    flat = ",".join(f"{k}={v}" for k, v in sorted(args.items()) if not isinstance(v, dict))
+    return f"{description.get('factory')}" + (f":{flat}" if flat else "")
 
 
 def check_resume_flags(args: argparse.Namespace, path: Path) -> None:

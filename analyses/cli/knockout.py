@@ -55,10 +55,10 @@ class _Evaluators:
     def counts(self) -> tuple[int, int]:
         return sum(e.simulated for e in self.evaluators), sum(e.from_cache for e in self.evaluators)
 
-    def close(self) -> None:
+    def close(self, *, now: bool = False) -> None:
         self.bar.close()
         for ev in self.evaluators:
-            ev.close()
+            ev.close(now=now)
 
 
 def _print_single(e: KnockoutEvent) -> None:
@@ -92,8 +92,12 @@ def _knock_store(args: argparse.Namespace, db: str) -> tuple[list[KnockoutEvent]
         evaluators = _Evaluators(args, cache)
         try:
             events = knockout_events(lin, ids, evaluators, max_subset_edits=args.max_subset_edits)
-        finally:
+        except BaseException:  # Ctrl-C or an error: the workers stop now, not after their tasks
+            evaluators.close(now=True)
+            raise
+        else:
             evaluators.close()
+        finally:
             cache.close()
     simulated, found = evaluators.counts
     return events, simulated, found, cache_path

@@ -7,6 +7,7 @@ Every command has ``--help``. Errors are one line on stderr (``landscape <comman
 from __future__ import annotations
 
 import argparse
+import sqlite3
 import sys
 from collections.abc import Callable, Sequence
 
@@ -25,6 +26,8 @@ from analyses.cli import (
     runs,
 )
 from analyses.cli.args import EXIT_USAGE, Parser
+from evolve.pool import WorkersDiedError
+from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
             backup)
@@ -48,8 +51,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     prog = f"landscape {args.command}"
     try:
         return func(args)
-    except ValueError as exc:  # landscape.InputError, and every ValueError a bad input raises
+    except (ValueError, WorkersDiedError, CanaryError) as exc:  # InputError, and what a user can act on
         print(f"{prog}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except sqlite3.Error as exc:  # a locked or full disk, a file changed under us: one line, not a traceback
+        print(f"{prog}: error: SQLite: {exc}; nothing committed was lost (pass --resume to continue a run)",
+              file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print(f"{prog}: interrupted", file=sys.stderr)

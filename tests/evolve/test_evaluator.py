@@ -100,3 +100,24 @@ def test_foreign_files_are_refused_and_left_alone(tmp_path):
         EvaluationCache(cache).close()
         open_store(cache, mode="read")
     assert cache_path_for(tmp_path / "runs.db") == tmp_path / "runs.cache.db"
+
+
+def test_a_subspace_of_what_cannot_be_rebuilt_is_not_cached_either():
+    from landscape import freeze
+
+    layout = GenomeLayout((Locus("x", "control", -1.0, 1.0), Locus("y", "control", -1.0, 1.0)))
+    anonymous = FunctionProblem(lambda g: float(g.sum()), layout, name="anon")
+    frozen = freeze(anonymous, [0], [0.0])
+    assert frozen.describe()["factory"] is None
+    with pytest.raises(InputError, match="cannot be cached"):
+        Evaluator(frozen)
+
+
+def test_leaving_on_an_error_stops_the_workers_at_once():
+    import psutil
+
+    with pytest.raises(RuntimeError, match="boom"), Evaluator(SYNTHETIC, where=Where(workers=2)) as ev:
+        ev.evaluate([SYNTHETIC.layout.random(np.random.default_rng(0))])
+        workers = [psutil.Process(p) for p in ev._executor.pids]
+        raise RuntimeError("boom")
+    assert all(not p.is_running() or p.status() == psutil.STATUS_ZOMBIE for p in workers)

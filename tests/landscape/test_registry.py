@@ -77,3 +77,12 @@ def test_a_lambda_cannot_be_rebuilt_and_check_problem_says_how_to_fix_it():
 def test_bad_descriptions_are_refused_in_one_line(description, message):
     with pytest.raises(InputError, match=message):
         rebuild(description)
+
+
+def test_a_function_of_the_script_being_run_is_refused_with_the_fix():
+    def f(g):
+        return 0.0
+
+    f.__module__, f.__qualname__ = "__main__", "f"
+    with pytest.raises(ValueError, match="define the function in a module"):
+        register_function(f)

@@ -60,3 +60,32 @@ def test_evaluate_messages_name_the_flag_and_print_plain_numbers(capsys, tmp_pat
     g.write_text(" ".join(["0"] * 59 + ["2.0"]))
     err = _refused(capsys, "evaluate", "--run-set", "1", "--genome", str(g))
     assert "is 2.0; every gene must lie in [-1, 1]" in err and "np.float64" not in err
+
+
+def test_a_resume_compares_problems_whole_and_old_physics_as_they_read(capsys, tmp_path):
+    import json
+    import sqlite3
+
+    from analyses.cli.main import main
+
+    syn = tmp_path / "r.db"
+    assert main(["evolve", "--problem", "rugged:n_control=3,n_morphology=1", "--population", "8", "--generations",
+                 "1", "--db", str(syn)]) == 0
+    err = _refused(capsys, "evolve", "--db", str(syn), "--resume", "--problem", "rugged:n_control=2,n_morphology=2")
+    assert "--problem rugged:n_control=2,n_morphology=2 (the store has rugged:" in err  # same name, other problem
+    code, out, _ = run(capsys, "evolve", "--db", str(syn), "--resume", "--problem",
+                       "rugged:n_control=3,n_morphology=1")
+    assert code == 0 and "nothing to resume" in out
+    old = tmp_path / "old.db"
+    assert main(["evolve", "--run-set", "1", "--population", "8", "--generations", "1", "--steps", "30",
+                 "--physics", "spinning_friction=0", "--db", str(old)]) == 0
+    con = sqlite3.connect(old)
+    with con:  # as a store written before spinning friction and starts existed
+        d = json.loads(con.execute("SELECT problem FROM runs").fetchone()[0])
+        for key in ("spinning_friction", "starts"):
+            del d["args"]["config"][key]
+        con.execute("UPDATE runs SET problem = ?", (json.dumps(d),))
+    con.close()
+    code, out, _ = run(capsys, "evolve", "--db", str(old), "--resume", "--physics", "starts=1", "--physics",
+                       "spinning_friction=0", "--steps", "30")
+    assert code == 0 and "nothing to resume" in out
