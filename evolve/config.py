@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from typing import Any
 
 
@@ -30,6 +30,12 @@ class GAConfig:
             realised mean is therefore :func:`realised_mutations` (5.006 for the paper's 5 on 63
             loci, 1.37 for 1): the paper's "on average five" is kept as its operator, not rescaled,
             so every store resumes exactly as it began.
+        reuse_clones: A child whose genome the run has already evaluated (a crossover of an elite
+            with itself, or at a point where the parents agree) takes that evaluation instead of
+            being simulated again; it is still logged as its own individual. Fitness is
+            deterministic, so the store is bit for bit the one that re-simulating would write; only
+            the time differs. Stores written before this setting read it as ``False``
+            (:data:`LEGACY_GA_VALUES`), so their cost models count what they simulated.
     """
 
     population: int = 300
@@ -39,6 +45,7 @@ class GAConfig:
     mutants: int = 74
     tournament: int = 3
     mutations_mean: float = 5.0
+    reuse_clones: bool = True
 
     def __post_init__(self) -> None:
         if self.population < 4:
@@ -84,6 +91,23 @@ class GAConfig:
         """The settings as JSON-ready values."""
         return asdict(self)
 
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> GAConfig:
+        """Rebuilds a stored config; a key it lacks takes the value it meant before it existed.
+
+        Raises:
+            ValueError: On a key that is not a setting.
+        """
+        known = {f.name for f in fields(cls)}
+        unknown = set(data) - known
+        if unknown:
+            raise ValueError(f"unknown GA settings {sorted(unknown)}; expected some of {sorted(known)}")
+        return cls(**{**LEGACY_GA_VALUES, **data})
+
+
+
+LEGACY_GA_VALUES: dict[str, Any] = {"reuse_clones": False}
+"""Settings added after stores were first written, with the value a stored config without them meant."""
 
 def realised_mutations(mean: float, loci: int) -> float:
     """The mean number of mutations a mutant carries: ``mean`` plus the chance of drawing none.

@@ -21,8 +21,9 @@ import numpy as np
 from evolve.config import GAConfig
 from evolve.executors import Executor
 from evolve.operators import Mutation, mutate, one_point_crossover, tournament
-from evolve.records import blob_to_genome, gait_to_dict
+from evolve.records import blob_to_genome, evaluation_from_row, gait_to_dict, genome_to_blob
 from evolve.store import NewIndividual, checkpoint, write_generation
+from landscape.evaluation import Evaluation
 from landscape.genome import GenomeLayout
 
 
@@ -73,8 +74,9 @@ def breed(
 class GenerationStats:
     """What the progress bar (and ``landscape bench``) sees after each generation.
 
-    ``seconds`` is the evaluation wall time; ``checkpoint_seconds`` the time to copy the
-    generation into the ``.db`` file.
+    ``evaluations`` counts the individuals born, ``simulated`` those simulated (the rest were
+    clones that took an evaluation the run already had); ``seconds`` is the evaluation wall time;
+    ``checkpoint_seconds`` the time to copy the generation into the ``.db`` file.
     """
 
     run: int
@@ -84,6 +86,7 @@ class GenerationStats:
     evaluations: int
     seconds: float
     checkpoint_seconds: float = 0.0
+    simulated: int = -1
 
 
 def _population(
@@ -95,6 +98,32 @@ def _population(
         (run, generation, top),
     ).fetchall()
     return [r[0] for r in rows], np.array([blob_to_genome(r[1]) for r in rows]), np.array([r[2] for r in rows])
+
+
+def _evaluated(con: sqlite3.Connection, run: int) -> dict[bytes, Evaluation]:
+    """Every genome the run has evaluated so far, by its bytes (rebuilt from the store on a resume)."""
+    rows = con.execute("SELECT genome, fitness, steps, halt, gait FROM individuals WHERE run = ?", (run,))
+    return {blob: evaluation_from_row(*rest) for blob, *rest in rows}
+
+
+def _evaluate(executor: Executor, bred: list[Offspring],
+              known: dict[bytes, Evaluation] | None) -> tuple[list[Evaluation], int]:
+    """The evaluations of a generation's children, and how many were simulated.
+
+    With ``known`` (``GAConfig.reuse_clones``), a child whose genome the run has evaluated, or that
+    repeats a sibling, takes that evaluation; each distinct new genome is simulated once, and
+    ``known`` learns it. Without it, every child is simulated, as stores before the setting were.
+    """
+    if known is None:
+        return executor.map([b.genome for b in bred]), len(bred)
+    blobs = [genome_to_blob(b.genome) for b in bred]
+    todo: dict[bytes, np.ndarray] = {}
+    for blob, b in zip(blobs, bred, strict=True):
+        if blob not in known and blob not in todo:
+            todo[blob] = b.genome
+    fresh = executor.map(list(todo.values())) if todo else []
+    known.update(zip(todo, fresh, strict=True))
+    return [known[blob] for blob in blobs], len(todo)
 
 
 def evolve_run(
@@ -117,8 +146,9 @@ def evolve_run(
     seed, ga_json, done = con.execute(
         "SELECT seed, ga, generations_completed FROM runs WHERE run = ?", (run,)
     ).fetchone()
-    ga = GAConfig(**json.loads(ga_json))
+    ga = GAConfig.from_dict(json.loads(ga_json))
     kinds = layout.kinds
+    known = _evaluated(con, run) if ga.reuse_clones else None
     for g in range(done + 1, ga.generations + 1):
         rng = generation_rng(seed, run, g)
         if g == 0:
@@ -129,7 +159,7 @@ def evolve_run(
             survivors = list(zip(ids, fitness.tolist(), strict=True))
             bred = breed(rng, ids, genomes, fitness, ga)
         t = time.perf_counter()
-        evaluations = executor.map([b.genome for b in bred])
+        evaluations, simulated = _evaluate(executor, bred, known)
         seconds = time.perf_counter() - t
         born = [
             NewIndividual(
@@ -147,4 +177,4 @@ def evolve_run(
         if on_generation is not None:
             values = [f for _, f in survivors] + [e.fitness for e in evaluations]
             on_generation(GenerationStats(run, g, max(values), float(np.mean(values)), len(bred), seconds,
-                                          checkpoint_seconds))
+                                          checkpoint_seconds, simulated))

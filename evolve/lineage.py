@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from evolve.config import GAConfig
 from evolve.lock import being_written
 from evolve.records import blob_to_genome, evaluation_from_row, gait_from_json
 from evolve.store import open_store
@@ -184,6 +185,19 @@ class Lineage:
             if gait.is_walk(steps, int(max_steps), fitness):
                 walks.append((ident, generation, fitness, steps, gait.alternating_touchdowns))
         return pd.DataFrame(walks, columns=["id", "generation", "fitness", "steps", "alternating_touchdowns"])
+
+    def simulated(self, run: int) -> pd.DataFrame:
+        """The individuals of a run whose evaluation was simulated: id, generation, steps.
+
+        A run with ``reuse_clones`` (``GAConfig``) simulated each distinct genome once, its first
+        individual; a clone took that evaluation. A run without it simulated every individual.
+        """
+        if GAConfig.from_dict(self.ga(run)).reuse_clones:
+            query = ("SELECT id, generation, steps FROM individuals WHERE id IN (SELECT MIN(id) FROM individuals "
+                     "WHERE run = ? GROUP BY genome) ORDER BY id")
+        else:
+            query = "SELECT id, generation, steps FROM individuals WHERE run = ? ORDER BY id"
+        return pd.read_sql_query(query, self._con, params=(run,))
 
     def generation_stats(self, run: int) -> pd.DataFrame:
         """Best, mean and median fitness of each generation's population of one run."""

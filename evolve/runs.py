@@ -59,7 +59,7 @@ def extend_runs(con: sqlite3.Connection, runs: list[int], generations: int) -> l
                                  "would lower it (it only raises)")
             if generations != ga["generations"]:
                 ga["generations"] = generations
-                GAConfig(**ga)  # still a valid config
+                GAConfig.from_dict(ga)  # still a valid config
                 status = "completed" if done == generations else "stopped"
                 con.execute("UPDATE runs SET ga = ?, status = ? WHERE run = ?", (json.dumps(ga), status, r))
     return unfinished_runs(con)
@@ -82,7 +82,7 @@ def generations_left(con: sqlite3.Connection, runs: list[int]) -> int:
     total = 0
     for r in runs:
         ga_json, done = con.execute("SELECT ga, generations_completed FROM runs WHERE run = ?", (r,)).fetchone()
-        total += GAConfig(**json.loads(ga_json)).generations - done
+        total += GAConfig.from_dict(json.loads(ga_json)).generations - done
     return total
 
 

@@ -89,14 +89,17 @@ class TimeEstimate:
 
 
 def run_costs(lineage: Lineage) -> list[RunCost]:
-    """Evaluations, steps and seconds of each run of a store."""
+    """Simulated evaluations, their steps, and the seconds of each run of a store.
+
+    A clone that took an evaluation the run already had (``GAConfig.reuse_clones``) cost no
+    simulation, so it is not counted: the time model prices what was simulated.
+    """
     runs = lineage.runs()
-    inds = lineage.individuals()
     out = []
     for row in runs.itertuples():
         if row.generations_completed < 0:
             continue
-        mine = inds[inds["run"] == row.run]
+        mine = lineage.simulated(int(row.run))
         late_from = row.generations_completed - max(1, (row.generations_completed + 1) // 10) + 1
         late = mine.loc[mine["generation"] >= late_from, "steps"].mean()
         physics = lineage.physics(int(row.run))

@@ -30,7 +30,7 @@ def physics_text(config: dict[str, Any]) -> str:
 
 def ga_text(ga: dict[str, Any]) -> str:
     """A run's GA settings, in words."""
-    g = GAConfig(**ga)
+    g = GAConfig.from_dict(ga)
     return (f"population {g.population}, {g.generations} generations, {g.elites} elites, "
             f"{g.crossover_pairs} crossings, {g.mutants} mutants, tournaments of {g.tournament}, "
             f"{g.mutations_mean:g} mutations per mutant")

@@ -90,3 +90,36 @@ def test_populations_keep_elites_and_rank_by_fitness(tmp_path):
                         "WHERE p.generation = ?", (g,)).fetchone()[0] for g in range(GA.generations + 1)]
     assert best == sorted(best)  # elitism: the best never gets worse
     assert d["runs"][0][5:] == ("completed", GA.generations)
+
+
+def test_clones_take_the_run_s_evaluation_and_the_store_is_the_one_re_simulating_writes(tmp_path):
+    from dataclasses import replace
+
+    from evolve import Lineage, create_runs, evolve_run, open_store
+    from landscape import make_problem
+
+    problem = make_problem(2, SimConfig(max_steps=60))
+    calls = []
+    evaluate = problem.evaluate
+
+    def counted(genome, **kwargs):
+        calls.append(1)
+        return evaluate(genome, **kwargs)
+
+    problem.evaluate = counted
+    ga = GAConfig.scaled(16, generations=6, tournament=4)  # strong selection: many crossovers of an elite with itself
+    stores = {}
+    for reuse in (True, False):
+        path = tmp_path / f"{reuse}.db"
+        con = open_store(path, mode="create")
+        (run,) = create_runs(con, 1, seed=3, problem=problem.describe(), ga=replace(ga, reuse_clones=reuse))
+        calls.clear()
+        evolve_run(con, run, problem.layout, SerialExecutor(problem))
+        con.close()
+        stores[reuse] = (dump(path), len(calls), path)
+    (reused, simulated_with, path), (resimulated, simulated_without, _) = stores[True], stores[False]
+    for table in ("individuals", "populations", "mutations"):
+        assert reused[table] == resimulated[table]  # every fitness, halt and gait as re-simulating gives
+    assert simulated_without == 16 + 6 * 8 and simulated_with < simulated_without
+    with Lineage(path) as lin:
+        assert len(lin.simulated(0)) == simulated_with  # the store tells which individuals were simulated

@@ -104,7 +104,7 @@ def test_ga_flags_are_stored_and_resume_extends(capsys, tmp_path):
     (ga,) = con.execute("SELECT ga FROM runs").fetchone()
     con.close()
     assert json.loads(ga) == {"population": 10, "generations": 1, "elites": 4, "crossover_pairs": 1, "mutants": 4,
-                              "tournament": 2, "mutations_mean": 2.0}
+                              "tournament": 2, "mutations_mean": 2.0, "reuse_clones": True}
     code, _, err = run(capsys, "evolve", "--db", str(path), "--resume", "--generations", "0")
     assert code == 2 and one_line_error(err) and "only raises" in err
     code, _, _ = run(capsys, "evolve", "--db", str(path), "--resume", "--generations", "3")
