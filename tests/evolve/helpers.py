@@ -28,3 +28,16 @@ def dump(path):
     out = content_rows(con)
     con.close()
     return out
+
+
+def count_evaluations(problem):
+    """Makes ``problem.evaluate`` count its calls; returns the list that grows by one a call."""
+    calls = []
+    evaluate = problem.evaluate
+
+    def counted(genome, **kwargs):
+        calls.append(1)
+        return evaluate(genome, **kwargs)
+
+    problem.evaluate = counted
+    return calls

@@ -6,24 +6,12 @@ import pytest
 from evolve import EvaluationCache, Evaluator, Lineage, SerialExecutor, Where, cache_path_for, open_store
 from evolve.cache import problem_key
 from landscape import FunctionProblem, GenomeLayout, InputError, Locus, SimConfig, make_problem, rugged_problem
-from tests.evolve.helpers import SYNTHETIC, evolve_store
-
-
-def _counting(problem):
-    calls = []
-    evaluate = problem.evaluate
-
-    def counted(genome, **kwargs):
-        calls.append(1)
-        return evaluate(genome, **kwargs)
-
-    problem.evaluate = counted
-    return calls
+from tests.evolve.helpers import SYNTHETIC, count_evaluations, evolve_store
 
 
 def test_each_distinct_genome_is_simulated_once_and_comes_back_exact(tmp_path):
     problem = rugged_problem(4, 1)
-    calls = _counting(problem)
+    calls = count_evaluations(problem)
     rng = np.random.default_rng(0)
     a, b, c = (problem.layout.random(rng) for _ in range(3))
     with Evaluator(problem, tmp_path / "c.db", batch=2) as ev:

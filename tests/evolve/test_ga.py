@@ -8,7 +8,7 @@ from evolve import GAConfig, SerialExecutor
 from evolve.operators import mutate, one_point_crossover, tournament
 from evolve.records import blob_to_genome
 from landscape import SimConfig, make_problem
-from tests.evolve.helpers import BIPED, GA, SYNTHETIC, dump, evolve_store
+from tests.evolve.helpers import BIPED, GA, SYNTHETIC, count_evaluations, dump, evolve_store
 
 
 def test_paper_defaults_and_scaled_proportions():
@@ -99,14 +99,7 @@ def test_clones_take_the_run_s_evaluation_and_the_store_is_the_one_re_simulating
     from landscape import make_problem
 
     problem = make_problem(2, SimConfig(max_steps=60))
-    calls = []
-    evaluate = problem.evaluate
-
-    def counted(genome, **kwargs):
-        calls.append(1)
-        return evaluate(genome, **kwargs)
-
-    problem.evaluate = counted
+    calls = count_evaluations(problem)
     ga = GAConfig.scaled(16, generations=6, tournament=4)  # strong selection: many crossovers of an elite with itself
     stores = {}
     for reuse in (True, False):
