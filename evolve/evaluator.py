@@ -98,8 +98,8 @@ class Evaluator:
         """
         found: dict[bytes, Evaluation] = {}
         missing: dict[bytes, np.ndarray] = {}
-        for g in genomes:
-            b = genome_to_blob(g)
+        blobs = [genome_to_blob(g) for g in genomes]
+        for g, b in zip(genomes, blobs, strict=True):
             if b in found or b in missing:
                 continue
             e = self.cache.get(self.key, g, trajectory=trajectory)
@@ -121,4 +121,4 @@ class Evaluator:
             self.simulated += len(part)
             if self.progress is not None:
                 self.progress(len(part))
-        return [found[genome_to_blob(g)] for g in genomes]
+        return [found[b] for b in blobs]

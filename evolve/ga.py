@@ -85,8 +85,8 @@ class GenerationStats:
     mean: float
     evaluations: int
     seconds: float
-    checkpoint_seconds: float = 0.0
-    simulated: int = -1
+    checkpoint_seconds: float
+    simulated: int
 
 
 def _population(

@@ -172,11 +172,17 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
         raise InputError(f"{p} does not exist; evolve a store first with 'landscape evolve --db {p}'")
     if mode == "create" and p.exists():
         raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
+    if mode == "read":
+        con = _open_reader(p)
+        try:
+            LINEAGE_STORE.check(con, p)
+        except BaseException:
+            con.close()
+            raise
+        return con
     if mode != "create" and p.exists() and (mode != "overwrite" or p.stat().st_size):
         with closing(_open_reader(p)) as probe:  # is it ours? asked before any file is made beside it
             LINEAGE_STORE.check(probe, p)
-    if mode == "read":
-        return _open_reader(p)
     key = acquire(p)  # before anything is changed: a store being written is never replaced
     try:
         con = _open_writable(p, mode)

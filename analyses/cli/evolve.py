@@ -100,8 +100,8 @@ def resume_conflicts(args: argparse.Namespace, path: Path) -> list[str]:
                            f"{', '.join(sorted({_recipe(d) for d in stored}))})")
         differ("--seed", args.seed, [int(s) for s in table["seed"]])
         if args.runs is not None:
-            per = [sum(lin.group(r) == lin.group(q) for r in runs) for q in runs]
-            differ("--runs", args.runs, per)
+            groups = [lin.group(r) for r in runs]
+            differ("--runs", args.runs, [groups.count(g) for g in groups])
         for attr, flag, field in _GA_FLAGS:
             differ(flag, getattr(args, attr), [lin.ga(r)[field] for r in runs])
         if args.generations is not None:
@@ -109,11 +109,13 @@ def resume_conflicts(args: argparse.Namespace, path: Path) -> list[str]:
             if below:
                 out.append(f"--generations {args.generations} is below the {lin.ga(below[0])['generations']} run "
                            f"{below[0]} is set to (--generations only raises)")
-        for key, value in physics_overrides(args).items():
+        overrides = physics_overrides(args)
+        if overrides:  # older stores' missing keys read as they meant
+            stored = [lin.physics(r) for r in runs]
+            stored = [None if p is None else SimConfig.from_dict(p).to_dict() for p in stored]
+        for key, value in overrides.items():
             flag = "--steps" if key == "max_steps" and args.steps == value else f"--physics {key}"
-            stored_physics = [lin.physics(r) for r in runs]  # older stores' missing keys read as they meant
-            differ(flag, value, [SimConfig.from_dict(p).to_dict()[key] if p is not None else "no physics"
-                                 for p in stored_physics])
+            differ(flag, value, [p[key] if p is not None else "no physics" for p in stored])
     return out
 
 

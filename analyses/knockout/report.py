@@ -20,7 +20,7 @@ import numpy as np
 
 from analyses.knockout.edits import apply
 from analyses.knockout.figure import plot_paths
-from analyses.knockout.study import TABLE_COLUMNS, KnockoutEvent, edits_of, paper_kind, summarize
+from analyses.knockout.study import KnockoutEvent, edits_of, paper_kind, summarize, write_events_csv
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_json, physics_text
 from analyses.output.tables import group_name, incomplete_text
@@ -78,7 +78,7 @@ def write_knockout_report(events: Sequence[KnockoutEvent], focus: KnockoutEvent,
     """
     folder = ReportFolder(out)
     drawn = fig5_paths(focus, cache, folder.file("fig5.png")) is not None
-    folder.write_csv("events.csv", TABLE_COLUMNS, [[e.to_dict()[c] for c in TABLE_COLUMNS] for e in events])
+    write_events_csv(folder.file("events.csv"), events)
     summary = {"summary": [s.__dict__ for s in summarize(events)], "fig5_like": focus.to_dict(),
                "paper_fig5": PAPER_FIG5}
     folder.write_json("summary.json", summary)

@@ -118,7 +118,8 @@ TABLE_COLUMNS = ("store", "run_set", "run", "generation", "individual", "origin"
 
 def write_events_csv(path: Path, events: Sequence[KnockoutEvent]) -> None:
     """Writes the events as CSV (floats exactly, by ``repr``)."""
-    write_csv(path, TABLE_COLUMNS, [[e.to_dict()[c] for c in TABLE_COLUMNS] for e in events])
+    rows = (e.to_dict() for e in events)
+    write_csv(path, TABLE_COLUMNS, [[d[c] for c in TABLE_COLUMNS] for d in rows])
 
 
 def knockout_events(lineage: Lineage, ids: Sequence[int], evaluator_for: Callable[[Any], Evaluator], *,

@@ -1,5 +1,7 @@
 """The one evaluation path: cache and executors, exact, one simulation per distinct genome, refusals."""
 
+import contextlib
+
 import numpy as np
 import pytest
 
@@ -101,11 +103,31 @@ def test_a_subspace_of_what_cannot_be_rebuilt_is_not_cached_either():
         Evaluator(frozen)
 
 
-def test_leaving_on_an_error_stops_the_workers_at_once():
-    import psutil
+class _Recorder(SerialExecutor):
+    """A serial executor that records how it was stopped."""
 
-    with pytest.raises(RuntimeError, match="boom"), Evaluator(SYNTHETIC, where=Where(workers=2)) as ev:
+    def __init__(self, problem, stops):
+        super().__init__(problem)
+        self.stops = stops
+
+    def close(self):
+        self.stops.append("close")
+
+    def terminate(self):
+        self.stops.append("terminate")
+
+
+@pytest.mark.parametrize(("error", "stop"), [(None, "close"), (RuntimeError, "terminate"),
+                                             (KeyboardInterrupt, "terminate")])
+def test_an_evaluator_left_on_an_error_kills_its_workers_and_one_left_normally_lets_them_finish(error, stop):
+    stops = []
+
+    class Here(Where):
+        def start(self, problem):
+            return _Recorder(problem, stops)
+
+    with pytest.raises(error) if error else contextlib.nullcontext(), Evaluator(SYNTHETIC, where=Here()) as ev:
         ev.evaluate([SYNTHETIC.layout.random(np.random.default_rng(0))])
-        workers = [psutil.Process(p) for p in ev._executor.pids]
-        raise RuntimeError("boom")
-    assert all(not p.is_running() or p.status() == psutil.STATUS_ZOMBIE for p in workers)
+        if error:
+            raise error
+    assert stops == [stop]
