@@ -111,6 +111,7 @@ def build_biped(
     *,
     base_position: tuple[float, float, float] | None = None,
     base_orientation: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
+    fixed_base: bool = False,
 ) -> BipedHandle:
     """Adds the biped, standing with straight legs, to a pybullet world.
 
@@ -120,6 +121,8 @@ def build_biped(
         config: Friction and restitution of its surfaces.
         base_position: The waist's frame in metres; by default standing on the ground.
         base_orientation: The waist's orientation quaternion.
+        fixed_base: Hold the waist fixed in space (a massless, hence immovable, base), for servo
+            tests; the handle still reports the waist's real mass.
 
     Returns:
         The handle the evaluation loop uses.
@@ -155,7 +158,7 @@ def build_biped(
     if base_position is None:
         base_position = tuple(waist_origin * UL_IN_M)
     body = pb.createMultiBody(
-        baseMass=inertia["waist"][0],
+        baseMass=0.0 if fixed_base else inertia["waist"][0],
         baseCollisionShapeIndex=shapes["waist"],
         baseInertialFramePosition=inertia["waist"][1],
         basePosition=base_position,
@@ -174,6 +177,10 @@ def build_biped(
         physicsClientId=client,
     )
     for link, name in enumerate(["waist", *names], start=-1):
+        if fixed_base and link == -1:
+            pb.changeDynamics(body, link, lateralFriction=config.friction, restitution=config.restitution,
+                              physicsClientId=client)
+            continue
         pb.changeDynamics(
             body,
             link,

@@ -12,6 +12,8 @@ from dataclasses import asdict, dataclass, fields
 from typing import Any, Literal
 
 FallRule = Literal["upright", "literal"]
+Solver = Literal["pgs", "dantzig"]
+ServoMode = Literal["position", "torque"]
 
 
 @dataclass(frozen=True)
@@ -28,6 +30,26 @@ class SimConfig:
         solver_iterations: Constraint solver iterations per step. 100 lets the servo constraints
             converge: fewer overshoot and ring, more change nothing. Measured: docs/physics.md,
             section solver_iterations.
+        solver: Which constraint solver steps the world. ``"pgs"`` is Bullet's default
+            sequential-impulse solver, a projected Gauss-Seidel that runs ``solver_iterations``
+            sweeps (or stops early at ``solver_residual_threshold``); ``"dantzig"`` hands each
+            step's constraints to Bullet's MLCP solver, which solves them exactly (up to
+            ``global_cfm``) by Dantzig's pivoting, with ``solver_iterations`` unused. Measured:
+            docs/physics.md, section solver.
+        solver_residual_threshold: The PGS sweeps stop once the squared residual of the impulses
+            falls below this; ``None`` leaves pybullet's own (1e-7).
+        global_cfm: Constraint force mixing added to every constraint (a softening that keeps
+            the MLCP well posed); ``None`` leaves pybullet's own (0).
+        servo_mode: How the six servos act. ``"position"`` (default) is pybullet's position
+            motor, a velocity constraint the solver meets with at most ``servo_force``:
+            ``position_gain * error / time_step`` rad/s, closing the error with time constant
+            ``servo_time_constant``. ``"torque"`` applies the same law as an explicit torque,
+            ``servo_damping * (error / servo_time_constant - velocity)`` clipped at
+            ``servo_force``, which the solver does not iterate on.
+        servo_damping: N m s/rad, the gain of ``servo_mode="torque"``: the torque per rad/s of
+            velocity error. An explicit torque is stable only while ``servo_damping *
+            time_step`` stays below the joint's effective inertia; 2 N m s/rad keeps it so for
+            the lightest link, the shank with its foot.
         gravity: m/s^2, Earth's.
         friction: Lateral friction of every surface. 1 (rubber on concrete) lets a foot push off
             without sliding.
@@ -88,6 +110,11 @@ class SimConfig:
     max_steps: int = 2000
     time_step: float = 1.0 / 240.0
     solver_iterations: int = 100
+    solver: Solver = "pgs"
+    solver_residual_threshold: float | None = None
+    global_cfm: float | None = None
+    servo_mode: ServoMode = "position"
+    servo_damping: float = 2.0
     gravity: float = 9.81
     friction: float = 1.0
     restitution: float = 0.0
@@ -125,6 +152,16 @@ class SimConfig:
         if not 0 < self.start_lean <= 0.1 or (self.starts // 2) * self.start_lean > 0.1:
             raise ValueError(f"start_lean is {self.start_lean} rad with {self.starts} starts; expected small leans, "
                              "the largest ((starts // 2) * start_lean) at most 0.1 rad")
+        if self.solver not in ("pgs", "dantzig"):
+            raise ValueError(f"solver is {self.solver!r}; expected 'pgs' or 'dantzig'")
+        if self.servo_mode not in ("position", "torque"):
+            raise ValueError(f"servo_mode is {self.servo_mode!r}; expected 'position' or 'torque'")
+        for name in ("solver_residual_threshold", "global_cfm"):
+            value = getattr(self, name)
+            if value is not None and not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} is {value}; expected None (pybullet's own) or a number >= 0")
+        if self.servo_damping <= 0:
+            raise ValueError(f"servo_damping is {self.servo_damping} N m s/rad; expected a positive gain")
         if self.fall_rule not in ("upright", "literal"):
             raise ValueError(f"fall_rule is {self.fall_rule!r}; expected 'upright' or 'literal'")
 
@@ -152,5 +189,13 @@ class SimConfig:
         return cls(**{**LEGACY_VALUES, **data})
 
 
-LEGACY_VALUES: dict[str, Any] = {"spinning_friction": 0.0, "starts": 1}
+LEGACY_VALUES: dict[str, Any] = {
+    "spinning_friction": 0.0,
+    "starts": 1,
+    "solver": "pgs",
+    "solver_residual_threshold": None,
+    "global_cfm": None,
+    "servo_mode": "position",
+    "servo_damping": 2.0,
+}
 """Fields added after stores were first written, with the value a config without them meant."""

@@ -14,13 +14,14 @@ serves the halt checks, the gait summary and the next controller update.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+import sys
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
-from landscape._pybullet import pb
+from landscape._pybullet import pb, silenced
 from landscape.biped import BipedHandle, build_biped
 from landscape.config import SimConfig
 from landscape.evaluation import Evaluation, GaitSummary, Halt
@@ -84,7 +85,12 @@ class Simulator:
     def client(self) -> int:
         """The pybullet client id, connected on first use."""
         if self._client is None:
-            self._client = pb.connect(pb.DIRECT)
+            client = pb.connect(pb.DIRECT)
+            # The software renderer, loaded into every DIRECT client, tessellates each sphere and
+            # cylinder of a new body into a mesh that nothing here draws: 0.3 ms a shape, most of
+            # building a world. Unloaded, the physics is the same to the bit (tests/landscape).
+            pb.unloadPlugin(pb.loadPlugin("tinyRendererPlugin", physicsClientId=client), physicsClientId=client)
+            self._client = client
         return self._client
 
     def close(self) -> None:
@@ -96,8 +102,10 @@ class Simulator:
     def __getstate__(self) -> dict[str, object]:
         return {"config": self.config, "_client": None, "step_function": pb.stepSimulation}
 
-    def build_world(self, morphology: Morphology, start: StartPose | None = None) -> tuple[int, BipedHandle]:
-        """Resets the world and builds the ground and the body.
+    def build_world(
+        self, morphology: Morphology, start: StartPose | None = None, *, fixed_base: bool = False
+    ) -> tuple[int, BipedHandle]:
+        """Resets the world and builds the ground and the body (its waist held in space if ``fixed_base``).
 
         Returns:
             The ground's body id and the biped.
@@ -112,13 +120,24 @@ class Simulator:
             deterministicOverlappingPairs=1,
             physicsClientId=c,
         )
+        solver: dict[str, float] = {}
+        if cfg.solver == "dantzig":
+            solver["constraintSolverType"] = pb.CONSTRAINT_SOLVER_LCP_DANTZIG
+        if cfg.solver_residual_threshold is not None:
+            solver["solverResidualThreshold"] = cfg.solver_residual_threshold
+        if cfg.global_cfm is not None:
+            solver["globalCFM"] = cfg.global_cfm
+        if solver:  # only what a config sets, so the default physics makes exactly the calls it always made
+            with silenced(sys.stdout):  # switching to the MLCP solver prints two lines from C
+                pb.setPhysicsEngineParameter(**solver, physicsClientId=c)
         plane = pb.createMultiBody(0.0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
         pb.changeDynamics(plane, -1, lateralFriction=cfg.friction, restitution=cfg.restitution, physicsClientId=c)
         if start is None:
-            biped = build_biped(c, morphology, cfg)
+            biped = build_biped(c, morphology, cfg, fixed_base=fixed_base)
         else:
             position, orientation = start.base_pose()
-            biped = build_biped(c, morphology, cfg, base_position=position, base_orientation=orientation)
+            biped = build_biped(c, morphology, cfg, base_position=position, base_orientation=orientation,
+                                fixed_base=fixed_base)
             v = [x * UL_IN_M for x in start.velocity]
             pb.resetBaseVelocity(biped.body, linearVelocity=v, physicsClientId=c)
         return plane, biped
@@ -157,16 +176,10 @@ class Simulator:
         cos_twist = math.cos(math.radians(cfg.twist_limit_deg))
         twist_bound = max(cos_twist, 0.0)  # |horizontal forward| <= 1, so a cheap pre-test
         n_steps = cfg.max_steps if max_steps is None else max_steps
-        forces = [cfg.servo_force] * 6
-        kp = [cfg.position_gain] * 6
-        kd = [1.0] * 6
-        zeros = [0.0] * 6
         step = self.step_function
         joint_states = pb.getJointStates
         base_pose = pb.getBasePositionAndOrientation
-        motors = pb.setJointMotorControlArray
-        position_control = pb.POSITION_CONTROL
-
+        servos = self.servos(body, joints)
         start_com = self.centre_of_mass(h)
         path = [start_com] if trajectory else None
         policy.reset()
@@ -182,7 +195,7 @@ class Simulator:
         halt: Halt = "completed"
         steps = 0
         for steps in range(1, n_steps + 1):  # noqa: B007 (steps is read after the loop)
-            motors(body, joints, position_control, act(touch_l, touch_r, angles), zeros, forces, kp, kd, c)
+            servos(act(touch_l, touch_r, angles))
             step(c)
             (wx, wy, wz), q = base_pose(body, c)
             (q0, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _), (q4, _, _, _), (q5, _, _, _) = joint_states(
@@ -253,6 +266,73 @@ class Simulator:
             fitness, halt = 0.0, "blowup"
         traj = None if path is None else np.asarray(path) / UL_IN_M
         return Evaluation(fitness=fitness, steps=steps, halt=halt, gait=gait, trajectory=traj)
+
+    def servos(self, body: int, joints: list[int]) -> Callable[[list[float]], None]:
+        """What sets the six servo targets (radians) before a step, under ``servo_mode``.
+
+        ``"position"``: pybullet's position motors, with ``servo_force``, ``position_gain`` and a
+        velocity gain of 1. ``"torque"``: each joint gets ``servo_damping * (error /
+        servo_time_constant - velocity)`` clipped at ``servo_force``, the velocity law of the
+        position motor applied as an explicit torque that the solver does not iterate on.
+        """
+        cfg, c = self.config, self.client
+        motors = pb.setJointMotorControlArray
+        if cfg.servo_mode == "position":
+            mode, forces, kp = pb.POSITION_CONTROL, [cfg.servo_force] * 6, [cfg.position_gain] * 6
+            kd, zeros = [1.0] * 6, [0.0] * 6
+
+            def position(targets: list[float]) -> None:
+                motors(body, joints, mode, targets, zeros, forces, kp, kd, c)
+
+            return position
+        gain, rate, limit = cfg.servo_damping, 1.0 / cfg.servo_time_constant, cfg.servo_force
+        joint_states, torque_mode = pb.getJointStates, pb.TORQUE_CONTROL
+
+        def torque(targets: list[float]) -> None:
+            torques = []
+            for target, (q, dq, _, _) in zip(targets, joint_states(body, joints, c), strict=True):
+                t = gain * ((target - q) * rate - dq)
+                torques.append(limit if t > limit else -limit if t < -limit else t)
+            motors(body, joints, torque_mode, forces=torques, physicsClientId=c)
+
+        return torque
+
+    def drive(
+        self,
+        morphology: Morphology,
+        targets: Callable[[int], Sequence[float]],
+        *,
+        steps: int,
+        start: StartPose | None = None,
+        angles: Sequence[float] | None = None,
+    ) -> np.ndarray:
+        """Drives the servos of a body whose waist is held fixed in space, for servo tests.
+
+        The waist is the multibody's fixed base (not a constraint, so the solver sees only the
+        servos, the joint limits and the contacts); everything else is as in :meth:`run`.
+
+        Args:
+            morphology: The body.
+            targets: The six servo targets (radians) for a step number (1 to ``steps``).
+            steps: Physics steps to take.
+            start: Where the waist is held (``lift`` raises it, negative lowers it).
+            angles: The joints' angles at the start (radians); straight legs by default.
+
+        Returns:
+            The joint angles after each step, radians, shape ``(steps, 6)``.
+        """
+        c = self.client
+        _, h = self.build_world(morphology, start, fixed_base=True)
+        joints = list(h.joints)
+        for j, a in zip(joints, angles or [0.0] * 6, strict=True):
+            pb.resetJointState(h.body, j, a, 0.0, physicsClientId=c)
+        servos = self.servos(h.body, joints)
+        out = np.empty((steps, 6))
+        for i in range(steps):
+            servos(list(targets(i + 1)))
+            self.step_function(c)
+            out[i] = [s[0] for s in pb.getJointStates(h.body, joints, c)]
+        return out
 
     def centre_of_mass(self, biped: BipedHandle) -> tuple[float, float, float]:
         """The whole body's centre of mass from pybullet's link states, m.
