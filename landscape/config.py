@@ -36,6 +36,11 @@ class SimConfig:
             step's constraints to Bullet's MLCP solver, which solves them exactly (up to
             ``global_cfm``) by Dantzig's pivoting, with ``solver_iterations`` unused. Measured:
             docs/physics.md, section solver.
+        solver_inner_iterations: Sweeps over the constraints that are not contacts (the servos and
+            the joint limits) within each PGS iteration (pybullet's
+            ``numNonContactInnerIterations``; 1, its own, sweeps them once). The servos are what
+            converge slowly, and a sweep over them alone costs a fraction of a sweep over the
+            contacts. Measured: docs/physics.md, section solver.
         solver_residual_threshold: The PGS sweeps stop once the squared residual of the impulses
             falls below this; ``None`` leaves pybullet's own (1e-7).
         global_cfm: Constraint force mixing added to every constraint (a softening that keeps
@@ -111,6 +116,7 @@ class SimConfig:
     time_step: float = 1.0 / 240.0
     solver_iterations: int = 100
     solver: Solver = "pgs"
+    solver_inner_iterations: int = 1
     solver_residual_threshold: float | None = None
     global_cfm: float | None = None
     servo_mode: ServoMode = "position"
@@ -152,6 +158,8 @@ class SimConfig:
         if not 0 < self.start_lean <= 0.1 or (self.starts // 2) * self.start_lean > 0.1:
             raise ValueError(f"start_lean is {self.start_lean} rad with {self.starts} starts; expected small leans, "
                              "the largest ((starts // 2) * start_lean) at most 0.1 rad")
+        if self.solver_inner_iterations < 1:
+            raise ValueError(f"solver_inner_iterations is {self.solver_inner_iterations}; expected at least 1")
         if self.solver not in ("pgs", "dantzig"):
             raise ValueError(f"solver is {self.solver!r}; expected 'pgs' or 'dantzig'")
         if self.servo_mode not in ("position", "torque"):
@@ -193,6 +201,7 @@ LEGACY_VALUES: dict[str, Any] = {
     "spinning_friction": 0.0,
     "starts": 1,
     "solver": "pgs",
+    "solver_inner_iterations": 1,
     "solver_residual_threshold": None,
     "global_cfm": None,
     "servo_mode": "position",

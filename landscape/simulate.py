@@ -123,6 +123,8 @@ class Simulator:
         solver: dict[str, float] = {}
         if cfg.solver == "dantzig":
             solver["constraintSolverType"] = pb.CONSTRAINT_SOLVER_LCP_DANTZIG
+        if cfg.solver_inner_iterations != 1:
+            solver["numNonContactInnerIterations"] = cfg.solver_inner_iterations
         if cfg.solver_residual_threshold is not None:
             solver["solverResidualThreshold"] = cfg.solver_residual_threshold
         if cfg.global_cfm is not None:
@@ -305,10 +307,11 @@ class Simulator:
         steps: int,
         start: StartPose | None = None,
         angles: Sequence[float] | None = None,
+        held: bool = True,
     ) -> np.ndarray:
-        """Drives the servos of a body whose waist is held fixed in space, for servo tests.
+        """Drives the servos of a body along fixed targets, for servo tests.
 
-        The waist is the multibody's fixed base (not a constraint, so the solver sees only the
+        A held waist is the multibody's fixed base (not a constraint, so the solver sees only the
         servos, the joint limits and the contacts); everything else is as in :meth:`run`.
 
         Args:
@@ -317,12 +320,13 @@ class Simulator:
             steps: Physics steps to take.
             start: Where the waist is held (``lift`` raises it, negative lowers it).
             angles: The joints' angles at the start (radians); straight legs by default.
+            held: Hold the waist fixed in space; if not, the body stands free on the ground.
 
         Returns:
             The joint angles after each step, radians, shape ``(steps, 6)``.
         """
         c = self.client
-        _, h = self.build_world(morphology, start, fixed_base=True)
+        _, h = self.build_world(morphology, start, fixed_base=held)
         joints = list(h.joints)
         for j, a in zip(joints, angles or [0.0] * 6, strict=True):
             pb.resetJointState(h.body, j, a, 0.0, physicsClientId=c)

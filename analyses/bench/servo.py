@@ -14,8 +14,15 @@ step:
   commanded straight, which the ground forbids, so each servo stalls at full force against it.
 - ``push``: feet clear, every joint commanded half its range beyond a stop: the servo at full
   force against the joint limit, which must hold.
+- ``kick`` (free): the body stands free on the ground and the left leg swings forward (hip pitch
+  to its stop, knee half folded) while the right leg stands; the body tips and falls, so the
+  servos, the contacts and the free waist all load the solver at once.
+- ``walk`` (free): the body stands free and every joint follows the ``sine`` drive: the load of
+  a gait, with the legs on the ground.
 
-Every drive runs for the first 200 steps of an evaluation (0.83 s at 1/240 s).
+The held drives isolate the servos and hardly tell settings apart (with the waist fixed, 20 PGS
+iterations already follow the reference within a tenth of a degree); the free ones are where
+a solver that stops short shows. Every drive runs for the first 200 steps of an evaluation (0.83 s at 1/240 s).
 """
 
 from __future__ import annotations
@@ -49,13 +56,15 @@ class Drive:
     """One fixed drive of the six servos.
 
     Attributes:
-        name: ``step``, ``sine``, ``stall`` or ``push``.
+        name: ``step``, ``sine``, ``stall``, ``push``, ``kick`` or ``walk``.
+        held: Whether the waist is held fixed in space (else the body stands free on the ground).
         lift: Height of the held waist above standing, ul.
         angles: The joints' angles at the start, radians.
         targets: The six targets (radians) of a step number.
     """
 
     name: str
+    held: bool
     lift: float
     angles: tuple[float, ...]
     targets: Callable[[int, float], Sequence[float]]
@@ -63,18 +72,22 @@ class Drive:
 
 def _sine(step: int, time_step: float) -> Sequence[float]:
     phase = 2.0 * math.pi * 1.5 * step * time_step
-    shift = np.array([0.0, 0.0, 0.5, math.pi, math.pi, math.pi + 0.5]) * 1.0
+    shift = np.array([0.0, 0.0, 0.5, math.pi, math.pi, math.pi + 0.5])
     return _MID + 0.8 * _HALF * np.sin(phase + shift)
 
 
+_SINE_START = tuple(_MID + 0.8 * _HALF * np.sin([0.0, 0.0, 0.5, math.pi, math.pi, math.pi + 0.5]))
+_KICK = (0.0, _HIGH[1], 0.5 * _LOW[2], 0.0, 0.0, 0.0)
+
 DRIVES: tuple[Drive, ...] = (
-    Drive("step", 3.0, (0.0,) * 6, lambda step, dt: _STEP_TARGETS),
-    Drive("sine", 3.0, tuple(_MID + 0.8 * _HALF * np.sin([0.0, 0.0, 0.5, math.pi, math.pi, math.pi + 0.5])),
-          _sine),
-    Drive("stall", -1.0, (0.0, _CROUCH, -2 * _CROUCH, 0.0, _CROUCH, -2 * _CROUCH), lambda step, dt: (0.0,) * 6),
-    Drive("push", 3.0, (0.0,) * 6, lambda step, dt: _PUSH_TARGETS),
+    Drive("step", True, 3.0, (0.0,) * 6, lambda step, dt: _STEP_TARGETS),
+    Drive("sine", True, 3.0, _SINE_START, _sine),
+    Drive("stall", True, -1.0, (0.0, _CROUCH, -2 * _CROUCH, 0.0, _CROUCH, -2 * _CROUCH), lambda step, dt: (0.0,) * 6),
+    Drive("push", True, 3.0, (0.0,) * 6, lambda step, dt: _PUSH_TARGETS),
+    Drive("kick", False, 0.0, (0.0,) * 6, lambda step, dt: _KICK),
+    Drive("walk", False, 0.0, (0.0,) * 6, _sine),
 )
-"""The four drives, in the order the bench reports them."""
+"""The six drives, in the order the bench reports them."""
 
 
 def run_drive(config: SimConfig, drive: Drive, morphology: Morphology | None = None) -> np.ndarray:
@@ -88,7 +101,8 @@ def run_drive(config: SimConfig, drive: Drive, morphology: Morphology | None = N
     sim = Simulator(config)
     try:
         return sim.drive(morphology or Morphology(), lambda step: drive.targets(step, config.time_step),
-                         steps=DRIVE_STEPS, start=StartPose(lift=drive.lift), angles=drive.angles)
+                         steps=DRIVE_STEPS, start=StartPose(lift=drive.lift), angles=drive.angles,
+                         held=drive.held)
     finally:
         sim.close()
 
@@ -102,15 +116,16 @@ class Tracking:
         deviation: Largest |angle - reference angle| over the 200 steps.
         steady_error: |angle - target| averaged over the last 25 steps (for ``stall`` and
             ``push``, how far the stall or the stop holds the joint from its target).
-        overshoot: Largest travel past the target, away from where the joint started (``step``
-            targets the stops, so this is also how far past a stop it went).
+        overshoot: For ``step``, the largest travel past the target, away from where the joint
+            started (the targets are the stops, so also how far past a stop it went); ``None``
+            for the other drives, whose targets move or cannot be reached.
         limit_excess: Largest excursion beyond a joint's range.
     """
 
     drive: str
     deviation: float
     steady_error: float
-    overshoot: float
+    overshoot: float | None
     limit_excess: float
 
 
@@ -125,6 +140,6 @@ def tracking(drive: Drive, angles: np.ndarray, reference: np.ndarray, time_step:
         drive=drive.name,
         deviation=float(np.degrees(np.max(np.abs(angles - reference)))),
         steady_error=float(np.degrees(np.max(np.abs(angles[-25:] - targets[-25:]).mean(axis=0)))),
-        overshoot=float(np.degrees(max(0.0, float(np.max(past))))) if drive.name != "sine" else 0.0,
+        overshoot=float(np.degrees(max(0.0, float(np.max(past))))) if drive.name == "step" else None,
         limit_excess=float(np.degrees(max(0.0, float(np.max(excess))))),
     )

@@ -169,6 +169,13 @@ def add_ga_arguments(p: argparse.ArgumentParser, *, population: int, generations
 
 
 def _physics_value(key: str, text: str, default: Any) -> Any:
+    if key in _OPTIONAL:  # None leaves pybullet's own value
+        if text.lower() == "none":
+            return None
+        try:
+            return float(text)
+        except ValueError:
+            raise InputError(f"--physics {key}={text}: expected a number, or none for pybullet's own") from None
     if isinstance(default, bool):
         if text.lower() not in ("true", "false", "1", "0"):
             raise InputError(f"--physics {key}={text}: expected true or false")
@@ -177,6 +184,9 @@ def _physics_value(key: str, text: str, default: Any) -> Any:
         return type(default)(text)
     except ValueError:
         raise InputError(f"--physics {key}={text}: expected a {type(default).__name__}") from None
+
+
+_OPTIONAL = ("solver_residual_threshold", "global_cfm")
 
 
 def physics_overrides(args: argparse.Namespace) -> dict[str, Any]:

@@ -1,4 +1,4 @@
-"""``landscape bench``: the evaluation loop against bare physics, and the GA against its evaluations."""
+"""``landscape bench``: the evaluation loop against bare physics, the GA against its evaluations, solver fidelity."""
 
 from __future__ import annotations
 
@@ -11,8 +11,19 @@ import numpy as np
 
 from analyses.bench.ga import bench_ga, format_ga_bench
 from analyses.bench.simulation import bench_simulation
-from analyses.cli.args import biped_of, non_negative, positive, progress, run_set
+from analyses.cli.args import (
+    biped_of,
+    check_stores,
+    non_negative,
+    physics_overrides,
+    positive,
+    progress,
+    run_set,
+    sim_config_of,
+)
 from evolve.config import GAConfig
+from landscape.config import SimConfig
+from landscape.errors import InputError
 
 _EXECUTORS = ("serial", "pool", "dask")
 
@@ -64,6 +75,41 @@ def _ga(args: argparse.Namespace) -> dict[str, Any]:
     return result.to_dict()
 
 
+def _candidate(value: str) -> Any:
+    from analyses.bench.fidelity import Candidate
+
+    name, sep, rest = value.partition(":")
+    if not sep or not name.strip() or not rest.strip():
+        raise argparse.ArgumentTypeError(f"{value!r}: expected NAME:KEY=VALUE[,KEY=VALUE...], "
+                                         "e.g. pgs-40:solver_iterations=40")
+    return Candidate(name.strip(), {"items": [item.strip() for item in rest.split(",") if item.strip()]})
+
+
+def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
+    from analyses.bench.fidelity import CANDIDATES, Candidate, bench_fidelity, format_fidelity_bench
+    from analyses.bench.mix import evolved_genomes, random_genomes
+
+    check_stores(args.store)
+    base = sim_config_of(args)
+    candidates = list(CANDIDATES)
+    for c in args.candidate:  # KEY=VALUE items through the same parser as --physics
+        over = physics_overrides(argparse.Namespace(steps=None, physics=c.settings["items"]))
+        try:
+            SimConfig(**(base.to_dict() | over))
+        except ValueError as exc:
+            raise InputError(f"--candidate {c.name}: {exc}") from None
+        candidates.append(Candidate(c.name, over))
+    mix = random_genomes(args.random, seed=args.seed) + evolved_genomes(args.store, per_run=args.per_run)
+    if not mix:
+        raise InputError("the mix is empty: give --random 1 or more, or --store with evolved runs")
+    n = len(mix) * (len(candidates) + 2) * args.passes + 6 * (len(candidates) + 2)
+    with progress(n, "bench fidelity", "eval") as bar:
+        result = bench_fidelity(base, mix, candidates=candidates, passes=args.passes, progress=bar.update)
+    if not args.json:
+        print(format_fidelity_bench(result))
+    return result.to_dict()
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs the chosen parts of the benchmark; JSON has one key per part."""
     out: dict[str, Any] = {}
@@ -73,6 +119,8 @@ def run(args: argparse.Namespace) -> int:
         print()
     if args.part in ("all", "ga"):
         out["ga"] = _ga(args)
+    if args.part == "fidelity":  # not in "all": minutes of reference physics
+        out["fidelity"] = _fidelity(args)
     if args.part == "crash":  # not in "all": it is an audit of stops, not a speed
         from analyses.bench.crash import crash_test, format_crash_test
 
@@ -93,8 +141,9 @@ def add_command(sub: Any) -> None:
                     "ga: one small evolution run serially, on a process pool and on Dask, for the share of "
                     "bookkeeping and logging in a run and the speed-up of the workers. crash: SIGKILL a real "
                     "evolve at random moments, resume it, and compare the store with an unbroken run.")
-    p.add_argument("--part", choices=("all", "simulation", "ga", "crash"), default="all",
-                   help="what to measure (default all: simulation and ga; crash is the SIGKILL audit)")
+    p.add_argument("--part", choices=("all", "simulation", "ga", "fidelity", "crash"), default="all",
+                   help="what to measure (default all: simulation and ga; fidelity judges solver settings "
+                        "against a converged reference; crash is the SIGKILL audit)")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
     p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the genomes and of the evolution (default 0)")
@@ -109,6 +158,15 @@ def add_command(sub: Any) -> None:
     g.add_argument("--executors", type=_executors, default=_EXECUTORS,
                    help="comma-separated, from serial,pool,dask (default all; serial is always measured)")
     g.add_argument("--ga-repeats", type=positive, default=3, help="timed evolutions per executor (default 3)")
+    f = p.add_argument_group("fidelity")
+    f.add_argument("--store", action="append", default=[], metavar="DB",
+                   help="a lineage store whose runs give evolved genomes to the mix (repeatable)")
+    f.add_argument("--random", type=non_negative, default=6, help="random genomes of each run set (default 6)")
+    f.add_argument("--per-run", type=positive, default=5,
+                   help="generations of each stored run whose best joins the mix (default 5, spread evenly)")
+    f.add_argument("--passes", type=positive, default=2, help="timed passes over the mix (default 2)")
+    f.add_argument("--candidate", type=_candidate, action="append", default=[], metavar="NAME:K=V,...",
+                   help="one more setting to judge, e.g. pgs-40:solver_iterations=40 (repeatable)")
     c = p.add_argument_group("crash")
     c.add_argument("--kills", type=positive, default=20, help="SIGKILLs at random moments, every other one on 2 "
                    "workers, each resumed and compared with an unbroken run (default 20)")

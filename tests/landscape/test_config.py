@@ -23,7 +23,8 @@ def test_unknown_config_keys_are_refused():
 
 def test_a_stored_config_from_before_the_solver_settings_reads_as_the_solver_it_ran_under():
     stored = SimConfig().to_dict()
-    for key in ("solver", "solver_residual_threshold", "global_cfm", "servo_mode", "servo_damping"):
+    for key in ("solver", "solver_inner_iterations", "solver_residual_threshold", "global_cfm", "servo_mode",
+                "servo_damping"):
         del stored[key]
     old = SimConfig.from_dict(stored)
     assert (old.solver, old.solver_residual_threshold, old.global_cfm) == ("pgs", None, None)

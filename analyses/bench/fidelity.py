@@ -1,0 +1,298 @@
+"""``landscape bench --part fidelity``: what each solver setting costs, and what it gives up.
+
+A physics setting is judged against a converged reference (Bullet's PGS solver at 1000
+iterations; PGS at 500 is measured beside it, to show that the reference has converged) on three
+things, all measured in one run:
+
+1. **Servo tracking** on the fixed drives of :mod:`analyses.bench.servo`: the largest deviation
+   from the reference's joint angles over the first 200 steps, the overshoot of a step to the
+   stops, the steady error of a stall, and how far any joint went past its range.
+2. **Agreement on genomes**: a fixed mix of random genomes of each run set and of evolved genomes
+   read from stores is evaluated under every setting. Per group (random, evolved): the Spearman
+   rank correlation of fitness with the reference's, the share of the same halts, the median
+   |difference| of fitness in ul, and the share of the same walker verdict
+   (:meth:`~landscape.evaluation.GaitSummary.is_walk`). The gaits are chaotic, so the reference
+   itself, started leaned by 1e-4 rad, is measured too: no setting can agree with the reference
+   better than the reference agrees with itself from a start no one could tell apart.
+3. **Cost**: evaluations per second of the whole mix, world building included. Every genome is
+   evaluated under every setting before the next genome (in a rotating order), so load from
+   elsewhere on the machine falls on all settings alike; ``ratio`` is a setting's speed over the
+   speed of the base physics (today's default, :class:`~landscape.config.SimConfig` ``()``,
+   unless the command's ``--physics`` changes it), the median over passes.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field, replace
+from typing import Any
+
+import numpy as np
+from scipy import stats
+
+from analyses.bench.servo import DRIVES, Tracking, run_drive, tracking
+from landscape.config import SimConfig
+from landscape.problem import make_problem
+from landscape.simulate import StartPose
+
+CHAOS_LEAN = 1e-4
+"""Radians: the lean of the reference's own second start (the agreement no setting can beat)."""
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A physics setting to judge: settings over the bench's base physics.
+
+    Attributes:
+        name: A short label for the table.
+        settings: ``SimConfig`` fields that differ from the base physics.
+        lean: Evaluate from a start leaned this many radians (only the chaos row does).
+    """
+
+    name: str
+    settings: dict[str, Any] = field(default_factory=dict)
+    lean: float = 0.0
+
+    def config(self, base: SimConfig) -> SimConfig:
+        """The full physics of this candidate."""
+        return replace(base, **self.settings)
+
+
+PGS = {"solver": "pgs", "solver_inner_iterations": 1, "solver_residual_threshold": None, "global_cfm": None,
+       "servo_mode": "position"}
+
+REFERENCE = Candidate("pgs-1000 (reference)", {**PGS, "solver_iterations": 1000})
+CANDIDATES: tuple[Candidate, ...] = (
+    Candidate("pgs-500", {**PGS, "solver_iterations": 500}),
+    Candidate("pgs-100", {**PGS, "solver_iterations": 100}),
+    Candidate("pgs-50", {**PGS, "solver_iterations": 50}),
+    Candidate("pgs-30", {**PGS, "solver_iterations": 30}),
+    Candidate("pgs-100 r1e-4", {**PGS, "solver_iterations": 100, "solver_residual_threshold": 1e-4}),
+    Candidate("pgs-50 r1e-5", {**PGS, "solver_iterations": 50, "solver_residual_threshold": 1e-5}),
+    Candidate("pgs-20 inner-3", {**PGS, "solver_iterations": 20, "solver_inner_iterations": 3}),
+    Candidate("pgs-20 inner-5", {**PGS, "solver_iterations": 20, "solver_inner_iterations": 5}),
+    Candidate("pgs-10 inner-10", {**PGS, "solver_iterations": 10, "solver_inner_iterations": 10}),
+    Candidate("pgs-5 inner-20", {**PGS, "solver_iterations": 5, "solver_inner_iterations": 20}),
+    Candidate("dantzig", {**PGS, "solver": "dantzig"}),
+    Candidate("dantzig cfm1e-6", {**PGS, "solver": "dantzig", "global_cfm": 1e-6}),
+    Candidate("dantzig cfm1e-4", {**PGS, "solver": "dantzig", "global_cfm": 1e-4}),
+    Candidate("torque-pd pgs-20", {**PGS, "servo_mode": "torque", "servo_damping": 10.0, "solver_iterations": 20}),
+    Candidate(f"reference leaned {CHAOS_LEAN:g}", {**PGS, "solver_iterations": 1000}, lean=CHAOS_LEAN),
+)
+"""The settings the bench judges by default, after the reference."""
+
+
+@dataclass(frozen=True)
+class Genome:
+    """One genome of the mix.
+
+    Attributes:
+        group: ``random`` or ``evolved``.
+        run_set: The run set whose problem evaluates it.
+        genome: The genes.
+        source: Where it came from (a seed, or a store, run and individual).
+    """
+
+    group: str
+    run_set: int
+    genome: np.ndarray
+    source: str
+
+
+@dataclass(frozen=True)
+class Agreement:
+    """How one setting's evaluations of one group of the mix agree with the reference's.
+
+    Attributes:
+        group: ``random`` or ``evolved``.
+        genomes: How many.
+        spearman: Rank correlation of the fitnesses (``None`` if either side is constant).
+        same_halt: Share of genomes halted for the same reason.
+        median_abs_diff: Median |fitness - reference fitness|, ul.
+        same_walker: Share with the same real-walker verdict.
+    """
+
+    group: str
+    genomes: int
+    spearman: float | None
+    same_halt: float
+    median_abs_diff: float
+    same_walker: float
+
+
+@dataclass(frozen=True)
+class CandidateResult:
+    """Everything measured of one setting.
+
+    Attributes:
+        name: The candidate's label.
+        config: Its full physics.
+        base: Whether it is the bench's base physics (today's default, unless ``--physics``
+            changes it), which the ratios compare with.
+        tracking: One entry per drive (empty for the chaos row, whose physics is the reference's).
+        agreement: One entry per group of the mix.
+        evaluations_per_s: Whole evaluations per second of the mix (median over passes).
+        steps_per_s: Physics steps per second of the mix, world building included.
+        ratio: Speed over the base physics, the median over passes of the ratio within each pass.
+    """
+
+    name: str
+    config: dict[str, Any]
+    base: bool
+    tracking: tuple[Tracking, ...]
+    agreement: tuple[Agreement, ...]
+    evaluations_per_s: float
+    steps_per_s: float
+    ratio: float
+
+
+@dataclass(frozen=True)
+class FidelityBench:
+    """The fidelity bench: the reference, then every candidate, and the mix they were judged on.
+
+    Attributes:
+        results: The reference first.
+        mix: ``(group, run_set, source)`` of each genome of the mix.
+        passes: Timed passes over the mix.
+    """
+
+    results: tuple[CandidateResult, ...]
+    mix: tuple[tuple[str, int, str], ...]
+    passes: int
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-ready dict."""
+        return asdict(self)
+
+
+def _agreement(group: str, ref: list[Any], got: list[Any], max_steps: int) -> Agreement:
+    a = np.array([e.fitness for e in ref])
+    b = np.array([e.fitness for e in got])
+    rho = None
+    if len(a) > 2 and np.ptp(a) > 0 and np.ptp(b) > 0:
+        rho = float(stats.spearmanr(a, b).statistic)
+
+    def walks(e: Any) -> bool:
+        return e.gait is not None and e.gait.is_walk(e.steps, max_steps, e.fitness)
+
+    return Agreement(
+        group=group,
+        genomes=len(a),
+        spearman=rho,
+        same_halt=float(np.mean([x.halt == y.halt for x, y in zip(ref, got, strict=True)])),
+        median_abs_diff=float(np.median(np.abs(a - b))),
+        same_walker=float(np.mean([walks(x) == walks(y) for x, y in zip(ref, got, strict=True)])),
+    )
+
+
+def bench_fidelity(
+    base: SimConfig,
+    mix: Sequence[Genome],
+    *,
+    candidates: Sequence[Candidate] = CANDIDATES,
+    passes: int = 2,
+    progress: Callable[[int], None] | None = None,
+) -> FidelityBench:
+    """Measures every candidate against the reference: servo tracking, agreement on the mix, cost.
+
+    Args:
+        base: The physics the candidates change, and that the ratios compare with.
+        mix: The genomes to evaluate.
+        candidates: The settings to judge; the reference is always measured first.
+        passes: Timed passes over the mix; every pass must repeat the first to the bit.
+        progress: Called with the number of evaluations (or drives) just done.
+
+    Returns:
+        The measurement.
+    """
+    everyone: tuple[Candidate, ...] = (REFERENCE, *candidates)
+    if all(c.config(base) != base or c.lean for c in everyone):  # the base is always timed, for the ratios
+        everyone = (*everyone, Candidate("base"))
+    configs = [c.config(base) for c in everyone]
+    rows = list(zip(configs, [c.lean for c in everyone], strict=True))
+    d = rows.index((base, 0.0))
+    traces = [[run_drive(cfg, dr) for dr in DRIVES] if lean == 0 else [] for cfg, lean in rows]
+    if progress is not None:
+        progress(len(DRIVES) * len(everyone))
+    run_sets = sorted({g.run_set for g in mix})
+    problems = [{s: make_problem(s, cfg) for s in run_sets} for cfg, _ in rows]
+    seconds = np.zeros((passes, len(rows)))
+    steps = np.zeros(len(rows))
+    evaluations: list[list[Any]] = [[] for _ in rows]
+    clock = time.perf_counter
+    for p in range(passes):
+        for k, g in enumerate(mix):
+            for i in np.roll(np.arange(len(rows)), k):
+                lean = rows[i][1]
+                t = clock()
+                e = problems[i][g.run_set].evaluate(g.genome, start=StartPose(lean=lean) if lean else None)
+                seconds[p, i] += clock() - t
+                if p == 0:
+                    evaluations[i].append(e)
+                    steps[i] += e.steps
+                elif (e.fitness, e.steps) != (evaluations[i][k].fitness, evaluations[i][k].steps):
+                    raise RuntimeError("a pass did not repeat the first one: evaluation is not deterministic")
+                if progress is not None:
+                    progress(1)
+    for table in problems:
+        for problem in table.values():
+            problem.simulator.close()
+    ratios = np.median(seconds[:, [d]] / seconds, axis=0)
+    total = np.median(seconds, axis=0)
+    groups = sorted({g.group for g in mix}, key=["random", "evolved"].index)
+    results = []
+    for i, (c, cfg) in enumerate(zip(everyone, configs, strict=True)):
+        agreement = tuple(
+            _agreement(group, [evaluations[0][k] for k, g in enumerate(mix) if g.group == group],
+                       [evaluations[i][k] for k, g in enumerate(mix) if g.group == group], base.max_steps)
+            for group in groups)
+        track = tuple(tracking(dr, a, r, cfg.time_step) for dr, a, r in zip(DRIVES, traces[i], traces[0],
+                                                                          strict=False))  # none for the chaos row
+        results.append(CandidateResult(
+            name=c.name, config=cfg.to_dict(), base=(i == d), tracking=track,
+            agreement=agreement, evaluations_per_s=len(mix) / float(total[i]),
+            steps_per_s=float(steps[i] / total[i]), ratio=float(ratios[i])))
+    return FidelityBench(results=tuple(results), mix=tuple((g.group, g.run_set, g.source) for g in mix),
+                         passes=passes)
+
+
+def _num(x: float | None, fmt: str) -> str:
+    return "n/a" if x is None else format(x, fmt)
+
+
+def format_fidelity_bench(bench: FidelityBench) -> str:
+    """Two tables: servo tracking against the reference, then agreement on the mix and cost."""
+    groups = [a.group for a in bench.results[0].agreement]
+    counts = {a.group: a.genomes for a in bench.results[0].agreement}
+    lines = [f"Servo tracking, degrees over the first 200 steps (deviation from the reference's angles; "
+             f"{', '.join(d.name + (' held' if d.held else ' free') for d in DRIVES)}):", ""]
+    head = ["setting", *(f"{d.name} dev" for d in DRIVES), "step overshoot", "stall error", "past a limit"]
+    rows = [head, ["---"] * len(head)]
+    for r in bench.results:
+        if not r.tracking:
+            rows.append([r.name, *("-" * 1 for _ in DRIVES), "-", "-", "-"])
+            continue
+        t = {x.drive: x for x in r.tracking}
+        rows.append([r.name + (" *" if r.base else ""), *(f"{t[d.name].deviation:.2f}" for d in DRIVES),
+                     _num(t["step"].overshoot, ".2f"), f"{t['stall'].steady_error:.2f}",
+                     f"{max(x.limit_excess for x in r.tracking):.2f}"])
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    lines += ["", "Agreement with the reference on the mix (" + ", ".join(f"{counts[g]} {g}" for g in groups)
+              + f" genomes) and cost ({bench.passes} timed passes, world building included):", ""]
+    head = ["setting"]
+    for g in groups:
+        head += [f"{g} rho", f"{g} same halt", f"{g} median abs diff (ul)", f"{g} same walker"]
+    head += ["evaluations/s", "steps/s", "speed vs base"]
+    rows = [head, ["---"] * len(head)]
+    for r in bench.results:
+        row = [r.name + (" *" if r.base else "")]
+        for a in r.agreement:
+            row += [_num(a.spearman, ".3f"), f"{a.same_halt:.2f}", f"{a.median_abs_diff:.3f}", f"{a.same_walker:.2f}"]
+        row += [f"{r.evaluations_per_s:.1f}", f"{r.steps_per_s:.0f}", f"{r.ratio:.2f}"]
+        rows.append(row)
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    lines += ["", "* the base physics, which the speeds compare with. The reference leaned by "
+              f"{CHAOS_LEAN:g} rad is the reference's physics from a start no one could tell apart: the "
+              "agreement the chaos of the gaits allows."]
+    return "\n".join(lines)
