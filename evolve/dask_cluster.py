@@ -4,6 +4,14 @@ Dask reruns the tasks of a worker that disappears on the workers that remain (an
 cluster's nanny starts a new one); a new worker is a new process, so it passes the canary check
 before its first result counts. A task that keeps killing its workers fails with Dask's
 ``KilledWorker``, which :meth:`DaskExecutor.map` turns into one line.
+
+A Dask nanny starts its worker with ``MALLOC_TRIM_THRESHOLD_=65536`` (its config
+``distributed.nanny.pre-spawn-environ``), which makes glibc hand freed memory back to the system
+at once. An evaluation builds and frees a whole world, so under that setting a worker evaluated
+random genomes at about half the speed of a plain process (docs/physics.md, section dask). The
+local cluster starts its workers without it; workers of an existing scheduler should be started
+so too (``MALLOC_TRIM_THRESHOLD_`` unset in the environment of ``dask worker``, or the same config
+key emptied).
 """
 
 from __future__ import annotations
@@ -27,9 +35,13 @@ class DaskExecutor:
         scheduler: Address of an existing scheduler (``tcp://host:8786``), or ``None`` for a
             local cluster of ``workers`` single-threaded processes.
         workers: Workers of the local cluster.
+        chunks_per_worker: Tasks per worker per map; more balances better, fewer costs less. 8
+            (the pool's 4 would do as well, but Dask's scheduler balances by stealing, which
+            needs tasks to steal; docs/physics.md, section dask).
     """
 
-    def __init__(self, problem: Any, *, scheduler: str | None = None, workers: int = 2) -> None:
+    def __init__(self, problem: Any, *, scheduler: str | None = None, workers: int = 2,
+                 chunks_per_worker: int = 8) -> None:
         try:
             from dask.distributed import Client, LocalCluster
         except ImportError:
@@ -38,12 +50,18 @@ class DaskExecutor:
         self.expected = canary_fitness(problem)
         self._cluster = None
         if scheduler is None:
-            self._cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                         dashboard_address=None)
+            import dask
+
+            key = "distributed.nanny.pre-spawn-environ"
+            environ = {k: v for k, v in dask.config.get(key, {}).items() if k != "MALLOC_TRIM_THRESHOLD_"}
+            with dask.config.set({key: environ}):  # each nanny keeps what it read, for its restarts too
+                self._cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                             dashboard_address=None)
             self._client = Client(self._cluster)
         else:
             self._client = Client(scheduler)
         self.workers = max(1, len(self._client.scheduler_info()["workers"]))
+        self.chunks_per_worker = chunks_per_worker
 
     def map(self, genomes: Sequence[np.ndarray]) -> list[Evaluation]:
         """Evaluates every genome on the cluster.
@@ -53,7 +71,7 @@ class DaskExecutor:
         """
         from distributed import KilledWorker
 
-        tasks = chunks(genomes, self.workers * 4)
+        tasks = chunks(genomes, self.workers * self.chunks_per_worker)
         futures = [self._client.submit(evaluate_chunk, self.description, self.expected, c, pure=False) for c in tasks]
         try:
             return [e for part in self._client.gather(futures) for e in part]

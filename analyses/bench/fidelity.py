@@ -72,6 +72,7 @@ CANDIDATES: tuple[Candidate, ...] = (
     Candidate("pgs-50 r1e-5", {**PGS, "solver_iterations": 50, "solver_residual_threshold": 1e-5}),
     Candidate("pgs-20 inner-3", {**PGS, "solver_iterations": 20, "solver_inner_iterations": 3}),
     Candidate("pgs-20 inner-5", {**PGS, "solver_iterations": 20, "solver_inner_iterations": 5}),
+    Candidate("pgs-5 inner-10", {**PGS, "solver_iterations": 5, "solver_inner_iterations": 10}),
     Candidate("pgs-10 inner-10", {**PGS, "solver_iterations": 10, "solver_inner_iterations": 10}),
     Candidate("pgs-5 inner-20", {**PGS, "solver_iterations": 5, "solver_inner_iterations": 20}),
     Candidate("dantzig", {**PGS, "solver": "dantzig"}),

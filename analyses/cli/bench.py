@@ -13,6 +13,7 @@ from analyses.bench.ga import bench_ga, format_ga_bench
 from analyses.bench.simulation import bench_simulation
 from analyses.cli.args import (
     biped_of,
+    check_output,
     check_stores,
     non_negative,
     physics_overrides,
@@ -90,6 +91,8 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
     from analyses.bench.mix import evolved_genomes, random_genomes
 
     check_stores(args.store)
+    if args.figure is not None:
+        check_output(args.figure, directory=False)
     base = sim_config_of(args)
     candidates = list(CANDIDATES)
     for c in args.candidate:  # KEY=VALUE items through the same parser as --physics
@@ -107,6 +110,10 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
         result = bench_fidelity(base, mix, candidates=candidates, passes=args.passes, progress=bar.update)
     if not args.json:
         print(format_fidelity_bench(result))
+    if args.figure is not None:
+        from analyses.bench.tradeoff import plot_tradeoff
+
+        plot_tradeoff(result, args.figure)
     return result.to_dict()
 
 
@@ -165,6 +172,7 @@ def add_command(sub: Any) -> None:
     f.add_argument("--per-run", type=positive, default=5,
                    help="generations of each stored run whose best joins the mix (default 5, spread evenly)")
     f.add_argument("--passes", type=positive, default=2, help="timed passes over the mix (default 2)")
+    f.add_argument("--figure", metavar="FILE", help="also draw the trade-off curve, speed against fidelity (PNG/SVG)")
     f.add_argument("--candidate", type=_candidate, action="append", default=[], metavar="NAME:K=V,...",
                    help="one more setting to judge, e.g. pgs-40:solver_iterations=40 (repeatable)")
     c = p.add_argument_group("crash")

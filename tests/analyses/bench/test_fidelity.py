@@ -76,3 +76,13 @@ def test_the_command_prints_both_tables_and_refuses_a_bad_candidate(capsys, tmp_
     assert code == 2 and one_line_error(err) and "mix is empty" in err
     code, _, err = run(capsys, "bench", "--part", "fidelity", "--store", str(tmp_path / "none.db"))
     assert code == 2 and one_line_error(err)
+
+
+def test_the_trade_off_figure_is_drawn(capsys, tmp_path):
+    out = tmp_path / "tradeoff.png"
+    code, _, _ = run(capsys, "bench", "--part", "fidelity", "--random", "1", "--steps", "30", "--passes", "1",
+                     "--figure", str(out))
+    assert code == 0 and out.stat().st_size > 10_000
+    missing = str(tmp_path / "no" / "f.png")
+    code, _, err = run(capsys, "bench", "--part", "fidelity", "--random", "1", "--figure", missing)
+    assert code == 2 and one_line_error(err)
