@@ -1,8 +1,8 @@
 """``landscape bench --part fidelity``: what each solver setting costs, and what it gives up.
 
 A physics setting is judged against a converged reference (Bullet's PGS solver at 1000
-iterations; PGS at 500 is measured beside it, to show that the reference has converged) on three
-things, all measured in one run:
+iterations; PGS at 2000 and at 500 are measured beside it, to show how far the reference itself
+has converged) on three things, all measured in one run:
 
 1. **Servo tracking** on the fixed drives of :mod:`analyses.bench.servo`: the largest deviation
    from the reference's joint angles over the first 200 steps, the overshoot of a step to the
@@ -64,6 +64,7 @@ PGS = {"solver": "pgs", "solver_inner_iterations": 1, "solver_residual_threshold
 
 REFERENCE = Candidate("pgs-1000 (reference)", {**PGS, "solver_iterations": 1000})
 CANDIDATES: tuple[Candidate, ...] = (
+    Candidate("pgs-2000", {**PGS, "solver_iterations": 2000}),
     Candidate("pgs-500", {**PGS, "solver_iterations": 500}),
     Candidate("pgs-100", {**PGS, "solver_iterations": 100}),
     Candidate("pgs-50", {**PGS, "solver_iterations": 50}),

@@ -154,3 +154,20 @@ def test_physics_overrides_are_stored_and_bad_ones_refused(capsys, tmp_path):
         code, _, err = run(capsys, "evolve", "--run-set", "1", "--physics", bad, "--db", str(tmp_path / "x.db"))
         assert code == 2 and one_line_error(err) and says in err
     assert not (tmp_path / "x.db").exists()
+
+
+def test_a_run_under_another_solver_stores_it_and_replays_under_it(capsys, tmp_path):
+    path = tmp_path / "solver.db"
+    assert main(["evolve", "--run-set", "2", "--population", "6", "--generations", "1", "--steps", "60",
+                 "--physics", "solver_iterations=10", "--physics", "solver_inner_iterations=4",
+                 "--physics", "global_cfm=none", "--db", str(path)]) == 0
+    capsys.readouterr()
+    from evolve import Lineage
+
+    with Lineage(path) as lin:
+        physics = lin.physics(0)
+    assert (physics["solver_iterations"], physics["solver_inner_iterations"], physics["global_cfm"]) == (10, 4, None)
+    code, out, _ = run(capsys, "replay", str(path), "--individual", "8", "--json")
+    assert code == 0 and json.loads(out)["match"] is True
+    code, _, err = run(capsys, "evolve", "--run-set", "2", "--physics", "solver=ode", "--db", str(tmp_path / "x.db"))
+    assert code == 2 and one_line_error(err) and "solver" in err and not (tmp_path / "x.db").exists()
