@@ -27,9 +27,12 @@ class SimConfig:
         max_steps: The paper evaluates for up to 2000 time steps.
         time_step: Seconds per step. 1/240 s is pybullet's native step, and fine enough for upright
             stepping rather than crawling. Measured: docs/physics.md, section time_step.
-        solver_iterations: Constraint solver iterations per step. 100 lets the servo constraints
-            converge: fewer overshoot and ring, more change nothing. Measured: docs/physics.md,
-            section solver_iterations.
+        solver_iterations: Constraint solver iterations per step. 100 lets the servos of a leg
+            converge (fewer overshoot and ring); on a free body the solver is still some way
+            from converged at 100 (evolved gaits end a median 8.4 ul from PGS-1000's), but no
+            cheaper setting was both twice as fast and at least as close to the converged servos
+            (``landscape bench --part fidelity``). Measured: docs/physics.md, sections
+            solver_iterations and solver.
         solver: Which constraint solver steps the world. ``"pgs"`` is Bullet's default
             sequential-impulse solver, a projected Gauss-Seidel that runs ``solver_iterations``
             sweeps (or stops early at ``solver_residual_threshold``); ``"dantzig"`` hands each
@@ -51,10 +54,11 @@ class SimConfig:
             ``servo_time_constant``. ``"torque"`` applies the same law as an explicit torque,
             ``servo_damping * (error / servo_time_constant - velocity)`` clipped at
             ``servo_force``, which the solver does not iterate on.
-        servo_damping: N m s/rad, the gain of ``servo_mode="torque"``: the torque per rad/s of
-            velocity error. An explicit torque is stable only while ``servo_damping *
-            time_step`` stays below the joint's effective inertia; 2 N m s/rad keeps it so for
-            the lightest link, the shank with its foot.
+        servo_damping: N m s/rad, the gain of ``servo_mode="torque"`` (unused otherwise): the
+            torque per rad/s of velocity error. An explicit torque is stable only while
+            ``servo_damping * time_step`` stays below the joint's effective inertia, so it cannot
+            be as stiff as the position motor; at 10 the torque servos lag the converged ones by
+            7 to 70 degrees. Measured: docs/physics.md, section solver.
         gravity: m/s^2, Earth's.
         friction: Lateral friction of every surface. 1 (rubber on concrete) lets a foot push off
             without sliding.

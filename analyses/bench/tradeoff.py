@@ -8,8 +8,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from matplotlib.ticker import NullFormatter
 
-from analyses.bench.fidelity import FidelityBench
+from analyses.bench.fidelity import CHAOS_LEAN, FidelityBench
 from analyses.output.figures import save_figure
 
 
@@ -20,31 +21,41 @@ def plot_tradeoff(bench: FidelityBench, out: str | Path) -> Path:
     reference's angles, degrees. Right: the median |fitness difference| on the evolved genomes
     (on the random ones if the mix has none), ul, with the reference's own from a leaned start
     drawn as the floor that the chaos of the gaits sets. Lower is closer; further right is faster.
+    Points are numbered, with their names beside the plots: the settings crowd too closely for
+    labels at the points.
     """
     group = "evolved" if any(a.group == "evolved" for a in bench.results[0].agreement) else "random"
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.6))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.2))
     floor = None
-    for r in bench.results:
+    names = []
+    for r in bench.results[1:]:  # the reference is at zero on both axes by definition
         diff = next(a.median_abs_diff for a in r.agreement if a.group == group)
         if not r.tracking:
             floor = diff
             continue
+        names.append(r.name + (" (base)" if r.base else ""))
+        label = str(len(names))
         free = max(t.deviation for t in r.tracking if t.drive in ("kick", "walk"))
-        style = {"marker": "s", "color": "tab:red"} if r.base else {"marker": "o", "color": "tab:blue"}
-        for ax, y in ((left, free), (right, diff)):
-            ax.scatter(r.ratio, max(y, 1e-3), **style)
-            ax.annotate(r.name, (r.ratio, max(y, 1e-3)), fontsize=7, xytext=(4, 2), textcoords="offset points")
+        color = "tab:red" if r.base else "tab:blue"
+        for ax, y in ((left, max(free, 1e-4)), (right, max(diff, 1e-4))):  # log axes: 0 drawn at 1e-4
+            ax.scatter(r.ratio, y, color=color, s=22, zorder=3)
+            ax.annotate(label, (r.ratio, y), fontsize=8, xytext=(4, 3), textcoords="offset points", color=color)
     if floor is not None:
-        right.axhline(max(floor, 1e-3), color="grey", ls="--", lw=1)
-        right.annotate("the reference from a start leaned 1e-4 rad", (right.get_xlim()[0], max(floor, 1e-3)),
-                       fontsize=7, color="grey", xytext=(2, 3), textcoords="offset points")
-    left.set_ylabel("free-body drives: largest deviation from the reference (degrees)")
-    right.set_ylabel(f"{group} genomes: median |fitness - reference| (ul)")
+        right.axhline(floor, color="grey", ls="--", lw=1,
+                      label=f"the reference itself from a start leaned {CHAOS_LEAN:g} rad")
+        right.legend(loc="lower right", fontsize=8)
+    left.set_ylabel("free drives (kick, walk): largest deviation, degrees")
+    right.set_ylabel(f"{group} genomes: median |fitness difference|, ul")
+    ticks = [0.25, 0.5, 1, 2, 4, 8]
     for ax in (left, right):
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("evaluations per second over the base physics (red square)")
+        ax.set_xticks(ticks, [f"{t:g}x" for t in ticks])
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.set_xlabel("evaluations per second over the base physics (red)")
         ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle("Solver settings: cost against fidelity (reference: PGS at 1000 iterations)")
-    fig.tight_layout()
+    fig.text(0.835, 0.5, "\n".join(f"{i}  {n}" for i, n in enumerate(names, start=1)), fontsize=8, va="center",
+             family="monospace")
+    fig.suptitle("Solver settings: cost against fidelity (reference: PGS at 1000 iterations, at zero on both axes)")
+    fig.tight_layout(rect=(0, 0, 0.83, 1))
     return save_figure(fig, out)

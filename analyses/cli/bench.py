@@ -15,6 +15,8 @@ from analyses.cli.args import (
     biped_of,
     check_output,
     check_stores,
+    command_line,
+    cpu_count,
     non_negative,
     physics_overrides,
     positive,
@@ -93,6 +95,8 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
     check_stores(args.store)
     if args.figure is not None:
         check_output(args.figure, directory=False)
+    if args.report is not None:
+        check_output(args.report, directory=True)
     base = sim_config_of(args)
     candidates = list(CANDIDATES)
     for c in args.candidate:  # KEY=VALUE items through the same parser as --physics
@@ -114,6 +118,10 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
         from analyses.bench.tradeoff import plot_tradeoff
 
         plot_tradeoff(result, args.figure)
+    if args.report is not None:
+        from analyses.bench.fidelity_report import write_fidelity_report
+
+        write_fidelity_report(result, args.report, command=command_line(), cores=args.machine)
     return result.to_dict()
 
 
@@ -173,6 +181,10 @@ def add_command(sub: Any) -> None:
                    help="generations of each stored run whose best joins the mix (default 5, spread evenly)")
     f.add_argument("--passes", type=positive, default=2, help="timed passes over the mix (default 2)")
     f.add_argument("--figure", metavar="FILE", help="also draw the trade-off curve, speed against fidelity (PNG/SVG)")
+    f.add_argument("--report", metavar="DIR", help="also write a report folder: README.md with both tables, the "
+                   "trade-off figure, summary.json")
+    f.add_argument("--machine", default=f"{cpu_count()} cores, nothing else running",
+                   help="what the report says about the machine (speeds depend on it)")
     f.add_argument("--candidate", type=_candidate, action="append", default=[], metavar="NAME:K=V,...",
                    help="one more setting to judge, e.g. pgs-40:solver_iterations=40 (repeatable)")
     c = p.add_argument_group("crash")
