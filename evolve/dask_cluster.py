@@ -35,9 +35,9 @@ class DaskExecutor:
         scheduler: Address of an existing scheduler (``tcp://host:8786``), or ``None`` for a
             local cluster of ``workers`` single-threaded processes.
         workers: Workers of the local cluster.
-        chunks_per_worker: Tasks per worker per map; more balances better, fewer costs less. 8
-            (the pool's 4 would do as well, but Dask's scheduler balances by stealing, which
-            needs tasks to steal; docs/physics.md, section dask).
+        chunks_per_worker: Tasks per worker per map; more balances better, fewer costs less. 8,
+            not the pool's 4: Dask's scheduler balances by stealing, which needs tasks to steal
+            (4 gave 1.65x where 8 gave 1.80x; docs/physics.md, section dask).
     """
 
     def __init__(self, problem: Any, *, scheduler: str | None = None, workers: int = 2,

@@ -11,13 +11,11 @@ A command's output then carries only what the command itself says.
 from __future__ import annotations
 
 import ctypes
-import io
 import os
 import sys
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from types import ModuleType
-from typing import TextIO
 
 try:
     _libc: ctypes.CDLL | None = ctypes.CDLL(None)
@@ -26,19 +24,25 @@ except OSError:  # pragma: no cover (a platform without a C library to load)
 
 
 @contextmanager
-def silenced(stream: TextIO) -> Iterator[None]:
-    """Points ``stream``'s file descriptor at ``/dev/null`` while the block runs.
+def silenced(fd: int) -> Iterator[None]:
+    """Points file descriptor ``fd`` (1 for stdout, 2 for stderr) at ``/dev/null`` while the block runs.
 
-    A stream without a file descriptor (pytest's capture, a StringIO) is left as it is: C code
-    writes to the process's descriptors, not to it.
+    What C code writes goes to the process's descriptors, whatever Python's ``sys.stdout`` is,
+    so the descriptor itself is swapped. The C library's buffers are flushed before the swap (so
+    that earlier output is not lost) and after it (so that nothing written inside escapes later).
+    A descriptor is the process's, not a thread's: this is for the one simulation a process runs
+    at a time (each pool or Dask worker is its own single-threaded process).
     """
+    for stream in (sys.stdout, sys.stderr):
+        with suppress(AttributeError, OSError, ValueError):
+            stream.flush()
+    if _libc is not None:
+        _libc.fflush(None)
     try:
-        fd = stream.fileno()
-    except (AttributeError, OSError, io.UnsupportedOperation, ValueError):
+        saved = os.dup(fd)
+    except OSError:  # no such descriptor (a daemon without stdout): nothing to silence
         yield
         return
-    stream.flush()
-    saved = os.dup(fd)
     devnull = os.open(os.devnull, os.O_WRONLY)
     try:
         os.dup2(devnull, fd)
@@ -52,7 +56,7 @@ def silenced(stream: TextIO) -> Iterator[None]:
 
 
 def _import_quietly() -> ModuleType:
-    with silenced(sys.stderr):
+    with silenced(2):
         import pybullet
     return pybullet
 

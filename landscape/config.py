@@ -36,9 +36,10 @@ class SimConfig:
         solver: Which constraint solver steps the world. ``"pgs"`` is Bullet's default
             sequential-impulse solver, a projected Gauss-Seidel that runs ``solver_iterations``
             sweeps (or stops early at ``solver_residual_threshold``); ``"dantzig"`` hands each
-            step's constraints to Bullet's MLCP solver, which solves them exactly (up to
-            ``global_cfm``) by Dantzig's pivoting, with ``solver_iterations`` unused. Measured:
-            docs/physics.md, section solver.
+            step's constraints to Bullet's MLCP solver, which solves them by Dantzig's pivoting
+            (up to ``global_cfm``). The iteration settings still move its results a little (100
+            against 3 iterations: 0.15-0.20 degrees on the servo drives); how Bullet uses them
+            there was not traced. Measured: docs/physics.md, section solver.
         solver_inner_iterations: Sweeps over the constraints that are not contacts (the servos and
             the joint limits) within each PGS iteration (pybullet's
             ``numNonContactInnerIterations``; 1, its own, sweeps them once). The servos are what
@@ -57,8 +58,10 @@ class SimConfig:
         servo_damping: N m s/rad, the gain of ``servo_mode="torque"`` (unused otherwise): the
             torque per rad/s of velocity error. An explicit torque is stable only while
             ``servo_damping * time_step`` stays below the joint's effective inertia, so it cannot
-            be as stiff as the position motor; at 10 the torque servos lag the converged ones by
-            7 to 70 degrees. Measured: docs/physics.md, section solver.
+            be as stiff as the position motor. 10, the gain the fidelity bench judged: at 2 the
+            servos lagged further (19.7 against 7.0 degrees on the step to the stops), and at 10
+            they are still 0.6 to 70 degrees from the converged ones. Measured: docs/physics.md,
+            section solver.
         gravity: m/s^2, Earth's.
         friction: Lateral friction of every surface. 1 (rubber on concrete) lets a foot push off
             without sliding.
@@ -124,7 +127,7 @@ class SimConfig:
     solver_residual_threshold: float | None = None
     global_cfm: float | None = None
     servo_mode: ServoMode = "position"
-    servo_damping: float = 2.0
+    servo_damping: float = 10.0
     gravity: float = 9.81
     friction: float = 1.0
     restitution: float = 0.0
@@ -209,6 +212,6 @@ LEGACY_VALUES: dict[str, Any] = {
     "solver_residual_threshold": None,
     "global_cfm": None,
     "servo_mode": "position",
-    "servo_damping": 2.0,
+    "servo_damping": 10.0,
 }
 """Fields added after stores were first written, with the value a config without them meant."""

@@ -14,7 +14,6 @@ serves the halt checks, the gait summary and the next controller update.
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -130,7 +129,7 @@ class Simulator:
         if cfg.global_cfm is not None:
             solver["globalCFM"] = cfg.global_cfm
         if solver:  # only what a config sets, so the default physics makes exactly the calls it always made
-            with silenced(sys.stdout):  # switching to the MLCP solver prints two lines from C
+            with silenced(1):  # switching to the MLCP solver prints two lines on stdout, from C
                 pb.setPhysicsEngineParameter(**solver, physicsClientId=c)
         plane = pb.createMultiBody(0.0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
         pb.changeDynamics(plane, -1, lateralFriction=cfg.friction, restitution=cfg.restitution, physicsClientId=c)
@@ -328,7 +327,7 @@ class Simulator:
         c = self.client
         _, h = self.build_world(morphology, start, fixed_base=held)
         joints = list(h.joints)
-        for j, a in zip(joints, angles or [0.0] * 6, strict=True):
+        for j, a in zip(joints, [0.0] * 6 if angles is None else angles, strict=True):
             pb.resetJointState(h.body, j, a, 0.0, physicsClientId=c)
         servos = self.servos(h.body, joints)
         out = np.empty((steps, 6))

@@ -109,7 +109,8 @@ class Agreement:
     Attributes:
         group: ``random`` or ``evolved``.
         genomes: How many.
-        spearman: Rank correlation of the fitnesses (``None`` if either side is constant).
+        spearman: Rank correlation of the fitnesses (``None`` for 2 genomes or fewer, or if either
+            side is constant).
         same_halt: Share of genomes halted for the same reason.
         median_abs_diff: Median |fitness - reference fitness|, ul.
         same_walker: Share with the same real-walker verdict.
@@ -188,6 +189,14 @@ def _agreement(group: str, ref: list[Any], got: list[Any], max_steps: int) -> Ag
     )
 
 
+def timed_rows(base: SimConfig, candidates: Sequence[Candidate]) -> tuple[Candidate, ...]:
+    """The reference, the candidates, and the base physics if no candidate is it (the ratios need it)."""
+    everyone: tuple[Candidate, ...] = (REFERENCE, *candidates)
+    if all(c.config(base) != base or c.lean for c in everyone):
+        everyone = (*everyone, Candidate("base"))
+    return everyone
+
+
 def bench_fidelity(
     base: SimConfig,
     mix: Sequence[Genome],
@@ -203,20 +212,21 @@ def bench_fidelity(
         mix: The genomes to evaluate.
         candidates: The settings to judge; the reference is always measured first.
         passes: Timed passes over the mix; every pass must repeat the first to the bit.
-        progress: Called with the number of evaluations (or drives) just done.
+        progress: Called with the number of evaluations (or drives) just done; the total is
+            ``len(timed_rows(base, candidates)) * (len(mix) * passes + len(DRIVES))``.
 
     Returns:
         The measurement.
     """
-    everyone: tuple[Candidate, ...] = (REFERENCE, *candidates)
-    if all(c.config(base) != base or c.lean for c in everyone):  # the base is always timed, for the ratios
-        everyone = (*everyone, Candidate("base"))
+    everyone = timed_rows(base, candidates)
     configs = [c.config(base) for c in everyone]
     rows = list(zip(configs, [c.lean for c in everyone], strict=True))
     d = rows.index((base, 0.0))
-    traces = [[run_drive(cfg, dr) for dr in DRIVES] if lean == 0 else [] for cfg, lean in rows]
-    if progress is not None:
-        progress(len(DRIVES) * len(everyone))
+    traces = []
+    for cfg, lean in rows:
+        traces.append([run_drive(cfg, dr) for dr in DRIVES] if lean == 0 else [])
+        if progress is not None:
+            progress(len(DRIVES))
     run_sets = sorted({g.run_set for g in mix})
     problems = [{s: make_problem(s, cfg) for s in run_sets} for cfg, _ in rows]
     seconds = np.zeros((passes, len(rows)))

@@ -45,7 +45,8 @@ def evolved_genomes(stores: Sequence[str], *, per_run: int = 5, walkers: int = 2
                 if run_set is None or row.generations_completed < 0:
                     continue
                 last = int(row.generations_completed)
-                picks = [lin.best(int(row.run), int(g)) for g in np.unique(np.linspace(0, last, per_run).round())]
+                spread = np.unique(np.linspace(last, 0, per_run).round())  # from the last: 1 is the last
+                picks = [lin.best(int(row.run), int(g)) for g in spread]
                 picks += [lin.individual(int(i)) for i in lin.real_walkers(int(row.run))["id"][:walkers]]
                 for ind in picks:
                     key = ind.genome.tobytes()

@@ -300,7 +300,7 @@ def check_stores(paths: Sequence[str], *, run_set: int | None = None) -> None:
         raise InputError(f"--run-set {run_set} matches no run of {', '.join(paths)} (they hold: {sets})")
 
 
-def check_output(path: str | Path, *, directory: bool) -> None:
+def check_output(path: str | Path, *, directory: bool, flag: str = "--out") -> None:
     """An output path can be written: refused before any work, not after it.
 
     Raises:
@@ -309,7 +309,7 @@ def check_output(path: str | Path, *, directory: bool) -> None:
     """
     p = Path(path)
     if directory and p.exists() and not p.is_dir():
-        raise InputError(f"cannot write the report into {p}: it is a file; pass another --out")
+        raise InputError(f"cannot write the report into {p}: it is a file; pass another {flag}")
     if not directory and p.is_dir():
         raise InputError(f"cannot write {p}: it is a directory; pass a file name")
     if not directory and not p.parent.is_dir():

@@ -12,6 +12,7 @@ import numpy as np
 from analyses.bench.ga import bench_ga, format_ga_bench
 from analyses.bench.simulation import bench_simulation
 from analyses.cli.args import (
+    add_physics_arguments,
     biped_of,
     check_output,
     check_stores,
@@ -78,38 +79,46 @@ def _ga(args: argparse.Namespace) -> dict[str, Any]:
     return result.to_dict()
 
 
-def _candidate(value: str) -> Any:
-    from analyses.bench.fidelity import Candidate
-
+def _candidate(value: str) -> tuple[str, list[str]]:
     name, sep, rest = value.partition(":")
     if not sep or not name.strip() or not rest.strip():
         raise argparse.ArgumentTypeError(f"{value!r}: expected NAME:KEY=VALUE[,KEY=VALUE...], "
                                          "e.g. pgs-40:solver_iterations=40")
-    return Candidate(name.strip(), {"items": [item.strip() for item in rest.split(",") if item.strip()]})
+    return name.strip(), [item.strip() for item in rest.split(",") if item.strip()]
+
+
+_BASE_ONLY = ("max_steps", "time_step", "starts", "start_lean")
+"""Settings a candidate may not change: the bench compares drives step by step and genomes by their
+walker verdict at the base's length, so these belong to the base (``--steps``, ``--physics``)."""
 
 
 def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
-    from analyses.bench.fidelity import CANDIDATES, Candidate, bench_fidelity, format_fidelity_bench
+    from analyses.bench.fidelity import CANDIDATES, Candidate, bench_fidelity, format_fidelity_bench, timed_rows
     from analyses.bench.mix import evolved_genomes, random_genomes
+    from analyses.bench.servo import DRIVES
 
     check_stores(args.store)
     if args.figure is not None:
         check_output(args.figure, directory=False)
     if args.report is not None:
-        check_output(args.report, directory=True)
+        check_output(args.report, directory=True, flag="--report")
     base = sim_config_of(args)
     candidates = list(CANDIDATES)
-    for c in args.candidate:  # KEY=VALUE items through the same parser as --physics
-        over = physics_overrides(argparse.Namespace(steps=None, physics=c.settings["items"]))
+    for name, items in args.candidate:  # KEY=VALUE items through the same parser as --physics
         try:
+            over = physics_overrides(argparse.Namespace(steps=None, physics=items))
+            fixed = sorted(set(over) & set(_BASE_ONLY))
+            if fixed:
+                raise InputError(f"{', '.join(fixed)} cannot differ between settings; set it for all with --steps "
+                                 "or --physics")
             SimConfig(**(base.to_dict() | over))
-        except ValueError as exc:
-            raise InputError(f"--candidate {c.name}: {exc}") from None
-        candidates.append(Candidate(c.name, over))
+        except (InputError, ValueError) as exc:
+            raise InputError(f"--candidate {name}: {str(exc).removeprefix('--physics ')}") from None
+        candidates.append(Candidate(name, over))
     mix = random_genomes(args.random, seed=args.seed) + evolved_genomes(args.store, per_run=args.per_run)
     if not mix:
         raise InputError("the mix is empty: give --random 1 or more, or --store with evolved runs")
-    n = len(mix) * (len(candidates) + 2) * args.passes + 6 * (len(candidates) + 2)
+    n = len(timed_rows(base, candidates)) * (len(mix) * args.passes + len(DRIVES))
     with progress(n, "bench fidelity", "eval") as bar:
         result = bench_fidelity(base, mix, candidates=candidates, passes=args.passes, progress=bar.update)
     if not args.json:
@@ -160,7 +169,7 @@ def add_command(sub: Any) -> None:
                    help="what to measure (default all: simulation and ga; fidelity judges solver settings "
                         "against a converged reference; crash is the SIGKILL audit)")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
-    p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    add_physics_arguments(p)
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the genomes and of the evolution (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON")
     s = p.add_argument_group("simulation")
@@ -190,4 +199,4 @@ def add_command(sub: Any) -> None:
     c = p.add_argument_group("crash")
     c.add_argument("--kills", type=positive, default=20, help="SIGKILLs at random moments, every other one on 2 "
                    "workers, each resumed and compared with an unbroken run (default 20)")
-    p.set_defaults(func=run, physics=[])
+    p.set_defaults(func=run)

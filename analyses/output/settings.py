@@ -19,16 +19,15 @@ def physics_json(physics: dict[str, Any] | None) -> str | None:
 def solver_text(config: dict[str, Any]) -> str:
     """The constraint solver of a stored config, in words (a config without the newer keys reads as before)."""
     c = {**LEGACY_VALUES, **config}
+    text = f"{c['solver_iterations']} solver iterations"
+    if c["solver_inner_iterations"] != 1:
+        text += f" of {c['solver_inner_iterations']} sweeps over the servos and joint limits"
+    if c["solver_residual_threshold"] is not None:
+        text += f" (residual threshold {c['solver_residual_threshold']:g})"
     if c["solver"] == "dantzig":
-        text = "the Dantzig MLCP solver" + ("" if c["global_cfm"] is None else f" (global CFM {c['global_cfm']:g})")
-    else:
-        text = f"{c['solver_iterations']} solver iterations"
-        if c["solver_inner_iterations"] != 1:
-            text += f" of {c['solver_inner_iterations']} sweeps over the servos and joint limits"
-        if c["solver_residual_threshold"] is not None:
-            text += f" (residual threshold {c['solver_residual_threshold']:g})"
-        if c["global_cfm"] is not None:
-            text += f" (global CFM {c['global_cfm']:g})"
+        text = "the Dantzig MLCP solver with " + text  # the iteration settings move its results too
+    if c["global_cfm"] is not None:
+        text += f", global CFM {c['global_cfm']:g}"
     if c["servo_mode"] == "torque":
         text += f", servos as explicit torques ({c['servo_damping']:g} N m s/rad)"
     return text

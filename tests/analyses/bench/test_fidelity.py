@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from analyses.bench.fidelity import REFERENCE, Candidate, bench_fidelity
+from analyses.bench.fidelity import REFERENCE, Candidate, bench_fidelity, timed_rows
 from analyses.bench.mix import evolved_genomes, random_genomes
 from analyses.bench.servo import DRIVE_STEPS, DRIVES, run_drive, tracking
 from landscape.biped import JOINT_RANGES
@@ -40,8 +40,10 @@ def test_a_solver_stopped_short_deviates_more_on_a_free_body():
 def test_the_bench_scores_the_reference_as_agreeing_with_itself():
     base = SimConfig(max_steps=80)
     mix = random_genomes(1, seed=4, run_sets=(1, 2))
-    bench = bench_fidelity(base, mix, candidates=[Candidate("pgs-10", {"solver_iterations": 10}),
-                                                  Candidate("chaos", REFERENCE.settings, lean=1e-4)], passes=1)
+    candidates = [Candidate("pgs-10", {"solver_iterations": 10}), Candidate("chaos", REFERENCE.settings, lean=1e-4)]
+    done = []
+    bench = bench_fidelity(base, mix, candidates=candidates, passes=1, progress=done.append)
+    assert sum(done) == len(timed_rows(base, candidates)) * (len(mix) + len(DRIVES))  # the bar ends full
     ref, pgs10, chaos, base_row = bench.results
     assert [r.name for r in bench.results] == [REFERENCE.name, "pgs-10", "chaos", "base"] and base_row.base
     assert base_row.ratio == 1.0 and all(r.evaluations_per_s > 0 for r in bench.results)
@@ -61,6 +63,12 @@ def test_evolved_genomes_come_from_the_store_each_once(tmp_path):
     mix = evolved_genomes([str(path)], per_run=3)
     assert 1 <= len(mix) <= 3 and {g.run_set for g in mix} == {2} and {g.group for g in mix} == {"evolved"}
     assert len({g.genome.tobytes() for g in mix}) == len(mix)
+    from evolve import Lineage
+
+    with Lineage(path) as lin:
+        last = lin.best(0)
+    (only,) = evolved_genomes([str(path)], per_run=1, walkers=0)
+    assert only.genome.tobytes() == last.genome.tobytes()  # one generation: the last, not the first
 
 
 def test_the_command_prints_both_tables_and_refuses_a_bad_candidate(capsys, tmp_path):
@@ -72,6 +80,10 @@ def test_the_command_prints_both_tables_and_refuses_a_bad_candidate(capsys, tmp_
     with pytest.raises(SystemExit):
         run(capsys, "bench", "--part", "fidelity", "--candidate", "no-settings")
     assert one_line_error(capsys.readouterr().err)
+    code, _, err = run(capsys, "bench", "--part", "fidelity", "--random", "1", "--candidate", "x:max_steps=10")
+    assert code == 2 and one_line_error(err) and "--candidate x: max_steps cannot differ" in err
+    code, _, err = run(capsys, "bench", "--part", "fidelity", "--random", "1", "--candidate", "x:ankle=1")
+    assert code == 2 and one_line_error(err) and err.count("--candidate x:") == 1 and "--physics" not in err
     code, _, err = run(capsys, "bench", "--part", "fidelity", "--random", "0")
     assert code == 2 and one_line_error(err) and "mix is empty" in err
     code, _, err = run(capsys, "bench", "--part", "fidelity", "--store", str(tmp_path / "none.db"))

@@ -13,5 +13,5 @@ def test_old_and_default_configs_read_as_before_and_new_solvers_are_named():
     assert solver_text(SimConfig(solver_iterations=20, solver_inner_iterations=5).to_dict()) == (
         "20 solver iterations of 5 sweeps over the servos and joint limits")
     assert solver_text(SimConfig(solver="dantzig", global_cfm=1e-6).to_dict()) == (
-        "the Dantzig MLCP solver (global CFM 1e-06)")
+        "the Dantzig MLCP solver with 100 solver iterations, global CFM 1e-06")
     assert "explicit torques (10 N m s/rad)" in solver_text(SimConfig(servo_mode="torque", servo_damping=10).to_dict())
