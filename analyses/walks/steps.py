@@ -1,0 +1,95 @@
+"""The moves of a walk: the GA's random replacement of loci, or a Gaussian step.
+
+A step maps a generator and a genome to a new genome in [-1, 1]^n. Walks draw each candidate
+from its own generator, seeded by ``(seed, step, try)``, so that a walk is the same walk however
+many candidates are evaluated at once (:mod:`analyses.walks.walk`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+
+from landscape.errors import InputError
+from landscape.genome import GENE_HIGH, GENE_LOW
+
+
+class Step(Protocol):
+    """A move from one genome to the next."""
+
+    def __call__(self, rng: np.random.Generator, genome: np.ndarray) -> np.ndarray:
+        """A new genome near ``genome``; ``genome`` itself is left as it is."""
+
+    def describe(self) -> dict[str, Any]:
+        """The step as JSON-ready settings, for a walk's record."""
+
+
+@dataclass(frozen=True)
+class ReplaceStep:
+    """The GA's mutation operator at a fixed rate: ``k`` distinct loci get new uniform genes.
+
+    Attributes:
+        k: Loci replaced per step (the GA replaces 5 on average).
+    """
+
+    k: int = 1
+
+    def __post_init__(self) -> None:
+        if self.k < 1:
+            raise InputError(f"a replacement step of {self.k} loci: expected at least 1")
+
+    def __call__(self, rng: np.random.Generator, genome: np.ndarray) -> np.ndarray:
+        """``genome`` with ``k`` distinct loci, drawn uniformly, given uniform genes."""
+        if self.k > genome.size:
+            raise InputError(f"a replacement step of {self.k} loci on a genome of {genome.size}: expected at most "
+                             f"{genome.size}")
+        out = genome.copy()
+        loci = rng.choice(genome.size, size=self.k, replace=False)
+        out[loci] = rng.uniform(GENE_LOW, GENE_HIGH, size=self.k)
+        return out
+
+    def describe(self) -> dict[str, Any]:
+        """``{"kind": "replace", "k": k}``."""
+        return {"kind": "replace", "k": self.k}
+
+
+@dataclass(frozen=True)
+class GaussianStep:
+    """Every locus moves by a Gaussian of standard deviation ``sigma``, clipped to [-1, 1].
+
+    Attributes:
+        sigma: Standard deviation per locus, in gene units.
+    """
+
+    sigma: float = 0.01
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.sigma) and self.sigma > 0):
+            raise InputError(f"a Gaussian step of sigma {self.sigma}: expected a positive number")
+
+    def __call__(self, rng: np.random.Generator, genome: np.ndarray) -> np.ndarray:
+        """``genome`` plus a Gaussian of ``sigma`` on every locus, clipped to [-1, 1]."""
+        return np.clip(genome + rng.normal(0.0, self.sigma, size=genome.size), GENE_LOW, GENE_HIGH)
+
+    def describe(self) -> dict[str, Any]:
+        """``{"kind": "gaussian", "sigma": sigma}``."""
+        return {"kind": "gaussian", "sigma": self.sigma}
+
+
+def step_of(text: str) -> ReplaceStep | GaussianStep:
+    """A step from its command-line form: ``replace:K`` or ``gaussian:SIGMA``.
+
+    Raises:
+        InputError: On any other form.
+    """
+    kind, _, value = text.partition(":")
+    try:
+        if kind == "replace":
+            return ReplaceStep(int(value or 1))
+        if kind == "gaussian":
+            return GaussianStep(float(value or 0.01))
+    except ValueError:
+        pass
+    raise InputError(f"step {text!r}: expected replace:K (K loci replaced) or gaussian:SIGMA (e.g. gaussian:0.01)")

@@ -1,0 +1,70 @@
+"""Random, adaptive and ridge walks: exact whatever the batch or executor, and right where the answer is known."""
+
+import numpy as np
+import pytest
+
+from analyses.walks.steps import GaussianStep, ReplaceStep, step_of
+from analyses.walks.walk import adaptive_walk, random_walk, ridge_walk
+from evolve import Evaluator, Where
+from landscape import bypass_problem, freeze_morphology
+from landscape.errors import InputError
+from tests.analyses.walks.functions import cone, linear, problem
+
+
+def test_an_adaptive_walk_climbs_strictly_and_is_the_same_walk_for_any_batch():
+    p = problem(cone, 5)
+    start = np.full(5, 0.8)
+    with Evaluator(p) as ev:
+        one = adaptive_walk(ev, start, GaussianStep(0.05), seed=4, patience=30)
+        seven = adaptive_walk(ev, start, GaussianStep(0.05), seed=4, patience=30, batch=7)
+    assert np.array_equal(one.genomes, seven.genomes) and np.array_equal(one.fitness, seven.fitness)
+    assert np.all(np.diff(one.fitness) > 0) and one.ended == "patience" and one.steps > 20
+    assert one.fitness[-1] > -0.15  # near the top of the cone at 0 (a step is ~0.11 long)
+    assert seven.evaluations >= one.evaluations == 1 + int(one.tries.sum()) + 30
+    short = adaptive_walk(Evaluator(p), start, GaussianStep(0.05), seed=4, budget=10)
+    assert short.evaluations == 10 and short.ended == "budget"
+
+
+def test_a_random_walk_is_the_same_on_a_pool():
+    p = problem(linear, 6)
+    with Evaluator(p) as ev:
+        here = random_walk(ev, np.zeros(6), 200, ReplaceStep(2), seed=9)
+    with Evaluator(p, where=Where(workers=2)) as ev:
+        there = random_walk(ev, np.zeros(6), 200, ReplaceStep(2), seed=9)
+    assert np.array_equal(here.genomes, there.genomes) and [f.hex() for f in here.fitness] == [
+        f.hex() for f in there.fitness]
+    assert len(here.to_rows()) == 201 and here.to_rows()[0][:3] == [0, 0, 0.0]
+
+
+@pytest.mark.parametrize(("n_control", "seed"), [(2, 0), (2, 1), (2, 2), (60, 0), (60, 1)])
+def test_a_ridge_walk_from_peak_a_crosses_the_gulf_only_when_the_body_may_change(n_control, seed):
+    p = bypass_problem(n_control=n_control, n_morphology=3)
+    ci = p.config.parameters["control_locus"]
+    a = np.zeros(len(p.layout))
+    a[ci] = -0.5  # peak A, body at 0; the gulf is at c = 0, peak B at c = +0.5
+    steps = 3000 if n_control == 2 else 4000
+    with Evaluator(p) as ev:
+        free = ridge_walk(ev, a, steps, GaussianStep(0.02), seed=seed, share=0.9, patience=500)
+    frozen_problem = freeze_morphology(p, a)
+    with Evaluator(frozen_problem) as ev:
+        frozen = ridge_walk(ev, a[frozen_problem.free], steps, GaussianStep(0.02), seed=seed, share=0.9,
+                            patience=500)
+    c_frozen = frozen.genomes[:, list(frozen_problem.free).index(ci)]
+    assert np.all(free.fitness >= 0.9) and np.all(frozen.fitness >= 0.9)
+    # frozen, c is held on A's cap (f >= 0.9 only within 0.055 of A); free, the ridge leads to the gulf and on
+    assert np.abs(c_frozen + 0.5).max() < 0.06 and free.genomes[:, ci].max() > -0.1
+
+
+def test_bad_walks_and_steps_are_refused():
+    p = problem(linear, 3)
+    with Evaluator(p) as ev:
+        with pytest.raises(InputError, match="at least 1"):
+            random_walk(ev, np.zeros(3), 0, ReplaceStep(1), seed=0)
+        with pytest.raises(ValueError, match="genes"):
+            random_walk(ev, np.zeros(4), 5, ReplaceStep(1), seed=0)
+        with pytest.raises(InputError, match="at most 3"):
+            random_walk(ev, np.zeros(3), 5, ReplaceStep(4), seed=0)
+    for text in ("replace:0", "gaussian:-1", "levy:2", "replace:x"):
+        with pytest.raises(InputError):
+            step_of(text)
+    assert step_of("gaussian:0.1") == GaussianStep(0.1) and step_of("replace:3") == ReplaceStep(3)
