@@ -24,13 +24,14 @@ from analyses.cli import (
     report_evolution,
     robustness,
     runs,
+    walks,
 )
 from analyses.cli.args import EXIT_USAGE, Parser
 from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            backup)
+            walks, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 
