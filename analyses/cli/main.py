@@ -20,6 +20,7 @@ from analyses.cli import (
     evolve,
     knockout,
     lineage,
+    project,
     replay,
     report_evolution,
     robustness,
@@ -31,7 +32,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            walks, backup)
+            walks, project, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

@@ -1,0 +1,156 @@
+"""``landscape project``: lineages in a PCA plane, or fitness on a plane through three stored genomes."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from typing import Any
+
+import numpy as np
+
+from analyses.cli.args import add_executor_arguments, check_output, check_stores, positive, progress, where_of
+from landscape.errors import InputError
+
+
+def _ids(value: str) -> tuple[int, ...]:
+    try:
+        ids = tuple(int(v) for v in value.split(","))
+    except ValueError:
+        ids = ()
+    if len(ids) not in (2, 3) or min(ids, default=-1) < 0:
+        raise argparse.ArgumentTypeError(f"{value!r}: expected A,B,C (three individual ids) or A,B with --axis")
+    return ids
+
+
+def _chains(stores: list[str]) -> list[Any]:
+    """Each run's best of every generation, as a chain grouped by run set (or problem)."""
+    from analyses.projection.figure import Chain
+    from evolve.lineage import Lineage
+
+    chains = []
+    for path in stores:
+        with Lineage(path) as lin:
+            for row in lin.runs().itertuples():
+                run, last = int(row.run), int(row.generations_completed)
+                if last < 0:
+                    continue
+                best = [lin.best(run, g) for g in range(last + 1)]
+                group = lin.group(run)
+                chains.append(Chain(f"{path} run {run}", f"run set {group}" if isinstance(group, int) else group,
+                                    np.array([b.genome for b in best]), np.array([b.fitness for b in best])))
+    if not chains:
+        raise InputError(f"{', '.join(stores)}: no run holds an evaluated generation; evolve first")
+    if len({c.genomes.shape[1] for c in chains}) > 1:
+        raise InputError("the stores' runs have genomes of different lengths; project one problem at a time")
+    return chains
+
+
+def _pca(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
+    from analyses.projection.figure import plot_chains
+    from analyses.projection.pca import fit_pca
+
+    chains = _chains(args.db)
+    projection = fit_pca(np.vstack([c.genomes for c in chains]))
+    plot_chains(projection, chains, folder.file("pca.png"),
+                title=f"best of each generation, {len(chains)} runs: PCA of {projection.fitted_on} genomes")
+    rows = []
+    for c in chains:
+        xy = projection.project(c.genomes)
+        rows += [[c.label, c.group, g, float(f), float(x), float(y)] for g, (f, (x, y)) in
+                 enumerate(zip(c.fitness, xy, strict=True))]
+    folder.write_csv("pca.csv", ["chain", "group", "generation", "fitness", "pc1", "pc2"], rows)
+    return {"kind": "pca", "runs": len(chains), "genomes": projection.fitted_on,
+            "explained": projection.explained.tolist(), "evaluations": 0}
+
+
+def _plane(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
+    from analyses.projection.figure import plot_plane
+    from analyses.projection.plane import axis, grid_for, plane_along, plane_through, sample_plane
+    from evolve.evaluator import Evaluator
+    from evolve.lineage import Lineage
+
+    if len(args.db) != 1:
+        raise InputError("--plane takes its genomes from one store")
+    if len(args.plane) == 2 and args.axis is None:
+        raise InputError("--plane A,B needs --axis LOCUS (a locus name or index) for its second direction")
+    if len(args.plane) == 3 and args.axis is not None:
+        raise InputError("--plane A,B,C is fixed by its three genomes: drop --axis")
+    with Lineage(args.db[0]) as lin:
+        inds = [lin.individual(i) for i in args.plane]
+        descriptions = {json.dumps(lin.problem(i.run), sort_keys=True) for i in inds}
+        if len(descriptions) > 1:
+            raise InputError("the individuals come from runs of different problems; a plane needs one problem")
+        problem = lin.rebuild(inds[0].run)
+    names = [locus.name for locus in problem.layout.loci]
+    labels = {f"{'ABC'[k]} (id {ind.id}, {ind.fitness:.3g})": ind.genome for k, ind in enumerate(inds)}
+    if len(inds) == 3:
+        plane = plane_through(*(i.genome for i in inds))
+        v_label = "toward C, orthogonal to B - A (gene units)"
+    else:
+        locus = names.index(args.axis) if args.axis in names else None
+        if locus is None:
+            try:
+                locus = int(args.axis)
+            except ValueError:
+                raise InputError(f"--axis {args.axis!r}: not a locus of {problem.name} (e.g. {names[0]}, or an index "
+                                 f"0-{len(names) - 1})") from None
+        plane = plane_along(inds[0].genome, inds[1].genome, axis(len(names), locus))
+        v_label = f"along {names[locus]} (gene units)"
+    xs, ys = grid_for(plane, args.grid, height=args.height)
+    started = time.perf_counter()
+    with progress(len(xs) * len(ys), "plane", "eval") as bar, Evaluator(problem, where=where_of(args),
+                                                                         progress=bar.update) as ev:
+        sample = sample_plane(ev, plane, xs, ys)
+        simulated = ev.simulated
+    minutes = (time.perf_counter() - started) / 60
+    plot_plane(sample, folder.file("plane.png"), points=labels, v_label=v_label,
+               title=f"{problem.name}: fitness on the plane ({sample.evaluations} evaluations, {minutes:.1f} min)")
+    gx, gy = np.meshgrid(xs, ys)
+    folder.write_csv("plane.csv", ["x", "y", "fitness"],
+                     [[float(x), float(y), None if not np.isfinite(f) else float(f)]
+                      for x, y, f in zip(gx.ravel(), gy.ravel(), sample.fitness.ravel(), strict=True)])
+    return {"kind": "plane", "problem": problem.name, "individuals": list(args.plane), "axis": args.axis,
+            "grid": [len(xs), len(ys)], "evaluations": sample.evaluations, "simulated": simulated,
+            "minutes": minutes, "length_ab": plane.length,
+            "fitness_max": float(np.nanmax(sample.fitness)) if sample.evaluations else None}
+
+
+def run(args: argparse.Namespace) -> int:
+    """Writes pca.png and pca.csv, or plane.png and plane.csv, and summary.json into ``--out``."""
+    from analyses.output.report_folder import ReportFolder
+
+    check_stores(args.db)
+    check_output(args.out, directory=True)
+    if args.grid < 2:
+        raise InputError(f"--grid {args.grid}: expected at least 2 points a side")
+    folder = ReportFolder(args.out)
+    summary = _pca(args, folder) if args.plane is None else _plane(args, folder)
+    folder.write_json("summary.json", summary)
+    if args.json:
+        print(json.dumps(summary, indent=2, allow_nan=False))
+    else:
+        done = ", ".join(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}" for k, v in summary.items()
+                         if k not in ("kind", "explained"))
+        print(f"{summary['kind']}: {done}; written to {args.out}/")
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape project``."""
+    p = sub.add_parser("project", help="lineages in a PCA plane, or fitness on a plane through stored genomes",
+                       description="Without --plane: a PCA of every run's best of each generation, the runs drawn "
+                                   "in its PC1-PC2 plane, one panel per run set. With --plane A,B,C: fitness on "
+                                   "the plane through three stored individuals; with --plane A,B --axis LOCUS: on "
+                                   "the plane through A and B along a locus (a morphological axis: the measured "
+                                   "Fig. 6). Evaluations are cached and run on the chosen executor.")
+    p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
+    p.add_argument("--out", required=True, metavar="DIR", help="folder for the figure, CSV and summary.json")
+    p.add_argument("--plane", type=_ids, metavar="A,B[,C]", help="individual ids of the plane's genomes")
+    p.add_argument("--axis", metavar="LOCUS", help="with --plane A,B: the locus (name or index) of the second axis")
+    p.add_argument("--grid", type=positive, default=41, help="grid points from A's side to B's (default 41)")
+    p.add_argument("--height", type=float, help="half the grid's extent across, gene units (default: square cells "
+                   "over half the length)")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_executor_arguments(p)
+    p.set_defaults(func=run)
