@@ -45,6 +45,8 @@ class Bypass:
         height_b: Fitness of the higher peak B.
         peak_width: Standard deviation of each peak.
         ridge_width: Standard deviation of the ridge across its crest.
+        ridge: Whether the ridge is there; without it the landscape is the two peaks alone, which
+            no body change joins (the "no bypass" control of a bypass detector).
     """
 
     radius: float = 0.5
@@ -52,6 +54,7 @@ class Bypass:
     height_b: float = 2.0
     peak_width: float = 0.12
     ridge_width: float = 0.08
+    ridge: bool = True
 
     def value(self, c: np.ndarray | float, m: np.ndarray | float) -> np.ndarray:
         """Fitness at control trait ``c`` and body trait ``m`` (broadcasting)."""
@@ -59,6 +62,8 @@ class Bypass:
         s2, w2 = 2 * self.peak_width**2, 2 * self.ridge_width**2
         a = self.height_a * np.exp(-((c + self.radius) ** 2 + m**2) / s2)
         b = self.height_b * np.exp(-((c - self.radius) ** 2 + m**2) / s2)
+        if not self.ridge:
+            return np.maximum(a, b)
         theta = np.arctan2(m, -c)
         crest = self.height_a + (self.height_b - self.height_a) * theta / math.pi
         ridge = crest * np.exp(-((np.hypot(c, m) - self.radius) ** 2) / w2)
@@ -112,6 +117,7 @@ def bypass_problem(n_control: int = 2, n_morphology: int = 1, *, bypass: Bypass 
             "height_b": shape.height_b,
             "peak_width": shape.peak_width,
             "ridge_width": shape.ridge_width,
+            "ridge": shape.ridge,
         },
     )
     recipe = ("bypass", {"n_control": n_control, "n_morphology": n_morphology, "bypass": asdict(shape),

@@ -1,8 +1,20 @@
-"""The extradimensional-bypass detector (issue 13).
+"""The bypass detector: frozen-body against free-body paths between two genomes (issue 13).
 
-The best path between two genomes with morphology frozen against free, and its verdict.
-
-Empty for now: the place for this analysis, as ``tests/README.md`` says how to add one.
+Modules: :mod:`~analyses.bypass.path` (the derivative-free path search, body frozen or free),
+:mod:`~analyses.bypass.detector` (barriers over replicates, and the verdict).
 """
 
-__all__: list[str] = []
+from analyses.output.lazy import lazy_exports
+
+_WHERE = {
+    "Barrier": "detector",
+    "Detection": "detector",
+    "Path": "path",
+    "PathSettings": "path",
+    "barrier": "detector",
+    "best_path": "path",
+    "detect": "detector",
+}
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
+__all__ = sorted(_WHERE)

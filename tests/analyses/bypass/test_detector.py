@@ -1,0 +1,98 @@
+"""The bypass detector on landscapes whose answer is known, in 2 and in 63 dimensions, 5 seeds each."""
+
+import numpy as np
+import pytest
+
+from analyses.bypass.detector import barrier, detect
+from analyses.bypass.path import PathSettings, best_path
+from evolve import Evaluator
+from landscape import bypass_problem, rugged_problem
+from landscape.errors import InputError
+from landscape.synthetic import Bumps, Bypass
+
+SIZES = {"2": (1, 1), "63": (60, 3)}
+SEEDS = range(5)
+
+
+def _peaks(shape, size):
+    n_control, n_morphology = SIZES[size]
+    p = bypass_problem(n_control=n_control, n_morphology=n_morphology, bypass=shape)
+    ci = p.config.parameters["control_locus"]
+    a, b = np.zeros(len(p.layout)), np.zeros(len(p.layout))
+    a[ci], b[ci] = -0.5, 0.5
+    return p, a, b
+
+
+def _detect(p, a, b, seed):
+    with Evaluator(p) as ev:
+        return detect(ev, a, b, replicates=3, settings=PathSettings(budget=2000), seed=10 * seed)
+
+
+@pytest.mark.parametrize("size", SIZES)
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_fig6_landscape_is_a_bypass(size, seed):
+    d = _detect(*_peaks(Bypass(), size), seed)
+    assert d.verdict == "bypass", d
+    assert d.frozen_median > 0.9 and d.free_median < 0.3 and d.straight.below_lower > 0.99
+
+
+@pytest.mark.parametrize("size", SIZES)
+@pytest.mark.parametrize("seed", SEEDS)
+def test_two_peaks_without_a_ridge_are_no_bypass(size, seed):
+    d = _detect(*_peaks(Bypass(ridge=False), size), seed)
+    assert d.verdict == "no bypass (barrier in both)", d
+    assert d.free_median > 0.5
+
+
+@pytest.mark.parametrize("size", SIZES)
+@pytest.mark.parametrize("seed", SEEDS)
+def test_peaks_joined_for_the_controller_alone_are_no_bypass(size, seed):
+    d = _detect(*_peaks(Bypass(peak_width=0.7), size), seed)  # wide peaks fill the gulf: A to B stays high
+    assert d.verdict == "no bypass (control path high)", d
+    assert d.straight.below_lower < d.tolerance
+
+
+@pytest.mark.parametrize("size", SIZES)
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_separable_rugged_landscape_is_no_bypass(size, seed):
+    n_control, n_morphology = SIZES[size]
+    p = rugged_problem(n_control=n_control, n_morphology=n_morphology, k=3)
+    bumps = Bumps(k=3).optima()
+    ci = int(p.layout.control_loci[0])
+    a = np.full(len(p.layout), bumps[0])  # a local optimum: every locus on its first bump
+    b = a.copy()
+    b[ci] = bumps[2]  # another: one control locus on its last bump, two valleys away
+    d = _detect(p, a, b, seed)
+    assert d.verdict == "no bypass (barrier in both)", d
+
+
+def test_a_path_is_the_same_for_its_seed_and_its_profile_holds_its_ends():
+    p, a, b = _peaks(Bypass(), "2")
+    with Evaluator(p) as ev:
+        one = best_path(ev, a, b, space="free", seed=3, settings=PathSettings(budget=300))
+        two = best_path(ev, a, b, space="free", seed=3, settings=PathSettings(budget=300))
+        frozen = best_path(ev, a, b, space="frozen", seed=3, settings=PathSettings(budget=300))
+    assert np.array_equal(one.points, two.points) and one.evaluations <= 300
+    assert np.array_equal(one.points[0], a) and np.array_equal(one.points[-1], b)
+    mi = p.config.parameters["morphology_locus"]
+    assert np.all(frozen.pivots[:, mi] == 0)  # the body is never moved when frozen
+    assert one.arc_length()[-1] >= np.linalg.norm(b - a) - 1e-12
+
+
+def test_barriers_and_bad_input():
+    assert barrier(np.array([1.0, 0.2, 2.0])).below_lower == pytest.approx(0.8)
+    assert barrier(np.array([1.0, 0.2, 2.0])).below_mean == pytest.approx(1.3)
+    assert barrier(np.array([1.0, 1.5, 2.0])).below_lower == 0.0
+    p, a, b = _peaks(Bypass(), "2")
+    with Evaluator(p) as ev:
+        with pytest.raises(InputError, match="same genome"):
+            best_path(ev, a, a, space="free")
+        with pytest.raises(InputError, match="straight path alone needs"):
+            best_path(ev, a, b, space="free", settings=PathSettings(budget=5))
+        with pytest.raises(InputError, match="free or frozen"):
+            best_path(ev, a, b, space="both")
+    with pytest.raises(InputError, match="budget of 0"):
+        PathSettings(budget=0)
+    flat = rugged_problem(n_control=2, n_morphology=0)
+    with Evaluator(flat) as ev, pytest.raises(InputError, match="no morphological locus"):
+        detect(ev, np.zeros(2), np.ones(2) * 0.5)
