@@ -22,6 +22,7 @@ exact in real arithmetic and changes only the rounding.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Sequence
 
@@ -140,3 +141,34 @@ def _network(
         return [h0, h1, h2]
 
     return act, reset, state
+
+
+HIDDEN_PERMUTATIONS: tuple[tuple[int, ...], ...] = tuple(itertools.permutations(range(N_HIDDEN)))
+"""The 3! relabellings of the hidden neurons; each leaves the network's function unchanged."""
+
+
+def permuted_weight_order(perm: Sequence[int]) -> np.ndarray:
+    """Indices ``idx`` such that ``weights[idx]`` is the network with hidden neuron ``j`` renamed ``perm[j]``.
+
+    Neuron ``perm[j]`` of the new network has neuron ``j``'s incoming weights (from the inputs and
+    from the hidden neurons, relabelled too) and its outgoing weights to the motors, so the
+    outputs are the same in real arithmetic; in floating point only the order of a few sums
+    changes.
+
+    Raises:
+        ValueError: If ``perm`` is not a permutation of the hidden neurons.
+    """
+    if sorted(perm) != list(range(N_HIDDEN)):
+        raise ValueError(f"{perm!r} is not a permutation of the {N_HIDDEN} hidden neurons")
+    rename = {f"H{j + 1}": f"H{perm[j] + 1}" for j in range(N_HIDDEN)}
+    index = {name: i for i, name in enumerate(WEIGHT_NAMES)}
+
+    def renamed(name: str) -> str:
+        src, dst = name.split("->")
+        return f"{rename.get(src, src)}->{rename.get(dst, dst)}"
+
+    # new[index[renamed(name)]] = old[index[name]]  <=>  new = old[order]
+    order = np.empty(N_WEIGHTS, dtype=np.intp)
+    for name, i in index.items():
+        order[index[renamed(name)]] = i
+    return order
