@@ -85,6 +85,7 @@ class Detection:
         tolerance: What counts as no barrier.
         evaluations: Evaluations asked for, all paths together.
         paths: The best path of each space (lowest barrier over its replicates), for figures.
+        line: ``(points, fitness)`` of the straight segment's profile, for figures.
     """
 
     verdict: str
@@ -99,10 +100,11 @@ class Detection:
     tolerance: float
     evaluations: int
     paths: dict[str, Path] = field(repr=False)
+    line: tuple[np.ndarray, np.ndarray] = field(repr=False)
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready, without the paths' genomes."""
-        return {k: v for k, v in self.__dict__.items() if k != "paths"} | {
+        return {k: v for k, v in self.__dict__.items() if k not in ("paths", "line")} | {
             "straight": self.straight.__dict__,
             "best_paths": {s: {"evaluations": p.evaluations, "pivots": len(p.pivots), "low": float(p.fitness.min())}
                            for s, p in self.paths.items()}}
@@ -164,4 +166,5 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     else:
         verdict = "no bypass (barrier in both)"
     return Detection(verdict, fa, fb, barrier(straight_f, quantile=quantile), tuple(barriers["frozen"]),
-                     tuple(barriers["free"]), frozen_med, free_med, spread, float(tol), used, best)
+                     tuple(barriers["free"]), frozen_med, free_med, spread, float(tol), used, best,
+                     (np.array(line), straight_f))

@@ -15,6 +15,7 @@ from analyses.cli import (
     agents,
     backup,
     bench,
+    bypass,
     compare,
     evaluate,
     evolve,
@@ -32,7 +33,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            walks, project, backup)
+            walks, project, bypass, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

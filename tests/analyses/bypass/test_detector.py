@@ -96,3 +96,15 @@ def test_barriers_and_bad_input():
     flat = rugged_problem(n_control=2, n_morphology=0)
     with Evaluator(flat) as ev, pytest.raises(InputError, match="no morphological locus"):
         detect(ev, np.zeros(2), np.ones(2) * 0.5)
+
+
+def test_many_pairs_give_a_share_and_a_paired_test():
+    from analyses.bypass.pairs import pairs_test
+
+    bypasses = [_detect(*_peaks(Bypass(), "2"), seed) for seed in range(6)]
+    others = [_detect(*_peaks(Bypass(ridge=False), "2"), seed) for seed in range(2)]
+    t = pairs_test(bypasses + others)
+    assert (t.pairs, t.bypasses, t.share) == (8, 6, 0.75) and t.median_difference > 0.5
+    # six pairs whose frozen barrier exceeds the free one: the exact one-sided p is 1/64
+    assert pairs_test(bypasses).wilcoxon_p == pytest.approx(1 / 64)
+    assert pairs_test(others).share == 0.0

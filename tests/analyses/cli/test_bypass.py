@@ -1,0 +1,56 @@
+"""``landscape bypass`` end to end on stores of synthetic problems, and its bad input."""
+
+import json
+
+import pytest
+
+from analyses.cli.main import main
+from tests.analyses.helpers import one_line_error, run
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    path = tmp_path_factory.mktemp("bypass") / "b.db"
+    assert main(["evolve", "--problem", "bypass", "--runs", "3", "--population", "10", "--generations", "3",
+                 "--db", str(path)]) == 0
+    return path
+
+
+def test_final_bests_and_pairs(capsys, store, tmp_path):
+    code, out, _ = run(capsys, "bypass", str(store), "--final-bests", "--pair", "0,5", "--replicates", "2",
+                       "--budget", "300", "--out", str(tmp_path / "rep"), "--json")
+    data = json.loads(out)
+    assert code == 0 and len(data["pairs"]) == 1 + 3 and data["test"]["pairs"] == 4
+    assert all(p["verdict"].startswith(("bypass", "no bypass")) and len(p["frozen"]) == 2 for p in data["pairs"])
+    assert data["evaluations"] == sum(p["evaluations"] for p in data["pairs"]) > 0
+    assert not data["pairs"][0]["aligned"]  # not a biped: nothing to relabel
+    assert len(list((tmp_path / "rep").glob("pair-*.png"))) == 4
+    assert json.loads((tmp_path / "rep" / "summary.json").read_text())["test"] == data["test"]
+    code, out, _ = run(capsys, "bypass", str(store), "--pair", "0,5", "--replicates", "1", "--budget", "300")
+    assert code == 0 and "bypass in" in out and "one-sided Wilcoxon" in out
+
+
+@pytest.mark.parametrize(("argv", "fragment"), [
+    (["--final-bests", "--budget", "0"], "--budget 0"),
+    (["--final-bests", "--budget", "5"], "straight path alone needs"),
+    ([], "give --pair"),
+    (["--pair", "0,999999"], "no individual 999999"),
+    (["--pair", "3,3", "--budget", "300"], "same genome"),
+])
+def test_bad_input_is_one_line(capsys, store, argv, fragment):
+    code, _, err = run(capsys, "bypass", str(store), *argv)
+    assert code == 2 and one_line_error(err) and fragment in err, err
+
+
+def test_two_stores_with_pair_and_a_problem_without_a_body(capsys, store, tmp_path):
+    code, _, err = run(capsys, "bypass", str(store), str(store), "--pair", "0,1")
+    assert code == 2 and one_line_error(err)
+    flat = tmp_path / "flat.db"
+    assert main(["evolve", "--problem", "rugged:n_morphology=0", "--runs", "2", "--population", "6",
+                 "--generations", "1", "--db", str(flat)]) == 0
+    capsys.readouterr()
+    code, _, err = run(capsys, "bypass", str(flat), "--final-bests")
+    assert code == 2 and one_line_error(err) and "no morphological locus" in err
+    with pytest.raises(SystemExit):
+        main(["bypass", str(store), "--pair", "1"])
+    assert one_line_error(capsys.readouterr().err)
