@@ -186,6 +186,21 @@ class Lineage:
                 walks.append((ident, generation, fitness, steps, gait.alternating_touchdowns))
         return pd.DataFrame(walks, columns=["id", "generation", "fitness", "steps", "alternating_touchdowns"])
 
+    def morphological_improvements(self, run: int) -> pd.DataFrame:
+        """The run's mutants fitter than their parent that carry a morphological mutation, largest gain first.
+
+        Columns: child, parent, generation, gain (child fitness minus parent fitness, ul), and
+        body_mutations / control_mutations (how many of each the child carries). These are the
+        steps across which a bypass, if the body opened one, would show.
+        """
+        self._check_run(run)
+        return pd.read_sql_query(
+            "SELECT c.id AS child, c.parent1 AS parent, c.generation, c.fitness - p.fitness AS gain, "
+            "SUM(m.kind = 'morphology') AS body_mutations, SUM(m.kind = 'control') AS control_mutations "
+            "FROM individuals c JOIN individuals p ON p.id = c.parent1 JOIN mutations m ON m.individual = c.id "
+            "WHERE c.run = ? AND c.origin = 'mutation' AND c.fitness > p.fitness "
+            "GROUP BY c.id HAVING body_mutations > 0 ORDER BY gain DESC, c.id", self._con, params=(run,))
+
     def simulated(self, run: int) -> pd.DataFrame:
         """The individuals of a run whose evaluation was simulated: id, generation, steps.
 

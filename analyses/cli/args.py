@@ -239,6 +239,25 @@ def synthetic_of(args: argparse.Namespace) -> Any:
     return rebuild({"factory": name, "args": kwargs})
 
 
+def smoothed(problem: Any, starts: int | None) -> Any:
+    """The biped scored over ``starts`` starts (``SimConfig.starts``), for a smoothed landscape.
+
+    The biped's single-start fitness is chaotic; scoring each genome by the lower median of K
+    leaned starts smooths it at K times the cost. ``None`` leaves the problem as it is.
+
+    Raises:
+        InputError: For a problem other than the biped, which has no starts.
+    """
+    if starts is None:
+        return problem
+    d = problem.describe()
+    if d.get("factory") != "biped":
+        raise InputError(f"--starts smooths the biped's fitness; {problem.name} has no starts")
+    if starts < 1:
+        raise InputError(f"--starts {starts}: expected 1 or more")
+    return rebuild({**d, "args": {**d["args"], "config": {**d["args"]["config"], "starts": starts}}})
+
+
 def progress(total: int | None, desc: str, unit: str = "eval") -> tqdm:
     """A progress bar that disappears when done."""
     return progress_bar(total, desc, unit, leave=False)

@@ -8,7 +8,15 @@ import json
 import time
 from typing import Any
 
-from analyses.cli.args import add_executor_arguments, check_output, check_stores, positive, progress, where_of
+from analyses.cli.args import (
+    add_executor_arguments,
+    check_output,
+    check_stores,
+    positive,
+    progress,
+    smoothed,
+    where_of,
+)
 from landscape.errors import InputError
 
 
@@ -28,12 +36,18 @@ def _individuals(args: argparse.Namespace) -> tuple[Any, list[tuple[Any, Any]]]:
 
     if args.pair and len(args.db) != 1:
         raise InputError("--pair names individuals of one store: give exactly one DB")
-    if not args.pair and not args.final_bests:
-        raise InputError("give --pair A,B (repeatable) or --final-bests (every pair of the runs' final bests)")
+    if not args.pair and not args.final_bests and not args.improvements:
+        raise InputError("give --pair A,B (repeatable), --final-bests (every pair of the runs' final bests) or "
+                         "--improvements N (the N largest morphological improvements, parent and child)")
     pairs, bests, descriptions, problem = [], [], set(), None
     for path in args.db:
         with Lineage(path) as lin:
             mine = [(lin.individual(a), lin.individual(b)) for a, b in args.pair]
+            if args.improvements:
+                steps = [lin.morphological_improvements(int(r.run)) for r in lin.runs().itertuples()]
+                rows = sorted((row for df in steps for row in df.itertuples()), key=lambda r: (-r.gain, r.child))
+                mine += [(lin.individual(int(r.parent)), lin.individual(int(r.child)))
+                         for r in rows[:args.improvements]]
             best = [lin.best(int(r.run)) for r in lin.runs().itertuples() if int(r.generations_completed) >= 0] \
                 if args.final_bests else []
             for ind in [x for p in mine for x in p] + best:
@@ -67,6 +81,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
     settings = PathSettings(budget=args.budget)
     problem, pairs = _individuals(args)
+    problem = smoothed(problem, args.starts)
     if problem.layout.morphology_loci.size == 0:
         raise InputError(f"{problem.name} has no morphological locus: there is no body to free")
     folder = ReportFolder(args.out) if args.out is not None else None
@@ -92,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
     test = pairs_test(found)
     summary = {"problem": problem.name, "pairs": rows, "test": test.to_dict(),
                "settings": {"budget_per_path": args.budget, "replicates": args.replicates, "quantile": args.quantile,
-                            "align": args.align, "seed": args.seed},
+                            "align": args.align, "seed": args.seed, "starts": args.starts},
                "evaluations": sum(d.evaluations for d in found), "minutes": minutes}
     if folder is not None:
         folder.write_json("summary.json", summary)
@@ -123,6 +138,10 @@ def add_command(sub: Any) -> None:
     p.add_argument("--pair", type=_pair, action="append", default=[], metavar="A,B",
                    help="two individual ids of the (one) store (repeatable)")
     p.add_argument("--final-bests", action="store_true", help="every pair of the runs' final bests")
+    p.add_argument("--improvements", type=positive, metavar="N", help="the N largest morphological improvements of "
+                   "the stores' lineages: a mutant fitter than its parent, with a body mutation (parent, child)")
+    p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (a smoothed "
+                   "landscape, K times the cost) instead of the store's own physics")
     p.add_argument("--budget", type=int, default=2000, metavar="EVALS", help="evaluations per path search "
                    "(default 2000)")
     p.add_argument("--replicates", type=positive, default=5, help="path searches per space (default 5)")

@@ -9,7 +9,15 @@ from typing import Any
 
 import numpy as np
 
-from analyses.cli.args import add_executor_arguments, check_output, check_stores, positive, progress, where_of
+from analyses.cli.args import (
+    add_executor_arguments,
+    check_output,
+    check_stores,
+    positive,
+    progress,
+    smoothed,
+    where_of,
+)
 from landscape.errors import InputError
 
 
@@ -81,7 +89,7 @@ def _plane(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
         descriptions = {json.dumps(lin.problem(i.run), sort_keys=True) for i in inds}
         if len(descriptions) > 1:
             raise InputError("the individuals come from runs of different problems; a plane needs one problem")
-        problem = lin.rebuild(inds[0].run)
+        problem = smoothed(lin.rebuild(inds[0].run), args.starts)
     names = [locus.name for locus in problem.layout.loci]
     labels = {f"{'ABC'[k]} (id {ind.id}, {ind.fitness:.3g})": ind.genome for k, ind in enumerate(inds)}
     if len(inds) == 3:
@@ -122,6 +130,8 @@ def run(args: argparse.Namespace) -> int:
 
     check_stores(args.db)
     check_output(args.out, directory=True)
+    if args.starts is not None and args.plane is None:
+        raise InputError("--starts applies to --plane (the PCA of stored lineages evaluates nothing)")
     if args.grid < 2:
         raise InputError(f"--grid {args.grid}: expected at least 2 points a side")
     folder = ReportFolder(args.out)
@@ -151,6 +161,8 @@ def add_command(sub: Any) -> None:
     p.add_argument("--grid", type=positive, default=41, help="grid points from A's side to B's (default 41)")
     p.add_argument("--height", type=float, help="half the grid's extent across, gene units (default: square cells "
                    "over half the length)")
+    p.add_argument("--starts", type=positive, metavar="K", help="with --plane: score the biped over K leaned starts "
+                   "(a smoothed landscape, K times the cost)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     add_executor_arguments(p)
     p.set_defaults(func=run)

@@ -20,6 +20,7 @@ from analyses.cli.args import (
     problem_spec,
     progress,
     run_set,
+    smoothed,
     synthetic_of,
     where_of,
 )
@@ -91,6 +92,7 @@ def run(args: argparse.Namespace) -> int:
     settings = WalkSettings(kind=args.kind, step=step_of(args.step), length=args.length, share=args.share,
                             patience=args.patience, budget=args.budget or 10_000, seed=args.seed)
     problem, starts = _starts(args)
+    problem = smoothed(problem, args.starts)
     spaces = ("full", "control") if args.space == "both" else (args.space,)
     if args.space == "both" and problem.layout.morphology_loci.size == 0:
         spaces = ("full",)
@@ -151,6 +153,8 @@ def add_command(sub: Any) -> None:
                    "ridge walk (default 50)")
     p.add_argument("--budget", type=int, metavar="EVALS", help="evaluations at most per walk (default 10000)")
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the random starts and of every step")
+    p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (a smoothed "
+                   "landscape, K times the cost)")
     p.add_argument("--csv", metavar="DIR", help="write each walk (genomes, fitness) and walks.csv into DIR")
     p.add_argument("--json", action="store_true", help="print JSON")
     add_physics_arguments(p)

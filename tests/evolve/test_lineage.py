@@ -69,3 +69,24 @@ def test_real_walkers_are_found_by_their_logged_gait(tmp_path):
         walks = lin.real_walkers(0)
     assert walks["id"].tolist() == [b, a] and walks["fitness"].tolist() == [20.0, 12.0]
     assert (walks["alternating_touchdowns"] == 5).all()
+
+
+def test_morphological_improvements_are_the_fitter_mutants_with_a_body_mutation(tmp_path):
+    from evolve import GAConfig
+
+    path = tmp_path / "syn.db"
+    evolve_store(path, SerialExecutor(SYNTHETIC), problem=SYNTHETIC, ga=GAConfig.scaled(30, generations=10))
+    with Lineage(path) as lin:
+        found = lin.morphological_improvements(0)
+        expected = []
+        for row in lin.individuals(0).itertuples():
+            if row.origin != "mutation":
+                continue
+            child = lin.individual(int(row.id))
+            parent = lin.individual(int(child.parent1))
+            kinds = [m[1] for m in child.mutations]
+            if child.fitness > parent.fitness and "morphology" in kinds:
+                expected.append((child.id, parent.id, child.fitness - parent.fitness, kinds.count("morphology")))
+    expected.sort(key=lambda e: (-e[2], e[0]))
+    assert [(r.child, r.parent, r.body_mutations) for r in found.itertuples()] == [(c, p, b) for c, p, _, b in expected]
+    assert np.allclose(found["gain"], [g for _, _, g, _ in expected]) and len(found) > 0

@@ -54,3 +54,27 @@ def test_two_stores_with_pair_and_a_problem_without_a_body(capsys, store, tmp_pa
     with pytest.raises(SystemExit):
         main(["bypass", str(store), "--pair", "1"])
     assert one_line_error(capsys.readouterr().err)
+
+
+def test_morphological_improvements_and_a_smoothed_biped(capsys, store, tmp_path):
+    from evolve import Lineage
+
+    with Lineage(store) as lin:
+        steps = [lin.morphological_improvements(r) for r in range(3)]
+    best = max((row for df in steps for row in df.itertuples()), key=lambda r: r.gain, default=None)
+    if best is not None:  # the largest gain is the one pair --improvements 1 takes
+        code, out, _ = run(capsys, "bypass", str(store), "--improvements", "1", "--replicates", "1", "--budget", "100",
+                           "--json")
+        (pair,) = json.loads(out)["pairs"]
+        assert code == 0 and (pair["a"], pair["b"]) == (best.parent, best.child) and best.body_mutations >= 1
+    db = tmp_path / "biped.db"
+    assert main(["evolve", "--run-set", "2", "--population", "6", "--generations", "1", "--steps", "40",
+                 "--db", str(db)]) == 0
+    capsys.readouterr()
+    code, out, _ = run(capsys, "bypass", str(db), "--pair", "0,8", "--replicates", "1", "--budget", "30",
+                       "--starts", "3", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["settings"]["starts"] == 3 and data["pairs"][0]["aligned"] is True
+    assert data["pairs"][0]["distance_after"] <= data["pairs"][0]["distance_before"]
+    code, _, err = run(capsys, "bypass", str(store), "--final-bests", "--starts", "3")
+    assert code == 2 and one_line_error(err) and "has no starts" in err
