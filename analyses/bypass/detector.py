@@ -3,7 +3,9 @@
 For genomes A and B (same problem), the detector measures the fitness profile of the straight
 segment, then searches the best path between them with the body frozen and with it free
 (:func:`analyses.bypass.path.best_path`, same budget each), ``replicates`` times each with
-different seeds.
+different seeds, and profiles each path found afresh (:func:`~analyses.bypass.path.remeasure`,
+``2 * density + 1`` new points a segment) so that its barrier is not the search's own flattering
+sample.
 
 **Barrier.** For a path's profile ``f`` with endpoint fitness ``f_A`` and ``f_B``: the barrier is
 ``max(0, min(f_A, f_B) - low(f))``, how far the path dips below its lower endpoint; the
@@ -33,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from analyses.bypass.path import Path, PathSettings, best_path, segment_points
+from analyses.bypass.path import Path, PathSettings, best_path, remeasure, segment_points
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError
 
@@ -142,6 +144,9 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     s = settings or PathSettings()
     layout = evaluator.problem.layout
     a, b = layout.validate(a), layout.validate(b)
+    barrier(np.zeros(2), quantile=quantile)  # refuse a bad quantile before any evaluation
+    if np.array_equal(a, b):
+        raise InputError("A and B are the same genome: there is no path to find")
     line = [a, *segment_points(a, b, 2 * s.density + 1), b]
     straight_f = np.array([e.fitness for e in evaluator.evaluate(line)])
     fa, fb = float(straight_f[0]), float(straight_f[-1])
@@ -151,7 +156,8 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     used = len(line)
     for space in ("frozen", "free"):
         for r in range(replicates):
-            path = best_path(evaluator, a, b, space=space, settings=s, seed=seed + r)
+            found = best_path(evaluator, a, b, space=space, settings=s, seed=seed + r)
+            path = remeasure(evaluator, found, 2 * s.density + 1)
             used += path.evaluations
             value = barrier(path.fitness, quantile=quantile).below_lower
             barriers[space].append(value)

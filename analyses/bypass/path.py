@@ -10,12 +10,18 @@ the spirit of nudged elastic bands and AutoNEB, but for a maximised fitness and 
    a Gaussian step (control loci are drawn with weights ``|B_i - A_i|`` plus their mean, since
    the path must travel along the loci in which A and B differ; for two evolved genomes, which
    differ everywhere, that is nearly uniform); re-evaluate that pivot and the points of its two
-   segments; keep the move if the lowest fitness over those points did not fall (so each stretch of the path only ever
-   rises, and so does the whole path's minimum). Every ``insert_every`` proposals, if the dip lies
+   segments; keep the move if the lowest fitness over those points did not fall, so a move never
+   lowers the sampled profile's minimum. Every ``insert_every`` proposals, if the dip lies
    between pivots and the path has fewer than ``max_pivots``, a new pivot is inserted at the dip,
-   as AutoNEB inserts images where the band is worst resolved.
-3. Each move draws its step size log-uniformly between ``step_min`` and ``step`` (shares of
-   ``|B - A|``): large moves jump across flat gulfs, small ones refine a path already high. (An
+   as AutoNEB inserts images where the band is worst resolved; its two segments are sampled
+   afresh, which may find a point lower than the coarser sampling saw (the truth it missed).
+
+The search keeps moves whose sampled points stay high, so its own profile flatters the path
+it found: :func:`remeasure` samples the final path again, more densely and at other points,
+and the detector takes its barriers from that fresh profile.
+3. Each move draws its step size log-uniformly between ``step_min`` and ``step`` (shares of the
+   largest per-locus difference between A and B, ``max_i |B_i - A_i|``, and applied to each
+   moved locus): large moves jump across flat gulfs, small ones refine a path already high. (An
    adaptive one-fifth rule shrank the step to nothing after the first run of rejections in 63
    dimensions.)
 
@@ -52,7 +58,7 @@ class PathSettings:
         max_pivots: Interior pivots at most, after insertions.
         density: Profile points inside each segment.
         k: Loci moved per proposal.
-        step: Largest step size, as a share of ``|B - A|`` (per locus).
+        step: Largest step size of a moved locus, as a share of ``max_i |B_i - A_i|``.
         step_min: Smallest step size, likewise; each move draws its size log-uniformly between.
         insert_every: Proposals between pivot insertions.
     """
@@ -118,6 +124,7 @@ class _Search:
         self.morph = morph
         self.a, self.b = a, b
         self.length = float(np.linalg.norm(b - a))
+        self.scale = float(np.max(np.abs(b - a)))
         gap = np.abs(b - a)[~morph]
         weights = gap + (gap.mean() if gap.any() else 1.0)
         self.weights = weights / weights.sum()
@@ -170,7 +177,7 @@ class _Search:
         else:
             control = np.flatnonzero(~self.morph)
             loci = self.rng.choice(control, size=min(self.s.k, control.size), replace=False, p=self.weights)
-        sigma = self.length * float(np.exp(self.rng.uniform(np.log(self.s.step_min), np.log(self.s.step))))
+        sigma = self.scale * float(np.exp(self.rng.uniform(np.log(self.s.step_min), np.log(self.s.step))))
         new[loci] = np.clip(new[loci] + self.rng.normal(0, sigma, size=loci.size), GENE_LOW, GENE_HIGH)
         cost = 1 + 2 * self.s.density
         if self.used + cost > self.s.budget:
@@ -194,9 +201,7 @@ class _Search:
             return
         pts, f = self.segments[seg]
         t = self.t[seg] + (point + 1) / (self.s.density + 1) * (self.t[seg + 1] - self.t[seg])
-        new = pts[point].copy()
-        if self.space == "frozen":
-            new[self.morph] = self.body(t)
+        new = pts[point].copy()  # a frozen body is already on the line between A's and B's (to rounding)
         self.pivots.insert(seg + 1, new)
         self.pfit.insert(seg + 1, float(f[point]))
         self.t.insert(seg + 1, t)
@@ -211,6 +216,21 @@ class _Search:
             fitness += [*list(f), self.pfit[i + 1]]
         return Path(self.space, np.array(self.pivots), np.array(points), np.array(fitness), self.used, proposals,
                     accepted)
+
+
+def remeasure(evaluator: Evaluator, path: Path, density: int) -> Path:
+    """The same pivots, profiled afresh at ``density`` points per segment (none of them the search's own).
+
+    With ``density`` coprime to the search's ``density + 1``, the new interior points fall between
+    the old ones, so the barrier of the new profile is an honest estimate for the path, not one
+    the search selected.
+    """
+    points, fitness = [path.pivots[0]], []
+    for p, q in zip(path.pivots[:-1], path.pivots[1:], strict=True):
+        points += [*segment_points(p, q, density), q]
+    fitness = np.array([e.fitness for e in evaluator.evaluate(points)])
+    return Path(path.space, path.pivots, np.array(points), fitness, path.evaluations + len(points), path.proposals,
+                path.accepted)
 
 
 def best_path(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, space: str, settings: PathSettings | None = None,

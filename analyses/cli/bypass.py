@@ -12,6 +12,7 @@ from analyses.cli.args import (
     add_executor_arguments,
     check_output,
     check_stores,
+    non_negative,
     positive,
     progress,
     smoothed,
@@ -27,7 +28,19 @@ def _pair(value: str) -> tuple[int, int]:
         raise argparse.ArgumentTypeError(f"{value!r}: expected A,B (two individual ids)") from None
     if min(a, b) < 0:
         raise argparse.ArgumentTypeError(f"{value!r}: ids are 0 or more")
+    if a == b:
+        raise argparse.ArgumentTypeError(f"{value!r}: a pair of one individual has no path between")
     return a, b
+
+
+def _quantile(value: str) -> float:
+    try:
+        q = float(value)
+    except ValueError:
+        q = float("nan")
+    if not 0 <= q < 0.5:
+        raise argparse.ArgumentTypeError(f"{value!r}: expected 0 (the profile's minimum) up to below 0.5")
+    return q
 
 
 def _individuals(args: argparse.Namespace) -> tuple[Any, list[tuple[Any, Any]]]:
@@ -145,10 +158,10 @@ def add_command(sub: Any) -> None:
     p.add_argument("--budget", type=int, default=2000, metavar="EVALS", help="evaluations per path search "
                    "(default 2000)")
     p.add_argument("--replicates", type=positive, default=5, help="path searches per space (default 5)")
-    p.add_argument("--quantile", type=float, default=0.0, help="the profile's low point: 0 its minimum (default), "
+    p.add_argument("--quantile", type=_quantile, default=0.0, help="the profile's low point: 0 its minimum (default), "
                    "or a low quantile for a chaotic fitness, e.g. 0.05")
     p.add_argument("--no-align", dest="align", action="store_false", help="do not relabel B's hidden neurons")
-    p.add_argument("--seed", type=int, default=0, help="seed of the first search (default 0)")
+    p.add_argument("--seed", type=non_negative, default=0, help="seed of the first search (default 0)")
     p.add_argument("--out", metavar="DIR", help="write a figure per pair and summary.json into DIR")
     p.add_argument("--json", action="store_true", help="print JSON")
     add_executor_arguments(p)

@@ -14,6 +14,7 @@ from analyses.cli.args import (
     check_output,
     check_stores,
     positive,
+    positive_float,
     progress,
     smoothed,
     where_of,
@@ -159,8 +160,8 @@ def add_command(sub: Any) -> None:
     p.add_argument("--plane", type=_ids, metavar="A,B[,C]", help="individual ids of the plane's genomes")
     p.add_argument("--axis", metavar="LOCUS", help="with --plane A,B: the locus (name or index) of the second axis")
     p.add_argument("--grid", type=positive, default=41, help="grid points from A's side to B's (default 41)")
-    p.add_argument("--height", type=float, help="half the grid's extent across, gene units (default: square cells "
-                   "over half the length)")
+    p.add_argument("--height", type=positive_float, help="half the grid's extent across, gene units (default: "
+                   "square cells over half the length)")
     p.add_argument("--starts", type=positive, metavar="K", help="with --plane: score the biped over K leaned starts "
                    "(a smoothed landscape, K times the cost)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")

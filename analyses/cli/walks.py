@@ -17,6 +17,7 @@ from analyses.cli.args import (
     check_stores,
     non_negative,
     positive,
+    positive_float,
     problem_spec,
     progress,
     run_set,
@@ -103,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
     if args.csv is not None:
         folder = ReportFolder(args.csv)
         for i, (s, walk) in enumerate(done):
-            names = [f"g{k}" for k in range(walk.genomes.shape[1])]
+            names = [locus.name for locus in problem.layout.loci]
             folder.write_csv(f"walk-{i:03d}-{s.space}.csv", ["index", "tries", "fitness", *names], walk.to_rows())
         cols = list(summaries[0].to_dict())
         folder.write_csv("walks.csv", cols, [[s.to_dict()[c] for c in cols] for s in summaries])
@@ -147,8 +148,8 @@ def add_command(sub: Any) -> None:
     p.add_argument("--length", type=positive, default=200, help="steps of a walk (default 200)")
     p.add_argument("--space", choices=("full", "control", "both"), default="both",
                    help="full, control (morphology frozen at each start's body) or both (default)")
-    p.add_argument("--share", type=float, default=0.9, help="a ridge walk's threshold, as a share of its start's "
-                   "fitness (default 0.9)")
+    p.add_argument("--share", type=positive_float, default=0.9, help="a ridge walk's threshold, as a share of its "
+                   "start's fitness (default 0.9)")
     p.add_argument("--patience", type=positive, default=50, help="failed tries in a row that end an adaptive or "
                    "ridge walk (default 50)")
     p.add_argument("--budget", type=int, metavar="EVALS", help="evaluations at most per walk (default 10000)")

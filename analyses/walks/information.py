@@ -49,10 +49,12 @@ class InformationContent:
 
     Attributes:
         h_max: Largest information content.
-        eps_s: Settling sensitivity, log10 (``None`` if ``H`` never falls below 0.05).
+        eps_s: Settling sensitivity, log10: ``-inf`` if the sequence is flat already at
+            sensitivity 0 (a monotone walk, as flacco reports it), ``None`` if ``H`` never falls
+            below 0.05.
         eps_max: Median sensitivity at which ``H`` is largest (not logged, as in pflacco).
-        eps_ratio: Half partial information sensitivity, log10 (``None`` if ``M`` never
-            exceeds half of ``m0`` at a positive sensitivity).
+        eps_ratio: Half partial information sensitivity, log10: ``-inf`` if only sensitivity 0
+            has ``M`` above half of ``m0`` (flacco's value), ``None`` if none has.
         m0: Partial information content at sensitivity 0.
         epsilons: The sensitivities.
         h: ``H`` at each.
@@ -74,8 +76,16 @@ class InformationContent:
                 "ic.eps_ratio": self.eps_ratio, "ic.m0": self.m0}
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: the features and the curves."""
-        return asdict(self)
+        """JSON-ready: the features and the curves (``-inf`` written as the string ``"-inf"``)."""
+        out = asdict(self)
+        for key in ("eps_s", "eps_ratio"):
+            if out[key] == float("-inf"):
+                out[key] = "-inf"
+        return out
+
+
+def _log10(x: float) -> float:
+    return float("-inf") if x == 0 else float(np.log10(x))
 
 
 def symbols(fitness: np.ndarray, distances: np.ndarray, epsilons: np.ndarray) -> np.ndarray:
@@ -126,12 +136,12 @@ def information_content(fitness: np.ndarray, distances: np.ndarray, *, epsilons:
     m0 = float(m[eps == 0.0][0])
     h_max = float(h.max())
     flat = eps[h < settling]
-    sensitive = eps[(m > info * m0) & (eps > 0)]
+    sensitive = eps[m > info * m0]
     return InformationContent(
         h_max=h_max,
-        eps_s=float(np.log10(flat.min())) if flat.size and flat.min() > 0 else None,
+        eps_s=_log10(flat.min()) if flat.size else None,
         eps_max=float(np.median(eps[h == h_max])),
-        eps_ratio=float(np.log10(sensitive.max())) if sensitive.size else None,
+        eps_ratio=_log10(sensitive.max()) if sensitive.size else None,
         m0=m0,
         epsilons=tuple(map(float, eps)),
         h=tuple(map(float, h)),
@@ -175,7 +185,9 @@ def sample_information(genomes: np.ndarray, fitness: np.ndarray, *, start: int =
                        epsilons: np.ndarray = EPSILONS) -> InformationContent:
     """Information content of any sample, ordered by the nearest-neighbour tour from ``start``.
 
-    Repeated genomes are first merged into one, with the mean of their fitness (as flacco does).
+    Repeated genomes are first merged into one, with the mean of their fitness (as pflacco does;
+    flacco's R code drops exact repeats first, which is the same for a deterministic fitness).
+    ``start`` indexes the merged sample.
     """
     x = np.atleast_2d(np.asarray(genomes, dtype=float))
     f = np.asarray(fitness, dtype=float)
@@ -187,5 +199,5 @@ def sample_information(genomes: np.ndarray, fitness: np.ndarray, *, start: int =
         keep = np.argsort(first)  # in order of first appearance
         x = unique[keep]
         f = np.array([f[inverse == u].mean() for u in keep])
-    order, steps = nearest_neighbour_order(x, start=min(start, len(x) - 1), hood=hood)
+    order, steps = nearest_neighbour_order(x, start=start, hood=hood)
     return information_content(f[order], steps, epsilons=epsilons)

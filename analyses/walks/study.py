@@ -10,7 +10,7 @@ with a bootstrap confidence interval.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -77,8 +77,10 @@ class WalkSummary:
         best_fitness: The best fitness it stood on.
         r1: Autocorrelation at lag 1 (``None`` if undefined).
         correlation_length: ``-1 / ln |r(1)|`` (``None`` if undefined or infinite).
-        h_max: Largest information content on the walk's order (``None`` under 3 genomes).
-        eps_s: Settling sensitivity, log10.
+        h_max: Largest information content on the walk's order (``None`` under 3 genomes, and
+            for an adaptive walk, which only rises).
+        eps_s: Settling sensitivity, log10 (``None`` also where the walk is flat already at
+            sensitivity 0, which flacco reports as -inf).
         m0: Partial information content at sensitivity 0.
         neutral_share: Share of its steps that left fitness unchanged.
         acceptance: Accepted steps over candidates tried.
@@ -122,7 +124,7 @@ def summarize(walk: Walk, start: str, space: str) -> WalkSummary:
     d = walk.distances()
     moved = d > 0
     ic = None
-    if walk.steps >= 2 and moved.all():
+    if walk.kind != "adaptive" and walk.steps >= 2 and moved.all():  # an adaptive walk only rises: H is 0
         ic = information_content(f, d)
     dist = walk.distance_from_start()
     return WalkSummary(
@@ -130,7 +132,8 @@ def summarize(walk: Walk, start: str, space: str) -> WalkSummary:
         start_fitness=float(f[0]), end_fitness=float(f[-1]), best_fitness=float(f.max()),
         r1=_finite(autocorrelation(f, 1)[0]) if walk.steps >= 3 else None,
         correlation_length=_finite(correlation_length(f)) if walk.steps >= 3 else None,
-        h_max=None if ic is None else ic.h_max, eps_s=None if ic is None else ic.eps_s,
+        h_max=None if ic is None else ic.h_max,
+        eps_s=None if ic is None or ic.eps_s is None or not np.isfinite(ic.eps_s) else ic.eps_s,
         m0=None if ic is None else ic.m0,
         neutral_share=neutrality(f).share if walk.steps >= 1 else None,
         acceptance=float(walk.steps / max(1, int(walk.tries.sum()))) if walk.steps else 0.0,
@@ -196,6 +199,8 @@ def run_walks(
                         sub = freeze_morphology(problem, g)
                         with Evaluator(sub, shared, where=where) as ev:
                             walk = _one(ev, g[sub.free], settings, walk_seed(settings.seed, r))
+                        # whole genomes, so both spaces' walks are written and compared locus by locus
+                        walk = replace(walk, genomes=np.array([sub.embed(x) for x in walk.genomes]))
                     out.append((summarize(walk, label, space), walk))
                     if progress is not None:
                         progress(1)
@@ -216,7 +221,7 @@ def spread(summaries: Sequence[WalkSummary], *, seed: int = 0) -> dict[str, dict
     """Per measure: the median over the walks, a 95 % bootstrap interval of it, and how many walks gave it.
 
     The interval is scipy's percentile bootstrap of the median (2000 resamples); with fewer than
-    3 walks giving a measure it is ``None``.
+    3 walks giving a measure it is ``None``; with all walks equal it is that value.
     """
     out: dict[str, dict[str, float | int | None]] = {}
     for name in _MEASURES:

@@ -6,8 +6,9 @@ control-only space) and evaluates through an :class:`evolve.Evaluator`, so its e
 cached and may run on a pool or on Dask with the same bits.
 
 Each candidate genome is drawn from its own generator, seeded by ``(seed, step, try)``: a walk is
-the same walk whether its candidates are evaluated one at a time or ``batch`` at a time (a batch
-evaluated ahead of need only costs evaluations, which ``Walk.evaluations`` counts).
+the same walk whether its candidates are evaluated one at a time or ``batch`` at a time, with or
+without a budget (a batch evaluated ahead of need costs evaluations, which ``Walk.evaluations``
+counts, but the budget counts only the candidates the walk consumed).
 
 - A **random walk** accepts every step; its genomes do not depend on fitness, so they are all
   drawn first and evaluated in one batch.
@@ -45,7 +46,7 @@ class Walk:
         fitness: Their fitness.
         tries: Candidates drawn for each accepted step (1 for a random walk): the acceptance
             rate of a ridge walk is ``steps / sum(tries)``.
-        evaluations: Evaluations the walk asked for, speculative ones included.
+        evaluations: Evaluations the walk asked for, those a batch evaluated ahead of need included.
         ended: Why it stopped: ``steps`` (its length), ``patience`` (no acceptable candidate in
             ``patience`` tries: for an adaptive walk, a local optimum of the step) or ``budget``.
         step: The step operator's settings.
@@ -112,35 +113,40 @@ def random_walk(evaluator: Evaluator, start: np.ndarray, steps: int, step: Step,
 
 def _climb(evaluator: Evaluator, start: np.ndarray, step: Step, *, seed: int, accept: Any, steps: int,
            patience: int, budget: int, batch: int, kind: str, start_fitness: float | None = None) -> Walk:
+    """The walk of adaptive and ridge walks; ``budget`` counts the candidates the walk consumed.
+
+    A batch evaluates candidates ahead of need; those after the accepted one are not consumed
+    (the next step draws its own), so they count in ``Walk.evaluations`` but not against the
+    budget, and the walk is the same for any batch, budget or not.
+    """
     genome = start
     fitness = float(_fitness(evaluator, [start])[0]) if start_fitness is None else start_fitness
     genomes, values, tries = [genome], [fitness], []
-    used, ended = 1, "steps"
+    consumed, asked, ended = 1, 1, "steps"
     for i in range(steps):
         j, taken = 0, None
-        while taken is None and j < patience:
-            n = min(batch, patience - j, budget - used)
-            if n <= 0:
-                break
+        while taken is None and j < patience and consumed < budget:
+            n = min(batch, patience - j, budget - consumed)
             cands = [_candidate(step, seed, i, j + t, genome) for t in range(n)]
             fits = _fitness(evaluator, cands)
-            used += n
+            asked += n
             for t in range(n):
+                consumed += 1
                 if accept(fits[t], fitness):
                     taken = (cands[t], float(fits[t]), j + t + 1)
                     break
             j += n
         if taken is None:
-            ended = "budget" if used >= budget and j < patience else "patience"
+            ended = "patience" if j >= patience else "budget"
             break
         genome, fitness, n_tries = taken
         genomes.append(genome)
         values.append(fitness)
         tries.append(n_tries)
-        if used >= budget:
+        if consumed >= budget:
             ended = "budget"
             break
-    return Walk(kind, np.array(genomes), np.array(values), np.array(tries, dtype=int), used, ended,
+    return Walk(kind, np.array(genomes), np.array(values), np.array(tries, dtype=int), asked, ended,
                 step.describe(), seed)
 
 

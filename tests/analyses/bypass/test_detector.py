@@ -108,3 +108,16 @@ def test_many_pairs_give_a_share_and_a_paired_test():
     # six pairs whose frozen barrier exceeds the free one: the exact one-sided p is 1/64
     assert pairs_test(bypasses).wilcoxon_p == pytest.approx(1 / 64)
     assert pairs_test(others).share == 0.0
+
+
+def test_a_frozen_path_carries_its_bodies_on_the_line_between_a_and_bs():
+    p = bypass_problem(n_control=2, n_morphology=3)
+    morph = p.layout.morphology_loci
+    rng = np.random.default_rng(0)
+    a, b = rng.uniform(-0.8, 0.8, (2, len(p.layout)))
+    with Evaluator(p) as ev:
+        path = best_path(ev, a, b, space="frozen", seed=1, settings=PathSettings(budget=600, insert_every=5))
+    assert len(path.pivots) > 5  # some pivots were inserted
+    t = (path.pivots[:, morph] - a[morph]) / (b[morph] - a[morph])  # each body's fraction of the way, per locus
+    assert np.allclose(t, t[:, :1], atol=1e-12)  # the same fraction on every body locus: on the line
+    assert np.all(np.diff(t[:, 0]) > 0) and t[0, 0] == 0 and t[-1, 0] == pytest.approx(1)

@@ -21,7 +21,8 @@ def test_final_bests_and_pairs(capsys, store, tmp_path):
                        "--budget", "300", "--out", str(tmp_path / "rep"), "--json")
     data = json.loads(out)
     assert code == 0 and len(data["pairs"]) == 1 + 3 and data["test"]["pairs"] == 4
-    assert all(p["verdict"].startswith(("bypass", "no bypass")) and len(p["frozen"]) == 2 for p in data["pairs"])
+    verdicts = {"bypass", "no bypass (control path high)", "no bypass (barrier in both)"}
+    assert all(p["verdict"] in verdicts and len(p["frozen"]) == 2 for p in data["pairs"])
     assert data["evaluations"] == sum(p["evaluations"] for p in data["pairs"]) > 0
     assert not data["pairs"][0]["aligned"]  # not a biped: nothing to relabel
     assert len(list((tmp_path / "rep").glob("pair-*.png"))) == 4
@@ -35,7 +36,6 @@ def test_final_bests_and_pairs(capsys, store, tmp_path):
     (["--final-bests", "--budget", "5"], "straight path alone needs"),
     ([], "give --pair"),
     (["--pair", "0,999999"], "no individual 999999"),
-    (["--pair", "3,3", "--budget", "300"], "same genome"),
 ])
 def test_bad_input_is_one_line(capsys, store, argv, fragment):
     code, _, err = run(capsys, "bypass", str(store), *argv)
@@ -51,9 +51,12 @@ def test_two_stores_with_pair_and_a_problem_without_a_body(capsys, store, tmp_pa
     capsys.readouterr()
     code, _, err = run(capsys, "bypass", str(flat), "--final-bests")
     assert code == 2 and one_line_error(err) and "no morphological locus" in err
-    with pytest.raises(SystemExit):
-        main(["bypass", str(store), "--pair", "1"])
-    assert one_line_error(capsys.readouterr().err)
+    for bad in (["--pair", "1"], ["--pair", "3,3"], ["--final-bests", "--quantile", "0.7"],
+                ["--final-bests", "--seed", "-5"]):
+        with pytest.raises(SystemExit):
+            main(["bypass", str(store), *bad])
+        err = capsys.readouterr().err
+        assert one_line_error(err) and ("--pair" in err or "--quantile" in err or "--seed" in err), err
 
 
 def test_morphological_improvements_and_a_smoothed_biped(capsys, store, tmp_path):

@@ -53,7 +53,10 @@ def test_bad_planes_are_one_line(capsys, store, tmp_path, argv, fragment):
     assert code == 2 and one_line_error(err) and fragment in err, err
 
 
-def test_bad_plane_ids_are_refused_by_the_parser(capsys, store, tmp_path):
-    with pytest.raises(SystemExit):
-        main(["project", str(store), "--plane", "1", "--out", str(tmp_path / "x")])
-    assert one_line_error(capsys.readouterr().err)
+def test_bad_plane_ids_and_heights_are_refused_by_the_parser(capsys, store, tmp_path):
+    for bad in (["--plane", "1"], ["--plane", "0,3,5", "--height", "inf"], ["--plane", "0,3,5", "--height", "0"],
+                ["--plane", "0,3,5", "--height", "nan"]):
+        with pytest.raises(SystemExit):
+            main(["project", str(store), *bad, "--out", str(tmp_path / "x")])
+        err = capsys.readouterr().err
+        assert one_line_error(err) and ("--plane" in err or "--height" in err), err

@@ -20,7 +20,12 @@ def test_walks_on_a_synthetic_problem_in_both_spaces(capsys, tmp_path):
     assert [w["start_fitness"] for w in data["walks"][:3]] == [w["start_fitness"] for w in data["walks"][3:]]
     with open(tmp_path / "w" / "walk-003-control.csv") as f:
         rows = list(csv.reader(f))
-    assert rows[0][:3] == ["index", "tries", "fitness"] and len(rows) == 52 and len(rows[0]) == 3 + 4
+    # whole genomes under the loci's names in both spaces; the control walk's body genes never move
+    assert rows[0][:3] == ["index", "tries", "fitness"] and len(rows) == 52 and len(rows[0]) == 3 + 6
+    with open(tmp_path / "w" / "walk-000-full.csv") as f:
+        assert next(csv.reader(f)) == rows[0]
+    body = [i for i, name in enumerate(rows[0]) if name.startswith("m")]
+    assert body and all(len({r[i] for r in rows[1:]}) == 1 for i in body)
     assert len((tmp_path / "w" / "walks.csv").read_text().splitlines()) == 7
 
 
@@ -45,6 +50,8 @@ def test_walks_from_a_store_are_the_same_on_two_workers(capsys, tmp_path):
     (["--run-set", "1", "--space", "control", "--steps", "30"], "no morphological locus"),
     (["--problem", "bypass", "--individual", "3"], "add --store"),
     (["--problem", "bypass", "--kind", "ridge", "--patience", "0"], "patience"),
+    (["--problem", "bypass", "--kind", "ridge", "--share", "nan"], "--share"),
+    (["--problem", "bypass", "--kind", "ridge", "--share", "-3"], "--share"),
 ])
 def test_bad_walks_are_one_line(capsys, argv, fragment):
     try:

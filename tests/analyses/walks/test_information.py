@@ -4,8 +4,8 @@ The check against flacco: ``_flacco_ic`` below transcribes flacco's R functions
 (``computePsi``, ``computeH``, ``computeM`` and the feature formulas of
 ``computeInfoContentStatistics``, flacco 1.8) line by line into plain Python loops; on random
 sequences, with random step lengths, our curves H and M equal its at every one of the 1001
-sensitivities, and so do the features (flacco's -Inf, where a feature's sensitivity is 0, is our
-None; its eps.max is taken as pflacco defines it).
+sensitivities, and so do the features (its -Inf, where a feature's sensitivity is 0, too; its
+eps.max is taken as pflacco defines it).
 """
 
 import itertools
@@ -55,8 +55,8 @@ def test_our_information_content_is_flaccos_on_the_same_order(seed):
     assert np.allclose(ours.h, theirs["H"], rtol=0, atol=1e-12) and np.allclose(ours.m, theirs["M"], atol=1e-12)
     for name, value in ours.features().items():
         expected = theirs[name]
-        if expected == -math.inf:
-            assert value is None, name
+        if expected in (None, -math.inf):
+            assert value == expected, name
         else:
             assert value == pytest.approx(expected, abs=1e-12), name
 
@@ -75,7 +75,8 @@ def test_hand_built_sequences():
     assert zigzag.h[0] == pytest.approx(-(2 / 3 * math.log(2 / 3, 6) + 1 / 3 * math.log(1 / 3, 6)))
     assert zigzag.m0 == 1.0 and zigzag.eps_s == pytest.approx(0.0, abs=0.03)  # flat once eps passes the slope 1
     rising = information_content(np.arange(10.0), np.ones(9))
-    assert rising.h_max == 0.0 and rising.m0 == 0.0 and rising.eps_s is None and rising.eps_ratio is None
+    assert rising.h_max == 0.0 and rising.m0 == 0.0 and rising.eps_s == -math.inf and rising.eps_ratio is None
+    assert rising.to_dict()["eps_s"] == "-inf"
     with pytest.raises(InputError, match="distance of 0"):
         information_content(np.arange(4.0), np.array([1.0, 0.0, 1.0]))
     with pytest.raises(InputError, match="at least 3"):

@@ -29,7 +29,8 @@ def test_neutrality_on_plateaus_is_the_chance_of_staying_on_one():
         walk = random_walk(ev, np.zeros(n), 20_000, ReplaceStep(1), seed=3)
     nt = neutrality(walk.fitness)
     assert nt.share == pytest.approx(1 - 0.9 / n, abs=0.01)
-    assert sum(nt.runs) == round(nt.share * walk.steps) and nt.longest >= max(nt.runs)
+    # the steps are independent, so neutral runs are geometric: mean length 1 / (1 - q), q = 1 - 0.9/n
+    assert np.mean(nt.runs) == pytest.approx(n / 0.9, rel=0.05) and nt.longest == max(nt.runs)
     assert neutrality(np.array([1.0, 1.0, 2.0, 2.0, 2.0, 3.0])).runs == (1, 2)
     assert neutrality(np.array([0.0, 0.5, 0.7]), threshold=0.5).share == 1.0
 
@@ -45,12 +46,16 @@ def test_fitness_distance_correlation_is_minus_one_on_a_cone_and_zero_off_it():
 
 
 def test_a_gaussian_walk_keeps_its_steps_small_and_inside_the_box():
+    from scipy import stats
+
     with Evaluator(problem(linear, 4)) as ev:
-        walk = random_walk(ev, np.full(4, 0.99), 500, GaussianStep(0.05), seed=2)
-    assert walk.genomes.max() <= 1.0 and walk.genomes.min() >= -1.0
-    assert np.median(walk.distances()) == pytest.approx(0.05 * np.sqrt(4) * 0.94, rel=0.2)
+        edge = random_walk(ev, np.full(4, 0.99), 500, GaussianStep(0.05), seed=2)
+        walk = random_walk(ev, np.zeros(4), 2000, GaussianStep(0.01), seed=2)
+    assert edge.genomes.max() <= 1.0 and edge.genomes.min() >= -1.0
+    # away from the box's faces a step's length is sigma times a chi with 4 degrees of freedom
+    assert np.median(walk.distances()) == pytest.approx(0.01 * np.sqrt(stats.chi2.ppf(0.5, 4)), rel=0.05)
     # a smooth landscape under small steps is strongly correlated
-    assert autocorrelation(walk.fitness, 1)[0] > 0.9
+    assert autocorrelation(edge.fitness, 1)[0] > 0.9
 
 
 def test_bad_lags_and_thresholds_are_refused():

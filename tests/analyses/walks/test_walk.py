@@ -23,6 +23,11 @@ def test_an_adaptive_walk_climbs_strictly_and_is_the_same_walk_for_any_batch():
     assert seven.evaluations >= one.evaluations == 1 + int(one.tries.sum()) + 30
     short = adaptive_walk(Evaluator(p), start, GaussianStep(0.05), seed=4, budget=10)
     assert short.evaluations == 10 and short.ended == "budget"
+    # with a budget too: candidates evaluated ahead of need are not charged to it
+    with Evaluator(p) as ev:
+        runs = [adaptive_walk(ev, start, GaussianStep(0.05), seed=4, budget=60, batch=b) for b in (1, 7)]
+    assert np.array_equal(runs[0].genomes, runs[1].genomes) and runs[0].ended == runs[1].ended == "budget"
+    assert runs[0].evaluations == 60 < runs[1].evaluations
 
 
 def test_a_random_walk_is_the_same_on_a_pool():
@@ -68,3 +73,20 @@ def test_bad_walks_and_steps_are_refused():
         with pytest.raises(InputError):
             step_of(text)
     assert step_of("gaussian:0.1") == GaussianStep(0.1) and step_of("replace:3") == ReplaceStep(3)
+
+
+def test_walks_from_many_starts_are_summarised_with_bootstrap_intervals():
+    from analyses.walks.study import WalkSettings, run_walks, spread
+
+    p = bypass_problem(n_control=3, n_morphology=2)
+    rng = np.random.default_rng(0)
+    starts = [(f"random {r}", p.layout.random(rng)) for r in range(6)]
+    done = run_walks(p, starts, WalkSettings("random", ReplaceStep(1), length=60, seed=1))
+    summaries = [s for s, _ in done]
+    assert [s.space for s in summaries] == ["full"] * 6 + ["control"] * 6
+    full = spread([s for s in summaries if s.space == "full"])
+    r1 = [s.r1 for s in summaries if s.space == "full"]
+    assert full["r1"]["walks"] == 6 and full["r1"]["median"] == pytest.approx(np.median(r1))
+    assert full["r1"]["low"] <= full["r1"]["median"] <= full["r1"]["high"]
+    assert min(r1) <= full["r1"]["low"] and full["r1"]["high"] <= max(r1)
+    assert spread(summaries[:2])["r1"]["low"] is None  # too few walks for an interval
