@@ -5,7 +5,8 @@ segment, then searches the best path between them with the body frozen and with 
 (:func:`analyses.bypass.path.best_path`, same budget each), ``replicates`` times each with
 different seeds, and profiles each path found afresh (:func:`~analyses.bypass.path.remeasure`,
 ``2 * density + 1`` new points a segment) so that its barrier is not the search's own flattering
-sample.
+sample. The straight segment is profiled at the same resolution and counts as a path of either
+space: a search that ends lower than the straight line it started from reports the line.
 
 **Barrier.** For a path's profile ``f`` with endpoint fitness ``f_A`` and ``f_B``: the barrier is
 ``max(0, min(f_A, f_B) - low(f))``, how far the path dips below its lower endpoint; the
@@ -31,11 +32,11 @@ to the whole landscape (a sum over 63 loci, say) does not inflate.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from analyses.bypass.path import Path, PathSettings, best_path, remeasure, segment_points
+from analyses.bypass.path import Path, PathSettings, best_path, remeasure
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError
 
@@ -147,19 +148,27 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     barrier(np.zeros(2), quantile=quantile)  # refuse a bad quantile before any evaluation
     if np.array_equal(a, b):
         raise InputError("A and B are the same genome: there is no path to find")
-    line = [a, *segment_points(a, b, 2 * s.density + 1), b]
-    straight_f = np.array([e.fitness for e in evaluator.evaluate(line)])
+    # the straight segment, profiled at the resolution every found path is profiled at; it is a
+    # path of either space (its bodies lie on the line between A's and B's), so no search reports
+    # a path lower than the straight one it started from
+    ends = np.linspace(0.0, 1.0, s.pivots + 2)[:, None]
+    straight = remeasure(evaluator, Path("straight", a + ends * (b - a), np.empty((0, a.size)), np.empty(0), 0, 0, 0),
+                         2 * s.density + 1)
+    line, straight_f = straight.points, straight.fitness
     fa, fb = float(straight_f[0]), float(straight_f[-1])
+    straight_barrier = barrier(straight_f, quantile=quantile).below_lower
     tol = tolerance if tolerance is not None else max(1e-9, 0.05 * float(np.ptp(straight_f)))
     barriers: dict[str, list[float]] = {"frozen": [], "free": []}
     best: dict[str, Path] = {}
-    used = len(line)
+    used = straight.evaluations
     for space in ("frozen", "free"):
         for r in range(replicates):
             found = best_path(evaluator, a, b, space=space, settings=s, seed=seed + r)
             path = remeasure(evaluator, found, 2 * s.density + 1)
             used += path.evaluations
             value = barrier(path.fitness, quantile=quantile).below_lower
+            if straight_barrier < value:  # the search ended lower than its start: the start is the better path
+                path, value = replace(straight, space=space), straight_barrier
             barriers[space].append(value)
             if space not in best or value < barrier(best[space].fitness, quantile=quantile).below_lower:
                 best[space] = path
@@ -173,4 +182,4 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
         verdict = "no bypass (barrier in both)"
     return Detection(verdict, fa, fb, barrier(straight_f, quantile=quantile), tuple(barriers["frozen"]),
                      tuple(barriers["free"]), frozen_med, free_med, spread, float(tol), used, best,
-                     (np.array(line), straight_f))
+                     (line, straight_f))

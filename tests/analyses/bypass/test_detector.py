@@ -34,6 +34,8 @@ def test_the_fig6_landscape_is_a_bypass(size, seed):
     d = _detect(*_peaks(Bypass(), size), seed)
     assert d.verdict == "bypass", d
     assert d.frozen_median > 0.9 and d.free_median < 0.3 and d.straight.below_lower > 0.99
+    # the straight line is a path of both spaces: no reported path is lower than it
+    assert max(d.frozen + d.free) <= d.straight.below_lower
 
 
 @pytest.mark.parametrize("size", SIZES)
