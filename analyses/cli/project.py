@@ -55,12 +55,14 @@ def _chains(stores: list[str]) -> list[Any]:
     return chains
 
 
-def _pca(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
+def _pca(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
+    from analyses.output.report_folder import ReportFolder
     from analyses.projection.figure import plot_chains
     from analyses.projection.pca import fit_pca
 
     chains = _chains(args.db)
     projection = fit_pca(np.vstack([c.genomes for c in chains]))
+    folder = ReportFolder(args.out)
     plot_chains(projection, chains, folder.file("pca.png"),
                 title=f"best of each generation, {len(chains)} runs: PCA of {projection.fitted_on} genomes")
     rows = []
@@ -70,10 +72,11 @@ def _pca(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
                  enumerate(zip(c.fitness, xy, strict=True))]
     folder.write_csv("pca.csv", ["chain", "group", "generation", "fitness", "pc1", "pc2"], rows)
     return {"kind": "pca", "runs": len(chains), "genomes": projection.fitted_on,
-            "explained": projection.explained.tolist(), "evaluations": 0}
+            "explained": projection.explained.tolist(), "evaluations": 0}, folder
 
 
-def _plane(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
+def _plane(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
+    from analyses.output.report_folder import ReportFolder
     from analyses.projection.figure import plot_plane
     from analyses.projection.plane import axis, grid_for, plane_along, plane_through, sample_plane
     from evolve.evaluator import Evaluator
@@ -107,6 +110,10 @@ def _plane(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
         plane = plane_along(inds[0].genome, inds[1].genome, axis(len(names), locus))
         v_label = f"along {names[locus]} (gene units)"
     xs, ys = grid_for(plane, args.grid, height=args.height)
+    if args.budget is not None and len(xs) * len(ys) > args.budget:
+        raise InputError(f"a grid of {len(xs)} x {len(ys)} = {len(xs) * len(ys)} points is over --budget {args.budget} "
+                         "evaluations; pass a smaller --grid or a larger --budget")
+    folder = ReportFolder(args.out)  # only now: refused input leaves no folder behind
     started = time.perf_counter()
     with progress(len(xs) * len(ys), "plane", "eval") as bar, Evaluator(problem, where=where_of(args),
                                                                          progress=bar.update) as ev:
@@ -122,21 +129,20 @@ def _plane(args: argparse.Namespace, folder: Any) -> dict[str, Any]:
     return {"kind": "plane", "problem": problem.name, "individuals": list(args.plane), "axis": args.axis,
             "grid": [len(xs), len(ys)], "evaluations": sample.evaluations, "simulated": simulated,
             "minutes": minutes, "length_ab": plane.length,
-            "fitness_max": float(np.nanmax(sample.fitness)) if sample.evaluations else None}
+            "fitness_max": float(np.nanmax(sample.fitness)) if sample.evaluations else None}, folder
 
 
 def run(args: argparse.Namespace) -> int:
     """Writes pca.png and pca.csv, or plane.png and plane.csv, and summary.json into ``--out``."""
-    from analyses.output.report_folder import ReportFolder
-
     check_stores(args.db)
     check_output(args.out, directory=True)
     if args.starts is not None and args.plane is None:
         raise InputError("--starts applies to --plane (the PCA of stored lineages evaluates nothing)")
+    if args.budget is not None and args.budget < 1:
+        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation")
     if args.grid < 2:
         raise InputError(f"--grid {args.grid}: expected at least 2 points a side")
-    folder = ReportFolder(args.out)
-    summary = _pca(args, folder) if args.plane is None else _plane(args, folder)
+    summary, folder = _pca(args) if args.plane is None else _plane(args)
     folder.write_json("summary.json", summary)
     if args.json:
         print(json.dumps(summary, indent=2, allow_nan=False))
@@ -162,6 +168,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("--grid", type=positive, default=41, help="grid points from A's side to B's (default 41)")
     p.add_argument("--height", type=positive_float, help="half the grid's extent across, gene units (default: "
                    "square cells over half the length)")
+    p.add_argument("--budget", type=int, metavar="EVALS", help="with --plane: refuse a grid of more points than this")
     p.add_argument("--starts", type=positive, metavar="K", help="with --plane: score the biped over K leaned starts "
                    "(a smoothed landscape, K times the cost)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")

@@ -34,6 +34,17 @@ def _starts(args: argparse.Namespace) -> tuple[Any, list[tuple[str, np.ndarray]]
         if args.individual or args.final_bests:
             raise InputError("--individual and --final-bests take their genomes from a store: add --store DB")
         problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
+        if args.start:
+            from analyses.output.genomes import read_genome
+
+            starts = []
+            for path in args.start:
+                genome = read_genome(path)
+                try:
+                    starts.append((path, problem.layout.validate(genome)))
+                except ValueError as exc:
+                    raise InputError(f"--start {path}: {exc}") from None
+            return problem, starts
         rng = np.random.default_rng(args.seed)
         return problem, [(f"random {r}", problem.layout.random(rng)) for r in range(args.walks)]
     if args.problem is not None or args.run_set is not None or args.steps is not None or args.physics:
@@ -139,6 +150,8 @@ def add_command(sub: Any) -> None:
     p.add_argument("--individual", type=non_negative, action="append", default=[], metavar="ID",
                    help="a start from --store (repeatable)")
     p.add_argument("--final-bests", action="store_true", help="start from every run's final best in --store")
+    p.add_argument("--start", action="append", default=[], metavar="FILE",
+                   help="start from this genome file (plain text or JSON numbers; repeatable) instead of random ones")
     p.add_argument("--walks", type=positive, default=4, help="random starts (default 4; without --store)")
     p.add_argument("--kind", choices=("random", "adaptive", "ridge"), default="random",
                    help="the walk (default random)")

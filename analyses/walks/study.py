@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 from scipy import stats
 
+from analyses.projection.pca import fit_pca
 from analyses.walks.information import information_content
 from analyses.walks.measures import autocorrelation, correlation_length, fitness_distance_correlation, neutrality
 from analyses.walks.steps import Step
@@ -86,6 +87,9 @@ class WalkSummary:
         acceptance: Accepted steps over candidates tried.
         max_distance: Farthest it got from its start (Euclidean, gene units).
         final_distance: Distance from its start where it ended.
+        plane_spread: Root of the variance of its genomes in the plane of their first two
+            principal axes (gene units): how widely it roamed, not only how far (``None`` with
+            fewer than 3 distinct genomes).
         fdc_to_start: Correlation of fitness with the distance from the start.
     """
 
@@ -107,6 +111,7 @@ class WalkSummary:
     acceptance: float
     max_distance: float
     final_distance: float
+    plane_spread: float | None
     fdc_to_start: float | None
 
     def to_dict(self) -> dict[str, Any]:
@@ -116,6 +121,13 @@ class WalkSummary:
 
 def _finite(x: float) -> float | None:
     return float(x) if np.isfinite(x) else None
+
+
+def _plane_spread(genomes: np.ndarray) -> float | None:
+    if len(np.unique(genomes, axis=0)) < 3:
+        return None
+    xy = fit_pca(genomes).project(genomes)
+    return float(np.sqrt(xy.var(axis=0).sum()))
 
 
 def summarize(walk: Walk, start: str, space: str) -> WalkSummary:
@@ -137,7 +149,7 @@ def summarize(walk: Walk, start: str, space: str) -> WalkSummary:
         m0=None if ic is None else ic.m0,
         neutral_share=neutrality(f).share if walk.steps >= 1 else None,
         acceptance=float(walk.steps / max(1, int(walk.tries.sum()))) if walk.steps else 0.0,
-        max_distance=float(dist.max()), final_distance=float(dist[-1]),
+        max_distance=float(dist.max()), final_distance=float(dist[-1]), plane_spread=_plane_spread(walk.genomes),
         fdc_to_start=_finite(fitness_distance_correlation(walk.genomes, f, walk.genomes[0])),
     )
 
@@ -214,7 +226,7 @@ def run_walks(
 
 
 _MEASURES = ("r1", "correlation_length", "h_max", "eps_s", "m0", "neutral_share", "acceptance", "max_distance",
-             "best_fitness", "steps")
+             "plane_spread", "best_fitness", "steps")
 
 
 def spread(summaries: Sequence[WalkSummary], *, seed: int = 0) -> dict[str, dict[str, float | int | None]]:

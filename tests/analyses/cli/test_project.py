@@ -60,3 +60,11 @@ def test_bad_plane_ids_and_heights_are_refused_by_the_parser(capsys, store, tmp_
             main(["project", str(store), *bad, "--out", str(tmp_path / "x")])
         err = capsys.readouterr().err
         assert one_line_error(err) and ("--plane" in err or "--height" in err), err
+
+
+def test_a_plane_over_its_budget_is_refused_before_any_evaluation(capsys, store, tmp_path):
+    code, _, err = run(capsys, "project", str(store), "--plane", "0,3,7", "--grid", "9", "--budget", "50",
+                       "--out", str(tmp_path / "b"))
+    assert code == 2 and one_line_error(err) and "over --budget 50" in err and not (tmp_path / "b").exists()
+    code, _, err = run(capsys, "project", str(store), "--plane", "0,3,7", "--budget", "0", "--out", str(tmp_path / "b"))
+    assert code == 2 and one_line_error(err) and "--budget 0" in err

@@ -74,3 +74,14 @@ def test_bad_stores_and_individuals_are_one_line(capsys, tmp_path):
     assert code == 2 and one_line_error(err) and "no individual 999" in err
     code, _, err = run(capsys, "walks", "--store", str(db), "--final-bests", "--problem", "bypass")
     assert code == 2 and one_line_error(err) and "the store's" in err
+
+
+def test_walks_from_genome_files_and_a_genome_of_the_wrong_length(capsys, tmp_path):
+    good, short = tmp_path / "good.txt", tmp_path / "short.txt"
+    good.write_text("0.1 -0.2 0.3")
+    short.write_text("0.1 0.2")
+    code, out, _ = run(capsys, "walks", "--problem", "bypass", "--start", str(good), "--length", "5", "--json")
+    data = json.loads(out)
+    assert code == 0 and [w["start"] for w in data["walks"]] == [str(good)] * 2
+    code, _, err = run(capsys, "walks", "--problem", "bypass", "--start", str(short))
+    assert code == 2 and one_line_error(err) and "expects 3" in err

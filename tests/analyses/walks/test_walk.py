@@ -90,3 +90,6 @@ def test_walks_from_many_starts_are_summarised_with_bootstrap_intervals():
     assert full["r1"]["low"] <= full["r1"]["median"] <= full["r1"]["high"]
     assert min(r1) <= full["r1"]["low"] and full["r1"]["high"] <= max(r1)
     assert spread(summaries[:2])["r1"]["low"] is None  # too few walks for an interval
+    genomes = done[0][1].genomes  # the plane spread: the two largest variances of the walk's genomes
+    top = np.sort(np.linalg.eigvalsh(np.cov(genomes.T, ddof=0)))[-2:]
+    assert summaries[0].plane_spread == pytest.approx(np.sqrt(top.sum()))
