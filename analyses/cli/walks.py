@@ -101,8 +101,10 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--budget {args.budget}: expected at least 2 evaluations a walk (a start and a step)")
     if args.csv is not None:
         check_output(args.csv, directory=True, flag="--csv")
+    workers = args.workers if args.dask_workers is None else args.dask_workers
     settings = WalkSettings(kind=args.kind, step=step_of(args.step), length=args.length, share=args.share,
-                            patience=args.patience, budget=args.budget or 10_000, seed=args.seed)
+                            patience=args.patience, budget=args.budget or 10_000, seed=args.seed,
+                            batch=args.batch or max(1, workers))
     problem, starts = _starts(args)
     problem = smoothed(problem, args.starts)
     spaces = ("full", "control") if args.space == "both" else (args.space,)
@@ -167,6 +169,8 @@ def add_command(sub: Any) -> None:
                    "ridge walk (default 50)")
     p.add_argument("--budget", type=int, metavar="EVALS", help="evaluations at most per walk (default 10000)")
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the random starts and of every step")
+    p.add_argument("--batch", type=positive, help="candidates of an adaptive or ridge walk evaluated at once "
+                   "(default: the workers; the walk is the same for any batch)")
     p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (a smoothed "
                    "landscape, K times the cost)")
     p.add_argument("--csv", metavar="DIR", help="write each walk (genomes, fitness) and walks.csv into DIR")

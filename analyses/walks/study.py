@@ -43,6 +43,8 @@ class WalkSettings:
         patience: Tries in a row an adaptive or ridge walk may fail before it stops.
         budget: Evaluations at most per walk.
         seed: The study's seed; walk ``r`` draws from ``(seed, r)``.
+        batch: Candidates of an adaptive or ridge walk evaluated at once (the walk is the same
+            for any batch; with workers, a batch of their number keeps them busy).
     """
 
     kind: str
@@ -52,6 +54,7 @@ class WalkSettings:
     patience: int = 50
     budget: int = 10_000
     seed: int = 0
+    batch: int = 1
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -159,13 +162,14 @@ def walk_seed(seed: int, replicate: int) -> int:
     return int(np.random.SeedSequence([seed, replicate]).generate_state(1, dtype=np.uint64)[0] >> 1)
 
 
-def _one(evaluator: Evaluator, genome: np.ndarray, s: WalkSettings, seed: int) -> Walk:
+def _one(evaluator: Any, genome: np.ndarray, s: WalkSettings, seed: int) -> Walk:
     if s.kind == "random":
         return random_walk(evaluator, genome, min(s.length, s.budget - 1), s.step, seed=seed)
     if s.kind == "adaptive":
-        return adaptive_walk(evaluator, genome, s.step, seed=seed, patience=s.patience, budget=s.budget)
+        return adaptive_walk(evaluator, genome, s.step, seed=seed, patience=s.patience, budget=s.budget,
+                             batch=s.batch)
     return ridge_walk(evaluator, genome, s.length, s.step, seed=seed, share=s.share, patience=s.patience,
-                      budget=s.budget)
+                      budget=s.budget, batch=s.batch)
 
 
 def run_walks(
@@ -200,29 +204,38 @@ def run_walks(
     shared = cache if cache is not None else EvaluationCache(":memory:")
     out = []
     try:
-        for space in spaces:
-            full_evaluator = Evaluator(problem, shared, where=where) if space == "full" else None
-            try:
+        with Evaluator(problem, shared, where=where) as whole:
+            for space in spaces:
                 for r, (label, genome) in enumerate(starts):
                     g = problem.layout.validate(genome)
                     if space == "full":
-                        walk = _one(full_evaluator, g, settings, walk_seed(settings.seed, r))
+                        walk = _one(whole, g, settings, walk_seed(settings.seed, r))
                     else:
                         sub = freeze_morphology(problem, g)
-                        with Evaluator(sub, shared, where=where) as ev:
-                            walk = _one(ev, g[sub.free], settings, walk_seed(settings.seed, r))
+                        walk = _one(_Embedded(whole, sub), g[sub.free], settings, walk_seed(settings.seed, r))
                         # whole genomes, so both spaces' walks are written and compared locus by locus
                         walk = replace(walk, genomes=np.array([sub.embed(x) for x in walk.genomes]))
                     out.append((summarize(walk, label, space), walk))
                     if progress is not None:
                         progress(1)
-            finally:
-                if full_evaluator is not None:
-                    full_evaluator.close()
     finally:
         if cache is None:
             shared.close()
     return out
+
+
+class _Embedded:
+    """A subspace evaluated through the whole problem's evaluator.
+
+    One executor and one cache serve both spaces: a subspace's genome is scored as its
+    embedding, which is what ``Subspace.evaluate`` does, so the bits are the same.
+    """
+
+    def __init__(self, whole: Evaluator, sub: Any) -> None:
+        self.whole, self.problem = whole, sub
+
+    def evaluate(self, genomes: Sequence[np.ndarray]) -> list[Any]:
+        return self.whole.evaluate([self.problem.embed(g) for g in genomes])
 
 
 _MEASURES = ("r1", "correlation_length", "h_max", "eps_s", "m0", "neutral_share", "acceptance", "max_distance",

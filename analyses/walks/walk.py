@@ -86,7 +86,7 @@ def _candidate(step: Step, seed: int, i: int, j: int, genome: np.ndarray) -> np.
     return step(np.random.default_rng([seed, i, j]), genome)
 
 
-def _fitness(evaluator: Evaluator, genomes: Sequence[np.ndarray]) -> np.ndarray:
+def _fitness(evaluator: Any, genomes: Sequence[np.ndarray]) -> np.ndarray:
     return np.array([e.fitness for e in evaluator.evaluate(list(genomes))], dtype=float)
 
 

@@ -41,7 +41,11 @@ def test_walks_from_a_store_are_the_same_on_two_workers(capsys, tmp_path):
                            "--json")
         assert code == 0
         outs.append(json.loads(out)["walks"])
-    assert outs[0] == outs[1] and [w["start"] for w in outs[0]] == ["run 0 id 2", "run 0 id 8"] * 2
+    # the same walks; two workers evaluate two candidates at a time, so they may ask for more
+    same = [{k: v for k, v in w.items() if k != "evaluations"} for w in outs[0]]
+    assert same == [{k: v for k, v in w.items() if k != "evaluations"} for w in outs[1]]
+    assert all(b["evaluations"] >= a["evaluations"] for a, b in zip(outs[0], outs[1], strict=True))
+    assert [w["start"] for w in outs[0]] == ["run 0 id 2", "run 0 id 8"] * 2
 
 
 @pytest.mark.parametrize(("argv", "fragment"), [

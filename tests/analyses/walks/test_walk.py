@@ -93,3 +93,17 @@ def test_walks_from_many_starts_are_summarised_with_bootstrap_intervals():
     genomes = done[0][1].genomes  # the plane spread: the two largest variances of the walk's genomes
     top = np.sort(np.linalg.eigvalsh(np.cov(genomes.T, ddof=0)))[-2:]
     assert summaries[0].plane_spread == pytest.approx(np.sqrt(top.sum()))
+
+
+def test_a_control_space_walk_of_a_study_is_the_walk_of_the_subspace_itself():
+    from analyses.walks.study import WalkSettings, run_walks, walk_seed
+
+    p = bypass_problem(n_control=3, n_morphology=2)
+    g = p.layout.random(np.random.default_rng(5))
+    ((_, through_whole),) = run_walks(p, [("s", g)], WalkSettings("random", GaussianStep(0.05), length=30, seed=2),
+                                      spaces=("control",))
+    sub = freeze_morphology(p, g)
+    with Evaluator(sub) as ev:
+        alone = random_walk(ev, g[sub.free], 30, GaussianStep(0.05), seed=walk_seed(2, 0))
+    assert [f.hex() for f in through_whole.fitness] == [f.hex() for f in alone.fitness]
+    assert np.array_equal(through_whole.genomes[:, sub.free], alone.genomes)
