@@ -24,6 +24,7 @@ from analyses.cli import (
     project,
     replay,
     report_evolution,
+    report_landscape,
     robustness,
     runs,
     walks,
@@ -33,7 +34,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            walks, project, bypass, backup)
+            walks, project, bypass, report_landscape, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

@@ -1,6 +1,12 @@
 """The landscape report: every landscape analysis of a study, fixed against variable morphology, in one folder.
 
-Empty for now: the place for this analysis, as ``tests/README.md`` says how to add one.
+Module: :mod:`~analyses.report.landscape` (random and ridge walks in both spaces, a Fig. 6 plane,
+bypass verdicts over pairs of final bests and morphological improvements, costs).
 """
 
-__all__: list[str] = []
+from analyses.output.lazy import lazy_exports
+
+_WHERE = {"LandscapeSettings": "landscape", "write_landscape_report": "landscape"}
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
+__all__ = sorted(_WHERE)

@@ -1,0 +1,68 @@
+"""``landscape report-landscape``: walks, a Fig. 6 plane and bypass verdicts of stored runs, in one report."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from analyses.cli.args import (
+    add_executor_arguments,
+    check_output,
+    check_stores,
+    command_line,
+    non_negative,
+    positive,
+    positive_float,
+    progress,
+    smoothed,
+    where_of,
+)
+from landscape.errors import InputError
+
+
+def run(args: argparse.Namespace) -> int:
+    """Writes the landscape report of the stores into ``--out``."""
+    from analyses.report.landscape import LandscapeSettings, write_landscape_report
+
+    check_stores(args.db)
+    check_output(args.out, directory=True)
+    if args.budget < 1:
+        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
+    settings = LandscapeSettings(walks=args.walks, length=args.length, ridge_sigma=args.ridge_sigma, grid=args.grid,
+                                 budget=args.budget, replicates=args.replicates, improvements=args.improvements,
+                                 seed=args.seed)
+    with progress(None, "report-landscape", "analysis") as bar:
+        def step(name: str) -> None:
+            bar.set_description(name[:60])
+            bar.update(1)
+
+        path = write_landscape_report(args.db, args.out, settings=settings, command=command_line(),
+                                      where=where_of(args), smooth=lambda p: smoothed(p, args.starts), progress=step)
+    print(f"landscape report written to {path}")
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape report-landscape``."""
+    p = sub.add_parser("report-landscape", help="a landscape report: walks, a Fig. 6 plane, bypass verdicts",
+                       description="For each run set (or problem) of the stores: random walks from random genomes "
+                                   "and from the final bests, and ridge walks from the final bests, in the full "
+                                   "space and with the body frozen; a Fig. 6 plane through the two fittest final "
+                                   "bests and a body axis; bypass verdicts over every pair of final bests and the "
+                                   "largest morphological improvements, with a one-sided Wilcoxon test; the cost of "
+                                   "each, in evaluations and minutes.")
+    p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
+    p.add_argument("--out", required=True, metavar="DIR", help="the report's folder")
+    p.add_argument("--walks", type=positive, default=4, help="random starts per group (default 4)")
+    p.add_argument("--length", type=positive, default=100, help="steps of each walk (default 100)")
+    p.add_argument("--ridge-sigma", type=positive_float, default=0.01, help="ridge walks' Gaussian step (default 0.01)")
+    p.add_argument("--grid", type=positive, default=31, help="plane grid points from A's side to B's (default 31)")
+    p.add_argument("--budget", type=int, default=1000, metavar="EVALS", help="evaluations per path search "
+                   "(default 1000)")
+    p.add_argument("--replicates", type=positive, default=3, help="path searches per space and pair (default 3)")
+    p.add_argument("--improvements", type=non_negative, default=5, help="largest morphological improvements tested per "
+                   "group (default 5)")
+    p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (smoothed)")
+    p.add_argument("--seed", type=non_negative, default=0, help="seed of starts, walks and searches (default 0)")
+    add_executor_arguments(p)
+    p.set_defaults(func=run)
