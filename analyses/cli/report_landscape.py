@@ -30,7 +30,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
     settings = LandscapeSettings(walks=args.walks, length=args.length, ridge_sigma=args.ridge_sigma, grid=args.grid,
                                  budget=args.budget, replicates=args.replicates, improvements=args.improvements,
-                                 seed=args.seed)
+                                 seed=args.seed, batch=max(1, args.workers if args.dask_workers is None
+                                                           else args.dask_workers))
     with progress(None, "report-landscape", "analysis") as bar:
         def step(name: str) -> None:
             bar.set_description(name[:60])

@@ -59,6 +59,7 @@ class LandscapeSettings:
         replicates: Path searches per space and pair.
         improvements: Largest morphological improvements tested per group.
         seed: Seed of the random starts, walks and searches.
+        batch: Candidates of a ridge walk evaluated at once (the walks are the same for any batch).
     """
 
     walks: int = 4
@@ -69,6 +70,7 @@ class LandscapeSettings:
     replicates: int = 3
     improvements: int = 5
     seed: int = 0
+    batch: int = 1
 
 
 def _groups(stores: Sequence[str]) -> dict[Any, dict[str, Any]]:
@@ -153,8 +155,8 @@ def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: 
             if progress is not None:
                 progress(f"{name}: {label}")
             t = time.perf_counter()
-            done = run_walks(problem, from_, WalkSettings(kind, step, length=s.length, seed=s.seed), spaces=spaces,
-                             where=where)
+            done = run_walks(problem, from_, WalkSettings(kind, step, length=s.length, seed=s.seed, batch=s.batch),
+                             spaces=spaces, where=where)
             walks = [w for w, _ in done]
             costs.append((label, sum(w.evaluations for w in walks), (time.perf_counter() - t) / 60))
             by = {}
