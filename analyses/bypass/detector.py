@@ -56,6 +56,16 @@ class Barrier:
     low: float
 
 
+def check_quantile(quantile: float) -> None:
+    """Refuses a profile quantile outside [0, 0.5): 0 is the minimum, a low quantile a robust one.
+
+    Raises:
+        InputError: On any other value.
+    """
+    if not 0 <= quantile < 0.5:
+        raise InputError(f"a barrier quantile of {quantile}: expected 0 (the minimum) up to below 0.5")
+
+
 def barrier(fitness: np.ndarray, *, quantile: float = 0.0) -> Barrier:
     """The barrier of a profile whose first and last values are the endpoints.
 
@@ -65,8 +75,7 @@ def barrier(fitness: np.ndarray, *, quantile: float = 0.0) -> Barrier:
     f = np.asarray(fitness, dtype=float)
     if len(f) < 2:
         raise InputError("a profile needs at least its two endpoints")
-    if not 0 <= quantile < 0.5:
-        raise InputError(f"a barrier quantile of {quantile}: expected 0 (the minimum) up to below 0.5")
+    check_quantile(quantile)
     low = float(f.min()) if quantile == 0 else float(np.quantile(f, quantile))
     return Barrier(max(0.0, min(f[0], f[-1]) - low), max(0.0, 0.5 * (f[0] + f[-1]) - low), low)
 
@@ -145,7 +154,7 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     s = settings or PathSettings()
     layout = evaluator.problem.layout
     a, b = layout.validate(a), layout.validate(b)
-    barrier(np.zeros(2), quantile=quantile)  # refuse a bad quantile before any evaluation
+    check_quantile(quantile)  # before any evaluation
     if np.array_equal(a, b):
         raise InputError("A and B are the same genome: there is no path to find")
     # the straight segment, profiled at the resolution every found path is profiled at; it is a

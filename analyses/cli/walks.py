@@ -50,6 +50,8 @@ def _starts(args: argparse.Namespace) -> tuple[Any, list[tuple[str, np.ndarray]]
     if args.problem is not None or args.run_set is not None or args.steps is not None or args.physics:
         raise InputError("with --store the problem and its physics are the store's: drop --problem, --run-set, "
                          "--steps and --physics")
+    if args.start:
+        raise InputError("--start gives genome files, --store gives stored individuals: use one of them")
     if not args.individual and not args.final_bests:
         raise InputError("--store needs --individual ID (repeatable) or --final-bests")
     from evolve.lineage import Lineage

@@ -89,3 +89,5 @@ def test_walks_from_genome_files_and_a_genome_of_the_wrong_length(capsys, tmp_pa
     assert code == 0 and [w["start"] for w in data["walks"]] == [str(good)] * 2
     code, _, err = run(capsys, "walks", "--problem", "bypass", "--start", str(short))
     assert code == 2 and one_line_error(err) and "expects 3" in err
+    code, _, err = run(capsys, "walks", "--store", str(tmp_path / "any.db"), "--final-bests", "--start", str(good))
+    assert code == 2 and one_line_error(err) and "use one of them" in err
