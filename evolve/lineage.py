@@ -110,6 +110,10 @@ class Lineage:
             df.loc[running, "status"] = "interrupted"
         return df
 
+    def evaluated_runs(self) -> list[int]:
+        """The runs that hold at least one evaluated generation (a run just begun has none), in order."""
+        return [int(r.run) for r in self.runs().itertuples() if int(r.generations_completed) >= 0]
+
     def incomplete(self) -> list[tuple[int, str, int]]:
         """``(run, status, last committed generation)`` of every run that has not completed.
 
@@ -222,6 +226,25 @@ class Lineage:
             "WHERE p.run = ?", self._con, params=(run,))
         out = df.groupby("generation")["fitness"].agg(best="max", mean="mean", median="median").reset_index()
         return out
+
+    def population(self, run: int, generation: int) -> tuple[np.ndarray, np.ndarray]:
+        """The genomes and fitnesses of one generation's population, in rank order (fittest first).
+
+        Returned as arrays rather than :class:`Individual` objects: a PCA of populations reads
+        hundreds of genomes a generation and needs nothing else of them.
+
+        Raises:
+            InputError: If the run has no such generation.
+        """
+        self._check_run(run)
+        rows = self._con.execute(
+            "SELECT i.genome, i.fitness FROM populations p JOIN individuals i ON i.id = p.individual "
+            "WHERE p.run = ? AND p.generation = ? ORDER BY p.rank", (run, generation)).fetchall()
+        if not rows:
+            (last,) = self._con.execute("SELECT generations_completed FROM runs WHERE run = ?", (run,)).fetchone()
+            raise InputError(f"run {run} of {self.path} has no generation {generation} (its generations run from 0 "
+                             f"to {last})")
+        return np.array([blob_to_genome(g) for g, _ in rows]), np.array([f for _, f in rows], dtype=float)
 
     def individual(self, individual_id: int) -> Individual:
         """One individual with its genome and mutations."""

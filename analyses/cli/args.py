@@ -14,7 +14,7 @@ import math
 import os
 import shlex
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -239,23 +239,28 @@ def synthetic_of(args: argparse.Namespace) -> Any:
     return rebuild({"factory": name, "args": kwargs})
 
 
-def smoothed(problem: Any, starts: int | None) -> Any:
-    """The biped scored over ``starts`` starts (``SimConfig.starts``), for a smoothed landscape.
+def int_list(what: str, minimum: int, example: str) -> Callable[[str], tuple[int, ...]]:
+    """An argument type for comma-separated integers, each at least ``minimum``, repeats dropped in order.
 
-    The biped's single-start fitness is chaotic; scoring each genome by the lower median of K
-    leaned starts smooths it at K times the cost. ``None`` leaves the problem as it is.
-
-    Raises:
-        InputError: For a problem other than the biped, which has no starts.
+    Args:
+        what: What the numbers are, for the message (``start counts``).
+        minimum: The smallest allowed.
+        example: A valid value, for the message.
     """
-    if starts is None:
-        return problem
-    d = problem.describe()
-    if d.get("factory") != "biped":
-        raise InputError(f"--starts smooths the biped's fitness; {problem.name} has no starts")
-    if starts < 1:
-        raise InputError(f"--starts {starts}: expected 1 or more")
-    return rebuild({**d, "args": {**d["args"], "config": {**d["args"]["config"], "starts": starts}}})
+    def parse(value: str) -> tuple[int, ...]:
+        try:
+            numbers = tuple(int(v) for v in value.split(","))
+        except ValueError:
+            numbers = ()
+        if not numbers or min(numbers) < minimum:
+            raise argparse.ArgumentTypeError(f"{value!r}: expected {what}, each at least {minimum}, e.g. {example}")
+        return tuple(dict.fromkeys(numbers))
+
+    return parse
+
+
+start_counts = int_list("start counts of the biped's landscapes", 1, "1,5")
+"""``1,5`` -> (1, 5): 1 is the single start, K > 1 the biped smoothed over K starts."""
 
 
 def progress(total: int | None, desc: str, unit: str = "eval") -> tqdm:

@@ -15,7 +15,6 @@ from analyses.cli.args import (
     non_negative,
     positive,
     progress,
-    smoothed,
     where_of,
 )
 from landscape.errors import InputError
@@ -85,6 +84,7 @@ def run(args: argparse.Namespace) -> int:
     from analyses.bypass.pairs import pairs_test
     from analyses.bypass.path import PathSettings
     from analyses.output.report_folder import ReportFolder
+    from analyses.walks.smoothing import smoothed
     from evolve.evaluator import Evaluator
 
     check_stores(args.db)

@@ -27,6 +27,7 @@ from analyses.cli import (
     report_landscape,
     robustness,
     runs,
+    smoothing,
     walks,
 )
 from analyses.cli.args import EXIT_USAGE, Parser
@@ -34,7 +35,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            walks, project, bypass, report_landscape, backup)
+            smoothing, walks, project, bypass, report_landscape, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

@@ -13,10 +13,10 @@ from analyses.cli.args import (
     add_executor_arguments,
     check_output,
     check_stores,
+    int_list,
     positive,
     positive_float,
     progress,
-    smoothed,
     where_of,
 )
 from landscape.errors import InputError
@@ -55,23 +55,50 @@ def _chains(stores: list[str]) -> list[Any]:
     return chains
 
 
+def _populations(stores: list[str], generations: tuple[int, ...]) -> list[Any]:
+    """Each run's whole population at each chosen generation, as a cloud labelled by generation."""
+    from analyses.projection.figure import Chain
+    from evolve.lineage import Lineage
+
+    clouds = []
+    for path in stores:
+        with Lineage(path) as lin:
+            for run in lin.evaluated_runs():
+                group = lin.group(run)
+                for g in generations:
+                    genomes, fitness = lin.population(run, g)
+                    clouds.append(Chain(f"generation {g}", f"run set {group}" if isinstance(group, int) else group,
+                                        genomes, fitness))
+    return clouds
+
+
 def _pca(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
     from analyses.output.report_folder import ReportFolder
     from analyses.projection.figure import plot_chains
     from analyses.projection.pca import fit_pca
 
     chains = _chains(args.db)
-    projection = fit_pca(np.vstack([c.genomes for c in chains]))
+    clouds = _populations(args.db, args.generations) if args.generations else []
+    if {c.genomes.shape[1] for c in clouds} - {chains[0].genomes.shape[1]}:
+        raise InputError("the stores' runs have genomes of different lengths; project one problem at a time")
+    fitted = "the populations of generations " + ",".join(map(str, args.generations)) if clouds else \
+        "the best of each generation"
+    projection = fit_pca(np.vstack([c.genomes for c in clouds or chains]))
     folder = ReportFolder(args.out)
-    plot_chains(projection, chains, folder.file("pca.png"),
-                title=f"best of each generation, {len(chains)} runs: PCA of {projection.fitted_on} genomes")
+    plot_chains(projection, chains, folder.file("pca.png"), clouds=clouds,
+                title=f"best of each generation, {len(chains)} runs\nPCA of {projection.fitted_on} genomes ({fitted})")
     rows = []
     for c in chains:
         xy = projection.project(c.genomes)
-        rows += [[c.label, c.group, g, float(f), float(x), float(y)] for g, (f, (x, y)) in
+        rows += [[c.label, c.group, "best", g, float(f), float(x), float(y)] for g, (f, (x, y)) in
                  enumerate(zip(c.fitness, xy, strict=True))]
-    folder.write_csv("pca.csv", ["chain", "group", "generation", "fitness", "pc1", "pc2"], rows)
-    return {"kind": "pca", "runs": len(chains), "genomes": projection.fitted_on,
+    for c in clouds:
+        xy = projection.project(c.genomes)
+        g = int(c.label.split()[-1])
+        rows += [[c.label, c.group, "population", g, float(f), float(x), float(y)] for f, (x, y) in
+                 zip(c.fitness, xy, strict=True)]
+    folder.write_csv("pca.csv", ["chain", "group", "kind", "generation", "fitness", "pc1", "pc2"], rows)
+    return {"kind": "pca", "runs": len(chains), "genomes": projection.fitted_on, "fitted": fitted,
             "explained": projection.explained.tolist(), "evaluations": 0}, folder
 
 
@@ -79,6 +106,7 @@ def _plane(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
     from analyses.output.report_folder import ReportFolder
     from analyses.projection.figure import plot_plane
     from analyses.projection.plane import axis, grid_for, plane_along, plane_through, sample_plane
+    from analyses.walks.smoothing import smoothed
     from evolve.evaluator import Evaluator
     from evolve.lineage import Lineage
 
@@ -136,6 +164,8 @@ def run(args: argparse.Namespace) -> int:
     """Writes pca.png and pca.csv, or plane.png and plane.csv, and summary.json into ``--out``."""
     check_stores(args.db)
     check_output(args.out, directory=True)
+    if args.generations and args.plane is not None:
+        raise InputError("--generations chooses populations for the PCA; a --plane is fixed by its genomes: drop one")
     if args.starts is not None and args.plane is None:
         raise InputError("--starts applies to --plane (the PCA of stored lineages evaluates nothing)")
     if args.budget is not None and args.budget < 1:
@@ -156,8 +186,9 @@ def run(args: argparse.Namespace) -> int:
 def add_command(sub: Any) -> None:
     """Registers ``landscape project``."""
     p = sub.add_parser("project", help="lineages in a PCA plane, or fitness on a plane through stored genomes",
-                       description="Without --plane: a PCA of every run's best of each generation, the runs drawn "
-                                   "in its PC1-PC2 plane, one panel per run set. With --plane A,B,C: fitness on "
+                       description="Without --plane: a PCA of every run's best of each generation (or of the "
+                                   "populations of chosen --generations), the runs drawn in its PC1-PC2 plane, one "
+                                   "panel per run set. With --plane A,B,C: fitness on "
                                    "the plane through three stored individuals; with --plane A,B --axis LOCUS: on "
                                    "the plane through A and B along a locus (a morphological axis: the measured "
                                    "Fig. 6). Evaluations are cached and run on the chosen executor.")
@@ -171,6 +202,9 @@ def add_command(sub: Any) -> None:
     p.add_argument("--budget", type=int, metavar="EVALS", help="with --plane: refuse a grid of more points than this")
     p.add_argument("--starts", type=positive, metavar="K", help="with --plane: score the biped over K leaned starts "
                    "(a smoothed landscape, K times the cost)")
+    p.add_argument("--generations", type=int_list("generation numbers", 0, "0,50,299"), metavar="G,G,...",
+                   help="without --plane: fit the PCA on the whole populations of these generations of every run, "
+                   "and draw them beneath the chains")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     add_executor_arguments(p)
     p.set_defaults(func=run)

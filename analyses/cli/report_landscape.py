@@ -14,7 +14,7 @@ from analyses.cli.args import (
     positive,
     positive_float,
     progress,
-    smoothed,
+    start_counts,
     where_of,
 )
 from landscape.errors import InputError
@@ -26,19 +26,22 @@ def run(args: argparse.Namespace) -> int:
 
     check_stores(args.db)
     check_output(args.out, directory=True)
+    if args.cache is not None:
+        check_output(args.cache, directory=False, flag="--cache")
     if args.budget < 1:
         raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
     settings = LandscapeSettings(walks=args.walks, length=args.length, ridge_sigma=args.ridge_sigma, grid=args.grid,
                                  budget=args.budget, replicates=args.replicates, improvements=args.improvements,
                                  seed=args.seed, batch=max(1, args.workers if args.dask_workers is None
-                                                           else args.dask_workers))
+                                                           else args.dask_workers),
+                                 starts=args.starts, choose=args.choose or ())
     with progress(None, "report-landscape", "analysis") as bar:
         def step(name: str) -> None:
             bar.set_description(name[:60])
             bar.update(1)
 
         path = write_landscape_report(args.db, args.out, settings=settings, command=command_line(),
-                                      where=where_of(args), smooth=lambda p: smoothed(p, args.starts), progress=step)
+                                      where=where_of(args), cache=args.cache or ":memory:", progress=step)
     print(f"landscape report written to {path}")
     return 0
 
@@ -63,7 +66,13 @@ def add_command(sub: Any) -> None:
     p.add_argument("--replicates", type=positive, default=3, help="path searches per space and pair (default 3)")
     p.add_argument("--improvements", type=non_negative, default=5, help="largest morphological improvements tested per "
                    "group (default 5)")
-    p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (smoothed)")
+    p.add_argument("--starts", type=start_counts, default=(1,), metavar="K[,K...]", help="the landscapes: 1 is the "
+                   "single start the GA climbs, K > 1 the biped scored over K leaned starts (K times the cost); "
+                   "with two or more, the report says which conclusions hold on all (default 1)")
+    p.add_argument("--choose", type=start_counts, metavar="K,K,...", help="first measure how the spread of fitness "
+                   "under tiny steps around the final bests shrinks over these start counts (how K is chosen)")
+    p.add_argument("--cache", metavar="FILE", help="evaluation cache file: run the same report again after a kill "
+                   "and nothing already simulated is simulated again (default: in memory)")
     p.add_argument("--seed", type=non_negative, default=0, help="seed of starts, walks and searches (default 0)")
     add_executor_arguments(p)
     p.set_defaults(func=run)

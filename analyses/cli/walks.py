@@ -21,7 +21,6 @@ from analyses.cli.args import (
     problem_spec,
     progress,
     run_set,
-    smoothed,
     synthetic_of,
     where_of,
 )
@@ -96,6 +95,7 @@ def _format(rows: list[Any], spread: dict[str, Any]) -> str:
 def run(args: argparse.Namespace) -> int:
     """Walks from each start in each space; prints one row per walk and the medians per space."""
     from analyses.output.report_folder import ReportFolder
+    from analyses.walks.smoothing import smoothed
     from analyses.walks.steps import step_of
     from analyses.walks.study import WalkSettings, run_walks, spread
 

@@ -34,19 +34,35 @@ class Chain:
     fitness: np.ndarray
 
 
-def plot_chains(projection: Projection, chains: Sequence[Chain], out: str | Path, *, title: str = "") -> Path:
+_CLOUD_MARKERS = "osD^vP<>"
+
+
+def plot_chains(projection: Projection, chains: Sequence[Chain], out: str | Path, *, title: str = "",
+                clouds: Sequence[Chain] = ()) -> Path:
     """Each chain as a line in the PC1-PC2 plane, its points coloured by fitness; one panel per group.
 
     The colour scale is shared by all panels, so two run sets compare at a glance; each chain's
-    first point is a circle and its last a star.
+    first point is a circle and its last a star. ``clouds`` (whole populations, say) are drawn
+    beneath as faint points in the same colours, one marker per distinct label (a generation),
+    so where a population spreads and where its best goes read off one frame.
     """
-    groups = list(dict.fromkeys(c.group for c in chains))
+    groups = list(dict.fromkeys([c.group for c in chains] + [c.group for c in clouds]))
     fig, axes = plt.subplots(1, len(groups), figsize=(5.5 * len(groups) + 1, 5), squeeze=False, sharex=True,
                              sharey=True)
-    every = np.concatenate([c.fitness for c in chains])
+    every = np.concatenate([c.fitness for c in [*chains, *clouds]])
     norm = plt.Normalize(float(np.nanmin(every)), float(np.nanmax(every)))
+    markers = {label: _CLOUD_MARKERS[k % len(_CLOUD_MARKERS)]
+               for k, label in enumerate(dict.fromkeys(c.label for c in clouds))}
     sc = None
     for ax, group in zip(axes[0], groups, strict=True):
+        for c in (c for c in clouds if c.group == group):
+            xy = projection.project(c.genomes)
+            sc = ax.scatter(xy[:, 0], xy[:, 1], c=c.fitness, cmap="viridis", norm=norm, s=6, alpha=0.35,
+                            marker=markers[c.label], linewidths=0, zorder=1)
+        for label, marker in markers.items():
+            ax.scatter([], [], marker=marker, color="0.5", s=20, label=label)
+        if markers:
+            ax.legend(fontsize=7, loc="best")
         for c in (c for c in chains if c.group == group):
             xy = projection.project(c.genomes)
             ax.plot(xy[:, 0], xy[:, 1], lw=0.8, alpha=0.6)

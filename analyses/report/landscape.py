@@ -1,7 +1,8 @@
 """The landscape report: walks, a Fig. 6 plane and bypass verdicts of stored runs, in one folder.
 
-For each group of runs (a biped run set, or a synthetic problem) of the given stores, on the
-problem the runs evolved on (or its smoothed version, ``starts``):
+For each group of runs (a biped run set, or a synthetic problem) of the given stores, on each
+landscape asked for (the single-start one the GA climbs, and the biped smoothed over K leaned
+starts, ``SimConfig.starts``):
 
 1. **Random walks** by the GA's own move (one locus replaced a step), from random genomes and
    from each run's final best, in the full space and with the body frozen at the start's body.
@@ -12,35 +13,32 @@ problem the runs evolved on (or its smoothed version, ``starts``):
 4. **Bypass verdicts** for every pair of final bests and for the largest morphological
    improvements of the lineages, with the share of bypasses and the one-sided Wilcoxon test.
 
+Before them, when asked (``choose``), the smoothing study (:mod:`analyses.walks.smoothing`) on
+every final best of the biped: how the spread of fitness under tiny steps shrinks with K, which
+is how K is chosen. After them, with two landscapes or more, the table of which conclusions
+(full against control-only, :mod:`analyses.report.conclusions`) hold on all of them.
+
 Every analysis states its cost in evaluations and minutes. The README gives the numbers, and
-the one conclusion the statistics allow on the paper's claim; it says "no evidence" when that
-is what they show.
+what the statistics allow on the paper's claim; it says "no evidence" when that is what they show.
+All evaluations go through one cache (a file, if given, so that a killed report run again
+simulates nothing it had already simulated).
 """
 
 from __future__ import annotations
 
-import itertools
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from analyses.bypass.align import align_hidden
-from analyses.bypass.detector import detect
-from analyses.bypass.figure import plot_detection
-from analyses.bypass.pairs import pairs_test
-from analyses.bypass.path import PathSettings
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.output.tables import group_name, group_order
-from analyses.projection.figure import plot_plane
-from analyses.projection.plane import axis, grid_for, plane_along, sample_plane
-from analyses.walks.steps import GaussianStep, ReplaceStep
-from analyses.walks.study import WalkSettings, run_walks, spread
-from evolve.evaluator import Evaluator
+from analyses.report.conclusions import HIGHER_CONTROL, HIGHER_FULL, agreement_table
+from analyses.report.landscape_group import analyse_group, fmt
+from analyses.walks.smoothing import smoothed, smoothing_study
+from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
 from evolve.lineage import Lineage
 from landscape.errors import InputError
@@ -60,6 +58,11 @@ class LandscapeSettings:
         improvements: Largest morphological improvements tested per group.
         seed: Seed of the random starts, walks and searches.
         batch: Candidates of a ridge walk evaluated at once (the walks are the same for any batch).
+        starts: The landscapes: 1 is the problem as evolved with a single start, K > 1 the biped
+            scored over K starts (each evaluation costs K simulations).
+        choose: The start counts of the smoothing study (none: no study).
+        smoothing_sigma: The smoothing study's Gaussian step.
+        smoothing_neighbours: Its steps around each final best.
     """
 
     walks: int = 4
@@ -71,16 +74,31 @@ class LandscapeSettings:
     improvements: int = 5
     seed: int = 0
     batch: int = 1
+    starts: tuple[int, ...] = (1,)
+    choose: tuple[int, ...] = ()
+    smoothing_sigma: float = 1e-4
+    smoothing_neighbours: int = 8
+
+
+def landscape_name(k: int) -> str:
+    """How a landscape is called in the README."""
+    return "single start" if k == 1 else f"smoothed over {k} starts"
+
+
+def _landscape(problem: Any, k: int) -> Any:
+    """The group's problem on landscape ``k`` (a problem without starts only has its own)."""
+    if problem.describe().get("factory") != "biped":
+        if k != 1:
+            raise InputError(f"--starts {k}: {problem.name} has no starts to smooth over; use --starts 1")
+        return problem
+    return smoothed(problem, k)
 
 
 def _groups(stores: Sequence[str]) -> dict[Any, dict[str, Any]]:
     groups: dict[Any, dict[str, Any]] = {}
     for path in stores:
         with Lineage(path) as lin:
-            for row in lin.runs().itertuples():
-                run = int(row.run)
-                if int(row.generations_completed) < 0:
-                    continue
+            for run in lin.evaluated_runs():
                 g = groups.setdefault(lin.group(run), {"problem": lin.rebuild(run), "finals": [], "steps": []})
                 g["finals"].append(lin.best(run))
                 g["steps"] += [(lin.individual(int(r.parent)), lin.individual(int(r.child)), float(r.gain))
@@ -90,140 +108,156 @@ def _groups(stores: Sequence[str]) -> dict[Any, dict[str, Any]]:
     return groups
 
 
-def _fmt(x: Any) -> str:
-    return "n/a" if x is None else f"{x:.3g}" if isinstance(x, float) else str(x)
+def _runs(n: int) -> str:
+    return f"{n} run" if n == 1 else f"{n} runs"
 
 
-def _spread_table(title: str, by: dict[str, dict[str, Any]], names: Sequence[str]) -> list[str]:
-    lines = [f"**{title}** (median over walks [95 % bootstrap interval])", "",
-             "| walks | " + " | ".join(names) + " |", "|---" * (len(names) + 1) + "|"]
-    for label, measures in by.items():
-        cells = []
-        for n in names:
-            m = measures[n]
-            ci = "" if m["low"] is None else f" [{m['low']:.3g}, {m['high']:.3g}]"
-            cells.append(f"{_fmt(m['median'])}{ci}")
-        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+def _pairs(n: int) -> str:
+    return f"{n} pair" if n == 1 else f"{n} pairs"
+
+
+def _improvements(n: int) -> str:
+    return "no morphological improvement" if n == 0 else "the largest morphological improvement" if n == 1 else \
+        f"the {n} largest morphological improvements"
+
+
+def _smoothing(groups: dict[Any, dict[str, Any]], s: LandscapeSettings, cache: EvaluationCache, where: Where | None,
+               costs: list[tuple[str, int, float]]) -> tuple[list[str], dict[str, Any] | None]:
+    biped = [g for g in groups.values() if g["problem"].describe().get("factory") == "biped"]
+    if not s.choose or not biped:
+        return [], None
+    t = time.perf_counter()
+    genomes = [(f"final best id {f.id}", g["problem"], f.genome) for g in biped for f in g["finals"]]
+    study = smoothing_study(genomes, sorted({1, *s.choose}), sigma=s.smoothing_sigma,
+                            neighbours=s.smoothing_neighbours, seed=s.seed, where=where, cache=cache)
+    sims = sum(level.simulations for level in study.levels)
+    costs.append(("smoothing study", sims, (time.perf_counter() - t) / 60))
+    lines = ["## Choosing K: how the spread under tiny steps shrinks with the starts", "",
+             f"Each of the {len(genomes)} final bests and {s.smoothing_neighbours} Gaussian steps of "
+             f"{s.smoothing_sigma:g} a locus around it (the same steps for every K), scored over K starts; a "
+             "genome's spread is its median |f(step) - f(genome)|. Median over the final bests [95 % bootstrap "
+             "interval]:", "",
+             "| K | spread (ul) | spread / fitness | fitness (ul) | simulations |", "|---|---|---|---|---|"]
+    for lv in study.levels:
+        ci = "" if lv.low is None else f" [{lv.low:.3g}, {lv.high:.3g}]"
+        lines.append(f"| {lv.k} | {lv.median_spread:.3g}{ci} | {lv.relative_spread:.3g} | {lv.median_fitness:.3g} | "
+                     f"{lv.simulations} |")
+    said = (f"the spread stops shrinking at K = {study.suggested} (the smallest K whose relative spread is within "
+            f"{study.plateau:g} times the largest K's)" if study.suggested else "one K alone shows no plateau")
+    used = ", ".join(str(k) for k in s.starts if k > 1) or "none"
+    lines += ["", f"Of the K measured, {said}; the smoothed landscapes below use K = {used}. "
+              f"Cost: {sims} simulations, {costs[-1][2]:.1f} min.", ""]
+    return lines, study.to_dict()
+
+
+def _reading(findings: dict[str, dict[str, list[Any]]]) -> list[str]:
+    """What the findings show, one line per landscape and group: only what the statistics allow."""
+    lines = ["## What it shows about the paper's claim", ""]
+    for landscape, by_group in findings.items():
+        for group, fs in by_group.items():
+            if not fs:
+                continue
+            shown = [f for f in fs if f.verdict in (HIGHER_FULL, HIGHER_CONTROL, "free barriers lower")]
+            bypass = [f for f in fs if f.claim.startswith("bypass verdicts, all pairs")]
+            head = f"- {landscape}, {group}: "
+            if bypass:
+                b = bypass[0]
+                head += ("freeing the body lowered the barriers between the genomes (one-sided Wilcoxon p = "
+                         f"{fmt(b.p)}, {_pairs(b.n)}): evidence for an extradimensional bypass. "
+                         if b.verdict == "free barriers lower" else
+                         f"no evidence that freeing the body lowers the barriers ({_pairs(b.n)}, one-sided Wilcoxon "
+                         f"p = {fmt(b.p)}). ")
+            others = [f for f in shown if not f.claim.startswith("bypass")]
+            head += ("Walks: " + "; ".join(f"{f.claim}, {f.verdict} (median difference {f.median:.3g})"
+                                           for f in others) + "."
+                     if others else "Walks: no difference between the spaces shown (every 95 % interval of the "
+                     "paired difference includes 0, or too few walks).")
+            lines.append(head)
     return [*lines, ""]
 
 
 def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: LandscapeSettings, command: str,
-                           where: Where | None = None, smooth: Callable[[Any], Any] = lambda p: p,
+                           where: Where | None = None, cache: str | Path = MEMORY,
                            progress: Callable[[str], None] | None = None) -> Path:
-    """Runs every analysis on every group of the stores and writes the report folder.
+    """Runs every analysis on every group of the stores and landscape, and writes the report folder.
 
     Args:
         stores: Lineage stores.
         out: The report's folder.
-        settings: Budgets.
+        settings: Budgets and landscapes.
         command: The command line, for the README.
         where: Where evaluations run.
-        smooth: Maps each group's problem to the one analysed (the biped over K starts, say).
+        cache: The evaluation cache (a file keeps what a killed report simulated).
         progress: Called with the name of each analysis as it starts.
 
     Raises:
-        InputError: If no run has an evaluated generation, or the folder cannot be written.
+        InputError: If no run has an evaluated generation, a landscape cannot be made (K > 1 for a
+            problem without starts), or the folder cannot be written.
     """
     s = settings
-    folder = ReportFolder(out)
     groups = _groups(stores)
+    problems = {(group, k): _landscape(g["problem"], k) for group, g in groups.items() for k in s.starts}
+    folder = ReportFolder(out)
+    landscapes = ", ".join(landscape_name(k) for k in s.starts)
     lines = ["# The landscape around the evolved genomes: walks, a Fig. 6 plane, bypass verdicts", "",
              "Generated by:", "", "```sh", command, "```", "",
              f"Settings: {s.walks} random starts a group; walks of {s.length} steps; ridge walks by Gaussian steps "
              f"of {s.ridge_sigma:g} keeping 90 % of the start's fitness; a {s.grid}-point plane; {s.replicates} path "
-             f"searches of {s.budget} evaluations per space and pair; the {s.improvements} largest morphological "
-             f"improvements; seed {s.seed}. Both spaces: full, and the body frozen at each start's body.", ""]
-    summary: dict[str, Any] = {"stores": list(stores), "settings": s.__dict__, "groups": {}}
-    for group in sorted(groups, key=group_order):
-        g = groups[group]
-        problem = smooth(g["problem"])
-        has_body = problem.layout.morphology_loci.size > 0
-        spaces = ("full", "control") if has_body else ("full",)
-        name = group_name(group)
-        tag = str(group).replace(" ", "-")
-        title = name if problem.name in name else f"{name} ({problem.name})"
-        lines += [f"## {title}: {len(g['finals'])} runs", ""]
-        if isinstance(group, int):
-            lines += [f"Physics: {physics_text(problem.config.to_dict())}.", ""]
-        costs: list[tuple[str, int, float]] = []
-        record: dict[str, Any] = {}
-        rng = np.random.default_rng(s.seed)
-        starts = [(f"random {r}", problem.layout.random(rng)) for r in range(s.walks)]
-        finals = [(f"final best id {f.id}", f.genome) for f in g["finals"]]
-        for label, step, kind, from_ in (("random walks", ReplaceStep(1), "random", starts + finals),
-                                        ("ridge walks", GaussianStep(s.ridge_sigma), "ridge", finals)):
-            if progress is not None:
-                progress(f"{name}: {label}")
-            t = time.perf_counter()
-            done = run_walks(problem, from_, WalkSettings(kind, step, length=s.length, seed=s.seed, batch=s.batch),
-                             spaces=spaces, where=where)
-            walks = [w for w, _ in done]
-            costs.append((label, sum(w.evaluations for w in walks), (time.perf_counter() - t) / 60))
-            by = {}
-            for space in spaces:
-                for origin in ("random", "final best"):
-                    chosen = [w for w in walks if w.space == space and w.start.startswith(origin)]
-                    if chosen:
-                        by[f"{space}, from {origin}s ({len(chosen)})"] = spread(chosen, seed=s.seed)
-            names = ["r1", "correlation_length", "h_max", "neutral_share"] if kind == "random" else \
-                ["steps", "acceptance", "max_distance", "plane_spread", "best_fitness"]
-            move = f"replace:{step.k}" if isinstance(step, ReplaceStep) else f"gaussian:{step.sigma:g}"
-            lines += _spread_table(f"{label} ({move}, {s.length} steps)", by, names)
-            folder.write_csv(f"{tag}-{kind}-walks.csv", list(walks[0].to_dict()), [list(w.to_dict().values())
-                                                                                    for w in walks])
-            record[kind] = by
-        if has_body and len(g["finals"]) >= 2:
-            if progress is not None:
-                progress(f"{name}: plane")
-            a, b = sorted(g["finals"], key=lambda f: -f.fitness)[:2]
-            locus = int(problem.layout.morphology_loci[0])
-            t = time.perf_counter()
-            plane = plane_along(a.genome, b.genome, axis(len(problem.layout), locus))
-            with Evaluator(problem, where=where) as ev:
-                sample = sample_plane(ev, plane, *grid_for(plane, s.grid))
-            costs.append(("Fig. 6 plane", sample.evaluations, (time.perf_counter() - t) / 60))
-            plot_plane(sample, folder.file(f"{tag}-plane.png"),
-                       points={f"A (id {a.id})": a.genome, f"B (id {b.id})": b.genome},
-                       v_label=f"along {problem.layout.loci[locus].name} (gene units)",
-                       title=f"{name}: the two fittest final bests and a body axis")
-            lines += [f"![Fig. 6 plane]({tag}-plane.png)", ""]
-        if has_body:
-            pairs = list(itertools.combinations(g["finals"], 2))
-            n_finals = len(pairs)
-            pairs += [(p, c) for p, c, _ in sorted(g["steps"], key=lambda x: (-x[2], x[1].id))[:s.improvements]]
-            if pairs:
-                if progress is not None:
-                    progress(f"{name}: bypass verdicts over {len(pairs)} pairs")
-                t = time.perf_counter()
-                found, rows = [], []
-                with Evaluator(problem, where=where) as ev:
-                    for k, (pa, pb) in enumerate(pairs):
-                        genome_b = align_hidden(problem.layout, pa.genome, pb.genome).genome
-                        d = detect(ev, pa.genome, genome_b, replicates=s.replicates,
-                                   settings=PathSettings(budget=s.budget), seed=s.seed)
-                        found.append(d)
-                        kind = "final bests" if k < n_finals else "improvement"
-                        rows.append([pa.id, pb.id, kind, d.fitness_a, d.fitness_b, d.straight.below_lower,
-                                     d.frozen_median, d.free_median, d.spread, d.verdict])
-                        if k < 3:
-                            plot_detection(d, folder.file(f"{tag}-pair-{pa.id}-{pb.id}.png"))
-                costs.append(("bypass verdicts", sum(d.evaluations for d in found), (time.perf_counter() - t) / 60))
-                test = pairs_test(found)
-                cols = ["A", "B", "pair", "f(A)", "f(B)", "straight", "frozen", "free", "spread", "verdict"]
-                folder.write_csv(f"{tag}-bypass.csv", cols, rows)
-                lines += ["**Bypass verdicts**", "", "| " + " | ".join(cols) + " |", "|---" * len(cols) + "|"]
-                lines += ["| " + " | ".join(_fmt(x) for x in r) + " |" for r in rows]
-                p = test.wilcoxon_p
-                said = ("evidence that freeing the body lowers the barriers (one-sided Wilcoxon p < 0.05)"
-                        if p is not None and p < 0.05 else "no evidence that freeing the body lowers the barriers "
-                        "at the 5 % level")
-                lines += ["", f"Bypass in {test.bypasses} of {test.pairs} pairs; frozen minus free barrier, median "
-                          f"{test.median_difference:.3g}; one-sided Wilcoxon p = {_fmt(p)}: {said}.", ""]
-                lines += [f"![pair {r[0]}-{r[1]}]({tag}-pair-{r[0]}-{r[1]}.png)" for r in rows[:3]] + [""]
-                record["bypass"] = test.to_dict()
-        lines += ["**Cost**", "", "| analysis | evaluations | minutes |", "|---|---|---|"]
-        lines += [f"| {label} | {n} | {m:.1f} |" for label, n, m in costs] + [""]
-        record["costs"] = [{"analysis": label, "evaluations": n, "minutes": m} for label, n, m in costs]
-        summary["groups"][name] = record
+             f"searches of {s.budget} evaluations per space and pair; {_improvements(s.improvements)}; seed {s.seed}. "
+             "Both spaces: full, and the body frozen at each start's body. "
+             f"Landscapes: {landscapes}.", ""]
+    summary: dict[str, Any] = {"stores": list(stores), "settings": asdict(s), "landscapes": {}}
+    costs: list[tuple[str, int, float]] = []
+    findings: dict[str, dict[str, list[Any]]] = {}
+    shared = EvaluationCache(cache)
+    try:
+        if progress is not None and s.choose:
+            progress("smoothing study")
+        more, study = _smoothing(groups, s, shared, where, costs)
+        lines += more
+        if study is not None:
+            summary["smoothing"] = study
+        for k in s.starts:
+            landscape = landscape_name(k)
+            lines += [f"## {landscape[0].upper()}{landscape[1:]}", ""]
+            record: dict[str, Any] = {"groups": {}}
+            findings[landscape] = {}
+            for group in sorted(groups, key=group_order):
+                g = groups[group]
+                problem = problems[(group, k)]
+                name = group_name(group)
+                tag = str(group).replace(" ", "-") + ("" if k == 1 else f"-k{k}")
+                title = name if problem.name in name else f"{name} ({problem.name})"
+                lines += [f"### {title}: {_runs(len(g['finals']))}", ""]
+                if isinstance(group, int):
+                    lines += [f"Physics: {physics_text(problem.config.to_dict())}.", ""]
+                done = analyse_group(problem, name, tag, g["finals"], g["steps"], folder, settings=s, cache=shared,
+                                     where=where, progress=None if progress is None else
+                                     (lambda text, k=k: progress(f"K={k} {text}")))
+                lines += done.lines
+                record["groups"][name] = {**done.record, "findings": [f.to_dict() for f in done.findings]}
+                findings[landscape][name] = done.findings
+                costs += [(f"{landscape}, {name}: {c['analysis']}", c["evaluations"] * k, c["minutes"])
+                          for c in done.record["costs"]]
+            summary["landscapes"][landscape] = record
+    finally:
+        shared.close()
+    if len(s.starts) > 1:
+        lines += ["## Which conclusions hold on every landscape", "",
+                  "Full space minus control-only space, median over paired starts [95 % bootstrap interval]; for "
+                  "the bypass verdicts, frozen minus free barrier and the one-sided Wilcoxon p.", ""]
+        summary["agreement"] = {}
+        for group in sorted(groups, key=group_order):
+            name = group_name(group)
+            table, rows = agreement_table({ls: findings[ls][name] for ls in findings})
+            if rows:
+                lines += [f"### {name}", "", *table, ""]
+                summary["agreement"][name] = rows
+    lines += _reading(findings)
+    lines += ["## Cost", "", "| analysis | simulations | minutes |", "|---|---|---|"]
+    lines += [f"| {label} | {n} | {m:.1f} |" for label, n, m in costs]
+    total = sum(n for _, n, _ in costs), sum(m for _, _, m in costs)
+    lines += [f"| total | {total[0]} | {total[1]:.1f} |", ""]
+    summary["costs"] = [{"analysis": label, "simulations": n, "minutes": m} for label, n, m in costs]
     folder.write_json("summary.json", summary)
     return folder.write_readme(lines)

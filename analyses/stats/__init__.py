@@ -1,6 +1,3 @@
-"""Statistics shared by the landscape analyses: bootstrap intervals, paired tests, effect sizes.
-
-Empty for now: the place for this analysis, as ``tests/README.md`` says how to add one.
-"""
+"""Statistics shared by the landscape analyses: bootstrap intervals (:mod:`analyses.stats.bootstrap`)."""
 
 __all__: list[str] = []

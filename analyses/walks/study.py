@@ -14,9 +14,9 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 import numpy as np
-from scipy import stats
 
 from analyses.projection.pca import fit_pca
+from analyses.stats.bootstrap import median_interval
 from analyses.walks.information import information_content
 from analyses.walks.measures import autocorrelation, correlation_length, fitness_distance_correlation, neutrality
 from analyses.walks.steps import Step
@@ -251,12 +251,6 @@ def spread(summaries: Sequence[WalkSummary], *, seed: int = 0) -> dict[str, dict
     out: dict[str, dict[str, float | int | None]] = {}
     for name in _MEASURES:
         x = np.array([v for v in (getattr(s, name) for s in summaries) if v is not None], dtype=float)
-        low = high = None
-        if len(x) >= 3 and np.ptp(x) > 0:
-            ci = stats.bootstrap((x,), np.median, n_resamples=2000, method="percentile",
-                                 random_state=np.random.default_rng(seed)).confidence_interval
-            low, high = float(ci.low), float(ci.high)
-        elif len(x) >= 3:
-            low = high = float(x[0])
+        low, high = median_interval(x, seed)
         out[name] = {"median": float(np.median(x)) if len(x) else None, "low": low, "high": high, "walks": len(x)}
     return out

@@ -23,7 +23,20 @@ def test_the_pca_of_the_lineages(capsys, store, tmp_path):
     assert code == 0 and data["runs"] == 2 and data["genomes"] == 10 and sum(data["explained"]) <= 1
     assert (tmp_path / "pca" / "pca.png").stat().st_size > 10_000
     rows = (tmp_path / "pca" / "pca.csv").read_text().splitlines()
-    assert rows[0] == "chain,group,generation,fitness,pc1,pc2" and len(rows) == 11
+    assert rows[0] == "chain,group,kind,generation,fitness,pc1,pc2" and len(rows) == 11
+
+
+def test_the_pca_of_chosen_populations(capsys, store, tmp_path):
+    code, out, _ = run(capsys, "project", str(store), "--generations", "0,4", "--out", str(tmp_path / "pop"),
+                       "--json")
+    data = json.loads(out)
+    # fitted on 2 runs x 2 generations x 10 individuals; the chains are drawn in that frame
+    assert code == 0 and data["genomes"] == 40 and "generations 0,4" in data["fitted"]
+    rows = [r.split(",") for r in (tmp_path / "pop" / "pca.csv").read_text().splitlines()[1:]]
+    assert sum(r[2] == "population" for r in rows) == 40 and sum(r[2] == "best" for r in rows) == 10
+    assert {r[3] for r in rows if r[2] == "population"} == {"0", "4"}
+    code, _, err = run(capsys, "project", str(store), "--generations", "0,9", "--out", str(tmp_path / "bad"))
+    assert code == 2 and one_line_error(err) and "no generation 9" in err and not (tmp_path / "bad").exists()
 
 
 def test_planes_through_three_genomes_and_along_an_axis(capsys, store, tmp_path):

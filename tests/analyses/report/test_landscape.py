@@ -1,6 +1,7 @@
 """The landscape report on stores of synthetic problems: every section, its files, its costs."""
 
 import json
+import sqlite3
 
 import pytest
 
@@ -29,15 +30,69 @@ def test_the_report_holds_every_analysis_with_its_cost(capsys, stores, tmp_path)
     for part in ("random walks (replace:1, 20 steps)", "ridge walks (gaussian:0.01, 20 steps)", "Bypass verdicts",
                  "one-sided Wilcoxon", "**Cost**", "control, from randoms (3)"):
         assert part in readme, part
-    assert readme.count("## problem") == 2 and (out / "bypass-4c2m-plane.png").stat().st_size > 10_000
+    assert readme.count("### problem") == 2 and (out / "bypass-4c2m-plane.png").stat().st_size > 10_000
+    assert "## What it shows about the paper's claim" in readme and "2 runs" in readme and "## Choosing K" not in readme
     summary = json.loads((out / "summary.json").read_text())
-    body_group = summary["groups"]["problem bypass-4c2m"]
+    body_group = summary["landscapes"]["single start"]["groups"]["problem bypass-4c2m"]
     assert {c["analysis"] for c in body_group["costs"]} == {"random walks", "ridge walks", "Fig. 6 plane",
                                                              "bypass verdicts"}
-    assert all(c["evaluations"] > 0 for c in body_group["costs"]) and body_group["bypass"]["pairs"] == 3 + 2
-    flat_group = summary["groups"]["problem rugged-3x3"]  # no body: walks in the full space only, no verdicts
+    assert all(c["evaluations"] > 0 for c in body_group["costs"])
+    bypass = body_group["bypass"]
+    assert bypass["all pairs"]["pairs"] == 3 + 2 and bypass["pairs of final bests"]["pairs"] == 3
+    claims = {f["claim"] for f in body_group["findings"]}
+    assert "ridge walks from final bests: max_distance" in claims and len(claims) == len(body_group["findings"])
+    # no body: walks in the full space only, no verdicts
+    flat_group = summary["landscapes"]["single start"]["groups"]["problem rugged-3x3"]
     assert "bypass" not in flat_group and list(flat_group["random"]) == ["full, from randoms (3)",
                                                                        "full, from final bests (2)"]
+
+
+@pytest.fixture(scope="module")
+def biped_store(tmp_path_factory):
+    path = tmp_path_factory.mktemp("biped") / "set2.db"
+    assert main(["evolve", "--run-set", "2", "--runs", "2", "--population", "6", "--generations", "2",
+                 "--physics", "max_steps=60", "--db", str(path)]) == 0
+    return path
+
+
+def test_two_landscapes_the_choice_of_k_and_what_holds_on_both(capsys, biped_store, tmp_path):
+    out, cache = tmp_path / "rep", tmp_path / "eval.cache.db"
+    argv = ["report-landscape", str(biped_store), "--out", str(out), "--budget", "40", "--length", "4", "--walks",
+            "3", "--grid", "4", "--improvements", "1", "--replicates", "2", "--starts", "1,3", "--choose", "1,3",
+            "--cache", str(cache)]
+    code, _, _ = run(capsys, *argv)
+    assert code == 0
+    readme = (out / "README.md").read_text()
+    for part in ("## Choosing K", "## Single start", "## Smoothed over 3 starts", "## Which conclusions hold",
+                 "same on all", "| total |"):
+        assert part in readme, part
+    summary = json.loads((out / "summary.json").read_text())
+    assert [lv["k"] for lv in summary["smoothing"]["levels"]] == [1, 3]
+    assert set(summary["landscapes"]) == {"single start", "smoothed over 3 starts"}
+    assert (out / "2-k3-plane.png").exists() and (out / "2-plane.png").exists()
+    rows = summary["agreement"]["run set 2"]
+    assert rows and all(set(r["verdicts"]) == set(summary["landscapes"]) for r in rows)
+    # the smoothed landscape costs 3 simulations an evaluation
+    def cost(landscape):
+        return {c["analysis"].split(": ")[-1]: c["simulations"] for c in summary["costs"]
+                if c["analysis"].startswith(landscape)}
+
+    k1, k3 = cost("single"), cost("smoothed")
+    assert k3["random walks"] == 3 * k1["random walks"]
+    # run again on the cache: the same numbers, and nothing simulated again (the cache gains no entry)
+    def numbers(path):
+        data = json.loads((path / "summary.json").read_text())["landscapes"]
+        for landscape in data.values():
+            for group in landscape["groups"].values():
+                group.pop("costs")
+        return data
+
+    with sqlite3.connect(cache) as con:
+        (entries,) = con.execute("SELECT COUNT(*) FROM evaluations").fetchone()
+    code, _, _ = run(capsys, *argv[:3], str(tmp_path / "again"), *argv[4:])
+    with sqlite3.connect(cache) as con:
+        assert con.execute("SELECT COUNT(*) FROM evaluations").fetchone() == (entries,) and entries > 0
+    assert code == 0 and numbers(tmp_path / "again") == numbers(out)
 
 
 def test_bad_input_is_one_line(capsys, stores, tmp_path):
@@ -47,3 +102,5 @@ def test_bad_input_is_one_line(capsys, stores, tmp_path):
     assert code == 2 and one_line_error(err)
     code, _, err = run(capsys, "report-landscape", str(stores[0]), "--out", str(tmp_path / "r"), "--budget", "0")
     assert code == 2 and one_line_error(err) and "--budget 0" in err
+    code, _, err = run(capsys, "report-landscape", str(stores[0]), "--out", str(tmp_path / "r"), "--starts", "1,3")
+    assert code == 2 and one_line_error(err) and "no starts" in err and not (tmp_path / "r").exists()

@@ -1,0 +1,169 @@
+"""How many starts smooth the biped enough: the spread of fitness under tiny steps, against K.
+
+The biped's single-start fitness is chaotic near its optima: a Gaussian step of 1e-4 a locus can
+move an evolved genome by several ul, so every path between two genomes shows barriers at every
+resolution. Scoring each genome by the lower median of K leaned starts (``SimConfig.starts``)
+smooths it at K times the cost. K is chosen by measuring what it buys: for each of a set of
+genomes (final bests, say), the same ``neighbours`` Gaussian steps of ``sigma`` are scored under
+each K, and the median |f(neighbour) - f(genome)| is the genome's spread at that K. Over genomes
+the median spread and its bootstrap interval show how the spread shrinks with K. The suggested K
+is where it stops shrinking: the smallest K whose median *relative* spread (spread over the
+genome's own K-start score, since smoothing lowers the scores too) is within ``plateau``
+(default 1.25) times that of the largest K measured. More starts than that buy little for their
+cost; if the spread still falls at the largest K, that K is suggested and more should be measured.
+
+The neighbours are drawn once, from ``(seed, genome index)``, so every K scores the same genomes
+and the comparison is paired.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from analyses.stats.bootstrap import median_interval
+from analyses.walks.steps import GaussianStep
+from evolve.cache import MEMORY, EvaluationCache
+from evolve.evaluator import Evaluator
+from evolve.executors import Where
+from landscape.errors import InputError
+from landscape.registry import rebuild
+
+
+def smoothed(problem: Any, starts: int | None) -> Any:
+    """The biped scored over ``starts`` starts (``SimConfig.starts``), for a smoothed landscape.
+
+    The biped's single-start fitness is chaotic; scoring each genome by the lower median of K
+    leaned starts smooths it at K times the cost. ``None`` leaves the problem as it is.
+
+    Raises:
+        InputError: For a problem other than the biped, which has no starts.
+    """
+    if starts is None:
+        return problem
+    d = problem.describe()
+    if d.get("factory") != "biped":
+        raise InputError(f"--starts smooths the biped's fitness; {problem.name} has no starts")
+    if starts < 1:
+        raise InputError(f"--starts {starts}: expected 1 or more")
+    return rebuild({**d, "args": {**d["args"], "config": {**d["args"]["config"], "starts": starts}}})
+
+
+@dataclass(frozen=True)
+class SmoothingLevel:
+    """The spread at one K, over the genomes.
+
+    Attributes:
+        k: Starts per evaluation.
+        median_spread: Median over genomes of each genome's median |delta f| per step, ul.
+        low: 95 % percentile-bootstrap interval of that median, low end (None under 3 genomes).
+        high: Its high end.
+        relative_spread: Median over genomes of (median |delta f|) / |f(genome)|.
+        median_fitness: Median over genomes of the genome's own K-start score.
+        simulations: Simulations spent at this K (K per evaluation).
+    """
+
+    k: int
+    median_spread: float
+    low: float | None
+    high: float | None
+    relative_spread: float
+    median_fitness: float
+    simulations: int
+
+
+@dataclass(frozen=True)
+class SmoothingStudy:
+    """How the spread shrinks with K, and the K it suggests.
+
+    Attributes:
+        sigma: The Gaussian step, gene units a locus.
+        neighbours: Steps scored around each genome.
+        plateau: How close to the largest K's relative spread the suggested K must come.
+        levels: One per K, in increasing K.
+        per_genome: ``(label, k, fitness, median |delta f|)`` for each genome and K.
+        suggested: The smallest K whose median relative spread is at most ``plateau`` times the
+            largest K's (None with a single K measured).
+    """
+
+    sigma: float
+    neighbours: int
+    plateau: float
+    levels: tuple[SmoothingLevel, ...]
+    per_genome: tuple[tuple[str, int, float, float], ...]
+    suggested: int | None
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for JSON."""
+        return {"sigma": self.sigma, "neighbours": self.neighbours, "plateau": self.plateau,
+                "levels": [asdict(level) for level in self.levels], "suggested": self.suggested,
+                "per_genome": [dict(zip(("genome", "k", "fitness", "spread"), row, strict=True))
+                               for row in self.per_genome]}
+
+
+def smoothing_study(genomes: Sequence[tuple[str, Any, np.ndarray]], ks: Sequence[int], *, sigma: float = 1e-4,
+                    neighbours: int = 8, plateau: float = 1.25, seed: int = 0, where: Where | None = None,
+                    cache: EvaluationCache | str = MEMORY) -> SmoothingStudy:
+    """Scores each genome and its neighbours under each K and summarises the spread.
+
+    Args:
+        genomes: ``(label, problem, genome)``: each genome with the biped it evolved on (any
+            config; its ``starts`` is replaced by each K), so final bests of several run sets
+            can be pooled.
+        ks: The start counts to compare (1 is the single-start landscape the GA climbs).
+        sigma: The Gaussian step a locus.
+        neighbours: Steps around each genome.
+        plateau: How close to the largest K's relative spread the suggested K must come.
+        seed: Seed of the steps.
+        where: Where the simulations run.
+        cache: The evaluation cache (keyed by problem, so each K has its own entries).
+
+    Raises:
+        InputError: For an empty genome list or K list, K < 1, or a problem other than the biped.
+    """
+    if not genomes:
+        raise InputError("the smoothing study needs at least one genome")
+    if not ks or min(ks) < 1:
+        raise InputError(f"starts {list(ks)}: expected one or more counts, each at least 1")
+    if neighbours < 1:
+        raise InputError(f"{neighbours} neighbours: expected at least 1")
+    ks = sorted(set(ks))
+    step = GaussianStep(sigma)
+    points: dict[str, tuple[Any, list[tuple[int, list[np.ndarray]]]]] = {}
+    for index, (_, problem, genome) in enumerate(genomes):
+        rng = np.random.default_rng((seed, index))
+        g = np.asarray(genome, dtype=float)
+        key = json.dumps(problem.describe(), sort_keys=True)
+        points.setdefault(key, (problem, []))[1].append((index, [g] + [step(rng, g) for _ in range(neighbours)]))
+    levels, per_genome = [], []
+    for k in ks:
+        fitness = np.empty((len(genomes), neighbours + 1))
+        for problem, chosen in points.values():
+            with Evaluator(smoothed(problem, k), cache, where=where) as ev:
+                got = [e.fitness for e in ev.evaluate([x for _, near in chosen for x in near])]
+            for n, (index, _) in enumerate(chosen):
+                fitness[index] = got[n * (neighbours + 1):(n + 1) * (neighbours + 1)]
+        spreads = np.median(np.abs(fitness[:, 1:] - fitness[:, :1]), axis=1)
+        relative = spreads / np.maximum(np.abs(fitness[:, 0]), 1e-12)
+        low, high = median_interval(spreads, seed)
+        levels.append(SmoothingLevel(k, float(np.median(spreads)), low, high, float(np.median(relative)),
+                                     float(np.median(fitness[:, 0])), k * fitness.size))
+        per_genome += [(label, k, float(f), float(sp)) for (label, _, _), f, sp in
+                       zip(genomes, fitness[:, 0], spreads, strict=True)]
+    return SmoothingStudy(sigma, neighbours, plateau, tuple(levels), tuple(per_genome), suggest(levels, plateau))
+
+
+def suggest(levels: Sequence[SmoothingLevel], plateau: float = 1.25) -> int | None:
+    """The smallest K whose median relative spread is within ``plateau`` times the largest K's.
+
+    None with fewer than two K measured: a plateau needs something to compare with.
+    """
+    ordered = sorted(levels, key=lambda lv: lv.k)
+    if len(ordered) < 2:
+        return None
+    floor = ordered[-1].relative_spread
+    return next(lv.k for lv in ordered if lv.relative_spread <= plateau * floor)
