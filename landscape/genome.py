@@ -181,3 +181,21 @@ class GenomeLayout:
     def midpoint(self) -> np.ndarray:
         """The all-zero genome: every parameter at the midpoint of its range."""
         return np.zeros(len(self))
+
+    def embed(self, genome: np.ndarray, layout: GenomeLayout) -> np.ndarray:
+        """A genome of ``layout``, whose loci are some of this layout's, placed by locus name.
+
+        Every locus ``layout`` lacks is at its midpoint (gene 0): that is where the fixed-body
+        run sets hold the body, so a run set 1 genome embedded in run set 2's layout is the
+        same biped, to the bit. It lets run sets of both kinds share one PCA frame.
+
+        Raises:
+            ValueError: If ``layout`` has a locus this layout lacks, or the genome is not of it.
+        """
+        names = [locus.name for locus in self.loci]
+        missing = [locus.name for locus in layout.loci if locus.name not in names]
+        if missing:
+            raise ValueError(f"locus {missing[0]!r} is not in this layout: only a layout of some of its loci embeds")
+        out = self.midpoint()
+        out[[names.index(locus.name) for locus in layout.loci]] = layout.validate(genome)
+        return out

@@ -32,55 +32,13 @@ def _ids(value: str) -> tuple[int, ...]:
     return ids
 
 
-def _chains(stores: list[str]) -> list[Any]:
-    """Each run's best of every generation, as a chain grouped by run set (or problem)."""
-    from analyses.projection.figure import Chain
-    from evolve.lineage import Lineage
-
-    chains = []
-    for path in stores:
-        with Lineage(path) as lin:
-            for row in lin.runs().itertuples():
-                run, last = int(row.run), int(row.generations_completed)
-                if last < 0:
-                    continue
-                best = [lin.best(run, g) for g in range(last + 1)]
-                group = lin.group(run)
-                chains.append(Chain(f"{path} run {run}", f"run set {group}" if isinstance(group, int) else group,
-                                    np.array([b.genome for b in best]), np.array([b.fitness for b in best])))
-    if not chains:
-        raise InputError(f"{', '.join(stores)}: no run holds an evaluated generation; evolve first")
-    if len({c.genomes.shape[1] for c in chains}) > 1:
-        raise InputError("the stores' runs have genomes of different lengths; project one problem at a time")
-    return chains
-
-
-def _populations(stores: list[str], generations: tuple[int, ...]) -> list[Any]:
-    """Each run's whole population at each chosen generation, as a cloud labelled by generation."""
-    from analyses.projection.figure import Chain
-    from evolve.lineage import Lineage
-
-    clouds = []
-    for path in stores:
-        with Lineage(path) as lin:
-            for run in lin.evaluated_runs():
-                group = lin.group(run)
-                for g in generations:
-                    genomes, fitness = lin.population(run, g)
-                    clouds.append(Chain(f"generation {g}", f"run set {group}" if isinstance(group, int) else group,
-                                        genomes, fitness))
-    return clouds
-
-
 def _pca(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
     from analyses.output.report_folder import ReportFolder
     from analyses.projection.figure import plot_chains
+    from analyses.projection.lineages import read_lineages
     from analyses.projection.pca import fit_pca
 
-    chains = _chains(args.db)
-    clouds = _populations(args.db, args.generations) if args.generations else []
-    if {c.genomes.shape[1] for c in clouds} - {chains[0].genomes.shape[1]}:
-        raise InputError("the stores' runs have genomes of different lengths; project one problem at a time")
+    chains, clouds = read_lineages(args.db, args.generations or ())
     fitted = "the populations of generations " + ",".join(map(str, args.generations)) if clouds else \
         "the best of each generation"
     projection = fit_pca(np.vstack([c.genomes for c in clouds or chains]))

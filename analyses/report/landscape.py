@@ -13,7 +13,8 @@ starts, ``SimConfig.starts``):
 4. **Bypass verdicts** for every pair of final bests and for the largest morphological
    improvements of the lineages, with the share of bypasses and the one-sided Wilcoxon test.
 
-Before them, when asked (``choose``), the smoothing study (:mod:`analyses.walks.smoothing`) on
+Before them, the lineages of every run in one PCA plane (no evaluation), and when asked
+(``choose``) the smoothing study (:mod:`analyses.walks.smoothing`) on
 every final best of the biped: how the spread of fitness under tiny steps shrinks with K, which
 is how K is chosen. After them, with two landscapes or more, the table of which conclusions
 (full against control-only, :mod:`analyses.report.conclusions`) hold on all of them.
@@ -32,9 +33,14 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.output.tables import group_name, group_order
+from analyses.projection.figure import plot_chains
+from analyses.projection.lineages import read_lineages
+from analyses.projection.pca import fit_pca
 from analyses.report.conclusions import HIGHER_CONTROL, HIGHER_FULL, agreement_table
 from analyses.report.landscape_group import analyse_group, fmt
 from analyses.walks.smoothing import smoothed, smoothing_study
@@ -150,6 +156,28 @@ def _smoothing(groups: dict[Any, dict[str, Any]], s: LandscapeSettings, cache: E
     return lines, study.to_dict()
 
 
+def _pca(stores: Sequence[str], folder: ReportFolder) -> tuple[list[str], dict[str, Any] | None]:
+    """The lineages in one PCA frame: fitted on the populations of the first, middle and last generation."""
+    try:
+        chains, _ = read_lineages(list(stores))
+        last = min(len(c.genomes) for c in chains) - 1
+        generations = tuple(dict.fromkeys((0, last // 2, last)))
+        chains, clouds = read_lineages(list(stores), generations)
+    except InputError as e:
+        return [f"No PCA of the lineages: {e}.", ""], None
+    projection = fit_pca(np.vstack([c.genomes for c in clouds]))
+    listed = ", ".join(map(str, generations))
+    plot_chains(projection, chains, folder.file("pca.png"), clouds=clouds,
+                title=f"best of each generation, {len(chains)} runs\nPCA of the populations of generations {listed}")
+    explained = projection.explained.tolist()
+    lines = ["## The lineages in a PCA plane", "",
+             f"PCA fitted on the whole populations of generations {listed} of every run ({projection.fitted_on} "
+             f"genomes; PC1 and PC2 explain {explained[0]:.0%} and {explained[1]:.0%} of the variance); each run's "
+             "best of every generation drawn over them (circle first, star last), coloured by fitness. No "
+             "evaluation.", "", "![PCA of the lineages](pca.png)", ""]
+    return lines, {"generations": list(generations), "genomes": projection.fitted_on, "explained": explained}
+
+
 def _reading(findings: dict[str, dict[str, list[Any]]]) -> list[str]:
     """What the findings show, one line per landscape and group: only what the statistics allow."""
     lines = ["## What it shows about the paper's claim", ""]
@@ -217,6 +245,10 @@ def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: 
         lines += more
         if study is not None:
             summary["smoothing"] = study
+        more, pca = _pca(stores, folder)
+        lines += more
+        if pca is not None:
+            summary["pca"] = pca
         for k in s.starts:
             landscape = landscape_name(k)
             lines += [f"## {landscape[0].upper()}{landscape[1:]}", ""]

@@ -85,3 +85,15 @@ def test_layout_refuses_duplicate_names_and_bad_ranges():
         GenomeLayout((Locus("a", "control", 1, 1),))
     with pytest.raises(ValueError, match="kind"):
         GenomeLayout((Locus("a", "brain", 0, 1),))  # type: ignore[arg-type]
+
+
+def test_a_fixed_body_genome_embeds_in_the_variable_body_layout_as_the_same_biped():
+    from landscape.problem import make_problem
+
+    fixed, free = make_problem(1, SimConfig(max_steps=150)), make_problem(2, SimConfig(max_steps=150))
+    g = fixed.layout.random(np.random.default_rng(4))
+    full = free.layout.embed(g, fixed.layout)
+    assert full[free.layout.morphology_loci].tolist() == [0.0, 0.0, 0.0]
+    assert free.evaluate(full).fitness == fixed.evaluate(g).fitness
+    with pytest.raises(ValueError, match="not in this layout"):
+        fixed.layout.embed(full, free.layout)

@@ -81,3 +81,22 @@ def test_a_plane_over_its_budget_is_refused_before_any_evaluation(capsys, store,
     assert code == 2 and one_line_error(err) and "over --budget 50" in err and not (tmp_path / "b").exists()
     code, _, err = run(capsys, "project", str(store), "--plane", "0,3,7", "--budget", "0", "--out", str(tmp_path / "b"))
     assert code == 2 and one_line_error(err) and "--budget 0" in err
+
+
+def test_run_sets_1_and_2_share_one_frame(capsys, tmp_path):
+    stores = []
+    for n in (1, 2):
+        stores.append(str(tmp_path / f"set{n}.db"))
+        assert main(["evolve", "--run-set", str(n), "--population", "6", "--generations", "1", "--physics",
+                     "max_steps=40", "--db", stores[-1]]) == 0
+    capsys.readouterr()
+    code, out, _ = run(capsys, "project", *stores, "--generations", "1", "--out", str(tmp_path / "both"), "--json")
+    data = json.loads(out)
+    assert code == 0 and data["runs"] == 2 and data["genomes"] == 12
+    groups = {r.split(",")[1] for r in (tmp_path / "both" / "pca.csv").read_text().splitlines()[1:]}
+    assert groups == {"run set 1", "run set 2"}
+    rugged = str(tmp_path / "rugged.db")
+    assert main(["evolve", "--problem", "rugged", "--population", "4", "--generations", "1", "--db", rugged]) == 0
+    capsys.readouterr()
+    code, _, err = run(capsys, "project", stores[0], rugged, "--out", str(tmp_path / "bad"))
+    assert code == 2 and one_line_error(err) and "different problems" in err

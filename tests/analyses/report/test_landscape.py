@@ -31,6 +31,7 @@ def test_the_report_holds_every_analysis_with_its_cost(capsys, stores, tmp_path)
                  "one-sided Wilcoxon", "**Cost**", "control, from randoms (3)"):
         assert part in readme, part
     assert readme.count("### problem") == 2 and (out / "bypass-4c2m-plane.png").stat().st_size > 10_000
+    assert "No PCA of the lineages" in readme  # two problems share no frame
     assert "## What it shows about the paper's claim" in readme and "2 runs" in readme and "## Choosing K" not in readme
     summary = json.loads((out / "summary.json").read_text())
     body_group = summary["landscapes"]["single start"]["groups"]["problem bypass-4c2m"]
@@ -69,7 +70,8 @@ def test_two_landscapes_the_choice_of_k_and_what_holds_on_both(capsys, biped_sto
     summary = json.loads((out / "summary.json").read_text())
     assert [lv["k"] for lv in summary["smoothing"]["levels"]] == [1, 3]
     assert set(summary["landscapes"]) == {"single start", "smoothed over 3 starts"}
-    assert (out / "2-k3-plane.png").exists() and (out / "2-plane.png").exists()
+    assert (out / "2-k3-plane.png").exists() and (out / "2-plane.png").exists() and (out / "pca.png").exists()
+    assert summary["pca"]["generations"] == [0, 1, 2] and summary["pca"]["genomes"] == 2 * 3 * 6
     rows = summary["agreement"]["run set 2"]
     assert rows and all(set(r["verdicts"]) == set(summary["landscapes"]) for r in rows)
     # the smoothed landscape costs 3 simulations an evaluation
