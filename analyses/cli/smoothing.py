@@ -44,8 +44,12 @@ def run(args: argparse.Namespace) -> int:
         ci = "" if lv.low is None else f" [{lv.low:.3g}, {lv.high:.3g}]"
         print(f"{lv.k:>3}  {f'{lv.median_spread:.3g}{ci}':>26}  {lv.relative_spread:>14.3g}  {lv.median_fitness:>8.3g}"
               f"  {lv.simulations:>11}")
-    print(f"suggested K: {study.suggested} (the smallest K whose relative spread is within {args.plateau:g} times "
-          "the largest K's)" if study.suggested else "suggested K: none (measure two K or more)")
+    if study.plateaued:
+        print(f"suggested K: {study.suggested} (the smallest K whose relative spread is within {args.plateau:g} "
+              "times the largest K's)")
+    else:
+        print("suggested K: none yet (the spread may still shrink at the largest K: measure larger K)"
+              if study.suggested else "suggested K: none (measure two K or more)")
     return 0
 
 

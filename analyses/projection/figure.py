@@ -76,7 +76,8 @@ def plot_chains(projection: Projection, chains: Sequence[Chain], out: str | Path
     axes[0][0].set_ylabel(f"PC2 ({projection.explained[1]:.0%})")
     if sc is not None:
         fig.colorbar(sc, ax=axes[0].tolist(), label="fitness")
-    fig.suptitle(title or f"PCA of {projection.fitted_on} genomes: circle first, star last")
+    text = title or f"PCA of {projection.fitted_on} genomes: circle first, star last"
+    fig.suptitle(text, y=1.0 + 0.05 * text.count("\n"))  # clear of the panels' titles
     return save_figure(fig, out)
 
 

@@ -97,10 +97,15 @@ class SmoothingStudy:
     per_genome: tuple[tuple[str, int, float, float], ...]
     suggested: int | None
 
+    @property
+    def plateaued(self) -> bool:
+        """Whether a K short of the largest measured already reaches the plateau."""
+        return self.suggested is not None and self.suggested < max(lv.k for lv in self.levels)
+
     def to_dict(self) -> dict[str, Any]:
         """Plain data for JSON."""
-        return {"sigma": self.sigma, "neighbours": self.neighbours, "plateau": self.plateau,
-                "levels": [asdict(level) for level in self.levels], "suggested": self.suggested,
+        return {"plateaued": self.plateaued, "sigma": self.sigma, "neighbours": self.neighbours,
+                "plateau": self.plateau, "levels": [asdict(level) for level in self.levels], "suggested": self.suggested,
                 "per_genome": [dict(zip(("genome", "k", "fitness", "spread"), row, strict=True))
                                for row in self.per_genome]}
 

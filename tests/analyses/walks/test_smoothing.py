@@ -32,7 +32,7 @@ def test_k_1_is_the_problem_itself_and_every_k_scores_the_same_neighbours(biped)
     assert study.levels[0].simulations == 15 and study.levels[1].simulations == 45
     three = smoothed(biped, 3)
     assert [row[2] for row in study.per_genome if row[1] == 3] == [three.evaluate(g).fitness for _, _, g in genomes]
-    assert study.to_dict()["levels"][1]["k"] == 3
+    assert study.to_dict()["levels"][1]["k"] == 3 and study.plateaued == (study.suggested == 1)
 
 
 def test_the_suggested_k_is_where_the_relative_spread_stops_shrinking():
