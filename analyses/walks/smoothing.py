@@ -105,7 +105,8 @@ class SmoothingStudy:
     def to_dict(self) -> dict[str, Any]:
         """Plain data for JSON."""
         return {"plateaued": self.plateaued, "sigma": self.sigma, "neighbours": self.neighbours,
-                "plateau": self.plateau, "levels": [asdict(level) for level in self.levels], "suggested": self.suggested,
+                "plateau": self.plateau, "suggested": self.suggested,
+                "levels": [asdict(level) for level in self.levels],
                 "per_genome": [dict(zip(("genome", "k", "fitness", "spread"), row, strict=True))
                                for row in self.per_genome]}
 
