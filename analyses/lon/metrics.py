@@ -1,0 +1,114 @@
+"""The metrics of a local optima network, as Ochoa's R scripts and lonkit define them.
+
+Given a trace, its LON, MLON and CMLON (:mod:`analyses.lon.network`) and the best fitness (the
+best in the network, or a known global optimum):
+
+- ``optima``, ``edges``: nodes and edges of the LON (self-loops dropped).
+- ``neutral_share``: the share of optima merged into plateaus, ``1 - |CMLON| / |LON|``
+  (lonkit's CMLON ``neutral``).
+- ``funnels``: sinks of the CMLON, the plateaus no monotonic edge leaves (the bottoms of funnels
+  when minimising; the tops here, where fitness is maximised).
+- ``global_sinks``: the funnels at the best fitness.
+- ``global_funnel_proportion``: the share of CMLON nodes with a monotonic path to a global sink
+  (a global sink itself included), lonkit's definition.
+- ``global_strength``: the in-strength (summed weights of incoming edges) of the global sinks
+  over that of all sinks, in the CMLON; 0 when no sink has an incoming edge.
+- ``mean_out_degree``: LON edges over LON nodes.
+- ``success``: the share of runs that ended at the best fitness.
+- ``sink_fitness``: the mean fitness of the funnels.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import networkx as nx
+import numpy as np
+
+from analyses.lon.network import compress, lon_graph, monotonic
+from analyses.lon.trace import Trace
+
+
+@dataclass(frozen=True)
+class LonMetrics:
+    """A LON's metrics (the module docstring defines each)."""
+
+    optima: int
+    edges: int
+    neutral_share: float
+    funnels: int
+    global_sinks: int
+    global_funnel_proportion: float
+    global_strength: float
+    mean_out_degree: float
+    success: float
+    sink_fitness: float
+    best: float
+    runs: int
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class Networks:
+    """The three networks of one trace.
+
+    Attributes:
+        lon: The LON.
+        mlon: Its monotonic edges.
+        cmlon: Its plateaus contracted.
+        member: Each optimum's CMLON node.
+    """
+
+    lon: nx.DiGraph
+    mlon: nx.DiGraph
+    cmlon: nx.DiGraph
+    member: dict[str, str]
+
+
+def networks(trace: Trace, *, maximize: bool = True) -> Networks:
+    """The LON, MLON and CMLON of a trace."""
+    lon = lon_graph(trace)
+    mlon = monotonic(lon, maximize=maximize)
+    cmlon, member = compress(mlon)
+    return Networks(lon, mlon, cmlon, member)
+
+
+def sinks(cmlon: nx.DiGraph) -> list[str]:
+    """The CMLON's sinks (no outgoing edge), sorted."""
+    return sorted(n for n in cmlon if cmlon.out_degree(n) == 0)
+
+
+def lon_metrics(trace: Trace, *, maximize: bool = True, best: float | None = None) -> LonMetrics:
+    """Every metric of the module docstring, from a trace.
+
+    Args:
+        trace: The sampled transitions.
+        maximize: Whether higher fitness is better (the biped's distance is).
+        best: A known global optimum; the network's best by default.
+    """
+    nets = networks(trace, maximize=maximize)
+    lon, cmlon = nets.lon, nets.cmlon
+    fitness = nx.get_node_attributes(lon, "fitness")
+    top = (max if maximize else min)(fitness.values()) if best is None else float(best)
+    bottoms = sinks(cmlon)
+    global_sinks = [s for s in bottoms if cmlon.nodes[s]["fitness"] == top]
+    reach: set[str] = set()
+    for s in global_sinks:
+        reach |= nx.ancestors(cmlon, s) | {s}
+    strength_all = sum(cmlon.in_degree(s, weight="weight") for s in bottoms)
+    strength_global = sum(cmlon.in_degree(s, weight="weight") for s in global_sinks)
+    final = trace.final_fitness()
+    return LonMetrics(
+        optima=lon.number_of_nodes(), edges=lon.number_of_edges(),
+        neutral_share=1.0 - cmlon.number_of_nodes() / lon.number_of_nodes(),
+        funnels=len(bottoms), global_sinks=len(global_sinks),
+        global_funnel_proportion=len(reach) / cmlon.number_of_nodes(),
+        global_strength=strength_global / strength_all if strength_all > 0 else 0.0,
+        mean_out_degree=lon.number_of_edges() / lon.number_of_nodes(),
+        success=float(np.mean([f == top for f in final.values()])),
+        sink_fitness=float(np.mean([cmlon.nodes[s]["fitness"] for s in bottoms])),
+        best=float(top), runs=len(final))

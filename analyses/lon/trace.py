@@ -1,0 +1,107 @@
+"""The sampled trace of a local optima network, in the format the LON and STN codes share.
+
+A trace is one row per transition of a basin-hopping run: ``run, fitness1, node1, fitness2,
+node2``: from the local optimum ``node1`` (fitness ``fitness1``) the perturbation and the local
+search that followed reached ``node2``. Ochoa's R scripts and lonkit read the same five columns
+(whitespace-separated, no header); we write CSV with a header and read either, so traces from
+other tools can be analysed here and ours elsewhere. Node names are opaque strings (a rounded
+genome, a hash); fitness is a number.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from landscape.errors import InputError
+
+COLUMNS = ("run", "fitness1", "node1", "fitness2", "node2")
+
+
+@dataclass(frozen=True)
+class Trace:
+    """Transitions between local optima.
+
+    Attributes:
+        rows: A DataFrame with :data:`COLUMNS`, in the order they happened within each run.
+    """
+
+    rows: pd.DataFrame
+
+    def __post_init__(self) -> None:
+        if list(self.rows.columns) != list(COLUMNS):
+            raise InputError(f"a trace has the columns {', '.join(COLUMNS)}; got {', '.join(self.rows.columns)}")
+
+    @classmethod
+    def from_rows(cls, rows: list[tuple[int, float, str, float, str]]) -> Trace:
+        """A trace from ``(run, fitness1, node1, fitness2, node2)`` tuples."""
+        frame = pd.DataFrame(rows, columns=list(COLUMNS))
+        return cls(frame.astype({"run": int, "fitness1": float, "node1": str, "fitness2": float, "node2": str}))
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    @property
+    def runs(self) -> list[int]:
+        """The runs, in order."""
+        return sorted(int(r) for r in self.rows["run"].unique())
+
+    def final_fitness(self) -> dict[int, float]:
+        """Each run's fitness where it ended (its last row's ``fitness2``)."""
+        last = self.rows.groupby("run").tail(1)
+        return {int(r): float(f) for r, f in zip(last["run"], last["fitness2"], strict=True)}
+
+    def write(self, path: str | Path) -> Path:
+        """Writes the trace as CSV with a header (exact floats: ``repr`` round-trips)."""
+        p = Path(path)
+        with p.open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(COLUMNS)
+            for run, f1, n1, f2, n2 in self.rows.itertuples(index=False):
+                w.writerow([int(run), repr(float(f1)), n1, repr(float(f2)), n2])
+        return p
+
+
+def _parse(lines: list[list[str]], source: str) -> Trace:
+    rows = []
+    for number, fields in enumerate(lines, start=1):
+        if len(fields) != 5:
+            raise InputError(f"{source} line {number}: expected 5 fields (run, fitness1, node1, fitness2, node2), "
+                             f"got {len(fields)}")
+        try:
+            run, f1, f2 = int(fields[0]), float(fields[1]), float(fields[3])
+        except ValueError:
+            raise InputError(f"{source} line {number}: run must be an integer and both fitnesses numbers; got "
+                             f"{' '.join(fields)!r}") from None
+        if not (np.isfinite(f1) and np.isfinite(f2)):
+            raise InputError(f"{source} line {number}: a fitness is not finite")
+        rows.append((run, f1, fields[2], f2, fields[4]))
+    if not rows:
+        raise InputError(f"{source}: no transition in the trace")
+    return Trace.from_rows(rows)
+
+
+def read_trace(path: str | Path) -> Trace:
+    """Reads a trace: our CSV (with its header) or the R scripts' whitespace-separated columns.
+
+    Raises:
+        InputError: If the file is missing, or a line is not five fields of the right types.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except (OSError, UnicodeDecodeError) as e:
+        raise InputError(f"{p}: cannot read the trace ({e.__class__.__name__}); pass a trace file") from None
+    raw = [line for line in text.splitlines() if line.strip()]
+    if raw and "," in raw[0]:
+        lines = [[f.strip() for f in row] for row in csv.reader(io.StringIO("\n".join(raw)))]
+    else:
+        lines = [line.split() for line in raw]
+    if lines and [f.lower() for f in lines[0]] in (list(COLUMNS), ["run", "fit1", "node1", "fit2", "node2"]):
+        lines = lines[1:]
+    return _parse(lines, str(p))
