@@ -11,7 +11,7 @@ Public names:
 * Results: :class:`Evaluation`, :class:`GaitSummary`, :data:`HALTS`.
 * Baselines: :func:`fall_baseline`, :class:`HoldPose`.
 * Synthetic landscapes: :mod:`landscape.synthetic` (:func:`bypass_problem`,
-  :func:`rugged_problem`).
+  :func:`rugged_problem`), :mod:`landscape.funnels` (:func:`funnel_problem`).
 * Rebuilding from a description (:mod:`landscape.registry`): :func:`rebuild`,
   :func:`register_problem`, :func:`register_function`, :func:`registered_problems`,
   :func:`run_set_of`, :func:`physics_of`.
@@ -27,6 +27,7 @@ from landscape.controller import Controller
 from landscape.errors import InputError
 from landscape.evaluation import HALTS, Evaluation, GaitSummary
 from landscape.function_problem import FunctionConfig, FunctionProblem
+from landscape.funnels import funnel_problem
 from landscape.genome import GenomeLayout, Locus
 from landscape.morphology import Blocks, Morphology
 from landscape.problem import RUN_SETS, BipedProblem, Problem, RunSet, make_problem
@@ -69,6 +70,7 @@ __all__ = [
     "fall_baseline",
     "freeze",
     "freeze_morphology",
+    "funnel_problem",
     "make_problem",
     "physics_of",
     "rebuild",

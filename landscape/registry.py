@@ -11,7 +11,8 @@ description back into a problem that evaluates every genome to the same bits
 (:func:`landscape.check_problem` checks that round trip).
 
 Built-in factories: ``biped`` (:func:`landscape.make_problem`), ``bypass``, ``rugged`` and
-``multilinear`` (:mod:`landscape.synthetic`), ``subspace`` (:func:`landscape.freeze`) and
+``multilinear`` (:mod:`landscape.synthetic`), ``funnels`` (:mod:`landscape.funnels`), ``subspace``
+(:func:`landscape.freeze`) and
 ``function`` (a :class:`landscape.FunctionProblem` over a function registered with
 :func:`register_function`). They are registered when ``landscape`` is imported.
 

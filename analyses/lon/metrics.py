@@ -8,7 +8,10 @@ best in the network, or a known global optimum):
   (lonkit's CMLON ``neutral``).
 - ``funnels``: sinks of the CMLON, the plateaus no monotonic edge leaves (the bottoms of funnels
   when minimising; the tops here, where fitness is maximised).
-- ``global_sinks``: the funnels at the best fitness.
+- ``global_sinks``: the funnels at the best fitness (there may be several: plateaus of equal
+  best fitness that no neutral edge joins).
+- ``local_funnels``: the funnels below the best fitness, where a search can be trapped; a
+  single-funnel landscape has none.
 - ``global_funnel_proportion``: the share of CMLON nodes with a monotonic path to a global sink
   (a global sink itself included), lonkit's definition.
 - ``global_strength``: the in-strength (summed weights of incoming edges) of the global sinks
@@ -39,6 +42,7 @@ class LonMetrics:
     neutral_share: float
     funnels: int
     global_sinks: int
+    local_funnels: int
     global_funnel_proportion: float
     global_strength: float
     mean_out_degree: float
@@ -105,7 +109,7 @@ def lon_metrics(trace: Trace, *, maximize: bool = True, best: float | None = Non
     return LonMetrics(
         optima=lon.number_of_nodes(), edges=lon.number_of_edges(),
         neutral_share=1.0 - cmlon.number_of_nodes() / lon.number_of_nodes(),
-        funnels=len(bottoms), global_sinks=len(global_sinks),
+        funnels=len(bottoms), global_sinks=len(global_sinks), local_funnels=len(bottoms) - len(global_sinks),
         global_funnel_proportion=len(reach) / cmlon.number_of_nodes(),
         global_strength=strength_global / strength_all if strength_all > 0 else 0.0,
         mean_out_degree=lon.number_of_edges() / lon.number_of_nodes(),

@@ -27,7 +27,7 @@ def test_the_three_networks():
 
 def test_the_metrics_when_maximising():
     m = lon_metrics(Trace.from_rows(ROWS))
-    assert (m.optima, m.edges, m.funnels, m.global_sinks, m.runs) == (6, 6, 2, 1, 3)  # sinks D and F
+    assert (m.optima, m.edges, m.funnels, m.global_sinks, m.local_funnels, m.runs) == (6, 6, 2, 1, 1, 3)  # sinks D, F
     assert m.neutral_share == pytest.approx(1 / 6)  # 6 optima, 5 plateaus
     assert m.global_funnel_proportion == pytest.approx(3 / 5)  # A, B reach D; E, F do not
     assert m.global_strength == pytest.approx(2 / 3)  # in-strength D 2, F 1

@@ -1,0 +1,77 @@
+"""Node identity: which sampled optima are the same node of the LON, at a chosen precision.
+
+As in the continuous-LON literature (Adair, Ochoa & Malan 2019; lonkit), two optima are one node
+when their coordinates agree after rounding to ``precision`` decimals. The node is named by a
+short hash of the rounded coordinates. Its fitness is the best fitness of the optima it holds
+(rounded to ``fitness_precision`` decimals when given): a chaotic fitness can give two genomes
+that round alike different values, and a node needs one. Every node of a sample is named over
+all its runs at once, so runs that reach the same optimum meet in the network.
+
+The biped's optima rarely coincide (steps of 1e-4 a locus move its fitness), so a study reports
+how the network's size and metrics change with the precision
+(:func:`precision_sensitivity`) and chooses its precision by that measurement.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Sequence
+
+import numpy as np
+
+from analyses.lon.metrics import LonMetrics, lon_metrics
+from analyses.lon.sample import LonSample
+from analyses.lon.trace import Trace
+from landscape.errors import InputError
+
+MAX_PRECISION = 15  # decimals: beyond, float64 rounding does nothing
+
+
+def check_precision(precision: int, name: str = "precision") -> int:
+    """``precision`` if it is a number of decimals 0-15.
+
+    Raises:
+        InputError: Otherwise.
+    """
+    if isinstance(precision, bool) or not isinstance(precision, (int, np.integer)) or \
+            not 0 <= int(precision) <= MAX_PRECISION:
+        raise InputError(f"{name} {precision!r}: expected a whole number of decimals from 0 to {MAX_PRECISION}")
+    return int(precision)
+
+
+def node_name(genome: np.ndarray, precision: int) -> str:
+    """The node of a genome at ``precision`` decimals: a 16-hex-digit hash of its rounded coordinates."""
+    rounded = np.round(np.asarray(genome, dtype=np.float64), precision) + 0.0  # + 0.0: -0.0 is 0.0
+    return hashlib.sha256(rounded.tobytes()).hexdigest()[:16]
+
+
+def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
+             maximize: bool = True) -> Trace:
+    """The sample's transitions as a trace, nodes identified at ``precision`` decimals.
+
+    Raises:
+        InputError: On a precision out of range, or a sample with no transition.
+    """
+    check_precision(precision)
+    if fitness_precision is not None:
+        check_precision(fitness_precision, "fitness precision")
+    names = [[node_name(g, precision) for g in run.optima] for run in sample.runs]
+    best: dict[str, float] = {}
+    pick = max if maximize else min
+    for run, run_names in zip(sample.runs, names, strict=True):
+        for name, f in zip(run_names, run.fitness, strict=True):
+            best[name] = pick(best.get(name, float(f)), float(f))
+    if fitness_precision is not None:
+        best = {n: round(f, fitness_precision) for n, f in best.items()}
+    rows = [(r, best[run_names[a]], run_names[a], best[run_names[b]], run_names[b])
+            for r, (run, run_names) in enumerate(zip(sample.runs, names, strict=True)) for a, b in run.transitions]
+    if not rows:
+        raise InputError("the sample holds no transition between optima: give its runs a larger budget")
+    return Trace.from_rows(rows)
+
+
+def precision_sensitivity(sample: LonSample, precisions: Sequence[int], *, fitness_precision: int | None = None,
+                          maximize: bool = True) -> list[tuple[int, LonMetrics]]:
+    """The LON's metrics at each precision, coarse to fine."""
+    return [(p, lon_metrics(trace_of(sample, p, fitness_precision=fitness_precision, maximize=maximize),
+                            maximize=maximize)) for p in sorted(set(precisions))]

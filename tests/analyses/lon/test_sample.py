@@ -1,0 +1,99 @@
+"""LON sampling: the same bits for any batch or executor; validations on landscapes of known structure."""
+
+import numpy as np
+import pytest
+
+from analyses.lon.identity import node_name, precision_sensitivity, trace_of
+from analyses.lon.metrics import lon_metrics
+from analyses.lon.sample import LonSettings, sample_lon
+from analyses.walks.steps import GaussianStep
+from evolve.executors import Where
+from landscape import bypass_problem, freeze_morphology, funnel_problem, rugged_problem
+from landscape.errors import InputError
+from landscape.synthetic import Bypass, rugged_optima
+
+SMALL = {"climb": GaussianStep(0.01), "kick": GaussianStep(0.1), "patience": 30}
+
+
+def same(a, b):
+    return all(np.array_equal(x.optima, y.optima) and np.array_equal(x.fitness, y.fitness)
+               and x.transitions == y.transitions and x.evaluations == y.evaluations for x, y in zip(a.runs, b.runs,
+                                                                                                    strict=True))
+
+
+def test_the_sample_is_the_same_for_any_batch_and_executor():
+    p = funnel_problem(n_control=3, funnels=2)
+    one = sample_lon(p, LonSettings(runs=3, budget=400, **SMALL))
+    assert same(one, sample_lon(p, LonSettings(runs=3, budget=400, batch=7, **SMALL)))
+    assert same(one, sample_lon(p, LonSettings(runs=3, budget=400, batch=4, **SMALL), where=Where(workers=2)))
+    assert all(r.evaluations == 400 for r in one.runs) and one.evaluations == 1200
+    assert not same(one, sample_lon(p, LonSettings(runs=3, budget=400, seed=1, **SMALL)))
+
+
+def test_every_transition_starts_where_the_run_stood_and_acceptance_is_equal_or_better():
+    s = sample_lon(funnel_problem(n_control=2, funnels=2), LonSettings(runs=4, budget=600, **SMALL))
+    for run in s.runs:
+        stand = 0
+        for a, b in run.transitions:
+            assert a == stand and b > a
+            if run.fitness[b] >= run.fitness[a]:
+                stand = b
+
+
+def test_on_the_rugged_landscape_the_optima_found_approach_the_planted_number():
+    p = rugged_problem(n_control=3, n_morphology=0, k=3)  # 27 optima
+    found = [lon_metrics(trace_of(sample_lon(p, LonSettings(runs=10, budget=b, climb=GaussianStep(0.005),
+                                                            kick=GaussianStep(0.5), patience=40)), 1)).optima
+             for b in (600, 3000)]
+    assert found[0] < found[1] <= 27 and found[1] >= 22
+    # each node found sits at a planted optimum (precision 1 names them apart)
+    planted = {node_name(o, 1) for o in rugged_optima(p)}
+    s = sample_lon(p, LonSettings(runs=10, budget=3000, climb=GaussianStep(0.005), kick=GaussianStep(0.5),
+                                  patience=40))
+    assert {node_name(o, 1) for r in s.runs for o in r.optima} <= planted
+
+
+@pytest.mark.parametrize("n", [2, 8])
+def test_one_funnel_and_two_funnels_come_out_as_designed(n):
+    for seed in range(3):
+        one = lon_metrics(trace_of(sample_lon(funnel_problem(n_control=n, funnels=1),
+                                              LonSettings(runs=8, budget=1200, seed=seed, **SMALL)), 1,
+                                   fitness_precision=1))
+        two = lon_metrics(trace_of(sample_lon(funnel_problem(n_control=n, funnels=2),
+                                              LonSettings(runs=8, budget=1200, seed=seed, **SMALL)), 1,
+                                   fitness_precision=1))
+        assert (one.funnels, one.local_funnels, one.global_funnel_proportion) == (1, 0, 1.0)
+        assert (two.funnels, two.global_sinks, two.local_funnels) == (2, 1, 1) and two.global_funnel_proportion < 1
+
+
+@pytest.mark.parametrize("n_control", [2, 4])
+def test_on_the_bypass_landscape_the_body_removes_the_local_funnel(n_control):
+    p = bypass_problem(n_control=n_control, n_morphology=1, bypass=Bypass(peak_width=0.3))
+    for seed in range(3):
+        full = lon_metrics(trace_of(sample_lon(p, LonSettings(runs=8, budget=1200, seed=seed, **SMALL)), 1,
+                                    fitness_precision=1))
+        control = lon_metrics(trace_of(sample_lon(freeze_morphology(p), LonSettings(runs=8, budget=1200, seed=seed,
+                                                                                    **SMALL)), 1, fitness_precision=1))
+        # freed, every funnel is at B's fitness; frozen, peak A (fitness 1) is a funnel of its own
+        assert full.local_funnels == 0 and full.global_funnel_proportion == 1.0
+        assert control.local_funnels == 1 and control.sink_fitness < full.sink_fitness
+
+
+def test_precision_sensitivity_coarse_to_fine():
+    s = sample_lon(rugged_problem(n_control=2, n_morphology=0, k=3), LonSettings(runs=6, budget=800, **SMALL))
+    rows = precision_sensitivity(s, [6, 0, 1, 3])
+    assert [p for p, _ in rows] == [0, 1, 3, 6]
+    sizes = [m.optima for _, m in rows]
+    assert sizes == sorted(sizes) and sizes[0] < sizes[-1]  # finer precision never merges more
+
+
+def test_bad_settings_and_precisions_are_refused():
+    for bad in ({"runs": 0}, {"budget": 1}, {"patience": 0}):
+        with pytest.raises(InputError):
+            LonSettings(**bad)
+    s = sample_lon(funnel_problem(), LonSettings(runs=1, budget=200, **SMALL))
+    for p in (-1, 16, 2.5, True):
+        with pytest.raises(InputError, match="precision"):
+            trace_of(s, p)
+    with pytest.raises(InputError, match="no transition"):
+        trace_of(sample_lon(funnel_problem(), LonSettings(runs=1, budget=5, **SMALL)), 2)
