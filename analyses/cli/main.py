@@ -21,6 +21,7 @@ from analyses.cli import (
     evolve,
     knockout,
     lineage,
+    lon,
     project,
     replay,
     report_evolution,
@@ -35,7 +36,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            smoothing, walks, project, bypass, report_landscape, backup)
+            smoothing, walks, project, bypass, report_landscape, lon, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

@@ -97,3 +97,14 @@ def test_bad_settings_and_precisions_are_refused():
             trace_of(s, p)
     with pytest.raises(InputError, match="no transition"):
         trace_of(sample_lon(funnel_problem(), LonSettings(runs=1, budget=5, **SMALL)), 2)
+
+
+def test_the_bootstrap_over_runs():
+    from analyses.lon.bootstrap import bootstrap_metrics
+
+    s = sample_lon(funnel_problem(n_control=2, funnels=2), LonSettings(runs=8, budget=800, **SMALL))
+    b = bootstrap_metrics(s, 1, fitness_precision=1, resamples=50)
+    assert b["resamples"] == {"used": 50, "skipped": 0}
+    assert b["funnels"]["value"] == 2 and b["funnels"]["low"] <= 2 <= b["funnels"]["high"]
+    assert 0 <= b["success"]["low"] <= b["success"]["value"] <= b["success"]["high"] <= 1
+    assert b == bootstrap_metrics(s, 1, fitness_precision=1, resamples=50)  # seeded
