@@ -7,7 +7,16 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from landscape.errors import InputError
+
+
+def _cell(x: Any) -> Any:
+    """A CSV cell: floats (numpy's too) by ``repr`` of the Python float, numpy integers as ints."""
+    if isinstance(x, (float, np.floating)):
+        return repr(float(x))
+    return int(x) if isinstance(x, np.integer) else x
 
 
 def write_csv(path: str | Path, columns: Sequence[str], rows: Iterable[Sequence[Any]]) -> Path:
@@ -22,7 +31,7 @@ def write_csv(path: str | Path, columns: Sequence[str], rows: Iterable[Sequence[
             w = csv.writer(f)
             w.writerow(columns)
             for row in rows:
-                w.writerow([repr(x) if isinstance(x, float) else x for x in row])
+                w.writerow([_cell(x) for x in row])
     except OSError as exc:
         raise InputError(f"cannot write {p}: {exc.strerror}") from None
     return p
