@@ -29,6 +29,7 @@ from analyses.cli import (
     robustness,
     runs,
     smoothing,
+    stn,
     walks,
 )
 from analyses.cli.args import EXIT_USAGE, Parser
@@ -36,7 +37,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            smoothing, walks, project, bypass, report_landscape, lon, backup)
+            smoothing, walks, project, bypass, report_landscape, lon, stn, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

@@ -1,0 +1,132 @@
+"""STNs of stored runs: one per run set and one merged, their metrics, sensitivity and figures.
+
+Trajectories are the runs' best-of-generation chains (:func:`analyses.projection.lineages.read_lineages`:
+run set 1's genomes embedded in run set 2's layout, body at the midpoints, so both share one
+space). The study's partition gives the networks written (GraphML, figure); the sensitivity
+gives the metrics under every other partition asked for, so a reader sees how much of a result
+is the partition's.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import networkx as nx
+import numpy as np
+
+from analyses.lon.figure import write_graphml
+from analyses.output.figures import save_figure
+from analyses.output.report_folder import ReportFolder
+from analyses.projection.lineages import read_lineages
+from analyses.projection.pca import fit_pca
+from analyses.stn.network import Trajectory, for_graphml, hypercube, pca_grid, stn_graph, stn_metrics
+from landscape.errors import InputError
+
+
+@dataclass(frozen=True)
+class Partition:
+    """``hypercube`` at ``size`` decimals, or ``pca`` with ``size`` cells a side."""
+
+    kind: str
+    size: int
+
+    @property
+    def label(self) -> str:
+        """How the partition is named in tables."""
+        return f"hypercube, {self.size} decimals" if self.kind == "hypercube" else f"PCA grid {self.size}x{self.size}"
+
+    def locate(self, trajectories: Sequence[Trajectory]) -> Any:
+        """The function from genomes to location names (a PCA grid is fitted on ``trajectories``)."""
+        if self.kind == "hypercube":
+            return hypercube(self.size)
+        if self.kind == "pca":
+            return pca_grid(trajectories, self.size)
+        raise InputError(f"partition {self.kind!r}: expected hypercube or pca")
+
+
+def trajectories_of(stores: Sequence[str]) -> list[Trajectory]:
+    """Every run's best-of-generation chain of the stores, grouped by run set."""
+    chains, _ = read_lineages(list(stores))
+    return [Trajectory(c.label, c.group, c.genomes, c.fitness) for c in chains]
+
+
+def _groups(trajectories: Sequence[Trajectory]) -> dict[str, list[Trajectory]]:
+    out: dict[str, list[Trajectory]] = {}
+    for t in trajectories:
+        out.setdefault(t.group, []).append(t)
+    return out
+
+
+def networks_of(trajectories: Sequence[Trajectory], partition: Partition) -> dict[str, nx.DiGraph]:
+    """One STN per group and, with two groups or more, the merged one (``merged``)."""
+    locate = partition.locate(trajectories)
+    groups = _groups(trajectories)
+    out = {name: stn_graph(ts, locate) for name, ts in groups.items()}
+    if len(groups) > 1:
+        out["merged"] = stn_graph(trajectories, locate)
+    return out
+
+
+def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Partition, out: Any, *,
+             title: str) -> Any:
+    """The STN drawn in the PCA plane of every trajectory: each node at the mean of its genomes.
+
+    Colour by group (a node both groups visited is black), starts as triangles, ends as squares,
+    best nodes as red stars; node area by visits.
+    """
+    every = np.vstack([t.genomes for t in trajectories])
+    projection = fit_pca(every)
+    locate = partition.locate(trajectories)
+    names = locate(every)
+    xy = projection.project(every)
+    rows: dict[str, list[int]] = {}
+    for k, name in enumerate(names):
+        rows.setdefault(name, []).append(k)
+    pos = {n: xy[rows[n]].mean(axis=0) for n in g}
+    groups = sorted({grp for _, gs in g.nodes(data="groups") for grp in gs})
+    colours = dict(zip(groups, ("tab:blue", "tab:orange", "tab:green", "tab:purple"), strict=False))
+    best = max(f for _, f in g.nodes(data="fitness"))
+    fig, ax = plt.subplots(figsize=(8, 6.5))
+    nx.draw_networkx_edges(g, pos, ax=ax, alpha=0.25, arrowsize=6, width=0.6)
+    for n, d in g.nodes(data=True):
+        colour = "k" if len(d["groups"]) > 1 else colours[next(iter(d["groups"]))]
+        marker = "*" if d["fitness"] == best else "^" if d["start"] else "s" if d["end"] else "o"
+        ax.scatter(*pos[n], s=(180 if marker == "*" else 8 + 6 * min(d["visits"], 20)), c=colour, marker=marker,
+                   edgecolors="red" if marker == "*" else "none", zorder=3, alpha=0.85)
+    for grp in groups:
+        ax.scatter([], [], c=colours[grp], label=grp)
+    ax.scatter([], [], c="k", label="shared")
+    for m, lab in (("^", "start"), ("s", "end"), ("*", "best")):
+        ax.scatter([], [], c="0.6", marker=m, label=lab)
+    ax.legend(fontsize=8, loc="best")
+    ax.set_xlabel(f"PC1 ({projection.explained[0]:.0%})")
+    ax.set_ylabel(f"PC2 ({projection.explained[1]:.0%})")
+    ax.set_title(title, fontsize=10)
+    return save_figure(fig, out)
+
+
+def stn_study(stores: Sequence[str], folder: ReportFolder, partition: Partition,
+              sensitivity: Sequence[Partition] = ()) -> dict[str, Any]:
+    """Writes each STN (GraphML, figure of the merged one or the only one) and returns the numbers."""
+    trajectories = trajectories_of(stores)
+    nets = networks_of(trajectories, partition)
+    summary: dict[str, Any] = {"partition": partition.label, "runs": len(trajectories), "networks": {}}
+    for name, g in nets.items():
+        tag = name.replace(" ", "-")
+        write_graphml(for_graphml(g), folder.file(f"stn-{tag}.graphml"))
+        summary["networks"][name] = stn_metrics(g).to_dict()
+    shown = "merged" if "merged" in nets else next(iter(nets))
+    m = summary["networks"][shown]
+    plot_stn(nets[shown], trajectories, partition, folder.file("stn.png"),
+             title=f"STN ({shown}), {partition.label}: {m['nodes']} locations, {m['shared_nodes']} shared, "
+                   f"{m['best_nodes']} best")
+    summary["sensitivity"] = [{"partition": p.label, **{n: stn_metrics(g).to_dict() for n, g in
+                                                        networks_of(trajectories, p).items()}}
+                              for p in sensitivity]
+    return summary
