@@ -1,6 +1,21 @@
 """Search trajectory networks of lineage stores: one per run set, and merged (issue 14).
 
-Empty for now: the place for this analysis, as ``tests/README.md`` says how to add one.
+Modules: :mod:`~analyses.stn.network` (partitions, the STN of trajectories, its metrics) and
+:mod:`~analyses.stn.study` (from stores: per run set and merged, sensitivity, figure, GraphML).
 """
 
-__all__: list[str] = []
+from analyses.output.lazy import lazy_exports
+
+_WHERE = {
+    "Partition": "study",
+    "StnMetrics": "network",
+    "Trajectory": "network",
+    "hypercube": "network",
+    "pca_grid": "network",
+    "stn_graph": "network",
+    "stn_metrics": "network",
+    "stn_study": "study",
+}
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
+__all__ = sorted(_WHERE)
