@@ -26,6 +26,7 @@ from analyses.cli import (
     replay,
     report_evolution,
     report_landscape,
+    report_networks,
     robustness,
     runs,
     smoothing,
@@ -37,7 +38,8 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            smoothing, walks, project, bypass, report_landscape, lon, stn, backup)
+            smoothing, walks, project, bypass, report_landscape, report_networks, lon, stn,
+            backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

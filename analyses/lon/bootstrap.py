@@ -19,17 +19,9 @@ from analyses.lon.metrics import LonMetrics, lon_metrics
 from analyses.lon.sample import LonSample
 
 
-def bootstrap_metrics(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
-                      maximize: bool = True, resamples: int = 200, seed: int = 0) -> dict[str, dict[str, Any]]:
-    """Each metric's value on the sample and its 95 % percentile interval over resampled runs.
-
-    Resamples whose runs hold no transition are skipped (and counted).
-
-    Returns:
-        ``{metric: {"value", "low", "high"}}`` and ``{"resamples": {"used", "skipped"}}``.
-    """
-    base = lon_metrics(trace_of(sample, precision, fitness_precision=fitness_precision, maximize=maximize),
-                       maximize=maximize)
+def resampled_metrics(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
+                      maximize: bool = True, resamples: int = 200, seed: int = 0) -> tuple[list[LonMetrics], int]:
+    """The metrics of ``resamples`` resamples of the runs, and how many resamples had no transition."""
     rng = np.random.default_rng(seed)
     values: list[LonMetrics] = []
     skipped = 0
@@ -41,10 +33,54 @@ def bootstrap_metrics(sample: LonSample, precision: int, *, fitness_precision: i
             continue
         values.append(lon_metrics(trace_of(drawn, precision, fitness_precision=fitness_precision,
                                            maximize=maximize), maximize=maximize))
+    return values, skipped
+
+
+def _interval(x: np.ndarray) -> tuple[float | None, float | None]:
+    return (float(np.percentile(x, 2.5)), float(np.percentile(x, 97.5))) if len(x) else (None, None)
+
+
+def bootstrap_metrics(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
+                      maximize: bool = True, resamples: int = 200, seed: int = 0) -> dict[str, dict[str, Any]]:
+    """Each metric's value on the sample and its 95 % percentile interval over resampled runs.
+
+    Resamples whose runs hold no transition are skipped (and counted).
+
+    Returns:
+        ``{metric: {"value", "low", "high"}}`` and ``{"resamples": {"used", "skipped"}}``.
+    """
+    base = lon_metrics(trace_of(sample, precision, fitness_precision=fitness_precision, maximize=maximize),
+                       maximize=maximize)
+    values, skipped = resampled_metrics(sample, precision, fitness_precision=fitness_precision, maximize=maximize,
+                                        resamples=resamples, seed=seed)
     out: dict[str, dict[str, Any]] = {}
     for f in fields(LonMetrics):
-        x = np.array([getattr(v, f.name) for v in values], dtype=float)
-        low, high = (float(np.percentile(x, 2.5)), float(np.percentile(x, 97.5))) if len(x) else (None, None)
+        low, high = _interval(np.array([getattr(v, f.name) for v in values], dtype=float))
         out[f.name] = {"value": getattr(base, f.name), "low": low, "high": high}
     out["resamples"] = {"used": len(values), "skipped": skipped}
+    return out
+
+
+def bootstrap_difference(a: LonSample, b: LonSample, precision: int, *, fitness_precision: int | None = None,
+                         maximize: bool = True, resamples: int = 200, seed: int = 0) -> dict[str, dict[str, Any]]:
+    """Each metric's difference ``a - b`` between two samples, with its 95 % interval.
+
+    The samples are independent (two spaces, each its own runs), so each resample draws the runs
+    of both anew, independently, and the interval is the percentile interval of the differences.
+    ``shown`` says whether it excludes 0: a difference the runs support.
+    """
+    ma = lon_metrics(trace_of(a, precision, fitness_precision=fitness_precision, maximize=maximize), maximize=maximize)
+    mb = lon_metrics(trace_of(b, precision, fitness_precision=fitness_precision, maximize=maximize), maximize=maximize)
+    va, _ = resampled_metrics(a, precision, fitness_precision=fitness_precision, maximize=maximize,
+                              resamples=resamples, seed=seed)
+    vb, _ = resampled_metrics(b, precision, fitness_precision=fitness_precision, maximize=maximize,
+                              resamples=resamples, seed=seed + 1)
+    n = min(len(va), len(vb))
+    out: dict[str, dict[str, Any]] = {}
+    for f in fields(LonMetrics):
+        d = np.array([getattr(x, f.name) - getattr(y, f.name) for x, y in zip(va[:n], vb[:n], strict=True)],
+                     dtype=float)
+        low, high = _interval(d)
+        out[f.name] = {"difference": getattr(ma, f.name) - getattr(mb, f.name), "low": low, "high": high,
+                       "shown": low is not None and high is not None and (low > 0 or high < 0)}
     return out

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 from analyses.lon.bootstrap import bootstrap_metrics
@@ -35,6 +35,7 @@ class SpaceResult:
         minutes: Wall time of its sampling.
         metrics: ``{metric: {"value", "low", "high"}}`` at the study's precision.
         sensitivity: ``[{"precision", metric: value, ...}]``, coarse to fine.
+        sample: The sample itself (for comparisons; not written).
     """
 
     space: str
@@ -43,10 +44,11 @@ class SpaceResult:
     minutes: float
     metrics: dict[str, Any]
     sensitivity: list[dict[str, Any]]
+    sample: LonSample = field(repr=False, compare=False)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready."""
-        return asdict(self)
+        """JSON-ready (without the sample)."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "sample"}
 
 
 def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precision: int, precisions: Sequence[int],
@@ -65,7 +67,7 @@ def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precisio
                        f"{metrics['funnels']['value']} funnels, precision {precision}")
     sensitivity = [{"precision": p, **m.to_dict()} for p, m in
                    precision_sensitivity(sample, precisions, fitness_precision=fitness_precision, maximize=maximize)]
-    return SpaceResult(space, sample.problem, sample.evaluations, minutes, metrics, sensitivity)
+    return SpaceResult(space, sample.problem, sample.evaluations, minutes, metrics, sensitivity, sample)
 
 
 def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFolder, *, precision: int,

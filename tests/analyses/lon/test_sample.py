@@ -108,3 +108,15 @@ def test_the_bootstrap_over_runs():
     assert b["funnels"]["value"] == 2 and b["funnels"]["low"] <= 2 <= b["funnels"]["high"]
     assert 0 <= b["success"]["low"] <= b["success"]["value"] <= b["success"]["high"] <= 1
     assert b == bootstrap_metrics(s, 1, fitness_precision=1, resamples=50)  # seeded
+
+
+def test_the_difference_between_two_spaces():
+    from analyses.lon.bootstrap import bootstrap_difference
+
+    p = bypass_problem(n_control=2, n_morphology=1, bypass=Bypass(peak_width=0.3))
+    full = sample_lon(p, LonSettings(runs=8, budget=1200, **SMALL))
+    control = sample_lon(freeze_morphology(p), LonSettings(runs=8, budget=1200, **SMALL))
+    d = bootstrap_difference(full, control, 1, fitness_precision=1, resamples=100)
+    # freed, no local funnel: 0 - 1 in every resample where the frozen runs found both peaks
+    assert d["local_funnels"]["difference"] == -1 and d["local_funnels"]["high"] <= 0
+    assert d["sink_fitness"]["difference"] > 0 and d["optima"]["shown"] in (True, False)

@@ -1,0 +1,213 @@
+"""The network report: local optima networks, body free against frozen, and search trajectory networks.
+
+For a problem with a body (the biped of run set 2, say), on each landscape asked for (the single
+start, and the biped smoothed over K starts): LONs sampled on one budget in the full space and
+in the control-only space with the body frozen at the range midpoints and, if given, at an
+evolved genome's body; their metrics with bootstrap intervals over runs; the difference of each
+control-only space from the full space with its interval; the metrics' sensitivity to the node
+precision; a CMLON figure per space. Then the STNs of the given stores (one per run set and
+merged), their sensitivity to the partition, and a figure. The README says what the intervals
+allow on the paper's claim (that the body's dimensions merge funnels: fewer local funnels and a
+larger global funnel in the full space), and what everything cost.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analyses.lon.bootstrap import bootstrap_difference
+from analyses.lon.sample import LonSettings
+from analyses.lon.study import lon_study
+from analyses.output.report_folder import ReportFolder
+from analyses.stn.study import Partition, stn_study
+from analyses.walks.smoothing import smoothed
+from evolve.cache import MEMORY, EvaluationCache
+from evolve.executors import Where
+from landscape.errors import InputError
+from landscape.subspace import freeze_morphology
+
+SHOWN = ("optima", "funnels", "local_funnels", "global_funnel_proportion", "global_strength", "neutral_share",
+         "success", "sink_fitness", "best")
+CLAIM = ("local_funnels", "global_funnel_proportion", "funnels")
+
+
+@dataclass(frozen=True)
+class NetworkSettings:
+    """The budgets and choices of a network report.
+
+    Attributes:
+        lon: The LON sampling of every space (runs, budget per run, moves, seed).
+        precision: Decimals of node identity of the study.
+        precisions: The precision sensitivity.
+        fitness_precision: Decimals fitness is rounded to (None: exact).
+        resamples: Bootstrap resamples of the runs.
+        starts: The landscapes (1: single start; K > 1: the biped over K starts).
+        stn_precision: Decimals of the STN's hypercube.
+        stn_precisions: Its sensitivity, hypercubes.
+        stn_grids: Its sensitivity, PCA grids.
+    """
+
+    lon: LonSettings = field(default_factory=LonSettings)
+    precision: int = 2
+    precisions: tuple[int, ...] = (0, 1, 2, 3, 4)
+    fitness_precision: int | None = None
+    resamples: int = 200
+    starts: tuple[int, ...] = (1,)
+    stn_precision: int = 1
+    stn_precisions: tuple[int, ...] = (0, 1, 2)
+    stn_grids: tuple[int, ...] = (10, 20)
+
+
+def spaces_of(problem: Any, body: tuple[str, np.ndarray] | None) -> dict[str, Any]:
+    """Full; control with the body at the midpoints; and, given ``(label, genome)``, at that genome's body.
+
+    Raises:
+        InputError: If the problem has no morphological locus.
+    """
+    if problem.layout.morphology_loci.size == 0:
+        raise InputError(f"{problem.name} has no morphological locus: nothing to free or freeze")
+    out = {"full": problem, "control (midpoints)": freeze_morphology(problem)}
+    if body is not None:
+        out[f"control (body of {body[0]})"] = freeze_morphology(problem, body[1])
+    return out
+
+
+def _move(step: Any) -> str:
+    d = step.describe()
+    return f"{d['kind']}:{d.get('k', d.get('sigma'))}"
+
+
+def _cell(m: dict[str, Any]) -> str:
+    v = m["value"]
+    text = f"{v:.3g}" if isinstance(v, float) else str(v)
+    return text if m["low"] is None else f"{text} [{m['low']:.3g}, {m['high']:.3g}]"
+
+
+def _tag(space: str, k: int) -> str:
+    base = space.replace(" (", "-").replace(")", "").replace(" ", "-")
+    return base if k == 1 else f"{base}-k{k}"
+
+
+def _lon_section(problem: Any, body: tuple[str, np.ndarray] | None, k: int, s: NetworkSettings,
+                 folder: ReportFolder, cache: EvaluationCache, where: Where | None,
+                 progress: Callable[[int], None] | None) -> tuple[list[str], dict[str, Any]]:
+    base = problem if k == 1 else smoothed(problem, k)
+    spaces = spaces_of(base, body)
+    named = {_tag(name, k): space for name, space in spaces.items()}
+    results = lon_study(named, s.lon, folder, precision=s.precision, precisions=s.precisions,
+                        fitness_precision=s.fitness_precision, resamples=s.resamples, where=where, cache=cache,
+                        progress=progress)
+    labels = list(spaces)
+    lines = [f"## {'Single start' if k == 1 else f'Smoothed over {k} starts'}: local optima networks", "",
+             f"{s.lon.runs} runs a space, {s.lon.budget} evaluations each; nodes at {s.precision} decimals"
+             + ("" if s.fitness_precision is None else f", fitness at {s.fitness_precision}")
+             + f"; the value over all runs [95 % bootstrap interval over runs, {s.resamples} resamples].", "",
+             "| metric | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
+    for name in SHOWN:
+        lines.append(f"| {name} | " + " | ".join(_cell(r.metrics[name]) for r in results) + " |")
+    lines.append("| evaluations | " + " | ".join(str(r.evaluations) for r in results) + " |")
+    lines += [""] + [f"![{label}]({r.space}-cmlon.png)" for label, r in zip(labels, results, strict=True)] + [""]
+    samples = {label: r.sample for label, r in zip(labels, results, strict=True)}
+    differences = {}
+    lines += ["**Control-only minus full** (95 % bootstrap interval; *shown* when it excludes 0)", "",
+              "| metric | " + " | ".join(labels[1:]) + " |", "|---" * len(labels) + "|"]
+    for name in labels[1:]:
+        differences[name] = bootstrap_difference(samples[name], samples["full"], s.precision,
+                                                 fitness_precision=s.fitness_precision, resamples=s.resamples,
+                                                 seed=s.lon.seed)
+    for metric in SHOWN:
+        cells = []
+        for name in labels[1:]:
+            d = differences[name][metric]
+            ci = "" if d["low"] is None else f" [{d['low']:.3g}, {d['high']:.3g}]"
+            cells.append(f"{d['difference']:.3g}{ci}{' *shown*' if d['shown'] else ''}")
+        lines.append(f"| {metric} | " + " | ".join(cells) + " |")
+    lines += ["", "**Precision sensitivity** (optima / funnels / local funnels / global funnel proportion)", "",
+              "| decimals | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
+    for i, p in enumerate(sorted({s.precision, *s.precisions})):
+        cells = [f"{r.sensitivity[i]['optima']} / {r.sensitivity[i]['funnels']} / {r.sensitivity[i]['local_funnels']}"
+                 f" / {r.sensitivity[i]['global_funnel_proportion']:.2f}" for r in results]
+        lines.append(f"| {p} | " + " | ".join(cells) + " |")
+    record = {"spaces": {label: r.to_dict() for label, r in zip(labels, results, strict=True)},
+              "differences": differences}
+    return [*lines, ""], record
+
+
+def _reading(records: dict[int, dict[str, Any]]) -> list[str]:
+    lines = ["## What it shows about the paper's claim", ""]
+    for k, record in records.items():
+        landscape = "single start" if k == 1 else f"smoothed over {k} starts"
+        for space, diff in record["differences"].items():
+            shown = [f"{m} {'higher' if diff[m]['difference'] > 0 else 'lower'} frozen ({diff[m]['difference']:.3g})"
+                     for m in CLAIM if diff[m]["shown"]]
+            lines.append(f"- {landscape}, {space} against full: " + ("; ".join(shown) + "." if shown else
+                         "no difference in funnels or the global funnel shown (every 95 % interval includes 0): "
+                         "no evidence that the body's dimensions merge funnels."))
+    return [*lines, ""]
+
+
+def write_network_report(problem: Any, out: str | Path, *, settings: NetworkSettings, command: str,
+                         body: tuple[str, np.ndarray] | None = None, stores: Sequence[str] = (),
+                         where: Where | None = None, cache: str | Path = MEMORY,
+                         progress: Callable[[int], None] | None = None) -> Path:
+    """Samples and writes every network of the module docstring, and the README.
+
+    Raises:
+        InputError: If the problem has no body, or a landscape K > 1 is asked of a problem other
+            than the biped.
+    """
+    s = settings
+    spaces_of(problem, body)  # refuse a problem without a body before any work
+    for k in s.starts:
+        if k > 1:
+            smoothed(problem, k)
+    folder = ReportFolder(out)
+    lines = ["# Local optima networks (body free against frozen) and search trajectory networks", "",
+             "Generated by:", "", "```sh", command, "```", "",
+             f"Problem: {problem.name}. LON sampling: iterated local search, climbs by {_move(s.lon.climb)} "
+             f"ending after {s.lon.patience} failed tries, kicks by {_move(s.lon.kick)}, accepting equal or "
+             f"better; seed {s.lon.seed}.", ""]
+    summary: dict[str, Any] = {"problem": problem.name, "settings": {**asdict(s), "lon": {
+        "runs": s.lon.runs, "budget": s.lon.budget, "climb": _move(s.lon.climb), "kick": _move(s.lon.kick),
+        "patience": s.lon.patience, "seed": s.lon.seed}}, "landscapes": {}}
+    records: dict[int, dict[str, Any]] = {}
+    shared = EvaluationCache(cache)
+    try:
+        for k in s.starts:
+            more, records[k] = _lon_section(problem, body, k, s, folder, shared, where, progress)
+            lines += more
+            summary["landscapes"][str(k)] = records[k]
+    finally:
+        shared.close()
+    if stores:
+        stn = stn_study(stores, folder, Partition("hypercube", s.stn_precision),
+                        [Partition("hypercube", p) for p in s.stn_precisions] +
+                        [Partition("pca", c) for c in s.stn_grids])
+        nets = stn["networks"]
+        names = ["nodes", "edges", "best_nodes", "end_nodes", "components", "best_strength", "mean_path_length",
+                 "paths", "shared_nodes", "shared_share", "best"]
+        lines += [f"## Search trajectory networks of {stn['runs']} stored runs ({stn['partition']})", "",
+                  "| metric | " + " | ".join(nets) + " |", "|---" * (len(nets) + 1) + "|"]
+        lines += [f"| {m} | " + " | ".join("n/a" if nets[n][m] is None else f"{nets[n][m]:.3g}" for n in nets) + " |"
+                  for m in names]
+        lines += ["", "![STN](stn.png)", "", "**Partition sensitivity** (nodes / shared nodes of the merged STN)", "",
+                  "| partition | nodes | shared |", "|---|---|---|"]
+        for row in stn["sensitivity"]:
+            merged = row.get("merged") or next(v for key, v in row.items() if key != "partition")
+            lines.append(f"| {row['partition']} | {merged['nodes']} | {merged['shared_nodes']} |")
+        lines.append("")
+        summary["stn"] = stn
+    lines += _reading(records)
+    lines += ["## Cost", "", "| landscape | space | evaluations | simulations | minutes |", "|---|---|---|---|---|"]
+    for k, record in records.items():
+        for space, r in record["spaces"].items():
+            lines.append(f"| {k} start{'s' if k > 1 else ''} | {space} | {r['evaluations']} | {r['evaluations'] * k} | "
+                         f"{r['minutes']:.1f} |")
+    lines.append("")
+    folder.write_json("summary.json", summary)
+    return folder.write_readme(lines)

@@ -1,0 +1,53 @@
+"""The network report on the bypass landscape (its answer known) with STNs of two stores; bad input."""
+
+import json
+
+import pytest
+
+from analyses.cli.main import main
+from tests.analyses.helpers import one_line_error, run
+
+PROBLEM = 'bypass:bypass={"peak_width":0.3}'
+LON = ["--runs", "6", "--budget", "800", "--climb", "gaussian:0.01", "--kick", "gaussian:0.1", "--precision", "1",
+       "--fitness-precision", "1", "--precisions", "0,2", "--resamples", "40"]
+
+
+@pytest.fixture(scope="module")
+def stores(tmp_path_factory):
+    d = tmp_path_factory.mktemp("nets")
+    out = []
+    for seed in (1, 2):
+        out.append(str(d / f"b{seed}.db"))
+        assert main(["evolve", "--problem", PROBLEM, "--population", "8", "--generations", "3", "--seed", str(seed),
+                     "--db", out[-1]]) == 0
+    return out
+
+
+def test_the_report_says_the_body_removes_a_funnel(capsys, stores, tmp_path):
+    out = tmp_path / "rep"
+    code, _, _ = run(capsys, "report-networks", "--problem", PROBLEM, *LON, "--body-store", stores[0], "--body", "3",
+                     "--stores", *stores, "--out", str(out))
+    assert code == 0
+    readme = (out / "README.md").read_text()
+    for part in ("## Single start: local optima networks", "**Control-only minus full**", "**Precision sensitivity**",
+                 "## Search trajectory networks", "## What it shows", "| 1 start | full | 4800 |"):
+        assert part in readme, part
+    summary = json.loads((out / "summary.json").read_text())
+    diff = summary["landscapes"]["1"]["differences"]["control (midpoints)"]
+    assert diff["local_funnels"]["difference"] == 1 and diff["local_funnels"]["shown"]
+    assert set(summary["landscapes"]["1"]["spaces"]) == {"full", "control (midpoints)", "control (body of id 3)"}
+    assert (out / "control-midpoints-cmlon.png").exists() and (out / "stn.png").exists()
+    assert (out / "full-trace.csv").exists() and summary["stn"]["runs"] == 2
+
+
+@pytest.mark.parametrize(("argv", "fragment"), [
+    (["--problem", "rugged:n_morphology=0"], "no morphological locus"),
+    (["--problem", PROBLEM, "--budget", "0"], "--budget 0"),
+    (["--problem", PROBLEM, "--body", "3"], "go together"),
+    (["--problem", PROBLEM, "--starts", "1,3"], "has no starts"),
+    (["--problem", PROBLEM, "--precision", "-1"], "precision -1"),
+])
+def test_bad_input_is_one_line(capsys, tmp_path, argv, fragment):
+    code, _, err = run(capsys, "report-networks", *argv, "--out", str(tmp_path / "o"))
+    assert code == 2 and one_line_error(err) and fragment in err, err
+    assert not (tmp_path / "o").exists()
