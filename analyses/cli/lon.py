@@ -121,7 +121,7 @@ def _format(summary: dict[str, Any]) -> str:
         return f"{summary['trace']}: " + ", ".join(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}"
                                                  for k, v in m.items())
     names = ["optima", "edges", "funnels", "global_sinks", "local_funnels", "global_funnel_proportion",
-             "global_strength", "neutral_share", "success", "sink_fitness", "best"]
+             "sink_strength", "neutral_share", "success", "sink_fitness", "best"]
     lines = [f"{'metric':26s}" + "".join(f"{r['space'][:28]:>30s}" for r in summary["spaces"])]
     for n in names:
         cells = []

@@ -10,8 +10,8 @@ from landscape.errors import InputError
 
 
 def _format(summary: dict[str, Any]) -> str:
-    names = ["nodes", "edges", "best_nodes", "end_nodes", "components", "best_strength", "mean_path_length", "paths",
-             "shared_nodes", "shared_share", "best"]
+    names = ["nodes", "edges", "best_nodes", "end_nodes", "components", "best_strength", "mean_path_length",
+             "mean_weighted_path_length", "paths", "shared_nodes", "shared_share", "best"]
     nets = summary["networks"]
     lines = [f"{summary['runs']} runs, {summary['partition']}", f"{'metric':18s}" + "".join(f"{n[:14]:>16s}"
                                                                                          for n in nets)]

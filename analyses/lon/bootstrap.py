@@ -21,14 +21,14 @@ from analyses.lon.sample import LonSample
 
 def resampled_metrics(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
                       maximize: bool = True, resamples: int = 200, seed: int = 0) -> tuple[list[LonMetrics], int]:
-    """The metrics of ``resamples`` resamples of the runs, and how many resamples had no transition."""
+    """The metrics of ``resamples`` resamples of the runs, and how many reached no optimum."""
     rng = np.random.default_rng(seed)
     values: list[LonMetrics] = []
     skipped = 0
     n = len(sample.runs)
     for _ in range(resamples):
         drawn = LonSample(sample.settings, sample.problem, tuple(sample.runs[i] for i in rng.integers(0, n, n)))
-        if not any(r.transitions for r in drawn.runs):
+        if not any(len(r.optima) for r in drawn.runs):
             skipped += 1
             continue
         values.append(lon_metrics(trace_of(drawn, precision, fitness_precision=fitness_precision,
@@ -44,7 +44,7 @@ def bootstrap_metrics(sample: LonSample, precision: int, *, fitness_precision: i
                       maximize: bool = True, resamples: int = 200, seed: int = 0) -> dict[str, dict[str, Any]]:
     """Each metric's value on the sample and its 95 % percentile interval over resampled runs.
 
-    Resamples whose runs hold no transition are skipped (and counted).
+    Resamples whose runs reached no optimum are skipped (and counted).
 
     Returns:
         ``{metric: {"value", "low", "high"}}`` and ``{"resamples": {"used", "skipped"}}``.

@@ -46,11 +46,17 @@ def node_name(genome: np.ndarray, precision: int) -> str:
 
 
 def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
-             maximize: bool = True) -> Trace:
-    """The sample's transitions as a trace, nodes identified at ``precision`` decimals.
+             maximize: bool = True, rejected: bool = False) -> Trace:
+    """The sample's moves as a trace, nodes identified at ``precision`` decimals.
+
+    By default only the accepted moves are written, the search's own path from optimum to
+    optimum (lonkit's convention: a row per accepted transition, so a run's last row is where it
+    ended); ``rejected=True`` adds every escape attempt that was refused, for a LON of all
+    attempts (whose refused optima, reached only by worsening edges, become sinks of the MLON).
+    A run that never moved is written as one self-loop on its first optimum, so it still counts.
 
     Raises:
-        InputError: On a precision out of range, or a sample with no transition.
+        InputError: On a precision out of range, or a sample in which no run reached an optimum.
     """
     check_precision(precision)
     if fitness_precision is not None:
@@ -63,10 +69,14 @@ def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None
             best[name] = pick(best.get(name, float(f)), float(f))
     if fitness_precision is not None:
         best = {n: round(f, fitness_precision) for n, f in best.items()}
-    rows = [(r, best[run_names[a]], run_names[a], best[run_names[b]], run_names[b])
-            for r, (run, run_names) in enumerate(zip(sample.runs, names, strict=True)) for a, b in run.transitions]
+    rows = []
+    for r, (run, run_names) in enumerate(zip(sample.runs, names, strict=True)):
+        moves = [(a, b) for a, b, accepted in run.transitions if accepted or rejected]
+        if not moves and run_names:
+            moves = [(0, 0)]
+        rows += [(r, best[run_names[a]], run_names[a], best[run_names[b]], run_names[b]) for a, b in moves]
     if not rows:
-        raise InputError("the sample holds no transition between optima: give its runs a larger budget")
+        raise InputError("no run of the sample reached a local optimum: give its runs a larger budget")
     return Trace.from_rows(rows)
 
 

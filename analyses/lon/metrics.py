@@ -14,10 +14,15 @@ best in the network, or a known global optimum):
   single-funnel landscape has none.
 - ``global_funnel_proportion``: the share of CMLON nodes with a monotonic path to a global sink
   (a global sink itself included), lonkit's definition.
-- ``global_strength``: the in-strength (summed weights of incoming edges) of the global sinks
-  over that of all sinks, in the CMLON; 0 when no sink has an incoming edge.
+- ``sink_strength``: the in-strength (summed weights of incoming edges) of the global sinks
+  over that of all sinks, in the CMLON (the R scripts' ``gstrength``, lonkit's
+  ``sink_strength``); 0 when no sink has an incoming edge.
+- ``global_strength``: the in-strength of the global sinks over that of every CMLON node
+  (lonkit's ``global_strength``).
 - ``mean_out_degree``: LON edges over LON nodes.
-- ``success``: the share of runs that ended at the best fitness.
+- ``success``: the share of runs that reached the best fitness (any row of theirs, as the R
+  scripts count it).
+- ``deviation``: the mean over runs of |run's best - best| (the R scripts' ``deviation``).
 - ``sink_fitness``: the mean fitness of the funnels.
 """
 
@@ -44,9 +49,11 @@ class LonMetrics:
     global_sinks: int
     local_funnels: int
     global_funnel_proportion: float
+    sink_strength: float
     global_strength: float
     mean_out_degree: float
     success: float
+    deviation: float
     sink_fitness: float
     best: float
     runs: int
@@ -103,16 +110,19 @@ def lon_metrics(trace: Trace, *, maximize: bool = True, best: float | None = Non
     reach: set[str] = set()
     for s in global_sinks:
         reach |= nx.ancestors(cmlon, s) | {s}
-    strength_all = sum(cmlon.in_degree(s, weight="weight") for s in bottoms)
+    strength_sinks = sum(cmlon.in_degree(s, weight="weight") for s in bottoms)
+    strength_nodes = sum(w for _, _, w in cmlon.edges(data="weight"))
     strength_global = sum(cmlon.in_degree(s, weight="weight") for s in global_sinks)
-    final = trace.final_fitness()
+    reached = trace.run_best(maximize=maximize)
     return LonMetrics(
         optima=lon.number_of_nodes(), edges=lon.number_of_edges(),
         neutral_share=1.0 - cmlon.number_of_nodes() / lon.number_of_nodes(),
         funnels=len(bottoms), global_sinks=len(global_sinks), local_funnels=len(bottoms) - len(global_sinks),
         global_funnel_proportion=len(reach) / cmlon.number_of_nodes(),
-        global_strength=strength_global / strength_all if strength_all > 0 else 0.0,
+        sink_strength=strength_global / strength_sinks if strength_sinks > 0 else 0.0,
+        global_strength=strength_global / strength_nodes if strength_nodes > 0 else 0.0,
         mean_out_degree=lon.number_of_edges() / lon.number_of_nodes(),
-        success=float(np.mean([f == top for f in final.values()])),
+        success=float(np.mean([f == top for f in reached.values()])),
+        deviation=float(np.mean([abs(f - top) for f in reached.values()])),
         sink_fitness=float(np.mean([cmlon.nodes[s]["fitness"] for s in bottoms])),
-        best=float(top), runs=len(final))
+        best=float(top), runs=len(reached))

@@ -4,9 +4,11 @@ Each run starts from a random genome and climbs to a local optimum by first-impr
 climbing with the GA's own move (``climb``, one locus replaced by default), stopping after
 ``patience`` candidates in a row fail to improve. Then, until its budget is spent: a stronger
 ``kick`` (more loci replaced, or a uniform step), a climb from there to an optimum o', the
-transition (o, o') recorded, and o' accepted when it is at least as fit (``>=``, so the search
+attempt (o, o') recorded, and o' accepted when it is at least as fit (``>=``, so the search
 drifts across plateaus as the LON literature's samplers do). A climb cut short by the budget
-ends no transition.
+ends no attempt. The trace keeps the accepted moves (:func:`analyses.lon.identity.trace_of`), as
+lonkit and the continuous-LON scripts log them; the rejected ones are kept too, for a LON of every
+escape attempt.
 
 All runs advance in lockstep: each round every run still going contributes its next candidates
 (``batch`` of a climb, or its one start or kick) and all are evaluated in one call, so workers
@@ -72,14 +74,14 @@ class LonRun:
     Attributes:
         optima: The local optima it reached, in order (the first from its random start).
         fitness: Their fitness.
-        transitions: ``(from, to)`` indices into ``optima``: from the optimum it stood on, the
-            kick and climb reached ``to``.
+        transitions: ``(from, to, accepted)``: from the optimum it stood on (an index into
+            ``optima``), the kick and climb reached ``to``, which it then stood on if ``accepted``.
         evaluations: Candidates it consumed.
     """
 
     optima: np.ndarray
     fitness: np.ndarray
-    transitions: tuple[tuple[int, int], ...]
+    transitions: tuple[tuple[int, int, bool], ...]
     evaluations: int
 
 
@@ -105,7 +107,7 @@ class _Run:
         self.start = problem.layout.random(np.random.default_rng([self.seed, 2 * _KICK]))
         self.optima: list[np.ndarray] = []
         self.values: list[float] = []
-        self.transitions: list[tuple[int, int]] = []
+        self.transitions: list[tuple[int, int, bool]] = []
         self.stand: int | None = None  # index of the optimum the run stands on
         self.climb_no, self.step, self.tries = 0, 0, 0
         self.current: np.ndarray | None = None
@@ -152,8 +154,9 @@ class _Run:
         if self.stand is None:
             self.stand = here
         else:
-            self.transitions.append((self.stand, here))
-            if self.values[here] >= self.values[self.stand]:
+            accepted = self.values[here] >= self.values[self.stand]
+            self.transitions.append((self.stand, here, accepted))
+            if accepted:
                 self.stand = here
         self.climb_no += 1
         self.current = None

@@ -51,10 +51,16 @@ class Trace:
         """The runs, in order."""
         return sorted(int(r) for r in self.rows["run"].unique())
 
-    def final_fitness(self) -> dict[int, float]:
-        """Each run's fitness where it ended (its last row's ``fitness2``)."""
-        last = self.rows.groupby("run").tail(1)
-        return {int(r): float(f) for r, f in zip(last["run"], last["fitness2"], strict=True)}
+    def run_best(self, *, maximize: bool = True) -> dict[int, float]:
+        """Each run's best fitness over its rows (both columns): what the run reached.
+
+        Ochoa's scripts count a run a success when any of its rows reaches the best; this is that
+        run's best, whether or not its trace logs only accepted moves.
+        """
+        both = pd.concat([self.rows[["run", "fitness1"]].set_axis(["run", "f"], axis=1),
+                          self.rows[["run", "fitness2"]].set_axis(["run", "f"], axis=1)])
+        best = both.groupby("run")["f"].max() if maximize else both.groupby("run")["f"].min()
+        return {int(r): float(f) for r, f in best.items()}
 
     def write(self, path: str | Path) -> Path:
         """Writes the trace as CSV with a header (exact floats: ``repr`` round-trips)."""
@@ -86,6 +92,18 @@ def _parse(lines: list[list[str]], source: str) -> Trace:
     return Trace.from_rows(rows)
 
 
+def _is_header(fields: list[str]) -> bool:
+    """A first line whose fitness columns are words, not numbers."""
+    def number(text: str) -> bool:
+        try:
+            float(text)
+        except ValueError:
+            return False
+        return True
+
+    return len(fields) == 5 and not number(fields[1]) and not number(fields[3])
+
+
 def read_trace(path: str | Path) -> Trace:
     """Reads a trace: our CSV (with its header) or the R scripts' whitespace-separated columns.
 
@@ -102,6 +120,6 @@ def read_trace(path: str | Path) -> Trace:
         lines = [[f.strip() for f in row] for row in csv.reader(io.StringIO("\n".join(raw)))]
     else:
         lines = [line.split() for line in raw]
-    if lines and [f.lower() for f in lines[0]] in (list(COLUMNS), ["run", "fit1", "node1", "fit2", "node2"]):
+    if lines and _is_header(lines[0]):  # ours, the LON scripts' fit1/fit2, the STN scripts' Fitness1/Solution1
         lines = lines[1:]
     return _parse(lines, str(p))

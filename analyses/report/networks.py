@@ -31,7 +31,7 @@ from evolve.executors import Where
 from landscape.errors import InputError
 from landscape.subspace import freeze_morphology
 
-SHOWN = ("optima", "funnels", "local_funnels", "global_funnel_proportion", "global_strength", "neutral_share",
+SHOWN = ("optima", "funnels", "local_funnels", "global_funnel_proportion", "sink_strength", "neutral_share",
          "success", "sink_fitness", "best")
 CLAIM = ("local_funnels", "global_funnel_proportion", "funnels")
 
@@ -190,7 +190,7 @@ def write_network_report(problem: Any, out: str | Path, *, settings: NetworkSett
                         [Partition("pca", c) for c in s.stn_grids])
         nets = stn["networks"]
         names = ["nodes", "edges", "best_nodes", "end_nodes", "components", "best_strength", "mean_path_length",
-                 "paths", "shared_nodes", "shared_share", "best"]
+                 "mean_weighted_path_length", "paths", "shared_nodes", "shared_share", "best"]
         lines += [f"## Search trajectory networks of {stn['runs']} stored runs ({stn['partition']})", "",
                   "| metric | " + " | ".join(nets) + " |", "|---" * (len(nets) + 1) + "|"]
         lines += [f"| {m} | " + " | ".join("n/a" if nets[n][m] is None else f"{nets[n][m]:.3g}" for n in nets) + " |"

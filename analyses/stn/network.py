@@ -11,8 +11,9 @@ partitions:
   trajectory's genomes (so two run sets of different layouts, embedded in one, share it).
 
 A node carries the best fitness seen there, the groups (run sets) whose trajectories visited it,
-its visits, and whether it started or ended a trajectory. Best nodes are the nodes at the best
-fitness of the network; for a merged STN of two run sets, that of both. Fitness is maximised.
+its visits, and whether it started or ended a trajectory. Best nodes are the nodes at (or above)
+the best fitness: a known optimum, or as the STN scripts do, the best over every trajectory of
+the study, so a run set that never reached it has no best node. Fitness is maximised.
 """
 
 from __future__ import annotations
@@ -68,7 +69,7 @@ def pca_grid(trajectories: Sequence[Trajectory], cells: int) -> Callable[[np.nda
 
 def stn_graph(trajectories: Sequence[Trajectory], locate: Callable[[np.ndarray], list[str]]) -> nx.DiGraph:
     """The STN of the trajectories under a partition (see the module docstring)."""
-    g = nx.DiGraph()
+    g = nx.DiGraph(trajectories=len(trajectories))
     for t in trajectories:
         names = locate(t.genomes)
         for k, (name, f) in enumerate(zip(names, t.fitness, strict=True)):
@@ -93,13 +94,16 @@ class StnMetrics:
     Attributes:
         nodes: Locations visited.
         edges: Distinct moves between locations.
-        best_nodes: Nodes at the network's best fitness.
-        end_nodes: Nodes where a trajectory ended.
+        best_nodes: Nodes at the best fitness (0 when the network never reached it).
+        end_nodes: Nodes where a trajectory ended (all of them: the STN scripts count only those
+            that are neither a start nor a best node).
         components: Weakly connected components.
-        best_strength: In-strength (summed incoming weights) of the best nodes over that of all
-            nodes: how much of the search's traffic arrives at the best.
-        mean_path_length: Mean shortest-path length (edges) from start nodes to best nodes,
+        best_strength: In-strength (summed incoming weights) of the best nodes over the number
+            of trajectories, as the STN scripts give it (it can exceed 1).
+        mean_path_length: Mean shortest-path length in moves from start nodes to best nodes,
             over the (start, best) pairs that have a path (None when none has).
+        mean_weighted_path_length: The same with each move weighted by how often it was made
+            (igraph's ``distances`` with the weights, which the STN scripts report).
         paths: How many (start, best) pairs have a path.
         shared_nodes: Nodes visited by more than one group (0 for one group).
         shared_share: Their share of the nodes.
@@ -113,6 +117,7 @@ class StnMetrics:
     components: int
     best_strength: float
     mean_path_length: float | None
+    mean_weighted_path_length: float | None
     paths: int
     shared_nodes: int
     shared_share: float
@@ -123,26 +128,34 @@ class StnMetrics:
         return asdict(self)
 
 
-def stn_metrics(g: nx.DiGraph) -> StnMetrics:
-    """Every metric of :class:`StnMetrics` for one STN (single or merged)."""
+def stn_metrics(g: nx.DiGraph, best: float | None = None) -> StnMetrics:
+    """Every metric of :class:`StnMetrics` for one STN (single or merged).
+
+    Args:
+        g: The STN.
+        best: The best fitness (a known optimum, or the best of the whole study); the network's
+            own best by default.
+    """
     if g.number_of_nodes() == 0:
         raise InputError("an STN without nodes: no trajectory to analyse")
-    best = max(f for _, f in g.nodes(data="fitness"))
-    bests = [n for n, f in g.nodes(data="fitness") if f == best]
+    top = max(f for _, f in g.nodes(data="fitness")) if best is None else float(best)
+    bests = [n for n, f in g.nodes(data="fitness") if f >= top]
     starts = [n for n, s in g.nodes(data="start") if s]
-    total_in = sum(w for _, _, w in g.edges(data="weight"))
     best_in = sum(g.in_degree(n, weight="weight") for n in bests)
-    lengths = []
+    hops, weighted = [], []
     for s in starts:
         reach = nx.single_source_shortest_path_length(g, s)
-        lengths += [reach[b] for b in bests if b in reach]
+        cost = nx.single_source_dijkstra_path_length(g, s, weight="weight")
+        hops += [reach[b] for b in bests if b in reach]
+        weighted += [cost[b] for b in bests if b in cost]
     shared = sum(len(groups) > 1 for _, groups in g.nodes(data="groups"))
     return StnMetrics(
         nodes=g.number_of_nodes(), edges=g.number_of_edges(), best_nodes=len(bests),
         end_nodes=sum(bool(e) for _, e in g.nodes(data="end")), components=nx.number_weakly_connected_components(g),
-        best_strength=best_in / total_in if total_in else 0.0,
-        mean_path_length=float(np.mean(lengths)) if lengths else None, paths=len(lengths),
-        shared_nodes=shared, shared_share=shared / g.number_of_nodes(), best=float(best))
+        best_strength=best_in / max(1, int(g.graph.get("trajectories", 1))),
+        mean_path_length=float(np.mean(hops)) if hops else None,
+        mean_weighted_path_length=float(np.mean(weighted)) if weighted else None, paths=len(hops),
+        shared_nodes=shared, shared_share=shared / g.number_of_nodes(), best=float(top))
 
 
 def for_graphml(g: nx.DiGraph) -> nx.DiGraph:

@@ -91,7 +91,7 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
     pos = {n: xy[rows[n]].mean(axis=0) for n in g}
     groups = sorted({grp for _, gs in g.nodes(data="groups") for grp in gs})
     colours = dict(zip(groups, ("tab:blue", "tab:orange", "tab:green", "tab:purple"), strict=False))
-    best = max(f for _, f in g.nodes(data="fitness"))
+    best = max(max(float(t.fitness.max()) for t in trajectories), max(f for _, f in g.nodes(data="fitness")))
     fig, ax = plt.subplots(figsize=(8, 6.5))
     nx.draw_networkx_edges(g, pos, ax=ax, alpha=0.25, arrowsize=6, width=0.6)
     for n, d in g.nodes(data=True):
@@ -115,18 +115,20 @@ def stn_study(stores: Sequence[str], folder: ReportFolder, partition: Partition,
               sensitivity: Sequence[Partition] = ()) -> dict[str, Any]:
     """Writes each STN (GraphML, figure of the merged one or the only one) and returns the numbers."""
     trajectories = trajectories_of(stores)
+    best = max(float(t.fitness.max()) for t in trajectories)  # the study's best, as the STN scripts pool it
     nets = networks_of(trajectories, partition)
-    summary: dict[str, Any] = {"partition": partition.label, "runs": len(trajectories), "networks": {}}
+    summary: dict[str, Any] = {"partition": partition.label, "runs": len(trajectories), "best": best,
+                               "networks": {}}
     for name, g in nets.items():
         tag = name.replace(" ", "-")
         write_graphml(for_graphml(g), folder.file(f"stn-{tag}.graphml"))
-        summary["networks"][name] = stn_metrics(g).to_dict()
+        summary["networks"][name] = stn_metrics(g, best).to_dict()
     shown = "merged" if "merged" in nets else next(iter(nets))
     m = summary["networks"][shown]
     plot_stn(nets[shown], trajectories, partition, folder.file("stn.png"),
              title=f"STN ({shown}), {partition.label}: {m['nodes']} locations, {m['shared_nodes']} shared, "
                    f"{m['best_nodes']} best")
-    summary["sensitivity"] = [{"partition": p.label, **{n: stn_metrics(g).to_dict() for n, g in
+    summary["sensitivity"] = [{"partition": p.label, **{n: stn_metrics(g, best).to_dict() for n, g in
                                                         networks_of(trajectories, p).items()}}
                               for p in sensitivity]
     return summary

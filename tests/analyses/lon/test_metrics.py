@@ -30,8 +30,11 @@ def test_the_metrics_when_maximising():
     assert (m.optima, m.edges, m.funnels, m.global_sinks, m.local_funnels, m.runs) == (6, 6, 2, 1, 1, 3)  # sinks D, F
     assert m.neutral_share == pytest.approx(1 / 6)  # 6 optima, 5 plateaus
     assert m.global_funnel_proportion == pytest.approx(3 / 5)  # A, B reach D; E, F do not
-    assert m.global_strength == pytest.approx(2 / 3)  # in-strength D 2, F 1
-    assert m.mean_out_degree == 1.0 and m.success == pytest.approx(2 / 3) and m.sink_fitness == 4.0
+    assert m.sink_strength == pytest.approx(2 / 3)  # in-strength D 2, F 1
+    assert m.global_strength == pytest.approx(2 / 5)  # D's 2 of the CMLON's 5
+    assert m.mean_out_degree == 1.0 and m.sink_fitness == 4.0
+    # runs 0 and 2 reach 5, run 1 at best 3
+    assert m.success == pytest.approx(2 / 3) and m.deviation == pytest.approx(2 / 3)
     assert m.best == 5.0
 
 
@@ -39,10 +42,12 @@ def test_the_metrics_when_minimising_and_with_a_known_best():
     m = lon_metrics(Trace.from_rows(ROWS), maximize=False)
     # monotonic edges: B->C (neutral) and F->B only; sinks A, B, D, E; global (fitness 1) A and E
     assert (m.funnels, m.global_sinks) == (4, 2)
-    assert m.global_funnel_proportion == pytest.approx(2 / 5) and m.global_strength == 0.0
-    assert m.success == 0.0 and m.sink_fitness == pytest.approx((1 + 2 + 5 + 1) / 4)
+    assert m.global_funnel_proportion == pytest.approx(2 / 5) and m.sink_strength == m.global_strength == 0.0
+    # every run stood on fitness 1 at its start (A, E, A): all reached the best
+    assert m.success == 1.0 and m.deviation == 0.0 and m.sink_fitness == pytest.approx((1 + 2 + 5 + 1) / 4)
     known = lon_metrics(Trace.from_rows(ROWS), best=10.0)  # nobody reached it
     assert known.global_sinks == 0 and known.global_funnel_proportion == 0.0 and known.success == 0.0
+    assert known.deviation == pytest.approx((5 + 7 + 5) / 3)
 
 
 def test_a_node_with_two_fitnesses_is_refused():

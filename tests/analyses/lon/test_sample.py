@@ -34,17 +34,18 @@ def test_every_transition_starts_where_the_run_stood_and_acceptance_is_equal_or_
     s = sample_lon(funnel_problem(n_control=2, funnels=2), LonSettings(runs=4, budget=600, **SMALL))
     for run in s.runs:
         stand = 0
-        for a, b in run.transitions:
-            assert a == stand and b > a
-            if run.fitness[b] >= run.fitness[a]:
+        for a, b, accepted in run.transitions:
+            assert a == stand and b > a and accepted == (run.fitness[b] >= run.fitness[a])
+            if accepted:
                 stand = b
 
 
 def test_on_the_rugged_landscape_the_optima_found_approach_the_planted_number():
     p = rugged_problem(n_control=3, n_morphology=0, k=3)  # 27 optima
+    # every optimum found, accepted or not: the LON of all escape attempts
     found = [lon_metrics(trace_of(sample_lon(p, LonSettings(runs=10, budget=b, climb=GaussianStep(0.005),
-                                                            kick=GaussianStep(0.5), patience=40)), 1)).optima
-             for b in (600, 3000)]
+                                                            kick=GaussianStep(0.5), patience=40)), 1,
+                                  rejected=True)).optima for b in (600, 3000)]
     assert found[0] < found[1] <= 27 and found[1] >= 22
     # each node found sits at a planted optimum (precision 1 names them apart)
     planted = {node_name(o, 1) for o in rugged_optima(p)}
@@ -95,8 +96,16 @@ def test_bad_settings_and_precisions_are_refused():
     for p in (-1, 16, 2.5, True):
         with pytest.raises(InputError, match="precision"):
             trace_of(s, p)
-    with pytest.raises(InputError, match="no transition"):
+    with pytest.raises(InputError, match="no run of the sample reached a local optimum"):
         trace_of(sample_lon(funnel_problem(), LonSettings(runs=1, budget=5, **SMALL)), 2)
+
+
+def test_the_trace_keeps_accepted_moves_and_a_run_that_never_moved():
+    s = sample_lon(funnel_problem(n_control=2, funnels=2), LonSettings(runs=4, budget=600, **SMALL))
+    accepted = sum(a for r in s.runs for _, _, a in r.transitions)
+    every = sum(len(r.transitions) for r in s.runs)
+    assert len(trace_of(s, 3)) == accepted + sum(not any(a for *_, a in r.transitions) for r in s.runs)
+    assert len(trace_of(s, 3, rejected=True)) >= every and every > accepted
 
 
 def test_the_bootstrap_over_runs():

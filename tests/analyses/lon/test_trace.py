@@ -23,9 +23,10 @@ def test_the_r_scripts_format_is_read(tmp_path):
     t = read_trace(p)
     assert t.runs == [1, 2] and len(t) == 3 and t.rows["node2"].tolist() == ["10111", "00111", "00111"]
     assert lon_metrics(t, maximize=False).global_sinks == 1
-    q = tmp_path / "headed.txt"
-    q.write_text("run fit1 node1 fit2 node2\n1 3 a 4 b\n")
-    assert len(read_trace(q)) == 1
+    for header in ("run fit1 node1 fit2 node2", "Run Fitness1 Solution1 Fitness2 Solution2"):  # LON, STN scripts
+        q = tmp_path / "headed.txt"
+        q.write_text(f"{header}\n1 3 a 4 b\n")
+        assert len(read_trace(q)) == 1
 
 
 @pytest.mark.parametrize(("text", "fragment"), [

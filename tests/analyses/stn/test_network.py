@@ -24,9 +24,9 @@ def test_the_merged_network_and_its_metrics():
     assert (m.nodes, m.edges, m.components) == (6, 4, 2)
     # best 5 at (2,0), where A and B end; C ends at (6,6)
     assert (m.best, m.best_nodes, m.end_nodes) == (5.0, 1, 2)
-    assert m.best_strength == pytest.approx(2 / 5)
-    # starts (0,0) and (0,1) reach the best in 2 moves; (5,5) never does
-    assert (m.paths, m.mean_path_length) == (2, 2.0)
+    assert m.best_strength == pytest.approx(2 / 3)  # 2 arrivals at the best, 3 trajectories
+    # starts (0,0) and (0,1) reach the best in 2 moves; (5,5) never does; weighted: 1 + 2 and 1 + 2
+    assert (m.paths, m.mean_path_length, m.mean_weighted_path_length) == (2, 2.0, 3.0)
     # (1,0) and (2,0) are visited by both run sets
     assert (m.shared_nodes, m.shared_share) == (2, pytest.approx(2 / 6))
     node = g.nodes[hypercube(0)(np.array([[1.0, 0.0]]))[0]]
@@ -34,9 +34,11 @@ def test_the_merged_network_and_its_metrics():
     assert for_graphml(g).nodes[hypercube(0)(np.array([[1.0, 0.0]]))[0]]["groups"] == "1,2"
 
 
-def test_one_group_alone():
+def test_one_group_alone_and_a_best_it_never_reached():
     m = stn_metrics(stn_graph([A], hypercube(0)))
-    assert (m.nodes, m.edges, m.shared_nodes, m.paths, m.mean_path_length, m.best_strength) == (3, 2, 0, 1, 2.0, 0.5)
+    assert (m.nodes, m.edges, m.shared_nodes, m.paths, m.mean_path_length, m.best_strength) == (3, 2, 0, 1, 2.0, 1.0)
+    c = stn_metrics(stn_graph([C], hypercube(0)), best=5.0)  # the study's best, from A
+    assert (c.best_nodes, c.paths, c.mean_path_length, c.best_strength) == (0, 0, None, 0.0)
 
 
 def test_the_pca_grid_partition():
