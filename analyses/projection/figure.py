@@ -49,6 +49,8 @@ def plot_chains(projection: Projection, chains: Sequence[Chain], out: str | Path
     groups = list(dict.fromkeys([c.group for c in chains] + [c.group for c in clouds]))
     fig, axes = plt.subplots(1, len(groups), figsize=(5.5 * len(groups) + 1, 5), squeeze=False, sharex=True,
                              sharey=True)
+    text = title or f"PCA of {projection.fitted_on} genomes: circle first, star last"
+    fig.subplots_adjust(top=0.86 - 0.05 * text.count("\n"))  # room for every line, clear of the panels' titles
     every = np.concatenate([c.fitness for c in [*chains, *clouds]])
     norm = plt.Normalize(float(np.nanmin(every)), float(np.nanmax(every)))
     markers = {label: _CLOUD_MARKERS[k % len(_CLOUD_MARKERS)]
@@ -76,8 +78,7 @@ def plot_chains(projection: Projection, chains: Sequence[Chain], out: str | Path
     axes[0][0].set_ylabel(f"PC2 ({projection.explained[1]:.0%})")
     if sc is not None:
         fig.colorbar(sc, ax=axes[0].tolist(), label="fitness")
-    text = title or f"PCA of {projection.fitted_on} genomes: circle first, star last"
-    fig.suptitle(text, y=1.0 + 0.05 * text.count("\n"))  # clear of the panels' titles
+    fig.suptitle(text)
     return save_figure(fig, out)
 
 
