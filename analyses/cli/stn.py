@@ -13,11 +13,11 @@ def _format(summary: dict[str, Any]) -> str:
     names = ["nodes", "edges", "best_nodes", "end_nodes", "components", "best_strength", "mean_path_length",
              "mean_weighted_path_length", "paths", "shared_nodes", "shared_share", "best"]
     nets = summary["networks"]
-    lines = [f"{summary['runs']} runs, {summary['partition']}", f"{'metric':18s}" + "".join(f"{n[:14]:>16s}"
+    lines = [f"{summary['runs']} runs, {summary['partition']}", f"{'metric':26s}" + "".join(f"{n[:14]:>16s}"
                                                                                          for n in nets)]
     for m in names:
         cells = ["n/a" if nets[n][m] is None else f"{nets[n][m]:.4g}" for n in nets]
-        lines.append(f"{m:18s}" + "".join(f"{c:>16s}" for c in cells))
+        lines.append(f"{m:26s}" + "".join(f"{c:>16s}" for c in cells))
     return "\n".join(lines)
 
 
