@@ -84,24 +84,51 @@ def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
     return summary
 
 
-def _sample(args: argparse.Namespace) -> dict[str, Any]:
+def add_sampling_arguments(p: argparse.ArgumentParser, *, precision: int) -> None:
+    """The flags of a LON sample and its node identity, shared by ``lon`` and ``report-networks``."""
+    p.add_argument("--runs", type=positive, default=10, help="runs per space (default 10)")
+    p.add_argument("--budget", type=int, default=1000, metavar="EVALS", help="evaluations per run (default 1000)")
+    p.add_argument("--climb", default="replace:1", help="the local search's move (default replace:1)")
+    p.add_argument("--kick", default="replace:6", help="the perturbation (default replace:6)")
+    p.add_argument("--patience", type=positive, default=30, help="failed tries that end a climb (default 30)")
+    p.add_argument("--precision", type=int, default=precision, help=f"decimals of node identity (default {precision})")
+    p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2,3,4"), metavar="P,P,...",
+                   help="also give the metrics at these precisions (the sensitivity)")
+    p.add_argument("--fitness-precision", type=int, metavar="P", help="round fitness to P decimals")
+    p.add_argument("--resamples", type=positive, default=200, help="bootstrap resamples of the runs (default 200)")
+    p.add_argument("--seed", type=non_negative, default=0, help="seed of the sample (default 0)")
+    p.add_argument("--batch", type=positive, help="candidates of a climb evaluated at once (default: the workers)")
+    p.add_argument("--cache", metavar="FILE", help="evaluation cache file (a rerun simulates nothing again)")
+
+
+def sampling_settings(args: argparse.Namespace, *more_precisions: int) -> Any:
+    """The :class:`LonSettings` of the flags, after checking the budget and every precision.
+
+    Raises:
+        InputError: On a budget under 2 or a precision out of range.
+    """
     from analyses.lon.identity import check_precision
     from analyses.lon.sample import LonSettings
+    from analyses.walks.steps import step_of
+
+    if args.budget < 2:
+        raise InputError(f"--budget {args.budget}: expected at least 2 evaluations a run (a start and a step)")
+    for p in (args.precision, *more_precisions, *(args.precisions or ()),
+              *(() if args.fitness_precision is None else (args.fitness_precision,))):
+        check_precision(p)
+    workers = args.workers if args.dask_workers is None else args.dask_workers
+    return LonSettings(runs=args.runs, budget=args.budget, climb=step_of(args.climb), kick=step_of(args.kick),
+                       patience=args.patience, seed=args.seed, batch=args.batch or max(1, workers))
+
+
+def _sample(args: argparse.Namespace) -> dict[str, Any]:
     from analyses.lon.study import lon_study
     from analyses.output.report_folder import ReportFolder
-    from analyses.walks.steps import step_of
 
     if args.out is None:
         raise InputError("sampling writes traces, graphs and figures: add --out DIR")
-    if args.budget < 2:
-        raise InputError(f"--budget {args.budget}: expected at least 2 evaluations a run (a start and a step)")
-    for p in (args.precision, *(args.precisions or ()), *(() if args.fitness_precision is None else
-                                                          (args.fitness_precision,))):
-        check_precision(p)
+    settings = sampling_settings(args)
     spaces = _spaces(args)
-    workers = args.workers if args.dask_workers is None else args.dask_workers
-    settings = LonSettings(runs=args.runs, budget=args.budget, climb=step_of(args.climb), kick=step_of(args.kick),
-                           patience=args.patience, seed=args.seed, batch=args.batch or max(1, workers))
     folder = ReportFolder(args.out)
     with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
         results = lon_study(spaces, settings, folder, precision=args.precision, precisions=args.precisions or (),
@@ -173,21 +200,9 @@ def add_command(sub: Any) -> None:
                    help="spaces: full, control (body at the midpoints), body (at --body's); default full,control")
     p.add_argument("--store", metavar="DB", help="with --space body: the store of --body")
     p.add_argument("--body", type=non_negative, metavar="ID", help="with --space body: the individual whose body")
-    p.add_argument("--runs", type=positive, default=10, help="runs per space (default 10)")
-    p.add_argument("--budget", type=int, default=1000, metavar="EVALS", help="evaluations per run (default 1000)")
-    p.add_argument("--climb", default="replace:1", help="the local search's move (default replace:1)")
-    p.add_argument("--kick", default="replace:6", help="the perturbation (default replace:6)")
-    p.add_argument("--patience", type=positive, default=30, help="failed tries that end a climb (default 30)")
-    p.add_argument("--precision", type=int, default=3, help="decimals of node identity (default 3)")
-    p.add_argument("--precisions", type=int_list("decimals", 0, "1,2,3,4"), metavar="P,P,...",
-                   help="also give the metrics at these precisions (the sensitivity)")
-    p.add_argument("--fitness-precision", type=int, metavar="P", help="round fitness to P decimals")
-    p.add_argument("--resamples", type=positive, default=200, help="bootstrap resamples of the runs (default 200)")
+    add_sampling_arguments(p, precision=3)
     p.add_argument("--minimize", action="store_true", help="with --trace: lower fitness is better")
     p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (smoothed)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seed of the sample (default 0)")
-    p.add_argument("--batch", type=positive, help="candidates of a climb evaluated at once (default: the workers)")
-    p.add_argument("--cache", metavar="FILE", help="evaluation cache file (a rerun simulates nothing again)")
     p.add_argument("--out", metavar="DIR", help="folder for traces, GraphML, figures and summary.json")
     p.add_argument("--json", action="store_true", help="print JSON")
     add_physics_arguments(p)

@@ -14,7 +14,6 @@ from analyses.cli.args import (
     command_line,
     int_list,
     non_negative,
-    positive,
     problem_spec,
     progress,
     run_set,
@@ -22,24 +21,18 @@ from analyses.cli.args import (
     synthetic_of,
     where_of,
 )
+from analyses.cli.lon import add_sampling_arguments, sampling_settings
 from landscape.errors import InputError
 
 
 def run(args: argparse.Namespace) -> int:
     """Samples every LON, builds the STNs of ``--stores``, and writes the report into ``--out``."""
-    from analyses.lon.identity import check_precision
-    from analyses.lon.sample import LonSettings
     from analyses.report.networks import NetworkSettings, write_network_report
-    from analyses.walks.steps import step_of
 
     check_output(args.out, directory=True)
     if args.cache is not None:
         check_output(args.cache, directory=False, flag="--cache")
-    if args.budget < 2:
-        raise InputError(f"--budget {args.budget}: expected at least 2 evaluations a run (a start and a step)")
-    for p in (args.precision, args.stn_precision, *(args.precisions or ()), *(args.stn_precisions or ()),
-              *(() if args.fitness_precision is None else (args.fitness_precision,))):
-        check_precision(p)
+    lon = sampling_settings(args, args.stn_precision, *(args.stn_precisions or ()))
     if args.stores:
         check_stores(args.stores)
     problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
@@ -56,11 +49,8 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(f"individual {args.body} has {len(ind.genome)} genes; {problem.name} has "
                              f"{len(problem.layout)}: pick a store of the same run set")
         body = (f"id {ind.id}", ind.genome)
-    workers = args.workers if args.dask_workers is None else args.dask_workers
     settings = NetworkSettings(
-        lon=LonSettings(runs=args.runs, budget=args.budget, climb=step_of(args.climb), kick=step_of(args.kick),
-                        patience=args.patience, seed=args.seed, batch=args.batch or max(1, workers)),
-        precision=args.precision, precisions=args.precisions or (0, 1, 2, 3, 4),
+        lon=lon, precision=args.precision, precisions=args.precisions or (0, 1, 2, 3, 4),
         fitness_precision=args.fitness_precision, resamples=args.resamples, starts=args.starts,
         stn_precision=args.stn_precision, stn_precisions=args.stn_precisions or (0, 1, 2),
         stn_grids=args.stn_grids or (10, 20))
@@ -88,16 +78,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("--body-store", metavar="DB", help="the store of --body")
     p.add_argument("--body", type=non_negative, metavar="ID", help="also freeze the body at this individual's")
     p.add_argument("--stores", nargs="*", metavar="DB", help="lineage stores for the STNs")
-    p.add_argument("--runs", type=positive, default=10, help="LON runs per space (default 10)")
-    p.add_argument("--budget", type=int, default=1000, metavar="EVALS", help="evaluations per run (default 1000)")
-    p.add_argument("--climb", default="replace:1", help="the local search's move (default replace:1)")
-    p.add_argument("--kick", default="replace:6", help="the perturbation (default replace:6)")
-    p.add_argument("--patience", type=positive, default=30, help="failed tries that end a climb (default 30)")
-    p.add_argument("--precision", type=int, default=2, help="decimals of node identity (default 2)")
-    p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2,3,4"), metavar="P,P,...",
-                   help="the precision sensitivity (default 0,1,2,3,4)")
-    p.add_argument("--fitness-precision", type=int, metavar="P", help="round fitness to P decimals")
-    p.add_argument("--resamples", type=positive, default=200, help="bootstrap resamples (default 200)")
+    add_sampling_arguments(p, precision=2)
     p.add_argument("--starts", type=start_counts, default=(1,), metavar="K[,K...]",
                    help="landscapes: 1 the single start, K > 1 the biped over K starts (default 1)")
     p.add_argument("--stn-precision", type=int, default=1, help="decimals of the STN's hypercube (default 1)")
@@ -105,9 +86,6 @@ def add_command(sub: Any) -> None:
                    help="STN sensitivity: hypercubes (default 0,1,2)")
     p.add_argument("--stn-grids", type=int_list("cells", 2, "10,20"), metavar="N,N,...",
                    help="STN sensitivity: PCA grids (default 10,20)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seed of the LON samples (default 0)")
-    p.add_argument("--batch", type=positive, help="candidates of a climb evaluated at once (default: the workers)")
-    p.add_argument("--cache", metavar="FILE", help="evaluation cache file (a rerun simulates nothing again)")
     add_physics_arguments(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

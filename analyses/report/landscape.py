@@ -161,10 +161,14 @@ def _smoothing(groups: dict[Any, dict[str, Any]], s: LandscapeSettings, cache: E
 
 def _pca(stores: Sequence[str], folder: ReportFolder) -> tuple[list[str], dict[str, Any] | None]:
     """The lineages in one PCA frame: fitted on the populations of the first, middle and last generation."""
+    done = []
+    for path in stores:
+        with Lineage(path) as lin:
+            completed = lin.runs().set_index("run")["generations_completed"]
+            done += [int(completed[run]) for run in lin.evaluated_runs()]
+    last = min(done)  # every run has its first, middle and last generation
+    generations = tuple(dict.fromkeys((0, last // 2, last)))
     try:
-        chains, _ = read_lineages(list(stores))
-        last = min(len(c.genomes) for c in chains) - 1
-        generations = tuple(dict.fromkeys((0, last // 2, last)))
         chains, clouds = read_lineages(list(stores), generations)
     except InputError as e:
         return [f"No PCA of the lineages: {e}.", ""], None

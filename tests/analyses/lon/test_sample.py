@@ -128,4 +128,5 @@ def test_the_difference_between_two_spaces():
     d = bootstrap_difference(full, control, 1, fitness_precision=1, resamples=100)
     # freed, no local funnel: 0 - 1 in every resample where the frozen runs found both peaks
     assert d["local_funnels"]["difference"] == -1 and d["local_funnels"]["high"] <= 0
-    assert d["sink_fitness"]["difference"] > 0 and d["optima"]["shown"] in (True, False)
+    # freed, every plateau drains to B, frozen only half: full minus control is positive and shown
+    assert d["global_funnel_proportion"]["difference"] > 0 and d["global_funnel_proportion"]["shown"]

@@ -44,7 +44,10 @@ def test_one_group_alone_and_a_best_it_never_reached():
 def test_the_pca_grid_partition():
     locate = pca_grid([A, B, C], 4)
     names = locate(np.vstack([A.genomes, B.genomes, C.genomes]))
-    assert all("," in n for n in names) and len(set(names)) <= 16
+    cells = [tuple(map(int, n.split(","))) for n in names]
+    # the grid spans the trajectories: their extremes fall in the first and the last cell of each axis
+    assert {min(i for i, _ in cells), max(i for i, _ in cells)} == {0, 3}
+    assert {min(j for _, j in cells), max(j for _, j in cells)} == {0, 3}
     assert locate(C.genomes)[0] != locate(A.genomes)[0]  # far apart, in other cells
     with pytest.raises(InputError, match="at least 2"):
         pca_grid([A], 1)
