@@ -62,6 +62,11 @@ def plot_network(graph: nx.DiGraph, out: str | Path, *, title: str = "", maximiz
                marker="s", edgecolors=np.where(is_global[is_sink], "red", "k"),
                linewidths=np.where(is_global[is_sink], 2.0, 0.5), zorder=4)
     fig.colorbar(sc, ax=ax, label="fitness")
+    marks = [plt.Line2D([], [], marker="o", ls="", mfc="w", mec="k", label="optimum"),
+             plt.Line2D([], [], marker="s", ls="", mfc="w", mec="k", label="sink (funnel bottom)"),
+             plt.Line2D([], [], marker="s", ls="", mfc="w", mec="red", mew=2, label="global sink")]
+    ax.legend(handles=marks, loc="lower left", fontsize=8, framealpha=0.8,
+              title="area: in-strength", title_fontsize=8)
     ax.set_title(title or f"{graph.number_of_nodes()} optima, {len(bottoms)} sinks (squares; global in red)",
                  fontsize=10)
     ax.set_axis_off()

@@ -63,8 +63,8 @@ def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precisio
     metrics = bootstrap_metrics(sample, precision, fitness_precision=fitness_precision, maximize=maximize,
                                 resamples=resamples, seed=seed)
     plot_network(nets.cmlon, folder.file(f"{space}-cmlon.png"), maximize=maximize,
-                 title=f"{space} ({sample.problem}): CMLON of {metrics['optima']['value']} optima, "
-                       f"{metrics['funnels']['value']} funnels, precision {precision}")
+                 title=f"{space}: CMLON of {metrics['optima']['value']} optima, "
+                       f"{metrics['funnels']['value']} funnels, precision {precision}\n{sample.problem}")
     sensitivity = [{"precision": p, **m.to_dict()} for p, m in
                    precision_sensitivity(sample, precisions, fitness_precision=fitness_precision, maximize=maximize)]
     return SpaceResult(space, sample.problem, sample.evaluations, minutes, metrics, sensitivity, sample)

@@ -138,16 +138,47 @@ def _lon_section(problem: Any, body: tuple[str, np.ndarray] | None, k: int, s: N
     return [*lines, ""], record
 
 
-def _reading(records: dict[int, dict[str, Any]]) -> list[str]:
-    lines = ["## What it shows about the paper's claim", ""]
+def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None) -> list[str]:
+    """The claim read off the intervals: each metric of ``CLAIM`` against the sign the claim predicts.
+
+    The claim predicts more funnels and local funnels and a smaller global funnel with the body
+    frozen, so a control-only-minus-full difference shown with that sign is evidence for it, one
+    shown with the other sign evidence against, and intervals that all include 0 no evidence.
+    Funnels are read against runs: when a space has about as many funnels as runs, its runs never
+    met, and its funnel count says more about the sample than about the landscape.
+    """
+    lines = ["## What it shows about the paper's claim", "",
+             "The claim predicts, with the body frozen, more funnels and local funnels and a smaller global funnel "
+             "proportion than with it free.", ""]
     for k, record in records.items():
-        landscape = "single start" if k == 1 else f"smoothed over {k} starts"
+        landscape = "Single start" if k == 1 else f"Smoothed over {k} starts"
+        counts = [f"{space} {r['metrics']['funnels']['value']} funnels from {r['metrics']['runs']['value']} runs "
+                  f"({r['metrics']['optima']['value']} optima, global funnel proportion "
+                  f"{r['metrics']['global_funnel_proportion']['value']:.2f})" for space, r in record["spaces"].items()]
+        lines.append(f"- {landscape}: " + "; ".join(counts) + ".")
         for space, diff in record["differences"].items():
-            shown = [f"{m} {'higher' if diff[m]['difference'] > 0 else 'lower'} frozen ({diff[m]['difference']:.3g})"
-                     for m in CLAIM if diff[m]["shown"]]
-            lines.append(f"- {landscape}, {space} against full: " + ("; ".join(shown) + "." if shown else
-                         "no difference in funnels or the global funnel shown (every 95 % interval includes 0): "
-                         "no evidence that the body's dimensions merge funnels."))
+            parts, verdicts = [], set()
+            for m in CLAIM:
+                d = diff[m]
+                ci = "" if d["low"] is None else f" [{d['low']:.3g}, {d['high']:.3g}]"
+                parts.append(f"{m} {d['difference']:+.3g}{ci}")
+                if d["shown"]:
+                    predicted = d["difference"] < 0 if m == "global_funnel_proportion" else d["difference"] > 0
+                    verdicts.add("for" if predicted else "against")
+            verdict = ("no evidence either way (every 95 % interval includes 0)" if not verdicts else
+                       "mixed: some intervals for the claim, some against" if len(verdicts) == 2 else
+                       f"evidence {verdicts.pop()} the claim")
+            lines.append(f"  - {space} minus full: " + "; ".join(parts) + f": {verdict}.")
+    if stn is not None:
+        merged = stn["networks"].get("merged")
+        if merged is not None:
+            sets = [n for n in stn["networks"] if n != "merged"]
+            reach = [n for n in sets if stn["networks"][n]["best_nodes"]]
+            shared = "; ".join(f"{row['partition']}: {(row.get('merged') or {}).get('shared_nodes', 0)} of "
+                               f"{(row.get('merged') or {}).get('nodes', 0)}" for row in stn["sensitivity"])
+            lines.append(f"- STNs ({stn['partition']}): the run sets share {merged['shared_nodes']} of "
+                         f"{merged['nodes']} locations (over the partitions: {shared}); the pooled best "
+                         f"({merged['best']:.3g}) is reached by {', '.join(reach) if reach else 'no run set'}.")
     return [*lines, ""]
 
 
@@ -202,12 +233,17 @@ def write_network_report(problem: Any, out: str | Path, *, settings: NetworkSett
             lines.append(f"| {row['partition']} | {merged['nodes']} | {merged['shared_nodes']} |")
         lines.append("")
         summary["stn"] = stn
-    lines += _reading(records)
+    lines += _reading(records, summary.get("stn"))
     lines += ["## Cost", "", "| landscape | space | evaluations | simulations | minutes |", "|---|---|---|---|---|"]
     for k, record in records.items():
         for space, r in record["spaces"].items():
             lines.append(f"| {k} start{'s' if k > 1 else ''} | {space} | {r['evaluations']} | {r['evaluations'] * k} | "
                          f"{r['minutes']:.1f} |")
-    lines.append("")
+    spaces = [r for record in records.values() for r in record["spaces"].values()]
+    lines += [f"| all | | {sum(r['evaluations'] for r in spaces)} | "
+              f"{sum(r['evaluations'] * k for k, rec in records.items() for r in rec['spaces'].values())} | "
+              f"{sum(r['minutes'] for r in spaces):.1f} |", "",
+              "Simulations count every start of every evaluation, cached or not; minutes are the sampling's wall "
+              "time.", ""]
     folder.write_json("summary.json", summary)
     return folder.write_readme(lines)

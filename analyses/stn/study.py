@@ -39,7 +39,8 @@ class Partition:
     @property
     def label(self) -> str:
         """How the partition is named in tables."""
-        return f"hypercube, {self.size} decimals" if self.kind == "hypercube" else f"PCA grid {self.size}x{self.size}"
+        return (f"hypercube, {self.size} decimal{'' if self.size == 1 else 's'}" if self.kind == "hypercube"
+                else f"PCA grid {self.size}x{self.size}")
 
     def locate(self, trajectories: Sequence[Trajectory]) -> Any:
         """The function from genomes to location names (a PCA grid is fitted on ``trajectories``)."""

@@ -5,6 +5,7 @@ import json
 import pytest
 
 from analyses.cli.main import main
+from analyses.report.networks import _reading
 from tests.analyses.helpers import one_line_error, run
 
 PROBLEM = 'bypass:bypass={"peak_width":0.3}'
@@ -38,6 +39,28 @@ def test_the_report_says_the_body_removes_a_funnel(capsys, stores, tmp_path):
     assert set(summary["landscapes"]["1"]["spaces"]) == {"full", "control (midpoints)", "control (body of id 3)"}
     assert (out / "control-midpoints-cmlon.png").exists() and (out / "stn.png").exists()
     assert (out / "full-trace.csv").exists() and summary["stn"]["runs"] == 2
+    line = next(x for x in readme.splitlines() if "control (midpoints) minus full" in x)
+    assert line.endswith("evidence for the claim."), line
+
+
+def _diff(value, low, high):
+    return {"difference": value, "low": low, "high": high, "shown": low > 0 or high < 0}
+
+
+@pytest.mark.parametrize(("local", "proportion", "verdict"), [
+    ((1, 0.5, 2), (-0.2, -0.4, -0.1), "evidence for the claim"),
+    ((-1, -2, -0.5), (0.0, -0.1, 0.1), "evidence against the claim"),
+    ((1, 0.5, 2), (0.2, 0.1, 0.4), "mixed"),
+    ((0, -1, 1), (0.0, -0.1, 0.1), "no evidence either way"),
+])
+def test_the_reading_weighs_each_difference_against_the_predicted_sign(local, proportion, verdict):
+    metrics = {m: {"value": 3, "low": None, "high": None} for m in ("funnels", "runs", "optima")}
+    metrics["global_funnel_proportion"] = {"value": 0.5, "low": None, "high": None}
+    diff = {"local_funnels": _diff(*local), "global_funnel_proportion": _diff(*proportion),
+            "funnels": _diff(0, -1, 1)}
+    lines = _reading({1: {"spaces": {"full": {"metrics": metrics}}, "differences": {"control": diff}}}, None)
+    line = next(x for x in lines if "control minus full" in x)
+    assert verdict in line, line
 
 
 @pytest.mark.parametrize(("argv", "fragment"), [
