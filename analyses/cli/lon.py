@@ -77,6 +77,7 @@ def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
     if args.out is not None:
         folder = ReportFolder(args.out)
         write_graphml(nets.lon, folder.file("lon.graphml"))
+        write_graphml(nets.mlon, folder.file("mlon.graphml"))
         write_graphml(nets.cmlon, folder.file("cmlon.graphml"))
         plot_network(nets.cmlon, folder.file("cmlon.png"), maximize=maximize,
                      title=f"{args.trace}: CMLON of {metrics.optima} optima, {metrics.funnels} funnels")

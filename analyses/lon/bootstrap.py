@@ -1,10 +1,13 @@
 """The uncertainty of a LON's metrics: a bootstrap over its runs.
 
 The runs of a sample are independent, so the sampling distribution of a metric is estimated by
-drawing as many runs with replacement, rebuilding the network from the drawn runs' transitions
-(a run drawn twice counts twice, as two runs), and recomputing every metric. The 95 % interval
-is the percentile interval of the resampled values. A metric whose interval for one space
-excludes the other space's value is a difference the sample supports.
+drawing as many runs with replacement, rebuilding the network from the drawn runs' transitions,
+and recomputing every metric. A run drawn twice stands for two runs: the optima only it reached
+are renamed in its second copy (the nodes it shares with other runs keep their names; see
+:func:`analyses.lon.identity.trace_of`), since a second fresh run would have found optima of its
+own; copied as they are, a repeated run would add none and every count would be biased low. The
+95 % interval is the percentile interval of the resampled values; a difference between two
+spaces whose interval excludes 0 is one the runs support.
 """
 
 from __future__ import annotations
@@ -27,12 +30,12 @@ def resampled_metrics(sample: LonSample, precision: int, *, fitness_precision: i
     skipped = 0
     n = len(sample.runs)
     for _ in range(resamples):
-        drawn = LonSample(sample.settings, sample.problem, tuple(sample.runs[i] for i in rng.integers(0, n, n)))
-        if not any(len(r.optima) for r in drawn.runs):
+        draw = rng.integers(0, n, n)
+        if not any(len(sample.runs[i].optima) for i in draw):
             skipped += 1
             continue
-        values.append(lon_metrics(trace_of(drawn, precision, fitness_precision=fitness_precision,
-                                           maximize=maximize), maximize=maximize))
+        values.append(lon_metrics(trace_of(sample, precision, fitness_precision=fitness_precision,
+                                           maximize=maximize, draw=draw), maximize=maximize))
     return values, skipped
 
 

@@ -15,12 +15,13 @@ how the network's size and metrics change with the precision
 from __future__ import annotations
 
 import hashlib
+from collections import Counter
 from collections.abc import Sequence
 
 import numpy as np
 
 from analyses.lon.metrics import LonMetrics, lon_metrics
-from analyses.lon.sample import LonSample
+from analyses.lon.sample import LonRun, LonSample
 from analyses.lon.trace import Trace
 from landscape.errors import InputError
 
@@ -46,7 +47,7 @@ def node_name(genome: np.ndarray, precision: int) -> str:
 
 
 def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
-             maximize: bool = True, rejected: bool = False) -> Trace:
+             maximize: bool = True, rejected: bool = False, draw: Sequence[int] | None = None) -> Trace:
     """The sample's moves as a trace, nodes identified at ``precision`` decimals.
 
     By default only the accepted moves are written, the search's own path from optimum to
@@ -55,6 +56,14 @@ def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None
     attempts (whose refused optima, reached only by worsening edges, become sinks of the MLON).
     A run that never moved is written as one self-loop on its first optimum, so it still counts.
 
+    ``draw`` (a bootstrap resample: indices of runs, repeats allowed) gives the trace of those
+    runs in that order. A run drawn again stands for a fresh run of the same kind, so the nodes
+    only it reached in the whole sample are renamed for each further copy, while the nodes it
+    shares with other runs keep their names (where runs met, its copies meet them too). Drawn
+    as plain copies, a repeated run would add no optimum where a fresh run adds its own, and
+    every count (optima, edges, funnels) would come out biased low: ten runs that never meet
+    would give 10 funnels and a resampled interval of about [5, 8].
+
     Raises:
         InputError: On a precision out of range, or a sample in which no run reached an optimum.
     """
@@ -62,15 +71,18 @@ def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None
     if fitness_precision is not None:
         check_precision(fitness_precision, "fitness precision")
     names = [[node_name(g, precision) for g in run.optima] for run in sample.runs]
+    runs: Sequence[LonRun] = sample.runs
+    if draw is not None:
+        names, runs = _drawn(names, [int(i) for i in draw]), [sample.runs[int(i)] for i in draw]
     best: dict[str, float] = {}
     pick = max if maximize else min
-    for run, run_names in zip(sample.runs, names, strict=True):
+    for run, run_names in zip(runs, names, strict=True):
         for name, f in zip(run_names, run.fitness, strict=True):
             best[name] = pick(best.get(name, float(f)), float(f))
     if fitness_precision is not None:
         best = {n: round(f, fitness_precision) for n, f in best.items()}
     rows = []
-    for r, (run, run_names) in enumerate(zip(sample.runs, names, strict=True)):
+    for r, (run, run_names) in enumerate(zip(runs, names, strict=True)):
         moves = [(a, b) for a, b, accepted in run.transitions if accepted or rejected]
         if not moves and run_names:
             moves = [(0, 0)]
@@ -78,6 +90,21 @@ def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None
     if not rows:
         raise InputError("no run of the sample reached a local optimum: give its runs a larger budget")
     return Trace.from_rows(rows)
+
+
+def _drawn(names: list[list[str]], draw: list[int]) -> list[list[str]]:
+    """The node names of the drawn runs, a repeated run's private nodes renamed per copy."""
+    owners: dict[str, set[int]] = {}
+    for i, run_names in enumerate(names):
+        for name in run_names:
+            owners.setdefault(name, set()).add(i)
+    copies: Counter[int] = Counter()
+    out = []
+    for i in draw:
+        c = copies[i]
+        copies[i] += 1
+        out.append([n if c == 0 or len(owners[n]) > 1 else f"{n}-{c}" for n in names[i]])
+    return out
 
 
 def precision_sensitivity(sample: LonSample, precisions: Sequence[int], *, fitness_precision: int | None = None,

@@ -59,6 +59,7 @@ def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precisio
     trace.write(folder.file(f"{space}-trace.csv"))
     nets = networks(trace, maximize=maximize)
     write_graphml(nets.lon, folder.file(f"{space}-lon.graphml"))
+    write_graphml(nets.mlon, folder.file(f"{space}-mlon.graphml"))
     write_graphml(nets.cmlon, folder.file(f"{space}-cmlon.graphml"))
     metrics = bootstrap_metrics(sample, precision, fitness_precision=fitness_precision, maximize=maximize,
                                 resamples=resamples, seed=seed)

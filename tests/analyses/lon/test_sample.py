@@ -85,7 +85,9 @@ def test_precision_sensitivity_coarse_to_fine():
     rows = precision_sensitivity(s, [6, 0, 1, 3])
     assert [p for p, _ in rows] == [0, 1, 3, 6]
     sizes = [m.optima for _, m in rows]
-    assert sizes == sorted(sizes) and sizes[0] < sizes[-1]  # finer precision never merges more
+    # rounding grids are not nested (0.0499 and 0.0501 are apart at 1 decimal, one at 2), so only
+    # the ends are compared: 0 decimals merges optima that 6 decimals keeps apart
+    assert sizes[0] < sizes[-1] and sizes[-1] == lon_metrics(trace_of(s, 6)).optima
 
 
 def test_bad_settings_and_precisions_are_refused():
@@ -130,3 +132,20 @@ def test_the_difference_between_two_spaces():
     assert d["local_funnels"]["difference"] == -1 and d["local_funnels"]["high"] <= 0
     # freed, every plateau drains to B, frozen only half: full minus control is positive and shown
     assert d["global_funnel_proportion"]["difference"] > 0 and d["global_funnel_proportion"]["shown"]
+
+
+def test_a_run_drawn_twice_counts_as_a_fresh_run():
+    from analyses.lon.bootstrap import bootstrap_metrics
+    from analyses.lon.sample import LonRun, LonSample
+
+    # ten runs that never meet, each climbing from its own optimum to a better one
+    runs = tuple(LonRun(np.array([[i, 0.0], [i, 1.0]]), np.array([1.0, 2.0 + i]), ((0, 1, True),), 10)
+                 for i in range(10))
+    b = bootstrap_metrics(LonSample(LonSettings(runs=10, budget=10), "hand", runs), 1, resamples=100)
+    # every resample has 10 runs, so 20 optima, 10 edges and 10 funnels: plain copies would give fewer
+    for metric, value in (("optima", 20), ("edges", 10), ("funnels", 10)):
+        assert b[metric] == {"value": value, "low": value, "high": value}, metric
+    # two runs meeting at a shared optimum keep meeting in every copy
+    shared = (*runs[:2], LonRun(np.array([[0, 1.0], [5, 5.0]]), np.array([2.0, 9.0]), ((0, 1, True),), 10))
+    t = trace_of(LonSample(LonSettings(runs=3, budget=10), "hand", shared), 1, draw=[2, 2, 0])
+    assert len(set(t.rows.node1) | set(t.rows.node2)) == 4  # shared, 5.0 twice apart, and run 0's start
