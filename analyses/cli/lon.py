@@ -90,7 +90,8 @@ def add_sampling_arguments(p: argparse.ArgumentParser, *, precision: int) -> Non
     p.add_argument("--runs", type=positive, default=10, help="runs per space (default 10)")
     p.add_argument("--budget", type=int, default=1000, metavar="EVALS", help="evaluations per run (default 1000)")
     p.add_argument("--climb", default="replace:1", help="the local search's move (default replace:1)")
-    p.add_argument("--kick", default="replace:6", help="the perturbation (default replace:6)")
+    p.add_argument("--kick", default="replace:6",
+                   help="the perturbation: replace:K, gaussian:SIGMA or uniform:SHARE (default replace:6)")
     p.add_argument("--patience", type=positive, default=30, help="failed tries that end a climb (default 30)")
     p.add_argument("--precision", type=int, default=precision, help=f"decimals of node identity (default {precision})")
     p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2,3,4"), metavar="P,P,...",

@@ -11,7 +11,6 @@ genome, a hash); fitness is a number.
 from __future__ import annotations
 
 import csv
-import io
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -73,9 +72,18 @@ class Trace:
         return p
 
 
-def _parse(lines: list[list[str]], source: str) -> Trace:
+_ROLES = {  # header names of each column: ours, lonkit's, the LON scripts', the STN scripts'
+    "run": {"run"},
+    "fitness1": {"fitness1", "fit1", "fitness_1", "fit_1"},
+    "node1": {"node1", "solution1", "node_1", "solution_1"},
+    "fitness2": {"fitness2", "fit2", "fitness_2", "fit_2"},
+    "node2": {"node2", "solution2", "node_2", "solution_2"},
+}
+
+
+def _parse(lines: list[tuple[int, list[str]]], source: str) -> Trace:
     rows = []
-    for number, fields in enumerate(lines, start=1):
+    for number, fields in lines:
         if len(fields) != 5:
             raise InputError(f"{source} line {number}: expected 5 fields (run, fitness1, node1, fitness2, node2), "
                              f"got {len(fields)}")
@@ -92,20 +100,35 @@ def _parse(lines: list[list[str]], source: str) -> Trace:
     return Trace.from_rows(rows)
 
 
-def _is_header(fields: list[str]) -> bool:
-    """A first line whose fitness columns are words, not numbers."""
-    def number(text: str) -> bool:
-        try:
-            float(text)
-        except ValueError:
-            return False
-        return True
+def _number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
-    return len(fields) == 5 and not number(fields[1]) and not number(fields[3])
+
+def _header_order(fields: list[str]) -> list[int] | None:
+    """The column order a header gives, or None if the line is data.
+
+    A header is a first line of five fields none of which is a number (a data line has at least
+    its run and fitnesses as numbers). Known names (ours, lonkit's ``fit1``/``fit2``, the STN
+    scripts' ``Fitness1``/``Solution1``) are matched whatever their order; unknown names are taken
+    in the shared order.
+    """
+    if len(fields) != 5 or any(_number(f) for f in fields):
+        return None
+    named = [next((role for role, names in _ROLES.items() if f.lower() in names), None) for f in fields]
+    if sorted(filter(None, named)) == sorted(_ROLES) :
+        return [named.index(role) for role in _ROLES]
+    return list(range(5))
 
 
 def read_trace(path: str | Path) -> Trace:
     """Reads a trace: our CSV (with its header) or the R scripts' whitespace-separated columns.
+
+    A header, if any, is recognised by :func:`_header_order`; its named columns may come in any
+    order. Line numbers in errors are those of the file.
 
     Raises:
         InputError: If the file is missing, or a line is not five fields of the right types.
@@ -115,11 +138,12 @@ def read_trace(path: str | Path) -> Trace:
         text = p.read_text()
     except (OSError, UnicodeDecodeError) as e:
         raise InputError(f"{p}: cannot read the trace ({e.__class__.__name__}); pass a trace file") from None
-    raw = [line for line in text.splitlines() if line.strip()]
-    if raw and "," in raw[0]:
-        lines = [[f.strip() for f in row] for row in csv.reader(io.StringIO("\n".join(raw)))]
+    raw = [(number, line) for number, line in enumerate(text.splitlines(), start=1) if line.strip()]
+    if raw and "," in raw[0][1]:
+        lines = [(number, [f.strip() for f in next(csv.reader([line]))]) for number, line in raw]
     else:
-        lines = [line.split() for line in raw]
-    if lines and _is_header(lines[0]):  # ours, the LON scripts' fit1/fit2, the STN scripts' Fitness1/Solution1
-        lines = lines[1:]
+        lines = [(number, line.split()) for number, line in raw]
+    order = _header_order(lines[0][1]) if lines else None
+    if order is not None:
+        lines = [(number, [fields[i] for i in order] if len(fields) == 5 else fields) for number, fields in lines[1:]]
     return _parse(lines, str(p))

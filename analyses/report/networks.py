@@ -79,7 +79,7 @@ def spaces_of(problem: Any, body: tuple[str, np.ndarray] | None) -> dict[str, An
 
 def _move(step: Any) -> str:
     d = step.describe()
-    return f"{d['kind']}:{d.get('k', d.get('sigma'))}"
+    return f"{d['kind']}:{d.get('k', d.get('sigma', d.get('share')))}"
 
 
 def _cell(m: dict[str, Any]) -> str:

@@ -91,7 +91,7 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
         rows.setdefault(name, []).append(k)
     pos = {n: xy[rows[n]].mean(axis=0) for n in g}
     groups = sorted({grp for _, gs in g.nodes(data="groups") for grp in gs})
-    colours = dict(zip(groups, ("tab:blue", "tab:orange", "tab:green", "tab:purple"), strict=False))
+    colours = {grp: matplotlib.colors.to_hex(plt.cm.tab10(i % 10)) for i, grp in enumerate(groups)}
     best = max(max(float(t.fitness.max()) for t in trajectories), max(f for _, f in g.nodes(data="fitness")))
     fig, ax = plt.subplots(figsize=(8, 6.5))
     nx.draw_networkx_edges(g, pos, ax=ax, alpha=0.25, arrowsize=6, width=0.6)
@@ -107,7 +107,7 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
         ax.scatter([], [], c="0.6", marker=m, label=lab)
     ax.legend(fontsize=8, loc="best")
     ax.set_xlabel(f"PC1 ({projection.explained[0]:.0%})")
-    ax.set_ylabel(f"PC2 ({projection.explained[1]:.0%})")
+    ax.set_ylabel(f"PC2 ({projection.explained[1]:.0%})" if len(projection.explained) > 1 else "PC2 (none)")
     ax.set_title(title, fontsize=10)
     return save_figure(fig, out)
 

@@ -1,6 +1,6 @@
 """Random walks in a problem's space, and what they measure (issue 13).
 
-Modules: :mod:`~analyses.walks.steps` (the GA's replacement of loci, Gaussian steps),
+Modules: :mod:`~analyses.walks.steps` (the GA's replacement of loci, Gaussian and uniform steps),
 :mod:`~analyses.walks.walk` (random, adaptive and ridge walks, exact for any batch or executor),
 :mod:`~analyses.walks.measures` (autocorrelation, correlation length, neutrality,
 fitness-distance correlation), :mod:`~analyses.walks.information` (flacco's information content,
@@ -15,6 +15,7 @@ _WHERE = {
     "InformationContent": "information",
     "Neutrality": "measures",
     "ReplaceStep": "steps",
+    "UniformStep": "steps",
     "Walk": "walk",
     "adaptive_walk": "walk",
     "autocorrelation": "measures",

@@ -1,4 +1,4 @@
-"""The moves of a walk: the GA's random replacement of loci, or a Gaussian step.
+"""The moves of a walk: the GA's random replacement of loci, a Gaussian step, or a uniform one.
 
 A step maps a generator and a genome to a new genome in [-1, 1]^n. Walks draw each candidate
 from its own generator, seeded by ``(seed, step, try)``, so that a walk is the same walk however
@@ -78,8 +78,35 @@ class GaussianStep:
         return {"kind": "gaussian", "sigma": self.sigma}
 
 
-def step_of(text: str) -> ReplaceStep | GaussianStep:
-    """A step from its command-line form: ``replace:K`` or ``gaussian:SIGMA``.
+@dataclass(frozen=True)
+class UniformStep:
+    """Every locus moves by a uniform draw within ``share`` of the gene range, clipped to [-1, 1].
+
+    The perturbation of basin-hopping in the continuous-LON literature (a step bounded by a share
+    of the domain, the same on every locus) as opposed to the GA's replacement of a few loci.
+
+    Attributes:
+        share: Half-width of the uniform move as a share of the range [-1, 1] (0.1: up to +-0.2).
+    """
+
+    share: float = 0.1
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.share) and 0 < self.share <= 1):
+            raise InputError(f"a uniform step of share {self.share}: expected a share of the range in (0, 1]")
+
+    def __call__(self, rng: np.random.Generator, genome: np.ndarray) -> np.ndarray:
+        """``genome`` plus a uniform draw in +-``share`` of the range on every locus, clipped."""
+        half = self.share * (GENE_HIGH - GENE_LOW)
+        return np.clip(genome + rng.uniform(-half, half, size=genome.size), GENE_LOW, GENE_HIGH)
+
+    def describe(self) -> dict[str, Any]:
+        """``{"kind": "uniform", "share": share}``."""
+        return {"kind": "uniform", "share": self.share}
+
+
+def step_of(text: str) -> ReplaceStep | GaussianStep | UniformStep:
+    """A step from its command-line form: ``replace:K``, ``gaussian:SIGMA`` or ``uniform:SHARE``.
 
     Raises:
         InputError: On any other form.
@@ -90,6 +117,9 @@ def step_of(text: str) -> ReplaceStep | GaussianStep:
             return ReplaceStep(int(value or 1))
         if kind == "gaussian":
             return GaussianStep(float(value or 0.01))
+        if kind == "uniform":
+            return UniformStep(float(value or 0.1))
     except ValueError:
         pass
-    raise InputError(f"step {text!r}: expected replace:K (K loci replaced) or gaussian:SIGMA (e.g. gaussian:0.01)")
+    raise InputError(f"step {text!r}: expected replace:K (K loci replaced), gaussian:SIGMA (e.g. gaussian:0.01) "
+                     "or uniform:SHARE (every locus within SHARE of the range, e.g. uniform:0.1)")

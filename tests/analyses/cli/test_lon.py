@@ -64,6 +64,9 @@ def test_bad_input_is_one_line(capsys, tmp_path, argv, fragment):
     assert not (tmp_path / "o").exists()
 
 
-def test_an_unknown_run_set_is_refused_by_the_parser(tmp_path):
-    with pytest.raises(SystemExit):
+def test_an_unknown_run_set_is_refused_by_the_parser(capsys, tmp_path):
+    with pytest.raises(SystemExit) as e:
         main(["lon", "--run-set", "7", "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and one_line_error(err) and "unknown run set '7'" in err, err
+    assert not (tmp_path / "o").exists()

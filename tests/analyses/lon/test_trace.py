@@ -29,10 +29,17 @@ def test_the_r_scripts_format_is_read(tmp_path):
         assert len(read_trace(q)) == 1
 
 
+def test_named_columns_are_read_in_any_order(tmp_path):
+    p = tmp_path / "reordered.csv"
+    p.write_text("node1,fit1,run,node2,fit2\n0110,3.5,2,0111,4.0\n")
+    assert read_trace(p).rows.iloc[0].tolist() == [2, 3.5, "0110", 4.0, "0111"]
+
+
 @pytest.mark.parametrize(("text", "fragment"), [
-    ("1 2 a 3\n", "expected 5 fields"),
+    ("1 2 a 3\n", "line 1: expected 5 fields"),
     ("x 2 a 3 b\n", "run must be an integer"),
-    ("1 2 a nan b\n", "not finite"),
+    ("1 x a y b\n1 2 a 3 b\n", "line 1: run must be an integer"),  # a bad first line is no header
+    ("run fit1 node1 fit2 node2\n\n1 2 a 3 b\n1 2 a nan b\n", "line 4: a fitness is not finite"),
     ("\n\n", "no transition"),
 ])
 def test_malformed_traces_are_refused(tmp_path, text, fragment):

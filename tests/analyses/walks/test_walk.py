@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from analyses.walks.steps import GaussianStep, ReplaceStep, step_of
+from analyses.walks.steps import GaussianStep, ReplaceStep, UniformStep, step_of
 from analyses.walks.walk import adaptive_walk, random_walk, ridge_walk
 from evolve import Evaluator, Where
 from landscape import bypass_problem, freeze_morphology
@@ -69,10 +69,19 @@ def test_bad_walks_and_steps_are_refused():
             random_walk(ev, np.zeros(4), 5, ReplaceStep(1), seed=0)
         with pytest.raises(InputError, match="at most 3"):
             random_walk(ev, np.zeros(3), 5, ReplaceStep(4), seed=0)
-    for text in ("replace:0", "gaussian:-1", "levy:2", "replace:x"):
+    for text in ("replace:0", "gaussian:-1", "levy:2", "replace:x", "uniform:0", "uniform:1.5"):
         with pytest.raises(InputError):
             step_of(text)
     assert step_of("gaussian:0.1") == GaussianStep(0.1) and step_of("replace:3") == ReplaceStep(3)
+    assert step_of("uniform:0.05") == UniformStep(0.05)
+
+
+def test_a_uniform_step_moves_every_locus_within_its_share_of_the_range():
+    g = np.zeros(2000)
+    moved = UniformStep(0.05)(np.random.default_rng(0), g) - g
+    assert np.all(moved != 0) and np.abs(moved).max() <= 0.1 and np.abs(moved).max() > 0.099
+    edge = UniformStep(1.0)(np.random.default_rng(0), np.ones(500))
+    assert edge.max() <= 1.0 and edge.min() < 0  # clipped to the range, and the whole range reachable
 
 
 def test_walks_from_many_starts_are_summarised_with_bootstrap_intervals():
