@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from analyses.cli.args import check_output, check_stores, int_list, print_json
+from analyses.cli.args import check_output, check_stores, int_list, print_json, progress
 from landscape.errors import InputError
 
 
@@ -28,6 +28,8 @@ def run(args: argparse.Namespace) -> int:
     from analyses.stn.study import Partition, stn_study
 
     check_stores(args.db)
+    if args.budget is not None and args.budget < 1:
+        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a run")
     check_output(args.out, directory=True)
     if args.pca_grid is not None and args.precision is not None:
         raise InputError("--precision (a hypercube) and --pca-grid (cells in the PCA plane) are two partitions: "
@@ -42,7 +44,9 @@ def run(args: argparse.Namespace) -> int:
         Partition("hypercube", 1 if args.precision is None else args.precision)
     sensitivity = [Partition("hypercube", p) for p in args.precisions or ()] + \
         [Partition("pca", c) for c in args.grids or ()]
-    summary = stn_study(args.db, ReportFolder(args.out), partition, sensitivity)
+    with progress(1 + len(sensitivity), "stn", "partition") as bar:
+        summary = stn_study(args.db, args.out, partition, sensitivity, budget=args.budget,
+                            progress=bar.update)
     ReportFolder(args.out).write_json("summary.json", summary)
     if args.json:
         print_json(summary)
@@ -68,5 +72,7 @@ def add_command(sub: Any) -> None:
                    help="also the metrics under hypercubes of these precisions")
     p.add_argument("--grids", type=int_list("cells", 2, "10,20,40"), metavar="N,N,...",
                    help="also the metrics under PCA grids of these sizes")
+    p.add_argument("--budget", type=int, metavar="EVALS",
+                   help="cut every run at this many evaluations (default: the whole run)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)

@@ -9,8 +9,9 @@ is the partition's.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import matplotlib
@@ -26,6 +27,7 @@ from analyses.output.report_folder import ReportFolder
 from analyses.projection.lineages import read_lineages
 from analyses.projection.pca import fit_pca
 from analyses.stn.network import Trajectory, for_graphml, hypercube, pca_grid, stn_graph, stn_metrics
+from evolve.lineage import Lineage
 from landscape.errors import InputError
 
 
@@ -51,10 +53,34 @@ class Partition:
         raise InputError(f"partition {self.kind!r}: expected hypercube or pca")
 
 
-def trajectories_of(stores: Sequence[str]) -> list[Trajectory]:
-    """Every run's best-of-generation chain of the stores, grouped by run set."""
+def trajectories_of(stores: Sequence[str], budget: int | None = None) -> list[Trajectory]:
+    """Every run's best-of-generation chain of the stores, grouped by run set.
+
+    With ``budget``, each chain stops at the last generation by which its run had spent at most
+    ``budget`` evaluations (every individual stored is one), so that run sets are compared on
+    the same budget, as the STN literature compares algorithms.
+
+    Raises:
+        InputError: If the budget does not cover a run's first generation.
+    """
     chains, _ = read_lineages(list(stores))
-    return [Trajectory(c.label, c.group, c.genomes, c.fitness) for c in chains]
+    out = [Trajectory(c.label, c.group, c.genomes, c.fitness) for c in chains]
+    if budget is None:
+        return out
+    spent: dict[str, np.ndarray] = {}
+    for path in stores:
+        with Lineage(path) as lin:
+            for run in lin.evaluated_runs():
+                per = lin.individuals(run).groupby("generation").size().sort_index()
+                spent[f"{path} run {run}"] = per.cumsum().to_numpy()
+    cut = []
+    for t in out:
+        keep = int(np.searchsorted(spent[t.label], budget, side="right"))
+        if keep == 0:
+            raise InputError(f"--budget {budget}: {t.label} spent {spent[t.label][0]} evaluations on its first "
+                             "generation; give at least that")
+        cut.append(Trajectory(t.label, t.group, t.genomes[:keep], t.fitness[:keep]))
+    return cut
 
 
 def _groups(trajectories: Sequence[Trajectory]) -> dict[str, list[Trajectory]]:
@@ -112,14 +138,22 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
     return save_figure(fig, out)
 
 
-def stn_study(stores: Sequence[str], folder: ReportFolder, partition: Partition,
-              sensitivity: Sequence[Partition] = ()) -> dict[str, Any]:
-    """Writes each STN (GraphML, figure of the merged one or the only one) and returns the numbers."""
-    trajectories = trajectories_of(stores)
+def stn_study(stores: Sequence[str], folder: ReportFolder | str | Path, partition: Partition,
+              sensitivity: Sequence[Partition] = (), *, budget: int | None = None,
+              progress: Callable[[int], None] | None = None) -> dict[str, Any]:
+    """Writes each STN (GraphML, figure of the merged one or the only one) and returns the numbers.
+
+    ``budget`` cuts every run at that many evaluations (:func:`trajectories_of`); ``progress`` is
+    told of each partition done (1 + ``len(sensitivity)`` in all). ``folder`` given as a path
+    is created only once the stores are read, so bad input leaves nothing behind.
+    """
+    trajectories = trajectories_of(stores, budget)
+    if not isinstance(folder, ReportFolder):
+        folder = ReportFolder(folder)  # made only once the stores are read: bad input leaves no folder
     best = max(float(t.fitness.max()) for t in trajectories)  # the study's best, as the STN scripts pool it
     nets = networks_of(trajectories, partition)
     summary: dict[str, Any] = {"partition": partition.label, "runs": len(trajectories), "best": best,
-                               "networks": {}}
+                               "budget": budget, "networks": {}}
     for name, g in nets.items():
         tag = name.replace(" ", "-")
         write_graphml(for_graphml(g), folder.file(f"stn-{tag}.graphml"))
@@ -129,7 +163,11 @@ def stn_study(stores: Sequence[str], folder: ReportFolder, partition: Partition,
     plot_stn(nets[shown], trajectories, partition, folder.file("stn.png"),
              title=f"STN ({shown}), {partition.label}: {m['nodes']} locations, {m['shared_nodes']} shared, "
                    f"{m['best_nodes']} best")
-    summary["sensitivity"] = [{"partition": p.label, **{n: stn_metrics(g, best).to_dict() for n, g in
-                                                        networks_of(trajectories, p).items()}}
-                              for p in sensitivity]
+    tick = progress or (lambda n: None)
+    tick(1)
+    summary["sensitivity"] = []
+    for p in sensitivity:
+        summary["sensitivity"].append({"partition": p.label, **{n: stn_metrics(g, best).to_dict() for n, g in
+                                                               networks_of(trajectories, p).items()}})
+        tick(1)
     return summary
