@@ -65,8 +65,8 @@ def plot_network(graph: nx.DiGraph, out: str | Path, *, title: str = "", maximiz
     marks = [plt.Line2D([], [], marker="o", ls="", mfc="w", mec="k", label="optimum"),
              plt.Line2D([], [], marker="s", ls="", mfc="w", mec="k", label="sink (funnel bottom)"),
              plt.Line2D([], [], marker="s", ls="", mfc="w", mec="red", mew=2, label="global sink")]
-    ax.legend(handles=marks, loc="lower left", fontsize=8, framealpha=0.8,
-              title="area: in-strength", title_fontsize=8)
+    ax.legend(handles=marks, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=3, fontsize=8, frameon=False,
+              title="node area: in-strength", title_fontsize=8)  # below the network: it hides no node
     ax.set_title(title or f"{graph.number_of_nodes()} optima, {len(bottoms)} sinks (squares; global in red)",
                  fontsize=10)
     ax.set_axis_off()

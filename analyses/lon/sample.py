@@ -87,11 +87,17 @@ class LonRun:
 
 @dataclass(frozen=True)
 class LonSample:
-    """A whole sample: its settings, its problem's name, its runs."""
+    """A whole sample: its settings, its problem's name, its runs.
+
+    ``candidates`` counts every candidate evaluated, consumed or not: a climb evaluates
+    ``batch`` candidates at once and drops those after the first improvement, so it exceeds
+    :attr:`evaluations` (the budget spent) by those, and it is what the simulator ran.
+    """
 
     settings: LonSettings
     problem: str
     runs: tuple[LonRun, ...]
+    candidates: int = 0
 
     @property
     def evaluations(self) -> int:
@@ -177,6 +183,7 @@ def sample_lon(problem: Any, settings: LonSettings, *, where: Where | None = Non
         progress: Called with the evaluations consumed by each round.
     """
     runs = [_Run(r, problem, settings) for r in range(settings.runs)]
+    candidates = 0
     with Evaluator(problem, cache, where=where) as ev:
         while True:
             going = [r for r in runs if not r.done]
@@ -184,6 +191,7 @@ def sample_lon(problem: Any, settings: LonSettings, *, where: Where | None = Non
                 break
             asked = [(r, r.ask()) for r in going]
             flat = [g for _, cands in asked for g in cands]
+            candidates += len(flat)
             got = np.array([e.fitness for e in ev.evaluate(flat)], dtype=float)
             at, before = 0, sum(r.consumed for r in going)
             for r, cands in asked:
@@ -191,4 +199,4 @@ def sample_lon(problem: Any, settings: LonSettings, *, where: Where | None = Non
                 at += len(cands)
             if progress is not None:
                 progress(sum(r.consumed for r in going) - before)
-    return LonSample(settings, problem.name, tuple(r.result() for r in runs))
+    return LonSample(settings, problem.name, tuple(r.result() for r in runs), candidates)

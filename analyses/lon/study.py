@@ -31,7 +31,8 @@ class SpaceResult:
     Attributes:
         space: Its name.
         problem: Its problem's name.
-        evaluations: Candidates consumed over its runs.
+        evaluations: Candidates consumed over its runs (the budget spent).
+        candidates: Candidates evaluated, consumed or not (what was simulated).
         minutes: Wall time of its sampling.
         metrics: ``{metric: {"value", "low", "high"}}`` at the study's precision.
         sensitivity: ``[{"precision", metric: value, ...}]``, coarse to fine.
@@ -41,6 +42,7 @@ class SpaceResult:
     space: str
     problem: str
     evaluations: int
+    candidates: int
     minutes: float
     metrics: dict[str, Any]
     sensitivity: list[dict[str, Any]]
@@ -68,7 +70,8 @@ def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precisio
                        f"{metrics['funnels']['value']} funnels, precision {precision}\n{sample.problem}")
     sensitivity = [{"precision": p, **m.to_dict()} for p, m in
                    precision_sensitivity(sample, precisions, fitness_precision=fitness_precision, maximize=maximize)]
-    return SpaceResult(space, sample.problem, sample.evaluations, minutes, metrics, sensitivity, sample)
+    return SpaceResult(space, sample.problem, sample.evaluations, sample.candidates, minutes, metrics, sensitivity,
+                       sample)
 
 
 def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFolder, *, precision: int,

@@ -234,16 +234,18 @@ def write_network_report(problem: Any, out: str | Path, *, settings: NetworkSett
         lines.append("")
         summary["stn"] = stn
     lines += _reading(records, summary.get("stn"))
-    lines += ["## Cost", "", "| landscape | space | evaluations | simulations | minutes |", "|---|---|---|---|---|"]
+    lines += ["## Cost", "", "| landscape | space | evaluations | candidates | simulations | minutes |",
+              "|---|---|---|---|---|---|"]
     for k, record in records.items():
         for space, r in record["spaces"].items():
-            lines.append(f"| {k} start{'s' if k > 1 else ''} | {space} | {r['evaluations']} | {r['evaluations'] * k} | "
-                         f"{r['minutes']:.1f} |")
+            lines.append(f"| {k} start{'s' if k > 1 else ''} | {space} | {r['evaluations']} | {r['candidates']} | "
+                         f"{r['candidates'] * k} | {r['minutes']:.1f} |")
     spaces = [r for record in records.values() for r in record["spaces"].values()]
-    lines += [f"| all | | {sum(r['evaluations'] for r in spaces)} | "
-              f"{sum(r['evaluations'] * k for k, rec in records.items() for r in rec['spaces'].values())} | "
+    lines += [f"| all | | {sum(r['evaluations'] for r in spaces)} | {sum(r['candidates'] for r in spaces)} | "
+              f"{sum(r['candidates'] * k for k, rec in records.items() for r in rec['spaces'].values())} | "
               f"{sum(r['minutes'] for r in spaces):.1f} |", "",
-              "Simulations count every start of every evaluation, cached or not; minutes are the sampling's wall "
-              "time.", ""]
+              "Evaluations are the budget spent; candidates, all that were evaluated (a climb evaluates --batch at "
+              "once and drops those after the first improvement); simulations, every start of every candidate, "
+              "cached or not; minutes, the sampling's wall time.", ""]
     folder.write_json("summary.json", summary)
     return folder.write_readme(lines)

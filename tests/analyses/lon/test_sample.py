@@ -27,6 +27,8 @@ def test_the_sample_is_the_same_for_any_batch_and_executor():
     assert same(one, sample_lon(p, LonSettings(runs=3, budget=400, batch=7, **SMALL)))
     assert same(one, sample_lon(p, LonSettings(runs=3, budget=400, batch=4, **SMALL), where=Where(workers=2)))
     assert all(r.evaluations == 400 for r in one.runs) and one.evaluations == 1200
+    # one candidate at a time, every one is consumed; seven at once, those after an improvement are dropped
+    assert one.candidates == 1200 < sample_lon(p, LonSettings(runs=3, budget=400, batch=7, **SMALL)).candidates
     assert not same(one, sample_lon(p, LonSettings(runs=3, budget=400, seed=1, **SMALL)))
 
 
