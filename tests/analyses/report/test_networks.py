@@ -33,6 +33,7 @@ def test_the_report_says_the_body_removes_a_funnel(capsys, stores, tmp_path):
     for part in ("## Single start: local optima networks", "**Control-only minus full**", "**Precision sensitivity**",
                  "## Search trajectory networks", "## What it shows", "| 1 start | full | 4800 |"):
         assert part in readme, part
+    assert "Physics:" not in readme  # a synthetic problem has none
     summary = json.loads((out / "summary.json").read_text())
     diff = summary["landscapes"]["1"]["differences"]["control (midpoints)"]
     assert diff["local_funnels"]["difference"] == 1 and diff["local_funnels"]["shown"]
