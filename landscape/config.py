@@ -27,11 +27,11 @@ class SimConfig:
         max_steps: The paper evaluates for up to 2000 time steps.
         time_step: Seconds per step. 1/240 s is pybullet's native step, and fine enough for upright
             stepping rather than crawling. Measured: docs/physics.md, section time_step.
-        solver_iterations: Constraint solver iterations per step. 100 lets the servos of a leg
-            converge (fewer overshoot and ring); on a free body the solver is still some way
-            from converged at 100 (evolved gaits end a median 8.4 ul from PGS-1000's), but no
-            cheaper setting was both twice as fast and at least as close to the converged servos
-            (``landscape bench --part fidelity``). Measured: docs/physics.md, sections
+        solver_iterations: Constraint solver iterations per step (PGS sweeps over every constraint).
+            20, with 5 inner sweeps over the servos each (``solver_inner_iterations``), is closer
+            to the converged solver (PGS-1000) than PGS-100 on every servo drive and on evolved
+            genomes, at 1.35x PGS-100's speed; the default since 2026-12-17 (stores keep the
+            physics they were written with). Measured: docs/physics.md, sections
             solver_iterations and solver.
         solver: Which constraint solver steps the world. ``"pgs"`` is Bullet's default
             sequential-impulse solver, a projected Gauss-Seidel that runs ``solver_iterations``
@@ -44,7 +44,7 @@ class SimConfig:
             the joint limits) within each PGS iteration (pybullet's
             ``numNonContactInnerIterations``; 1, its own, sweeps them once). The servos are what
             converge slowly, and a sweep over them alone costs a fraction of a sweep over the
-            contacts. Measured: docs/physics.md, section solver.
+            contacts, hence 5 with 20 iterations. Measured: docs/physics.md, section solver.
         solver_residual_threshold: The PGS sweeps stop once the squared residual of the impulses
             falls below this; ``None`` leaves pybullet's own (1e-7).
         global_cfm: Constraint force mixing added to every constraint (a softening that keeps
@@ -121,9 +121,9 @@ class SimConfig:
 
     max_steps: int = 2000
     time_step: float = 1.0 / 240.0
-    solver_iterations: int = 100
+    solver_iterations: int = 20
     solver: Solver = "pgs"
-    solver_inner_iterations: int = 1
+    solver_inner_iterations: int = 5
     solver_residual_threshold: float | None = None
     global_cfm: float | None = None
     servo_mode: ServoMode = "position"
