@@ -219,8 +219,14 @@ class Lineage:
         return pd.read_sql_query(query, self._con, params=(run,))
 
     def generation_stats(self, run: int) -> pd.DataFrame:
-        """Best, mean and median fitness of each generation's population of one run."""
+        """Best, mean and median fitness of each generation's population of one run.
+
+        An archive (:mod:`evolve.archive`) keeps them, with more columns, in ``generation_stats``.
+        """
         self._check_run(run)
+        if self._con.execute("SELECT 1 FROM sqlite_master WHERE name = 'generation_stats'").fetchone():
+            return pd.read_sql_query("SELECT * FROM generation_stats WHERE run = ? ORDER BY generation", self._con,
+                                     params=(run,)).drop(columns="run")
         df = pd.read_sql_query(
             "SELECT p.generation, i.fitness FROM populations p JOIN individuals i ON i.id = p.individual "
             "WHERE p.run = ?", self._con, params=(run,))

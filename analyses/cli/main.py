@@ -31,6 +31,7 @@ from analyses.cli import (
     runs,
     smoothing,
     stn,
+    study,
     walks,
 )
 from analyses.cli.args import EXIT_USAGE, Parser
@@ -39,7 +40,7 @@ from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
             smoothing, walks, project, bypass, report_landscape, report_networks, lon, stn,
-            backup)
+            study, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

@@ -1,0 +1,135 @@
+"""``landscape study run FILE`` and ``landscape study status FILE``: a study that outlives its machine.
+
+``run`` evolves every run the study file names and its archives lack, archiving each as it
+completes; it resumes after a stop, a kill or a move to another machine (where the archives came
+along and the stores did not), on local workers or a Dask cluster, the same bits on either.
+Progress (rate and ETA) goes to a bar on a terminal and, always, to ``study.log`` in the work
+folder; on a log or a pipe a plain line every minute replaces the bar.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from datetime import UTC, datetime
+from typing import Any, TextIO
+
+from analyses.cli.args import add_executor_arguments, positive, where_of
+from analyses.output.progress import progress_bar
+from evolve.archive import ArchiveInfo
+from evolve.ga import GenerationStats
+from evolve.study import PlannedRun, format_seconds, planned_runs, run_study, study_status
+from evolve.study_file import StudyFile, read_study
+
+_PLAIN_EVERY = 60.0
+
+
+def _stage(value: str) -> int:
+    if value not in ("1", "2"):
+        raise argparse.ArgumentTypeError(f"stage {value!r}: expected 1 (the first runs of every set) or 2 (all)")
+    return int(value)
+
+
+def print_status(study: StudyFile, stage: int | None, out: TextIO = sys.stdout) -> None:
+    """The table of what each set holds and what is left, and the estimated time left."""
+    status = study_status(study, stage=stage)
+    print(f"{study.path}: study {study.name!r}, {len(planned_runs(study, stage=stage))} runs"
+          + (f" up to stage {stage}" if stage else "") + f" of {study.ga.evaluations:,} evaluations each", file=out)
+    print(f"{'set':>5} {'archived':>9} {'planned':>8}  in progress", file=out)
+    for s in status.sets:
+        going = ", ".join(f"seed {seed} at generation {g}" for seed, g in s.in_progress) or "-"
+        print(f"{s.label:>5} {s.archived:>9} {s.planned:>8}  {going}", file=out)
+    pace = ("" if status.seconds_per_generation is None
+            else f" at {status.seconds_per_generation:.2f} s a generation (the archived runs' evaluation time)")
+    stage_text = {0: "stage 1 not yet complete", 1: "stage 1 complete", 2: "every run archived"}[status.stage]
+    print(f"{stage_text}; {status.generations_left:,} generations left, about "
+          f"{format_seconds(status.seconds_left)}{pace}", file=out)
+
+
+class _Progress:
+    """A bar on a terminal, a plain line a minute otherwise, and every generation in the study's log."""
+
+    def __init__(self, study: StudyFile, stage: int | None) -> None:
+        status = study_status(study, stage=stage)
+        self.total = status.generations_left
+        self.bar = progress_bar(self.total, "study", "gen")
+        study.work.mkdir(parents=True, exist_ok=True)
+        self.log = (study.work / "study.log").open("a")
+        self.plain = not sys.stderr.isatty()
+        self.start = self.last = time.monotonic()
+        self.done = 0
+
+    def line(self, text: str) -> None:
+        stamp = datetime.now(UTC).isoformat(timespec="seconds")
+        self.log.write(f"{stamp} {text}\n")
+        self.log.flush()
+
+    def rate_eta(self) -> str:
+        elapsed = time.monotonic() - self.start
+        rate = self.done / elapsed if elapsed > 0 else 0.0
+        eta = (self.total - self.done) / rate if rate > 0 else None
+        return f"{self.done}/{self.total} generations, {rate * 60:.1f} a minute, ETA {format_seconds(eta)}"
+
+    def generation(self, run: PlannedRun, s: GenerationStats) -> None:
+        self.done += 1
+        self.bar.set_postfix_str(f"set {run.label} seed {run.seed} gen {s.generation} best {s.best:.2f}")
+        self.bar.update(1)
+        text = f"set {run.label} seed {run.seed} generation {s.generation} best {s.best:.2f}; {self.rate_eta()}"
+        self.line(text)
+        now = time.monotonic()
+        if self.plain and now - self.last >= _PLAIN_EVERY:
+            self.last = now
+            print(text, file=sys.stderr, flush=True)
+
+    def archived(self, run: PlannedRun, info: ArchiveInfo) -> None:
+        text = (f"archived set {run.label} seed {run.seed}: {info.path.name}, {info.bytes / 1024:.0f} KiB, "
+                f"{info.individuals} of {info.of_individuals} individuals")
+        self.line(text)
+        self.bar.write(text, file=sys.stderr) if not self.plain else print(text, file=sys.stderr, flush=True)
+
+    def close(self) -> None:
+        self.bar.close()
+        self.log.close()
+
+
+def _run(args: argparse.Namespace) -> int:
+    study = read_study(args.file)
+    progress = _Progress(study, args.stage)
+    progress.line(f"start: {progress.total} generations to evolve, {where_of(args)}")
+    try:
+        done = run_study(study, where_of(args).start, stage=args.stage, max_runs=args.max_runs,
+                         on_generation=progress.generation, on_archived=progress.archived)
+    except KeyboardInterrupt:
+        progress.line("stopped by Ctrl-C")
+        progress.close()
+        print(f"stopped; continue with: landscape study run {args.file}", file=sys.stderr)
+        return 130
+    progress.line(f"end: {len(done)} runs archived")
+    progress.close()
+    print(f"{len(done)} runs archived this time")
+    print_status(study, args.stage)
+    return 0
+
+
+def _status(args: argparse.Namespace) -> int:
+    print_status(read_study(args.file), args.stage)
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape study run`` and ``landscape study status``."""
+    p = sub.add_parser("study", help="run a study file's runs, archiving each, or say how far it has come",
+                       description="A study file (TOML) names run sets, seeds, protocol and physics; its runs are "
+                                   "evolved into stores in its work folder and archived, compactly, beside it.")
+    verbs = p.add_subparsers(dest="verb", required=True, metavar="VERB", parser_class=type(p))
+    r = verbs.add_parser("run", help="evolve what the study's archives lack (resumable anywhere)")
+    r.add_argument("file", metavar="FILE", help="the study file (TOML)")
+    r.add_argument("--stage", type=_stage, help="only the runs of stage 1, or of stages 1 and 2 (default: all)")
+    r.add_argument("--max-runs", type=positive, metavar="N", help="stop after archiving N runs (default: all)")
+    add_executor_arguments(r)
+    r.set_defaults(func=_run)
+    s = verbs.add_parser("status", help="what is archived, what is in progress, what is left and how long")
+    s.add_argument("file", metavar="FILE", help="the study file (TOML)")
+    s.add_argument("--stage", type=_stage, help="count only the runs of stage 1 (default: all)")
+    s.set_defaults(func=_status)

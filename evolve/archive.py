@@ -1,0 +1,196 @@
+"""A compact archive of a finished run: a pruned lineage store, in the same schema, to commit.
+
+A full-protocol store is tens of megabytes, too large to commit and gone with its machine. Its
+archive keeps what the replication report, its figures and tests are remade from, and is read by
+every command that reads a store (it is a store, with fewer rows):
+
+* the run's row (seed, problem, GA, versions, status, generations, evaluation time);
+* the best of every generation (``populations`` rank 0) and the whole final population;
+* every best-so-far improvement with both parents, their genomes, edits and evaluations;
+* the final best's line of descent back to the initial population (``Lineage.ancestry``), with the
+  other parent of each crossover on it;
+* ``generation_stats``: each generation's best, mean, median, quartiles and standard deviation of
+  the population's fitness, the individuals born, the genomes simulated and the real walkers
+  evaluated, from the full store.
+
+It cannot answer what needs the rest of the store: whole populations before the last (a PCA of
+populations, an STN of whole generations), knockouts of improvements that never became the
+run's best, which genomes were simulated (``Lineage.simulated``; ``generation_stats`` keeps the
+counts), and the real walkers beyond the kept individuals (``generation_stats`` keeps the counts).
+``meta`` says it is an archive (``archive_of``, ``archive_keeps``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import sqlite3
+from contextlib import closing
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evolve.lineage import Lineage
+from evolve.store import content_rows, open_store
+from landscape.errors import InputError
+
+_STATS = """
+CREATE TABLE generation_stats (
+    run INTEGER NOT NULL,
+    generation INTEGER NOT NULL,
+    best REAL NOT NULL,
+    mean REAL NOT NULL,
+    median REAL NOT NULL,
+    q1 REAL NOT NULL,
+    q3 REAL NOT NULL,
+    std REAL NOT NULL,
+    born INTEGER NOT NULL,
+    simulated INTEGER NOT NULL,
+    real_walkers INTEGER NOT NULL,
+    PRIMARY KEY (run, generation)
+);
+"""
+
+KEEPS = ("the best of every generation", "the final population", "every best-so-far improvement with its parents",
+         "the final best's line of descent with each crossover's other parent", "per-generation statistics")
+
+
+@dataclass(frozen=True)
+class ArchiveInfo:
+    """What an archive holds.
+
+    Attributes:
+        path: The archive.
+        individuals: Individuals kept (of ``of_individuals`` in the store).
+        of_individuals: Individuals in the full store's run.
+        bytes: The archive's size on disk.
+        digest: SHA-256 of its content (:func:`archive_digest`).
+    """
+
+    path: Path
+    individuals: int
+    of_individuals: int
+    bytes: int
+    digest: str
+
+
+def is_archive(con: sqlite3.Connection) -> bool:
+    """Whether a lineage store is an archive (pruned) rather than a full store."""
+    return con.execute("SELECT 1 FROM meta WHERE key = 'archive_of'").fetchone() is not None
+
+
+def archive_digest(path: str | Path) -> str:
+    """A SHA-256 of an archive's content (wall-clock times left out): equal for the same run, bit for bit."""
+    with closing(sqlite3.connect(f"file:{Path(path)}?mode=ro", uri=True)) as con:
+        h = hashlib.sha256()
+        rows = content_rows(con)
+        rows["generation_stats"] = con.execute("SELECT * FROM generation_stats ORDER BY 1, 2").fetchall()
+        for table, items in rows.items():
+            h.update(table.encode())
+            for row in items:
+                h.update(repr(row).encode())
+        return h.hexdigest()
+
+
+def _kept(con: sqlite3.Connection, run: int, last: int) -> set[int]:
+    """The ids an archive of the run keeps (see the module docstring)."""
+    best = dict(con.execute("SELECT generation, individual FROM populations WHERE run = ? AND rank = 0", (run,)))
+    keep = set(best.values())
+    keep |= {i for (i,) in con.execute("SELECT individual FROM populations WHERE run = ? AND generation = ?",
+                                       (run, last))}
+    fitness = dict(con.execute(f"SELECT id, fitness FROM individuals WHERE id IN ({','.join(map(str, keep))})"))
+    parents = {}
+    so_far = -np.inf
+    for g in sorted(best):
+        ident = best[g]
+        if fitness[ident] > so_far:
+            so_far = fitness[ident]
+            parents[ident] = con.execute("SELECT parent1, parent2 FROM individuals WHERE id = ?", (ident,)).fetchone()
+    for p1, p2 in parents.values():
+        keep |= {p for p in (p1, p2) if p is not None}
+    ident: int | None = best[last]
+    while ident is not None:  # the final best's line, with each crossover's other parent
+        keep.add(ident)
+        p1, p2 = con.execute("SELECT parent1, parent2 FROM individuals WHERE id = ?", (ident,)).fetchone()
+        if p2 is not None:
+            keep.add(p2)
+        ident = p1
+    return keep
+
+
+def _stats(lin: Lineage, con: sqlite3.Connection, run: int) -> list[tuple[Any, ...]]:
+    """One row of ``generation_stats`` a generation, from the full store."""
+    rows = con.execute("SELECT p.generation, i.fitness FROM populations p JOIN individuals i ON i.id = p.individual "
+                       "WHERE p.run = ? ORDER BY p.generation", (run,)).fetchall()
+    by_gen: dict[int, list[float]] = {}
+    for g, f in rows:
+        by_gen.setdefault(g, []).append(f)
+    born = dict(con.execute("SELECT generation, COUNT(*) FROM individuals WHERE run = ? GROUP BY generation", (run,)))
+    simulated = lin.simulated(run)["generation"].value_counts().to_dict()
+    walkers = lin.real_walkers(run)["generation"].value_counts().to_dict()
+    out = []
+    for g in sorted(by_gen):
+        f = np.asarray(by_gen[g], dtype=float)
+        q1, median, q3 = np.quantile(f, [0.25, 0.5, 0.75])
+        out.append((run, g, float(f.max()), float(f.mean()), float(median), float(q1), float(q3), float(f.std()),
+                    int(born.get(g, 0)), int(simulated.get(g, 0)), int(walkers.get(g, 0))))
+    return out
+
+
+def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> ArchiveInfo:
+    """Writes the archive of a completed run of a store (under a temporary name, renamed when whole).
+
+    Raises:
+        InputError: If the run is not completed, or the target exists.
+    """
+    source, out = Path(store), Path(target)
+    if out.exists():
+        raise InputError(f"{out} already exists; an archive is written once (remove it to write it again)")
+    with Lineage(source) as lin, closing(open_store(source, mode="read")) as con:
+        row = con.execute("SELECT status, generations_completed FROM runs WHERE run = ?", (run,)).fetchone()
+        if row is None or row[0] != "completed":
+            raise InputError(f"run {run} of {source} is not completed ({row[0] if row else 'missing'}); only a "
+                             "finished run is archived")
+        last = row[1]
+        keep = sorted(_kept(con, run, last))
+        (total,) = con.execute("SELECT COUNT(*) FROM individuals WHERE run = ?", (run,)).fetchone()
+        stats = _stats(lin, con, run)
+        ids = ",".join(map(str, keep))
+        run_row = con.execute("SELECT * FROM runs WHERE run = ?", (run,)).fetchone()
+        individuals = con.execute(f"SELECT * FROM individuals WHERE id IN ({ids}) ORDER BY id").fetchall()
+        mutations = con.execute(f"SELECT * FROM mutations WHERE individual IN ({ids}) ORDER BY 1, 2").fetchall()
+        pops = con.execute("SELECT * FROM populations WHERE run = ? AND (rank = 0 OR generation = ?) ORDER BY 1, 2, 3",
+                           (run, last)).fetchall()
+    # A kept individual's parents may be pruned: their ids are kept (the store's ids), and only ids in
+    # the archive resolve, so the references are written with foreign keys off.
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+    tmp.unlink(missing_ok=True)
+    try:
+        con = open_store(tmp, mode="create")
+        try:
+            con.execute("PRAGMA foreign_keys = OFF")
+            with con:
+                con.executescript(_STATS)
+                con.execute(f"INSERT INTO runs VALUES ({','.join('?' * len(run_row))})", run_row)
+                con.executemany(f"INSERT INTO individuals VALUES ({','.join('?' * 12)})", individuals)
+                con.executemany("INSERT INTO mutations VALUES (?, ?, ?, ?, ?)", mutations)
+                con.executemany("INSERT INTO populations VALUES (?, ?, ?, ?)", pops)
+                con.executemany(f"INSERT INTO generation_stats VALUES ({','.join('?' * 11)})", stats)
+                con.executemany("INSERT INTO meta (key, value) VALUES (?, ?)",
+                                [("archive_of", json.dumps({"store": source.name, "run": run,
+                                                            "individuals": int(total)})),
+                                 ("archive_keeps", json.dumps(KEEPS))])
+        finally:
+            con.close()
+        with closing(sqlite3.connect(tmp)) as raw:
+            raw.execute("VACUUM")
+        os.replace(tmp, out)
+    finally:
+        for suffix in ("", "-wal", "-shm", ".lock"):
+            Path(str(tmp) + suffix).unlink(missing_ok=True)
+    return ArchiveInfo(path=out, individuals=len(keep), of_individuals=int(total), bytes=out.stat().st_size,
+                       digest=archive_digest(out))

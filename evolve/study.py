@@ -1,0 +1,303 @@
+"""A study that outlives its machine: evolve whatever the study file names and its archives lack.
+
+Each run of a study (:mod:`evolve.study_file`) is a store of one run in the study's work folder,
+``set<label>-seed<seed>.db``, evolved from its seed (run 0: generation ``g`` draws from
+``SeedSequence(seed, spawn_key=(0, g))``); once completed it is archived (:mod:`evolve.archive`)
+as ``set<label>-seed<seed>.lineage`` in the archive folder, which is committed. A run is done
+when its archive exists; a stopped or killed run resumes from its store; on a fresh machine,
+where only the archives came along, an unfinished run starts again from its seed and ends the
+same, bit for bit. Runs go in rounds, the i-th seed of every set in turn, so a study stopped at
+any point holds sets of nearly equal size; a transplant run waits for the run whose body it takes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sqlite3
+from collections.abc import Callable
+from contextlib import closing
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from evolve.archive import ArchiveInfo, archive_run, is_archive
+from evolve.executors import Executor
+from evolve.ga import GenerationStats
+from evolve.lineage import Lineage
+from evolve.runs import create_runs, evolve_runs
+from evolve.store import open_store
+from evolve.study_file import StudyFile
+from landscape.errors import InputError
+from landscape.problem import make_problem
+from landscape.registry import normalize, rebuild
+from landscape.subspace import freeze_morphology
+
+
+@dataclass(frozen=True)
+class PlannedRun:
+    """One run of a study.
+
+    Attributes:
+        label: Its set.
+        index: Its place in the set (0 for the set's first seed).
+        seed: Its seed.
+        stage: 1 for the first ``[stages] first`` runs of each set, else 2 (1 if the study has one stage).
+    """
+
+    label: str
+    index: int
+    seed: int
+    stage: int
+
+    @property
+    def name(self) -> str:
+        """The file name of its store and archive, without suffix."""
+        return f"set{self.label}-seed{self.seed}"
+
+
+def planned_runs(study: StudyFile, *, stage: int | None = None) -> list[PlannedRun]:
+    """The study's runs in the order they are evolved: the i-th seed of every set in turn."""
+    out = []
+    for i in range(max(len(s.seeds) for s in study.sets)):
+        for s in study.sets:
+            if i < len(s.seeds):
+                st = 1 if study.first_stage is None or i < study.first_stage else 2
+                if stage is None or st <= stage:
+                    out.append(PlannedRun(s.label, i, s.seeds[i], st))
+    return out
+
+
+def archive_path(study: StudyFile, run: PlannedRun) -> Path:
+    """Where the run's archive goes."""
+    return study.archive / f"{run.name}.lineage"
+
+
+def store_path(study: StudyFile, run: PlannedRun) -> Path:
+    """Where the run's full store goes."""
+    return study.work / f"{run.name}.db"
+
+
+def problem_of(study: StudyFile, run: PlannedRun) -> dict[str, Any] | None:
+    """The description of the run's problem; ``None`` for a transplant whose body's run is not archived."""
+    plan = study.set(run.label)
+    if plan.run_set is not None:
+        return make_problem(plan.run_set, study.physics).describe()
+    if plan.problem is not None:
+        return normalize(rebuild(plan.problem).describe())
+    assert plan.transplant is not None
+    source = study.set(plan.transplant)
+    donor = PlannedRun(source.label, run.index, source.seeds[run.index], run.stage)
+    path = archive_path(study, donor)
+    if not path.exists():
+        return None
+    with Lineage(path) as lin:
+        body = lin.best(0).genome
+        problem = lin.rebuild(0)
+    return freeze_morphology(problem, body).describe()
+
+
+def _differences(stored: dict[str, Any], planned: dict[str, Any], prefix: str) -> list[str]:
+    out = []
+    for key in sorted(set(stored) | set(planned)):
+        a, b = stored.get(key), planned.get(key)
+        if isinstance(a, dict) and isinstance(b, dict):
+            out += _differences(a, b, f"{prefix}{key}.")
+        elif a != b:
+            out.append(f"{prefix}{key} is {json.dumps(a)} there and {json.dumps(b)} in the study file")
+    return out
+
+
+def _check_run_row(path: Path, con: sqlite3.Connection, study: StudyFile, run: PlannedRun,
+                   problem: dict[str, Any] | None) -> None:
+    """Refuses a store or archive whose run is not the one the study file plans."""
+    row = con.execute("SELECT seed, problem, ga FROM runs WHERE run = 0").fetchone()
+    if row is None:
+        raise InputError(f"{path} holds no run 0; it is not a run of this study (move it away)")
+    diffs = [] if row[0] == run.seed else [f"seed is {row[0]} there and {run.seed} in the study file"]
+    diffs += _differences(json.loads(row[2]), study.ga.to_dict(), "protocol.")
+    if problem is not None:
+        diffs += _differences(normalize(json.loads(row[1])), normalize(problem), "problem.")
+    if diffs:
+        raise InputError(f"{path} contradicts {study.path.name}: {diffs[0]}"
+                         + (f" (and {len(diffs) - 1} more)" if len(diffs) > 1 else "")
+                         + "; a study file may add runs but not change those it holds")
+
+
+def check_archives(study: StudyFile) -> dict[str, Path]:
+    """The archives the study holds, each checked against the study file.
+
+    Raises:
+        InputError: If an archive is of no planned run, or contradicts the file's protocol, physics or seed.
+    """
+    planned = {r.name: r for r in planned_runs(study)}
+    found: dict[str, Path] = {}
+    if not study.archive.exists():
+        return found
+    for path in sorted(study.archive.glob("*.lineage")):
+        run = planned.get(path.stem)
+        if run is None:
+            raise InputError(f"{path} is a run the study file does not name; add its seed back to "
+                             f"{study.path.name}, or move the archive out of {study.archive}")
+        with closing(open_store(path, mode="read")) as con:
+            if not is_archive(con):
+                raise InputError(f"{path} is a full store, not an archive; archives are written by 'landscape "
+                                 "study run'")
+            _check_run_row(path, con, study, run, problem_of(study, run))
+        found[run.name] = path
+    return found
+
+
+@dataclass(frozen=True)
+class SetStatus:
+    """How far one set of a study has come.
+
+    Attributes:
+        label: The set.
+        planned: Its runs (up to the stage asked for).
+        archived: Its runs archived.
+        in_progress: Its runs with a store but no archive, as (seed, generations completed).
+    """
+
+    label: str
+    planned: int
+    archived: int
+    in_progress: tuple[tuple[int, int], ...]
+
+
+@dataclass(frozen=True)
+class StudyStatus:
+    """What a study holds and what is left.
+
+    Attributes:
+        sets: One row a set.
+        generations_left: Generations still to evolve (a run's initial population counts as one).
+        seconds_per_generation: The mean evaluation time a generation of the archived runs took, or
+            ``None`` before any run is archived.
+        stage: The stage the study has reached: every run of stage 1 archived gives 1, of all gives 2.
+    """
+
+    sets: tuple[SetStatus, ...]
+    generations_left: int
+    seconds_per_generation: float | None
+    stage: int
+
+    @property
+    def seconds_left(self) -> float | None:
+        """The estimated time left at the archived runs' pace (``None`` if unknown)."""
+        if self.seconds_per_generation is None:
+            return None
+        return self.generations_left * self.seconds_per_generation
+
+
+def _progress(path: Path) -> int:
+    """Generations a run's store has completed (-1 if none), read without changing it."""
+    try:
+        with closing(open_store(path, mode="read")) as con:
+            row = con.execute("SELECT generations_completed FROM runs WHERE run = 0").fetchone()
+    except InputError:
+        return -1
+    return -1 if row is None else int(row[0])
+
+
+def study_status(study: StudyFile, *, stage: int | None = None) -> StudyStatus:
+    """The study's status from its archives and work stores (nothing is written)."""
+    archives = check_archives(study)
+    rows, left, spent, gens = [], 0, 0.0, 0
+    per_run = study.ga.generations + 1
+    for path in archives.values():
+        with closing(open_store(path, mode="read")) as con:
+            (seconds,) = con.execute("SELECT seconds FROM runs WHERE run = 0").fetchone()
+        spent, gens = spent + seconds, gens + per_run
+    runs = planned_runs(study, stage=stage)
+    for plan in study.sets:
+        mine = [r for r in runs if r.label == plan.label]
+        done = [r for r in mine if r.name in archives]
+        going = []
+        for r in mine:
+            if r.name in archives:
+                continue
+            store = store_path(study, r)
+            g = _progress(store) if store.exists() else -1
+            if store.exists():
+                going.append((r.seed, g))
+            left += per_run - (g + 1)
+        rows.append(SetStatus(plan.label, len(mine), len(done), tuple(going)))
+    first = planned_runs(study, stage=1)
+    reached = 2 if all(r.name in archives for r in planned_runs(study)) else (
+        1 if all(r.name in archives for r in first) else 0)
+    return StudyStatus(tuple(rows), left, spent / gens if gens else None, reached)
+
+
+def _evolve_one(study: StudyFile, run: PlannedRun, problem: dict[str, Any], start: Callable[[Any], Executor],
+                on_generation: Callable[[PlannedRun, GenerationStats], None] | None) -> ArchiveInfo:
+    store = store_path(study, run)
+    study.work.mkdir(parents=True, exist_ok=True)
+    if store.exists():
+        con = open_store(store, mode="append")
+        try:
+            _check_run_row(store, con, study, run, problem)
+        except BaseException:
+            con.close()
+            raise
+    else:
+        con = open_store(store, mode="create")
+        create_runs(con, 1, seed=run.seed, problem=problem, ga=study.ga)
+    try:
+        (status,) = con.execute("SELECT status FROM runs WHERE run = 0").fetchone()
+        if status != "completed":
+            evolve_runs(con, [0], start,
+                        on_generation=None if on_generation is None else (lambda s: on_generation(run, s)))
+    finally:
+        con.close()
+    return archive_run(store, archive_path(study, run))
+
+
+def run_study(study: StudyFile, start: Callable[[Any], Executor], *, stage: int | None = None,
+              max_runs: int | None = None, on_generation: Callable[[PlannedRun, GenerationStats], None] | None = None,
+              on_archived: Callable[[PlannedRun, ArchiveInfo], None] | None = None) -> list[PlannedRun]:
+    """Evolves and archives the study's runs that have no archive yet, in order; returns those archived.
+
+    Args:
+        study: The study.
+        start: Starts an executor for a problem (``Where.start``); the same bits on any.
+        stage: Only the runs of stages up to this one (``None``: all).
+        max_runs: Archive at most this many runs, then return (a piece that fits a sitting).
+        on_generation: Called after each committed generation.
+        on_archived: Called after each archive is written.
+
+    Raises:
+        InputError: If an archive or a work store contradicts the study file (nothing is written then).
+        KeyboardInterrupt: After the running run is marked stopped (it resumes exactly).
+    """
+    archives = check_archives(study)
+    done: list[PlannedRun] = []
+    waiting = True
+    while waiting:
+        waiting = False
+        for run in planned_runs(study, stage=stage):
+            if run.name in archives or (max_runs is not None and len(done) >= max_runs):
+                continue
+            problem = problem_of(study, run)
+            if problem is None:  # its body's run is not archived yet; it may be after this round
+                waiting = True
+                continue
+            info = _evolve_one(study, run, problem, start, on_generation)
+            archives[run.name] = info.path
+            done.append(run)
+            if on_archived is not None:
+                on_archived(run, info)
+        if max_runs is not None and len(done) >= max_runs:
+            break
+        if waiting and not any(problem_of(study, r) is not None for r in planned_runs(study, stage=stage)
+                               if r.name not in archives):
+            break
+    return done
+
+
+def format_seconds(seconds: float | None) -> str:
+    """``3 h 12 min``, ``4 min``, or ``unknown``."""
+    if seconds is None or not math.isfinite(seconds):
+        return "unknown"
+    minutes = round(seconds / 60)
+    return f"{minutes // 60} h {minutes % 60} min" if minutes >= 60 else f"{minutes} min"
