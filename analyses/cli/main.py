@@ -24,6 +24,7 @@ from analyses.cli import (
     lon,
     project,
     replay,
+    report,
     report_evolution,
     report_landscape,
     report_networks,
@@ -40,7 +41,7 @@ from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
             smoothing, walks, project, bypass, report_landscape, report_networks, lon, stn,
-            study, backup)
+            study, report, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 
