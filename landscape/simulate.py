@@ -13,6 +13,7 @@ serves the halt checks, the gait summary and the next controller update.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -37,6 +38,11 @@ class Policy(Protocol):
 
     def act(self, touch_left: float, touch_right: float, angles: Sequence[float]) -> list[float]:
         """Returns six desired joint angles (radians) from the sensors."""
+
+
+StepObserver = Callable[[int, BipedHandle], None]
+"""Sees the world after each physics step of :meth:`Simulator.run` (step 0: the start), for
+rendering (:mod:`landscape.render`); it may read the world but must not change it."""
 
 
 @dataclass(frozen=True)
@@ -151,6 +157,7 @@ class Simulator:
         trajectory: bool = False,
         start: StartPose | None = None,
         max_steps: int | None = None,
+        observer: StepObserver | None = None,
     ) -> Evaluation:
         """Evaluates a body under a policy until a halt or the last step.
 
@@ -160,6 +167,8 @@ class Simulator:
             trajectory: Also return the centre of mass after every step.
             start: A start other than standing still.
             max_steps: Overrides ``config.max_steps``.
+            observer: Called with the step number and the body at the start and after every
+                physics step; it wraps the step function, so the loop is the same without it.
 
         Returns:
             The evaluation; fitness is the centre of mass's northern displacement in ul.
@@ -183,6 +192,9 @@ class Simulator:
         servos = self.servos(body, joints)
         start_com = self.centre_of_mass(h)
         path = [start_com] if trajectory else None
+        if observer is not None:
+            observer(0, h)
+            step = _observed(step, observer, h)
         policy.reset()
         act = policy.act
         (wx, wy, wz), q = base_pose(body, c)
@@ -355,3 +367,14 @@ class Simulator:
             z += m * pz
         inv = 1.0 / sum(biped.masses)
         return x * inv, y * inv, z * inv
+
+
+def _observed(step: Callable[[int], None], observer: StepObserver, biped: BipedHandle) -> Callable[[int], None]:
+    """The step function followed by ``observer`` with the number of the step just taken."""
+    count = itertools.count(1)
+
+    def observed_step(client: int) -> None:
+        step(client)
+        observer(next(count), biped)
+
+    return observed_step
