@@ -49,7 +49,7 @@ figcaption { color: var(--muted); font-size: 0.9em; }
 .verdict dt { color: var(--muted); }
 .fact { margin-left: 0.5em; }
 ul.absent li { color: var(--warn); } ul.absent li span { color: var(--ink); }
-details { margin: 0.4em 0 1em; } summary { cursor: pointer; }
+details { margin: 0.2em 0; } summary { cursor: pointer; } div.file p { margin: 0.2em 0; }
 footer { color: var(--muted); font-size: 0.85em; border-top: 1px solid var(--line); margin-top: 3em;
   padding-top: 0.5em; }
 """

@@ -132,8 +132,8 @@ def _files(folder: Path, referenced: set[str]) -> tuple[list[Attachment], list[F
     """The folder's other files: attachments (CSVs with their tables), unreferenced figures, files too large."""
     files, figures, large = [], [], []
     for f in sorted(p for p in folder.iterdir() if p.is_file() and not p.name.startswith(".")):
-        if f.name in _STUDY_FILES or f.name in referenced:
-            continue
+        if f.name in _STUDY_FILES or f.name in referenced or f.suffix.lower() in (".html", ".htm"):
+            continue  # a page made from the folder is not part of it
         size = f.stat().st_size
         mime = IMAGE_TYPES.get(f.suffix.lower())
         if size > MAX_FILE_BYTES:

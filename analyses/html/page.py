@@ -123,13 +123,13 @@ def _verdict(v: Verdict, link: Link) -> str:
 
 def _attachment(a: Attachment, prefix: str, ids: _Ids, link: Link) -> str:
     id_ = ids.take(f"{prefix}file-{slug(a.name)}")
-    size = f"{len(a.data) / 1e3:.1f} kB"
-    out = (f'<div class="file" id="{id_}"><p><a download="{_e(a.name)}" href="{_data_uri(a.mime, a.data)}">'
-           f"{_e(a.name)}</a> <span class=\"muted\">({size}, download)</span></p>")
-    if a.table is not None:
-        n = a.table.total_rows if a.table.total_rows is not None else len(a.table.rows)
-        out += f"<details><summary>its table ({n} rows)</summary>{_table(a.table, link)}</details>"
-    return out + "</div>"
+    line = (f'<a download="{_e(a.name)}" href="{_data_uri(a.mime, a.data)}">{_e(a.name)}</a> '
+            f'<span class="muted">({len(a.data) / 1e3:.1f} kB, download)</span>')
+    if a.table is None:
+        return f'<div class="file" id="{id_}"><p>{line}</p></div>'
+    n = a.table.total_rows if a.table.total_rows is not None else len(a.table.rows)
+    return (f'<div class="file" id="{id_}"><details><summary>{line}: a table of {n} rows, shown on a click'
+            f"</summary>{_table(a.table, link)}</details></div>")
 
 
 def _block(b: Block, prefix: str, ids: _Ids, link: Link) -> str:

@@ -188,9 +188,7 @@ _NAMING_KEYS = ("store", "run_set", "run", "name", "group", "space")
 def _seeds_fact(summary: dict[str, Any] | None) -> Fact:
     rows = []
     for path, value in _keyed(summary, ("seed", "seeds")):
-        owner: Any = summary
-        for key in path[:-1]:
-            owner = owner[int(key)] if isinstance(owner, list) else owner[key]
+        owner = _at(summary, path[:-1])
         named = ", ".join(f"{k} {value_text(owner[k])}" for k in _NAMING_KEYS if k in owner)
         rows.append((" / ".join(path), named, value_text(value)))
     if not rows:
@@ -210,6 +208,34 @@ def _settings_fact(summary: dict[str, Any] | None) -> Fact:
     return Fact("Settings and budgets", (_paths_table(rows, "setting"),))
 
 
+def _at(summary: Any, path: tuple[str, ...]) -> Any:
+    """The value at a path of keys and list positions (as :func:`leaves` gives them)."""
+    for key in path:
+        summary = summary[int(key)] if isinstance(summary, list) else summary[key]
+    return summary
+
+
+def _where(summary: dict[str, Any], path: tuple[str, ...]) -> str:
+    """A path of keys, with the name the object there gives itself (its 'analysis' or 'name'), when it has one."""
+    owner = _at(summary, path)
+    name = next((owner[k] for k in ("analysis", "name") if isinstance(owner, dict) and k in owner), None)
+    return " / ".join(path) + (f" ({value_text(name)})" if name is not None else "")
+
+
+def _costs_elsewhere(summary: dict[str, Any]) -> Table | None:
+    """Costs recorded beside the results (a space's evaluations and minutes): one row per object that holds them."""
+    rows: dict[tuple[str, ...], dict[str, Any]] = {}
+    for path, value in leaves(summary):
+        if path and path[-1] in _COST_KEYS and not isinstance(value, list):
+            rows.setdefault(path[:-1], {})[path[-1]] = value
+    if not rows:
+        return None
+    columns = [k for k in sorted(_COST_KEYS) if any(k in r for r in rows.values())]
+    body = [(_where(summary, p), *(value_text(r[k]) if k in r else "" for k in columns)) for p, r in rows.items()]
+    return Table(("where", *columns), tuple(body[:MAX_ROWS]), caption="Recorded beside the results",
+                 total_rows=len(body) if len(body) > MAX_ROWS else None)
+
+
 def _cost_fact(summary: dict[str, Any] | None) -> Fact:
     s = summary or {}
     blocks: list[Block] = []
@@ -219,9 +245,8 @@ def _cost_fact(summary: dict[str, Any] | None) -> Fact:
     if isinstance(s.get("time_estimate"), dict):
         blocks.append(_paths_table(list(leaves(s["time_estimate"])), "time estimate"))
     rest = {k: v for k, v in s.items() if k not in ("costs", "time_estimate", "settings")}
-    found = [(p, v) for p, v in leaves(rest) if p and p[-1] in _COST_KEYS and not isinstance(v, list)]
-    if found:
-        blocks.append(_paths_table(found, "where"))
+    if found := _costs_elsewhere(rest):
+        blocks.append(found)
     return Fact("Cost", tuple(blocks), note="" if blocks else
                 "summary.json records no cost (no 'costs', no evaluations, simulations or minutes)")
 
