@@ -1,0 +1,112 @@
+"""One line of text per test, for reports: the effect, its interval, p, Holm's p and what it could see.
+
+A line reads, for a comparison in a family::
+
+    set 2 > set 1: A12 = 0.63 [0.48, 0.78], p = 0.04 (exact), Holm p = 0.12 (family: H1-H4, 4 tests);
+    not rejected, smallest detectable A12 at n = 10/10 (alpha 0.05/4): 0.87
+
+Within a family the verdict is the family's (Holm's p against its alpha), and the detectable effect
+(or margin) is stated at Bonferroni's ``alpha / k``, the strictest step of Holm's procedure, so it
+is an upper bound on what the family could have detected; alone, a test is judged at its own alpha.
+An effect whose resamples were all equal (complete separation) is shown without an interval.
+"""
+
+from __future__ import annotations
+
+from analyses.stats.effect_size import EffectSize
+from analyses.stats.equivalence import EquivalenceTest, detectable_margin
+from analyses.stats.multiplicity import HolmFamily
+from analyses.stats.paired import PairedComparison
+from analyses.stats.running_time import RunningTime
+from analyses.stats.two_groups import GroupComparison
+from landscape.errors import InputError
+
+Result = GroupComparison | PairedComparison | EquivalenceTest | RunningTime
+
+
+def _p(p: float) -> str:
+    return f"{p:.2g}"
+
+
+def _effect(effect: EffectSize) -> str:
+    if effect.method == "degenerate":
+        return f"{effect.name} = {effect.estimate:.2f} (every resample the same: no interval)"
+    return f"{effect.name} = {effect.estimate:.2f} [{effect.low:.2f}, {effect.high:.2f}]"
+
+
+def _holm(label: str, family: HolmFamily | None) -> str:
+    if family is None:
+        return ""
+    return f", Holm p = {_p(family.adjusted_p(label))} (family: {family.family}, {family.size} tests)"
+
+
+def _level(family: HolmFamily | None) -> str:
+    """The level a family's detectable effect is stated at (nothing for a test alone)."""
+    return f" (alpha {family.alpha:g}/{family.size})" if family is not None and family.size > 1 else ""
+
+
+def _comparison(r: GroupComparison | PairedComparison, family: HolmFamily | None) -> str:
+    if isinstance(r, GroupComparison):
+        effect, sizes = r.a12, f"n = {r.n[0]}/{r.n[1]}"
+    else:
+        effect, sizes = r.r_rb, f"{r.nonzero} nonzero pairs" + (f" of {r.pairs}" if r.nonzero != r.pairs else "")
+    name = effect.name
+    head = (f"{r.label}: {_effect(effect)}, p = {_p(r.p)} ({r.method})"
+            f"{_holm(r.label, family)}")
+    rejected = family.is_rejected(r.label) if family is not None else r.rejected
+    if rejected:
+        return f"{head}; rejected, {sizes}"
+    alpha = family.alpha / family.size if family is not None else r.alpha
+    detectable = r.detectable_at(alpha) if family is not None else r.detectable
+    if detectable is None:
+        return (f"{head}; not rejected, no {name} is detectable at {sizes}{_level(family)} "
+                f"(smallest possible p = {_p(r.smallest_p)})")
+    return f"{head}; not rejected, smallest detectable {name} at {sizes}{_level(family)}: {detectable:.2f}"
+
+
+def _equivalence(r: EquivalenceTest, family: HolmFamily | None) -> str:
+    interval = ("no interval (no spread)" if r.interval is None else
+                f"{1 - 2 * r.alpha:.0%} interval [{r.interval[0]:.2f}, {r.interval[1]:.2f}]")
+    head = (f"{r.label} (margin {r.margin:g} in A12): {_effect(r.a12)}, "
+            f"{interval}, TOST p = {_p(r.p)}{_holm(r.label, family)}")
+    shown = family.is_rejected(r.label) if family is not None else r.equivalent
+    sizes = f"n = {r.n[0]}/{r.n[1]}"
+    if shown:
+        return f"{head}; equivalent, {sizes}"
+    alpha = family.alpha / family.size if family is not None else r.alpha
+    margin = detectable_margin(*r.n, alpha=alpha, power=r.power) if family is not None else r.detectable_margin
+    if margin is None:
+        return f"{head}; not shown equivalent, and no margin under 0.5 could be at {sizes}{_level(family)}"
+    return (f"{head}; not shown equivalent, smallest margin shown with power {r.power:g} at {sizes}"
+            f"{_level(family)}: {margin:.2f}")
+
+
+def _running_time(r: RunningTime) -> str:
+    def num(v: float) -> str:
+        return "inf" if v == float("inf") else f"{v:,.0f}"
+
+    target = f", {r.target}" if r.target else ""
+    return (f"{r.name or 'runs'}{target}: ERT = {num(r.ert)} [{num(r.low)}, {num(r.high)}] evaluations "
+            f"({r.hits}/{r.runs} runs hit)")
+
+
+def render(result: Result, family: HolmFamily | None = None) -> str:
+    """One line for ``result``; with ``family``, its Holm p and the family's verdict.
+
+    Raises:
+        InputError: ``result`` is not in ``family``, or is not a result of this package.
+    """
+    if isinstance(result, GroupComparison | PairedComparison):
+        return _comparison(result, family)
+    if isinstance(result, EquivalenceTest):
+        return _equivalence(result, family)
+    if isinstance(result, RunningTime):
+        return _running_time(result)
+    raise InputError(f"cannot render a {type(result).__name__}; give a comparison, an equivalence test or an ERT")
+
+
+def render_family(family: HolmFamily) -> str:
+    """One line for a Holm family: each test's p, adjusted p and verdict."""
+    tests = "; ".join(f"{label}: p = {_p(p)}, Holm p = {_p(a)}{' (rejected)' if r else ''}"
+                      for label, p, a, r in zip(family.labels, family.p, family.adjusted, family.rejected, strict=True))
+    return f"family {family.family} (Holm, alpha {family.alpha:g}, {family.size} tests): {tests}"
