@@ -2,8 +2,9 @@
 
 Each page must load with nothing in the console at error level (a script error, or anything its
 Content-Security-Policy refused to load), every image decoded (natural width above 0), every
-section of the folder present by its heading, nothing fetched but data URIs, and its tables
-sorted by a click. A screenshot of each is taken; set LANDSCAPE_SCREENSHOTS to a folder to keep them.
+figure of the folder and every section of its README present, nothing fetched but data URIs,
+every link inside the page landing on an id, and its tables sorted by a click. A screenshot of
+each is taken; set LANDSCAPE_SCREENSHOTS to a folder to keep them.
 """
 
 import os
@@ -76,6 +77,10 @@ def _check_loaded(browser, figures):
     assert names >= set(figures)  # every figure of the folder is on the page
     fetched = browser.execute_script("return performance.getEntriesByType('resource').map(r => r.name);")
     assert all(name.startswith("data:") for name in fetched), fetched
+    dangling = browser.execute_script(
+        "return Array.from(document.querySelectorAll('a[href^=\"#\"]')).map(a => a.getAttribute('href'))"
+        ".filter(h => h.length > 1 && !document.getElementById(h.slice(1)));")
+    assert dangling == []  # every link inside the page (contents, index, a README's link to its CSV) lands
 
 
 def _headings_in(browser, scope):
