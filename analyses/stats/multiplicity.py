@@ -104,7 +104,10 @@ def holm(tests: Mapping[str, float] | Sequence[Tested], *, family: str, alpha: f
     twice = sorted({label for label in labels if labels.count(label) > 1})
     if twice:
         raise InputError(f"the family {family!r} holds {twice[0]!r} twice; give each test a distinct label")
-    p = np.array([float(v) for _, v in pairs])
+    try:
+        p = np.array([float(v) for _, v in pairs])
+    except (TypeError, ValueError):
+        raise InputError(f"every p of the family {family!r} must be a number in [0, 1]") from None
     bad = np.flatnonzero(~((p >= 0) & (p <= 1)))
     if len(bad):
         raise InputError(f"the p of {labels[bad[0]]!r} is {p[bad[0]]}; a p-value lies in [0, 1]")

@@ -8,16 +8,17 @@ for untied data: exact up to 50 a group, the normal approximation beyond.
 
 Power is simulated with common random numbers: ``draws`` seeded samples of standard normals are
 drawn once, and for each the smallest shift at which the test rejects is found exactly. A rank
-test rejects when its statistic reaches a critical value (read from scipy's own p-values on
-samples built to have each possible statistic), and its statistic grows with the shift one pair
-(or one Walsh average) at a time, so that smallest shift is an order statistic of the pairwise
-differences. Power at a shift is then the share of draws whose threshold lies below it, and the
-detectable effect at power 0.8 is the 0.8 quantile of the thresholds: one sort, no search.
+test rejects when its statistic reaches a critical value (found by bisection on scipy's own
+p-values of samples built to have a given statistic), and its statistic grows with the shift one
+pair (or one Walsh average) at a time, so that smallest shift is an order statistic of the
+pairwise differences. Power at a shift is then the share of draws whose threshold lies below it,
+and the detectable effect at power 0.8 is the 0.8 quantile of the thresholds: one sort.
 Power is of rejecting in the direction of the effect (for a two-sided test, its upper half).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import lru_cache
 
 import numpy as np
@@ -42,44 +43,59 @@ def _untied_method(largest: int) -> str:
     return "exact" if largest <= EXACT_MAX else "asymptotic"
 
 
-@lru_cache(maxsize=256)
-def _mann_whitney_p(m: int, n: int, alternative: str) -> np.ndarray:
-    """The p scipy gives ``x`` over ``y`` for every U in 0..m n, on untied samples built to have it."""
-    u = np.arange(m * n + 1)
+def _mann_whitney_p(m: int, n: int, side: str, u: np.ndarray) -> np.ndarray:
+    """The p scipy gives ``x`` over ``y`` at each U in ``u``, on untied samples built to have it."""
     full, rest = np.divmod(u, n)  # x_i above all n of y for the first `full` of x, one more above `rest`
     i = np.arange(m)
     below = np.where(i < full[:, None], n, np.where(i == full[:, None], rest[:, None], 0))
     x = below - 0.5 + (i + 1) / (2.0 * (m + 1))  # each x between its y's, no two x equal
     y = np.broadcast_to(np.arange(n, dtype=float), (len(u), n))
-    return stats.mannwhitneyu(x, y, alternative=alternative, method=_untied_method(max(m, n)), axis=1).pvalue
+    return stats.mannwhitneyu(x, y, alternative=side, method=_untied_method(max(m, n)), axis=1).pvalue
+
+
+def _wilcoxon_p(n: int, side: str, w: np.ndarray) -> np.ndarray:
+    """The p scipy gives each positive-rank sum in ``w``, on untied nonzero differences built to have it."""
+    left, signs = w.copy(), np.empty((len(w), n))
+    for rank in range(n, 0, -1):  # greedy: every sum up to n(n+1)/2 is a subset sum of 1..n
+        take = rank <= left
+        signs[:, rank - 1] = np.where(take, 1.0, -1.0)
+        left = left - take * rank
+    return stats.wilcoxon(signs * np.arange(1, n + 1), alternative=side, method=_untied_method(n), axis=1).pvalue
+
+
+def _p_function(test: str, sizes: tuple[int, ...], side: str) -> tuple[Callable[[np.ndarray], np.ndarray], int]:
+    """The test's p as a function of its statistic, and the statistic's largest value."""
+    if test == "mann-whitney":
+        m, n = sizes
+        return (lambda u: _mann_whitney_p(m, n, side, u)), m * n
+    (n,) = sizes
+    return (lambda w: _wilcoxon_p(n, side, w)), n * (n + 1) // 2
 
 
 @lru_cache(maxsize=256)
-def _wilcoxon_p(n: int, alternative: str) -> np.ndarray:
-    """The p scipy gives every positive-rank sum W+ in 0..n(n+1)/2, on untied nonzero differences."""
-    total = n * (n + 1) // 2
-    d = np.empty((total + 1, n))
-    for w in range(total + 1):
-        left, signs = w, np.full(n, -1.0)
-        for rank in range(n, 0, -1):  # greedy: every sum up to n(n+1)/2 is a subset sum of 1..n
-            if rank <= left:
-                signs[rank - 1], left = 1.0, left - rank
-        d[w] = signs * np.arange(1, n + 1)
-    return stats.wilcoxon(d, alternative=alternative, method=_untied_method(n), axis=1).pvalue
+def _critical(test: str, sizes: tuple[int, ...], side: str, alpha: float) -> int | None:
+    """The smallest statistic in the upper half whose p is at most ``alpha``; None when none is.
 
-
-def _critical(p: np.ndarray, alpha: float) -> int | None:
-    """The smallest statistic (upper side) whose p is at most ``alpha``; None when none is."""
-    hits = np.flatnonzero(p <= alpha)
-    hits = hits[hits >= (len(p) - 1) / 2]
-    return int(hits[0]) if len(hits) else None
+    p falls as the statistic rises through the upper half, so a bisection finds it in a few scipy calls.
+    """
+    p, top = _p_function(test, sizes, side)
+    if p(np.array([top]))[0] > alpha:
+        return None
+    low, high = -(-top // 2), top  # p(high) <= alpha; search [low, high]
+    while low < high:
+        mid = (low + high) // 2
+        if p(np.array([mid]))[0] <= alpha:
+            high = mid
+        else:
+            low = mid + 1
+    return high
 
 
 @lru_cache(maxsize=256)
 def _mann_whitney_thresholds(m: int, n: int, alpha: float, alternative: str, draws: int, seed: int) -> np.ndarray:
     """Each draw's smallest rejecting shift, sorted (empty when no U rejects)."""
     side = "two-sided" if alternative == "two-sided" else "greater"
-    k = _critical(_mann_whitney_p(m, n, side), alpha)
+    k = _critical("mann-whitney", (m, n), side, alpha)
     if k is None:
         return np.empty(0)
     rng = np.random.default_rng(seed)
@@ -97,7 +113,7 @@ def _mann_whitney_thresholds(m: int, n: int, alpha: float, alternative: str, dra
 def _wilcoxon_thresholds(n: int, alpha: float, alternative: str, draws: int, seed: int) -> np.ndarray:
     """Each draw's smallest rejecting shift of the differences, sorted (empty when no W+ rejects)."""
     side = "two-sided" if alternative == "two-sided" else "greater"
-    k = _critical(_wilcoxon_p(n, side), alpha)
+    k = _critical("wilcoxon", (n,), side, alpha)
     if k is None:
         return np.empty(0)
     rng = np.random.default_rng(seed)
@@ -208,11 +224,13 @@ def mann_whitney_smallest_p(m: int, n: int, *, alternative: str = "greater") -> 
     """The smallest p a Mann-Whitney test of m against n untied values can give (every x above every y)."""
     alt = validate.alternative(alternative)
     _sizes(m, n)
-    return float(_mann_whitney_p(int(m), int(n), "two-sided" if alt == "two-sided" else "greater")[-1])
+    return float(_mann_whitney_p(int(m), int(n), "two-sided" if alt == "two-sided" else "greater",
+                                 np.array([int(m) * int(n)]))[0])
 
 
 def wilcoxon_smallest_p(n: int, *, alternative: str = "greater") -> float:
     """The smallest p a Wilcoxon signed-rank test of n pairs can give (every difference of one sign)."""
     alt = validate.alternative(alternative)
     _sizes(n)
-    return float(_wilcoxon_p(int(n), "two-sided" if alt == "two-sided" else "greater")[-1])
+    return float(_wilcoxon_p(int(n), "two-sided" if alt == "two-sided" else "greater",
+                             np.array([int(n) * (int(n) + 1) // 2]))[0])

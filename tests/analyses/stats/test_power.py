@@ -54,7 +54,7 @@ def test_the_shortcut_agrees_with_brute_force_simulation():
 
 def test_the_shortcut_agrees_with_noethers_normal_approximation():
     # Noether (1987): power = Phi((A - 1/2) / sqrt((m + n + 1) / (12 m n)) - z_{1 - alpha}), good from n ~ 10
-    for a, m, n in [(0.71, 10, 10), (0.71, 30, 30), (0.62, 40, 25)]:
+    for a, m, n in [(0.71, 10, 10), (0.71, 30, 30), (0.62, 40, 25), (0.6, 80, 70)]:  # 80/70: the asymptotic test
         noether = stats.norm.cdf((a - 0.5) / np.sqrt((m + n + 1) / (12 * m * n)) - stats.norm.ppf(0.95))
         assert mann_whitney_power(a, m, n) == pytest.approx(noether, abs=0.05)
 
@@ -66,6 +66,12 @@ def test_the_detectable_effect_has_the_power_it_claims():
         assert mann_whitney_power(a, m, n) == pytest.approx(0.8, abs=0.002)
     r = detectable_rank_biserial(15)
     assert brute_wilcoxon(r, 15, 0.05) == pytest.approx(0.8, abs=0.05)
+    # beyond 50 pairs the asymptotic test: the power of the signed-rank test against a normal shift is
+    # that of the t test times its efficiency 3 / pi (Noether), at the shift the detectable r means
+    r = detectable_rank_biserial(80)
+    shift = stats.norm.ppf((1 + r) / 2) / np.sqrt(2)
+    t_power = stats.norm.cdf(shift * np.sqrt(80 * 3 / np.pi) - stats.norm.ppf(0.95))
+    assert t_power == pytest.approx(0.8, abs=0.03)
 
 
 def test_the_detectable_effect_shrinks_with_n_and_grows_with_a_stricter_alpha():

@@ -42,6 +42,7 @@ CASES = [
     (lambda: holm({"a": 1.2}, family="H1-H4"), "the p of 'a' is 1.2"),
     (lambda: holm({"a": float("nan")}, family="H1-H4"), "the p of 'a' is nan"),
     (lambda: holm({"a": 0.1}, family=" "), "needs a name"),
+    (lambda: holm({"a": "low"}, family="f"), "must be a number in [0, 1]"),
     (lambda: holm({"a": 0.1}, family="f", alpha=0), "alpha must lie strictly between 0 and 1"),
     (lambda: holm([compare_groups(X, Y), compare_groups(Y, X, names=("x", "y"))], family="f"), "holds 'x > y' twice"),
     (lambda: mann_whitney_power(1.2, 10, 10), "A12 must lie in [0, 1]"),
