@@ -1,0 +1,38 @@
+"""``landscape report-replication FILE``: the replication report, remade from a study's archives at any stage."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from analyses.cli.args import add_executor_arguments, command_line, positive, where_of
+from analyses.replication.report import write_replication
+from analyses.replication.study_result import replicate
+from evolve.cache import MEMORY
+from evolve.study_file import read_study
+
+
+def run(args: argparse.Namespace) -> int:
+    """Reads the archives, scores the final bests again, tests the claims and writes the report."""
+    study = read_study(args.file)
+    out = Path(args.out) if args.out else study.path.parent
+    result = replicate(study, where=where_of(args), cache=args.cache or MEMORY, starts=args.starts,
+                       rescoring=not args.no_rescore)
+    written = write_replication(result, out, command=command_line())
+    print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape report-replication``."""
+    p = sub.add_parser("report-replication", help="the replication report from a study's archives",
+                       description="Table 2 at this stage of the study, Fig. 2 bands, ECDFs, H1-H4 with A12, Holm "
+                                   "and detectable effects, the winner's curse and the bodies, from the archives.")
+    p.add_argument("file", metavar="FILE", help="the study file (TOML)")
+    p.add_argument("--out", metavar="DIR", help="the report's folder (default: the study file's)")
+    p.add_argument("--starts", type=positive, default=5, help="leaned starts of the smoothed re-scoring (default 5)")
+    p.add_argument("--no-rescore", action="store_true", help="skip scoring the final bests again")
+    p.add_argument("--cache", metavar="FILE", help="an evaluation cache for the re-scoring (default: in memory)")
+    add_executor_arguments(p)
+    p.set_defaults(func=run)

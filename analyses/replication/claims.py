@@ -1,0 +1,82 @@
+"""The paper's claims as tests over a study's archived runs, one family for Holm's correction.
+
+* **H1** set 2 (variable body) finds fitter gaits than set 1 (fixed): one-sided Mann-Whitney on the
+  final bests, and again on the final bests scored on the smoothed landscape (the winner's curse);
+* **H3** set 2 above set 1t (the body of each set-2 final best, fixed, evolved again from a new
+  seed): the search through the body mattered, beyond the body it found;
+* **H4** set 4 (variable body, blocks) no better than set 3 (fixed, blocks): two one-sided tests of
+  equivalence within a margin of A12, and the non-superiority test alone.
+
+A claim whose sets are not yet archived (2 runs at least each) is left out of the family, and the
+report says so. Each test carries A12 with its interval and, when it does not reject, the smallest
+effect it could have detected at its sizes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from analyses.replication.collect import StudyRuns
+from analyses.replication.rescore import Rescores
+from analyses.stats import EquivalenceTest, GroupComparison, HolmFamily, compare_groups, equivalence_test, holm
+
+FAMILY = "the replication's claims (H1, H1 smoothed, H3, H4 equivalence)"
+H4_MARGIN = 0.21
+"""Set 4 counts as no better than set 3 when A12 is within 0.5 +- 0.21 (0.29-0.71): 0.71 is Vargha and
+Delaney's 'large' effect, the size H1 is judged by. A narrower margin cannot be shown at the study's
+sizes: at 20 runs against 20 this one is shown for truly equal sets 39 % of the time, at 30 against 30
+75 % (``docs/statistics.md``)."""
+
+
+@dataclass(frozen=True)
+class Claims:
+    """The tests of the paper's claims on a study, with Holm's correction over them.
+
+    Attributes:
+        h1: Set 2 > set 1 on the final bests (``None`` until both have 2 runs).
+        h1_smoothed: The same on the final bests scored on the smoothed landscape.
+        h3: Set 2 > set 1t.
+        h4: Set 4 ~ set 3 (equivalence within ``H4_MARGIN``).
+        family: Holm's correction over the tests present.
+        missing: Claims left out, each with why.
+    """
+
+    h1: GroupComparison | None
+    h1_smoothed: GroupComparison | None
+    h3: GroupComparison | None
+    h4: EquivalenceTest | None
+    family: HolmFamily | None
+    missing: tuple[str, ...]
+
+
+def _enough(*groups: np.ndarray) -> bool:
+    return all(g.size >= 2 for g in groups)
+
+
+def assess_claims(runs: StudyRuns, rescores: Rescores | None, *, alpha: float = 0.05, seed: int = 0) -> Claims:
+    """Tests H1 (also smoothed), H3 and H4 on whatever the study holds so far."""
+    missing = []
+    s1, s2, s3, s4, s1t = (runs.fitness(x) for x in ("1", "2", "3", "4", "1t"))
+    h1 = h1s = h3 = h4 = None
+    if _enough(s1, s2):
+        h1 = compare_groups(s2, s1, names=("set 2", "set 1"), alpha=alpha, seed=seed)
+    else:
+        missing.append("H1: sets 1 and 2 need 2 archived runs each")
+    if rescores is not None and _enough(rescores.of("1", "smoothed"), rescores.of("2", "smoothed")):
+        h1s = compare_groups(rescores.of("2", "smoothed"), rescores.of("1", "smoothed"),
+                             names=("set 2 smoothed", "set 1 smoothed"), alpha=alpha, seed=seed)
+    else:
+        missing.append("H1 smoothed: needs the rescoring, and 2 archived runs in sets 1 and 2")
+    if _enough(s2, s1t):
+        h3 = compare_groups(s2, s1t, names=("set 2", "set 1t"), alpha=alpha, seed=seed)
+    else:
+        missing.append("H3: sets 2 and 1t need 2 archived runs each")
+    if _enough(s3, s4):
+        h4 = equivalence_test(s4, s3, margin=H4_MARGIN, alpha=alpha, names=("set 4", "set 3"), seed=seed)
+    else:
+        missing.append("H4: sets 3 and 4 need 2 archived runs each")
+    present = [t for t in (h1, h1s, h3, h4) if t is not None]
+    family = holm(present, family=FAMILY, alpha=alpha) if present else None
+    return Claims(h1=h1, h1_smoothed=h1s, h3=h3, h4=h4, family=family, missing=tuple(missing))

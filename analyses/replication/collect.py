@@ -1,0 +1,156 @@
+"""The runs of a study, read from its archives: what every table, figure and test of the report uses.
+
+Only archives are read (never the full stores), so the report is the same on any clone that
+holds them, at any stage of the study.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analyses.evolution.compare import final_bests
+from evolve.lineage import Lineage
+from evolve.study import PlannedRun, archive_path, planned_runs
+from evolve.study_file import StudyFile
+
+
+@dataclass(frozen=True)
+class ArchivedRun:
+    """One finished run of a study.
+
+    Attributes:
+        label: Its set.
+        index: Its place in the set.
+        seed: Its seed.
+        path: Its archive.
+        fitness: Its final best's fitness, ul.
+        steps: Its final best's steps.
+        halt: Why its final best's evaluation stopped.
+        walker: Whether its final best is a real walker (``GaitSummary.is_walk``).
+        alternating_touchdowns: Its final best's touchdowns of the other foot.
+        steps_upright: Its final best's steps with the waist upright.
+        genome: Its final best's genome, in the run's own space.
+        full_genome: The same in the biped's whole space (the body a transplant run holds filled in).
+        best_curve: The best fitness of each generation's population.
+        born: Individuals evaluated in each generation.
+        walkers_born: Real walkers among them.
+        body_genes: The final best's morphological genes (empty for a fixed body), in [-1, 1].
+        population_body_genes: The final population's morphological genes, one row an individual.
+        com_height_ratio: The final best's centre-of-mass height over body height.
+        seconds: The run's evaluation time.
+        problem: The run's problem description.
+    """
+
+    label: str
+    index: int
+    seed: int
+    path: Path
+    fitness: float
+    steps: int
+    halt: str
+    walker: bool
+    alternating_touchdowns: int
+    steps_upright: int
+    genome: np.ndarray
+    full_genome: np.ndarray
+    best_curve: np.ndarray
+    born: np.ndarray
+    walkers_born: np.ndarray
+    body_genes: np.ndarray
+    population_body_genes: np.ndarray
+    com_height_ratio: float
+    seconds: float
+    problem: dict[str, Any]
+
+    @property
+    def first_walker(self) -> int | None:
+        """Evaluations up to the end of the generation of the run's first real walker (``None``: none)."""
+        hits = np.flatnonzero(self.walkers_born > 0)
+        return None if hits.size == 0 else int(self.born[: hits[0] + 1].sum())
+
+    @property
+    def evaluations(self) -> int:
+        """The run's evaluations."""
+        return int(self.born.sum())
+
+
+def _biped_of(problem: Any) -> tuple[Any, Any]:
+    """(the biped, how a genome of ``problem`` becomes the biped's), for a biped or a subspace of one."""
+    if hasattr(problem, "embed") and hasattr(problem, "problem"):
+        return problem.problem, problem.embed
+    return problem, lambda g: np.asarray(g, dtype=float)
+
+
+def read_run(run: PlannedRun, path: Path) -> ArchivedRun:
+    """One run from its archive."""
+    with Lineage(path) as lin:
+        (best,) = final_bests(lin)
+        genome = lin.best(0).genome
+        problem = lin.rebuild(0)
+        stats = lin.generation_stats(0)
+        runs = lin.runs()
+        last = int(runs["generations_completed"].iloc[0])
+        population, _ = lin.population(0, last)
+        description = lin.problem(0)
+    biped, embed = _biped_of(problem)
+    full = embed(genome)
+    morph = biped.layout.morphology_loci
+    body = full[morph]
+    pop_full = np.array([embed(g) for g in population])
+    ratio = biped.morphology(full).com_height_ratio if hasattr(biped, "morphology") else float("nan")
+    # A transplant run's body is held, not evolved: its own space has no body loci.
+    own_morph = problem.layout.morphology_loci
+    return ArchivedRun(
+        label=run.label, index=run.index, seed=run.seed, path=path, fitness=best.fitness, steps=best.steps,
+        halt=best.halt, walker=best.walker, alternating_touchdowns=best.alternating_touchdowns,
+        steps_upright=best.steps_upright, genome=genome, full_genome=full,
+        best_curve=stats["best"].to_numpy(dtype=float), born=stats["born"].to_numpy(dtype=int),
+        walkers_born=stats["real_walkers"].to_numpy(dtype=int),
+        body_genes=body if own_morph.size else np.zeros(0),
+        population_body_genes=pop_full[:, morph] if own_morph.size else np.zeros((len(pop_full), 0)),
+        com_height_ratio=float(ratio), seconds=float(runs["seconds"].iloc[0]), problem=description)
+
+
+@dataclass(frozen=True)
+class StudyRuns:
+    """The archived runs of a study, by set, and how far the study has come.
+
+    Attributes:
+        study: The study file.
+        runs: Every archived run, in the study's order.
+        planned: Runs planned per set.
+    """
+
+    study: StudyFile
+    runs: tuple[ArchivedRun, ...]
+    planned: dict[str, int]
+
+    def of(self, label: str) -> list[ArchivedRun]:
+        """The archived runs of a set."""
+        return [r for r in self.runs if r.label == label]
+
+    def fitness(self, label: str) -> np.ndarray:
+        """The final bests' fitness of a set."""
+        return np.array([r.fitness for r in self.of(label)], dtype=float)
+
+    @property
+    def stage_text(self) -> str:
+        """``10, 10, 10, 10 and 10 runs of 30, 30, 20, 20 and 30`` (per set, in the file's order)."""
+        labels = [s.label for s in self.study.sets]
+        done = ", ".join(str(len(self.of(x))) for x in labels)
+        of = ", ".join(str(self.planned[x]) for x in labels)
+        return f"runs so far per set ({', '.join(labels)}): {done} of {of}"
+
+
+def collect(study: StudyFile) -> StudyRuns:
+    """Every archived run of the study (unarchived runs are left out)."""
+    runs = []
+    for run in planned_runs(study):
+        path = archive_path(study, run)
+        if path.exists():
+            runs.append(read_run(run, path))
+    return StudyRuns(study=study, runs=tuple(runs), planned={s.label: len(s.seeds) for s in study.sets})

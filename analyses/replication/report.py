@@ -1,0 +1,207 @@
+"""The replication report: README.md, figures, tables and summary.json from a :class:`Replication`.
+
+The files are written into a temporary folder beside the target and moved in when all are whole,
+so a report is never half written; the study file and its archives, in the same folder, are left
+as they are.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from analyses.output.figures import save_figure
+from analyses.output.report_folder import ReportFolder
+from analyses.output.settings import physics_text
+from analyses.replication.claims import H4_MARGIN
+from analyses.replication.figures import draw_body_distances, draw_curves
+from analyses.replication.study_result import Replication
+from analyses.stats import draw_ecdfs, ecdfs, render, render_family
+from evolve.study import format_seconds
+from landscape.registry import rebuild
+
+
+def _minutes(seconds: float) -> str:
+    return format_seconds(seconds)
+
+
+def _figures(result: Replication, folder: ReportFolder) -> list[str]:
+    names = []
+    sets = [s for s in result.sets]
+    if not sets:
+        return names
+    fig, axes = plt.subplots(1, len(sets), figsize=(4.0 * len(sets), 3.6), sharey=True, squeeze=False)
+    for ax, s in zip(axes[0], sets, strict=True):
+        draw_curves(ax, result.runs.of(s.label), s.label, title=f"set {s.label} ({s.runs} runs)")
+    fig.suptitle("Best fitness over generations (cf. the paper's Fig. 2)", y=0.99)
+    fig.tight_layout()
+    save_figure(fig, folder.file("fitness.png"))
+    names.append("fitness.png")
+    groups = {f"set {s.label}": result.runs.fitness(s.label) for s in sets if s.runs >= 1}
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    draw_ecdfs(ax, ecdfs(groups) if all(len(v) >= 1 for v in groups.values()) else (),
+               xlabel="final best fitness (ul)")
+    ax.set_title("Final bests: empirical distribution per set")
+    fig.tight_layout()
+    save_figure(fig, folder.file("ecdf.png"))
+    names.append("ecdf.png")
+    variable = [s for s in sets if result.runs.of(s.label)[0].body_genes.size]
+    if variable:
+        fig, axes = plt.subplots(1, len(variable), figsize=(5.2 * len(variable), 4.0), squeeze=False)
+        for ax, s in zip(axes[0], variable, strict=True):
+            runs = result.runs.of(s.label)
+            layout = rebuild(runs[0].problem).layout
+            names_ = [layout.names[i] for i in layout.morphology_loci]
+            draw_body_distances(ax, runs, names_, s.label)
+        fig.tight_layout()
+        save_figure(fig, folder.file("bodies.png"))
+        names.append("bodies.png")
+    return names
+
+
+def _table(result: Replication) -> list[str]:
+    lines = ["| set | what | runs | median final best (ul) | quartiles | best | real walkers (final best) | "
+             "runs that found one | ERT to the first real walker (evaluations) | CoM height / body height | "
+             "evaluation time |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for s in result.sets:
+        ert = "-" if s.first_walker is None else (
+            "none found" if not np.isfinite(s.first_walker.ert) else
+            f"{s.first_walker.ert:,.0f} [{s.first_walker.low:,.0f}, {s.first_walker.high:,.0f}]")
+        lines.append(f"| {s.label} | {s.what} | {s.runs} of {s.planned} | {s.median:.2f} | {s.q1:.2f}-{s.q3:.2f} | "
+                     f"{s.best:.2f} | {s.walkers} | {s.runs_with_walkers} | {ert} | {s.com_height:.3f} | "
+                     f"{_minutes(s.seconds)} |")
+    return lines
+
+
+def _claims(result: Replication) -> list[str]:
+    c = result.claims
+    lines = ["## The claims", ""]
+    if c.family is not None:
+        lines += [f"One family for Holm's correction: {c.family.family}, {c.family.size} tests present.", ""]
+    for name, test, what in (("H1", c.h1, "set 2 (variable body) above set 1 (fixed), one-sided Mann-Whitney"),
+                             ("H1, smoothed", c.h1_smoothed, "the same on the final bests scored over "
+                              f"{result.rescores.starts if result.rescores else '-'} leaned starts"),
+                             ("H3", c.h3, "set 2 above set 1t (its bodies fixed, evolved again)"),
+                             ("H4", c.h4, f"set 4 no better than set 3: equivalence within A12 0.5 +- {H4_MARGIN}")):
+        if test is not None:
+            lines.append(f"- **{name}** ({what}): {render(test, c.family)}")
+    lines += [f"- not yet tested: {m}" for m in c.missing]
+    if c.family is not None:
+        lines += ["", f"Holm: {render_family(c.family)}"]
+    return [*lines, ""]
+
+
+def _rescores(result: Replication) -> list[str]:
+    r = result.rescores
+    if r is None:
+        return []
+    lines = ["## The winner's curse, and the bodies' share", "",
+             f"Every final best scored again as the lower median of {r.starts} leaned starts, and each variable-body "
+             "final controller on the default body (every body gene at the middle of its range, set 1's body), one "
+             f"start: {r.evaluations} evaluations, {r.simulations} simulations, {_minutes(r.seconds)}.", "",
+             "| set | median as evolved | median smoothed | median drop | median on the default body |",
+             "|---|---|---|---|---|"]
+    for s in result.sets:
+        f, sm = r.of(s.label, "fitness"), r.of(s.label, "smoothed")
+        default = [x.default_body for x in r.rows if x.label == s.label and x.default_body is not None]
+        lines.append(f"| {s.label} | {np.median(f):.2f} | {np.median(sm):.2f} | {np.median(f - sm):.2f} | "
+                     f"{np.median(default):.2f} |" if default else
+                     f"| {s.label} | {np.median(f):.2f} | {np.median(sm):.2f} | {np.median(f - sm):.2f} | - |")
+    return [*lines, ""]
+
+
+def _bodies(result: Replication) -> list[str]:
+    lines = []
+    for s in result.sets:
+        runs = result.runs.of(s.label)
+        if not runs[0].body_genes.size:
+            continue
+        layout = rebuild(runs[0].problem).layout
+        best = np.abs(np.array([r.body_genes for r in runs])) / 2
+        pop = np.abs(np.concatenate([r.population_body_genes for r in runs])) / 2
+        cells = ", ".join(f"{layout.names[i]} {np.median(best[:, j]):.2f} (population {np.median(pop[:, j]):.2f})"
+                          for j, i in enumerate(layout.morphology_loci))
+        ratios = sorted((r.fitness, r.com_height_ratio) for r in runs)[-3:]
+        lines.append(f"- set {s.label}: median distance from the default body, as a share of each locus's range "
+                     f"(0.5 is a range's end): {cells}; centre-of-mass height over body height of the "
+                     f"{len(ratios)} fittest: {', '.join(f'{x:.3f}' for _, x in ratios)} (the paper: 0.52-0.57).")
+    if not lines:
+        return []
+    return ["## H2: do variable bodies stay near the default?", "", *lines, "", "![bodies](bodies.png)", ""]
+
+
+def _summary(result: Replication) -> dict[str, Any]:
+    def clean(x: Any) -> Any:
+        if isinstance(x, float) and not np.isfinite(x):
+            return None
+        if isinstance(x, dict):
+            return {k: clean(v) for k, v in x.items()}
+        if isinstance(x, list | tuple):
+            return [clean(v) for v in x]
+        if isinstance(x, np.generic):
+            return clean(x.item())
+        if isinstance(x, Path):
+            return str(x)
+        return x
+
+    c = result.claims
+    return clean({
+        "study": result.study.name, "stage": result.runs.stage_text,
+        "physics": result.study.physics.to_dict(), "protocol": result.study.ga.to_dict(),
+        "sets": [asdict(s) for s in result.sets],
+        "runs": [{"set": r.label, "seed": r.seed, "fitness": r.fitness, "walker": r.walker, "halt": r.halt,
+                  "first_walker": r.first_walker, "seconds": r.seconds, "archive": r.path.name}
+                 for r in result.runs.runs],
+        "claims": {k: None if v is None else v.to_dict() for k, v in
+                   (("h1", c.h1), ("h1_smoothed", c.h1_smoothed), ("h3", c.h3), ("h4", c.h4))},
+        "holm": None if c.family is None else c.family.to_dict(), "missing": list(c.missing),
+        "rescores": None if result.rescores is None else asdict(result.rescores),
+    })
+
+
+def write_replication(result: Replication, out: str | Path, *, command: str = "") -> list[Path]:
+    """Writes the report into ``out`` (files replaced only once all are written); returns them."""
+    target = Path(out)
+    tmp = target.parent / f".{target.name}.report-{os.getpid()}"
+    shutil.rmtree(tmp, ignore_errors=True)
+    folder = ReportFolder(tmp)
+    try:
+        figures = _figures(result, folder)
+        study, runs = result.study, result.runs
+        evaluations = sum(r.evaluations for r in runs.runs)
+        seconds = sum(r.seconds for r in runs.runs)
+        lines = [f"# The replication: {study.description or study.name}", "",
+                 f"**Stage:** {runs.stage_text}. Made from the archives in `{study.archive.name}/` by:", "",
+                 "```sh", command or f"landscape report-replication {study.path.name}", "```", "",
+                 f"**Physics:** {physics_text(study.physics.to_dict())}.", "",
+                 f"**Protocol:** population {study.ga.population}, generations 0-{study.ga.generations}, "
+                 f"{study.ga.evaluations:,} evaluations a run. **Budget so far:** {evaluations:,} evaluations over "
+                 f"{len(runs.runs)} runs, {_minutes(seconds)} of evaluation time.", "",
+                 "## Table 2 at this stage", "", *_table(result), "",
+                 *_claims(result),
+                 "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
+                 "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",
+                 *_rescores(result), *_bodies(result)]
+        folder.write_readme(lines)
+        folder.write_json("summary.json", _summary(result))
+        folder.write_csv("runs.csv", ["set", "seed", "fitness", "steps", "halt", "walker", "first_walker",
+                                      "evaluations", "seconds", "archive"],
+                         [(r.label, r.seed, r.fitness, r.steps, r.halt, r.walker, r.first_walker, r.evaluations,
+                           r.seconds, r.path.name) for r in runs.runs])
+        target.mkdir(parents=True, exist_ok=True)
+        written = []
+        for p in sorted(tmp.iterdir()):
+            os.replace(p, target / p.name)
+            written.append(target / p.name)
+        return written
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)

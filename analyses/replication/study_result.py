@@ -1,0 +1,120 @@
+"""The replication as a result: every number the report states, computed from a study's archives.
+
+:func:`replicate` reads the archives, scores the final bests again (the winner's curse, and the
+variable-body controllers on the default body) and tests the claims; it writes nothing.
+:mod:`analyses.replication.report` renders it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from analyses.replication.claims import Claims, assess_claims
+from analyses.replication.collect import StudyRuns, collect
+from analyses.replication.rescore import Rescores, biped_description, rescore
+from analyses.stats import RunningTime, expected_running_time
+from evolve.cache import MEMORY
+from evolve.executors import Where
+from evolve.study_file import StudyFile
+
+SET_NAMES = {1: "fixed body", 2: "variable body", 3: "fixed body, mass blocks", 4: "variable body, mass blocks"}
+
+
+@dataclass(frozen=True)
+class SetSummary:
+    """One set's row of the Table 2 analogue.
+
+    Attributes:
+        label: The set.
+        what: What it evolves.
+        runs: Runs archived.
+        planned: Runs the study plans.
+        median: Median final best, ul.
+        q1: Lower quartile.
+        q3: Upper quartile.
+        best: Best final best.
+        walkers: Runs whose final best is a real walker.
+        runs_with_walkers: Runs that evaluated a real walker at any generation.
+        first_walker: Fixed-target ERT to the first real walker (``None`` with fewer than 2 runs).
+        com_height: Median centre-of-mass height over body height of the final bests.
+        evaluations: Evaluations over its runs.
+        seconds: Evaluation time over its runs.
+    """
+
+    label: str
+    what: str
+    runs: int
+    planned: int
+    median: float
+    q1: float
+    q3: float
+    best: float
+    walkers: int
+    runs_with_walkers: int
+    first_walker: RunningTime | None
+    com_height: float
+    evaluations: int
+    seconds: float
+
+
+@dataclass(frozen=True)
+class Replication:
+    """The replication at whatever stage the study has reached.
+
+    Attributes:
+        study: The study file.
+        runs: Its archived runs.
+        sets: The Table 2 analogue, one row a set with runs.
+        rescores: The final bests scored again (``None`` if not asked for, or not the biped).
+        claims: The tests of H1, H3 and H4 with Holm's correction.
+    """
+
+    study: StudyFile
+    runs: StudyRuns
+    sets: tuple[SetSummary, ...]
+    rescores: Rescores | None
+    claims: Claims
+
+
+def _what(runs: StudyRuns, label: str) -> str:
+    plan = runs.study.set(label)
+    if plan.run_set is not None:
+        return f"set {plan.run_set}: {SET_NAMES[plan.run_set]}"
+    if plan.transplant is not None:
+        return f"set {plan.transplant}'s final-best bodies, fixed"
+    return str((plan.problem or {}).get("factory"))
+
+
+def summarize(runs: StudyRuns) -> tuple[SetSummary, ...]:
+    """The Table 2 analogue: a row for every set with at least one archived run."""
+    rows = []
+    for plan in runs.study.sets:
+        mine = runs.of(plan.label)
+        if not mine:
+            continue
+        f = np.array([r.fitness for r in mine])
+        q1, median, q3 = np.quantile(f, [0.25, 0.5, 0.75])
+        ert = None
+        if len(mine) >= 2:
+            ert = expected_running_time([r.first_walker for r in mine], [r.evaluations for r in mine],
+                                        name=f"set {plan.label}", target="the first real walker")
+        rows.append(SetSummary(
+            label=plan.label, what=_what(runs, plan.label), runs=len(mine), planned=len(plan.seeds),
+            median=float(median), q1=float(q1), q3=float(q3), best=float(f.max()),
+            walkers=sum(r.walker for r in mine), runs_with_walkers=sum(r.first_walker is not None for r in mine),
+            first_walker=ert, com_height=float(np.median([r.com_height_ratio for r in mine])),
+            evaluations=sum(r.evaluations for r in mine), seconds=sum(r.seconds for r in mine)))
+    return tuple(rows)
+
+
+def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path = MEMORY, starts: int = 5,
+              rescoring: bool = True) -> Replication:
+    """Everything the replication report states, from the study's archives (nothing is written)."""
+    runs = collect(study)
+    biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
+    scores = rescore(runs, starts=starts, where=where, cache=cache) if rescoring and biped else None
+    return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores,
+                       claims=assess_claims(runs, scores))

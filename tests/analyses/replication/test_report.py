@@ -1,0 +1,105 @@
+"""The replication report from a study's archives: claims, Holm, re-scoring, and its files."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from analyses.replication.report import write_replication
+from analyses.replication.study_result import replicate
+from evolve import SerialExecutor
+from evolve.study import run_study
+from evolve.study_file import read_study
+from landscape import SimConfig, make_problem
+
+SYNTHETIC = """
+[study]
+name = "synthetic"
+archive = "archive"
+work = "work"
+[protocol]
+population = 10
+generations = 3
+[sets.1]
+problem = {factory = "rugged", args = {n_control = 6, k = 3}}
+seeds = "1-3"
+[sets.2]
+problem = {factory = "bypass", args = {n_control = 4}}
+seeds = "11-13"
+[sets.3]
+problem = {factory = "rugged", args = {n_control = 6, k = 3, slope = 0.2}}
+seeds = "31-33"
+[sets.4]
+problem = {factory = "bypass", args = {n_control = 5}}
+seeds = "41-43"
+[sets.1t]
+transplant = "2"
+seeds = "51-53"
+"""
+
+BIPED = """
+[study]
+name = "biped"
+archive = "archive"
+work = "work"
+[protocol]
+population = 6
+generations = 1
+[physics]
+max_steps = 60
+[sets.1]
+run_set = 1
+seeds = [1]
+[sets.2]
+run_set = 2
+seeds = [2]
+[sets.1t]
+transplant = "2"
+seeds = [3]
+"""
+
+
+def _study(tmp_path, text):
+    (tmp_path / "study.toml").write_text(text)
+    study = read_study(tmp_path / "study.toml")
+    run_study(study, SerialExecutor)
+    return study
+
+
+def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
+    study = _study(tmp_path, SYNTHETIC)
+    result = replicate(study)
+    c = result.claims
+    assert result.rescores is None  # not the biped: nothing to smooth
+    assert c.h1 is not None and c.h3 is not None and c.h4 is not None and c.h1_smoothed is None
+    s1, s2 = result.runs.fitness("1"), result.runs.fitness("2")
+    u = stats.mannwhitneyu(s2, s1, alternative="greater")
+    assert c.h1.u == u.statistic and c.h1.a12.estimate == pytest.approx(u.statistic / 9)
+    assert c.family.size == 3 and c.family.adjusted_p(c.h1.label) >= c.h1.p
+    assert [s.label for s in result.sets] == ["1", "2", "3", "4", "1t"]
+    assert all(s.runs == 3 for s in result.sets)
+    written = {p.name for p in write_replication(result, tmp_path)}
+    assert {"README.md", "summary.json", "runs.csv", "fitness.png", "ecdf.png", "bodies.png"} <= written
+    text = (tmp_path / "README.md").read_text()
+    assert "runs so far per set (1, 2, 3, 4, 1t): 3, 3, 3, 3, 3 of 3, 3, 3, 3, 3" in text
+    assert "A12" in text and "Holm" in text and "not yet tested: H1 smoothed" in text
+    assert (tmp_path / "study.toml").exists() and len(list((tmp_path / "archive").iterdir())) == 15
+
+
+def test_the_biped_final_bests_are_scored_again_on_the_smoothed_landscape(tmp_path):
+    study = _study(tmp_path, BIPED)
+    result = replicate(study, starts=3)
+    r = result.rescores
+    assert r is not None and r.starts == 3
+    assert [x.label for x in r.rows] == ["1", "2", "1t"]
+    run2 = result.runs.of("2")[0]
+    config = replace(SimConfig(max_steps=60), starts=3)
+    assert r.rows[1].smoothed == make_problem(2, config).evaluate(run2.full_genome).fitness
+    default = run2.full_genome.copy()
+    default[make_problem(2).layout.morphology_loci] = 0
+    assert r.rows[1].default_body == make_problem(2, SimConfig(max_steps=60)).evaluate(default).fitness
+    assert r.rows[0].default_body is None and r.rows[2].default_body is None
+    transplant = result.runs.of("1t")[0]
+    assert np.array_equal(transplant.full_genome[make_problem(2).layout.morphology_loci], run2.body_genes)
+    assert r.evaluations == 4 and r.simulations == 3 * 3 + 1
