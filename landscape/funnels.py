@@ -7,7 +7,14 @@ against the distance between the cones drains every optimum of a cone's basin to
 top, so the monotonic LON has as many sinks as there are funnels: one global sink for
 ``funnels=1``, a global and a local one for ``funnels=2`` (the global at ``+centre`` on every
 locus, of height 1; the local at ``-centre``, of height ``second``). Like Lunacek's double-funnel
-function, but maximised and with its answer known without sampling.
+function, but maximised and with its answer known without sampling: :func:`funnel_of` says which
+funnel holds a genome.
+
+The two tops differ on every locus. Small bumps (the default) barely dent the straight segments
+between the optima a climb finds on one cone; larger ones (``amplitude=0.3``) make each funnel a
+cluster of local optima with barriers between them, small against the barrier between the
+funnels: the landscape on which node identity by basin is validated (``docs/lon.md`` gives the
+barriers measured).
 """
 
 from __future__ import annotations
@@ -65,3 +72,27 @@ def funnel_problem(n_control: int = 2, n_morphology: int = 0, *, funnels: int = 
 
 
 register_problem("funnels")(funnel_problem)
+
+
+def funnel_of(problem: FunctionProblem, genome: np.ndarray) -> int:
+    """Which planted funnel holds ``genome``: 0 the global (top at ``+centre``), 1 the local.
+
+    The funnel of a genome is the cone that is higher there (the bumps are the same for both),
+    so a climb from it rises towards that cone's top.
+
+    Raises:
+        ValueError: If ``problem`` is not a funnel problem, or the genome not of its length.
+    """
+    recipe = getattr(problem, "recipe", None)
+    if not recipe or recipe[0] != "funnels":
+        raise ValueError(f"{getattr(problem, 'name', problem)!r} is not a funnel problem")
+    p = problem.config.parameters
+    g = np.asarray(genome, dtype=np.float64)
+    if g.shape != (p["n_loci"],):
+        raise ValueError(f"a genome of {g.size} loci on a funnel problem of {p['n_loci']}")
+    if p["funnels"] == 1:
+        return 0
+    scale = math.sqrt(p["n_loci"])
+    first = 1.0 - p["slope"] * float(np.linalg.norm(g - p["centre"])) / scale
+    second = p["second"] - p["slope"] * float(np.linalg.norm(g + p["centre"])) / scale
+    return 0 if first >= second else 1

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
 from analyses.cli.args import (
@@ -62,7 +63,7 @@ def _spaces(args: argparse.Namespace) -> dict[str, Any]:
 
 def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
     from analyses.lon.figure import plot_network, write_graphml
-    from analyses.lon.metrics import lon_metrics, networks
+    from analyses.lon.metrics import edge_kinds, lon_metrics, networks
     from analyses.lon.trace import read_trace
     from analyses.output.report_folder import ReportFolder
 
@@ -73,7 +74,14 @@ def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
     except ValueError as e:
         raise InputError(f"{args.trace}: {e}") from None
     metrics = lon_metrics(trace, maximize=maximize)
-    summary = {"trace": args.trace, "maximize": maximize, "transitions": len(trace), "metrics": metrics.to_dict()}
+    kinds = edge_kinds(nets.lon, maximize=maximize)
+    summary = {"trace": args.trace, "maximize": maximize, "transitions": len(trace), "edges": kinds,
+               "metrics": metrics.to_dict(), "warnings": []}
+    if kinds["worsening"] and not kinds["improving"]:
+        flag = "pass --minimize" if maximize else "drop --minimize"
+        summary["warnings"].append(f"every one of the trace's {kinds['worsening']} non-neutral edges worsens fitness "
+                                   f"when {'maximising' if maximize else 'minimising'}: is lower fitness better? "
+                                   f"{flag}")
     if args.out is not None:
         folder = ReportFolder(args.out)
         write_graphml(nets.lon, folder.file("lon.graphml"))
@@ -97,6 +105,15 @@ def add_sampling_arguments(p: argparse.ArgumentParser, *, precision: int) -> Non
     p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2,3,4"), metavar="P,P,...",
                    help="also give the metrics at these precisions (the sensitivity)")
     p.add_argument("--fitness-precision", type=int, metavar="P", help="round fitness to P decimals")
+    p.add_argument("--identity", type=lambda v: tuple(v.split(",")), default=("rounded",), metavar="I[,I]",
+                   help="node identity: rounded (genes rounded at --precision), basin (those joined by "
+                        "barrier-free segments) or rounded,basin side by side (default rounded)")
+    p.add_argument("--basin-tolerance", type=float, metavar="SHARE",
+                   help="with basin: the barrier allowed, a share of the lower optimum's |fitness| (default 0.05)")
+    p.add_argument("--basin-neighbours", type=positive, metavar="K",
+                   help="with basin: nearest optima each optimum is tested against (default 5)")
+    p.add_argument("--basin-points", type=positive, metavar="N",
+                   help="with basin: points evaluated inside each segment (default 9)")
     p.add_argument("--resamples", type=positive, default=200, help="bootstrap resamples of the runs (default 200)")
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the sample (default 0)")
     p.add_argument("--batch", type=positive, help="candidates of a climb evaluated at once (default: the workers)")
@@ -123,25 +140,80 @@ def sampling_settings(args: argparse.Namespace, *more_precisions: int) -> Any:
                        patience=args.patience, seed=args.seed, batch=args.batch or max(1, workers))
 
 
+def identity_settings(args: argparse.Namespace) -> tuple[tuple[str, ...], Any]:
+    """The node identities asked and the basin identity's settings (None without ``basin``).
+
+    Raises:
+        InputError: On an unknown identity, a basin flag without the basin identity, or a basin
+            setting out of range.
+    """
+    from analyses.lon.basin import BasinSettings
+    from analyses.lon.study import check_identities
+
+    identities = check_identities(args.identity)
+    given = {f"--basin-{k}": v for k, v in (("tolerance", args.basin_tolerance), ("neighbours", args.basin_neighbours),
+                                             ("points", args.basin_points)) if v is not None}
+    if "basin" not in identities:
+        if given:
+            raise InputError(f"{next(iter(given))} applies to the basin identity: add --identity basin "
+                             "(or rounded,basin)")
+        return identities, None
+    defaults = BasinSettings()
+    return identities, BasinSettings(
+        tolerance=defaults.tolerance if args.basin_tolerance is None else args.basin_tolerance,
+        neighbours=defaults.neighbours if args.basin_neighbours is None else args.basin_neighbours,
+        points=defaults.points if args.basin_points is None else args.basin_points)
+
+
+def warn(line: str) -> None:
+    """A warning, one line on stderr; the command goes on."""
+    print(f"landscape lon: warning: {line}", file=sys.stderr)
+
+
 def _sample(args: argparse.Namespace) -> dict[str, Any]:
+    from analyses.lon.pilot import pilot_climb
     from analyses.lon.study import lon_study
     from analyses.output.report_folder import ReportFolder
+    from evolve.cache import EvaluationCache
 
     if args.out is None:
         raise InputError("sampling writes traces, graphs and figures: add --out DIR")
+    if args.cache is not None:
+        check_output(args.cache, directory=False, flag="--cache")
     settings = sampling_settings(args)
+    identities, basin = identity_settings(args)
     spaces = _spaces(args)
-    folder = ReportFolder(args.out)
-    with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
-        results = lon_study(spaces, settings, folder, precision=args.precision, precisions=args.precisions or (),
-                            fitness_precision=args.fitness_precision, resamples=args.resamples, where=where_of(args),
-                            cache=args.cache or ":memory:", progress=bar.update)
+    cache = EvaluationCache(args.cache or ":memory:")
+    warnings = []
+    try:
+        for name, problem in spaces.items():  # a pilot climb, whose evaluations the sample finds cached
+            line = pilot_climb(problem, settings, where=where_of(args), cache=cache).warning()
+            if line is not None:
+                warnings.append(f"{name}: {line}")
+                warn(warnings[-1])
+        folder = ReportFolder(args.out)
+        with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
+            results = lon_study(spaces, settings, folder, precision=args.precision,
+                                precisions=args.precisions or (), fitness_precision=args.fitness_precision,
+                                resamples=args.resamples, identities=identities, basin=basin,
+                                where=where_of(args), cache=cache, progress=bar.update)
+    finally:
+        cache.close()
     summary = {"settings": {"runs": args.runs, "budget": args.budget, "climb": args.climb, "kick": args.kick,
                             "patience": args.patience, "seed": args.seed, "precision": args.precision,
-                            "fitness_precision": args.fitness_precision, "starts": args.starts},
-               "spaces": [r.to_dict() for r in results]}
+                            "fitness_precision": args.fitness_precision, "starts": args.starts,
+                            "identities": list(identities),
+                            "basin": None if basin is None else {"tolerance": basin.tolerance,
+                                                                 "neighbours": basin.neighbours,
+                                                                 "points": basin.points}},
+               "warnings": warnings, "spaces": [r.to_dict() for r in results]}
     folder.write_json("summary.json", summary)
     return summary
+
+
+SHOWN = ["optima", "edges", "funnels", "global_sinks", "local_funnels", "global_funnel_proportion",
+         "sink_strength", "global_strength", "neutral_share", "lon_funnels", "lon_global_sinks", "lon_neutral",
+         "lon_global_strength", "lon_sink_strength", "success", "final_success", "deviation", "sink_fitness", "best"]
 
 
 def _format(summary: dict[str, Any]) -> str:
@@ -149,18 +221,26 @@ def _format(summary: dict[str, Any]) -> str:
         m = summary["metrics"]
         return f"{summary['trace']}: " + ", ".join(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}"
                                                  for k, v in m.items())
-    names = ["optima", "edges", "funnels", "global_sinks", "local_funnels", "global_funnel_proportion",
-             "sink_strength", "neutral_share", "success", "sink_fitness", "best"]
-    lines = [f"{'metric':26s}" + "".join(f"{r['space'][:28]:>30s}" for r in summary["spaces"])]
-    for n in names:
+    columns = [(r, identity) for r in summary["spaces"] for identity in r["identities"]]
+    several = len(summary["settings"]["identities"]) > 1
+    heads = [f"{r['space']} ({identity})" if several else r["space"] for r, identity in columns]
+    lines = [f"{'metric':26s}" + "".join(f"{h[:28]:>30s}" for h in heads)]
+    for n in SHOWN:
         cells = []
-        for r in summary["spaces"]:
-            m = r["metrics"][n]
+        for r, identity in columns:
+            m = r["identities"][identity][n]
             ci = "" if m["low"] is None else f" [{m['low']:.3g}, {m['high']:.3g}]"
-            cell = f"{m['value']:.3g}{ci}"
-            cells.append(f"{cell:>30s}")
-        lines.append(f"{n:26s}" + "".join(cells))
-    lines.append(f"{'evaluations':26s}" + "".join(f"{r['evaluations']:>30d}" for r in summary["spaces"]))
+            cells.append(f"{m['value']:.3g}{ci}" if isinstance(m["value"], float) else f"{m['value']}{ci}")
+        lines.append(f"{n:26s}" + "".join(f"{c:>30s}" for c in cells))
+    lines.append(f"{'evaluations':26s}" + "".join(
+        f"{r['evaluations'] + (r['basins']['evaluations'] if identity == 'basin' else 0):>30d}"
+        for r, identity in columns))
+    for r in summary["spaces"]:
+        b = r["basins"]
+        if b is not None:
+            lines.append(f"{r['space']}: {b['nodes']} rounded nodes in {b['basins']} basins; {b['pairs']} segments "
+                         f"tested, {b['joined']} joined; {b['evaluations']} segment points ({b['simulated']} "
+                         f"simulated), {b['minutes']:.1f} min")
     return "\n".join(lines)
 
 
@@ -171,7 +251,13 @@ def run(args: argparse.Namespace) -> int:
     if args.trace is not None:
         if args.problem is not None or args.run_set is not None or args.space:
             raise InputError("--trace analyses a trace already sampled: drop --problem, --run-set and --space")
+        if "basin" in args.identity or any(v is not None for v in (args.basin_tolerance, args.basin_neighbours,
+                                                                     args.basin_points)):
+            raise InputError("a trace names its nodes but holds no genomes, so it has no basin identity: drop "
+                             "--identity basin and the --basin flags (sample instead)")
         summary = _from_trace(args)
+        for line in summary["warnings"]:
+            warn(line)
     else:
         if args.minimize:
             raise InputError("--minimize applies to a --trace; the problems here are maximised")
@@ -192,8 +278,11 @@ def add_command(sub: Any) -> None:
                                    "move, kicks, accept equal or better) in the full space and with the body "
                                    "frozen, on the same budget; write each space's trace (run, fitness1, node1, "
                                    "fitness2, node2), LON and CMLON as GraphML, a figure, and the metrics with a "
-                                   "bootstrap over runs and their sensitivity to the node precision. Or read a "
-                                   "trace from any tool (--trace) and give its networks and metrics.")
+                                   "bootstrap over runs and their sensitivity to the node precision, with nodes "
+                                   "by rounded genes or by basin (optima joined when the segment between them "
+                                   "has no barrier beyond a tolerance; --identity rounded,basin gives both). A "
+                                   "pilot climb warns first when the budget is too small to reach an optimum. Or "
+                                   "read a trace from any tool (--trace) and give its networks and metrics.")
     src = p.add_mutually_exclusive_group()
     src.add_argument("--run-set", type=run_set, help="the biped of this run set (default 2)")
     src.add_argument("--problem", type=problem_spec, metavar="NAME[:ARGS]", help="a registered problem, e.g. bypass")

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import (
     add_executor_arguments,
     add_physics_arguments,
     biped_of,
+    check_cache,
     check_output,
     check_stores,
     command_line,
@@ -21,7 +23,9 @@ from analyses.cli.args import (
     synthetic_of,
     where_of,
 )
-from analyses.cli.lon import add_sampling_arguments, sampling_settings
+from analyses.cli.bounds import MAX_SEED
+from analyses.cli.lon import add_sampling_arguments, identity_settings, sampling_settings
+from analyses.output.staging import staged_folder
 from landscape.errors import InputError
 
 
@@ -30,9 +34,15 @@ def run(args: argparse.Namespace) -> int:
     from analyses.report.networks import NetworkSettings, write_network_report
 
     check_output(args.out, directory=True)
-    if args.cache is not None:
-        check_output(args.cache, directory=False, flag="--cache")
+    check_cache(args.cache)
+    for flag, value, most in (("--runs", args.runs, 10_000), ("--budget", args.budget, 10**8),
+                              ("--resamples", args.resamples, 100_000), ("--seed", args.seed, MAX_SEED)):
+        if value > most:
+            raise InputError(f"{flag} {value:,} is above the {most:,} allowed; pass at most {most:,}")
     lon = sampling_settings(args, args.stn_precision, *(args.stn_precisions or ()))
+    identities, basin = identity_settings(args)
+    if len(identities) > 1:
+        raise InputError("report-networks takes one --identity, rounded or basin (lon gives both side by side)")
     if args.stores:
         check_stores(args.stores)
     problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
@@ -40,26 +50,29 @@ def run(args: argparse.Namespace) -> int:
     if (args.body_store is None) != (args.body is None):
         raise InputError("--body-store DB and --body ID go together: the stored individual whose body is frozen")
     if args.body is not None:
+        from analyses.selection import in_run_set
         from evolve.lineage import Lineage
 
         check_stores([args.body_store])
         with Lineage(args.body_store) as lin:
-            ind = lin.individual(args.body)
+            ind = in_run_set(lin, lin.individual(args.body), None if args.problem is not None else args.run_set or 2)
         if len(ind.genome) != len(problem.layout):
             raise InputError(f"individual {args.body} has {len(ind.genome)} genes; {problem.name} has "
                              f"{len(problem.layout)}: pick a store of the same run set")
         body = (f"id {ind.id}", ind.genome)
     settings = NetworkSettings(
-        lon=lon, precision=args.precision, precisions=args.precisions or (0, 1, 2, 3, 4),
+        lon=lon, precision=args.precision, identity=identities[0], **({} if basin is None else {"basin": basin}),
+        precisions=args.precisions or (0, 1, 2, 3, 4),
         fitness_precision=args.fitness_precision, resamples=args.resamples, starts=args.starts,
         stn_precision=args.stn_precision, stn_precisions=args.stn_precisions or (0, 1, 2),
         stn_grids=args.stn_grids or (10, 20))
     spaces = 3 if body is not None else 2
-    with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar:
-        path = write_network_report(problem, args.out, settings=settings, command=command_line(), body=body,
+    with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar, \
+            staged_folder(args.out) as out:
+        path = write_network_report(problem, out, settings=settings, command=command_line(), body=body,
                                     stores=args.stores or (), where=where_of(args), cache=args.cache or ":memory:",
                                     progress=bar.update)
-    print(f"network report written to {path}")
+    print(f"network report written to {Path(args.out) / path.name}")
     return 0
 
 

@@ -17,12 +17,12 @@ from typing import Any
 
 import numpy as np
 
-from analyses.lon.identity import trace_of
+from analyses.lon.identity import Naming, trace_of
 from analyses.lon.metrics import LonMetrics, lon_metrics
 from analyses.lon.sample import LonSample
 
 
-def resampled_metrics(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
+def resampled_metrics(sample: LonSample, identity: int | Naming, *, fitness_precision: int | None = None,
                       maximize: bool = True, resamples: int = 200, seed: int = 0) -> tuple[list[LonMetrics], int]:
     """The metrics of ``resamples`` resamples of the runs, and how many reached no optimum."""
     rng = np.random.default_rng(seed)
@@ -34,7 +34,7 @@ def resampled_metrics(sample: LonSample, precision: int, *, fitness_precision: i
         if not any(len(sample.runs[i].optima) for i in draw):
             skipped += 1
             continue
-        values.append(lon_metrics(trace_of(sample, precision, fitness_precision=fitness_precision,
+        values.append(lon_metrics(trace_of(sample, identity, fitness_precision=fitness_precision,
                                            maximize=maximize, draw=draw), maximize=maximize))
     return values, skipped
 
@@ -43,18 +43,20 @@ def _interval(x: np.ndarray) -> tuple[float | None, float | None]:
     return (float(np.percentile(x, 2.5)), float(np.percentile(x, 97.5))) if len(x) else (None, None)
 
 
-def bootstrap_metrics(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
+def bootstrap_metrics(sample: LonSample, identity: int | Naming, *, fitness_precision: int | None = None,
                       maximize: bool = True, resamples: int = 200, seed: int = 0) -> dict[str, dict[str, Any]]:
     """Each metric's value on the sample and its 95 % percentile interval over resampled runs.
 
-    Resamples whose runs reached no optimum are skipped (and counted).
+    ``identity`` is a precision (rounded genes) or a :class:`~analyses.lon.identity.Naming` (basins,
+    found once on the whole sample and kept for every resample). Resamples whose runs reached no
+    optimum are skipped (and counted).
 
     Returns:
         ``{metric: {"value", "low", "high"}}`` and ``{"resamples": {"used", "skipped"}}``.
     """
-    base = lon_metrics(trace_of(sample, precision, fitness_precision=fitness_precision, maximize=maximize),
+    base = lon_metrics(trace_of(sample, identity, fitness_precision=fitness_precision, maximize=maximize),
                        maximize=maximize)
-    values, skipped = resampled_metrics(sample, precision, fitness_precision=fitness_precision, maximize=maximize,
+    values, skipped = resampled_metrics(sample, identity, fitness_precision=fitness_precision, maximize=maximize,
                                         resamples=resamples, seed=seed)
     out: dict[str, dict[str, Any]] = {}
     for f in fields(LonMetrics):
@@ -64,19 +66,22 @@ def bootstrap_metrics(sample: LonSample, precision: int, *, fitness_precision: i
     return out
 
 
-def bootstrap_difference(a: LonSample, b: LonSample, precision: int, *, fitness_precision: int | None = None,
-                         maximize: bool = True, resamples: int = 200, seed: int = 0) -> dict[str, dict[str, Any]]:
+def bootstrap_difference(a: LonSample, b: LonSample, identity: int | Naming, *, identity_b: int | Naming | None = None,
+                         fitness_precision: int | None = None, maximize: bool = True, resamples: int = 200,
+                         seed: int = 0) -> dict[str, dict[str, Any]]:
     """Each metric's difference ``a - b`` between two samples, with its 95 % interval.
 
     The samples are independent (two spaces, each its own runs), so each resample draws the runs
     of both anew, independently, and the interval is the percentile interval of the differences.
-    ``shown`` says whether it excludes 0: a difference the runs support.
+    ``shown`` says whether it excludes 0: a difference the runs support. ``identity`` names the
+    optima of ``a``, and of ``b`` too unless ``identity_b`` is given (basins are found per sample).
     """
-    ma = lon_metrics(trace_of(a, precision, fitness_precision=fitness_precision, maximize=maximize), maximize=maximize)
-    mb = lon_metrics(trace_of(b, precision, fitness_precision=fitness_precision, maximize=maximize), maximize=maximize)
-    va, _ = resampled_metrics(a, precision, fitness_precision=fitness_precision, maximize=maximize,
+    other = identity if identity_b is None else identity_b
+    ma = lon_metrics(trace_of(a, identity, fitness_precision=fitness_precision, maximize=maximize), maximize=maximize)
+    mb = lon_metrics(trace_of(b, other, fitness_precision=fitness_precision, maximize=maximize), maximize=maximize)
+    va, _ = resampled_metrics(a, identity, fitness_precision=fitness_precision, maximize=maximize,
                               resamples=resamples, seed=seed)
-    vb, _ = resampled_metrics(b, precision, fitness_precision=fitness_precision, maximize=maximize,
+    vb, _ = resampled_metrics(b, other, fitness_precision=fitness_precision, maximize=maximize,
                               resamples=resamples, seed=seed + 1)
     n = min(len(va), len(vb))
     out: dict[str, dict[str, Any]] = {}

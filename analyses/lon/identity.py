@@ -9,7 +9,9 @@ all its runs at once, so runs that reach the same optimum meet in the network.
 
 The biped's optima rarely coincide (steps of 1e-4 a locus move its fitness), so a study reports
 how the network's size and metrics change with the precision
-(:func:`precision_sensitivity`) and chooses its precision by that measurement.
+(:func:`precision_sensitivity`) and chooses its precision by that measurement, or names nodes by
+basin (:mod:`analyses.lon.basin`): any object with a ``names(sample)`` method, passed to
+:func:`trace_of` in place of the precision, names the optima instead.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from __future__ import annotations
 import hashlib
 from collections import Counter
 from collections.abc import Sequence
+from typing import Protocol
 
 import numpy as np
 
@@ -46,15 +49,48 @@ def node_name(genome: np.ndarray, precision: int) -> str:
     return hashlib.sha256(rounded.tobytes()).hexdigest()[:16]
 
 
-def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None = None,
+class Naming(Protocol):
+    """A node identity other than rounding (the basins of :mod:`analyses.lon.basin`)."""
+
+    def names(self, sample: LonSample) -> list[list[str]]:
+        """Each optimum's node, run by run."""
+
+
+def used_optima(run: LonRun, *, rejected: bool = False) -> list[int]:
+    """The optima of a run that its trace names, sorted.
+
+    Those of its accepted moves (of every move, if ``rejected``), or its first optimum if it
+    never moved.
+    """
+    used = {i for a, b, accepted in run.transitions if accepted or rejected for i in (a, b)}
+    if not used and len(run.optima):
+        used = {0}
+    return sorted(used)
+
+
+def names_of(sample: LonSample, identity: int | Naming) -> list[list[str]]:
+    """Each optimum's node, run by run: rounded at ``identity`` decimals, or named by a :class:`Naming`.
+
+    Raises:
+        InputError: On a precision out of range.
+    """
+    if isinstance(identity, (int, np.integer)) or not hasattr(identity, "names"):
+        precision = check_precision(identity)  # type: ignore[arg-type]
+        return [[node_name(g, precision) for g in run.optima] for run in sample.runs]
+    return identity.names(sample)
+
+
+def trace_of(sample: LonSample, identity: int | Naming, *, fitness_precision: int | None = None,
              maximize: bool = True, rejected: bool = False, draw: Sequence[int] | None = None) -> Trace:
-    """The sample's moves as a trace, nodes identified at ``precision`` decimals.
+    """The sample's moves as a trace, nodes identified at ``identity`` decimals (or by a :class:`Naming`).
 
     By default only the accepted moves are written, the search's own path from optimum to
     optimum (lonkit's convention: a row per accepted transition, so a run's last row is where it
     ended); ``rejected=True`` adds every escape attempt that was refused, for a LON of all
     attempts (whose refused optima, reached only by worsening edges, become sinks of the MLON).
     A run that never moved is written as one self-loop on its first optimum, so it still counts.
+    A node's fitness is the best of the optima it holds: under the basin identity, a run that
+    reached a basin scores the basin's best.
 
     ``draw`` (a bootstrap resample: indices of runs, repeats allowed) gives the trace of those
     runs in that order. A run drawn again stands for a fresh run of the same kind, so the nodes
@@ -67,10 +103,9 @@ def trace_of(sample: LonSample, precision: int, *, fitness_precision: int | None
     Raises:
         InputError: On a precision out of range, or a sample in which no run reached an optimum.
     """
-    check_precision(precision)
     if fitness_precision is not None:
         check_precision(fitness_precision, "fitness precision")
-    names = [[node_name(g, precision) for g in run.optima] for run in sample.runs]
+    names = names_of(sample, identity)
     runs: Sequence[LonRun] = sample.runs
     if draw is not None:
         names, runs = _drawn(names, [int(i) for i in draw]), [sample.runs[int(i)] for i in draw]

@@ -171,6 +171,11 @@ class _Run:
         return LonRun(np.array(self.optima), np.array(self.values), tuple(self.transitions), self.consumed)
 
 
+def climb_run(index: int, problem: Any, settings: LonSettings) -> _Run:
+    """Run ``index`` of a sample as its state machine (``ask``, ``tell``), for a pilot to step alone."""
+    return _Run(index, problem, settings)
+
+
 def sample_lon(problem: Any, settings: LonSettings, *, where: Where | None = None,
                cache: EvaluationCache | str = MEMORY, progress: Callable[[int], None] | None = None) -> LonSample:
     """Runs the iterated local search of every run, in lockstep, and returns the optima it found.

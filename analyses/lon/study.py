@@ -1,10 +1,14 @@
 """A LON study: the same sampling in several spaces of one problem, side by side, with its uncertainty.
 
 For each space (the full space; the control-only space with the body frozen at the range
-midpoints or at an evolved genome's body) on the same budget: the sample, its trace at the
-chosen precision (CSV in the shared format), the LON and CMLON (GraphML, and a figure of the
-CMLON), the metrics with a bootstrap over runs, and the metrics at every precision of the
-sensitivity list. The spaces share one evaluation cache (keyed by problem, so they do not mix).
+midpoints or at an evolved genome's body) on the same budget: the sample; then, for each node
+identity asked (``rounded``: genes rounded at the chosen precision; ``basin``: those nodes joined
+by barrier-free segments, :mod:`analyses.lon.basin`), its trace (CSV in the shared format), the
+LON, MLON and CMLON (GraphML, and a figure of the CMLON) and the metrics with a bootstrap over
+runs; and the metrics at every precision of the sensitivity list (rounded). Files of the basin
+identity carry ``-basin`` after the space's name, with ``{space}-basins.csv`` mapping each
+rounded node to its basin. The spaces share one evaluation cache (keyed by problem, so they do
+not mix), and the basins' segment points go through it too, counted in the result.
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, fields
 from typing import Any
 
+from analyses.lon.basin import Basins, BasinSettings, basin_identity
 from analyses.lon.bootstrap import bootstrap_metrics
 from analyses.lon.figure import plot_network, write_graphml
 from analyses.lon.identity import check_precision, precision_sensitivity, trace_of
@@ -22,6 +27,22 @@ from analyses.lon.sample import LonSample, LonSettings, sample_lon
 from analyses.output.report_folder import ReportFolder
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
+from landscape.errors import InputError
+
+IDENTITIES = ("rounded", "basin")
+
+
+def check_identities(identities: Sequence[str]) -> tuple[str, ...]:
+    """The identities asked, each once, in order.
+
+    Raises:
+        InputError: On none, or on a name other than ``rounded`` and ``basin``.
+    """
+    unknown = [i for i in identities if i not in IDENTITIES]
+    if unknown or not identities:
+        raise InputError(f"node identity {unknown[0] if unknown else ''!r}: expected rounded, basin or both "
+                         "(rounded,basin)")
+    return tuple(dict.fromkeys(identities))
 
 
 @dataclass(frozen=True)
@@ -34,9 +55,12 @@ class SpaceResult:
         evaluations: Candidates consumed over its runs (the budget spent).
         candidates: Candidates evaluated, consumed or not (what was simulated).
         minutes: Wall time of its sampling.
-        metrics: ``{metric: {"value", "low", "high"}}`` at the study's precision.
-        sensitivity: ``[{"precision", metric: value, ...}]``, coarse to fine.
+        metrics: ``{metric: {"value", "low", "high"}}`` under the first identity asked.
+        sensitivity: ``[{"precision", metric: value, ...}]``, coarse to fine (rounded identity).
+        identities: ``{identity: metrics}`` for every identity asked, in order.
+        basins: The basin identity's settings and cost (``Basins.to_dict`` and its minutes), or None.
         sample: The sample itself (for comparisons; not written).
+        namings: Each identity's naming of the sample (a precision, or its :class:`Basins`; not written).
     """
 
     space: str
@@ -46,36 +70,53 @@ class SpaceResult:
     minutes: float
     metrics: dict[str, Any]
     sensitivity: list[dict[str, Any]]
+    identities: dict[str, dict[str, Any]]
+    basins: dict[str, Any] | None
     sample: LonSample = field(repr=False, compare=False)
+    namings: dict[str, int | Basins] = field(repr=False, compare=False, default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready (without the sample)."""
-        return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "sample"}
+        """JSON-ready (without the sample and the namings)."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("sample", "namings")}
 
 
 def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precision: int, precisions: Sequence[int],
-                fitness_precision: int | None, maximize: bool, minutes: float, resamples: int,
-                seed: int) -> SpaceResult:
-    """Writes one space's trace, graphs and figure, and returns its numbers."""
-    trace = trace_of(sample, precision, fitness_precision=fitness_precision, maximize=maximize)
-    trace.write(folder.file(f"{space}-trace.csv"))
-    nets = networks(trace, maximize=maximize)
-    write_graphml(nets.lon, folder.file(f"{space}-lon.graphml"))
-    write_graphml(nets.mlon, folder.file(f"{space}-mlon.graphml"))
-    write_graphml(nets.cmlon, folder.file(f"{space}-cmlon.graphml"))
-    metrics = bootstrap_metrics(sample, precision, fitness_precision=fitness_precision, maximize=maximize,
-                                resamples=resamples, seed=seed)
-    plot_network(nets.cmlon, folder.file(f"{space}-cmlon.png"), maximize=maximize,
-                 title=f"{space}: CMLON of {metrics['optima']['value']} optima, "
-                       f"{metrics['funnels']['value']} funnels, precision {precision}\n{sample.problem}")
+                fitness_precision: int | None, maximize: bool, minutes: float, resamples: int, seed: int,
+                namings: dict[str, int | Basins] | None = None, basins: dict[str, Any] | None = None) -> SpaceResult:
+    """Writes one space's traces, graphs and figures under each naming, and returns its numbers.
+
+    ``namings`` maps each identity to its naming (default: rounded at ``precision`` alone); the
+    first is the result's ``metrics``.
+    """
+    namings = namings or {"rounded": precision}
+    by_identity: dict[str, dict[str, Any]] = {}
+    for identity, naming in namings.items():
+        tag = space if identity == "rounded" else f"{space}-{identity}"
+        trace = trace_of(sample, naming, fitness_precision=fitness_precision, maximize=maximize)
+        trace.write(folder.file(f"{tag}-trace.csv"))
+        nets = networks(trace, maximize=maximize)
+        write_graphml(nets.lon, folder.file(f"{tag}-lon.graphml"))
+        write_graphml(nets.mlon, folder.file(f"{tag}-mlon.graphml"))
+        write_graphml(nets.cmlon, folder.file(f"{tag}-cmlon.graphml"))
+        metrics = bootstrap_metrics(sample, naming, fitness_precision=fitness_precision, maximize=maximize,
+                                    resamples=resamples, seed=seed)
+        nodes = f"{metrics['optima']['value']} optima, precision {precision}" if identity == "rounded" else \
+            f"{metrics['optima']['value']} basins of optima at precision {precision}"
+        plot_network(nets.cmlon, folder.file(f"{tag}-cmlon.png"), maximize=maximize,
+                     title=f"{space}: CMLON of {nodes}, {metrics['funnels']['value']} funnels\n{sample.problem}")
+        if isinstance(naming, Basins):
+            folder.write_csv(f"{space}-basins.csv", ["node", "basin"], sorted(naming.basin.items()))
+        by_identity[identity] = metrics
     sensitivity = [{"precision": p, **m.to_dict()} for p, m in
                    precision_sensitivity(sample, precisions, fitness_precision=fitness_precision, maximize=maximize)]
-    return SpaceResult(space, sample.problem, sample.evaluations, sample.candidates, minutes, metrics, sensitivity,
-                       sample)
+    first = next(iter(by_identity.values()))
+    return SpaceResult(space, sample.problem, sample.evaluations, sample.candidates, minutes, first, sensitivity,
+                       by_identity, basins, sample, dict(namings))
 
 
 def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFolder, *, precision: int,
               precisions: Sequence[int] = (), fitness_precision: int | None = None, resamples: int = 200,
+              identities: Sequence[str] = ("rounded",), basin: BasinSettings | None = None,
               where: Where | None = None, cache: EvaluationCache | str = MEMORY,
               progress: Callable[[int], None] | None = None) -> list[SpaceResult]:
     """Samples each space on the same settings and writes its files (see the module docstring).
@@ -84,17 +125,23 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
         spaces: ``{name: problem}``; every problem is maximised.
         settings: Runs, budget per run, moves, seed (the same for every space).
         folder: Where the files go.
-        precision: Decimals of the node identity of the study.
+        precision: Decimals of the node identity of the study (the basins start from it).
         precisions: Decimals of the sensitivity (the study's precision is always included).
         fitness_precision: Decimals fitness is rounded to, if any.
         resamples: Bootstrap resamples of the runs.
+        identities: ``rounded``, ``basin`` or both, in the order they are reported.
+        basin: The basin identity's tolerance, neighbours and points.
         where: Where evaluations run.
         cache: The evaluation cache, shared by the spaces.
-        progress: Called with the evaluations of each round.
+        progress: Called with the evaluations of each round (and with each batch of segment points).
+
+    Raises:
+        InputError: On a precision out of range or an unknown identity.
     """
     check_precision(precision)
     for p in precisions:
         check_precision(p)
+    identities = check_identities(identities)
     shared = cache if isinstance(cache, EvaluationCache) else EvaluationCache(cache)
     out = []
     try:
@@ -102,9 +149,21 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
             t = time.perf_counter()
             sample = sample_lon(problem, settings, where=where, cache=shared, progress=progress)
             minutes = (time.perf_counter() - t) / 60
+            namings: dict[str, int | Basins] = {}
+            cost = None
+            for identity in identities:
+                if identity == "rounded":
+                    namings[identity] = precision
+                    continue
+                t = time.perf_counter()
+                found = basin_identity(problem, sample, basin, precision=precision, where=where, cache=shared,
+                                       progress=progress)
+                namings[identity] = found
+                cost = {**found.to_dict(), "minutes": (time.perf_counter() - t) / 60}
             out.append(write_space(sample, name, folder, precision=precision,
                                    precisions=sorted({precision, *precisions}), fitness_precision=fitness_precision,
-                                   maximize=True, minutes=minutes, resamples=resamples, seed=settings.seed))
+                                   maximize=True, minutes=minutes, resamples=resamples, seed=settings.seed,
+                                   namings=namings, basins=cost))
     finally:
         if shared is not cache:
             shared.close()

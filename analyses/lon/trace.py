@@ -61,6 +61,11 @@ class Trace:
         best = both.groupby("run")["f"].max() if maximize else both.groupby("run")["f"].min()
         return {int(r): float(f) for r, f in best.items()}
 
+    def run_final(self) -> dict[int, float]:
+        """Each run's last ``fitness2``: where it ended, as lonkit scores a run (its ``final_run_values``)."""
+        last = self.rows.groupby("run", sort=True).tail(1)
+        return {int(r): float(f) for r, f in zip(last["run"], last["fitness2"], strict=True)}
+
     def write(self, path: str | Path) -> Path:
         """Writes the trace as CSV with a header (exact floats: ``repr`` round-trips)."""
         p = Path(path)

@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from analyses.lon.basin import BasinSettings
 from analyses.lon.bootstrap import bootstrap_difference
 from analyses.lon.sample import LonSettings
 from analyses.lon.study import lon_study
@@ -44,7 +45,10 @@ class NetworkSettings:
 
     Attributes:
         lon: The LON sampling of every space (runs, budget per run, moves, seed).
-        precision: Decimals of node identity of the study.
+        precision: Decimals of node identity of the study (the basins start from it).
+        identity: ``rounded`` (genes rounded at the precision) or ``basin`` (those joined by
+            barrier-free segments, :mod:`analyses.lon.basin`).
+        basin: The basin identity's tolerance, neighbours and points.
         precisions: The precision sensitivity.
         fitness_precision: Decimals fitness is rounded to (None: exact).
         resamples: Bootstrap resamples of the runs.
@@ -56,6 +60,8 @@ class NetworkSettings:
 
     lon: LonSettings = field(default_factory=LonSettings)
     precision: int = 2
+    identity: str = "rounded"
+    basin: BasinSettings = field(default_factory=BasinSettings)
     precisions: tuple[int, ...] = (0, 1, 2, 3, 4)
     fitness_precision: int | None = None
     resamples: int = 200
@@ -102,11 +108,15 @@ def _lon_section(problem: Any, body: tuple[str, np.ndarray] | None, k: int, s: N
     spaces = spaces_of(base, body)
     named = {_tag(name, k): space for name, space in spaces.items()}
     results = lon_study(named, s.lon, folder, precision=s.precision, precisions=s.precisions,
-                        fitness_precision=s.fitness_precision, resamples=s.resamples, where=where, cache=cache,
-                        progress=progress)
+                        fitness_precision=s.fitness_precision, resamples=s.resamples, identities=(s.identity,),
+                        basin=s.basin, where=where, cache=cache, progress=progress)
     labels = list(spaces)
+    nodes = f"nodes at {s.precision} decimals" if s.identity == "rounded" else \
+        (f"nodes by basin (optima at {s.precision} decimals joined when the segment between them dips at most "
+         f"{s.basin.tolerance:g} of the lower one's fitness, each tested against its {s.basin.neighbours} nearest, "
+         f"{s.basin.points} points a segment)")
     lines = [f"## {'Single start' if k == 1 else f'Smoothed over {k} starts'}: local optima networks", "",
-             f"{s.lon.runs} runs a space, {s.lon.budget} evaluations each; nodes at {s.precision} decimals"
+             f"{s.lon.runs} runs a space, {s.lon.budget} evaluations each; {nodes}"
              + ("" if s.fitness_precision is None else f", fitness at {s.fitness_precision}")
              + f"; the value over all runs [95 % bootstrap interval over runs, {s.resamples} resamples].", "",
              "| metric | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
@@ -115,13 +125,14 @@ def _lon_section(problem: Any, body: tuple[str, np.ndarray] | None, k: int, s: N
     lines.append("| evaluations | " + " | ".join(str(r.evaluations) for r in results) + " |")
     lines += [""] + [f"![{label}]({r.space}-cmlon.png)" for label, r in zip(labels, results, strict=True)] + [""]
     samples = {label: r.sample for label, r in zip(labels, results, strict=True)}
+    naming = {label: r.namings[s.identity] for label, r in zip(labels, results, strict=True)}
     differences = {}
     lines += ["**Control-only minus full** (95 % bootstrap interval; *shown* when it excludes 0)", "",
               "| metric | " + " | ".join(labels[1:]) + " |", "|---" * len(labels) + "|"]
     for name in labels[1:]:
-        differences[name] = bootstrap_difference(samples[name], samples["full"], s.precision,
-                                                 fitness_precision=s.fitness_precision, resamples=s.resamples,
-                                                 seed=s.lon.seed)
+        differences[name] = bootstrap_difference(samples[name], samples["full"], naming[name],
+                                                 identity_b=naming["full"], fitness_precision=s.fitness_precision,
+                                                 resamples=s.resamples, seed=s.lon.seed)
     for metric in SHOWN:
         cells = []
         for name in labels[1:]:
@@ -244,12 +255,21 @@ def write_network_report(problem: Any, out: str | Path, *, settings: NetworkSett
         for space, r in record["spaces"].items():
             lines.append(f"| {k} start{'s' if k > 1 else ''} | {space} | {r['evaluations']} | {r['candidates']} | "
                          f"{r['candidates'] * k} | {r['minutes']:.1f} |")
+            if r["basins"] is not None:
+                b = r["basins"]
+                lines.append(f"| {k} start{'s' if k > 1 else ''} | {space}: basins | {b['evaluations']} | "
+                             f"{b['evaluations']} | {b['simulated'] * k} | {b['minutes']:.1f} |")
     spaces = [r for record in records.values() for r in record["spaces"].values()]
-    lines += [f"| all | | {sum(r['evaluations'] for r in spaces)} | {sum(r['candidates'] for r in spaces)} | "
-              f"{sum(r['candidates'] * k for k, rec in records.items() for r in rec['spaces'].values())} | "
-              f"{sum(r['minutes'] for r in spaces):.1f} |", "",
+    extra = [(k, r["basins"]) for k, rec in records.items() for r in rec["spaces"].values() if r["basins"]]
+    points = sum(b["evaluations"] for _, b in extra)
+    simulations = sum(r["candidates"] * k for k, rec in records.items() for r in rec["spaces"].values()) + \
+        sum(b["simulated"] * k for k, b in extra)
+    minutes = sum(r["minutes"] for r in spaces) + sum(b["minutes"] for _, b in extra)
+    lines += [f"| all | | {sum(r['evaluations'] for r in spaces) + points} | "
+              f"{sum(r['candidates'] for r in spaces) + points} | {simulations} | {minutes:.1f} |", "",
               "Evaluations are the budget spent; candidates, all that were evaluated (a climb evaluates --batch at "
               "once and drops those after the first improvement); simulations, every start of every candidate, "
-              "cached or not; minutes, the sampling's wall time.", ""]
+              "cached or not (for the basins, of the segment points the cache lacked); minutes, the sampling's wall "
+              "time.", ""]
     folder.write_json("summary.json", summary)
     return folder.write_readme(lines)

@@ -54,6 +54,11 @@ def test_a_trace_of_another_tool(capsys, tmp_path):
     (["--problem", "bypass", "--space", "sideways"], "--space 'sideways'"),
     (["--problem", "rugged:n_morphology=0"], "no control-only space"),
     (["--problem", "bypass", "--minimize"], "--minimize applies to a --trace"),
+    (["--problem", "bypass", "--identity", "sideways"], "node identity 'sideways'"),
+    (["--problem", "bypass", "--identity", "basin", "--basin-tolerance", "2"], "basin tolerance of 2.0"),
+    (["--problem", "bypass", "--identity", "basin", "--basin-neighbours", "500"], "basin neighbours 500"),
+    (["--problem", "bypass", "--basin-points", "5"], "--basin-points applies to the basin identity"),
+    (["--trace", "MALFORMED", "--identity", "basin"], "no basin identity"),
 ])
 def test_bad_input_is_one_line(capsys, tmp_path, argv, fragment):
     bad = tmp_path / "bad.txt"
@@ -70,3 +75,57 @@ def test_an_unknown_run_set_is_refused_by_the_parser(capsys, tmp_path):
     err = capsys.readouterr().err
     assert e.value.code == 2 and one_line_error(err) and "unknown run set '7'" in err, err
     assert not (tmp_path / "o").exists()
+
+
+FUNNELS = ["--problem", "funnels:n_control=8,amplitude=0.3", "--space", "full", "--runs", "4", "--budget", "600",
+           "--climb", "gaussian:0.02", "--kick", "gaussian:0.2", "--resamples", "20"]
+
+
+def test_both_identities_side_by_side(capsys, tmp_path):
+    out = tmp_path / "both"
+    code, text, err = run(capsys, "lon", *FUNNELS, "--identity", "rounded,basin", "--basin-tolerance", "0.1",
+                          "--out", str(out), "--json")
+    data = json.loads(text)
+    space = data["spaces"][0]
+    assert code == 0 and list(space["identities"]) == ["rounded", "basin"] and "warning" not in err
+    rounded, basin = (space["identities"][i] for i in ("rounded", "basin"))
+    assert basin["optima"]["value"] <= rounded["optima"]["value"] and basin["funnels"]["value"] <= \
+        rounded["funnels"]["value"]
+    assert space["metrics"] == rounded and data["settings"]["basin"]["tolerance"] == 0.1
+    cost = space["basins"]
+    assert cost["evaluations"] == cost["pairs"] * 9 and cost["basins"] == basin["optima"]["value"]
+    for f in ("full-basin-trace.csv", "full-basin-cmlon.graphml", "full-basin-cmlon.png", "full-basins.csv",
+              "full-trace.csv"):
+        assert (out / f).stat().st_size > 0, f
+    # the basin trace read back gives the basin metrics
+    code, text, _ = run(capsys, "lon", "--trace", str(out / "full-basin-trace.csv"), "--json")
+    assert json.loads(text)["metrics"]["funnels"] == basin["funnels"]["value"]
+    code, text, _ = run(capsys, "lon", *FUNNELS, "--identity", "rounded,basin", "--out", str(tmp_path / "t"))
+    assert code == 0 and "full (basin)" in text and "segments tested" in text
+
+
+def test_a_minimisation_trace_read_as_maximised_is_warned_of(capsys, tmp_path):
+    p = tmp_path / "min.txt"
+    p.write_text("1 5 a 4 b\n1 4 b 3 c\n2 5 a 5 d\n2 5 d 3 c\n")  # every move lowers fitness, or keeps it
+    code, text, err = run(capsys, "lon", "--trace", str(p))
+    lines = err.strip().splitlines()
+    assert code == 0 and len(lines) == 1 and "warning" in lines[0] and "pass --minimize" in lines[0], err
+    # maximised, no edge but a -> d is monotonic: the plateau {a, d}, b and c are each a funnel
+    assert "3 non-neutral edges" in lines[0] and "funnels 3," in text
+    code, text, err = run(capsys, "lon", "--trace", str(p), "--minimize", "--json")
+    assert code == 0 and err == "" and json.loads(text)["metrics"]["funnels"] == 1
+
+
+def test_a_budget_too_small_for_a_climb_is_warned_of_and_still_runs(capsys, tmp_path):
+    wide = ["--problem", "funnels:n_control=60", "--space", "full", "--runs", "2", "--resamples", "5"]
+    code, text, err = run(capsys, "lon", *wide, "--budget", "300", "--out", str(tmp_path / "a"), "--json")
+    lines = err.strip().splitlines()
+    assert code == 0 and len(lines) == 1 and "warning" in lines[0] and "make no move" in lines[0], err
+    assert json.loads(text)["warnings"] == [lines[0].split("warning: ", 1)[1]]
+    code, _, err = run(capsys, "lon", *wide, "--budget", "2000", "--out", str(tmp_path / "b"))
+    assert code == 0 and "warning" not in err
+    # steps too small to end a climb: warned of, run, and refused at the end with its reason
+    code, _, err = run(capsys, "lon", *wide, "--budget", "300", "--climb", "gaussian:0.01", "--out",
+                       str(tmp_path / "c"))
+    lines = err.strip().splitlines()
+    assert code == 2 and "likely to reach none" in lines[0] and "no run of the sample reached" in lines[1], err

@@ -58,3 +58,31 @@ def test_a_node_with_two_fitnesses_is_refused():
 def test_graphs_are_networkx_digraphs():
     nets = networks(Trace.from_rows(ROWS))
     assert all(isinstance(g, nx.DiGraph) for g in (nets.lon, nets.mlon, nets.cmlon))
+
+
+def test_the_lon_level_metrics_beside_the_cmlons():
+    m = lon_metrics(Trace.from_rows(ROWS))
+    # on the LON itself: only D has no outgoing edge (F -> B worsens but is an edge)
+    assert (m.lon_funnels, m.lon_global_sinks) == (1, 1)
+    assert m.lon_neutral == pytest.approx(2 / 6)  # B and C share the neutral edge B -> C
+    assert m.lon_global_strength == pytest.approx(2 / 7)  # D's in-strength 2 of the LON's 7
+    assert m.lon_sink_strength == 1.0  # the one sink is global
+    low = lon_metrics(Trace.from_rows(ROWS), maximize=False)  # best 1 (A, E): no sink there, no edge into them
+    assert (low.lon_funnels, low.lon_global_sinks, low.lon_global_strength, low.lon_sink_strength) == (1, 0, 0.0, 0.0)
+
+
+def test_success_by_the_best_row_and_by_the_last():
+    m = lon_metrics(Trace.from_rows(ROWS))
+    # run 1 was at 3 (F) and ended at 2 (B): its best counts 3, its last row 2
+    assert m.success == m.final_success == pytest.approx(2 / 3)
+    assert m.deviation == pytest.approx((0 + 2 + 0) / 3) and m.final_deviation == pytest.approx((0 + 3 + 0) / 3)
+    low = lon_metrics(Trace.from_rows(ROWS), maximize=False)  # every run started at 1; they ended at 5, 2, 5
+    assert (low.success, low.final_success) == (1.0, 0.0) and low.final_deviation == pytest.approx((4 + 1 + 4) / 3)
+
+
+def test_edge_kinds():
+    from analyses.lon.metrics import edge_kinds
+
+    lon = networks(Trace.from_rows(ROWS)).lon
+    assert edge_kinds(lon) == {"improving": 4, "neutral": 1, "worsening": 1}
+    assert edge_kinds(lon, maximize=False) == {"improving": 1, "neutral": 1, "worsening": 4}
