@@ -92,8 +92,8 @@ def encode(frames: Sequence[np.ndarray], frame_seconds: float, fmt: str) -> byte
         raise ValueError("an animation needs at least one frame")
     if fmt not in FORMATS.values():
         raise ValueError(f"unknown animation format {fmt!r}; expected one of {', '.join(FORMATS.values())}")
-    # Pillow's own conversion (median cut, then its palette optimisation) took six times as long
-    # and made files twice the size; a fast octree per frame, undithered, keeps the flat colours.
+    # A fast octree per frame, undithered, keeps the renderer's flat colours; Pillow's own
+    # conversion of RGB frames (median cut) was measured slower and its files larger.
     images = [Image.fromarray(np.asarray(f, dtype=np.uint8)).quantize(256, Image.Quantize.FASTOCTREE,
                                                                       dither=Image.Dither.NONE) for f in frames]
     step = frame_milliseconds(frame_seconds)

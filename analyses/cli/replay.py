@@ -1,46 +1,99 @@
-"""``landscape replay``: re-simulate a logged individual under its run's stored problem and compare."""
+"""``landscape replay``: re-simulate a logged individual under its run's stored problem and compare.
+
+With ``--animation`` the re-simulation is filmed (:mod:`landscape.render`): the frames come from
+the very run whose fitness is compared, so a film that says "identical" shows the logged gait.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import time
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import write_trajectory
+from analyses.cli.args import positive, write_trajectory
 from evolve.lineage import Lineage
+from landscape.animation import FORMATS, check_animation_path, frame_milliseconds, write_animation
+from landscape.errors import InputError
+from landscape.render import Camera, film
+
+DEFAULT_EVERY = 12
+"""Physics steps between frames: 20 frames a second of simulated time at the 1/240 s step."""
+
+
+def frame_size(value: str) -> tuple[int, int]:
+    """``WIDTHxHEIGHT`` in pixels, e.g. ``320x240``."""
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", value)
+    if m is None or not all(32 <= int(v) <= 4096 for v in m.groups()):
+        raise argparse.ArgumentTypeError(f"{value!r} is not WIDTHxHEIGHT in pixels of 32-4096 (e.g. 320x240)")
+    return int(m[1]), int(m[2])
 
 
 def run(args: argparse.Namespace) -> int:
     """Re-simulates one logged individual; exit 0 if it gives the logged evaluation, 1 if not."""
+    if args.animation is None and (args.every is not None or args.size is not None):
+        raise InputError("--every and --size set the frames of an animation; pass --animation OUT.gif too")
+    if args.animation is not None:
+        check_animation_path(args.animation)  # before any simulation
     with Lineage(args.db) as lin:
         ind = lin.individual(args.individual)
         problem = lin.rebuild(ind.run)
+    animation: dict[str, Any] | None = None
     t = time.perf_counter()
-    e = problem.evaluate(ind.genome, trajectory=args.trajectory is not None)
-    seconds = time.perf_counter() - t
+    if args.animation is None:
+        e = problem.evaluate(ind.genome, trajectory=args.trajectory is not None)
+        seconds = time.perf_counter() - t
+    else:
+        width, height = args.size if args.size is not None else (Camera.width, Camera.height)
+        every = args.every if args.every is not None else DEFAULT_EVERY
+        shot = film(problem, ind.genome, every=every, camera=Camera(width=width, height=height),
+                    title=f"{problem.name}, run {ind.run}, individual {args.individual}",
+                    trajectory=args.trajectory is not None)
+        e = shot.evaluation
+        seconds = time.perf_counter() - t
+        size = write_animation(shot.frames, shot.frame_seconds, args.animation)
+        animation = {"path": str(args.animation), "frames": len(shot.frames), "every": every,
+                     "frame_ms": frame_milliseconds(shot.frame_seconds), "width": width, "height": height,
+                     "bytes": size, "seconds": time.perf_counter() - t}
     if args.trajectory is not None:
         write_trajectory(Path(args.trajectory), e.trajectory)
     match = e.fitness == ind.fitness and e.steps == ind.steps and e.halt == ind.halt
     out = {"individual": args.individual, "run": ind.run, "logged_fitness": ind.fitness,
            "replayed_fitness": e.fitness, "logged_steps": ind.steps, "replayed_steps": e.steps,
            "logged_halt": ind.halt, "replayed_halt": e.halt, "match": match, "seconds": seconds}
+    if animation is not None:
+        out["animation"] = animation
     if args.json:
         print(json.dumps(out, indent=2))
     else:
         verdict = "identical" if match else "DIFFERENT"
         print(f"individual {args.individual} (run {ind.run}): logged {ind.fitness!r}, replayed {e.fitness!r}: "
               f"{verdict}")
+        if animation is not None:
+            print(f"wrote {animation['path']}: {animation['frames']} frames of {width}x{height}, one every "
+                  f"{animation['every']} steps ({animation['frame_ms']} ms each), {animation['bytes'] / 1e6:.2f} MB, "
+                  f"{animation['seconds']:.1f} s")
     return 0 if match else 1
 
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape replay``."""
-    p = sub.add_parser("replay", help="re-simulate a logged individual",
-                       description="Re-simulate one individual with its run's stored physics and compare.")
+    p = sub.add_parser("replay", help="re-simulate a logged individual (and film it)",
+                       description="Re-simulate one individual with its run's stored physics and compare; "
+                                   "--animation films that very simulation.")
     p.add_argument("db", metavar="DB", help="the lineage store")
     p.add_argument("--individual", type=int, required=True, metavar="ID", help="individual id")
     p.add_argument("--trajectory", metavar="OUT.csv", help="write the centre of mass path (ul) as CSV")
+    formats = ", ".join(FORMATS)
+    p.add_argument("--animation", metavar="OUT.gif",
+                   help=f"film the replay headless and write it ({formats}): a camera that follows the waist, "
+                        "the time and the distance so far on each frame")
+    p.add_argument("--every", type=positive, metavar="STEPS",
+                   help=f"physics steps between frames of the animation (default {DEFAULT_EVERY}: 20 frames a "
+                        "second, real time at the 1/240 s step)")
+    p.add_argument("--size", type=frame_size, metavar="WxH",
+                   help=f"frame size of the animation in pixels (default {Camera.width}x{Camera.height})")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)
