@@ -4,7 +4,8 @@ A climb ends at a local optimum only after ``patience`` failed candidates in a r
 candidates it takes before that depends on the space: in 60 dimensions a climb by small Gaussian
 steps keeps improving for thousands of evaluations. A run whose budget ends inside its first
 climb reaches no optimum, and a run that reaches one optimum but has no budget left for a kick
-and a second climb makes no move: its LON is its start, one funnel per run.
+and a second climb (at least ``patience`` evaluations) makes no move: its LON is its start, one
+funnel per run.
 
 The pilot measures this on the problem at hand: it climbs run 0's first climb exactly as the
 sample will (the same seed, the same candidates), up to the budget, through the sample's cache,
@@ -33,11 +34,13 @@ class Pilot:
         climb: Evaluations its first climb took to reach an optimum, start included (None: it
             reached none within the budget).
         budget: Evaluations per run.
+        patience: Failed candidates that end a climb (the least a second climb takes).
         dimensions: Loci of the space.
     """
 
     climb: int | None
     budget: int
+    patience: int
     dimensions: int
 
     def warning(self) -> str | None:
@@ -46,10 +49,11 @@ class Pilot:
             return (f"one climb in this {self.dimensions}-dimensional space reached no local optimum within the "
                     f"budget of {self.budget} evaluations a run: the runs are likely to reach none; raise --budget, "
                     "or take larger climb steps or a smaller --patience")
-        if 2 * self.climb + 1 > self.budget:
+        move = self.climb + 1 + self.patience  # the first climb, a kick, the shortest second climb
+        if self.budget < move:
             return (f"one climb in this {self.dimensions}-dimensional space took {self.climb} evaluations of the "
                     f"{self.budget} a run: the runs are likely to reach one optimum and make no move (one funnel "
-                    f"per run); give --budget at least {2 * self.climb + 1}")
+                    f"per run); give --budget at least {move}, and several times that for a network")
         return None
 
 
@@ -61,4 +65,4 @@ def pilot_climb(problem: Any, settings: LonSettings, *, where: Where | None = No
         while not run.done and not run.optima:
             asked = run.ask()
             run.tell(asked, np.array([e.fitness for e in ev.evaluate(asked)], dtype=float))
-    return Pilot(run.consumed if run.optima else None, settings.budget, len(problem.layout))
+    return Pilot(run.consumed if run.optima else None, settings.budget, settings.patience, len(problem.layout))

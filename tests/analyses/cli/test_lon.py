@@ -117,8 +117,13 @@ def test_a_minimisation_trace_read_as_maximised_is_warned_of(capsys, tmp_path):
 
 
 def test_a_budget_too_small_for_a_climb_is_warned_of_and_still_runs(capsys, tmp_path):
+    from analyses.lon.pilot import pilot_climb
+    from analyses.lon.sample import LonSettings
+    from landscape import funnel_problem
+
     wide = ["--problem", "funnels:n_control=60", "--space", "full", "--runs", "2", "--resamples", "5"]
-    code, text, err = run(capsys, "lon", *wide, "--budget", "300", "--out", str(tmp_path / "a"), "--json")
+    climb = pilot_climb(funnel_problem(n_control=60), LonSettings(budget=5000)).climb  # run 0's first, by default
+    code, text, err = run(capsys, "lon", *wide, "--budget", str(climb + 10), "--out", str(tmp_path / "a"), "--json")
     lines = err.strip().splitlines()
     assert code == 0 and len(lines) == 1 and "warning" in lines[0] and "make no move" in lines[0], err
     assert json.loads(text)["warnings"] == [lines[0].split("warning: ", 1)[1]]

@@ -21,6 +21,6 @@ def test_warnings_say_when_runs_reach_no_optimum_or_make_no_move():
     small_steps = pilot_climb(P, LonSettings(budget=300, climb=GaussianStep(0.01)))
     assert small_steps.climb is None and "likely to reach none" in small_steps.warning()
     assert "\n" not in small_steps.warning()
-    one = Pilot(climb=250, budget=400, dimensions=60).warning()
-    assert "make no move" in one and "--budget at least 501" in one
-    assert Pilot(climb=250, budget=501, dimensions=60).warning() is None
+    one = Pilot(climb=250, budget=280, patience=30, dimensions=60).warning()
+    assert "make no move" in one and "--budget at least 281" in one  # the climb, a kick, 30 failed tries
+    assert Pilot(climb=250, budget=281, patience=30, dimensions=60).warning() is None
