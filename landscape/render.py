@@ -112,7 +112,7 @@ class Film:
         frames: RGB images, ``(height, width, 3)`` uint8, with the time and distance drawn on.
         steps: The physics step each frame shows (0: the start; the last frame: the last step).
         distances: The centre of mass's northern displacement at each frame, ul; the last is the
-            evaluation's fitness, bit for bit.
+            evaluation's fitness, bit for bit (but for a blow-up, whose fitness is set to 0).
         frame_seconds: Simulated seconds between frames (``every`` steps).
         evaluation: The filmed simulation's evaluation.
         start: The start filmed (``None``: standing still), the scoring one under several starts.
