@@ -16,7 +16,7 @@ import json
 import math
 import sqlite3
 from collections.abc import Callable
-from contextlib import closing
+from contextlib import closing, suppress
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -253,6 +253,42 @@ def _evolve_one(study: StudyFile, run: PlannedRun, problem: dict[str, Any], star
     return archive_run(store, archive_path(study, run))
 
 
+class _Kept:
+    """An executor kept open across the study's runs of one problem (``evolve_runs`` closes only this handle)."""
+
+    def __init__(self, executor: Executor) -> None:
+        self.executor = executor
+
+    def map(self, genomes: Any) -> Any:
+        return self.executor.map(genomes)
+
+    def close(self) -> None:
+        pass
+
+    def terminate(self) -> None:
+        self.executor.terminate()
+
+
+class _Executors:
+    """One executor a problem for the whole study: runs go in rounds over the sets, so each set's comes back."""
+
+    def __init__(self, start: Callable[[Any], Executor]) -> None:
+        self._start = start
+        self._open: dict[str, Executor] = {}
+
+    def start(self, problem: Any) -> Executor:
+        key = json.dumps(problem.describe(), sort_keys=True)
+        if key not in self._open:
+            self._open[key] = self._start(problem)
+        return _Kept(self._open[key])
+
+    def close(self, *, terminate: bool = False) -> None:
+        for executor in self._open.values():
+            with suppress(Exception):  # one that failed to stop must not keep the others running
+                executor.terminate() if terminate else executor.close()
+        self._open.clear()
+
+
 def run_study(study: StudyFile, start: Callable[[Any], Executor], *, stage: int | None = None,
               max_runs: int | None = None, on_generation: Callable[[PlannedRun, GenerationStats], None] | None = None,
               on_archived: Callable[[PlannedRun, ArchiveInfo], None] | None = None) -> list[PlannedRun]:
@@ -271,6 +307,19 @@ def run_study(study: StudyFile, start: Callable[[Any], Executor], *, stage: int 
         KeyboardInterrupt: After the running run is marked stopped (it resumes exactly).
     """
     archives = check_archives(study)
+    executors = _Executors(start)
+    try:
+        return _run_all(study, archives, executors.start, stage, max_runs, on_generation, on_archived)
+    except BaseException:
+        executors.close(terminate=True)
+        raise
+    finally:
+        executors.close()
+
+
+def _run_all(study: StudyFile, archives: dict[str, Path], start: Callable[[Any], Executor], stage: int | None,
+             max_runs: int | None, on_generation: Callable[[PlannedRun, GenerationStats], None] | None,
+             on_archived: Callable[[PlannedRun, ArchiveInfo], None] | None) -> list[PlannedRun]:
     done: list[PlannedRun] = []
     waiting = True
     while waiting:

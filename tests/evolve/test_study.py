@@ -175,3 +175,11 @@ def test_the_work_store_of_another_protocol_is_refused(tmp_path):
     with pytest.raises(InputError, match=r"seta-seed1.db contradicts study.toml: protocol\.generations is 4 there"):
         run_study(read_study(path), SerialExecutor)
     assert dump(store_path(study, run)) == before
+
+
+def test_a_study_on_a_dask_cluster_gives_the_same_archives(tmp_path):
+    straight = _study(tmp_path / "serial")
+    run_study(read_study(straight), SerialExecutor, max_runs=3)
+    dask = _study(tmp_path / "dask")
+    run_study(read_study(dask), Where(dask_workers=2).start, max_runs=3)
+    assert _digests(dask) == _digests(straight) and len(_digests(straight)) == 3
