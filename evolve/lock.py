@@ -3,7 +3,11 @@
 A writer holds an exclusive advisory lock (``flock``) on ``<store>.lock`` while its connection is
 open, and writes its process id into it. The kernel drops the lock when its process dies, even by
 SIGKILL, so a killed run can always be resumed, and a run that reads ``running`` while nobody
-holds its lock was interrupted.
+holds its lock was interrupted. The lock file is named by the store's path (symbolic links
+resolved), so a writer also locks the store file itself (:func:`hold_file`): a second writer that
+reaches the same file by another name (a hard link) is refused as a second writer. ``flock`` and
+SQLite's own (POSIX) locks are independent on Linux and macOS; on NFS, where Linux turns ``flock``
+into a POSIX lock, keep stores on a local disk (SQLite advises the same).
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from pathlib import Path
 from landscape.errors import InputError
 
 _HELD: dict[str, int] = {}  # resolved store path -> lock file descriptor (one writer per store)
+_FILES: dict[str, int] = {}  # the same key -> a descriptor of the store file, holding its flock
 
 
 def lock_path(store: Path) -> Path:
@@ -56,8 +61,52 @@ def acquire(store: Path) -> str:
     return key
 
 
+def hold_file(key: str, store: Path) -> None:
+    """Locks the store file itself for the writer that holds ``key`` (again after it is replaced).
+
+    The descriptor is closed by :func:`release`, after the writer's SQLite connection (closing a
+    descriptor of a file drops the POSIX locks SQLite holds on it in this process).
+
+    Raises:
+        InputError: If another process writes the same file under another name.
+    """
+    try:
+        fd = os.open(store, os.O_RDONLY)
+    except OSError as exc:
+        raise InputError(f"cannot open {store}: {exc.strerror}") from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = _flock_holder(os.fstat(fd)) or "another"
+        os.close(fd)
+        raise InputError(f"{store} is the same file as a store being written by process {holder} under another "
+                         "name (a hard link); a store has one writer at a time: wait for it to finish or stop it, "
+                         "then pass --resume") from None
+    old = _FILES.get(key)
+    _FILES[key] = fd
+    if old is not None:  # the file it held was replaced (--force): hold the new one only
+        os.close(old)
+
+
+def _flock_holder(st: os.stat_result) -> str | None:
+    """The process holding a flock on a file, from Linux's ``/proc/locks`` (``None`` elsewhere)."""
+    inode = f"{os.major(st.st_dev):02x}:{os.minor(st.st_dev):02x}:{st.st_ino}"
+    try:
+        lines = Path("/proc/locks").read_text().splitlines()
+    except OSError:
+        return None
+    for line in lines:
+        fields = line.split()
+        if "FLOCK" in fields and inode in fields and "->" not in fields:
+            return fields[fields.index(inode) - 1]
+    return None
+
+
 def release(key: str) -> None:
     """Releases a lock :func:`acquire` took (the file stays, empty of meaning, for the next writer)."""
+    fd = _FILES.pop(key, None)
+    if fd is not None:
+        os.close(fd)
     os.close(_HELD.pop(key))
 
 

@@ -31,16 +31,21 @@ once, so the ``.db`` alone (copied without its ``-wal``) holds every finished ge
 the last one, if a reader held the store while it was checkpointed, and nothing consistent if the
 copy is taken while a checkpoint is being written (milliseconds a generation). ``landscape
 backup`` makes a copy that is always whole.
-Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock`` while its connection is
-open (:mod:`evolve.lock`), so a second process cannot write (or replace) a store that is being
-evolved; the lock dies with its process.
+Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock`` and on the file itself
+while its connection is open (:mod:`evolve.lock`), so a second process cannot write (or replace)
+a store that is being evolved, under its name or another (a hard link); the lock dies with its
+process. A new store is made whole under ``<store>.creating`` and renamed when complete, so a
+store is never seen half-made; a store about to be written is checked page by page first, so a
+damaged one is never written.
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
 import sqlite3
-from collections.abc import Iterator, Sequence
+import tempfile
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import closing, contextmanager, suppress
 from dataclasses import dataclass
 from datetime import UTC, datetime
@@ -49,13 +54,10 @@ from typing import Any
 
 import numpy as np
 
-from evolve.lock import acquire, release
+from evolve.lock import acquire, hold_file, release
 from evolve.records import gait_to_json, genome_to_blob
 from evolve.sqlite_file import FileKind
 from landscape.errors import InputError
-
-LINEAGE_STORE = FileKind(application="landscape-lineage", what="a landscape lineage store", fix="pass another --db",
-                         schema_version=2, readable=(1, 2))
 
 _SCHEMA = """
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -104,6 +106,10 @@ CREATE TABLE populations (
 """
 
 
+LINEAGE_STORE = FileKind(application="landscape-lineage", what="a landscape lineage store", fix="pass another --db",
+                         schema_version=2, readable=(1, 2), schema=_SCHEMA,
+                         remake="pass --force to make it again")
+
 WALL_CLOCK_COLUMNS = frozenset({"created", "updated", "seconds"})
 """The columns of ``runs`` that the seed and config do not decide."""
 
@@ -146,13 +152,24 @@ class NewIndividual:
     mutations: Sequence[tuple[int, str, float, float]] = ()
 
 
-def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
+def open_store(path: str | Path, *, mode: str,
+               setup: Callable[[sqlite3.Connection], object] | None = None) -> sqlite3.Connection:
     """Opens a lineage store.
 
     Args:
         path: The SQLite file.
         mode: ``"read"`` (must exist, opened read-only), ``"append"`` (must exist),
             ``"create"`` (must not exist) or ``"overwrite"`` (replaced if it exists).
+        setup: For a new store (``create``, ``overwrite``), what to write into it before it takes
+            its name (its runs): the store appears with it, or not at all.
+
+    A new store is made whole under ``<path>.creating`` (tables and meta rows in one transaction,
+    then ``setup``) and renamed to ``path`` when complete, so a kill at any moment leaves no store
+    or a complete one (and maybe a ``.creating`` file, which the next creation replaces).
+    ``overwrite`` replaces a store of ours, whole or damaged, or a file an interrupted creation
+    left (tables of ours, no rows), never another program's file; the old store stays until the
+    new one is complete. ``append`` checks every page first (SQLite's ``quick_check``): a damaged
+    store is never written.
 
     A writer's store is in WAL mode while it is open (readers can read it meanwhile), every
     generation is checkpointed into the ``.db`` file as it is committed, and the store goes back to
@@ -161,7 +178,8 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
 
     Raises:
         InputError: If the file is missing, exists when it must not, is a directory, is not a store
-            of ours, is corrupt, or has another schema version. Nothing is changed in that case.
+            of ours, is damaged, has another schema version, or is written by another process
+            (under this name or another). Nothing is changed in that case.
     """
     p = Path(path)
     if mode not in ("read", "append", "create", "overwrite"):
@@ -180,12 +198,23 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
             con.close()
             raise
         return con
-    if mode != "create" and p.exists() and (mode != "overwrite" or p.stat().st_size):
+    if mode == "append" or (mode == "overwrite" and p.exists() and p.stat().st_size):
         with closing(_open_reader(p)) as probe:  # is it ours? asked before any file is made beside it
-            LINEAGE_STORE.check(probe, p)
+            if mode == "append":
+                LINEAGE_STORE.check(probe, p)
+            else:
+                LINEAGE_STORE.check_replaceable(probe, p)
     key = acquire(p)  # before anything is changed: a store being written is never replaced
     try:
-        con = _open_writable(p, mode)
+        if p.exists():
+            hold_file(key, p)  # nor under another name (a hard link)
+        if mode != "append":
+            _create(p, mode, setup)
+            hold_file(key, p)
+        if mode == "append":
+            with closing(_open_reader(p)) as probe:  # every page, now that nobody else writes it
+                LINEAGE_STORE.check_intact(probe, p)
+        con = _open_writable(p)
     except BaseException:
         release(key)
         raise
@@ -193,18 +222,53 @@ def open_store(path: str | Path, *, mode: str) -> sqlite3.Connection:
     return con
 
 
-def _open_writable(p: Path, mode: str) -> sqlite3.Connection:
-    if mode == "create" and p.exists():
-        raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
-    if mode == "overwrite" and p.exists():
-        for suffix in ("", "-wal", "-shm"):
+def creating_path(store: Path) -> Path:
+    """Where a new store is made before it takes its name."""
+    return Path(str(store) + ".creating")
+
+
+def _create(p: Path, mode: str, setup: Callable[[sqlite3.Connection], object] | None) -> None:
+    """Makes the store whole under :func:`creating_path`, then renames it to ``p`` (the caller holds the lock)."""
+    tmp = creating_path(p)
+    tmp.unlink(missing_ok=True)  # an earlier creation's, killed: nobody else creates p while we hold its lock
+    try:
+        con = sqlite3.connect(str(tmp))  # no URI: '#' and '?' in a name are taken literally
+        try:
+            con.execute("PRAGMA journal_mode = OFF")  # an unfinished file is thrown away, never rolled back
+            con.execute("PRAGMA foreign_keys = ON")
+            LINEAGE_STORE.create(con)
+            if setup is not None:
+                setup(con)
+        finally:
+            con.close()
+        _fsync(tmp)
+        if mode == "create" and p.exists():
+            raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
+        for suffix in ("-wal", "-shm"):  # an old store's, or left beside no file: SQLite would replay them into ours
             Path(str(p) + suffix).unlink(missing_ok=True)
+        os.replace(tmp, p)
+        _fsync(p.parent)
+    except sqlite3.Error as exc:
+        raise InputError(f"cannot write {p}: {exc}") from None
+    except OSError as exc:
+        raise InputError(f"cannot write {p}: {exc.strerror}") from None
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def _fsync(path: Path) -> None:
+    """Makes a file (or a directory's entries) durable before the next step relies on it."""
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _open_writable(p: Path) -> sqlite3.Connection:
     con = _open(p, read_only=False)
     try:
         con.execute("PRAGMA journal_mode = WAL")
-        if mode in ("create", "overwrite"):
-            LINEAGE_STORE.create(con, _SCHEMA)
-            checkpoint(con)  # a new store is a store on its own, before its -wal
     except sqlite3.Error as exc:
         sqlite3.Connection.close(con)  # the writer lock is released by open_store
         raise InputError(f"cannot write {p}: {exc}") from None
@@ -260,12 +324,13 @@ def _open(path: Path, *, read_only: bool, immutable: bool = False) -> sqlite3.Co
 def backup(source: str | Path, target: str | Path) -> Path:
     """Copies a store into a new single file, consistently, even while a run is writing the source.
 
-    SQLite's online backup copies a snapshot of the committed generations; the copy is a store in
-    its own right (one file, no ``-wal``), checked before it is returned.
+    SQLite's online backup copies a snapshot of the committed generations into
+    ``<target>.<random>.creating``; the copy is checked page by page (``quick_check``), and only a
+    whole copy takes the target's name: a damaged source gives no copy at all.
 
     Raises:
-        InputError: If the source is not a store of ours, or the target exists (nothing is
-            overwritten) or cannot be written.
+        InputError: If the source is not a store of ours or is damaged, or the target exists
+            (nothing is overwritten) or cannot be written.
     """
     src, dst = Path(source), Path(target)
     if dst.exists():
@@ -274,17 +339,47 @@ def backup(source: str | Path, target: str | Path) -> Path:
         raise InputError(f"cannot write {dst}: its directory does not exist")
     with closing(open_store(src, mode="read")) as con:
         try:
-            out = sqlite3.connect(dst)
-        except sqlite3.Error as exc:
-            raise InputError(f"cannot write {dst}: {exc}") from None
+            fd, name = tempfile.mkstemp(prefix=dst.name + ".", suffix=".creating", dir=dst.parent)
+        except OSError as exc:
+            raise InputError(f"cannot write {dst}: {exc.strerror}") from None
+        os.close(fd)
+        tmp = Path(name)
         try:
-            con.backup(out)
-            out.execute("PRAGMA journal_mode = DELETE")
+            _copy(con, src, tmp)
+            try:
+                os.link(tmp, dst)  # never over a file made meanwhile
+            except FileExistsError:
+                raise InputError(f"{dst} already exists; a backup never overwrites: choose a new name") from None
+            except OSError as exc:
+                raise InputError(f"cannot write {dst}: {exc.strerror}") from None
         finally:
-            out.close()
-    with closing(open_store(dst, mode="read")):
-        pass  # open_store checked that the copy is a store of ours
+            tmp.unlink(missing_ok=True)
     return dst
+
+
+def _copy(con: sqlite3.Connection, src: Path, tmp: Path) -> None:
+    """Backs ``con`` up into ``tmp`` and checks the copy.
+
+    Raises:
+        InputError: If the copy cannot be written or is damaged (then so is the source).
+    """
+    try:
+        out = sqlite3.connect(str(tmp))
+    except sqlite3.Error as exc:
+        raise InputError(f"cannot write {tmp}: {exc}") from None
+    try:
+        con.backup(out)
+        out.execute("PRAGMA journal_mode = DELETE")
+        damage = LINEAGE_STORE.damage(out)
+    except sqlite3.DatabaseError as exc:
+        damage = str(exc)
+    finally:
+        out.close()
+    if damage is not None:
+        raise InputError(f"{src} is damaged (SQLite: {damage}); no copy was made: restore {src} from an earlier "
+                         "backup")
+    with closing(_open_reader(tmp)) as copy:
+        LINEAGE_STORE.check(copy, tmp)  # the copy is a store of ours on its own
 
 
 @contextmanager

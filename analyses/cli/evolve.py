@@ -7,6 +7,7 @@ Also what ``landscape compare`` shares with it: opening a store as ``--resume`` 
 from __future__ import annotations
 
 import argparse
+import os
 import sqlite3
 import sys
 from pathlib import Path
@@ -38,33 +39,89 @@ from landscape.errors import InputError
 def start_runs(args: argparse.Namespace, problems: list[Any] | None) -> tuple[sqlite3.Connection, list[int]]:
     """Opens the store as ``--resume``/``--force`` ask and returns it with the runs to evolve.
 
-    A new store gets ``--runs`` runs of each problem; a resumed one, its unfinished runs (raised to
+    A new store gets ``--runs`` runs of each problem, written as part of its creation (a kill
+    leaves no store or one with every run); a resumed one, its unfinished runs (raised to
     ``--generations`` if given). ``problems`` are built from the flags before the store is touched
     (``None`` when resuming). The store is closed again if anything fails.
     """
     if args.resume and args.force:
         raise InputError("--resume continues a store and --force replaces it; pass one of them")
+    path = Path(args.db)
     if args.resume:  # every flag is checked before the store is touched
-        check_resume_flags(args, Path(args.db))
-    else:
-        ga = ga_of(args)
-        for problem in problems or []:
-            n = len(problem.layout)
-            if args.mutations is not None and ga.mutations_mean > n:
-                raise InputError(f"--mutations {ga.mutations_mean:g} is more than the {n} loci of {problem.name}; "
-                                 f"expected at most {n}")
-    con = open_store(Path(args.db), mode="append" if args.resume else "overwrite" if args.force else "create")
-    try:
-        if args.resume:
+        check_resume_flags(args, path)
+        con = open_store(path, mode="append")
+        try:
+            if con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 0:
+                raise InputError(f"{path} holds no runs (its creation stopped before they were added); pass "
+                                 "--force to make it again")
             return con, resume_targets(con, args.generations)
-        runs: list[int] = []
+        except BaseException:
+            con.close()
+            raise
+    ga = ga_of(args)
+    check_scale(args)
+    for problem in problems or []:
+        n = len(problem.layout)
+        if args.mutations is not None and ga.mutations_mean > n:
+            raise InputError(f"--mutations {ga.mutations_mean:g} is more than the {n} loci of {problem.name}; "
+                             f"expected at most {n}")
+    runs: list[int] = []
+
+    def add_runs(con: sqlite3.Connection) -> None:
         for problem in problems or []:
-            runs += create_runs(con, args.runs or args.default_runs, seed=args.seed or 0, problem=problem.describe(),
-                                ga=ga)
-        return con, runs
-    except BaseException:
-        con.close()
-        raise
+            runs.extend(create_runs(con, args.runs or args.default_runs, seed=args.seed or 0,
+                                    problem=problem.describe(), ga=ga))
+
+    return open_store(path, mode="overwrite" if args.force else "create", setup=add_runs), runs
+
+
+MAX_SEED = 2**63 - 1
+"""The largest seed a store holds (an SQLite INTEGER)."""
+
+MAX_RUNS = 100_000
+"""The most runs a store is created with (each run is an evolution of its own: split larger studies)."""
+
+BYTES_AN_INDIVIDUAL = 4096
+"""Memory a generation holds for each individual (genome, evaluation, gait, the row to write;
+about 1.9 kB measured for the biped's 68 loci, doubled for distinct evaluations)."""
+
+
+def memory_bytes() -> int | None:
+    """This machine's physical memory, or ``None`` where the system does not say."""
+    try:
+        return os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def check_scale(args: argparse.Namespace) -> None:
+    """Refuses, before any work, a seed, a number of runs or a population beyond what a store and memory hold.
+
+    Raises:
+        InputError: Stating the bound.
+    """
+    if args.seed is not None and args.seed > MAX_SEED:
+        raise InputError(f"--seed {args.seed} is above {MAX_SEED} (2**63 - 1, the largest a store holds); "
+                         "expected 0 to 2**63 - 1")
+    runs = args.runs or args.default_runs
+    if runs > MAX_RUNS:
+        raise InputError(f"--runs {runs} is above {MAX_RUNS:,} runs a store; split the study over several stores")
+    memory = memory_bytes()
+    population = args.population
+    if population is not None and memory is not None and population * BYTES_AN_INDIVIDUAL > memory // 2:
+        most = memory // 2 // BYTES_AN_INDIVIDUAL
+        raise InputError(f"--population {population} would hold about {_size(population * BYTES_AN_INDIVIDUAL)} a "
+                         f"generation (about {BYTES_AN_INDIVIDUAL // 1024} kB an individual), over half this "
+                         f"machine's {_size(memory)}; expected at most {most:,}")
+
+
+def _size(n: float) -> str:
+    """Bytes as a short human size (``4.1 TB``)."""
+    units = ("B", "kB", "MB", "GB", "TB", "PB", "EB")
+    i = 0
+    while n >= 1000 and i < len(units) - 1:
+        n, i = n / 1000, i + 1
+    return f"{n:.3g} {units[i]}"
 
 
 _GA_FLAGS = (("population", "--population", "population"), ("elites", "--elites", "elites"),

@@ -54,6 +54,19 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+RESUMABLE = ("evolve", "compare")
+"""The commands that write runs a ``--resume`` continues."""
+
+
+def _after_sqlite_error(command: str, exc: sqlite3.Error) -> str:
+    """What to do after an SQLite error: resume, where a command writes runs; otherwise check the file."""
+    if command in RESUMABLE:
+        return "nothing committed was lost (pass --resume to continue a run)"
+    if any(s in str(exc) for s in ("malformed", "not a database", "corrupt")):
+        return "a file it read is damaged: restore it from a backup"
+    return "run the command again once the cause (a locked file, a full disk) is fixed"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Runs the command line; returns the exit status."""
     parser = build_parser()
@@ -66,8 +79,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{prog}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except sqlite3.Error as exc:  # a locked or full disk, a file changed under us: one line, not a traceback
-        print(f"{prog}: error: SQLite: {exc}; nothing committed was lost (pass --resume to continue a run)",
-              file=sys.stderr)
+        print(f"{prog}: error: SQLite: {exc}; {_after_sqlite_error(args.command, exc)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print(f"{prog}: interrupted", file=sys.stderr)

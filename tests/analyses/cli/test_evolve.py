@@ -171,3 +171,63 @@ def test_a_run_under_another_solver_stores_it_and_replays_under_it(capsys, tmp_p
     assert code == 0 and json.loads(out)["match"] is True
     code, _, err = run(capsys, "evolve", "--run-set", "2", "--physics", "solver=ode", "--db", str(tmp_path / "x.db"))
     assert code == 2 and one_line_error(err) and "solver" in err and not (tmp_path / "x.db").exists()
+
+
+def test_a_half_made_store_has_a_way_out_through_force(capsys, tmp_path):
+    import sqlite3
+
+    db = tmp_path / "h.db"
+    con = sqlite3.connect(db)  # what older versions left when killed while creating: tables, no rows
+    con.execute("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
+    con.close()
+    argv = ["evolve", "--problem", "rugged", "--population", "8", "--generations", "1", "--db", str(db)]
+    code, _, err = run(capsys, *argv)
+    assert code == 2 and one_line_error(err) and "pass --resume to continue it or --force to replace it" in err
+    code, _, err = run(capsys, "evolve", "--db", str(db), "--resume")
+    assert code == 2 and one_line_error(err) and "holds no data" in err and "pass --force to make it again" in err
+    code, _, _ = run(capsys, *argv, "--force")
+    assert code == 0
+    rows = json.loads(run(capsys, "runs", str(db), "--json")[1])
+    assert [r["status"] for r in rows] == ["completed"]
+
+
+def test_a_store_whose_creation_stopped_before_its_runs_says_so(capsys, tmp_path):
+    from evolve import open_store
+
+    db = tmp_path / "e.db"
+    open_store(db, mode="create").close()  # an API user's store, or one made before runs were part of creation
+    code, _, err = run(capsys, "evolve", "--db", str(db), "--resume")
+    assert code == 2 and one_line_error(err) and "holds no runs" in err and "--force" in err
+
+
+@pytest.mark.parametrize(("flag", "value", "bound"), [
+    ("--population", "1000000000", r"would hold about 4\.1 TB a generation .* expected at most [0-9,]+$"),
+    ("--runs", "1000000000", r"is above 100,000 runs a store"),
+    ("--seed", str(10**30), r"2\*\*63 - 1"),
+])
+def test_numbers_beyond_a_store_or_memory_are_refused_before_any_work(capsys, tmp_path, flag, value, bound):
+    import re
+
+    for command in (["evolve", "--problem", "rugged", "--generations", "1"], ["compare", "--generations", "1"]):
+        code, _, err = run(capsys, *command, flag, value, "--db", str(tmp_path / "new.db"))
+        assert code == 2 and one_line_error(err) and re.search(bound, err.strip()), err
+        assert list(tmp_path.iterdir()) == []
+
+
+def test_a_second_writer_through_a_hard_link_is_named_a_second_writer(store, tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    from evolve import open_store
+
+    link = tmp_path / "link.db"
+    os.link(store, link)
+    con = open_store(store, mode="append")
+    try:
+        out = subprocess.run([sys.executable, "-m", "analyses.cli", "evolve", "--db", str(link), "--resume"],
+                             capture_output=True, text=True)
+    finally:
+        con.close()
+    assert out.returncode == 2 and one_line_error(out.stderr)
+    assert f"being written by process {os.getpid()} under another name (a hard link)" in out.stderr

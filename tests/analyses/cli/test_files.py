@@ -99,3 +99,61 @@ def test_backup_copies_a_store_being_written_and_never_overwrites(capsys, store,
     assert code == 0 and content_digest(a) == content_digest(b)
     a.close()
     b.close()
+
+
+def _without_tables(path):
+    """A file whose meta says it is a schema-2 store, and nothing else (as a damaged or foreign copy may be)."""
+    con = sqlite3.connect(path)
+    con.execute("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
+    con.executemany("INSERT INTO meta VALUES (?, ?)", [("application", "landscape-lineage"), ("schema_version", "2")])
+    con.commit()
+    con.close()
+    return path
+
+
+_READERS = (["walks", "--store", "{db}", "--final-bests"], ["project", "{db}", "--out", "{dir}/p"],
+            ["bypass", "{db}", "--final-bests", "--out", "{dir}/b"], ["stn", "{db}", "--out", "{dir}/s"],
+            ["report-landscape", "{db}", "--out", "{dir}/r"],
+            ["report-networks", "--stores", "{db}", "--out", "{dir}/n"],
+            ["lon", "--space", "body", "--store", "{db}", "--body", "0", "--out", "{dir}/l"],
+            ["backup", "{db}", "{dir}/copy.db"], ["runs", "{db}"], ["evolve", "--db", "{db}", "--resume"])
+
+
+@pytest.mark.parametrize("argv", _READERS, ids=lambda a: a[0])
+def test_a_store_without_its_tables_is_one_line_in_every_reader_and_leaves_nothing(capsys, tmp_path, argv):
+    db = _without_tables(tmp_path / "t.db")
+    before = db.read_bytes()
+    code, _, err = run(capsys, *[a.format(db=db, dir=tmp_path) for a in argv])
+    assert code == 2 and one_line_error(err), err
+    assert "t.db is a landscape lineage store of schema 2 without its tables runs, individuals" in err
+    assert _names(tmp_path) == ["t.db"] and db.read_bytes() == before
+
+
+def _damage(path):
+    """Overwrites the root page of a store's individuals table (its runs table stays readable)."""
+    with sqlite3.connect(path) as con:
+        (root,) = con.execute("SELECT rootpage FROM sqlite_master WHERE name = 'individuals'").fetchone()
+        (size,) = con.execute("PRAGMA page_size").fetchone()
+    con.close()
+    with path.open("r+b") as f:
+        f.seek((root - 1) * size)
+        f.write(b"\xa5" * 64)
+
+
+def test_a_damaged_store_is_never_written_and_only_writers_offer_resume(capsys, store, tmp_path):
+    db = tmp_path / "d.db"
+    shutil.copy(store, db)
+    _damage(db)
+    before = db.read_bytes()
+    code, out, err = run(capsys, "evolve", "--db", str(db), "--resume")
+    assert code == 2 and one_line_error(err) and "d.db is damaged (SQLite: " in err and "left as it is" in err
+    assert "every run is completed" not in out
+    code, out, err = run(capsys, "evolve", "--db", str(db), "--resume", "--generations", "5")
+    assert code == 2 and "is damaged" in err
+    code, out, err = run(capsys, "backup", str(db), str(tmp_path / "copy.db"))
+    assert code == 2 and one_line_error(err) and "is damaged" in err and "no copy was made" in err and not out
+    for argv in (["runs", str(db)], ["report-evolution", str(db), "--out", str(tmp_path / "r")]):
+        code, _, err = run(capsys, *argv)
+        assert code == 2 and one_line_error(err) and "damaged" in err and "--resume" not in err, err
+    assert db.read_bytes() == before
+    assert [n for n in _names(tmp_path) if n != "r"] == ["d.db", "d.db.lock"]
