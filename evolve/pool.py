@@ -4,16 +4,20 @@ Built on :class:`concurrent.futures.ProcessPoolExecutor` (spawned processes, eac
 pybullet client), which notices a worker that dies (killed, out of memory) and fails the tasks
 in flight, where :class:`multiprocessing.pool.Pool` would wait for them forever. Evaluation is
 deterministic, so the pool is then replaced and the unfinished tasks are run again: the results
-cannot change. A pool whose workers keep dying stops with one line naming the cause.
+cannot change; a worker that dies while its pool starts is replaced the same way. A pool whose
+workers keep dying stops with one line naming the cause.
 
 Workers ignore SIGINT: Ctrl-C reaches the whole process group, and only the coordinator
 decides, marks its runs stopped and :meth:`PoolExecutor.terminate` kills the workers at once.
+Workers exit on their own when the coordinator dies (even by SIGKILL): no orphan is left.
 """
 
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import signal
+import threading
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
@@ -22,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from evolve.workers import canary_fitness, chunks, evaluate_chunk, ignore_interrupts, worker_description
+from evolve.workers import canary_fitness, chunks, evaluate_chunk, start_worker, worker_description
 from landscape.evaluation import Evaluation
 
 
@@ -62,32 +66,56 @@ class PoolExecutor:
         self.replacements = replacements
         self.replaced = 0
         self.expected = canary_fitness(problem)
-        self._pool = self._start()
+        self._pool, _ = self._start(0)
 
-    def _start(self) -> ProcessPoolExecutor:
+    def _start(self, deaths: int) -> tuple[ProcessPoolExecutor, int]:
+        """A new pool whose every worker has started, and the deaths counted so far (this one's included).
+
+        A worker that dies while its pool starts (before it has taken a task) is replaced as one
+        that dies on a task is: the pool is started again, the death counting against the same
+        ``replacements``.
+
+        Raises:
+            WorkersDiedError: If workers died more than ``replacements`` times.
+        """
+        while True:
+            try:
+                return self._spawn(), deaths
+            except BrokenProcessPool:
+                deaths += 1
+                if deaths > self.replacements:
+                    raise WorkersDiedError(f"worker processes died {deaths} times while starting (killed, or out of "
+                                           "memory?); free memory or use fewer --workers") from None
+                self.replaced += 1
+
+    def _spawn(self) -> ProcessPoolExecutor:
         """A new pool, every worker started while SIGINT is ignored (spawned children inherit that).
 
+        Workers watch this process and exit when it is gone (:func:`evolve.workers.start_worker`).
         A Ctrl-C that arrives meanwhile is held, and raised once the coordinator's handler is back.
+
+        Raises:
+            BrokenProcessPool: If a worker died before every worker answered.
         """
         interrupted: list[int] = []
         previous = signal.signal(signal.SIGINT, lambda *_: interrupted.append(1))
         pool = None
+        lasting = threading.current_thread() is threading.main_thread()  # the workers' parent thread
         try:
             with _sigint_ignored():
-                pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
-                                           initializer=ignore_interrupts)
+                pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=start_worker,
+                                           initargs=(os.getpid(), lasting))
                 warm = [pool.submit(int, 0) for _ in range(self.workers)]  # start every worker now
             for f in warm:
                 f.result()
         except BrokenProcessPool:
             if pool is not None:
-                pool.shutdown(wait=False, cancel_futures=True)
-            raise WorkersDiedError("a worker process died while starting (killed, or out of memory?); free memory "
-                                   "or use fewer --workers") from None
+                _kill(pool)
+            raise
         finally:
             signal.signal(signal.SIGINT, previous)
         if interrupted:
-            pool.shutdown(wait=False, cancel_futures=True)
+            _kill(pool)
             raise KeyboardInterrupt
         return pool
 
@@ -105,7 +133,8 @@ class PoolExecutor:
         """
         tasks = chunks(genomes, self.chunks)
         done: dict[int, list[Evaluation]] = {}
-        for attempt in range(self.replacements + 1):
+        deaths = 0
+        while True:
             futures = {self._pool.submit(evaluate_chunk, self.description, self.expected, tasks[i]): i
                        for i in range(len(tasks)) if i not in done}
             try:
@@ -114,13 +143,14 @@ class PoolExecutor:
                 return [e for i in range(len(tasks)) for e in done[i]]
             except BrokenProcessPool:
                 self.terminate()
-                if attempt == self.replacements:
+                deaths += 1
+                if deaths > self.replacements:
                     break
-                self._pool = self._start()
                 self.replaced += 1
-        raise WorkersDiedError(f"worker processes died {self.replacements + 1} times while evaluating one batch "
-                               "(killed, or out of memory?); the store keeps every finished generation: free "
-                               "memory or use fewer --workers, then pass --resume")
+                self._pool, deaths = self._start(deaths)
+        raise WorkersDiedError(f"worker processes died {deaths} times while evaluating one batch (killed, or out of "
+                               "memory?); the store keeps every finished generation: free memory or use fewer "
+                               "--workers, then pass --resume")
 
     def close(self) -> None:
         """Stops the workers after their tasks."""
@@ -128,10 +158,15 @@ class PoolExecutor:
 
     def terminate(self) -> None:
         """Kills the workers now (Ctrl-C, or a broken pool) and waits until they are gone."""
-        processes = list((self._pool._processes or {}).values())  # None once the pool broke
-        for p in processes:
-            if p.is_alive():
-                p.kill()
-        self._pool.shutdown(wait=False, cancel_futures=True)
-        for p in processes:
-            p.join(timeout=5)
+        _kill(self._pool)
+
+
+def _kill(pool: ProcessPoolExecutor) -> None:
+    """Kills a pool's workers now and waits until they are gone (none is left a zombie)."""
+    processes = list((pool._processes or {}).values())  # None once the pool broke
+    for p in processes:
+        if p.is_alive():
+            p.kill()
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in processes:
+        p.join(timeout=5)

@@ -2,13 +2,19 @@
 
 Before its first evaluation each worker evaluates a canary genome and must reproduce the
 coordinator's fitness to the last bit; a worker that does not is refused (:class:`CanaryError`).
-A replacement worker (after one died) is a new process and is checked again.
+A replacement worker (after one died) is a new process and is checked again. A worker exits
+on its own when its coordinator is gone (:func:`start_worker`).
 """
 
 from __future__ import annotations
 
+import ctypes
 import json
+import os
 import signal
+import sys
+import threading
+import time
 from collections.abc import Sequence
 from typing import Any
 
@@ -74,6 +80,49 @@ def evaluate_chunk(description: dict[str, Any], expected: str, genomes: list[np.
 def ignore_interrupts() -> None:
     """A worker ignores Ctrl-C: the coordinator alone decides to stop, and stops the workers."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+PARENT_POLL_S = 0.5
+"""How often a worker looks whether its coordinator is still there."""
+
+
+def start_worker(parent: int, parent_thread_lasts: bool) -> None:
+    """A pool worker's initializer: it ignores Ctrl-C, and exits as soon as its coordinator is gone.
+
+    A coordinator killed by SIGKILL cannot stop its workers, and they would wait for tasks forever
+    (each holding its pybullet client). On Linux the kernel kills the worker when its parent
+    goes (``PR_SET_PDEATHSIG``), but only when the pool was started from the coordinator's main
+    thread (``parent_thread_lasts``): the signal follows the thread that spawned the worker, not
+    the process. Everywhere, a thread polls the parent's process id (a worker whose parent died
+    is adopted by another process) every :data:`PARENT_POLL_S`.
+
+    Args:
+        parent: The coordinator's process id.
+        parent_thread_lasts: Whether the thread that spawns this worker lives as long as the coordinator.
+    """
+    ignore_interrupts()
+    if parent_thread_lasts and sys.platform.startswith("linux"):
+        _kill_me_with_my_parent()
+    if os.getppid() != parent:  # gone before the watch was set up
+        os._exit(1)
+    threading.Thread(target=_watch_parent, args=(parent,), daemon=True, name="watch-coordinator").start()
+
+
+def _kill_me_with_my_parent() -> None:
+    """Asks Linux to SIGKILL this process when the thread that spawned it ends (``prctl``)."""
+    pr_set_pdeathsig = 1
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(pr_set_pdeathsig, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):  # no prctl here: the watching thread still stops the worker
+        pass
+
+
+def _watch_parent(parent: int) -> None:
+    while True:
+        time.sleep(PARENT_POLL_S)
+        if os.getppid() != parent:
+            os._exit(1)
 
 
 def chunks(genomes: Sequence[np.ndarray], n: int) -> list[list[np.ndarray]]:

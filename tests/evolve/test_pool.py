@@ -1,11 +1,15 @@
-"""The pool survives a worker that dies, stops one that keeps dying in one line, and its workers ignore Ctrl-C."""
+"""The pool survives a worker that dies (on a task or as it starts), stops one that keeps dying in one line, its
+workers ignore Ctrl-C and exit when their coordinator is killed."""
 
 import os
 import signal
+import subprocess
+import sys
 import threading
 import time
 
 import numpy as np
+import psutil
 import pytest
 
 from evolve.pool import PoolExecutor, WorkersDiedError
@@ -71,3 +75,100 @@ def test_workers_ignore_sigint_and_terminate_leaves_none_behind():
     for pid in pids:
         with pytest.raises(ProcessLookupError):
             os.kill(pid, 0)
+
+
+def _new_workers():
+    """The spawned workers of this process that were not there before (the resource tracker left out)."""
+    me = psutil.Process()
+    before = {c.pid for c in me.children(recursive=True)}
+
+    def now():
+        out = []
+        for c in me.children():
+            try:
+                if c.pid not in before and "spawn_main" in " ".join(c.cmdline()):
+                    out.append(c)
+            except psutil.Error:
+                pass
+        return out
+
+    return now
+
+
+def _killer(count, killed, stop):
+    """Kills the first ``count`` workers this process spawns from now on, the moment they appear."""
+    workers = _new_workers()
+
+    def loop():
+        while len(killed) < count and not stop.is_set():
+            fresh = [c for c in workers() if c.pid not in {pid for pid, _ in killed}]
+            if fresh:
+                fresh[0].kill()
+                killed.append((fresh[0].pid, time.monotonic()))
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=loop, daemon=True)
+    thread.start()
+    return thread
+
+
+def test_a_worker_killed_as_its_pool_starts_is_replaced_like_any_other():
+    problem = FunctionProblem(slow_bowl, LAYOUT, name="slow")
+    genomes = _genomes(20)
+    killed, stop = [], threading.Event()
+    thread = _killer(1, killed, stop)
+    pool = PoolExecutor(problem, 2)
+    started = time.monotonic()
+    stop.set()
+    thread.join()
+    try:
+        assert len(killed) == 1 and killed[0][1] < started  # it died before the pool was ready
+        assert pool.replaced >= 1 and killed[0][0] not in pool.pids and len(pool.pids) == 2
+        assert [e.fitness.hex() for e in pool.map(genomes)] == [problem.evaluate(g).fitness.hex() for g in genomes]
+    finally:
+        pool.close()
+
+
+def test_workers_that_die_at_every_start_stop_in_one_line():
+    problem = FunctionProblem(slow_bowl, LAYOUT, name="slow")
+    killed, stop = [], threading.Event()
+    thread = _killer(100, killed, stop)
+    try:
+        with pytest.raises(WorkersDiedError, match=r"^worker processes died 2 times while starting \(killed, or "
+                                                   r"out of memory\?\); free memory or use fewer --workers$"):
+            PoolExecutor(problem, 2, replacements=1)
+    finally:
+        stop.set()
+        thread.join()
+
+
+_COORDINATOR = """
+import time
+from evolve.pool import PoolExecutor
+from landscape import rugged_problem
+pool = PoolExecutor(rugged_problem(8, 2, k=3), 2)
+print(*pool.pids, flush=True)
+time.sleep(600)
+"""
+
+
+@pytest.mark.parametrize("moment", ["running", "starting"])
+def test_workers_exit_when_their_coordinator_is_killed(moment):
+    coordinator = subprocess.Popen([sys.executable, "-c", _COORDINATOR], stdout=subprocess.PIPE, text=True)
+    parent = psutil.Process(coordinator.pid)
+    try:
+        if moment == "running":
+            pids = [int(p) for p in coordinator.stdout.readline().split()]
+            assert len(pids) == 2
+        else:  # the moment its first worker appears, long before the workers can have started
+            t = time.monotonic()
+            while not any("spawn_main" in " ".join(c.cmdline()) for c in parent.children()):
+                assert time.monotonic() - t < 60
+                time.sleep(0.001)
+        children = parent.children(recursive=True)  # the workers and the resource tracker
+    finally:
+        coordinator.kill()
+        coordinator.wait()
+    assert len(children) >= 2
+    _, alive = psutil.wait_procs(children, timeout=60)
+    assert not [p for p in alive if p.status() != psutil.STATUS_ZOMBIE]
