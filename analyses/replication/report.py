@@ -139,6 +139,36 @@ def _bodies(result: Replication) -> list[str]:
     return ["## H2: do variable bodies stay near the default?", "", *lines, "", "![bodies](bodies.png)", ""]
 
 
+def _knockouts(result: Replication) -> list[str]:
+    k = result.knockouts
+    if k is None:
+        return []
+    lines = ["## Knockouts over every run", "",
+             "Every best-so-far improvement of every archived run knocked out against its parent (the paper's Fig. 5 "
+             "over all of them); each that edits the body is matched with random edits of the same kinds and sizes "
+             f"on the same parent. {k.evaluations:,} genomes evaluated, {_minutes(k.seconds)}.", "",
+             "| set | improvements | with body and control edits | total gain (ul) | morphology share (Moebius part) | "
+             "morphology share (paper: child minus body undone) | positive interaction share |",
+             "|---|---|---|---|---|---|---|"]
+
+    def share(x: float | None) -> str:
+        return "-" if x is None else f"{x:.3f}"
+
+    for s in k.sets:
+        m = s.summary
+        lines.append(f"| {s.label} | {m.events} | {m.events_with_both} | {m.total_gain:.2f} | "
+                     f"{share(m.morphology_share)} | {share(m.paper_morphology_share)} | "
+                     f"{share(m.positive_interaction_share)} |")
+    lines.append("")
+    for s in k.sets:
+        for test in (s.test, s.paper_test):
+            if test is not None:
+                lines.append(f"- {render(test, result.knockout_family)}")
+    if result.knockout_family is not None:
+        lines += ["", f"Holm over {result.knockout_family.family}: {render_family(result.knockout_family)}"]
+    return [*lines, ""]
+
+
 def _summary(result: Replication) -> dict[str, Any]:
     def clean(x: Any) -> Any:
         if isinstance(x, float) and not np.isfinite(x):
@@ -165,6 +195,10 @@ def _summary(result: Replication) -> dict[str, Any]:
                    (("h1", c.h1), ("h1_smoothed", c.h1_smoothed), ("h3", c.h3), ("h4", c.h4))},
         "holm": None if c.family is None else c.family.to_dict(), "missing": list(c.missing),
         "rescores": None if result.rescores is None else asdict(result.rescores),
+        "knockouts": None if result.knockouts is None else [
+            {"set": s.label, "summary": asdict(s.summary), "test": None if s.test is None else s.test.to_dict(),
+             "paper_test": None if s.paper_test is None else s.paper_test.to_dict()} for s in result.knockouts.sets],
+        "knockout_holm": None if result.knockout_family is None else result.knockout_family.to_dict(),
     })
 
 
@@ -190,7 +224,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  *_claims(result),
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",
-                 *_rescores(result), *_bodies(result)]
+                 *_rescores(result), *_bodies(result), *_knockouts(result)]
         folder.write_readme(lines)
         folder.write_json("summary.json", _summary(result))
         folder.write_csv("runs.csv", ["set", "seed", "fitness", "steps", "halt", "walker", "first_walker",

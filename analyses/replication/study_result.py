@@ -7,16 +7,20 @@ variable-body controllers on the default body) and tests the claims; it writes n
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from analyses.replication.claims import Claims, assess_claims
 from analyses.replication.collect import StudyRuns, collect
+from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.rescore import Rescores, biped_description, rescore
-from analyses.stats import RunningTime, expected_running_time
+from analyses.stats import HolmFamily, RunningTime, expected_running_time, holm
 from evolve.cache import MEMORY
+from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from evolve.study_file import StudyFile
 
@@ -70,6 +74,8 @@ class Replication:
         sets: The Table 2 analogue, one row a set with runs.
         rescores: The final bests scored again (``None`` if not asked for, or not the biped).
         claims: The tests of H1, H3 and H4 with Holm's correction.
+        knockouts: Every improvement knocked out, against random edits (``None`` if not asked for).
+        knockout_family: Holm's correction over the sets' knockout tests.
     """
 
     study: StudyFile
@@ -77,6 +83,8 @@ class Replication:
     sets: tuple[SetSummary, ...]
     rescores: Rescores | None
     claims: Claims
+    knockouts: Knockouts | None = None
+    knockout_family: HolmFamily | None = None
 
 
 def _what(runs: StudyRuns, label: str) -> str:
@@ -111,10 +119,30 @@ def summarize(runs: StudyRuns) -> tuple[SetSummary, ...]:
 
 
 def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path = MEMORY, starts: int = 5,
-              rescoring: bool = True) -> Replication:
+              rescoring: bool = True, knockouts: bool = False) -> Replication:
     """Everything the replication report states, from the study's archives (nothing is written)."""
     runs = collect(study)
     biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
     scores = rescore(runs, starts=starts, where=where, cache=cache) if rescoring and biped else None
+    knocked = family = None
+    if knockouts:
+        evaluators: dict[str, Evaluator] = {}
+
+        def evaluator_for(problem: Any) -> Evaluator:
+            key = json.dumps(problem.describe(), sort_keys=True)
+            if key not in evaluators:
+                evaluators[key] = Evaluator(problem, cache, where=where or Where())
+            return evaluators[key]
+
+        try:
+            knocked = knockout_runs(runs, evaluator_for)
+        finally:
+            for ev in evaluators.values():
+                ev.close()
+        tests = [t for s in knocked.sets for t in (s.test, s.paper_test) if t is not None]
+        family = holm(tests, family=KNOCKOUT_FAMILY) if tests else None
     return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores,
-                       claims=assess_claims(runs, scores))
+                       claims=assess_claims(runs, scores), knockouts=knocked, knockout_family=family)
+
+
+KNOCKOUT_FAMILY = "the knockouts (each set's body edits above random body edits, by both measures)"

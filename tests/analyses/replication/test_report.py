@@ -69,7 +69,7 @@ def _study(tmp_path, text):
 
 def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     study = _study(tmp_path, SYNTHETIC)
-    result = replicate(study)
+    result = replicate(study, knockouts=True)
     c = result.claims
     assert result.rescores is None  # not the biped: nothing to smooth
     assert c.h1 is not None and c.h3 is not None and c.h4 is not None and c.h1_smoothed is None
@@ -78,12 +78,20 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert c.h1.u == u.statistic and c.h1.a12.estimate == pytest.approx(u.statistic / 9)
     assert c.family.size == 3 and c.family.adjusted_p(c.h1.label) >= c.h1.p
     assert [s.label for s in result.sets] == ["1", "2", "3", "4", "1t"]
+    by_set = {s.label: s for s in result.knockouts.sets}
+    for label in ("2", "4"):
+        body = [e for e in by_set[label].events if e.knockout.morphology_edits]
+        assert len(by_set[label].null) == len(body)
+        assert [(k.morphology_edits, k.control_edits) for k in by_set[label].null] == [
+            (e.knockout.morphology_edits, e.knockout.control_edits) for e in body]
+    assert not by_set["1t"].null  # a transplant run has no body loci to edit
     assert all(s.runs == 3 for s in result.sets)
     written = {p.name for p in write_replication(result, tmp_path)}
     assert {"README.md", "summary.json", "runs.csv", "fitness.png", "ecdf.png", "bodies.png"} <= written
     text = (tmp_path / "README.md").read_text()
     assert "runs so far per set (1, 2, 3, 4, 1t): 3, 3, 3, 3, 3 of 3, 3, 3, 3, 3" in text
     assert "A12" in text and "Holm" in text and "not yet tested: H1 smoothed" in text
+    assert "## Knockouts over every run" in text
     assert (tmp_path / "study.toml").exists() and len(list((tmp_path / "archive").iterdir())) == 15
 
 
