@@ -5,7 +5,9 @@ archive keeps what the replication report, its figures and tests are remade from
 every command that reads a store (it is a store, with fewer rows):
 
 * the run's row (seed, problem, GA, versions, status, generations, evaluation time);
-* the best of every generation (``populations`` rank 0) and the whole final population;
+* the best of every generation (``populations`` rank 0);
+* ``final_population``: the last generation's individuals by rank, each with its fitness and body
+  (its morphological genes; empty for a fixed body), not its controller;
 * every best-so-far improvement with both parents, their genomes, edits and evaluations;
 * the final best's line of descent back to the initial population (``Lineage.ancestry``), with the
   other parent of each crossover on it;
@@ -13,8 +15,8 @@ every command that reads a store (it is a store, with fewer rows):
   the population's fitness, the individuals born, the genomes simulated and the real walkers
   evaluated, from the full store.
 
-It cannot answer what needs the rest of the store: whole populations before the last (a PCA of
-populations, an STN of whole generations), knockouts of improvements that never became the
+It cannot answer what needs the rest of the store: whole populations and their controllers (a PCA
+of populations, an STN of whole generations), knockouts of improvements that never became the
 run's best, which genomes were simulated (``Lineage.simulated``; ``generation_stats`` keeps the
 counts), and the real walkers beyond the kept individuals (``generation_stats`` keeps the counts).
 ``meta`` says it is an archive (``archive_of``, ``archive_keeps``).
@@ -34,8 +36,20 @@ from typing import Any
 import numpy as np
 
 from evolve.lineage import Lineage
+from evolve.records import blob_to_genome
 from evolve.store import content_rows, open_store
 from landscape.errors import InputError
+
+_FINAL = """
+CREATE TABLE final_population (
+    run INTEGER NOT NULL,
+    rank INTEGER NOT NULL,
+    individual INTEGER NOT NULL,
+    fitness REAL NOT NULL,
+    body BLOB NOT NULL,
+    PRIMARY KEY (run, rank)
+);
+"""
 
 _STATS = """
 CREATE TABLE generation_stats (
@@ -54,7 +68,8 @@ CREATE TABLE generation_stats (
 );
 """
 
-KEEPS = ("the best of every generation", "the final population", "every best-so-far improvement with its parents",
+KEEPS = ("the best of every generation", "the final population's bodies and fitness",
+         "every best-so-far improvement with its parents",
          "the final best's line of descent with each crossover's other parent", "per-generation statistics")
 
 
@@ -88,6 +103,7 @@ def archive_digest(path: str | Path) -> str:
         h = hashlib.sha256()
         rows = content_rows(con)
         rows["generation_stats"] = con.execute("SELECT * FROM generation_stats ORDER BY 1, 2").fetchall()
+        rows["final_population"] = con.execute("SELECT * FROM final_population ORDER BY 1, 2").fetchall()
         for table, items in rows.items():
             h.update(table.encode())
             for row in items:
@@ -95,12 +111,20 @@ def archive_digest(path: str | Path) -> str:
         return h.hexdigest()
 
 
+def final_population(path: str | Path, run: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """An archive's final population by rank: (fitness, body genes, one row an individual)."""
+    with closing(open_store(path, mode="read")) as con:
+        rows = con.execute("SELECT fitness, body FROM final_population WHERE run = ? ORDER BY rank", (run,)).fetchall()
+    if not rows:
+        raise InputError(f"{path} holds no final population of run {run}; is it an archive?")
+    return (np.array([f for f, _ in rows], dtype=float),
+            np.array([np.frombuffer(b, dtype="<f8") for _, b in rows], dtype=float))
+
+
 def _kept(con: sqlite3.Connection, run: int, last: int) -> set[int]:
     """The ids an archive of the run keeps (see the module docstring)."""
     best = dict(con.execute("SELECT generation, individual FROM populations WHERE run = ? AND rank = 0", (run,)))
     keep = set(best.values())
-    keep |= {i for (i,) in con.execute("SELECT individual FROM populations WHERE run = ? AND generation = ?",
-                                       (run, last))}
     fitness = dict(con.execute(f"SELECT id, fitness FROM individuals WHERE id IN ({','.join(map(str, keep))})"))
     parents = {}
     so_far = -np.inf
@@ -162,8 +186,12 @@ def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> Archi
         run_row = con.execute("SELECT * FROM runs WHERE run = ?", (run,)).fetchone()
         individuals = con.execute(f"SELECT * FROM individuals WHERE id IN ({ids}) ORDER BY id").fetchall()
         mutations = con.execute(f"SELECT * FROM mutations WHERE individual IN ({ids}) ORDER BY 1, 2").fetchall()
-        pops = con.execute("SELECT * FROM populations WHERE run = ? AND (rank = 0 OR generation = ?) ORDER BY 1, 2, 3",
-                           (run, last)).fetchall()
+        pops = con.execute("SELECT * FROM populations WHERE run = ? AND rank = 0 ORDER BY 1, 2, 3", (run,)).fetchall()
+        morph = lin.rebuild(run).layout.morphology_loci
+        final = [(run, rank, ident, f, blob_to_genome(g)[morph].astype("<f8").tobytes()) for rank, ident, f, g in
+                 con.execute("SELECT p.rank, p.individual, i.fitness, i.genome FROM populations p JOIN individuals i "
+                             "ON i.id = p.individual WHERE p.run = ? AND p.generation = ? ORDER BY p.rank",
+                             (run, last))]
     # A kept individual's parents may be pruned: their ids are kept (the store's ids), and only ids in
     # the archive resolve, so the references are written with foreign keys off.
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -174,12 +202,13 @@ def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> Archi
         try:
             con.execute("PRAGMA foreign_keys = OFF")
             with con:
-                con.executescript(_STATS)
+                con.executescript(_STATS + _FINAL)
                 con.execute(f"INSERT INTO runs VALUES ({','.join('?' * len(run_row))})", run_row)
                 con.executemany(f"INSERT INTO individuals VALUES ({','.join('?' * 12)})", individuals)
                 con.executemany("INSERT INTO mutations VALUES (?, ?, ?, ?, ?)", mutations)
                 con.executemany("INSERT INTO populations VALUES (?, ?, ?, ?)", pops)
                 con.executemany(f"INSERT INTO generation_stats VALUES ({','.join('?' * 11)})", stats)
+                con.executemany("INSERT INTO final_population VALUES (?, ?, ?, ?, ?)", final)
                 con.executemany("INSERT INTO meta (key, value) VALUES (?, ?)",
                                 [("archive_of", json.dumps({"store": source.name, "run": run,
                                                             "individuals": int(total)})),

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from analyses.evolution.compare import final_bests
+from evolve.archive import final_population
 from evolve.lineage import Lineage
 from evolve.study import PlannedRun, archive_path, planned_runs
 from evolve.study_file import StudyFile
@@ -93,14 +94,12 @@ def read_run(run: PlannedRun, path: Path) -> ArchivedRun:
         problem = lin.rebuild(0)
         stats = lin.generation_stats(0)
         runs = lin.runs()
-        last = int(runs["generations_completed"].iloc[0])
-        population, _ = lin.population(0, last)
         description = lin.problem(0)
+    _, population_bodies = final_population(path)
     biped, embed = _biped_of(problem)
     full = embed(genome)
     morph = biped.layout.morphology_loci
     body = full[morph]
-    pop_full = np.array([embed(g) for g in population])
     ratio = biped.morphology(full).com_height_ratio if hasattr(biped, "morphology") else float("nan")
     # A transplant run's body is held, not evolved: its own space has no body loci.
     own_morph = problem.layout.morphology_loci
@@ -111,7 +110,7 @@ def read_run(run: PlannedRun, path: Path) -> ArchivedRun:
         best_curve=stats["best"].to_numpy(dtype=float), born=stats["born"].to_numpy(dtype=int),
         walkers_born=stats["real_walkers"].to_numpy(dtype=int),
         body_genes=body if own_morph.size else np.zeros(0),
-        population_body_genes=pop_full[:, morph] if own_morph.size else np.zeros((len(pop_full), 0)),
+        population_body_genes=population_bodies if own_morph.size else np.zeros((len(population_bodies), 0)),
         com_height_ratio=float(ratio), seconds=float(runs["seconds"].iloc[0]), problem=description)
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from evolve import SerialExecutor, Where
-from evolve.archive import archive_digest, archive_run, is_archive
+from evolve.archive import archive_digest, archive_run, final_population, is_archive
 from evolve.lineage import Lineage
 from evolve.study import archive_path, planned_runs, run_study, store_path, study_status
 from evolve.study_file import read_study
@@ -106,9 +106,10 @@ def test_an_archive_is_a_store_with_what_the_report_needs(tmp_path):
         assert stats["born"].sum() == len(full.individuals(0))
         for g in range(5):
             assert small.best(0, g).genome.tobytes() == full.best(0, g).genome.tobytes()
-        final = full.population(0, 4)
-        kept = small.population(0, 4)
-        assert final[0].tobytes() == kept[0].tobytes() and final[1].tolist() == kept[1].tolist()
+        genomes, fitness = full.population(0, 4)
+        kept_fitness, bodies = final_population(archive)
+        morph = full.rebuild(0).layout.morphology_loci
+        assert kept_fitness.tolist() == fitness.tolist() and bodies.tobytes() == genomes[:, morph].tobytes()
         assert [i.id for i in small.ancestry(small.best(0).id)] == [i.id for i in full.ancestry(full.best(0).id)]
         assert len(small.individuals(0)) < len(full.individuals(0))
     with pytest.raises(InputError, match="already exists"):
