@@ -12,8 +12,8 @@ every command that reads a store (it is a store, with fewer rows):
 * the final best's line of descent back to the initial population (``Lineage.ancestry``), with the
   other parent of each crossover on it;
 * ``generation_stats``: each generation's best, mean, median, quartiles and standard deviation of
-  the population's fitness, the individuals born, the genomes simulated and the real walkers
-  evaluated, from the full store.
+  the population's fitness, the individuals born, the genomes simulated and their steps, and the
+  real walkers evaluated, from the full store.
 
 It cannot answer what needs the rest of the store: whole populations and their controllers (a PCA
 of populations, an STN of whole generations), knockouts of improvements that never became the
@@ -63,6 +63,7 @@ CREATE TABLE generation_stats (
     std REAL NOT NULL,
     born INTEGER NOT NULL,
     simulated INTEGER NOT NULL,
+    simulated_steps INTEGER NOT NULL,
     real_walkers INTEGER NOT NULL,
     PRIMARY KEY (run, generation)
 );
@@ -153,14 +154,16 @@ def _stats(lin: Lineage, con: sqlite3.Connection, run: int) -> list[tuple[Any, .
     for g, f in rows:
         by_gen.setdefault(g, []).append(f)
     born = dict(con.execute("SELECT generation, COUNT(*) FROM individuals WHERE run = ? GROUP BY generation", (run,)))
-    simulated = lin.simulated(run)["generation"].value_counts().to_dict()
+    sim = lin.simulated(run)
+    simulated = sim["generation"].value_counts().to_dict()
+    sim_steps = sim.groupby("generation")["steps"].sum().to_dict()
     walkers = lin.real_walkers(run)["generation"].value_counts().to_dict()
     out = []
     for g in sorted(by_gen):
         f = np.asarray(by_gen[g], dtype=float)
         q1, median, q3 = np.quantile(f, [0.25, 0.5, 0.75])
         out.append((run, g, float(f.max()), float(f.mean()), float(median), float(q1), float(q3), float(f.std()),
-                    int(born.get(g, 0)), int(simulated.get(g, 0)), int(walkers.get(g, 0))))
+                    int(born.get(g, 0)), int(simulated.get(g, 0)), int(sim_steps.get(g, 0)), int(walkers.get(g, 0))))
     return out
 
 
@@ -207,7 +210,7 @@ def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> Archi
                 con.executemany(f"INSERT INTO individuals VALUES ({','.join('?' * 12)})", individuals)
                 con.executemany("INSERT INTO mutations VALUES (?, ?, ?, ?, ?)", mutations)
                 con.executemany("INSERT INTO populations VALUES (?, ?, ?, ?)", pops)
-                con.executemany(f"INSERT INTO generation_stats VALUES ({','.join('?' * 11)})", stats)
+                con.executemany(f"INSERT INTO generation_stats VALUES ({','.join('?' * 12)})", stats)
                 con.executemany("INSERT INTO final_population VALUES (?, ?, ?, ?, ?)", final)
                 con.executemany("INSERT INTO meta (key, value) VALUES (?, ?)",
                                 [("archive_of", json.dumps({"store": source.name, "run": run,

@@ -218,6 +218,16 @@ class Lineage:
             query = "SELECT id, generation, steps FROM individuals WHERE run = ? ORDER BY id"
         return pd.read_sql_query(query, self._con, params=(run,))
 
+    @property
+    def is_archive(self) -> bool:
+        """Whether the store is an archive (:mod:`evolve.archive`): a pruned store, whose individuals are a few.
+
+        On an archive, :meth:`generation_stats` gives the whole run's counts (born, simulated and
+        their steps, real walkers) where :meth:`simulated` and :meth:`real_walkers` see only the
+        individuals kept.
+        """
+        return self._con.execute("SELECT 1 FROM meta WHERE key = 'archive_of'").fetchone() is not None
+
     def generation_stats(self, run: int) -> pd.DataFrame:
         """Best, mean and median fitness of each generation's population of one run.
 

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 from scipy import stats
 
-from analyses.output.tables import group_name, group_order, incomplete_text
+from analyses.output.tables import group_name, group_order, incomplete_text, runs_text
 from evolve.lineage import Lineage
 from landscape.baseline import fall_baseline
 from landscape.evaluation import GaitSummary
@@ -45,7 +45,7 @@ class RunBest:
         walker: Whether it is a real walker: every step, upright throughout, stepping alternately,
             going north (``GaitSummary.is_walk``).
         walker_evaluations: Evaluations of the run, at any generation, that are real walkers.
-        best_walker: The fittest of those, ul, or ``None``.
+        best_walker: The fittest of those, ul, or ``None`` (on an archive, the fittest of the walkers it kept).
     """
 
     store: str
@@ -105,6 +105,8 @@ def final_bests(lineage: Lineage) -> list[RunBest]:
         max_steps = int(physics["max_steps"]) if physics is not None else best.steps
         gait = GaitSummary(**best.gait) if best.gait else None
         walks = lineage.real_walkers(row.run)
+        # an archive keeps the count of the run's real walkers, not the walkers themselves
+        counted = int(lineage.generation_stats(row.run)["real_walkers"].sum()) if lineage.is_archive else len(walks)
         out.append(RunBest(
             store=str(lineage.path), run=row.run, run_set=lineage.group(row.run), seed=row.seed, status=row.status,
             generations_completed=row.generations_completed, individual=best.id, fitness=best.fitness,
@@ -112,7 +114,7 @@ def final_bests(lineage: Lineage) -> list[RunBest]:
             alternating_touchdowns=-1 if gait is None else gait.alternating_touchdowns,
             steps_upright=-1 if gait is None else gait.steps_upright,
             walker=gait is not None and gait.is_walk(best.steps, max_steps, best.fitness),
-            walker_evaluations=len(walks), best_walker=float(walks["fitness"].iloc[0]) if len(walks) else None))
+            walker_evaluations=counted, best_walker=float(walks["fitness"].iloc[0]) if len(walks) else None))
     return out
 
 
@@ -145,7 +147,7 @@ def format_comparison(sets: list[RunSetComparison]) -> str:
     lines = []
     for c in sets:
         base = "" if c.fall_baseline is None else f", fall-only baseline {c.fall_baseline:.2f} ul"
-        lines.append(f"{group_name(c.run_set)}: {len(c.runs)} runs{base}")
+        lines.append(f"{group_name(c.run_set)}: {runs_text(len(c.runs))}{base}")
         lines.append(f"  {'run':>4} {'gens':>5} {'best id':>8} {'fitness':>8} {'steps':>6} {'halt':<16} "
                      f"{'alt':>4} {'upright':>7}  walker")
         for b in c.runs:

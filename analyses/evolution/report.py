@@ -37,7 +37,8 @@ from analyses.evolution.figure import evolution_curves, plot_evolution
 from analyses.evolution.robustness import LEANS, StartRobustness, start_robustness
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import ga_text, physics_json, physics_text
-from analyses.output.tables import incomplete_text
+from analyses.output.tables import incomplete_text, runs_text
+from analyses.selection import open_lineage
 from evolve.config import GAConfig
 from evolve.lineage import Lineage
 from landscape.config import SimConfig
@@ -99,15 +100,21 @@ def run_costs(lineage: Lineage) -> list[RunCost]:
     for row in runs.itertuples():
         if row.generations_completed < 0:
             continue
-        mine = lineage.simulated(int(row.run))
         late_from = row.generations_completed - max(1, (row.generations_completed + 1) // 10) + 1
-        late = mine.loc[mine["generation"] >= late_from, "steps"].mean()
+        if lineage.is_archive:  # its counts, not its few individuals
+            g = lineage.generation_stats(int(row.run))
+            tail = g[g["generation"] >= late_from]
+            evaluations, steps = int(g["simulated"].sum()), int(g["simulated_steps"].sum())
+            late = tail["simulated_steps"].sum() / tail["simulated"].sum()
+        else:
+            mine = lineage.simulated(int(row.run))
+            evaluations, steps = len(mine), int(mine["steps"].sum())
+            late = mine.loc[mine["generation"] >= late_from, "steps"].mean()
         physics = lineage.physics(int(row.run))
         starts = SimConfig.from_dict(physics).starts if physics is not None else 1
         out.append(RunCost(store=str(lineage.path), run=row.run, run_set=lineage.group(int(row.run)),
-                           evaluations=len(mine),
-                           steps=int(mine["steps"].sum()), late_mean_steps=float(late), seconds=float(row.seconds),
-                           starts=starts))
+                           evaluations=evaluations, steps=steps, late_mean_steps=float(late),
+                           seconds=float(row.seconds), starts=starts))
     return out
 
 
@@ -142,9 +149,9 @@ def _run_table(sets: list[RunSetComparison], robust: dict[tuple[str, int], Start
 
 
 def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "Evolution report",
-                 command: str | None = None) -> dict[str, Any]:
-    """Writes the report for the stores into ``out``; returns its summary (as in ``summary.json``)."""
-    lineages = [Lineage(p) for p in paths]
+                 command: str | None = None, run_set: int | None = None) -> dict[str, Any]:
+    """Writes the report for the stores (their runs of ``run_set``, if given) into ``out``; returns its summary."""
+    lineages = [open_lineage(p, run_set) for p in paths]
     try:
         sets = compare_runs(lineages)
         curves = evolution_curves(lineages)
@@ -218,7 +225,7 @@ def write_report(paths: Sequence[str | Path], out: str | Path, *, title: str = "
               f"{m['ceiling']:.0f} min if every evaluation lasts 2000 steps."]
     for k in sorted({c.starts for c in costs} - {1}):
         n = sum(c.starts == k for c in costs)
-        lines.append(f"With {k} starts per evaluation (as {n} of these {len(costs)} runs), {k} times as long.")
+        lines.append(f"With {k} starts per evaluation (as {n} of these {runs_text(len(costs))}), {k} times as long.")
     lines += [""]
     folder.write_readme(lines)
     return summary
