@@ -9,6 +9,10 @@
 * :func:`multilinear_problem` is a polynomial with planted additive and epistatic terms, so the
   effect of any set of mutations, and every interaction among them, is known exactly
   (:meth:`Multilinear.interaction`).
+* :func:`bypass_family_problem` (from :mod:`landscape.bypass_family`) is the bypass in the biped's
+  dimensions: peaks apart on every one of 60 control loci, a ridge that opens only when a
+  morphological locus moves half its range, and its control-ridge and no-ridge twins, for
+  measuring a bypass detector's power.
 """
 
 from __future__ import annotations
@@ -287,3 +291,16 @@ register_problem("multilinear")(multilinear_problem)
 def multilinear_of(problem: FunctionProblem) -> Multilinear:
     """The polynomial of a :func:`multilinear_problem`."""
     return Multilinear(tuple((tuple(t), float(c)) for t, c in problem.config.parameters["terms"]))
+
+
+from landscape.bypass_family import (  # noqa: E402  (the family in the biped's dimensions, registered on import)
+    KINDS,
+    RIGHT_VERDICT,
+    BypassShape,
+    bypass_family_peaks,
+    bypass_family_problem,
+)
+
+__all__ = ["KINDS", "RIGHT_VERDICT", "Bumps", "Bypass", "BypassShape", "Multilinear", "bypass_family_peaks",
+           "bypass_family_problem", "bypass_problem", "multilinear_of", "multilinear_problem", "rugged_optima",
+           "rugged_problem"]

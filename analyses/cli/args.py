@@ -105,7 +105,8 @@ def lean(value: str) -> float:
     return x
 
 
-_CLI_FACTORIES = ("bypass", "rugged", "multilinear", "funnels")  # the registered problems whose arguments are flat
+_CLI_FACTORIES = ("bypass", "bypass_family", "rugged", "multilinear", "funnels")
+"""The registered problems whose arguments are flat."""
 
 
 def problem_spec(value: str) -> tuple[str, dict[str, Any]]:

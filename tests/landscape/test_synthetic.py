@@ -82,3 +82,110 @@ def test_rugged_optima_counted_on_a_grid():
         if f[i, j] > f[i - 1:i + 2, j - 1:j + 2].ravel()[[0, 1, 2, 3, 5, 6, 7, 8]].max():
             count += 1
     assert count == 9
+
+
+# --- the bypass family (issue 20): 60+ loci, peaks apart on every control locus ------------------------------------
+
+FAMILY = {"n_control": 60, "n_morphology": 3}
+
+
+def _member(kind, seed=0, **kw):
+    from landscape.synthetic import bypass_family_peaks, bypass_family_problem
+
+    p = bypass_family_problem(kind=kind, seed=seed, **(FAMILY | kw))
+    return p, *bypass_family_peaks(p)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_family_peaks_differ_on_every_control_locus_and_share_a_body(seed):
+    members = [_member(kind, seed) for kind in ("ridge", "control", "none")]
+    p, a, b = members[0]
+    ctrl, morph = p.layout.control_loci, p.layout.morphology_loci
+    assert len(p.layout) == 63 and np.all(np.abs(a[ctrl] - b[ctrl]) >= 0.1)
+    assert np.array_equal(a[morph], b[morph])
+    for _, a2, b2 in members[1:]:  # the three kinds share their peaks, and the background
+        assert np.array_equal(a, a2) and np.array_equal(b, b2)
+    f = {q.config.parameters["kind"]: q for q, _, _ in members}
+    g = np.clip(a + np.random.default_rng(seed).normal(0, 0.3, a.size), -1, 1)
+    assert f["none"].function.background(g) == f["ridge"].function.background(g)
+
+
+@pytest.mark.parametrize("kind", ["ridge", "control", "none"])
+def test_family_straight_segment_falls_into_a_gulf(kind):
+    p, a, b = _member(kind)
+    fa, fb = p.evaluate(a).fitness, p.evaluate(b).fitness
+    assert 0.95 < fa < fb
+    line = np.array([p.evaluate(a + t * (b - a)).fitness for t in np.linspace(0, 1, 101)])
+    assert line[30:71].max() < 0.05 * fa  # narrow peaks: the middle of the way is a gulf
+    assert fa - line.min() > 0.95 * fa  # the straight segment's barrier is nearly all of A's fitness
+
+
+@pytest.mark.parametrize("kind", ["ridge", "control"])
+def test_family_crest_rises_from_a_to_b_through_its_detour_locus(kind):
+    p, a, b = _member(kind, seed=1)
+    land = p.function
+    crest = land.crest_genomes
+    v = np.array([p.evaluate(np.clip(g, -1, 1)).fitness for g in crest[::4]])
+    assert v.min() >= p.evaluate(a).fitness - 0.02 and v[-1] == pytest.approx(p.evaluate(b).fitness)
+    assert np.all(np.diff(v) > -0.02)  # rising, to the background's ripple
+    i = land.detour_locus
+    assert (i in p.layout.morphology_loci) == (kind == "ridge")
+    middle = crest[len(crest) // 2]
+    assert abs(middle[i] - a[i]) >= 1.0  # the crest crosses the middle with the locus moved half its range
+
+
+def test_family_ridge_opens_only_when_the_body_moves_half_its_range():
+    p, a, _ = _member("ridge", seed=2)
+    land = p.function
+    i = land.detour_locus
+    middle = land.crest_genomes[len(land.crest_genomes) // 2]
+    moves = np.linspace(-1, 1, 201)
+    best_closed = max(p.evaluate(np.where(np.arange(a.size) == i, np.clip(a[i] + m, -1, 1), middle)).fitness
+                      for m in moves if abs(m) <= 1.0)
+    assert best_closed < 0.25 * p.evaluate(a).fitness  # with the locus moved at most half its range: no way across
+    assert p.evaluate(middle).fitness > p.evaluate(a).fitness  # on the crest, above A
+
+
+def test_family_without_a_ridge_is_low_on_the_crest():
+    p, _, _ = _member("none", seed=1)
+    q, _, _ = _member("ridge", seed=1)
+    crest = q.function.crest_genomes[96:-96]
+    assert max(p.evaluate(g).fitness for g in crest[::16]) < 0.05
+
+
+def test_family_rebuilds_and_passes_the_conformance_suite():
+    from landscape import check_problem, rebuild
+
+    p, a, _ = _member("ridge", seed=4, n_control=8, n_morphology=2)
+    check_problem(p)
+    q = rebuild(p.describe())
+    g = np.clip(a + 0.1, -1, 1)
+    assert q.evaluate(g).fitness == p.evaluate(g).fitness and q.name == p.name
+    r = rebuild({"factory": "bypass_family", "args": {"n_control": 8, "n_morphology": 2, "kind": "ridge", "seed": 4}})
+    assert r.evaluate(g).fitness == p.evaluate(g).fitness
+
+
+@pytest.mark.parametrize(("kwargs", "fragment"), [
+    ({"kind": "tunnel"}, "kind 'tunnel'"),
+    ({"n_control": 1}, "at least 2 control loci"),
+    ({"n_morphology": 0}, "1 morphological locus"),
+    ({"seed": -1}, "seed -1"),
+    ({"shape": {"detour": 3.0}}, "detour 3.0"),
+    ({"shape": {"height_a": 2.0, "height_b": 1.0}}, "height_a <= height_b"),
+])
+def test_family_bad_input_is_one_clear_line(kwargs, fragment):
+    from landscape.errors import InputError
+    from landscape.synthetic import BypassShape, bypass_family_problem
+
+    shape = kwargs.pop("shape", None)
+    with pytest.raises(InputError, match=fragment) as err:
+        bypass_family_problem(**kwargs, shape=None if shape is None else BypassShape(**shape))
+    assert "\n" not in str(err.value)
+
+
+def test_family_peaks_of_another_problem_are_refused():
+    from landscape.errors import InputError
+    from landscape.synthetic import bypass_family_peaks
+
+    with pytest.raises(InputError, match="not of the bypass family"):
+        bypass_family_peaks(bypass_problem())
