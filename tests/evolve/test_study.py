@@ -6,6 +6,8 @@ from pathlib import Path
 
 import pytest
 
+from analyses.evolution.compare import final_bests
+from analyses.evolution.report import run_costs
 from evolve import SerialExecutor, Where
 from evolve.archive import archive_digest, archive_run, final_population, is_archive
 from evolve.lineage import Lineage
@@ -112,6 +114,10 @@ def test_an_archive_is_a_store_with_what_the_report_needs(tmp_path):
         assert kept_fitness.tolist() == fitness.tolist() and bodies.tobytes() == genomes[:, morph].tobytes()
         assert [i.id for i in small.ancestry(small.best(0).id)] == [i.id for i in full.ancestry(full.best(0).id)]
         assert len(small.individuals(0)) < len(full.individuals(0))
+        assert small.is_archive and not full.is_archive
+        (a,), (b,) = run_costs(small), run_costs(full)
+        assert (a.evaluations, a.steps, a.late_mean_steps) == (b.evaluations, b.steps, b.late_mean_steps)
+        assert final_bests(small)[0].walker_evaluations == final_bests(full)[0].walker_evaluations
     with pytest.raises(InputError, match="already exists"):
         archive_run(store, archive)
 
