@@ -222,7 +222,7 @@ def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> Archi
             raw.execute("VACUUM")
         os.replace(tmp, out)
     finally:
-        for suffix in ("", "-wal", "-shm", ".lock"):
+        for suffix in ("", "-wal", "-shm", ".lock", ".creating", ".creating-wal", ".creating-shm"):
             Path(str(tmp) + suffix).unlink(missing_ok=True)
     return ArchiveInfo(path=out, individuals=len(keep), of_individuals=int(total), bytes=out.stat().st_size,
                        digest=archive_digest(out))
