@@ -8,19 +8,25 @@ prints it as one line, ``landscape <command>: error: ...``, and exits 2. Argumen
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import json
 import math
 import os
 import shlex
+import sqlite3
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
 import numpy as np
+import pandas as pd
 from tqdm import tqdm
 
+from analyses.cli.bounds import WORKERS_HELP, default_workers, workers
+from analyses.cli.bounds import cpu_count as cpu_count  # where the commands have always found it
+from analyses.cli.problem_args import build_problem, check_problem_args
 from analyses.output.progress import progress_bar
 from evolve.config import GAConfig
 from evolve.executors import Where
@@ -28,7 +34,7 @@ from evolve.lineage import Lineage
 from landscape.config import SimConfig
 from landscape.errors import InputError
 from landscape.problem import RUN_SETS, make_problem
-from landscape.registry import rebuild, registered_problems
+from landscape.registry import registered_problems
 
 EXIT_USAGE = 2
 
@@ -125,15 +131,17 @@ def problem_spec(value: str) -> tuple[str, dict[str, Any]]:
             args[key] = json.loads(text)
         except json.JSONDecodeError:
             args[key] = text
+    check_problem_args(name, args)
     return name, args
 
 
 def add_executor_arguments(p: argparse.ArgumentParser) -> None:
     """Where evaluations run: ``--workers``, ``--scheduler`` or ``--dask-workers`` (see :func:`where_of`)."""
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=positive, default=1, help="local worker processes (default 1)")
+    where.add_argument("--workers", type=workers, default=default_workers(), help=WORKERS_HELP)
     where.add_argument("--scheduler", metavar="ADDR", help="address of a running Dask scheduler")
-    where.add_argument("--dask-workers", type=positive, metavar="N", help="start a local Dask cluster of N workers")
+    where.add_argument("--dask-workers", type=workers, metavar="N", help="start a local Dask cluster of N workers "
+                       "(at most the cores, as --workers)")
 
 
 def where_of(args: argparse.Namespace) -> Where:
@@ -218,7 +226,13 @@ def ga_of(args: argparse.Namespace) -> GAConfig:
         if getattr(args, flag) is not None:
             over[name] = getattr(args, flag)
     try:
-        return GAConfig.scaled(args.population or args.default_population, **over)
+        ga = GAConfig.scaled(args.population or args.default_population, **over)
+        if ga.tournament > ga.elites:
+            raise InputError(f"--tournament {ga.tournament} is above the {ga.elites} elites a tournament draws "
+                             f"among (population {ga.population}); expected at most {ga.elites}")
+        return ga
+    except InputError:
+        raise
     except ValueError as exc:  # name the flags, not the fields
         text = str(exc)
         field, _, rest = text.partition(" ")
@@ -237,16 +251,17 @@ def synthetic_of(args: argparse.Namespace) -> Any:
     if args.steps is not None or args.physics:
         raise InputError("--steps and --physics set the biped's physics; they do not apply to --problem")
     name, kwargs = args.problem
-    return rebuild({"factory": name, "args": kwargs})
+    return build_problem(name, kwargs)
 
 
-def int_list(what: str, minimum: int, example: str) -> Callable[[str], tuple[int, ...]]:
+def int_list(what: str, minimum: int, example: str, *, maximum: int = 10**9) -> Callable[[str], tuple[int, ...]]:
     """An argument type for comma-separated integers, each at least ``minimum``, repeats dropped in order.
 
     Args:
         what: What the numbers are, for the message (``start counts``).
         minimum: The smallest allowed.
         example: A valid value, for the message.
+        maximum: The largest allowed (the bound is in the message).
     """
     def parse(value: str) -> tuple[int, ...]:
         try:
@@ -255,12 +270,14 @@ def int_list(what: str, minimum: int, example: str) -> Callable[[str], tuple[int
             numbers = ()
         if not numbers or min(numbers) < minimum:
             raise argparse.ArgumentTypeError(f"{value!r}: expected {what}, each at least {minimum}, e.g. {example}")
+        if max(numbers) > maximum:
+            raise argparse.ArgumentTypeError(f"{value!r}: {max(numbers):,} is above the {maximum:,} {what} allowed")
         return tuple(dict.fromkeys(numbers))
 
     return parse
 
 
-start_counts = int_list("start counts of the biped's landscapes", 1, "1,5")
+start_counts = int_list("start counts of the biped's landscapes", 1, "1,5", maximum=1000)
 """``1,5`` -> (1, 5): 1 is the single start, K > 1 the biped smoothed over K starts."""
 
 
@@ -297,32 +314,34 @@ def write_trajectory(path: Path, trajectory: np.ndarray | None) -> None:
         raise InputError(f"cannot write trajectory to {str(path)!r}: {exc.strerror}") from None
 
 
-def cpu_count() -> int:
-    """This machine's cores (the main job's default workers)."""
-    return os.cpu_count() or 1
-
-
 def check_stores(paths: Sequence[str], *, run_set: int | None = None) -> None:
-    """Every store opens as ours and none is given twice (by any path), before any work starts.
+    """Every store opens as ours, reads whole, and none is given twice (by any path), before any work starts.
 
     Args:
         paths: The stores.
         run_set: A ``--run-set`` filter, which must match a run of at least one store.
 
     Raises:
-        InputError: Naming the store that is not ours, the store given twice, or the filter that
-            matches nothing.
+        InputError: Naming the store that is not ours or cannot be read, the store given twice, or the
+            filter that matches nothing.
     """
-    held: set[int | str] = set()
+    from analyses.selection import check_run_set
+
     for i, p in enumerate(paths):
-        with Lineage(p) as lin:
-            held |= {lin.group(int(r)) for r in lin.runs()["run"]}
+        try:
+            with Lineage(p) as lin:
+                for run in lin.runs()["run"]:
+                    lin.group(int(run))
+            with contextlib.closing(sqlite3.connect(f"{Path(p).resolve().as_uri()}?mode=ro", uri=True)) as con:
+                for table in ("individuals", "populations", "mutations"):  # what every reader reads
+                    con.execute(f"SELECT * FROM {table} LIMIT 1").fetchall()
+        except (sqlite3.Error, pd.errors.DatabaseError) as exc:
+            raise InputError(f"{p} cannot be read as a lineage store ({str(exc).splitlines()[-1]}); restore it "
+                             "from a backup (landscape backup) or evolve it again") from None
         for q in paths[:i]:
             if os.path.samefile(p, q):
                 raise InputError(f"{q} and {p} are the same store; give each store once")
-    if run_set is not None and run_set not in held:
-        sets = ", ".join(str(g) for g in sorted(held, key=str)) or "none"
-        raise InputError(f"--run-set {run_set} matches no run of {', '.join(paths)} (they hold: {sets})")
+    check_run_set(paths, run_set)
 
 
 def check_output(path: str | Path, *, directory: bool, flag: str = "--out") -> None:
@@ -336,6 +355,30 @@ def check_output(path: str | Path, *, directory: bool, flag: str = "--out") -> N
     if directory and p.exists() and not p.is_dir():
         raise InputError(f"cannot write the report into {p}: it is a file; pass another {flag}")
     if not directory and p.is_dir():
-        raise InputError(f"cannot write {p}: it is a directory; pass a file name")
+        raise InputError(f"cannot write {p} ({flag}): it is a directory; pass a file name")
     if not directory and not p.parent.is_dir():
-        raise InputError(f"cannot write {p}: its directory {p.parent} does not exist")
+        raise InputError(f"cannot write {p} ({flag}): its directory {p.parent} does not exist; create it or pass "
+                         "another path")
+
+
+def check_cache(path: str | None) -> None:
+    """A ``--cache`` file can be used: its folder exists, and an existing file is an evaluation cache.
+
+    Checked before any work, so a bad cache leaves nothing behind (no folder, no report half made).
+
+    Raises:
+        InputError: If it cannot be written or is some other file.
+    """
+    if path is None:
+        return
+    check_output(path, directory=False, flag="--cache")
+    if Path(path).exists() and Path(path).stat().st_size > 0:
+        from evolve.cache import EvaluationCache
+
+        EvaluationCache(path).close()
+
+
+def add_cache_argument(p: argparse.ArgumentParser) -> None:
+    """``--cache FILE``: the evaluation cache of every command that evaluates (default: in memory)."""
+    p.add_argument("--cache", metavar="FILE", help="evaluation cache file: run the same command again (after a kill, "
+                   "say) and nothing already simulated is simulated again (default: in memory)")

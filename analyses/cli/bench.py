@@ -18,13 +18,12 @@ from analyses.cli.args import (
     check_stores,
     command_line,
     cpu_count,
-    non_negative,
     physics_overrides,
-    positive,
     progress,
     run_set,
     sim_config_of,
 )
+from analyses.cli.bounds import count, max_workers, seed, workers
 from evolve.config import GAConfig
 from landscape.config import SimConfig
 from landscape.errors import InputError
@@ -148,8 +147,8 @@ def run(args: argparse.Namespace) -> int:
     if args.part == "crash":  # not in "all": it is an audit of stops, not a speed
         from analyses.bench.crash import crash_test, format_crash_test
 
-        with progress(args.kills, "bench crash", "kill") as bar:
-            out["crash"] = crash_test(args.kills, seed=args.seed, progress=bar.update)
+        with progress(args.kills + args.worker_kills, "bench crash", "kill") as bar:
+            out["crash"] = crash_test(args.kills, worker_kills=args.worker_kills, seed=args.seed, progress=bar.update)
         if not args.json:
             print(format_crash_test(out["crash"]))
     if args.json:
@@ -164,31 +163,39 @@ def add_command(sub: Any) -> None:
         description="simulation: the evaluation loop against bare stepSimulation calls on the same genomes. "
                     "ga: one small evolution run serially, on a process pool and on Dask, for the share of "
                     "bookkeeping and logging in a run and the speed-up of the workers. crash: SIGKILL a real "
-                    "evolve at random moments, resume it, and compare the store with an unbroken run.")
+                    "evolve as its store is made, as its pool starts and at random moments, take the store out, "
+                    "compare it with an unbroken run, and look for orphan workers.")
     p.add_argument("--part", choices=("all", "simulation", "ga", "fidelity", "crash"), default="all",
                    help="what to measure (default all: simulation and ga; fidelity judges solver settings "
-                        "against a converged reference; crash is the SIGKILL audit)")
+                        "against a converged reference; crash is the SIGKILL audit; the sweep of bad input is "
+                        "python -m analyses.cli.badinput)")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
     add_physics_arguments(p)
-    p.add_argument("--seed", type=non_negative, default=0, help="seed of the genomes and of the evolution (default 0)")
+    p.add_argument("--seed", type=seed, default=0, help="seed of the genomes and of the evolution (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON")
     s = p.add_argument_group("simulation")
-    s.add_argument("--genomes", type=positive, default=40, help="random genomes per pass (default 40)")
-    s.add_argument("--repeats", type=positive, default=5, help="interleaved pass pairs; medians are reported")
+    s.add_argument("--genomes", type=count("genomes", 100_000), default=40, help="random genomes per pass (default 40)")
+    s.add_argument("--repeats", type=count("repeats", 10_000), default=5,
+                   help="interleaved pass pairs; medians are reported")
     g = p.add_argument_group("ga")
-    g.add_argument("--population", type=positive, default=100, help="population of the evolution (default 100)")
-    g.add_argument("--generations", type=non_negative, default=4, help="generations after the initial one (default 4)")
-    g.add_argument("--workers", type=positive, default=2, help="workers of the pool and of Dask (default 2)")
+    g.add_argument("--population", type=count("individuals", 100_000), default=100,
+                   help="population of the evolution (default 100)")
+    g.add_argument("--generations", type=count("generations", 100_000, minimum=0), default=4,
+                   help="generations after the initial one (default 4)")
+    g.add_argument("--workers", type=workers, default=min(2, max_workers()),
+                   help="workers of the pool and of Dask (default 2; at most the cores, as everywhere)")
     g.add_argument("--executors", type=_executors, default=_EXECUTORS,
                    help="comma-separated, from serial,pool,dask (default all; serial is always measured)")
-    g.add_argument("--ga-repeats", type=positive, default=3, help="timed evolutions per executor (default 3)")
+    g.add_argument("--ga-repeats", type=count("repeats", 1000), default=3,
+                   help="timed evolutions per executor (default 3)")
     f = p.add_argument_group("fidelity")
     f.add_argument("--store", action="append", default=[], metavar="DB",
                    help="a lineage store whose runs give evolved genomes to the mix (repeatable)")
-    f.add_argument("--random", type=non_negative, default=6, help="random genomes of each run set (default 6)")
-    f.add_argument("--per-run", type=positive, default=5,
+    f.add_argument("--random", type=count("genomes", 100_000, minimum=0), default=6,
+                   help="random genomes of each run set (default 6)")
+    f.add_argument("--per-run", type=count("generations", 100_000), default=5,
                    help="generations of each stored run whose best joins the mix (default 5, spread evenly)")
-    f.add_argument("--passes", type=positive, default=2, help="timed passes over the mix (default 2)")
+    f.add_argument("--passes", type=count("passes", 1000), default=2, help="timed passes over the mix (default 2)")
     f.add_argument("--figure", metavar="FILE", help="also draw the trade-off curve, speed against fidelity (PNG/SVG)")
     f.add_argument("--report", metavar="DIR", help="also write a report folder: README.md with both tables, the "
                    "trade-off figure, summary.json")
@@ -197,6 +204,12 @@ def add_command(sub: Any) -> None:
     f.add_argument("--candidate", type=_candidate, action="append", default=[], metavar="NAME:K=V,...",
                    help="one more setting to judge, e.g. pgs-40:solver_iterations=40 (repeatable)")
     c = p.add_argument_group("crash")
-    c.add_argument("--kills", type=positive, default=20, help="SIGKILLs at random moments, every other one on 2 "
-                   "workers, each resumed and compared with an unbroken run (default 20)")
+    c.add_argument("--kills", type=count("kills", 10_000), default=20,
+                   help="SIGKILLs in turn within 30 ms of the store's first "
+                   "file, within 1 s of the pool's first worker and at random moments, every other one on 2 workers; "
+                   "each store taken out (rerun, --resume or --force) and compared with an unbroken run, and the "
+                   "killed process's workers checked for orphans (default 20)")
+    c.add_argument("--worker-kills", type=count("kills", 10_000, minimum=0), default=4,
+                   help="2-worker runs whose first worker is killed "
+                   "as the pool starts; each must finish on its own, identical (default 4)")
     p.set_defaults(func=run)

@@ -7,7 +7,8 @@ import json
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import add_ga_arguments, biped_of, cpu_count, non_negative, positive, run_sets
+from analyses.cli.args import add_ga_arguments, biped_of, non_negative, positive, run_sets
+from analyses.cli.bounds import WORKERS_HELP, default_workers, workers
 from analyses.cli.evolve import evolve_with_progress, start_runs
 from evolve.lineage import Lineage
 
@@ -48,9 +49,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("--runs", type=positive, help="runs per run set (default 4)")
     add_ga_arguments(p, population=100, generations=40)
     p.add_argument("--seed", type=non_negative, help="experiment seed (default 0)")
-    p.add_argument("--workers", type=positive, default=cpu_count(),
-                   help=f"local worker processes (default {cpu_count()}, this machine's cores; "
-                        "results do not depend on it)")
+    p.add_argument("--workers", type=workers, default=default_workers(), help=WORKERS_HELP)
     p.add_argument("--db", default="compare.db", metavar="FILE", help="the lineage store (default compare.db)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted comparison")
     p.add_argument("--force", action="store_true", help="replace an existing store")

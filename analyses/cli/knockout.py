@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from pathlib import Path
@@ -10,13 +11,14 @@ from typing import Any
 
 from analyses.cli.args import (
     add_executor_arguments,
+    check_cache,
     check_output,
     check_stores,
     command_line,
-    non_negative,
     run_set,
     where_of,
 )
+from analyses.cli.bounds import count
 from analyses.knockout.study import (
     KnockoutEvent,
     fig5_focus,
@@ -27,7 +29,9 @@ from analyses.knockout.study import (
     write_events_csv,
 )
 from analyses.output.progress import progress_bar
-from analyses.output.tables import group_name
+from analyses.output.staging import staged_file, staged_folder
+from analyses.output.tables import group_name, plural
+from analyses.selection import in_run_set
 from evolve.cache import EvaluationCache, cache_path_for
 from evolve.evaluator import Evaluator
 from evolve.lineage import Lineage
@@ -112,9 +116,22 @@ def run(args: argparse.Namespace) -> int:
         with Lineage(db) as lin:
             if lin.individuals().empty:
                 raise InputError(f"{db} holds no individuals; evolve into it first")
-    for out, is_dir in ((args.report, True), (args.plot, False), (args.out, False)):
+            if args.individual is not None:
+                ind = in_run_set(lin, lin.individual(args.individual), args.run_set)
+                if ind.origin == "initial":
+                    raise InputError(f"individual {ind.id} of {db} is of the initial population: it has no parent "
+                                     "to knock out against; pick a mutant or a crossover child (landscape lineage)")
+    for out, is_dir, flag in ((args.report, True, "--report"), (args.plot, False, "--plot"),
+                              (args.out, False, "--out")):
         if out is not None:
-            check_output(out, directory=is_dir)
+            check_output(out, directory=is_dir, flag=flag)
+    check_cache(args.cache)
+    with contextlib.ExitStack() as stack:
+        return _knock(args, stack)
+
+
+def _knock(args: argparse.Namespace, stack: contextlib.ExitStack) -> int:
+    """The knockouts, their outputs staged (written whole only once everything is done), and what they say."""
     events: list[KnockoutEvent] = []
     caches: list[dict[str, Any]] = []
     for db in args.db:
@@ -132,37 +149,51 @@ def run(args: argparse.Namespace) -> int:
             if args.report is not None:
                 selection = "individual" if args.individual is not None else (
                     "improvements" if args.improvements else "mutants")
-                write_knockout_report(events, focus, Path(args.report), cache, selection=selection,
-                                      command=command_line())
+                write_knockout_report(events, focus, stack.enter_context(staged_folder(args.report, flag="--report")),
+                                      cache, selection=selection, command=command_line())
             if args.plot is not None:
-                fig5_paths(focus, cache, Path(args.plot))
+                fig5_paths(focus, cache, stack.enter_context(staged_file(args.plot)))
         finally:
             cache.close()
     if args.out is not None:
-        write_events_csv(Path(args.out), events)
+        write_events_csv(stack.enter_context(staged_file(args.out)), events)
+    written = [f"{what} written to {path}" for what, path in (("report", args.report), ("Fig. 5", args.plot),
+                                                                ("events", args.out)) if path is not None]
     summary = [s.__dict__ for s in summarize(events)]
-    lines = [f"cache {c['path']}: {c['simulated']} genomes simulated, {c['from_cache']} found in the cache"
+    lines = [f"cache {c['path']}: {plural(c['simulated'], 'genome')} simulated, {c['from_cache']} found in the cache"
              for c in caches]
     if args.json:
         data: dict[str, Any] = events[0].to_dict() if args.individual is not None else {
             "events": [e.to_dict() for e in events], "summary": summary}
         data["cache"] = caches[0] if len(caches) == 1 else caches
         print(json.dumps(data, indent=2, allow_nan=False))
-        for line in lines:
+        for line in lines + written:
             print(line, file=sys.stderr)
         return 0
     if args.individual is not None:
         _print_single(events[0])
     else:
         for s in summary:
-            ms = "n/a" if s["morphology_share"] is None else f"{s['morphology_share']:.1%}"
-            pi = "n/a" if s["positive_interaction_share"] is None else f"{s['positive_interaction_share']:.0%}"
-            print(f"{group_name(s['run_set'])}: {s['events']} events, total gain {s['total_gain']:.2f} ul, "
-                  f"morphology share {ms}; {s['events_with_both']} with both kinds, positive "
-                  f"morphology x control interaction in {pi}; labels {s['labels']}")
-    for line in lines:
+            print(summary_line(s))
+    for line in lines + written:
         print(line)
     return 0
+
+
+def summary_line(s: dict[str, Any]) -> str:
+    """One run set's knockouts in words: both morphology shares, the events with both kinds, their labels."""
+    def share(x: float | None, fmt: str) -> str:
+        return "n/a (no total gain)" if x is None else format(x, fmt)
+
+    n, both = s["events"], s["events_with_both"]
+    head = (f"{group_name(s['run_set'])}: {n} event{'' if n == 1 else 's'}, total gain {s['total_gain']:.2f} ul, "
+            f"morphology share {share(s['morphology_share'], '.1%')} (the paper's, child minus morphology undone: "
+            f"{share(s['paper_morphology_share'], '.1%')})")
+    if not both:
+        return f"{head}; none with both kinds of edit"
+    labels = ", ".join(f"{k} {v}" for k, v in sorted(s["labels"].items()))
+    return (f"{head}; {both} with both kinds, a positive morphology x control interaction in "
+            f"{s['positive_interaction_share']:.0%} of them; epistasis: {labels}")
 
 
 def add_command(sub: Any) -> None:
@@ -179,8 +210,9 @@ def add_command(sub: Any) -> None:
     what.add_argument("--improvements", action="store_true", help="every new best-so-far of every run")
     what.add_argument("--mutants", action="store_true", help="every mutant")
     p.add_argument("--run-set", type=run_set, help="only runs of this run set")
-    p.add_argument("--max-subset-edits", type=non_negative, default=10, metavar="N",
-                   help="evaluate every subset of a child's edits when it has at most N (default 10)")
+    p.add_argument("--max-subset-edits", type=count("edits", 16, minimum=0), default=10, metavar="N",
+                   help="evaluate every subset of a child's edits when it has at most N (default 10; at most 16, "
+                        "2**N evaluations a child)")
     p.add_argument("--plot", metavar="OUT.png", help="Fig. 5: paths of parent, child and child with morphology "
                    "undone (for many events: of the paper's kind, a mutant with both kinds of edit, if any is, the "
                    "one with the largest morphology part)")

@@ -5,20 +5,25 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from analyses.cli.args import (
+    add_cache_argument,
     add_executor_arguments,
+    check_cache,
     check_output,
     check_stores,
     int_list,
-    positive,
     positive_float,
     progress,
+    run_set,
     where_of,
 )
+from analyses.cli.bounds import MAX_STARTS, check_memory, count
+from analyses.output.staging import staged_folder
 from landscape.errors import InputError
 
 
@@ -32,17 +37,17 @@ def _ids(value: str) -> tuple[int, ...]:
     return ids
 
 
-def _pca(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
+def _pca(args: argparse.Namespace, out: Path) -> tuple[dict[str, Any], Any]:
     from analyses.output.report_folder import ReportFolder
     from analyses.projection.figure import plot_chains
     from analyses.projection.lineages import read_lineages
     from analyses.projection.pca import fit_pca
 
-    chains, clouds = read_lineages(args.db, args.generations or ())
+    chains, clouds = read_lineages(args.db, args.generations or (), run_set=args.run_set)
     fitted = "the populations of generations " + ",".join(map(str, args.generations)) if clouds else \
         "the best of each generation"
     projection = fit_pca(np.vstack([c.genomes for c in clouds or chains]))
-    folder = ReportFolder(args.out)
+    folder = ReportFolder(out)
     plot_chains(projection, chains, folder.file("pca.png"), clouds=clouds,
                 title=f"best of each generation, {len(chains)} runs\nPCA of {projection.fitted_on} genomes ({fitted})")
     rows = []
@@ -60,13 +65,13 @@ def _pca(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
             "explained": projection.explained.tolist(), "evaluations": 0}, folder
 
 
-def _plane(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
+def _plane(args: argparse.Namespace, out: Path) -> tuple[dict[str, Any], Any]:
     from analyses.output.report_folder import ReportFolder
     from analyses.projection.figure import plot_plane
-    from analyses.projection.plane import axis, grid_for, plane_along, plane_through, sample_plane
+    from analyses.projection.plane import axis, grid_for, grid_shape, plane_along, plane_through, sample_plane
+    from analyses.selection import choose
     from analyses.walks.smoothing import smoothed
     from evolve.evaluator import Evaluator
-    from evolve.lineage import Lineage
 
     if len(args.db) != 1:
         raise InputError("--plane takes its genomes from one store")
@@ -74,12 +79,9 @@ def _plane(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
         raise InputError("--plane A,B needs --axis LOCUS (a locus name or index) for its second direction")
     if len(args.plane) == 3 and args.axis is not None:
         raise InputError("--plane A,B,C is fixed by its three genomes: drop --axis")
-    with Lineage(args.db[0]) as lin:
-        inds = [lin.individual(i) for i in args.plane]
-        descriptions = {json.dumps(lin.problem(i.run), sort_keys=True) for i in inds}
-        if len(descriptions) > 1:
-            raise InputError("the individuals come from runs of different problems; a plane needs one problem")
-        problem = smoothed(lin.rebuild(inds[0].run), args.starts)
+    chosen = choose(args.db, ids=args.plane, run_set=args.run_set)
+    inds = [ind for _, ind in chosen.individuals]
+    problem = smoothed(chosen.problem, args.starts)
     names = [locus.name for locus in problem.layout.loci]
     labels = {f"{'ABC'[k]} (id {ind.id}, {ind.fitness:.3g})": ind.genome for k, ind in enumerate(inds)}
     if len(inds) == 3:
@@ -95,14 +97,17 @@ def _plane(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
                                  f"0-{len(names) - 1})") from None
         plane = plane_along(inds[0].genome, inds[1].genome, axis(len(names), locus))
         v_label = f"along {names[locus]} (gene units)"
-    xs, ys = grid_for(plane, args.grid, height=args.height)
+    n_x, n_y = grid_shape(plane, args.grid or 41, height=args.height)
+    check_memory(f"a grid of {n_x} x {n_y} points", n_x * n_y * (len(names) + 4) * 8 * 2,
+                 "pass a smaller --grid or --height")
+    xs, ys = grid_for(plane, args.grid or 41, height=args.height)
     if args.budget is not None and len(xs) * len(ys) > args.budget:
         raise InputError(f"a grid of {len(xs)} x {len(ys)} = {len(xs) * len(ys)} points is over --budget {args.budget} "
                          "evaluations; pass a smaller --grid or a larger --budget")
-    folder = ReportFolder(args.out)  # only now: refused input leaves no folder behind
+    folder = ReportFolder(out)  # only now: refused input leaves no folder behind
     started = time.perf_counter()
-    with progress(len(xs) * len(ys), "plane", "eval") as bar, Evaluator(problem, where=where_of(args),
-                                                                         progress=bar.update) as ev:
+    with progress(len(xs) * len(ys), "plane", "eval") as bar, \
+            Evaluator(problem, args.cache or ":memory:", where=where_of(args), progress=bar.update) as ev:
         sample = sample_plane(ev, plane, xs, ys)
         simulated = ev.simulated
     minutes = (time.perf_counter() - started) / 60
@@ -120,18 +125,21 @@ def _plane(args: argparse.Namespace) -> tuple[dict[str, Any], Any]:
 
 def run(args: argparse.Namespace) -> int:
     """Writes pca.png and pca.csv, or plane.png and plane.csv, and summary.json into ``--out``."""
-    check_stores(args.db)
+    check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
+    check_cache(args.cache)
     if args.generations and args.plane is not None:
         raise InputError("--generations chooses populations for the PCA; a --plane is fixed by its genomes: drop one")
-    if args.starts is not None and args.plane is None:
-        raise InputError("--starts applies to --plane (the PCA of stored lineages evaluates nothing)")
-    if args.budget is not None and args.budget < 1:
-        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation")
-    if args.grid < 2:
-        raise InputError(f"--grid {args.grid}: expected at least 2 points a side")
-    summary, folder = _pca(args) if args.plane is None else _plane(args)
-    folder.write_json("summary.json", summary)
+    if args.plane is None:
+        given = [f for f, v in (("--starts", args.starts), ("--axis", args.axis), ("--grid", args.grid),
+                                ("--height", args.height), ("--budget", args.budget),
+                                ("--cache", args.cache)) if v is not None]
+        if given:
+            raise InputError(f"{', '.join(given)} appl{'ies' if len(given) == 1 else 'y'} to a --plane A,B[,C] (the "
+                             "PCA of stored lineages evaluates nothing): add --plane or drop them")
+    with staged_folder(args.out) as out:
+        summary, folder = _pca(args, out) if args.plane is None else _plane(args, out)
+        folder.write_json("summary.json", summary)
     if args.json:
         print(json.dumps(summary, indent=2, allow_nan=False))
     else:
@@ -151,18 +159,24 @@ def add_command(sub: Any) -> None:
                                    "the plane through A and B along a locus (a morphological axis: the measured "
                                    "Fig. 6). Evaluations are cached and run on the chosen executor.")
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
+    p.add_argument("--run-set", type=run_set, help="only the stores' runs of this run set (the PCA's chains, the "
+                   "plane's ids)")
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the figure, CSV and summary.json")
     p.add_argument("--plane", type=_ids, metavar="A,B[,C]", help="individual ids of the plane's genomes")
     p.add_argument("--axis", metavar="LOCUS", help="with --plane A,B: the locus (name or index) of the second axis")
-    p.add_argument("--grid", type=positive, default=41, help="grid points from A's side to B's (default 41)")
+    p.add_argument("--grid", type=count("grid points a side", 10_000, minimum=2),
+                   help="grid points from A's side to B's (default 41)")
     p.add_argument("--height", type=positive_float, help="half the grid's extent across, gene units (default: "
                    "square cells over half the length)")
-    p.add_argument("--budget", type=int, metavar="EVALS", help="with --plane: refuse a grid of more points than this")
-    p.add_argument("--starts", type=positive, metavar="K", help="with --plane: score the biped over K leaned starts "
+    p.add_argument("--budget", type=count("evaluations", 10**9), metavar="EVALS",
+                   help="with --plane: refuse a grid of more points than this")
+    p.add_argument("--starts", type=count("starts", MAX_STARTS), metavar="K",
+                   help="with --plane: score the biped over K leaned starts "
                    "(a smoothed landscape, K times the cost)")
     p.add_argument("--generations", type=int_list("generation numbers", 0, "0,50,299"), metavar="G,G,...",
                    help="without --plane: fit the PCA on the whole populations of these generations of every run, "
                    "and draw them beneath the chains")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_cache_argument(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

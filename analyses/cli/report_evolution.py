@@ -6,24 +6,26 @@ import argparse
 import json
 from typing import Any
 
-from analyses.cli.args import check_output, check_stores, command_line
-from analyses.output.tables import group_name
+from analyses.cli.args import check_output, check_stores, command_line, run_set
+from analyses.output.staging import staged_folder
+from analyses.output.tables import group_name, runs_text
 
 
 def run(args: argparse.Namespace) -> int:
     """Writes the evolution report of the stores into a directory."""
     from analyses.evolution.report import write_report  # matplotlib loads only when a report is made
 
-    check_stores(args.db)
+    check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
     command = command_line() if args.record_command else None
-    summary = write_report(args.db, args.out, title=args.title, command=command)
+    with staged_folder(args.out) as out:
+        summary = write_report(args.db, out, title=args.title, command=command, run_set=args.run_set)
     if args.json:
         print(json.dumps(summary, indent=2, allow_nan=False))
     else:
         for c in summary["run_sets"]:
-            print(f"{group_name(c['run_set'])}: {len(c['runs'])} runs, median final best {c['median_best']:.2f} ul, "
-                  f"best {c['best']:.2f} ul, real walkers {c['walkers']}")
+            print(f"{group_name(c['run_set'])}: {runs_text(len(c['runs']))}, median final best "
+                  f"{c['median_best']:.2f} ul, best {c['best']:.2f} ul, real walkers {c['walkers']}")
         print(f"wrote {args.out}/README.md, fitness.png, summary.json")
     return 0
 
@@ -36,6 +38,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
     p.add_argument("--out", required=True, metavar="DIR", help="the report's directory (created if missing)")
     p.add_argument("--title", default="Evolution report", help="the report's title")
+    p.add_argument("--run-set", type=run_set, help="only the stores' runs of this run set")
     p.add_argument("--no-command", dest="record_command", action="store_false",
                    help="do not write the generating command into the report")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")

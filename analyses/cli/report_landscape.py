@@ -3,46 +3,46 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import (
     add_executor_arguments,
+    check_cache,
     check_output,
     check_stores,
     command_line,
-    non_negative,
-    positive,
     positive_float,
     progress,
+    run_set,
     start_counts,
     where_of,
 )
-from landscape.errors import InputError
+from analyses.cli.bounds import count, seed
+from analyses.output.staging import staged_folder
 
 
 def run(args: argparse.Namespace) -> int:
     """Writes the landscape report of the stores into ``--out``."""
     from analyses.report.landscape import LandscapeSettings, write_landscape_report
 
-    check_stores(args.db)
+    check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
-    if args.cache is not None:
-        check_output(args.cache, directory=False, flag="--cache")
-    if args.budget < 1:
-        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
+    check_cache(args.cache)
     settings = LandscapeSettings(walks=args.walks, length=args.length, ridge_sigma=args.ridge_sigma, grid=args.grid,
                                  budget=args.budget, replicates=args.replicates, improvements=args.improvements,
                                  seed=args.seed, batch=max(1, args.workers if args.dask_workers is None
                                                            else args.dask_workers),
                                  starts=args.starts, choose=args.choose or ())
-    with progress(None, "report-landscape", "analysis") as bar:
+    with progress(None, "report-landscape", "analysis") as bar, staged_folder(args.out) as out:
         def step(name: str) -> None:
             bar.set_description(name[:60])
             bar.update(1)
 
-        path = write_landscape_report(args.db, args.out, settings=settings, command=command_line(),
-                                      where=where_of(args), cache=args.cache or ":memory:", progress=step)
-    print(f"landscape report written to {path}")
+        path = write_landscape_report(args.db, out, settings=settings, command=command_line(),
+                                      where=where_of(args), cache=args.cache or ":memory:", progress=step,
+                                      run_set=args.run_set)
+    print(f"landscape report written to {Path(args.out) / path.name}")
     return 0
 
 
@@ -57,15 +57,19 @@ def add_command(sub: Any) -> None:
                                    "each, in evaluations and minutes.")
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
     p.add_argument("--out", required=True, metavar="DIR", help="the report's folder")
-    p.add_argument("--walks", type=positive, default=4, help="random starts per group (default 4)")
-    p.add_argument("--length", type=positive, default=100, help="steps of each walk (default 100)")
+    p.add_argument("--run-set", type=run_set, help="only the stores' runs of this run set")
+    p.add_argument("--walks", type=count("walks", 10_000), default=4, help="random starts per group (default 4)")
+    p.add_argument("--length", type=count("steps a walk", 100_000), default=100,
+                   help="steps of each walk (default 100)")
     p.add_argument("--ridge-sigma", type=positive_float, default=0.01, help="ridge walks' Gaussian step (default 0.01)")
-    p.add_argument("--grid", type=positive, default=31, help="plane grid points from A's side to B's (default 31)")
-    p.add_argument("--budget", type=int, default=1000, metavar="EVALS", help="evaluations per path search "
-                   "(default 1000)")
-    p.add_argument("--replicates", type=positive, default=3, help="path searches per space and pair (default 3)")
-    p.add_argument("--improvements", type=non_negative, default=5, help="largest morphological improvements tested per "
-                   "group (default 5)")
+    p.add_argument("--grid", type=count("grid points a side", 1000, minimum=2), default=31,
+                   help="plane grid points from A's side to B's (default 31)")
+    p.add_argument("--budget", type=count("evaluations a path", 10**7), default=1000, metavar="EVALS",
+                   help="evaluations per path search (default 1000)")
+    p.add_argument("--replicates", type=count("path searches", 1000), default=3,
+                   help="path searches per space and pair (default 3)")
+    p.add_argument("--improvements", type=count("improvements", 1000, minimum=0), default=5,
+                   help="largest morphological improvements tested per group (default 5)")
     p.add_argument("--starts", type=start_counts, default=(1,), metavar="K[,K...]", help="the landscapes: 1 is the "
                    "single start the GA climbs, K > 1 the biped scored over K leaned starts (K times the cost); "
                    "with two or more, the report says which conclusions hold on all (default 1)")
@@ -73,6 +77,6 @@ def add_command(sub: Any) -> None:
                    "under tiny steps around the final bests shrinks over these start counts (how K is chosen)")
     p.add_argument("--cache", metavar="FILE", help="evaluation cache file: run the same report again after a kill "
                    "and nothing already simulated is simulated again (default: in memory)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seed of starts, walks and searches (default 0)")
+    p.add_argument("--seed", type=seed, default=0, help="seed of starts, walks and searches (default 0)")
     add_executor_arguments(p)
     p.set_defaults(func=run)

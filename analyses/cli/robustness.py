@@ -6,9 +6,9 @@ import argparse
 import json
 from typing import Any
 
-from analyses.cli.args import check_stores, lean
+from analyses.cli.args import check_stores, lean, run_set
 from analyses.evolution.robustness import LEANS, final_best_robustness, format_robustness, start_robustness
-from evolve.lineage import Lineage
+from analyses.selection import in_run_set, open_lineage
 from landscape.errors import InputError
 
 
@@ -17,11 +17,12 @@ def run(args: argparse.Namespace) -> int:
     leans = tuple(args.lean) if args.lean else LEANS
     if args.individual is not None and len(args.db) != 1:
         raise InputError("--individual needs exactly one store")
-    check_stores(args.db)
+    check_stores(args.db, run_set=args.run_set)
     rows = []
     for path in args.db:
-        with Lineage(path) as lin:
+        with open_lineage(path, args.run_set) as lin:
             if args.individual is not None:
+                in_run_set(lin, lin.individual(args.individual), args.run_set)
                 rows.append(start_robustness(lin, args.individual, leans))
             else:
                 rows.extend(final_best_robustness(lin, leans))
@@ -42,6 +43,7 @@ def add_command(sub: Any) -> None:
                                    "it keeps. A best that keeps little is a lucky trajectory of a chaotic gait.")
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
     p.add_argument("--individual", type=int, metavar="ID", help="one individual instead of the final bests")
+    p.add_argument("--run-set", type=run_set, help="only runs of this run set")
     p.add_argument("--lean", type=lean, action="append", metavar="RAD",
                    help=f"a start lean in radians (repeatable; default {', '.join(f'{x:g}' for x in LEANS)})")
     p.add_argument("--json", action="store_true", help="print JSON")

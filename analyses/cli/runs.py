@@ -6,7 +6,9 @@ import argparse
 import json
 from typing import Any
 
+from analyses.cli.args import check_stores, run_set
 from analyses.output.tables import incomplete_text
+from analyses.selection import open_lineage
 from evolve.lineage import Lineage
 
 
@@ -44,7 +46,8 @@ def print_runs(lineage: Lineage, runs: list[int] | None = None) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Lists the runs of a store, and says what to do about those that have not completed."""
-    with Lineage(args.db) as lin:
+    check_stores([args.db], run_set=args.run_set)
+    with open_lineage(args.db, args.run_set) as lin:
         if args.json:
             print(json.dumps(run_rows(lin), indent=2))
         else:
@@ -58,5 +61,6 @@ def add_command(sub: Any) -> None:
     """Registers ``landscape runs``."""
     p = sub.add_parser("runs", help="the runs of a lineage store", description="List the runs of a store.")
     p.add_argument("db", metavar="DB", help="the lineage store")
+    p.add_argument("--run-set", type=run_set, help="only runs of this run set")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)

@@ -5,7 +5,10 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from analyses.cli.args import check_output, check_stores, int_list, print_json, progress
+from analyses.cli.args import check_output, check_stores, int_list, print_json, progress, run_set
+from analyses.cli.bounds import count
+from analyses.output.staging import staged_folder
+from analyses.output.tables import runs_text
 from landscape.errors import InputError
 
 
@@ -13,7 +16,7 @@ def _format(summary: dict[str, Any]) -> str:
     names = ["nodes", "edges", "best_nodes", "end_nodes", "components", "best_strength", "mean_path_length",
              "mean_weighted_path_length", "paths", "shared_nodes", "shared_share", "best"]
     nets = summary["networks"]
-    lines = [f"{summary['runs']} runs, {summary['partition']}", f"{'metric':26s}" + "".join(f"{n[:14]:>16s}"
+    lines = [f"{runs_text(summary['runs'])}, {summary['partition']}", f"{'metric':26s}" + "".join(f"{n[:14]:>16s}"
                                                                                          for n in nets)]
     for m in names:
         cells = ["n/a" if nets[n][m] is None else f"{nets[n][m]:.4g}" for n in nets]
@@ -27,15 +30,11 @@ def run(args: argparse.Namespace) -> int:
     from analyses.output.report_folder import ReportFolder
     from analyses.stn.study import Partition, stn_study
 
-    check_stores(args.db)
-    if args.budget is not None and args.budget < 1:
-        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a run")
+    check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
     if args.pca_grid is not None and args.precision is not None:
         raise InputError("--precision (a hypercube) and --pca-grid (cells in the PCA plane) are two partitions: "
                          "choose one")
-    if args.pca_grid is not None and args.pca_grid < 2:
-        raise InputError(f"--pca-grid {args.pca_grid}: expected at least 2 cells a side")
     if args.pca_grid is None:
         check_precision(args.precision if args.precision is not None else 1)
     for p in args.precisions or ():
@@ -44,10 +43,10 @@ def run(args: argparse.Namespace) -> int:
         Partition("hypercube", 1 if args.precision is None else args.precision)
     sensitivity = [Partition("hypercube", p) for p in args.precisions or ()] + \
         [Partition("pca", c) for c in args.grids or ()]
-    with progress(1 + len(sensitivity), "stn", "partition") as bar:
-        summary = stn_study(args.db, args.out, partition, sensitivity, budget=args.budget,
-                            progress=bar.update)
-    ReportFolder(args.out).write_json("summary.json", summary)
+    with progress(1 + len(sensitivity), "stn", "partition") as bar, staged_folder(args.out) as out:
+        summary = stn_study(args.db, out, partition, sensitivity, budget=args.budget, progress=bar.update,
+                            run_set=args.run_set)
+        ReportFolder(out).write_json("summary.json", summary)
     if args.json:
         print_json(summary)
     else:
@@ -67,12 +66,14 @@ def add_command(sub: Any) -> None:
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores (run sets 1 and 2 share one space)")
     p.add_argument("--out", required=True, metavar="DIR", help="folder for GraphML, the figure and summary.json")
     p.add_argument("--precision", type=int, help="hypercube partition: decimals (default 1)")
-    p.add_argument("--pca-grid", type=int, metavar="CELLS", help="PCA-plane partition: cells a side")
+    p.add_argument("--pca-grid", type=count("cells a side", 10_000, minimum=2), metavar="CELLS",
+                   help="PCA-plane partition: cells a side")
+    p.add_argument("--run-set", type=run_set, help="only the stores' runs of this run set")
     p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2"), metavar="P,P,...",
                    help="also the metrics under hypercubes of these precisions")
-    p.add_argument("--grids", type=int_list("cells", 2, "10,20,40"), metavar="N,N,...",
+    p.add_argument("--grids", type=int_list("cells", 2, "10,20,40", maximum=10_000), metavar="N,N,...",
                    help="also the metrics under PCA grids of these sizes")
-    p.add_argument("--budget", type=int, metavar="EVALS",
+    p.add_argument("--budget", type=count("evaluations a run", 10**12), metavar="EVALS",
                    help="cut every run at this many evaluations (default: the whole run)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 from pathlib import Path
 from typing import Any
@@ -10,13 +11,14 @@ from typing import Any
 import numpy as np
 
 from analyses.cli.args import (
+    add_cache_argument,
     add_executor_arguments,
     add_physics_arguments,
     biped_of,
+    check_cache,
     check_output,
     check_stores,
     non_negative,
-    positive,
     positive_float,
     problem_spec,
     progress,
@@ -24,6 +26,8 @@ from analyses.cli.args import (
     synthetic_of,
     where_of,
 )
+from analyses.cli.bounds import MAX_STARTS, check_memory, count, seed
+from analyses.output.tables import plural
 from landscape.errors import InputError
 
 
@@ -45,30 +49,31 @@ def _starts(args: argparse.Namespace) -> tuple[Any, list[tuple[str, np.ndarray]]
                     raise InputError(f"--start {path}: {exc}") from None
             return problem, starts
         rng = np.random.default_rng(args.seed)
-        return problem, [(f"random {r}", problem.layout.random(rng)) for r in range(args.walks)]
-    if args.problem is not None or args.run_set is not None or args.steps is not None or args.physics:
-        raise InputError("with --store the problem and its physics are the store's: drop --problem, --run-set, "
-                         "--steps and --physics")
+        return problem, [(f"random {r}", problem.layout.random(rng)) for r in range(args.walks or 4)]
+    if args.problem is not None or args.steps is not None or args.physics:
+        raise InputError("with --store the problem and its physics are the store's: drop --problem, --steps and "
+                         "--physics (--run-set then chooses the store's runs of that run set)")
     if args.start:
         raise InputError("--start gives genome files, --store gives stored individuals: use one of them")
     if not args.individual and not args.final_bests:
         raise InputError("--store needs --individual ID (repeatable) or --final-bests")
-    from evolve.lineage import Lineage
+    from analyses.selection import choose
 
     check_stores([args.store])
-    with Lineage(args.store) as lin:
-        picked = [lin.individual(i) for i in args.individual]
-        if args.final_bests:
-            for row in lin.runs().itertuples():
-                if int(row.generations_completed) >= 0:
-                    picked.append(lin.best(int(row.run)))
-        if not picked:
-            raise InputError(f"{args.store}: no run holds an evaluated generation; evolve first")
-        descriptions = {json.dumps(lin.problem(ind.run), sort_keys=True) for ind in picked}
-        if len(descriptions) > 1:
-            raise InputError("the individuals come from runs of different problems; walk one problem at a time")
-        problem = lin.rebuild(picked[0].run)
-    return problem, [(f"run {ind.run} id {ind.id}", ind.genome) for ind in picked]
+    chosen = choose([args.store], ids=args.individual, final=args.final_bests, run_set=args.run_set)
+    return chosen.problem, chosen.genomes
+
+
+def _check_flags(args: argparse.Namespace) -> None:
+    """Flags that mean nothing for the walk asked for are refused, not ignored."""
+    if args.share is not None and args.kind != "ridge":
+        raise InputError(f"--share is a ridge walk's threshold; a {args.kind} walk has none: drop --share or pass "
+                         "--kind ridge")
+    if args.patience is not None and args.kind == "random":
+        raise InputError("--patience ends an adaptive or ridge walk; a random walk takes every step: drop it or pass "
+                         "--kind adaptive or ridge")
+    if args.walks is not None and (args.store is not None or args.start):
+        raise InputError("--walks counts random starts; with --store or --start the starts are given: drop --walks")
 
 
 def _format(rows: list[Any], spread: dict[str, Any]) -> str:
@@ -82,7 +87,7 @@ def _format(rows: list[Any], spread: dict[str, Any]) -> str:
                      f"{num(s.correlation_length, '9.2f'):>9s} {num(s.h_max, '6.3f'):>6s} {s.acceptance:6.2f} "
                      f"{s.max_distance:9.3f}")
     for space, measures in spread.items():
-        lines.append(f"{space}: median over {max(m['walks'] for m in measures.values())} walks "
+        lines.append(f"{space}: median over {plural(max(m['walks'] for m in measures.values()), 'walk')} "
                      "[95 % bootstrap interval]")
         for name, m in measures.items():
             if m["median"] is None:
@@ -99,21 +104,30 @@ def run(args: argparse.Namespace) -> int:
     from analyses.walks.steps import step_of
     from analyses.walks.study import WalkSettings, run_walks, spread
 
-    if args.budget is not None and args.budget < 2:
-        raise InputError(f"--budget {args.budget}: expected at least 2 evaluations a walk (a start and a step)")
+    _check_flags(args)
     if args.csv is not None:
         check_output(args.csv, directory=True, flag="--csv")
+    check_cache(args.cache)
     workers = args.workers if args.dask_workers is None else args.dask_workers
-    settings = WalkSettings(kind=args.kind, step=step_of(args.step), length=args.length, share=args.share,
-                            patience=args.patience, budget=args.budget or 10_000, seed=args.seed,
+    settings = WalkSettings(kind=args.kind, step=step_of(args.step), length=args.length,
+                            share=0.9 if args.share is None else args.share,
+                            patience=args.patience or 50, budget=args.budget or 10_000, seed=args.seed,
                             batch=args.batch or max(1, workers))
     problem, starts = _starts(args)
     problem = smoothed(problem, args.starts)
     spaces = ("full", "control") if args.space == "both" else (args.space,)
     if args.space == "both" and problem.layout.morphology_loci.size == 0:
         spaces = ("full",)
-    with progress(len(starts) * len(spaces), "walks", "walk") as bar:
-        done = run_walks(problem, starts, settings, spaces=spaces, where=where_of(args), progress=bar.update)
+    rows = len(starts) * len(spaces) * (min(args.length, settings.budget) + 1)
+    check_memory(f"{plural(len(starts), 'walk')} x {plural(len(spaces), 'space')} x "
+                 f"{plural(min(args.length, settings.budget) + 1, 'step')}",
+                 rows * (len(problem.layout) + 6) * 8 * 2, "pass fewer --walks or a smaller --length")
+    from evolve.cache import EvaluationCache
+
+    with progress(len(starts) * len(spaces), "walks", "walk") as bar, \
+            contextlib.closing(EvaluationCache(args.cache or ":memory:")) as cache:
+        done = run_walks(problem, starts, settings, spaces=spaces, where=where_of(args), progress=bar.update,
+                         cache=cache)
     summaries = [s for s, _ in done]
     by_space = {space: spread([s for s in summaries if s.space == space], seed=args.seed) for space in spaces}
     if args.csv is not None:
@@ -129,7 +143,7 @@ def run(args: argparse.Namespace) -> int:
             "step": settings.step.describe()}, "walks": [s.to_dict() for s in summaries], "spread": by_space},
             indent=2, allow_nan=False))
     else:
-        print(f"{problem.name}: {len(starts)} {settings.kind} walks by {args.step} in "
+        print(f"{problem.name}: {plural(len(starts), settings.kind + ' walk')} by {args.step} in "
               f"{' and '.join(spaces)} space{'s' if len(spaces) > 1 else ''}, "
               f"{sum(s.evaluations for s in summaries)} evaluations asked for")
         print(_format(summaries, by_space))
@@ -147,36 +161,43 @@ def add_command(sub: Any) -> None:
                                    "information content, neutrality, acceptance and distance travelled, with "
                                    "medians and bootstrap intervals over the walks.")
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--run-set", type=run_set, help="the biped of this run set (default 2)")
+    src.add_argument("--run-set", type=run_set, help="the biped of this run set (default 2); with --store, only "
+                     "the store's runs of this run set")
     src.add_argument("--problem", type=problem_spec, metavar="NAME[:ARGS]",
                      help="a synthetic problem, e.g. bypass:n_control=60,n_morphology=3")
     p.add_argument("--store", metavar="DB", help="start from individuals of this lineage store (its problem)")
     p.add_argument("--individual", type=non_negative, action="append", default=[], metavar="ID",
                    help="a start from --store (repeatable)")
-    p.add_argument("--final-bests", action="store_true", help="start from every run's final best in --store")
+    p.add_argument("--final-bests", action="store_true", help="start from every run's final best in --store (of "
+                   "--run-set, if given)")
     p.add_argument("--start", action="append", default=[], metavar="FILE",
                    help="start from this genome file (plain text or JSON numbers; repeatable) instead of random ones")
-    p.add_argument("--walks", type=positive, default=4, help="random starts (default 4; without --store)")
+    p.add_argument("--walks", type=count("walks", 100_000), help="random starts (default 4; without --store)")
     p.add_argument("--kind", choices=("random", "adaptive", "ridge"), default="random",
                    help="the walk (default random)")
     p.add_argument("--step", default="replace:1",
                    help="replace:K (K loci get new uniform genes, the GA's operator) or gaussian:SIGMA "
                         "(default replace:1)")
-    p.add_argument("--length", type=positive, default=200, help="steps of a walk (default 200)")
+    p.add_argument("--length", type=count("steps a walk", 1_000_000), default=200, help="steps of a walk "
+                   "(default 200)")
     p.add_argument("--space", choices=("full", "control", "both"), default="both",
                    help="full, control (morphology frozen at each start's body) or both (default)")
-    p.add_argument("--share", type=positive_float, default=0.9, help="a ridge walk's threshold, as a share of its "
+    p.add_argument("--share", type=positive_float, help="a ridge walk's threshold, as a share of its "
                    "start's fitness (default 0.9)")
-    p.add_argument("--patience", type=positive, default=50, help="failed tries in a row that end an adaptive or "
-                   "ridge walk (default 50)")
-    p.add_argument("--budget", type=int, metavar="EVALS", help="evaluations at most per walk (default 10000)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seed of the random starts and of every step")
-    p.add_argument("--batch", type=positive, help="candidates of an adaptive or ridge walk evaluated at once "
+    p.add_argument("--patience", type=count("failed tries", 1_000_000),
+                   help="failed tries in a row that end an adaptive or ridge walk (default 50)")
+    p.add_argument("--budget", type=count("evaluations a walk", 10**9, minimum=2), metavar="EVALS",
+                   help="evaluations at most per walk (default 10000)")
+    p.add_argument("--seed", type=seed, default=0, help="seed of the random starts and of every step")
+    p.add_argument("--batch", type=count("candidates at once", 10_000),
+                   help="candidates of an adaptive or ridge walk evaluated at once "
                    "(default: the workers; the walk is the same for any batch)")
-    p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (a smoothed "
+    p.add_argument("--starts", type=count("starts", MAX_STARTS), metavar="K",
+                   help="score the biped over K leaned starts (a smoothed "
                    "landscape, K times the cost)")
     p.add_argument("--csv", metavar="DIR", help="write each walk (genomes, fitness) and walks.csv into DIR")
     p.add_argument("--json", action="store_true", help="print JSON")
+    add_cache_argument(p)
     add_physics_arguments(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

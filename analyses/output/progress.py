@@ -1,11 +1,24 @@
-"""The progress bar every long command shows: count, rate and ETA, on stderr, only on a terminal."""
+"""The progress every long command shows, on stderr: a bar on a terminal, plain lines otherwise.
+
+On a terminal, a tqdm bar (count, rate, ETA) that disappears or stays as asked. With stderr going
+to a file or a pipe (a job left running, a log), a bar would be noise and nothing at all leaves a
+long run silent for minutes: instead, a plain line every ``$LANDSCAPE_PROGRESS_SECONDS`` (60 by
+default) with the count, the rate and the ETA, and one closing line if any was printed. A command
+that ends sooner prints nothing.
+"""
 
 from __future__ import annotations
 
+import os
 import shutil
 import sys
+import time
+from typing import Any
 
 from tqdm import tqdm
+
+PROGRESS_ENV = "LANDSCAPE_PROGRESS_SECONDS"
+"""The environment variable that sets the seconds between plain progress lines (default 60)."""
 
 
 def bar_size() -> tuple[int, int]:
@@ -17,8 +30,92 @@ def bar_size() -> tuple[int, int]:
     return (size.columns if size.columns >= 40 else 100), (size.lines if size.lines >= 2 else 20)
 
 
-def progress_bar(total: int | None, desc: str, unit: str, *, leave: bool = True) -> tqdm:
-    """A tqdm bar on stderr; hidden when stderr is not a terminal (logs stay clean)."""
+def plain_every() -> float:
+    """Seconds between plain progress lines: ``$LANDSCAPE_PROGRESS_SECONDS``, or 60."""
+    try:
+        seconds = float(os.environ.get(PROGRESS_ENV, "60"))
+    except ValueError:
+        return 60.0
+    return seconds if seconds >= 0 else 60.0
+
+
+def duration_text(seconds: float) -> str:
+    """``45 s``, ``3 min 20 s``, ``2 h 05 min``."""
+    s = round(seconds)
+    if s < 60:
+        return f"{s} s"
+    if s < 3600:
+        return f"{s // 60} min {s % 60:02d} s"
+    return f"{s // 3600} h {s % 3600 // 60:02d} min"
+
+
+class PlainProgress(tqdm):
+    """A tqdm that draws nothing and prints a plain line of count, rate and ETA every ``every`` seconds.
+
+    It takes the calls a bar takes (``update``, ``set_description``, ``set_postfix_str``, ``total``,
+    ``refresh``, ``close``, ``with``), so a command uses either without knowing which it has.
+    """
+
+    def __init__(self, total: int | None, desc: str, unit: str, *, every: float) -> None:
+        super().__init__(total=total, desc=desc, unit=unit, disable=True)
+        self.label, self.unit_name, self.every = desc, unit, every
+        self.postfix_text = ""
+        self.started = self.last = time.monotonic()
+        self.printed = False
+        self.closed = False
+
+    def text(self) -> str:
+        """The line: ``walks: 12/40 walks (30 %), 0.35 walk/s, ETA 1 min 20 s``."""
+        elapsed = time.monotonic() - self.started
+        rate = self.n / elapsed if elapsed > 0 else 0.0
+        units = self.unit_name if (self.total or self.n) == 1 else self.unit_name + "s"
+        if self.total:
+            left = (self.total - self.n) / rate if rate > 0 else None
+            done = f"{self.n:,}/{self.total:,} {units} ({100 * self.n / self.total:.0f} %)"
+            eta = "unknown" if left is None else duration_text(left)
+        else:
+            done, eta = f"{self.n:,} {units}", "unknown (no total)"
+        more = f"; {self.postfix_text}" if self.postfix_text else ""
+        return (f"{self.label}: {done}, {rate:.3g} {self.unit_name}/s, {duration_text(elapsed)} so far, "
+                f"ETA {eta}{more}")
+
+    def update(self, n: float | None = 1) -> bool | None:
+        """Counts ``n`` more, and prints a line if ``every`` seconds have passed since the last."""
+        self.n += 1 if n is None else n
+        now = time.monotonic()
+        if now - self.last >= self.every:
+            self.last = now
+            self.printed = True
+            print(self.text(), file=sys.stderr, flush=True)
+        return None
+
+    def set_description(self, desc: str | None = None, refresh: bool | None = True) -> None:
+        """The label of the lines to come."""
+        self.label = desc or ""
+
+    def set_postfix_str(self, s: str = "", refresh: bool | None = True) -> None:
+        """Text to add to the lines to come (a run's generation and best, say)."""
+        self.postfix_text = str(s)
+
+    def refresh(self, *args: Any, **kwargs: Any) -> None:
+        """Nothing to redraw."""
+
+    def close(self) -> None:
+        """Prints a closing line if any line was printed."""
+        if self.closed:
+            return
+        self.closed = True
+        if self.printed:
+            print(f"{self.label}: done, {self.n:,} {self.unit_name}{'' if self.n == 1 else 's'} in "
+                  f"{duration_text(time.monotonic() - self.started)}", file=sys.stderr, flush=True)
+
+
+def progress_bar(total: int | None, desc: str, unit: str, *, leave: bool = True, plain: bool = True) -> tqdm:
+    """A tqdm bar on stderr when it is a terminal; otherwise plain periodic lines (or none, with ``plain=False``)."""
+    if not sys.stderr.isatty():
+        if plain:
+            return PlainProgress(total, desc, unit, every=plain_every())
+        return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=leave, disable=True)
     ncols, nrows = bar_size()
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=leave, disable=None, ncols=ncols,
                 nrows=nrows)

@@ -58,3 +58,13 @@ def incomplete_text(store: str | Path, run: int, status: str, generation: int) -
     if status == "running":
         return f"run {run} of {store} is being written now (generation {generation} so far)"
     return f"run {run} of {store} was stopped after generation {generation}; {resume}"
+
+
+def plural(n: int, one: str, many: str | None = None) -> str:
+    """``1 run``, ``2 runs``: a count with its noun in the right number (``many`` for irregular ones)."""
+    return f"{n} {one if n == 1 else many or one + 's'}"
+
+
+def runs_text(n: int) -> str:
+    """``1 run``, ``4 runs``."""
+    return plural(n, "run")

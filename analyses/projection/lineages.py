@@ -13,12 +13,15 @@ from typing import Any
 import numpy as np
 
 from analyses.projection.figure import Chain
-from evolve.lineage import Lineage
+from analyses.selection import open_lineage
 from landscape.errors import InputError
 
 
-def read_lineages(stores: list[str], generations: tuple[int, ...] = ()) -> tuple[list[Chain], list[Chain]]:
+def read_lineages(stores: list[str], generations: tuple[int, ...] = (),
+                  run_set: int | None = None) -> tuple[list[Chain], list[Chain]]:
     """Each run's best of every generation as a chain, and its populations at ``generations`` as clouds.
+
+    ``run_set`` keeps the runs of that run set only (:func:`analyses.selection.open_lineage`).
 
     Runs of one problem family with different layouts share one frame when one layout holds all
     the others' loci (run set 1 in run set 2's, say): the others' genomes are embedded in it by locus name, their
@@ -26,7 +29,7 @@ def read_lineages(stores: list[str], generations: tuple[int, ...] = ()) -> tuple
     """
     read = []
     for path in stores:
-        with Lineage(path) as lin:
+        with open_lineage(path, run_set) as lin:
             runs = lin.runs().set_index("run")["generations_completed"]
             for run in lin.evaluated_runs():
                 last = int(runs[run])

@@ -146,10 +146,21 @@ def grid_for(plane: Plane, points: int, *, margin: float = 0.25,
     Raises:
         InputError: On fewer than 2 points.
     """
+    n_x, n_y = grid_shape(plane, points, margin=margin, height=height)
+    span = (1 + 2 * margin) * plane.length
+    xs = np.linspace(-margin * plane.length, (1 + margin) * plane.length, n_x)
+    h = 0.5 * span if height is None else height
+    return xs, np.linspace(-h, h, n_y)
+
+
+def grid_shape(plane: Plane, points: int, *, margin: float = 0.25, height: float | None = None) -> tuple[int, int]:
+    """The points along ``u`` and across of :func:`grid_for`'s grid, before any is made (to bound it first).
+
+    Raises:
+        InputError: On fewer than 2 points.
+    """
     if points < 2:
         raise InputError(f"a grid of {points} points a side: expected at least 2")
     span = (1 + 2 * margin) * plane.length
-    xs = np.linspace(-margin * plane.length, (1 + margin) * plane.length, points)
     h = 0.5 * span if height is None else height
-    n_y = max(2, round(2 * h / span * (points - 1)) + 1)
-    return xs, np.linspace(-h, h, n_y)
+    return points, max(2, round(2 * h / span * (points - 1)) + 1)

@@ -37,16 +37,16 @@ import numpy as np
 
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
-from analyses.output.tables import group_name, group_order
+from analyses.output.tables import group_name, group_order, plural
 from analyses.projection.figure import plot_chains
 from analyses.projection.lineages import read_lineages
 from analyses.projection.pca import fit_pca
 from analyses.report.conclusions import HIGHER_CONTROL, HIGHER_FULL, agreement_table
 from analyses.report.landscape_group import analyse_group, fmt
+from analyses.selection import open_lineage
 from analyses.walks.smoothing import smoothed, smoothing_study
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
-from evolve.lineage import Lineage
 from landscape.errors import InputError
 
 
@@ -100,10 +100,10 @@ def _landscape(problem: Any, k: int) -> Any:
     return smoothed(problem, k)
 
 
-def _groups(stores: Sequence[str]) -> dict[Any, dict[str, Any]]:
+def _groups(stores: Sequence[str], run_set: int | None = None) -> dict[Any, dict[str, Any]]:
     groups: dict[Any, dict[str, Any]] = {}
     for path in stores:
-        with Lineage(path) as lin:
+        with open_lineage(path, run_set) as lin:
             for run in lin.evaluated_runs():
                 g = groups.setdefault(lin.group(run), {"problem": lin.rebuild(run), "finals": [], "steps": []})
                 g["finals"].append(lin.best(run))
@@ -115,11 +115,11 @@ def _groups(stores: Sequence[str]) -> dict[Any, dict[str, Any]]:
 
 
 def _runs(n: int) -> str:
-    return f"{n} run" if n == 1 else f"{n} runs"
+    return plural(n, "run")
 
 
 def _pairs(n: int) -> str:
-    return f"{n} pair" if n == 1 else f"{n} pairs"
+    return plural(n, "pair")
 
 
 def _improvements(n: int) -> str:
@@ -159,23 +159,24 @@ def _smoothing(groups: dict[Any, dict[str, Any]], s: LandscapeSettings, cache: E
     return lines, study.to_dict()
 
 
-def _pca(stores: Sequence[str], folder: ReportFolder) -> tuple[list[str], dict[str, Any] | None]:
+def _pca(stores: Sequence[str], folder: ReportFolder,
+         run_set: int | None = None) -> tuple[list[str], dict[str, Any] | None]:
     """The lineages in one PCA frame: fitted on the populations of the first, middle and last generation."""
     done = []
     for path in stores:
-        with Lineage(path) as lin:
+        with open_lineage(path, run_set) as lin:
             completed = lin.runs().set_index("run")["generations_completed"]
             done += [int(completed[run]) for run in lin.evaluated_runs()]
     last = min(done)  # every run has its first, middle and last generation
     generations = tuple(dict.fromkeys((0, last // 2, last)))
     try:
-        chains, clouds = read_lineages(list(stores), generations)
+        chains, clouds = read_lineages(list(stores), generations, run_set=run_set)
     except InputError as e:
         return [f"No PCA of the lineages: {e}.", ""], None
     projection = fit_pca(np.vstack([c.genomes for c in clouds]))
     listed = ", ".join(map(str, generations))
     plot_chains(projection, chains, folder.file("pca.png"), clouds=clouds,
-                title=f"best of each generation, {len(chains)} runs\nPCA of the populations of generations {listed}")
+                title=f"best of each generation, {_runs(len(chains))}\nPCA of the populations of generations {listed}")
     explained = projection.explained.tolist()
     lines = ["## The lineages in a PCA plane", "",
              f"PCA fitted on the whole populations of generations {listed} of every run ({projection.fitted_on} "
@@ -213,7 +214,7 @@ def _reading(findings: dict[str, dict[str, list[Any]]]) -> list[str]:
 
 def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: LandscapeSettings, command: str,
                            where: Where | None = None, cache: str | Path = MEMORY,
-                           progress: Callable[[str], None] | None = None) -> Path:
+                           progress: Callable[[str], None] | None = None, run_set: int | None = None) -> Path:
     """Runs every analysis on every group of the stores and landscape, and writes the report folder.
 
     Args:
@@ -224,13 +225,14 @@ def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: 
         where: Where evaluations run.
         cache: The evaluation cache (a file keeps what a killed report simulated).
         progress: Called with the name of each analysis as it starts.
+        run_set: Only the stores' runs of this run set.
 
     Raises:
         InputError: If no run has an evaluated generation, a landscape cannot be made (K > 1 for a
             problem without starts), or the folder cannot be written.
     """
     s = settings
-    groups = _groups(stores)
+    groups = _groups(stores, run_set)
     problems = {(group, k): _landscape(g["problem"], k) for group, g in groups.items() for k in s.starts}
     folder = ReportFolder(out)
     landscapes = ", ".join(landscape_name(k) for k in s.starts)
@@ -238,8 +240,9 @@ def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: 
              "Generated by:", "", "```sh", command, "```", "",
              f"Settings: {s.walks} random start{'s' if s.walks != 1 else ''} a group; walks of {s.length} steps; "
              f"ridge walks by Gaussian steps "
-             f"of {s.ridge_sigma:g} keeping 90 % of the start's fitness; a {s.grid}-point plane; {s.replicates} path "
-             f"searches of {s.budget} evaluations per space and pair; {_improvements(s.improvements)}; seed {s.seed}. "
+             f"of {s.ridge_sigma:g} keeping 90 % of the start's fitness; a {s.grid}-point plane; "
+             f"{plural(s.replicates, 'path search', 'path searches')} of {s.budget} evaluations per space and pair; "
+             f"{_improvements(s.improvements)}; seed {s.seed}. "
              "Both spaces: full, and the body frozen at each start's body. "
              f"Landscapes: {landscapes}.", ""]
     summary: dict[str, Any] = {"stores": list(stores), "settings": asdict(s), "landscapes": {}}
@@ -253,7 +256,7 @@ def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: 
         lines += more
         if study is not None:
             summary["smoothing"] = study
-        more, pca = _pca(stores, folder)
+        more, pca = _pca(stores, folder, run_set)
         lines += more
         if pca is not None:
             summary["pca"] = pca

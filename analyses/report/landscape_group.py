@@ -22,6 +22,7 @@ from analyses.bypass.figure import plot_detection
 from analyses.bypass.pairs import pairs_test
 from analyses.bypass.path import PathSettings
 from analyses.output.report_folder import ReportFolder
+from analyses.output.tables import plural
 from analyses.projection.figure import plot_plane
 from analyses.projection.plane import axis, grid_for, plane_along, sample_plane
 from analyses.report.conclusions import Finding, bypass_finding, paired_finding
@@ -175,7 +176,8 @@ def _bypass(problem: Any, name: str, tag: str, pairs: Sequence[tuple[Any, Any, s
     cols = ["A", "B", "pair", "f(A)", "f(B)", "straight", "frozen", "free", "spread", "verdict"]
     folder.write_csv(f"{tag}-bypass.csv", cols, rows)
     lines = ["**Bypass verdicts** (barriers: how far the path dips below the lower endpoint, ul, median over "
-             f"{s.replicates} searches)", "", "| " + " | ".join(cols) + " |", "|---" * len(cols) + "|"]
+             f"{plural(s.replicates, 'search', 'searches')})", "", "| " + " | ".join(cols) + " |",
+             "|---" * len(cols) + "|"]
     lines += ["| " + " | ".join(fmt(x) for x in r) + " |" for r in rows]
     lines.append("")
     record["bypass"] = {}

@@ -26,8 +26,8 @@ from analyses.output.figures import save_figure
 from analyses.output.report_folder import ReportFolder
 from analyses.projection.lineages import read_lineages
 from analyses.projection.pca import fit_pca
+from analyses.selection import open_lineage
 from analyses.stn.network import Trajectory, for_graphml, hypercube, pca_grid, stn_graph, stn_metrics
-from evolve.lineage import Lineage
 from landscape.errors import InputError
 
 
@@ -53,7 +53,8 @@ class Partition:
         raise InputError(f"partition {self.kind!r}: expected hypercube or pca")
 
 
-def trajectories_of(stores: Sequence[str], budget: int | None = None) -> list[Trajectory]:
+def trajectories_of(stores: Sequence[str], budget: int | None = None,
+                    run_set: int | None = None) -> list[Trajectory]:
     """Every run's best-of-generation chain of the stores, grouped by run set.
 
     With ``budget``, each chain stops at the last generation by which its run had spent at most
@@ -63,13 +64,13 @@ def trajectories_of(stores: Sequence[str], budget: int | None = None) -> list[Tr
     Raises:
         InputError: If the budget does not cover a run's first generation.
     """
-    chains, _ = read_lineages(list(stores))
+    chains, _ = read_lineages(list(stores), run_set=run_set)
     out = [Trajectory(c.label, c.group, c.genomes, c.fitness) for c in chains]
     if budget is None:
         return out
     spent: dict[str, np.ndarray] = {}
     for path in stores:
-        with Lineage(path) as lin:
+        with open_lineage(path, run_set) as lin:
             for run in lin.evaluated_runs():
                 per = lin.individuals(run).groupby("generation").size().sort_index()
                 spent[f"{path} run {run}"] = per.cumsum().to_numpy()
@@ -140,14 +141,15 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
 
 def stn_study(stores: Sequence[str], folder: ReportFolder | str | Path, partition: Partition,
               sensitivity: Sequence[Partition] = (), *, budget: int | None = None,
-              progress: Callable[[int], None] | None = None) -> dict[str, Any]:
+              progress: Callable[[int], None] | None = None, run_set: int | None = None) -> dict[str, Any]:
     """Writes each STN (GraphML, figure of the merged one or the only one) and returns the numbers.
 
     ``budget`` cuts every run at that many evaluations (:func:`trajectories_of`); ``progress`` is
     told of each partition done (1 + ``len(sensitivity)`` in all). ``folder`` given as a path
-    is created only once the stores are read, so bad input leaves nothing behind.
+    is created only once the stores are read, so bad input leaves nothing behind. ``run_set`` keeps
+    that run set's runs only.
     """
-    trajectories = trajectories_of(stores, budget)
+    trajectories = trajectories_of(stores, budget, run_set)
     if not isinstance(folder, ReportFolder):
         folder = ReportFolder(folder)  # made only once the stores are read: bad input leaves no folder
     best = max(float(t.fitness.max()) for t in trajectories)  # the study's best, as the STN scripts pool it

@@ -112,13 +112,16 @@ def step_of(text: str) -> ReplaceStep | GaussianStep | UniformStep:
         InputError: On any other form.
     """
     kind, _, value = text.partition(":")
+    if kind in ("gaussian", "uniform") and not value:
+        example = "gaussian:0.01" if kind == "gaussian" else "uniform:0.1"
+        raise InputError(f"step {text!r}: a {kind} step needs its size, e.g. {example}")
     try:
         if kind == "replace":
             return ReplaceStep(int(value or 1))
         if kind == "gaussian":
-            return GaussianStep(float(value or 0.01))
+            return GaussianStep(float(value))
         if kind == "uniform":
-            return UniformStep(float(value or 0.1))
+            return UniformStep(float(value))
     except ValueError:
         pass
     raise InputError(f"step {text!r}: expected replace:K (K loci replaced), gaussian:SIGMA (e.g. gaussian:0.01) "

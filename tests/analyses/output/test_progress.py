@@ -10,3 +10,26 @@ def test_a_sizeless_terminal_gets_a_visible_bar(monkeypatch):
     assert progress.bar_size() == (100, 20)
     monkeypatch.setattr(progress.shutil, "get_terminal_size", lambda fallback: os.terminal_size((132, 50)))
     assert progress.bar_size() == (132, 50)
+
+
+def test_off_a_terminal_long_work_prints_plain_lines_with_rate_and_eta(capsys, monkeypatch):
+    monkeypatch.setenv(progress.PROGRESS_ENV, "0")  # a line at every update
+    bar = progress.progress_bar(4, "walks", "walk")  # pytest's stderr is not a terminal
+    assert isinstance(bar, progress.PlainProgress)
+    with bar:
+        bar.set_postfix_str("run 1 gen 3")
+        for _ in range(4):
+            bar.update(1)
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 5 and lines[0].startswith("walks: 1/4 walks (25 %), ") and "walk/s" in lines[0]
+    assert "ETA" in lines[0] and lines[0].endswith("; run 1 gen 3") and lines[-1].startswith("walks: done, 4 walks in")
+
+
+def test_work_that_ends_before_the_interval_prints_nothing(capsys, monkeypatch):
+    monkeypatch.setenv(progress.PROGRESS_ENV, "3600")
+    with progress.progress_bar(None, "knockout", "genome") as bar:
+        bar.total = 10
+        bar.update(3)
+        bar.refresh()
+    assert capsys.readouterr().err == ""
+    assert progress.duration_text(3725) == "1 h 02 min" and progress.duration_text(125) == "2 min 05 s"

@@ -1,0 +1,209 @@
+"""The cases of the bad-input sweep (:mod:`analyses.cli.badinput`): every command, every flag, given wrong.
+
+Each case is a command line after ``landscape``, run in the folder :func:`analyses.cli.badinput.make_inputs`
+writes: ``syn.db`` (a synthetic bypass problem, 2 runs), ``two.db`` (the biped's run sets 1 and 2, one run
+each), ``corrupt.db`` (a store whose individuals table is gone), ``junk.db``, ``empty.db``, ``notes.txt``,
+genome files, a trace, a folder ``adir`` and a file ``afile``. Every case must be refused.
+"""
+
+from __future__ import annotations
+
+BAD_COUNTS = ("0", "-1", "abc", "1.5", "nan", "10**9", "99999999999999999999999")
+"""What a count is given: zero, negative, words, fractions, NaN, an expression, far too many."""
+
+BAD_STORES = ("missing.db", "junk.db", "empty.db", "corrupt.db", "notes.txt", "adir")
+"""What a store is given: nothing there, junk, an empty file, a store whose tables are gone, text, a folder."""
+
+BAD_PROBLEMS = ("nosuch", "bypass:n_control=abc", "bypass:bypass=3", "bypass:n_control=true", "multilinear:order=0",
+                "bypass:n_control=1000000000", "bypass:n_control=0", "bypass:foo=1", "rugged:k=0", "bypass:=3",
+                "bypass:n_control", "funnels:funnels=3", "bypass:penalty=nan", "bypass:n_control=600,n_morphology=600")
+"""What ``--problem`` is given."""
+
+BAD_CACHES = ("notes.txt", "junk.db", "syn.db", "adir", "nodir/c.db")
+"""What ``--cache`` is given: text, junk, a lineage store, a folder, a file in a missing folder."""
+
+
+def _each(base: list[str], flag: str, values: tuple[str, ...] | list[str]) -> list[tuple[str, ...]]:
+    return [(*base, flag, v) for v in values]
+
+
+def _stores(command: list[str], after: list[str] = ()) -> list[tuple[str, ...]]:
+    return [(*command, s, *after) for s in BAD_STORES]
+
+
+def cases() -> list[tuple[str, ...]]:
+    """Every case, command by command."""
+    out: list[tuple[str, ...]] = []
+    # agents, evaluate
+    out += _each(["agents"], "--samples", BAD_COUNTS) + _each(["agents"], "--seed", ("-1", "abc", str(2**64)))
+    out += _each(["agents"], "--steps", ("0", "abc", "10**9"))
+    ev = ["evaluate", "--run-set", "2"]
+    out += _each(["evaluate", "--random", "1"], "--run-set", ("0", "5", "abc"))
+    out += _each(ev, "--genome", ("missing.txt", "short.txt", "nan.txt", "adir", "notes.txt"))
+    out += _each([*ev, "--random", "1"], "--steps", ("0", "abc")) + _each(ev, "--random", ("-1", "abc"))
+    out += _each([*ev, "--random", "1"], "--physics", ("junk", "servo_force=abc", "nokey=1", "starts=0",
+                                                       "fall_rule=sideways"))
+    out += _each([*ev, "--random", "1"], "--trajectory", ("adir", "nodir/x.csv"))
+    out += [("evaluate", "--random", "1")]
+    # evolve and compare
+    new = ["evolve", "--db", "new.db", "--generations", "1", "--population", "8"]
+    for flag, values in (("--population", ("0", "3", "abc", "10**9", "999999999999")), ("--generations", ("-1", "abc")),
+                         ("--elites", ("0", "8", "1000")), ("--crossover-pairs", ("-1", "1000")),
+                         ("--tournament", ("0", "5", "1000")), ("--mutations", ("0", "nan", "inf", "1000")),
+                         ("--runs", ("0", "1000000000")), ("--seed", ("-1", str(10**30))),
+                         ("--workers", ("0", "1000", "abc")), ("--dask-workers", ("0", "1000"))):
+        out += _each(["evolve", "--db", "new.db", "--problem", "bypass"], flag, values)
+    out += _each(new, "--problem", BAD_PROBLEMS)
+    out += [(*new, "--problem", "bypass", "--steps", "10"), (*new, "--physics", "junk"),
+            (*new, "--run-set", "9"), ("evolve", "--db", "syn.db", "--problem", "bypass"),
+            ("evolve", "--db", "missing.db", "--resume"), ("evolve", "--db", "syn.db", "--resume", "--seed", "5"),
+            ("evolve", "--db", "syn.db", "--resume", "--force"), ("evolve", "--db", "corrupt.db", "--resume"),
+            ("evolve", "--db", "junk.db", "--resume"), ("evolve", "--db", "empty.db", "--resume"),
+            ("evolve", "--db", "adir", "--problem", "bypass"), ("evolve", "--db", "nodir/x.db", "--problem", "bypass"),
+            ("evolve", "--db", "syn.db", "--resume", "--generations", "0"),
+            ("evolve", "--db", "syn.db", "--resume", "--problem", "rugged"), ("evolve", "--problem", "bypass")]
+    out += _each(["compare", "--db", "new.db"], "--run-sets", ("0", "1,1", "abc", "1,5"))
+    out += [*_each(["compare", "--db", "new.db"], "--runs", ("0", "10**9")), ("compare", "--db", "syn.db")]
+    out += [*_each(["compare", "--db", "new.db"], "--workers", ("0", "1000")),
+            ("compare", "--db", "missing.db", "--resume")]
+    out += [("compare", "--db", "new.db", "--population", "3"), ("compare", "--db", "new.db", "--tournament", "1000")]
+    # the readers of one store
+    for command in ("runs", "lineage", "replay"):
+        after = [] if command == "runs" else ["--individual", "1"]
+        out += _stores([command], after)
+    out += _each(["runs", "two.db"], "--run-set", ("3", "9", "abc"))
+    for command in ("lineage", "replay"):
+        out += _each([command, "syn.db"], "--individual", ("-1", "99999", "abc"))
+    out += [("replay", "syn.db", "--individual", "1", "--trajectory", "adir"),
+            ("replay", "syn.db", "--individual", "1", "--animation", "nodir/x.gif"),
+            ("replay", "syn.db", "--individual", "1", "--animation", "x.xyz")]
+    # report-evolution, robustness, smoothing
+    out += [*_stores(["report-evolution"], ["--out", "rep"]),
+            ("report-evolution", "syn.db", "--out", "afile"),
+            ("report-evolution", "syn.db", "syn.db", "--out", "rep"),
+            ("report-evolution", "two.db", "--out", "rep", "--run-set", "3"),
+            ("report-evolution", "syn.db", "./syn.db", "--out", "r")]
+    out += _stores(["robustness"]) + _each(["robustness", "two.db"], "--lean", ("0", "1", "abc", "nan"))
+    out += [("robustness", "two.db", "--run-set", "3"), ("robustness", "two.db", "--individual", "99999"),
+            ("robustness", "syn.db", "two.db", "--individual", "1"), ("robustness", "syn.db")]
+    out += _stores(["smoothing"]) + _each(["smoothing", "two.db"], "--starts", ("0", "abc", "100000", "1,-3"))
+    out += _each(["smoothing", "two.db"], "--sigma", ("0", "-1", "nan")) + _each(["smoothing", "two.db"],
+                                                                                  "--neighbours", ("0", "10**9"))
+    out += [*_each(["smoothing", "two.db"], "--cache", BAD_CACHES),
+            ("smoothing", "two.db", "--run-set", "3"),
+            ("smoothing", "two.db", "--plateau", "0"),
+            ("smoothing", "two.db", "--seed", "-1"),
+            ("smoothing", "syn.db")]
+    # knockout
+    ko = ["knockout", "syn.db", "--improvements"]
+    out += [*_stores(["knockout"], ["--improvements"]), ("knockout", "syn.db")]
+    out += _each(["knockout", "syn.db"], "--individual", ("99999", "0", "abc", "-1"))
+    out += [("knockout", "syn.db", "two.db", "--individual", "9"), ("knockout", "two.db", "--improvements",
+                                                                     "--run-set", "3")]
+    out += _each(ko, "--plot", ("adir", "nodir/f.png")) + _each(ko, "--report", ("afile",))
+    out += _each(ko, "--out", ("adir", "nodir/e.csv")) + _each(ko, "--cache", BAD_CACHES)
+    out += _each(ko, "--max-subset-edits", ("-1", "100", "abc")) + _each(ko, "--workers", ("0", "1000"))
+    # walks
+    w = ["walks", "--length", "3"]
+    out += _each(w, "--problem", BAD_PROBLEMS) + _each(w, "--run-set", ("0", "5"))
+    out += _each([*w, "--problem", "bypass"], "--walks", BAD_COUNTS)
+    out += _each(["walks", "--problem", "bypass"], "--length", BAD_COUNTS)
+    out += _each([*w, "--problem", "bypass"], "--step", ("gaussian", "gaussian:0", "gaussian:-1", "replace:0",
+                                                         "replace:abc", "foo:1", "uniform:2", "uniform", "replace:99"))
+    wb = [*w, "--problem", "bypass"]
+    out += [(*wb, "--share", "0.5"), (*wb, "--patience", "5"), (*wb, "--kind", "ridge", "--share", "0"),
+            (*wb, "--kind", "sideways"), (*wb, "--space", "nowhere"),
+            ("walks", "--length", "3", "--problem", "rugged:n_morphology=0", "--space", "control")]
+    out += _each(wb, "--budget", ("1", "abc", "0")) + _each(wb, "--batch", ("0", "abc"))
+    out += _each(wb, "--starts", ("0", "10**9", "100000")) + _each(wb, "--seed", ("-1", str(2**64)))
+    out += _each(wb, "--csv", ("afile",)) + _each(wb, "--cache", BAD_CACHES)
+    out += _each(wb, "--workers", ("0", "1000")) + _each(wb, "--dask-workers", ("1000",))
+    out += [(*wb, "--steps", "10"), (*wb, "--physics", "servo_force=1"), (*wb, "--walks", "100000",
+                                                                            "--length", "1000000")]
+    out += [("walks", "--store", s, "--final-bests") for s in BAD_STORES]
+    out += [("walks", "--store", "syn.db"), ("walks", "--store", "syn.db", "--individual", "99999"),
+            ("walks", "--store", "two.db", "--final-bests"), ("walks", "--store", "two.db", "--final-bests",
+                                                              "--run-set", "3"),
+            ("walks", "--store", "two.db", "--individual", "1", "--run-set", "2"),
+            ("walks", "--store", "syn.db", "--final-bests", "--problem", "bypass"),
+            ("walks", "--store", "syn.db", "--final-bests", "--walks", "3"),
+            ("walks", "--store", "syn.db", "--final-bests", "--start", "genome.txt"),
+            ("walks", "--individual", "1"), ("walks", "--final-bests")]
+    out += _each(wb, "--start", ("missing.txt", "short.txt", "nan.txt", "adir", "notes.txt"))
+    # project
+    pr = ["project", "syn.db", "--out", "pr"]
+    out += [*_stores(["project"], ["--out", "pr"]), ("project", "syn.db", "--out", "afile"), ("project", "syn.db")]
+    out += _each(pr, "--plane", ("1", "1,2,3,4", "a,b", "-1,2", "99998,99999"))
+    out += [(*pr, "--plane", "14,15"), (*pr, "--plane", "14,15,16", "--axis", "0"), (*pr, "--axis", "0"),
+            (*pr, "--grid", "5"), (*pr, "--height", "1"), (*pr, "--budget", "5"), (*pr, "--starts", "3"),
+            (*pr, "--cache", "c.db"), (*pr, "--plane", "14,15", "--axis", "nosuch"),
+            (*pr, "--plane", "14,15", "--axis", "999"), (*pr, "--plane", "14,15,16", "--generations", "0"),
+            (*pr, "--plane", "14,15,16", "--budget", "3"), ("project", "two.db", "--out", "pr", "--plane", "3,9,10"),
+            ("project", "two.db", "--out", "pr", "--run-set", "3")]
+    out += _each([*pr, "--plane", "14,15,16"], "--grid", ("1", "1000000", "abc"))
+    out += _each([*pr, "--plane", "14,15,16"], "--height", ("0", "-1", "nan"))
+    out += _each([*pr, "--plane", "14,15,16"], "--cache", BAD_CACHES)
+    out += _each(pr, "--generations", ("abc", "-1", "999"))
+    # bypass
+    bp = ["bypass", "syn.db", "--final-bests"]
+    out += [*_stores(["bypass"], ["--final-bests"]), ("bypass", "syn.db"), ("bypass", "two.db", "--final-bests")]
+    out += _each(["bypass", "syn.db"], "--pair", ("1,1", "a,b", "1", "99998,99999"))
+    out += _each(bp, "--budget", ("0", "abc", "10**9")) + _each(bp, "--replicates", ("0", "10**9"))
+    out += _each(bp, "--quantile", ("0.5", "-1", "abc")) + _each(bp, "--out", ("afile",))
+    out += _each(bp, "--starts", ("0",)) + _each(bp, "--improvements", ("0", "-1")) + _each(bp, "--workers", ("1000",))
+    # report-landscape
+    rl = ["report-landscape", "syn.db", "--out", "rl"]
+    out += [*_stores(["report-landscape"], ["--out", "rl"]), ("report-landscape", "syn.db", "--out", "afile")]
+    for flag, values in (("--grid", ("1", "abc", "100000")), ("--walks", ("0", "10**9")), ("--budget", ("0", "abc")),
+                         ("--replicates", ("0",)), ("--improvements", ("-1",)), ("--starts", ("0", "abc")),
+                         ("--choose", ("0",)), ("--cache", BAD_CACHES), ("--ridge-sigma", ("0", "nan")),
+                         ("--seed", ("-1",)), ("--run-set", ("3",)), ("--workers", ("1000",)),
+                         ("--length", ("0", "10**9"))):
+        out += _each(rl, flag, values)
+    # report-networks and lon
+    rn = ["report-networks", "--problem", "bypass", "--out", "rn", "--runs", "2", "--budget", "20"]
+    out += [(*rn, "--stores", s) for s in BAD_STORES] + [(*rn[:-4], "--out", "afile"), (*rn, "--body", "3"),
+                                                         (*rn, "--body-store", "syn.db", "--body", "99999"),
+                                                         (*rn, "--body-store", "junk.db", "--body", "1")]
+    out += _each([*rn[:1], "--out", "rn"], "--problem", BAD_PROBLEMS[:6])
+    for flag, values in (("--runs", ("0", "1000000000")), ("--budget", ("1", "abc")), ("--precision", ("-1", "99")),
+                         ("--cache", BAD_CACHES), ("--starts", ("0",)), ("--stn-precision", ("-1",)),
+                         ("--stn-grids", ("1",)), ("--resamples", ("0",)), ("--climb", ("gaussian", "foo")),
+                         ("--kick", ("foo:1",)), ("--seed", ("-1",))):
+        out += _each(rn, flag, values)
+    lo = ["lon", "--problem", "bypass", "--out", "lo", "--runs", "2", "--budget", "20"]
+    for flag, values in (("--runs", ("0", "1000000000")), ("--budget", ("1", "abc")), ("--precision", ("-1", "99")),
+                         ("--cache", BAD_CACHES[:3]), ("--batch", ("0",)), ("--starts", ("0",)),
+                         ("--climb", ("gaussian", "foo")), ("--kick", ("nope",)), ("--space", ("foo", "body")),
+                         ("--workers", ("1000",))):
+        out += _each(lo, flag, values)
+    out += _each(["lon", "--out", "lo"], "--problem", BAD_PROBLEMS[:6])
+    out += [("lon", "--trace", "missing.txt"), ("lon", "--trace", "badtrace.txt"), ("lon", "--problem", "bypass"),
+            ("lon", "--trace", "trace.txt", "--problem", "bypass"), (*lo, "--minimize"),
+            ("lon", "--trace", "trace.txt", "--out", "afile"), ("lon", "--trace", "trace.txt", "--runs", "5")]
+    # stn
+    st = ["stn", "syn.db", "--out", "st"]
+    out += [*_stores(["stn"], ["--out", "st"]),
+            ("stn", "syn.db", "--out", "afile"),
+            ("stn", "syn.db", "syn.db", "--out", "st")]
+    out += _each(st, "--precision", ("-1", "99", "abc")) + _each(st, "--pca-grid", ("1", "1000000", "abc"))
+    out += [(*st, "--precision", "1", "--pca-grid", "5"), (*st, "--budget", "1"), ("stn", "two.db", "--out", "st",
+                                                                                   "--run-set", "3")]
+    out += _each(st, "--precisions", ("abc", "-1")) + _each(st, "--grids", ("1", "abc")) + _each(st, "--budget",
+                                                                                                ("0", "abc"))
+    # backup, study, report, bench
+    out += [("backup", s, "copy.db") for s in BAD_STORES] + [("backup", "syn.db", "afile"),
+                                                             ("backup", "syn.db", "adir"),
+                                                             ("backup", "syn.db", "nodir/x.db"),
+                                                             ("backup", "syn.db", "syn.db")]
+    out += [("study", "run", "missing.toml"), ("study", "status", "notes.txt"), ("study", "run", "adir"),
+            ("report", "adir"), ("report", "missing"), ("report", "afile")]
+    out += _each(["bench"], "--part", ("foo",)) + _each(["bench", "--part", "simulation"], "--genomes", ("0", "abc"))
+    out += _each(["bench", "--part", "simulation"], "--repeats", ("0",)) + _each(["bench", "--part", "ga"],
+                                                                                 "--executors", ("foo", ""))
+    out += [("bench", "--part", "fidelity", "--store", "junk.db"), ("bench", "--part", "fidelity", "--figure",
+                                                                    "nodir/x.png"),
+            ("bench", "--part", "fidelity", "--candidate", "bad"), ("bench", "--part", "crash", "--kills", "0"),
+            ("bench", "--part", "ga", "--workers", "1000"), ("bench", "--part", "ga", "--population", "3"),
+            ("nosuchcommand",), ()]
+    return out

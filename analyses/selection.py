@@ -1,0 +1,163 @@
+"""Choosing individuals from stores: by ids, the runs' final bests, or their morphological improvements.
+
+The one home of "pick individuals from stores, of one run set, of one problem, then rebuild it",
+so every command that reads stores chooses alike and takes the same ``--run-set`` filter (the main
+job's ``compare.db`` holds run sets 1 and 2 side by side). :func:`open_lineage` is a store seen
+through that filter: its ``runs()`` and everything built on them (``evaluated_runs``, ``incomplete``)
+hold only the chosen run set's runs, so a reader that takes a path can take the filter too.
+:func:`choose` gathers individuals over stores and checks they share one problem, and its refusal
+names the run sets and the flag that separates them.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from evolve.lineage import Individual, Lineage
+from landscape.errors import InputError
+
+
+class RunSetLineage(Lineage):
+    """A store whose runs are those of one run set (``None``: every run).
+
+    Args:
+        path: The store.
+        run_set: The paper's run set (1-4) to keep, or ``None``.
+    """
+
+    def __init__(self, path: str | Path, run_set: int | None = None) -> None:
+        super().__init__(path)
+        self.run_set_filter = run_set
+
+    def runs(self) -> pd.DataFrame:
+        """The runs of the run set, as :meth:`Lineage.runs` gives them."""
+        df = super().runs()
+        if self.run_set_filter is None:
+            return df
+        return df[df["run_set"] == self.run_set_filter].reset_index(drop=True)
+
+
+def open_lineage(path: str | Path, run_set: int | None = None) -> Lineage:
+    """The store, seen through a ``--run-set`` filter (a plain :class:`Lineage` without one)."""
+    return Lineage(path) if run_set is None else RunSetLineage(path, run_set)
+
+
+def held_groups(paths: Sequence[str | Path]) -> list[int | str]:
+    """The run sets (or problem names) the stores' runs belong to, in order."""
+    held: set[int | str] = set()
+    for p in paths:
+        with Lineage(p) as lin:
+            held |= {lin.group(int(r)) for r in lin.runs()["run"]}
+    return sorted(held, key=str)
+
+
+def check_run_set(paths: Sequence[str | Path], run_set: int | None) -> None:
+    """A ``--run-set`` filter matches a run of at least one store.
+
+    Raises:
+        InputError: Naming what the stores hold.
+    """
+    if run_set is None:
+        return
+    held = held_groups(paths)
+    if run_set not in held:
+        sets = ", ".join(str(g) for g in held) or "none"
+        raise InputError(f"--run-set {run_set} matches no run of {', '.join(map(str, paths))} (they hold: {sets})")
+
+
+@dataclass(frozen=True)
+class Chosen:
+    """Individuals chosen from stores, with the one problem they share.
+
+    Attributes:
+        problem: Their problem, rebuilt from the first one's run.
+        individuals: ``(store, individual)`` in the order chosen.
+        pairs: ``(store, A, B)``: the morphological improvements, parent and child (when asked for).
+    """
+
+    problem: Any
+    individuals: tuple[tuple[str, Individual], ...]
+    pairs: tuple[tuple[str, Individual, Individual], ...] = ()
+
+    @property
+    def genomes(self) -> list[tuple[str, Any]]:
+        """``(label, genome)`` of each individual: ``run R id I`` (with the store when there are several)."""
+        stores = {s for s, _ in self.individuals}
+        return [((f"{s} " if len(stores) > 1 else "") + f"run {i.run} id {i.id}", i.genome)
+                for s, i in self.individuals]
+
+
+def final_bests(lin: Lineage, run_set: int | None = None) -> list[Individual]:
+    """The final best of each run (of the run set) that holds an evaluated generation."""
+    return [lin.best(r) for r in lin.evaluated_runs() if run_set is None or lin.run_set(r) == run_set]
+
+
+def morphological_steps(lin: Lineage, run_set: int | None = None) -> list[tuple[Individual, Individual, float]]:
+    """Every morphological improvement (parent, child, gain) of the runs (of the run set), largest gain first."""
+    rows = [row for r in lin.evaluated_runs() if run_set is None or lin.run_set(r) == run_set
+            for row in lin.morphological_improvements(r).itertuples()]
+    rows.sort(key=lambda r: (-r.gain, r.child))
+    return [(lin.individual(int(r.parent)), lin.individual(int(r.child)), float(r.gain)) for r in rows]
+
+
+def in_run_set(lin: Lineage, ind: Individual, run_set: int | None) -> Individual:
+    """The individual, if it is of the ``--run-set`` asked for.
+
+    Raises:
+        InputError: If it is of another run set.
+    """
+    if run_set is not None and lin.run_set(ind.run) != run_set:
+        raise InputError(f"individual {ind.id} of {lin.path} is of run set {lin.group(ind.run)}, not --run-set "
+                         f"{run_set}; drop --run-set or pick another id")
+    return ind
+
+
+def choose(paths: Sequence[str | Path], *, ids: Sequence[int] = (), final: bool = False, improvements: int = 0,
+           run_set: int | None = None) -> Chosen:
+    """Individuals of the stores: these ids, every run's final best, the N largest morphological improvements.
+
+    Args:
+        paths: The stores (ids are looked up in each).
+        ids: Individual ids.
+        final: Add the final best of every run.
+        improvements: Add the parent and child of the N largest morphological improvements of each store.
+        run_set: Only runs of this run set (an id of another run set is refused).
+
+    Raises:
+        InputError: If nothing is chosen, or the individuals are of different problems (the message
+            names the run sets and suggests ``--run-set``).
+    """
+    check_run_set(paths, run_set)
+    picked: list[tuple[str, Individual]] = []
+    pairs: list[tuple[str, Individual, Individual]] = []
+    descriptions: dict[str, int | str] = {}
+    first: tuple[str, int] | None = None
+    for path in map(str, paths):
+        with Lineage(path) as lin:
+            mine = [in_run_set(lin, lin.individual(i), run_set) for i in ids]
+            if final:
+                mine += final_bests(lin, run_set)
+            steps = morphological_steps(lin, run_set)[:improvements] if improvements else []
+            pairs += [(path, a, b) for a, b, _ in steps]
+            for ind in mine + [x for a, b, _ in steps for x in (a, b)]:
+                descriptions.setdefault(json.dumps(lin.problem(ind.run), sort_keys=True), lin.group(ind.run))
+                if first is None:
+                    first = (path, ind.run)
+            picked += [(path, i) for i in mine]
+    if first is None:
+        raise InputError(f"{', '.join(map(str, paths))}: nothing to choose (no run holds an evaluated generation"
+                         f"{'' if run_set is None else f' of run set {run_set}'}); evolve first")
+    if len(descriptions) > 1:
+        groups = sorted({str(g) for g in descriptions.values()})
+        hint = ("choose one with --run-set " + " or --run-set ".join(groups)) if len(groups) > 1 else \
+            "choose runs of one problem"
+        raise InputError(f"the individuals come from runs of different problems ({', '.join(groups)}); {hint}")
+    with Lineage(first[0]) as lin:
+        problem = lin.rebuild(first[1])
+    return Chosen(problem, tuple(picked), tuple(pairs))

@@ -1,0 +1,59 @@
+"""One home for choosing individuals from stores, and the --run-set filter every reader takes (issue 23, item 10)."""
+
+import pytest
+
+from analyses.selection import choose, final_bests, open_lineage
+from evolve.lineage import Lineage
+from landscape.errors import InputError
+from tests.analyses.helpers import one_line_error, run
+
+
+@pytest.fixture(scope="module")
+def two(tmp_path_factory):
+    """The main job's kind of store, tiny: the biped's run sets 1 and 2 side by side, one run each."""
+    from analyses.cli.main import main
+
+    path = tmp_path_factory.mktemp("two") / "compare.db"
+    assert main(["compare", "--runs", "1", "--population", "6", "--generations", "2", "--steps", "5",
+                 "--workers", "1", "--db", str(path)]) == 0
+    return path
+
+
+def test_runs_of_two_run_sets_are_refused_together_with_the_flag_that_separates_them(two):
+    with pytest.raises(InputError, match=r"different problems \(1, 2\); choose one with --run-set 1 or --run-set 2"):
+        choose([two], final=True)
+
+
+def test_the_run_set_filter_keeps_only_its_runs(two):
+    chosen = choose([two], final=True, run_set=2)
+    with Lineage(two) as lin:
+        assert [i.id for _, i in chosen.individuals] == [b.id for b in final_bests(lin, 2)]
+        assert all(lin.run_set(i.run) == 2 for _, i in chosen.individuals)
+    assert len(chosen.problem.layout) == 63
+    with open_lineage(two, 1) as lin:
+        assert set(lin.runs()["run_set"]) == {1} and len(lin.evaluated_runs()) == 1
+
+
+def test_an_id_of_another_run_set_and_a_filter_that_matches_nothing_are_refused(two):
+    with Lineage(two) as lin:
+        first = final_bests(lin, 1)[0].id
+    with pytest.raises(InputError, match=f"individual {first} of .* is of run set 1, not --run-set 2"):
+        choose([two], ids=[first], run_set=2)
+    with pytest.raises(InputError, match="--run-set 3 matches no run"):
+        choose([two], final=True, run_set=3)
+
+
+def test_the_readers_of_stores_take_the_filter(capsys, two, tmp_path):
+    code, out, _ = run(capsys, "runs", str(two), "--run-set", "2")
+    rows = [line.split() for line in out.splitlines()[1:]]
+    assert code == 0 and len(rows) == 1 and rows[0][1] == "2"
+    code, out, err = run(capsys, "walks", "--store", str(two), "--final-bests", "--space", "full", "--length", "2",
+                         "--workers", "1")
+    assert code == 2 and one_line_error(err) and "--run-set 1 or --run-set 2" in err
+    code, out, _ = run(capsys, "walks", "--store", str(two), "--final-bests", "--run-set", "2", "--space", "full",
+                       "--length", "2", "--workers", "1")
+    assert code == 0 and "biped-set2: 1 random walk" in out
+    code, out, _ = run(capsys, "report-evolution", str(two), "--run-set", "1", "--out", str(tmp_path / "r"))
+    assert code == 0 and "run set 1: 1 run," in out and "run set 2" not in out
+    code, out, _ = run(capsys, "stn", str(two), "--run-set", "1", "--out", str(tmp_path / "s"))
+    assert code == 0 and out.startswith("1 run, hypercube")
