@@ -37,6 +37,9 @@ SLOW_TESTS = (
     "tests/analyses/cli/test_evolve.py::test_runs_json",
     "tests/analyses/cli/test_evolve.py::test_physics_overrides_are_stored_and_bad_ones_refused",
     "tests/analyses/cli/test_evolve.py::test_a_run_under_another_solver_stores_it_and_replays_under_it",
+    "tests/evolve/test_study.py::test_a_study_stopped_and_moved_to_a_fresh_clone_ends_identical",  # a pool of 2
+    "tests/evolve/test_study.py::test_a_study_on_a_dask_cluster_gives_the_same_archives",  # a local Dask cluster
+    "tests/evolve/test_old_physics.py::test_an_old_physics_store_resumes",  # the biped at PGS-100
 )
 """Single tests that are slow in a module that is otherwise fast."""
 
