@@ -29,6 +29,7 @@ SLOW_MODULES = (
     "tests/landscape/test_exactness.py",  # the biped's bits across processes
     "tests/evolve/test_exact.py",  # a run's bits on every executor
     "tests/evolve/test_dask_cluster.py",  # a local Dask cluster
+    "tests/evolve/test_pool.py",  # worker pools started, killed and replaced: 8-19 s a test at load 10
 )
 """Modules whose every test is slow."""
 
@@ -40,6 +41,8 @@ SLOW_TESTS = (
     "tests/evolve/test_study.py::test_a_study_stopped_and_moved_to_a_fresh_clone_ends_identical",  # a pool of 2
     "tests/evolve/test_study.py::test_a_study_on_a_dask_cluster_gives_the_same_archives",  # a local Dask cluster
     "tests/evolve/test_old_physics.py::test_an_old_physics_store_resumes",  # the biped at PGS-100
+    "tests/evolve/test_store.py::test_a_store_killed_at_any_step_of_its_creation",  # 24 forked creations, 10 s
+    "tests/analyses/cli/test_evolve.py::test_a_second_writer_through_a_hard_link",  # a second process, 13 s
 )
 """Single tests that are slow in a module that is otherwise fast."""
 

@@ -7,7 +7,6 @@ Also what ``landscape compare`` shares with it: opening a store as ``--resume`` 
 from __future__ import annotations
 
 import argparse
-import os
 import sqlite3
 import sys
 from pathlib import Path
@@ -26,6 +25,7 @@ from analyses.cli.args import (
     synthetic_of,
     where_of,
 )
+from analyses.cli.bounds import MAX_SEED, check_memory, memory_bytes
 from analyses.cli.runs import print_runs
 from analyses.output.progress import progress_bar
 from evolve.ga import GenerationStats
@@ -75,23 +75,12 @@ def start_runs(args: argparse.Namespace, problems: list[Any] | None) -> tuple[sq
     return open_store(path, mode="overwrite" if args.force else "create", setup=add_runs), runs
 
 
-MAX_SEED = 2**63 - 1
-"""The largest seed a store holds (an SQLite INTEGER)."""
-
 MAX_RUNS = 100_000
 """The most runs a store is created with (each run is an evolution of its own: split larger studies)."""
 
 BYTES_AN_INDIVIDUAL = 4096
 """Memory a generation holds for each individual (genome, evaluation, gait, the row to write;
 about 1.9 kB measured for the biped's 68 loci, doubled for distinct evaluations)."""
-
-
-def memory_bytes() -> int | None:
-    """This machine's physical memory, or ``None`` where the system does not say."""
-    try:
-        return os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):
-        return None
 
 
 def check_scale(args: argparse.Namespace) -> None:
@@ -106,22 +95,10 @@ def check_scale(args: argparse.Namespace) -> None:
     runs = args.runs or args.default_runs
     if runs > MAX_RUNS:
         raise InputError(f"--runs {runs} is above {MAX_RUNS:,} runs a store; split the study over several stores")
-    memory = memory_bytes()
-    population = args.population
-    if population is not None and memory is not None and population * BYTES_AN_INDIVIDUAL > memory // 2:
-        most = memory // 2 // BYTES_AN_INDIVIDUAL
-        raise InputError(f"--population {population} would hold about {_size(population * BYTES_AN_INDIVIDUAL)} a "
-                         f"generation (about {BYTES_AN_INDIVIDUAL // 1024} kB an individual), over half this "
-                         f"machine's {_size(memory)}; expected at most {most:,}")
-
-
-def _size(n: float) -> str:
-    """Bytes as a short human size (``4.1 TB``)."""
-    units = ("B", "kB", "MB", "GB", "TB", "PB", "EB")
-    i = 0
-    while n >= 1000 and i < len(units) - 1:
-        n, i = n / 1000, i + 1
-    return f"{n:.3g} {units[i]}"
+    if args.population is not None:
+        most = (memory_bytes() or 0) // 2 // BYTES_AN_INDIVIDUAL
+        check_memory(f"--population {args.population}", args.population * BYTES_AN_INDIVIDUAL,
+                     f"about {BYTES_AN_INDIVIDUAL // 1024} kB an individual a generation: expected at most {most:,}")
 
 
 _GA_FLAGS = (("population", "--population", "population"), ("elites", "--elites", "elites"),

@@ -201,7 +201,8 @@ def test_a_store_whose_creation_stopped_before_its_runs_says_so(capsys, tmp_path
 
 
 @pytest.mark.parametrize(("flag", "value", "bound"), [
-    ("--population", "1000000000", r"would hold about 4\.1 TB a generation .* expected at most [0-9,]+$"),
+    ("--population", "1000000000", r"--population 1000000000 would hold about 4\.1 TB, over half .* expected at "
+                                   r"most [0-9,]+$"),
     ("--runs", "1000000000", r"is above 100,000 runs a store"),
     ("--seed", str(10**30), r"2\*\*63 - 1"),
 ])
