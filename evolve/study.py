@@ -240,9 +240,9 @@ def _evolve_one(study: StudyFile, run: PlannedRun, problem: dict[str, Any], star
         except BaseException:
             con.close()
             raise
-    else:
-        con = open_store(store, mode="create")
-        create_runs(con, 1, seed=run.seed, problem=problem, ga=study.ga)
+    else:  # the store appears with its run, or not at all
+        con = open_store(store, mode="create",
+                         setup=lambda c: create_runs(c, 1, seed=run.seed, problem=problem, ga=study.ga))
     try:
         (status,) = con.execute("SELECT status FROM runs WHERE run = 0").fetchone()
         if status != "completed":
