@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import (
@@ -191,12 +192,18 @@ def _sample(args: argparse.Namespace) -> dict[str, Any]:
             if line is not None:
                 warnings.append(f"{name}: {line}")
                 warn(warnings[-1])
+        new = not Path(args.out).exists()
         folder = ReportFolder(args.out)
-        with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
-            results = lon_study(spaces, settings, folder, precision=args.precision,
-                                precisions=args.precisions or (), fitness_precision=args.fitness_precision,
-                                resamples=args.resamples, identities=identities, basin=basin,
-                                where=where_of(args), cache=cache, progress=bar.update)
+        try:
+            with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
+                results = lon_study(spaces, settings, folder, precision=args.precision,
+                                    precisions=args.precisions or (), fitness_precision=args.fitness_precision,
+                                    resamples=args.resamples, identities=identities, basin=basin,
+                                    where=where_of(args), cache=cache, progress=bar.update)
+        except InputError:
+            if new and not any(folder.path.iterdir()):  # refused before any file: leave no folder behind
+                folder.path.rmdir()
+            raise
     finally:
         cache.close()
     summary = {"settings": {"runs": args.runs, "budget": args.budget, "climb": args.climb, "kick": args.kick,

@@ -136,7 +136,8 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
         progress: Called with the evaluations of each round (and with each batch of segment points).
 
     Raises:
-        InputError: On a precision out of range or an unknown identity.
+        InputError: On a precision out of range, an unknown identity, or a space where no run
+            reached an optimum (before any file is written).
     """
     check_precision(precision)
     for p in precisions:
@@ -145,10 +146,16 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
     shared = cache if isinstance(cache, EvaluationCache) else EvaluationCache(cache)
     out = []
     try:
-        for name, problem in spaces.items():
+        samples: dict[str, tuple[LonSample, float]] = {}
+        for name, problem in spaces.items():  # every space sampled before a file is written
             t = time.perf_counter()
             sample = sample_lon(problem, settings, where=where, cache=shared, progress=progress)
-            minutes = (time.perf_counter() - t) / 60
+            if not any(len(r.optima) for r in sample.runs):
+                raise InputError(f"{name}: no run reached a local optimum in {settings.budget} evaluations: give its "
+                                 "runs a larger --budget (or larger climb steps)")
+            samples[name] = (sample, (time.perf_counter() - t) / 60)
+        for name, problem in spaces.items():
+            sample, minutes = samples[name]
             namings: dict[str, int | Basins] = {}
             cost = None
             for identity in identities:

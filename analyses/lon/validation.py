@@ -20,6 +20,7 @@ and :func:`barrier_split` (the barriers of every pair of optima, within a funnel
 from __future__ import annotations
 
 import time
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from itertools import combinations
@@ -190,18 +191,23 @@ def table(cases: Sequence[FunnelCase]) -> list[str]:
     for c in cases:
         groups.setdefault((c.funnels, c.runs), []).append(c)
 
-    def spread(values: list[int]) -> str:
-        return str(values[0]) if min(values) == max(values) else f"{min(values)}-{max(values)}"
+    def spread(values: list[int]) -> str:  # "2 x8, 1 x2": each value and how many seeds gave it
+        counts = Counter(values)
+        return str(values[0]) if len(counts) == 1 else ", ".join(f"{v} x{n}" for v, n in sorted(counts.items(),
+                                                                                                reverse=True))
 
     for (funnels, runs), group in groups.items():
         right = sum(c.basin == c.reached for c in group)
         lines.append(f"| {funnels} | {runs} | {len(group)} | {spread([c.reached for c in group])} | "
                      f"{spread([c.rounded for c in group])} | {spread([c.basin for c in group])} | "
                      f"{right} of {len(group)} | {min(c.agreement for c in group):.2f} (worst) | "
-                     f"{group[0].evaluations} + {spread([c.segment_points for c in group])} |")
+                     f"{group[0].evaluations} + {min(c.segment_points for c in group)}-"
+                     f"{max(c.segment_points for c in group)} |")
     return lines
 
 
 if __name__ == "__main__":
+    start = time.perf_counter()
     for part in (table(funnel_validation()), tolerance_sweep(), barrier_split()):
-        print("\n".join(part), end="\n\n")
+        print("\n".join(part), end="\n\n", flush=True)
+    print(f"{(time.perf_counter() - start) / 60:.1f} min")

@@ -133,4 +133,5 @@ def test_a_budget_too_small_for_a_climb_is_warned_of_and_still_runs(capsys, tmp_
     code, _, err = run(capsys, "lon", *wide, "--budget", "300", "--climb", "gaussian:0.01", "--out",
                        str(tmp_path / "c"))
     lines = err.strip().splitlines()
-    assert code == 2 and "likely to reach none" in lines[0] and "no run of the sample reached" in lines[1], err
+    assert code == 2 and "likely to reach none" in lines[0] and "full: no run reached a local optimum" in lines[1], err
+    assert not (tmp_path / "c").exists()  # refused before any file: no folder left
