@@ -227,7 +227,7 @@ def ga_of(args: argparse.Namespace) -> GAConfig:
             over[name] = getattr(args, flag)
     try:
         ga = GAConfig.scaled(args.population or args.default_population, **over)
-        if ga.tournament > ga.elites:
+        if args.tournament is not None and ga.tournament > ga.elites:  # the default 3 stands at any population
             raise InputError(f"--tournament {ga.tournament} is above the {ga.elites} elites a tournament draws "
                              f"among (population {ga.population}); expected at most {ga.elites}")
         return ga

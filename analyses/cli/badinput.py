@@ -211,11 +211,19 @@ def _no_children_left() -> Iterator[None]:
     try:
         yield
     finally:
-        left = [p for p in me.children(recursive=True) if p.pid not in before]
+        left = [p for p in me.children(recursive=True) if p.pid not in before and not _tracker(p)]
         for p in left:
             with contextlib.suppress(psutil.Error):
                 p.kill()
         psutil.wait_procs(left, timeout=5)
+
+
+def _tracker(process: object) -> bool:
+    """Whether a child is multiprocessing's resource tracker (shared by every pool of this process: it stays)."""
+    try:
+        return "resource_tracker" in " ".join(process.cmdline())  # type: ignore[attr-defined]
+    except Exception:  # gone already, or not ours to read
+        return False
 
 
 def _restore(folder: Path, before: dict[str, str], after: dict[str, str]) -> None:

@@ -52,7 +52,7 @@ def cases() -> list[tuple[str, ...]]:
                          ("--tournament", ("0", "5", "1000")), ("--mutations", ("0", "nan", "inf", "1000")),
                          ("--runs", ("0", "1000000000")), ("--seed", ("-1", str(10**30))),
                          ("--workers", ("0", "1000", "abc")), ("--dask-workers", ("0", "1000"))):
-        out += _each(["evolve", "--db", "new.db", "--problem", "bypass"], flag, values)
+        out += _each(["evolve", "--db", "new.db", "--problem", "bypass", "--population", "8"], flag, values)
     out += _each(new, "--problem", BAD_PROBLEMS)
     out += [(*new, "--problem", "bypass", "--steps", "10"), (*new, "--physics", "junk"),
             (*new, "--run-set", "9"), ("evolve", "--db", "syn.db", "--problem", "bypass"),

@@ -45,17 +45,19 @@ def seed(value: str) -> int:
     return n
 
 
-def count(what: str, maximum: int, *, minimum: int = 1) -> Callable[[str], int]:
+def count(what: str, maximum: int, *, minimum: int | None = 1) -> Callable[[str], int]:
     """An argument type for a whole number from ``minimum`` to ``maximum`` (the bound is in the message).
 
     Args:
         what: What is counted, for the message (``walks``).
         maximum: The most allowed: what memory or time can hold before any work.
-        minimum: The least allowed.
+        minimum: The least allowed, or ``None`` where the command checks it with its own remedy.
     """
     def parse(value: str) -> int:
         n = _whole(value)
-        if n is None or n < minimum:
+        if n is None:
+            raise argparse.ArgumentTypeError(f"{value!r} is not a whole number")
+        if minimum is not None and n < minimum:
             raise argparse.ArgumentTypeError(f"{value!r} is not a whole number of at least {minimum}")
         if n > maximum:
             raise argparse.ArgumentTypeError(f"{n:,} {what} is above the {maximum:,} allowed; pass at most {maximum:,}")

@@ -137,6 +137,10 @@ def run(args: argparse.Namespace) -> int:
         if given:
             raise InputError(f"{', '.join(given)} appl{'ies' if len(given) == 1 else 'y'} to a --plane A,B[,C] (the "
                              "PCA of stored lineages evaluates nothing): add --plane or drop them")
+    if args.budget is not None and args.budget < 1:
+        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation")
+    if args.grid is not None and args.grid < 2:
+        raise InputError(f"--grid {args.grid}: expected at least 2 points a side")
     with staged_folder(args.out) as out:
         summary, folder = _pca(args, out) if args.plane is None else _plane(args, out)
         folder.write_json("summary.json", summary)
@@ -164,11 +168,11 @@ def add_command(sub: Any) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the figure, CSV and summary.json")
     p.add_argument("--plane", type=_ids, metavar="A,B[,C]", help="individual ids of the plane's genomes")
     p.add_argument("--axis", metavar="LOCUS", help="with --plane A,B: the locus (name or index) of the second axis")
-    p.add_argument("--grid", type=count("grid points a side", 10_000, minimum=2),
+    p.add_argument("--grid", type=count("grid points a side", 10_000, minimum=None),
                    help="grid points from A's side to B's (default 41)")
     p.add_argument("--height", type=positive_float, help="half the grid's extent across, gene units (default: "
                    "square cells over half the length)")
-    p.add_argument("--budget", type=count("evaluations", 10**9), metavar="EVALS",
+    p.add_argument("--budget", type=count("evaluations", 10**9, minimum=None), metavar="EVALS",
                    help="with --plane: refuse a grid of more points than this")
     p.add_argument("--starts", type=count("starts", MAX_STARTS), metavar="K",
                    help="with --plane: score the biped over K leaned starts "

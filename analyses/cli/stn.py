@@ -31,10 +31,14 @@ def run(args: argparse.Namespace) -> int:
     from analyses.stn.study import Partition, stn_study
 
     check_stores(args.db, run_set=args.run_set)
+    if args.budget is not None and args.budget < 1:
+        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a run")
     check_output(args.out, directory=True)
     if args.pca_grid is not None and args.precision is not None:
         raise InputError("--precision (a hypercube) and --pca-grid (cells in the PCA plane) are two partitions: "
                          "choose one")
+    if args.pca_grid is not None and args.pca_grid < 2:
+        raise InputError(f"--pca-grid {args.pca_grid}: expected at least 2 cells a side")
     if args.pca_grid is None:
         check_precision(args.precision if args.precision is not None else 1)
     for p in args.precisions or ():
@@ -66,14 +70,14 @@ def add_command(sub: Any) -> None:
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores (run sets 1 and 2 share one space)")
     p.add_argument("--out", required=True, metavar="DIR", help="folder for GraphML, the figure and summary.json")
     p.add_argument("--precision", type=int, help="hypercube partition: decimals (default 1)")
-    p.add_argument("--pca-grid", type=count("cells a side", 10_000, minimum=2), metavar="CELLS",
+    p.add_argument("--pca-grid", type=count("cells a side", 10_000, minimum=None), metavar="CELLS",
                    help="PCA-plane partition: cells a side")
     p.add_argument("--run-set", type=run_set, help="only the stores' runs of this run set")
     p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2"), metavar="P,P,...",
                    help="also the metrics under hypercubes of these precisions")
     p.add_argument("--grids", type=int_list("cells", 2, "10,20,40", maximum=10_000), metavar="N,N,...",
                    help="also the metrics under PCA grids of these sizes")
-    p.add_argument("--budget", type=count("evaluations a run", 10**12), metavar="EVALS",
+    p.add_argument("--budget", type=count("evaluations a run", 10**12, minimum=None), metavar="EVALS",
                    help="cut every run at this many evaluations (default: the whole run)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)

@@ -104,6 +104,8 @@ def run(args: argparse.Namespace) -> int:
     from analyses.walks.steps import step_of
     from analyses.walks.study import WalkSettings, run_walks, spread
 
+    if args.budget is not None and args.budget < 2:
+        raise InputError(f"--budget {args.budget}: expected at least 2 evaluations a walk (a start and a step)")
     _check_flags(args)
     if args.csv is not None:
         check_output(args.csv, directory=True, flag="--csv")
@@ -186,7 +188,7 @@ def add_command(sub: Any) -> None:
                    "start's fitness (default 0.9)")
     p.add_argument("--patience", type=count("failed tries", 1_000_000),
                    help="failed tries in a row that end an adaptive or ridge walk (default 50)")
-    p.add_argument("--budget", type=count("evaluations a walk", 10**9, minimum=2), metavar="EVALS",
+    p.add_argument("--budget", type=count("evaluations a walk", 10**9, minimum=None), metavar="EVALS",
                    help="evaluations at most per walk (default 10000)")
     p.add_argument("--seed", type=seed, default=0, help="seed of the random starts and of every step")
     p.add_argument("--batch", type=count("candidates at once", 10_000),

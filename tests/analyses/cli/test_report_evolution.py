@@ -80,5 +80,5 @@ def test_a_multi_start_store_says_so_and_is_costed_per_simulation(capsys, tmp_pa
     readme = (tmp_path / "r" / "README.md").read_text()
     summary = json.loads((tmp_path / "r" / "summary.json").read_text())
     assert code == 0 and "lower median of 3 starts" in readme
-    assert "With 3 starts per evaluation (as 1 of these 1 runs)" in readme
+    assert "With 3 starts per evaluation (as 1 of these 1 run)" in readme
     assert [c["starts"] for c in summary["costs"]] == [3]

@@ -60,7 +60,7 @@ def test_knockouts_and_both_reports_work_on_it(capsys, store, tmp_path):
 @pytest.mark.parametrize(("argv", "message"), [
     (["--problem", "nope"], "unknown problem 'nope'"),
     (["--problem", "bypass:n_control"], "expected KEY=VALUE"),
-    (["--problem", "bypass:colour=3"], "does not take these arguments"),
+    (["--problem", "bypass:colour=3"], "bypass has no argument 'colour'; bypass takes n_control"),
     (["--problem", "rugged", "--steps", "40"], "do not apply to --problem"),
 ])
 def test_bad_problems_are_refused_in_one_line(capsys, tmp_path, argv, message):
