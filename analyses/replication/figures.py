@@ -35,7 +35,8 @@ def draw_curves(ax: Axes, runs: Sequence[ArchivedRun], label: str, *, title: str
         ax.plot(generations, c, color=colour(label), alpha=0.25, lw=0.7)
     q1, median, q3 = np.quantile(curves, [0.25, 0.5, 0.75], axis=0)
     ax.fill_between(generations, q1, q3, color=colour(label), alpha=0.25, lw=0, label="interquartile band")
-    ax.plot(generations, median, color="black", lw=1.6, label=f"median of {len(runs)} runs")
+    ax.plot(generations, median, color="black", lw=1.6, ls="--" if len(runs) == 1 else "-",
+            label=f"median of {len(runs)} runs" if len(runs) > 1 else "the one run")
     ax.set_xlabel("generation")
     ax.set_ylabel("best fitness (ul)")
     ax.set_title(title or f"set {label}")

@@ -41,19 +41,20 @@ def _figures(result: Replication, folder: ReportFolder) -> list[str]:
         return names
     fig, axes = plt.subplots(1, len(sets), figsize=(4.0 * len(sets), 3.6), sharey=True, squeeze=False)
     for ax, s in zip(axes[0], sets, strict=True):
-        draw_curves(ax, result.runs.of(s.label), s.label, title=f"set {s.label} ({s.runs} runs)")
+        plural = "s" if s.runs != 1 else ""
+        draw_curves(ax, result.runs.of(s.label), s.label, title=f"set {s.label} ({s.runs} run{plural})")
     fig.suptitle("Best fitness over generations (cf. the paper's Fig. 2)", y=0.99)
     fig.tight_layout()
     save_figure(fig, folder.file("fitness.png"))
     names.append("fitness.png")
-    groups = {f"set {s.label}": result.runs.fitness(s.label) for s in sets if s.runs >= 1}
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    draw_ecdfs(ax, ecdfs(groups) if all(len(v) >= 1 for v in groups.values()) else (),
-               xlabel="final best fitness (ul)")
-    ax.set_title("Final bests: empirical distribution per set")
-    fig.tight_layout()
-    save_figure(fig, folder.file("ecdf.png"))
-    names.append("ecdf.png")
+    groups = {f"set {s.label}": result.runs.fitness(s.label) for s in sets if s.runs >= 2}
+    if groups:  # an ECDF (and its band) needs two runs
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        draw_ecdfs(ax, ecdfs(groups), xlabel="final best fitness (ul)")
+        ax.set_title("Final bests: empirical distribution per set (sets of 2 runs or more)")
+        fig.tight_layout()
+        save_figure(fig, folder.file("ecdf.png"))
+        names.append("ecdf.png")
     variable = [s for s in sets if result.runs.of(s.label)[0].body_genes.size]
     if variable:
         fig, axes = plt.subplots(1, len(variable), figsize=(5.2 * len(variable), 4.0), squeeze=False)
