@@ -34,8 +34,9 @@ def test_alignment_finds_the_relabelling_and_leaves_other_problems_alone():
     assert al.applies and al.distance_before > 1 and al.distance_after == 0.0 and np.array_equal(al.genome, a)
     # the body genes are not network genes: they stay
     assert np.array_equal(al.genome[p.layout.morphology_loci], b[p.layout.morphology_loci])
-    # a relabelled random genome falls the same way (measured: |diff| <= 1.5e-8 over 40 of them)
-    assert abs(p.evaluate(b).fitness - p.evaluate(a).fitness) < 1e-6
+    # a relabelled random genome falls the same way up to rounding, which the gait's chaos can grow
+    # (measured over 40 of them at 300 steps: median 4e-13, at most 8.3e-4 under PGS-20 x 5, 1.5e-8 under PGS-100)
+    assert abs(p.evaluate(b).fitness - p.evaluate(a).fitness) < 1e-3
     syn = bypass_problem()
     other = align_hidden(syn.layout, np.zeros(3), np.ones(3) * 0.5)
     assert not other.applies and np.array_equal(other.genome, np.ones(3) * 0.5)
