@@ -1,22 +1,35 @@
 """The bypass detector: frozen-body against free-body paths between two genomes (issue 13).
 
 Modules: :mod:`~analyses.bypass.align` (B's hidden neurons relabelled to A's),
-:mod:`~analyses.bypass.path` (the derivative-free path search, body frozen or free),
-:mod:`~analyses.bypass.detector` (barriers over replicates, and the verdict).
+:mod:`~analyses.bypass.path` (the random-step path search, body frozen or free),
+:mod:`~analyses.bypass.body_curve` (the body's curve along a frozen path, by CMA-ES; issue 20),
+:mod:`~analyses.bypass.verdict` (the verdict, the difference and its interval over replicates),
+:mod:`~analyses.bypass.detector` (barriers over replicates, and the verdict),
+:mod:`~analyses.bypass.power` (detection and false-bypass rates against the budget, on the bypass
+family), :mod:`~analyses.bypass.pairs` (many pairs) and :mod:`~analyses.bypass.figure`.
 """
 
 from analyses.output.lazy import lazy_exports
 
 _WHERE = {
+    "DETECTORS": "power",
     "Alignment": "align",
     "Barrier": "detector",
+    "CurveSettings": "body_curve",
     "Detection": "detector",
     "Path": "path",
     "PathSettings": "path",
+    "PowerCurve": "power",
+    "Verdict": "verdict",
     "align_hidden": "align",
     "barrier": "detector",
     "best_path": "path",
+    "body_curve": "body_curve",
+    "budget_warning": "power",
+    "decide": "verdict",
     "detect": "detector",
+    "plot_power": "figure",
+    "power_curve": "power",
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

@@ -1,33 +1,37 @@
 """The bypass detector: does letting the body change lower the barrier between two genomes?
 
-For genomes A and B (same problem), the detector measures the fitness profile of the straight
-segment, then searches the best path between them with the body frozen and with it free
-(:func:`analyses.bypass.path.best_path`, same budget each), ``replicates`` times each with
-different seeds, and profiles each path found afresh (:func:`~analyses.bypass.path.remeasure`,
-``2 * density + 1`` new points a segment) so that its barrier is not the search's own flattering
-sample. The straight segment is profiled at the same resolution and counts as a path of either
-space: a search that ends lower than the straight line it started from reports the line.
+For genomes A and B (same problem), the detector profiles the straight segment, then searches
+the best path between them with the body frozen and with it free, ``replicates`` times each, and
+profiles each path found afresh (:func:`~analyses.bypass.path.remeasure`, ``2 * density + 1``
+new points a segment) so that its barrier is not the search's own flattering sample. The straight
+segment is profiled at the same resolution and counts as a path of either space: a search that
+ends lower than the straight line it started from reports the line. Two searches:
+
+- ``body`` (the default, issue 20): each frozen replicate is the random-step search of
+  :func:`analyses.bypass.path.best_path` with the body frozen; its free partner keeps that path's
+  controller and searches the body's curve along it (:func:`analyses.bypass.body_curve.body_curve`:
+  CMA-ES in the body's few dimensions, from the dip outwards), with the same budget. When the
+  frozen path is no lower than the straight one by more than the tolerance, the curve is sought
+  along the straight one (the simpler controller path with the same barrier). So a free replicate
+  differs from its frozen partner only by what the body adds.
+- ``random`` (issue 13's): the same random-step search in both spaces, the free one moving the
+  body too; blind in 60+ dimensions (``docs/bypass.md`` has its power curve).
 
 **Barrier.** For a path's profile ``f`` with endpoint fitness ``f_A`` and ``f_B``: the barrier is
 ``max(0, min(f_A, f_B) - low(f))``, how far the path dips below its lower endpoint; the
 mode-connectivity form ``max(0, (f_A + f_B) / 2 - low(f))`` is reported beside it. ``low`` is
 the minimum, or, for a chaotic fitness such as the biped's, a low quantile of the profile
-(``quantile``), so that one unlucky point does not decide a path; the profile is dense
-(``PathSettings.density`` points per segment) so a quantile is taken over many points.
+(``quantile``), so that one unlucky point does not decide a path. For a chaotic fitness the paths
+can also be searched on one problem and measured on another (``measure``: the biped smoothed over
+K starts), so that the barriers come from the smoother landscape while the search pays for one
+start.
 
-**Verdict**, from the medians over replicates and their spread (the larger interquartile range
-of the two spaces' barriers):
-
-- ``no bypass (control path high)`` when the frozen path's median barrier is within
-  ``tolerance`` of 0: the controller alone already joins A and B;
-- ``bypass`` when the free path's median barrier is below the frozen one's by more than
-  ``max(spread, tolerance)``;
-- ``no bypass (barrier in both)`` otherwise: the body's dimensions did not open a way the
-  controller's lacked.
-
-``tolerance`` defaults to 5 % of the fitness range along the straight segment (its highest minus
-its lowest value, at least 1e-9): the scale of fitness between A and B, which an offset common
-to the whole landscape (a sum over 63 loci, say) does not inflate.
+**Verdict** (:mod:`analyses.bypass.verdict`): by the best re-measured replicate (``rule="best"``,
+the default) or by medians and their spread (``rule="median"``, issue 13's), with the difference
+frozen minus free relative to the lower endpoint's fitness and its bootstrap interval over
+replicates. ``tolerance`` defaults to 5 % of the fitness range along the straight segment (its
+highest minus its lowest value, at least 1e-9): the scale of fitness between A and B, which an
+offset common to the whole landscape (a sum over 63 loci, say) does not inflate.
 """
 
 from __future__ import annotations
@@ -36,9 +40,13 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from analyses.bypass.body_curve import CurveSettings, body_curve
 from analyses.bypass.path import Path, PathSettings, best_path, remeasure
+from analyses.bypass.verdict import Verdict, check_settings, decide
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError
+
+SEARCHES = ("body", "random")
 
 
 @dataclass(frozen=True)
@@ -86,7 +94,7 @@ class Detection:
 
     Attributes:
         verdict: ``bypass``, ``no bypass (control path high)`` or ``no bypass (barrier in both)``.
-        fitness_a: Fitness of A.
+        fitness_a: Fitness of A (on the measuring problem).
         fitness_b: Fitness of B.
         straight: The straight segment's barrier.
         frozen: Each replicate's barrier with the body frozen (``below_lower``).
@@ -95,9 +103,11 @@ class Detection:
         free_median: Likewise.
         spread: The larger interquartile range of the two.
         tolerance: What counts as no barrier.
-        evaluations: Evaluations asked for, all paths together.
+        evaluations: Evaluations asked for, all paths together (the measuring problem's included).
         paths: The best path of each space (lowest barrier over its replicates), for figures.
         line: ``(points, fitness)`` of the straight segment's profile, for figures.
+        search: ``body`` or ``random``.
+        decision: The rule, the barriers it compared, the difference and its interval.
     """
 
     verdict: str
@@ -113,23 +123,45 @@ class Detection:
     evaluations: int
     paths: dict[str, Path] = field(repr=False)
     line: tuple[np.ndarray, np.ndarray] = field(repr=False)
+    search: str = "body"
+    decision: Verdict | None = None
+
+    @property
+    def difference(self) -> float:
+        """Frozen minus free barrier under the verdict's rule, fitness units."""
+        return self.decision.difference if self.decision is not None else self.frozen_median - self.free_median
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready, without the paths' genomes."""
-        return {k: v for k, v in self.__dict__.items() if k not in ("paths", "line")} | {
+        skip = ("paths", "line", "decision")
+        return {k: v for k, v in self.__dict__.items() if k not in skip} | {
             "straight": self.straight.__dict__,
+            "decision": None if self.decision is None else self.decision.to_dict(),
             "best_paths": {s: {"evaluations": p.evaluations, "pivots": len(p.pivots), "low": float(p.fitness.min())}
                            for s, p in self.paths.items()}}
 
 
-def _iqr(x: list[float]) -> float:
-    q1, q3 = np.quantile(x, [0.25, 0.75])
-    return float(q3 - q1)
+class _Measure:
+    """Profiles paths afresh on the measuring evaluator, and keeps the count."""
+
+    def __init__(self, search: Evaluator, measure: Evaluator | None, density: int, quantile: float,
+                 spacing: float | None) -> None:
+        self.search, self.measure = search, measure if measure is not None else search
+        self.density, self.quantile, self.used, self.spacing = 2 * density + 1, quantile, 0, spacing
+
+    def path(self, path: Path, *, on_search: bool = False) -> Path:
+        out = remeasure(self.search if on_search else self.measure, path, self.density, spacing=self.spacing)
+        self.used += out.evaluations - path.evaluations
+        return out
+
+    def barrier(self, path: Path) -> float:
+        return barrier(path.fitness, quantile=self.quantile).below_lower
 
 
-def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: int = 5,
+def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: int = 3,
            settings: PathSettings | None = None, quantile: float = 0.0, tolerance: float | None = None,
-           seed: int = 0) -> Detection:
+           seed: int = 0, search: str = "body", rule: str | None = None, alpha: float = 0.05,
+           measure: Evaluator | None = None, curve: CurveSettings | None = None) -> Detection:
     """Frozen against free paths from A to B, ``replicates`` searches each: the verdict and its numbers.
 
     Args:
@@ -138,57 +170,93 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
         a: Genome A.
         b: Genome B.
         replicates: Path searches per space, seeded ``seed, seed + 1, ...``.
-        settings: Budget and moves of each search.
+        settings: Budget and moves of each search (the same budget for every search of either space).
         quantile: The profile's low point: 0 is its minimum.
         tolerance: The barrier that counts as none (default 5 % of the straight segment's fitness range).
         seed: The first search's seed.
+        search: ``body`` (the body's curve along each frozen path) or ``random`` (issue 13's).
+        rule: ``best`` or ``median``; by default ``best`` for the body search and ``median`` for the
+            random one (each as measured in ``docs/bypass.md``).
+        alpha: One minus the confidence of the difference's interval.
+        measure: Profiles the paths found and the straight segment (default: ``evaluator``); give
+            the smoothed problem's evaluator for a chaotic fitness.
+        curve: Settings of the body search.
 
     Raises:
-        InputError: On fewer than 1 replicate, a problem without morphological loci, or the
-            errors of :func:`best_path`.
+        InputError: On fewer than 1 replicate, genomes of different lengths, a problem without
+            morphological loci, a tolerance, alpha, rule or search out of range, or the errors of
+            :func:`best_path`.
     """
     if replicates < 1:
         raise InputError(f"{replicates} replicates: expected at least 1")
-    if evaluator.problem.layout.morphology_loci.size == 0:
-        raise InputError(f"{evaluator.problem.name} has no morphological locus: there is no body to free")
-    s = settings or PathSettings()
-    layout = evaluator.problem.layout
-    a, b = layout.validate(a), layout.validate(b)
+    if search not in SEARCHES:
+        raise InputError(f"bypass search {search!r}: expected one of {', '.join(SEARCHES)}")
+    rule = rule if rule is not None else ("best" if search == "body" else "median")
+    check_settings(tolerance, alpha)
     check_quantile(quantile)  # before any evaluation
+    problem = evaluator.problem
+    if problem.layout.morphology_loci.size == 0:
+        raise InputError(f"{problem.name} has no morphological locus: there is no body to free")
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.shape != b.shape or a.ndim != 1:
+        raise InputError(f"A has {a.size} genes and B {b.size}: a pair must be two genomes of one problem")
+    if measure is not None and measure.problem.layout.names != problem.layout.names:
+        raise InputError(f"the measuring problem {measure.problem.name} has another genome than {problem.name}")
+    layout = problem.layout
+    a, b = layout.validate(a), layout.validate(b)
     if np.array_equal(a, b):
         raise InputError("A and B are the same genome: there is no path to find")
+    s = settings or PathSettings()
+    # the body search's paths are profiled as densely per gene unit as the straight segment (a march step
+    # that moves the body far is one long segment, which a fixed count of points would sample coarsely)
+    spacing = float(np.linalg.norm(b - a)) / ((s.pivots + 1) * (2 * s.density + 2)) if search == "body" else None
+    m = _Measure(evaluator, measure, s.density, quantile, spacing)
     # the straight segment, profiled at the resolution every found path is profiled at; it is a
     # path of either space (its bodies lie on the line between A's and B's), so no search reports
     # a path lower than the straight one it started from
     ends = np.linspace(0.0, 1.0, s.pivots + 2)[:, None]
-    straight = remeasure(evaluator, Path("straight", a + ends * (b - a), np.empty((0, a.size)), np.empty(0), 0, 0, 0),
-                         2 * s.density + 1)
-    line, straight_f = straight.points, straight.fitness
+    pivots = a + ends * (b - a)
+    pivots[-1] = b  # B itself: a + (b - a) can differ from it in the last bit, and a chaotic fitness with it
+    line = Path("straight", pivots, np.empty((0, a.size)), np.empty(0), 0, 0, 0)
+    straight = m.path(line)
+    straight_f = straight.fitness
     fa, fb = float(straight_f[0]), float(straight_f[-1])
-    straight_barrier = barrier(straight_f, quantile=quantile).below_lower
+    straight_barrier = m.barrier(straight)
     tol = tolerance if tolerance is not None else max(1e-9, 0.05 * float(np.ptp(straight_f)))
+    searched_line = straight if measure is None else m.path(line, on_search=True)
+    line_barrier = barrier(searched_line.fitness, quantile=quantile).below_lower
     barriers: dict[str, list[float]] = {"frozen": [], "free": []}
-    best: dict[str, Path] = {}
-    used = straight.evaluations
-    for space in ("frozen", "free"):
-        for r in range(replicates):
-            found = best_path(evaluator, a, b, space=space, settings=s, seed=seed + r)
-            path = remeasure(evaluator, found, 2 * s.density + 1)
-            used += path.evaluations
-            value = barrier(path.fitness, quantile=quantile).below_lower
-            if straight_barrier < value:  # the search ended lower than its start: the start is the better path
-                path, value = replace(straight, space=space), straight_barrier
-            barriers[space].append(value)
-            if space not in best or value < barrier(best[space].fitness, quantile=quantile).below_lower:
-                best[space] = path
+    found: dict[str, list[Path]] = {"frozen": [], "free": []}
+    used = 0
+    for r in range(replicates):
+        frozen = best_path(evaluator, a, b, space="frozen", settings=s, seed=seed + r)
+        used += frozen.evaluations
+        measured = m.path(frozen)
+        if search == "random":
+            free = best_path(evaluator, a, b, space="free", settings=s, seed=seed + r)
+            used += free.evaluations
+            free_measured = m.path(free)
+        else:
+            base, partner = (measured if measure is None else m.path(frozen, on_search=True)), measured
+            if m.barrier(base) >= line_barrier - tol:  # no better than the straight segment: the simpler path
+                base, partner = searched_line, straight
+            free = body_curve(evaluator, base, tolerance=tol, budget=s.budget, settings=curve, seed=seed + r,
+                              spacing=2 * spacing if spacing is not None else None)
+            used += free.evaluations
+            free_measured = replace(partner, space="free") if free.pivots is base.pivots else m.path(free)
+        for space, path in (("frozen", measured), ("free", free_measured)):
+            # the straight segment is a path of both spaces: a search that ended lower reports it
+            found[space].append(path if m.barrier(path) <= straight_barrier else replace(straight, space=space))
+        frozen_value = min(m.barrier(measured), straight_barrier)
+        free_value = min(m.barrier(free_measured), straight_barrier)
+        if search == "body" and frozen_value < free_value:  # a frozen path is a free path too
+            free_value, found["free"][-1] = frozen_value, replace(found["frozen"][-1], space="free")
+        barriers["frozen"].append(frozen_value)
+        barriers["free"].append(free_value)
+    best = {space: found[space][int(np.argmin(barriers[space]))] for space in found}
+    decision = decide(barriers["frozen"], barriers["free"], rule=rule, tolerance=tol, lower=min(fa, fb), alpha=alpha,
+                      seed=seed)
     frozen_med, free_med = float(np.median(barriers["frozen"])), float(np.median(barriers["free"]))
-    spread = max(_iqr(barriers["frozen"]), _iqr(barriers["free"]))
-    if frozen_med <= tol:
-        verdict = "no bypass (control path high)"
-    elif frozen_med - free_med > max(spread, tol):
-        verdict = "bypass"
-    else:
-        verdict = "no bypass (barrier in both)"
-    return Detection(verdict, fa, fb, barrier(straight_f, quantile=quantile), tuple(barriers["frozen"]),
-                     tuple(barriers["free"]), frozen_med, free_med, spread, float(tol), used, best,
-                     (line, straight_f))
+    return Detection(decision.verdict, fa, fb, barrier(straight_f, quantile=quantile), tuple(barriers["frozen"]),
+                     tuple(barriers["free"]), frozen_med, free_med, decision.spread, float(tol), used + m.used, best,
+                     (straight.points, straight_f), search, decision)

@@ -1,7 +1,8 @@
-"""The bypass detector's figure: fitness along the paths, and the paths in a PCA plane."""
+"""The bypass detector's figures: fitness along the paths and the paths in a PCA plane; the power curve."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path as FilePath
 
 import matplotlib
@@ -9,10 +10,23 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
 
 from analyses.bypass.detector import Detection
+from analyses.bypass.power import PowerPoint
 from analyses.output.figures import save_figure
 from analyses.projection.pca import fit_pca
+
+
+def summary_line(detection: Detection) -> str:
+    """The verdict in one line: the rule's barriers, the relative difference and its interval."""
+    d = detection.decision
+    if d is None:
+        return (f"{detection.verdict}: median barrier frozen {detection.frozen_median:.3g}, free "
+                f"{detection.free_median:.3g} (spread {detection.spread:.3g}, tolerance {detection.tolerance:.3g})")
+    interval = "" if d.interval is None else f" [{d.interval[0]:.2f}, {d.interval[1]:.2f}]"
+    return (f"{d.verdict}: {d.rule} barrier frozen {d.frozen:.3g}, free {d.free:.3g}; difference {d.relative:.2f}"
+            f"{interval} of the lower end (tolerance {d.tolerance:.3g})")
 
 
 def plot_detection(detection: Detection, out: str | FilePath, *, title: str = "") -> FilePath:
@@ -24,7 +38,7 @@ def plot_detection(detection: Detection, out: str | FilePath, *, title: str = ""
     Args:
         detection: The detector's answer (its straight profile and best path of each space).
         out: The figure's path (PNG or SVG).
-        title: Overrides the title (the verdict and the median barriers).
+        title: Overrides the title (:func:`summary_line`).
     """
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
     curves = [("straight", detection.line[0], detection.line[1], "grey")]
@@ -54,7 +68,46 @@ def plot_detection(detection: Detection, out: str | FilePath, *, title: str = ""
         right.set_ylabel(f"PC2 ({proj.explained[1]:.0%})")
         right.legend(fontsize=8)
         right.grid(True, alpha=0.3)
-    fig.suptitle(title or f"{detection.verdict}: median barrier frozen {detection.frozen_median:.3g}, free "
-                 f"{detection.free_median:.3g} (spread {detection.spread:.3g}, tolerance {detection.tolerance:.3g})")
+    fig.suptitle(title or summary_line(detection))
     fig.tight_layout()
     return save_figure(fig, out)
+
+
+def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, false_max: float = 0.05) -> Axes:
+    """The power curve on a given axes: detection and false-bypass rates against evaluations a detection.
+
+    Each detector has a colour; its detection rate (right verdicts on the bypass landscape) is the
+    solid line, its false-bypass rate (``bypass`` on the control-ridge and no-ridge landscapes) the
+    dashed one with open markers (set 3 % to the right, so that it does not hide a detection rate at
+    0), both against the mean evaluations a detection really took, with their 95 % Clopper-Pearson
+    intervals as bars. The targets are dotted.
+
+    Args:
+        points: The curve's points (:attr:`analyses.bypass.power.PowerCurve.points`).
+        ax: Where to draw.
+        target: The detection rate to reach.
+        false_max: The false-bypass rate not to exceed.
+    """
+    colours = {"old": "tab:blue", "new": "tab:red"}
+    for i, name in enumerate(sorted({p.detector for p in points})):
+        mine = sorted((p for p in points if p.detector == name), key=lambda p: p.mean_evaluations)
+        x = np.array([p.mean_evaluations for p in mine])
+        colour = colours.get(name, f"C{i + 2}")
+        for key, interval, style, shift, face, what in (
+                ("detection", "detection_interval", "-o", 1.0, colour, "detection"),
+                ("false_bypass", "false_interval", "--s", 1.03, "white", "false bypass")):
+            y = np.array([getattr(p, key) for p in mine])
+            ci = np.array([getattr(p, interval) for p in mine])
+            ax.errorbar(x * shift, y, yerr=np.abs(np.vstack([y - ci[:, 0], ci[:, 1] - y])), fmt=style, color=colour,
+                        markerfacecolor=face, capsize=3, label=f"{name}: {what}")
+    ax.axhline(target, color="k", ls=":", lw=1, label=f"target: right in {target:.0%}")
+    ax.axhline(false_max, color="grey", ls=":", lw=1, label=f"limit: false bypass {false_max:.0%}")
+    ax.set_xscale("log")
+    ax.set_ylim(-0.03, 1.03)
+    ax.set_xlabel("evaluations a detection (both spaces, every replicate)")
+    ax.set_ylabel("share of seeds")
+    seeds = max((p.seeds for p in points), default=0)
+    ax.set_title(f"bypass detectors' power over {seeds} seeds")
+    ax.grid(True, alpha=0.3, which="both")
+    ax.legend(fontsize=8, loc="center right")
+    return ax

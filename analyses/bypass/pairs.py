@@ -19,7 +19,8 @@ class PairsTest:
         pairs: Pairs tested.
         bypasses: Pairs whose verdict is ``bypass``.
         share: ``bypasses / pairs``.
-        median_difference: Median over pairs of (frozen median barrier - free median barrier).
+        median_difference: Median over pairs of frozen minus free barrier, each under its
+            detection's rule (the best replicates, or the medians).
         wilcoxon_p: One-sided Wilcoxon signed-rank p that the frozen barriers exceed the free ones
             (``None`` under 2 pairs, or when every difference is 0).
     """
@@ -36,9 +37,11 @@ class PairsTest:
 
 
 def pairs_test(detections: Sequence[Detection]) -> PairsTest:
-    """The share of bypasses and the paired test over the detections (one per pair)."""
-    frozen = np.array([d.frozen_median for d in detections], dtype=float)
-    free = np.array([d.free_median for d in detections], dtype=float)
+    """The share of bypasses and the paired test over the detections (one per pair), on the barriers of each verdict."""
+    used = [(d.decision.frozen, d.decision.free) if d.decision is not None else (d.frozen_median, d.free_median)
+            for d in detections]
+    frozen = np.array([f for f, _ in used], dtype=float)
+    free = np.array([g for _, g in used], dtype=float)
     diff = frozen - free
     p = None
     if len(diff) >= 2 and np.any(diff != 0):

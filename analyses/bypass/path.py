@@ -80,6 +80,16 @@ class PathSettings:
         if not 0 < self.step_min <= self.step:
             raise InputError(f"path steps {self.step_min} to {self.step}: expected 0 < step_min <= step")
 
+    def check_budget(self) -> None:
+        """Refuses a budget too small for the straight path a search starts from.
+
+        Raises:
+            InputError: Saying how many evaluations the straight path needs.
+        """
+        straight = 2 + self.pivots + (self.pivots + 1) * self.density
+        if self.budget < straight:
+            raise InputError(f"a path budget of {self.budget} evaluations: the straight path alone needs {straight}")
+
 
 @dataclass(frozen=True)
 class Path:
@@ -131,6 +141,7 @@ class _Search:
         t = np.linspace(0, 1, s.pivots + 2)
         self.t = list(t)  # each pivot's fraction of the way, for a frozen body
         self.pivots = [a + ti * (b - a) for ti in t]
+        self.pivots[-1] = b  # B itself (a + (b - a) may differ in the last bit, and a chaotic fitness with it)
         self.used = 0
         self.segments: list[tuple[np.ndarray, np.ndarray]] = []  # per segment: points, fitness
         ends = self._fit([a, b])
@@ -218,16 +229,25 @@ class _Search:
                     accepted)
 
 
-def remeasure(evaluator: Evaluator, path: Path, density: int) -> Path:
+def points_on(p: np.ndarray, q: np.ndarray, density: int, spacing: float | None) -> int:
+    """Points to sample strictly inside a segment: ``density``, or more to keep them ``spacing`` apart."""
+    if spacing is None:
+        return density
+    return max(density, int(np.ceil(float(np.linalg.norm(q - p)) / spacing)) - 1)
+
+
+def remeasure(evaluator: Evaluator, path: Path, density: int, *, spacing: float | None = None) -> Path:
     """The same pivots, profiled afresh at ``density`` points per segment (none of them the search's own).
 
     With ``density`` coprime to the search's ``density + 1``, the new interior points fall between
     the old ones, so the barrier of the new profile is an honest estimate for the path, not one
-    the search selected.
+    the search selected. With ``spacing`` (gene units), a long segment gets more points, at most
+    that far apart, so that paths of long segments are not sampled more coarsely than others: a
+    narrow valley crossed by a long segment is not skipped between its points.
     """
     points, fitness = [path.pivots[0]], []
     for p, q in zip(path.pivots[:-1], path.pivots[1:], strict=True):
-        points += [*segment_points(p, q, density), q]
+        points += [*segment_points(p, q, points_on(p, q, density, spacing)), q]
     fitness = np.array([e.fitness for e in evaluator.evaluate(points)])
     return Path(path.space, path.pivots, np.array(points), fitness, path.evaluations + len(points), path.proposals,
                 path.accepted)
@@ -248,9 +268,7 @@ def best_path(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, space: str,
     a, b = layout.validate(a), layout.validate(b)
     if np.array_equal(a, b):
         raise InputError("A and B are the same genome: there is no path to find")
-    straight = 2 + s.pivots + (s.pivots + 1) * s.density
-    if s.budget < straight:
-        raise InputError(f"a path budget of {s.budget} evaluations: the straight path alone needs {straight}")
+    s.check_budget()
     search = _Search(evaluator, a, b, space, s, np.random.default_rng(seed))
     proposals = accepted = 0
     while search.used + 1 + 2 * s.density <= s.budget:

@@ -5,7 +5,10 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
+import math
+import sys
 import time
+from collections.abc import Callable
 from typing import Any
 
 from analyses.cli.args import (
@@ -18,6 +21,10 @@ from analyses.cli.args import (
     where_of,
 )
 from landscape.errors import InputError
+
+DEFAULT_BUDGET = 1000
+"""The default budget of a path search: above the 790 that the power curve validated for the body
+search at 3 replicates (:data:`analyses.bypass.power.VALIDATED`), where it was right in 95 % of seeds."""
 
 
 def _pair(value: str) -> tuple[int, int]:
@@ -32,14 +39,23 @@ def _pair(value: str) -> tuple[int, int]:
     return a, b
 
 
-def _quantile(value: str) -> float:
-    try:
-        q = float(value)
-    except ValueError:
-        q = float("nan")
-    if not 0 <= q < 0.5:
-        raise argparse.ArgumentTypeError(f"{value!r}: expected 0 (the profile's minimum) up to below 0.5")
-    return q
+def _number(accept: Callable[[float], bool], expected: str) -> Callable[[str], float]:
+    """An argument type for a number that ``accept`` takes (NaN never passes), with one line otherwise."""
+    def parse(value: str) -> float:
+        try:
+            x = float(value)
+        except ValueError:
+            x = float("nan")
+        if not (math.isfinite(x) and accept(x)):
+            raise argparse.ArgumentTypeError(f"{value!r}: expected {expected}")
+        return x
+
+    return parse
+
+
+_quantile = _number(lambda q: 0 <= q < 0.5, "0 (the profile's minimum) up to below 0.5")
+_alpha = _number(lambda a: 0 < a < 1, "a number strictly between 0 and 1, e.g. 0.05")
+_tolerance = _number(lambda t: t >= 0, "a finite barrier of 0 or more, in fitness units")
 
 
 def _individuals(args: argparse.Namespace) -> tuple[Any, list[tuple[Any, Any]]]:
@@ -77,12 +93,13 @@ def _individuals(args: argparse.Namespace) -> tuple[Any, list[tuple[Any, Any]]]:
 
 
 def run(args: argparse.Namespace) -> int:
-    """One detection per pair: the verdict, the barriers, a figure; then the share of bypasses and the test."""
+    """One detection per pair: the verdict, the barriers, the difference and its interval, a figure; then the test."""
     from analyses.bypass.align import align_hidden
     from analyses.bypass.detector import detect
-    from analyses.bypass.figure import plot_detection
+    from analyses.bypass.figure import plot_detection, summary_line
     from analyses.bypass.pairs import pairs_test
     from analyses.bypass.path import PathSettings
+    from analyses.bypass.power import budget_warning
     from analyses.output.report_folder import ReportFolder
     from analyses.walks.smoothing import smoothed
     from evolve.evaluator import Evaluator
@@ -92,47 +109,61 @@ def run(args: argparse.Namespace) -> int:
         check_output(args.out, directory=True)
     if args.budget < 1:
         raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
+    replicates = args.replicates if args.replicates is not None else (3 if args.search == "body" else 5)
     settings = PathSettings(budget=args.budget)
+    settings.check_budget()
     problem, pairs = _individuals(args)
-    problem = smoothed(problem, args.starts)
-    if problem.layout.morphology_loci.size == 0:
-        raise InputError(f"{problem.name} has no morphological locus: there is no body to free")
+    searched = smoothed(problem, args.starts)
+    measured = smoothed(problem, args.measure_starts) if args.measure_starts is not None else None
+    if searched.layout.morphology_loci.size == 0:
+        raise InputError(f"{searched.name} has no morphological locus: there is no body to free")
+    warning = budget_warning(args.budget, replicates, args.search)
+    if warning is not None:
+        print(f"landscape bypass: {warning}", file=sys.stderr)
     folder = ReportFolder(args.out) if args.out is not None else None
     rows, found = [], []
     started = time.perf_counter()
-    with progress(len(pairs), "bypass", "pair") as bar, Evaluator(problem, where=where_of(args)) as ev:
+    with progress(len(pairs), "bypass", "pair") as bar, Evaluator(searched, where=where_of(args)) as ev, \
+            Evaluator(measured if measured is not None else searched, where=where_of(args)) as mv:
         for a, b in pairs:
-            al = align_hidden(problem.layout, a.genome, b.genome)
+            al = align_hidden(searched.layout, a.genome, b.genome)
             genome_b = al.genome if args.align else b.genome
-            d = detect(ev, a.genome, genome_b, replicates=args.replicates, settings=settings, quantile=args.quantile,
-                       seed=args.seed)
+            d = detect(ev, a.genome, genome_b, replicates=replicates, settings=settings, quantile=args.quantile,
+                       seed=args.seed, search=args.search, rule=args.rule, tolerance=args.tolerance,
+                       alpha=args.alpha, measure=mv if measured is not None else None)
             found.append(d)
             row = {"a": a.id, "b": b.id, "run_a": a.run, "run_b": b.run, "logged_a": a.fitness, "logged_b": b.fitness,
                    "aligned": bool(args.align and al.applies), "permutation": list(al.permutation),
                    "distance_before": al.distance_before, "distance_after": al.distance_after, **d.to_dict()}
             rows.append(row)
             if folder is not None:
-                plot_detection(d, folder.file(f"pair-{a.id}-{b.id}.png"),
-                               title=f"{a.id} and {b.id}: {d.verdict} (frozen {d.frozen_median:.3g}, free "
-                                     f"{d.free_median:.3g}, spread {d.spread:.3g})")
+                plot_detection(d, folder.file(f"pair-{a.id}-{b.id}.png"), title=f"{a.id} and {b.id}: {summary_line(d)}")
             bar.update(1)
     minutes = (time.perf_counter() - started) / 60
     test = pairs_test(found)
-    summary = {"problem": problem.name, "pairs": rows, "test": test.to_dict(),
-               "settings": {"budget_per_path": args.budget, "replicates": args.replicates, "quantile": args.quantile,
-                            "align": args.align, "seed": args.seed, "starts": args.starts},
+    summary = {"problem": searched.name, "pairs": rows, "test": test.to_dict(), "warning": warning,
+               "settings": {"budget_per_path": args.budget, "replicates": replicates, "quantile": args.quantile,
+                            "search": args.search, "rule": found[0].decision.rule if found[0].decision else None,
+                            "tolerance": args.tolerance, "alpha": args.alpha, "align": args.align, "seed": args.seed,
+                            "starts": args.starts, "measure_starts": args.measure_starts},
                "evaluations": sum(d.evaluations for d in found), "minutes": minutes}
     if folder is not None:
         folder.write_json("summary.json", summary)
     if args.json:
         print(json.dumps(summary, indent=2, allow_nan=False, default=float))
         return 0
-    print(f"{problem.name}: {len(pairs)} pairs, {args.replicates} searches a space of {args.budget} evaluations each; "
+    rule = summary["settings"]["rule"]
+    print(f"{searched.name}: {len(pairs)} pairs, {replicates} searches a space of {args.budget} evaluations each "
+          f"({args.search} search, {'best replicate' if rule == 'best' else 'median of replicates'}); "
           f"{summary['evaluations']} evaluations, {minutes:.1f} min")
-    print("   A       B     f(A)     f(B)  straight  frozen    free  spread  verdict")
+    print(f"   A       B     f(A)     f(B)  straight  frozen    free  difference [{1 - args.alpha:.0%} interval]  "
+          "verdict")
     for r, d in zip(rows, found, strict=True):
+        v = d.decision
+        assert v is not None
+        interval = "" if v.interval is None else f"[{v.interval[0]:5.2f}, {v.interval[1]:5.2f}]"
         print(f"{r['a']:6d}  {r['b']:6d} {d.fitness_a:8.3f} {d.fitness_b:8.3f} {d.straight.below_lower:8.3f} "
-              f"{d.frozen_median:7.3f} {d.free_median:7.3f} {d.spread:7.3f}  {d.verdict}")
+              f"{v.frozen:7.3f} {v.free:7.3f}  {v.relative:6.2f} {interval:16s}  {d.verdict}")
     p = "n/a" if test.wilcoxon_p is None else f"{test.wilcoxon_p:.3g}"
     print(f"bypass in {test.bypasses} of {test.pairs} pairs; frozen minus free barrier, median "
           f"{test.median_difference:.3g}; one-sided Wilcoxon p = {p}")
@@ -143,10 +174,13 @@ def add_command(sub: Any) -> None:
     """Registers ``landscape bypass``."""
     p = sub.add_parser("bypass", help="does freeing the body lower the barrier between two genomes?",
                        description="For each pair of stored genomes: the fitness profile of the straight segment, "
-                                   "then the best path found with the body frozen and with it free (same budget, "
-                                   "--replicates searches each), the barriers and a verdict; over all pairs, the "
-                                   "share of bypass verdicts and a one-sided Wilcoxon test of frozen minus free "
-                                   "barriers. B's hidden neurons are first relabelled to A's (biped only).")
+                                   "then the best path found with the body frozen and with it free (the body's "
+                                   "curve along each frozen path; same budget, --replicates searches each), the "
+                                   "barriers, a verdict and the difference frozen minus free relative to the lower "
+                                   "genome's fitness with its interval over replicates; over all pairs, the share "
+                                   "of bypass verdicts and a one-sided Wilcoxon test of frozen minus free barriers. "
+                                   "B's hidden neurons are first relabelled to A's (biped only). A budget below the "
+                                   "one the power curve validated (docs/bypass.md) is warned of, and still run.")
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores (of one problem)")
     p.add_argument("--pair", type=_pair, action="append", default=[], metavar="A,B",
                    help="two individual ids of the (one) store (repeatable)")
@@ -155,9 +189,22 @@ def add_command(sub: Any) -> None:
                    "the stores' lineages: a mutant fitter than its parent, with a body mutation (parent, child)")
     p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (a smoothed "
                    "landscape, K times the cost) instead of the store's own physics")
-    p.add_argument("--budget", type=int, default=2000, metavar="EVALS", help="evaluations per path search "
-                   "(default 2000)")
-    p.add_argument("--replicates", type=positive, default=5, help="path searches per space (default 5)")
+    p.add_argument("--budget", type=int, default=DEFAULT_BUDGET, metavar="EVALS", help="evaluations per path "
+                   f"search, the same in both spaces (default {DEFAULT_BUDGET}; below the 790 that the power curve in "
+                   "docs/bypass.md validated for the body search at 3 replicates, a warning is printed)")
+    p.add_argument("--replicates", type=positive, help="path searches per space (default 3 for the body search, 5 "
+                   "for the random one)")
+    p.add_argument("--search", choices=("body", "random"), default="body", help="body: the body's curve along each "
+                   "frozen path, by CMA-ES (default); random: issue 13's random steps in both spaces")
+    p.add_argument("--rule", choices=("best", "median"), help="the verdict from the best re-measured replicate of "
+                   "each space (default for the body search) or from medians and their spread (default for random)")
+    p.add_argument("--tolerance", type=_tolerance, help="the barrier that counts as none, fitness units (default 5 "
+                   "%% of the straight segment's fitness range)")
+    p.add_argument("--alpha", type=_alpha, default=0.05, help="one minus the confidence of the difference's "
+                   "bootstrap interval over replicates (default 0.05)")
+    p.add_argument("--measure-starts", type=positive, metavar="K", help="search on the store's physics (or "
+                   "--starts) but profile the straight segment and the paths found on the biped smoothed over K "
+                   "starts, for a chaotic fitness")
     p.add_argument("--quantile", type=_quantile, default=0.0, help="the profile's low point: 0 its minimum (default), "
                    "or a low quantile for a chaotic fitness, e.g. 0.05")
     p.add_argument("--no-align", dest="align", action="store_false", help="do not relabel B's hidden neurons")

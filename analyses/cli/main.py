@@ -16,6 +16,7 @@ from analyses.cli import (
     backup,
     bench,
     bypass,
+    bypass_power,
     compare,
     evaluate,
     evolve,
@@ -40,7 +41,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            smoothing, walks, project, bypass, report_landscape, report_networks, lon, stn,
+            smoothing, walks, project, bypass, bypass_power, report_landscape, report_networks, lon, stn,
             study, report, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 

@@ -123,3 +123,56 @@ def test_a_frozen_path_carries_its_bodies_on_the_line_between_a_and_bs():
     t = (path.pivots[:, morph] - a[morph]) / (b[morph] - a[morph])  # each body's fraction of the way, per locus
     assert np.allclose(t, t[:, :1], atol=1e-12)  # the same fraction on every body locus: on the line
     assert np.all(np.diff(t[:, 0]) > 0) and t[0, 0] == 0 and t[-1, 0] == pytest.approx(1)
+
+
+# --- issue 20: the body search and the best-replicate verdict, in the biped's dimensions ---------------------------
+
+def _family(kind, seed):
+    from landscape.synthetic import bypass_family_peaks, bypass_family_problem
+
+    p = bypass_family_problem(n_control=60, n_morphology=3, kind=kind, seed=seed)
+    return p, *bypass_family_peaks(p)
+
+
+@pytest.mark.parametrize(("kind", "verdict"), [("ridge", "bypass"), ("none", "no bypass (barrier in both)")])
+def test_the_body_search_sees_a_bypass_in_63_dimensions_and_no_false_one(kind, verdict):
+    p, a, b = _family(kind, seed=3)
+    with Evaluator(p) as ev:
+        d = detect(ev, a, b, replicates=2, settings=PathSettings(budget=1000), seed=3)
+    assert d.verdict == verdict == p.config.parameters["right_verdict"], d
+    assert d.search == "body" and d.decision.rule == "best" and d.frozen_median > 0.9
+    low, high = d.decision.interval
+    assert low <= d.decision.relative <= high
+    assert (d.decision.relative > 0.5) == (kind == "ridge")  # the difference, relative to f(A)
+    assert d.evaluations <= 2 * 2 * 1000 + 1000  # both spaces, both replicates, the profiles
+
+
+def test_the_random_search_and_median_rule_of_issue_13_remain():
+    p, a, b = _family("ridge", seed=3)
+    with Evaluator(p) as ev:
+        d = detect(ev, a, b, replicates=3, settings=PathSettings(budget=300), seed=0, search="random")
+    assert d.search == "random" and d.decision.rule == "median" and d.verdict == "no bypass (barrier in both)"
+    assert d.decision.frozen == d.frozen_median and d.spread == d.decision.spread
+
+
+def test_paths_are_measured_on_the_measuring_problem():
+    """Searched on the bypass, measured on its twin without a ridge: the verdict is the twin's."""
+    p, a, b = _family("ridge", seed=3)
+    twin, _, _ = _family("none", seed=3)
+    with Evaluator(p) as ev, Evaluator(twin) as mv:
+        d = detect(ev, a, b, replicates=2, settings=PathSettings(budget=1000), seed=3, measure=mv)
+    assert d.verdict == "no bypass (barrier in both)" and min(d.free) > 0.9
+
+
+def test_bad_pairs_tolerances_and_alphas_are_one_line():
+    p, a, b = _peaks(Bypass(), "2")
+    other, _, _ = _family("none", seed=0)
+    with Evaluator(p) as ev:
+        for kwargs, fragment in (({"b": np.zeros(63)}, "a pair must be two genomes of one problem"),
+                                 ({"tolerance": -1.0}, "a tolerance of -1.0"),
+                                 ({"alpha": 1.0}, "an alpha of 1.0"),
+                                 ({"search": "annealing"}, "bypass search 'annealing'"),
+                                 ({"measure": Evaluator(other)}, "has another genome")):
+            with pytest.raises(InputError, match=fragment) as err:
+                detect(ev, **({"a": a, "b": b} | kwargs))
+            assert "\n" not in str(err.value)

@@ -79,5 +79,51 @@ def test_morphological_improvements_and_a_smoothed_biped(capsys, store, tmp_path
     data = json.loads(out)
     assert code == 0 and data["settings"]["starts"] == 3 and data["pairs"][0]["aligned"] is True
     assert data["pairs"][0]["distance_after"] <= data["pairs"][0]["distance_before"]
+    code, out, _ = run(capsys, "bypass", str(db), "--pair", "0,8", "--replicates", "1", "--budget", "30",
+                       "--measure-starts", "2", "--json")  # searched on one start, measured on two
+    data = json.loads(out)
+    assert code == 0 and data["settings"]["measure_starts"] == 2 and data["pairs"][0]["decision"]["interval"] is None
     code, _, err = run(capsys, "bypass", str(store), "--final-bests", "--starts", "3")
     assert code == 2 and one_line_error(err) and "has no starts" in err
+
+
+def test_a_budget_below_the_validated_one_warns_in_one_line_and_still_runs(capsys, store):
+    code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--replicates", "1", "--budget", "200")
+    warnings = [line for line in err.splitlines() if "warning" in line]
+    assert code == 0 and len(warnings) == 1 and "below" in warnings[0] and "docs/bypass.md" in warnings[0]
+    assert "difference" in out and "body search, best replicate" in out
+    code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--budget", "1000")
+    assert code == 0 and "warning" not in err  # 1000 a path at 3 replicates is above the validated budget
+    code, out, _ = run(capsys, "bypass", str(store), "--pair", "0,5", "--replicates", "2", "--budget", "200",
+                       "--search", "random", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["settings"]["rule"] == "median" and "under 90 %" in data["warning"]
+    interval = data["pairs"][0]["decision"]["interval"]
+    assert interval[0] <= data["pairs"][0]["decision"]["relative"] <= interval[1]
+
+
+def test_pairs_from_different_problems_and_settings_out_of_range_are_one_line(capsys, store, tmp_path):
+    other = tmp_path / "other.db"
+    assert main(["evolve", "--problem", "bypass:n_control=3", "--runs", "2", "--population", "6", "--generations", "1",
+                 "--db", str(other)]) == 0
+    capsys.readouterr()
+    code, _, err = run(capsys, "bypass", str(store), str(other), "--final-bests")
+    assert code == 2 and one_line_error(err) and "different problems" in err
+    for bad, flag in ((["--tolerance", "-1"], "--tolerance"), (["--tolerance", "nan"], "--tolerance"),
+                      (["--alpha", "0"], "--alpha"), (["--alpha", "1.5"], "--alpha"), (["--search", "x"], "--search")):
+        with pytest.raises(SystemExit):
+            main(["bypass", str(store), "--final-bests", *bad])
+        err = capsys.readouterr().err
+        assert one_line_error(err) and flag in err, err
+    code, _, err = run(capsys, "bypass", str(store), "--final-bests", "--measure-starts", "3")
+    assert code == 2 and one_line_error(err) and "has no starts" in err
+
+
+def test_a_store_of_the_bypass_family(capsys, tmp_path):
+    db = tmp_path / "family.db"
+    assert main(["evolve", "--problem", "bypass_family:n_control=6,n_morphology=2,kind=none,seed=2", "--runs", "2",
+                 "--population", "6", "--generations", "1", "--db", str(db)]) == 0
+    capsys.readouterr()
+    code, out, _ = run(capsys, "bypass", str(db), "--final-bests", "--replicates", "1", "--budget", "200", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["problem"] == "bypass-family-none-6c2m-seed2" and len(data["pairs"]) == 1

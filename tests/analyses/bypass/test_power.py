@@ -1,0 +1,75 @@
+"""The power curve on a small family, its summary, the validated budget and the budget warning."""
+
+import numpy as np
+import pytest
+
+from analyses.bypass.power import (
+    DETECTORS,
+    PowerCurve,
+    Trial,
+    budget_warning,
+    family_problem,
+    path_budget,
+    power_curve,
+    summarise,
+)
+from landscape.errors import InputError
+
+SMALL = {"n_control": 16, "n_morphology": 2, "peak_width": 0.3}
+
+
+def test_the_new_detector_is_right_on_every_member_of_a_small_family():
+    curve = power_curve(SMALL, seeds=[0, 1], budgets=[4000], detectors=["new"])
+    (point,) = curve.points
+    assert len(curve.trials) == 6 and point.seeds == 2
+    assert point.detection == 1.0 and point.false_bypass == 0.0  # the bypasses found, and no false one
+    assert point.right["none"] == 1.0
+    assert point.detection_interval[0] > 0.1 and point.detection_interval[1] == 1.0
+    assert point.max_evaluations <= 1.25 * 4000 and point.mean_evaluations > 0.5 * 4000  # spent near the nominal
+    for t in curve.trials:  # every trial gives its difference and interval
+        assert t.low is not None and t.low <= t.relative <= t.high
+        assert (t.relative > 0.3) == (t.kind == "ridge")
+    data = curve.to_dict()
+    assert data["validated"] == {"new": 4000} and len(data["trials"]) == 6
+
+
+def _trial(detector, budget, kind, seed, right, verdict=None):
+    verdict = verdict or ("bypass" if (kind == "ridge") == right else "no bypass (barrier in both)")
+    return Trial(detector, budget, kind, seed, verdict, right, budget, 0.0, None, None)
+
+
+def test_summary_rates_intervals_and_the_validated_budget():
+    trials = []
+    for budget, found in ((1000, 5), (2000, 10), (4000, 9)):  # of 10 seeds; 2000 reaches 90 %, 4000 falls back
+        for seed in range(10):
+            trials.append(_trial("new", budget, "ridge", seed, seed < found))
+            trials.append(_trial("new", budget, "none", seed, True))
+    points = summarise(trials)
+    by = {p.budget: p for p in points}
+    assert [by[b].detection for b in (1000, 2000, 4000)] == [0.5, 1.0, 0.9]
+    lo, hi = by[1000].detection_interval
+    assert lo == pytest.approx(0.187, abs=1e-3) and hi == pytest.approx(0.813, abs=1e-3)  # Clopper-Pearson, 5 of 10
+    assert PowerCurve({}, tuple(trials), tuple(points)).validated_budget("new") == 2000
+    trials.append(_trial("new", 4000, "none", 10, False, verdict="bypass"))  # 1 false bypass of 11: above 5 %
+    points = summarise(trials)
+    assert PowerCurve({}, tuple(trials), tuple(points)).validated_budget("new") is None
+    assert np.isclose(next(p for p in points if p.budget == 4000).false_bypass, 1 / 11)
+
+
+def test_budgets_and_bad_input():
+    assert path_budget(20000, DETECTORS["new"]) > path_budget(20000, DETECTORS["old"])  # 3 replicates against 5
+    with pytest.raises(InputError, match="a budget of 100 evaluations a detection"):
+        path_budget(100, DETECTORS["old"])
+    with pytest.raises(InputError, match="unknown detector or kind 'older'"):
+        power_curve(SMALL, seeds=[0], budgets=[4000], detectors=["older"])
+    with pytest.raises(InputError, match="kind and seed are what the power curve varies"):
+        family_problem({"seed": 3}, "ridge", 0)
+    with pytest.raises(InputError):
+        family_problem({"n_control": "many"}, "ridge", 0)
+
+
+def test_a_budget_below_the_validated_one_is_warned_of_in_one_line():
+    warning = budget_warning(100, 3, "body")
+    assert warning is not None and "\n" not in warning and "below" in warning
+    assert budget_warning(100_000, 3, "body") is None
+    assert "under 90 %" in budget_warning(100_000, 5, "random")
