@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from analyses.cli.args import non_negative, positive, print_json, progress
+from analyses.cli.args import print_json, progress
+from analyses.cli.bounds import MAX_STEPS, count, seed
 from landscape.config import SimConfig
 
 
@@ -31,8 +32,9 @@ def add_command(sub: Any) -> None:
     p = sub.add_parser("agents", help="the paper's four agents and a sample of their landscapes",
                        description="Evaluate the four agents of Table 2: body, fall baseline, zero genome, "
                                    "and random genomes with their halts and gaits.")
-    p.add_argument("--samples", type=positive, default=50, help="random genomes per run set (default 50)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seed of the random genomes (default 0)")
-    p.add_argument("--steps", type=positive, help="maximum steps per evaluation (default 2000)")
+    p.add_argument("--samples", type=count("samples", 100_000), default=50,
+                   help="random genomes per run set (default 50)")
+    p.add_argument("--seed", type=seed, default=0, help="seed of the random genomes (default 0)")
+    p.add_argument("--steps", type=count("steps", MAX_STEPS), help="maximum steps per evaluation (default 2000)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)

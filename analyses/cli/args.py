@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from analyses.cli.bounds import WORKERS_HELP, default_workers, workers
+from analyses.cli.bounds import MAX_STEPS, WORKERS_HELP, count, default_workers, workers
 from analyses.cli.bounds import cpu_count as cpu_count  # where the commands have always found it
 from analyses.cli.problem_args import build_problem, check_problem_args
 from analyses.output.progress import progress_bar
@@ -152,7 +152,7 @@ def where_of(args: argparse.Namespace) -> Where:
 def add_physics_arguments(p: argparse.ArgumentParser | Any, *, steps_help: str = "maximum steps per evaluation "
                           "(default 2000)") -> None:
     """``--steps`` and ``--physics KEY=VALUE`` (see :func:`sim_config_of`)."""
-    p.add_argument("--steps", type=positive, help=steps_help)
+    p.add_argument("--steps", type=count("steps", MAX_STEPS), help=steps_help)
     p.add_argument("--physics", action="append", default=[], metavar="KEY=VALUE",
                    help="override a SimConfig setting, e.g. --physics servo_force=40 (repeatable; stored with "
                         "the run)")

@@ -206,4 +206,15 @@ def cases() -> list[tuple[str, ...]]:
             ("bench", "--part", "fidelity", "--candidate", "bad"), ("bench", "--part", "crash", "--kills", "0"),
             ("bench", "--part", "ga", "--workers", "1000"), ("bench", "--part", "ga", "--population", "3"),
             ("nosuchcommand",), ()]
+    out += [(name, "--no-such-flag") for name in registered_commands()]  # every command, those added since included
     return out
+
+
+def registered_commands() -> list[str]:
+    """Every registered command, read from the parser."""
+    import argparse
+
+    from analyses.cli.main import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return sorted(sub.choices)

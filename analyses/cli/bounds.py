@@ -129,3 +129,6 @@ def size_text(n: float) -> str:
 
 MAX_STARTS = 1000
 """The most leaned starts a smoothed landscape scores each genome over (``--starts K``: K times the cost)."""
+
+MAX_STEPS = 1_000_000
+"""The most simulation steps an evaluation may run (the paper's 2000 is the default; 500 s of the biped's time)."""

@@ -8,7 +8,8 @@ from typing import Any
 
 import numpy as np
 
-from analyses.cli.args import biped_of, non_negative, positive, print_json, run_set, write_trajectory
+from analyses.cli.args import biped_of, print_json, run_set, write_trajectory
+from analyses.cli.bounds import MAX_STEPS, count, seed
 from analyses.output.genomes import read_genome
 
 
@@ -49,8 +50,8 @@ def add_command(sub: Any) -> None:
     p.add_argument("--run-set", type=run_set, required=True, help="1-4 (Table 2)")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--genome", metavar="FILE", help="genome file: plain text or JSON numbers")
-    src.add_argument("--random", metavar="SEED", type=non_negative, help="evaluate a random genome from this seed")
-    p.add_argument("--steps", type=positive, help="maximum steps (default 2000)")
+    src.add_argument("--random", metavar="SEED", type=seed, help="evaluate a random genome from this seed")
+    p.add_argument("--steps", type=count("steps", MAX_STEPS), help="maximum steps (default 2000)")
     p.add_argument("--physics", action="append", default=[], metavar="KEY=VALUE",
                    help="override a SimConfig setting, e.g. --physics starts=3 (repeatable)")
     p.add_argument("--json", action="store_true", help="print JSON")

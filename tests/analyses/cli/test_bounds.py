@@ -45,6 +45,8 @@ def test_the_default_workers_are_the_cores_or_the_environment(monkeypatch):
 @pytest.mark.parametrize(("argv", "says"), [
     (["walks", "--problem", "bypass", "--walks", "1000000000"], "above the 100,000 allowed"),
     (["walks", "--problem", "bypass", "--seed", str(2**64)], "from 0 to 2**63 - 1"),
+    (["agents", "--seed", str(2**64)], "from 0 to 2**63 - 1"),
+    (["evolve", "--problem", "bypass", "--db", "x.db", "--steps", "99999999"], "above the 1,000,000 allowed"),
     (["project", "s.db", "--out", "o", "--grid", "1000000"], "above the 10,000 allowed"),
     (["report-landscape", "s.db", "--out", "o", "--grid", "1"], "at least 2"),
     (["knockout", "s.db", "--improvements", "--max-subset-edits", "40"], "above the 16 allowed"),
