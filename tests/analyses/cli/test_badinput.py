@@ -1,7 +1,7 @@
 """The bad-input sweep covers every command with 300+ cases and judges each by the house rule."""
 
 from analyses.cli.badinput import CHECKS, judge, sweep
-from analyses.cli.badinput_cases import registered_commands, cases
+from analyses.cli.badinput_cases import cases, registered_commands
 from analyses.cli.main import COMMANDS
 
 
