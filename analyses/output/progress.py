@@ -49,6 +49,11 @@ def duration_text(seconds: float) -> str:
     return f"{s // 3600} h {s % 3600 // 60:02d} min"
 
 
+def _plural(unit: str) -> str:
+    """``walk`` -> ``walks``, ``analysis`` -> ``analyses``."""
+    return unit[:-2] + "es" if unit.endswith("is") else unit + "s"
+
+
 class PlainProgress(tqdm):
     """A tqdm that draws nothing and prints a plain line of count, rate and ETA every ``every`` seconds.
 
@@ -68,7 +73,7 @@ class PlainProgress(tqdm):
         """The line: ``walks: 12/40 walks (30 %), 0.35 walk/s, ETA 1 min 20 s``."""
         elapsed = time.monotonic() - self.started
         rate = self.n / elapsed if elapsed > 0 else 0.0
-        units = self.unit_name if (self.total or self.n) == 1 else self.unit_name + "s"
+        units = self.unit_name if (self.total or self.n) == 1 else _plural(self.unit_name)
         if self.total:
             left = (self.total - self.n) / rate if rate > 0 else None
             done = f"{self.n:,}/{self.total:,} {units} ({100 * self.n / self.total:.0f} %)"
@@ -106,7 +111,7 @@ class PlainProgress(tqdm):
             return
         self.closed = True
         if self.printed:
-            print(f"{self.label}: done, {self.n:,} {self.unit_name}{'' if self.n == 1 else 's'} in "
+            print(f"{self.label}: done, {self.n:,} {self.unit_name if self.n == 1 else _plural(self.unit_name)} in "
                   f"{duration_text(time.monotonic() - self.started)}", file=sys.stderr, flush=True)
 
 
