@@ -30,6 +30,27 @@ SLOW_MODULES = (
     "tests/evolve/test_exact.py",  # a run's bits on every executor
     "tests/evolve/test_dask_cluster.py",  # a local Dask cluster
     "tests/evolve/test_pool.py",  # worker pools started, killed and replaced: 8-19 s a test at load 10
+    "tests/analyses/bypass/test_power.py",  # 39 s over 4 tests, measured at load 7-150
+    "tests/analyses/cli/test_bypass_power.py",  # 64 s over 10 tests, measured at load 7-150
+    "tests/analyses/cli/test_evolve.py",  # 1000 s over 11 tests, measured at load 7-150
+    "tests/analyses/cli/test_flags.py",  # 46 s over 10 tests, measured at load 7-150
+    "tests/analyses/cli/test_knockout.py",  # 329 s over 5 tests, measured at load 7-150
+    "tests/analyses/cli/test_lon.py",  # 692 s over 20 tests, measured at load 7-150
+    "tests/analyses/cli/test_lon_networks.py",  # 67 s over 2 tests, measured at load 7-150
+    "tests/analyses/cli/test_main.py",  # 194 s over 19 tests, measured at load 7-150
+    "tests/analyses/cli/test_project.py",  # 97 s over 11 tests, measured at load 7-150
+    "tests/analyses/cli/test_report_browser.py",  # 43 s over 3 tests, measured at load 7-150
+    "tests/analyses/cli/test_report_evolution.py",  # 62 s over 5 tests, measured at load 7-150
+    "tests/analyses/cli/test_smoothing.py",  # 26 s over 2 tests, measured at load 7-150
+    "tests/analyses/cli/test_stn.py",  # 27 s over 7 tests, measured at load 7-150
+    "tests/analyses/cli/test_walks.py",  # 21 s over 11 tests, measured at load 7-150
+    "tests/analyses/evolution/test_robustness.py",  # 21 s over 9 tests, measured at load 7-150
+    "tests/analyses/lon/test_sample.py",  # 376 s over 13 tests, measured at load 7-150
+    "tests/analyses/lon/test_validation.py",  # 22 s over 1 test, measured at load 7-150
+    "tests/analyses/walks/test_measures.py",  # 51 s over 7 tests, measured at load 7-150
+    "tests/analyses/walks/test_walk.py",  # 84 s over 11 tests, measured at load 7-150
+    "tests/evolve/test_store.py",  # 21 s over 13 tests, measured at load 7-150
+    "tests/evolve/test_study.py",  # 50 s over 17 tests, measured at load 7-150
 )
 """Modules whose every test is slow."""
 
@@ -43,6 +64,35 @@ SLOW_TESTS = (
     "tests/evolve/test_old_physics.py::test_an_old_physics_store_resumes",  # the biped at PGS-100
     "tests/evolve/test_store.py::test_a_store_killed_at_any_step_of_its_creation",  # 24 forked creations, 10 s
     "tests/analyses/cli/test_evolve.py::test_a_second_writer_through_a_hard_link",  # a second process, 13 s
+    "tests/analyses/lon/test_basin.py::test_the_same_bits_on_workers_and_the_cost_counted",  # 24.0 s
+    "tests/analyses/stats/test_multiplicity.py::test_agrees_with_statsmodels",  # 16.6 s
+    "tests/analyses/cli/test_replay.py::test_the_filmed_replay_gives_the_same_bits_as_the_plain_one",  # 12.7 s
+    # 11.1 s
+    "tests/analyses/walks/test_smoothing.py::test_k_1_is_the_problem_itself_and_every_k_scores_the_same_neighbours",
+    "tests/analyses/cli/test_synthetic.py::test_knockouts_and_both_reports_work_on_it",  # 9.1 s
+    "tests/analyses/walks/test_information.py::test_white_noise_has_the_analytic_information_content",  # 7.7 s
+    "tests/analyses/cli/test_bounds.py::test_a_walk_study_beyond_memory_is_refused_with_the_memory_it_needs",  # 7.1 s
+    # 6.5 s
+    "tests/evolve/test_evaluator.py::test_a_pool_gives_the_same_bits_and_starts_only_when_something_is_missing",
+    # 6.0 s
+    "tests/analyses/stats/test_equivalence.py::test_the_level_holds_at_the_margin_and_the_detectable_margin_has_its_power",
+    "tests/analyses/bypass/test_body_curve.py::test_the_same_bits_for_a_seed_whatever_numpys_global_state",  # 4.8 s
+    "tests/analyses/test_selection.py::test_the_readers_of_stores_take_the_filter",  # 4.3 s
+    "tests/analyses/projection/test_plane.py::test_the_figures_are_written",  # 4.3 s
+    "tests/evolve/test_lock.py::test_a_writer_through_a_hard_link_is_refused_as_a_second_writer",  # 4.2 s
+    "tests/landscape/test_synthetic.py::test_rugged_optima_counted_on_a_grid",  # 3.8 s
+    # 3.8 s
+    "tests/evolve/test_ga.py::test_clones_take_the_run_s_evaluation_and_the_store_is_the_one_re_simulating_writes",
+    "tests/analyses/cli/test_synthetic.py::test_a_frozen_morphology_biped_round_trips_through_a_store",  # 2.9 s
+    "tests/analyses/stats/test_vargha_delaney.py::test_interval_covers_the_true_a12_about_as_often_as_it_says",  # 2.8 s
+    "tests/evolve/test_lineage.py::test_real_walkers_are_found_by_their_logged_gait",  # 2.7 s
+    "tests/analyses/bypass/test_body_curve.py::test_the_curve_finds_the_body_ridge_and_keeps_the_controller",  # 2.7 s
+    # 2.4 s
+    "tests/analyses/stats/test_bootstrap.py::test_the_interval_covers_the_true_median_about_as_often_as_it_says",
+    "tests/evolve/test_ga.py::test_logged_evaluations_replay",  # 2.1 s
+    # 2.1 s
+    "tests/analyses/cli/test_synthetic.py::test_the_store_holds_the_problem_and_every_logged_evaluation_replays",
+    "tests/analyses/cli/test_replay.py::test_the_text_output_names_the_file_written",  # 2.0 s
 )
 """Single tests that are slow in a module that is otherwise fast."""
 

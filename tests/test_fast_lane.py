@@ -12,7 +12,7 @@ def test_every_slow_module_and_test_named_exists():
         assert (ROOT / module).is_file(), module
     for test in conftest.SLOW_TESTS:
         module, name = test.split("::")
-        assert f"def {name}(" in (ROOT / module).read_text(), test
+        assert f"def {name}" in (ROOT / module).read_text(), test  # a name, or the start of names it marks
 
 
 def test_the_slow_marker_is_registered(pytestconfig):

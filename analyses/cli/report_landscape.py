@@ -20,6 +20,7 @@ from analyses.cli.args import (
 )
 from analyses.cli.bounds import count, seed
 from analyses.output.staging import staged_folder
+from landscape.errors import InputError
 
 
 def run(args: argparse.Namespace) -> int:
@@ -29,6 +30,8 @@ def run(args: argparse.Namespace) -> int:
     check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
     check_cache(args.cache)
+    if args.budget < 1:
+        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
     settings = LandscapeSettings(walks=args.walks, length=args.length, ridge_sigma=args.ridge_sigma, grid=args.grid,
                                  budget=args.budget, replicates=args.replicates, improvements=args.improvements,
                                  seed=args.seed, batch=max(1, args.workers if args.dask_workers is None
@@ -64,7 +67,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("--ridge-sigma", type=positive_float, default=0.01, help="ridge walks' Gaussian step (default 0.01)")
     p.add_argument("--grid", type=count("grid points a side", 1000, minimum=2), default=31,
                    help="plane grid points from A's side to B's (default 31)")
-    p.add_argument("--budget", type=count("evaluations a path", 10**7), default=1000, metavar="EVALS",
+    p.add_argument("--budget", type=count("evaluations a path", 10**7, minimum=None), default=1000, metavar="EVALS",
                    help="evaluations per path search (default 1000)")
     p.add_argument("--replicates", type=count("path searches", 1000), default=3,
                    help="path searches per space and pair (default 3)")
