@@ -96,10 +96,13 @@ def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, f
         for key, interval, style, shift, face, what in (
                 ("detection", "detection_interval", "-o", 1.0, colour, "detection"),
                 ("false_bypass", "false_interval", "--s", 1.03, "white", "false bypass")):
-            y = np.array([getattr(p, key) for p in mine])
-            ci = np.array([getattr(p, interval) for p in mine])
-            ax.errorbar(x * shift, y, yerr=np.abs(np.vstack([y - ci[:, 0], ci[:, 1] - y])), fmt=style, color=colour,
-                        markerfacecolor=face, capsize=3, label=f"{name}: {what}")
+            shown = [i for i, p in enumerate(mine) if getattr(p, key) is not None]
+            if not shown:
+                continue
+            y = np.array([getattr(mine[i], key) for i in shown])
+            ci = np.array([getattr(mine[i], interval) for i in shown])
+            ax.errorbar(x[shown] * shift, y, yerr=np.abs(np.vstack([y - ci[:, 0], ci[:, 1] - y])), fmt=style,
+                        color=colour, markerfacecolor=face, capsize=3, label=f"{name}: {what}")
     ax.axhline(target, color="k", ls=":", lw=1, label=f"target: right in {target:.0%}")
     ax.axhline(false_max, color="grey", ls=":", lw=1, label=f"limit: false bypass {false_max:.0%}")
     ax.set_xscale("log")

@@ -145,9 +145,10 @@ class PowerPoint:
         detector: ``old`` or ``new``.
         budget: The nominal evaluations a detection.
         seeds: Seeds tried on each member.
-        detection: Share of right verdicts on the bypass member.
-        detection_interval: Its 95 % Clopper-Pearson interval.
-        false_bypass: Share of ``bypass`` verdicts on the control-ridge and no-ridge members.
+        detection: Share of right verdicts on the bypass member (``None`` when it was not tried).
+        detection_interval: Its 95 % Clopper-Pearson interval (``None`` likewise).
+        false_bypass: Share of ``bypass`` verdicts on the control-ridge and no-ridge members
+            (``None`` when neither was tried).
         false_interval: Its interval.
         right: Share of right verdicts per member.
         mean_evaluations: Mean evaluations a detection, every member.
@@ -157,16 +158,18 @@ class PowerPoint:
     detector: str
     budget: int
     seeds: int
-    detection: float
-    detection_interval: tuple[float, float]
-    false_bypass: float
-    false_interval: tuple[float, float]
+    detection: float | None
+    detection_interval: tuple[float, float] | None
+    false_bypass: float | None
+    false_interval: tuple[float, float] | None
     right: dict[str, float]
     mean_evaluations: float
     max_evaluations: int
 
 
-def _share(k: int, n: int) -> tuple[float, tuple[float, float]]:
+def _share(k: int, n: int) -> tuple[float | None, tuple[float, float] | None]:
+    if n == 0:
+        return None, None
     ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="exact")
     return k / n, (float(ci.low), float(ci.high))
 
@@ -178,9 +181,8 @@ def summarise(trials: Sequence[Trial]) -> list[PowerPoint]:
         mine = [t for t in trials if (t.detector, t.budget) == (detector, budget)]
         ridge = [t for t in mine if t.kind == "ridge"]
         others = [t for t in mine if t.kind != "ridge"]
-        detection, d_ci = _share(sum(t.right for t in ridge), len(ridge)) if ridge else (float("nan"), (0.0, 1.0))
-        false, f_ci = _share(sum(t.verdict == "bypass" for t in others), len(others)) if others else (
-            float("nan"), (0.0, 1.0))
+        detection, d_ci = _share(sum(t.right for t in ridge), len(ridge))
+        false, f_ci = _share(sum(t.verdict == "bypass" for t in others), len(others))
         right = {k: float(np.mean([t.right for t in mine if t.kind == k])) for k in KINDS
                  if any(t.kind == k for t in mine)}
         points.append(PowerPoint(detector, budget, len({t.seed for t in mine}), detection, d_ci, false, f_ci, right,
@@ -203,9 +205,13 @@ class PowerCurve:
     points: tuple[PowerPoint, ...]
 
     def validated_budget(self, detector: str) -> int | None:
-        """The smallest budget at which ``detector`` reached the targets, and every larger one did too."""
+        """The smallest budget at which ``detector`` reached the targets, and every larger one did too.
+
+        A rate that was not measured (no bypass member, or no other) does not count against it.
+        """
         mine = sorted((p for p in self.points if p.detector == detector), key=lambda p: p.budget)
-        good = [p.detection >= TARGET_RATE and p.false_bypass <= FALSE_MAX for p in mine]
+        good = [(p.detection is None or p.detection >= TARGET_RATE) and (p.false_bypass is None or
+                                                                          p.false_bypass <= FALSE_MAX) for p in mine]
         for i, p in enumerate(mine):
             if all(good[i:]):
                 return p.budget

@@ -38,6 +38,12 @@ def _names(what: str, known: tuple[str, ...]) -> Any:
     return parse
 
 
+def _rate(rate: float | None, interval: tuple[float, float] | None) -> str:
+    if rate is None or interval is None:
+        return "not tried".ljust(18)
+    return f"{rate:5.2f} [{interval[0]:.2f}, {interval[1]:.2f}]"
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs every detector at every budget on every member of every seed; prints and writes the curve."""
     import matplotlib.pyplot as plt
@@ -68,8 +74,9 @@ def run(args: argparse.Namespace) -> int:
         cols = ["detector", "budget", "seeds", "detection", "detection_low", "detection_high", "false_bypass",
                 "false_low", "false_high", *[f"right_{k}" for k in args.kinds], "mean_evaluations",
                 "max_evaluations"]
-        folder.write_csv("power.csv", cols, [[p.detector, p.budget, p.seeds, p.detection, *p.detection_interval,
-                                               p.false_bypass, *p.false_interval,
+        folder.write_csv("power.csv", cols, [[p.detector, p.budget, p.seeds, p.detection,
+                                               *(p.detection_interval or (None, None)), p.false_bypass,
+                                               *(p.false_interval or (None, None)),
                                                *[p.right.get(k) for k in args.kinds], p.mean_evaluations,
                                                p.max_evaluations] for p in curve.points])
         folder.write_csv("trials.csv", ["detector", "budget", "kind", "seed", "verdict", "right", "evaluations",
@@ -87,9 +94,8 @@ def run(args: argparse.Namespace) -> int:
           f"{data['evaluations']:,} evaluations, {minutes:.1f} min")
     print("detector  budget  detection [95 % CI]    false bypass [95 % CI]  mean evals  max evals")
     for p in curve.points:
-        print(f"{p.detector:8s} {p.budget:7d}  {p.detection:5.2f} [{p.detection_interval[0]:.2f}, "
-              f"{p.detection_interval[1]:.2f}]      {p.false_bypass:5.2f} [{p.false_interval[0]:.2f}, "
-              f"{p.false_interval[1]:.2f}]   {p.mean_evaluations:9.0f}  {p.max_evaluations:9d}")
+        print(f"{p.detector:8s} {p.budget:7d}  {_rate(p.detection, p.detection_interval)}      "
+              f"{_rate(p.false_bypass, p.false_interval)}   {p.mean_evaluations:9.0f}  {p.max_evaluations:9d}")
     for d in args.detector:
         v = curve.validated_budget(d)
         print(f"{d}: " + (f"validated from {v:,} evaluations a detection" if v is not None else

@@ -23,8 +23,10 @@ def test_a_small_power_curve_is_written_and_printed(capsys, tmp_path):
     rows = (out / "trials.csv").read_text().splitlines()
     assert len(rows) == 1 + 6 and rows[0].startswith("detector,budget,kind,seed,verdict")
     code, text, _ = run(capsys, "bypass-power", "--family", SMALL, "--seeds", "1", "--first-seed", "5", "--budgets",
-                        "3000", "--detector", "new", "--kinds", "none")
-    assert code == 0 and "false bypass" in text and "new" in text
+                        "3000", "--detector", "new", "--kinds", "none", "--out", str(tmp_path / "none"))
+    assert code == 0 and "false bypass" in text and "not tried" in text  # no bypass member: no detection rate
+    (point,) = json.loads((tmp_path / "none" / "power.json").read_text())["points"]
+    assert point["detection"] is None and point["false_bypass"] == 0.0
 
 
 @pytest.mark.parametrize(("argv", "fragment"), [
