@@ -23,6 +23,7 @@ from analyses.cli.args import (
     synthetic_of,
     where_of,
 )
+from analyses.cli.bounds import count
 from landscape.errors import InputError
 
 SPACES = ("full", "control", "body")
@@ -96,12 +97,14 @@ def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
 
 def add_sampling_arguments(p: argparse.ArgumentParser, *, precision: int) -> None:
     """The flags of a LON sample and its node identity, shared by ``lon`` and ``report-networks``."""
-    p.add_argument("--runs", type=positive, default=10, help="runs per space (default 10)")
-    p.add_argument("--budget", type=int, default=1000, metavar="EVALS", help="evaluations per run (default 1000)")
+    p.add_argument("--runs", type=count("runs", 10_000), default=10, help="runs per space (default 10)")
+    p.add_argument("--budget", type=count("evaluations a run", 10_000_000, minimum=None), default=1000,
+                   metavar="EVALS", help="evaluations per run (default 1000)")
     p.add_argument("--climb", default="replace:1", help="the local search's move (default replace:1)")
     p.add_argument("--kick", default="replace:6",
                    help="the perturbation: replace:K, gaussian:SIGMA or uniform:SHARE (default replace:6)")
-    p.add_argument("--patience", type=positive, default=30, help="failed tries that end a climb (default 30)")
+    p.add_argument("--patience", type=count("failed tries", 1_000_000), default=30,
+                   help="failed tries that end a climb (default 30)")
     p.add_argument("--precision", type=int, default=precision, help=f"decimals of node identity (default {precision})")
     p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2,3,4"), metavar="P,P,...",
                    help="also give the metrics at these precisions (the sensitivity)")
@@ -115,9 +118,11 @@ def add_sampling_arguments(p: argparse.ArgumentParser, *, precision: int) -> Non
                    help="with basin: nearest optima each optimum is tested against (default 5)")
     p.add_argument("--basin-points", type=positive, metavar="N",
                    help="with basin: points evaluated inside each segment (default 9)")
-    p.add_argument("--resamples", type=positive, default=200, help="bootstrap resamples of the runs (default 200)")
+    p.add_argument("--resamples", type=count("resamples", 100_000), default=200,
+                   help="bootstrap resamples of the runs (default 200)")
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the sample (default 0)")
-    p.add_argument("--batch", type=positive, help="candidates of a climb evaluated at once (default: the workers)")
+    p.add_argument("--batch", type=count("candidates at once", 10_000),
+                   help="candidates of a climb evaluated at once (default: the workers)")
     p.add_argument("--cache", metavar="FILE", help="evaluation cache file (a rerun simulates nothing again)")
 
 
@@ -258,6 +263,14 @@ def run(args: argparse.Namespace) -> int:
     if args.trace is not None:
         if args.problem is not None or args.run_set is not None or args.space:
             raise InputError("--trace analyses a trace already sampled: drop --problem, --run-set and --space")
+        given = [flag for flag, value, default in (
+            ("--runs", args.runs, 10), ("--budget", args.budget, 1000), ("--climb", args.climb, "replace:1"),
+            ("--kick", args.kick, "replace:6"), ("--patience", args.patience, 30), ("--seed", args.seed, 0),
+            ("--batch", args.batch, None), ("--cache", args.cache, None), ("--starts", args.starts, None))
+            if value != default]
+        if given:
+            raise InputError(f"--trace reads a sample already taken; {', '.join(given)} set how to sample: drop "
+                             f"{'it' if len(given) == 1 else 'them'}")
         if "basin" in args.identity or any(v is not None for v in (args.basin_tolerance, args.basin_neighbours,
                                                                      args.basin_points)):
             raise InputError("a trace names its nodes but holds no genomes, so it has no basin identity: drop "
@@ -298,7 +311,7 @@ def add_command(sub: Any) -> None:
                    help="spaces: full, control (body at the midpoints), body (at --body's); default full,control")
     p.add_argument("--store", metavar="DB", help="with --space body: the store of --body")
     p.add_argument("--body", type=non_negative, metavar="ID", help="with --space body: the individual whose body")
-    add_sampling_arguments(p, precision=3)
+    add_sampling_arguments(p, precision=2)  # one default for a flag two commands share (report-networks: 2)
     p.add_argument("--minimize", action="store_true", help="with --trace: lower fitness is better")
     p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (smoothed)")
     p.add_argument("--out", metavar="DIR", help="folder for traces, GraphML, figures and summary.json")

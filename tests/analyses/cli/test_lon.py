@@ -135,3 +135,23 @@ def test_a_budget_too_small_for_a_climb_is_warned_of_and_still_runs(capsys, tmp_
     lines = err.strip().splitlines()
     assert code == 2 and "likely to reach none" in lines[0] and "full: no run reached a local optimum" in lines[1], err
     assert not (tmp_path / "c").exists()  # refused before any file: no folder left
+
+
+@pytest.mark.parametrize(("argv", "fragment"), [
+    (["lon", "--problem", "bypass", "--runs", "1000000000"], "above the 10,000 allowed"),
+    (["lon", "--problem", "bypass", "--budget", "100000000000"], "above the 10,000,000 allowed"),
+    (["lon", "--problem", "bypass", "--resamples", "10000000"], "above the 100,000 allowed"),
+])
+def test_every_count_has_a_bound_checked_before_any_work(capsys, tmp_path, argv, fragment):
+    with pytest.raises(SystemExit) as e:
+        main([*argv, "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and one_line_error(err) and fragment in err, err
+    assert not (tmp_path / "out").exists()
+
+
+def test_sampling_flags_are_refused_with_a_trace(capsys, tmp_path):
+    trace = tmp_path / "t.txt"
+    trace.write_text("1 2.0 a 3.0 b\n")
+    code, _, err = run(capsys, "lon", "--trace", str(trace), "--runs", "5", "--patience", "9")
+    assert code == 2 and one_line_error(err) and "--runs, --patience set how to sample" in err, err
