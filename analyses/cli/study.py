@@ -53,7 +53,7 @@ class _Progress:
     def __init__(self, study: StudyFile, stage: int | None) -> None:
         status = study_status(study, stage=stage)
         self.total = status.generations_left
-        self.bar = progress_bar(self.total, "study", "gen")
+        self.bar = progress_bar(self.total, "study", "gen", plain=False)  # its own plain line a minute
         study.work.mkdir(parents=True, exist_ok=True)
         self.log = (study.work / "study.log").open("a")
         self.plain = not sys.stderr.isatty()
