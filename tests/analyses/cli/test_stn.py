@@ -38,13 +38,13 @@ def test_two_run_sets_and_their_merged_network(capsys, stores, tmp_path):
 
 
 def test_a_budget_cuts_every_run_at_that_many_evaluations(capsys, stores, tmp_path):
-    # population 6: generation 0 spends 6 evaluations and each generation after it 6 more
+    # population 6 (3 elites): generation 0 spends 6 evaluations and each generation after it 3 more
     code, text, _ = run(capsys, "stn", *stores, "--out", str(tmp_path / "b"), "--precision", "6", "--budget", "12",
                         "--json")
     data = json.loads(text)
     assert code == 0 and data["budget"] == 12
-    # two generations a run, so at most two locations and one move each, over 4 runs
-    assert data["networks"]["merged"]["edges"] <= 4 < data["networks"]["merged"]["nodes"] <= 8
+    # generations 0-2 a run (6 + 3 + 3), so at most three locations and two moves each, over 4 runs
+    assert data["networks"]["merged"]["edges"] <= 8 and 4 < data["networks"]["merged"]["nodes"] <= 12
     code, text, _ = run(capsys, "stn", *stores, "--out", str(tmp_path / "w"), "--precision", "6", "--json")
     assert json.loads(text)["networks"]["merged"]["nodes"] > data["networks"]["merged"]["nodes"]
 
