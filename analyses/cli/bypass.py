@@ -18,8 +18,11 @@ from analyses.cli.args import (
     non_negative,
     positive,
     progress,
+    run_set,
     where_of,
 )
+from analyses.cli.bounds import count
+from analyses.selection import choose
 from landscape.errors import InputError
 
 DEFAULT_BUDGET = 1000
@@ -59,37 +62,22 @@ _tolerance = _number(lambda t: t >= 0, "a finite barrier of 0 or more, in fitnes
 
 
 def _individuals(args: argparse.Namespace) -> tuple[Any, list[tuple[Any, Any]]]:
-    """The problem and the pairs of individuals to test."""
-    from evolve.lineage import Lineage
-
+    """The problem and the pairs of individuals to test (chosen as every command chooses, :mod:`analyses.selection`)."""
     if args.pair and len(args.db) != 1:
         raise InputError("--pair names individuals of one store: give exactly one DB")
     if not args.pair and not args.final_bests and not args.improvements:
         raise InputError("give --pair A,B (repeatable), --final-bests (every pair of the runs' final bests) or "
                          "--improvements N (the N largest morphological improvements, parent and child)")
-    pairs, bests, descriptions, problem = [], [], set(), None
-    for path in args.db:
-        with Lineage(path) as lin:
-            mine = [(lin.individual(a), lin.individual(b)) for a, b in args.pair]
-            if args.improvements:
-                steps = [lin.morphological_improvements(int(r.run)) for r in lin.runs().itertuples()]
-                rows = sorted((row for df in steps for row in df.itertuples()), key=lambda r: (-r.gain, r.child))
-                mine += [(lin.individual(int(r.parent)), lin.individual(int(r.child)))
-                         for r in rows[:args.improvements]]
-            best = [lin.best(int(r.run)) for r in lin.runs().itertuples() if int(r.generations_completed) >= 0] \
-                if args.final_bests else []
-            for ind in [x for p in mine for x in p] + best:
-                descriptions.add(json.dumps(lin.problem(ind.run), sort_keys=True))
-            if problem is None and (mine or best):
-                problem = lin.rebuild((mine[0][0] if mine else best[0]).run)
-            pairs += mine
-            bests += best
-    if len(descriptions) > 1:
-        raise InputError("the individuals come from runs of different problems; test one problem at a time")
-    pairs += list(itertools.combinations(bests, 2))
-    if not pairs or problem is None:
+    ids = [i for p in args.pair for i in p]
+    chosen = choose(args.db, ids=ids, final=args.final_bests, improvements=args.improvements or 0,
+                    run_set=args.run_set)
+    picked = [ind for _, ind in chosen.individuals]
+    pairs = [(picked[2 * k], picked[2 * k + 1]) for k in range(len(args.pair))]
+    pairs += [(a, b) for _, a, b in chosen.pairs]
+    pairs += list(itertools.combinations(picked[len(ids):], 2))
+    if not pairs:
         raise InputError("no pair to test: the stores need at least two runs with an evaluated generation")
-    return problem, pairs
+    return chosen.problem, pairs
 
 
 def run(args: argparse.Namespace) -> int:
@@ -153,8 +141,9 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(summary, indent=2, allow_nan=False, default=float))
         return 0
     rule = summary["settings"]["rule"]
-    print(f"{searched.name}: {len(pairs)} pairs, {replicates} searches a space of {args.budget} evaluations each "
-          f"({args.search} search, {'best replicate' if rule == 'best' else 'median of replicates'}); "
+    plural = "s" if len(pairs) != 1 else ""
+    print(f"{searched.name}: {len(pairs)} pair{plural}, {replicates} searches a space of {args.budget} evaluations "
+          f"each ({args.search} search, {'best replicate' if rule == 'best' else 'median of replicates'}); "
           f"{summary['evaluations']} evaluations, {minutes:.1f} min")
     print(f"   A       B     f(A)     f(B)  straight  frozen    free  difference [{1 - args.alpha:.0%} interval]  "
           "verdict")
@@ -185,15 +174,18 @@ def add_command(sub: Any) -> None:
     p.add_argument("--pair", type=_pair, action="append", default=[], metavar="A,B",
                    help="two individual ids of the (one) store (repeatable)")
     p.add_argument("--final-bests", action="store_true", help="every pair of the runs' final bests")
+    p.add_argument("--run-set", type=run_set, help="only the runs of this run set (a store of several, as the main "
+                   "job's compare.db)")
     p.add_argument("--improvements", type=positive, metavar="N", help="the N largest morphological improvements of "
                    "the stores' lineages: a mutant fitter than its parent, with a body mutation (parent, child)")
     p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (a smoothed "
                    "landscape, K times the cost) instead of the store's own physics")
-    p.add_argument("--budget", type=int, default=DEFAULT_BUDGET, metavar="EVALS", help="evaluations per path "
+    p.add_argument("--budget", type=count("evaluations a path", 10_000_000, minimum=None), default=DEFAULT_BUDGET,
+                   metavar="EVALS", help="evaluations per path "
                    f"search, the same in both spaces (default {DEFAULT_BUDGET}; below the 790 that the power curve in "
                    "docs/bypass.md validated for the body search at 3 replicates, a warning is printed)")
-    p.add_argument("--replicates", type=positive, help="path searches per space (default 3 for the body search, 5 "
-                   "for the random one)")
+    p.add_argument("--replicates", type=count("replicates", 1_000),
+                   help="path searches per space (default 3 for the body search, 5 for the random one)")
     p.add_argument("--search", choices=("body", "random"), default="body", help="body: the body's curve along each "
                    "frozen path, by CMA-ES (default); random: issue 13's random steps in both spaces")
     p.add_argument("--rule", choices=("best", "median"), help="the verdict from the best re-measured replicate of "

@@ -57,3 +57,21 @@ def test_the_readers_of_stores_take_the_filter(capsys, two, tmp_path):
     assert code == 0 and "run set 1: 1 run," in out and "run set 2" not in out
     code, out, _ = run(capsys, "stn", str(two), "--run-set", "1", "--out", str(tmp_path / "s"))
     assert code == 0 and out.startswith("1 run, hypercube")
+
+
+def test_bypass_chooses_from_the_main_job_store_by_run_set(capsys, two):
+    code, _, err = run(capsys, "bypass", str(two), "--final-bests")
+    assert code == 2 and one_line_error(err) and "--run-set 1 or --run-set 2" in err, err
+    import argparse
+
+    from analyses.cli.bypass import _individuals
+
+    args = argparse.Namespace(db=[str(two)], pair=[], final_bests=True, improvements=None, run_set=2)
+    with pytest.raises(InputError, match="no pair to test"):  # one run of set 2: one final best, no pair
+        _individuals(args)
+    from analyses.cli.main import main
+
+    with pytest.raises(SystemExit) as e:
+        main(["bypass", str(two), "--final-bests", "--budget", "100000000000"])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and one_line_error(err) and "above the 10,000,000 allowed" in err, err
