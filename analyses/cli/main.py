@@ -29,6 +29,7 @@ from analyses.cli import (
     report_evolution,
     report_landscape,
     report_networks,
+    report_replication,
     robustness,
     runs,
     smoothing,
@@ -42,7 +43,7 @@ from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
             smoothing, walks, project, bypass, bypass_power, report_landscape, report_networks, lon, stn,
-            study, report, backup)
+            study, report_replication, report, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 
