@@ -61,7 +61,8 @@ SLOW_TESTS = (
     "tests/analyses/cli/test_evolve.py::test_a_run_under_another_solver_stores_it_and_replays_under_it",
     "tests/evolve/test_study.py::test_a_study_stopped_and_moved_to_a_fresh_clone_ends_identical",  # a pool of 2
     "tests/evolve/test_study.py::test_a_study_on_a_dask_cluster_gives_the_same_archives",  # a local Dask cluster
-    "tests/evolve/test_old_physics.py::test_an_old_physics_store_resumes_under_its_own_physics_to_the_same_bits",  # the biped at PGS-100
+    # the biped at PGS-100
+    "tests/evolve/test_old_physics.py::test_an_old_physics_store_resumes_under_its_own_physics_to_the_same_bits",
     "tests/evolve/test_store.py::test_a_store_killed_at_any_step_of_its_creation",  # 24 forked creations, 10 s
     "tests/analyses/cli/test_evolve.py::test_a_second_writer_through_a_hard_link",  # a second process, 13 s
     "tests/analyses/lon/test_basin.py::test_the_same_bits_on_workers_and_the_cost_counted",  # 24.0 s
