@@ -326,13 +326,14 @@ def check_stores(paths: Sequence[str], *, run_set: int | None = None) -> None:
             filter that matches nothing.
     """
     from analyses.selection import check_run_set
+    from evolve.store import open_store
 
     for i, p in enumerate(paths):
         try:
             with Lineage(p) as lin:
                 for run in lin.runs()["run"]:
                     lin.group(int(run))
-            with contextlib.closing(sqlite3.connect(f"{Path(p).resolve().as_uri()}?mode=ro", uri=True)) as con:
+            with contextlib.closing(open_store(p, mode="read")) as con:  # as a reader: no -wal or -shm left
                 for table in ("individuals", "populations", "mutations"):  # what every reader reads
                     con.execute(f"SELECT * FROM {table} LIMIT 1").fetchall()
         except (sqlite3.Error, pd.errors.DatabaseError) as exc:
