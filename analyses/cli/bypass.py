@@ -27,7 +27,7 @@ from landscape.errors import InputError
 
 DEFAULT_BUDGET = 1000
 """The default budget of a path search: above the 790 that the power curve validated for the body
-search at 3 replicates (:data:`analyses.bypass.power.VALIDATED`), where it was right in 95 % of seeds."""
+search at 3 replicates (:data:`analyses.bypass.power.VALIDATED`), where it was right in 20 of 20 seeds."""
 
 
 def _pair(value: str) -> tuple[int, int]:
