@@ -34,14 +34,15 @@ def draw_curves(ax: Axes, runs: Sequence[ArchivedRun], label: str, *, title: str
     for c in curves:
         ax.plot(generations, c, color=colour(label), alpha=0.25, lw=0.7)
     q1, median, q3 = np.quantile(curves, [0.25, 0.5, 0.75], axis=0)
-    ax.fill_between(generations, q1, q3, color=colour(label), alpha=0.25, lw=0, label="interquartile band")
+    if len(runs) > 1:  # one run has no band to draw
+        ax.fill_between(generations, q1, q3, color=colour(label), alpha=0.25, lw=0, label="interquartile band")
     ax.plot(generations, median, color="black", lw=1.6, ls="--" if len(runs) == 1 else "-",
             label=f"median of {len(runs)} runs" if len(runs) > 1 else "the one run")
     ax.set_xlabel("generation")
     ax.set_ylabel("best fitness (ul)")
     ax.set_title(title or f"set {label}")
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="lower right", fontsize=8)  # best-so-far curves rise: the lower right stays empty
 
 
 def draw_body_distances(ax: Axes, runs: Sequence[ArchivedRun], names: Sequence[str], label: str) -> None:

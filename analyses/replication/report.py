@@ -30,13 +30,9 @@ from evolve.study import format_seconds
 from landscape.registry import rebuild
 
 
-def _minutes(seconds: float) -> str:
-    return format_seconds(seconds)
-
-
 def _figures(result: Replication, folder: ReportFolder) -> list[str]:
     names = []
-    sets = [s for s in result.sets]
+    sets = list(result.sets)
     if not sets:
         return names
     fig, axes = plt.subplots(1, len(sets), figsize=(4.0 * len(sets), 3.6), sharey=True, squeeze=False)
@@ -79,7 +75,7 @@ def _table(result: Replication) -> list[str]:
             f"{s.first_walker.ert:,.0f} [{s.first_walker.low:,.0f}, {s.first_walker.high:,.0f}]")
         lines.append(f"| {s.label} | {s.what} | {s.runs} of {s.planned} | {s.median:.2f} | {s.q1:.2f}-{s.q3:.2f} | "
                      f"{s.best:.2f} | {s.walkers} | {s.runs_with_walkers} | {ert} | {s.com_height:.3f} | "
-                     f"{_minutes(s.seconds)} |")
+                     f"{format_seconds(s.seconds)} |")
     return lines
 
 
@@ -108,7 +104,7 @@ def _rescores(result: Replication) -> list[str]:
     lines = ["## The winner's curse, and the bodies' share", "",
              f"Every final best scored again as the lower median of {r.starts} leaned starts, and each variable-body "
              "final controller on the default body (every body gene at the middle of its range, set 1's body), one "
-             f"start: {r.evaluations} evaluations, {r.simulations} simulations, {_minutes(r.seconds)}.", "",
+             f"start: {r.evaluations} evaluations, {r.simulations} simulations, {format_seconds(r.seconds)}.", "",
              "| set | median as evolved | median smoothed | median drop | median on the default body |",
              "|---|---|---|---|---|"]
     for s in result.sets:
@@ -147,7 +143,7 @@ def _knockouts(result: Replication) -> list[str]:
     lines = ["## Knockouts over every run", "",
              "Every best-so-far improvement of every archived run knocked out against its parent (the paper's Fig. 5 "
              "over all of them); each that edits the body is matched with random edits of the same kinds and sizes "
-             f"on the same parent. {k.evaluations:,} genomes evaluated, {_minutes(k.seconds)}.", "",
+             f"on the same parent. {k.evaluations:,} genomes evaluated, {format_seconds(k.seconds)}.", "",
              "| set | improvements | with body and control edits | total gain (ul) | morphology share (Moebius part) | "
              "morphology share (paper: child minus body undone) | positive interaction share |",
              "|---|---|---|---|---|---|---|"]
@@ -220,7 +216,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  f"**Physics:** {physics_text(study.physics.to_dict())}.", "",
                  f"**Protocol:** population {study.ga.population}, generations 0-{study.ga.generations}, "
                  f"{study.ga.evaluations:,} evaluations a run. **Budget so far:** {evaluations:,} evaluations over "
-                 f"{len(runs.runs)} runs, {_minutes(seconds)} of evaluation time.", "",
+                 f"{len(runs.runs)} runs, {format_seconds(seconds)} of evaluation time.", "",
                  "## Table 2 at this stage", "", *_table(result), "",
                  *_claims(result),
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",

@@ -84,8 +84,10 @@ def rescore(runs: StudyRuns, *, starts: int = 5, where: Where | None = None,
     """Scores every archived final best on the smoothed landscape and (variable bodies) on the default body."""
     t0 = time.perf_counter()
     jobs: dict[tuple[int, str, int], list[tuple[int, np.ndarray]]] = {}
+    configs: dict[str, Any] = {}
     for i, run in enumerate(runs.runs):
         run_set, config = _biped(run.problem)
+        configs[repr(config)] = config
         key = (run_set, repr(config), starts)
         jobs.setdefault(key, []).append((i, run.full_genome))
         if run.body_genes.size:
@@ -93,7 +95,6 @@ def rescore(runs: StudyRuns, *, starts: int = 5, where: Where | None = None,
             default = run.full_genome.copy()
             default[body_free.layout.morphology_loci] = 0.0
             jobs.setdefault((run_set, repr(config), 1), []).append((-1 - i, default))
-    configs = {repr(_biped(r.problem)[1]): _biped(r.problem)[1] for r in runs.runs}
     smoothed: dict[int, float] = {}
     default_body: dict[int, float] = {}
     evaluations = simulations = 0

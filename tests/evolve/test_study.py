@@ -145,7 +145,7 @@ def test_a_protocol_that_contradicts_an_archive_is_refused_and_nothing_is_touche
     assert {p: p.read_bytes() for p in (tmp_path / "archive").iterdir()} == before
     path.write_text(STUDY.replace('seeds = "1-2"', 'seeds = "2-3"'))
     with pytest.raises(InputError, match=r"seta-seed1\.lineage is a run the study file does not name"):
-        read_study(path) and run_study(read_study(path), SerialExecutor)
+        run_study(read_study(path), SerialExecutor)
     assert {p: p.read_bytes() for p in (tmp_path / "archive").iterdir()} == before
 
 
