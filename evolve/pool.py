@@ -108,7 +108,16 @@ class PoolExecutor:
                 warm = [pool.submit(int, 0) for _ in range(self.workers)]  # start every worker now
             for f in warm:
                 f.result()
-        except BrokenProcessPool:
+        except (BrokenProcessPool, OSError) as error:
+            # A worker that dies during the submits can break the pool between submit()'s check and
+            # its spawn of the next worker, whose queue is then closed: the same death, seen late.
+            broken = pool is not None and bool(pool._broken)
+            if pool is not None:
+                _kill(pool)
+            if isinstance(error, OSError) and not broken:
+                raise
+            raise BrokenProcessPool("a worker died while the pool started") from error
+        except BaseException:
             if pool is not None:
                 _kill(pool)
             raise

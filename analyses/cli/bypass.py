@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import itertools
 import json
 import math
@@ -12,7 +13,9 @@ from collections.abc import Callable
 from typing import Any
 
 from analyses.cli.args import (
+    add_cache_argument,
     add_executor_arguments,
+    check_cache,
     check_output,
     check_stores,
     non_negative,
@@ -22,6 +25,7 @@ from analyses.cli.args import (
     where_of,
 )
 from analyses.cli.bounds import count
+from analyses.output.staging import staged_folder
 from analyses.selection import choose
 from landscape.errors import InputError
 
@@ -90,11 +94,13 @@ def run(args: argparse.Namespace) -> int:
     from analyses.bypass.power import budget_warning
     from analyses.output.report_folder import ReportFolder
     from analyses.walks.smoothing import smoothed
+    from evolve.cache import EvaluationCache
     from evolve.evaluator import Evaluator
 
     check_stores(args.db)
     if args.out is not None:
         check_output(args.out, directory=True)
+    check_cache(args.cache)
     if args.budget < 1:
         raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
     replicates = args.replicates if args.replicates is not None else (3 if args.search == "body" else 5)
@@ -108,11 +114,15 @@ def run(args: argparse.Namespace) -> int:
     warning = budget_warning(args.budget, replicates, args.search)
     if warning is not None:
         print(f"landscape bypass: {warning}", file=sys.stderr)
-    folder = ReportFolder(args.out) if args.out is not None else None
     rows, found = [], []
     started = time.perf_counter()
-    with progress(len(pairs), "bypass", "pair") as bar, Evaluator(searched, where=where_of(args)) as ev, \
-            Evaluator(measured if measured is not None else searched, where=where_of(args)) as mv:
+    with contextlib.ExitStack() as stack:
+        folder = ReportFolder(stack.enter_context(staged_folder(args.out))) if args.out is not None else None
+        cache = stack.enter_context(contextlib.closing(EvaluationCache(args.cache or ":memory:")))
+        bar = stack.enter_context(progress(len(pairs), "bypass", "pair"))
+        ev = stack.enter_context(Evaluator(searched, cache, where=where_of(args)))
+        mv = stack.enter_context(Evaluator(measured if measured is not None else searched, cache,
+                                           where=where_of(args)))
         for a, b in pairs:
             al = align_hidden(searched.layout, a.genome, b.genome)
             genome_b = al.genome if args.align else b.genome
@@ -127,16 +137,17 @@ def run(args: argparse.Namespace) -> int:
             if folder is not None:
                 plot_detection(d, folder.file(f"pair-{a.id}-{b.id}.png"), title=f"{a.id} and {b.id}: {summary_line(d)}")
             bar.update(1)
-    minutes = (time.perf_counter() - started) / 60
-    test = pairs_test(found)
-    summary = {"problem": searched.name, "pairs": rows, "test": test.to_dict(), "warning": warning,
-               "settings": {"budget_per_path": args.budget, "replicates": replicates, "quantile": args.quantile,
-                            "search": args.search, "rule": found[0].decision.rule if found[0].decision else None,
-                            "tolerance": args.tolerance, "alpha": args.alpha, "align": args.align, "seed": args.seed,
-                            "starts": args.starts, "measure_starts": args.measure_starts},
-               "evaluations": sum(d.evaluations for d in found), "minutes": minutes}
-    if folder is not None:
-        folder.write_json("summary.json", summary)
+        minutes = (time.perf_counter() - started) / 60
+        test = pairs_test(found)
+        summary = {"problem": searched.name, "pairs": rows, "test": test.to_dict(), "warning": warning,
+                   "settings": {"budget_per_path": args.budget, "replicates": replicates, "quantile": args.quantile,
+                                "search": args.search, "rule": found[0].decision.rule if found[0].decision else None,
+                                "tolerance": args.tolerance, "alpha": args.alpha, "align": args.align,
+                                "seed": args.seed,
+                                "starts": args.starts, "measure_starts": args.measure_starts},
+                   "evaluations": sum(d.evaluations for d in found), "minutes": minutes}
+        if folder is not None:
+            folder.write_json("summary.json", summary)
     if args.json:
         print(json.dumps(summary, indent=2, allow_nan=False, default=float))
         return 0
@@ -203,5 +214,6 @@ def add_command(sub: Any) -> None:
     p.add_argument("--seed", type=non_negative, default=0, help="seed of the first search (default 0)")
     p.add_argument("--out", metavar="DIR", help="write a figure per pair and summary.json into DIR")
     p.add_argument("--json", action="store_true", help="print JSON")
+    add_cache_argument(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

@@ -1,6 +1,8 @@
 """``landscape bypass`` end to end on stores of synthetic problems, and its bad input."""
 
+import contextlib
 import json
+import sqlite3
 
 import pytest
 
@@ -127,3 +129,36 @@ def test_a_store_of_the_bypass_family(capsys, tmp_path):
     code, out, _ = run(capsys, "bypass", str(db), "--final-bests", "--replicates", "1", "--budget", "200", "--json")
     data = json.loads(out)
     assert code == 0 and data["problem"] == "bypass-family-none-6c2m-seed2" and len(data["pairs"]) == 1
+
+
+def _rows(cache):
+    with contextlib.closing(sqlite3.connect(cache)) as con:
+        return con.execute("SELECT count(*) FROM evaluations").fetchone()[0]
+
+
+def test_a_cache_makes_a_second_run_identical_and_a_failed_run_leaves_no_folder(capsys, store, tmp_path, monkeypatch):
+    cache = tmp_path / "bypass.cache.db"
+    argv = ["bypass", str(store), "--pair", "0,5", "--replicates", "1", "--budget", "300", "--cache", str(cache),
+            "--json"]
+    code, first, _ = run(capsys, *argv)
+    assert code == 0 and cache.stat().st_size > 0
+    held = _rows(cache)
+    code, second, _ = run(capsys, *argv)
+    strip = [{k: v for k, v in json.loads(o).items() if k != "minutes"} for o in (first, second)]
+    assert code == 0 and strip[0] == strip[1]
+    assert _rows(cache) == held > 0  # nothing new was simulated
+    (tmp_path / "not-a-cache.db").write_text("hello")
+    code, _, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--cache", str(tmp_path / "not-a-cache.db"),
+                       "--out", str(tmp_path / "never"))
+    assert code == 2 and one_line_error(err) and not (tmp_path / "never").exists()
+
+    import analyses.bypass.pairs as pairs
+
+    def fail(found):
+        raise RuntimeError("the test stops here")
+
+    monkeypatch.setattr(pairs, "pairs_test", fail)
+    with pytest.raises(RuntimeError):
+        main(["bypass", str(store), "--pair", "0,5", "--replicates", "1", "--budget", "300",
+              "--out", str(tmp_path / "half")])
+    assert not (tmp_path / "half").exists() and not list(tmp_path.glob(".half.*"))
