@@ -151,6 +151,7 @@ def cases() -> list[tuple[str, ...]]:
     out += _each(bp, "--budget", ("0", "abc", "10**9")) + _each(bp, "--replicates", ("0", "10**9"))
     out += _each(bp, "--quantile", ("0.5", "-1", "abc")) + _each(bp, "--out", ("afile",))
     out += _each(bp, "--starts", ("0",)) + _each(bp, "--improvements", ("0", "-1")) + _each(bp, "--workers", ("1000",))
+    out += _each([*bp, "--out", "bpo"], "--cache", BAD_CACHES)
     # report-landscape
     rl = ["report-landscape", "syn.db", "--out", "rl"]
     out += [*_stores(["report-landscape"], ["--out", "rl"]), ("report-landscape", "syn.db", "--out", "afile")]
