@@ -72,7 +72,7 @@ def read_folder(path: str | Path) -> Study | Index:
         return _read_index(p, p.name or p.resolve().name)
     if not holds_study(p):
         raise InputError(f"{p} holds no study: no README.md or summary.json in it or in any folder below it; "
-                         "pass a report folder such as reports/walking")
+                         "pass a report folder such as reports/replication")
     return read_study(p)
 
 
