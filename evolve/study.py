@@ -28,8 +28,8 @@ from evolve.lineage import Lineage
 from evolve.runs import create_runs, evolve_runs
 from evolve.store import open_store
 from evolve.study_file import StudyFile
+from landscape.biped.problem import make_problem
 from landscape.errors import InputError
-from landscape.problem import make_problem
 from landscape.registry import normalize, rebuild
 from landscape.subspace import freeze_morphology
 

@@ -44,7 +44,7 @@ from pathlib import Path
 from typing import Any
 
 from evolve.config import GAConfig
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
 from landscape.errors import InputError
 from landscape.registry import rebuild
 

@@ -1,32 +1,19 @@
-"""The Problem protocol, and the paper's biped as a Problem.
+"""The Problem protocol, and the optional capabilities a problem may add to it.
 
 Every analysis in this toolkit sees only a :class:`Problem`: a genome layout, an ``evaluate``
-method, a name and its config. :func:`make_problem` gives the four agents of Table 2;
+method, a name, its config and the description that rebuilds it. What only some problems can do
+is asked of the problem as a capability (:class:`Smoothable`, :class:`Simulated`), never by the
+name of the factory that made it, so a new problem with starts or physics needs no analysis
+changed. :func:`landscape.make_problem` gives the paper's four bipeds (:mod:`landscape.biped`);
 :class:`landscape.FunctionProblem` wraps any function of a genome.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any, Literal, Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
-import numpy as np
-
-from landscape.biped import JOINT_RANGES
-from landscape.config import SimConfig
-from landscape.controller import WEIGHT_NAMES, Controller
 from landscape.evaluation import Evaluation
-from landscape.genome import GenomeLayout, Locus
-from landscape.morphology import (
-    BLOCK_LENGTH_RANGE,
-    BLOCK_POSITION_RANGE,
-    BLOCK_WIDTH_RANGE,
-    RADIUS_RANGE,
-    Morphology,
-)
-from landscape.registry import register_problem
-from landscape.simulate import Simulator, StartPose
-from landscape.starts import evaluate_from_starts
+from landscape.genome import GenomeLayout
 
 
 @runtime_checkable
@@ -46,126 +33,21 @@ class Problem(Protocol):
     def evaluate(self, genome: object, *, trajectory: bool = False) -> Evaluation:
         """Evaluates one genome; raises ``ValueError`` on a genome the layout refuses."""
 
-
-@dataclass(frozen=True)
-class RunSet:
-    """One row of the paper's Table 2.
-
-    Attributes:
-        number: 1 to 4.
-        morphology: ``"fixed"`` (body parameters at their range midpoints) or ``"variable"``.
-        blocks: Whether the body carries the five mass blocks.
-        runs: Independent runs the paper made.
-    """
-
-    number: int
-    morphology: Literal["fixed", "variable"]
-    blocks: bool
-    runs: int
-
-
-RUN_SETS: dict[int, RunSet] = {
-    1: RunSet(1, "fixed", False, 30),
-    2: RunSet(2, "variable", False, 30),
-    3: RunSet(3, "fixed", True, 20),
-    4: RunSet(4, "variable", True, 20),
-}
-
-RADIUS_LOCI: tuple[Locus, ...] = tuple(
-    Locus(name, "morphology", *RADIUS_RANGE) for name in ("lower_leg_radius", "upper_leg_radius", "waist_radius")
-)
-"""Run set 2's body genes, in the paper's order."""
-
-BLOCK_LOCI: tuple[Locus, ...] = (
-    *(Locus(f"{s}_block_width", "morphology", *BLOCK_WIDTH_RANGE) for s in ("lower", "upper", "waist")),
-    *(Locus(f"{s}_block_length", "morphology", *BLOCK_LENGTH_RANGE) for s in ("lower", "upper", "waist")),
-    *(Locus(f"{s}_block_position", "morphology", *BLOCK_POSITION_RANGE) for s in ("lower", "upper")),
-)
-"""Run set 4's body genes, in the paper's order: widths, lengths, placements."""
-
-
-def biped_layout(run_set: RunSet, config: SimConfig) -> GenomeLayout:
-    """The genome layout of a run set's agent under ``config`` (whose weight scale sets ranges)."""
-    w = config.weight_scale
-    control = [Locus(name, "control", -w, w) for name in WEIGHT_NAMES]
-    if run_set.morphology == "fixed":
-        return GenomeLayout(tuple(control))
-    return GenomeLayout.interleaved(control, BLOCK_LOCI if run_set.blocks else RADIUS_LOCI)
-
-
-class BipedProblem:
-    """The paper's biped, one agent of Table 2, as a :class:`Problem`.
-
-    Args:
-        run_set: Which agent.
-        config: Physics and evaluation settings.
-    """
-
-    def __init__(self, run_set: RunSet, config: SimConfig | None = None) -> None:
-        self.run_set = run_set
-        self.config = config if config is not None else SimConfig()
-        self.name = f"biped-set{run_set.number}"
-        self.layout = biped_layout(run_set, self.config)
-        self.simulator = Simulator(self.config)
-
-    def __repr__(self) -> str:
-        return f"BipedProblem(run_set={self.run_set.number}, genome_length={len(self.layout)})"
-
-    def morphology(self, genome: object) -> Morphology:
-        """The body a genome encodes (the midpoint body for fixed-morphology run sets)."""
-        _, values = self.layout.decode(self.layout.validate(genome))
-        return Morphology.from_parameters(values, blocks=self.run_set.blocks)
-
-    def controller(self, genome: object) -> Controller:
-        """The network a genome encodes."""
-        weights, _ = self.layout.decode(self.layout.validate(genome))
-        return Controller(weights, JOINT_RANGES)
-
-    def evaluate(
-        self, genome: object, *, trajectory: bool = False, start: StartPose | None = None
-    ) -> Evaluation:
-        """Simulates one genome, from each of ``config.starts`` starts (:mod:`landscape.starts`).
-
-        Args:
-            genome: ``len(self.layout)`` genes in [-1, 1].
-            trajectory: Also return the centre of mass path (of the start that scores).
-            start: One start other than standing still (for constructed cases and baselines); it
-                replaces the config's starts.
-
-        Raises:
-            ValueError: On a genome of the wrong length, with NaN, or outside [-1, 1].
-        """
-        g = self.layout.validate(genome)
-        weights, values = self.layout.decode(g)
-        body = Morphology.from_parameters(values, blocks=self.run_set.blocks)
-        policy = Controller(weights, JOINT_RANGES)
-        if start is not None:
-            return self.simulator.run(body, policy, trajectory=trajectory, start=start)
-        return evaluate_from_starts(
-            self.config, lambda pose: self.simulator.run(body, policy, trajectory=trajectory, start=pose)
-        )
-
     def describe(self) -> dict[str, Any]:
-        """The recipe (:func:`landscape.rebuild`): the run set and the full physics, JSON-ready, for stores."""
-        return {"factory": "biped", "args": {"run_set": self.run_set.number, "config": self.config.to_dict()},
-                "name": self.name, "genome_length": len(self.layout)}
+        """The JSON-ready recipe :func:`landscape.rebuild` turns back into this problem."""
 
 
-def make_problem(run_set: int, config: SimConfig | None = None) -> BipedProblem:
-    """The agent of one of the paper's four run sets (Table 2).
+@runtime_checkable
+class Smoothable(Protocol):
+    """A problem whose fitness can be scored over several starts: a smoothed landscape of it."""
 
-    Args:
-        run_set: 1, 2, 3 or 4.
-        config: Physics and evaluation settings; the defaults if ``None``.
-
-    Raises:
-        ValueError: On a run set other than 1 to 4.
-    """
-    if isinstance(run_set, bool) or not isinstance(run_set, (int, np.integer)) or int(run_set) not in RUN_SETS:
-        raise ValueError(f"unknown run set {run_set!r}; expected one of 1, 2, 3, 4 (Table 2)")
-    return BipedProblem(RUN_SETS[int(run_set)], config)
+    def with_starts(self, starts: int) -> Problem:
+        """The same problem with each genome scored over ``starts`` starts (rebuildable, as any)."""
 
 
-@register_problem("biped")
-def _biped(run_set: int, config: dict[str, Any] | None = None) -> BipedProblem:
-    return make_problem(run_set, None if config is None else SimConfig.from_dict(config))
+@runtime_checkable
+class Simulated(Protocol):
+    """A problem evaluated by a physics simulation, whose settings a report states."""
+
+    def physics(self) -> dict[str, Any]:
+        """The physics settings it simulates under, JSON-ready (as stores keep them)."""

@@ -10,11 +10,16 @@ it gets has the stored name and genome length, so a store, a cache or a worker p
 description back into a problem that evaluates every genome to the same bits
 (:func:`landscape.check_problem` checks that round trip).
 
-Built-in factories: ``biped`` (:func:`landscape.make_problem`), ``bypass``, ``rugged`` and
-``multilinear`` (:mod:`landscape.synthetic`), ``funnels`` (:mod:`landscape.funnels`), ``subspace``
-(:func:`landscape.freeze`) and
-``function`` (a :class:`landscape.FunctionProblem` over a function registered with
-:func:`register_function`). They are registered when ``landscape`` is imported.
+Built-in factories: ``bypass``, ``rugged`` and ``multilinear`` (:mod:`landscape.synthetic`),
+``funnels`` (:mod:`landscape.funnels`), ``subspace`` (:func:`landscape.freeze`) and ``function``
+(a :class:`landscape.FunctionProblem` over a function registered with :func:`register_function`)
+are registered when ``landscape`` is imported; ``biped`` (:func:`landscape.make_problem`) when
+:mod:`landscape.biped` is, which the registry does itself the first time a description names it,
+so the core needs no physics and a biped's store still rebuilds with no import by the caller.
+
+A factory may also say what its descriptions hold (:func:`run_set_of`, :func:`physics_of`), so a
+store's runs are grouped and their physics stated without rebuilding them, and without asking
+which factory made them.
 
 Descriptions written before the registry (lineage stores of schema version 1: ``name``,
 ``run_set``, ``genome_length`` and ``config``, no ``factory``) are read as the biped's.
@@ -30,15 +35,25 @@ from landscape.errors import InputError
 
 F = TypeVar("F", bound=Callable[..., Any])
 
+Reader = Callable[[Mapping[str, Any]], Any]
+
 _FACTORIES: dict[str, Callable[..., Any]] = {}
+_READERS: dict[str, dict[str, Reader]] = {}
 _FUNCTIONS: dict[str, Callable[..., Any]] = {}
+_ELSEWHERE: dict[str, str] = {"biped": "landscape.biped.problem"}
+"""Built-in factories registered by a module the core does not import: imported when named."""
 
 
-def register_problem(name: str) -> Callable[[F], F]:
+def register_problem(name: str, *, run_set: Reader | None = None, physics: Reader | None = None) -> Callable[[F], F]:
     """Registers a problem factory under ``name`` (a decorator).
 
     The factory takes JSON-ready keyword arguments and returns a problem whose ``describe()``
     names ``name`` and those arguments.
+
+    Args:
+        name: The factory's name in descriptions.
+        run_set: For a problem that is one of the paper's run sets: its number, from the args.
+        physics: For a simulated problem: its physics settings, JSON-ready, from the args.
 
     Raises:
         ValueError: If another factory already has the name.
@@ -48,14 +63,22 @@ def register_problem(name: str) -> Callable[[F], F]:
         if _FACTORIES.get(name, factory) is not factory:
             raise ValueError(f"a problem factory named {name!r} is already registered")
         _FACTORIES[name] = factory
+        _READERS[name] = {k: f for k, f in (("run_set", run_set), ("physics", physics)) if f is not None}
         return factory
 
     return decorate
 
 
 def registered_problems() -> tuple[str, ...]:
-    """The names of the registered problem factories, sorted."""
-    return tuple(sorted(_FACTORIES))
+    """The names of the registered problem factories (and of the built-in ones not yet imported), sorted."""
+    return tuple(sorted({*_FACTORIES, *_ELSEWHERE}))
+
+
+def _load(name: object) -> bool:
+    """Whether a factory of that name is registered, importing a built-in one's module if need be."""
+    if isinstance(name, str) and name not in _FACTORIES and name in _ELSEWHERE:
+        importlib.import_module(_ELSEWHERE[name])
+    return name in _FACTORIES
 
 
 def function_key(function: Callable[..., Any]) -> str:
@@ -128,7 +151,7 @@ def rebuild(description: Mapping[str, Any]) -> Any:
     if name is None:
         raise InputError(f"problem {d.get('name')!r} cannot be rebuilt: it names no factory (a FunctionProblem "
                          "over an unregistered function); register it with @landscape.register_function")
-    if name not in _FACTORIES:
+    if not _load(name):
         raise InputError(f"problem factory {name!r} is not registered; known: {', '.join(registered_problems())}")
     args = d.get("args", {})
     if not isinstance(args, Mapping):
@@ -151,13 +174,19 @@ def base_description(description: Mapping[str, Any]) -> dict[str, Any]:
     return d
 
 
+def _read(description: Mapping[str, Any], what: str) -> Any:
+    """What the factory of the problem under any subspaces reads from its args; ``None`` if it says nothing."""
+    d = base_description(description)
+    name = d.get("factory")
+    reader = _READERS.get(name, {}).get(what) if _load(name) else None
+    return None if reader is None else reader(d.get("args") or {})
+
+
 def run_set_of(description: Mapping[str, Any]) -> int | None:
     """The paper's run set of a biped problem (or of a subspace of one); ``None`` for any other problem."""
-    d = base_description(description)
-    return int(d["args"]["run_set"]) if d.get("factory") == "biped" else None
+    return _read(description, "run_set")
 
 
 def physics_of(description: Mapping[str, Any]) -> dict[str, Any] | None:
     """The stored physics settings (``SimConfig.to_dict``) of a biped problem; ``None`` for any other."""
-    d = base_description(description)
-    return dict(d["args"].get("config") or {}) if d.get("factory") == "biped" else None
+    return _read(description, "physics")

@@ -12,8 +12,8 @@ import pytest
 
 os.environ.setdefault("LANDSCAPE_WORKERS", "1")  # commands default to every core; tests to one unless they say
 
-from landscape.config import SimConfig
-from landscape.problem import make_problem
+from landscape.biped.config import SimConfig
+from landscape.biped.problem import make_problem
 
 SLOW_MODULES = (
     "tests/analyses/bypass/test_detector.py",  # 44 detector runs in 2 and 63 dimensions: 20 min measured in all

@@ -16,10 +16,10 @@ from typing import Any
 
 import numpy as np
 
-from landscape.baseline import fall_baseline
-from landscape.config import SimConfig
+from landscape.biped.baseline import fall_baseline
+from landscape.biped.config import SimConfig
+from landscape.biped.problem import RUN_SETS, make_problem
 from landscape.evaluation import Evaluation
-from landscape.problem import RUN_SETS, make_problem
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ has converged) on three things, all measured in one run:
 3. **Cost**: evaluations per second of the whole mix, world building included. Every genome is
    evaluated under every setting before the next genome (in a rotating order), so load from
    elsewhere on the machine falls on all settings alike; ``ratio`` is a setting's speed over the
-   speed of the base physics (today's default, :class:`~landscape.config.SimConfig` ``()``,
+   speed of the base physics (today's default, :class:`~landscape.biped.config.SimConfig` ``()``,
    unless the command's ``--physics`` changes it), the median over passes.
 """
 
@@ -32,9 +32,9 @@ import numpy as np
 from scipy import stats
 
 from analyses.bench.servo import DRIVES, Tracking, run_drive, tracking
-from landscape.config import SimConfig
-from landscape.problem import make_problem
-from landscape.simulate import StartPose
+from landscape.biped.config import SimConfig
+from landscape.biped.problem import make_problem
+from landscape.biped.simulate import StartPose
 
 CHAOS_LEAN = 1e-4
 """Radians: the lean of the reference's own second start (the agreement no setting can beat)."""

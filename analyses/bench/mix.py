@@ -13,7 +13,7 @@ import numpy as np
 
 from analyses.bench.fidelity import Genome
 from evolve.lineage import Lineage
-from landscape.problem import make_problem
+from landscape.biped.problem import make_problem
 
 
 def random_genomes(per_set: int, *, seed: int, run_sets: Sequence[int] = (1, 2, 3, 4)) -> list[Genome]:

@@ -33,10 +33,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from landscape.biped import JOINT_RANGES
-from landscape.config import SimConfig
-from landscape.morphology import Morphology
-from landscape.simulate import Simulator, StartPose
+from landscape.biped.body import JOINT_RANGES
+from landscape.biped.config import SimConfig
+from landscape.biped.morphology import Morphology
+from landscape.biped.simulate import Simulator, StartPose
 
 DRIVE_STEPS = 200
 """Steps of every drive: the first 200 steps of an evaluation."""

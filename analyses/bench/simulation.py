@@ -26,8 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from landscape._pybullet import pb
-from landscape.problem import BipedProblem
+from landscape.biped._pybullet import pb
+from landscape.biped.problem import BipedProblem
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ for a chaotic gait that rounding can move fitness, so the detector reports B's f
 relabelling beside the stored one.
 
 The relabelling applies to a problem whose control loci are the biped network's
-(:data:`landscape.controller.WEIGHT_NAMES`, in order); for any other problem B is left as it is.
+(:data:`landscape.biped.controller.WEIGHT_NAMES`, in order); for any other problem B is left as it is.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from landscape.controller import HIDDEN_PERMUTATIONS, WEIGHT_NAMES, permuted_weight_order
+from landscape.biped.controller import HIDDEN_PERMUTATIONS, WEIGHT_NAMES, permuted_weight_order
 from landscape.genome import GenomeLayout
 
 

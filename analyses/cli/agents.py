@@ -7,7 +7,7 @@ from typing import Any
 
 from analyses.cli.args import print_json, progress
 from analyses.cli.bounds import MAX_STEPS, count, seed
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
 
 
 def run(args: argparse.Namespace) -> int:

@@ -31,9 +31,9 @@ from analyses.output.progress import progress_bar
 from evolve.config import GAConfig
 from evolve.executors import Where
 from evolve.lineage import Lineage
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
+from landscape.biped.problem import RUN_SETS, make_problem
 from landscape.errors import InputError
-from landscape.problem import RUN_SETS, make_problem
 from landscape.registry import registered_problems
 
 EXIT_USAGE = 2

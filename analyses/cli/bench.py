@@ -25,7 +25,7 @@ from analyses.cli.args import (
 )
 from analyses.cli.bounds import count, max_workers, seed, workers
 from evolve.config import GAConfig
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
 from landscape.errors import InputError
 
 _EXECUTORS = ("serial", "pool", "dask")

@@ -32,7 +32,7 @@ from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
 from evolve.runs import create_runs, evolve_runs, generations_left, resume_targets
 from evolve.store import open_store
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
 from landscape.errors import InputError
 
 

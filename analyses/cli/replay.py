@@ -1,6 +1,6 @@
 """``landscape replay``: re-simulate a logged individual under its run's stored problem and compare.
 
-With ``--animation`` the re-simulation is filmed (:mod:`landscape.render`): the frames come from
+With ``--animation`` the re-simulation is filmed (:mod:`landscape.biped.render`): the frames come from
 the very run whose fitness is compared, so a film that says "identical" shows the logged gait.
 """
 
@@ -15,9 +15,9 @@ from typing import Any
 
 from analyses.cli.args import positive, write_trajectory
 from evolve.lineage import Lineage
-from landscape.animation import FORMATS, check_animation_path, frame_milliseconds, write_animation
+from landscape.biped.animation import FORMATS, check_animation_path, frame_milliseconds, write_animation
+from landscape.biped.render import Camera, film
 from landscape.errors import InputError
-from landscape.render import Camera, film
 
 DEFAULT_EVERY = 12
 """Physics steps between frames: 20 frames a second of simulated time at the 1/240 s step."""

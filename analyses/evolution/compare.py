@@ -19,7 +19,7 @@ from scipy import stats
 
 from analyses.output.tables import group_name, group_order, incomplete_text, runs_text
 from evolve.lineage import Lineage
-from landscape.baseline import fall_baseline
+from landscape.biped.baseline import fall_baseline
 from landscape.evaluation import GaitSummary
 from landscape.registry import base_description, rebuild
 

@@ -41,7 +41,7 @@ from analyses.output.tables import incomplete_text, runs_text
 from analyses.selection import open_lineage
 from evolve.config import GAConfig
 from evolve.lineage import Lineage
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
 from landscape.errors import InputError
 from landscape.evaluation import WALK_MIN_DISTANCE
 

@@ -17,10 +17,10 @@ from typing import Any
 import numpy as np
 
 from evolve.lineage import Lineage
+from landscape.biped.simulate import StartPose
+from landscape.biped.starts import start_poses
 from landscape.errors import InputError
 from landscape.evaluation import Evaluation
-from landscape.simulate import StartPose
-from landscape.starts import start_poses
 
 LEANS: tuple[float, ...] = (1e-4, -1e-4, 5e-4, -5e-4)
 """Default start leans, radians north: 0.006 and 0.03 degrees, each way (none of them a start that

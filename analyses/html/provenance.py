@@ -99,7 +99,7 @@ def summary_physics(summary: dict[str, Any] | None) -> list[dict[str, Any]]:
 def physics_texts(summary: dict[str, Any] | None, readme: Markdown | None) -> tuple[str, ...]:
     """The physics a study was made under, in words: the summary's settings, else the README's lines."""
     from analyses.output.settings import physics_text  # the biped's settings in words; loads its config
-    from landscape.config import SimConfig
+    from landscape.biped.config import SimConfig
 
     texts = []
     for p in summary_physics(summary):

@@ -6,7 +6,7 @@ import json
 from typing import Any
 
 from evolve.config import GAConfig
-from landscape.config import LEGACY_VALUES, SimConfig
+from landscape.biped.config import LEGACY_VALUES, SimConfig
 
 
 def physics_json(physics: dict[str, Any] | None) -> str | None:

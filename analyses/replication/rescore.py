@@ -19,7 +19,7 @@ from analyses.replication.collect import StudyRuns
 from evolve.cache import MEMORY
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
-from landscape.problem import make_problem
+from landscape.biped.problem import make_problem
 from landscape.registry import rebuild, run_set_of
 
 

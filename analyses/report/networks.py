@@ -30,8 +30,8 @@ from analyses.stn.study import Partition, stn_study
 from analyses.walks.smoothing import smoothed
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
+from landscape.biped.problem import BipedProblem
 from landscape.errors import InputError
-from landscape.problem import BipedProblem
 from landscape.subspace import freeze_morphology
 
 SHOWN = ("optima", "funnels", "local_funnels", "global_funnel_proportion", "sink_strength", "neutral_share",

@@ -10,9 +10,9 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from landscape.biped.problem import BipedProblem
+from landscape.biped.simulate import StartPose
 from landscape.evaluation import Evaluation
-from landscape.problem import BipedProblem
-from landscape.simulate import StartPose
 
 
 class HoldPose:

@@ -1,4 +1,4 @@
-"""The biped as a pybullet multibody, built from a :class:`~landscape.morphology.Morphology`.
+"""The biped as a pybullet multibody, built from a :class:`~landscape.biped.morphology.Morphology`.
 
 The waist is the base. Each leg is a chain of four links::
 
@@ -24,10 +24,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from landscape._pybullet import pb
-from landscape.config import SimConfig
-from landscape.morphology import HIP_HEIGHT, Morphology, Part
-from landscape.units import UL_IN_M, UM_IN_KG
+from landscape.biped._pybullet import pb
+from landscape.biped.config import SimConfig
+from landscape.biped.morphology import HIP_HEIGHT, Morphology, Part
+from landscape.biped.units import UL_IN_M, UM_IN_KG
 
 HIP_ROLL_RANGE = (-math.pi / 10, math.pi / 10)
 HIP_PITCH_RANGE = (-math.pi / 7, math.pi / 7)

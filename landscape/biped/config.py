@@ -109,7 +109,7 @@ class SimConfig:
             ul from the start, or any value turns NaN.
         starts: How many starts a genome is evaluated from; its fitness is the lower median of
             their distances, and its steps, halt and gait are those of that start's evaluation
-            (:mod:`landscape.starts`). 1 (default) is the paper's protocol: one evaluation from
+            (:mod:`landscape.biped.starts`). 1 (default) is the paper's protocol: one evaluation from
             standing still. The biped's gaits are chaotic, so one deterministic start rewards
             luck; with several, a genome scores what it reaches from most of them, at one
             evaluation's cost each. Measured: docs/physics.md, section starts.

@@ -2,7 +2,7 @@
 
 Inputs, in order: touch sensors T1, T2 (left, right foot: +1 in contact with the ground, -1
 otherwise), the six joint angles P1-P6 scaled onto [-1, 1] over their joint's range (joint order
-of :data:`landscape.biped.JOINT_NAMES`), and the bias B1 (+1). Each hidden neuron takes all nine
+of :data:`landscape.biped.body.JOINT_NAMES`), and the bias B1 (+1). Each hidden neuron takes all nine
 inputs and the previous values of all three hidden neurons. Each output takes the three hidden
 neurons and the second bias B2 (+1). Every neuron applies ``2 / (1 + exp(-a)) - 1``; outputs are
 mapped linearly onto their joint's range as the servo's desired angle.

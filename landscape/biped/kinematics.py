@@ -7,7 +7,7 @@ computed here by forward kinematics from what the loop reads anyway: the waist's
 joint angles. Only vertical components are needed, so each rotation matrix is reduced to its
 bottom row. A test checks these heights against pybullet's own link states.
 
-Chain of one leg (see :mod:`landscape.biped`): waist, hip roll about y, hip pitch about x, knee
+Chain of one leg (see :mod:`landscape.biped.body`): waist, hip roll about y, hip pitch about x, knee
 about x, the foot fixed to the shank. With ``r`` the bottom row of the waist's rotation matrix:
 
 * bottom row after roll ``phi``: ``a = (r0 cos phi - r2 sin phi, r1, r0 sin phi + r2 cos phi)``;
@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 
-from landscape.morphology import (
+from landscape.biped.morphology import (
     FOOT_HEIGHT,
     FOOT_RADIUS,
     FOOT_WIDTH,
@@ -36,7 +36,7 @@ from landscape.morphology import (
     SEGMENT_LENGTH,
     Morphology,
 )
-from landscape.units import UL_IN_M
+from landscape.biped.units import UL_IN_M
 
 
 class HeightModel:

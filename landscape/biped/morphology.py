@@ -2,7 +2,7 @@
 
 Coordinates are those of the standing body: ``x`` points east (the body's right), ``y`` north (the
 direction of travel), ``z`` up, with the origin on the ground under the waist's centre. All
-lengths are in ``ul`` and masses in ``um`` (see :mod:`landscape.units`).
+lengths are in ``ul`` and masses in ``um`` (see :mod:`landscape.biped.units`).
 
 Standing, the foot centres are 2 ul above the ground, the knee centres 10, the hip centres 18,
 and the top of the hip spheres 19: the body is 19 ul tall. The hip sockets sit at the waist's

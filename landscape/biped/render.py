@@ -2,13 +2,13 @@
 
 The frames come from pybullet's software renderer (``getCameraImage`` with ``ER_TINY_RENDERER``
 in a DIRECT client, so no display is needed). The filming client keeps the renderer plugin that
-:class:`~landscape.simulate.Simulator` unloads for speed (it only draws: the physics is the same
+:class:`~landscape.biped.simulate.Simulator` unloads for speed (it only draws: the physics is the same
 to the bit, ``tests/landscape/test_render.py``), and the frames are taken by an observer of the
-simulator's own loop (:data:`~landscape.simulate.StepObserver`). So the film is the evaluation
+simulator's own loop (:data:`~landscape.biped.simulate.StepObserver`). So the film is the evaluation
 itself, not a re-enactment of it: its last frame's distance is the fitness, bit for bit.
 
 Under several starts (``SimConfig.starts``) a genome's fitness is that of its lower-median start
-(:mod:`landscape.starts`); the starts are run unfilmed to find it, and that start is filmed.
+(:mod:`landscape.biped.starts`); the starts are run unfilmed to find it, and that start is filmed.
 """
 
 from __future__ import annotations
@@ -21,17 +21,17 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from landscape._pybullet import pb
-from landscape.animation import check_animation_path, write_animation
-from landscape.biped import BipedHandle
-from landscape.config import SimConfig
-from landscape.controller import Controller
+from landscape.biped._pybullet import pb
+from landscape.biped.animation import check_animation_path, write_animation
+from landscape.biped.body import BipedHandle
+from landscape.biped.config import SimConfig
+from landscape.biped.controller import Controller
+from landscape.biped.morphology import Morphology
+from landscape.biped.simulate import Simulator, StartPose
+from landscape.biped.starts import lower_median, start_poses
+from landscape.biped.units import UL_IN_M
 from landscape.errors import InputError
 from landscape.evaluation import Evaluation
-from landscape.morphology import Morphology
-from landscape.simulate import Simulator, StartPose
-from landscape.starts import lower_median, start_poses
-from landscape.units import UL_IN_M
 
 LEFT_COLOUR = (0.90, 0.45, 0.10, 1.0)
 """The left leg: orange, so that the two legs can be told apart from any side."""
@@ -213,7 +213,7 @@ def animate(
     camera: Camera | None = None,
     title: str | None = None,
 ) -> Film:
-    """Films one genome's evaluation (:func:`film`) and writes it as a GIF (:mod:`landscape.animation`).
+    """Films one genome's evaluation (:func:`film`) and writes it as a GIF (:mod:`landscape.biped.animation`).
 
     The path is checked before anything is simulated, and the file is written whole or not at all.
 
@@ -239,7 +239,7 @@ class _CameraMan:
         self.start_north = 0.0
 
     def observe(self, step: int, biped: BipedHandle) -> None:
-        """The simulator's observer (:data:`landscape.simulate.StepObserver`)."""
+        """The simulator's observer (:data:`landscape.biped.simulate.StepObserver`)."""
         if step == 0:
             self.biped, self.start_north = biped, self.sim.centre_of_mass(biped)[1]
         if step % self.every == 0:

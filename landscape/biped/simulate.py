@@ -21,13 +21,13 @@ from typing import Protocol
 
 import numpy as np
 
-from landscape._pybullet import pb, silenced
-from landscape.biped import BipedHandle, build_biped
-from landscape.config import SimConfig
+from landscape.biped._pybullet import pb, silenced
+from landscape.biped.body import BipedHandle, build_biped
+from landscape.biped.config import SimConfig
+from landscape.biped.kinematics import HeightModel
+from landscape.biped.morphology import HIP_HEIGHT, Morphology
+from landscape.biped.units import UL_IN_M
 from landscape.evaluation import Evaluation, GaitSummary, Halt
-from landscape.kinematics import HeightModel
-from landscape.morphology import HIP_HEIGHT, Morphology
-from landscape.units import UL_IN_M
 
 
 class Policy(Protocol):
@@ -42,7 +42,7 @@ class Policy(Protocol):
 
 StepObserver = Callable[[int, BipedHandle], None]
 """Sees the world after each physics step of :meth:`Simulator.run` (step 0: the start), for
-rendering (:mod:`landscape.render`); it may read the world but must not change it."""
+rendering (:mod:`landscape.biped.render`); it may read the world but must not change it."""
 
 
 @dataclass(frozen=True)

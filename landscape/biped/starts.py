@@ -16,9 +16,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
+from landscape.biped.simulate import StartPose
 from landscape.evaluation import Evaluation
-from landscape.simulate import StartPose
 
 
 def start_poses(config: SimConfig) -> list[StartPose | None]:

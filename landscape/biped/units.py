@@ -8,7 +8,7 @@ does (its walkers reach 15 to 23 ul).
 With 1 ul = 0.05 m the standing biped is 0.95 m tall; with 1 um = 1 kg it weighs 7.25 kg. That is
 a child-sized walker, whose 60 N m hip and knee servos can brake a leg within a step but cannot
 hold the body against a fall, as its rocker feet pass no torque to the ground (see
-``landscape.config``).
+``landscape.biped.config``).
 """
 
 from __future__ import annotations

@@ -7,7 +7,7 @@ import pytest
 from PIL import Image, ImageSequence
 
 from landscape import InputError
-from landscape.animation import check_animation_path, encode, frame_milliseconds, write_animation
+from landscape.biped.animation import check_animation_path, encode, frame_milliseconds, write_animation
 
 
 def _frames(n=4, shape=(24, 32)):

@@ -4,12 +4,12 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from landscape.biped import JOINT_RANGES
-from landscape.config import SimConfig
-from landscape.kinematics import HeightModel
-from landscape.morphology import Blocks, Morphology
-from landscape.simulate import Simulator, StartPose
-from landscape.units import UL_IN_M
+from landscape.biped.body import JOINT_RANGES
+from landscape.biped.config import SimConfig
+from landscape.biped.kinematics import HeightModel
+from landscape.biped.morphology import Blocks, Morphology
+from landscape.biped.simulate import Simulator, StartPose
+from landscape.biped.units import UL_IN_M
 
 
 @pytest.mark.parametrize("sign", [1.0, -1.0])
@@ -57,7 +57,7 @@ def test_controller_targets_never_leave_the_ranges():
             seen.append(out)
             return out
 
-    from landscape.controller import Controller
+    from landscape.biped.controller import Controller
 
     sim = Simulator(SimConfig(max_steps=200))
     sim.run(Morphology(), Spy(Controller(np.full(60, 40.0), JOINT_RANGES)))

@@ -1,6 +1,6 @@
 import pytest
 
-from landscape.config import LEGACY_VALUES, SimConfig
+from landscape.biped.config import LEGACY_VALUES, SimConfig
 
 
 def test_a_stored_config_without_a_newer_field_rebuilds_its_old_physics():

@@ -3,8 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from landscape.biped import JOINT_RANGES
-from landscape.controller import N_WEIGHTS, WEIGHT_NAMES, Controller
+from landscape.biped.body import JOINT_RANGES
+from landscape.biped.controller import N_WEIGHTS, WEIGHT_NAMES, Controller
 
 
 def reference_step(w, hidden, touch, angles):

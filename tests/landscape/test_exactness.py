@@ -6,8 +6,8 @@ import sys
 
 import numpy as np
 
-from landscape.config import SimConfig
-from landscape.problem import make_problem
+from landscape.biped.config import SimConfig
+from landscape.biped.problem import make_problem
 
 
 def _genomes(problem, n=4, seed=21):
@@ -37,7 +37,7 @@ def test_another_problem_instance_and_another_process_agree(problems):
     assert [fresh.evaluate(g).fitness.hex() for g in gs] == here
     code = (
         "import json, sys, numpy as np\n"
-        "from landscape.problem import make_problem\n"
+        "from landscape.biped.problem import make_problem\n"
         "gs = json.loads(sys.stdin.read())\n"
         "p = make_problem(2)\n"
         "print(json.dumps([p.evaluate(np.array(g)).fitness.hex() for g in gs]))\n"

@@ -3,9 +3,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
+from landscape.biped.problem import RUN_SETS, biped_layout
 from landscape.genome import GenomeLayout, Locus
-from landscape.problem import RUN_SETS, biped_layout
 
 
 def test_paper_genome_lengths_and_morphology_positions():
@@ -88,7 +88,7 @@ def test_layout_refuses_duplicate_names_and_bad_ranges():
 
 
 def test_a_fixed_body_genome_embeds_in_the_variable_body_layout_as_the_same_biped():
-    from landscape.problem import make_problem
+    from landscape.biped.problem import make_problem
 
     fixed, free = make_problem(1, SimConfig(max_steps=150)), make_problem(2, SimConfig(max_steps=150))
     g = fixed.layout.random(np.random.default_rng(4))

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from landscape.baseline import HoldPose
-from landscape.config import SimConfig
-from landscape.morphology import Morphology
-from landscape.simulate import Simulator, StartPose
+from landscape.biped.baseline import HoldPose
+from landscape.biped.config import SimConfig
+from landscape.biped.morphology import Morphology
+from landscape.biped.simulate import Simulator, StartPose
 
 STRAIGHT = HoldPose([0.0] * 6)
 

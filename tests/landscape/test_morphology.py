@@ -3,7 +3,7 @@ import itertools
 import numpy as np
 import pytest
 
-from landscape.morphology import RADIUS_RANGE, SEGMENTS, Blocks, Morphology
+from landscape.biped.morphology import RADIUS_RANGE, SEGMENTS, Blocks, Morphology
 
 
 def test_default_body_com_ratio_and_mass():

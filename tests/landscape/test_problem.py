@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from landscape import FunctionProblem, GenomeLayout, Locus, check_problem, make_problem
+from landscape.biped.config import SimConfig
 from landscape.check import ProblemCheckError
-from landscape.config import SimConfig
 from landscape.evaluation import Evaluation
 from landscape.problem import Problem
 from landscape.registry import register_problem

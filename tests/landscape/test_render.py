@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from landscape import InputError, SimConfig, make_problem
+from landscape.biped.render import LEFT_COLOUR, RIGHT_COLOUR, Camera, animate, film
+from landscape.biped.simulate import Simulator
 from landscape.registry import rebuild
-from landscape.render import LEFT_COLOUR, RIGHT_COLOUR, Camera, animate, film
-from landscape.simulate import Simulator
 from landscape.synthetic import bypass_problem
 
 _GOLDEN = json.loads((Path(__file__).parent / "data" / "golden_evaluations.json").read_text())["cases"]

@@ -8,8 +8,8 @@ import pytest
 from evolve import GAConfig, SerialExecutor, create_runs, evolve_run, open_store
 from evolve.records import blob_to_genome
 from landscape import SimConfig, StartPose, make_problem
+from landscape.biped.starts import lower_median, start_poses
 from landscape.evaluation import Evaluation
-from landscape.starts import lower_median, start_poses
 
 SHORT = SimConfig(max_steps=300)
 

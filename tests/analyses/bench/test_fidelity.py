@@ -12,8 +12,8 @@ import pytest
 from analyses.bench.fidelity import REFERENCE, Candidate, bench_fidelity, timed_rows
 from analyses.bench.mix import evolved_genomes, random_genomes
 from analyses.bench.servo import DRIVE_STEPS, DRIVES, run_drive, tracking
-from landscape.biped import JOINT_RANGES
-from landscape.config import SimConfig
+from landscape.biped.body import JOINT_RANGES
+from landscape.biped.config import SimConfig
 from tests.analyses.helpers import one_line_error, run
 
 _DRIVE = {d.name: d for d in DRIVES}

@@ -5,8 +5,8 @@ import pytest
 
 from analyses.bypass.align import align_hidden, network_loci
 from landscape import SimConfig, bypass_problem, make_problem
-from landscape.biped import JOINT_RANGES
-from landscape.controller import HIDDEN_PERMUTATIONS, Controller, permuted_weight_order
+from landscape.biped.body import JOINT_RANGES
+from landscape.biped.controller import HIDDEN_PERMUTATIONS, Controller, permuted_weight_order
 
 
 @pytest.mark.parametrize("perm", HIDDEN_PERMUTATIONS)

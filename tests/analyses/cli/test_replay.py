@@ -6,7 +6,7 @@ import pytest
 from PIL import Image
 
 from evolve import Lineage
-from landscape.simulate import Simulator
+from landscape.biped.simulate import Simulator
 from tests.analyses.helpers import one_line_error, run
 
 

@@ -8,7 +8,7 @@ import numpy as np
 from analyses.cli.main import main
 from analyses.evolution.report import estimate_time, run_costs
 from evolve.lineage import Lineage
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
 from tests.analyses.helpers import one_line_error, run
 
 

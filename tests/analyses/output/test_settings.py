@@ -1,7 +1,7 @@
 """How reports state the physics: a config from before the solver settings reads as it always did."""
 
 from analyses.output.settings import physics_text, solver_text
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
 
 
 def test_old_and_default_configs_read_as_before_and_new_solvers_are_named():

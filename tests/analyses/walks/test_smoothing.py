@@ -5,9 +5,9 @@ import pytest
 
 from analyses.walks.smoothing import SmoothingLevel, smoothed, smoothing_study, suggest
 from analyses.walks.steps import GaussianStep
-from landscape.config import SimConfig
+from landscape.biped.config import SimConfig
+from landscape.biped.problem import make_problem
 from landscape.errors import InputError
-from landscape.problem import make_problem
 from landscape.synthetic import rugged_problem
 
 
