@@ -48,6 +48,7 @@ from analyses.walks.smoothing import smoothed, smoothing_study
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
 from landscape.errors import InputError
+from landscape.problem import Problem, Smoothable
 
 
 @dataclass(frozen=True)
@@ -91,9 +92,9 @@ def landscape_name(k: int) -> str:
     return "single start" if k == 1 else f"smoothed over {k} starts"
 
 
-def _landscape(problem: Any, k: int) -> Any:
+def _landscape(problem: Problem, k: int) -> Problem:
     """The group's problem on landscape ``k`` (a problem without starts only has its own)."""
-    if problem.describe().get("factory") != "biped":
+    if not isinstance(problem, Smoothable):
         if k != 1:
             raise InputError(f"--starts {k}: {problem.name} has no starts to smooth over; use --starts 1")
         return problem
@@ -129,7 +130,7 @@ def _improvements(n: int) -> str:
 
 def _smoothing(groups: dict[Any, dict[str, Any]], s: LandscapeSettings, cache: EvaluationCache, where: Where | None,
                costs: list[tuple[str, int, float]]) -> tuple[list[str], dict[str, Any] | None]:
-    biped = [g for g in groups.values() if g["problem"].describe().get("factory") == "biped"]
+    biped = [g for g in groups.values() if isinstance(g["problem"], Smoothable)]
     if not s.choose or not biped:
         return [], None
     t = time.perf_counter()

@@ -30,8 +30,8 @@ from analyses.stn.study import Partition, stn_study
 from analyses.walks.smoothing import smoothed
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
-from landscape.biped.problem import BipedProblem
 from landscape.errors import InputError
+from landscape.problem import Simulated
 from landscape.subspace import freeze_morphology
 
 SHOWN = ("optima", "funnels", "local_funnels", "global_funnel_proportion", "sink_strength", "neutral_share",
@@ -216,8 +216,8 @@ def write_network_report(problem: Any, out: str | Path, *, settings: NetworkSett
              f"Problem: {problem.name}. LON sampling: iterated local search, climbs by {_move(s.lon.climb)} "
              f"ending after {s.lon.patience} failed tries, kicks by {_move(s.lon.kick)}, accepting equal or "
              f"better; seed {s.lon.seed}.", ""]
-    if isinstance(problem, BipedProblem):  # the physics its LONs were sampled under (the STN stores' own
-        lines += [f"Physics: {physics_text(problem.config.to_dict())}.", ""]  # are in their run records)
+    if isinstance(problem, Simulated):  # the physics its LONs were sampled under (the STN stores' own
+        lines += [f"Physics: {physics_text(problem.physics())}.", ""]  # are in their run records)
     summary: dict[str, Any] = {"problem": problem.name, "settings": {**asdict(s), "lon": {
         "runs": s.lon.runs, "budget": s.lon.budget, "climb": _move(s.lon.climb), "kick": _move(s.lon.kick),
         "patience": s.lon.patience, "seed": s.lon.seed}}, "landscapes": {}}

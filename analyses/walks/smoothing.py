@@ -31,26 +31,25 @@ from evolve.cache import MEMORY, EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.errors import InputError
-from landscape.registry import rebuild
+from landscape.problem import Problem, Smoothable
 
 
-def smoothed(problem: Any, starts: int | None) -> Any:
-    """The biped scored over ``starts`` starts (``SimConfig.starts``), for a smoothed landscape.
+def smoothed(problem: Problem, starts: int | None) -> Problem:
+    """The problem scored over ``starts`` starts (the biped's ``SimConfig.starts``), for a smoothed landscape.
 
     The biped's single-start fitness is chaotic; scoring each genome by the lower median of K
     leaned starts smooths it at K times the cost. ``None`` leaves the problem as it is.
 
     Raises:
-        InputError: For a problem other than the biped, which has no starts.
+        InputError: For a problem that has no starts (not :class:`~landscape.problem.Smoothable`).
     """
     if starts is None:
         return problem
-    d = problem.describe()
-    if d.get("factory") != "biped":
+    if not isinstance(problem, Smoothable):
         raise InputError(f"--starts smooths the biped's fitness; {problem.name} has no starts")
     if starts < 1:
         raise InputError(f"--starts {starts}: expected 1 or more")
-    return rebuild({**d, "args": {**d["args"], "config": {**d["args"]["config"], "starts": starts}}})
+    return problem.with_starts(starts)
 
 
 @dataclass(frozen=True)

@@ -110,3 +110,21 @@ def test_function_problem_refuses_non_numbers():
     q = FunctionProblem(lambda g: float("inf"), _layout(), name="inf")
     with pytest.raises(ValueError, match="finite"):
         q.evaluate([0.0, 0.0])
+
+
+def test_a_problem_says_what_it_can_do_instead_of_its_factory():
+    """The biped smooths over starts and states its physics; a synthetic problem does neither."""
+    from landscape import Simulated, Smoothable, rebuild
+
+    biped, synthetic = make_problem(2, SimConfig(max_steps=40)), bypass_problem()
+    assert isinstance(biped, Smoothable) and isinstance(biped, Simulated)
+    assert not isinstance(synthetic, Smoothable) and not isinstance(synthetic, Simulated)
+    smooth = biped.with_starts(3)
+    d = biped.describe()
+    edited = rebuild({**d, "args": {**d["args"], "config": {**d["args"]["config"], "starts": 3}}})
+    assert smooth.describe() == edited.describe() and smooth.config.starts == 3 and biped.config.starts == 1
+    g = np.full(63, 0.3)
+    assert smooth.evaluate(g).fitness.hex() == edited.evaluate(g).fitness.hex()
+    assert biped.physics() == d["args"]["config"]
+    with pytest.raises(ValueError, match="starts"):
+        biped.with_starts(0)
