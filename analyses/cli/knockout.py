@@ -28,6 +28,7 @@ from analyses.knockout.study import (
     summarize,
     write_events_csv,
 )
+from analyses.output.groups import group_of
 from analyses.output.progress import progress_bar
 from analyses.output.staging import staged_file, staged_folder
 from analyses.output.tables import group_name, plural
@@ -67,7 +68,7 @@ class _Evaluators:
 
 def _print_single(e: KnockoutEvent) -> None:
     k = e.knockout
-    where = f"set {e.run_set}" if isinstance(e.run_set, int) else group_name(e.run_set)
+    where = group_of(e.run_set).short
     print(f"individual {e.individual} (run {e.run}, {where}, generation {e.generation}, {e.origin} of "
           f"{e.parent1}{'' if e.parent2 is None else ' x ' + str(e.parent2)}): "
           f"{k.morphology_edits} morphological and {k.control_edits} control edits")

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 from scipy import stats
 
+from analyses.output.groups import RunSetGroup, group_of
 from analyses.output.tables import group_name, group_order, incomplete_text, runs_text
 from evolve.lineage import Lineage
 from landscape.biped.baseline import fall_baseline
@@ -135,7 +136,8 @@ def compare_runs(lineages: Sequence[Lineage]) -> list[RunSetComparison]:
         if s != sets[0] and len(values) >= 2 and len(first) >= 2:
             p = float(stats.mannwhitneyu(values, first, alternative="greater").pvalue)
         lin, run = problems[s]
-        baseline = fall_baseline(rebuild(base_description(lin.problem(run)))).fitness if isinstance(s, int) else None
+        biped = isinstance(group_of(s), RunSetGroup)
+        baseline = fall_baseline(rebuild(base_description(lin.problem(run)))).fitness if biped else None
         out.append(RunSetComparison(run_set=s, runs=runs, median_best=float(np.median(values)), best=max(values),
                                     walkers=sum(b.walker for b in runs), fall_baseline=baseline,
                                     mann_whitney_p=p))

@@ -18,7 +18,8 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from analyses.output.figures import save_figure
-from analyses.output.tables import group_name, group_order
+from analyses.output.groups import RunSetGroup, group_of
+from analyses.output.tables import group_order
 from evolve.lineage import Lineage
 
 _MORPHOLOGY = {1: "fixed morphology", 2: "variable morphology", 3: "fixed blocks", 4: "variable blocks"}
@@ -72,7 +73,9 @@ def plot_evolution(curves: pd.DataFrame, out: str | Path, *, baselines: dict[int
             if j == 0:
                 ax.set_ylabel(label)
             if i == 0:
-                ax.set_title(f"run set {s}: {_MORPHOLOGY.get(int(s), '')}" if isinstance(s, int) else group_name(s))
+                group = group_of(s)
+                ax.set_title(f"{group.name}: {_MORPHOLOGY.get(group.number, '')}" if isinstance(group, RunSetGroup)
+                             else group.name)
             else:
                 ax.set_xlabel("generation")
             ax.legend(loc="upper left", fontsize=8, frameon=False)

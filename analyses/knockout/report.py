@@ -21,9 +21,10 @@ import numpy as np
 from analyses.knockout.edits import apply
 from analyses.knockout.figure import plot_paths
 from analyses.knockout.study import KnockoutEvent, edits_of, paper_kind, summarize, write_events_csv
+from analyses.output.groups import group_of
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_json, physics_text
-from analyses.output.tables import group_name, incomplete_text
+from analyses.output.tables import incomplete_text
 from evolve.cache import EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.lineage import Lineage
@@ -157,4 +158,4 @@ def write_knockout_report(events: Sequence[KnockoutEvent], focus: KnockoutEvent,
 
 def _set_text(group: int | str) -> str:
     """``set 2`` for a biped run set (the paper's word), ``problem NAME`` otherwise."""
-    return f"set {group}" if isinstance(group, int) else group_name(group)
+    return group_of(group).short

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from analyses.output.groups import Group, group_of
 from landscape.errors import InputError
 
 
@@ -37,14 +38,14 @@ def write_csv(path: str | Path, columns: Sequence[str], rows: Iterable[Sequence[
     return p
 
 
-def group_order(group: int | str) -> tuple[int, int | str]:
+def group_order(group: int | str | Group) -> tuple[int, int | str]:
     """Sort key of run groups: the biped's run sets in number order, then other problems by name."""
-    return (0, group) if isinstance(group, int) else (1, group)
+    return group_of(group).order
 
 
-def group_name(group: int | str) -> str:
+def group_name(group: int | str | Group) -> str:
     """``run set 2`` for a biped run set, ``problem bypass-2c1m`` for any other problem."""
-    return f"run set {group}" if isinstance(group, int) else f"problem {group}"
+    return group_of(group).name
 
 
 def incomplete_text(store: str | Path, run: int, status: str, generation: int) -> str:

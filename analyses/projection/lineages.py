@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from analyses.output.groups import group_of
 from analyses.projection.figure import Chain
 from analyses.selection import open_lineage
 from landscape.errors import InputError
@@ -33,8 +34,7 @@ def read_lineages(stores: list[str], generations: tuple[int, ...] = (),
             runs = lin.runs().set_index("run")["generations_completed"]
             for run in lin.evaluated_runs():
                 last = int(runs[run])
-                group = lin.group(run)
-                panel = f"run set {group}" if isinstance(group, int) else group
+                panel = group_of(lin.group(run)).label
                 best = [lin.best(run, g) for g in range(last + 1)]
                 chain = Chain(f"{path} run {run}", panel, np.array([b.genome for b in best]),
                               np.array([b.fitness for b in best]))

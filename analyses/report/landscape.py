@@ -35,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from analyses.output.groups import RunSetGroup, group_of
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.output.tables import group_name, group_order, plural
@@ -273,7 +274,7 @@ def write_landscape_report(stores: Sequence[str], out: str | Path, *, settings: 
                 tag = str(group).replace(" ", "-") + ("" if k == 1 else f"-k{k}")
                 title = name if problem.name in name else f"{name} ({problem.name})"
                 lines += [f"### {title}: {_runs(len(g['finals']))}", ""]
-                if isinstance(group, int):
+                if isinstance(group_of(group), RunSetGroup):
                     lines += [f"Physics: {physics_text(problem.config.to_dict())}.", ""]
                 done = analyse_group(problem, name, tag, g["finals"], g["steps"], folder, settings=s, cache=shared,
                                      where=where, progress=None if progress is None else
