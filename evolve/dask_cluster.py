@@ -17,7 +17,6 @@ key emptied).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
 
@@ -25,6 +24,7 @@ from evolve.pool import WorkersDiedError
 from evolve.workers import canary_fitness, chunks, evaluate_chunk, worker_description
 from landscape.errors import InputError
 from landscape.evaluation import Evaluation
+from landscape.problem import Problem
 
 
 class DaskExecutor:
@@ -40,7 +40,7 @@ class DaskExecutor:
             (4 gave 1.65x where 8 gave 1.80x; docs/physics.md, section dask).
     """
 
-    def __init__(self, problem: Any, *, scheduler: str | None = None, workers: int = 2,
+    def __init__(self, problem: Problem, *, scheduler: str | None = None, workers: int = 2,
                  chunks_per_worker: int = 8) -> None:
         try:
             from dask.distributed import Client, LocalCluster

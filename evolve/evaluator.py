@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -20,6 +19,7 @@ from evolve.cache import MEMORY, EvaluationCache, problem_key
 from evolve.executors import Executor, Where
 from evolve.records import genome_to_blob
 from landscape.evaluation import Evaluation
+from landscape.problem import Problem
 
 
 class Evaluator:
@@ -40,7 +40,7 @@ class Evaluator:
         from_cache: Genomes found in the cache so far.
     """
 
-    def __init__(self, problem: Any, cache: EvaluationCache | str | Path = MEMORY, *, where: Where | None = None,
+    def __init__(self, problem: Problem, cache: EvaluationCache | str | Path = MEMORY, *, where: Where | None = None,
                  progress: Callable[[int], None] | None = None, announce: Callable[[int], None] | None = None,
                  batch: int = 64) -> None:
         self.problem = problem

@@ -12,13 +12,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Protocol
 
 import numpy as np
 
 from evolve.dask_cluster import DaskExecutor
 from evolve.pool import PoolExecutor
 from landscape.evaluation import Evaluation
+from landscape.problem import Problem
 
 __all__ = ["DaskExecutor", "Executor", "PoolExecutor", "SerialExecutor", "Where"]
 
@@ -43,7 +44,7 @@ class SerialExecutor:
 
     workers = 1
 
-    def __init__(self, problem: Any) -> None:
+    def __init__(self, problem: Problem) -> None:
         self.problem = problem
 
     def map(self, genomes: Sequence[np.ndarray]) -> list[Evaluation]:
@@ -71,7 +72,7 @@ class Where:
     scheduler: str | None = None
     dask_workers: int | None = None
 
-    def start(self, problem: Any) -> Executor:
+    def start(self, problem: Problem) -> Executor:
         """Starts the executor these settings name, for ``problem``."""
         if self.scheduler is not None:
             return DaskExecutor(problem, scheduler=self.scheduler)

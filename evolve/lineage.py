@@ -24,6 +24,7 @@ from evolve.records import blob_to_genome, evaluation_from_row, gait_from_json
 from evolve.store import open_store
 from landscape.errors import InputError
 from landscape.evaluation import WALK_MIN_DISTANCE, Evaluation
+from landscape.problem import Problem
 from landscape.registry import normalize, physics_of, rebuild, run_set_of
 
 
@@ -131,7 +132,7 @@ class Lineage:
         (text,) = self._con.execute("SELECT problem FROM runs WHERE run = ?", (run,)).fetchone()
         return normalize(json.loads(text))
 
-    def rebuild(self, run: int) -> Any:
+    def rebuild(self, run: int) -> Problem:
         """The run's problem, built again from its description (it evaluates as the run did)."""
         return rebuild(self.problem(run))
 

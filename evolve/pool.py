@@ -22,12 +22,12 @@ from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
-from typing import Any
 
 import numpy as np
 
 from evolve.workers import canary_fitness, chunks, evaluate_chunk, start_worker, worker_description
 from landscape.evaluation import Evaluation
+from landscape.problem import Problem
 
 
 @contextmanager
@@ -57,7 +57,7 @@ class PoolExecutor:
         replaced: Pools replaced so far after a worker died.
     """
 
-    def __init__(self, problem: Any, workers: int, *, chunks_per_worker: int = 4, replacements: int = 3) -> None:
+    def __init__(self, problem: Problem, workers: int, *, chunks_per_worker: int = 4, replacements: int = 3) -> None:
         if workers < 1:
             raise ValueError(f"workers is {workers}; expected at least 1")
         self.description = worker_description(problem)

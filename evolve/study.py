@@ -30,6 +30,7 @@ from evolve.store import open_store
 from evolve.study_file import StudyFile
 from landscape.biped.problem import make_problem
 from landscape.errors import InputError
+from landscape.problem import Problem
 from landscape.registry import normalize, rebuild
 from landscape.subspace import freeze_morphology
 
@@ -276,7 +277,7 @@ class _Executors:
         self._start = start
         self._open: dict[str, Executor] = {}
 
-    def start(self, problem: Any) -> Executor:
+    def start(self, problem: Problem) -> Executor:
         key = json.dumps(problem.describe(), sort_keys=True)
         if key not in self._open:
             self._open[key] = self._start(problem)

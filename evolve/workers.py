@@ -22,10 +22,11 @@ import numpy as np
 
 from landscape.errors import InputError
 from landscape.evaluation import Evaluation
+from landscape.problem import Problem
 from landscape.registry import normalize, rebuild
 
 
-def worker_description(problem: Any) -> dict[str, Any]:
+def worker_description(problem: Problem) -> dict[str, Any]:
     """The description workers rebuild the problem from, checked to name a factory.
 
     Raises:
@@ -47,7 +48,7 @@ def canary_genome(length: int) -> np.ndarray:
     return np.random.default_rng(20011234).uniform(-1.0, 1.0, length)
 
 
-def canary_fitness(problem: Any) -> str:
+def canary_fitness(problem: Problem) -> str:
     """The canary's fitness under ``problem``, as hex (what every worker must reproduce)."""
     return problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
 

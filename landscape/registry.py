@@ -32,6 +32,7 @@ from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
 
 from landscape.errors import InputError
+from landscape.problem import Problem
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -139,7 +140,7 @@ def normalize(description: Mapping[str, Any]) -> dict[str, Any]:
     return d
 
 
-def rebuild(description: Mapping[str, Any]) -> Any:
+def rebuild(description: Mapping[str, Any]) -> Problem:
     """The problem a description names, built again.
 
     Raises:

@@ -17,6 +17,7 @@ import numpy as np
 
 from landscape.evaluation import Evaluation
 from landscape.genome import GenomeLayout
+from landscape.problem import Problem
 from landscape.registry import normalize, rebuild, register_problem
 
 
@@ -34,7 +35,7 @@ class Subspace:
         name: ``<whole problem's name>/<label>``.
     """
 
-    def __init__(self, problem: Any, loci: Sequence[int], values: Sequence[float], *, label: str | None = None):
+    def __init__(self, problem: Problem, loci: Sequence[int], values: Sequence[float], *, label: str | None = None):
         n = len(problem.layout)
         idx = [int(i) for i in loci]
         if len(idx) != len(values):
@@ -90,7 +91,7 @@ class Subspace:
                 "name": self.name, "genome_length": len(self.layout)}
 
 
-def freeze(problem: Any, loci: Sequence[int], values: Sequence[float], *, label: str | None = None) -> Subspace:
+def freeze(problem: Problem, loci: Sequence[int], values: Sequence[float], *, label: str | None = None) -> Subspace:
     """The problem with ``loci`` held at the genes ``values``, over the other loci.
 
     Args:
@@ -105,7 +106,7 @@ def freeze(problem: Any, loci: Sequence[int], values: Sequence[float], *, label:
     return Subspace(problem, loci, values, label=label)
 
 
-def freeze_morphology(problem: Any, genome: object | None = None) -> Subspace:
+def freeze_morphology(problem: Problem, genome: object | None = None) -> Subspace:
     """The control-only space: every morphological locus held, at a genome's body or the midpoints.
 
     Args:

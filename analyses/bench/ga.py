@@ -33,6 +33,7 @@ from evolve.executors import DaskExecutor, PoolExecutor, SerialExecutor
 from evolve.ga import GenerationStats, evolve_run
 from evolve.runs import create_runs
 from evolve.store import content_digest, open_store
+from landscape.problem import Problem
 
 
 @dataclass(frozen=True)
@@ -92,7 +93,7 @@ class GABench:
         return asdict(self)
 
 
-def _evolve_once(problem: Any, ga: GAConfig, executor: Any, directory: Path, seed: int) -> dict[str, Any]:
+def _evolve_once(problem: Problem, ga: GAConfig, executor: Any, directory: Path, seed: int) -> dict[str, Any]:
     path = directory / f"bench-{time.perf_counter_ns()}.db"
     con = open_store(path, mode="create")
     try:
@@ -113,7 +114,7 @@ def _evolve_once(problem: Any, ga: GAConfig, executor: Any, directory: Path, see
             "evaluations": sum(s.evaluations for s in stats), "steps": int(steps), "digest": digest}
 
 
-def _start(name: str, problem: Any, workers: int) -> Any:
+def _start(name: str, problem: Problem, workers: int) -> Any:
     if name == "serial":
         return SerialExecutor(problem)
     if name == "pool":
@@ -122,7 +123,7 @@ def _start(name: str, problem: Any, workers: int) -> Any:
 
 
 def bench_ga(
-    problem: Any,
+    problem: Problem,
     ga: GAConfig,
     *,
     workers: int = 2,

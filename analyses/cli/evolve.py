@@ -34,9 +34,10 @@ from evolve.runs import create_runs, evolve_runs, generations_left, resume_targe
 from evolve.store import open_store
 from landscape.biped.config import SimConfig
 from landscape.errors import InputError
+from landscape.problem import Problem
 
 
-def start_runs(args: argparse.Namespace, problems: list[Any] | None) -> tuple[sqlite3.Connection, list[int]]:
+def start_runs(args: argparse.Namespace, problems: list[Problem] | None) -> tuple[sqlite3.Connection, list[int]]:
     """Opens the store as ``--resume``/``--force`` ask and returns it with the runs to evolve.
 
     A new store gets ``--runs`` runs of each problem, written as part of its creation (a kill

@@ -37,6 +37,7 @@ from evolve.cache import EvaluationCache, cache_path_for
 from evolve.evaluator import Evaluator
 from evolve.lineage import Lineage
 from landscape.errors import InputError
+from landscape.problem import Problem
 
 
 class _Evaluators:
@@ -47,7 +48,7 @@ class _Evaluators:
         self.evaluators: list[Evaluator] = []
         self.bar = progress_bar(None, "knockout", "genome")
 
-    def __call__(self, problem: Any) -> Evaluator:
+    def __call__(self, problem: Problem) -> Evaluator:
         ev = Evaluator(problem, self.cache, where=self.where, progress=self.bar.update, announce=self._grow)
         self.evaluators.append(ev)
         return ev

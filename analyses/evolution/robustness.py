@@ -21,6 +21,7 @@ from landscape.biped.simulate import StartPose
 from landscape.biped.starts import start_poses
 from landscape.errors import InputError
 from landscape.evaluation import Evaluation
+from landscape.problem import Problem
 
 LEANS: tuple[float, ...] = (1e-4, -1e-4, 5e-4, -5e-4)
 """Default start leans, radians north: 0.006 and 0.03 degrees, each way (none of them a start that
@@ -64,7 +65,7 @@ class StartRobustness:
         return d
 
 
-def leaned_evaluations(problem: Any, genome: np.ndarray, leans: Sequence[float] = LEANS) -> list[Evaluation]:
+def leaned_evaluations(problem: Problem, genome: np.ndarray, leans: Sequence[float] = LEANS) -> list[Evaluation]:
     """Evaluates a genome from each leaned start (one start each, whatever ``config.starts``).
 
     Raises:

@@ -44,6 +44,7 @@ from evolve.cache import MEMORY, EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.errors import InputError
+from landscape.problem import Problem
 
 MAX_NEIGHBOURS = 100  # each costs `points` evaluations an optimum
 MAX_POINTS = 1000
@@ -134,7 +135,7 @@ def neighbour_pairs(genomes: np.ndarray, k: int) -> list[tuple[int, int]]:
     return sorted(pairs)
 
 
-def basin_identity(problem: Any, sample: LonSample, settings: BasinSettings | None = None, *, precision: int,
+def basin_identity(problem: Problem, sample: LonSample, settings: BasinSettings | None = None, *, precision: int,
                    maximize: bool = True, rejected: bool = False, where: Where | None = None,
                    cache: EvaluationCache | str = MEMORY,
                    progress: Callable[[int], None] | None = None) -> Basins:

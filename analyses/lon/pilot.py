@@ -16,7 +16,6 @@ run's budget, and one climb when the climb is short.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -24,6 +23,7 @@ from analyses.lon.sample import LonSettings, climb_run
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
+from landscape.problem import Problem
 
 
 @dataclass(frozen=True)
@@ -57,7 +57,7 @@ class Pilot:
         return None
 
 
-def pilot_climb(problem: Any, settings: LonSettings, *, where: Where | None = None,
+def pilot_climb(problem: Problem, settings: LonSettings, *, where: Where | None = None,
                 cache: EvaluationCache | str = MEMORY) -> Pilot:
     """Climbs run 0's first climb, as the sample will, until an optimum or the budget (module docstring)."""
     run = climb_run(0, problem, settings)

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
@@ -32,6 +31,7 @@ from evolve.cache import MEMORY, EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.errors import InputError
+from landscape.problem import Problem
 
 _KICK = 1 << 30  # the kick of climb c draws from (run seed, _KICK + c): apart from every climb's stream
 
@@ -108,7 +108,7 @@ class LonSample:
 class _Run:
     """One run as a state machine: it asks for candidates, and is told their fitness in order."""
 
-    def __init__(self, index: int, problem: Any, s: LonSettings) -> None:
+    def __init__(self, index: int, problem: Problem, s: LonSettings) -> None:
         self.s, self.seed = s, walk_seed(s.seed, index)
         self.start = problem.layout.random(np.random.default_rng([self.seed, 2 * _KICK]))
         self.optima: list[np.ndarray] = []
@@ -171,12 +171,12 @@ class _Run:
         return LonRun(np.array(self.optima), np.array(self.values), tuple(self.transitions), self.consumed)
 
 
-def climb_run(index: int, problem: Any, settings: LonSettings) -> _Run:
+def climb_run(index: int, problem: Problem, settings: LonSettings) -> _Run:
     """Run ``index`` of a sample as its state machine (``ask``, ``tell``), for a pilot to step alone."""
     return _Run(index, problem, settings)
 
 
-def sample_lon(problem: Any, settings: LonSettings, *, where: Where | None = None,
+def sample_lon(problem: Problem, settings: LonSettings, *, where: Where | None = None,
                cache: EvaluationCache | str = MEMORY, progress: Callable[[int], None] | None = None) -> LonSample:
     """Runs the iterated local search of every run, in lockstep, and returns the optima it found.
 

@@ -36,6 +36,7 @@ from analyses.walks.steps import ReplaceStep
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.evaluator import Evaluator
 from landscape.funnels import funnel_of, funnel_problem
+from landscape.problem import Problem
 
 LANDSCAPE = {"n_control": 60, "second": 0.95, "amplitude": 0.3}
 """The validation's landscape: 60 loci; the local funnel's top nearly as high as the global one's,
@@ -97,7 +98,7 @@ def funnel_sample(funnels: int, seed: int, *, runs: int = 10, settings: LonSetti
                                                     patience=s.patience, seed=seed, batch=s.batch))
 
 
-def score(problem: Any, sample: LonSample, found: Basins) -> tuple[int, int, float]:
+def score(problem: Problem, sample: LonSample, found: Basins) -> tuple[int, int, float]:
     """Planted funnels the runs ended in, the basin identity's funnels, and its pairs of runs right."""
     names = names_of(sample, found)
     ends = [(funnel_of(problem, r.optima[end_optimum(r)]), names[i][end_optimum(r)])

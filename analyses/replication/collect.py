@@ -6,6 +6,7 @@ holds them, at any stage of the study.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,7 @@ from evolve.archive import final_population
 from evolve.lineage import Lineage
 from evolve.study import PlannedRun, archive_path, planned_runs
 from evolve.study_file import StudyFile
+from landscape.problem import Problem
 
 
 @dataclass(frozen=True)
@@ -79,7 +81,7 @@ class ArchivedRun:
         return int(self.born.sum())
 
 
-def _biped_of(problem: Any) -> tuple[Any, Any]:
+def _biped_of(problem: Problem) -> tuple[Problem, Callable[[Any], np.ndarray]]:
     """(the biped, how a genome of ``problem`` becomes the biped's), for a biped or a subspace of one."""
     if hasattr(problem, "embed") and hasattr(problem, "problem"):
         return problem.problem, problem.embed

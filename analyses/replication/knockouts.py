@@ -31,6 +31,7 @@ from analyses.replication.collect import StudyRuns
 from analyses.stats import PairedComparison, compare_pairs
 from evolve.evaluator import Evaluator
 from evolve.lineage import Lineage
+from landscape.problem import Problem
 
 
 @dataclass(frozen=True)
@@ -83,7 +84,7 @@ def null_edits(edits: list[Edit], parent: np.ndarray, layout: Any, rng: np.rando
     return out
 
 
-def _null_of(event: KnockoutEvent, lin: Lineage, problem: Any, ev: Evaluator, rng: np.random.Generator,
+def _null_of(event: KnockoutEvent, lin: Lineage, problem: Problem, ev: Evaluator, rng: np.random.Generator,
              ) -> Knockout:
     parent = lin.individual(event.parent1)
     child = lin.individual(event.individual)

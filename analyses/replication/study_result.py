@@ -10,7 +10,6 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -23,6 +22,7 @@ from evolve.cache import MEMORY
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from evolve.study_file import StudyFile
+from landscape.problem import Problem
 
 SET_NAMES = {1: "fixed body", 2: "variable body", 3: "fixed body, mass blocks", 4: "variable body, mass blocks"}
 
@@ -128,7 +128,7 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     if knockouts:
         evaluators: dict[str, Evaluator] = {}
 
-        def evaluator_for(problem: Any) -> Evaluator:
+        def evaluator_for(problem: Problem) -> Evaluator:
             key = json.dumps(problem.describe(), sort_keys=True)
             if key not in evaluators:
                 evaluators[key] = Evaluator(problem, cache, where=where or Where())

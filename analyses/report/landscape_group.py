@@ -31,6 +31,7 @@ from analyses.walks.study import WalkSettings, run_walks, spread
 from evolve.cache import EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
+from landscape.problem import Problem
 
 RANDOM_MEASURES = ("r1", "correlation_length", "h_max", "neutral_share")
 RIDGE_MEASURES = ("steps", "acceptance", "max_distance", "plane_spread", "best_fitness")
@@ -70,7 +71,7 @@ def _spread_table(title: str, by: dict[str, dict[str, Any]], names: Sequence[str
     return [*lines, ""]
 
 
-def analyse_group(problem: Any, name: str, tag: str, finals: Sequence[Any], steps: Sequence[tuple[Any, Any, float]],
+def analyse_group(problem: Problem, name: str, tag: str, finals: Sequence[Any], steps: Sequence[tuple[Any, Any, float]],
                   folder: ReportFolder, *, settings: Any, cache: EvaluationCache, where: Where | None = None,
                   progress: Callable[[str], None] | None = None) -> GroupResult:
     """Runs the walks, the plane and the bypass verdicts of one group on one landscape.
@@ -154,7 +155,7 @@ def analyse_group(problem: Any, name: str, tag: str, finals: Sequence[Any], step
     return GroupResult(lines, record, findings)
 
 
-def _bypass(problem: Any, name: str, tag: str, pairs: Sequence[tuple[Any, Any, str]], folder: ReportFolder, s: Any,
+def _bypass(problem: Problem, name: str, tag: str, pairs: Sequence[tuple[Any, Any, str]], folder: ReportFolder, s: Any,
             cache: EvaluationCache, where: Where | None, progress: Callable[[str], None] | None,
             costs: list[tuple[str, int, float]], record: dict[str, Any], findings: list[Finding]) -> list[str]:
     if progress is not None:

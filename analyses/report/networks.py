@@ -31,7 +31,7 @@ from analyses.walks.smoothing import smoothed
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
 from landscape.errors import InputError
-from landscape.problem import Simulated
+from landscape.problem import Problem, Simulated
 from landscape.subspace import freeze_morphology
 
 SHOWN = ("optima", "funnels", "local_funnels", "global_funnel_proportion", "sink_strength", "neutral_share",
@@ -71,7 +71,7 @@ class NetworkSettings:
     stn_grids: tuple[int, ...] = (10, 20)
 
 
-def spaces_of(problem: Any, body: tuple[str, np.ndarray] | None) -> dict[str, Any]:
+def spaces_of(problem: Problem, body: tuple[str, np.ndarray] | None) -> dict[str, Any]:
     """Full; control with the body at the midpoints; and, given ``(label, genome)``, at that genome's body.
 
     Raises:
@@ -101,7 +101,7 @@ def _tag(space: str, k: int) -> str:
     return base if k == 1 else f"{base}-k{k}"
 
 
-def _lon_section(problem: Any, body: tuple[str, np.ndarray] | None, k: int, s: NetworkSettings,
+def _lon_section(problem: Problem, body: tuple[str, np.ndarray] | None, k: int, s: NetworkSettings,
                  folder: ReportFolder, cache: EvaluationCache, where: Where | None,
                  progress: Callable[[int], None] | None) -> tuple[list[str], dict[str, Any]]:
     base = problem if k == 1 else smoothed(problem, k)
@@ -195,7 +195,7 @@ def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None) -> 
     return [*lines, ""]
 
 
-def write_network_report(problem: Any, out: str | Path, *, settings: NetworkSettings, command: str,
+def write_network_report(problem: Problem, out: str | Path, *, settings: NetworkSettings, command: str,
                          body: tuple[str, np.ndarray] | None = None, stores: Sequence[str] = (),
                          where: Where | None = None, cache: str | Path = MEMORY,
                          progress: Callable[[int], None] | None = None) -> Path:

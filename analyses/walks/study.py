@@ -25,6 +25,7 @@ from evolve.cache import EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.errors import InputError
+from landscape.problem import Problem
 from landscape.subspace import freeze_morphology
 
 KINDS = ("random", "adaptive", "ridge")
@@ -173,7 +174,7 @@ def _one(evaluator: Any, genome: np.ndarray, s: WalkSettings, seed: int) -> Walk
 
 
 def run_walks(
-    problem: Any,
+    problem: Problem,
     starts: Sequence[tuple[str, np.ndarray]],
     settings: WalkSettings,
     *,
