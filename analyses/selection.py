@@ -1,4 +1,4 @@
-"""Choosing individuals from stores: by ids, the runs' final bests, or their morphological improvements.
+"""Choosing individuals from stores: by ids, the runs' final bests, their morphological improvements, pairs within runs.
 
 The one home of "pick individuals from stores, of one run set, of one problem, then rebuild it",
 so every command that reads stores chooses alike and takes the same ``--run-set`` filter (the main
@@ -11,6 +11,7 @@ names the run sets and the flag that separates them.
 
 from __future__ import annotations
 
+import itertools
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -106,6 +107,47 @@ def morphological_steps(lin: Lineage, run_set: int | None = None) -> list[tuple[
     return [(lin.individual(int(r.parent)), lin.individual(int(r.child)), float(r.gain)) for r in rows]
 
 
+def best_so_far(lin: Lineage, run: int) -> list[Individual]:
+    """The run's best-so-far genomes: generation 0's best, then each generation's best that beats every earlier one."""
+    completed = int(lin.runs().set_index("run").loc[run, "generations_completed"])
+    out = [lin.best(run, 0)]
+    for g in range(1, completed + 1):
+        top = lin.best(run, g)
+        if top.fitness > out[-1].fitness:
+            out.append(top)
+    return out
+
+
+WITHIN_RUNS = ("body", "consecutive")
+"""The kinds of pair taken within runs, one per event (:func:`within_run_pairs`)."""
+
+
+def within_run_pairs(lin: Lineage, kind: str, run_set: int | None = None) -> list[tuple[Individual, Individual]]:
+    """Pairs taken within runs, one per best-so-far improvement, in run and generation order.
+
+    ``body``: the parent and child of each new best-so-far that is a mutant whose mutations edit the
+    body (the steps across which a bypass, if the body opened one, would show). ``consecutive``: each
+    new best-so-far with the one it replaced. Unlike every pair among a few final bests, no two
+    pairs are the same event; pairs of one run still share its history.
+
+    Raises:
+        InputError: If ``kind`` is not one of :data:`WITHIN_RUNS`.
+    """
+    if kind not in WITHIN_RUNS:
+        raise InputError(f"--within-runs {kind!r}: expected one of {', '.join(WITHIN_RUNS)}")
+    pairs: list[tuple[Individual, Individual]] = []
+    for r in lin.evaluated_runs():
+        if run_set is not None and lin.run_set(r) != run_set:
+            continue
+        bests = best_so_far(lin, r)
+        if kind == "consecutive":
+            pairs += list(itertools.pairwise(bests))
+            continue
+        body = {int(c) for c in lin.morphological_improvements(r)["child"]}
+        pairs += [(lin.individual(int(b.parent1)), b) for b in bests[1:] if b.id in body and b.parent1 is not None]
+    return pairs
+
+
 def in_run_set(lin: Lineage, ind: Individual, run_set: int | None) -> Individual:
     """The individual, if it is of the ``--run-set`` asked for.
 
@@ -119,7 +161,7 @@ def in_run_set(lin: Lineage, ind: Individual, run_set: int | None) -> Individual
 
 
 def choose(paths: Sequence[str | Path], *, ids: Sequence[int] = (), final: bool = False, improvements: int = 0,
-           run_set: int | None = None) -> Chosen:
+           run_set: int | None = None, within: str | None = None) -> Chosen:
     """Individuals of the stores: these ids, every run's final best, the N largest morphological improvements.
 
     Args:
@@ -128,6 +170,7 @@ def choose(paths: Sequence[str | Path], *, ids: Sequence[int] = (), final: bool 
         final: Add the final best of every run.
         improvements: Add the parent and child of the N largest morphological improvements of each store.
         run_set: Only runs of this run set (an id of another run set is refused).
+        within: Add the pairs of this kind taken within runs (:func:`within_run_pairs`).
 
     Raises:
         InputError: If nothing is chosen, or the individuals are of different problems (the message
@@ -143,9 +186,10 @@ def choose(paths: Sequence[str | Path], *, ids: Sequence[int] = (), final: bool 
             mine = [in_run_set(lin, lin.individual(i), run_set) for i in ids]
             if final:
                 mine += final_bests(lin, run_set)
-            steps = morphological_steps(lin, run_set)[:improvements] if improvements else []
-            pairs += [(path, a, b) for a, b, _ in steps]
-            for ind in mine + [x for a, b, _ in steps for x in (a, b)]:
+            steps = [(a, b) for a, b, _ in morphological_steps(lin, run_set)[:improvements]] if improvements else []
+            steps += within_run_pairs(lin, within, run_set) if within else []
+            pairs += [(path, a, b) for a, b in steps]
+            for ind in mine + [x for a, b in steps for x in (a, b)]:
                 descriptions.setdefault(json.dumps(lin.problem(ind.run), sort_keys=True), lin.group(ind.run))
                 if first is None:
                     first = (path, ind.run)

@@ -6,9 +6,9 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 
 import numpy as np
-from scipy import stats
 
 from analyses.bypass.detector import Detection
+from analyses.stats.paired import PairedComparison, compare_pairs
 
 
 @dataclass(frozen=True)
@@ -23,6 +23,9 @@ class PairsTest:
             detection's rule (the best replicates, or the medians).
         wilcoxon_p: One-sided Wilcoxon signed-rank p that the frozen barriers exceed the free ones
             (``None`` under 2 pairs, or when every difference is 0).
+        comparison: That test in full (:func:`analyses.stats.paired.compare_pairs`): the effect
+            (matched-pairs rank-biserial r with its interval) and, beside a non-rejection, the smallest
+            effect these pairs could have detected with power 0.8; ``None`` under 2 pairs.
     """
 
     pairs: int
@@ -30,6 +33,7 @@ class PairsTest:
     share: float
     median_difference: float
     wilcoxon_p: float | None
+    comparison: PairedComparison | None = None
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready."""
@@ -43,9 +47,9 @@ def pairs_test(detections: Sequence[Detection]) -> PairsTest:
     frozen = np.array([f for f, _ in used], dtype=float)
     free = np.array([g for _, g in used], dtype=float)
     diff = frozen - free
-    p = None
-    if len(diff) >= 2 and np.any(diff != 0):
-        p = float(stats.wilcoxon(frozen, free, alternative="greater", zero_method="wilcox").pvalue)
+    comparison = (compare_pairs(frozen, free, names=("frozen barrier", "free barrier"), alternative="greater")
+                  if len(diff) >= 2 else None)
+    p = comparison.p if comparison is not None and np.any(diff != 0) else None
     bypasses = sum(d.verdict == "bypass" for d in detections)
     return PairsTest(len(detections), bypasses, bypasses / len(detections) if detections else 0.0,
-                     float(np.median(diff)) if len(diff) else 0.0, p)
+                     float(np.median(diff)) if len(diff) else 0.0, p, comparison)

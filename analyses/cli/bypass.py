@@ -26,7 +26,7 @@ from analyses.cli.args import (
 )
 from analyses.cli.bounds import count
 from analyses.output.staging import staged_folder
-from analyses.selection import choose
+from analyses.selection import WITHIN_RUNS, choose
 from landscape.errors import InputError
 
 DEFAULT_BUDGET = 1000
@@ -69,12 +69,13 @@ def _individuals(args: argparse.Namespace) -> tuple[Any, list[tuple[Any, Any]]]:
     """The problem and the pairs of individuals to test (chosen as every command chooses, :mod:`analyses.selection`)."""
     if args.pair and len(args.db) != 1:
         raise InputError("--pair names individuals of one store: give exactly one DB")
-    if not args.pair and not args.final_bests and not args.improvements:
-        raise InputError("give --pair A,B (repeatable), --final-bests (every pair of the runs' final bests) or "
+    if not args.pair and not args.final_bests and not args.improvements and not args.within_runs:
+        raise InputError("give --pair A,B (repeatable), --within-runs body|consecutive (pairs within runs, one per "
+                         "best-so-far improvement), --final-bests (every pair of the runs' final bests) or "
                          "--improvements N (the N largest morphological improvements, parent and child)")
     ids = [i for p in args.pair for i in p]
     chosen = choose(args.db, ids=ids, final=args.final_bests, improvements=args.improvements or 0,
-                    run_set=args.run_set)
+                    run_set=args.run_set, within=args.within_runs)
     picked = [ind for _, ind in chosen.individuals]
     pairs = [(picked[2 * k], picked[2 * k + 1]) for k in range(len(args.pair))]
     pairs += [(a, b) for _, a, b in chosen.pairs]
@@ -93,6 +94,7 @@ def run(args: argparse.Namespace) -> int:
     from analyses.bypass.path import PathSettings
     from analyses.bypass.power import budget_warning
     from analyses.output.report_folder import ReportFolder
+    from analyses.stats.text import render
     from analyses.walks.smoothing import smoothed
     from evolve.cache import EvaluationCache
     from evolve.evaluator import Evaluator
@@ -167,6 +169,11 @@ def run(args: argparse.Namespace) -> int:
     p = "n/a" if test.wilcoxon_p is None else f"{test.wilcoxon_p:.3g}"
     print(f"bypass in {test.bypasses} of {test.pairs} pairs; frozen minus free barrier, median "
           f"{test.median_difference:.3g}; one-sided Wilcoxon p = {p}")
+    if test.comparison is not None:
+        print(render(test.comparison))
+    if args.final_bests and len(pairs) > 1:
+        print("note: pairs among final bests share genomes, so they are not independent; --within-runs gives one "
+              "pair per event")
     return 0
 
 
@@ -184,7 +191,11 @@ def add_command(sub: Any) -> None:
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores (of one problem)")
     p.add_argument("--pair", type=_pair, action="append", default=[], metavar="A,B",
                    help="two individual ids of the (one) store (repeatable)")
-    p.add_argument("--final-bests", action="store_true", help="every pair of the runs' final bests")
+    p.add_argument("--within-runs", choices=WITHIN_RUNS, help="pairs within runs, one per best-so-far improvement: "
+                   "body, the parent and child of each that edits the body; consecutive, each with the best it "
+                   "replaced")
+    p.add_argument("--final-bests", action="store_true", help="every pair of the runs' final bests (they share "
+                   "genomes: not independent pairs)")
     p.add_argument("--run-set", type=run_set, help="only the runs of this run set (a store of several, as the main "
                    "job's compare.db)")
     p.add_argument("--improvements", type=positive, metavar="N", help="the N largest morphological improvements of "

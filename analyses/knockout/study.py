@@ -18,6 +18,7 @@ import numpy as np
 
 from analyses.knockout.edits import Edit, Knockout, apply, decompose, plan, segment_edits
 from analyses.output.tables import group_order, write_csv
+from analyses.selection import best_so_far
 from evolve.evaluator import Evaluator
 from evolve.lineage import Individual, Lineage
 from evolve.provenance import FITNESS_PACKAGES, versions
@@ -27,20 +28,8 @@ from landscape.genome import GenomeLayout
 
 def improvements(lineage: Lineage, run_set: int | None = None) -> list[int]:
     """Ids of every new best-so-far of every run (of one biped run set, if given), in run and generation order."""
-    runs = lineage.runs()
-    if run_set is not None:
-        runs = runs[runs["run_set"] == run_set]
-    out = []
-    for row in runs.itertuples():
-        if row.generations_completed < 1:
-            continue
-        best = lineage.best(row.run, 0).fitness
-        for g in range(1, row.generations_completed + 1):
-            top = lineage.best(row.run, g)
-            if top.fitness > best:
-                out.append(top.id)
-                best = top.fitness
-    return out
+    return [b.id for r in lineage.evaluated_runs() if run_set is None or lineage.run_set(r) == run_set
+            for b in best_so_far(lineage, r)[1:]]
 
 
 def mutants(lineage: Lineage, run_set: int | None = None) -> list[int]:

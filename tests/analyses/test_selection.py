@@ -66,7 +66,8 @@ def test_bypass_chooses_from_the_main_job_store_by_run_set(capsys, two):
 
     from analyses.cli.bypass import _individuals
 
-    args = argparse.Namespace(db=[str(two)], pair=[], final_bests=True, improvements=None, run_set=2)
+    args = argparse.Namespace(db=[str(two)], pair=[], final_bests=True, improvements=None, run_set=2,
+                              within_runs=None)
     with pytest.raises(InputError, match="no pair to test"):  # one run of set 2: one final best, no pair
         _individuals(args)
     from analyses.cli.main import main
@@ -75,3 +76,69 @@ def test_bypass_chooses_from_the_main_job_store_by_run_set(capsys, two):
         main(["bypass", str(two), "--final-bests", "--budget", "100000000000"])
     err = capsys.readouterr().err
     assert e.value.code == 2 and one_line_error(err) and "above the 10,000,000 allowed" in err, err
+
+
+@pytest.fixture(scope="module")
+def climbing(tmp_path_factory):
+    """A synthetic store with a body whose runs improve many times (3 runs, 12 generations)."""
+    from analyses.cli.main import main
+
+    path = tmp_path_factory.mktemp("climb") / "c.db"
+    assert main(["evolve", "--problem", "rugged:n_control=20,n_morphology=10", "--runs", "3", "--population", "12",
+                 "--generations", "12", "--db", str(path)]) == 0
+    return path
+
+
+def test_pairs_within_runs_are_one_per_best_so_far_improvement(climbing):
+    from analyses.knockout.study import improvements
+    from analyses.selection import best_so_far, within_run_pairs
+
+    with Lineage(climbing) as lin:
+        consecutive = within_run_pairs(lin, "consecutive")
+        body = within_run_pairs(lin, "body")
+        news = improvements(lin)
+        assert [b.id for _, b in consecutive] == news and len(news) >= 3
+        for a, b in consecutive:  # each new best with the one it replaced, in its run, fitter
+            assert a.run == b.run and a.generation < b.generation and b.fitness > a.fitness
+            assert lin.best(b.run, b.generation).id == b.id
+        bests = {r: [i.id for i in best_so_far(lin, r)] for r in lin.evaluated_runs()}
+        assert sum(len(v) - 1 for v in bests.values()) == len(news)
+        assert body and len({b.id for _, b in body}) == len(body)  # no event twice
+        for parent, child in body:
+            assert child.id in news and child.parent1 == parent.id and child.fitness > parent.fitness
+            assert any(kind == "morphology" for _, kind, _, _ in child.mutations)
+        edits_body = [b for b in news if any(k == "morphology" for _, k, _, _ in lin.individual(b).mutations)
+                      and lin.individual(b).origin == "mutation"]
+        assert [c.id for _, c in body] == edits_body
+    chosen = choose([climbing], within="body")
+    assert [(a.id, b.id) for _, a, b in chosen.pairs] == [(a.id, b.id) for a, b in body]
+
+
+def test_an_unknown_kind_of_pair_within_runs_is_one_line(capsys, climbing):
+    from analyses.cli.main import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["bypass", str(climbing), "--within-runs", "sideways"])
+    err = capsys.readouterr().err
+    assert stop.value.code == 2 and one_line_error(err) and "--within-runs" in err
+    with Lineage(climbing) as lin, pytest.raises(InputError, match="expected one of body, consecutive"):
+        from analyses.selection import within_run_pairs
+
+        within_run_pairs(lin, "sideways")
+
+
+def test_bypass_within_runs_gives_the_paired_effect_and_what_it_could_detect(capsys, climbing):
+    import json
+
+    code, out, _ = run(capsys, "bypass", str(climbing), "--within-runs", "consecutive", "--budget", "300",
+                       "--replicates", "1", "--json")
+    data = json.loads(out)
+    n = data["test"]["pairs"]
+    assert code == 0 and n >= 3 and all(p["run_a"] == p["run_b"] for p in data["pairs"])
+    c = data["test"]["comparison"]
+    assert c["pairs"] == n and c["alternative"] == "greater" and -1 <= c["r_rb"]["estimate"] <= 1
+    assert c["rejected"] or c["detectable"] is None or 0 < c["detectable"] <= 1
+    code, out, _ = run(capsys, "bypass", str(climbing), "--within-runs", "consecutive", "--budget", "300",
+                       "--replicates", "1")
+    assert code == 0 and "frozen barrier > free barrier (paired): r_rb = " in out
+    assert ("smallest detectable r_rb" in out) or ("rejected" in out) or ("no r_rb is detectable" in out)
