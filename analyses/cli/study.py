@@ -42,9 +42,18 @@ def print_status(study: StudyFile, stage: int | None, out: TextIO = sys.stdout) 
         print(f"{s.label:>5} {s.archived:>9} {s.planned:>8}  {going}", file=out)
     pace = ("" if status.seconds_per_generation is None
             else f" at {status.seconds_per_generation:.2f} s a generation (the archived runs' evaluation time)")
-    stage_text = {0: "stage 1 not yet complete", 1: "stage 1 complete", 2: "every run archived"}[status.stage]
-    print(f"{stage_text}; {status.generations_left:,} generations left, about "
-          f"{format_seconds(status.seconds_left)}{pace}", file=out)
+    if status.stage == 2:
+        print("every run archived", file=out)
+        return
+    first = status if stage == 1 else study_status(study, stage=1)
+    if status.stage == 0:
+        print(f"stage 1 not yet complete: {first.generations_left:,} generations left, about "
+              f"{format_seconds(first.seconds_left)}{pace}", file=out)
+    else:
+        print("stage 1 complete", file=out)
+    if stage != 1:
+        print(f"{'every run' if stage is None else 'up to stage 2'}: {status.generations_left:,} generations left, "
+              f"about {format_seconds(status.seconds_left)}", file=out)
 
 
 class _Progress:

@@ -190,3 +190,20 @@ def test_a_study_on_a_dask_cluster_gives_the_same_archives(tmp_path):
     dask = _study(tmp_path / "dask")
     run_study(read_study(dask), Where(dask_workers=2).start, max_runs=3)
     assert _digests(dask) == _digests(straight) and len(_digests(straight)) == 3
+
+
+def test_status_gives_stage_one_and_the_whole_study_apart(tmp_path, capsys):
+    from analyses.cli.main import main
+
+    path = _study(tmp_path)
+    assert main(["study", "status", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "stage 1 not yet complete: 15 generations left" in out  # 3 first runs of 5 generations
+    assert "every run: 30 generations left" in out
+    assert main(["study", "run", str(path), "--stage", "1", "--workers", "1"]) == 0
+    capsys.readouterr()
+    assert main(["study", "status", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "stage 1 complete" in out and "every run: 15 generations left" in out
+    assert main(["study", "status", str(path), "--stage", "1"]) == 0
+    assert capsys.readouterr().out.strip().endswith("stage 1 complete")
