@@ -33,8 +33,8 @@ def test_nothing_at_all_leaves_every_fact_absent():
 
 
 def test_a_committed_walking_study_gives_its_biped_physics_ga_and_seeds():
-    summary = json.loads((REPORTS / "walking-converged-servos" / "summary.json").read_text())
-    facts = _facts(summary, (REPORTS / "walking-converged-servos" / "README.md").read_text())
+    summary = json.loads((REPORTS / "earlier-physics" / "walking-converged-servos" / "summary.json").read_text())
+    facts = _facts(summary, (REPORTS / "earlier-physics" / "walking-converged-servos" / "README.md").read_text())
     physics = facts["Physics"].blocks
     assert isinstance(physics[0], Prose) and "100 solver iterations" in physics[0].text
     assert isinstance(physics[1], Table) and ("solver_iterations", "100") in physics[1].rows
