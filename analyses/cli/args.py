@@ -28,6 +28,7 @@ from analyses.cli.bounds import MAX_STEPS, WORKERS_HELP, count, default_workers,
 from analyses.cli.bounds import cpu_count as cpu_count  # where the commands have always found it
 from analyses.cli.problem_args import build_problem, check_problem_args
 from analyses.output.progress import progress_bar
+from analyses.output.provenance import read_stores
 from evolve.config import GAConfig
 from evolve.executors import Where
 from evolve.lineage import Lineage
@@ -343,6 +344,7 @@ def check_stores(paths: Sequence[str], *, run_set: int | None = None) -> None:
             if os.path.samefile(p, q):
                 raise InputError(f"{q} and {p} are the same store; give each store once")
     check_run_set(paths, run_set)
+    read_stores(paths)  # a report's summary.json names them
 
 
 def check_output(path: str | Path, *, directory: bool, flag: str = "--out") -> None:

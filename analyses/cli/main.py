@@ -38,6 +38,7 @@ from analyses.cli import (
     walks,
 )
 from analyses.cli.args import EXIT_USAGE, Parser
+from analyses.output.provenance import running
 from evolve.pool import WorkersDiedError
 from evolve.workers import CanaryError
 
@@ -76,7 +77,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     func: Callable[[argparse.Namespace], int] = args.func
     prog = f"landscape {args.command}"
     try:
-        return func(args)
+        with running(sys.argv[1:] if argv is None else argv):
+            return func(args)
     except (ValueError, WorkersDiedError, CanaryError) as exc:  # InputError, and what a user can act on
         print(f"{prog}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE

@@ -11,6 +11,7 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
+from analyses.output.provenance import with_provenance
 from analyses.output.tables import write_csv
 from landscape.errors import InputError
 
@@ -37,8 +38,14 @@ class ReportFolder:
         return self.path / name
 
     def write_json(self, name: str, data: Any) -> Path:
-        """Writes indented JSON (no NaN: a report's numbers are all defined) and a final newline."""
+        """Writes indented JSON (no NaN: a report's numbers are all defined) and a final newline.
+
+        A ``summary.json`` also gets the provenance it does not state itself
+        (:func:`analyses.output.provenance.with_provenance`: command, machine, versions, stores, GA).
+        """
         p = self.file(name)
+        if name == "summary.json":
+            data = with_provenance(data)
         p.write_text(json.dumps(data, indent=2, allow_nan=False) + "\n")
         return p
 
