@@ -7,7 +7,6 @@ import contextlib
 import itertools
 import json
 import math
-import sys
 import time
 from collections.abc import Callable
 from typing import Any
@@ -114,8 +113,14 @@ def run(args: argparse.Namespace) -> int:
     if searched.layout.morphology_loci.size == 0:
         raise InputError(f"{searched.name} has no morphological locus: there is no body to free")
     warning = budget_warning(args.budget, replicates, args.search)
-    if warning is not None:
-        print(f"landscape bypass: {warning}", file=sys.stderr)
+    from analyses.budget import Part, advise, detection_evaluations, pairs_warning
+
+    search, profile = detection_evaluations(args.budget, replicates, measured=measured is not None, settings=settings)
+    genomes = [ind.genome for pair in pairs for ind in pair]
+    parts = [Part(searched, len(pairs) * search, genomes), Part(measured or searched, len(pairs) * profile, genomes)]
+    advise("bypass", parts if measured is not None else [Part(searched, len(pairs) * (search + profile), genomes)],
+           where_of(args), bound="about" if args.search == "body" else "at most",
+           timed_on="the pairs' stored genomes", warnings=[warning, pairs_warning(len(pairs))])
     rows, found = [], []
     started = time.perf_counter()
     with contextlib.ExitStack() as stack:

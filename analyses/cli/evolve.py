@@ -181,6 +181,9 @@ def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argpars
     On Ctrl-C the running runs are marked stopped (their last committed generation stays) and the
     resume command is printed.
     """
+    from analyses.budget import advise_evolution
+
+    advise_evolution(con, runs, path, args.command, where_of(args))
     bar = progress_bar(generations_left(con, runs), "evolve", "gen")
     spent = [0, 0.0]
 

@@ -134,6 +134,11 @@ def run(args: argparse.Namespace) -> int:
 
 def _knock(args: argparse.Namespace, stack: contextlib.ExitStack) -> int:
     """The knockouts, their outputs staged (written whole only once everything is done), and what they say."""
+    from analyses.budget import advise_knockout
+
+    advise_knockout(args.db, lambda lin: [args.individual] if args.individual is not None else (
+        improvements(lin, args.run_set) if args.improvements else mutants(lin, args.run_set)), args.max_subset_edits,
+        where_of(args))
     events: list[KnockoutEvent] = []
     caches: list[dict[str, Any]] = []
     for db in args.db:

@@ -189,6 +189,9 @@ def _sample(args: argparse.Namespace) -> dict[str, Any]:
     settings = sampling_settings(args)
     identities, basin = identity_settings(args)
     spaces = _spaces(args)
+    from analyses.budget import advise_lon
+
+    advise_lon(spaces, settings, basin, where_of(args))
     cache = EvaluationCache(args.cache or ":memory:")
     warnings = []
     try:

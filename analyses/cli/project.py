@@ -104,6 +104,10 @@ def _plane(args: argparse.Namespace, out: Path) -> tuple[dict[str, Any], Any]:
     if args.budget is not None and len(xs) * len(ys) > args.budget:
         raise InputError(f"a grid of {len(xs)} x {len(ys)} = {len(xs) * len(ys)} points is over --budget {args.budget} "
                          "evaluations; pass a smaller --grid or a larger --budget")
+    from analyses.budget import Part, advise
+
+    advise("project", [Part(problem, len(xs) * len(ys), [i.genome for i in inds])], where_of(args),
+           bound="at most", timed_on="the plane's stored genomes")  # points off the gene box are not evaluated
     folder = ReportFolder(out)  # only now: refused input leaves no folder behind
     started = time.perf_counter()
     with progress(len(xs) * len(ys), "plane", "eval") as bar, \

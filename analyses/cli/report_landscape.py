@@ -37,6 +37,9 @@ def run(args: argparse.Namespace) -> int:
                                  seed=args.seed, batch=max(1, args.workers if args.dask_workers is None
                                                            else args.dask_workers),
                                  starts=args.starts, choose=args.choose or ())
+    from analyses.budget import advise_landscape_report
+
+    advise_landscape_report(args.db, settings, where_of(args), args.run_set)
     with progress(None, "report-landscape", "analysis") as bar, staged_folder(args.out) as out:
         def step(name: str) -> None:
             bar.set_description(name[:60])

@@ -67,6 +67,9 @@ def run(args: argparse.Namespace) -> int:
         stn_precision=args.stn_precision, stn_precisions=args.stn_precisions or (0, 1, 2),
         stn_grids=args.stn_grids or (10, 20))
     spaces = 3 if body is not None else 2
+    from analyses.budget import advise_network_report
+
+    advise_network_report(problem, lon, body, args.starts, basin, where_of(args))
     with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar, \
             staged_folder(args.out) as out:
         path = write_network_report(problem, out, settings=settings, command=command_line(), body=body,

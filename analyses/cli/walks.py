@@ -124,7 +124,11 @@ def run(args: argparse.Namespace) -> int:
     check_memory(f"{plural(len(starts), 'walk')} x {plural(len(spaces), 'space')} x "
                  f"{plural(min(args.length, settings.budget) + 1, 'step')}",
                  rows * (len(problem.layout) + 6) * 8 * 2, "pass fewer --walks or a smaller --length")
+    from analyses.budget import advise_walks
     from evolve.cache import EvaluationCache
+
+    advise_walks(problem, starts, settings, spaces, where_of(args),
+                 "the walks' starts" + ("" if args.store or args.start else " (random genomes)"))
 
     with progress(len(starts) * len(spaces), "walks", "walk") as bar, \
             contextlib.closing(EvaluationCache(args.cache or ":memory:")) as cache:

@@ -1,0 +1,32 @@
+"""The budget advisor: before a study starts, what it will spend, how long that should take, and what it can show.
+
+Each study command, once its input is checked and before any work, prints (stderr, so stdout and
+``--json`` stay clean) one line with its planned evaluations and an estimated time from a short
+timing of the problem at hand divided by its workers, and one line for each budget below the one
+its analysis was validated at: the bypass power curve (:func:`analyses.bypass.power.budget_warning`,
+``docs/bypass.md``), the LON pilot (:mod:`analyses.lon.pilot`, ``docs/lon.md``), and the smallest p
+of the rank tests (:mod:`analyses.budget.power`, ``docs/statistics.md``). ``docs/budget.md`` says
+what each line means and where each number comes from.
+
+- :mod:`.plan`: ``Part``, ``Plan``, ``time_problem``, ``make_plan``, ``render``, ``advise``;
+- :mod:`.power`: ``pairs_warning``, ``groups_warning``, ``least_pairs``, ``least_group``;
+- :mod:`.counts`: ``walk_evaluations``, ``detection_evaluations``, ``lon_evaluations``,
+  ``knockout_evaluations``, ``ga_evaluations``;
+- :mod:`.studies`: ``advise_knockout``, ``advise_evolution``, ``advise_landscape_report``,
+  ``advise_network_report``, ``advise_lon``, ``advise_walks``, ``check_moves``.
+"""
+
+from analyses.output.lazy import lazy_exports
+
+_WHERE = {
+    **dict.fromkeys(("Part", "Plan", "time_problem", "workers_of", "make_plan", "render", "advise", "TIMED",
+                     "TIMING_SECONDS", "BOUNDS"), "plan"),
+    **dict.fromkeys(("ALPHA", "pairs_warning", "groups_warning", "least_pairs", "least_group"), "power"),
+    **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "knockout_evaluations",
+                     "ga_evaluations"), "counts"),
+    **dict.fromkeys(("advise_knockout", "advise_evolution", "advise_landscape_report", "advise_network_report",
+                     "advise_lon", "advise_walks", "check_moves"), "studies"),
+}
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
+__all__ = sorted(_WHERE)

@@ -1,0 +1,86 @@
+"""The evaluations each analysis asks for, counted from its settings before it runs.
+
+Exact where the count is fixed (random walks, a plane's grid), a bound where a search or the
+store decides (climbs that stop early, clones the GA does not simulate, seeded knockouts).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+
+def walk_evaluations(kind: str, length: int, budget: int, patience: int, batch: int) -> int:
+    """The evaluations one walk asks for: exactly for a random walk, at most for an adaptive or ridge one.
+
+    A climb's step asks for at most ``patience`` candidates, and a batch evaluates at most
+    ``batch - 1`` candidates beyond the one a step takes (``analyses.walks.walk``).
+    """
+    if kind == "random":
+        return min(length, budget - 1) + 1
+    steps = budget if kind == "adaptive" else length
+    return min(1 + steps * patience, budget + (batch - 1) * min(steps, budget - 1))
+
+
+def detection_evaluations(budget: int, replicates: int, *, measured: bool = False,
+                          settings: Any = None) -> tuple[int, int]:
+    """The evaluations of one bypass detection: (path searches, profiles).
+
+    Each search spends at most ``budget``. The straight segment's profile is counted exactly, each
+    re-measured path at ``max_pivots + 1`` segments of ``2 * density + 2`` points: a true bound for
+    the random search, and for the body search the length its paths take on the bypass family and
+    the synthetic bypass (spent over planned 0.62-0.96 there, ``tests/analyses/test_budget.py``),
+    so the plan calls it ``about``. ``measured``: the profiles are also taken on the measuring
+    problem (``--measure-starts``).
+    """
+    from analyses.bypass.path import PathSettings
+
+    s = settings or PathSettings(budget=budget)
+    straight = s.pivots + 2 + (s.pivots + 1) * (2 * s.density + 1)
+    path = (s.max_pivots + 1) * (2 * s.density + 2) + 1
+    profiles = straight + replicates * 2 * path
+    if measured:  # the straight segment and each frozen path once more, on the search's problem
+        profiles += straight + replicates * path
+    return 2 * replicates * budget, profiles
+
+
+def lon_evaluations(runs: int, budget: int, patience: int, basin: Any = None) -> int:
+    """The evaluations of one space's LON sample (at most): every run's budget, and the basin identity's segments.
+
+    A run finds at most ``budget // (patience + 1) + 1`` optima (each climb ends after ``patience``
+    failures), and each optimum is tested against at most ``basin.neighbours`` others at
+    ``basin.points`` points a segment.
+    """
+    out = runs * budget
+    if basin is not None:
+        out += runs * (budget // (patience + 1) + 1) * basin.neighbours * basin.points
+    return out
+
+
+def knockout_evaluations(lineage: Any, ids: Sequence[int], max_subset_edits: int) -> tuple[int, list[np.ndarray]]:
+    """The genomes a knockout of these children evaluates (parent and child included) and the children's genomes."""
+    from analyses.knockout.edits import plan
+    from analyses.knockout.study import edits_of
+
+    layouts: dict[int, Any] = {}
+    total, children = 0, []
+    for i in ids:
+        child = lineage.individual(i)
+        if child.parent1 is None:
+            continue  # the knockout refuses it, as it always has
+        if child.run not in layouts:
+            layouts[child.run] = lineage.rebuild(child.run).layout
+        total += len(plan(edits_of(child, lineage.individual(child.parent1), layouts[child.run]),
+                          max_subset_edits=max_subset_edits))
+        children.append(child.genome)
+    return total, children
+
+
+def ga_evaluations(generations: int, population: int, elites: int, done: int) -> int:
+    """Individuals a run still breeds: generation 0 if not evaluated, then ``population - elites`` a generation.
+
+    Clones take the run's evaluation, so a run simulates at most that.
+    """
+    return (population if done < 0 else 0) + (generations - max(done, 0)) * (population - elites)

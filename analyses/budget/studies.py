@@ -1,0 +1,173 @@
+"""The plans of the commands that read stores or sample networks: knockouts, evolution, the two reports.
+
+Each reads what its command will read (no evaluation), counts with :mod:`analyses.budget.counts`,
+times with :func:`analyses.budget.plan.advise`, and adds the warnings of its analysis.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sqlite3
+import sys
+from collections import Counter
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analyses.budget.counts import (
+    detection_evaluations,
+    ga_evaluations,
+    knockout_evaluations,
+    lon_evaluations,
+    walk_evaluations,
+)
+from analyses.budget.plan import Part, Plan, advise
+from analyses.budget.power import groups_warning, pairs_warning
+from evolve.executors import Where
+
+
+def advise_knockout(stores: Sequence[str], ids_of: Callable[[Any], list[int]], max_subset_edits: int,
+                    where: Where) -> Plan:
+    """The knockout's plan over every store (the stores are read once more for it: no evaluation)."""
+    from evolve.lineage import Lineage
+
+    parts = []
+    for db in stores:
+        with Lineage(db) as lin:
+            ids = ids_of(lin)
+            n, children = knockout_evaluations(lin, ids, max_subset_edits)
+            if ids:
+                parts.append(Part(lin.rebuild(lin.individual(ids[0]).run), n, children))
+    return advise("knockout", parts, where, bound="at most", timed_on="the stored children")
+
+
+def advise_evolution(con: sqlite3.Connection, runs: Sequence[int], path: str | Path, command: str,
+                     where: Where) -> Plan:
+    """The GA's plan for these runs of the store (``compare``: and whether its Mann-Whitney test can reject)."""
+    from evolve.config import GAConfig
+    from evolve.lineage import Lineage
+    from landscape.registry import rebuild
+
+    rows = {r: con.execute("SELECT ga, generations_completed, problem FROM runs WHERE run = ?", (r,)).fetchone()
+            for r in runs}
+    parts: dict[str, list[Any]] = {}
+    for r, (ga_text, done, problem) in rows.items():
+        ga = GAConfig.from_dict(json.loads(ga_text))
+        part = parts.setdefault(problem, [0, r, []])
+        part[0] += ga_evaluations(ga.generations, ga.population, ga.elites, done)
+        if done >= 0:
+            part[2].append(r)
+    built = []
+    for problem, (n, _, resumed) in parts.items():
+        genomes = None
+        if resumed:
+            with Lineage(path) as lin:
+                genomes = [lin.best(r).genome for r in resumed]
+        built.append(Part(rebuild(json.loads(problem)), n, genomes))
+    warnings = []
+    if command == "compare":
+        sizes = list(Counter(p for (p,) in con.execute("SELECT problem FROM runs ORDER BY run")).values())
+        warnings = [groups_warning(sizes[0], min(sizes[1:]))] if len(sizes) > 1 else []
+    evolved = any(p.genomes for p in built)
+    return advise(command, built, where, bound="at most", warnings=warnings,
+                  timed_on="the runs' bests so far" if evolved else "random genomes (generation 0's kind; evolved "
+                  "ones may run longer)")
+
+
+
+def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where, run_set: int | None = None) -> Plan:
+    """The landscape report's plan: walks, planes, bypass verdicts and the smoothing study of every group.
+
+    Counted in single-start evaluations (one scored over K starts counts K, as the report's cost
+    table counts simulations), timed on each group's final bests. Warns when the bypass budget is
+    below the validated one, and when a group has too few pairs for its Wilcoxon test.
+    """
+    from analyses.bypass.power import budget_warning
+    from analyses.output.tables import group_name
+    from analyses.projection.plane import axis, grid_for, plane_along
+    from analyses.report.landscape import _groups  # the groups the report itself reads
+    from landscape.problem import Smoothable
+
+    s = settings
+    parts, warnings = [], [budget_warning(s.budget, s.replicates, "body")]
+    for group, g in _groups(stores, run_set).items():
+        problem, finals = g["problem"], g["finals"]
+        body = problem.layout.morphology_loci.size > 0
+        spaces = 2 if body else 1
+        n = (s.walks + len(finals)) * spaces * walk_evaluations("random", s.length, 10_000, 50, s.batch)
+        n += len(finals) * spaces * walk_evaluations("ridge", s.length, 10_000, 50, s.batch)
+        if body and len(finals) >= 2:
+            a, b = sorted(finals, key=lambda f: -f.fitness)[:2]
+            xs, ys = grid_for(plane_along(a.genome, b.genome, axis(len(problem.layout),
+                                                                   int(problem.layout.morphology_loci[0]))), s.grid)
+            n += len(xs) * len(ys)
+        pairs = (math.comb(len(finals), 2) + min(s.improvements, len(g["steps"]))) if body else 0
+        n += pairs * sum(detection_evaluations(s.budget, s.replicates))
+        smoothing = len(finals) * (s.smoothing_neighbours + 1) * sum(sorted({1, *s.choose})) \
+            if s.choose and isinstance(problem, Smoothable) else 0
+        parts.append(Part(problem, n * sum(s.starts) + smoothing, [f.genome for f in finals]))
+        if body:
+            warnings.append(pairs_warning(pairs, f" of bypass verdicts in {group_name(group)}"))
+    return advise("report-landscape", parts, where, bound="about", warnings=warnings,
+                  timed_on="the final bests (an evaluation over K starts counted as K)")
+
+
+def check_moves(spaces: Sequence[Any], *steps: Any) -> None:
+    """Tries each move once on a genome of each space, so a move a space cannot take is refused before any work.
+
+    Raises:
+        InputError: The move's own refusal (a replacement of more loci than the space has).
+    """
+    rng = np.random.default_rng(0)
+    for problem in spaces:
+        for step in steps:
+            step(rng, np.zeros(len(problem.layout)))
+
+
+def advise_walks(problem: Any, starts: Sequence[tuple[str, Any]], settings: Any, spaces: Sequence[str],
+                 where: Where, timed_on: str) -> Plan | None:
+    """The walks' plan, timed on their starts; nothing when the walks will be refused (no body to freeze).
+
+    Raises:
+        InputError: The step's own refusal, before any work (a replacement of more loci than a space has).
+    """
+    from landscape.subspace import freeze_morphology
+
+    if "control" in spaces and problem.layout.morphology_loci.size == 0:
+        return None  # run_walks refuses it, in one line
+    check_moves([problem, *([freeze_morphology(problem)] if "control" in spaces else [])], settings.step)
+    each = walk_evaluations(settings.kind, settings.length, settings.budget, settings.patience, settings.batch)
+    return advise("walks", [Part(problem, len(starts) * len(spaces) * each, [g for _, g in starts])], where,
+                  bound="exactly" if settings.kind == "random" else "at most", timed_on=timed_on)
+
+
+def advise_lon(spaces: dict[str, Any], lon: Any, basin: Any, where: Where) -> Plan:
+    """The LON sample's plan: every run's budget in every space, and the basin identity's segments."""
+    check_moves(spaces.values(), lon.climb, lon.kick)
+    n = len(spaces) * lon_evaluations(lon.runs, lon.budget, lon.patience, basin)
+    return advise("lon", [Part(next(iter(spaces.values())), n)], where, bound="at most")
+
+
+def advise_network_report(problem: Any, lon: Any, body: tuple[str, Any] | None, starts: Sequence[int], basin: Any,
+                          where: Where) -> Plan:
+    """The network report's plan (its STNs evaluate nothing), and the LON pilot's warning on the full space.
+
+    The pilot (:func:`analyses.lon.pilot.pilot_climb`) climbs run 0's first climb through a cache of
+    its own, so the report's counts stay as they were: it costs at most one climb, or one run's budget.
+    """
+    from analyses.lon.pilot import pilot_climb
+    from analyses.report.networks import spaces_of
+
+    spaces = spaces_of(problem, body)
+    check_moves(spaces.values(), lon.climb, lon.kick)
+    n = sum(starts) * len(spaces) * lon_evaluations(lon.runs, lon.budget, lon.patience, basin)
+    plan = advise("report-networks", [Part(problem, n)], where, bound="at most")
+    line = pilot_climb(problem, lon, where=where).warning()
+    if line is not None:
+        print(f"landscape report-networks: warning: full: {line}", file=sys.stderr)
+        plan = replace(plan, warnings=(*plan.warnings, f"full: {line}"))
+    return plan
