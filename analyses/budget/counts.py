@@ -31,7 +31,7 @@ def detection_evaluations(budget: int, replicates: int, *, measured: bool = Fals
     Each search spends at most ``budget``. The straight segment's profile is counted exactly, each
     re-measured path at ``max_pivots + 1`` segments of ``2 * density + 2`` points: a true bound for
     the random search, and for the body search the length its paths take on the bypass family and
-    the synthetic bypass (spent over planned 0.62-0.96 there, ``tests/analyses/test_budget.py``),
+    the synthetic bypass (planned over spent 1.04-2.84 there, ``docs/budget.md``),
     so the plan calls it ``about``. ``measured``: the profiles are also taken on the measuring
     problem (``--measure-starts``).
     """
