@@ -78,9 +78,11 @@ def advise_evolution(con: sqlite3.Connection, runs: Sequence[int], path: str | P
                   "ones may run longer)")
 
 
-
-def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where, run_set: int | None = None) -> Plan:
+def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,
+                            run_set: int | None = None) -> Plan | None:
     """The landscape report's plan: walks, planes, bypass verdicts and the smoothing study of every group.
+
+    Nothing when the report will refuse its landscapes (K > 1 starts of a problem without starts).
 
     Counted in single-start evaluations (one scored over K starts counts K, as the report's cost
     table counts simulations), timed on each group's final bests. Warns when the bypass budget is
@@ -96,6 +98,8 @@ def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where, 
     parts, warnings = [], [budget_warning(s.budget, s.replicates, "body")]
     for group, g in _groups(stores, run_set).items():
         problem, finals = g["problem"], g["finals"]
+        if max(s.starts) > 1 and not isinstance(problem, Smoothable):
+            return None  # the report refuses a landscape over starts of a problem without any, in one line
         body = problem.layout.morphology_loci.size > 0
         spaces = 2 if body else 1
         n = (s.walks + len(finals)) * spaces * walk_evaluations("random", s.length, 10_000, 50, s.batch)
@@ -153,7 +157,7 @@ def advise_lon(spaces: dict[str, Any], lon: Any, basin: Any, where: Where) -> Pl
 
 
 def advise_network_report(problem: Any, lon: Any, body: tuple[str, Any] | None, starts: Sequence[int], basin: Any,
-                          where: Where) -> Plan:
+                          where: Where) -> Plan | None:
     """The network report's plan (its STNs evaluate nothing), and the LON pilot's warning on the full space.
 
     The pilot (:func:`analyses.lon.pilot.pilot_climb`) climbs run 0's first climb through a cache of
@@ -161,8 +165,11 @@ def advise_network_report(problem: Any, lon: Any, body: tuple[str, Any] | None, 
     """
     from analyses.lon.pilot import pilot_climb
     from analyses.report.networks import spaces_of
+    from landscape.problem import Smoothable
 
-    spaces = spaces_of(problem, body)
+    spaces = spaces_of(problem, body)  # the report's own refusal of a problem without a body
+    if max(starts) > 1 and not isinstance(problem, Smoothable):
+        return None  # the report refuses a landscape over starts of a problem without any, in one line
     check_moves(spaces.values(), lon.climb, lon.kick)
     n = sum(starts) * len(spaces) * lon_evaluations(lon.runs, lon.budget, lon.patience, basin)
     plan = advise("report-networks", [Part(problem, n)], where, bound="at most")

@@ -216,3 +216,25 @@ def test_the_landscape_report_plans_above_what_it_spends(capsys, tmp_path):
     assert code == 0 and spent <= planned(err)[2] <= 4 * spent
     assert "below the 790 x 3 the power curve validated" in err and "4 pairs of bypass verdicts in problem" in err
 
+
+
+def test_compare_warns_when_its_test_cannot_reject_and_keeps_its_output(capsys, tmp_path):
+    code, out, err = run(capsys, "compare", "--runs", "2", "--population", "6", "--generations", "1", "--steps",
+                         "10", "--db", str(tmp_path / "c.db"), "--workers", "1")
+    assert code == 0 and planned(err) == ("compare", "at most", 2 * 2 * (6 + 3))
+    assert "warning: 2 against 2 runs a set: a one-sided Mann-Whitney test cannot reach p <= 0.05" in err
+    assert "plan:" not in out and "warning" not in out and "run set 1" in out
+
+
+@pytest.mark.parametrize("command", ["report-landscape", "report-networks"])
+def test_a_report_that_will_refuse_its_landscapes_prints_no_plan(capsys, tmp_path, command):
+    from tests.analyses.helpers import one_line_error
+
+    db = tmp_path / "s.db"
+    assert main(["evolve", "--problem", "bypass:n_control=8", "--population", "6", "--generations", "1", "--db",
+                 str(db), "--workers", "1"]) == 0
+    capsys.readouterr()
+    argv = [str(db)] if command == "report-landscape" else ["--problem", "bypass:n_control=8", "--runs", "2"]
+    code = main([command, *argv, "--starts", "1,3", "--out", str(tmp_path / "r"), "--workers", "1"])
+    err = capsys.readouterr().err
+    assert code == 2 and one_line_error(err) and "no starts" in err and not (tmp_path / "r").exists(), err
