@@ -8,10 +8,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from matplotlib.axes import Axes
 from matplotlib.ticker import NullFormatter
 
 from analyses.bench.fidelity import CHAOS_LEAN, FidelityBench
 from analyses.output.figures import save_figure
+from analyses.output.labels import place_labels
 
 
 def plot_tradeoff(bench: FidelityBench, out: str | Path) -> Path:
@@ -22,12 +24,14 @@ def plot_tradeoff(bench: FidelityBench, out: str | Path) -> Path:
     (on the random ones if the mix has none), ul, with the reference's own from a leaned start
     drawn as the floor that the chaos of the gaits sets. Lower is closer; further right is faster.
     Points are numbered, with their names beside the plots: the settings crowd too closely for
-    labels at the points.
+    names at the points; each number sits where it overlaps no other number nor point
+    (:func:`analyses.output.labels.place_labels`).
     """
     group = "evolved" if any(a.group == "evolved" for a in bench.results[0].agreement) else "random"
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.2))
     floor = None
     names = []
+    marks: dict[Axes, list[tuple[tuple[float, float], str, str]]] = {}
     for r in bench.results[1:]:  # the reference is at zero on both axes by definition
         diff = next(a.median_abs_diff for a in r.agreement if a.group == group)
         if not r.tracking:
@@ -39,7 +43,7 @@ def plot_tradeoff(bench: FidelityBench, out: str | Path) -> Path:
         color = "tab:red" if r.base else "tab:blue"
         for ax, y in ((left, max(free, 1e-4)), (right, max(diff, 1e-4))):  # log axes: 0 drawn at 1e-4
             ax.scatter(r.ratio, y, color=color, s=22, zorder=3)
-            ax.annotate(label, (r.ratio, y), fontsize=8, xytext=(4, 3), textcoords="offset points", color=color)
+            marks.setdefault(ax, []).append(((r.ratio, y), label, color))
     if floor is not None:
         right.axhline(floor, color="grey", ls="--", lw=1,
                       label=f"the reference itself from a start leaned {CHAOS_LEAN:g} rad")
@@ -58,4 +62,6 @@ def plot_tradeoff(bench: FidelityBench, out: str | Path) -> Path:
              family="monospace")
     fig.suptitle("Solver settings: cost against fidelity (reference: PGS at 1000 iterations, at zero on both axes)")
     fig.tight_layout(rect=(0, 0, 0.83, 1))
+    for ax, shown in marks.items():  # once the layout is final: each number where it overlaps nothing
+        place_labels(ax, [m[0] for m in shown], [m[1] for m in shown], colors=[m[2] for m in shown])
     return save_figure(fig, out)

@@ -29,48 +29,75 @@ def summary_line(detection: Detection) -> str:
             f"{interval} of the lower end (tolerance {d.tolerance:.3g})")
 
 
-def plot_detection(detection: Detection, out: str | FilePath, *, title: str = "") -> FilePath:
+_CURVES = (("straight", "black", 1.1, (0, (4, 2))), ("frozen", "tab:blue", 2.2, "-"), ("free", "tab:red", 3.6, "-"))
+"""Each profile's colour, width and dashes. The widest is drawn first and the straight line, thin and
+dashed, last: a path equal to another (the free path that kept the body, the straight line the
+search never left) shows beneath it."""
+
+
+def plot_detection(detection: Detection, out: str | FilePath, *, title: str = "", unit: str | None = None) -> FilePath:
     """Fitness along the straight, best frozen and best free paths, and the paths in a PCA plane.
 
-    Left: fitness against the share of each path's length. Right: the three paths in the PCA
-    plane of all their points, A and B marked.
+    Left: fitness against the share of each path's length, each path's barrier (the lower
+    endpoint minus its lowest fitness, the quantity the title's verdict compares) in the legend.
+    Right: the three paths in the PCA plane of all their points, A and B marked, at equal aspect
+    (a PC that explains 1 % is drawn 1 % as tall). Paths are drawn widest first (:data:`_CURVES`),
+    and the legend says which path repeats another exactly.
 
     Args:
         detection: The detector's answer (its straight profile and best path of each space).
         out: The figure's path (PNG or SVG).
         title: Overrides the title (:func:`summary_line`).
+        unit: Fitness's unit (``ul`` for the biped), on the fitness axis.
     """
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
-    curves = [("straight", detection.line[0], detection.line[1], "grey")]
-    for space, color in (("frozen", "tab:blue"), ("free", "tab:red")):
-        if space in detection.paths:
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.2), layout="constrained")
+    draw_detection(detection, left, right, unit=unit)
+    fig.suptitle(title or summary_line(detection), fontsize=10)
+    return save_figure(fig, out)
+
+
+def draw_detection(detection: Detection, left: Axes, right: Axes, *, unit: str | None = None) -> None:
+    """The two panels of :func:`plot_detection` on given axes: profiles on ``left``, the paths on ``right``."""
+    curves = []
+    for space, color, width, dashes in _CURVES:
+        if space == "straight":
+            curves.append(("straight line", detection.line[0], detection.line[1], color, width, dashes))
+        elif space in detection.paths:
             p = detection.paths[space]
-            curves.append((f"best {space} path", p.points, p.fitness, color))
-    for label, points, fitness, color in curves:
+            curves.append((f"best {space} path", p.points, p.fitness, color, width, dashes))
+    curves.reverse()  # widest first
+    lower = min(detection.fitness_a, detection.fitness_b)
+    drawn: list[tuple[str, np.ndarray]] = []
+    for k, (label, points, fitness, color, width, dashes) in enumerate(curves):
+        same = next((o for o, q in drawn if q.shape == points.shape and np.array_equal(q, points)), None)
         s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-        left.plot(s / s[-1], fitness, color=color, label=f"{label} (lowest {np.min(fitness):.3g})")
-    left.axhline(min(detection.fitness_a, detection.fitness_b), color="k", ls=":", lw=1, label="lower endpoint")
+        low = float(np.min(fitness))
+        text = f"{label}: barrier {max(0.0, lower - low):.3g} (lowest {low:.3g})" + (
+            "" if same is None else f", the same path as the {same}")
+        left.plot(s / s[-1], fitness, color=color, lw=width, ls=dashes, label=text, zorder=2 + k)
+        drawn.append((label, points))
+    left.axhline(lower, color="0.4", ls=":", lw=1, label=f"lower endpoint {lower:.3g}", zorder=1)
     left.set_xlabel("share of the path's length, A to B")
-    left.set_ylabel("fitness")
-    left.legend(fontsize=8)
+    left.set_ylabel("fitness" + ("" if unit is None else f" ({unit})"))
+    left.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
     left.grid(True, alpha=0.3)
     every = np.vstack([c[1] for c in curves])
     proj = fit_pca(every) if len(np.unique(every, axis=0)) > 2 else None
-    if proj is not None:
-        for label, points, _, color in curves:
-            xy = proj.project(points)
-            right.plot(xy[:, 0], xy[:, 1], color=color, label=label, marker=".", ms=3)
-        for name, g in (("A", curves[0][1][0]), ("B", curves[0][1][-1])):
-            x, y = proj.project(g)[0]
-            right.scatter(x, y, marker="X", s=90, color="k", zorder=4)
-            right.annotate(name, (x, y), xytext=(5, 5), textcoords="offset points")
-        right.set_xlabel(f"PC1 ({proj.explained[0]:.0%})")
-        right.set_ylabel(f"PC2 ({proj.explained[1]:.0%})")
-        right.legend(fontsize=8)
-        right.grid(True, alpha=0.3)
-    fig.suptitle(title or summary_line(detection))
-    fig.tight_layout()
-    return save_figure(fig, out)
+    if proj is None:
+        right.set_axis_off()
+        return
+    for k, (label, points, _, color, width, dashes) in enumerate(curves):
+        xy = proj.project(points)
+        right.plot(xy[:, 0], xy[:, 1], color=color, lw=width, ls=dashes, label=label, zorder=2 + k)
+    for name, g in (("A", curves[0][1][0]), ("B", curves[0][1][-1])):
+        x, y = proj.project(g)[0]
+        right.scatter(x, y, marker="X", s=90, color="k", zorder=10)
+        right.annotate(name, (x, y), xytext=(5, 5), textcoords="offset points")
+    right.set_aspect("equal", adjustable="datalim")  # gene units on both: a 1 % PC is drawn 1 % as tall
+    right.set_xlabel(f"PC1 ({proj.explained[0]:.0%} of the variance, gene units)")
+    right.set_ylabel(f"PC2 ({proj.explained[1]:.0%})" if len(proj.explained) > 1 else "PC2 (none)")
+    right.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
+    right.grid(True, alpha=0.3)
 
 
 def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, false_max: float = 0.05) -> Axes:

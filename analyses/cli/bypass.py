@@ -27,6 +27,7 @@ from analyses.cli.bounds import count
 from analyses.output.staging import staged_folder
 from analyses.selection import WITHIN_RUNS, choose
 from landscape.errors import InputError
+from landscape.problem import Simulated
 
 DEFAULT_BUDGET = 1000
 """The default budget of a path search: above the 790 that the power curve validated for the body
@@ -142,7 +143,8 @@ def run(args: argparse.Namespace) -> int:
                    "distance_before": al.distance_before, "distance_after": al.distance_after, **d.to_dict()}
             rows.append(row)
             if folder is not None:
-                plot_detection(d, folder.file(f"pair-{a.id}-{b.id}.png"), title=f"{a.id} and {b.id}: {summary_line(d)}")
+                plot_detection(d, folder.file(f"pair-{a.id}-{b.id}.png"), title=f"{a.id} and {b.id}: {summary_line(d)}",
+                               unit="ul" if isinstance(searched, Simulated) else None)
             bar.update(1)
         minutes = (time.perf_counter() - started) / 60
         test = pairs_test(found)

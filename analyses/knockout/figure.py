@@ -3,7 +3,9 @@
 The parent in light grey, the child in dark grey and the child with its morphology undone in
 black, as in the paper, with their fitnesses in the legend. Each is drawn in its own dash pattern,
 so paths that coincide (a child whose morphology undone is its parent, say) stay visible, and the
-legend says which path another one repeats exactly.
+legend says which path another one repeats exactly. The widest path is drawn first and the
+endpoints over every line, the first path's largest, so an endpoint shared by two paths shows both;
+the legend sits below the axes, where it hides no path.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from analyses.output.figures import save_figure
@@ -40,22 +43,31 @@ def plot_paths(paths: Sequence[tuple[str, np.ndarray, float]], out: str | Path, 
 
 def draw_paths(paths: Sequence[tuple[str, np.ndarray, float]], *, title: str = "") -> Figure:
     """The figure of :func:`plot_paths`, not yet saved."""
-    fig, ax = plt.subplots(figsize=(5.2, 6.2))
+    fig, ax = plt.subplots(figsize=(5.2, 6.8))
+    draw_paths_on(paths, ax, title=title)
+    fig.tight_layout()
+    return fig
+
+
+def draw_paths_on(paths: Sequence[tuple[str, np.ndarray, float]], ax: Axes, *, title: str = "") -> Axes:
+    """The paths on a given axes, widest first, the legend below the axes (it can hide no endpoint)."""
     drawn: list[tuple[str, np.ndarray]] = []
-    for label, traj, fitness in paths:
+    for k, (label, traj, fitness) in enumerate(paths):
         color, width, dashes = _STYLES.get(label, (None, 1.2, "-"))
         t = np.asarray(traj)
         same = next((other for other, u in drawn if u.shape == t.shape and np.array_equal(u, t)), None)
         text = f"{label}: {fitness:.2f} ul" + ("" if same is None else f" (the same path as the {same})")
-        ax.plot(t[:, 0], t[:, 1], color=color, lw=width, ls=dashes, label=text)
+        ax.plot(t[:, 0], t[:, 1], color=color, lw=width, ls=dashes, label=text, zorder=2 + k)
         drawn.append((label, t))
-        ax.plot(t[-1, 0], t[-1, 1], "o", color=color, ms=4)
+    for k, (label, traj, _) in enumerate(paths):  # endpoints above every line, the earlier ones larger
+        color = _STYLES.get(label, (None,))[0]
+        ax.plot(traj[-1, 0], traj[-1, 1], "o", color=color, ms=7.5 - 1.5 * min(k, 3), mec="white", mew=0.6,
+                zorder=10 + k)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("east (ul)")
     ax.set_ylabel("north (ul)")
     ax.grid(alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize=8, frameon=False)
     if title:
         ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    return fig
+    return ax

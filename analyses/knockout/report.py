@@ -1,8 +1,9 @@
 """The knockout report: per-run-set summary, and the most Fig.-5-like event beside the paper's.
 
 ``landscape knockout DB [DB ...] --improvements --report DIR`` writes into ``DIR``:
-``README.md``, ``fig5.png`` (the paths of the event of the paper's kind, a mutant with
-morphological and control edits, with the largest morphology part),
+``README.md``, ``fig5.png`` (the paths of the event most like the paper's: a mutant with a body
+edit, at least two control edits and a positive morphology effect, the largest such effect;
+:data:`analyses.knockout.study.FIG5_TIERS` says what is drawn when no event is one),
 ``fig5-paper-style.png`` (of the event with the largest morphology contribution as the paper
 measured it, child minus child with morphology undone, when that is another event),
 ``events.csv`` and ``summary.json``. Trajectories come from the evaluation cache when it has
@@ -20,7 +21,7 @@ import numpy as np
 
 from analyses.knockout.edits import apply
 from analyses.knockout.figure import plot_paths
-from analyses.knockout.study import KnockoutEvent, edits_of, paper_kind, summarize, write_events_csv
+from analyses.knockout.study import FIG5_TIERS, KnockoutEvent, edits_of, fig5_choice, summarize, write_events_csv
 from analyses.output.groups import group_of
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_json, physics_text
@@ -116,9 +117,7 @@ def write_knockout_report(events: Sequence[KnockoutEvent], focus: KnockoutEvent,
               f"{focus.generation}, "
               f"{focus.origin} of {focus.parent1}"
               f"{'' if focus.parent2 is None else ' x ' + str(focus.parent2)}: "
-              + ("of the events of the paper's kind (a mutant with morphological and control edits), the one with "
-                 "the largest morphology part." if paper_kind(focus) else "the event with the largest morphology part "
-                 "(no event is of the paper's kind, a mutant with morphological and control edits)."), "",
+              + _why(focus, events), "",
               *(["![paths of parent, child and child with morphology undone](fig5.png)", ""] if drawn else
                 ["(This problem has no body, so there are no paths to draw.)", ""]),
               "| | this event | paper, Fig. 5 |", "|---|---|---|"]
@@ -154,6 +153,17 @@ def write_knockout_report(events: Sequence[KnockoutEvent], focus: KnockoutEvent,
                   "![paths of parent, child and child with morphology undone](fig5-paper-style.png)"]
     folder.write_readme(lines)
     return summary
+
+
+def _why(focus: KnockoutEvent, events: Sequence[KnockoutEvent]) -> str:
+    """How the drawn event was chosen: the first kind of :data:`FIG5_TIERS` any event is, and the rule."""
+    rule = ("(The rule: of the first of these kinds any event is, the one with the largest morphology effect, "
+            "child minus child with its morphology undone, the gap Fig. 5 draws: "
+            + "; ".join(f"({k}) {text}" for k, (text, _) in enumerate(FIG5_TIERS, start=1)) + ".)")
+    choice = fig5_choice(events)
+    if choice is not None and choice[0] is focus:
+        return f"{choice[1]}, the one with the largest morphology effect. {rule}"
+    return f"the event asked for. {rule}"
 
 
 def _set_text(group: int | str) -> str:

@@ -217,7 +217,38 @@ def paper_kind(event: KnockoutEvent) -> bool:
     return event.origin == "mutation" and event.knockout.morphology_edits > 0 and event.knockout.control_edits > 0
 
 
+FIG5_TIERS: tuple[tuple[str, Callable[[Knockout, str], bool]], ...] = (
+    ("a mutant with a body edit, at least two control edits and a positive morphology effect",
+     lambda k, origin: origin == "mutation" and k.morphology_edits >= 1 and k.control_edits >= 2
+     and k.paper_morphology_contribution > 0),
+    ("a child with a body edit, at least two control edits and a positive morphology effect",
+     lambda k, _: k.morphology_edits >= 1 and k.control_edits >= 2 and k.paper_morphology_contribution > 0),
+    ("a child with a body edit, a control edit and a positive morphology effect",
+     lambda k, _: k.morphology_edits >= 1 and k.control_edits >= 1 and k.paper_morphology_contribution > 0),
+    ("a child with a body edit and a positive morphology effect",
+     lambda k, _: k.morphology_edits >= 1 and k.paper_morphology_contribution > 0),
+    ("a child with a body edit", lambda k, _: k.morphology_edits >= 1),
+    ("any event (none edits the body)", lambda k, _: True),
+)
+"""What Fig. 5 shows, most like the paper first (its child: eight point mutations, one of the body, and
+morphology undone costing 2.3 ul). The morphology effect is the paper's: child minus child with its
+morphology undone, the gap the figure draws. The first tier any event meets is the one drawn from."""
+
+
+def fig5_choice(events: Sequence[KnockoutEvent]) -> tuple[KnockoutEvent, str] | None:
+    """The event to draw as Fig. 5 and the tier it was chosen from.
+
+    Of the first tier of :data:`FIG5_TIERS` any event meets, the one with the largest morphology
+    effect (child minus morphology undone); ``None`` for no events.
+    """
+    for text, meets in FIG5_TIERS:
+        pool = [e for e in events if meets(e.knockout, e.origin)]
+        if pool:
+            return max(pool, key=lambda e: e.knockout.paper_morphology_contribution), text
+    return None
+
+
 def fig5_focus(events: Sequence[KnockoutEvent]) -> KnockoutEvent | None:
-    """The event to draw as Fig. 5: of the paper's kind if any is, the one with the largest morphology part."""
-    pool = [e for e in events if paper_kind(e)] or list(events)
-    return max(pool, key=lambda e: e.knockout.morphology_part) if pool else None
+    """The event to draw as Fig. 5 (:func:`fig5_choice`), ``None`` for no events."""
+    choice = fig5_choice(events)
+    return None if choice is None else choice[0]

@@ -2,7 +2,8 @@
 
 A network is drawn with a force-directed layout (networkx's spring layout, seeded, so the same
 network gives the same picture): node area by in-strength (how often the search arrived there),
-colour by fitness, sinks as squares, global sinks outlined in red. Improving edges are solid,
+colour by fitness (one scale for the networks a study compares), sinks as squares, global sinks
+outlined in red, drawn largest first so that no node hides another. Improving edges are solid,
 neutral ones dashed, worsening ones (only in the LON) faint.
 """
 
@@ -16,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import networkx as nx
 import numpy as np
+from matplotlib.axes import Axes
 
 from analyses.lon.metrics import sinks
 from analyses.output.figures import save_figure
@@ -29,18 +31,33 @@ def write_graphml(graph: nx.DiGraph, out: str | Path) -> Path:
 
 
 def plot_network(graph: nx.DiGraph, out: str | Path, *, title: str = "", maximize: bool = True,
-                 best: float | None = None, seed: int = 0) -> Path:
-    """Draws one network (a LON or a CMLON) as the module docstring says."""
+                 best: float | None = None, seed: int = 0, limits: tuple[float, float] | None = None) -> Path:
+    """Draws one network (a LON or a CMLON) as the module docstring says and saves it.
+
+    ``limits`` fixes the colour scale's ends, so the networks of a study that are compared (the
+    body free and frozen, say) share one scale; by default it spans this network's fitness.
+    """
     fig, ax = plt.subplots(figsize=(7, 6))
+    draw_network(graph, ax, title=title, maximize=maximize, best=best, seed=seed, limits=limits)
+    return save_figure(fig, out)
+
+
+def draw_network(graph: nx.DiGraph, ax: Axes, *, title: str = "", maximize: bool = True, best: float | None = None,
+                 seed: int = 0, limits: tuple[float, float] | None = None) -> Axes:
+    """The network of :func:`plot_network` on a given axes (its colour bar taken from the axes' figure).
+
+    Nodes are drawn largest first, each over the larger ones, and a little transparent, so a small
+    optimum beside a large sink (a circle beside a square) is never hidden under it.
+    """
     if graph.number_of_nodes() == 0:
         ax.text(0.5, 0.5, "no optima", ha="center", va="center")
         ax.set_axis_off()
-        return save_figure(fig, out)
-    pos = nx.spring_layout(graph, seed=seed, weight="weight")
+        return ax
+    pos = nx.spring_layout(graph, seed=seed, weight="weight", k=2.0 / np.sqrt(graph.number_of_nodes()))
     fitness = np.array([graph.nodes[n]["fitness"] for n in graph], dtype=float)
     top = (fitness.max() if maximize else fitness.min()) if best is None else best
     strength = np.array([graph.in_degree(n, weight="weight") for n in graph], dtype=float)
-    size = 20 + 280 * strength / strength.max() if strength.max() > 0 else np.full(len(fitness), 40.0)
+    size = 16 + 150 * strength / strength.max() if strength.max() > 0 else np.full(len(fitness), 40.0)
     kind = {}
     for a, b in graph.edges:
         fa, fb = graph.nodes[a]["fitness"], graph.nodes[b]["fitness"]
@@ -51,17 +68,18 @@ def plot_network(graph: nx.DiGraph, out: str | Path, *, title: str = "", maximiz
             nx.draw_networkx_edges(graph, pos, edgelist=edges, ax=ax, style=style, alpha=alpha, arrowsize=8,
                                    width=0.8, node_size=size.tolist())
     bottoms = set(sinks(graph))
-    norm = plt.Normalize(float(fitness.min()), float(fitness.max()) if np.ptp(fitness) else float(fitness.min()) + 1)
+    lo, hi = limits if limits is not None else (float(fitness.min()), float(fitness.max()))
+    norm = plt.Normalize(lo, hi if hi > lo else lo + 1)
     nodes = list(graph)
-    xy = np.array([pos[n] for n in nodes])
-    is_sink = np.array([n in bottoms for n in nodes])
-    is_global = np.array([n in bottoms and graph.nodes[n]["fitness"] == top for n in nodes])
-    sc = ax.scatter(xy[~is_sink, 0], xy[~is_sink, 1], s=size[~is_sink], c=fitness[~is_sink], cmap="viridis",
-                    norm=norm, edgecolors="k", linewidths=0.3, zorder=3)
-    ax.scatter(xy[is_sink, 0], xy[is_sink, 1], s=size[is_sink], c=fitness[is_sink], cmap="viridis", norm=norm,
-               marker="s", edgecolors=np.where(is_global[is_sink], "red", "k"),
-               linewidths=np.where(is_global[is_sink], 2.0, 0.5), zorder=4)
-    fig.colorbar(sc, ax=ax, label="fitness")
+    for k in sorted(range(len(nodes)), key=lambda k: (-size[k], k)):  # largest first: small nodes on top
+        n = nodes[k]
+        sink = n in bottoms
+        is_global = sink and graph.nodes[n]["fitness"] == top
+        ax.scatter(*pos[n], s=size[k], c=[fitness[k]], cmap="viridis", norm=norm, marker="s" if sink else "o",
+                   edgecolors="red" if is_global else "k", linewidths=2.0 if is_global else 0.4, alpha=0.9,
+                   zorder=3)
+    ax.figure.colorbar(plt.cm.ScalarMappable(norm=norm, cmap="viridis"), ax=ax,
+                       label="fitness" + ("" if limits is None else " (one scale for the study's networks)"))
     marks = [plt.Line2D([], [], marker="o", ls="", mfc="w", mec="k", label="optimum"),
              plt.Line2D([], [], marker="s", ls="", mfc="w", mec="k", label="sink (funnel bottom)"),
              plt.Line2D([], [], marker="s", ls="", mfc="w", mec="red", mew=2, label="global sink")]
@@ -70,4 +88,4 @@ def plot_network(graph: nx.DiGraph, out: str | Path, *, title: str = "", maximiz
     ax.set_title(title or f"{graph.number_of_nodes()} optima, {len(bottoms)} sinks (squares; global in red)",
                  fontsize=10)
     ax.set_axis_off()
-    return save_figure(fig, out)
+    return ax

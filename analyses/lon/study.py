@@ -82,11 +82,13 @@ class SpaceResult:
 
 def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precision: int, precisions: Sequence[int],
                 fitness_precision: int | None, maximize: bool, minutes: float, resamples: int, seed: int,
-                namings: dict[str, int | Basins] | None = None, basins: dict[str, Any] | None = None) -> SpaceResult:
+                namings: dict[str, int | Basins] | None = None, basins: dict[str, Any] | None = None,
+                limits: tuple[float, float] | None = None) -> SpaceResult:
     """Writes one space's traces, graphs and figures under each naming, and returns its numbers.
 
     ``namings`` maps each identity to its naming (default: rounded at ``precision`` alone); the
-    first is the result's ``metrics``.
+    first is the result's ``metrics``. ``limits`` is the figures' colour scale (shared by the
+    spaces a study compares; by default each network's own).
     """
     namings = namings or {"rounded": precision}
     by_identity: dict[str, dict[str, Any]] = {}
@@ -102,7 +104,7 @@ def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precisio
                                     resamples=resamples, seed=seed)
         nodes = f"{metrics['optima']['value']} optima, precision {precision}" if identity == "rounded" else \
             f"{metrics['optima']['value']} basins of optima at precision {precision}"
-        plot_network(nets.cmlon, folder.file(f"{tag}-cmlon.png"), maximize=maximize,
+        plot_network(nets.cmlon, folder.file(f"{tag}-cmlon.png"), maximize=maximize, limits=limits,
                      title=f"{space}: CMLON of {nodes}, {metrics['funnels']['value']} funnels\n{sample.problem}")
         if isinstance(naming, Basins):
             folder.write_csv(f"{space}-basins.csv", ["node", "basin"], sorted(naming.basin.items()))
@@ -154,6 +156,8 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
                 raise InputError(f"{name}: no run reached a local optimum in {settings.budget} evaluations: give its "
                                  "runs a larger --budget (or larger climb steps)")
             samples[name] = (sample, (time.perf_counter() - t) / 60)
+        reached = [float(f) for s, _ in samples.values() for r in s.runs for f in r.fitness]
+        limits = (min(reached), max(reached))  # one colour scale for the spaces a study compares
         for name, problem in spaces.items():
             sample, minutes = samples[name]
             namings: dict[str, int | Basins] = {}
@@ -170,7 +174,7 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
             out.append(write_space(sample, name, folder, precision=precision,
                                    precisions=sorted({precision, *precisions}), fitness_precision=fitness_precision,
                                    maximize=True, minutes=minutes, resamples=resamples, seed=settings.seed,
-                                   namings=namings, basins=cost))
+                                   namings=namings, basins=cost, limits=limits))
     finally:
         if shared is not cache:
             shared.close()

@@ -8,6 +8,7 @@ one PCA frame and their runs sit side by side.
 from __future__ import annotations
 
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -31,12 +32,16 @@ def read_lineages(stores: list[str], generations: tuple[int, ...] = (),
     read = []
     for path in stores:
         with open_lineage(path, run_set) as lin:
-            runs = lin.runs().set_index("run")["generations_completed"]
+            table = lin.runs().set_index("run")
+            runs, seeds = table["generations_completed"], table["seed"]
             for run in lin.evaluated_runs():
                 last = int(runs[run])
                 panel = group_of(lin.group(run)).label
                 best = [lin.best(run, g) for g in range(last + 1)]
-                chain = Chain(f"{path} run {run}", panel, np.array([b.genome for b in best]),
+                name = f"run {run}, seed {int(seeds[run])}"  # the panel names the run set
+                if any(c.group == panel and c.label == name for _, c, _, _ in read):  # two stores' run 0, say
+                    name = f"{Path(path).name} {name}"
+                chain = Chain(name, panel, np.array([b.genome for b in best]),
                               np.array([b.fitness for b in best]))
                 clouds = [Chain(f"generation {g}", panel, *lin.population(run, g)) for g in generations]
                 problem = lin.rebuild(run)

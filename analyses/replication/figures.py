@@ -1,7 +1,7 @@
 """The replication report's figures, each drawn on the axes it is given (the caller composes and saves).
 
 * :func:`draw_curves`: the paper's Fig. 2 for a set, the median best fitness over generations with
-  the interquartile band over runs, and every run faintly;
+  the interquartile band over runs beneath, and every run on top, named by seed;
 * :func:`draw_body_distances`: how far each final best's and final population's body is from the
   default body, per body locus, as a share of the locus's range.
 """
@@ -28,16 +28,26 @@ def colour(label: str) -> str:
 
 
 def draw_curves(ax: Axes, runs: Sequence[ArchivedRun], label: str, *, title: str | None = None) -> None:
-    """Median and interquartile band of the best fitness per generation over a set's runs, each run faint."""
+    """Median and interquartile band of the best fitness per generation over a set's runs, each run on top.
+
+    The band and the median (a wide pale line) lie beneath the runs, so a run equal to the median
+    (the one run of a set of one, say) is drawn over it and stays visible; the legend names the
+    runs by seed, each in its own dash pattern (one entry for all of them beyond four).
+    """
     curves = np.array([r.best_curve for r in runs], dtype=float)
     generations = np.arange(curves.shape[1])
-    for c in curves:
-        ax.plot(generations, c, color=colour(label), alpha=0.25, lw=0.7)
     q1, median, q3 = np.quantile(curves, [0.25, 0.5, 0.75], axis=0)
     if len(runs) > 1:  # one run has no band to draw
-        ax.fill_between(generations, q1, q3, color=colour(label), alpha=0.25, lw=0, label="interquartile band")
-    ax.plot(generations, median, color="black", lw=1.6, ls="--" if len(runs) == 1 else "-",
-            label=f"median of {len(runs)} runs" if len(runs) > 1 else "the one run")
+        ax.fill_between(generations, q1, q3, color=colour(label), alpha=0.2, lw=0, zorder=1,
+                        label="interquartile band")
+    ax.plot(generations, median, color="black", lw=5.0, alpha=0.25, solid_capstyle="butt", zorder=2,
+            label=f"median of {len(runs)} runs" if len(runs) > 1 else "median (the one run)")
+    seeds = [r.seed for r in runs]
+    for k, c in enumerate(curves):
+        text = (f"seed {seeds[k]}" if len(runs) <= 4 else
+                f"each run (seeds {', '.join(map(str, seeds[:3]))}, ...)" if k == 0 else None)
+        ax.plot(generations, c, color=colour(label), alpha=0.9 if len(runs) <= 4 else 0.5, lw=0.9, zorder=3,
+                ls=("-", "--", "-.", ":")[k] if len(runs) <= 4 else "-", label=text)
     ax.set_xlabel("generation")
     ax.set_ylabel("best fitness (ul)")
     ax.set_title(title or f"set {label}")

@@ -31,7 +31,7 @@ from analyses.walks.study import WalkSettings, run_walks, spread
 from evolve.cache import EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.executors import Where
-from landscape.problem import Problem
+from landscape.problem import Problem, Simulated
 
 RANDOM_MEASURES = ("r1", "correlation_length", "h_max", "neutral_share")
 RIDGE_MEASURES = ("steps", "acceptance", "max_distance", "plane_spread", "best_fitness")
@@ -136,10 +136,14 @@ def analyse_group(problem: Problem, name: str, tag: str, finals: Sequence[Any], 
         with Evaluator(problem, cache, where=where) as ev:
             sample = sample_plane(ev, plane, *grid_for(plane, s.grid))
         costs.append(("Fig. 6 plane", sample.evaluations, (time.perf_counter() - t) / 60))
+        starts = problem.physics().get("starts", 1) if isinstance(problem, Simulated) else 1
         plot_plane(sample, folder.file(f"{tag}-plane.png"),
                    points={f"A (id {a.id})": a.genome, f"B (id {b.id})": b.genome},
                    v_label=f"along {problem.layout.loci[locus].name} (gene units)",
-                   title=f"{name}: the two fittest final bests and a body axis")
+                   fitness_label="fitness (ul)" if starts == 1 else f"fitness over {starts} starts (ul, lower median)"
+                   if isinstance(problem, Simulated) else "fitness",
+                   title=f"{name}: the two final bests fittest as evolved (from one start) and a body axis"
+                   + ("" if starts == 1 else f",\nscored over {starts} starts"))
         lines += [f"![Fig. 6 plane]({tag}-plane.png)", ""]
         record["plane"] = {"a": a.id, "b": b.id, "axis": problem.layout.loci[locus].name,
                            "evaluations": sample.evaluations,
@@ -172,7 +176,8 @@ def _bypass(problem: Problem, name: str, tag: str, pairs: Sequence[tuple[Any, An
             rows.append([pa.id, pb.id, kind, d.fitness_a, d.fitness_b, d.straight.below_lower, d.frozen_median,
                          d.free_median, d.spread, d.verdict])
             if k < FIGURES:
-                plot_detection(d, folder.file(f"{tag}-pair-{pa.id}-{pb.id}.png"))
+                plot_detection(d, folder.file(f"{tag}-pair-{pa.id}-{pb.id}.png"),
+                               unit="ul" if isinstance(problem, Simulated) else None)
     costs.append(("bypass verdicts", sum(d.evaluations for d in found), (time.perf_counter() - t) / 60))
     cols = ["A", "B", "pair", "f(A)", "f(B)", "straight", "frozen", "free", "spread", "verdict"]
     folder.write_csv(f"{tag}-bypass.csv", cols, rows)

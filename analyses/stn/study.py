@@ -106,7 +106,7 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
     """The STN drawn in the PCA plane of every trajectory: each node at the mean of its genomes.
 
     Colour by group (a node both groups visited is black), starts as triangles, ends as squares,
-    best nodes as red stars; node area by visits.
+    best nodes as red-edged stars drawn over every other node; node area by visits.
     """
     every = np.vstack([t.genomes for t in trajectories])
     projection = fit_pca(every)
@@ -125,8 +125,9 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
     for n, d in g.nodes(data=True):
         colour = "k" if len(d["groups"]) > 1 else colours[next(iter(d["groups"]))]
         marker = "*" if d["fitness"] == best else "^" if d["start"] else "s" if d["end"] else "o"
-        ax.scatter(*pos[n], s=(180 if marker == "*" else 8 + 6 * min(d["visits"], 20)), c=colour, marker=marker,
-                   edgecolors="red" if marker == "*" else "none", zorder=3, alpha=0.85)
+        ax.scatter(*pos[n], s=(260 if marker == "*" else 8 + 6 * min(d["visits"], 20)), c=colour, marker=marker,
+                   edgecolors="red" if marker == "*" else "none", linewidths=1.5 if marker == "*" else 0,
+                   zorder=6 if marker == "*" else 3, alpha=1.0 if marker == "*" else 0.75)  # the best over all
     for grp in groups:
         ax.scatter([], [], c=colours[grp], label=grp)
     ax.scatter([], [], c="k", label="shared")

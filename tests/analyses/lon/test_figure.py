@@ -1,0 +1,49 @@
+"""CMLON figures: one colour scale for the spaces a study compares; no node hidden under a larger one."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import networkx as nx
+
+from analyses.lon import study
+from analyses.lon.figure import draw_network
+from analyses.lon.sample import LonSettings
+from analyses.output.report_folder import ReportFolder
+from analyses.walks.steps import GaussianStep
+from landscape.subspace import freeze_morphology
+from landscape.synthetic import bypass_problem
+
+
+def test_the_spaces_of_a_study_share_one_colour_scale(tmp_path, monkeypatch):
+    drawn = {}
+
+    def record(graph, out, **kw):
+        drawn[out.name] = kw["limits"]
+
+    monkeypatch.setattr(study, "plot_network", record)
+    p = bypass_problem()
+    settings = LonSettings(runs=3, budget=120, climb=GaussianStep(0.01), kick=GaussianStep(0.1), patience=10)
+    results = study.lon_study({"full": p, "control": freeze_morphology(p)}, settings, ReportFolder(tmp_path / "l"),
+                              precision=1, resamples=5)
+    assert set(drawn) == {"full-cmlon.png", "control-cmlon.png"}
+    assert drawn["full-cmlon.png"] == drawn["control-cmlon.png"]
+    reached = [f for r in results for run in r.sample.runs for f in run.fitness]
+    assert drawn["full-cmlon.png"] == (min(reached), max(reached))
+
+
+def test_the_colour_scale_is_the_one_given_and_small_nodes_are_drawn_last():
+    g = nx.DiGraph()
+    g.add_node("a", fitness=1.0)
+    g.add_node("b", fitness=2.0)
+    g.add_node("c", fitness=3.0)
+    g.add_edge("a", "c", weight=5)
+    g.add_edge("b", "c", weight=1)
+    g.add_edge("a", "b", weight=1)
+    fig, ax = plt.subplots()
+    draw_network(g, ax, limits=(0.0, 10.0))
+    nodes = [c for c in ax.collections if c.get_offsets().shape[0] == 1 and len(c.get_sizes())]
+    assert all(c.norm.vmin == 0.0 and c.norm.vmax == 10.0 for c in nodes)
+    sizes = [float(c.get_sizes()[0]) for c in nodes]
+    assert sizes == sorted(sizes, reverse=True) and sizes[0] > sizes[-1]  # the sink "c" first, under the others
+    plt.close(fig)
