@@ -9,8 +9,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import numpy as np
-
 
 def walk_evaluations(kind: str, length: int, budget: int, patience: int, batch: int) -> int:
     """The evaluations one walk asks for: exactly for a random walk, at most for an adaptive or ridge one.
@@ -59,23 +57,23 @@ def lon_evaluations(runs: int, budget: int, patience: int, basin: Any = None) ->
     return out
 
 
-def knockout_evaluations(lineage: Any, ids: Sequence[int], max_subset_edits: int) -> tuple[int, list[np.ndarray]]:
-    """The genomes a knockout of these children evaluates (parent and child included) and the children's genomes."""
+def knockout_evaluations(lineage: Any, ids: Sequence[int], max_subset_edits: int) -> dict[int, tuple[int, list[Any]]]:
+    """Per run: the genomes a knockout of its children evaluates (parent and child included) and the children."""
     from analyses.knockout.edits import plan
     from analyses.knockout.study import edits_of
 
     layouts: dict[int, Any] = {}
-    total, children = 0, []
+    out: dict[int, tuple[int, list[Any]]] = {}
     for i in ids:
         child = lineage.individual(i)
         if child.parent1 is None:
             continue  # the knockout refuses it, as it always has
         if child.run not in layouts:
             layouts[child.run] = lineage.rebuild(child.run).layout
-        total += len(plan(edits_of(child, lineage.individual(child.parent1), layouts[child.run]),
-                          max_subset_edits=max_subset_edits))
-        children.append(child.genome)
-    return total, children
+        n, children = out.get(child.run, (0, []))
+        out[child.run] = (n + len(plan(edits_of(child, lineage.individual(child.parent1), layouts[child.run]),
+                                       max_subset_edits=max_subset_edits)), [*children, child.genome])
+    return out
 
 
 def ga_evaluations(generations: int, population: int, elites: int, done: int) -> int:

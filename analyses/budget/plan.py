@@ -20,6 +20,7 @@ import numpy as np
 
 from analyses.output.progress import duration_text
 from evolve.executors import Where
+from landscape.problem import Problem
 
 TIMED = 3
 """Evaluations timed a problem, at most."""
@@ -40,7 +41,7 @@ class Part:
         genomes: The genomes the work starts from, timed (``None``: random genomes are timed).
     """
 
-    problem: Any
+    problem: Problem
     evaluations: int
     genomes: Sequence[np.ndarray] | None = None
 
@@ -77,7 +78,7 @@ class Plan:
         return None if self.seconds is None else self.evaluations * self.seconds / max(self.workers, 1)
 
 
-def time_problem(problem: Any, genomes: Sequence[np.ndarray] | None = None, *, most: int = TIMED,
+def time_problem(problem: Problem, genomes: Sequence[np.ndarray] | None = None, *, most: int = TIMED,
                  within: float = TIMING_SECONDS, seed: int = 0) -> tuple[float | None, int]:
     """Seconds an evaluation (the mean over those timed) and how many were timed.
 

@@ -28,6 +28,7 @@ from analyses.budget.counts import (
 from analyses.budget.plan import Part, Plan, advise
 from analyses.budget.power import groups_warning, pairs_warning
 from evolve.executors import Where
+from landscape.problem import Problem
 
 
 def advise_knockout(stores: Sequence[str], ids_of: Callable[[Any], list[int]], max_subset_edits: int,
@@ -38,10 +39,12 @@ def advise_knockout(stores: Sequence[str], ids_of: Callable[[Any], list[int]], m
     parts = []
     for db in stores:
         with Lineage(db) as lin:
-            ids = ids_of(lin)
-            n, children = knockout_evaluations(lin, ids, max_subset_edits)
-            if ids:
-                parts.append(Part(lin.rebuild(lin.individual(ids[0]).run), n, children))
+            problems: dict[str, list[Any]] = {}  # one part per problem: its runs' counts and children
+            for run, (n, children) in knockout_evaluations(lin, ids_of(lin), max_subset_edits).items():
+                part = problems.setdefault(json.dumps(lin.problem(run), sort_keys=True), [run, 0, []])
+                part[1] += n
+                part[2] += children
+            parts += [Part(lin.rebuild(run), n, children) for run, n, children in problems.values()]
     return advise("knockout", parts, where, bound="at most", timed_on="the stored children")
 
 
@@ -132,7 +135,7 @@ def check_moves(spaces: Sequence[Any], *steps: Any) -> None:
             step(rng, np.zeros(len(problem.layout)))
 
 
-def advise_walks(problem: Any, starts: Sequence[tuple[str, Any]], settings: Any, spaces: Sequence[str],
+def advise_walks(problem: Problem, starts: Sequence[tuple[str, Any]], settings: Any, spaces: Sequence[str],
                  where: Where, timed_on: str) -> Plan | None:
     """The walks' plan, timed on their starts; nothing when the walks will be refused (no body to freeze).
 
@@ -156,7 +159,7 @@ def advise_lon(spaces: dict[str, Any], lon: Any, basin: Any, where: Where) -> Pl
     return advise("lon", [Part(next(iter(spaces.values())), n)], where, bound="at most")
 
 
-def advise_network_report(problem: Any, lon: Any, body: tuple[str, Any] | None, starts: Sequence[int], basin: Any,
+def advise_network_report(problem: Problem, lon: Any, body: tuple[str, Any] | None, starts: Sequence[int], basin: Any,
                           where: Where) -> Plan | None:
     """The network report's plan (its STNs evaluate nothing), and the LON pilot's warning on the full space.
 
