@@ -22,6 +22,7 @@ import pandas as pd
 
 from evolve.lineage import Individual, Lineage
 from landscape.errors import InputError
+from landscape.problem import Problem
 
 
 class RunSetLineage(Lineage):
@@ -82,7 +83,7 @@ class Chosen:
         pairs: ``(store, A, B)``: the morphological improvements, parent and child (when asked for).
     """
 
-    problem: Any
+    problem: Problem
     individuals: tuple[tuple[str, Individual], ...]
     pairs: tuple[tuple[str, Individual, Individual], ...] = ()
 
