@@ -23,7 +23,7 @@ from analyses.bypass.pairs import pairs_test
 from analyses.bypass.path import PathSettings
 from analyses.output.report_folder import ReportFolder
 from analyses.output.tables import plural
-from analyses.projection.figure import plot_plane
+from analyses.projection.figure import CLIP_PERCENTILE, plot_plane
 from analyses.projection.plane import axis, grid_for, plane_along, sample_plane
 from analyses.report.conclusions import Finding, bypass_finding, paired_finding
 from analyses.walks.steps import GaussianStep, ReplaceStep
@@ -144,7 +144,11 @@ def analyse_group(problem: Problem, name: str, tag: str, finals: Sequence[Any], 
                    if isinstance(problem, Simulated) else "fitness",
                    title=f"{name}: the two final bests fittest as evolved (from one start) and a body axis"
                    + ("" if starts == 1 else f",\nscored over {starts} starts"))
-        lines += [f"![Fig. 6 plane]({tag}-plane.png)", ""]
+        lines += [f"Fitness on the plane through final bests {a.id} and {b.id} (the two fittest as evolved) and the "
+                  f"{problem.layout.loci[locus].name} axis, {sample.evaluations} grid points evaluated. Grid points "
+                  "outside the genome box are not genomes and are not evaluated: hatched grey, the view cut to the "
+                  f"box; colours clipped at the {100 - CLIP_PERCENTILE:g}th and {CLIP_PERCENTILE:g}th percentiles "
+                  "(arrows on the colour bar when values lie beyond).", "", f"![Fig. 6 plane]({tag}-plane.png)", ""]
         record["plane"] = {"a": a.id, "b": b.id, "axis": problem.layout.loci[locus].name,
                            "evaluations": sample.evaluations,
                            "fitness_max": float(np.nanmax(sample.fitness)) if sample.evaluations else None}

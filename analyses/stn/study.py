@@ -20,6 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import networkx as nx
 import numpy as np
+from matplotlib.axes import Axes
 
 from analyses.lon.figure import write_graphml
 from analyses.output.figures import save_figure
@@ -118,9 +119,16 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
         rows.setdefault(name, []).append(k)
     pos = {n: xy[rows[n]].mean(axis=0) for n in g}
     groups = sorted({grp for _, gs in g.nodes(data="groups") for grp in gs})
-    colours = {grp: matplotlib.colors.to_hex(plt.cm.tab10(i % 10)) for i, grp in enumerate(groups)}
     best = max(max(float(t.fitness.max()) for t in trajectories), max(f for _, f in g.nodes(data="fitness")))
     fig, ax = plt.subplots(figsize=(8, 6.5))
+    draw_stn(g, pos, groups, best, projection.explained, ax, title=title)
+    return save_figure(fig, out)
+
+
+def draw_stn(g: nx.DiGraph, pos: dict[Any, np.ndarray], groups: Sequence[str], best: float, explained: np.ndarray,
+             ax: Axes, *, title: str) -> Axes:
+    """The STN of :func:`plot_stn` on a given axes, its nodes at ``pos`` (their PCA coordinates)."""
+    colours = {grp: matplotlib.colors.to_hex(plt.cm.tab10(i % 10)) for i, grp in enumerate(groups)}
     nx.draw_networkx_edges(g, pos, ax=ax, alpha=0.25, arrowsize=6, width=0.6)
     for n, d in g.nodes(data=True):
         colour = "k" if len(d["groups"]) > 1 else colours[next(iter(d["groups"]))]
@@ -134,10 +142,10 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
     for m, lab in (("^", "start"), ("s", "end"), ("*", "best")):
         ax.scatter([], [], c="0.6", marker=m, label=lab)
     ax.legend(fontsize=8, loc="best")
-    ax.set_xlabel(f"PC1 ({projection.explained[0]:.0%})")
-    ax.set_ylabel(f"PC2 ({projection.explained[1]:.0%})" if len(projection.explained) > 1 else "PC2 (none)")
+    ax.set_xlabel(f"PC1 ({explained[0]:.0%})")
+    ax.set_ylabel(f"PC2 ({explained[1]:.0%})" if len(explained) > 1 else "PC2 (none)")
     ax.set_title(title, fontsize=10)
-    return save_figure(fig, out)
+    return ax
 
 
 def stn_study(stores: Sequence[str], folder: ReportFolder | str | Path, partition: Partition,
