@@ -19,7 +19,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else study.path.parent
     result = replicate(study, where=where_of(args), cache=args.cache or MEMORY, starts=args.starts,
                        rescoring=not args.no_rescore, knockouts=args.knockouts)
-    written = write_replication(result, out, command=command_line())
+    written = write_replication(result, out, command=command_line(), gaits=args.gaits)
     print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
     return 0
 
@@ -35,6 +35,8 @@ def add_command(sub: Any) -> None:
     p.add_argument("--no-rescore", action="store_true", help="skip scoring the final bests again")
     p.add_argument("--knockouts", action="store_true",
                    help="knock out every best-so-far improvement of every run, against random edits of its kind")
+    p.add_argument("--gaits", action="store_true", help="film each set's fittest final best as a GIF in the report "
+                   "(about 10-70 s of one core a film)")
     p.add_argument("--cache", metavar="FILE", help="an evaluation cache for the re-scoring (default: in memory)")
     add_executor_arguments(p)
     p.set_defaults(func=run)

@@ -24,6 +24,7 @@ from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.replication.claims import H4_MARGIN
 from analyses.replication.figures import draw_body_distances, draw_curves
+from analyses.replication.gaits import film_gaits, gait_lines
 from analyses.replication.study_result import Replication
 from analyses.stats import draw_ecdfs, ecdfs, render, render_family
 from evolve.study import format_seconds
@@ -199,14 +200,18 @@ def _summary(result: Replication) -> dict[str, Any]:
     })
 
 
-def write_replication(result: Replication, out: str | Path, *, command: str = "") -> list[Path]:
-    """Writes the report into ``out`` (files replaced only once all are written); returns them."""
+def write_replication(result: Replication, out: str | Path, *, command: str = "", gaits: bool = False) -> list[Path]:
+    """Writes the report into ``out`` (files replaced only once all are written); returns them.
+
+    With ``gaits``, each set's fittest final best is filmed too (:mod:`analyses.replication.gaits`).
+    """
     target = Path(out)
     tmp = target.parent / f".{target.name}.report-{os.getpid()}"
     shutil.rmtree(tmp, ignore_errors=True)
     folder = ReportFolder(tmp)
     try:
         figures = _figures(result, folder)
+        films = film_gaits(result.runs.runs, folder.path) if gaits else []
         study, runs = result.study, result.runs
         evaluations = sum(r.evaluations for r in runs.runs)
         seconds = sum(r.seconds for r in runs.runs)
@@ -221,9 +226,9 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  *_claims(result),
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",
-                 *_rescores(result), *_bodies(result), *_knockouts(result)]
+                 *_rescores(result), *_bodies(result), *_knockouts(result), *gait_lines(films)]
         folder.write_readme(lines)
-        folder.write_json("summary.json", _summary(result))
+        folder.write_json("summary.json", {**_summary(result), "gaits": [asdict(g) for g in films] or None})
         folder.write_csv("runs.csv", ["set", "seed", "fitness", "steps", "halt", "walker", "first_walker",
                                       "evaluations", "seconds", "archive"],
                          [(r.label, r.seed, r.fitness, r.steps, r.halt, r.walker, r.first_walker, r.evaluations,

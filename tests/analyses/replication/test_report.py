@@ -111,3 +111,24 @@ def test_the_biped_final_bests_are_scored_again_on_the_smoothed_landscape(tmp_pa
     transplant = result.runs.of("1t")[0]
     assert np.array_equal(transplant.full_genome[make_problem(2).layout.morphology_loci], run2.body_genes)
     assert r.evaluations == 4 and r.simulations == 3 * 3 + 1
+
+
+def test_each_sets_fittest_final_best_is_filmed_to_its_logged_fitness(tmp_path):
+    from PIL import Image
+
+    study = _study(tmp_path, BIPED)
+    result = replicate(study, rescoring=False)
+    write_replication(result, tmp_path / "rep", gaits=True)
+    text = (tmp_path / "rep" / "README.md").read_text()
+    assert "## The gaits" in text
+    for label in ("1", "2", "1t"):  # the transplant filmed in the whole biped, its body filled in
+        run = result.runs.of(label)[0]
+        gif = tmp_path / "rep" / f"gait-set{label}.gif"
+        with Image.open(gif) as im:
+            assert im.n_frames == run.steps // 12 + 1 + (run.steps % 12 > 0)
+        assert f"![set {label}](gait-set{label}.gif)" in text
+    import json
+
+    gaits = json.loads((tmp_path / "rep" / "summary.json").read_text())["gaits"]
+    assert [g["filmed"] for g in gaits] == [g["fitness"] for g in gaits]
+    assert [g["label"] for g in gaits] == ["1", "2", "1t"]
