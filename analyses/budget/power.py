@@ -35,24 +35,30 @@ def least_group(alpha: float = ALPHA) -> int:
 
 
 def pairs_warning(n: int, of: str = "", alpha: float = ALPHA) -> str | None:
-    """One line when ``n`` pairs (``of`` says whose) are too few for a one-sided Wilcoxon test to reject, else None."""
+    """One line when ``n`` pairs (``of`` says whose) are too few for a one-sided Wilcoxon test to reject, else None.
+
+    Under 2 pairs no test is run (the command says so in its result), so there is nothing to warn of.
+    """
     from analyses.stats.power import wilcoxon_smallest_p
 
     need = least_pairs(alpha)
-    if n >= need:
+    if n < 2 or n >= need:
         return None
-    smallest = f"its smallest p is {wilcoxon_smallest_p(n):.3g}" if n >= 2 else "no test at all under 2"
     return (f"{plural(n, 'pair')}{of}: a one-sided Wilcoxon signed-rank test cannot reach p <= {alpha:g} below "
-            f"{need} pairs ({smallest}; analyses.stats, docs/statistics.md), so no effect can show")
+            f"{need} pairs (its smallest p is {wilcoxon_smallest_p(n):.3g}; analyses.stats, docs/statistics.md), so "
+            "no effect can show")
 
 
 def groups_warning(m: int, n: int, what: str = "runs a set", alpha: float = ALPHA) -> str | None:
-    """One line when m against n values are too few for a one-sided Mann-Whitney test to reject, else None."""
+    """One line when m against n values are too few for a one-sided Mann-Whitney test to reject, else None.
+
+    Under 2 in a group no test is run, so there is nothing to warn of.
+    """
     from analyses.stats.power import mann_whitney_smallest_p
 
-    if min(m, n) >= 2 and mann_whitney_smallest_p(m, n) <= alpha:
+    if min(m, n) < 2 or mann_whitney_smallest_p(m, n) <= alpha:
         return None
-    smallest = f"its smallest p is {mann_whitney_smallest_p(m, n):.3g}" if min(m, n) >= 2 else "no test under 2"
     need = least_group(alpha)
-    return (f"{m} against {n} {what}: a one-sided Mann-Whitney test cannot reach p <= {alpha:g} ({smallest}; it "
-            f"needs {need} against {need}; analyses.stats, docs/statistics.md), so no difference can show")
+    return (f"{m} against {n} {what}: a one-sided Mann-Whitney test cannot reach p <= {alpha:g} (its smallest p is "
+            f"{mann_whitney_smallest_p(m, n):.3g}; it needs {need} against {need}; analyses.stats, "
+            "docs/statistics.md), so no difference can show")

@@ -121,10 +121,10 @@ def test_the_tests_minimum_sizes_come_from_the_exact_p_values():
         assert stats.wilcoxon(np.arange(1, n + 1), alternative="greater").pvalue == pytest.approx(2.0 ** -n)
     assert stats.mannwhitneyu([4, 5, 6], [1, 2, 3], alternative="greater").pvalue == pytest.approx(1 / 20)
     assert pairs_warning(5) is None and "below 5 pairs" in pairs_warning(4) and "0.0625" in pairs_warning(4)
-    assert "no test at all" in pairs_warning(1)
+    assert pairs_warning(1) is None  # no test is run at all, and the command says so
     assert groups_warning(3, 3) is None and groups_warning(2, 5) is None  # 1/21 <= 0.05
     assert "3 against 3" in groups_warning(2, 2) and "0.167" in groups_warning(2, 2)
-    assert groups_warning(1, 9) is not None
+    assert groups_warning(1, 9) is None
 
 
 @pytest.mark.parametrize("kind", ["random", "adaptive", "ridge"])
@@ -184,7 +184,7 @@ def test_cli_plans_against_what_each_command_spent(capsys, tmp_path):
     _, bound, n = planned(err)
     assert bound == "about" and data["evaluations"] <= n <= 4 * data["evaluations"]
     assert "warning: 60 evaluations a path x 3 replicates is below the 790 x 3" in err
-    assert "warning: 1 pair: a one-sided Wilcoxon signed-rank test cannot reach p <= 0.05 below 5 pairs" in err
+    assert sum("warning" in line for line in err.splitlines()) == 1  # one pair: no test, nothing to warn of
 
     code, out, err = run(capsys, "lon", "--problem", "bypass:n_control=8", "--runs", "3", "--budget", "200",
                          "--out", str(tmp_path / "lon"), "--json", "--workers", "1")
