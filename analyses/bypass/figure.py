@@ -50,7 +50,7 @@ def plot_detection(detection: Detection, out: str | FilePath, *, title: str = ""
         title: Overrides the title (:func:`summary_line`).
         unit: Fitness's unit (``ul`` for the biped), on the fitness axis.
     """
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.2), layout="constrained")
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 6.0), layout="constrained")
     draw_detection(detection, left, right, unit=unit)
     fig.suptitle(title or summary_line(detection), fontsize=10)
     return save_figure(fig, out)
@@ -73,13 +73,13 @@ def draw_detection(detection: Detection, left: Axes, right: Axes, *, unit: str |
         s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
         low = float(np.min(fitness))
         text = f"{label}: barrier {max(0.0, lower - low):.3g} (lowest {low:.3g})" + (
-            "" if same is None else f", the same path as the {same}")
+            "" if same is None else f", the same as the {same}")
         left.plot(s / s[-1], fitness, color=color, lw=width, ls=dashes, label=text, zorder=2 + k)
         drawn.append((label, points))
     left.axhline(lower, color="0.4", ls=":", lw=1, label=f"lower endpoint {lower:.3g}", zorder=1)
     left.set_xlabel("share of the path's length, A to B")
     left.set_ylabel("fitness" + ("" if unit is None else f" ({unit})"))
-    left.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+    left.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1, frameon=False)
     left.grid(True, alpha=0.3)
     every = np.vstack([c[1] for c in curves])
     proj = fit_pca(every) if len(np.unique(every, axis=0)) > 2 else None
@@ -88,7 +88,8 @@ def draw_detection(detection: Detection, left: Axes, right: Axes, *, unit: str |
         return
     for k, (label, points, _, color, width, dashes) in enumerate(curves):
         xy = proj.project(points)
-        right.plot(xy[:, 0], xy[:, 1], color=color, lw=width, ls=dashes, label=label, zorder=2 + k)
+        right.plot(xy[:, 0], xy[:, 1], color=color, lw=width, ls=dashes, label=label.replace("best ", ""),
+                   zorder=2 + k)
     for name, g in (("A", curves[0][1][0]), ("B", curves[0][1][-1])):
         x, y = proj.project(g)[0]
         right.scatter(x, y, marker="X", s=90, color="k", zorder=10)
@@ -96,7 +97,7 @@ def draw_detection(detection: Detection, left: Axes, right: Axes, *, unit: str |
     right.set_aspect("equal", adjustable="datalim")  # gene units on both: a 1 % PC is drawn 1 % as tall
     right.set_xlabel(f"PC1 ({proj.explained[0]:.0%} of the variance, gene units)")
     right.set_ylabel(f"PC2 ({proj.explained[1]:.0%})" if len(proj.explained) > 1 else "PC2 (none)")
-    right.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
+    right.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3, frameon=False)
     right.grid(True, alpha=0.3)
 
 

@@ -25,6 +25,7 @@ from analyses.cli.args import (
 from analyses.cli.bounds import MAX_STARTS, check_memory, count
 from analyses.output.staging import staged_folder
 from landscape.errors import InputError
+from landscape.problem import Simulated
 
 
 def _ids(value: str) -> tuple[int, ...]:
@@ -116,6 +117,7 @@ def _plane(args: argparse.Namespace, out: Path) -> tuple[dict[str, Any], Any]:
         simulated = ev.simulated
     minutes = (time.perf_counter() - started) / 60
     plot_plane(sample, folder.file("plane.png"), points=labels, v_label=v_label,
+               fitness_label="fitness (ul)" if isinstance(problem, Simulated) else "fitness",
                title=f"{problem.name}: fitness on the plane ({sample.evaluations} evaluations, {minutes:.1f} min)")
     gx, gy = np.meshgrid(xs, ys)
     folder.write_csv("plane.csv", ["x", "y", "fitness"],

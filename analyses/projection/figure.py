@@ -14,7 +14,8 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
-from matplotlib.patches import Rectangle
+from matplotlib.patches import Patch, Rectangle
+from matplotlib.transforms import ScaledTranslation
 
 from analyses.output.figures import save_figure
 from analyses.output.labels import place_labels
@@ -130,7 +131,9 @@ def plot_plane(sample: PlaneSample, out: str | Path, *, points: Mapping[str, np.
     when values lie beyond. A path off the plane is drawn where it projects; its largest distance
     from the plane is given in the legend, so a reader knows how far the picture is a shadow.
     """
-    fig, ax = plt.subplots(figsize=(9, 5.4), layout="constrained")
+    view = view_limits(sample, points, paths)
+    tall = 0.6 if view is None else (view[3] - view[2]) / max(view[1] - view[0], 1e-12)
+    fig, ax = plt.subplots(figsize=(9, float(np.clip(6.0 * tall + 2.4, 3.6, 8.5))), layout="constrained")
     draw_plane_on(sample, ax, points=points, paths=paths, title=title, v_label=v_label, fitness_label=fitness_label)
     return save_figure(fig, out)
 
@@ -159,29 +162,34 @@ def draw_plane_on(sample: PlaneSample, ax: Axes, *, points: Mapping[str, np.ndar
     ax.add_patch(Rectangle((0, 0), 1, 1, transform=ax.transAxes, zorder=0, **OUTSIDE))
     masked = np.ma.masked_invalid(fitness)
     mesh = ax.pcolormesh(sample.xs, sample.ys, masked, shading="nearest", cmap="magma", vmin=lo, vmax=hi, zorder=1)
-    if inside.sum() > 3 and min(inside.any(axis=0).sum(), inside.any(axis=1).sum()) > 1:
+    if min(inside.any(axis=0).sum(), inside.any(axis=1).sum()) > 2:  # contours of fewer rows would mislead
         ax.contour(sample.xs, sample.ys, masked, levels=8, colors="white", linewidths=0.5, alpha=0.6, zorder=2)
-    clipped = "" if extend == "neither" else (f"; colours clipped at the {100 - CLIP_PERCENTILE:g}th and "
-                                              f"{CLIP_PERCENTILE:g}th percentiles (all {np.nanmin(fitness):.3g} to "
+    clipped = "" if extend == "neither" else (f"\ncolours clipped at percentiles {100 - CLIP_PERCENTILE:g} and "
+                                              f"{CLIP_PERCENTILE:g} (all: {np.nanmin(fitness):.3g} to "
                                               f"{np.nanmax(fitness):.3g})")
-    ax.figure.colorbar(mesh, ax=ax, label=fitness_label + clipped, extend=extend)
-    marked = []
+    bar = ax.figure.colorbar(mesh, ax=ax, extend=extend)
+    bar.set_label(fitness_label + clipped, fontsize=8)
     for label, genome in (points or {}).items():
         x, y = sample.plane.coordinates(genome)[0]
-        marked.append((x, y))
         ax.scatter(x, y, marker="X", color="cyan", s=80, edgecolors="k", zorder=4)
         ax.annotate(label, (x, y), color="cyan", fontsize=9, xytext=(5, 5), textcoords="offset points", zorder=5,
                     bbox={"boxstyle": "round,pad=0.15", "fc": "black", "ec": "none", "alpha": 0.5})
     for c in paths:
         xy = sample.plane.coordinates(c.genomes)
-        marked += [tuple(p) for p in xy]
         off = float(sample.plane.off_plane(c.genomes).max())
         ax.plot(xy[:, 0], xy[:, 1], lw=1.2, label=f"{c.label} (at most {off:.2g} off the plane)", zorder=3)
-    _fit_view(ax, sample, inside, marked)
+    view = view_limits(sample, points, paths)
+    if view is not None:
+        ax.set_xlim(*view[:2])
+        ax.set_ylim(*view[2:])
+    handles, labels = ax.get_legend_handles_labels()
     if not inside.all():
-        ax.add_patch(Rectangle((0, 0), 0, 0, label="outside the genome box: not genomes, not evaluated", **OUTSIDE))
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
+        handles.append(Patch(**OUTSIDE))
+        labels.append("outside the genome box: not genomes, not evaluated")
+    if handles:  # under the x label, whatever the axes' height
+        below = ax.transAxes + ScaledTranslation(0, -0.42, ax.figure.dpi_scale_trans)
+        ax.legend(handles, labels, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, 0), bbox_transform=below,
+                  ncol=2, frameon=False)
     ax.set_xlabel(f"from A toward B (gene units; B at {sample.plane.length:.3g})")
     ax.set_ylabel(v_label)
     ax.set_aspect("equal", adjustable="box")
@@ -189,14 +197,20 @@ def draw_plane_on(sample: PlaneSample, ax: Axes, *, points: Mapping[str, np.ndar
     return ax
 
 
-def _fit_view(ax: Axes, sample: PlaneSample, inside: np.ndarray, marked: Sequence[tuple[float, float]]) -> None:
-    """Limits the axes to the cells inside the genome box and the marked points, half a cell around."""
+def view_limits(sample: PlaneSample, points: Mapping[str, np.ndarray] | None = None,
+                paths: Sequence[Chain] = ()) -> tuple[float, float, float, float] | None:
+    """The view ``(x0, x1, y0, y1)``: the cells inside the genome box, the genomes and paths, half a cell around.
+
+    ``None`` when there is nothing to show.
+    """
     xs, ys = np.asarray(sample.xs, dtype=float), np.asarray(sample.ys, dtype=float)
+    inside = np.isfinite(np.asarray(sample.fitness, dtype=float))
     dx = float(np.diff(xs).min()) if xs.size > 1 else 1.0
     dy = float(np.diff(ys).min()) if ys.size > 1 else 1.0
-    cols, rows = np.flatnonzero(inside.any(axis=0)), np.flatnonzero(inside.any(axis=1))
-    x = [*xs[cols], *(p[0] for p in marked)]
-    y = [*ys[rows], *(p[1] for p in marked)]
-    if x and y:
-        ax.set_xlim(min(x) - dx / 2, max(x) + dx / 2)
-        ax.set_ylim(min(y) - dy / 2, max(y) + dy / 2)
+    marked = [sample.plane.coordinates(g)[0] for g in (points or {}).values()]
+    marked += [p for c in paths for p in sample.plane.coordinates(c.genomes)]
+    x = [*xs[inside.any(axis=0)], *(float(p[0]) for p in marked)]
+    y = [*ys[inside.any(axis=1)], *(float(p[1]) for p in marked)]
+    if not x or not y:
+        return None
+    return min(x) - dx / 2, max(x) + dx / 2, min(y) - dy / 2, max(y) + dy / 2

@@ -38,7 +38,7 @@ def read_lineages(stores: list[str], generations: tuple[int, ...] = (),
                 last = int(runs[run])
                 panel = group_of(lin.group(run)).label
                 best = [lin.best(run, g) for g in range(last + 1)]
-                name = f"run {run}, seed {int(seeds[run])}"  # the panel names the run set
+                name = f"run {run} (seed {int(seeds[run])})"  # the panel names the run set
                 if any(c.group == panel and c.label == name for _, c, _, _ in read):  # two stores' run 0, say
                     name = f"{Path(path).name} {name}"
                 chain = Chain(name, panel, np.array([b.genome for b in best]),

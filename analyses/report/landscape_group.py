@@ -142,13 +142,14 @@ def analyse_group(problem: Problem, name: str, tag: str, finals: Sequence[Any], 
                    v_label=f"along {problem.layout.loci[locus].name} (gene units)",
                    fitness_label="fitness (ul)" if starts == 1 else f"fitness over {starts} starts (ul, lower median)"
                    if isinstance(problem, Simulated) else "fitness",
-                   title=f"{name}: the two final bests fittest as evolved (from one start) and a body axis"
+                   title=f"{name}: the two fittest final bests (as evolved, from one start) and a body axis"
                    + ("" if starts == 1 else f",\nscored over {starts} starts"))
         lines += [f"Fitness on the plane through final bests {a.id} and {b.id} (the two fittest as evolved) and the "
                   f"{problem.layout.loci[locus].name} axis, {sample.evaluations} grid points evaluated. Grid points "
                   "outside the genome box are not genomes and are not evaluated: hatched grey, the view cut to the "
-                  f"box; colours clipped at the {100 - CLIP_PERCENTILE:g}th and {CLIP_PERCENTILE:g}th percentiles "
-                  "(arrows on the colour bar when values lie beyond).", "", f"![Fig. 6 plane]({tag}-plane.png)", ""]
+                  f"box; colours clipped at percentiles {100 - CLIP_PERCENTILE:g} and {CLIP_PERCENTILE:g} of the "
+                  "plane's fitness (arrows on the colour bar when values lie beyond).", "",
+                  f"![Fig. 6 plane]({tag}-plane.png)", ""]
         record["plane"] = {"a": a.id, "b": b.id, "axis": problem.layout.loci[locus].name,
                            "evaluations": sample.evaluations,
                            "fitness_max": float(np.nanmax(sample.fitness)) if sample.evaluations else None}

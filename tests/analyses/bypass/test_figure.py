@@ -27,7 +27,7 @@ def test_equal_paths_stay_visible_and_the_legend_gives_barriers():
     straight, frozen = drawn["straight line"], drawn["best frozen path"]
     assert straight.get_zorder() > frozen.get_zorder() and straight.get_linewidth() < frozen.get_linewidth()
     texts = [t.get_text() for t in left.get_legend().get_texts()]
-    assert "straight line: barrier 3 (lowest 1), the same path as the best frozen path" in texts
+    assert "straight line: barrier 3 (lowest 1), the same as the best frozen path" in texts
     assert left.get_ylabel() == "fitness (ul)"
     assert right.get_aspect() == 1.0  # PC2 drawn to PC1's scale: the detour looks as small as it is
     plt.close(fig)

@@ -39,21 +39,21 @@ def test_the_plane_shows_its_box_fits_the_data_and_clips_a_spike():
     fig.canvas.draw()
     dy = sample.ys[1] - sample.ys[0]
     assert ax.get_ylim() == pytest.approx((sample.ys[5] - dy / 2, sample.ys[7] + dy / 2))  # the strip, not the grid
-    labels = ax.get_legend_handles_labels()[1]
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert any(x.startswith("outside the genome box") for x in labels)
     mesh = ax.collections[0]
     behind = ax.patches[0]  # the whole frame, hatched, beneath the cells: a blank cell reads as outside
     assert behind.get_hatch() and behind.get_zorder() < mesh.get_zorder()
     assert behind.get_window_extent().bounds == pytest.approx(ax.get_window_extent().bounds, abs=1)
     assert mesh.norm.vmax < 100 and mesh.colorbar.extend in ("max", "both")
-    assert "98th percentile" in mesh.colorbar.ax.get_ylabel()
+    assert "clipped at percentiles 2 and 98" in mesh.colorbar.ax.get_ylabel()
     plt.close(fig)
 
 
 def test_run_labels_stay_inside_their_panels_and_apart():
     rng = np.random.default_rng(0)
     ends = [np.array([5.0, 5.0]), np.array([5.0, 4.9]), np.array([-5.0, -5.0]), np.array([5.0, -5.0])]
-    chains = [Chain(f"run {k}, seed 0", "run set 2", np.vstack([rng.normal(size=(6, 2)), e]), np.arange(7.0))
+    chains = [Chain(f"run {k} (seed 0)", "run set 2", np.vstack([rng.normal(size=(6, 2)), e]), np.arange(7.0))
               for k, e in enumerate(ends)]
     proj = fit_pca(np.vstack([c.genomes for c in chains]))
     fig = draw_chains(proj, chains, title="best of each generation\nPCA")
