@@ -133,7 +133,7 @@ def plot_plane(sample: PlaneSample, out: str | Path, *, points: Mapping[str, np.
     """
     view = view_limits(sample, points, paths)
     tall = 0.6 if view is None else (view[3] - view[2]) / max(view[1] - view[0], 1e-12)
-    fig, ax = plt.subplots(figsize=(9, float(np.clip(6.0 * tall + 2.4, 3.6, 8.5))), layout="constrained")
+    fig, ax = plt.subplots(figsize=(9, float(np.clip(6.4 * tall + 1.9, 3.2, 8.5))), layout="constrained")
     draw_plane_on(sample, ax, points=points, paths=paths, title=title, v_label=v_label, fitness_label=fitness_label)
     return save_figure(fig, out)
 
