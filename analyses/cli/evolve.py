@@ -30,9 +30,9 @@ from analyses.cli.runs import print_runs
 from analyses.output.progress import progress_bar
 from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
+from evolve.resume import ResumeRequest, resume_conflicts
 from evolve.runs import create_runs, evolve_runs, generations_left, resume_targets
 from evolve.store import open_store
-from landscape.biped.config import SimConfig
 from landscape.errors import InputError
 from landscape.problem import Problem
 
@@ -107,58 +107,21 @@ _GA_FLAGS = (("population", "--population", "population"), ("elites", "--elites"
              ("mutations", "--mutations", "mutations_mean"))
 
 
-def resume_conflicts(args: argparse.Namespace, path: Path) -> list[str]:
-    """Every flag given with ``--resume`` whose value differs from what the store was made with."""
-    with Lineage(path) as lin:
-        table = lin.runs()
-        runs = [int(r) for r in table["run"]]
-        out: list[str] = []
-
-        def differ(flag: str, given: Any, stored: list[Any]) -> None:
-            values = sorted({str(v) for v in stored})
-            if given is not None and any(v != given for v in stored):
-                out.append(f"{flag} {given} (the store has {', '.join(values)})")
-
-        if getattr(args, "run_set", None) is not None:
-            differ("--run-set", args.run_set, [lin.run_set(r) for r in runs])
-        if getattr(args, "run_sets", None) is not None:
-            stored = sorted({lin.run_set(r) for r in runs}, key=str)
-            if sorted(args.run_sets) != stored:
-                out.append(f"--run-sets {','.join(map(str, args.run_sets))} (the store has "
-                           f"{','.join(map(str, stored))})")
-        if getattr(args, "problem", None) is not None:
-            wanted = synthetic_of(args).describe()  # compared whole: two problems may share a name
-            stored = [lin.problem(r) for r in runs]
-            if any(d != wanted for d in stored):
-                given = ",".join(f"{k}={v}" for k, v in args.problem[1].items())
-                out.append(f"--problem {args.problem[0]}{':' + given if given else ''} (the store has "
-                           f"{', '.join(sorted({_recipe(d) for d in stored}))})")
-        differ("--seed", args.seed, [int(s) for s in table["seed"]])
-        if args.runs is not None:
-            groups = [lin.group(r) for r in runs]
-            differ("--runs", args.runs, [groups.count(g) for g in groups])
-        for attr, flag, field in _GA_FLAGS:
-            differ(flag, getattr(args, attr), [lin.ga(r)[field] for r in runs])
-        if args.generations is not None:
-            below = [r for r in runs if args.generations < lin.ga(r)["generations"]]
-            if below:
-                out.append(f"--generations {args.generations} is below the {lin.ga(below[0])['generations']} run "
-                           f"{below[0]} is set to (--generations only raises)")
-        overrides = physics_overrides(args)
-        if overrides:  # older stores' missing keys read as they meant
-            stored = [lin.physics(r) for r in runs]
-            stored = [None if p is None else SimConfig.from_dict(p).to_dict() for p in stored]
-        for key, value in overrides.items():
-            flag = "--steps" if key == "max_steps" and args.steps == value else f"--physics {key}"
-            differ(flag, value, [p[key] if p is not None else "no physics" for p in stored])
-    return out
-
-
-def _recipe(description: dict[str, Any]) -> str:
-    """A stored problem as ``factory:key=value,...``, as ``--problem`` would name it."""
-    args = description.get("args") or {}
-    flat = ",".join(f"{k}={v}" for k, v in sorted(args.items()) if not isinstance(v, dict))
-    return f"{description.get('factory')}" + (f":{flat}" if flat else "")
+def resume_request(args: argparse.Namespace) -> ResumeRequest:
+    """What the flags given with ``--resume`` ask of the store (:mod:`evolve.resume` compares them)."""
+    problem = None
+    if getattr(args, "problem", None) is not None:
+        given = ",".join(f"{k}={v}" for k, v in args.problem[1].items())
+        problem = (synthetic_of(args).describe(), f"{args.problem[0]}{':' + given if given else ''}")
+    overrides = physics_overrides(args)
+    physics = {("--steps" if key == "max_steps" and args.steps == value else f"--physics {key}"): (key, value)
+               for key, value in overrides.items()}
+    run_sets = getattr(args, "run_sets", None)
+    return ResumeRequest(
+        run_set=getattr(args, "run_set", None), run_sets=None if run_sets is None else tuple(run_sets),
+        problem=problem, seed=args.seed, runs=args.runs,
+        ga={flag: (name, getattr(args, attr)) for attr, flag, name in _GA_FLAGS if getattr(args, attr) is not None},
+        generations=args.generations, physics=physics)
 
 
 def check_resume_flags(args: argparse.Namespace, path: Path) -> None:
@@ -169,7 +132,7 @@ def check_resume_flags(args: argparse.Namespace, path: Path) -> None:
     """
     if not path.exists():
         return  # open_store says it is missing
-    conflicts = resume_conflicts(args, path)
+    conflicts = resume_conflicts(path, resume_request(args))
     if conflicts:
         raise InputError(f"--resume continues {path} as it was made, but {'; '.join(conflicts)}; drop these flags "
                          "to continue it, or evolve a new store")
