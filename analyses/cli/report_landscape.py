@@ -58,8 +58,10 @@ def add_command(sub: Any) -> None:
                        description="For each run set (or problem) of the stores: random walks from random genomes "
                                    "and from the final bests, and ridge walks from the final bests, in the full "
                                    "space and with the body frozen; a Fig. 6 plane through the two fittest final "
-                                   "bests and a body axis; bypass verdicts over every pair of final bests and the "
-                                   "largest morphological improvements, with a one-sided Wilcoxon test; the cost of "
+                                   "bests and a body axis; bypass verdicts over pairs taken within runs, one an "
+                                   "event (the parent and child of each best-so-far improvement that edits the "
+                                   "body), with a one-sided Wilcoxon test, its effect and what it could detect; the "
+                                   "cost of "
                                    "each, in evaluations and minutes.")
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
     p.add_argument("--out", required=True, metavar="DIR", help="the report's folder")
@@ -74,8 +76,10 @@ def add_command(sub: Any) -> None:
                    help="evaluations per path search (default 1000)")
     p.add_argument("--replicates", type=count("path searches", 1000), default=3,
                    help="path searches per space and pair (default 3)")
-    p.add_argument("--improvements", type=count("improvements", 1000, minimum=0), default=5,
-                   help="largest morphological improvements tested per group (default 5)")
+    p.add_argument("--improvements", type=count("improvements", 1000, minimum=0), default=10,
+                   help="bypass pairs per group: the parent and child of up to this many best-so-far improvements "
+                   "that edit the body, largest gains first, one pair an event (default 10; a one-sided signed-rank "
+                   "test needs 5 nonzero pairs to reach p < 0.05)")
     p.add_argument("--starts", type=start_counts, default=(1,), metavar="K[,K...]", help="the landscapes: 1 is the "
                    "single start the GA climbs, K > 1 the biped scored over K leaned starts (K times the cost); "
                    "with two or more, the report says which conclusions hold on all (default 1)")

@@ -1,7 +1,7 @@
 """The landscape report: every landscape analysis of a study, fixed against variable morphology, in one folder.
 
 Module: :mod:`~analyses.report.landscape` (random and ridge walks in both spaces, a Fig. 6 plane,
-bypass verdicts over pairs of final bests and morphological improvements, costs).
+bypass verdicts over pairs taken within runs, one per body-editing best-so-far improvement, costs).
 """
 
 from analyses.output.lazy import lazy_exports

@@ -39,6 +39,7 @@ class Finding:
         verdict: ``full higher``, ``control higher``, ``no difference shown``, ``too few to say``,
             or for the bypass verdicts ``free barriers lower`` / ``no evidence``.
         p: The Wilcoxon p of a bypass finding (None for walk findings).
+        kind: ``walk`` or ``bypass``: what a reader of findings asks, instead of matching the claim's text.
     """
 
     claim: str
@@ -48,6 +49,7 @@ class Finding:
     n: int
     verdict: str
     p: float | None = None
+    kind: str = "walk"
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready."""
@@ -86,7 +88,8 @@ def bypass_finding(claim: str, test: PairsTest, differences: Sequence[float], *,
     low, high = median_interval(np.asarray(differences, dtype=float), seed)
     p = test.wilcoxon_p
     verdict = TOO_FEW if test.pairs < 2 else "free barriers lower" if p is not None and p < 0.05 else "no evidence"
-    return Finding(claim, test.median_difference if test.pairs else None, low, high, test.pairs, verdict, p)
+    return Finding(claim, test.median_difference if test.pairs else None, low, high, test.pairs, verdict, p,
+                   kind="bypass")
 
 
 def _cell(f: Finding) -> str:

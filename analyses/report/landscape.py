@@ -10,8 +10,12 @@ starts, ``SimConfig.starts``):
    in both spaces: how far a walk that keeps its fitness gets, and how widely it roams.
 3. **A Fig. 6 plane** through the group's two fittest final bests and its first morphological
    axis.
-4. **Bypass verdicts** for every pair of final bests and for the largest morphological
-   improvements of the lineages, with the share of bypasses and the one-sided Wilcoxon test.
+4. **Bypass verdicts** for pairs taken within runs, one per event: the parent and child of each
+   best-so-far improvement that edits the body (the largest gains first, up to ``improvements``),
+   with the share of bypasses, the one-sided Wilcoxon signed-rank test, its effect (rank-biserial
+   r with an interval) and, beside a non-rejection, the smallest effect those pairs could have
+   detected. Pairs of final bests are not tested: among a few runs they share genomes, so they are
+   not independent.
 
 Before them, the lineages of every run in one PCA plane (no evaluation), and when asked
 (``choose``) the smoothing study (:mod:`analyses.walks.smoothing`) on
@@ -44,7 +48,7 @@ from analyses.projection.lineages import read_lineages
 from analyses.projection.pca import fit_pca
 from analyses.report.conclusions import HIGHER_CONTROL, HIGHER_FULL, agreement_table
 from analyses.report.landscape_group import analyse_group, fmt
-from analyses.selection import open_lineage
+from analyses.selection import open_lineage, within_run_pairs
 from analyses.walks.smoothing import smoothed, smoothing_study
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
@@ -109,8 +113,8 @@ def _groups(stores: Sequence[str], run_set: int | None = None) -> dict[Any, dict
             for run in lin.evaluated_runs():
                 g = groups.setdefault(lin.group(run), {"problem": lin.rebuild(run), "finals": [], "steps": []})
                 g["finals"].append(lin.best(run))
-                g["steps"] += [(lin.individual(int(r.parent)), lin.individual(int(r.child)), float(r.gain))
-                               for r in lin.morphological_improvements(run).itertuples()]
+            for parent, child in within_run_pairs(lin, "body"):  # one pair an event: independent pairs
+                groups[lin.group(child.run)]["steps"].append((parent, child, child.fitness - parent.fitness))
     if not groups:
         raise InputError(f"{', '.join(stores)}: no run holds an evaluated generation; evolve first")
     return groups
@@ -125,8 +129,9 @@ def _pairs(n: int) -> str:
 
 
 def _improvements(n: int) -> str:
-    return "no morphological improvement" if n == 0 else "the largest morphological improvement" if n == 1 else \
-        f"the {n} largest morphological improvements"
+    what = "best-so-far improvement{} that edit{} the body (one pair an event)"
+    return ("no pair tested for a bypass" if n == 0 else "bypass verdicts on the largest " + what.format("", "s")
+            if n == 1 else f"bypass verdicts on up to the {n} largest " + what.format("s", ""))
 
 
 def _smoothing(groups: dict[Any, dict[str, Any]], s: LandscapeSettings, cache: EvaluationCache, where: Where | None,
@@ -196,7 +201,7 @@ def _reading(findings: dict[str, dict[str, list[Any]]]) -> list[str]:
             if not fs:
                 continue
             shown = [f for f in fs if f.verdict in (HIGHER_FULL, HIGHER_CONTROL, "free barriers lower")]
-            bypass = [f for f in fs if f.claim.startswith("bypass verdicts, all pairs")]
+            bypass = [f for f in fs if f.kind == "bypass"]
             head = f"- {landscape}, {group}: "
             if bypass:
                 b = bypass[0]
@@ -205,7 +210,7 @@ def _reading(findings: dict[str, dict[str, list[Any]]]) -> list[str]:
                          if b.verdict == "free barriers lower" else
                          f"no evidence that freeing the body lowers the barriers ({_pairs(b.n)}, one-sided Wilcoxon "
                          f"p = {fmt(b.p)}). ")
-            others = [f for f in shown if not f.claim.startswith("bypass")]
+            others = [f for f in shown if f.kind != "bypass"]
             head += ("Walks: " + "; ".join(f"{f.claim}, {f.verdict} (median difference {f.median:.3g})"
                                            for f in others) + "."
                      if others else "Walks: no difference between the spaces shown (every 95 % interval of the "

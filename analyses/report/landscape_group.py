@@ -8,7 +8,6 @@ compared on (:mod:`analyses.report.conclusions`).
 
 from __future__ import annotations
 
-import itertools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -26,6 +25,7 @@ from analyses.output.tables import plural
 from analyses.projection.figure import CLIP_PERCENTILE, plot_plane
 from analyses.projection.plane import axis, grid_for, plane_along, sample_plane
 from analyses.report.conclusions import Finding, bypass_finding, paired_finding
+from analyses.stats.text import render
 from analyses.walks.steps import GaussianStep, ReplaceStep
 from analyses.walks.study import WalkSettings, run_walks, spread
 from evolve.cache import EvaluationCache
@@ -154,8 +154,7 @@ def analyse_group(problem: Problem, name: str, tag: str, finals: Sequence[Any], 
                            "evaluations": sample.evaluations,
                            "fitness_max": float(np.nanmax(sample.fitness)) if sample.evaluations else None}
     if has_body:
-        pairs = [(pa, pb, "final bests") for pa, pb in itertools.combinations(finals, 2)]
-        pairs += [(p, c, "improvement") for p, c, _ in sorted(steps, key=lambda x: (-x[2], x[1].id))[:s.improvements]]
+        pairs = [(p, c, "improvement") for p, c, _ in sorted(steps, key=lambda x: (-x[2], x[1].id))[:s.improvements]]
         if pairs:
             lines += _bypass(problem, name, tag, pairs, folder, s, cache, where, progress, costs, record, findings)
     lines += ["**Cost**", "", "| analysis | evaluations | minutes |", "|---|---|---|"]
@@ -186,18 +185,15 @@ def _bypass(problem: Problem, name: str, tag: str, pairs: Sequence[tuple[Any, An
     costs.append(("bypass verdicts", sum(d.evaluations for d in found), (time.perf_counter() - t) / 60))
     cols = ["A", "B", "pair", "f(A)", "f(B)", "straight", "frozen", "free", "spread", "verdict"]
     folder.write_csv(f"{tag}-bypass.csv", cols, rows)
-    lines = ["**Bypass verdicts** (barriers: how far the path dips below the lower endpoint, ul, median over "
-             f"{plural(s.replicates, 'search', 'searches')})", "", "| " + " | ".join(cols) + " |",
+    lines = ["**Bypass verdicts** on pairs taken within runs, one per event: the parent and child of each best-so-far "
+             "improvement that edits the body, largest gains first (barriers: how far the path dips below the lower "
+             f"endpoint, ul, median over {plural(s.replicates, 'search', 'searches')})", "",
+             "| " + " | ".join(cols) + " |",
              "|---" * len(cols) + "|"]
     lines += ["| " + " | ".join(fmt(x) for x in r) + " |" for r in rows]
     lines.append("")
     record["bypass"] = {}
-    for label, chosen in (("all pairs", found), ("pairs of final bests", [d for d, r in zip(found, rows, strict=True)
-                                                                          if r[2] == "final bests"]),
-                          ("morphological improvements", [d for d, r in zip(found, rows, strict=True)
-                                                          if r[2] == "improvement"])):
-        if not chosen:
-            continue
+    for label, chosen in (("best-so-far improvements that edit the body", found),):
         test = pairs_test(chosen)
         diffs = [d.frozen_median - d.free_median for d in chosen]
         finding = bypass_finding(f"bypass verdicts, {label}: frozen minus free barrier", test, diffs, seed=s.seed)
@@ -208,6 +204,8 @@ def _bypass(problem: Problem, name: str, tag: str, pairs: Sequence[tuple[Any, An
                 "barriers at the 5 % level")
         lines.append(f"- {label}: bypass in {test.bypasses} of {test.pairs}; frozen minus free barrier, median "
                      f"{test.median_difference:.3g}; one-sided Wilcoxon p = {fmt(p)}: {said}.")
+        if test.comparison is not None:
+            lines.append(f"- {render(test.comparison)}")
         record["bypass"][label] = test.to_dict()
     lines.append("")
     lines += [f"![pair {r[0]}-{r[1]}]({tag}-pair-{r[0]}-{r[1]}.png)" for r in rows[:FIGURES]] + [""]

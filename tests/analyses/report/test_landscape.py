@@ -39,7 +39,8 @@ def test_the_report_holds_every_analysis_with_its_cost(capsys, stores, tmp_path)
                                                              "bypass verdicts"}
     assert all(c["evaluations"] > 0 for c in body_group["costs"])
     bypass = body_group["bypass"]
-    assert bypass["all pairs"]["pairs"] == 3 + 2 and bypass["pairs of final bests"]["pairs"] == 3
+    tested = bypass["best-so-far improvements that edit the body"]
+    assert 1 <= tested["pairs"] <= 2 and "comparison" in tested  # at most --improvements 2, one an event
     claims = {f["claim"] for f in body_group["findings"]}
     assert "ridge walks from final bests: max_distance" in claims and len(claims) == len(body_group["findings"])
     # no body: walks in the full space only, no verdicts
