@@ -39,6 +39,7 @@ class ArchivedRun:
         genome: Its final best's genome, in the run's own space.
         full_genome: The same in the biped's whole space (the body a transplant run holds filled in).
         best_curve: The best fitness of each generation's population.
+        mean_curve: The mean fitness of each generation's population (the paper's Figs. 2c-d, 3c-d, 4).
         born: Individuals evaluated in each generation.
         walkers_born: Real walkers among them.
         body_genes: The final best's morphological genes (empty for a fixed body), in [-1, 1].
@@ -61,6 +62,7 @@ class ArchivedRun:
     genome: np.ndarray
     full_genome: np.ndarray
     best_curve: np.ndarray
+    mean_curve: np.ndarray
     born: np.ndarray
     walkers_born: np.ndarray
     body_genes: np.ndarray
@@ -109,7 +111,8 @@ def read_run(run: PlannedRun, path: Path) -> ArchivedRun:
         label=run.label, index=run.index, seed=run.seed, path=path, fitness=best.fitness, steps=best.steps,
         halt=best.halt, walker=best.walker, alternating_touchdowns=best.alternating_touchdowns,
         steps_upright=best.steps_upright, genome=genome, full_genome=full,
-        best_curve=stats["best"].to_numpy(dtype=float), born=stats["born"].to_numpy(dtype=int),
+        best_curve=stats["best"].to_numpy(dtype=float), mean_curve=stats["mean"].to_numpy(dtype=float),
+        born=stats["born"].to_numpy(dtype=int),
         walkers_born=stats["real_walkers"].to_numpy(dtype=int),
         body_genes=body if own_morph.size else np.zeros(0),
         population_body_genes=population_bodies if own_morph.size else np.zeros((len(population_bodies), 0)),

@@ -2,6 +2,8 @@
 
 * :func:`draw_curves`: the paper's Fig. 2 for a set, the median best fitness over generations with
   the interquartile band over runs beneath, and every run on top, named by seed;
+* :func:`draw_means`: the paper's Fig. 4, the population's mean fitness over generations, the
+  median over each set's runs with its interquartile band, the sets compared on one axes;
 * :func:`draw_body_distances`: how far each final best's and final population's body is from the
   default body, per body locus, as a share of the locus's range.
 """
@@ -53,6 +55,23 @@ def draw_curves(ax: Axes, runs: Sequence[ArchivedRun], label: str, *, title: str
     ax.set_title(title or f"set {label}")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)  # best-so-far curves rise: the lower right stays empty
+
+
+def draw_means(ax: Axes, runs_by_set: dict[str, Sequence[ArchivedRun]], *, title: str) -> None:
+    """Median over runs (and interquartile band) of the population's mean fitness per generation, one line a set."""
+    for label, runs in runs_by_set.items():
+        curves = np.array([r.mean_curve for r in runs], dtype=float)
+        generations = np.arange(curves.shape[1])
+        q1, median, q3 = np.quantile(curves, [0.25, 0.5, 0.75], axis=0)
+        if len(runs) > 1:
+            ax.fill_between(generations, q1, q3, color=colour(label), alpha=0.2, lw=0)
+        ax.plot(generations, median, color=colour(label), lw=1.6,
+                label=f"set {label}: median of {len(runs)} runs" if len(runs) > 1 else f"set {label}: the one run")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("population mean fitness (ul)")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)  # mean fitness rises from near 0: the lower right stays empty
 
 
 def draw_body_distances(ax: Axes, runs: Sequence[ArchivedRun], names: Sequence[str], label: str) -> None:

@@ -23,7 +23,7 @@ from analyses.output.figures import save_figure
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.replication.claims import H4_MARGIN
-from analyses.replication.figures import draw_body_distances, draw_curves
+from analyses.replication.figures import draw_body_distances, draw_curves, draw_means
 from analyses.replication.gaits import film_gaits, gait_lines
 from analyses.replication.study_result import Replication
 from analyses.stats import draw_ecdfs, ecdfs, render, render_family
@@ -44,6 +44,18 @@ def _figures(result: Replication, folder: ReportFolder) -> list[str]:
     fig.tight_layout()
     save_figure(fig, folder.file("fitness.png"))
     names.append("fitness.png")
+    panels = [(title, {x: result.runs.of(x) for x in labels if any(s.label == x for s in sets)})
+              for title, labels in (("a) without mass blocks", ("1", "2", "1t")), ("b) with mass blocks", ("3", "4")))]
+    panels = [(t, by) for t, by in panels if by]
+    if panels:
+        fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 3.8), squeeze=False)
+        for ax, (title, by) in zip(axes[0], panels, strict=True):
+            draw_means(ax, by, title=title)
+        fig.suptitle("The populations' mean fitness over generations (cf. the paper's Fig. 4; bands: "
+                     "interquartile over runs)", y=0.99, fontsize=10)
+        fig.tight_layout()
+        save_figure(fig, folder.file("means.png"))
+        names.append("means.png")
     groups = {f"set {s.label}": result.runs.fitness(s.label) for s in sets if s.runs >= 2}
     if groups:  # an ECDF (and its band) needs two runs
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
@@ -226,6 +238,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  *_claims(result),
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",
+                 "![means](means.png)" if "means.png" in figures else "", "",
                  *_rescores(result), *_bodies(result), *_knockouts(result), *gait_lines(films)]
         folder.write_readme(lines)
         folder.write_json("summary.json", {**_summary(result), "gaits": [asdict(g) for g in films] or None})

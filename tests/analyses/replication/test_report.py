@@ -132,3 +132,16 @@ def test_each_sets_fittest_final_best_is_filmed_to_its_logged_fitness(tmp_path):
     gaits = json.loads((tmp_path / "rep" / "summary.json").read_text())["gaits"]
     assert [g["filmed"] for g in gaits] == [g["fitness"] for g in gaits]
     assert [g["label"] for g in gaits] == ["1", "2", "1t"]
+
+
+def test_the_mean_curves_are_the_archives_population_means(tmp_path):
+    from evolve.lineage import Lineage
+
+    study = _study(tmp_path, SYNTHETIC)
+    result = replicate(study, rescoring=False)
+    run = result.runs.of("2")[0]
+    with Lineage(run.path) as lin:
+        assert np.array_equal(run.mean_curve, lin.generation_stats(0)["mean"].to_numpy())
+    assert np.all(run.mean_curve <= run.best_curve)
+    written = {p.name for p in write_replication(result, tmp_path / "rep")}
+    assert "means.png" in written and "![means](means.png)" in (tmp_path / "rep" / "README.md").read_text()
