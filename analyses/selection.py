@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from evolve.lineage import Individual, Lineage
@@ -126,8 +127,9 @@ WITHIN_RUNS = ("body", "consecutive")
 def within_run_pairs(lin: Lineage, kind: str, run_set: int | None = None) -> list[tuple[Individual, Individual]]:
     """Pairs taken within runs, one per best-so-far improvement, in run and generation order.
 
-    ``body``: the parent and child of each new best-so-far that is a mutant whose mutations edit the
-    body (the steps across which a bypass, if the body opened one, would show). ``consecutive``: each
+    ``body``: the first parent and the child of each new best-so-far whose body differs from that
+    parent's (by a mutation, or by a crossover that brought the other parent's body genes): the
+    steps across which a bypass, if the body opened one, would show. ``consecutive``: each
     new best-so-far with the one it replaced. Unlike every pair among a few final bests, no two
     pairs are the same event; pairs of one run still share its history.
 
@@ -144,8 +146,13 @@ def within_run_pairs(lin: Lineage, kind: str, run_set: int | None = None) -> lis
         if kind == "consecutive":
             pairs += list(itertools.pairwise(bests))
             continue
-        body = {int(c) for c in lin.morphological_improvements(r)["child"]}
-        pairs += [(lin.individual(int(b.parent1)), b) for b in bests[1:] if b.id in body and b.parent1 is not None]
+        morph = lin.rebuild(r).layout.morphology_loci
+        for b in bests[1:]:
+            if b.parent1 is None:
+                continue
+            parent = lin.individual(int(b.parent1))
+            if not np.array_equal(parent.genome[morph], b.genome[morph]):
+                pairs.append((parent, b))
     return pairs
 
 

@@ -104,12 +104,17 @@ def test_pairs_within_runs_are_one_per_best_so_far_improvement(climbing):
         bests = {r: [i.id for i in best_so_far(lin, r)] for r in lin.evaluated_runs()}
         assert sum(len(v) - 1 for v in bests.values()) == len(news)
         assert body and len({b.id for _, b in body}) == len(body)  # no event twice
+        morph = lin.rebuild(0).layout.morphology_loci
         for parent, child in body:
             assert child.id in news and child.parent1 == parent.id and child.fitness > parent.fitness
-            assert any(kind == "morphology" for _, kind, _, _ in child.mutations)
-        edits_body = [b for b in news if any(k == "morphology" for _, k, _, _ in lin.individual(b).mutations)
-                      and lin.individual(b).origin == "mutation"]
-        assert [c.id for _, c in body] == edits_body
+            assert (parent.genome[morph] != child.genome[morph]).any()
+        def moved(i):
+            ind = lin.individual(i)
+            return (ind.genome[morph] != lin.individual(ind.parent1).genome[morph]).any()
+
+        assert [c.id for _, c in body] == [b for b in news if moved(b)]
+        mutants = [c for _, c in body if c.origin == "mutation"]
+        assert all(any(k == "morphology" for _, k, _, _ in c.mutations) for c in mutants)
     chosen = choose([climbing], within="body")
     assert [(a.id, b.id) for _, a, b in chosen.pairs] == [(a.id, b.id) for a, b in body]
 
