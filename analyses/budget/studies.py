@@ -7,7 +7,6 @@ times with :func:`analyses.budget.plan.advise`, and adds the warnings of its ana
 from __future__ import annotations
 
 import json
-import math
 import sqlite3
 import sys
 from collections import Counter
@@ -112,7 +111,7 @@ def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,
             xs, ys = grid_for(plane_along(a.genome, b.genome, axis(len(problem.layout),
                                                                    int(problem.layout.morphology_loci[0]))), s.grid)
             n += len(xs) * len(ys)
-        pairs = (math.comb(len(finals), 2) + min(s.improvements, len(g["steps"]))) if body else 0
+        pairs = min(s.improvements, len(g["steps"])) if body else 0  # one pair an event, within runs
         n += pairs * sum(detection_evaluations(s.budget, s.replicates))
         smoothing = len(finals) * (s.smoothing_neighbours + 1) * sum(sorted({1, *s.choose})) \
             if s.choose and isinstance(problem, Smoothable) else 0

@@ -1,9 +1,10 @@
 """The budget advisor: its counts against what small runs really spend, its timing, its warnings, its lines.
 
 Planned over spent, as checked here: random walks, LON samples by rounded genes and the GA's
-individuals exactly 1; bypass detections (both searches) and the landscape report between 1 and 4
-on these synthetic problems; adaptive and ridge walks and knockouts at least 1 (a climb may end at
-its first optimum, so no factor bounds them from above).
+individuals exactly 1; bypass detections (both searches) between 1 and 4 on these synthetic
+problems; adaptive and ridge walks, knockouts and the landscape report (whose ridge walks are
+counted at their patience a step) at least 1, since a climb may end at its first optimum and no
+factor bounds them from above.
 """
 
 import json
@@ -205,16 +206,19 @@ def test_a_move_no_space_can_take_is_refused_before_the_plan(capsys, tmp_path):
 
 def test_the_landscape_report_plans_above_what_it_spends(capsys, tmp_path):
     db = tmp_path / "s.db"
-    assert main(["evolve", "--problem", "bypass:n_control=3", "--runs", "3", "--population", "8", "--generations",
-                 "3", "--db", str(db), "--workers", "1"]) == 0
+    assert main(["evolve", "--problem", "bypass:n_control=3", "--runs", "4", "--population", "8", "--generations",
+                 "4", "--db", str(db), "--workers", "1"]) == 0
     capsys.readouterr()
     code, _, err = run(capsys, "report-landscape", str(db), "--out", str(tmp_path / "r"), "--walks", "2", "--length",
-                       "10", "--grid", "5", "--budget", "60", "--replicates", "2", "--improvements", "2",
+                       "10", "--grid", "5", "--budget", "60", "--replicates", "2", "--improvements", "3",
                        "--workers", "1")
     summary = json.loads((tmp_path / "r" / "summary.json").read_text())
     spent = sum(c["simulations"] for c in summary["costs"])
-    assert code == 0 and spent <= planned(err)[2] <= 4 * spent
-    assert "below the 790 x 3 the power curve validated" in err and "4 pairs of bypass verdicts in problem" in err
+    assert code == 0 and spent <= planned(err)[2]  # ridge walks counted at 50 tries a step: no factor above
+    tested = [t["pairs"] for g in summary["landscapes"]["single start"]["groups"].values()
+              for t in g.get("bypass", {}).values()]
+    assert "below the 790 x 3 the power curve validated" in err
+    assert tested == [3] and "3 pairs of bypass verdicts in problem bypass-3c1m: a one-sided Wilcoxon" in err
 
 
 

@@ -71,6 +71,7 @@ def test_a_resume_compares_problems_whole_and_old_physics_as_they_read(capsys, t
     syn = tmp_path / "r.db"
     assert main(["evolve", "--problem", "rugged:n_control=3,n_morphology=1", "--population", "8", "--generations",
                  "1", "--db", str(syn)]) == 0
+    capsys.readouterr()  # the evolution's plan (stderr) is not the refusal's
     err = _refused(capsys, "evolve", "--db", str(syn), "--resume", "--problem", "rugged:n_control=2,n_morphology=2")
     assert "--problem rugged:n_control=2,n_morphology=2 (the store has rugged:" in err  # same name, other problem
     code, out, _ = run(capsys, "evolve", "--db", str(syn), "--resume", "--problem",

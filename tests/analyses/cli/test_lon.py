@@ -124,7 +124,7 @@ def test_a_budget_too_small_for_a_climb_is_warned_of_and_still_runs(capsys, tmp_
     wide = ["--problem", "funnels:n_control=60", "--space", "full", "--runs", "2", "--resamples", "5"]
     climb = pilot_climb(funnel_problem(n_control=60), LonSettings(budget=5000)).climb  # run 0's first, by default
     code, text, err = run(capsys, "lon", *wide, "--budget", str(climb + 10), "--out", str(tmp_path / "a"), "--json")
-    lines = err.strip().splitlines()
+    lines = [line for line in err.strip().splitlines() if ": plan: " not in line]  # the budget advisor's plan
     assert code == 0 and len(lines) == 1 and "warning" in lines[0] and "make no move" in lines[0], err
     assert json.loads(text)["warnings"] == [lines[0].split("warning: ", 1)[1]]
     code, _, err = run(capsys, "lon", *wide, "--budget", "2000", "--out", str(tmp_path / "b"))
@@ -132,7 +132,7 @@ def test_a_budget_too_small_for_a_climb_is_warned_of_and_still_runs(capsys, tmp_
     # steps too small to end a climb: warned of, run, and refused at the end with its reason
     code, _, err = run(capsys, "lon", *wide, "--budget", "300", "--climb", "gaussian:0.01", "--out",
                        str(tmp_path / "c"))
-    lines = err.strip().splitlines()
+    lines = [line for line in err.strip().splitlines() if ": plan: " not in line]
     assert code == 2 and "likely to reach none" in lines[0] and "full: no run reached a local optimum" in lines[1], err
     assert not (tmp_path / "c").exists()  # refused before any file: no folder left
 

@@ -56,8 +56,8 @@ def test_ctrl_c_stops_within_seconds_marks_the_run_and_leaves_no_worker(tmp_path
     os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C does: to the whole process group
     _, err = proc.communicate(timeout=30)
     assert time.monotonic() - t < 5 and proc.returncode == 130
-    assert [line for line in err.splitlines() if line.strip()] == [
-        f"stopped; continue with: landscape evolve --db {db} --resume"]  # one line, no traceback
+    assert [line for line in err.splitlines() if line.strip() and ": plan: " not in line] == [
+        f"stopped; continue with: landscape evolve --db {db} --resume"]  # one line (after the plan), no traceback
     assert _gone(children)
     con = sqlite3.connect(db)
     assert con.execute("SELECT status FROM runs").fetchone() == ("stopped",)
