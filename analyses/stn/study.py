@@ -69,17 +69,17 @@ def trajectories_of(stores: Sequence[str], budget: int | None = None,
     out = [Trajectory(c.label, c.group, c.genomes, c.fitness) for c in chains]
     if budget is None:
         return out
-    spent: dict[str, np.ndarray] = {}
+    spent: list[np.ndarray] = []  # in the chains' order: store by store, run by run
     for path in stores:
         with open_lineage(path, run_set) as lin:
             for run in lin.evaluated_runs():
                 per = lin.individuals(run).groupby("generation").size().sort_index()
-                spent[f"{path} run {run}"] = per.cumsum().to_numpy()
+                spent.append(per.cumsum().to_numpy())
     cut = []
-    for t in out:
-        keep = int(np.searchsorted(spent[t.label], budget, side="right"))
+    for t, used in zip(out, spent, strict=True):
+        keep = int(np.searchsorted(used, budget, side="right"))
         if keep == 0:
-            raise InputError(f"--budget {budget}: {t.label} spent {spent[t.label][0]} evaluations on its first "
+            raise InputError(f"--budget {budget}: {t.group}, {t.label} spent {used[0]} evaluations on its first "
                              "generation; give at least that")
         cut.append(Trajectory(t.label, t.group, t.genomes[:keep], t.fitness[:keep]))
     return cut
