@@ -31,8 +31,9 @@ def _stage(value: str) -> int:
     return int(value)
 
 
-def print_status(study: StudyFile, stage: int | None, out: TextIO = sys.stdout) -> None:
-    """The table of what each set holds and what is left, and the estimated time left."""
+def print_status(study: StudyFile, stage: int | None, out: TextIO | None = None) -> None:
+    """The table of what each set holds and what is left, and the estimated time left (on stdout by default)."""
+    out = sys.stdout if out is None else out  # looked up now: a default bound at import outlives a redirect
     status = study_status(study, stage=stage)
     print(f"{study.path}: study {study.name!r}, {len(planned_runs(study, stage=stage))} runs"
           + (f" up to stage {stage}" if stage else "") + f" of {study.ga.evaluations:,} evaluations each", file=out)
