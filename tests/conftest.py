@@ -55,6 +55,8 @@ SLOW_MODULES = (
 """Modules whose every test is slow."""
 
 SLOW_TESTS = (
+    "tests/analyses/test_budget.py::test_cli_plans_against_what_each_command_spent",
+    "tests/analyses/test_budget.py::test_the_landscape_report_plans_above_what_it_spends",
     "tests/analyses/cli/test_evolve.py::test_a_store_being_written_is_refused_to_a_second_process",  # 959 s measured
     "tests/analyses/cli/test_evolve.py::test_runs_json",
     "tests/analyses/cli/test_evolve.py::test_physics_overrides_are_stored_and_bad_ones_refused",
