@@ -197,6 +197,7 @@ def _summary(result: Replication) -> dict[str, Any]:
     return clean({
         "study": result.study.name, "stage": result.runs.stage_text,
         "physics": result.study.physics.to_dict(), "protocol": result.study.ga.to_dict(),
+        "ga": result.study.ga.to_dict(), "stores": [f"{r.path.parent.name}/{r.path.name}" for r in result.runs.runs],
         "sets": [asdict(s) for s in result.sets],
         "runs": [{"set": r.label, "seed": r.seed, "fitness": r.fitness, "walker": r.walker, "halt": r.halt,
                   "first_walker": r.first_walker, "seconds": r.seconds, "archive": r.path.name}
