@@ -25,11 +25,12 @@ from evolve.records import blob_to_genome, evaluation_from_row, gait_to_dict, ge
 from evolve.store import NewIndividual, checkpoint, write_generation
 from landscape.evaluation import Evaluation
 from landscape.genome import GenomeLayout
+from landscape.seeds import spawned
 
 
 def generation_rng(seed: int, run: int, generation: int) -> np.random.Generator:
     """The random stream of one generation of one run."""
-    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(run, generation)))
+    return spawned(seed, run, generation)
 
 
 @dataclass(frozen=True)

@@ -48,6 +48,7 @@ from landscape.errors import InputError
 from landscape.function_problem import FunctionConfig, FunctionProblem
 from landscape.genome import GenomeLayout, Locus
 from landscape.registry import register_problem
+from landscape.seeds import stream
 
 KINDS = ("ridge", "control", "none")
 """The three members of each seed: a bypass, a ridge the controller alone can cross, no ridge."""
@@ -108,7 +109,7 @@ class BypassLandscape:
     def __init__(self, layout: GenomeLayout, kind: str, seed: int, shape: BypassShape) -> None:
         self.kind, self.shape = kind, shape
         ctrl, morph = layout.control_loci, layout.morphology_loci
-        rng = np.random.default_rng([seed, 20])  # one stream per seed, whatever the kind
+        rng = stream(seed, 20)  # one stream per seed, whatever the kind
         n = len(layout)
         a, b = np.zeros(n), np.zeros(n)
         a[ctrl] = rng.uniform(-0.8, 0.8, ctrl.size)

@@ -20,6 +20,7 @@ from landscape.biped.baseline import fall_baseline
 from landscape.biped.config import SimConfig
 from landscape.biped.problem import RUN_SETS, make_problem
 from landscape.evaluation import Evaluation
+from landscape.seeds import children
 
 
 @dataclass(frozen=True)
@@ -85,7 +86,7 @@ def summarize_agents(
     if samples < 1:
         raise ValueError(f"samples is {samples}; expected at least 1")
     out = []
-    seeds = np.random.SeedSequence(seed).spawn(len(run_sets))
+    seeds = children(seed, len(run_sets))
     for number, ss in zip(run_sets, seeds, strict=True):
         problem = make_problem(number, config)
         rng = np.random.default_rng(ss)

@@ -32,6 +32,7 @@ from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.errors import InputError
 from landscape.problem import Problem
+from landscape.seeds import stream
 
 _KICK = 1 << 30  # the kick of climb c draws from (run seed, _KICK + c): apart from every climb's stream
 
@@ -110,7 +111,7 @@ class _Run:
 
     def __init__(self, index: int, problem: Problem, s: LonSettings) -> None:
         self.s, self.seed = s, walk_seed(s.seed, index)
-        self.start = problem.layout.random(np.random.default_rng([self.seed, 2 * _KICK]))
+        self.start = problem.layout.random(stream(self.seed, 2 * _KICK))
         self.optima: list[np.ndarray] = []
         self.values: list[float] = []
         self.transitions: list[tuple[int, int, bool]] = []
@@ -128,12 +129,12 @@ class _Run:
         if self.current is None:  # a start or a kick, to be evaluated
             return [self.start if self.climb_no == 0 else self._kicked()]
         n = min(self.s.batch, self.s.patience - self.tries, self.s.budget - self.consumed)
-        rngs = (np.random.default_rng([self.seed, self.climb_no, self.step, self.tries + t]) for t in range(n))
+        rngs = (stream(self.seed, self.climb_no, self.step, self.tries + t) for t in range(n))
         return [self.s.climb(rng, self.current) for rng in rngs]
 
     def _kicked(self) -> np.ndarray:
         assert self.stand is not None
-        return self.s.kick(np.random.default_rng([self.seed, _KICK + self.climb_no]), self.optima[self.stand])
+        return self.s.kick(stream(self.seed, _KICK + self.climb_no), self.optima[self.stand])
 
     def tell(self, candidates: list[np.ndarray], fitness: np.ndarray) -> None:
         if self.current is None:

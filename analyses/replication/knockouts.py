@@ -32,6 +32,7 @@ from analyses.stats import PairedComparison, compare_pairs
 from evolve.evaluator import Evaluator
 from evolve.lineage import Lineage
 from landscape.problem import Problem
+from landscape.seeds import spawned
 
 
 @dataclass(frozen=True)
@@ -108,7 +109,7 @@ def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *,
                 problem = lin.rebuild(0)
                 ev = evaluator_for(problem)
                 got = knockout_events(lin, improvements(lin), lambda _p, ev=ev: ev)
-                rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(run.seed,)))
+                rng = spawned(seed, run.seed)
                 mine_null = [_null_of(e, lin, problem, ev, rng) for e in got if e.knockout.morphology_edits]
                 evaluated += sum(e.knockout.evaluations for e in got) + sum(k.evaluations for k in mine_null)
                 events += got

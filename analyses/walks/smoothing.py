@@ -32,6 +32,7 @@ from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.errors import InputError
 from landscape.problem import Problem, Smoothable
+from landscape.seeds import stream
 
 
 def smoothed(problem: Problem, starts: int | None) -> Problem:
@@ -140,7 +141,7 @@ def smoothing_study(genomes: Sequence[tuple[str, Any, np.ndarray]], ks: Sequence
     step = GaussianStep(sigma)
     points: dict[str, tuple[Any, list[tuple[int, list[np.ndarray]]]]] = {}
     for index, (_, problem, genome) in enumerate(genomes):
-        rng = np.random.default_rng((seed, index))
+        rng = stream(seed, index)
         g = np.asarray(genome, dtype=float)
         key = json.dumps(problem.describe(), sort_keys=True)
         points.setdefault(key, (problem, []))[1].append((index, [g] + [step(rng, g) for _ in range(neighbours)]))

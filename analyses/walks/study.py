@@ -26,6 +26,7 @@ from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.errors import InputError
 from landscape.problem import Problem
+from landscape.seeds import derived_seed
 from landscape.subspace import freeze_morphology
 
 KINDS = ("random", "adaptive", "ridge")
@@ -160,7 +161,7 @@ def summarize(walk: Walk, start: str, space: str) -> WalkSummary:
 
 def walk_seed(seed: int, replicate: int) -> int:
     """The seed of walk ``replicate`` of a study seeded ``seed`` (independent streams)."""
-    return int(np.random.SeedSequence([seed, replicate]).generate_state(1, dtype=np.uint64)[0] >> 1)
+    return derived_seed(seed, replicate)
 
 
 def _one(evaluator: Any, genome: np.ndarray, s: WalkSettings, seed: int) -> Walk:

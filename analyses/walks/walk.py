@@ -34,6 +34,7 @@ import numpy as np
 from analyses.walks.steps import Step
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError
+from landscape.seeds import stream
 
 
 @dataclass(frozen=True)
@@ -83,7 +84,7 @@ class Walk:
 
 
 def _candidate(step: Step, seed: int, i: int, j: int, genome: np.ndarray) -> np.ndarray:
-    return step(np.random.default_rng([seed, i, j]), genome)
+    return step(stream(seed, i, j), genome)
 
 
 def _fitness(evaluator: Any, genomes: Sequence[np.ndarray]) -> np.ndarray:

@@ -1,6 +1,6 @@
 """tradeoff.png: every setting's number inside its panel and clear of the others, even where points coincide."""
 
-from types import SimpleNamespace as NS
+from types import SimpleNamespace
 
 import matplotlib
 
@@ -11,9 +11,10 @@ from analyses.bench.tradeoff import plot_tradeoff
 
 
 def _result(name, ratio, deviation, diff, *, base=False):
-    tracking = (NS(drive="kick", deviation=deviation), NS(drive="walk", deviation=deviation / 2))
-    return NS(name=name, base=base, ratio=ratio, tracking=tracking,
-              agreement=(NS(group="evolved", median_abs_diff=diff),))
+    tracking = (SimpleNamespace(drive="kick", deviation=deviation),
+                SimpleNamespace(drive="walk", deviation=deviation / 2))
+    return SimpleNamespace(name=name, base=base, ratio=ratio, tracking=tracking,
+                           agreement=(SimpleNamespace(group="evolved", median_abs_diff=diff),))
 
 
 def test_coinciding_settings_get_numbers_that_do_not_overlap(tmp_path, monkeypatch):
@@ -24,7 +25,7 @@ def test_coinciding_settings_get_numbers_that_do_not_overlap(tmp_path, monkeypat
     results = [_result("reference", 0.2, 0.0, 0.0), _result("pgs-100", 1.0, 4.0, 8.0, base=True),
                _result("pgs-50", 1.7, 9.5, 5.7), _result("pgs-50 r1e-5", 1.7, 9.5, 5.7),  # one point, two names
                _result("dantzig", 2.6, 7.0, 6.9), _result("dantzig cfm", 2.65, 7.1, 6.8)]
-    plot_tradeoff(NS(results=tuple(results)), tmp_path / "t.png")
+    plot_tradeoff(SimpleNamespace(results=tuple(results)), tmp_path / "t.png")
     fig = kept["fig"]
     renderer = fig.canvas.get_renderer()
     for ax in fig.axes:

@@ -31,7 +31,7 @@ def test_a_summary_keeps_what_it_states_and_nothing_leaks_between_commands(tmp_p
         read_stores(["a.db", "a.db"])
         assert with_provenance({"machine": "mine", "x": 1})["machine"] == "mine"
         got = with_provenance({"x": 1})
-        assert list(got)[0] == "x" and got["command"] == "landscape walks --problem rugged"
+        assert next(iter(got)) == "x" and got["command"] == "landscape walks --problem rugged"
         assert got["stores"] == ["a.db"] and got["store_runs"][0]["runs"].startswith("could not be read")
     assert "command" not in provenance() and "stores" not in provenance()
     assert with_provenance([1, 2]) == [1, 2]
