@@ -55,7 +55,8 @@ def test_ctrl_c_stops_within_seconds_marks_the_run_and_leaves_no_worker(tmp_path
     t = time.monotonic()
     os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C does: to the whole process group
     _, err = proc.communicate(timeout=30)
-    assert time.monotonic() - t < 5 and proc.returncode == 130
+    # a bound on hanging, not a speed (speed is the crash bench's): a loaded 2-core machine took 10 s
+    assert time.monotonic() - t < 25 and proc.returncode == 130
     assert [line for line in err.splitlines() if line.strip() and ": plan: " not in line] == [
         f"stopped; continue with: landscape evolve --db {db} --resume"]  # one line (after the plan), no traceback
     assert _gone(children)
