@@ -83,7 +83,7 @@ class ArchivedRun:
         return int(self.born.sum())
 
 
-def _biped_of(problem: Problem) -> tuple[Problem, Callable[[Any], np.ndarray]]:
+def biped_of(problem: Problem) -> tuple[Problem, Callable[[Any], np.ndarray]]:
     """(the biped, how a genome of ``problem`` becomes the biped's), for a biped or a subspace of one."""
     if hasattr(problem, "embed") and hasattr(problem, "problem"):
         return problem.problem, problem.embed
@@ -100,7 +100,7 @@ def read_run(run: PlannedRun, path: Path) -> ArchivedRun:
         runs = lin.runs()
         description = lin.problem(0)
     _, population_bodies = final_population(path)
-    biped, embed = _biped_of(problem)
+    biped, embed = biped_of(problem)
     full = embed(genome)
     morph = biped.layout.morphology_loci
     body = full[morph]

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from analyses.replication.collect import ArchivedRun
+from analyses.replication.collect import ArchivedRun, biped_of
 from landscape.errors import InputError
 from landscape.registry import rebuild
 
@@ -67,15 +67,12 @@ def film_gaits(runs: Sequence[ArchivedRun], folder: Path, *, every: int = 12) ->
 
     gaits = []
     for label, run in fittest(runs).items():
-        description, genome = run.problem, run.genome
-        if description.get("factory") == "subspace":  # a transplant: its body held fixed, filmed whole
-            description, genome = description["args"]["problem"], run.full_genome
-        problem = rebuild(description)
+        problem, _ = biped_of(rebuild(run.problem))  # a transplant's subspace filmed whole, its body filled in
         if not hasattr(problem, "morphology"):
             raise InputError(f"set {label}'s problem {problem.name} has no body to film; drop --gaits")
         name = f"gait-set{label}.gif"
         t = time.perf_counter()
-        shot = animate(problem, genome, folder / name, every=every,  # type: ignore[arg-type]
+        shot = animate(problem, run.full_genome, folder / name, every=every,  # type: ignore[arg-type]
                        title=f"set {label}, seed {run.seed}: the fittest final best")
         gaits.append(Gait(label, run.seed, name, run.fitness, shot.evaluation.fitness, shot.evaluation.steps,
                           shot.evaluation.halt, len(shot.frames), (folder / name).stat().st_size,

@@ -67,7 +67,8 @@ class LandscapeSettings:
         grid: Plane grid points from A's side to B's.
         budget: Evaluations per path search of the detector.
         replicates: Path searches per space and pair.
-        improvements: Largest morphological improvements tested per group.
+        improvements: Bypass pairs per group: up to this many best-so-far improvements that edit the
+            body (parent and child, one pair an event), largest gains first.
         seed: Seed of the random starts, walks and searches.
         batch: Candidates of a ridge walk evaluated at once (the walks are the same for any batch).
         starts: The landscapes: 1 is the problem as evolved with a single start, K > 1 the biped
@@ -83,7 +84,7 @@ class LandscapeSettings:
     grid: int = 31
     budget: int = 1000
     replicates: int = 3
-    improvements: int = 5
+    improvements: int = 10
     seed: int = 0
     batch: int = 1
     starts: tuple[int, ...] = (1,)

@@ -145,5 +145,9 @@ def test_bypass_within_runs_gives_the_paired_effect_and_what_it_could_detect(cap
     assert c["rejected"] or c["detectable"] is None or 0 < c["detectable"] <= 1
     code, out, _ = run(capsys, "bypass", str(climbing), "--within-runs", "consecutive", "--budget", "300",
                        "--replicates", "1")
-    assert code == 0 and "frozen barrier > free barrier (paired): r_rb = " in out
-    assert ("smallest detectable r_rb" in out) or ("rejected" in out) or ("no r_rb is detectable" in out)
+    import re
+
+    line = next(x for x in out.splitlines() if x.startswith("frozen barrier > free barrier (paired): r_rb = "))
+    assert code == 0 and re.search(r"; (rejected, \d+ nonzero pairs|not rejected, (smallest detectable r_rb at "
+                                   r"\d+ nonzero pairs.*: \d\.\d\d|no r_rb is detectable at .*))$", line), line
+    assert ("; rejected," in line) == c["rejected"]
