@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import (
@@ -64,8 +63,8 @@ def _spaces(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
-    from analyses.lon.figure import plot_network, write_graphml
     from analyses.lon.metrics import edge_kinds, lon_metrics, networks
+    from analyses.lon.render import write_networks
     from analyses.lon.trace import read_trace
     from analyses.output.report_folder import ReportFolder
 
@@ -86,11 +85,8 @@ def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
                                    f"{flag}")
     if args.out is not None:
         folder = ReportFolder(args.out)
-        write_graphml(nets.lon, folder.file("lon.graphml"))
-        write_graphml(nets.mlon, folder.file("mlon.graphml"))
-        write_graphml(nets.cmlon, folder.file("cmlon.graphml"))
-        plot_network(nets.cmlon, folder.file("cmlon.png"), maximize=maximize,
-                     title=f"{args.trace}: CMLON of {metrics.optima} optima, {metrics.funnels} funnels")
+        write_networks(nets, folder, "", maximize=maximize,
+                       title=f"{args.trace}: CMLON of {metrics.optima} optima, {metrics.funnels} funnels")
         folder.write_json("summary.json", summary)
     return summary
 
@@ -178,8 +174,8 @@ def warn(line: str) -> None:
 
 def _sample(args: argparse.Namespace) -> dict[str, Any]:
     from analyses.lon.pilot import pilot_climb
+    from analyses.lon.render import write_lon_report
     from analyses.lon.study import lon_study
-    from analyses.output.report_folder import ReportFolder
     from evolve.cache import EvaluationCache
 
     if args.out is None:
@@ -200,30 +196,19 @@ def _sample(args: argparse.Namespace) -> dict[str, Any]:
             if line is not None:
                 warnings.append(f"{name}: {line}")
                 warn(warnings[-1])
-        new = not Path(args.out).exists()
-        folder = ReportFolder(args.out)
-        try:
-            with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
-                results = lon_study(spaces, settings, folder, precision=args.precision,
-                                    precisions=args.precisions or (), fitness_precision=args.fitness_precision,
-                                    resamples=args.resamples, identities=identities, basin=basin,
-                                    where=where_of(args), cache=cache, progress=bar.update)
-        except InputError:
-            if new and not any(folder.path.iterdir()):  # refused before any file: leave no folder behind
-                folder.path.rmdir()
-            raise
+        with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
+            study = lon_study(spaces, settings, precision=args.precision, precisions=args.precisions or (),
+                              fitness_precision=args.fitness_precision, resamples=args.resamples,
+                              identities=identities, basin=basin, where=where_of(args), cache=cache,
+                              progress=bar.update)  # refused before any file: no folder is made
     finally:
         cache.close()
-    summary = {"settings": {"runs": args.runs, "budget": args.budget, "climb": args.climb, "kick": args.kick,
-                            "patience": args.patience, "seed": args.seed, "precision": args.precision,
-                            "fitness_precision": args.fitness_precision, "starts": args.starts,
-                            "identities": list(identities),
-                            "basin": None if basin is None else {"tolerance": basin.tolerance,
-                                                                 "neighbours": basin.neighbours,
-                                                                 "points": basin.points}},
-               "warnings": warnings, "spaces": [r.to_dict() for r in results]}
-    folder.write_json("summary.json", summary)
-    return summary
+    given = {"runs": args.runs, "budget": args.budget, "climb": args.climb, "kick": args.kick,
+             "patience": args.patience, "seed": args.seed, "precision": args.precision,
+             "fitness_precision": args.fitness_precision, "starts": args.starts, "identities": list(identities),
+             "basin": None if basin is None else {"tolerance": basin.tolerance, "neighbours": basin.neighbours,
+                                                  "points": basin.points}}
+    return write_lon_report(study, args.out, settings=given, warnings=warnings)
 
 
 SHOWN = ["optima", "edges", "funnels", "global_sinks", "local_funnels", "global_funnel_proportion",

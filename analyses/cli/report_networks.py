@@ -30,8 +30,9 @@ from landscape.errors import InputError
 
 
 def run(args: argparse.Namespace) -> int:
-    """Samples every LON, builds the STNs of ``--stores``, and writes the report into ``--out``."""
-    from analyses.report.networks import NetworkSettings, write_network_report
+    """Samples every LON, builds the STNs of ``--stores``, then writes the report into ``--out``."""
+    from analyses.report.networks import NetworkSettings, study_networks
+    from analyses.report.networks_render import write_network_report
 
     check_output(args.out, directory=True)
     check_cache(args.cache)
@@ -70,11 +71,11 @@ def run(args: argparse.Namespace) -> int:
     from analyses.budget import advise_network_report
 
     advise_network_report(problem, lon, body, args.starts, basin, where_of(args))
-    with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar, \
-            staged_folder(args.out) as out:
-        path = write_network_report(problem, out, settings=settings, command=command_line(), body=body,
-                                    stores=args.stores or (), where=where_of(args), cache=args.cache or ":memory:",
-                                    progress=bar.update)
+    with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar:
+        report = study_networks(problem, settings, body=body, stores=args.stores or (), where=where_of(args),
+                                cache=args.cache or ":memory:", progress=bar.update)
+    with staged_folder(args.out) as out:
+        path = write_network_report(report, out, command=command_line())
     print(f"network report written to {Path(args.out) / path.name}")
     return 0
 

@@ -27,7 +27,7 @@ def _format(summary: dict[str, Any]) -> str:
 def run(args: argparse.Namespace) -> int:
     """Builds and writes the STNs of the stores, and prints their metrics."""
     from analyses.lon.identity import check_precision
-    from analyses.output.report_folder import ReportFolder
+    from analyses.stn.render import write_stn_report
     from analyses.stn.study import Partition, stn_study
 
     check_stores(args.db, run_set=args.run_set)
@@ -47,10 +47,12 @@ def run(args: argparse.Namespace) -> int:
         Partition("hypercube", 1 if args.precision is None else args.precision)
     sensitivity = [Partition("hypercube", p) for p in args.precisions or ()] + \
         [Partition("pca", c) for c in args.grids or ()]
-    with progress(1 + len(sensitivity), "stn", "partition") as bar, staged_folder(args.out) as out:
-        summary = stn_study(args.db, out, partition, sensitivity, budget=args.budget, progress=bar.update,
-                            run_set=args.run_set)
-        ReportFolder(out).write_json("summary.json", summary)
+    with progress(1 + len(sensitivity), "stn", "partition") as bar:
+        study = stn_study(args.db, partition, sensitivity, budget=args.budget, progress=bar.update,
+                          run_set=args.run_set)
+    with staged_folder(args.out) as out:  # made once the stores are read: bad input leaves no folder
+        write_stn_report(study, out)
+    summary = study.to_dict()
     if args.json:
         print_json(summary)
     else:

@@ -8,6 +8,7 @@ sensitivity), :mod:`~analyses.lon.basin` (nodes by basin: optima joined by barri
 :mod:`~analyses.lon.network` (LON, MLON, CMLON), :mod:`~analyses.lon.metrics` (funnels, global
 funnel proportion, strength...), :mod:`~analyses.lon.bootstrap` (their uncertainty over runs),
 :mod:`~analyses.lon.figure` (figures, GraphML), :mod:`~analyses.lon.study` (spaces side by side),
+:mod:`~analyses.lon.render` (a study's files),
 :mod:`~analyses.lon.validation` (the basin identity on planted funnels).
 """
 
@@ -19,6 +20,7 @@ _WHERE = {
     "LonMetrics": "metrics",
     "LonSample": "sample",
     "LonSettings": "sample",
+    "LonStudy": "study",
     "Trace": "trace",
     "basin_identity": "basin",
     "bootstrap_metrics": "bootstrap",

@@ -3,12 +3,12 @@
 For each space (the full space; the control-only space with the body frozen at the range
 midpoints or at an evolved genome's body) on the same budget: the sample; then, for each node
 identity asked (``rounded``: genes rounded at the chosen precision; ``basin``: those nodes joined
-by barrier-free segments, :mod:`analyses.lon.basin`), its trace (CSV in the shared format), the
-LON, MLON and CMLON (GraphML, and a figure of the CMLON) and the metrics with a bootstrap over
-runs; and the metrics at every precision of the sensitivity list (rounded). Files of the basin
-identity carry ``-basin`` after the space's name, with ``{space}-basins.csv`` mapping each
-rounded node to its basin. The spaces share one evaluation cache (keyed by problem, so they do
-not mix), and the basins' segment points go through it too, counted in the result.
+by barrier-free segments, :mod:`analyses.lon.basin`), its trace, the LON, MLON and CMLON and the
+metrics with a bootstrap over runs; and the metrics at every precision of the sensitivity list
+(rounded). The spaces share one evaluation cache (keyed by problem, so they do not mix), and the
+basins' segment points go through it too, counted in the result. The study writes nothing: the
+result holds what :mod:`analyses.lon.render` writes, so a report can be written again, or
+differently, without sampling again.
 """
 
 from __future__ import annotations
@@ -20,11 +20,10 @@ from typing import Any
 
 from analyses.lon.basin import Basins, BasinSettings, basin_identity
 from analyses.lon.bootstrap import bootstrap_metrics
-from analyses.lon.figure import plot_network, write_graphml
 from analyses.lon.identity import check_precision, precision_sensitivity, trace_of
-from analyses.lon.metrics import networks
+from analyses.lon.metrics import Networks, networks
 from analyses.lon.sample import LonSample, LonSettings, sample_lon
-from analyses.output.report_folder import ReportFolder
+from analyses.lon.trace import Trace
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
 from landscape.errors import InputError
@@ -59,8 +58,10 @@ class SpaceResult:
         sensitivity: ``[{"precision", metric: value, ...}]``, coarse to fine (rounded identity).
         identities: ``{identity: metrics}`` for every identity asked, in order.
         basins: The basin identity's settings and cost (``Basins.to_dict`` and its minutes), or None.
-        sample: The sample itself (for comparisons; not written).
-        namings: Each identity's naming of the sample (a precision, or its :class:`Basins`; not written).
+        sample: The sample itself (for comparisons; not in :meth:`to_dict`).
+        namings: Each identity's naming of the sample (a precision, or its :class:`Basins`).
+        traces: Each identity's trace of the sample (what the renderer writes as CSV).
+        networks: Each identity's LON, MLON and CMLON (what the renderer writes and draws).
     """
 
     space: str
@@ -74,59 +75,67 @@ class SpaceResult:
     basins: dict[str, Any] | None
     sample: LonSample = field(repr=False, compare=False)
     namings: dict[str, int | Basins] = field(repr=False, compare=False, default_factory=dict)
+    traces: dict[str, Trace] = field(repr=False, compare=False, default_factory=dict)
+    networks: dict[str, Networks] = field(repr=False, compare=False, default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready (without the sample and the namings)."""
-        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("sample", "namings")}
+        """JSON-ready (the numbers: without the sample, namings, traces and networks)."""
+        hidden = ("sample", "namings", "traces", "networks")
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in hidden}
 
 
-def write_space(sample: LonSample, space: str, folder: ReportFolder, *, precision: int, precisions: Sequence[int],
-                fitness_precision: int | None, maximize: bool, minutes: float, resamples: int, seed: int,
-                namings: dict[str, int | Basins] | None = None, basins: dict[str, Any] | None = None,
-                limits: tuple[float, float] | None = None) -> SpaceResult:
-    """Writes one space's traces, graphs and figures under each naming, and returns its numbers.
+@dataclass(frozen=True)
+class LonStudy:
+    """The spaces of one study, on one colour scale.
+
+    Attributes:
+        spaces: Each space's result, in the order asked.
+        precision: Decimals of the node identity (the basins start from it).
+        limits: Lowest and highest fitness any run reached in any space: the figures' one scale.
+        maximize: Whether higher fitness is better (always, for the problems sampled here).
+    """
+
+    spaces: tuple[SpaceResult, ...]
+    precision: int
+    limits: tuple[float, float]
+    maximize: bool = True
+
+
+def space_result(sample: LonSample, space: str, *, precision: int, precisions: Sequence[int],
+                 fitness_precision: int | None, maximize: bool, minutes: float, resamples: int, seed: int,
+                 namings: dict[str, int | Basins] | None = None,
+                 basins: dict[str, Any] | None = None) -> SpaceResult:
+    """One space's traces, networks and metrics under each naming.
 
     ``namings`` maps each identity to its naming (default: rounded at ``precision`` alone); the
-    first is the result's ``metrics``. ``limits`` is the figures' colour scale (shared by the
-    spaces a study compares; by default each network's own).
+    first is the result's ``metrics``.
     """
     namings = namings or {"rounded": precision}
     by_identity: dict[str, dict[str, Any]] = {}
+    traces: dict[str, Trace] = {}
+    nets: dict[str, Networks] = {}
     for identity, naming in namings.items():
-        tag = space if identity == "rounded" else f"{space}-{identity}"
-        trace = trace_of(sample, naming, fitness_precision=fitness_precision, maximize=maximize)
-        trace.write(folder.file(f"{tag}-trace.csv"))
-        nets = networks(trace, maximize=maximize)
-        write_graphml(nets.lon, folder.file(f"{tag}-lon.graphml"))
-        write_graphml(nets.mlon, folder.file(f"{tag}-mlon.graphml"))
-        write_graphml(nets.cmlon, folder.file(f"{tag}-cmlon.graphml"))
-        metrics = bootstrap_metrics(sample, naming, fitness_precision=fitness_precision, maximize=maximize,
-                                    resamples=resamples, seed=seed)
-        nodes = f"{metrics['optima']['value']} optima, precision {precision}" if identity == "rounded" else \
-            f"{metrics['optima']['value']} basins of optima at precision {precision}"
-        plot_network(nets.cmlon, folder.file(f"{tag}-cmlon.png"), maximize=maximize, limits=limits,
-                     title=f"{space}: CMLON of {nodes}, {metrics['funnels']['value']} funnels\n{sample.problem}")
-        if isinstance(naming, Basins):
-            folder.write_csv(f"{space}-basins.csv", ["node", "basin"], sorted(naming.basin.items()))
-        by_identity[identity] = metrics
+        traces[identity] = trace_of(sample, naming, fitness_precision=fitness_precision, maximize=maximize)
+        nets[identity] = networks(traces[identity], maximize=maximize)
+        by_identity[identity] = bootstrap_metrics(sample, naming, fitness_precision=fitness_precision,
+                                                  maximize=maximize, resamples=resamples, seed=seed)
     sensitivity = [{"precision": p, **m.to_dict()} for p, m in
                    precision_sensitivity(sample, precisions, fitness_precision=fitness_precision, maximize=maximize)]
     first = next(iter(by_identity.values()))
     return SpaceResult(space, sample.problem, sample.evaluations, sample.candidates, minutes, first, sensitivity,
-                       by_identity, basins, sample, dict(namings))
+                       by_identity, basins, sample, dict(namings), traces, nets)
 
 
-def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFolder, *, precision: int,
+def lon_study(spaces: Mapping[str, Any], settings: LonSettings, *, precision: int,
               precisions: Sequence[int] = (), fitness_precision: int | None = None, resamples: int = 200,
               identities: Sequence[str] = ("rounded",), basin: BasinSettings | None = None,
               where: Where | None = None, cache: EvaluationCache | str = MEMORY,
-              progress: Callable[[int], None] | None = None) -> list[SpaceResult]:
-    """Samples each space on the same settings and writes its files (see the module docstring).
+              progress: Callable[[int], None] | None = None) -> LonStudy:
+    """Samples each space on the same settings and returns what it found (see the module docstring).
 
     Args:
         spaces: ``{name: problem}``; every problem is maximised.
         settings: Runs, budget per run, moves, seed (the same for every space).
-        folder: Where the files go.
         precision: Decimals of the node identity of the study (the basins start from it).
         precisions: Decimals of the sensitivity (the study's precision is always included).
         fitness_precision: Decimals fitness is rounded to, if any.
@@ -139,7 +148,7 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
 
     Raises:
         InputError: On a precision out of range, an unknown identity, or a space where no run
-            reached an optimum (before any file is written).
+            reached an optimum.
     """
     check_precision(precision)
     for p in precisions:
@@ -149,7 +158,7 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
     out = []
     try:
         samples: dict[str, tuple[LonSample, float]] = {}
-        for name, problem in spaces.items():  # every space sampled before a file is written
+        for name, problem in spaces.items():  # every space sampled before the basins are sought
             t = time.perf_counter()
             sample = sample_lon(problem, settings, where=where, cache=shared, progress=progress)
             if not any(len(r.optima) for r in sample.runs):
@@ -171,11 +180,10 @@ def lon_study(spaces: Mapping[str, Any], settings: LonSettings, folder: ReportFo
                                        progress=progress)
                 namings[identity] = found
                 cost = {**found.to_dict(), "minutes": (time.perf_counter() - t) / 60}
-            out.append(write_space(sample, name, folder, precision=precision,
-                                   precisions=sorted({precision, *precisions}), fitness_precision=fitness_precision,
-                                   maximize=True, minutes=minutes, resamples=resamples, seed=settings.seed,
-                                   namings=namings, basins=cost, limits=limits))
+            out.append(space_result(sample, name, precision=precision, precisions=sorted({precision, *precisions}),
+                                    fitness_precision=fitness_precision, maximize=True, minutes=minutes,
+                                    resamples=resamples, seed=settings.seed, namings=namings, basins=cost))
     finally:
         if shared is not cache:
             shared.close()
-    return out
+    return LonStudy(tuple(out), precision, limits)

@@ -2,33 +2,24 @@
 
 Trajectories are the runs' best-of-generation chains (:func:`analyses.projection.lineages.read_lineages`:
 run set 1's genomes embedded in run set 2's layout, body at the midpoints, so both share one
-space). The study's partition gives the networks written (GraphML, figure); the sensitivity
-gives the metrics under every other partition asked for, so a reader sees how much of a result
-is the partition's.
+space). The study's partition gives the networks (written as GraphML and a figure by
+:mod:`analyses.stn.render`); the sensitivity gives the metrics under every other partition asked
+for, so a reader sees how much of a result is the partition's.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
-from pathlib import Path
+from dataclasses import dataclass, field
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import networkx as nx
 import numpy as np
-from matplotlib.axes import Axes
 
-from analyses.lon.figure import write_graphml
-from analyses.output.figures import save_figure
-from analyses.output.report_folder import ReportFolder
 from analyses.projection.lineages import read_lineages
 from analyses.projection.pca import fit_pca
 from analyses.selection import open_lineage
-from analyses.stn.network import Trajectory, for_graphml, hypercube, pca_grid, stn_graph, stn_metrics
+from analyses.stn.network import Trajectory, hypercube, pca_grid, stn_graph, stn_metrics
 from landscape.errors import InputError
 
 
@@ -102,13 +93,25 @@ def networks_of(trajectories: Sequence[Trajectory], partition: Partition) -> dic
     return out
 
 
-def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Partition, out: Any, *,
-             title: str) -> Any:
-    """The STN drawn in the PCA plane of every trajectory: each node at the mean of its genomes.
+@dataclass(frozen=True)
+class StnLayout:
+    """Where the figure puts an STN's nodes: each at the mean of its genomes in the PCA plane of every trajectory.
 
-    Colour by group (a node both groups visited is black), starts as triangles, ends as squares,
-    best nodes as red-edged stars drawn over every other node; node area by visits.
+    Attributes:
+        pos: Each node's PCA coordinates.
+        groups: The groups of its nodes, sorted (one colour each).
+        best: The best fitness over the trajectories and the nodes (drawn as red-edged stars).
+        explained: The variance share of each principal component.
     """
+
+    pos: dict[str, np.ndarray] = field(repr=False)
+    groups: tuple[str, ...]
+    best: float
+    explained: np.ndarray = field(repr=False)
+
+
+def stn_layout(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Partition) -> StnLayout:
+    """The layout of ``g`` (an STN of ``trajectories`` under ``partition``) for :func:`analyses.stn.figure.draw_stn`."""
     every = np.vstack([t.genomes for t in trajectories])
     projection = fit_pca(every)
     locate = partition.locate(trajectories)
@@ -118,67 +121,63 @@ def plot_stn(g: nx.DiGraph, trajectories: Sequence[Trajectory], partition: Parti
     for k, name in enumerate(names):
         rows.setdefault(name, []).append(k)
     pos = {n: xy[rows[n]].mean(axis=0) for n in g}
-    groups = sorted({grp for _, gs in g.nodes(data="groups") for grp in gs})
+    groups = tuple(sorted({grp for _, gs in g.nodes(data="groups") for grp in gs}))
     best = max(max(float(t.fitness.max()) for t in trajectories), max(f for _, f in g.nodes(data="fitness")))
-    fig, ax = plt.subplots(figsize=(8, 6.5))
-    draw_stn(g, pos, groups, best, projection.explained, ax, title=title)
-    return save_figure(fig, out)
+    return StnLayout(pos, groups, best, projection.explained)
 
 
-def draw_stn(g: nx.DiGraph, pos: dict[Any, np.ndarray], groups: Sequence[str], best: float, explained: np.ndarray,
-             ax: Axes, *, title: str) -> Axes:
-    """The STN of :func:`plot_stn` on a given axes, its nodes at ``pos`` (their PCA coordinates)."""
-    colours = {grp: matplotlib.colors.to_hex(plt.cm.tab10(i % 10)) for i, grp in enumerate(groups)}
-    nx.draw_networkx_edges(g, pos, ax=ax, alpha=0.25, arrowsize=6, width=0.6)
-    for n, d in g.nodes(data=True):
-        colour = "k" if len(d["groups"]) > 1 else colours[next(iter(d["groups"]))]
-        marker = "*" if d["fitness"] == best else "^" if d["start"] else "s" if d["end"] else "o"
-        ax.scatter(*pos[n], s=(260 if marker == "*" else 8 + 6 * min(d["visits"], 20)), c=colour, marker=marker,
-                   edgecolors="red" if marker == "*" else "none", linewidths=1.5 if marker == "*" else 0,
-                   zorder=6 if marker == "*" else 3, alpha=1.0 if marker == "*" else 0.75)  # the best over all
-    for grp in groups:
-        ax.scatter([], [], c=colours[grp], label=grp)
-    ax.scatter([], [], c="k", label="shared")
-    for m, lab in (("^", "start"), ("s", "end"), ("*", "best")):
-        ax.scatter([], [], c="0.6", marker=m, label=lab)
-    ax.legend(fontsize=8, loc="best")
-    ax.set_xlabel(f"PC1 ({explained[0]:.0%})")
-    ax.set_ylabel(f"PC2 ({explained[1]:.0%})" if len(explained) > 1 else "PC2 (none)")
-    ax.set_title(title, fontsize=10)
-    return ax
+@dataclass(frozen=True)
+class StnStudy:
+    """The STNs of some stores under one partition, and their metrics under others.
+
+    Attributes:
+        partition: The study's partition (the networks and the figure).
+        runs: Trajectories (runs) read.
+        best: The study's best fitness, pooled over every run.
+        budget: Evaluations each run was cut at (None: whole runs).
+        networks: ``{group or "merged": STN}`` under the partition.
+        metrics: ``{name: StnMetrics.to_dict()}`` of those networks.
+        sensitivity: ``[{"partition": label, name: metrics, ...}]``, one per other partition.
+        shown: The network drawn (the merged one, or the only one).
+        layout: Its layout.
+    """
+
+    partition: Partition
+    runs: int
+    best: float
+    budget: int | None
+    networks: dict[str, nx.DiGraph] = field(repr=False, compare=False)
+    metrics: dict[str, dict[str, Any]]
+    sensitivity: list[dict[str, Any]]
+    shown: str
+    layout: StnLayout = field(repr=False, compare=False)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: the numbers, as ``summary.json`` holds them."""
+        return {"partition": self.partition.label, "runs": self.runs, "best": self.best, "budget": self.budget,
+                "networks": self.metrics, "sensitivity": self.sensitivity}
 
 
-def stn_study(stores: Sequence[str], folder: ReportFolder | str | Path, partition: Partition,
-              sensitivity: Sequence[Partition] = (), *, budget: int | None = None,
-              progress: Callable[[int], None] | None = None, run_set: int | None = None) -> dict[str, Any]:
-    """Writes each STN (GraphML, figure of the merged one or the only one) and returns the numbers.
+def stn_study(stores: Sequence[str], partition: Partition, sensitivity: Sequence[Partition] = (), *,
+              budget: int | None = None, progress: Callable[[int], None] | None = None,
+              run_set: int | None = None) -> StnStudy:
+    """Each STN of the stores and its metrics, under the partition and the sensitivity's; writes nothing.
 
     ``budget`` cuts every run at that many evaluations (:func:`trajectories_of`); ``progress`` is
-    told of each partition done (1 + ``len(sensitivity)`` in all). ``folder`` given as a path
-    is created only once the stores are read, so bad input leaves nothing behind. ``run_set`` keeps
-    that run set's runs only.
+    told of each partition done (1 + ``len(sensitivity)`` in all). ``run_set`` keeps that run
+    set's runs only. :mod:`analyses.stn.render` writes the result.
     """
     trajectories = trajectories_of(stores, budget, run_set)
-    if not isinstance(folder, ReportFolder):
-        folder = ReportFolder(folder)  # made only once the stores are read: bad input leaves no folder
     best = max(float(t.fitness.max()) for t in trajectories)  # the study's best, as the STN scripts pool it
     nets = networks_of(trajectories, partition)
-    summary: dict[str, Any] = {"partition": partition.label, "runs": len(trajectories), "best": best,
-                               "budget": budget, "networks": {}}
-    for name, g in nets.items():
-        tag = name.replace(" ", "-")
-        write_graphml(for_graphml(g), folder.file(f"stn-{tag}.graphml"))
-        summary["networks"][name] = stn_metrics(g, best).to_dict()
+    metrics = {name: stn_metrics(g, best).to_dict() for name, g in nets.items()}
     shown = "merged" if "merged" in nets else next(iter(nets))
-    m = summary["networks"][shown]
-    plot_stn(nets[shown], trajectories, partition, folder.file("stn.png"),
-             title=f"STN ({shown}), {partition.label}: {m['nodes']} locations, {m['shared_nodes']} shared, "
-                   f"{m['best_nodes']} best")
+    layout = stn_layout(nets[shown], trajectories, partition)
     tick = progress or (lambda n: None)
     tick(1)
-    summary["sensitivity"] = []
+    rows = []
     for p in sensitivity:
-        summary["sensitivity"].append({"partition": p.label, **{n: stn_metrics(g, best).to_dict() for n, g in
-                                                               networks_of(trajectories, p).items()}})
+        rows.append({"partition": p.label, **{n: stn_metrics(g, best).to_dict() for n, g in
+                                              networks_of(trajectories, p).items()}})
         tick(1)
-    return summary
+    return StnStudy(partition, len(trajectories), best, budget, nets, metrics, rows, shown, layout)

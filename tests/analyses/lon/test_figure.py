@@ -6,7 +6,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import networkx as nx
 
-from analyses.lon import study
+from analyses.lon import render, study
 from analyses.lon.figure import draw_network
 from analyses.lon.sample import LonSettings
 from analyses.output.report_folder import ReportFolder
@@ -18,18 +18,19 @@ from landscape.synthetic import bypass_problem
 def test_the_spaces_of_a_study_share_one_colour_scale(tmp_path, monkeypatch):
     drawn = {}
 
-    def record(graph, out, **kw):
-        drawn[out.name] = kw["limits"]
+    def record(graph, ax, **kw):
+        drawn[kw["title"].split(":")[0]] = kw["limits"]
 
-    monkeypatch.setattr(study, "plot_network", record)
+    monkeypatch.setattr(render, "draw_network", record)
     p = bypass_problem()
     settings = LonSettings(runs=3, budget=120, climb=GaussianStep(0.01), kick=GaussianStep(0.1), patience=10)
-    results = study.lon_study({"full": p, "control": freeze_morphology(p)}, settings, ReportFolder(tmp_path / "l"),
-                              precision=1, resamples=5)
-    assert set(drawn) == {"full-cmlon.png", "control-cmlon.png"}
-    assert drawn["full-cmlon.png"] == drawn["control-cmlon.png"]
-    reached = [f for r in results for run in r.sample.runs for f in run.fitness]
-    assert drawn["full-cmlon.png"] == (min(reached), max(reached))
+    result = study.lon_study({"full": p, "control": freeze_morphology(p)}, settings, precision=1, resamples=5)
+    render.write_lon_study(result, ReportFolder(tmp_path / "l"))
+    assert set(drawn) == {"full", "control"}
+    assert drawn["full"] == drawn["control"] == result.limits
+    reached = [f for r in result.spaces for run in r.sample.runs for f in run.fitness]
+    assert result.limits == (min(reached), max(reached))
+    assert (tmp_path / "l" / "full-cmlon.png").exists() and (tmp_path / "l" / "control-trace.csv").exists()
 
 
 def test_the_colour_scale_is_the_one_given_and_small_nodes_are_drawn_last():

@@ -5,7 +5,7 @@ import json
 import pytest
 
 from analyses.cli.main import main
-from analyses.report.networks import _reading
+from analyses.report.networks_render import _reading
 from tests.analyses.helpers import one_line_error, run
 
 PROBLEM = 'bypass:bypass={"peak_width":0.3}'

@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt
 import networkx as nx
 import numpy as np
 
-from analyses.stn.study import draw_stn
+from analyses.stn.figure import draw_stn
 
 
 def test_the_best_star_is_above_every_node_at_its_place():
