@@ -26,8 +26,8 @@ from analyses.knockout.study import (
     knockout_events,
     mutants,
     summarize,
-    write_events_csv,
 )
+from analyses.knockout.table import write_events_csv
 from analyses.output.groups import group_of
 from analyses.output.progress import progress_bar
 from analyses.output.staging import staged_file, staged_folder
@@ -149,19 +149,22 @@ def _knock(args: argparse.Namespace, stack: contextlib.ExitStack) -> int:
     if focus is None and (args.plot is not None or args.report is not None):
         raise InputError("no events to plot or report (no run improved, or no mutant matched); nothing written")
     if focus is not None and (args.plot is not None or args.report is not None):
-        from analyses.knockout.report import fig5_paths, write_knockout_report  # matplotlib, only when drawing
+        from analyses.knockout.render import write_fig5, write_knockout_report  # matplotlib, only when drawing
+        from analyses.knockout.report import fig5_paths, knockout_report
 
         cache = EvaluationCache(Path(args.cache) if args.cache else cache_path_for(focus.store))
-        try:
-            if args.report is not None:
-                selection = "individual" if args.individual is not None else (
-                    "improvements" if args.improvements else "mutants")
-                write_knockout_report(events, focus, stack.enter_context(staged_folder(args.report, flag="--report")),
-                                      cache, selection=selection, command=command_line())
-            if args.plot is not None:
-                fig5_paths(focus, cache, stack.enter_context(staged_file(args.plot)))
+        try:  # everything evaluated first; the files are written from the results
+            report = None if args.report is None else knockout_report(
+                events, cache, focus=focus, selection="individual" if args.individual is not None else (
+                    "improvements" if args.improvements else "mutants"))
+            paths = fig5_paths(focus, cache) if report is None else report.fig5
         finally:
             cache.close()
+        if report is not None:
+            write_knockout_report(report, stack.enter_context(staged_folder(args.report, flag="--report")),
+                                  command=command_line())
+        if args.plot is not None:
+            write_fig5(paths, stack.enter_context(staged_file(args.plot)))
     if args.out is not None:
         write_events_csv(stack.enter_context(staged_file(args.out)), events)
     written = [f"{what} written to {path}" for what, path in (("report", args.report), ("Fig. 5", args.plot),

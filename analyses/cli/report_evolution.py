@@ -13,13 +13,15 @@ from analyses.output.tables import group_name, runs_text
 
 def run(args: argparse.Namespace) -> int:
     """Writes the evolution report of the stores into a directory."""
-    from analyses.evolution.report import write_report  # matplotlib loads only when a report is made
+    from analyses.evolution.render import write_report  # matplotlib loads only when a report is made
+    from analyses.evolution.report import evolution_report
 
     check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
     command = command_line() if args.record_command else None
+    report = evolution_report(args.db, run_set=args.run_set)  # everything computed; then only written
     with staged_folder(args.out) as out:
-        summary = write_report(args.db, out, title=args.title, command=command, run_set=args.run_set)
+        summary = write_report(report, out, title=args.title, command=command)
     if args.json:
         print(json.dumps(summary, indent=2, allow_nan=False))
     else:

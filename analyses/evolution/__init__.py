@@ -2,12 +2,14 @@
 
 Modules: :mod:`~analyses.evolution.compare` (final bests, medians, Mann-Whitney),
 :mod:`~analyses.evolution.figure` (Fig. 2), :mod:`~analyses.evolution.robustness` (what a final best
-keeps from leaned starts), :mod:`~analyses.evolution.report` (``landscape report-evolution``).
+keeps from leaned starts), :mod:`~analyses.evolution.report` (``landscape report-evolution``'s numbers, as a
+result) and :mod:`~analyses.evolution.render` (its folder, written from the result).
 """
 
 from analyses.output.lazy import lazy_exports
 
 _WHERE = {
+    "EvolutionReport": "report",
     "LEANS": "robustness",
     "RunBest": "compare",
     "RunCost": "report",
@@ -17,6 +19,7 @@ _WHERE = {
     "compare_runs": "compare",
     "estimate_time": "report",
     "evolution_curves": "figure",
+    "evolution_report": "report",
     "final_best_robustness": "robustness",
     "final_bests": "compare",
     "format_comparison": "compare",
@@ -25,7 +28,7 @@ _WHERE = {
     "plot_evolution": "figure",
     "run_costs": "report",
     "start_robustness": "robustness",
-    "write_report": "report",
+    "write_report": "render",
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

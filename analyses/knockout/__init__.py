@@ -3,7 +3,9 @@
 Modules: :mod:`~analyses.knockout.edits` (edits, the plan of subsets, the decomposition),
 :mod:`~analyses.knockout.epistasis` (Moebius terms, sign-epistasis labels),
 :mod:`~analyses.knockout.study` (knockouts over stores, in one cached batch),
-:mod:`~analyses.knockout.figure` (Fig. 5), :mod:`~analyses.knockout.report` (the report folder).
+:mod:`~analyses.knockout.report` (the report as a result, Fig. 5's paths evaluated; it writes nothing),
+:mod:`~analyses.knockout.figure` (Fig. 5), :mod:`~analyses.knockout.table` (the events table),
+:mod:`~analyses.knockout.render` (the report folder, written from the result).
 """
 
 from analyses.output.lazy import lazy_exports
@@ -11,8 +13,11 @@ from analyses.output.lazy import lazy_exports
 _WHERE = {
     "Edit": "edits",
     "EditEffect": "edits",
+    "Fig5Path": "report",
+    "Fig5Paths": "report",
     "Knockout": "edits",
     "KnockoutEvent": "study",
+    "KnockoutReport": "report",
     "KnockoutSummary": "study",
     "apply": "edits",
     "decompose": "edits",
@@ -21,6 +26,7 @@ _WHERE = {
     "fig5_paths": "report",
     "improvements": "study",
     "knockout_events": "study",
+    "knockout_report": "report",
     "moebius": "epistasis",
     "mutants": "study",
     "mutation_edits": "edits",
@@ -30,8 +36,9 @@ _WHERE = {
     "segment_edits": "edits",
     "sign_label": "epistasis",
     "summarize": "study",
-    "write_events_csv": "study",
-    "write_knockout_report": "report",
+    "write_events_csv": "table",
+    "write_fig5": "render",
+    "write_knockout_report": "render",
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

@@ -1,48 +1,74 @@
-"""The knockout report: per-run-set summary, and the most Fig.-5-like event beside the paper's.
+"""The knockout report as a result: the events, their summaries and the Fig. 5 paths, all computed.
 
-``landscape knockout DB [DB ...] --improvements --report DIR`` writes into ``DIR``:
-``README.md``, ``fig5.png`` (the paths of the event most like the paper's: a mutant with a body
-edit, at least two control edits and a positive morphology effect, the largest such effect;
-:data:`analyses.knockout.study.FIG5_TIERS` says what is drawn when no event is one),
-``fig5-paper-style.png`` (of the event with the largest morphology contribution as the paper
-measured it, child minus child with morphology undone, when that is another event),
-``events.csv`` and ``summary.json``. Trajectories come from the evaluation cache when it has
-them, and are simulated (and cached) otherwise.
+:func:`knockout_report` reads what the stores say of themselves (incomplete runs, physics) and
+evaluates the paths Fig. 5 draws: the parent, the child and the child with its morphology undone,
+of the event most like the paper's (:data:`analyses.knockout.study.FIG5_TIERS`) and of the event
+with the largest morphology contribution as the paper measured it, child minus child with
+morphology undone, when that is another event. Paths come from the evaluation cache when it holds
+them and are simulated (and cached) otherwise. Nothing here writes a file:
+:mod:`analyses.knockout.render` writes the report from the result, so it can be written again, or
+elsewhere, with no problem and no evaluator.
 """
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Literal
 
 import numpy as np
 
 from analyses.knockout.edits import apply
-from analyses.knockout.figure import plot_paths
-from analyses.knockout.study import FIG5_TIERS, KnockoutEvent, edits_of, fig5_choice, summarize, write_events_csv
-from analyses.output.groups import group_of
-from analyses.output.report_folder import ReportFolder
-from analyses.output.settings import physics_json, physics_text
+from analyses.knockout.study import KnockoutEvent, KnockoutSummary, edits_of, fig5_choice, fig5_focus, summarize
+from analyses.output.settings import physics_json
 from analyses.output.tables import incomplete_text
 from evolve.cache import EvaluationCache
 from evolve.evaluator import Evaluator
 from evolve.lineage import Lineage
+from landscape.errors import InputError
 
-# Fig. 5 of the paper (section 3): set 2, generation 170 -> 171, eight point mutations, one of them
-# morphological (lower-leg radius 0.578 -> 0.8 ul).
-PAPER_FIG5 = {"parent_fitness": 15.03, "child_fitness": 23.17, "gain": 8.14, "morphology_undone_fitness": 20.87,
-              "paper_morphology_contribution": 2.3, "paper_control_contribution": 5.84, "morphology_edits": 1,
-              "control_edits": 7}
+Selection = Literal["improvements", "mutants", "individual"]
+
+TOP_EVENTS = 5
+"""Events listed by the paper's measure of morphology's contribution."""
 
 
-def fig5_paths(event: KnockoutEvent, cache: EvaluationCache, out: Path) -> int | None:
-    """Plots the event's parent, child and child with morphology undone; returns genomes simulated.
+@dataclass(frozen=True)
+class Fig5Path:
+    """One agent of Fig. 5: its label, its centre-of-mass path and its fitness.
 
-    Paths come from the cache when it holds them; the rest are simulated here and cached.
-    Returns ``None``, drawing nothing, for a problem without a body (it has no paths).
+    Attributes:
+        label: ``parent``, ``child`` or ``child, morphology undone``.
+        trajectory: ``(steps + 1, 3)``: east, north, up, ul.
+        fitness: Its fitness, ul.
     """
+
+    label: str
+    trajectory: np.ndarray = field(repr=False, compare=False)
+    fitness: float
+
+
+@dataclass(frozen=True)
+class Fig5Paths:
+    """What Fig. 5 draws for one event.
+
+    Attributes:
+        event: The event.
+        paths: Parent, child and (when it edits the body) child with morphology undone; empty for a
+            problem without a body, which has no paths.
+        title: The figure's title.
+        simulated: Genomes simulated to get them (the others came from the cache).
+    """
+
+    event: KnockoutEvent
+    paths: tuple[Fig5Path, ...]
+    title: str
+    simulated: int
+
+
+def fig5_paths(event: KnockoutEvent, cache: EvaluationCache) -> Fig5Paths:
+    """The paths of an event's parent, child and child with morphology undone, evaluated with trajectories."""
     with Lineage(event.store) as lin:
         child, parent = lin.individual(event.individual), lin.individual(event.parent1)
         problem = lin.rebuild(child.run)
@@ -53,119 +79,78 @@ def fig5_paths(event: KnockoutEvent, cache: EvaluationCache, out: Path) -> int |
         genomes.append(("child, morphology undone", apply(parent.genome, edits, control)))
     with Evaluator(problem, cache) as ev:
         results = ev.evaluate([g for _, g in genomes], trajectory=True)
-    if any(e.trajectory is None for e in results):
-        return None
-    plot_paths([(label, np.asarray(e.trajectory), e.fitness) for (label, _), e in zip(genomes, results, strict=True)],
-               out, title=f"{Path(event.store).name}: individual {event.individual} "
-                          f"(run {event.run}, generation {event.generation})")
-    return ev.simulated
+    paths = () if any(e.trajectory is None for e in results) else tuple(
+        Fig5Path(label, np.asarray(e.trajectory), e.fitness) for (label, _), e in zip(genomes, results, strict=True))
+    return Fig5Paths(event=event, paths=paths, simulated=ev.simulated,
+                     title=f"{Path(event.store).name}: individual {event.individual} "
+                           f"(run {event.run}, generation {event.generation})")
 
 
-def _fmt(x: Any) -> str:
-    return f"{x:.2f}" if isinstance(x, float) else str(x)
+@dataclass(frozen=True)
+class KnockoutReport:
+    """Everything the knockout report states.
+
+    Attributes:
+        events: The knocked-out events.
+        selection: What they are: every improvement, every mutant, or one chosen child.
+        summaries: One per run set (:func:`analyses.knockout.study.summarize`).
+        focus: The event drawn as Fig. 5.
+        tier: The kind of :data:`~analyses.knockout.study.FIG5_TIERS` it was chosen from; ``None``
+            when it was asked for and is not the rule's choice.
+        fig5: Its paths.
+        top: The events of the largest paper-style morphology contributions, largest first.
+        paper_style: The first of them's paths, when it is another event than the focus.
+        incomplete: What each store (in path order) says of its incomplete runs.
+        physics: The stores' physics, as sorted JSON texts.
+        synthetic: The names of the problems without physics, sorted.
+    """
+
+    events: tuple[KnockoutEvent, ...]
+    selection: Selection
+    summaries: tuple[KnockoutSummary, ...]
+    focus: KnockoutEvent
+    tier: str | None
+    fig5: Fig5Paths
+    top: tuple[KnockoutEvent, ...]
+    paper_style: Fig5Paths | None
+    incomplete: tuple[str, ...]
+    physics: tuple[str, ...]
+    synthetic: tuple[str, ...]
 
 
-def write_knockout_report(events: Sequence[KnockoutEvent], focus: KnockoutEvent, out: Path,
-                          cache: EvaluationCache, *, command: str | None = None,
-                          selection: str = "improvements") -> dict[str, Any]:
-    """Writes the report; returns its summary.
+def knockout_report(events: Sequence[KnockoutEvent], cache: EvaluationCache, *, selection: Selection = "improvements",
+                    focus: KnockoutEvent | None = None) -> KnockoutReport:
+    """The report of the events: the stores read and the Fig. 5 paths evaluated (or taken from ``cache``).
 
     Args:
         events: The knocked-out events.
-        focus: The event drawn as Fig. 5 (:func:`analyses.knockout.study.fig5_focus`).
-        out: The report's directory.
         cache: The evaluation cache (trajectories are taken from it, or simulated into it).
-        command: The command line that made the report, written into it.
-        selection: What the events are: ``improvements``, ``mutants`` or ``individual``.
+        selection: What the events are.
+        focus: The event to draw as Fig. 5 (default :func:`analyses.knockout.study.fig5_focus`).
+
+    Raises:
+        InputError: For no events.
     """
-    folder = ReportFolder(out)
-    drawn = fig5_paths(focus, cache, folder.file("fig5.png")) is not None
-    write_events_csv(folder.file("events.csv"), events)
-    summary = {"summary": [s.__dict__ for s in summarize(events)], "fig5_like": focus.to_dict(),
-               "paper_fig5": PAPER_FIG5}
-    folder.write_json("summary.json", summary)
-    k = focus.knockout
-    lines = ["# Knockout report", ""]
+    focus = focus if focus is not None else fig5_focus(events)
+    if focus is None:
+        raise InputError("no events to report (no run improved, or no mutant matched)")
+    fig5 = fig5_paths(focus, cache)
+    incomplete: list[str] = []
     physics: set[str] = set()
+    synthetic: set[str] = set()
     for store in sorted({e.store for e in events}):
         with Lineage(store) as lin:
-            lines += [f"**Incomplete:** {incomplete_text(store, *x)}." for x in lin.incomplete()]
-            physics |= {physics_json(lin.physics(r)) or f"problem {lin.problem(r)['name']}" for r in lin.runs()["run"]}
-    if lines[-1] != "":
-        lines.append("")
-    if command:
-        lines += ["Generated by:", "", "```sh", command, "```", ""]
-    for text in sorted(physics):
-        lines += [f"Physics of the stores: {physics_text(json.loads(text))}." if text.startswith("{") else
-                  f"Problem without physics (a synthetic landscape): {text.removeprefix('problem ')}.", ""]
-    what = {"improvements": "Each event is a new best-so-far of a run", "mutants": "Each event is a mutant",
-            "individual": "The event is one chosen child"}[selection]
-    lines += [f"{what}, knocked out against its first parent. "
-              "gain = morphology part (the morphological edits alone, on the parent) + control part + "
-              "interaction. The morphology share is the sum of morphology parts over the total gain.", "",
-              "| run set | events | total gain (ul) | morphology share | paper-style morphology share | "
-              "events with both kinds | positive morphology x control interaction | labels |",
-              "|---|---|---|---|---|---|---|---|"]
-    for s in summarize(events):
-        share = "n/a" if s.morphology_share is None else f"{s.morphology_share:.1%}"
-        paper = "n/a" if s.paper_morphology_share is None else f"{s.paper_morphology_share:.1%}"
-        pos = "n/a" if s.positive_interaction_share is None else f"{s.positive_interaction_share:.0%}"
-        lines.append(f"| {s.run_set} | {s.events} | {s.total_gain:.2f} | {share} | {paper} | {s.events_with_both} | "
-                     f"{pos} | {', '.join(f'{n} {c}' for n, c in sorted(s.labels.items())) or '-'} |")
-    lines += ["", f"## The most Fig.-5-like event: individual {focus.individual}", "",
-              f"`{Path(focus.store).name}`, run {focus.run} ({_set_text(focus.run_set)}), generation "
-              f"{focus.generation}, "
-              f"{focus.origin} of {focus.parent1}"
-              f"{'' if focus.parent2 is None else ' x ' + str(focus.parent2)}: "
-              + _why(focus, events), "",
-              *(["![paths of parent, child and child with morphology undone](fig5.png)", ""] if drawn else
-                ["(This problem has no body, so there are no paths to draw.)", ""]),
-              "| | this event | paper, Fig. 5 |", "|---|---|---|"]
-    for field, label in (("parent_fitness", "parent"), ("child_fitness", "child"), ("gain", "gain"),
-                         ("morphology_undone_fitness", "child with morphology undone"),
-                         ("paper_morphology_contribution", "morphology contributed (child - undone)"),
-                         ("paper_control_contribution", "control contributed (undone - parent)"),
-                         ("morphology_edits", "morphological edits"), ("control_edits", "control edits")):
-        lines.append(f"| {label} | {_fmt(getattr(k, field))} | {_fmt(PAPER_FIG5[field])} |")
-    lines += [f"| morphology part (alone, on the parent) | {k.morphology_part:.2f} | not reported |",
-              f"| interaction | {k.interaction:.2f} ({k.label}) | not reported |", "", "Its edits:", "",
-              "| edit | kind | old gene | new gene | alone on parent | undone from child |",
-              "|---|---|---|---|---|---|"]
-    for x in k.edits:
-        old = ", ".join(f"{v:+.3f}" for v in x.old[:3]) + (" ..." if len(x.old) > 3 else "")
-        new = ", ".join(f"{v:+.3f}" for v in x.new[:3]) + (" ..." if len(x.new) > 3 else "")
-        lines.append(f"| {x.name} | {x.kind} | {old} | {new} | {x.additive:+.2f} | {x.in_child:+.2f} |")
-    top = sorted(events, key=lambda e: e.knockout.paper_morphology_contribution, reverse=True)[:5]
-    lines += ["", "## The largest paper-style morphology contributions", "",
-              "The paper measured morphology's contribution as the child minus the child with its morphology "
-              "undone; by that measure the top events are:", "",
-              "| store | run | generation | individual | origin | edits (morphology + control) | parent | child | "
-              "morphology undone | contributed | morphology part | interaction | label |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for e in top:
-        t = e.knockout
-        lines.append(f"| `{Path(e.store).name}` | {e.run} | {e.generation} | {e.individual} | {e.origin} | "
-                     f"{t.morphology_edits} + {t.control_edits} | {t.parent_fitness:.2f} | {t.child_fitness:.2f} | "
-                     f"{t.morphology_undone_fitness:.2f} | {t.paper_morphology_contribution:+.2f} | "
-                     f"{t.morphology_part:+.2f} | {t.interaction:+.2f} | {t.label} |")
-    if top and top[0] is not focus and fig5_paths(top[0], cache, folder.file("fig5-paper-style.png")) is not None:
-        lines += ["", f"The first of them, individual {top[0].individual}:", "",
-                  "![paths of parent, child and child with morphology undone](fig5-paper-style.png)"]
-    folder.write_readme(lines)
-    return summary
-
-
-def _why(focus: KnockoutEvent, events: Sequence[KnockoutEvent]) -> str:
-    """How the drawn event was chosen: the first kind of :data:`FIG5_TIERS` any event is, and the rule."""
-    rule = ("(The rule: of the first of these kinds any event is, the one with the largest morphology effect, "
-            "child minus child with its morphology undone, the gap Fig. 5 draws: "
-            + "; ".join(f"({k}) {text}" for k, (text, _) in enumerate(FIG5_TIERS, start=1)) + ".)")
+            incomplete += [incomplete_text(store, *x) for x in lin.incomplete()]
+            for r in lin.runs()["run"]:
+                text = physics_json(lin.physics(r))
+                if text:
+                    physics.add(text)
+                else:
+                    synthetic.add(str(lin.problem(r)["name"]))
+    top = tuple(sorted(events, key=lambda e: e.knockout.paper_morphology_contribution, reverse=True)[:TOP_EVENTS])
     choice = fig5_choice(events)
-    if choice is not None and choice[0] is focus:
-        return f"{choice[1]}, the one with the largest morphology effect. {rule}"
-    return f"the event asked for. {rule}"
-
-
-def _set_text(group: int | str) -> str:
-    """``set 2`` for a biped run set (the paper's word), ``problem NAME`` otherwise."""
-    return group_of(group).short
+    return KnockoutReport(
+        events=tuple(events), selection=selection, summaries=tuple(summarize(events)), focus=focus,
+        tier=choice[1] if choice is not None and choice[0] is focus else None, fig5=fig5, top=top,
+        paper_style=fig5_paths(top[0], cache) if top[0] is not focus else None,
+        incomplete=tuple(incomplete), physics=tuple(sorted(physics)), synthetic=tuple(sorted(synthetic)))

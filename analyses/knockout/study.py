@@ -11,13 +11,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from analyses.knockout.edits import Edit, Knockout, apply, decompose, plan, segment_edits
-from analyses.output.tables import group_order, write_csv
+from analyses.output.tables import group_order
 from analyses.selection import best_so_far
 from evolve.evaluator import Evaluator
 from evolve.lineage import Individual, Lineage
@@ -96,19 +95,6 @@ def edits_of(child: Individual, parent: Individual, layout: GenomeLayout) -> lis
         raise InputError(f"individual {child.id}: its logged parent and edits do not rebuild its genome; "
                          "the store is inconsistent")
     return edits
-
-
-# the columns of the events table (per-edit effects and interaction terms are in the JSON only)
-TABLE_COLUMNS = ("store", "run_set", "run", "generation", "individual", "origin", "parent1", "parent2",
-                 "parent_fitness", "child_fitness", "gain", "morphology_undone_fitness", "control_undone_fitness",
-                 "morphology_part", "control_part", "interaction", "label", "paper_morphology_contribution",
-                 "paper_control_contribution", "morphology_edits", "control_edits", "evaluations")
-
-
-def write_events_csv(path: Path, events: Sequence[KnockoutEvent]) -> None:
-    """Writes the events as CSV (floats exactly, by ``repr``)."""
-    rows = (e.to_dict() for e in events)
-    write_csv(path, TABLE_COLUMNS, [[d[c] for c in TABLE_COLUMNS] for d in rows])
 
 
 def knockout_events(lineage: Lineage, ids: Sequence[int], evaluator_for: Callable[[Any], Evaluator], *,
