@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from enum import StrEnum
 from typing import Any
 
 import numpy as np
@@ -53,7 +54,22 @@ from landscape.seeds import stream
 KINDS = ("ridge", "control", "none")
 """The three members of each seed: a bypass, a ridge the controller alone can cross, no ridge."""
 
-RIGHT_VERDICT = {"ridge": "bypass", "control": "no bypass (control path high)", "none": "no bypass (barrier in both)"}
+
+
+class BypassVerdict(StrEnum):
+    """What a bypass detector says of a pair; its value is the text reports print.
+
+    Here, beside the family, because the family states its right answer in these terms, and
+    ``landscape`` imports nothing from the analyses that give the verdicts.
+    """
+
+    BYPASS = "bypass"
+    CONTROL_HIGH = "no bypass (control path high)"
+    BARRIER_BOTH = "no bypass (barrier in both)"
+
+
+RIGHT_VERDICT = {"ridge": BypassVerdict.BYPASS, "control": BypassVerdict.CONTROL_HIGH,
+                 "none": BypassVerdict.BARRIER_BOTH}
 """The verdict a bypass detector should give between the peaks of each kind."""
 
 _CREST_POINTS = 257  # a coarse sampling of the crest, refined about its nearest point

@@ -297,10 +297,11 @@ from landscape.bypass_family import (  # noqa: E402  (the family in the biped's 
     KINDS,
     RIGHT_VERDICT,
     BypassShape,
+    BypassVerdict,
     bypass_family_peaks,
     bypass_family_problem,
 )
 
-__all__ = ["KINDS", "RIGHT_VERDICT", "Bumps", "Bypass", "BypassShape", "Multilinear", "bypass_family_peaks",
-           "bypass_family_problem", "bypass_problem", "multilinear_of", "multilinear_problem", "rugged_optima",
-           "rugged_problem"]
+__all__ = ["KINDS", "RIGHT_VERDICT", "Bumps", "Bypass", "BypassShape", "BypassVerdict", "Multilinear",
+           "bypass_family_peaks", "bypass_family_problem", "bypass_problem", "multilinear_of", "multilinear_problem",
+           "rugged_optima", "rugged_problem"]

@@ -93,13 +93,13 @@ def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,
     from analyses.bypass.power import budget_warning
     from analyses.output.tables import group_name
     from analyses.projection.plane import axis, grid_for, plane_along
-    from analyses.report.landscape import _groups  # the groups the report itself reads
+    from analyses.report.landscape_study import read_groups  # the groups the report itself reads
     from landscape.problem import Smoothable
 
     s = settings
     parts, warnings = [], [budget_warning(s.budget, s.replicates, "body")]
-    for group, g in _groups(stores, run_set).items():
-        problem, finals = g["problem"], g["finals"]
+    for group, g in read_groups(stores, run_set).items():
+        problem, finals = g.problem, g.finals
         if max(s.starts) > 1 and not isinstance(problem, Smoothable):
             return None  # the report refuses a landscape over starts of a problem without any, in one line
         body = problem.layout.morphology_loci.size > 0
@@ -111,7 +111,7 @@ def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,
             xs, ys = grid_for(plane_along(a.genome, b.genome, axis(len(problem.layout),
                                                                    int(problem.layout.morphology_loci[0]))), s.grid)
             n += len(xs) * len(ys)
-        pairs = min(s.improvements, len(g["steps"])) if body else 0  # one pair an event, within runs
+        pairs = min(s.improvements, len(g.steps)) if body else 0  # one pair an event, within runs
         n += pairs * sum(detection_evaluations(s.budget, s.replicates))
         smoothing = len(finals) * (s.smoothing_neighbours + 1) * sum(sorted({1, *s.choose})) \
             if s.choose and isinstance(problem, Smoothable) else 0

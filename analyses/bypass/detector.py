@@ -44,6 +44,7 @@ from analyses.bypass.body_curve import CurveSettings, body_curve
 from analyses.bypass.path import Path, PathSettings, best_path, remeasure
 from analyses.bypass.verdict import Verdict, check_settings, decide
 from evolve.evaluator import Evaluator
+from landscape.bypass_family import BypassVerdict
 from landscape.errors import InputError
 
 SEARCHES = ("body", "random")
@@ -93,7 +94,8 @@ class Detection:
     """The detector's answer for one pair of genomes.
 
     Attributes:
-        verdict: ``bypass``, ``no bypass (control path high)`` or ``no bypass (barrier in both)``.
+        verdict: ``bypass``, ``no bypass (control path high)`` or ``no bypass (barrier in both)``
+            (:class:`landscape.bypass_family.BypassVerdict`).
         fitness_a: Fitness of A (on the measuring problem).
         fitness_b: Fitness of B.
         straight: The straight segment's barrier.
@@ -110,7 +112,7 @@ class Detection:
         decision: The rule, the barriers it compared, the difference and its interval.
     """
 
-    verdict: str
+    verdict: BypassVerdict
     fitness_a: float
     fitness_b: float
     straight: Barrier

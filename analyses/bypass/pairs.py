@@ -9,6 +9,7 @@ import numpy as np
 
 from analyses.bypass.detector import Detection
 from analyses.stats.paired import PairedComparison, compare_pairs
+from landscape.bypass_family import BypassVerdict
 
 
 @dataclass(frozen=True)
@@ -50,6 +51,6 @@ def pairs_test(detections: Sequence[Detection]) -> PairsTest:
     comparison = (compare_pairs(frozen, free, names=("frozen barrier", "free barrier"), alternative="greater")
                   if len(diff) >= 2 else None)
     p = comparison.p if comparison is not None and np.any(diff != 0) else None
-    bypasses = sum(d.verdict == "bypass" for d in detections)
+    bypasses = sum(d.verdict == BypassVerdict.BYPASS for d in detections)
     return PairsTest(len(detections), bypasses, bypasses / len(detections) if detections else 0.0,
                      float(np.median(diff)) if len(diff) else 0.0, p, comparison)

@@ -31,7 +31,7 @@ from analyses.bypass.path import PathSettings
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError
 from landscape.registry import rebuild
-from landscape.synthetic import KINDS, RIGHT_VERDICT, bypass_family_peaks
+from landscape.synthetic import KINDS, RIGHT_VERDICT, BypassVerdict, bypass_family_peaks
 
 
 @dataclass(frozen=True)
@@ -182,7 +182,7 @@ def summarise(trials: Sequence[Trial]) -> list[PowerPoint]:
         ridge = [t for t in mine if t.kind == "ridge"]
         others = [t for t in mine if t.kind != "ridge"]
         detection, d_ci = _share(sum(t.right for t in ridge), len(ridge))
-        false, f_ci = _share(sum(t.verdict == "bypass" for t in others), len(others))
+        false, f_ci = _share(sum(t.verdict == BypassVerdict.BYPASS for t in others), len(others))
         right = {k: float(np.mean([t.right for t in mine if t.kind == k])) for k in KINDS
                  if any(t.kind == k for t in mine)}
         points.append(PowerPoint(detector, budget, len({t.seed for t in mine}), detection, d_ci, false, f_ci, right,

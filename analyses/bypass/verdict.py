@@ -31,10 +31,11 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy import stats
 
+from landscape.bypass_family import BypassVerdict
 from landscape.errors import InputError
 
 RULES = ("best", "median")
-VERDICTS = ("bypass", "no bypass (control path high)", "no bypass (barrier in both)")
+VERDICTS = tuple(BypassVerdict)
 RESAMPLES = 2000
 
 
@@ -43,7 +44,7 @@ class Verdict:
     """What the replicates say.
 
     Attributes:
-        verdict: One of :data:`VERDICTS`.
+        verdict: One of :class:`BypassVerdict` (:data:`VERDICTS`).
         rule: ``best`` or ``median``.
         frozen: The rule's frozen barrier (the lowest, or the median).
         free: The rule's free barrier.
@@ -58,7 +59,7 @@ class Verdict:
         tolerance: The barrier that counts as none.
     """
 
-    verdict: str
+    verdict: BypassVerdict
     rule: str
     frozen: float
     free: float
@@ -125,11 +126,11 @@ def decide(frozen: Sequence[float], free: Sequence[float], *, rule: str = "best"
     fz, fr = (float(x) for x in _statistic(rule, f, g))
     spread = max(_iqr(f), _iqr(g))
     if fz <= tolerance:
-        verdict = VERDICTS[1]
+        verdict = BypassVerdict.CONTROL_HIGH
     elif fz - fr > (max(spread, tolerance) if rule == "median" else tolerance):
-        verdict = VERDICTS[0]
+        verdict = BypassVerdict.BYPASS
     else:
-        verdict = VERDICTS[2]
+        verdict = BypassVerdict.BARRIER_BOTH
     scale = float(lower) if lower > 0 else 1.0
     interval = None
     if f.size >= 2:

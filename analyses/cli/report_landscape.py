@@ -25,7 +25,8 @@ from landscape.errors import InputError
 
 def run(args: argparse.Namespace) -> int:
     """Writes the landscape report of the stores into ``--out``."""
-    from analyses.report.landscape import LandscapeSettings, write_landscape_report
+    from analyses.report.landscape import write_landscape_report
+    from analyses.report.landscape_study import LandscapeSettings, study_landscape
 
     check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
@@ -40,14 +41,15 @@ def run(args: argparse.Namespace) -> int:
     from analyses.budget import advise_landscape_report
 
     advise_landscape_report(args.db, settings, where_of(args), args.run_set)
-    with progress(None, "report-landscape", "analysis") as bar, staged_folder(args.out) as out:
+    with progress(None, "report-landscape", "analysis") as bar:
         def step(name: str) -> None:
             bar.set_description(name[:60])
             bar.update(1)
 
-        path = write_landscape_report(args.db, out, settings=settings, command=command_line(),
-                                      where=where_of(args), cache=args.cache or ":memory:", progress=step,
-                                      run_set=args.run_set)
+        result = study_landscape(args.db, settings=settings, where=where_of(args), cache=args.cache or ":memory:",
+                                 progress=step, run_set=args.run_set)
+    with staged_folder(args.out) as out:
+        path = write_landscape_report(result, out, command=command_line())
     print(f"landscape report written to {Path(args.out) / path.name}")
     return 0
 

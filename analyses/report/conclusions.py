@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
+from enum import StrEnum
 from typing import Any
 
 import numpy as np
@@ -21,8 +22,22 @@ from analyses.bypass.pairs import PairsTest
 from analyses.stats.bootstrap import median_interval
 from analyses.walks.study import WalkSummary
 
-HIGHER_FULL, HIGHER_CONTROL, NO_DIFFERENCE, TOO_FEW = ("full higher", "control higher", "no difference shown",
-                                                       "too few to say")
+
+class Conclusion(StrEnum):
+    """What a finding concludes; its value is the text the README prints."""
+
+    HIGHER_FULL = "full higher"
+    HIGHER_CONTROL = "control higher"
+    NO_DIFFERENCE = "no difference shown"
+    TOO_FEW = "too few to say"
+    FREE_LOWER = "free barriers lower"  # the bypass verdicts: freeing the body lowered the barriers
+    NO_EVIDENCE = "no evidence"
+
+    @property
+    def shown(self) -> bool:
+        """Whether the statistics showed a difference (either way, or a bypass)."""
+        return self in (Conclusion.HIGHER_FULL, Conclusion.HIGHER_CONTROL, Conclusion.FREE_LOWER)
+
 
 
 @dataclass(frozen=True)
@@ -36,8 +51,8 @@ class Finding:
         low: 95 % bootstrap interval of that median, low end (None under 3 pairs).
         high: Its high end.
         n: Starts or pairs compared.
-        verdict: ``full higher``, ``control higher``, ``no difference shown``, ``too few to say``,
-            or for the bypass verdicts ``free barriers lower`` / ``no evidence``.
+        verdict: A :class:`Conclusion`: ``full higher``, ``control higher``, ``no difference shown``,
+            ``too few to say``, or for the bypass verdicts ``free barriers lower`` / ``no evidence``.
         p: The Wilcoxon p of a bypass finding (None for walk findings).
         kind: ``walk`` or ``bypass``: what a reader of findings asks, instead of matching the claim's text.
     """
@@ -47,7 +62,7 @@ class Finding:
     low: float | None
     high: float | None
     n: int
-    verdict: str
+    verdict: Conclusion
     p: float | None = None
     kind: str = "walk"
 
@@ -74,12 +89,13 @@ def paired_finding(claim: str, summaries: Sequence[WalkSummary], measure: str, o
     full, control = by_start("full"), by_start("control")
     diff = np.array([full[k] - control[k] for k in full if k in control], dtype=float)
     if len(diff) == 0:
-        return Finding(claim, None, None, None, 0, TOO_FEW)
+        return Finding(claim, None, None, None, 0, Conclusion.TOO_FEW)
     low, high = median_interval(diff, seed)
     if low is None or high is None:
-        verdict = TOO_FEW
+        verdict = Conclusion.TOO_FEW
     else:
-        verdict = HIGHER_FULL if low > 0 else HIGHER_CONTROL if high < 0 else NO_DIFFERENCE
+        verdict = (Conclusion.HIGHER_FULL if low > 0 else Conclusion.HIGHER_CONTROL if high < 0 else
+                   Conclusion.NO_DIFFERENCE)
     return Finding(claim, float(np.median(diff)), low, high, len(diff), verdict)
 
 
@@ -87,7 +103,8 @@ def bypass_finding(claim: str, test: PairsTest, differences: Sequence[float], *,
     """The bypass verdicts of some pairs as a finding: frozen minus free barrier, and its Wilcoxon test."""
     low, high = median_interval(np.asarray(differences, dtype=float), seed)
     p = test.wilcoxon_p
-    verdict = TOO_FEW if test.pairs < 2 else "free barriers lower" if p is not None and p < 0.05 else "no evidence"
+    verdict = (Conclusion.TOO_FEW if test.pairs < 2 else Conclusion.FREE_LOWER if p is not None and p < 0.05 else
+               Conclusion.NO_EVIDENCE)
     return Finding(claim, test.median_difference if test.pairs else None, low, high, test.pairs, verdict, p,
                    kind="bypass")
 
@@ -117,7 +134,7 @@ def agreement_table(findings: Mapping[str, Sequence[Finding]]) -> tuple[list[str
         got = {n: next((f for f in findings[n] if f.claim == claim), None) for n in names}
         verdicts = {n: None if f is None else f.verdict for n, f in got.items()}
         said = [v for v in verdicts.values() if v is not None]
-        same = len(said) == len(names) and len(set(said)) == 1 and said[0] != TOO_FEW
+        same = len(said) == len(names) and len(set(said)) == 1 and said[0] != Conclusion.TOO_FEW
         lines.append(f"| {claim} | " + " | ".join("n/a" if f is None else _cell(f) for f in got.values())
                      + f" | {'yes' if same else 'no'} |")
         rows.append({"claim": claim, "verdicts": verdicts, "same": same})

@@ -107,3 +107,31 @@ def test_bad_input_is_one_line(capsys, stores, tmp_path):
     assert code == 2 and one_line_error(err) and "--budget 0" in err
     code, _, err = run(capsys, "report-landscape", str(stores[0]), "--out", str(tmp_path / "r"), "--starts", "1,3")
     assert code == 2 and one_line_error(err) and "no starts" in err and not (tmp_path / "r").exists()
+
+
+def test_the_renderer_writes_from_results_alone(stores, tmp_path, monkeypatch):
+    """The study evaluates; the renderer only draws and writes: twice the same bytes, with evaluation blocked."""
+    from analyses.report.landscape import write_landscape_report
+    from analyses.report.landscape_study import LandscapeSettings, study_landscape
+    from evolve import evaluator, lineage
+
+    body, flat = stores
+    result = study_landscape([str(body), str(flat)], settings=LandscapeSettings(
+        walks=2, length=8, grid=5, budget=60, replicates=2, improvements=2))
+    assert [g.name for g in result.landscapes[0].groups] == ["problem bypass-4c2m", "problem rugged-3x3"]
+    bypass = result.landscapes[0].groups[0].bypass
+    assert bypass is not None and len(bypass.detections) == len(bypass.pairs) == bypass.test.pairs >= 1
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("a renderer evaluated or read a store")
+
+    monkeypatch.setattr(evaluator.Evaluator, "__init__", refuse)
+    monkeypatch.setattr(lineage.Lineage, "__init__", refuse)
+    one = write_landscape_report(result, tmp_path / "one", command="x").parent
+    two = write_landscape_report(result, tmp_path / "two", command="x").parent
+    names = sorted(p.name for p in one.iterdir())
+    assert names == sorted(p.name for p in two.iterdir()) and "bypass-4c2m-bypass.csv" in names
+    assert all((one / n).read_bytes() == (two / n).read_bytes() for n in names)
+    summary = json.loads((one / "summary.json").read_text())
+    group = summary["landscapes"]["single start"]["groups"]["problem bypass-4c2m"]
+    assert group["findings"][-1]["kind"] == "bypass" and group["findings"][-1]["verdict"] == bypass.finding.verdict
