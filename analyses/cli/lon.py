@@ -196,11 +196,11 @@ def _sample(args: argparse.Namespace) -> dict[str, Any]:
             if line is not None:
                 warnings.append(f"{name}: {line}")
                 warn(warnings[-1])
-        with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:
+        with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:  # a refusal: no folder yet
             study = lon_study(spaces, settings, precision=args.precision, precisions=args.precisions or (),
                               fitness_precision=args.fitness_precision, resamples=args.resamples,
                               identities=identities, basin=basin, where=where_of(args), cache=cache,
-                              progress=bar.update)  # refused before any file: no folder is made
+                              progress=bar.update)
     finally:
         cache.close()
     given = {"runs": args.runs, "budget": args.budget, "climb": args.climb, "kick": args.kick,
