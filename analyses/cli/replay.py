@@ -13,8 +13,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import positive, write_trajectory
-from evolve.lineage import Lineage
+from analyses.cli.args import check_stores, positive, run_set, write_trajectory
+from analyses.selection import in_run_set, open_lineage
 from landscape.biped.animation import FORMATS, check_animation_path, frame_milliseconds, write_animation
 from landscape.biped.render import Camera, film
 from landscape.errors import InputError
@@ -37,8 +37,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--every and --size set the frames of an animation; pass --animation OUT.gif too")
     if args.animation is not None:
         check_animation_path(args.animation)  # before any simulation
-    with Lineage(args.db) as lin:
-        ind = lin.individual(args.individual)
+    check_stores([args.db], run_set=args.run_set)
+    with open_lineage(args.db, args.run_set) as lin:
+        ind = in_run_set(lin, lin.individual(args.individual), args.run_set)
         problem = lin.rebuild(ind.run)
     animation: dict[str, Any] | None = None
     t = time.perf_counter()
@@ -85,6 +86,8 @@ def add_command(sub: Any) -> None:
                                    "--animation films that very simulation.")
     p.add_argument("db", metavar="DB", help="the lineage store")
     p.add_argument("--individual", type=int, required=True, metavar="ID", help="individual id")
+    p.add_argument("--run-set", type=run_set, help="refuse the individual unless it is of this run set (a store of "
+                   "several, as the main job's compare.db)")
     p.add_argument("--trajectory", metavar="OUT.csv", help="write the centre of mass path (ul) as CSV")
     formats = ", ".join(FORMATS)
     p.add_argument("--animation", metavar="OUT.gif",

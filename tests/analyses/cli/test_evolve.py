@@ -78,6 +78,14 @@ def test_unknown_individual_and_missing_store(capsys, store, tmp_path):
     assert code == 2 and one_line_error(err) and "does not exist" in err
 
 
+def test_replay_and_lineage_take_a_run_set_filter(capsys, store):
+    code, out, _ = run(capsys, "lineage", str(store), "--individual", "3", "--run-set", "1", "--json")
+    assert code == 0 and json.loads(out)[-1]["individual"] == 3
+    for command in ("replay", "lineage"):
+        code, _, err = run(capsys, command, str(store), "--individual", "3", "--run-set", "2")
+        assert code == 2 and one_line_error(err) and "--run-set 2 matches no run" in err, err
+
+
 def test_newer_schema_is_refused(capsys, tmp_path, store):
     import shutil
     import sqlite3
