@@ -23,6 +23,7 @@ from analyses.cli.args import (
     where_of,
 )
 from analyses.cli.bounds import count
+from analyses.output.progress import open_ended
 from landscape.errors import InputError
 
 SPACES = ("full", "control", "body")
@@ -200,7 +201,7 @@ def _sample(args: argparse.Namespace) -> dict[str, Any]:
             study = lon_study(spaces, settings, precision=args.precision, precisions=args.precisions or (),
                               fitness_precision=args.fitness_precision, resamples=args.resamples,
                               identities=identities, basin=basin, where=where_of(args), cache=cache,
-                              progress=bar.update)
+                              progress=open_ended(bar, "lon (basin segments)"))
     finally:
         cache.close()
     given = {"runs": args.runs, "budget": args.budget, "climb": args.climb, "kick": args.kick,

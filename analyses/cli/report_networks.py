@@ -25,6 +25,7 @@ from analyses.cli.args import (
 )
 from analyses.cli.bounds import MAX_SEED
 from analyses.cli.lon import add_sampling_arguments, identity_settings, sampling_settings
+from analyses.output.progress import open_ended
 from analyses.output.staging import staged_folder
 from landscape.errors import InputError
 
@@ -46,6 +47,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("report-networks takes one --identity, rounded or basin (lon gives both side by side)")
     if args.stores:
         check_stores(args.stores)
+        from analyses.stn.study import trajectories_of
+
+        trajectories_of(args.stores)  # stores of problems that share no frame: refused before the plan and the sample
     problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
     body = None
     if (args.body_store is None) != (args.body is None):
@@ -73,7 +77,8 @@ def run(args: argparse.Namespace) -> int:
     advise_network_report(problem, lon, body, args.starts, basin, where_of(args))
     with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar:
         report = study_networks(problem, settings, body=body, stores=args.stores or (), where=where_of(args),
-                                cache=args.cache or ":memory:", progress=bar.update)
+                                cache=args.cache or ":memory:",
+                                progress=open_ended(bar, "networks (basin segments on)"))
     with staged_folder(args.out) as out:
         path = write_network_report(report, out, command=command_line())
     print(f"network report written to {Path(args.out) / path.name}")

@@ -13,6 +13,7 @@ import os
 import shutil
 import sys
 import time
+from collections.abc import Callable
 from typing import Any
 
 from tqdm import tqdm
@@ -124,3 +125,20 @@ def progress_bar(total: int | None, desc: str, unit: str, *, leave: bool = True,
     ncols, nrows = bar_size()
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=leave, disable=None, ncols=ncols,
                 nrows=nrows)
+
+
+def open_ended(bar: tqdm, label: str) -> Callable[[int], None]:
+    """``bar.update``, until the count passes the bar's total: then the total is dropped and the label changed.
+
+    For work whose total a command cannot know ahead, after a part it can: the basin identity's
+    segments come after the LON sample, and how many depends on the optima found. Past the total
+    the bar says what it is counting and shows count and rate, not a percentage above 100 or a
+    negative ETA.
+    """
+    def tick(n: int) -> None:
+        if bar.total is not None and bar.n + n > bar.total:
+            bar.total = None
+            bar.set_description(label)
+        bar.update(n)
+
+    return tick

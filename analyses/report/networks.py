@@ -147,14 +147,20 @@ def study_networks(problem: Problem, settings: NetworkSettings, *, body: tuple[s
     """Samples every LON and builds every STN of the module docstring; writes nothing.
 
     Raises:
-        InputError: If the problem has no body, or a landscape K > 1 is asked of a problem other
-            than the biped.
+        InputError: If the problem has no body, a landscape K > 1 is asked of a problem other
+            than the biped, or the STN stores hold runs of layouts that share no frame (all before
+            any evaluation).
     """
     s = settings
     spaces_of(problem, body)  # refuse a problem without a body before any work
     for k in s.starts:
         if k > 1:
             smoothed(problem, k)
+    stn = None
+    if stores:  # first: it evaluates nothing, and stores it cannot read are refused before the sampling
+        stn = stn_study(stores, Partition("hypercube", s.stn_precision),
+                        [Partition("hypercube", p) for p in s.stn_precisions] +
+                        [Partition("pca", c) for c in s.stn_grids])
     landscapes: dict[int, LandscapeNetworks] = {}
     shared = EvaluationCache(cache)
     try:
@@ -162,10 +168,5 @@ def study_networks(problem: Problem, settings: NetworkSettings, *, body: tuple[s
             landscapes[k] = _landscape(problem, body, k, s, shared, where, progress)
     finally:
         shared.close()
-    stn = None
-    if stores:
-        stn = stn_study(stores, Partition("hypercube", s.stn_precision),
-                        [Partition("hypercube", p) for p in s.stn_precisions] +
-                        [Partition("pca", c) for c in s.stn_grids])
     physics = physics_text(problem.physics()) if isinstance(problem, Simulated) else None
     return NetworkReport(problem.name, physics, s, landscapes, stn)

@@ -33,3 +33,16 @@ def test_work_that_ends_before_the_interval_prints_nothing(capsys, monkeypatch):
         bar.refresh()
     assert capsys.readouterr().err == ""
     assert progress.duration_text(3725) == "1 h 02 min" and progress.duration_text(125) == "2 min 05 s"
+
+
+def test_an_open_ended_bar_drops_its_total_once_passed(monkeypatch, capsys):
+    from analyses.output.progress import PlainProgress, open_ended
+
+    bar = PlainProgress(10, "lon", "eval", every=0.0)
+    tick = open_ended(bar, "lon (basin segments)")
+    tick(6)
+    tick(4)
+    assert bar.total == 10 and "10/10 evals (100 %)" in capsys.readouterr().err
+    tick(3)  # past the total: what the command could not foresee
+    err = capsys.readouterr().err
+    assert bar.total is None and bar.n == 13 and err.startswith("lon (basin segments): 13 evals") and "%" not in err

@@ -75,3 +75,20 @@ def test_bad_input_is_one_line(capsys, tmp_path, argv, fragment):
     code, _, err = run(capsys, "report-networks", *argv, "--out", str(tmp_path / "o"))
     assert code == 2 and one_line_error(err) and fragment in err, err
     assert not (tmp_path / "o").exists()
+
+
+def test_stn_stores_of_two_problems_are_refused_before_any_sampling(capsys, stores, tmp_path):
+    other = tmp_path / "other.db"
+    assert main(["evolve", "--problem", "rugged:n_control=3,n_morphology=1", "--population", "6", "--generations",
+                 "2", "--db", str(other)]) == 0
+    capsys.readouterr()
+    cache = tmp_path / "c.cache.db"
+    code, _, err = run(capsys, "report-networks", "--problem", PROBLEM, *LON, "--stores", stores[0], str(other),
+                       "--cache", str(cache), "--out", str(tmp_path / "o"))
+    assert code == 2 and one_line_error(err) and "one problem at a time" in err, err
+    assert not (tmp_path / "o").exists() and "plan:" not in err and "evals" not in err  # no plan, no sampling
+    if cache.exists():
+        import sqlite3
+
+        with sqlite3.connect(cache) as con:
+            assert con.execute("SELECT COUNT(*) FROM evaluations").fetchone() == (0,)
