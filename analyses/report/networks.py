@@ -22,9 +22,11 @@ import numpy as np
 
 from analyses.lon.basin import BasinSettings
 from analyses.lon.bootstrap import bootstrap_difference
-from analyses.lon.sample import LonSettings
+from analyses.lon.sample import LonSample, LonSettings
 from analyses.lon.study import LonStudy, lon_study
 from analyses.output.settings import physics_text
+from analyses.stats.multiplicity import HolmFamily, holm
+from analyses.stats.two_groups import GroupComparison, compare_groups
 from analyses.stn.study import Partition, StnStudy, stn_study
 from analyses.walks.smoothing import smoothed
 from evolve.cache import MEMORY, EvaluationCache
@@ -94,12 +96,15 @@ class LandscapeNetworks:
         labels: The spaces' names as the report shows them, in the study's order (``full`` first).
         study: Its LON study (the spaces named as their files are: :func:`_tag`).
         differences: ``{label: {metric: difference, interval, shown}}`` of each control-only space.
+        per_run: Each control-only space against the full one on each of :data:`PER_RUN`, run by
+            run (two-sided Mann-Whitney, A12 and what it could detect).
     """
 
     starts: int
     labels: tuple[str, ...]
     study: LonStudy = field(repr=False)
     differences: dict[str, dict[str, Any]]
+    per_run: tuple[GroupComparison, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -112,6 +117,7 @@ class NetworkReport:
         settings: The budgets and choices.
         landscapes: ``{K: its LONs}``, in the order of ``settings.starts``.
         stn: The STNs of the stores, or None without stores.
+        family: Holm's correction over every per-run test of the report (None without any).
     """
 
     problem: str
@@ -119,6 +125,47 @@ class NetworkReport:
     settings: NetworkSettings
     landscapes: dict[int, LandscapeNetworks]
     stn: StnStudy | None
+    family: HolmFamily | None = None
+
+    def per_run(self) -> list[GroupComparison]:
+        """Every per-run test, landscape by landscape."""
+        return [c for ls in self.landscapes.values() for c in ls.per_run]
+
+
+PER_RUN = ("best fitness", "optima reached", "kicks accepted")
+"""What a run gives on its own, so spaces compare run against run: the fittest optimum it reached,
+how many distinct optima it stood on (at the study's precision), and the share of its kicks whose
+climb ended at an optimum at least as fit (how easily it left the funnel it was in). Network
+metrics such as the funnel count are one number per sample; these have a value per run, so a
+rank test, its effect size and its detectable effect apply."""
+
+
+def run_measures(sample: LonSample, precision: int) -> dict[str, list[float]]:
+    """Each run's value of every :data:`PER_RUN` measure (a run with no optimum or no kick gives none)."""
+    out: dict[str, list[float]] = {m: [] for m in PER_RUN}
+    for r in sample.runs:
+        if len(r.fitness):
+            out["best fitness"].append(float(np.max(r.fitness)))
+            out["optima reached"].append(float(len(np.unique(np.round(r.optima, precision), axis=0))))
+        if r.transitions:
+            out["kicks accepted"].append(sum(accepted for *_, accepted in r.transitions) / len(r.transitions))
+    return out
+
+
+def _per_run(k: int, labels: Sequence[str], samples: dict[str, LonSample], s: NetworkSettings) -> list[GroupComparison]:
+    full = run_measures(samples["full"], s.precision)
+    tests = []
+    for name in labels[1:]:
+        mine = run_measures(samples[name], s.precision)
+        for m in PER_RUN:
+            if len(mine[m]) >= 2 and len(full[m]) >= 2:
+                tests.append(compare_groups(mine[m], full[m], names=(name, "full"), alternative="two-sided",
+                                            seed=s.lon.seed, label=f"{_landscape_name(k)}, {name} vs full: {m}"))
+    return tests
+
+
+def _landscape_name(k: int) -> str:
+    return "single start" if k == 1 else f"{k} starts"
 
 
 def _landscape(problem: Problem, body: tuple[str, np.ndarray] | None, k: int, s: NetworkSettings,
@@ -138,7 +185,8 @@ def _landscape(problem: Problem, body: tuple[str, np.ndarray] | None, k: int, s:
                                               fitness_precision=s.fitness_precision, resamples=s.resamples,
                                               seed=s.lon.seed)
                    for name in labels[1:]}
-    return LandscapeNetworks(k, labels, study, differences)
+    per_run = _per_run(k, labels, {label: r.sample for label, r in by_label.items()}, s)
+    return LandscapeNetworks(k, labels, study, differences, tuple(per_run))
 
 
 def study_networks(problem: Problem, settings: NetworkSettings, *, body: tuple[str, np.ndarray] | None = None,
@@ -169,4 +217,7 @@ def study_networks(problem: Problem, settings: NetworkSettings, *, body: tuple[s
     finally:
         shared.close()
     physics = physics_text(problem.physics()) if isinstance(problem, Simulated) else None
-    return NetworkReport(problem.name, physics, s, landscapes, stn)
+    tests = [c for ls in landscapes.values() for c in ls.per_run]
+    family = holm(tests, family=f"report-networks per-run tests ({len(tests)}: every control-only space against "
+                  "full on every landscape and per-run measure)") if tests else None
+    return NetworkReport(problem.name, physics, s, landscapes, stn, family)

@@ -17,6 +17,8 @@ from typing import Any
 from analyses.lon.render import write_lon_study
 from analyses.output.report_folder import ReportFolder
 from analyses.report.networks import LandscapeNetworks, NetworkReport, NetworkSettings
+from analyses.stats.multiplicity import HolmFamily
+from analyses.stats.text import render
 from analyses.stn.render import write_stn_files
 from analyses.stn.study import StnStudy
 
@@ -36,7 +38,23 @@ def _cell(m: dict[str, Any]) -> str:
     return text if m["low"] is None else f"{text} [{m['low']:.3g}, {m['high']:.3g}]"
 
 
-def _lon_section(landscape: LandscapeNetworks, s: NetworkSettings) -> tuple[list[str], dict[str, Any]]:
+def _per_run_lines(landscape: LandscapeNetworks, family: HolmFamily | None) -> list[str]:
+    if not landscape.per_run:
+        return []
+    return ["**Run against run** (each run's value: its fittest optimum, the distinct optima it stood on, the share "
+            "of its kicks that climbed to an optimum at least as fit; two-sided Mann-Whitney, A12 of the control-only "
+            "space over the full one with its 95 % bootstrap interval, Holm over every per-run test of the report; "
+            "beside a non-rejection, the smallest A12 those runs could have detected with power 0.8)", "",
+            *[f"- {render(c, family)}" for c in landscape.per_run], ""]
+
+
+def _saturated(record: dict[str, Any]) -> bool:
+    """Every space has as many funnels as runs: no two runs met, so the count cannot differ."""
+    return all(r["metrics"]["funnels"]["value"] >= r["metrics"]["runs"]["value"] for r in record["spaces"].values())
+
+
+def _lon_section(landscape: LandscapeNetworks, s: NetworkSettings,
+                 family: HolmFamily | None = None) -> tuple[list[str], dict[str, Any]]:
     k, labels, results = landscape.starts, list(landscape.labels), landscape.study.spaces
     nodes = f"nodes at {s.precision} decimals" if s.identity == "rounded" else \
         (f"nodes by basin (optima at {s.precision} decimals joined when the segment between them dips at most "
@@ -69,10 +87,13 @@ def _lon_section(landscape: LandscapeNetworks, s: NetworkSettings) -> tuple[list
         lines.append(f"| {p} | " + " | ".join(cells) + " |")
     record = {"spaces": {label: r.to_dict() for label, r in zip(labels, results, strict=True)},
               "differences": differences}
-    return [*lines, ""], record
+    if landscape.per_run:
+        record["per_run"] = [c.to_dict() for c in landscape.per_run]
+    return [*lines, "", *_per_run_lines(landscape, family)], record
 
 
-def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None) -> list[str]:
+def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None,
+             family: HolmFamily | None = None) -> list[str]:
     """The claim read off the intervals: each metric of ``CLAIM`` against the sign the claim predicts.
 
     The claim predicts more funnels and local funnels and a smaller global funnel with the body
@@ -84,6 +105,7 @@ def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None) -> 
     lines = ["## What it shows about the paper's claim", "",
              "The claim predicts, with the body frozen, more funnels and local funnels and a smaller global funnel "
              "proportion than with it free.", ""]
+    rejected = set() if family is None else {label for label in family.labels if family.is_rejected(label)}
     for k, record in records.items():
         landscape = "Single start" if k == 1 else f"Smoothed over {k} starts"
         counts = [f"{space} {r['metrics']['funnels']['value']} funnels from {r['metrics']['runs']['value']} runs "
@@ -103,6 +125,17 @@ def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None) -> 
                        "mixed: some intervals for the claim, some against" if len(verdicts) == 2 else
                        f"evidence {verdicts.pop()} the claim")
             lines.append(f"  - {space} minus full: " + "; ".join(parts) + f": {verdict}.")
+        if _saturated(record):
+            lines.append("  - The funnel count is saturated: in every space each run ends in a funnel of its own "
+                         "(funnels = runs), so it cannot differ between the spaces at this budget and identity, and "
+                         "its interval [0, 0] is no measurement of the claim. The run-against-run tests compare what "
+                         "can differ.")
+        for c in record.get("per_run", []):
+            shown = c["label"] in rejected
+            lines.append(f"  - {c['label']}: medians {c['medians'][0]:.3g} against {c['medians'][1]:.3g}, "
+                         f"A12 = {c['a12']['estimate']:.2f} "
+                         f"[{c['a12']['low']:.2f}, {c['a12']['high']:.2f}], "
+                         + ("rejected after Holm" if shown else "not rejected after Holm") + ".")
     if stn is not None:
         merged = stn["networks"].get("merged")
         if merged is not None:
@@ -179,14 +212,16 @@ def write_network_report(report: NetworkReport, out: str | Path, *, command: str
     records: dict[int, dict[str, Any]] = {}
     for k, landscape in report.landscapes.items():
         write_lon_study(landscape.study, folder)
-        more, records[k] = _lon_section(landscape, s)
+        more, records[k] = _lon_section(landscape, s, report.family)
         lines += more
         summary["landscapes"][str(k)] = records[k]
     if report.stn is not None:
         write_stn_files(report.stn, folder)
         lines += _stn_section(report.stn)
         summary["stn"] = report.stn.to_dict()
-    lines += _reading(records, summary.get("stn"))
+    lines += _reading(records, summary.get("stn"), report.family)
+    if report.family is not None:
+        summary["holm"] = report.family.to_dict()
     lines += _cost(records)
     folder.write_json("summary.json", summary)
     return folder.write_readme(lines)

@@ -42,6 +42,13 @@ def test_the_report_says_the_body_removes_a_funnel(capsys, stores, tmp_path):
     assert (out / "full-trace.csv").exists() and summary["stn"]["runs"] == 2
     line = next(x for x in readme.splitlines() if "control (midpoints) minus full" in x)
     assert line.endswith("evidence for the claim."), line
+    # run against run: 3 measures x 2 control-only spaces, one Holm family, each test with A12 and its power
+    tests = summary["landscapes"]["1"]["per_run"]
+    labels = summary["holm"]["labels"]
+    assert len(labels) == len(tests) == 6 and {t["label"] for t in tests} == set(labels)
+    assert all(t["alternative"] == "two-sided" and 2 <= min(t["n"]) <= max(t["n"]) <= 6 for t in tests)
+    assert "**Run against run**" in readme and readme.count("Holm p = ") >= 6
+    assert "saturated" not in readme  # the bypass landscape's runs share funnels
 
 
 def _diff(value, low, high):
@@ -92,3 +99,14 @@ def test_stn_stores_of_two_problems_are_refused_before_any_sampling(capsys, stor
 
         with sqlite3.connect(cache) as con:
             assert con.execute("SELECT COUNT(*) FROM evaluations").fetchone() == (0,)
+
+
+@pytest.mark.parametrize(("funnels", "saturated"), [(20, True), (12, False)])
+def test_a_funnel_count_equal_to_the_runs_is_called_saturated(funnels, saturated):
+    metrics = {"funnels": {"value": funnels}, "runs": {"value": 20}, "optima": {"value": 70},
+               "global_funnel_proportion": {"value": 0.03}}
+    diff = {m: _diff(0, 0, 0) for m in ("local_funnels", "global_funnel_proportion", "funnels")}
+    spaces = {"full": {"metrics": metrics}, "control": {"metrics": metrics}}
+    record = {"spaces": spaces, "differences": {"control": diff}}
+    text = "\n".join(_reading({1: record}, None))
+    assert ("The funnel count is saturated" in text) is saturated
