@@ -218,6 +218,5 @@ def study_networks(problem: Problem, settings: NetworkSettings, *, body: tuple[s
         shared.close()
     physics = physics_text(problem.physics()) if isinstance(problem, Simulated) else None
     tests = [c for ls in landscapes.values() for c in ls.per_run]
-    family = holm(tests, family=f"report-networks per-run tests ({len(tests)}: every control-only space against "
-                  "full on every landscape and per-run measure)") if tests else None
+    family = holm(tests, family="the report's per-run tests") if tests else None
     return NetworkReport(problem.name, physics, s, landscapes, stn, family)
