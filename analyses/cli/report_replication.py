@@ -18,8 +18,8 @@ def run(args: argparse.Namespace) -> int:
     study = read_study(args.file)
     out = Path(args.out) if args.out else study.path.parent
     result = replicate(study, where=where_of(args), cache=args.cache or MEMORY, starts=args.starts,
-                       rescoring=not args.no_rescore, knockouts=args.knockouts)
-    written = write_replication(result, out, command=command_line(), gaits=args.gaits)
+                       rescoring=not args.no_rescore, knockouts=args.knockouts, gaits=args.gaits)
+    written = write_replication(result, out, command=command_line())
     print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
     return 0
 

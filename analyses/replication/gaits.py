@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from analyses.replication.collect import ArchivedRun, biped_of
 from landscape.errors import InputError
@@ -57,26 +58,55 @@ def fittest(runs: Sequence[ArchivedRun]) -> dict[str, ArchivedRun]:
     return out
 
 
-def film_gaits(runs: Sequence[ArchivedRun], folder: Path, *, every: int = 12) -> list[Gait]:
-    """Films each set's fittest final best into ``folder`` (``gait-set{label}.gif``).
+@dataclass(frozen=True)
+class FilmedGait:
+    """A set's fittest final best as filmed, not yet written.
+
+    Attributes:
+        label: Its set.
+        run: Its run.
+        film: The frames and the evaluation they show (:class:`landscape.biped.render.Film`).
+        seconds: Wall time of filming it.
+    """
+
+    label: str
+    run: ArchivedRun
+    film: Any = field(repr=False)
+    seconds: float
+
+
+def film_gaits(runs: Sequence[ArchivedRun], *, every: int = 12) -> tuple[FilmedGait, ...]:
+    """Films each set's fittest final best (the frames are kept; nothing is written).
 
     Raises:
         InputError: If a run's problem is not one the biped's renderer can film.
     """
-    from landscape.biped.render import animate
+    from landscape.biped.render import film
 
-    gaits = []
+    filmed = []
     for label, run in fittest(runs).items():
         problem, _ = biped_of(rebuild(run.problem))  # a transplant's subspace filmed whole, its body filled in
         if not hasattr(problem, "morphology"):
             raise InputError(f"set {label}'s problem {problem.name} has no body to film; drop --gaits")
-        name = f"gait-set{label}.gif"
         t = time.perf_counter()
-        shot = animate(problem, run.full_genome, folder / name, every=every,  # type: ignore[arg-type]
-                       title=f"set {label}, seed {run.seed}: the fittest final best")
-        gaits.append(Gait(label, run.seed, name, run.fitness, shot.evaluation.fitness, shot.evaluation.steps,
-                          shot.evaluation.halt, len(shot.frames), (folder / name).stat().st_size,
-                          time.perf_counter() - t))
+        shot = film(problem, run.full_genome, every=every,  # type: ignore[arg-type]
+                    title=f"set {label}, seed {run.seed}: the fittest final best")
+        filmed.append(FilmedGait(label, run, shot, time.perf_counter() - t))
+    return tuple(filmed)
+
+
+def write_gaits(filmed: Sequence[FilmedGait], folder: Path) -> list[Gait]:
+    """Writes each film as ``gait-set{label}.gif`` into ``folder``; their rows for the report."""
+    from landscape.biped.animation import write_animation
+
+    gaits = []
+    for f in filmed:
+        name = f"gait-set{f.label}.gif"
+        t = time.perf_counter()
+        size = write_animation(f.film.frames, f.film.frame_seconds, folder / name)
+        e = f.film.evaluation
+        gaits.append(Gait(f.label, f.run.seed, name, f.run.fitness, e.fitness, e.steps, e.halt, len(f.film.frames),
+                          size, f.seconds + time.perf_counter() - t))
     return gaits
 
 

@@ -24,7 +24,7 @@ from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.replication.claims import H4_MARGIN
 from analyses.replication.figures import draw_body_distances, draw_curves, draw_means
-from analyses.replication.gaits import film_gaits, gait_lines
+from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.study_result import Replication
 from analyses.stats import draw_ecdfs, ecdfs, render, render_family
 from evolve.study import format_seconds
@@ -213,10 +213,10 @@ def _summary(result: Replication) -> dict[str, Any]:
     })
 
 
-def write_replication(result: Replication, out: str | Path, *, command: str = "", gaits: bool = False) -> list[Path]:
+def write_replication(result: Replication, out: str | Path, *, command: str = "") -> list[Path]:
     """Writes the report into ``out`` (files replaced only once all are written); returns them.
 
-    With ``gaits``, each set's fittest final best is filmed too (:mod:`analyses.replication.gaits`).
+    It simulates nothing: the films of ``result.gaits`` were made by :func:`replicate`.
     """
     target = Path(out)
     tmp = target.parent / f".{target.name}.report-{os.getpid()}"
@@ -224,7 +224,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
     folder = ReportFolder(tmp)
     try:
         figures = _figures(result, folder)
-        films = film_gaits(result.runs.runs, folder.path) if gaits else []
+        films = write_gaits(result.gaits, folder.path)
         study, runs = result.study, result.runs
         evaluations = sum(r.evaluations for r in runs.runs)
         seconds = sum(r.seconds for r in runs.runs)

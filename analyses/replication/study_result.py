@@ -15,6 +15,7 @@ import numpy as np
 
 from analyses.replication.claims import Claims, assess_claims
 from analyses.replication.collect import StudyRuns, collect
+from analyses.replication.gaits import FilmedGait, film_gaits
 from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.rescore import Rescores, biped_description, rescore
 from analyses.stats import HolmFamily, RunningTime, expected_running_time, holm
@@ -76,6 +77,7 @@ class Replication:
         claims: The tests of H1, H3 and H4 with Holm's correction.
         knockouts: Every improvement knocked out, against random edits (``None`` if not asked for).
         knockout_family: Holm's correction over the sets' knockout tests.
+        gaits: Each set's fittest final best, filmed (empty if not asked for).
     """
 
     study: StudyFile
@@ -85,6 +87,7 @@ class Replication:
     claims: Claims
     knockouts: Knockouts | None = None
     knockout_family: HolmFamily | None = None
+    gaits: tuple[FilmedGait, ...] = ()
 
 
 def _what(runs: StudyRuns, label: str) -> str:
@@ -119,8 +122,11 @@ def summarize(runs: StudyRuns) -> tuple[SetSummary, ...]:
 
 
 def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path = MEMORY, starts: int = 5,
-              rescoring: bool = True, knockouts: bool = False) -> Replication:
-    """Everything the replication report states, from the study's archives (nothing is written)."""
+              rescoring: bool = True, knockouts: bool = False, gaits: bool = False) -> Replication:
+    """Everything the replication report states, from the study's archives (nothing is written).
+
+    With ``gaits``, each set's fittest final best is filmed too (:mod:`analyses.replication.gaits`).
+    """
     runs = collect(study)
     biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
     scores = rescore(runs, starts=starts, where=where, cache=cache) if rescoring and biped else None
@@ -142,7 +148,8 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
         tests = [t for s in knocked.sets for t in (s.test, s.paper_test) if t is not None]
         family = holm(tests, family=KNOCKOUT_FAMILY) if tests else None
     return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores,
-                       claims=assess_claims(runs, scores), knockouts=knocked, knockout_family=family)
+                       claims=assess_claims(runs, scores), knockouts=knocked, knockout_family=family,
+                       gaits=film_gaits(runs.runs) if gaits else ())
 
 
 KNOCKOUT_FAMILY = "the knockouts (each set's body edits above random body edits, by both measures)"

@@ -117,8 +117,15 @@ def test_each_sets_fittest_final_best_is_filmed_to_its_logged_fitness(tmp_path):
     from PIL import Image
 
     study = _study(tmp_path, BIPED)
-    result = replicate(study, rescoring=False)
-    write_replication(result, tmp_path / "rep", gaits=True)
+    result = replicate(study, rescoring=False, gaits=True)  # filmed here; the renderer only writes
+    from landscape.biped import render
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the renderer filmed")
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(render, "film", refuse)
+        write_replication(result, tmp_path / "rep")
     text = (tmp_path / "rep" / "README.md").read_text()
     assert "## The gaits" in text
     for label in ("1", "2", "1t"):  # the transplant filmed in the whole biped, its body filled in
