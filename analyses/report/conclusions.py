@@ -20,6 +20,7 @@ import numpy as np
 
 from analyses.bypass.pairs import PairsTest
 from analyses.stats.bootstrap import median_interval
+from analyses.stats.paired import PairedComparison, compare_pairs
 from analyses.walks.study import WalkSummary
 
 
@@ -55,6 +56,9 @@ class Finding:
             ``too few to say``, or for the bypass verdicts ``free barriers lower`` / ``no evidence``.
         p: The Wilcoxon p of a bypass finding (None for walk findings).
         kind: ``walk`` or ``bypass``: what a reader of findings asks, instead of matching the claim's text.
+        test: Its Wilcoxon signed-rank test with r_rb and the detectable effect (two-sided, full
+            against control, for a walk finding; one-sided, frozen above free barrier, for the bypass
+            verdicts); None under 2 pairs. The landscape study relabels it for its Holm family.
     """
 
     claim: str
@@ -65,6 +69,7 @@ class Finding:
     verdict: Conclusion
     p: float | None = None
     kind: str = "walk"
+    test: PairedComparison | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready."""
@@ -87,7 +92,8 @@ def paired_finding(claim: str, summaries: Sequence[WalkSummary], measure: str, o
                 if s.space == space and s.start.startswith(origin) and getattr(s, measure) is not None}
 
     full, control = by_start("full"), by_start("control")
-    diff = np.array([full[k] - control[k] for k in full if k in control], dtype=float)
+    paired = [k for k in full if k in control]
+    diff = np.array([full[k] - control[k] for k in paired], dtype=float)
     if len(diff) == 0:
         return Finding(claim, None, None, None, 0, Conclusion.TOO_FEW)
     low, high = median_interval(diff, seed)
@@ -96,7 +102,9 @@ def paired_finding(claim: str, summaries: Sequence[WalkSummary], measure: str, o
     else:
         verdict = (Conclusion.HIGHER_FULL if low > 0 else Conclusion.HIGHER_CONTROL if high < 0 else
                    Conclusion.NO_DIFFERENCE)
-    return Finding(claim, float(np.median(diff)), low, high, len(diff), verdict)
+    test = (compare_pairs([full[k] for k in paired], [control[k] for k in paired], names=("full", "control"),
+                          alternative="two-sided", seed=seed, label=claim) if len(paired) >= 2 else None)
+    return Finding(claim, float(np.median(diff)), low, high, len(diff), verdict, test=test)
 
 
 def bypass_finding(claim: str, test: PairsTest, differences: Sequence[float], *, seed: int = 0) -> Finding:
@@ -106,7 +114,7 @@ def bypass_finding(claim: str, test: PairsTest, differences: Sequence[float], *,
     verdict = (Conclusion.TOO_FEW if test.pairs < 2 else Conclusion.FREE_LOWER if p is not None and p < 0.05 else
                Conclusion.NO_EVIDENCE)
     return Finding(claim, test.median_difference if test.pairs else None, low, high, test.pairs, verdict, p,
-                   kind="bypass")
+                   kind="bypass", test=test.comparison)
 
 
 def _cell(f: Finding) -> str:

@@ -23,6 +23,7 @@ from analyses.projection.figure import CLIP_PERCENTILE, plot_chains, plot_plane
 from analyses.report.conclusions import Conclusion, Finding, agreement_table
 from analyses.report.landscape_group import BYPASS_LABEL, BypassStudy, GroupStudy, PlaneStudy, WalkSet
 from analyses.report.landscape_study import LandscapeSettings, LandscapeStudy, Lineages, Smoothing
+from analyses.stats.multiplicity import HolmFamily
 from analyses.stats.text import render
 
 RANDOM_MEASURES = ("r1", "correlation_length", "h_max", "neutral_share")
@@ -92,7 +93,8 @@ def _plane_record(p: PlaneStudy) -> dict[str, Any]:
             "fitness_max": float(np.nanmax(sample.fitness)) if sample.evaluations else None}
 
 
-def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportFolder) -> list[str]:
+def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportFolder,
+            family: HolmFamily | None) -> list[str]:
     rows = [[pa.id, pb.id, kind, d.fitness_a, d.fitness_b, d.straight.below_lower, d.frozen_median, d.free_median,
              d.spread, d.verdict] for (pa, pb, kind), d in zip(b.pairs, b.detections, strict=True)]
     for r, d in list(zip(rows, b.detections, strict=True))[:FIGURES]:
@@ -106,18 +108,33 @@ def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportF
     lines += ["| " + " | ".join(fmt(x) for x in r) + " |" for r in rows]
     lines.append("")
     test = b.test
-    said = ("evidence that freeing the body lowers the barriers (one-sided Wilcoxon p < 0.05)"
+    said = ("evidence that freeing the body lowers the barriers (one-sided Wilcoxon p < 0.05 before Holm)"
             if b.finding.verdict is Conclusion.FREE_LOWER else "no evidence that freeing the body lowers the "
-            "barriers at the 5 % level")
+            "barriers at the 5 % level, before Holm")
     lines.append(f"- {BYPASS_LABEL}: bypass in {test.bypasses} of {test.pairs}; frozen minus free barrier, median "
                  f"{test.median_difference:.3g}; one-sided Wilcoxon p = {fmt(test.wilcoxon_p)}: {said}.")
-    if test.comparison is not None:
-        lines.append(f"- {render(test.comparison)}")
+    if b.finding.test is not None:
+        lines.append(f"- {render(b.finding.test, family)}")
     lines.append("")
     return lines + [f"![pair {r[0]}-{r[1]}]({g.tag}-pair-{r[0]}-{r[1]}.png)" for r in rows[:FIGURES]] + [""]
 
 
-def _group(g: GroupStudy, s: LandscapeSettings, folder: ReportFolder) -> tuple[list[str], dict[str, Any]]:
+def _walk_tests(g: GroupStudy, family: HolmFamily | None) -> list[str]:
+    tested = [f for f in g.findings if f.kind == "walk" and f.test is not None]
+    if not tested:
+        return []
+    return ["**Full against control-only, start by start** (each walk and its twin from the same start with the "
+            "body frozen: two-sided Wilcoxon signed-rank test of full minus control, r_rb with its 95 % bootstrap "
+            f"interval, Holm over {_tests(family)}; beside a non-rejection, the smallest r_rb those starts could have "
+            "detected with power 0.8)", "", *[f"- {render(f.test, family)}" for f in tested], ""]
+
+
+def _tests(family: HolmFamily | None) -> str:
+    return "no family" if family is None else f"{family.family}: {plural(family.size, 'test')}"
+
+
+def _group(g: GroupStudy, s: LandscapeSettings, folder: ReportFolder,
+           families: dict[str, HolmFamily]) -> tuple[list[str], dict[str, Any]]:
     """The README's lines for one group on one landscape, and its numbers for summary.json."""
     lines = [f"### {g.title}: {_runs(g.runs)}", ""]
     if g.physics is not None:
@@ -126,11 +143,12 @@ def _group(g: GroupStudy, s: LandscapeSettings, folder: ReportFolder) -> tuple[l
     for ws in g.walks:
         lines += _walks(ws, g, s, folder)
         record[ws.kind] = ws.spreads
+    lines += _walk_tests(g, families.get("walk"))
     if g.plane is not None:
         lines += _plane(g.plane, g, folder)
         record["plane"] = _plane_record(g.plane)
     if g.bypass is not None:
-        lines += _bypass(g.bypass, g, s, folder)
+        lines += _bypass(g.bypass, g, s, folder, families.get("bypass"))
         record["bypass"] = {BYPASS_LABEL: g.bypass.test.to_dict()}
     lines += ["**Cost**", "", "| analysis | evaluations | minutes |", "|---|---|---|"]
     lines += [f"| {c.analysis} | {c.evaluations} | {c.minutes:.1f} |" for c in g.costs] + [""]
@@ -176,9 +194,18 @@ def _lineages(ln: Lineages, folder: ReportFolder) -> tuple[list[str], dict[str, 
     return lines, {"generations": list(ln.generations), "genomes": ln.projection.fitted_on, "explained": explained}
 
 
-def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]]) -> list[str]:
-    """What the findings show, one line per landscape and group: only what the statistics allow."""
-    lines = ["## What it shows about the paper's claim", ""]
+def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict[str, HolmFamily]) -> list[str]:
+    """What the findings show, one line per landscape and group: only what the tests allow after Holm."""
+    lines = ["## What it shows about the paper's claim", "",
+             "The paired tests form two families, each under Holm's correction at the 5 % level: "
+             + "; ".join(_tests(f) for f in families.values()) + " (the walks are secondary measures, kept apart so "
+             "that they do not take the bypass test's power). A difference is named only when its test is rejected "
+             "in its family.", ""]
+
+    def rejected(f: Finding) -> bool:
+        family = families.get(f.kind)
+        return f.test is not None and family is not None and family.is_rejected(f.test.label)
+
     for landscape, by_group in findings.items():
         for group, fs in by_group.items():
             if not fs:
@@ -186,19 +213,39 @@ def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]]) -> list[str]:
             bypass = [f for f in fs if f.kind == "bypass"]
             head = f"- {landscape}, {group}: "
             if bypass:
-                b = bypass[0]
+                b, family = bypass[0], families.get("bypass")
+                holm_p = ("" if b.test is None or family is None else
+                          f", Holm p = {fmt(family.adjusted_p(b.test.label))}")
                 head += ("freeing the body lowered the barriers between the genomes (one-sided Wilcoxon p = "
-                         f"{fmt(b.p)}, {_pairs(b.n)}): evidence for an extradimensional bypass. "
-                         if b.verdict is Conclusion.FREE_LOWER else
+                         f"{fmt(b.p)}{holm_p}, {_pairs(b.n)}): evidence for an extradimensional bypass. "
+                         if rejected(b) else
                          f"no evidence that freeing the body lowers the barriers ({_pairs(b.n)}, one-sided Wilcoxon "
-                         f"p = {fmt(b.p)}). ")
-            others = [f for f in fs if f.kind != "bypass" and Conclusion(f.verdict).shown]
-            head += ("Walks: " + "; ".join(f"{f.claim}, {f.verdict} (median difference {f.median:.3g})"
-                                           for f in others) + "."
-                     if others else "Walks: no difference between the spaces shown (every 95 % interval of the "
-                     "paired difference includes 0, or too few walks).")
+                         f"p = {fmt(b.p)}{holm_p}{_detectable(b, family)}). ")
+            walks, family = [f for f in fs if f.kind == "walk" and f.test is not None], families.get("walk")
+            shown = [f for f in walks if rejected(f)]
+            if shown:
+                head += "Walks: " + "; ".join(
+                    f"{f.claim}, {'full' if f.test.median_difference > 0 else 'control'} higher (r_rb = "
+                    f"{f.test.r_rb.estimate:.2f}, Holm p = {fmt(family.adjusted_p(f.test.label))})"
+                    for f in shown if f.test is not None and family is not None) + "."
+            elif walks:
+                smallest = [f.test.detectable_at(family.alpha / family.size) for f in walks
+                            if f.test is not None and family is not None]
+                known = [abs(d) for d in smallest if d is not None]
+                head += ("Walks: no difference between the spaces survives Holm "
+                         + (f"(the smallest |r_rb| these starts could have detected: {min(known):.2f})." if known else
+                            "(these few starts could detect no effect at the family's level)."))
+            else:
+                head += "Walks: too few paired starts to test."
             lines.append(head)
     return [*lines, ""]
+
+
+def _detectable(f: Finding, family: HolmFamily | None) -> str:
+    if f.test is None:
+        return ""
+    d = f.test.detectable_at(family.alpha / family.size) if family is not None else f.test.detectable
+    return "; no effect detectable at these pairs" if d is None else f"; smallest detectable r_rb {d:.2f}"
 
 
 def write_landscape_report(result: LandscapeStudy, out: str | Path, *, command: str) -> Path:
@@ -238,7 +285,7 @@ def write_landscape_report(result: LandscapeStudy, out: str | Path, *, command: 
         record: dict[str, Any] = {"groups": {}}
         findings[ls.name] = {}
         for g in ls.groups:
-            more, record["groups"][g.name] = _group(g, s, folder)
+            more, record["groups"][g.name] = _group(g, s, folder, result.families)
             lines += more
             findings[ls.name][g.name] = g.findings
         summary["landscapes"][ls.name] = record
@@ -252,7 +299,9 @@ def write_landscape_report(result: LandscapeStudy, out: str | Path, *, command: 
             if rows:
                 lines += [f"### {g.name}", "", *table, ""]
                 summary["agreement"][g.name] = rows
-    lines += _reading(findings)
+    lines += _reading(findings, result.families)
+    if result.families:
+        summary["holm"] = {kind: f.to_dict() for kind, f in result.families.items()}
     costs = result.costs()
     lines += ["## Cost", "", "| analysis | simulations | minutes |", "|---|---|---|"]
     lines += [f"| {c.analysis} | {c.evaluations} | {c.minutes:.1f} |" for c in costs]

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -29,6 +29,7 @@ from analyses.projection.lineages import read_lineages
 from analyses.projection.pca import Projection, fit_pca
 from analyses.report.landscape_group import Cost, GroupStudy, analyse_group
 from analyses.selection import open_lineage, within_run_pairs
+from analyses.stats.multiplicity import HolmFamily, holm
 from analyses.walks.smoothing import SmoothingStudy, smoothed, smoothing_study
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
@@ -137,6 +138,10 @@ class LandscapeStudy:
         smoothing: The smoothing study (None unless asked and a group is the biped).
         lineages: The PCA of the lineages.
         landscapes: Each landscape's groups, in the order of ``settings.starts``.
+        families: Holm's correction over each family of the report's paired tests (each finding's
+            test, labelled ``<landscape>, <group>: <claim>``), by the findings' kind: ``bypass``, the
+            paper's question, one test a group and landscape; ``walk``, the walk measures. Two
+            families, so that the secondary measures do not take the bypass test's power.
     """
 
     stores: tuple[str, ...]
@@ -144,6 +149,7 @@ class LandscapeStudy:
     smoothing: Smoothing | None
     lineages: Lineages
     landscapes: tuple[Landscape, ...]
+    families: dict[str, HolmFamily] = field(default_factory=dict)
 
     def costs(self) -> list[Cost]:
         """Every analysis's cost, in simulations (an evaluation over K starts counts K), in order."""
@@ -220,6 +226,29 @@ def _lineages(stores: Sequence[str], run_set: int | None = None) -> Lineages:
     return Lineages(generations, projection, tuple(chains), tuple(clouds))
 
 
+FAMILIES = {"bypass": "the bypass verdicts (one test a group and landscape)",
+            "walk": "the walk comparisons (every measure, group and landscape)"}
+
+
+def with_families(landscapes: Sequence[Landscape]) -> tuple[tuple[Landscape, ...], dict[str, HolmFamily]]:
+    """The landscapes with each finding's test labelled by its landscape and group, and Holm over each family."""
+    out: list[Landscape] = []
+    tests: dict[str, list[Any]] = {kind: [] for kind in FAMILIES}
+    for ls in landscapes:
+        groups = []
+        for g in ls.groups:
+            findings = []
+            for f in g.findings:
+                if f.test is not None:
+                    f = replace(f, test=replace(f.test, label=f"{ls.name}, {g.name}: {f.claim}"))
+                    tests[f.kind].append(f.test)
+                findings.append(f)
+            bypass = g.bypass and replace(g.bypass, finding=next(f for f in findings if f.kind == "bypass"))
+            groups.append(replace(g, findings=tuple(findings), bypass=bypass))
+        out.append(replace(ls, groups=tuple(groups)))
+    return tuple(out), {kind: holm(t, family=FAMILIES[kind]) for kind, t in tests.items() if t}
+
+
 def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where: Where | None = None,
                     cache: str | Path = MEMORY, progress: Callable[[str], None] | None = None,
                     run_set: int | None = None) -> LandscapeStudy:
@@ -260,4 +289,5 @@ def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where
             landscapes.append(Landscape(k, landscape_name(k), tuple(studies)))
     finally:
         shared.close()
-    return LandscapeStudy(tuple(stores), s, smoothing, lineages, tuple(landscapes))
+    labelled, families = with_families(landscapes)
+    return LandscapeStudy(tuple(stores), s, smoothing, lineages, labelled, families)

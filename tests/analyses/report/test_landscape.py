@@ -135,3 +135,10 @@ def test_the_renderer_writes_from_results_alone(stores, tmp_path, monkeypatch):
     summary = json.loads((one / "summary.json").read_text())
     group = summary["landscapes"]["single start"]["groups"]["problem bypass-4c2m"]
     assert group["findings"][-1]["kind"] == "bypass" and group["findings"][-1]["verdict"] == bypass.finding.verdict
+    # two Holm families: the bypass tests, and the walk comparisons; every finding's test in its own, by label
+    assert set(summary["holm"]) == {"bypass", "walk"}
+    for f in group["findings"]:
+        if f["test"] is not None:
+            assert f["test"]["label"].startswith("single start, problem bypass-4c2m: ")
+            assert f["test"]["label"] in summary["holm"][f["kind"]]["labels"]
+    assert "bypass verdicts" in summary["holm"]["bypass"]["family"] and len(summary["holm"]["bypass"]["labels"]) == 1
