@@ -66,6 +66,34 @@ detection (:func:`path_budget`); ``None``: at no budget measured (the random sea
 
 VALIDATED_REPLICATES = {"body": 3, "random": 5}
 
+VALIDATED_RIGHT = {"body": (20, 20)}
+"""At the validated budget, bypass landscapes right over bypass landscapes tried (docs/bypass.md: the
+new detector at 5,000 evaluations a detection found all 20): what a run of no bypass verdicts is
+weighed against (:func:`bypass_share_bound`)."""
+
+
+def bypass_share_bound(bypasses: int, pairs: int, *, search: str = "body",
+                       confidence: float = 0.95) -> tuple[float, float | None]:
+    """How large a share of bypasses ``bypasses`` verdicts in ``pairs`` leave possible.
+
+    Returns the one-sided Clopper-Pearson upper bound of the share of pairs the detector would call
+    a bypass, and of the share of pairs that hold a bypass of the kind the power curve was measured
+    on: the first over the lower bound of the detection rate at the validated budget (None for a
+    search with no validated rate). A detector that finds a bypass with probability at least r
+    calls at least r q of the pairs bypasses when a share q of them hold one.
+
+    Raises:
+        InputError: Under 1 pair, or more bypasses than pairs.
+    """
+    if pairs < 1 or not 0 <= bypasses <= pairs:
+        raise InputError(f"{bypasses} bypasses of {pairs} pairs: expected at least 1 pair and no more bypasses")
+    upper = float(stats.binomtest(bypasses, pairs, alternative="less").proportion_ci(confidence).high)
+    if search not in VALIDATED_RIGHT:
+        return upper, None
+    right, tried = VALIDATED_RIGHT[search]
+    rate = float(stats.binomtest(right, tried, alternative="greater").proportion_ci(confidence).low)
+    return upper, min(1.0, upper / rate)
+
 
 def budget_warning(budget: int, replicates: int, search: str) -> str | None:
     """One line when a detection's budget is below the one the power curve validated, else ``None``.

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from analyses.bypass.figure import plot_detection
+from analyses.bypass.power import VALIDATED_RIGHT, bypass_share_bound
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.output.tables import plural
@@ -111,12 +112,23 @@ def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportF
     said = ("evidence that freeing the body lowers the barriers (one-sided Wilcoxon p < 0.05 before Holm)"
             if b.finding.verdict is Conclusion.FREE_LOWER else "no evidence that freeing the body lowers the "
             "barriers at the 5 % level, before Holm")
-    lines.append(f"- {BYPASS_LABEL}: bypass in {test.bypasses} of {test.pairs}; frozen minus free barrier, median "
-                 f"{test.median_difference:.3g}; one-sided Wilcoxon p = {fmt(test.wilcoxon_p)}: {said}.")
+    lines.append(f"- {BYPASS_LABEL}: bypass in {test.bypasses} of {test.pairs}: {_share(test.bypasses, test.pairs)}; "
+                 f"frozen minus free barrier, median {test.median_difference:.3g}; one-sided Wilcoxon p = "
+                 f"{fmt(test.wilcoxon_p)}: {said}.")
     if b.finding.test is not None:
         lines.append(f"- {render(b.finding.test, family)}")
     lines.append("")
     return lines + [f"![pair {r[0]}-{r[1]}]({g.tag}-pair-{r[0]}-{r[1]}.png)" for r in rows[:FIGURES]] + [""]
+
+
+def _share(bypasses: int, pairs: int) -> str:
+    """What a count of bypass verdicts allows: the share of bypass verdicts, and of real bypasses, at most."""
+    verdicts, events = bypass_share_bound(bypasses, pairs)
+    right, tried = VALIDATED_RIGHT["body"]
+    return (f"at most {verdicts:.2f} of such pairs would get a bypass verdict"
+            + ("" if events is None else f" and at most {events:.2f} hold a bypass like the validated family's")
+            + f" (one-sided 95 % Clopper-Pearson bounds; the detector found {right} of {tried} of the family's "
+            "bypasses at the validated budget, docs/bypass.md)")
 
 
 def _walk_tests(g: GroupStudy, family: HolmFamily | None) -> list[str]:
@@ -194,13 +206,16 @@ def _lineages(ln: Lineages, folder: ReportFolder) -> tuple[list[str], dict[str, 
     return lines, {"generations": list(ln.generations), "genomes": ln.projection.fitted_on, "explained": explained}
 
 
-def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict[str, HolmFamily]) -> list[str]:
+def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict[str, HolmFamily],
+             bypass_counts: dict[str, tuple[int, int]] | None = None) -> list[str]:
     """What the findings show, one line per landscape and group: only what the tests allow after Holm."""
     lines = ["## What it shows about the paper's claim", "",
              "The paired tests form two families, each under Holm's correction at the 5 % level: "
              + "; ".join(_tests(f) for f in families.values()) + " (the walks are secondary measures, kept apart so "
              "that they do not take the bypass test's power). A difference is named only when its test is rejected "
              "in its family.", ""]
+
+    bypass_counts = bypass_counts or {}
 
     def rejected(f: Finding) -> bool:
         family = families.get(f.kind)
@@ -238,6 +253,13 @@ def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict
             else:
                 head += "Walks: too few paired starts to test."
             lines.append(head)
+        tested = [f for fs in by_group.values() for f in fs if f.kind == "bypass" and f.n]
+        if len(tested) > 1:
+            groups = [g for g in by_group if any(f.kind == "bypass" and f.n for f in by_group[g])]
+            counts = bypass_counts.get(landscape)
+            if counts is not None:
+                lines.append(f"- {landscape}, {', '.join(groups)} together: bypass in {counts[0]} of {counts[1]} "
+                             f"pairs: {_share(*counts)}.")
     return [*lines, ""]
 
 
@@ -299,7 +321,9 @@ def write_landscape_report(result: LandscapeStudy, out: str | Path, *, command: 
             if rows:
                 lines += [f"### {g.name}", "", *table, ""]
                 summary["agreement"][g.name] = rows
-    lines += _reading(findings, result.families)
+    counts = {ls.name: (sum(g.bypass.test.bypasses for g in ls.groups if g.bypass),
+                        sum(g.bypass.test.pairs for g in ls.groups if g.bypass)) for ls in result.landscapes}
+    lines += _reading(findings, result.families, {k: v for k, v in counts.items() if v[1]})
     if result.families:
         summary["holm"] = {kind: f.to_dict() for kind, f in result.families.items()}
     costs = result.costs()

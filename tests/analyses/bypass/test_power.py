@@ -73,3 +73,15 @@ def test_a_budget_below_the_validated_one_is_warned_of_in_one_line():
     assert warning is not None and "\n" not in warning and "below" in warning
     assert budget_warning(100_000, 3, "body") is None
     assert "under 90 %" in budget_warning(100_000, 5, "random")
+
+
+def test_the_share_of_bypasses_none_of_n_verdicts_leaves_possible():
+    from analyses.bypass.power import bypass_share_bound
+
+    verdicts, events = bypass_share_bound(0, 14)
+    assert abs(verdicts - (1 - 0.05 ** (1 / 14))) < 1e-9  # Clopper-Pearson upper bound of 0 of n, by hand
+    assert abs(events - verdicts / 0.05 ** (1 / 20)) < 1e-9  # over the lower bound of 20 right of 20
+    more, _ = bypass_share_bound(3, 14)
+    assert verdicts < more < 1 and bypass_share_bound(14, 14) == (1.0, 1.0)
+    with pytest.raises(InputError):
+        bypass_share_bound(3, 2)
