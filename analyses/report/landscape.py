@@ -234,8 +234,10 @@ def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict
                 head += ("freeing the body lowered the barriers between the genomes (one-sided Wilcoxon p = "
                          f"{fmt(b.p)}{holm_p}, {_pairs(b.n)}): evidence for an extradimensional bypass. "
                          if rejected(b) else
-                         f"no evidence that freeing the body lowers the barriers ({_pairs(b.n)}, one-sided Wilcoxon "
-                         f"p = {fmt(b.p)}{holm_p}{_detectable(b, family)}). ")
+                         f"no evidence that freeing the body lowers the barriers ({_pairs(b.n)}, "
+                         + ("the frozen and the free barrier equal in every pair: nothing for the rank test to rank"
+                            if b.test is not None and b.test.nonzero == 0 else
+                            f"one-sided Wilcoxon p = {fmt(b.p)}{holm_p}{_detectable(b, family)}") + "). ")
             walks, family = [f for f in fs if f.kind == "walk" and f.test is not None], families.get("walk")
             shown = [f for f in walks if rejected(f)]
             if shown:
