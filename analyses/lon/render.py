@@ -41,11 +41,16 @@ def write_networks(nets: Networks, folder: ReportFolder, prefix: str, *, title: 
     save_figure(fig, folder.file(f"{prefix}cmlon.png"))
 
 
+def file_tag(space: str, identity: str) -> str:
+    """The prefix of a space's files under an identity: ``full``, ``full-basin``."""
+    return space if identity == "rounded" else f"{space}-{identity}"
+
+
 def write_space(result: SpaceResult, folder: ReportFolder, *, precision: int, maximize: bool = True,
                 limits: tuple[float, float] | None = None) -> None:
     """One space's files under each of its identities (see the module docstring)."""
     for identity, naming in result.namings.items():
-        tag = result.space if identity == "rounded" else f"{result.space}-{identity}"
+        tag = file_tag(result.space, identity)
         result.traces[identity].write(folder.file(f"{tag}-trace.csv"))
         metrics = result.identities[identity]
         nodes = f"{metrics['optima']['value']} optima, precision {precision}" if identity == "rounded" else \

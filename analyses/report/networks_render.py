@@ -14,7 +14,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-from analyses.lon.render import write_lon_study
+from analyses.lon.render import file_tag, write_lon_study
 from analyses.output.report_folder import ReportFolder
 from analyses.report.networks import LandscapeNetworks, NetworkReport, NetworkSettings
 from analyses.stats.multiplicity import HolmFamily
@@ -68,7 +68,8 @@ def _lon_section(landscape: LandscapeNetworks, s: NetworkSettings,
     for name in SHOWN:
         lines.append(f"| {name} | " + " | ".join(_cell(r.metrics[name]) for r in results) + " |")
     lines.append("| evaluations | " + " | ".join(str(r.evaluations) for r in results) + " |")
-    lines += [""] + [f"![{label}]({r.space}-cmlon.png)" for label, r in zip(labels, results, strict=True)] + [""]
+    lines += [""] + [f"![{label}]({file_tag(r.space, s.identity)}-cmlon.png)"
+                     for label, r in zip(labels, results, strict=True)] + [""]
     differences = landscape.differences
     lines += ["**Control-only minus full** (95 % bootstrap interval; *shown* when it excludes 0)", "",
               "| metric | " + " | ".join(labels[1:]) + " |", "|---" * len(labels) + "|"]

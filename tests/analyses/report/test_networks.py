@@ -110,3 +110,15 @@ def test_a_funnel_count_equal_to_the_runs_is_called_saturated(funnels, saturated
     record = {"spaces": spaces, "differences": {"control": diff}}
     text = "\n".join(_reading({1: record}, None))
     assert ("The funnel count is saturated" in text) is saturated
+
+
+def test_every_figure_the_readme_names_is_written_under_either_identity(capsys, tmp_path):
+    import re
+
+    for identity in ("rounded", "basin"):
+        out = tmp_path / identity
+        code, _, _ = run(capsys, "report-networks", "--problem", PROBLEM, "--runs", "3", "--budget", "300",
+                         "--climb", "gaussian:0.01", "--kick", "gaussian:0.1", "--identity", identity, "--resamples",
+                         "20", "--out", str(out))
+        named = re.findall(r"!\[[^]]*\]\(([^)]+)\)", (out / "README.md").read_text())
+        assert named and all((out / n).is_file() for n in named), (identity, named)
