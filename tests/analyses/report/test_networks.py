@@ -121,4 +121,4 @@ def test_every_figure_the_readme_names_is_written_under_either_identity(capsys, 
                          "--climb", "gaussian:0.01", "--kick", "gaussian:0.1", "--identity", identity, "--resamples",
                          "20", "--out", str(out))
         named = re.findall(r"!\[[^]]*\]\(([^)]+)\)", (out / "README.md").read_text())
-        assert named and all((out / n).is_file() for n in named), (identity, named)
+        assert code == 0 and named and all((out / n).is_file() for n in named), (identity, named)
