@@ -118,6 +118,11 @@ def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,
         parts.append(Part(problem, n * sum(s.starts) + smoothing, [f.genome for f in finals]))
         if body:
             warnings.append(pairs_warning(pairs, f" of bypass verdicts in {group_name(group)}"))
+            loci = int(problem.layout.morphology_loci.size)
+            if pairs and budget_warning(s.budget, s.replicates, "body", loci) != warnings[0]:
+                line = budget_warning(s.budget, s.replicates, "body", loci)
+                warnings.append(None if line is None else
+                                f"warning: {group_name(group)}: {line.removeprefix('warning: ')}")
     return advise("report-landscape", parts, where, bound="about", warnings=warnings,
                   timed_on="the final bests (an evaluation over K starts counted as K)")
 

@@ -66,21 +66,39 @@ detection (:func:`path_budget`); ``None``: at no budget measured (the random sea
 
 VALIDATED_REPLICATES = {"body": 3, "random": 5}
 
-VALIDATED_RIGHT = {"body": (20, 20)}
-"""At the validated budget, bypass landscapes right over bypass landscapes tried (docs/bypass.md: the
-new detector at 5,000 evaluations a detection found all 20): what a run of no bypass verdicts is
-weighed against (:func:`bypass_share_bound`)."""
+MEASURED_RIGHT = {
+    3: {290: (0, 20), 790: (20, 20), 1623: (20, 20), 3290: (20, 20)},
+    8: {790: (1, 20), 1623: (0, 20), 3290: (20, 20)},
+}
+"""The body search's bypass landscapes right over tried, by body loci and budget a path (3
+replicates), as docs/bypass.md measured them on the family in 63 and 68 dimensions (20 seeds; with
+8 body loci, ``--family n_morphology=8``): what a run of no bypass verdicts is weighed against
+(:func:`detection_rate`, :func:`bypass_share_bound`). A body of 3 loci is found from 790 a path,
+one of 8 (run set 4's) only from 3,290."""
 
 
-def bypass_share_bound(bypasses: int, pairs: int, *, search: str = "body",
+def detection_rate(body_loci: int, budget: int, replicates: int = 3) -> tuple[int, int] | None:
+    """Right over tried at the largest budget measured at or below ``budget`` for this many body loci.
+
+    None when nothing was measured at or below it, for another body size, or for other than 3
+    replicates (the power curve's).
+    """
+    measured = MEASURED_RIGHT.get(body_loci)
+    if measured is None or replicates != 3:
+        return None
+    below = [b for b in measured if b <= budget]
+    return measured[max(below)] if below else None
+
+
+def bypass_share_bound(bypasses: int, pairs: int, *, rate: tuple[int, int] | None = None,
                        confidence: float = 0.95) -> tuple[float, float | None]:
     """How large a share of bypasses ``bypasses`` verdicts in ``pairs`` leave possible.
 
     Returns the one-sided Clopper-Pearson upper bound of the share of pairs the detector would call
     a bypass, and of the share of pairs that hold a bypass of the kind the power curve was measured
-    on: the first over the lower bound of the detection rate at the validated budget (None for a
-    search with no validated rate). A detector that finds a bypass with probability at least r
-    calls at least r q of the pairs bypasses when a share q of them hold one.
+    on: the first over the lower bound of the detection rate ``rate`` (right, tried; None: no
+    bound). A detector that finds a bypass with probability at least r calls at least r q of the
+    pairs bypasses when a share q of them hold one.
 
     Raises:
         InputError: Under 1 pair, or more bypasses than pairs.
@@ -88,29 +106,45 @@ def bypass_share_bound(bypasses: int, pairs: int, *, search: str = "body",
     if pairs < 1 or not 0 <= bypasses <= pairs:
         raise InputError(f"{bypasses} bypasses of {pairs} pairs: expected at least 1 pair and no more bypasses")
     upper = float(stats.binomtest(bypasses, pairs, alternative="less").proportion_ci(confidence).high)
-    if search not in VALIDATED_RIGHT:
+    if rate is None:
         return upper, None
-    right, tried = VALIDATED_RIGHT[search]
-    rate = float(stats.binomtest(right, tried, alternative="greater").proportion_ci(confidence).low)
-    return upper, min(1.0, upper / rate)
+    right, tried = rate
+    low = float(stats.binomtest(right, tried, alternative="greater").proportion_ci(confidence).low) if right else 0.0
+    return upper, min(1.0, upper / low) if low > 0 else 1.0
 
 
-def budget_warning(budget: int, replicates: int, search: str) -> str | None:
+def validated_budget(search: str, body_loci: int | None = None) -> int | None:
+    """The smallest budget a path from which the power curve found the search right in at least 90 %.
+
+    With ``body_loci`` measured (:data:`MEASURED_RIGHT`), from that body's curve (every larger budget
+    right too); otherwise the family's defaults (:data:`VALIDATED`).
+    """
+    measured = MEASURED_RIGHT.get(body_loci) if search == "body" and body_loci is not None else None
+    if measured is None:
+        return VALIDATED.get(search)
+    budgets = sorted(measured)
+    good = [b for i, b in enumerate(budgets) if all(measured[c][0] >= 0.9 * measured[c][1] for c in budgets[i:])]
+    return good[0] if good else None
+
+
+def budget_warning(budget: int, replicates: int, search: str, body_loci: int | None = None) -> str | None:
     """One line when a detection's budget is below the one the power curve validated, else ``None``.
 
     Args:
         budget: Evaluations a path search.
         replicates: Searches per space.
         search: ``body`` or ``random``.
+        body_loci: The body's loci, when the curve was measured for that body (run set 4's 8 need more).
     """
-    valid = VALIDATED.get(search)
+    valid = validated_budget(search, body_loci)
     if valid is None:
         return (f"warning: the {search} search was right in under 90 % of seeds at every budget of the power curve "
                 "(docs/bypass.md): a real bypass may well be missed")
     if budget * replicates < valid * VALIDATED_REPLICATES[search]:
+        body = "" if body_loci is None or body_loci not in MEASURED_RIGHT else f" with {body_loci} body loci"
         return (f"warning: {budget} evaluations a path x {replicates} replicates is below the {valid} x "
-                f"{VALIDATED_REPLICATES[search]} the power curve validated for the {search} search (docs/bypass.md); "
-                "a real bypass may be missed")
+                f"{VALIDATED_REPLICATES[search]} the power curve validated for the {search} search{body} "
+                "(docs/bypass.md); a real bypass may be missed")
     return None
 
 

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from analyses.bypass.figure import plot_detection
-from analyses.bypass.power import VALIDATED_RIGHT, bypass_share_bound
+from analyses.bypass.power import bypass_share_bound, detection_rate
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.output.tables import plural
@@ -112,7 +112,8 @@ def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportF
     said = ("evidence that freeing the body lowers the barriers (one-sided Wilcoxon p < 0.05 before Holm)"
             if b.finding.verdict is Conclusion.FREE_LOWER else "no evidence that freeing the body lowers the "
             "barriers at the 5 % level, before Holm")
-    lines.append(f"- {BYPASS_LABEL}: bypass in {test.bypasses} of {test.pairs}: {_share(test.bypasses, test.pairs)}; "
+    share = _share(test.bypasses, test.pairs, _rate(g, s), _body(g.body_loci))
+    lines.append(f"- {BYPASS_LABEL}: bypass in {test.bypasses} of {test.pairs}: {share}; "
                  f"frozen minus free barrier, median {test.median_difference:.3g}; one-sided Wilcoxon p = "
                  f"{fmt(test.wilcoxon_p)}: {said}.")
     if b.finding.test is not None:
@@ -121,14 +122,26 @@ def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportF
     return lines + [f"![pair {r[0]}-{r[1]}]({g.tag}-pair-{r[0]}-{r[1]}.png)" for r in rows[:FIGURES]] + [""]
 
 
-def _share(bypasses: int, pairs: int) -> str:
+def _share(bypasses: int, pairs: int, rate: tuple[int, int] | None, body: str) -> str:
     """What a count of bypass verdicts allows: the share of bypass verdicts, and of real bypasses, at most."""
-    verdicts, events = bypass_share_bound(bypasses, pairs)
-    right, tried = VALIDATED_RIGHT["body"]
-    return (f"at most {verdicts:.2f} of such pairs would get a bypass verdict"
-            + ("" if events is None else f" and at most {events:.2f} hold a bypass like the validated family's")
-            + f" (one-sided 95 % Clopper-Pearson bounds; the detector found {right} of {tried} of the family's "
-            "bypasses at the validated budget, docs/bypass.md)")
+    verdicts, events = bypass_share_bound(bypasses, pairs, rate=rate)
+    text = f"at most {verdicts:.2f} of such pairs would get a bypass verdict (one-sided 95 % Clopper-Pearson)"
+    if rate is None:
+        return text + (f"; the power curve measured no detection rate at this budget for {body}, so no bound on real "
+                       "bypasses")
+    right, tried = rate
+    blind = " (an underpowered budget for this body: the count says little)" if events is not None and events >= 0.5 \
+        else ""
+    return (text + f", and at most {events:.2f} hold a bypass like the validated family's, the detector finding "
+            f"{right} of {tried} of the family's bypasses for {body} at this budget (docs/bypass.md){blind}")
+
+
+def _rate(g: GroupStudy, s: LandscapeSettings) -> tuple[int, int] | None:
+    return detection_rate(g.body_loci, s.budget, s.replicates)
+
+
+def _body(n: int) -> str:
+    return plural(n, "body locus", "body loci")
 
 
 def _walk_tests(g: GroupStudy, family: HolmFamily | None) -> list[str]:
@@ -207,7 +220,7 @@ def _lineages(ln: Lineages, folder: ReportFolder) -> tuple[list[str], dict[str, 
 
 
 def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict[str, HolmFamily],
-             bypass_counts: dict[str, tuple[int, int]] | None = None) -> list[str]:
+             bypass_counts: dict[str, tuple[Any, ...]] | None = None) -> list[str]:
     """What the findings show, one line per landscape and group: only what the tests allow after Holm."""
     lines = ["## What it shows about the paper's claim", "",
              "The paired tests form two families, each under Holm's correction at the 5 % level: "
@@ -255,13 +268,13 @@ def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict
             else:
                 head += "Walks: too few paired starts to test."
             lines.append(head)
-        tested = [f for fs in by_group.values() for f in fs if f.kind == "bypass" and f.n]
-        if len(tested) > 1:
-            groups = [g for g in by_group if any(f.kind == "bypass" and f.n for f in by_group[g])]
-            counts = bypass_counts.get(landscape)
-            if counts is not None:
-                lines.append(f"- {landscape}, {', '.join(groups)} together: bypass in {counts[0]} of {counts[1]} "
-                             f"pairs: {_share(*counts)}.")
+        pooled = bypass_counts.get(landscape)
+        if pooled is not None and len(pooled[2]) > 1:
+            rates, bodies = pooled[3], sorted(set(pooled[4]))
+            rate = None if any(r is None for r in rates) else min(rates, key=lambda r: (r[0] / r[1], r[1]))
+            lines.append(f"- {landscape}, {', '.join(pooled[2])} together: bypass in {pooled[0]} of {pooled[1]} pairs: "
+                         + _share(pooled[0], pooled[1], rate, " and ".join(_body(b) for b in bodies)
+                                  + (" (the lowest of their rates)" if len(bodies) > 1 else "")) + ".")
     return [*lines, ""]
 
 
@@ -323,9 +336,13 @@ def write_landscape_report(result: LandscapeStudy, out: str | Path, *, command: 
             if rows:
                 lines += [f"### {g.name}", "", *table, ""]
                 summary["agreement"][g.name] = rows
-    counts = {ls.name: (sum(g.bypass.test.bypasses for g in ls.groups if g.bypass),
-                        sum(g.bypass.test.pairs for g in ls.groups if g.bypass)) for ls in result.landscapes}
-    lines += _reading(findings, result.families, {k: v for k, v in counts.items() if v[1]})
+    counts = {}
+    for ls in result.landscapes:
+        tested = [g for g in ls.groups if g.bypass is not None and g.bypass.test.pairs]
+        counts[ls.name] = (sum(g.bypass.test.bypasses for g in tested if g.bypass),
+                           sum(g.bypass.test.pairs for g in tested if g.bypass), [g.name for g in tested],
+                           [_rate(g, s) for g in tested], [g.body_loci for g in tested])
+    lines += _reading(findings, result.families, counts)
     if result.families:
         summary["holm"] = {kind: f.to_dict() for kind, f in result.families.items()}
     costs = result.costs()

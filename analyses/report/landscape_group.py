@@ -110,6 +110,7 @@ class GroupStudy:
         runs: Its runs (one final best each).
         physics: The physics of a biped run set (None for other problems).
         simulated: Whether fitness is a simulation's (in ul).
+        body_loci: Its morphological loci (what the bypass detector's power depends on).
         walks: Random walks, then ridge walks.
         plane: The Fig. 6 plane (None without a body or with one run).
         bypass: The bypass verdicts (None without a body or a body-editing improvement).
@@ -123,6 +124,7 @@ class GroupStudy:
     runs: int
     physics: dict[str, Any] | None
     simulated: bool
+    body_loci: int
     walks: tuple[WalkSet, ...]
     plane: PlaneStudy | None
     bypass: BypassStudy | None
@@ -233,5 +235,5 @@ def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Seq
             say(f"bypass verdicts over {len(pairs)} pairs")
             bypass = _bypass(problem, pairs, s, cache, where, costs)
             findings.append(bypass.finding)
-    return GroupStudy(name, tag, title, len(finals), physics, isinstance(problem, Simulated), walks, plane, bypass,
-                      tuple(findings), tuple(costs))
+    return GroupStudy(name, tag, title, len(finals), physics, isinstance(problem, Simulated),
+                      int(problem.layout.morphology_loci.size), walks, plane, bypass, tuple(findings), tuple(costs))
