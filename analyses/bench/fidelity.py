@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field, fields, replace
 from typing import Any
 
 import numpy as np
@@ -38,6 +38,33 @@ from landscape.biped.simulate import StartPose
 
 CHAOS_LEAN = 1e-4
 """Radians: the lean of the reference's own second start (the agreement no setting can beat)."""
+
+NOT_A_BENCH = "not a fidelity bench summary"
+"""How a dict that :meth:`FidelityBench.from_dict` cannot read is refused (a ValueError, the CLI's one line)."""
+
+
+def _fields_of(cls: type, d: Any, where: str) -> dict[str, Any]:
+    """``d`` with exactly ``cls``'s fields: a summary of something else is refused, not half read."""
+    if not isinstance(d, dict):
+        raise ValueError(f"{NOT_A_BENCH}: {where} is not an object")
+    names = {f.name for f in fields(cls)}
+    missing, extra = sorted(names - set(d)), sorted(set(d) - names)
+    if missing or extra:
+        said = ([f"lacks {', '.join(missing)}"] if missing else []) + (
+            [f"has unknown {', '.join(extra)}"] if extra else [])
+        raise ValueError(f"{NOT_A_BENCH}: {where} " + "; ".join(said))
+    for name, value in d.items():  # the numbers the tables format: a string there would be a traceback later
+        hint = next(f.type for f in fields(cls) if f.name == name)
+        if hint in ("float", "float | None", "int") and not (
+                (value is None and "None" in hint) or (isinstance(value, int | float) and not isinstance(value, bool))):
+            raise ValueError(f"{NOT_A_BENCH}: {where}.{name} is {value!r}, not a number")
+    return d
+
+
+def _list_of(d: dict[str, Any], key: str, where: str = "") -> list[Any]:
+    if not isinstance(d[key], list):
+        raise ValueError(f"{NOT_A_BENCH}: {where + '.' if where else ''}{key} is not a list")
+    return d[key]
 
 
 @dataclass(frozen=True)
@@ -123,6 +150,11 @@ class Agreement:
     median_abs_diff: float
     same_walker: float
 
+    @classmethod
+    def from_dict(cls, d: Any, where: str = "agreement") -> Agreement:
+        """Reads back what :func:`dataclasses.asdict` wrote (raises ValueError on anything else)."""
+        return cls(**_fields_of(cls, d, where))
+
 
 @dataclass(frozen=True)
 class CandidateResult:
@@ -149,6 +181,18 @@ class CandidateResult:
     steps_per_s: float
     ratio: float
 
+    @classmethod
+    def from_dict(cls, d: Any, where: str = "result") -> CandidateResult:
+        """Reads back what :func:`dataclasses.asdict` wrote, its drives and groups as tuples (ValueError on else)."""
+        d = _fields_of(cls, d, where)
+        if not isinstance(d["config"], dict) or not isinstance(d["base"], bool) or not isinstance(d["name"], str):
+            raise ValueError(f"{NOT_A_BENCH}: {where} has no name, config object or base flag")
+        track = tuple(Tracking(**_fields_of(Tracking, t, f"{where}.tracking[{i}]"))
+                      for i, t in enumerate(_list_of(d, "tracking", where)))
+        agree = tuple(Agreement.from_dict(a, f"{where}.agreement[{i}]")
+                      for i, a in enumerate(_list_of(d, "agreement", where)))
+        return cls(**(d | {"tracking": track, "agreement": agree}))
+
 
 @dataclass(frozen=True)
 class FidelityBench:
@@ -167,6 +211,25 @@ class FidelityBench:
     def to_dict(self) -> dict[str, Any]:
         """The fields as a JSON-ready dict."""
         return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: Any) -> FidelityBench:
+        """Reads back exactly what :meth:`to_dict` wrote (through JSON too), so that a saved bench re-renders.
+
+        Raises:
+            ValueError: If ``d`` is not a bench's dict (a key missing or unknown, a number that is not).
+        """
+        d = _fields_of(cls, d, "the summary")
+        results = tuple(CandidateResult.from_dict(r, f"results[{i}]") for i, r in enumerate(_list_of(d, "results")))
+        mix = []
+        for i, m in enumerate(_list_of(d, "mix")):
+            if not (isinstance(m, list | tuple) and len(m) == 3 and isinstance(m[0], str) and isinstance(m[1], int)
+                    and isinstance(m[2], str)):
+                raise ValueError(f"{NOT_A_BENCH}: mix[{i}] is not [group, run set, source]")
+            mix.append((m[0], m[1], m[2]))
+        if not results or not any(r.base for r in results):
+            raise ValueError(f"{NOT_A_BENCH}: no results, or none of them the base physics")
+        return cls(results=results, mix=tuple(mix), passes=d["passes"])
 
 
 def _agreement(group: str, ref: list[Any], got: list[Any], max_steps: int) -> Agreement:

@@ -91,11 +91,44 @@ _BASE_ONLY = ("max_steps", "time_step", "starts", "start_lean")
 walker verdict at the base's length, so these belong to the base (``--steps``, ``--physics``)."""
 
 
+def _rerender(args: argparse.Namespace) -> dict[str, Any]:
+    """A saved fidelity report through today's renderer, no physics.
+
+    The README keeps the measurement's command and machine (read from the README beside the
+    summary: the summary's provenance never holds ``--machine``), the summary its numbers.
+    """
+    from analyses.bench.fidelity import format_fidelity_bench
+    from analyses.bench.fidelity_report import read_fidelity_report
+
+    measuring = [flag for flag, given in (("--store", args.store), ("--candidate", args.candidate),
+                                          ("--machine", args.machine is not None)) if given]
+    if measuring:
+        raise InputError(f"--from-summary re-renders a saved measurement; {', '.join(measuring)} belong to a new one")
+    if args.figure is not None:
+        check_output(args.figure, directory=False)
+    if args.report is not None:
+        check_output(args.report, directory=True, flag="--report")
+    saved = read_fidelity_report(args.from_summary)  # everything read and checked before anything is written
+    if not args.json:
+        print(format_fidelity_bench(saved.bench))
+    if args.figure is not None:
+        from analyses.bench.tradeoff import plot_tradeoff
+
+        plot_tradeoff(saved.bench, args.figure)
+    if args.report is not None:
+        from analyses.bench.fidelity_report import write_fidelity_report
+
+        write_fidelity_report(saved.bench, args.report, command=saved.command, cores=saved.machine)
+    return saved.bench.to_dict()
+
+
 def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
     from analyses.bench.fidelity import CANDIDATES, Candidate, bench_fidelity, format_fidelity_bench, timed_rows
     from analyses.bench.mix import evolved_genomes, random_genomes
     from analyses.bench.servo import DRIVES
 
+    if args.from_summary is not None:
+        return _rerender(args)
     check_stores(args.store)
     if args.figure is not None:
         check_output(args.figure, directory=False)
@@ -129,12 +162,15 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
     if args.report is not None:
         from analyses.bench.fidelity_report import write_fidelity_report
 
-        write_fidelity_report(result, args.report, command=command_line(), cores=args.machine)
+        write_fidelity_report(result, args.report, command=command_line(),
+                              cores=args.machine or f"{cpu_count()} cores, nothing else running")
     return result.to_dict()
 
 
 def run(args: argparse.Namespace) -> int:
     """Runs the chosen parts of the benchmark; JSON has one key per part."""
+    if args.from_summary is not None and args.part != "fidelity":
+        raise InputError("--from-summary re-renders a fidelity report: give --part fidelity")
     out: dict[str, Any] = {}
     if args.part in ("all", "simulation"):
         out["simulation"] = _simulation(args)
@@ -199,8 +235,10 @@ def add_command(sub: Any) -> None:
     f.add_argument("--figure", metavar="FILE", help="also draw the trade-off curve, speed against fidelity (PNG/SVG)")
     f.add_argument("--report", metavar="DIR", help="also write a report folder: README.md with both tables, the "
                    "trade-off figure, summary.json")
-    f.add_argument("--machine", default=f"{cpu_count()} cores, nothing else running",
-                   help="what the report says about the machine (speeds depend on it)")
+    f.add_argument("--machine", help="what the report says about the machine (speeds depend on it; default "
+                   f"'{cpu_count()} cores, nothing else running')")
+    f.add_argument("--from-summary", metavar="JSON", help="simulate nothing: re-render a saved report's summary.json "
+                   "(with --report, --figure), keeping the command and machine its README states")
     f.add_argument("--candidate", type=_candidate, action="append", default=[], metavar="NAME:K=V,...",
                    help="one more setting to judge, e.g. pgs-40:solver_iterations=40 (repeatable)")
     c = p.add_argument_group("crash")

@@ -34,3 +34,23 @@ def test_coinciding_settings_get_numbers_that_do_not_overlap(tmp_path, monkeypat
         assert len(boxes) == 5
         assert all(frame.x0 <= b.x0 and b.x1 <= frame.x1 and frame.y0 <= b.y0 and b.y1 <= frame.y1 for b in boxes)
         assert not any(boxes[i].overlaps(boxes[j]) for i in range(5) for j in range(i + 1, 5))
+
+
+def test_the_panels_draw_on_given_axes_and_number_their_points_once_placed():
+    import matplotlib.pyplot as plt
+
+    from analyses.bench.tradeoff import draw_tradeoff
+
+    results = [_result("reference", 0.2, 0.0, 0.0), _result("pgs-100", 1.0, 4.0, 8.0, base=True),
+               _result("pgs-50", 1.7, 9.5, 5.7), _result("chaos", 0.2, 0.0, 0.08)]
+    results[-1].tracking = ()  # the chaos row: the floor on the right, no point
+    fig, (extra, left, right) = plt.subplots(1, 3)
+    numbered = draw_tradeoff(SimpleNamespace(results=tuple(results)), left, right)
+    assert numbered.names == ("pgs-100 (base)", "pgs-50")
+    assert [len(ax.collections) for ax in (extra, left, right)] == [0, 2, 2]
+    assert len(right.lines) == 1 and right.lines[0].get_ydata()[0] == 0.08 and not left.lines
+    assert left.get_xscale() == right.get_yscale() == "log" and not any(ax.texts for ax in fig.axes)
+    fig.tight_layout()
+    numbered.place()
+    assert [sorted(t.get_text() for t in ax.texts) for ax in (extra, left, right)] == [[], ["1", "2"], ["1", "2"]]
+    plt.close(fig)
