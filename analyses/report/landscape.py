@@ -114,8 +114,9 @@ def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportF
             "barriers at the 5 % level, before Holm")
     share = _share(test.bypasses, test.pairs, _rate(g, s), _body(g.body_loci))
     lines.append(f"- {BYPASS_LABEL}: bypass in {test.bypasses} of {test.pairs}: {share}; "
-                 f"frozen minus free barrier, median {test.median_difference:.3g}; one-sided Wilcoxon p = "
-                 f"{fmt(test.wilcoxon_p)}: {said}.")
+                 f"frozen minus free barrier, median {test.median_difference:.3g}; "
+                 + ("the frozen and the free barrier equal in every pair" if test.wilcoxon_p is None else
+                    f"one-sided Wilcoxon p = {fmt(test.wilcoxon_p)}: {said}") + ".")
     if b.finding.test is not None:
         lines.append(f"- {render(b.finding.test, family)}")
     lines.append("")
@@ -269,12 +270,9 @@ def _reading(findings: dict[str, dict[str, tuple[Finding, ...]]], families: dict
                 head += "Walks: too few paired starts to test."
             lines.append(head)
         pooled = bypass_counts.get(landscape)
-        if pooled is not None and len(pooled[2]) > 1:
-            rates, bodies = pooled[3], sorted(set(pooled[4]))
-            rate = None if any(r is None for r in rates) else min(rates, key=lambda r: (r[0] / r[1], r[1]))
+        if pooled is not None and len(pooled[2]) > 1 and len(set(pooled[4])) == 1:  # one body, one detection rate
             lines.append(f"- {landscape}, {', '.join(pooled[2])} together: bypass in {pooled[0]} of {pooled[1]} pairs: "
-                         + _share(pooled[0], pooled[1], rate, " and ".join(_body(b) for b in bodies)
-                                  + (" (the lowest of their rates)" if len(bodies) > 1 else "")) + ".")
+                         + _share(pooled[0], pooled[1], pooled[3][0], _body(pooled[4][0])) + ".")
     return [*lines, ""]
 
 
