@@ -32,12 +32,21 @@ from landscape.problem import Problem
 
 @contextmanager
 def _sigint_ignored() -> Iterator[None]:
-    """SIGINT ignored while worker processes are spawned, so that they inherit the disposition."""
+    """SIGINT ignored while worker processes are spawned, so that they inherit the disposition.
+
+    It is also blocked meanwhile, so that a Ctrl-C in this window is not lost: Linux keeps a
+    blocked signal pending even while it is ignored, and it reaches the handler restored on the
+    way out (the handler first, then the unblock). Without the block, a Ctrl-C that came while a
+    pool started was dropped. The block is this thread's (threads started meanwhile, as the pool's
+    manager, inherit it); a Ctrl-C the kernel gives another thread already running is still dropped.
+    """
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         yield
     finally:
         signal.signal(signal.SIGINT, handler)
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
 
 
 class WorkersDiedError(RuntimeError):

@@ -172,3 +172,24 @@ def test_workers_exit_when_their_coordinator_is_killed(moment):
     assert len(children) >= 2
     _, alive = psutil.wait_procs(children, timeout=60)
     assert not [p for p in alive if p.status() != psutil.STATUS_ZOMBIE]
+
+
+def test_a_ctrl_c_while_workers_spawn_is_held_not_lost():
+    """SIGINT in the window where it is ignored for the workers' sake reaches the handler once it is back.
+
+    In a fresh interpreter: the block is the calling thread's, and a test process holds other threads
+    (a signal the kernel gives one of them is not held), as the coordinator does not while it spawns.
+    """
+    import subprocess
+    import sys
+
+    code = ("import os, signal\n"
+            "from evolve.pool import _sigint_ignored\n"
+            "seen = []\n"
+            "signal.signal(signal.SIGINT, lambda *_: seen.append(1))\n"
+            "with _sigint_ignored():\n"
+            "    os.kill(os.getpid(), signal.SIGINT)\n"
+            "    assert seen == []\n"
+            "print(seen)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[1]"  # ignored meanwhile, delivered on the way out
