@@ -270,17 +270,33 @@ class _Kept:
         self.executor.terminate()
 
 
-class _Executors:
-    """One executor a problem for the whole study: runs go in rounds over the sets, so each set's comes back."""
+KEPT_EXECUTORS = 5
+"""Executors a study keeps open at once: one for each of the paper's four sets and one more. A
+transplant run's problem is its own (its fixed body), so without a bound its pool would be kept
+for the rest of the study, 2 idle workers of about 145 MB a run, measured."""
 
-    def __init__(self, start: Callable[[Any], Executor]) -> None:
+
+class _Executors:
+    """One executor a problem, kept across the study's runs: runs go in rounds over the sets, so each set's comes back.
+
+    At most :data:`KEPT_EXECUTORS` are open; starting another closes the one used least recently
+    (the same bits on any executor, so this changes no result).
+    """
+
+    def __init__(self, start: Callable[[Any], Executor], keep: int = KEPT_EXECUTORS) -> None:
         self._start = start
+        self._keep = keep
         self._open: dict[str, Executor] = {}
 
     def start(self, problem: Problem) -> Executor:
         key = json.dumps(problem.describe(), sort_keys=True)
         if key not in self._open:
+            while len(self._open) >= self._keep:
+                oldest = next(iter(self._open))
+                with suppress(Exception):
+                    self._open.pop(oldest).close()
             self._open[key] = self._start(problem)
+        self._open[key] = self._open.pop(key)  # the most recently used last
         return _Kept(self._open[key])
 
     def close(self, *, terminate: bool = False) -> None:

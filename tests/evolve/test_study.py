@@ -207,3 +207,30 @@ def test_status_gives_stage_one_and_the_whole_study_apart(tmp_path, capsys):
     assert "stage 1 complete" in out and "every run: 15 generations left" in out
     assert main(["study", "status", str(path), "--stage", "1"]) == 0
     assert capsys.readouterr().out.strip().endswith("stage 1 complete")
+
+
+def test_a_study_keeps_at_most_five_executors_open_the_least_recently_used_closed_first():
+    from evolve.study import KEPT_EXECUTORS, _Executors
+
+    class Fake:
+        def __init__(self, name):
+            self.name, self.closed = name, False
+
+        def close(self):
+            self.closed = True
+
+    class P:
+        def __init__(self, name):
+            self.name = name
+
+        def describe(self):
+            return {"name": self.name}
+
+    made = {}
+    executors = _Executors(lambda p: made.setdefault(p.name, Fake(p.name)))
+    for name in ["a", "b", "c", "d", "e", "a", "f", "g"]:  # a used again before f and g come
+        executors.start(P(name))
+    assert KEPT_EXECUTORS == 5 and sorted(n for n, f in made.items() if not f.closed) == ["a", "d", "e", "f", "g"]
+    assert made["b"].closed and made["c"].closed  # the least recently used went first
+    executors.close()
+    assert all(f.closed for f in made.values())
