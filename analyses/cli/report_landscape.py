@@ -43,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
     advise_landscape_report(args.db, settings, where_of(args), args.run_set)
     with progress(None, "report-landscape", "analysis") as bar:
         def step(name: str) -> None:
-            bar.set_description(name[:60])
+            bar.set_description(name[:100])
             bar.update(1)
 
         result = study_landscape(args.db, settings=settings, where=where_of(args), cache=args.cache or ":memory:",

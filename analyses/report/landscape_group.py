@@ -179,11 +179,14 @@ def _plane(problem: Problem, finals: Sequence[Individual], s: Any, cache: Evalua
 
 
 def _bypass(problem: Problem, pairs: Sequence[tuple[Individual, Individual, str]], s: Any, cache: EvaluationCache,
-            where: Where | None, costs: list[Cost]) -> BypassStudy:
+            where: Where | None, costs: list[Cost], say: Callable[[str], None]) -> BypassStudy:
     t = time.perf_counter()
     found: list[Detection] = []
     with Evaluator(problem, cache, where=where) as ev:
-        for pa, pb, _ in pairs:
+        for k, (pa, pb, _) in enumerate(pairs):
+            if k:  # a detection takes minutes on the biped: the log says which pair it is on
+                pace = (time.perf_counter() - t) / k / 60
+                say(f"bypass verdicts, pair {k + 1} of {len(pairs)} ({pace:.1f} min a pair so far)")
             genome_b = align_hidden(problem.layout, pa.genome, pb.genome).genome
             found.append(detect(ev, pa.genome, genome_b, replicates=s.replicates,
                                 settings=PathSettings(budget=s.budget), seed=s.seed))
@@ -233,7 +236,7 @@ def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Seq
         pairs = [(p, c, "improvement") for p, c, _ in sorted(steps, key=lambda x: (-x[2], x[1].id))[:s.improvements]]
         if pairs:
             say(f"bypass verdicts over {len(pairs)} pairs")
-            bypass = _bypass(problem, pairs, s, cache, where, costs)
+            bypass = _bypass(problem, pairs, s, cache, where, costs, say)
             findings.append(bypass.finding)
     return GroupStudy(name, tag, title, len(finals), physics, isinstance(problem, Simulated),
                       int(problem.layout.morphology_loci.size), walks, plane, bypass, tuple(findings), tuple(costs))

@@ -142,3 +142,10 @@ def test_the_renderer_writes_from_results_alone(stores, tmp_path, monkeypatch):
             assert f["test"]["label"].startswith("single start, problem bypass-4c2m: ")
             assert f["test"]["label"] in summary["holm"][f["kind"]]["labels"]
     assert "bypass verdicts" in summary["holm"]["bypass"]["family"] and len(summary["holm"]["bypass"]["labels"]) == 1
+
+
+def test_the_log_says_which_bypass_pair_it_is_on(capsys, stores, tmp_path, monkeypatch):
+    monkeypatch.setenv("LANDSCAPE_PROGRESS_SECONDS", "0")  # a line at every step
+    code, _, err = run(capsys, "report-landscape", str(stores[0]), "--out", str(tmp_path / "r"), "--budget", "60",
+                       "--length", "4", "--walks", "2", "--grid", "4", "--improvements", "2", "--replicates", "2")
+    assert code == 0 and "bypass verdicts, pair 2 of 2 (" in err and "min a pair so far)" in err, err
