@@ -131,8 +131,8 @@ def _share(bypasses: int, pairs: int, rate: tuple[int, int] | None, body: str) -
         return text + (f"; the power curve measured no detection rate at this budget for {body}, so no bound on real "
                        "bypasses")
     right, tried = rate
-    blind = " (an underpowered budget for this body: the count says little)" if events is not None and events >= 0.5 \
-        else ""
+    blind = (" (an underpowered budget for this body: the count says little)" if right < 0.9 * tried else
+             " (too few pairs for a tight bound)" if events is not None and events >= 0.5 else "")
     return (text + f", and at most {events:.2f} hold a bypass like the validated family's, the detector finding "
             f"{right} of {tried} of the family's bypasses for {body} at this budget (docs/bypass.md){blind}")
 

@@ -34,10 +34,14 @@ def _effect(effect: EffectSize) -> str:
     return f"{effect.name} = {effect.estimate:.2f} [{effect.low:.2f}, {effect.high:.2f}]"
 
 
+def _tests(n: int) -> str:
+    return "1 test" if n == 1 else f"{n} tests"
+
+
 def _holm(label: str, family: HolmFamily | None) -> str:
     if family is None:
         return ""
-    return f", Holm p = {_p(family.adjusted_p(label))} (family: {family.family}, {family.size} tests)"
+    return f", Holm p = {_p(family.adjusted_p(label))} (family: {family.family}, {_tests(family.size)})"
 
 
 def _level(family: HolmFamily | None) -> str:
@@ -109,4 +113,4 @@ def render_family(family: HolmFamily) -> str:
     """One line for a Holm family: each test's p, adjusted p and verdict."""
     tests = "; ".join(f"{label}: p = {_p(p)}, Holm p = {_p(a)}{' (rejected)' if r else ''}"
                       for label, p, a, r in zip(family.labels, family.p, family.adjusted, family.rejected, strict=True))
-    return f"family {family.family} (Holm, alpha {family.alpha:g}, {family.size} tests): {tests}"
+    return f"family {family.family} (Holm, alpha {family.alpha:g}, {_tests(family.size)}): {tests}"
