@@ -207,6 +207,8 @@ def cases() -> list[tuple[str, ...]]:
             ("bench", "--part", "fidelity", "--candidate", "bad"), ("bench", "--part", "crash", "--kills", "0"),
             ("bench", "--part", "ga", "--workers", "1000"), ("bench", "--part", "ga", "--population", "3"),
             ("nosuchcommand",), ()]
+    out += _each(["bench", "--part", "fidelity"], "--from-summary", ("missing.json", "notes.txt", "junk.db", "adir"))
+    out += [("bench", "--part", "ga", "--from-summary", "notes.txt")]
     out += [(name, "--no-such-flag") for name in registered_commands()]  # every command, those added since included
     return out
 
