@@ -45,10 +45,22 @@ def _gone(processes, timeout=5.0):
     return False
 
 
+def _as_from_a_terminal():
+    """The child starts as a terminal's command does: SIGINT at its default and not blocked.
+
+    A child inherits both from the test process, and in the full suite (only there, twice, under
+    load) the run went on to its end after the Ctrl-C, as a process started with SIGINT ignored does.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def test_ctrl_c_stops_within_seconds_marks_the_run_and_leaves_no_worker(tmp_path):
     db = tmp_path / "s.db"
+    inherited = (signal.getsignal(signal.SIGINT), signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, set()))
     proc = subprocess.Popen([*EVOLVE, "--generations", "40", "--workers", "2", "--db", str(db)], start_new_session=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_as_from_a_terminal)
     _wait_for_generation(db, 1, proc)
     children = _workers(proc.pid)
     assert len(children) >= 2
@@ -56,7 +68,7 @@ def test_ctrl_c_stops_within_seconds_marks_the_run_and_leaves_no_worker(tmp_path
     os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C does: to the whole process group
     _, err = proc.communicate(timeout=30)
     # a bound on hanging, not a speed (speed is the crash bench's): a loaded 2-core machine took 10 s
-    assert time.monotonic() - t < 25 and proc.returncode == 130
+    assert time.monotonic() - t < 25 and proc.returncode == 130, f"the test's SIGINT (handler, blocked): {inherited}"
     assert [line for line in err.splitlines() if line.strip() and ": plan: " not in line] == [
         f"stopped; continue with: landscape evolve --db {db} --resume"]  # one line (after the plan), no traceback
     assert _gone(children)
