@@ -25,6 +25,7 @@ from analyses.output.settings import physics_text
 from analyses.replication.claims import H4_MARGIN
 from analyses.replication.figures import draw_body_distances, draw_curves, draw_means
 from analyses.replication.gaits import gait_lines, write_gaits
+from analyses.replication.reading import ClaimReading, Verdict
 from analyses.replication.study_result import Replication
 from analyses.stats import draw_ecdfs, ecdfs, render, render_family
 from evolve.study import format_seconds
@@ -107,6 +108,53 @@ def _claims(result: Replication) -> list[str]:
     lines += [f"- not yet tested: {m}" for m in c.missing]
     if c.family is not None:
         lines += ["", f"Holm: {render_family(c.family)}"]
+    return [*lines, ""]
+
+
+def _n(n: tuple[int, int]) -> str:
+    return f"n = {n[0]}/{n[1]}"
+
+
+def _claim_line(r: ClaimReading) -> str:
+    head = f"- **{r.name}**: {r.question} **{r.verdict.value.capitalize()}**"
+    if r.verdict is Verdict.NOT_TESTED:
+        return f"{head}."
+    effect = f"A12 = {r.a12:.2f} [{r.low:.2f}, {r.high:.2f}], Holm p = {r.holm_p:.2g} at {_n(r.n)}"
+    if r.margin is not None:  # H4, an equivalence test: what matters is the margin it could show
+        now = ("no margin under 0.5 could be shown" if r.detectable is None else
+               f"the smallest margin shown with power 0.8 is {r.detectable:.2f}")
+        later = ("none under 0.5" if r.detectable_planned is None else f"{r.detectable_planned:.2f}")
+        reach = (" (the stated margin is out of the study's reach)" if r.detectable_planned is None
+                 or r.detectable_planned > r.margin else "")
+        return (f"{head} within A12 0.5 +- {r.margin:g}: {effect}; at this size {now}; at the planned "
+                f"{_n(r.planned)}, {later}{reach}. The non-superiority half alone (set 4 not better by A12 "
+                f"{0.5 + r.margin:g} or more): p = {r.p_upper:.2g}, unadjusted.")
+    if r.verdict is Verdict.SHOWN:
+        return f"{head}: {effect}."
+    now = ("no A12 could have been detected" if r.detectable is None else
+           f"an A12 of {r.detectable:.2f} or more would have been found 8 times in 10")
+    later = ("none would be" if r.detectable_planned is None else f"{r.detectable_planned:.2f} or more would be")
+    return f"{head}: {effect}; at this size {now}; at the planned {_n(r.planned)}, {later}."
+
+
+def _reading(result: Replication) -> list[str]:
+    if not result.reading:
+        return []
+    family = result.claims.family
+    level = "" if family is None else f" (Holm over the {family.size} claims, alpha {family.alpha:g})"
+    lines = ["## What this stage says", "", f"The paper's claims{level}; the tests in full are under "
+             "[The claims](#the-claims).", "", *(_claim_line(r) for r in result.reading)]
+    k = result.knockout_family
+    if k is not None and result.knockouts is not None:
+        for s in result.knockouts.sets:
+            for test, measure in ((s.test, "its Moebius part"), (s.paper_test, "the paper's measure")):
+                if test is None:
+                    continue
+                verdict = "shown" if k.is_rejected(test.label) else "not shown"
+                lines.append(f"- **Knockouts, set {s.label}**: do body edits add more than random body edits of "
+                             f"the same kinds and sizes ({measure})? **{verdict.capitalize()}**: r_rb = "
+                             f"{test.r_rb.estimate:.2f} [{test.r_rb.low:.2f}, {test.r_rb.high:.2f}], Holm p = "
+                             f"{k.adjusted_p(test.label):.2g} over {test.nonzero} pairs.")
     return [*lines, ""]
 
 
@@ -205,6 +253,7 @@ def _summary(result: Replication) -> dict[str, Any]:
         "claims": {k: None if v is None else v.to_dict() for k, v in
                    (("h1", c.h1), ("h1_smoothed", c.h1_smoothed), ("h3", c.h3), ("h4", c.h4))},
         "holm": None if c.family is None else c.family.to_dict(), "missing": list(c.missing),
+        "reading": [r.to_dict() for r in result.reading],
         "rescores": None if result.rescores is None else asdict(result.rescores),
         "knockouts": None if result.knockouts is None else [
             {"set": s.label, "summary": asdict(s.summary), "test": None if s.test is None else s.test.to_dict(),
@@ -235,7 +284,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  f"**Protocol:** population {study.ga.population}, generations 0-{study.ga.generations}, "
                  f"{study.ga.evaluations:,} evaluations a run. **Budget so far:** {evaluations:,} evaluations over "
                  f"{len(runs.runs)} runs, {format_seconds(seconds)} of evaluation time.", "",
-                 "## Table 2 at this stage", "", *_table(result), "",
+                 *_reading(result), "## Table 2 at this stage", "", *_table(result), "",
                  *_claims(result),
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",

@@ -17,6 +17,7 @@ from analyses.replication.claims import Claims, assess_claims
 from analyses.replication.collect import StudyRuns, collect
 from analyses.replication.gaits import FilmedGait, film_gaits
 from analyses.replication.knockouts import Knockouts, knockout_runs
+from analyses.replication.reading import ClaimReading, read_claims
 from analyses.replication.rescore import Rescores, biped_description, rescore
 from analyses.stats import HolmFamily, RunningTime, expected_running_time, holm
 from evolve.cache import MEMORY
@@ -78,6 +79,7 @@ class Replication:
         knockouts: Every improvement knocked out, against random edits (``None`` if not asked for).
         knockout_family: Holm's correction over the sets' knockout tests.
         gaits: Each set's fittest final best, filmed (empty if not asked for).
+        reading: Each claim's verdict at this stage, with what this stage and the planned counts could detect.
     """
 
     study: StudyFile
@@ -88,6 +90,7 @@ class Replication:
     knockouts: Knockouts | None = None
     knockout_family: HolmFamily | None = None
     gaits: tuple[FilmedGait, ...] = ()
+    reading: tuple[ClaimReading, ...] = ()
 
 
 def _what(runs: StudyRuns, label: str) -> str:
@@ -147,9 +150,10 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
                 ev.close()
         tests = [t for s in knocked.sets for t in (s.test, s.paper_test) if t is not None]
         family = holm(tests, family=KNOCKOUT_FAMILY) if tests else None
-    return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores,
-                       claims=assess_claims(runs, scores), knockouts=knocked, knockout_family=family,
-                       gaits=film_gaits(runs.runs) if gaits else ())
+    claims = assess_claims(runs, scores)
+    return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores, claims=claims,
+                       knockouts=knocked, knockout_family=family, gaits=film_gaits(runs.runs) if gaits else (),
+                       reading=read_claims(claims, runs))
 
 
 KNOCKOUT_FAMILY = "the knockouts (each set's body edits above random body edits, by both measures)"

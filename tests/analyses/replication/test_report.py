@@ -92,6 +92,8 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert "runs so far per set (1, 2, 3, 4, 1t): 3, 3, 3, 3, 3 of 3, 3, 3, 3, 3" in text
     assert "A12" in text and "Holm" in text and "not yet tested: H1 smoothed" in text
     assert "## Knockouts over every run" in text
+    assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
+    assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
     assert (tmp_path / "study.toml").exists() and len(list((tmp_path / "archive").iterdir())) == 15
 
 
