@@ -29,6 +29,7 @@ from analyses.replication.reading import ClaimReading, Verdict
 from analyses.replication.study_result import Replication
 from analyses.stats import draw_ecdfs, ecdfs, render, render_family
 from evolve.study import format_seconds
+from landscape.evaluation import WALK_MIN_DISTANCE
 from landscape.registry import rebuild
 
 
@@ -81,16 +82,29 @@ def _figures(result: Replication, folder: ReportFolder) -> list[str]:
 
 def _table(result: Replication) -> list[str]:
     lines = ["| set | what | runs | median final best (ul) | quartiles | best | real walkers (final best) | "
-             "runs that found one | ERT to the first real walker (evaluations) | CoM height / body height | "
-             "evaluation time |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "runs that found one | ERT to the first real walker (evaluations) | how the final bests stopped | "
+             "alternating touchdowns (median) | CoM height / body height | evaluation time |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in result.sets:
         ert = "-" if s.first_walker is None else (
             "none found" if not np.isfinite(s.first_walker.ert) else
             f"{s.first_walker.ert:,.0f} [{s.first_walker.low:,.0f}, {s.first_walker.high:,.0f}]")
         lines.append(f"| {s.label} | {s.what} | {s.runs} of {s.planned} | {s.median:.2f} | {s.q1:.2f}-{s.q3:.2f} | "
-                     f"{s.best:.2f} | {s.walkers} | {s.runs_with_walkers} | {ert} | {s.com_height:.3f} | "
+                     f"{s.best:.2f} | {s.walkers} | {s.runs_with_walkers} | {ert} | "
+                     f"{', '.join(f'{halt} {n}' for halt, n in s.halts)} | {s.touchdowns:g} | {s.com_height:.3f} | "
                      f"{format_seconds(s.seconds)} |")
     return lines
+
+
+def _walker(result: Replication) -> str:
+    steps = result.study.physics.max_steps
+    return (f"A *real walker* lasts all {steps} steps upright, touches down with alternate feet at least 4 times "
+            f"(two strides) and goes at least {WALK_MIN_DISTANCE:g} ul north (a foot's length). A final best "
+            f"stopped when it fell (`fallen`: the waist down to the knees), when both feet left the ground at "
+            f"once (`feet_off_ground`), when it turned more than 90 degrees (`twisted`), or went all {steps} "
+            "steps (`completed`, walker or not). The ERT is IOHanalyzer's fixed-target expected running time: "
+            "the evaluations of all runs up to their first real walker (or their whole budget) over the runs "
+            "that found one, with a 95 % bootstrap interval over runs (inf: a resample with none).")
 
 
 def _claims(result: Replication) -> list[str]:
@@ -284,7 +298,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  f"**Protocol:** population {study.ga.population}, generations 0-{study.ga.generations}, "
                  f"{study.ga.evaluations:,} evaluations a run. **Budget so far:** {evaluations:,} evaluations over "
                  f"{len(runs.runs)} runs, {format_seconds(seconds)} of evaluation time.", "",
-                 *_reading(result), "## Table 2 at this stage", "", *_table(result), "",
+                 *_reading(result), "## Table 2 at this stage", "", *_table(result), "", _walker(result), "",
                  *_claims(result),
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",

@@ -8,6 +8,7 @@ variable-body controllers on the default body) and tests the claims; it writes n
 from __future__ import annotations
 
 import json
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -44,6 +45,8 @@ class SetSummary:
         best: Best final best.
         walkers: Runs whose final best is a real walker.
         runs_with_walkers: Runs that evaluated a real walker at any generation.
+        halts: How the final bests' evaluations stopped, ``(halt, runs)`` pairs, commonest first.
+        touchdowns: Median alternating touchdowns of the final bests.
         first_walker: Fixed-target ERT to the first real walker (``None`` with fewer than 2 runs).
         com_height: Median centre-of-mass height over body height of the final bests.
         evaluations: Evaluations over its runs.
@@ -60,6 +63,8 @@ class SetSummary:
     best: float
     walkers: int
     runs_with_walkers: int
+    halts: tuple[tuple[str, int], ...]
+    touchdowns: float
     first_walker: RunningTime | None
     com_height: float
     evaluations: int
@@ -119,6 +124,8 @@ def summarize(runs: StudyRuns) -> tuple[SetSummary, ...]:
             label=plan.label, what=_what(runs, plan.label), runs=len(mine), planned=len(plan.seeds),
             median=float(median), q1=float(q1), q3=float(q3), best=float(f.max()),
             walkers=sum(r.walker for r in mine), runs_with_walkers=sum(r.first_walker is not None for r in mine),
+            halts=tuple(Counter(r.halt for r in mine).most_common()),
+            touchdowns=float(np.median([r.alternating_touchdowns for r in mine])),
             first_walker=ert, com_height=float(np.median([r.com_height_ratio for r in mine])),
             evaluations=sum(r.evaluations for r in mine), seconds=sum(r.seconds for r in mine)))
     return tuple(rows)
