@@ -1,4 +1,4 @@
-"""The paper's claims as tests over a study's archived runs, one family for Holm's correction.
+"""The paper's claims as tests over a study's archived runs, one family for Holm's correction per experiment.
 
 * **H1** set 2 (variable body) finds fitter gaits than set 1 (fixed): one-sided Mann-Whitney on the
   final bests, and again on the final bests scored on the smoothed landscape (the winner's curse);
@@ -7,9 +7,14 @@
 * **H4** set 4 (variable body, blocks) no better than set 3 (fixed, blocks): two one-sided tests of
   equivalence within a margin of A12, and the non-superiority test alone.
 
-A claim whose sets are not yet archived (2 runs at least each) is left out of the family, and the
-report says so. Each test carries A12 with its interval and, when it does not reject, the smallest
-effect it could have detected at its sizes.
+The paper ran two experiments, bodies without mass blocks (sets 1 and 2, Fig. 2) and with them
+(sets 3 and 4, Fig. 3), and each claim belongs to one; so Holm's correction runs over each
+experiment's claims (H1, H1 smoothed and H3; H4), as two families. In one family of four, H4 could
+not be shown at the paper's counts: at Holm's strictest step (0.05 / 4) a TOST of 20 runs against 20
+showed equal sets equivalent within 0.21 in 0 of 1000 simulated pairs (0.40 at 0.05;
+``docs/statistics.md``). A claim whose sets are not yet archived (2 runs at least each) is left out
+of its family, and the report says so. Each test carries A12 with its interval and, when it does
+not reject, the smallest effect it could have detected at its sizes.
 """
 
 from __future__ import annotations
@@ -22,7 +27,8 @@ from analyses.replication.collect import StudyRuns
 from analyses.replication.rescore import Rescores
 from analyses.stats import EquivalenceTest, GroupComparison, HolmFamily, compare_groups, equivalence_test, holm
 
-FAMILY = "the replication's claims (H1, H1 smoothed, H3, H4 equivalence)"
+FAMILY = "the claims without mass blocks (H1, H1 smoothed, H3)"
+BLOCKS_FAMILY = "the claims with mass blocks (H4)"
 H4_MARGIN = 0.21
 """Set 4 counts as no better than set 3 when A12 is within 0.5 +- 0.21 (0.29-0.71): 0.71 is Vargha and
 Delaney's 'large' effect, the size H1 is judged by. A narrower margin cannot be shown at the study's
@@ -32,14 +38,15 @@ sizes: at 20 runs against 20 this one is shown for truly equal sets 39 % of the 
 
 @dataclass(frozen=True)
 class Claims:
-    """The tests of the paper's claims on a study, with Holm's correction over them.
+    """The tests of the paper's claims on a study, with Holm's correction over each experiment's.
 
     Attributes:
         h1: Set 2 > set 1 on the final bests (``None`` until both have 2 runs).
         h1_smoothed: The same on the final bests scored on the smoothed landscape.
         h3: Set 2 > set 1t.
         h4: Set 4 ~ set 3 (equivalence within ``H4_MARGIN``).
-        family: Holm's correction over the tests present.
+        families: Holm's correction over each experiment's tests present (without mass blocks, then
+            with them; an experiment with none is left out).
         missing: Claims left out, each with why.
     """
 
@@ -47,8 +54,12 @@ class Claims:
     h1_smoothed: GroupComparison | None
     h3: GroupComparison | None
     h4: EquivalenceTest | None
-    family: HolmFamily | None
+    families: tuple[HolmFamily, ...]
     missing: tuple[str, ...]
+
+    def family_of(self, label: str) -> HolmFamily | None:
+        """The family that holds the test ``label`` (None when none does)."""
+        return next((f for f in self.families if label in f.labels), None)
 
 
 def _enough(*groups: np.ndarray) -> bool:
@@ -77,6 +88,9 @@ def assess_claims(runs: StudyRuns, rescores: Rescores | None, *, alpha: float = 
         h4 = equivalence_test(s4, s3, margin=H4_MARGIN, alpha=alpha, names=("set 4", "set 3"), seed=seed)
     else:
         missing.append("H4: sets 3 and 4 need 2 archived runs each")
-    present = [t for t in (h1, h1s, h3, h4) if t is not None]
-    family = holm(present, family=FAMILY, alpha=alpha) if present else None
-    return Claims(h1=h1, h1_smoothed=h1s, h3=h3, h4=h4, family=family, missing=tuple(missing))
+    families = []
+    for name, tests in ((FAMILY, (h1, h1s, h3)), (BLOCKS_FAMILY, (h4,))):
+        present = [t for t in tests if t is not None]
+        if present:
+            families.append(holm(present, family=name, alpha=alpha))
+    return Claims(h1=h1, h1_smoothed=h1s, h3=h3, h4=h4, families=tuple(families), missing=tuple(missing))

@@ -2,8 +2,8 @@
 
 A reader opening the report asks three things of each claim: did it hold, how large is the effect,
 and, if it did not hold, could this many runs have shown it, and could the study's planned counts?
-So each claim gets a :class:`Verdict` (from Holm's decision over the claims' family, never from a
-test alone), A12 with its interval, and the smallest effect detectable with power 0.8 at Holm's
+So each claim gets a :class:`Verdict` (from Holm's decision over its experiment's claims, never
+from a test alone), A12 with its interval, and the smallest effect detectable with power 0.8 at Holm's
 strictest step (``alpha / k``), both at the sizes archived and at the sizes the study file plans.
 An A12 whose whole interval lies on the other side of 0.5 is called so (``OPPOSITE``): a one-sided
 test cannot reject the other way, and a reader should not take "not shown" for "no effect".
@@ -41,7 +41,8 @@ class ClaimReading:
         a12: A12 of the first set over the second (None when not tested).
         low: A12's 95 % interval, low end.
         high: Its high end.
-        holm_p: Holm's adjusted p over the claims' family.
+        holm_p: Holm's adjusted p over its family.
+        family: That family's name.
         n: The runs archived in the two sets.
         planned: The runs the study plans in the two sets.
         detectable: The smallest effect detectable with power 0.8 at ``n`` and ``alpha / k``: an A12,
@@ -58,6 +59,7 @@ class ClaimReading:
     low: float | None = None
     high: float | None = None
     holm_p: float | None = None
+    family: str = ""
     n: tuple[int, int] = (0, 0)
     planned: tuple[int, int] = (0, 0)
     detectable: float | None = None
@@ -78,8 +80,8 @@ QUESTIONS = (("H1", "h1", ("2", "1"), "does a variable body (set 2) evolve fitte
              ("H4", "h4", ("4", "3"), "are mass-block bodies no easier when variable (set 4 equivalent to set 3)?"))
 
 
-def _level(family: HolmFamily | None) -> float:
-    return 0.05 if family is None else family.alpha / family.size
+def _level(family: HolmFamily) -> float:
+    return family.alpha / family.size
 
 
 def _superiority(name: str, question: str, test: GroupComparison, family: HolmFamily, planned: tuple[int, int]
@@ -93,7 +95,8 @@ def _superiority(name: str, question: str, test: GroupComparison, family: HolmFa
     else:
         verdict = Verdict.NOT_SHOWN if detectable is not None else Verdict.UNDERPOWERED
     return ClaimReading(name=name, question=question, verdict=verdict, a12=test.a12.estimate, low=test.a12.low,
-                        high=test.a12.high, holm_p=family.adjusted_p(test.label), n=test.n, planned=planned,
+                        high=test.a12.high, holm_p=family.adjusted_p(test.label), family=family.family, n=test.n,
+                        planned=planned,
                         detectable=detectable, detectable_planned=detectable_a12(*planned, alpha=level))
 
 
@@ -108,7 +111,8 @@ def _equivalence(name: str, question: str, test: EquivalenceTest, family: HolmFa
     else:
         verdict = Verdict.NOT_SHOWN
     return ClaimReading(name=name, question=question, verdict=verdict, a12=test.a12.estimate, low=test.a12.low,
-                        high=test.a12.high, holm_p=family.adjusted_p(test.label), n=test.n, planned=planned,
+                        high=test.a12.high, holm_p=family.adjusted_p(test.label), family=family.family, n=test.n,
+                        planned=planned,
                         detectable=detectable, detectable_planned=detectable_margin(*planned, alpha=level,
                                                                                     power=test.power),
                         margin=test.margin, p_upper=test.p_upper)
@@ -120,10 +124,11 @@ def read_claims(claims: Claims, runs: StudyRuns) -> tuple[ClaimReading, ...]:
     for name, attribute, (first, second), question in QUESTIONS:
         test = getattr(claims, attribute)
         planned = (runs.planned.get(first, 0), runs.planned.get(second, 0))
-        if test is None or claims.family is None or min(planned) < 2:
+        family = None if test is None else claims.family_of(test.label)
+        if test is None or family is None or min(planned) < 2:
             readings.append(ClaimReading(name=name, question=question, verdict=Verdict.NOT_TESTED, planned=planned))
         elif isinstance(test, EquivalenceTest):
-            readings.append(_equivalence(name, question, test, claims.family, planned))
+            readings.append(_equivalence(name, question, test, family, planned))
         else:
-            readings.append(_superiority(name, question, test, claims.family, planned))
+            readings.append(_superiority(name, question, test, family, planned))
     return tuple(readings)

@@ -110,18 +110,20 @@ def _walker(result: Replication) -> str:
 def _claims(result: Replication) -> list[str]:
     c = result.claims
     lines = ["## The claims", ""]
-    if c.family is not None:
-        lines += [f"One family for Holm's correction: {c.family.family}, {c.family.size} tests present.", ""]
+    if c.families:
+        lines += ["Holm's correction runs over each experiment's claims: "
+                  + "; ".join(f"{f.family}, {f.size} test{'s' if f.size != 1 else ''} present" for f in c.families)
+                  + ".", ""]
     for name, test, what in (("H1", c.h1, "set 2 (variable body) above set 1 (fixed), one-sided Mann-Whitney"),
                              ("H1, smoothed", c.h1_smoothed, "the same on the final bests scored over "
                               f"{result.rescores.starts if result.rescores else '-'} leaned starts"),
                              ("H3", c.h3, "set 2 above set 1t (its bodies fixed, evolved again)"),
                              ("H4", c.h4, f"set 4 no better than set 3: equivalence within A12 0.5 +- {H4_MARGIN}")):
         if test is not None:
-            lines.append(f"- **{name}** ({what}): {render(test, c.family)}")
+            lines.append(f"- **{name}** ({what}): {render(test, c.family_of(test.label))}")
     lines += [f"- not yet tested: {m}" for m in c.missing]
-    if c.family is not None:
-        lines += ["", f"Holm: {render_family(c.family)}"]
+    if c.families:
+        lines += ["", *(f"- Holm: {render_family(f)}" for f in c.families)]
     return [*lines, ""]
 
 
@@ -138,8 +140,8 @@ def _claim_line(r: ClaimReading) -> str:
         now = ("no margin under 0.5 could be shown" if r.detectable is None else
                f"the smallest margin shown with power 0.8 is {r.detectable:.2f}")
         later = ("none under 0.5" if r.detectable_planned is None else f"{r.detectable_planned:.2f}")
-        reach = (" (the stated margin is out of the study's reach)" if r.detectable_planned is None
-                 or r.detectable_planned > r.margin else "")
+        reach = (f" (so even then equal sets would be shown equivalent within {r.margin:g} less than 8 times "
+                 "in 10)" if r.detectable_planned is None or r.detectable_planned > r.margin else "")
         return (f"{head} within A12 0.5 +- {r.margin:g}: {effect}; at this size {now}; at the planned "
                 f"{_n(r.planned)}, {later}{reach}. The non-superiority half alone (set 4 not better by A12 "
                 f"{0.5 + r.margin:g} or more): p = {r.p_upper:.2g}, unadjusted.")
@@ -154,8 +156,9 @@ def _claim_line(r: ClaimReading) -> str:
 def _reading(result: Replication) -> list[str]:
     if not result.reading:
         return []
-    family = result.claims.family
-    level = "" if family is None else f" (Holm over the {family.size} claims, alpha {family.alpha:g})"
+    families = result.claims.families
+    level = "" if not families else (f" (Holm's correction over each experiment's claims, alpha "
+                                     f"{families[0].alpha:g}; the effects detectable are at its strictest step)")
     lines = ["## What this stage says", "", f"The paper's claims{level}; the tests in full are under "
              "[The claims](#the-claims).", "", *(_claim_line(r) for r in result.reading)]
     k = result.knockout_family
@@ -266,7 +269,7 @@ def _summary(result: Replication) -> dict[str, Any]:
                  for r in result.runs.runs],
         "claims": {k: None if v is None else v.to_dict() for k, v in
                    (("h1", c.h1), ("h1_smoothed", c.h1_smoothed), ("h3", c.h3), ("h4", c.h4))},
-        "holm": None if c.family is None else c.family.to_dict(), "missing": list(c.missing),
+        "holm": [f.to_dict() for f in c.families], "missing": list(c.missing),
         "reading": [r.to_dict() for r in result.reading],
         "rescores": None if result.rescores is None else asdict(result.rescores),
         "knockouts": None if result.knockouts is None else [

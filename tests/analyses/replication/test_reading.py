@@ -14,7 +14,8 @@ PLANNED = SimpleNamespace(planned={"1": 30, "2": 30, "3": 20, "4": 20, "1t": 30}
 
 def _claims(h1=None, h3=None, h4=None):
     present = [t for t in (h1, h3, h4) if t is not None]
-    return Claims(h1=h1, h1_smoothed=None, h3=h3, h4=h4, family=holm(present, family="test claims"), missing=())
+    return Claims(h1=h1, h1_smoothed=None, h3=h3, h4=h4, families=(holm(present, family="test claims"),),
+                  missing=())
 
 
 def test_a_clear_effect_is_shown_and_the_others_are_told_apart():

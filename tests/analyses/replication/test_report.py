@@ -76,7 +76,9 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     s1, s2 = result.runs.fitness("1"), result.runs.fitness("2")
     u = stats.mannwhitneyu(s2, s1, alternative="greater")
     assert c.h1.u == u.statistic and c.h1.a12.estimate == pytest.approx(u.statistic / 9)
-    assert c.family.size == 3 and c.family.adjusted_p(c.h1.label) >= c.h1.p
+    assert [f.size for f in c.families] == [2, 1]  # H1 and H3 without blocks; H4 with them
+    assert c.family_of(c.h1.label).adjusted_p(c.h1.label) >= c.h1.p
+    assert c.family_of(c.h4.label).adjusted_p(c.h4.label) == c.h4.p  # a family of one
     assert [s.label for s in result.sets] == ["1", "2", "3", "4", "1t"]
     by_set = {s.label: s for s in result.knockouts.sets}
     for label in ("2", "4"):
