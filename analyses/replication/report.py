@@ -261,6 +261,10 @@ def _summary(result: Replication) -> dict[str, Any]:
     c = result.claims
     return clean({
         "study": result.study.name, "stage": result.runs.stage_text,
+        "settings": {"planned": dict(result.runs.planned), "first_stage": result.study.first_stage,
+                     "rescore_starts": None if result.rescores is None else result.rescores.starts,
+                     "knockouts": result.knockouts is not None, "gaits": bool(result.gaits),
+                     "h4_margin": H4_MARGIN, "alpha": c.families[0].alpha if c.families else None},
         "physics": result.study.physics.to_dict(), "protocol": result.study.ga.to_dict(),
         "ga": result.study.ga.to_dict(), "stores": [f"{r.path.parent.name}/{r.path.name}" for r in result.runs.runs],
         "sets": [asdict(s) for s in result.sets],
