@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import sqlite3
+import statistics
 from collections.abc import Callable
 from contextlib import closing, suppress
 from dataclasses import dataclass
@@ -173,8 +174,12 @@ class StudyStatus:
     Attributes:
         sets: One row a set.
         generations_left: Generations still to evolve (a run's initial population counts as one).
-        seconds_per_generation: The mean evaluation time a generation of the archived runs took, or
-            ``None`` before any run is archived.
+        seconds_per_generation: The median evaluation time a generation took over the ``paced_on``
+            runs archived last, or ``None`` before any run is archived. The runs archived last tell
+            the pace of the machine and load now: a mean over every run would carry the pace of a
+            run that shared its cores with other work (measured: 1.1-9.6 s a generation over one
+            study's archives, 1.1-1.6 on quiet cores).
+        paced_on: How many runs that pace was taken over.
         stage: The stage the study has reached: every run of stage 1 archived gives 1, of all gives 2.
     """
 
@@ -182,6 +187,7 @@ class StudyStatus:
     generations_left: int
     seconds_per_generation: float | None
     stage: int
+    paced_on: int = 0
 
     @property
     def seconds_left(self) -> float | None:
@@ -189,6 +195,10 @@ class StudyStatus:
         if self.seconds_per_generation is None:
             return None
         return self.generations_left * self.seconds_per_generation
+
+
+PACE_RUNS = 5
+"""Runs archived last whose median pace estimates the time left."""
 
 
 def _progress(path: Path) -> int:
@@ -204,12 +214,13 @@ def _progress(path: Path) -> int:
 def study_status(study: StudyFile, *, stage: int | None = None) -> StudyStatus:
     """The study's status from its archives and work stores (nothing is written)."""
     archives = check_archives(study)
-    rows, left, spent, gens = [], 0, 0.0, 0
+    rows, left, paces = [], 0, []
     per_run = study.ga.generations + 1
     for path in archives.values():
         with closing(open_store(path, mode="read")) as con:
-            (seconds,) = con.execute("SELECT seconds FROM runs WHERE run = 0").fetchone()
-        spent, gens = spent + seconds, gens + per_run
+            seconds, updated = con.execute("SELECT seconds, updated FROM runs WHERE run = 0").fetchone()
+        paces.append((str(updated), seconds / per_run))
+    recent = [pace for _, pace in sorted(paces)[-PACE_RUNS:]]
     runs = planned_runs(study, stage=stage)
     for plan in study.sets:
         mine = [r for r in runs if r.label == plan.label]
@@ -227,7 +238,7 @@ def study_status(study: StudyFile, *, stage: int | None = None) -> StudyStatus:
     first = planned_runs(study, stage=1)
     reached = 2 if all(r.name in archives for r in planned_runs(study)) else (
         1 if all(r.name in archives for r in first) else 0)
-    return StudyStatus(tuple(rows), left, spent / gens if gens else None, reached)
+    return StudyStatus(tuple(rows), left, statistics.median(recent) if recent else None, reached, len(recent))
 
 
 def _evolve_one(study: StudyFile, run: PlannedRun, problem: dict[str, Any], start: Callable[[Any], Executor],

@@ -42,7 +42,8 @@ def print_status(study: StudyFile, stage: int | None, out: TextIO | None = None)
         going = ", ".join(f"seed {seed} at generation {g}" for seed, g in s.in_progress) or "-"
         print(f"{s.label:>5} {s.archived:>9} {s.planned:>8}  {going}", file=out)
     pace = ("" if status.seconds_per_generation is None
-            else f" at {status.seconds_per_generation:.2f} s a generation (the archived runs' evaluation time)")
+            else f" at {status.seconds_per_generation:.2f} s a generation (the median of the "
+                 f"{status.paced_on} run{'s' if status.paced_on != 1 else ''} archived last)")
     if status.stage == 2:
         print("every run archived", file=out)
         return

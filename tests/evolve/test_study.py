@@ -234,3 +234,22 @@ def test_a_study_keeps_at_most_five_executors_open_the_least_recently_used_close
     assert made["b"].closed and made["c"].closed  # the least recently used went first
     executors.close()
     assert all(f.closed for f in made.values())
+
+
+def test_the_time_left_goes_at_the_pace_of_the_runs_archived_last(tmp_path):
+    from evolve.study import PACE_RUNS
+
+    study = read_study(_study(tmp_path))
+    run_study(study, SerialExecutor)
+    archives = sorted(study.archive.glob("*.lineage"))
+    assert len(archives) == 6 > PACE_RUNS
+    per_run = study.ga.generations + 1
+    # the oldest run shared its cores (100 s a generation); the others went at 1, 2, 3, 4 and 5
+    for i, path in enumerate(archives):
+        con = sqlite3.connect(path)
+        with con:
+            con.execute("UPDATE runs SET seconds = ?, updated = ?", (per_run * (100 if i == 0 else i),
+                                                                     f"2026-01-0{i + 1}T00:00:00+00:00"))
+        con.close()
+    status = study_status(study)
+    assert status.paced_on == PACE_RUNS and status.seconds_per_generation == 3.0  # the median of 1-5, not 100
