@@ -191,7 +191,7 @@ class StudyStatus:
 
     @property
     def seconds_left(self) -> float | None:
-        """The estimated time left at the archived runs' pace (``None`` if unknown)."""
+        """The estimated time left at the pace of the runs archived last (``None`` if unknown)."""
         if self.seconds_per_generation is None:
             return None
         return self.generations_left * self.seconds_per_generation
