@@ -54,7 +54,8 @@ def draw_curves(ax: Axes, runs: Sequence[ArchivedRun], label: str, *, title: str
     ax.set_ylabel("best fitness (ul)")
     ax.set_title(title or f"set {label}")
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower right", fontsize=8)  # best-so-far curves rise: the lower right stays empty
+    # below the axes: once runs plateau, no corner of the plot is free of curves
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=8, frameon=False)
 
 
 def draw_means(ax: Axes, runs_by_set: dict[str, Sequence[ArchivedRun]], *, title: str) -> None:
@@ -93,9 +94,10 @@ def draw_body_distances(ax: Axes, runs: Sequence[ArchivedRun], names: Sequence[s
                    label="final bests" if j == 0 else None)
     ax.plot([], [], color="0.5", label="final populations (boxes)")
     ax.set_xticks(np.arange(n), [x.replace("_", " ") for x in names], rotation=20, ha="right", fontsize=8)
-    ax.set_ylim(0, 0.52)
+    ax.set_ylim(0, 0.6)  # nothing lies beyond 0.5 (a range's end): the legend goes above it
     ax.axhline(0.5, color="0.7", ls=":", lw=1)
+    ax.set_yticks(np.arange(0, 0.51, 0.1))
     ax.set_ylabel("distance from the default body\n(share of the locus's range)")
     ax.set_title(f"set {label}: bodies at the end of evolution")
     ax.grid(alpha=0.3, axis="y")
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper center", fontsize=8, ncol=2, frameon=False)

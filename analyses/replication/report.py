@@ -38,7 +38,7 @@ def _figures(result: Replication, folder: ReportFolder) -> list[str]:
     sets = list(result.sets)
     if not sets:
         return names
-    fig, axes = plt.subplots(1, len(sets), figsize=(4.0 * len(sets), 3.6), sharey=True, squeeze=False)
+    fig, axes = plt.subplots(1, len(sets), figsize=(4.0 * len(sets), 4.4), sharey=True, squeeze=False)
     for ax, s in zip(axes[0], sets, strict=True):
         plural = "s" if s.runs != 1 else ""
         draw_curves(ax, result.runs.of(s.label), s.label, title=f"set {s.label} ({s.runs} run{plural})")
@@ -164,14 +164,20 @@ def _reading(result: Replication) -> list[str]:
     k = result.knockout_family
     if k is not None and result.knockouts is not None:
         for s in result.knockouts.sets:
-            for test, measure in ((s.test, "its Moebius part"), (s.paper_test, "the paper's measure")):
+            for test, measure in ((s.test, "measured by their Moebius part"),
+                                  (s.paper_test, "measured as the paper did: the child minus the child with its "
+                                                 "body edits undone")):
                 if test is None:
                     continue
-                verdict = "shown" if k.is_rejected(test.label) else "not shown"
+                shown = k.is_rejected(test.label)
+                detectable = None if shown else test.detectable_at(k.alpha / k.size)
+                power = ("" if shown else "; this many pairs could detect no r_rb" if detectable is None else
+                         f"; this many pairs would find an r_rb of {detectable:.2f} or more 8 times in 10")
                 lines.append(f"- **Knockouts, set {s.label}**: do body edits add more than random body edits of "
-                             f"the same kinds and sizes ({measure})? **{verdict.capitalize()}**: r_rb = "
-                             f"{test.r_rb.estimate:.2f} [{test.r_rb.low:.2f}, {test.r_rb.high:.2f}], Holm p = "
-                             f"{k.adjusted_p(test.label):.2g} over {test.nonzero} pairs.")
+                             f"the same kinds and sizes on the same parent ({measure})? "
+                             f"**{'Shown' if shown else 'Not shown'}**: r_rb = {test.r_rb.estimate:.2f} "
+                             f"[{test.r_rb.low:.2f}, {test.r_rb.high:.2f}], Holm p = "
+                             f"{k.adjusted_p(test.label):.2g} over {test.nonzero} pairs{power}.")
     return [*lines, ""]
 
 
