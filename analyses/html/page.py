@@ -197,7 +197,8 @@ def _toc(entries: list[tuple[str, str]]) -> str:
 
 def _study(st: Study, level: int, ids: _Ids) -> str:
     prefix = f"{st.anchor}-" if st.anchor else ""
-    link = _linker(st.links)
+    # a README's link to its own section ("#the-claims") lands on that section's id, which an index prefixes
+    link = _linker(st.links, lambda href: f"#{prefix}{href[1:]}" if prefix and href[:1] == "#" and href[1:] else href)
     article_id = ids.take(st.anchor or "study")
     body = [_blocks(st.intro, prefix, ids, link)]
     toc = []

@@ -53,6 +53,15 @@ def test_an_index_gives_every_entry_an_anchor_its_table_links_to():
     assert "not stated in the folder" in page and "<td>p1</td>" in page
 
 
+def test_a_readme_link_to_its_own_section_lands_inside_an_index():
+    study = Study("S", intro=(Prose("See [the claims](#the-claims)."),), sections=(Section("The claims", ()),))
+    alone = build_page(study)
+    assert 'href="#the-claims"' in alone and 'id="the-claims"' in alone
+    page = build_page(Index("All", (study, study)))  # the same study twice: each link stays in its own article
+    targets = re.findall(r'<a href="#([^"]+)">the claims</a>', page)
+    assert len(targets) == 2 and len(set(targets)) == 2 and all(f'id="{t}"' in page for t in targets)
+
+
 def test_a_missing_figure_is_said_on_the_page():
     page = build_page(Study("T", intro=(Figure("gone.png", "a plot", None), Figure("ok.png", "b", png(3, 3)))))
     assert "<code>gone.png</code> (a plot) is named here but the folder does not hold it" in page
