@@ -23,7 +23,7 @@ from analyses.output.figures import save_figure
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.replication.claims import H4_MARGIN
-from analyses.replication.figures import draw_body_distances, draw_curves, draw_means
+from analyses.replication.figures import colour, draw_body_distances, draw_curves, draw_means
 from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.reading import ClaimReading, Verdict
 from analyses.replication.study_result import Replication
@@ -31,6 +31,10 @@ from analyses.stats import draw_ecdfs, ecdfs, render, render_family
 from evolve.study import format_seconds
 from landscape.evaluation import WALK_MIN_DISTANCE
 from landscape.registry import rebuild
+
+
+# the two experiments (Holm's families), one panel each in the figures that compare sets
+PANELS = (("a) without mass blocks", ("1", "2", "1t")), ("b) with mass blocks", ("3", "4")))
 
 
 def _figures(result: Replication, folder: ReportFolder) -> list[str]:
@@ -46,8 +50,9 @@ def _figures(result: Replication, folder: ReportFolder) -> list[str]:
     fig.tight_layout()
     save_figure(fig, folder.file("fitness.png"))
     names.append("fitness.png")
+    others = tuple(s.label for s in sets if not any(s.label in labels for _, labels in PANELS))
     panels = [(title, {x: result.runs.of(x) for x in labels if any(s.label == x for s in sets)})
-              for title, labels in (("a) without mass blocks", ("1", "2", "1t")), ("b) with mass blocks", ("3", "4")))]
+              for title, labels in (*PANELS, ("other sets", others))]
     panels = [(t, by) for t, by in panels if by]
     if panels:
         fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 3.8), squeeze=False)
@@ -58,11 +63,17 @@ def _figures(result: Replication, folder: ReportFolder) -> list[str]:
         fig.tight_layout()
         save_figure(fig, folder.file("means.png"))
         names.append("means.png")
-    groups = {f"set {s.label}": result.runs.fitness(s.label) for s in sets if s.runs >= 2}
-    if groups:  # an ECDF (and its band) needs two runs
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        draw_ecdfs(ax, ecdfs(groups), xlabel="final best fitness (ul)")
-        ax.set_title("Final bests: empirical distribution per set (sets of 2 runs or more)")
+    # an ECDF (and its band) needs two runs; one panel per experiment, as Holm's families are, so bands stay legible
+    groups = [(t, {x: result.runs.fitness(x) for x in by if len(by[x]) >= 2}) for t, by in panels]
+    groups = [(t, g) for t, g in groups if g]
+    if groups:
+        fig, axes = plt.subplots(1, len(groups), figsize=(5.2 * len(groups), 4.0), sharex=True, squeeze=False)
+        for ax, (title, g) in zip(axes[0], groups, strict=True):
+            draw_ecdfs(ax, ecdfs({f"set {x}": v for x, v in g.items()}), xlabel="final best fitness (ul)",
+                       colours=[colour(x) for x in g])
+            ax.set_title(title)
+        fig.suptitle("Final bests: empirical distribution per set (bands: 95 % DKW; sets of 2 runs or more)",
+                     y=0.99, fontsize=10)
         fig.tight_layout()
         save_figure(fig, folder.file("ecdf.png"))
         names.append("ecdf.png")
@@ -181,6 +192,14 @@ def _reading(result: Replication) -> list[str]:
     return [*lines, ""]
 
 
+def _cost(r: Any) -> str:
+    """The wall time, saying when the cache answered part of it (a remade report simulates only what is new)."""
+    if not r.from_cache:
+        return format_seconds(r.seconds)
+    return (f"{format_seconds(r.seconds)} this time, with {r.from_cache} of the {r.evaluations} evaluations read "
+            "from the cache of earlier remakes")
+
+
 def _rescores(result: Replication) -> list[str]:
     r = result.rescores
     if r is None:
@@ -188,7 +207,7 @@ def _rescores(result: Replication) -> list[str]:
     lines = ["## The winner's curse, and the bodies' share", "",
              f"Every final best scored again as the lower median of {r.starts} leaned starts, and each variable-body "
              "final controller on the default body (every body gene at the middle of its range, set 1's body), one "
-             f"start: {r.evaluations} evaluations, {r.simulations} simulations, {format_seconds(r.seconds)}.", "",
+             f"start: {r.evaluations} evaluations, {r.simulations} simulations, {_cost(r)}.", "",
              "| set | median as evolved | median smoothed | median drop | median on the default body |",
              "|---|---|---|---|---|"]
     for s in result.sets:

@@ -13,7 +13,8 @@ import numpy as np
 from analyses.stats.empirical_cdf import ECDF
 
 
-def draw_ecdfs(ax: Any, ecdfs: Sequence[ECDF], *, xlabel: str = "final best", band: bool = True) -> None:
+def draw_ecdfs(ax: Any, ecdfs: Sequence[ECDF], *, xlabel: str = "final best", band: bool = True,
+               colours: Sequence[str] | None = None) -> None:
     """Each ECDF as a step curve (with its simultaneous band shaded), labelled with its group and n.
 
     Args:
@@ -21,11 +22,13 @@ def draw_ecdfs(ax: Any, ecdfs: Sequence[ECDF], *, xlabel: str = "final best", ba
         ecdfs: The groups' ECDFs.
         xlabel: The measure's name.
         band: Shade each curve's DKW band.
+        colours: One colour a group, so a group keeps its colour across figures (default: matplotlib's cycle).
     """
-    for e in ecdfs:
+    for i, e in enumerate(ecdfs):
         x = np.concatenate([[e.values[0]], e.values])
         y = np.concatenate([[0.0], e.probabilities])
-        (line,) = ax.step(x, y, where="post", label=f"{e.name} (n = {e.n})")
+        colour = {"color": colours[i]} if colours is not None else {}
+        (line,) = ax.step(x, y, where="post", label=f"{e.name} (n = {e.n})", **colour)
         if band:
             ax.fill_between(x, np.clip(y - e.band, 0, 1), np.clip(y + e.band, 0, 1), step="post",
                             color=line.get_color(), alpha=0.12, lw=0)
