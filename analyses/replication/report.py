@@ -32,7 +32,6 @@ from evolve.study import format_seconds
 from landscape.evaluation import WALK_MIN_DISTANCE
 from landscape.registry import rebuild
 
-
 # the two experiments (Holm's families), one panel each in the figures that compare sets
 PANELS = (("a) without mass blocks", ("1", "2", "1t")), ("b) with mass blocks", ("3", "4")))
 
