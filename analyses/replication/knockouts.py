@@ -64,11 +64,14 @@ class Knockouts:
         sets: One a set with improvements.
         evaluations: Genomes evaluated (cached genomes counted once).
         seconds: Wall time.
+        simulated: Of those, the genomes simulated this time (the rest came from the cache, so ``seconds``
+            is not what they cost).
     """
 
     sets: tuple[SetKnockouts, ...]
     evaluations: int
     seconds: float
+    simulated: int | None = None
 
 
 def null_edits(edits: list[Edit], parent: np.ndarray, layout: Any, rng: np.random.Generator) -> list[Edit]:
@@ -99,6 +102,7 @@ def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *,
     """Every improvement of every archived run knocked out, each body-editing one against its null."""
     t0 = time.perf_counter()
     evaluated = 0
+    simulated_before: dict[int, tuple[Evaluator, int]] = {}  # each evaluator met, with its count at first meeting
     sets = []
     for plan_ in runs.study.sets:
         mine = runs.of(plan_.label)
@@ -108,6 +112,7 @@ def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *,
             with Lineage(run.path) as lin:
                 problem = lin.rebuild(0)
                 ev = evaluator_for(problem)
+                simulated_before.setdefault(id(ev), (ev, ev.simulated))
                 got = knockout_events(lin, improvements(lin), lambda _p, ev=ev: ev)
                 rng = spawned(seed, run.seed)
                 mine_null = [_null_of(e, lin, problem, ev, rng) for e in got if e.knockout.morphology_edits]
@@ -127,7 +132,8 @@ def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *,
                                   names=(f"set {plan_.label} body edits (paper's measure)", "random body edits"),
                                   seed=seed)
         sets.append(SetKnockouts(plan_.label, summary, tuple(events), tuple(nulls), test, paper))
-    return Knockouts(sets=tuple(sets), evaluations=evaluated, seconds=time.perf_counter() - t0)
+    simulated = sum(ev.simulated - n for ev, n in simulated_before.values())
+    return Knockouts(sets=tuple(sets), evaluations=evaluated, seconds=time.perf_counter() - t0, simulated=simulated)
 
 
 def _relabel(event: KnockoutEvent, label: str) -> KnockoutEvent:

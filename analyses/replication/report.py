@@ -199,6 +199,12 @@ def _cost(r: Any) -> str:
             "from the cache of earlier remakes")
 
 
+def _simulated(k: Any) -> str:
+    if k.simulated is None or k.simulated >= k.evaluations:
+        return ""
+    return f" ({k.simulated:,} simulated this time, the rest read from the cache of earlier remakes)"
+
+
 def _rescores(result: Replication) -> list[str]:
     r = result.rescores
     if r is None:
@@ -245,7 +251,8 @@ def _knockouts(result: Replication) -> list[str]:
     lines = ["## Knockouts over every run", "",
              "Every best-so-far improvement of every archived run knocked out against its parent (the paper's Fig. 5 "
              "over all of them); each that edits the body is matched with random edits of the same kinds and sizes "
-             f"on the same parent. {k.evaluations:,} genomes evaluated, {format_seconds(k.seconds)}.", "",
+             f"on the same parent. {k.evaluations:,} genomes evaluated{_simulated(k)}, "
+             f"{format_seconds(k.seconds)}.", "",
              "| set | improvements | with body and control edits | total gain (ul) | morphology share (Moebius part) | "
              "morphology share (paper: child minus body undone) | positive interaction share |",
              "|---|---|---|---|---|---|---|"]

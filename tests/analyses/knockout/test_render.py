@@ -106,4 +106,4 @@ def test_a_computed_report_is_written_after_its_store_is_gone(synthetic_store, t
     finally:
         moved.rename(synthetic_store)
     assert _files(tmp_path / "a") == _files(tmp_path / "b")
-    assert "individual %d" % report.focus.individual in (tmp_path / "a" / "README.md").read_text()
+    assert f"individual {report.focus.individual}" in (tmp_path / "a" / "README.md").read_text()

@@ -100,6 +100,13 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     settings = json.loads((tmp_path / "summary.json").read_text())["settings"]
     assert settings["planned"] == {"1": 3, "2": 3, "3": 3, "4": 3, "1t": 3} and settings["knockouts"] is True
     assert (tmp_path / "study.toml").exists() and len(list((tmp_path / "archive").iterdir())) == 15
+    assert 0 < result.knockouts.simulated <= result.knockouts.evaluations
+    replicate(study, knockouts=True, cache=tmp_path / "c.db")
+    again = replicate(study, knockouts=True, cache=tmp_path / "c.db")  # all read from the cache: the same tests
+    assert again.knockouts.simulated == 0 and again.knockouts.evaluations == result.knockouts.evaluations
+    assert [s.test for s in again.knockouts.sets] == [s.test for s in result.knockouts.sets]
+    write_replication(again, tmp_path / "again")
+    assert "genomes evaluated (0 simulated this time" in (tmp_path / "again" / "README.md").read_text()
 
 
 def test_the_biped_final_bests_are_scored_again_on_the_smoothed_landscape(tmp_path):
