@@ -25,7 +25,17 @@ import numpy as np
 
 from analyses.replication.collect import StudyRuns
 from analyses.replication.rescore import Rescores
-from analyses.stats import EquivalenceTest, GroupComparison, HolmFamily, compare_groups, equivalence_test, holm
+from analyses.stats import (
+    EquivalenceTest,
+    GroupComparison,
+    HolmFamily,
+    PairedComparison,
+    compare_groups,
+    compare_pairs,
+    equivalence_test,
+    holm,
+)
+from landscape.registry import rebuild
 
 FAMILY = "the claims without mass blocks (H1, H1 smoothed, H3)"
 BLOCKS_FAMILY = "the claims with mass blocks (H4)"
@@ -48,6 +58,8 @@ class Claims:
         families: Holm's correction over each experiment's tests present (without mass blocks, then
             with them; an experiment with none is left out).
         missing: Claims left out, each with why.
+        h3_paired: H3 again, each set-2 run paired with the set-1t run that holds its body (one-sided
+            Wilcoxon signed-rank): a check on the unpaired test, outside the families.
     """
 
     h1: GroupComparison | None
@@ -56,6 +68,7 @@ class Claims:
     h4: EquivalenceTest | None
     families: tuple[HolmFamily, ...]
     missing: tuple[str, ...]
+    h3_paired: PairedComparison | None = None
 
     def family_of(self, label: str) -> HolmFamily | None:
         """The family that holds the test ``label`` (None when none does)."""
@@ -66,11 +79,22 @@ def _enough(*groups: np.ndarray) -> bool:
     return all(g.size >= 2 for g in groups)
 
 
+def transplant_pairs(runs: StudyRuns) -> tuple[np.ndarray, np.ndarray]:
+    """The final bests of set 2 and of set 1t, paired by body: run i of set 1t holds set 2's run i's body."""
+    mine = runs.of("2")
+    if not mine:
+        return np.zeros(0), np.zeros(0)
+    loci = rebuild(mine[0].problem).layout.morphology_loci
+    pairs = [(r.fitness, t.fitness) for t in runs.of("1t") for r in mine
+             if np.array_equal(t.full_genome[loci], r.body_genes)]
+    return np.array([a for a, _ in pairs], dtype=float), np.array([b for _, b in pairs], dtype=float)
+
+
 def assess_claims(runs: StudyRuns, rescores: Rescores | None, *, alpha: float = 0.05, seed: int = 0) -> Claims:
     """Tests H1 (also smoothed), H3 and H4 on whatever the study holds so far."""
     missing = []
     s1, s2, s3, s4, s1t = (runs.fitness(x) for x in ("1", "2", "3", "4", "1t"))
-    h1 = h1s = h3 = h4 = None
+    h1 = h1s = h3 = h4 = h3p = None
     if _enough(s1, s2):
         h1 = compare_groups(s2, s1, names=("set 2", "set 1"), alpha=alpha, seed=seed)
     else:
@@ -82,6 +106,9 @@ def assess_claims(runs: StudyRuns, rescores: Rescores | None, *, alpha: float = 
         missing.append("H1 smoothed: needs the rescoring, and 2 archived runs in sets 1 and 2")
     if _enough(s2, s1t):
         h3 = compare_groups(s2, s1t, names=("set 2", "set 1t"), alpha=alpha, seed=seed)
+        paired = transplant_pairs(runs)
+        if paired[0].size >= 2:
+            h3p = compare_pairs(*paired, names=("set 2", "set 1t with its body"), alpha=alpha, seed=seed)
     else:
         missing.append("H3: sets 2 and 1t need 2 archived runs each")
     if _enough(s3, s4):
@@ -93,4 +120,5 @@ def assess_claims(runs: StudyRuns, rescores: Rescores | None, *, alpha: float = 
         present = [t for t in tests if t is not None]
         if present:
             families.append(holm(present, family=name, alpha=alpha))
-    return Claims(h1=h1, h1_smoothed=h1s, h3=h3, h4=h4, families=tuple(families), missing=tuple(missing))
+    return Claims(h1=h1, h1_smoothed=h1s, h3=h3, h4=h4, families=tuple(families), missing=tuple(missing),
+                  h3_paired=h3p)

@@ -73,8 +73,8 @@ class ClaimReading:
 
 
 QUESTIONS = (("H1", "h1", ("2", "1"), "does a variable body (set 2) evolve fitter walkers than a fixed one (set 1)?"),
-             ("H1 smoothed", "h1_smoothed", ("2", "1"), "does it hold on the final bests scored again over "
-                                             "leaned starts (the winner's curse taken out)?"),
+             ("H1 smoothed", "h1_smoothed", ("2", "1"), "does it hold on the same final bests scored again "
+                                             "over several starts, not only the one they were selected on?"),
              ("H3", "h3", ("2", "1t"), "does the search through the body matter beyond the body found (set 2 "
                                        "above set 1t, its bodies fixed and evolved again)?"),
              ("H4", "h4", ("4", "3"), "are mass-block bodies no easier when variable (set 4 equivalent to set 3)?"))

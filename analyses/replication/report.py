@@ -34,6 +34,7 @@ from landscape.registry import rebuild
 
 # the two experiments (Holm's families), one panel each in the figures that compare sets
 PANELS = (("a) without mass blocks", ("1", "2", "1t")), ("b) with mass blocks", ("3", "4")))
+FIXED_OF = {"2": "1", "4": "3"}  # each variable set's fixed counterpart, whose body is the variable one's default
 
 
 def _figures(result: Replication, folder: ReportFolder) -> list[str]:
@@ -92,8 +93,9 @@ def _figures(result: Replication, folder: ReportFolder) -> list[str]:
 
 def _table(result: Replication) -> list[str]:
     lines = ["| set | what | runs | median final best (ul) | quartiles | best | real walkers (final best) | "
-             "runs that found one | ERT to the first real walker (evaluations) | how the final bests stopped | "
-             "alternating touchdowns (median) | CoM height / body height | evaluation time |",
+             "runs that bred one (any generation) | ERT to the first real walker (evaluations) | "
+             "how the final bests stopped | alternating touchdowns (median) | "
+             "CoM height / body height (final bests' bodies, median) | evaluation time |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in result.sets:
         ert = "-" if s.first_walker is None else (
@@ -113,8 +115,9 @@ def _walker(result: Replication) -> str:
             f"stopped when it fell (`fallen`: the waist down to the knees), when both feet left the ground at "
             f"once (`feet_off_ground`), when it turned more than 90 degrees (`twisted`), or went all {steps} "
             "steps (`completed`, walker or not). The ERT is IOHanalyzer's fixed-target expected running time: "
-            "the evaluations of all runs up to their first real walker (or their whole budget) over the runs "
-            "that found one, with a 95 % bootstrap interval over runs (inf: a resample with none).")
+            "the evaluations of all runs up to the end of the generation of their first real walker (or "
+            "their whole budget) over the runs that bred one, with a 95 % bootstrap interval over runs (inf: "
+            "a resample with none).")
 
 
 def _claims(result: Replication) -> list[str]:
@@ -125,12 +128,16 @@ def _claims(result: Replication) -> list[str]:
                   + "; ".join(f"{f.family}, {f.size} test{'s' if f.size != 1 else ''} present" for f in c.families)
                   + ".", ""]
     for name, test, what in (("H1", c.h1, "set 2 (variable body) above set 1 (fixed), one-sided Mann-Whitney"),
-                             ("H1, smoothed", c.h1_smoothed, "the same on the final bests scored over "
-                              f"{result.rescores.starts if result.rescores else '-'} leaned starts"),
+                             ("H1, smoothed", c.h1_smoothed, "the same on the final bests scored again over "
+                              f"{_starts(result.rescores.starts, result) if result.rescores else '-'}"),
                              ("H3", c.h3, "set 2 above set 1t (its bodies fixed, evolved again)"),
                              ("H4", c.h4, f"set 4 no better than set 3: equivalence within A12 0.5 +- {H4_MARGIN}")):
         if test is not None:
             lines.append(f"- **{name}** ({what}): {render(test, c.family_of(test.label))}")
+    if c.h3_paired is not None:
+        lines.append(f"- **H3, paired by body** (run i of set 1t holds the body of set 2's run i, so the runs pair; "
+                     "one-sided Wilcoxon signed-rank, a check on the unpaired test, outside Holm's families): "
+                     f"{render(c.h3_paired)}")
     lines += [f"- not yet tested: {m}" for m in c.missing]
     if c.families:
         lines += ["", *(f"- Holm: {render_family(f)}" for f in c.families)]
@@ -158,9 +165,11 @@ def _claim_line(r: ClaimReading) -> str:
     if r.verdict is Verdict.SHOWN:
         return f"{head}: {effect}."
     now = ("no A12 could have been detected" if r.detectable is None else
-           f"an A12 of {r.detectable:.2f} or more would have been found 8 times in 10")
+           f"an A12 of {r.detectable:.2f} or more would have been detected with power 0.8")
     later = ("none would be" if r.detectable_planned is None else f"{r.detectable_planned:.2f} or more would be")
-    return f"{head}: {effect}; at this size {now}; at the planned {_n(r.planned)}, {later}."
+    short = (f" (so an effect the size of the one seen, {r.a12:.2f}, would be missed more than 2 times in 10 even "
+             "then)" if r.detectable_planned is not None and 0.5 < r.a12 < r.detectable_planned else "")
+    return f"{head}: {effect}; at this size {now}; at the planned {_n(r.planned)}, {later}{short}."
 
 
 def _reading(result: Replication) -> list[str]:
@@ -168,7 +177,8 @@ def _reading(result: Replication) -> list[str]:
         return []
     families = result.claims.families
     level = "" if not families else (f" (Holm's correction over each experiment's claims, alpha "
-                                     f"{families[0].alpha:g}; the effects detectable are at its strictest step)")
+                                     f"{families[0].alpha:g}; each detectable effect is the smallest detected "
+                                     "with power 0.8 at Holm's strictest level, alpha / k, over k claims)")
     lines = ["## What this stage says", "", f"The paper's claims{level}; the tests in full are under "
              "[The claims](#the-claims).", "", *(_claim_line(r) for r in result.reading)]
     k = result.knockout_family
@@ -182,19 +192,33 @@ def _reading(result: Replication) -> list[str]:
                 shown = k.is_rejected(test.label)
                 detectable = None if shown else test.detectable_at(k.alpha / k.size)
                 power = ("" if shown else "; this many pairs could detect no r_rb" if detectable is None else
-                         f"; this many pairs would find an r_rb of {detectable:.2f} or more 8 times in 10")
-                lines.append(f"- **Knockouts, set {s.label}**: do body edits add more than random body edits of "
-                             f"the same kinds and sizes on the same parent ({measure})? "
-                             f"**{'Shown' if shown else 'Not shown'}**: r_rb = {test.r_rb.estimate:.2f} "
-                             f"[{test.r_rb.low:.2f}, {test.r_rb.high:.2f}], Holm p = "
-                             f"{k.adjusted_p(test.label):.2g} over {test.nonzero} pairs{power}.")
+                         f"; this many pairs would detect an r_rb of {detectable:.2f} or more with power 0.8")
+                marginal = (" (its two-sided 95 % interval reaches 0: a marginal result)"
+                            if shown and test.r_rb.low <= 0 else "")
+                lean = (" This measure scores a child kept for its fitness against random children that were not, "
+                        "so it leans toward shown; the Moebius part is the fairer test."
+                        if test is s.paper_test else "")
+                lines.append(f"- **Knockouts, set {s.label}**: do the body edits of its improvements score higher "
+                             f"than random edits of as many loci of each kind (fresh uniform genes) on the same parent "
+                             f"({measure})? **{'Shown' if shown else 'Not shown'}**: r_rb = "
+                             f"{test.r_rb.estimate:.2f} [{test.r_rb.low:.2f}, {test.r_rb.high:.2f}], Holm p = "
+                             f"{k.adjusted_p(test.label):.2g} over {test.nonzero} pairs{power}{marginal}.{lean}")
     return [*lines, ""]
+
+
+def _starts(k: int, result: Replication) -> str:
+    """The smoothed landscape's starts in words: standing still, then pairs leaned north and south."""
+    lean = result.study.physics.start_lean
+    pairs = " and ".join(f"+-{(i + 1) * lean:g}" for i in range(k // 2))
+    return f"{k} starts (standing still, and leaned {pairs} rad)" if k > 1 else "1 start (standing still)"
 
 
 def _cost(r: Any) -> str:
     """The wall time, saying when the cache answered part of it (a remade report simulates only what is new)."""
     if not r.from_cache:
         return format_seconds(r.seconds)
+    if r.from_cache >= r.evaluations:
+        return f"all read from the cache of earlier remakes (none simulated this time, {format_seconds(r.seconds)})"
     return (f"{format_seconds(r.seconds)} this time, with {r.from_cache} of the {r.evaluations} evaluations read "
             "from the cache of earlier remakes")
 
@@ -210,10 +234,13 @@ def _rescores(result: Replication) -> list[str]:
     if r is None:
         return []
     lines = ["## The winner's curse, and the bodies' share", "",
-             f"Every final best scored again as the lower median of {r.starts} leaned starts, and each variable-body "
-             "final controller on the default body (every body gene at the middle of its range, set 1's body), one "
-             f"start: {r.evaluations} evaluations, {r.simulations} simulations, {_cost(r)}.", "",
-             "| set | median as evolved | median smoothed | median drop | median on the default body |",
+             f"Every final best scored again as the lower median of {_starts(r.starts, result)}, and each "
+             "variable-body final controller on the default body (every body gene at the middle of its range: set "
+             "1's body for set 2, set 3's for set 4), from the one standing start it was evolved on: "
+             f"{r.evaluations} evaluations ({r.simulations} simulations), {_cost(r)}. The drop is each run's own "
+             "(as evolved minus smoothed), and its median is given; the default body's scores, from one start, "
+             "compare with the scores as evolved.", "",
+             "| set | median as evolved | median smoothed | median drop | median on the default body (one start) |",
              "|---|---|---|---|---|"]
     for s in result.sets:
         f, sm = r.of(s.label, "fitness"), r.of(s.label, "smoothed")
@@ -236,12 +263,17 @@ def _bodies(result: Replication) -> list[str]:
         cells = ", ".join(f"{layout.names[i]} {np.median(best[:, j]):.2f} (population {np.median(pop[:, j]):.2f})"
                           for j, i in enumerate(layout.morphology_loci))
         ratios = sorted((r.fitness, r.com_height_ratio) for r in runs)[-3:]
+        fixed = next((x for x in result.sets if x.label == FIXED_OF.get(s.label)), None)
+        own = f"; the fixed body of set {fixed.label}: {fixed.com_height:.3f}" if fixed is not None else ""
         lines.append(f"- set {s.label}: median distance from the default body, as a share of each locus's range "
-                     f"(0.5 is a range's end): {cells}; centre-of-mass height over body height of the "
-                     f"{len(ratios)} fittest: {', '.join(f'{x:.3f}' for _, x in ratios)} (the paper: 0.52-0.57).")
+                     f"(0.5 is a range's end; a uniformly random gene would give 0.25): {cells}; centre-of-mass "
+                     f"height over body height of the {len(ratios)} fittest (from the third fittest to the "
+                     f"fittest): {', '.join(f'{x:.3f}' for _, x in ratios)} (the paper: 0.52-0.57{own}).")
     if not lines:
         return []
-    return ["## H2: do variable bodies stay near the default?", "", *lines, "", "![bodies](bodies.png)", ""]
+    return ["## H2: do variable bodies stay near the default?", "",
+            "Described, not tested: each set's final bests and, in brackets, every individual of its final "
+            "populations pooled.", "", *lines, "", "![bodies](bodies.png)", ""]
 
 
 def _knockouts(result: Replication) -> list[str]:
@@ -250,20 +282,29 @@ def _knockouts(result: Replication) -> list[str]:
         return []
     lines = ["## Knockouts over every run", "",
              "Every best-so-far improvement of every archived run knocked out against its parent (the paper's Fig. 5 "
-             "over all of them); each that edits the body is matched with random edits of the same kinds and sizes "
-             f"on the same parent. {k.evaluations:,} genomes evaluated{_simulated(k)}, "
-             f"{format_seconds(k.seconds)}.", "",
-             "| set | improvements | with body and control edits | total gain (ul) | morphology share (Moebius part) | "
-             "morphology share (paper: child minus body undone) | positive interaction share |",
-             "|---|---|---|---|---|---|---|"]
+             "over all of them); each that edits the body is matched with random edits of as many loci of each "
+             "kind (body and control), each given a fresh uniform gene, on the same parent. An improvement's "
+             "*Moebius part* of the body is f(parent with the body edits alone) - f(parent); the *paper's* measure "
+             "is f(child) - f(child with its body edits undone); the *interaction* is the gain less both kinds' "
+             "parts. A share is the sum of a measure over all improvements divided by their total gain (a set "
+             "without body loci has none: -); the positive interaction share is the fraction of improvements "
+             f"editing both kinds whose interaction is positive. {k.evaluations:,} genomes evaluated"
+             f"{_simulated(k)}, {format_seconds(k.seconds)}.", "",
+             "| set | improvements | editing the body | with body and control edits | total gain (ul) | "
+             "morphology share (Moebius part) | morphology share (paper: child minus body undone) | "
+             "positive interaction share |",
+             "|---|---|---|---|---|---|---|---|"]
 
     def share(x: float | None) -> str:
         return "-" if x is None else f"{x:.3f}"
 
     for s in k.sets:
         m = s.summary
-        lines.append(f"| {s.label} | {m.events} | {m.events_with_both} | {m.total_gain:.2f} | "
-                     f"{share(m.morphology_share)} | {share(m.paper_morphology_share)} | "
+        body = sum(1 for e in s.events if e.knockout.morphology_edits)
+        has_body = bool(s.null) or body > 0
+        lines.append(f"| {s.label} | {m.events} | {body} | {m.events_with_both} | {m.total_gain:.2f} | "
+                     f"{share(m.morphology_share if has_body else None)} | "
+                     f"{share(m.paper_morphology_share if has_body else None)} | "
                      f"{share(m.positive_interaction_share)} |")
     lines.append("")
     for s in k.sets:
@@ -273,6 +314,15 @@ def _knockouts(result: Replication) -> list[str]:
     if result.knockout_family is not None:
         lines += ["", f"Holm over {result.knockout_family.family}: {render_family(result.knockout_family)}"]
     return [*lines, ""]
+
+
+def _protocol(ga: Any) -> str:
+    new = ga.population - ga.elites
+    text = f"population {ga.population}, generations 0-{ga.generations}"
+    if ga.population + ga.generations * new == ga.evaluations:
+        return (f"{text}: the first {ga.population}, then {new} new a generation (its {ga.elites} elites kept, not "
+                f"evaluated again), {ga.population} + {ga.generations} x {new} = {ga.evaluations:,} evaluations a run")
+    return f"{text}, {ga.evaluations:,} evaluations a run"
 
 
 def _summary(result: Replication) -> dict[str, Any]:
@@ -303,7 +353,8 @@ def _summary(result: Replication) -> dict[str, Any]:
                   "first_walker": r.first_walker, "seconds": r.seconds, "archive": r.path.name}
                  for r in result.runs.runs],
         "claims": {k: None if v is None else v.to_dict() for k, v in
-                   (("h1", c.h1), ("h1_smoothed", c.h1_smoothed), ("h3", c.h3), ("h4", c.h4))},
+                   (("h1", c.h1), ("h1_smoothed", c.h1_smoothed), ("h3", c.h3), ("h4", c.h4),
+                    ("h3_paired", c.h3_paired))},
         "holm": [f.to_dict() for f in c.families], "missing": list(c.missing),
         "reading": [r.to_dict() for r in result.reading],
         "rescores": None if result.rescores is None else asdict(result.rescores),
@@ -333,8 +384,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  f"**Stage:** {runs.stage_text}. Made from the archives in `{study.archive.name}/` by:", "",
                  "```sh", command or f"landscape report-replication {study.path.name}", "```", "",
                  f"**Physics:** {physics_text(study.physics.to_dict())}.", "",
-                 f"**Protocol:** population {study.ga.population}, generations 0-{study.ga.generations}, "
-                 f"{study.ga.evaluations:,} evaluations a run. **Budget so far:** {evaluations:,} evaluations over "
+                 f"**Protocol:** {_protocol(study.ga)}. **Budget so far:** {evaluations:,} evaluations over "
                  f"{len(runs.runs)} runs, {format_seconds(seconds)} of evaluation time.", "",
                  *_reading(result), "## Table 2 at this stage", "", *_table(result), "", _walker(result), "",
                  *_claims(result),

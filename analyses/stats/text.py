@@ -70,7 +70,7 @@ def _comparison(r: GroupComparison | PairedComparison, family: HolmFamily | None
 
 def _equivalence(r: EquivalenceTest, family: HolmFamily | None) -> str:
     interval = ("no interval (no spread)" if r.interval is None else
-                f"{1 - 2 * r.alpha:.0%} interval [{r.interval[0]:.2f}, {r.interval[1]:.2f}]")
+                f"the TOST's {1 - 2 * r.alpha:.0%} Brunner-Munzel interval [{r.interval[0]:.2f}, {r.interval[1]:.2f}]")
     head = (f"{r.label} (margin {r.margin:g} in A12): {_effect(r.a12)}, "
             f"{interval}, TOST p = {_p(r.p)}{_holm(r.label, family)}")
     shown = family.is_rejected(r.label) if family is not None else r.equivalent

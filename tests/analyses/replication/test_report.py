@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
+from analyses.replication.claims import transplant_pairs
 from analyses.replication.report import write_replication
 from analyses.replication.study_result import replicate
 from evolve import SerialExecutor
@@ -78,6 +79,12 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     u = stats.mannwhitneyu(s2, s1, alternative="greater")
     assert c.h1.u == u.statistic and c.h1.a12.estimate == pytest.approx(u.statistic / 9)
     assert [f.size for f in c.families] == [2, 1]  # H1 and H3 without blocks; H4 with them
+    by_index = {r.index: r.fitness for r in result.runs.of("2")}  # run i of set 1t holds the body of set 2's run i
+    a, b = transplant_pairs(result.runs)
+    assert sorted(zip(a, b, strict=True)) == sorted((by_index[t.index], t.fitness) for t in result.runs.of("1t"))
+    d = a - b
+    assert c.h3_paired.pairs == 3 and c.h3_paired.w_plus == stats.rankdata(np.abs(d[d != 0]))[d[d != 0] > 0].sum()
+    assert c.family_of(c.h3_paired.label) is None  # a check, outside Holm's families
     assert c.family_of(c.h1.label).adjusted_p(c.h1.label) >= c.h1.p
     assert c.family_of(c.h4.label).adjusted_p(c.h4.label) == c.h4.p  # a family of one
     assert [s.label for s in result.sets] == ["1", "2", "3", "4", "1t"]
@@ -94,7 +101,7 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     text = (tmp_path / "README.md").read_text()
     assert "runs so far per set (1, 2, 3, 4, 1t): 3, 3, 3, 3, 3 of 3, 3, 3, 3, 3" in text
     assert "A12" in text and "Holm" in text and "not yet tested: H1 smoothed" in text
-    assert "## Knockouts over every run" in text
+    assert "## Knockouts over every run" in text and "**H3, paired by body**" in text
     assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
     assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
     settings = json.loads((tmp_path / "summary.json").read_text())["settings"]
@@ -130,7 +137,8 @@ def test_the_biped_final_bests_are_scored_again_on_the_smoothed_landscape(tmp_pa
     cached = replicate(study, starts=3, cache=tmp_path / "c.db").rescores
     assert cached.from_cache == 4 and cached.rows == r.rows  # the cache answers all, to the same scores
     write_replication(replicate(study, starts=3, cache=tmp_path / "c.db"), tmp_path / "rep")
-    assert "with 4 of the 4 evaluations read from the cache" in (tmp_path / "rep" / "README.md").read_text()
+    text = (tmp_path / "rep" / "README.md").read_text()
+    assert "all read from the cache of earlier remakes (none simulated this time" in text
 
 
 def test_each_sets_fittest_final_best_is_filmed_to_its_logged_fitness(tmp_path):

@@ -41,7 +41,8 @@ def test_in_a_family_the_verdict_and_the_detectable_effect_are_the_familys():
 def test_an_equivalence_test_and_an_ert():
     line = render(H4)
     assert line.startswith("set 4 ~ set 3 (margin 0.21 in A12): A12 = ")
-    assert f"90% interval [{H4.interval[0]:.2f}, {H4.interval[1]:.2f}], TOST p = {H4.p:.2g}" in line
+    interval = f"the TOST's 90% Brunner-Munzel interval [{H4.interval[0]:.2f}, {H4.interval[1]:.2f}]"
+    assert f"{interval}, TOST p = {H4.p:.2g}" in line
     assert line.endswith("; equivalent, n = 20/20") == H4.equivalent
     far = equivalence_test([5, 6, 7, 8.0], [1, 2, 3, 4.5])
     assert render(far).endswith("not shown equivalent, and no margin under 0.5 could be at n = 4/4")
