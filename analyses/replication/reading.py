@@ -45,11 +45,13 @@ class ClaimReading:
         family: That family's name.
         n: The runs archived in the two sets.
         planned: The runs the study plans in the two sets.
-        detectable: The smallest effect detectable with power 0.8 at ``n`` and ``alpha / k``: an A12,
+        detectable: The smallest effect detectable with power 0.8 at ``n`` and ``level``: an A12,
             or for H4 an equivalence margin; None when none is.
         detectable_planned: The same at ``planned``.
         margin: H4's margin (None for the others).
         p_upper: H4's non-superiority half alone (set 4 not better by the margin), unadjusted.
+        level: The level the detectable effects are at: Holm's strictest, ``alpha / k`` over the
+            family's k tests (a test's own ``detectable`` in ``summary.json``'s claims is at alpha).
     """
 
     name: str
@@ -66,6 +68,7 @@ class ClaimReading:
     detectable_planned: float | None = None
     margin: float | None = None
     p_upper: float | None = None
+    level: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready."""
@@ -96,7 +99,7 @@ def _superiority(name: str, question: str, test: GroupComparison, family: HolmFa
         verdict = Verdict.NOT_SHOWN if detectable is not None else Verdict.UNDERPOWERED
     return ClaimReading(name=name, question=question, verdict=verdict, a12=test.a12.estimate, low=test.a12.low,
                         high=test.a12.high, holm_p=family.adjusted_p(test.label), family=family.family, n=test.n,
-                        planned=planned,
+                        planned=planned, level=level,
                         detectable=detectable, detectable_planned=detectable_a12(*planned, alpha=level))
 
 
@@ -112,7 +115,7 @@ def _equivalence(name: str, question: str, test: EquivalenceTest, family: HolmFa
         verdict = Verdict.NOT_SHOWN
     return ClaimReading(name=name, question=question, verdict=verdict, a12=test.a12.estimate, low=test.a12.low,
                         high=test.a12.high, holm_p=family.adjusted_p(test.label), family=family.family, n=test.n,
-                        planned=planned,
+                        planned=planned, level=level,
                         detectable=detectable, detectable_planned=detectable_margin(*planned, alpha=level,
                                                                                     power=test.power),
                         margin=test.margin, p_upper=test.p_upper)

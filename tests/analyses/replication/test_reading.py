@@ -31,6 +31,7 @@ def test_a_clear_effect_is_shown_and_the_others_are_told_apart():
     level = 0.05 / 3  # Holm's strictest step over the 3 tests present
     assert by_name["H1"].detectable == pytest.approx(detectable_a12(10, 10, alpha=level))
     assert by_name["H1"].detectable_planned == pytest.approx(detectable_a12(30, 30, alpha=level))
+    assert by_name["H1"].level == by_name["H4"].level == pytest.approx(level)  # this family holds all 3
     h4_reading = by_name["H4"]
     assert h4_reading.planned == (20, 20) and h4_reading.margin == h4.margin
     assert h4_reading.detectable_planned == pytest.approx(detectable_margin(20, 20, alpha=level))
