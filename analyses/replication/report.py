@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 import shutil
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
@@ -29,6 +29,7 @@ from analyses.replication.reading import ClaimReading, Verdict
 from analyses.replication.study_result import Replication
 from analyses.stats import draw_ecdfs, ecdfs, render, render_family
 from evolve.study import format_seconds
+from landscape.biped.starts import start_poses
 from landscape.evaluation import WALK_MIN_DISTANCE
 from landscape.registry import rebuild
 
@@ -207,26 +208,17 @@ def _reading(result: Replication) -> list[str]:
 
 
 def _starts(k: int, result: Replication) -> str:
-    """The smoothed landscape's starts in words: standing still, then pairs leaned north and south."""
-    lean = result.study.physics.start_lean
-    pairs = " and ".join(f"+-{(i + 1) * lean:g}" for i in range(k // 2))
-    return f"{k} starts (standing still, and leaned {pairs} rad)" if k > 1 else "1 start (standing still)"
+    """The smoothed landscape's starts in words, as the biped makes them (standing still, then leans)."""
+    leans = [p.lean for p in start_poses(replace(result.study.physics, starts=k))[1:]]
+    return (f"{k} starts (standing still, and leaned {', '.join(f'{x:+g}' for x in leans)} rad)" if leans
+            else "1 start (standing still)")
 
 
-def _cost(r: Any) -> str:
-    """The wall time, saying when the cache answered part of it (a remade report simulates only what is new)."""
-    if not r.from_cache:
-        return format_seconds(r.seconds)
-    if r.from_cache >= r.evaluations:
-        return f"all read from the cache of earlier remakes (none simulated this time, {format_seconds(r.seconds)})"
-    return (f"{format_seconds(r.seconds)} this time, with {r.from_cache} of the {r.evaluations} evaluations read "
-            "from the cache of earlier remakes")
-
-
-def _simulated(k: Any) -> str:
-    if k.simulated is None or k.simulated >= k.evaluations:
+def _simulated(r: Any) -> str:
+    """How many of a cost's evaluations were simulated this time: a remade report reads the rest from its cache."""
+    if r.simulated is None or r.simulated >= r.evaluations:
         return ""
-    return f" ({k.simulated:,} simulated this time, the rest read from the cache of earlier remakes)"
+    return f" ({r.simulated:,} simulated this time, the rest read from the cache of earlier remakes)"
 
 
 def _rescores(result: Replication) -> list[str]:
@@ -237,9 +229,10 @@ def _rescores(result: Replication) -> list[str]:
              f"Every final best scored again as the lower median of {_starts(r.starts, result)}, and each "
              "variable-body final controller on the default body (every body gene at the middle of its range: set "
              "1's body for set 2, set 3's for set 4), from the one standing start it was evolved on: "
-             f"{r.evaluations} evaluations ({r.simulations} simulations), {_cost(r)}. The drop is each run's own "
-             "(as evolved minus smoothed), and its median is given; the default body's scores, from one start, "
-             "compare with the scores as evolved.", "",
+             f"{r.evaluations} evaluations{_simulated(r)}, {r.simulations} simulations, "
+             f"{format_seconds(r.seconds)}. "
+             "The drop is each run's own (as evolved minus smoothed), and its median is given; the default "
+             "body's scores, from one start, compare with the scores as evolved.", "",
              "| set | median as evolved | median smoothed | median drop | median on the default body (one start) |",
              "|---|---|---|---|---|"]
     for s in result.sets:

@@ -52,8 +52,8 @@ class Rescores:
         evaluations: Genomes evaluated (a smoothed one counts once).
         simulations: Simulations (a smoothed evaluation takes ``starts``).
         seconds: Wall time.
-        from_cache: Evaluations read from the cache rather than simulated this time (so ``seconds`` is
-            not what they cost).
+        simulated: Of those, the genomes simulated this time (the rest came from the cache, so ``seconds``
+            is not what they cost).
     """
 
     rows: tuple[Rescore, ...]
@@ -61,7 +61,7 @@ class Rescores:
     evaluations: int
     simulations: int
     seconds: float
-    from_cache: int = 0
+    simulated: int | None = None
 
     def of(self, label: str, field: str) -> np.ndarray:
         """One field of a set's rows."""
@@ -100,12 +100,12 @@ def rescore(runs: StudyRuns, *, starts: int = 5, where: Where | None = None,
             jobs.setdefault((run_set, repr(config), 1), []).append((-1 - i, default))
     smoothed: dict[int, float] = {}
     default_body: dict[int, float] = {}
-    evaluations = simulations = from_cache = 0
+    evaluations = simulations = simulated = 0
     for (run_set, config_key, k), items in jobs.items():
         problem = make_problem(run_set, replace(configs[config_key], starts=k))
         with Evaluator(problem, cache, where=where or Where()) as ev:
             results = ev.evaluate([g for _, g in items])
-            from_cache += ev.from_cache
+            simulated += ev.simulated
         evaluations += len(items)
         simulations += len(items) * k
         for (i, _), e in zip(items, results, strict=True):
@@ -113,4 +113,4 @@ def rescore(runs: StudyRuns, *, starts: int = 5, where: Where | None = None,
     rows = tuple(Rescore(label=r.label, seed=r.seed, fitness=r.fitness, smoothed=smoothed[i],
                          default_body=default_body.get(i)) for i, r in enumerate(runs.runs))
     return Rescores(rows=rows, starts=starts, evaluations=evaluations, simulations=simulations,
-                    seconds=time.perf_counter() - t0, from_cache=from_cache)
+                    seconds=time.perf_counter() - t0, simulated=simulated)

@@ -131,14 +131,15 @@ def test_the_biped_final_bests_are_scored_again_on_the_smoothed_landscape(tmp_pa
     assert r.rows[0].default_body is None and r.rows[2].default_body is None
     transplant = result.runs.of("1t")[0]
     assert np.array_equal(transplant.full_genome[make_problem(2).layout.morphology_loci], run2.body_genes)
-    assert r.evaluations == 4 and r.simulations == 3 * 3 + 1 and r.from_cache == 0
+    assert r.evaluations == 4 and r.simulations == 3 * 3 + 1 and r.simulated == 4
     again = replicate(study, starts=3, cache=tmp_path / "c.db")
-    assert again.rescores.from_cache == 0
+    assert again.rescores.simulated == 4
     cached = replicate(study, starts=3, cache=tmp_path / "c.db").rescores
-    assert cached.from_cache == 4 and cached.rows == r.rows  # the cache answers all, to the same scores
+    assert cached.simulated == 0 and cached.rows == r.rows  # the cache answers all, to the same scores
     write_replication(replicate(study, starts=3, cache=tmp_path / "c.db"), tmp_path / "rep")
     text = (tmp_path / "rep" / "README.md").read_text()
-    assert "all read from the cache of earlier remakes (none simulated this time" in text
+    assert "4 evaluations (0 simulated this time, the rest read from the cache" in text
+    assert "3 starts (standing still, and leaned +0.001, -0.001 rad)" in text
 
 
 def test_each_sets_fittest_final_best_is_filmed_to_its_logged_fitness(tmp_path):
