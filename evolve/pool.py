@@ -117,13 +117,14 @@ class PoolExecutor:
                 warm = [pool.submit(int, 0) for _ in range(self.workers)]  # start every worker now
             for f in warm:
                 f.result()
-        except (BrokenProcessPool, OSError) as error:
+        except (BrokenProcessPool, OSError, ValueError) as error:
             # A worker that dies during the submits can break the pool between submit()'s check and
-            # its spawn of the next worker, whose queue is then closed: the same death, seen late.
+            # its spawn of the next worker, whose queue is then closed: the same death, seen late
+            # (as OSError, or as ValueError "bad value(s) in fds_to_keep" from the closed pipe).
             broken = pool is not None and bool(pool._broken)
             if pool is not None:
                 _kill(pool)
-            if isinstance(error, OSError) and not broken:
+            if not isinstance(error, BrokenProcessPool) and not broken:
                 raise
             raise BrokenProcessPool("a worker died while the pool started") from error
         except BaseException:

@@ -27,10 +27,10 @@ they are, never rewritten (the run set is read from the problem JSON in both ver
 
 A generation is written in one transaction, so a run killed at any moment loses at most the
 generation in progress, and each committed generation is checkpointed into the ``.db`` file at
-once, so the ``.db`` alone (copied without its ``-wal``) holds every finished generation: all but
-the last one, if a reader held the store while it was checkpointed, and nothing consistent if the
-copy is taken while a checkpoint is being written (milliseconds a generation). ``landscape
-backup`` makes a copy that is always whole.
+once, so the ``.db`` alone (copied without its ``-wal``) holds every finished generation, except
+those a reader's snapshot held back at the last checkpoint (they reach the ``.db`` at the next
+one), and nothing consistent if the copy is taken while a checkpoint is being written
+(milliseconds a generation). ``landscape backup`` makes a copy that is always whole.
 Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock`` and on the file itself
 while its connection is open (:mod:`evolve.lock`), so a second process cannot write (or replace)
 a store that is being evolved, under its name or another (a hard link); the lock dies with its

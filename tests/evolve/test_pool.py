@@ -7,6 +7,7 @@ import subprocess
 import sys
 import threading
 import time
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import psutil
@@ -127,6 +128,36 @@ def test_a_worker_killed_as_its_pool_starts_is_replaced_like_any_other():
         assert [e.fitness.hex() for e in pool.map(genomes)] == [problem.evaluate(g).fitness.hex() for g in genomes]
     finally:
         pool.close()
+
+
+@pytest.mark.parametrize("late", [OSError(9, "Bad file descriptor"), ValueError("bad value(s) in fds_to_keep")])
+def test_a_death_seen_late_as_the_next_worker_spawns_is_replaced(monkeypatch, late):
+    """A worker that dies between submit()'s check and the next spawn breaks the pool and closes its
+    pipe: the spawn then fails with OSError or ValueError (as CI saw), which is the same death."""
+    real, calls = ProcessPoolExecutor.submit, []
+
+    def submit(self, *args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:  # the first pool's second worker
+            self._broken = "a worker died"
+            raise late
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(ProcessPoolExecutor, "submit", submit)
+    pool = PoolExecutor(FunctionProblem(slow_bowl, LAYOUT, name="slow"), 2)
+    try:
+        assert pool.replaced == 1 and len(pool.pids) == 2
+    finally:
+        pool.close()
+
+
+def test_a_spawn_error_on_a_pool_that_is_not_broken_is_not_taken_for_a_death(monkeypatch):
+    def submit(self, *args, **kwargs):
+        raise ValueError("a real bug")
+
+    monkeypatch.setattr(ProcessPoolExecutor, "submit", submit)
+    with pytest.raises(ValueError, match="a real bug"):
+        PoolExecutor(FunctionProblem(slow_bowl, LAYOUT, name="slow"), 2)
 
 
 def test_workers_that_die_at_every_start_stop_in_one_line():

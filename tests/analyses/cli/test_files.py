@@ -81,12 +81,9 @@ def test_backup_copies_a_store_being_written_and_never_overwrites(capsys, store,
             assert time.monotonic() - t < 60
             time.sleep(0.2)
         assert proc.poll() is None  # the run was still writing
-        # the .db file alone, copied by hand mid-run (as people do), also holds every finished generation
-        alone = tmp_path / "alone.db"
-        shutil.copy(db, alone)
-        a = sqlite3.connect(f"file:{alone}?mode=ro&immutable=1", uri=True)
-        assert a.execute("SELECT generations_completed FROM runs").fetchone()[0] >= 1
-        a.close()
+        # the .db file alone, copied by hand mid-run (as people do), also holds the finished generations:
+        # those the backup's reads held back reach it at the next generation's checkpoint
+        assert _copied_alone(db, tmp_path / "alone.db", proc) >= 1
     finally:
         proc.send_signal(signal.SIGKILL)
         proc.wait()
@@ -99,6 +96,24 @@ def test_backup_copies_a_store_being_written_and_never_overwrites(capsys, store,
     assert code == 0 and content_digest(a) == content_digest(b)
     a.close()
     b.close()
+
+
+def _copied_alone(db, alone, proc, wait=60.0):
+    """The generations completed in a plain file copy of ``db`` (no -wal, no SQLite lock taken), copied
+    again until one holds a finished generation or ``wait`` s pass; the run must still be writing."""
+    t, completed = time.monotonic(), 0
+    while completed < 1 and time.monotonic() - t < wait:
+        shutil.copy(db, alone)
+        a = sqlite3.connect(f"file:{alone}?mode=ro&immutable=1", uri=True)
+        try:
+            completed = a.execute("SELECT generations_completed FROM runs").fetchone()[0]
+        except sqlite3.DatabaseError:  # copied while a checkpoint was being written
+            pass
+        finally:
+            a.close()
+        assert proc.poll() is None  # still mid-run
+        time.sleep(0.1)
+    return completed
 
 
 def _without_tables(path):
