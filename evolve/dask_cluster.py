@@ -55,8 +55,10 @@ class DaskExecutor:
             key = "distributed.nanny.pre-spawn-environ"
             environ = {k: v for k, v in dask.config.get(key, {}).items() if k != "MALLOC_TRIM_THRESHOLD_"}
             with dask.config.set({key: environ}):  # each nanny keeps what it read, for its restarts too
+                # ":0", not None: the scheduler's HTTP server starts either way, and with None it asks
+                # for 8787 and warns when another cluster (another study) already has it
                 self._cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                             dashboard_address=None)
+                                             dashboard_address=":0")
             self._client = Client(self._cluster)
         else:
             self._client = Client(scheduler)

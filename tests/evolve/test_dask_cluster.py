@@ -1,8 +1,11 @@
-"""A Dask worker that disappears mid-batch changes nothing: its tasks run again, on workers that pass the canary."""
+"""A Dask worker that disappears mid-batch changes nothing: its tasks run again, on workers that pass the canary;
+a second local cluster starts without a word."""
 
 import os
 import signal
+import socket
 import threading
+import warnings
 
 import numpy as np
 
@@ -24,3 +27,21 @@ def test_a_killed_dask_worker_is_replaced_and_the_batch_comes_back_exact():
         assert pids[0] not in after
     finally:
         dask.close()
+
+
+def test_a_local_cluster_starts_quietly_beside_another_one():
+    """Two studies on one machine: the port of Dask's usual dashboard (8787) is taken, and nothing is said."""
+    taken = socket.socket()
+    try:
+        try:
+            taken.bind(("", 8787))
+            taken.listen()
+        except OSError:
+            pass  # taken already, which is the case under test
+        with warnings.catch_warnings(record=True) as said:
+            warnings.simplefilter("always")
+            dask = DaskExecutor(FunctionProblem(slow_bowl, LAYOUT, name="slow"), workers=1)
+        dask.close()
+        assert not [str(w.message) for w in said if "in use" in str(w.message)]
+    finally:
+        taken.close()
