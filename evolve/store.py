@@ -44,7 +44,6 @@ from __future__ import annotations
 import hashlib
 import os
 import sqlite3
-import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import closing, contextmanager, suppress
 from dataclasses import dataclass
@@ -319,67 +318,6 @@ def _open(path: Path, *, read_only: bool, immutable: bool = False) -> sqlite3.Co
         raise InputError(f"cannot open {path}: {exc}") from None
     con.execute("PRAGMA foreign_keys = ON")
     return con
-
-
-def backup(source: str | Path, target: str | Path) -> Path:
-    """Copies a store into a new single file, consistently, even while a run is writing the source.
-
-    SQLite's online backup copies a snapshot of the committed generations into
-    ``<target>.<random>.creating``; the copy is checked page by page (``quick_check``), and only a
-    whole copy takes the target's name: a damaged source gives no copy at all.
-
-    Raises:
-        InputError: If the source is not a store of ours or is damaged, or the target exists
-            (nothing is overwritten) or cannot be written.
-    """
-    src, dst = Path(source), Path(target)
-    if dst.exists():
-        raise InputError(f"{dst} already exists; a backup never overwrites: choose a new name")
-    if not dst.parent.is_dir():
-        raise InputError(f"cannot write {dst}: its directory does not exist")
-    with closing(open_store(src, mode="read")) as con:
-        try:
-            fd, name = tempfile.mkstemp(prefix=dst.name + ".", suffix=".creating", dir=dst.parent)
-        except OSError as exc:
-            raise InputError(f"cannot write {dst}: {exc.strerror}") from None
-        os.close(fd)
-        tmp = Path(name)
-        try:
-            _copy(con, src, tmp)
-            try:
-                os.link(tmp, dst)  # never over a file made meanwhile
-            except FileExistsError:
-                raise InputError(f"{dst} already exists; a backup never overwrites: choose a new name") from None
-            except OSError as exc:
-                raise InputError(f"cannot write {dst}: {exc.strerror}") from None
-        finally:
-            tmp.unlink(missing_ok=True)
-    return dst
-
-
-def _copy(con: sqlite3.Connection, src: Path, tmp: Path) -> None:
-    """Backs ``con`` up into ``tmp`` and checks the copy.
-
-    Raises:
-        InputError: If the copy cannot be written or is damaged (then so is the source).
-    """
-    try:
-        out = sqlite3.connect(str(tmp))
-    except sqlite3.Error as exc:
-        raise InputError(f"cannot write {tmp}: {exc}") from None
-    try:
-        con.backup(out)
-        out.execute("PRAGMA journal_mode = DELETE")
-        damage = LINEAGE_STORE.damage(out)
-    except sqlite3.DatabaseError as exc:
-        damage = str(exc)
-    finally:
-        out.close()
-    if damage is not None:
-        raise InputError(f"{src} is damaged (SQLite: {damage}); no copy was made: restore {src} from an earlier "
-                         "backup")
-    with closing(_open_reader(tmp)) as copy:
-        LINEAGE_STORE.check(copy, tmp)  # the copy is a store of ours on its own
 
 
 @contextmanager

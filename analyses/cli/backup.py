@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from evolve.backup import backup
 from evolve.lineage import Lineage
-from evolve.store import backup
 
 
 def run(args: argparse.Namespace) -> int:

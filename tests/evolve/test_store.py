@@ -268,7 +268,7 @@ def _damaged(path):
 
 
 def test_a_damaged_store_is_never_written_nor_backed_up(tmp_path):
-    from evolve.store import backup
+    from evolve.backup import backup
 
     path = _damaged(tmp_path / "s.db")
     before = path.read_bytes()
@@ -284,7 +284,7 @@ def test_a_damaged_store_is_never_written_nor_backed_up(tmp_path):
 
 def test_a_store_without_its_tables_is_refused_in_one_place(tmp_path):
     from evolve import Lineage
-    from evolve.store import backup
+    from evolve.backup import backup
 
     path = tmp_path / "s.db"
     open_store(path, mode="create").close()
