@@ -17,7 +17,15 @@ from typing import Any
 
 from analyses.replication.claims import Claims
 from analyses.replication.collect import StudyRuns
-from analyses.stats import EquivalenceTest, GroupComparison, HolmFamily, detectable_a12, detectable_margin
+from analyses.stats import (
+    EquivalenceTest,
+    GroupComparison,
+    HolmFamily,
+    detectable_a12,
+    detectable_margin,
+    equivalence_power,
+    mann_whitney_power,
+)
 
 
 class Verdict(StrEnum):
@@ -48,6 +56,8 @@ class ClaimReading:
         detectable: The smallest effect detectable with power 0.8 at ``n`` and ``level``: an A12,
             or for H4 an equivalence margin; None when none is.
         detectable_planned: The same at ``planned``.
+        power_planned: The power at ``planned`` and ``level`` of the effect seen (its A12, when above
+            0.5; None otherwise), or for H4 of showing equal sets equivalent within the margin.
         margin: H4's margin (None for the others).
         p_upper: H4's non-superiority half alone (set 4 not better by the margin), unadjusted.
         level: The level the detectable effects are at: Holm's strictest, ``alpha / k`` over the
@@ -66,6 +76,7 @@ class ClaimReading:
     planned: tuple[int, int] = (0, 0)
     detectable: float | None = None
     detectable_planned: float | None = None
+    power_planned: float | None = None
     margin: float | None = None
     p_upper: float | None = None
     level: float | None = None
@@ -100,7 +111,9 @@ def _superiority(name: str, question: str, test: GroupComparison, family: HolmFa
     return ClaimReading(name=name, question=question, verdict=verdict, a12=test.a12.estimate, low=test.a12.low,
                         high=test.a12.high, holm_p=family.adjusted_p(test.label), family=family.family, n=test.n,
                         planned=planned, level=level,
-                        detectable=detectable, detectable_planned=detectable_a12(*planned, alpha=level))
+                        detectable=detectable, detectable_planned=detectable_a12(*planned, alpha=level),
+                        power_planned=(mann_whitney_power(test.a12.estimate, *planned, alpha=level)
+                                       if test.a12.estimate > 0.5 else None))
 
 
 def _equivalence(name: str, question: str, test: EquivalenceTest, family: HolmFamily, planned: tuple[int, int]
@@ -118,6 +131,7 @@ def _equivalence(name: str, question: str, test: EquivalenceTest, family: HolmFa
                         planned=planned, level=level,
                         detectable=detectable, detectable_planned=detectable_margin(*planned, alpha=level,
                                                                                     power=test.power),
+                        power_planned=equivalence_power(*planned, test.margin, alpha=level),
                         margin=test.margin, p_upper=test.p_upper)
 
 

@@ -97,8 +97,8 @@ def _claim_line(r: ClaimReading) -> str:
         now = ("no margin under 0.5 could be shown" if r.detectable is None else
                f"the smallest margin shown with power 0.8 is {r.detectable:.2f}")
         later = ("none under 0.5" if r.detectable_planned is None else f"{r.detectable_planned:.2f}")
-        reach = (f" (so even then equal sets would be shown equivalent within {r.margin:g} less than 8 times "
-                 "in 10)" if r.detectable_planned is None or r.detectable_planned > r.margin else "")
+        reach = (f" (so even then equal sets would be shown equivalent within {r.margin:g} with power only "
+                 f"{r.power_planned:.2f})" if r.detectable_planned is None or r.detectable_planned > r.margin else "")
         return (f"{head} within A12 0.5 +- {r.margin:g}: {effect}; at this size {now}; at the planned "
                 f"{_n(r.planned)}, {later}{reach}. The non-superiority half alone (set 4 not better by A12 "
                 f"{0.5 + r.margin:g} or more): p = {r.p_upper:.2g}, unadjusted.")
@@ -107,8 +107,8 @@ def _claim_line(r: ClaimReading) -> str:
     now = ("no A12 could have been detected" if r.detectable is None else
            f"an A12 of {r.detectable:.2f} or more would have been detected with power 0.8")
     later = ("none would be" if r.detectable_planned is None else f"{r.detectable_planned:.2f} or more would be")
-    short = (f" (so an effect the size of the one seen, {r.a12:.2f}, would be missed more than 2 times in 10 even "
-             "then)" if r.detectable_planned is not None and 0.5 < r.a12 < r.detectable_planned else "")
+    short = (f" (so an effect the size of the one seen, {r.a12:.2f}, would be detected with power only "
+             f"{r.power_planned:.2f} even then)" if r.power_planned is not None and r.power_planned < 0.8 else "")
     return f"{head}: {effect}; at this size {now}; at the planned {_n(r.planned)}, {later}{short}."
 
 

@@ -20,6 +20,7 @@ Equivalence ("set 4 no better than set 3")::
     equivalence_test(x, y, *, margin=0.21, alpha=0.05, names=("x", "y"), seed=0, label=None) -> EquivalenceTest
         Two one-sided Brunner-Munzel tests that |A12 - 0.5| < margin; ``p_upper`` alone is non-superiority.
     detectable_margin(m, n, *, alpha=0.05, power=0.8) -> float | None
+    equivalence_power(m, n, margin, *, alpha=0.05) -> float     (equal groups shown within margin)
 
 A family of tests::
 
@@ -59,6 +60,7 @@ _WHERE = {
     "GroupComparison": "two_groups", "compare_groups": "two_groups",
     "PairedComparison": "paired", "compare_pairs": "paired", "rank_biserial": "paired",
     "EquivalenceTest": "equivalence", "equivalence_test": "equivalence", "detectable_margin": "equivalence",
+    "equivalence_power": "equivalence",
     "HolmFamily": "multiplicity", "holm": "multiplicity", "holm_adjust": "multiplicity",
     "mann_whitney_power": "power", "detectable_a12": "power", "wilcoxon_power": "power",
     "detectable_rank_biserial": "power", "mann_whitney_smallest_p": "power", "wilcoxon_smallest_p": "power",

@@ -98,6 +98,17 @@ def detectable_margin(m: int, n: int, *, alpha: float = 0.05, power: float = POW
     return width if width < 0.5 else None
 
 
+def equivalence_power(m: int, n: int, margin: float, *, alpha: float = 0.05) -> float:
+    """The probability that a TOST of m against n values shows equal groups equivalent within ``margin``.
+
+    :func:`detectable_margin` solved for the power (the same normal approximation); 0 when out of reach.
+    """
+    level = validate.probability(alpha, "alpha", high=0.5)
+    width = validate.probability(margin, "margin", high=0.5)
+    se = np.sqrt((m + n + 1) / (12.0 * m * n))
+    return max(0.0, float(2.0 * stats.norm.cdf(width / se - stats.t.ppf(1 - level, m + n - 2)) - 1.0))
+
+
 def equivalence_test(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray, *, margin: float = MARGIN,
                      alpha: float = 0.05, names: Sequence[str] = ("x", "y"), seed: int = 0,
                      label: str | None = None) -> EquivalenceTest:

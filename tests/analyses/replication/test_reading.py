@@ -7,7 +7,15 @@ import pytest
 
 from analyses.replication.claims import Claims
 from analyses.replication.reading import Verdict, read_claims
-from analyses.stats import compare_groups, detectable_a12, detectable_margin, equivalence_test, holm
+from analyses.stats import (
+    compare_groups,
+    detectable_a12,
+    detectable_margin,
+    equivalence_power,
+    equivalence_test,
+    holm,
+    mann_whitney_power,
+)
 
 PLANNED = SimpleNamespace(planned={"1": 30, "2": 30, "3": 20, "4": 20, "1t": 30})
 
@@ -35,6 +43,10 @@ def test_a_clear_effect_is_shown_and_the_others_are_told_apart():
     h4_reading = by_name["H4"]
     assert h4_reading.planned == (20, 20) and h4_reading.margin == h4.margin
     assert h4_reading.detectable_planned == pytest.approx(detectable_margin(20, 20, alpha=level))
+    assert h4_reading.power_planned == pytest.approx(equivalence_power(20, 20, h4.margin, alpha=level))
+    assert h4_reading.power_planned < 0.8
+    assert by_name["H1"].power_planned == mann_whitney_power(h1.a12.estimate, 30, 30, alpha=level) > 0.99
+    assert by_name["H3"].power_planned is None  # an effect below 0.5 has no power to be found in this direction
     # at 10/10 under a family of 3 no margin as narrow as 0.21 can be shown with power 0.8
     assert h4_reading.verdict is Verdict.UNDERPOWERED and h4_reading.p_upper == h4.p_upper
 
@@ -53,3 +65,12 @@ def test_an_effect_this_size_could_find_but_did_not_is_not_shown():
     (reading,) = [r for r in read_claims(_claims(h1=h1), PLANNED) if r.name == "H1"]
     assert not h1.rejected and h1.a12.low < 0.5 < h1.a12.high
     assert reading.verdict is Verdict.NOT_SHOWN and 0.5 < reading.detectable_planned < reading.detectable < 1
+
+
+def test_the_effect_seen_is_given_its_power_at_the_planned_counts():
+    rng = np.random.default_rng(11)
+    h1 = compare_groups(rng.normal(0.2, 1, 12), rng.normal(0, 1, 12), names=("set 2", "set 1"))
+    (reading,) = [r for r in read_claims(_claims(h1=h1), PLANNED) if r.name == "H1"]
+    assert 0.5 < h1.a12.estimate < reading.detectable_planned
+    power = reading.power_planned
+    assert power == mann_whitney_power(h1.a12.estimate, 30, 30, alpha=reading.level) and 0.05 < power < 0.8

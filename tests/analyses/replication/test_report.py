@@ -104,6 +104,8 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert "## Knockouts over every run" in text and "**H3, paired by body**" in text
     assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
     assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
+    h4 = result.reading[3]  # at the planned 3/3 no margin can be shown: its power says so, not a vague bound
+    assert f"shown equivalent within 0.21 with power only {h4.power_planned:.2f})" in text
     settings = json.loads((tmp_path / "summary.json").read_text())["settings"]
     assert settings["planned"] == {"1": 3, "2": 3, "3": 3, "4": 3, "1t": 3} and settings["knockouts"] is True
     assert (tmp_path / "study.toml").exists() and len(list((tmp_path / "archive").iterdir())) == 15

@@ -5,7 +5,7 @@ import pytest
 from scipy import stats
 from statsmodels.stats.nonparametric import rank_compare_2indep
 
-from analyses.stats.equivalence import MARGIN, detectable_margin, equivalence_test
+from analyses.stats.equivalence import MARGIN, detectable_margin, equivalence_power, equivalence_test
 
 
 def draw(a12, n, seed):
@@ -52,6 +52,11 @@ def test_the_level_holds_at_the_margin_and_the_detectable_margin_has_its_power()
     width = detectable_margin(20, 20)
     assert 0.25 < width < 0.3
     assert share(0.5, width) == pytest.approx(0.8, abs=0.08)
+    # the same approximation solved for the power: 0.8 at the detectable margin, and the simulated share at 0.21
+    assert equivalence_power(20, 20, width) == pytest.approx(0.8)
+    assert 0.3 < equivalence_power(20, 20, 0.21) < 0.6
+    assert share(0.5, 0.21) == pytest.approx(equivalence_power(20, 20, 0.21), abs=0.08)
+    assert equivalence_power(4, 4, 0.21) == 0.0 and equivalence_power(10, 10, 0.21) < equivalence_power(20, 20, 0.21)
     assert detectable_margin(10, 10) > width > detectable_margin(30, 30)
     assert detectable_margin(4, 4) is None
 
