@@ -119,8 +119,12 @@ def _reading(result: Replication) -> list[str]:
     level = "" if not families else (f" (Holm's correction over each experiment's claims, alpha "
                                      f"{families[0].alpha:g}; each detectable effect is the smallest detected "
                                      "with power 0.8 at Holm's strictest level, alpha / k, over k claims)")
+    interim = any(s.runs < result.runs.planned.get(s.label, 0) for s in result.sets)
+    looks = (" These are interim looks: the study runs to its planned counts whatever a stage shows, and its "
+             "confirmatory tests are those at the planned counts. Each look holds its level on its own; taking the "
+             "first look that rejects as the answer would not." if interim else "")
     lines = ["## What this stage says", "", f"The paper's claims{level}; the tests in full are under "
-             "[The claims](#the-claims).", "", *(_claim_line(r) for r in result.reading)]
+             f"[The claims](#the-claims).{looks}", "", *(_claim_line(r) for r in result.reading)]
     k = result.knockout_family
     if k is not None and result.knockouts is not None:
         for s in result.knockouts.sets:

@@ -103,6 +103,7 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert "A12" in text and "Holm" in text and "not yet tested: H1 smoothed" in text
     assert "## Knockouts over every run" in text and "**H3, paired by body**" in text
     assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
+    assert "interim looks" not in text  # every set at its planned count: these are the confirmatory tests
     assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
     h4 = result.reading[3]  # at the planned 3/3 no margin can be shown: its power says so, not a vague bound
     assert f"shown equivalent within 0.21 with power only {h4.power_planned:.2f})" in text
@@ -183,3 +184,14 @@ def test_the_mean_curves_are_the_archives_population_means(tmp_path):
     assert np.all(run.mean_curve <= run.best_curve)
     written = {p.name for p in write_replication(result, tmp_path / "rep")}
     assert "means.png" in written and "![means](means.png)" in (tmp_path / "rep" / "README.md").read_text()
+
+
+def test_a_stage_short_of_the_planned_counts_says_its_tests_are_interim_looks(tmp_path):
+    (tmp_path / "study.toml").write_text(SYNTHETIC)
+    study = read_study(tmp_path / "study.toml")
+    run_study(study, SerialExecutor, max_runs=10)
+    result = replicate(study, rescoring=False)
+    assert sorted(s.runs for s in result.sets) == [2, 2, 2, 2, 2] and result.claims.h1 is not None
+    write_replication(result, tmp_path / "rep")
+    text = (tmp_path / "rep" / "README.md").read_text()
+    assert "2, 2, 2, 2, 2 of 3, 3, 3, 3, 3" in text and "These are interim looks" in text
