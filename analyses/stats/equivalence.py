@@ -92,9 +92,9 @@ def detectable_margin(m: int, n: int, *, alpha: float = 0.05, power: float = POW
     the t on Welch's degrees of freedom for equal groups (``m + n - 2``). None when it is 0.5 or more
     (no margin A12 allows).
     """
-    level, want = validate.probability(alpha, "alpha", high=0.5), validate.probability(power, "power")
-    se = np.sqrt((m + n + 1) / (12.0 * m * n))
-    width = float(se * (stats.t.ppf(1 - level, m + n - 2) + stats.norm.ppf((1 + want) / 2)))
+    want = validate.probability(power, "power")
+    se, t = _null_se_and_t(m, n, alpha)
+    width = float(se * (t + stats.norm.ppf((1 + want) / 2)))
     return width if width < 0.5 else None
 
 
@@ -103,10 +103,15 @@ def equivalence_power(m: int, n: int, margin: float, *, alpha: float = 0.05) -> 
 
     :func:`detectable_margin` solved for the power (the same normal approximation); 0 when out of reach.
     """
-    level = validate.probability(alpha, "alpha", high=0.5)
     width = validate.probability(margin, "margin", high=0.5)
-    se = np.sqrt((m + n + 1) / (12.0 * m * n))
-    return max(0.0, float(2.0 * stats.norm.cdf(width / se - stats.t.ppf(1 - level, m + n - 2)) - 1.0))
+    se, t = _null_se_and_t(m, n, alpha)
+    return max(0.0, float(2.0 * stats.norm.cdf(width / se - t) - 1.0))
+
+
+def _null_se_and_t(m: int, n: int, alpha: float) -> tuple[float, float]:
+    """A12's standard error for equal groups of m and n, and ``t_{1 - alpha}`` on ``m + n - 2`` degrees."""
+    level = validate.probability(alpha, "alpha", high=0.5)
+    return float(np.sqrt((m + n + 1) / (12.0 * m * n))), float(stats.t.ppf(1 - level, m + n - 2))
 
 
 def equivalence_test(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray, *, margin: float = MARGIN,
