@@ -2,7 +2,7 @@
 
 One SQLite file (``<store stem>.cache.db`` beside a lineage store, by default) holds evaluations
 keyed by the problem (a SHA-256 of its description and of the versions of the packages that decide
-a fitness, :data:`evolve.provenance.FITNESS_PACKAGES`) and the genome's bytes. Entries hold
+a fitness and the numerics floor, :func:`evolve.provenance.fitness_identity`) and the genome's bytes. Entries hold
 fitness, steps, halt, gait (JSON) and, when one was asked for, the centre-of-mass trajectory
 (float64 bytes); nothing is pickled. ``":memory:"`` gives a cache that lasts as long as the
 process. :class:`evolve.evaluator.Evaluator` puts it in front of the executors.
@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from evolve.provenance import FITNESS_PACKAGES, versions
+from evolve.provenance import fitness_identity
 from evolve.records import blob_to_genome, evaluation_from_row, evaluation_row, genome_to_blob
 from evolve.sqlite_file import FileKind
 from landscape.errors import InputError
@@ -63,8 +63,7 @@ def problem_key(description: dict[str, Any]) -> str:
     if d.get("factory") is None:
         raise InputError(f"problem {d.get('name')!r} cannot be cached: it cannot be rebuilt from its description; "
                          "register its function with @landscape.register_function")
-    v = versions()
-    blob = json.dumps({"problem": d, **{k: v.get(k) for k in FITNESS_PACKAGES}}, sort_keys=True)
+    blob = json.dumps({"problem": d, **fitness_identity()}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()
 
 

@@ -19,6 +19,7 @@ from evolve.ga import GenerationStats, evolve_run
 from evolve.provenance import versions
 from evolve.store import checkpoint, now
 from landscape.errors import InputError
+from landscape.numerics import floor_of, numerics_floor
 from landscape.registry import rebuild
 
 
@@ -92,6 +93,21 @@ def run_problem(con: sqlite3.Connection, run: int) -> dict[str, Any]:
     return json.loads(text)
 
 
+def check_floors(con: sqlite3.Connection, runs: list[int]) -> None:
+    """Refuses to continue a run on another numerics floor than its own (it would evolve other bits).
+
+    Raises:
+        InputError: Naming the run, its floor and this machine's.
+    """
+    here = numerics_floor()
+    for r in runs:
+        (text,) = con.execute("SELECT versions FROM runs WHERE run = ?", (r,)).fetchone()
+        floor = floor_of(json.loads(text))
+        if floor != here:
+            raise InputError(f"run {r} was evolved on numerics {floor!r} and this machine evaluates on {here!r}; "
+                             "continued here it would not be the run it is: resume it on a machine of its floor")
+
+
 def evolve_runs(con: sqlite3.Connection, runs: list[int], start: Callable[[Any], Executor], *,
                 on_generation: Callable[[GenerationStats], None] | None = None) -> None:
     """Evolves runs of a store one after another, each to its last generation.
@@ -107,6 +123,7 @@ def evolve_runs(con: sqlite3.Connection, runs: list[int], start: Callable[[Any],
         KeyboardInterrupt: After marking every running run stopped (its last committed generation
             stays, and ``--resume`` continues it exactly).
     """
+    check_floors(con, runs)
     executor: Executor | None = None
     current: dict[str, Any] | None = None
     try:

@@ -31,6 +31,7 @@ from evolve.store import open_store
 from evolve.study_file import StudyFile
 from landscape.biped.problem import make_problem
 from landscape.errors import InputError
+from landscape.numerics import floor_of, numerics_floor
 from landscape.problem import Problem
 from landscape.registry import normalize, rebuild
 from landscape.subspace import freeze_morphology
@@ -113,10 +114,13 @@ def _differences(stored: dict[str, Any], planned: dict[str, Any], prefix: str) -
 def _check_run_row(path: Path, con: sqlite3.Connection, study: StudyFile, run: PlannedRun,
                    problem: dict[str, Any] | None) -> None:
     """Refuses a store or archive whose run is not the one the study file plans."""
-    row = con.execute("SELECT seed, problem, ga FROM runs WHERE run = 0").fetchone()
+    row = con.execute("SELECT seed, problem, ga, versions FROM runs WHERE run = 0").fetchone()
     if row is None:
         raise InputError(f"{path} holds no run 0; it is not a run of this study (move it away)")
     diffs = [] if row[0] == run.seed else [f"seed is {row[0]} there and {run.seed} in the study file"]
+    floor = floor_of(json.loads(row[3]))
+    if study.numerics is not None and floor != study.numerics:
+        diffs.append(f"numerics is {floor!r} there and {study.numerics!r} in the study file")
     diffs += _differences(json.loads(row[2]), study.ga.to_dict(), "protocol.")
     if problem is not None:
         diffs += _differences(normalize(json.loads(row[1])), normalize(problem), "problem.")
@@ -148,6 +152,31 @@ def check_archives(study: StudyFile) -> dict[str, Path]:
             _check_run_row(path, con, study, run, problem_of(study, run))
         found[run.name] = path
     return found
+
+
+def check_floor(study: StudyFile, archives: dict[str, Path]) -> str:
+    """The floor the study's runs are on, refused unless it is this machine's (a study never mixes numerics).
+
+    Raises:
+        InputError: If this machine's floor is not the study file's ``numerics``, or (with none
+            pinned) not the floor of the archives already made, or the archives disagree.
+    """
+    floors = {}
+    for name, path in archives.items():
+        with closing(open_store(path, mode="read")) as con:
+            (text,) = con.execute("SELECT versions FROM runs WHERE run = 0").fetchone()
+        floors.setdefault(floor_of(json.loads(text)), name)
+    if len(floors) > 1:
+        (a, x), (b, y) = list(floors.items())[:2]
+        raise InputError(f"{study.path.name}: archive {x} was evolved on numerics {a!r} and {y} on {b!r}; a study's "
+                         "runs must share one floor: move the odd ones out of the archive folder")
+    wanted = study.numerics if study.numerics is not None else next(iter(floors), None)
+    here = numerics_floor()
+    if wanted is not None and here != wanted:
+        raise InputError(f"{study.path.name}: this machine evaluates on numerics {here!r}, the study's runs on "
+                         f"{wanted!r}; evolve its runs on a machine of that floor (x86-64 CPUs with FMA and AVX2 "
+                         "under glibc give the FMA variants)")
+    return here
 
 
 @dataclass(frozen=True)
@@ -335,6 +364,7 @@ def run_study(study: StudyFile, start: Callable[[Any], Executor], *, stage: int 
         KeyboardInterrupt: After the running run is marked stopped (it resumes exactly).
     """
     archives = check_archives(study)
+    check_floor(study, archives)
     executors = _Executors(start)
     try:
         return _run_all(study, archives, executors.start, stage, max_runs, on_generation, on_archived)

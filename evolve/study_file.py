@@ -37,6 +37,7 @@ that set). Seeds are unique over the whole study, so no two runs share a random 
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -46,10 +47,11 @@ from typing import Any
 from evolve.config import GAConfig
 from landscape.biped.config import SimConfig
 from landscape.errors import InputError
+from landscape.numerics import FMA_FLOOR, PLAIN_FLOOR
 from landscape.registry import rebuild
 
 _TOP = {"study", "protocol", "physics", "stages", "sets"}
-_STUDY = {"name", "description", "archive", "work"}
+_STUDY = {"name", "description", "archive", "work", "numerics"}
 _SET = {"run_set", "problem", "transplant", "seeds"}
 _MAX_SEED = 2**63 - 1
 _MAX_RUNS = 10_000
@@ -88,6 +90,8 @@ class StudyFile:
         physics: The biped's physics, whole (every setting, defaults filled in when parsed).
         sets: The sets, in the file's order.
         first_stage: Runs a set in stage 1 (``None``: one stage).
+        numerics: The numerics floor every run must be evolved on (:mod:`landscape.numerics`), or
+            ``None`` (any floor, but one for all the study's runs: the first archive's).
     """
 
     path: Path
@@ -99,6 +103,7 @@ class StudyFile:
     physics: SimConfig
     sets: tuple[RunSetPlan, ...]
     first_stage: int | None = None
+    numerics: str | None = None
 
     def set(self, label: str) -> RunSetPlan:
         """The set of that label."""
@@ -202,6 +207,11 @@ def read_study(path: str | Path) -> StudyFile:
     for key in ("archive", "work"):
         if not isinstance(study.get(key), str) or not study[key]:
             raise _fail(p, f"study.{key}", "missing; give a folder relative to the study file")
+    numerics = study.get("numerics")
+    if numerics is not None and (not isinstance(numerics, str) or not (
+            numerics in (FMA_FLOOR, PLAIN_FLOOR) or re.fullmatch(r"libm [0-9a-f]{12}", numerics))):
+        raise _fail(p, "study.numerics", f"{numerics!r}; expected {FMA_FLOOR!r}, {PLAIN_FLOOR!r} or the 'libm "
+                    "<digest>' that 'landscape --version' prints for another machine")
     folder = p.resolve().parent
     protocol = dict(_table(p, "protocol", data.get("protocol", {}), set(GAConfig().to_dict())))
     try:
@@ -243,4 +253,4 @@ def read_study(path: str | Path) -> StudyFile:
             raise _fail(p, f"protocol.{key}", f"{getattr(ga, key)} is more than {bound:,}, the most a study runs")
     return StudyFile(path=p, name=study["name"], description=str(study.get("description", "")),
                      archive=(folder / study["archive"]).resolve(), work=(folder / study["work"]).resolve(),
-                     ga=ga, physics=config, sets=tuple(sets), first_stage=first)
+                     ga=ga, physics=config, sets=tuple(sets), first_stage=first, numerics=numerics)

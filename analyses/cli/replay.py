@@ -13,7 +13,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import check_stores, positive, run_set, write_trajectory
+from analyses.cli.args import add_executor_arguments, check_stores, positive, print_json, run_set, where_of, \
+    write_trajectory
+from evolve.replay import ReplayCheck, replay_stores
 from analyses.selection import in_run_set, open_lineage
 from landscape.biped.animation import FORMATS, check_animation_path, frame_milliseconds, write_animation
 from landscape.biped.render import Camera, film
@@ -32,7 +34,14 @@ def frame_size(value: str) -> tuple[int, int]:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Re-simulates one logged individual; exit 0 if it gives the logged evaluation, 1 if not."""
+    """Re-simulates one logged individual (or all); exit 0 if each gives its logged evaluation, 1 if not."""
+    if args.all:
+        return run_all(args)
+    if args.individual is None:
+        raise InputError("name the individual to replay with --individual ID, or pass --all to replay every one")
+    if len(args.db) > 1:
+        raise InputError("--individual replays one individual of one store; pass one store, or --all for every one")
+    args.db = args.db[0]
     if args.animation is None and (args.every is not None or args.size is not None):
         raise InputError("--every and --size set the frames of an animation; pass --animation OUT.gif too")
     if args.animation is not None:
@@ -79,13 +88,43 @@ def run(args: argparse.Namespace) -> int:
     return 0 if match else 1
 
 
+def run_all(args: argparse.Namespace) -> int:
+    """Re-simulates every logged individual of the stores; exit 0 if all come back to the bit."""
+    for flag, value in (("--individual", args.individual), ("--animation", args.animation),
+                        ("--trajectory", args.trajectory), ("--every", args.every), ("--size", args.size)):
+        if value is not None:
+            raise InputError(f"--all replays every individual and films or writes none; drop {flag}")
+    check_stores(args.db, run_set=args.run_set)
+    result = replay_stores(args.db, where=where_of(args), run_set=args.run_set)
+    if args.json:
+        print_json(_as_dict(result))
+    else:
+        print(f"{result.identical} of {result.individuals} logged individuals replayed to the bit "
+              f"({result.simulated} genomes simulated, {result.seconds:.0f} s, numerics: {result.numerics})")
+        for m in result.mismatches[:20]:
+            print(f"  {m.store}: individual {m.individual} (run {m.run}) logged {m.logged}, replayed {m.replayed} "
+                  f"({', '.join(m.what)} differ)")
+        if len(result.mismatches) > 20:
+            print(f"  ... and {len(result.mismatches) - 20} more (--json lists them all)")
+    return 0 if not result.mismatches else 1
+
+
+def _as_dict(result: ReplayCheck) -> dict[str, Any]:
+    return {"stores": list(result.stores), "individuals": result.individuals, "simulated": result.simulated,
+            "identical": result.identical, "seconds": result.seconds, "numerics": result.numerics,
+            "mismatches": [m.__dict__ | {"what": list(m.what)} for m in result.mismatches]}
+
+
 def add_command(sub: Any) -> None:
     """Registers ``landscape replay``."""
     p = sub.add_parser("replay", help="re-simulate a logged individual (and film it)",
                        description="Re-simulate one individual with its run's stored physics and compare; "
                                    "--animation films that very simulation.")
-    p.add_argument("db", metavar="DB", help="the lineage store")
-    p.add_argument("--individual", type=int, required=True, metavar="ID", help="individual id")
+    p.add_argument("db", metavar="DB", nargs="+", help="the lineage store (with --all, any number of stores)")
+    p.add_argument("--individual", type=int, metavar="ID", help="individual id")
+    p.add_argument("--all", action="store_true",
+                   help="replay every logged individual of every run of the stores and count those that come back "
+                        "to the bit (exit 1 if any does not)")
     p.add_argument("--run-set", type=run_set, help="refuse the individual unless it is of this run set (a store of "
                    "several, as the main job's compare.db)")
     p.add_argument("--trajectory", metavar="OUT.csv", help="write the centre of mass path (ul) as CSV")
@@ -99,4 +138,5 @@ def add_command(sub: Any) -> None:
     p.add_argument("--size", type=frame_size, metavar="WxH",
                    help=f"frame size of the animation in pixels (default {Camera.width}x{Camera.height})")
     p.add_argument("--json", action="store_true", help="print JSON")
+    add_executor_arguments(p)
     p.set_defaults(func=run)

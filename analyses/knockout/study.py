@@ -20,7 +20,7 @@ from analyses.output.tables import group_order
 from analyses.selection import best_so_far
 from evolve.evaluator import Evaluator
 from evolve.lineage import Individual, Lineage
-from evolve.provenance import FITNESS_PACKAGES, versions
+from evolve.provenance import fitness_identity
 from landscape.errors import InputError
 from landscape.genome import GenomeLayout
 
@@ -131,11 +131,10 @@ def knockout_events(lineage: Lineage, ids: Sequence[int], evaluator_for: Callabl
             groups.append(group)
         group[2].append(j)
     fitness: dict[int, dict[int, float]] = {}
-    now = versions()
+    now = fitness_identity()
     for _, problem, members in groups:
         ev = evaluator_for(problem)
-        same = [j for j in members if all(lineage.versions(jobs[j][0].run).get(k) == now.get(k)
-                                          for k in FITNESS_PACKAGES)]
+        same = [j for j in members if fitness_identity(lineage.versions(jobs[j][0].run)) == now]
         # a logged evaluation stands in for a simulation only under the versions it was made with
         ev.seed([g for j in same for g in (jobs[j][0].genome, jobs[j][1].genome)],
                 [e for j in same for e in (jobs[j][0].evaluation, jobs[j][1].evaluation)])

@@ -17,7 +17,8 @@ The activation is computed as ``tanh(a / 2)``, which equals ``2 / (1 + exp(-a)) 
 real arithmetic; the halving is folded into the stored weights (exact in floating point). The
 step is plain Python floats: for 60 weights that is faster than numpy's per-call overhead.
 The proprioceptive scaling is folded into the hidden weights too (see ``__init__``), which is
-exact in real arithmetic and changes only the rounding.
+exact in real arithmetic and changes only the rounding; the fold's sums are
+:func:`landscape.fixed_order.dot`, not BLAS, so no kernel choice can move them.
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ import math
 from collections.abc import Callable, Sequence
 
 import numpy as np
+
+from landscape.fixed_order import dot
 
 N_INPUTS = 9
 N_HIDDEN = 3
@@ -83,7 +86,7 @@ class Controller:
         scale = np.array([2.0 / (hi - lo) for lo, hi in ranges])
         folded = hidden.copy()
         folded[:, 2:8] = hidden[:, 2:8] * scale
-        folded[:, 8] = hidden[:, 8] - folded[:, 2:8] @ mid
+        folded[:, 8] = hidden[:, 8] - np.array([dot(row, mid) for row in folded[:, 2:8].tolist()])
         outputs = [
             (*row, 0.5 * (lo + hi), 0.5 * (hi - lo)) for row, (lo, hi) in zip(output.tolist(), ranges, strict=True)
         ]

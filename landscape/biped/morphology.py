@@ -25,6 +25,8 @@ from typing import Literal
 
 import numpy as np
 
+from landscape.fixed_order import numpy_sum, weighted_sum
+
 RADIUS_RANGE: tuple[float, float] = (0.2, 0.8)
 BLOCK_WIDTH_RANGE: tuple[float, float] = (0.2, 3.0)
 BLOCK_LENGTH_RANGE: tuple[float, float] = (0.4, 3.6)
@@ -200,8 +202,8 @@ class Morphology:
     def centre_of_mass(self) -> np.ndarray:
         """Centre of mass of the standing body, in ul."""
         parts = self.parts()
-        masses = np.array([p.mass for p in parts])
-        return masses @ np.array([p.centre for p in parts]) / masses.sum()
+        masses = [p.mass for p in parts]
+        return np.array(weighted_sum(masses, [p.centre for p in parts])) / numpy_sum(masses)
 
     @property
     def height(self) -> float:
@@ -231,10 +233,10 @@ class Morphology:
         parts = [p for p in self.parts() if p.segment == segment]
         if not parts:
             raise ValueError(f"unknown segment {segment!r}; expected one of {SEGMENTS}")
-        masses = np.array([p.mass for p in parts])
+        masses = [p.mass for p in parts]
         centres = np.array([p.centre for p in parts])
-        mass = float(masses.sum())
-        com = masses @ centres / mass
+        mass = numpy_sum(masses)
+        com = np.array(weighted_sum(masses, [p.centre for p in parts])) / mass
         inertia = np.zeros(3)
         for p, c in zip(parts, centres, strict=True):
             d = c - com

@@ -1,0 +1,110 @@
+"""Sums whose bits depend on nothing but their inputs: no BLAS kernel, no SIMD dispatch.
+
+numpy's ``@`` hands small products to OpenBLAS, which picks a kernel for the CPU it runs on
+(``OPENBLAS_CORETYPE`` overrides the pick). The kernels differ in their rounding: the SkylakeX
+build of ``dgemv_n`` contracts its multiply-adds into fused ones, the Haswell, Zen, Sandybridge
+and Prescott builds do not. A body with mass blocks (run sets 3 and 4) has segments of two parts,
+whose mass-weighted centre therefore differed by an ulp from one kernel to another, and with it a
+chaotic gait's fitness (``docs/physics.md``, section numerics).
+
+The evaluation path computes those sums here instead, in plain Python floats, in one fixed order:
+the order and rounding of the SkylakeX kernel, under which every store and archive of this
+project so far was written. So they replay to the bit on every machine, and a new run is the
+same on every machine. :func:`weighted_sum` is that kernel's arithmetic (checked against the
+kernel itself, called through ctypes, in ``tests/landscape/test_fixed_order.py``);
+:func:`numpy_sum` is numpy's ``add.reduce`` order for a 1-d float64 array, for the sums the
+evaluation path took from numpy.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from fractions import Fraction
+
+_PAIRWISE_BLOCK = 128  # numpy's PW_BLOCKSIZE
+
+
+def fma(a: float, b: float, c: float) -> float:
+    """``a * b + c`` rounded once, as a fused multiply-add does (exact rational arithmetic)."""
+    if hasattr(math, "fma"):  # Python 3.13 and newer
+        return math.fma(a, b, c)
+    if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(c)):
+        return a * b + c
+    exact = Fraction(a) * Fraction(b) + Fraction(c)
+    if exact == 0:
+        return a * b + c  # the sign of zero, as IEEE's fma gives it
+    return float(exact)
+
+
+def weighted_sum(weights: Sequence[float], rows: Sequence[Sequence[float]]) -> list[float]:
+    """``sum_i weights[i] * rows[i][j]`` for each column ``j``, in the SkylakeX ``dgemv_n`` order.
+
+    Per column, from ``t = 0``: each block of four rows adds ``fma(r0, w0, r1 * w1)`` then
+    ``fma(r2, w2, r3 * w3)`` to ``t``; each remaining row makes ``t = fma(r, w, t)``. That is what
+    ``weights @ rows`` gave under OpenBLAS 0.3.31's SkylakeX kernel for three columns, the only
+    shape the evaluation path uses (one to a few dozen rows).
+    """
+    n = len(weights)
+    if len(rows) != n:
+        raise ValueError(f"{n} weights for {len(rows)} rows")
+    width = len(rows[0]) if n else 0
+    w = [float(x) for x in weights]
+    out = []
+    for j in range(width):
+        col = [float(r[j]) for r in rows]
+        t = 0.0
+        i = 0
+        while i + 4 <= n:
+            t = t + fma(col[i], w[i], col[i + 1] * w[i + 1])
+            t = t + fma(col[i + 2], w[i + 2], col[i + 3] * w[i + 3])
+            i += 4
+        while i < n:
+            t = fma(col[i], w[i], t)
+            i += 1
+        out.append(t)
+    return out
+
+
+def dot(a: Sequence[float], b: Sequence[float]) -> float:
+    """``sum_i a[i] * b[i]``, each product rounded, added left to right from 0."""
+    if len(a) != len(b):
+        raise ValueError(f"vectors of {len(a)} and {len(b)} elements")
+    t = 0.0
+    for x, y in zip(a, b, strict=True):
+        t = t + float(x) * float(y)
+    return t
+
+
+def numpy_sum(values: Sequence[float]) -> float:
+    """``np.add.reduce`` of a contiguous 1-d float64 array, in numpy's order, in Python floats.
+
+    numpy sums pairwise from -0.0: blocks of up to 128 halved recursively, eight accumulators
+    within a block; ``tests/landscape/test_fixed_order.py``
+    checks it against numpy for every length to 300.
+    """
+    v = [float(x) for x in values]
+    return _pairwise(v, 0, len(v)) if v else 0.0
+
+
+def _pairwise(v: list[float], start: int, n: int) -> float:
+    if n < 8:
+        res = -0.0
+        for i in range(start, start + n):
+            res += v[i]
+        return res
+    if n <= _PAIRWISE_BLOCK:
+        r = v[start : start + 8]
+        i = 8
+        while i < n - (n % 8):
+            for k in range(8):
+                r[k] += v[start + i + k]
+            i += 8
+        res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+        while i < n:
+            res += v[start + i]
+            i += 1
+        return res
+    half = n // 2
+    half -= half % 8
+    return _pairwise(v, start, half) + _pairwise(v, start + half, n - half)
