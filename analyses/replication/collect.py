@@ -16,7 +16,7 @@ import numpy as np
 from analyses.evolution.compare import final_bests
 from evolve.archive import final_population
 from evolve.lineage import Lineage
-from evolve.study import PlannedRun, archive_path, planned_runs
+from evolve.study import PlannedRun, check_archives, planned_runs
 from evolve.study_file import StudyFile
 from landscape.problem import Problem
 
@@ -151,10 +151,15 @@ class StudyRuns:
 
 
 def collect(study: StudyFile) -> StudyRuns:
-    """Every archived run of the study (unarchived runs are left out)."""
-    runs = []
-    for run in planned_runs(study):
-        path = archive_path(study, run)
-        if path.exists():
-            runs.append(read_run(run, path))
+    """Every archived run of the study (unarchived runs are left out).
+
+    The archives are first checked against the study file as ``study status`` checks them
+    (:func:`evolve.study.check_archives`): a file with its sets swapped, or another population,
+    physics, problem or seeds, would label the data by the file, so it is refused in one line.
+
+    Raises:
+        InputError: If an archive is of no planned run, or contradicts the study file.
+    """
+    archives = check_archives(study)
+    runs = [read_run(run, archives[run.name]) for run in planned_runs(study) if run.name in archives]
     return StudyRuns(study=study, runs=tuple(runs), planned={s.label: len(s.seeds) for s in study.sets})
