@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import add_executor_arguments, command_line, positive, where_of
+from analyses.replication.manifest import check_report, differences, recorded_set, study_archives
 from analyses.replication.report import write_replication
 from analyses.replication.study_result import replicate
 from evolve.cache import MEMORY
@@ -17,10 +18,17 @@ def run(args: argparse.Namespace) -> int:
     """Reads the archives, scores the final bests again, tests the claims and writes the report."""
     study = read_study(args.file)
     out = Path(args.out) if args.out else study.path.parent
+    if args.check:  # reads the archives' bytes and the report's record; writes nothing
+        print(check_report(out / "summary.json", study_archives(study)))
+        return 0
+    old = recorded_set(out / "summary.json")
     result = replicate(study, where=where_of(args), cache=args.cache or MEMORY, starts=args.starts,
                        rescoring=not args.no_rescore, knockouts=args.knockouts, gaits=args.gaits)
     written = write_replication(result, out, command=command_line())
     print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
+    if old is not None and differences(old, result.runs.archives):
+        print(f"NOTE: the report it replaced was made from other archives: it "
+              f"{'; it '.join(differences(old, result.runs.archives))}")
     return 0
 
 
@@ -31,6 +39,8 @@ def add_command(sub: Any) -> None:
                                    "and detectable effects, the winner's curse and the bodies, from the archives.")
     p.add_argument("file", metavar="FILE", help="the study file (TOML)")
     p.add_argument("--out", metavar="DIR", help="the report's folder (default: the study file's)")
+    p.add_argument("--check", action="store_true", help="only say whether the report in the folder was made from "
+                   "exactly the archives the folder holds (names and SHA-256), and fail if not; writes nothing")
     p.add_argument("--starts", type=positive, default=5, help="leaned starts of the smoothed re-scoring (default 5)")
     p.add_argument("--no-rescore", action="store_true", help="skip scoring the final bests again")
     p.add_argument("--knockouts", action="store_true",

@@ -7,13 +7,14 @@ holds them, at any stage of the study.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from analyses.evolution.compare import final_bests
+from analyses.replication.manifest import ArchiveSet, archive_set
 from evolve.archive import final_population
 from evolve.lineage import Lineage
 from evolve.study import PlannedRun, check_archives, planned_runs
@@ -127,11 +128,13 @@ class StudyRuns:
         study: The study file.
         runs: Every archived run, in the study's order.
         planned: Runs planned per set.
+        archives: The archives read, by name and SHA-256 (what the report records it was made from).
     """
 
     study: StudyFile
     runs: tuple[ArchivedRun, ...]
     planned: dict[str, int]
+    archives: ArchiveSet = field(default_factory=lambda: ArchiveSet(()))
 
     def of(self, label: str) -> list[ArchivedRun]:
         """The archived runs of a set."""
@@ -162,4 +165,5 @@ def collect(study: StudyFile) -> StudyRuns:
     """
     archives = check_archives(study)
     runs = [read_run(run, archives[run.name]) for run in planned_runs(study) if run.name in archives]
-    return StudyRuns(study=study, runs=tuple(runs), planned={s.label: len(s.seeds) for s in study.sets})
+    return StudyRuns(study=study, runs=tuple(runs), planned={s.label: len(s.seeds) for s in study.sets},
+                     archives=archive_set(r.path for r in runs))

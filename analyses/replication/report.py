@@ -284,6 +284,7 @@ def _summary(result: Replication) -> dict[str, Any]:
                      "h4_margin": H4_MARGIN, "alpha": c.families[0].alpha if c.families else None},
         "physics": result.study.physics.to_dict(), "protocol": result.study.ga.to_dict(),
         "ga": result.study.ga.to_dict(), "stores": [f"{r.path.parent.name}/{r.path.name}" for r in result.runs.runs],
+        "archives": result.runs.archives.to_dict(), "archive_digest": result.runs.archives.digest,
         "sets": [asdict(s) for s in result.sets],
         "runs": [{"set": r.label, "seed": r.seed, "fitness": r.fitness, "walker": r.walker, "halt": r.halt,
                   "first_walker": r.first_walker, "seconds": r.seconds, "archive": r.path.name}
@@ -317,7 +318,10 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
         evaluations = sum(r.evaluations for r in runs.runs)
         seconds = sum(r.seconds for r in runs.runs)
         lines = [f"# The replication: {study.description or study.name}", "",
-                 f"**Stage:** {runs.stage_text}. Made from the archives in `{study.archive.name}/` by:", "",
+                 f"**Stage:** {runs.stage_text}. Made from the {len(runs.archives.archives)} archives in "
+                 f"`{study.archive.name}/` (SHA-256 of the set: `{runs.archives.digest}`; each archive's is in "
+                 "`summary.json`, and `landscape report-replication FILE --check` says whether the folder still "
+                 "holds exactly these) by:", "",
                  "```sh", command or f"landscape report-replication {study.path.name}", "```", "",
                  f"**Physics:** {physics_text(study.physics.to_dict())}.", "",
                  f"**Protocol:** {_protocol(study.ga)}. **Budget so far:** {evaluations:,} evaluations over "
