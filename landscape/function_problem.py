@@ -43,6 +43,8 @@ class FunctionProblem:
             synthetic landscapes give theirs); ``None`` describes it by its function, which must
             then be registered (:func:`landscape.register_function`) for the problem to be
             rebuilt in another process or from a store.
+        unit: The fitness unit tables print (``""``: a number without a unit). A function's
+            evaluation has no steps, halt or gait: its summary columns are none.
 
     Example:
         >>> from landscape.genome import GenomeLayout, Locus
@@ -60,8 +62,11 @@ class FunctionProblem:
         name: str,
         config: FunctionConfig | None = None,
         recipe: tuple[str, dict[str, Any]] | None = None,
+        unit: str = "",
     ) -> None:
         self.function = function
+        self.fitness_unit = unit
+        self.summary_columns: tuple[str, ...] = ()
         self.layout = layout
         self.name = name
         self.config = config if config is not None else FunctionConfig()

@@ -51,3 +51,41 @@ class Simulated(Protocol):
 
     def physics(self) -> dict[str, Any]:
         """The physics settings it simulates under, JSON-ready (as stores keep them)."""
+
+
+SUMMARY_COLUMNS = ("steps", "halt", "gait")
+"""What an evaluation may say besides its fitness: the steps simulated, why it halted, and its gait
+(alternating touchdowns, steps upright). A problem declares which of them its evaluations fill."""
+
+
+@runtime_checkable
+class Reported(Protocol):
+    """A problem that says how its fitness reads: its unit, and which summary columns mean something.
+
+    Attributes:
+        fitness_unit: The unit of fitness, as tables print it (``"ul"``, the biped's body lengths); ``""``
+            for a number without one.
+        summary_columns: Those of :data:`SUMMARY_COLUMNS` its evaluations fill (the biped: all three).
+    """
+
+    fitness_unit: str
+    summary_columns: tuple[str, ...]
+
+
+def _underneath(problem: object) -> object:
+    """The problem under any wrappers (a subspace, an imported factory's recipe) that do not say for themselves."""
+    seen = 0
+    while not isinstance(problem, Reported) and hasattr(problem, "problem") and seen < 32:
+        problem, seen = problem.problem, seen + 1
+    return problem
+
+
+def fitness_unit(problem: object) -> str:
+    """A problem's fitness unit; ``""`` when it declares none (a number without a unit)."""
+    return str(getattr(_underneath(problem), "fitness_unit", ""))
+
+
+def summary_columns(problem: object) -> tuple[str, ...]:
+    """The summary columns a problem's evaluations fill; none when it declares none."""
+    columns = tuple(getattr(_underneath(problem), "summary_columns", ()))
+    return tuple(c for c in SUMMARY_COLUMNS if c in columns)

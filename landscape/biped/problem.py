@@ -26,6 +26,7 @@ from landscape.biped.simulate import Simulator, StartPose
 from landscape.biped.starts import evaluate_from_starts
 from landscape.evaluation import Evaluation
 from landscape.genome import GenomeLayout, Locus
+from landscape.problem import SUMMARY_COLUMNS
 from landscape.registry import register_problem
 
 
@@ -82,6 +83,11 @@ class BipedProblem:
         run_set: Which agent.
         config: Physics and evaluation settings.
     """
+
+    fitness_unit = "ul"
+    """Fitness is distance in the paper's units (``ul``, body lengths; :mod:`landscape.biped.units`)."""
+    summary_columns = SUMMARY_COLUMNS
+    """Its evaluations fill steps, halt and gait."""
 
     def __init__(self, run_set: RunSet, config: SimConfig | None = None) -> None:
         self.run_set = run_set
@@ -170,6 +176,6 @@ def _physics(args: dict[str, Any]) -> dict[str, Any]:
     return dict(args.get("config") or {})
 
 
-@register_problem("biped", run_set=_run_set, physics=_physics)
+@register_problem("biped", run_set=_run_set, physics=_physics, unit=lambda _: "ul", columns=lambda _: SUMMARY_COLUMNS)
 def _biped(run_set: int, config: dict[str, Any] | None = None) -> BipedProblem:
     return make_problem(run_set, None if config is None else SimConfig.from_dict(config))
