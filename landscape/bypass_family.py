@@ -23,7 +23,13 @@ genomes differ on every one of 60 control loci. Each member of this family is bu
 * ``kind="ridge"``: the detour locus is a morphological one (an extradimensional bypass);
   ``kind="control"``: it is a control locus, so the controller alone can cross (no bypass
   needed: the right verdict is "control path high"); ``kind="none"``: no ridge at all (the right
-  verdict is "barrier in both"). All three share A, B and the background for a given seed.
+  verdict is "barrier in both"); ``kind="split"`` (issue 29): two half ridges, one from A to the
+  middle through the detour and one from the middle to B through another body (another locus, or
+  another random direction), so the body lifts the middle of the way but no path crosses (the
+  right verdict is "barrier in both"). All kinds share A, B and the background for a given seed.
+* ``detour_loci`` spreads the detour over that many loci, along a random direction (run set 4's
+  body has 8 loci, and its ridges need not follow one of them); ``white`` adds a deterministic
+  white noise (a hash of the genome's bits), chaotic as the biped's single start is.
 * A rugged **background** ``noise * r(g)``, with ``r`` in [0, 1] a sum of random Fourier
   features of wavelength about ``wavelength`` gene units, is added everywhere, so the gulf is no
   plateau of exact zeros whose Gaussian tails a search could follow to the ridge (the biped's gulf
@@ -38,9 +44,11 @@ quadrature.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import asdict, dataclass
 from enum import StrEnum
+from statistics import NormalDist
 from typing import Any
 
 import numpy as np
@@ -51,8 +59,9 @@ from landscape.genome import GenomeLayout, Locus
 from landscape.registry import register_problem
 from landscape.seeds import stream
 
-KINDS = ("ridge", "control", "none")
-"""The three members of each seed: a bypass, a ridge the controller alone can cross, no ridge."""
+KINDS = ("ridge", "control", "none", "split")
+"""The members of each seed: a bypass, a ridge the controller alone can cross, no ridge, and two half
+ridges through mirror-image bodies that lift the middle but do not join (issue 29's split twin)."""
 
 
 
@@ -69,12 +78,13 @@ class BypassVerdict(StrEnum):
 
 
 RIGHT_VERDICT = {"ridge": BypassVerdict.BYPASS, "control": BypassVerdict.CONTROL_HIGH,
-                 "none": BypassVerdict.BARRIER_BOTH}
+                 "none": BypassVerdict.BARRIER_BOTH, "split": BypassVerdict.BARRIER_BOTH}
 """The verdict a bypass detector should give between the peaks of each kind."""
 
 _CREST_POINTS = 257  # a coarse sampling of the crest, refined about its nearest point
 _REFINE = np.linspace(-1.0, 1.0, 17) * math.pi / (_CREST_POINTS - 1)  # about the nearest sample
 _FEATURES = 32
+_NORMAL = NormalDist()
 
 
 @dataclass(frozen=True)
@@ -91,6 +101,12 @@ class BypassShape:
             control direction, at the middle.
         noise: Amplitude of the rugged background.
         wavelength: Its wavelength along a feature's direction, gene units.
+        detour_loci: Over how many loci the detour spreads (body loci for ``ridge`` and
+            ``split``, control loci for ``control``): 1 is one locus; more is a random direction
+            over that many loci (at most all of them), each moving towards the middle of its range.
+        white: Standard deviation of a white noise added to every genome: a normal deviate drawn
+            from a hash of the genome's bits, so deterministic, yet any change of any gene, however
+            small, draws a new one (a chaotic fitness, as the biped's single start).
     """
 
     height_a: float = 1.0
@@ -101,6 +117,8 @@ class BypassShape:
     bend: float = 0.0
     noise: float = 0.005
     wavelength: float = 0.1
+    detour_loci: float = 1.0
+    white: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0 < self.height_a <= self.height_b:
@@ -110,6 +128,9 @@ class BypassShape:
         if not 0 < self.detour <= 1.6 or self.bend < 0 or self.noise < 0:
             raise InputError(f"detour {self.detour}, bend {self.bend}, noise {self.noise}: expected 0 < detour <= 1.6 "
                              "(the range of a locus is 2), bend >= 0 and noise >= 0")
+        if self.detour_loci < 1 or self.detour_loci != int(self.detour_loci) or not 0 <= self.white < 10:
+            raise InputError(f"detour_loci {self.detour_loci}, white {self.white}: expected a whole number of loci, "
+                             "at least 1, and a white noise of 0 or more (below 10)")
 
 
 class BypassLandscape:
@@ -117,13 +138,13 @@ class BypassLandscape:
 
     Args:
         layout: The genome layout (control and morphological loci, all in [-1, 1]).
-        kind: ``ridge``, ``control`` or ``none``.
-        seed: Seed of the peaks, the detour locus, the bend and the background.
+        kind: ``ridge``, ``control``, ``none`` or ``split``.
+        seed: Seed of the peaks, the detour loci, the bend and the background.
         shape: The shared shape.
     """
 
     def __init__(self, layout: GenomeLayout, kind: str, seed: int, shape: BypassShape) -> None:
-        self.kind, self.shape = kind, shape
+        self.kind, self.shape, self.seed = kind, shape, seed
         ctrl, morph = layout.control_loci, layout.morphology_loci
         rng = stream(seed, 20)  # one stream per seed, whatever the kind
         n = len(layout)
@@ -140,74 +161,186 @@ class BypassLandscape:
             a[body_locus] = b[body_locus] = math.copysign(least, a[body_locus])
         # a control detour needs a locus where A and B leave it room on one side: one is drawn so
         control_locus = int(rng.choice(ctrl))
-        side = math.copysign(1.0, a[control_locus])
-        a[control_locus], b[control_locus] = side * rng.uniform(max(least, 0.3), 0.8, 2)
-        while abs(b[control_locus] - a[control_locus]) < 0.1:
-            b[control_locus] = side * rng.uniform(max(least, 0.3), 0.8)
+        self._one_side(a, b, control_locus, least, rng)
         bend = rng.normal(size=n)
         bend[morph] = 0.0
-        self.a, self.b = a, b
-        self.detour_locus = {"ridge": body_locus, "control": control_locus, "none": None}[kind]
         self.features = rng.normal(size=(_FEATURES, n)) * (2 * math.pi / shape.wavelength / math.sqrt(n))
         self.phases = rng.uniform(0, 2 * math.pi, _FEATURES)
-        self._crest(bend)
+        # issue 29's draws come from a stream of their own, so that the members above keep their bits
+        more = stream(seed, 21)
+        k = int(shape.detour_loci)
+        others = [int(i) for i in morph if i != body_locus]
+        second = int(more.choice(others)) if others else None  # the split twin's other half ridge
+        if second is not None and abs(a[second]) < least:
+            a[second] = b[second] = math.copysign(least, a[second])
+        spread_ctrl = [control_locus, *[int(i) for i in more.permutation([i for i in ctrl if i != control_locus])]][:k]
+        for i in spread_ctrl[1:]:
+            self._one_side(a, b, i, least, more)
+        spread_body = [body_locus, *[int(i) for i in more.permutation(others)]][:k]
+        self.a, self.b = a, b
+        outs: list[np.ndarray] = []
+        if kind == "ridge":
+            outs = [self._out(spread_body, shape.detour, more)]
+        elif kind == "control":
+            outs = [self._out(spread_ctrl, shape.detour, more)]
+        elif kind == "split":
+            if second is None:
+                raise InputError("bypass_family: the split twin needs at least 2 morphological loci")
+            one = self._out(spread_body, shape.detour, more)
+            other = ([second, *[int(i) for i in more.permutation([i for i in morph if i != second])]][:k])
+            two = self._out(other, shape.detour, more)
+            while k > 1 and float(np.sum((one - two) ** 2)) < 0.25:  # the half ridges' bodies well apart
+                two = self._out(other, shape.detour, more)
+            outs = [one, two]
+        self.detour_locus = {"ridge": body_locus, "control": control_locus, "none": None, "split": body_locus}[kind]
+        self.detour_loci = {"ridge": spread_body, "control": spread_ctrl, "none": [], "split": spread_body}[kind]
+        self._crest(bend, outs)
 
-    def _crest(self, bend: np.ndarray) -> None:
-        """The crest sampled finely, in the coordinates of an orthonormal basis of its span through A."""
+    @staticmethod
+    def _one_side(a: np.ndarray, b: np.ndarray, i: int, least: float, rng: np.random.Generator) -> None:
+        """A and B on one side of 0 at control locus ``i``, with room for a detour towards the middle."""
+        side = math.copysign(1.0, a[i])
+        a[i], b[i] = side * rng.uniform(max(least, 0.3), 0.8, 2)
+        while abs(b[i] - a[i]) < 0.1:
+            b[i] = side * rng.uniform(max(least, 0.3), 0.8)
+
+    def _out(self, loci: list[int], detour: float, rng: np.random.Generator) -> np.ndarray:
+        """A detour of length ``detour`` over ``loci`` (one: along it), each towards the middle of its range."""
+        out = np.zeros(len(self.a))
+        toward = -np.sign(self.a[loci])
+        toward[toward == 0] = 1.0
+        if len(loci) == 1:
+            out[loci] = toward * detour
+            return out
+        for _ in range(1000):  # a direction whose every locus stays in range on the way
+            size = np.abs(rng.normal(size=len(loci)))
+            size *= detour / math.sqrt(float(np.sum(size * size)))
+            if np.all(np.abs(self.a[loci] + toward * size) <= 0.95):
+                break
+        out[loci] = toward * size
+        return out
+
+    def _crest(self, bend: np.ndarray, outs: list[np.ndarray]) -> None:
+        """Each piece of crest sampled finely, in the coordinates of an orthonormal basis of its span through A.
+
+        A ridge has one piece (``theta`` from 0 to pi); the split twin two, from A to the middle with
+        the first detour and from the middle to B with the second. The bases come from Gram-Schmidt
+        in fixed-order sums, not LAPACK, so that they have the same bits on every machine.
+        """
         a, b, s = self.a, self.b, self.shape
-        theta = np.linspace(0.0, math.pi, _CREST_POINTS)
-        self.theta = theta
-        if self.detour_locus is None:
-            self.basis, self.crest = np.zeros((len(a), 0)), np.zeros((_CREST_POINTS, 0))
+        self.pieces: list[_Piece] = []
+        self.crest_genomes = np.zeros((0, len(a)))
+        if not outs:
             return
-        i = self.detour_locus
-        direction = -math.copysign(1.0, a[i])  # towards the middle of the locus's range, where there is room
-        out = np.zeros(len(a))
-        out[i] = direction * s.detour
         d = b - a
-        span = np.column_stack([d, out])
-        bend = bend - span @ np.linalg.lstsq(span, bend, rcond=None)[0]  # orthogonal to B - A and the detour
-        bend *= s.bend / max(float(np.linalg.norm(bend)), 1e-12)
-        points = (((1 - np.cos(theta)) / 2)[:, None] * d + np.sin(theta)[:, None] * (out + bend))
-        basis, _ = np.linalg.qr(np.column_stack([d, out, bend])[:, :3 if s.bend > 0 else 2])
-        self.basis, self.crest = basis, points @ basis
-        self.crest_norms = np.sum(self.crest**2, axis=1)
-        self.crest_genomes = a + points
-        self.axes = (d @ basis, (out + bend) @ basis)  # crest(theta) = (1 - cos theta) / 2 * d + sin theta * e
-
-    def nearest(self, y: np.ndarray) -> tuple[float, float]:
-        """The crest's angle nearest to coordinates ``y`` and the squared distance (to about 1e-4 of pi)."""
-        k = int(np.argmin(self.crest_norms - 2.0 * (self.crest @ y)))
-        theta = np.clip(self.theta[k] + _REFINE, 0.0, math.pi)
-        fine = np.outer((1 - np.cos(theta)) / 2, self.axes[0]) + np.outer(np.sin(theta), self.axes[1])
-        d2 = np.einsum("ij,ij->i", fine - y, fine - y)
-        j = int(np.argmin(d2))
-        return float(theta[j]), float(d2[j])
+        bend = _orthogonal(bend, [d, *outs])
+        bend *= s.bend / max(math.sqrt(float(np.sum(bend * bend))), 1e-12)
+        ranges = [(0.0, math.pi)] if len(outs) == 1 else [(0.0, math.pi / 2), (math.pi / 2, math.pi)]
+        genomes = []
+        for out, (lo, hi) in zip(outs, ranges, strict=True):
+            theta = np.linspace(lo, hi, _CREST_POINTS if len(outs) == 1 else _CREST_POINTS // 2 + 1)
+            e = out + bend
+            points = ((1 - np.cos(theta)) / 2)[:, None] * d + np.sin(theta)[:, None] * e
+            basis = _gram_schmidt([d, e] if s.bend == 0 else [d, out, bend])
+            crest = np.stack([np.sum(points * basis[:, j], axis=1) for j in range(basis.shape[1])], axis=1)
+            axes = (np.sum(d[:, None] * basis, axis=0), np.sum(e[:, None] * basis, axis=0))
+            self.pieces.append(_Piece(lo, hi, theta, basis, crest, np.sum(crest**2, axis=1), axes))
+            genomes.append(a + points)
+        self.crest_genomes = np.vstack(genomes)
 
     def ridge(self, g: np.ndarray) -> float:
-        """The ridge's value at a genome (0 without a ridge)."""
-        if self.detour_locus is None:
+        """The ridge's value at a genome (0 without a ridge): the highest of its pieces."""
+        if not self.pieces:
             return 0.0
         x = g - self.a
-        y = x @ self.basis
-        rest = max(0.0, float(x @ x - y @ y))
-        theta, d2 = self.nearest(y)
+        xx = float((x * x).sum())
         s = self.shape
-        height = s.height_a + (s.height_b - s.height_a) * theta / math.pi
-        return height * math.exp(-(d2 + rest) / (2 * s.ridge_width**2))
+        best = 0.0
+        for piece in self.pieces:
+            y = (piece.basis_t * x).sum(axis=1)
+            rest = max(0.0, xx - float((y * y).sum()))
+            theta, d2 = piece.nearest(y)
+            height = s.height_a + (s.height_b - s.height_a) * theta / math.pi
+            best = max(best, height * math.exp(-(d2 + rest) / (2 * s.ridge_width**2)))
+        return best
+
+    def nearest(self, y: np.ndarray) -> tuple[float, float]:
+        """The first piece's crest angle nearest to coordinates ``y`` and the squared distance."""
+        return self.pieces[0].nearest(y)
 
     def background(self, g: np.ndarray) -> float:
         """The rugged background ``r(g)``: mean 0 and variance 1 over random genomes."""
-        return float(np.sum(np.cos(self.features @ g + self.phases))) / math.sqrt(_FEATURES / 2)
+        return float(np.cos((self.features * g).sum(axis=1) + self.phases).sum()) / math.sqrt(_FEATURES / 2)
+
+    def white(self, g: np.ndarray) -> float:
+        """A standard normal deviate from a hash of the genome's bits and the seed (0 without white noise)."""
+        if self.shape.white == 0:
+            return 0.0
+        digest = hashlib.blake2b(np.ascontiguousarray(g, dtype="<f8").tobytes(), digest_size=8,
+                                 key=f"bypass-family-{self.seed}".encode()).digest()
+        u = (int.from_bytes(digest[:7], "little") + 0.5) / 2.0**56
+        return _NORMAL.inv_cdf(u)
 
     def __call__(self, g: np.ndarray) -> float:
         """The fitness of a genome."""
         s = self.shape
         two = 2 * s.peak_width**2
         da, db = g - self.a, g - self.b
-        peak_a = s.height_a * math.exp(-float(da @ da) / two)
-        peak_b = s.height_b * math.exp(-float(db @ db) / two)
-        return max(peak_a, peak_b, self.ridge(g)) + s.noise * self.background(g)
+        peak_a = s.height_a * math.exp(-float((da * da).sum()) / two)
+        peak_b = s.height_b * math.exp(-float((db * db).sum()) / two)
+        value = max(peak_a, peak_b, self.ridge(g)) + s.noise * self.background(g)
+        return value + s.white * self.white(g) if s.white else value
+
+
+@dataclass(frozen=True)
+class _Piece:
+    """One piece of crest: ``theta`` in [lo, hi], sampled, in a basis of its span through A."""
+
+    lo: float
+    hi: float
+    theta: np.ndarray
+    basis: np.ndarray
+    crest: np.ndarray
+    crest_norms: np.ndarray
+    axes: tuple[np.ndarray, np.ndarray]  # crest(theta) = (1 - cos theta) / 2 * axes[0] + sin theta * axes[1]
+
+    @property
+    def basis_t(self) -> np.ndarray:
+        return self._basis_t
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_basis_t", np.ascontiguousarray(self.basis.T))
+
+    def nearest(self, y: np.ndarray) -> tuple[float, float]:
+        """The angle nearest to coordinates ``y`` and the squared distance (to about 1e-4 of pi)."""
+        k = int((self.crest_norms - 2.0 * (self.crest * y).sum(axis=1)).argmin())
+        theta = np.clip(self.theta[k] + _REFINE, self.lo, self.hi)
+        fine = np.outer((1 - np.cos(theta)) / 2, self.axes[0]) + np.outer(np.sin(theta), self.axes[1])
+        d2 = ((fine - y) ** 2).sum(axis=1)
+        j = int(np.argmin(d2))
+        return float(theta[j]), float(d2[j])
+
+
+def _orthogonal(v: np.ndarray, span: list[np.ndarray]) -> np.ndarray:
+    """``v`` less its projection on the span (Gram-Schmidt, fixed-order sums)."""
+    out = v.copy()
+    for q in _gram_schmidt(span).T:
+        out = out - float(np.sum(out * q)) * q
+    return out
+
+
+def _gram_schmidt(vectors: list[np.ndarray]) -> np.ndarray:
+    """An orthonormal basis (columns) of the vectors' span, in their order (twice, for accuracy); zero ones dropped."""
+    basis: list[np.ndarray] = []
+    for v in vectors:
+        w = np.asarray(v, dtype=float).copy()
+        for _ in range(2):
+            for q in basis:
+                w = w - float(np.sum(w * q)) * q
+        norm = math.sqrt(float(np.sum(w * w)))
+        if norm > 1e-12:
+            basis.append(w / norm)
+    return np.column_stack(basis)
 
 
 def bypass_family_problem(n_control: int = 60, n_morphology: int = 3, *, kind: str = "ridge", seed: int = 0,
@@ -243,9 +376,11 @@ def bypass_family_problem(n_control: int = 60, n_morphology: int = 3, *, kind: s
         description=f"bypass family ({kind}): peaks A and B apart on every control locus, "
                     + {"ridge": "joined by a ridge through a morphological locus's detour",
                        "control": "joined by a ridge through a control locus's detour",
-                       "none": "with no ridge between them"}[kind],
+                       "none": "with no ridge between them",
+                       "split": "with two half ridges through different bodies that meet nowhere"}[kind],
         parameters={"kind": kind, "seed": seed, "a": land.a.tolist(), "b": land.b.tolist(),
-                    "detour_locus": land.detour_locus, "right_verdict": RIGHT_VERDICT[kind], **asdict(s)},
+                    "detour_locus": land.detour_locus, "detour_loci": land.detour_loci,
+                    "right_verdict": RIGHT_VERDICT[kind], **asdict(s)},
     )
     recipe = ("bypass_family", {"n_control": n_control, "n_morphology": n_morphology, "kind": kind, "seed": seed,
                                 **asdict(s)})
