@@ -26,7 +26,8 @@ from tqdm import tqdm
 
 from analyses.cli.bounds import MAX_STEPS, WORKERS_HELP, count, default_workers, workers
 from analyses.cli.bounds import cpu_count as cpu_count  # where the commands have always found it
-from analyses.cli.problem_args import build_problem, check_problem_args
+from analyses.cli.problem_spec import problem_of_spec
+from analyses.cli.problem_spec import problem_spec as parse_problem_spec
 from analyses.output.progress import progress_bar
 from analyses.output.provenance import read_stores
 from evolve.config import GAConfig
@@ -35,7 +36,6 @@ from evolve.lineage import Lineage
 from landscape.biped.config import SimConfig
 from landscape.biped.problem import RUN_SETS, make_problem
 from landscape.errors import InputError
-from landscape.registry import registered_problems
 
 EXIT_USAGE = 2
 
@@ -117,23 +117,8 @@ _CLI_FACTORIES = ("bypass", "bypass_family", "rugged", "multilinear", "funnels")
 
 
 def problem_spec(value: str) -> tuple[str, dict[str, Any]]:
-    """``NAME[:KEY=VALUE,...]``: a registered synthetic problem and its arguments (JSON values)."""
-    name, _, rest = value.partition(":")
-    known = [n for n in registered_problems() if n in _CLI_FACTORIES]
-    if name not in known:
-        raise argparse.ArgumentTypeError(f"unknown problem {name!r}; expected one of {', '.join(known)} "
-                                         "(for the biped, use --run-set)")
-    args: dict[str, Any] = {}
-    for item in filter(None, rest.split(",")):
-        key, sep, text = item.partition("=")
-        if not sep or not key:
-            raise argparse.ArgumentTypeError(f"{item!r} in {value!r}: expected KEY=VALUE, e.g. {name}:n_control=4")
-        try:
-            args[key] = json.loads(text)
-        except json.JSONDecodeError:
-            args[key] = text
-    check_problem_args(name, args)
-    return name, args
+    """``NAME[:KEY=VALUE,...]`` or ``MODULE:FACTORY[:KEY=VALUE,...]`` (see :mod:`analyses.cli.problem_spec`)."""
+    return parse_problem_spec(value)
 
 
 def add_executor_arguments(p: argparse.ArgumentParser) -> None:
@@ -252,7 +237,7 @@ def synthetic_of(args: argparse.Namespace) -> Any:
     if args.steps is not None or args.physics:
         raise InputError("--steps and --physics set the biped's physics; they do not apply to --problem")
     name, kwargs = args.problem
-    return build_problem(name, kwargs)
+    return problem_of_spec(name, kwargs)
 
 
 def int_list(what: str, minimum: int, example: str, *, maximum: int = 10**9) -> Callable[[str], tuple[int, ...]]:
