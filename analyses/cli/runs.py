@@ -10,6 +10,8 @@ from analyses.cli.args import check_stores, run_set
 from analyses.output.tables import incomplete_text
 from analyses.selection import open_lineage
 from evolve.lineage import Lineage
+from landscape.problem import SUMMARY_COLUMNS
+from landscape.registry import reported_of
 
 
 def run_rows(lineage: Lineage, runs: list[int] | None = None) -> list[dict[str, Any]]:
@@ -31,17 +33,38 @@ def run_rows(lineage: Lineage, runs: list[int] | None = None) -> list[dict[str, 
     return out
 
 
+def reported(lineage: Lineage, runs: list[int] | None = None) -> tuple[str, tuple[str, ...]]:
+    """The fitness unit the runs share (``""`` if none or they differ) and the summary columns any of them fills.
+
+    Each run's problem says them (:func:`landscape.registry.reported_of`); one that cannot be
+    rebuilt here says nothing, and its runs get fitness alone.
+    """
+    units, columns = set(), set()
+    for r in lineage.runs()["run"]:
+        if runs is None or int(r) in runs:
+            got = reported_of(lineage.problem(int(r)))
+            units.add("" if got is None else got[0])
+            columns.update(() if got is None else got[1])
+    return (units.pop() if len(units) == 1 else ""), tuple(c for c in SUMMARY_COLUMNS if c in columns)
+
+
 def print_runs(lineage: Lineage, runs: list[int] | None = None) -> None:
-    """Prints :func:`run_rows` as a table."""
-    print("run  set  seed  status      gens  best id   best     steps  halt             alt  upright")
+    """Prints :func:`run_rows` as a table: the steps, halt and gait columns only for a problem that has them."""
+    unit, columns = reported(lineage, runs)
+    best = f"best ({unit})" if unit else "best"
+    tail = "".join(t for c, t in (("steps", "  steps"), ("halt", "  halt            "), ("gait", "  alt  upright"))
+                   if c in columns)
+    print(f"run  set  seed  status      gens  best id   {best:<9}{tail}".rstrip())
     for r in run_rows(lineage, runs):
         head = (f"{r['run']:<4} {r['run_set']!s:<4} {r['seed']:<5} {r['status']:<11} "
                 f"{r['generations_completed']:<5}")
         if r["best_individual"] is None:
             print(head)
             continue
-        print(f"{head} {r['best_individual']:<9} {r['best_fitness']:<8.3f} {r['best_steps']:<6} "
-              f"{r['best_halt']:<16} {r['best_alternating_touchdowns']!s:<4} {r['best_steps_upright']}")
+        cells = {"steps": f"  {r['best_steps']:<5}", "halt": f"  {r['best_halt']:<16}",
+                 "gait": f"  {r['best_alternating_touchdowns']!s:<4} {r['best_steps_upright']}"}
+        print((f"{head} {r['best_individual']:<9} {r['best_fitness']:<9.3f}"
+               + "".join(cells[c] for c in columns)).rstrip())
 
 
 def run(args: argparse.Namespace) -> int:
