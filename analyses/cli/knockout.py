@@ -19,6 +19,7 @@ from analyses.cli.args import (
     where_of,
 )
 from analyses.cli.bounds import count
+from analyses.cli.runs import reported
 from analyses.knockout.study import (
     KnockoutEvent,
     fig5_focus,
@@ -37,7 +38,7 @@ from evolve.cache import EvaluationCache, cache_path_for
 from evolve.evaluator import Evaluator
 from evolve.lineage import Lineage
 from landscape.errors import InputError
-from landscape.problem import Problem
+from landscape.problem import Problem, Simulated
 
 
 class _Evaluators:
@@ -56,6 +57,11 @@ class _Evaluators:
     def _grow(self, n: int) -> None:
         self.bar.total = (self.bar.total or 0) + n
         self.bar.refresh()
+
+    @property
+    def verb(self) -> str:
+        """What was done to the genomes not in the cache: simulated (a physics problem) or evaluated."""
+        return "simulated" if any(isinstance(e.problem, Simulated) for e in self.evaluators) else "evaluated"
 
     @property
     def counts(self) -> tuple[int, int]:
@@ -85,7 +91,7 @@ def _print_single(e: KnockoutEvent) -> None:
               f"{x.additive:>+9.3f} {x.in_child:>+9.3f}")
 
 
-def _knock_store(args: argparse.Namespace, db: str) -> tuple[list[KnockoutEvent], int, int, Path]:
+def _knock_store(args: argparse.Namespace, db: str) -> tuple[list[KnockoutEvent], int, int, Path, str]:
     cache_path = Path(args.cache) if args.cache else cache_path_for(db)
     with Lineage(db) as lin:
         if args.individual is not None:
@@ -106,7 +112,7 @@ def _knock_store(args: argparse.Namespace, db: str) -> tuple[list[KnockoutEvent]
         finally:
             cache.close()
     simulated, found = evaluators.counts
-    return events, simulated, found, cache_path
+    return events, simulated, found, cache_path, evaluators.verb
 
 
 def run(args: argparse.Namespace) -> int:
@@ -141,10 +147,14 @@ def _knock(args: argparse.Namespace, stack: contextlib.ExitStack) -> int:
         where_of(args))
     events: list[KnockoutEvent] = []
     caches: list[dict[str, Any]] = []
+    verbs, units = [], set()
     for db in args.db:
-        ev, simulated, found, cache_path = _knock_store(args, db)
+        ev, simulated, found, cache_path, verb = _knock_store(args, db)
         events += ev
         caches.append({"path": str(cache_path), "simulated": simulated, "from_cache": found})
+        verbs.append(verb)
+        with Lineage(db) as lin:
+            units.add(reported(lin)[0])
     focus = fig5_focus(events)
     if focus is None and (args.plot is not None or args.report is not None):
         raise InputError("no events to plot or report (no run improved, or no mutant matched); nothing written")
@@ -170,8 +180,8 @@ def _knock(args: argparse.Namespace, stack: contextlib.ExitStack) -> int:
     written = [f"{what} written to {path}" for what, path in (("report", args.report), ("Fig. 5", args.plot),
                                                                 ("events", args.out)) if path is not None]
     summary = [s.__dict__ for s in summarize(events)]
-    lines = [f"cache {c['path']}: {plural(c['simulated'], 'genome')} simulated, {c['from_cache']} found in the cache"
-             for c in caches]
+    lines = [f"cache {c['path']}: {plural(c['simulated'], 'genome')} {verb}, {c['from_cache']} found in the cache"
+             for c, verb in zip(caches, verbs, strict=True)]
     if args.json:
         data: dict[str, Any] = events[0].to_dict() if args.individual is not None else {
             "events": [e.to_dict() for e in events], "summary": summary}
@@ -184,19 +194,20 @@ def _knock(args: argparse.Namespace, stack: contextlib.ExitStack) -> int:
         _print_single(events[0])
     else:
         for s in summary:
-            print(summary_line(s))
+            print(summary_line(s, unit=units.pop() if len(units) == 1 else ""))
     for line in lines + written:
         print(line)
     return 0
 
 
-def summary_line(s: dict[str, Any]) -> str:
+def summary_line(s: dict[str, Any], *, unit: str = "ul") -> str:
     """One run set's knockouts in words: both morphology shares, the events with both kinds, their labels."""
     def share(x: float | None, fmt: str) -> str:
         return "n/a (no total gain)" if x is None else format(x, fmt)
 
     n, both = s["events"], s["events_with_both"]
-    head = (f"{group_name(s['run_set'])}: {n} event{'' if n == 1 else 's'}, total gain {s['total_gain']:.2f} ul, "
+    gain = f"{s['total_gain']:.2f}" + (f" {unit}" if unit else "")
+    head = (f"{group_name(s['run_set'])}: {n} event{'' if n == 1 else 's'}, total gain {gain}, "
             f"morphology share {share(s['morphology_share'], '.1%')} (the paper's, child minus morphology undone: "
             f"{share(s['paper_morphology_share'], '.1%')})")
     if not both:

@@ -59,8 +59,9 @@ def write_knockout_report(report: KnockoutReport, out: Path, *, command: str | N
     focus, events = report.focus, report.events
     drawn = write_fig5(report.fig5, folder.file("fig5.png"))
     write_events_csv(folder.file("events.csv"), events)
+    biped = isinstance(focus.run_set, int)  # one of the paper's run sets: its Fig. 5 stands beside it
     summary = {"summary": [s.__dict__ for s in report.summaries], "fig5_like": focus.to_dict(),
-               "paper_fig5": PAPER_FIG5}
+               **({"paper_fig5": PAPER_FIG5} if biped else {})}
     folder.write_json("summary.json", summary)
     k = focus.knockout
     lines = ["# Knockout report", "", *[f"**Incomplete:** {text}." for text in report.incomplete]]
@@ -75,7 +76,8 @@ def write_knockout_report(report: KnockoutReport, out: Path, *, command: str | N
     lines += [f"{_WHAT[report.selection]}, knocked out against its first parent. "
               "gain = morphology part (the morphological edits alone, on the parent) + control part + "
               "interaction. The morphology share is the sum of morphology parts over the total gain.", "",
-              "| run set | events | total gain (ul) | morphology share | paper-style morphology share | "
+              f"| run set | events | total gain{' (ul)' if biped else ''} | morphology share | "
+              "paper-style morphology share | "
               "events with both kinds | positive morphology x control interaction | labels |",
               "|---|---|---|---|---|---|---|---|"]
     for s in report.summaries:
@@ -92,15 +94,18 @@ def write_knockout_report(report: KnockoutReport, out: Path, *, command: str | N
               + _why(report.tier), "",
               *(["![paths of parent, child and child with morphology undone](fig5.png)", ""] if drawn else
                 ["(This problem has no body, so there are no paths to draw.)", ""]),
-              "| | this event | paper, Fig. 5 |", "|---|---|---|"]
+              "| | this event | paper, Fig. 5 |" if biped else "| | this event |",
+              "|---|---|---|" if biped else "|---|---|"]
     for field, label in (("parent_fitness", "parent"), ("child_fitness", "child"), ("gain", "gain"),
                          ("morphology_undone_fitness", "child with morphology undone"),
                          ("paper_morphology_contribution", "morphology contributed (child - undone)"),
                          ("paper_control_contribution", "control contributed (undone - parent)"),
                          ("morphology_edits", "morphological edits"), ("control_edits", "control edits")):
-        lines.append(f"| {label} | {_fmt(getattr(k, field))} | {_fmt(PAPER_FIG5[field])} |")
-    lines += [f"| morphology part (alone, on the parent) | {k.morphology_part:.2f} | not reported |",
-              f"| interaction | {k.interaction:.2f} ({k.label}) | not reported |", "", "Its edits:", "",
+        lines.append(f"| {label} | {_fmt(getattr(k, field))} |" + (f" {_fmt(PAPER_FIG5[field])} |" if biped else ""))
+    unreported = " not reported |" if biped else ""
+    lines += [f"| morphology part (alone, on the parent) | {k.morphology_part:.2f} |{unreported}",
+              f"| interaction | {k.interaction:.2f} ({k.label}) |{unreported}", "",
+              "Its edits:", "",
               "| edit | kind | old gene | new gene | alone on parent | undone from child |",
               "|---|---|---|---|---|---|"]
     for x in k.edits:
