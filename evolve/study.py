@@ -87,7 +87,11 @@ def problem_of(study: StudyFile, run: PlannedRun) -> dict[str, Any] | None:
     if plan.run_set is not None:
         return make_problem(plan.run_set, study.physics).describe()
     if plan.problem is not None:
-        return normalize(rebuild(plan.problem).describe())
+        try:
+            return normalize(rebuild(plan.problem).describe())
+        except Exception as exc:  # a user's module, imported here (its function's), may fail in any way
+            raise InputError(f"{study.path}: sets.{plan.label}.problem cannot be built ({type(exc).__name__}: "
+                             f"{str(exc).splitlines()[0] if str(exc) else 'no message'})") from None
     assert plan.transplant is not None
     source = study.set(plan.transplant)
     donor = PlannedRun(source.label, run.index, source.seeds[run.index], run.stage)

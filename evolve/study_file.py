@@ -36,25 +36,21 @@ that set). Seeds are unique over the whole study, so no two runs share a random 
 
 from __future__ import annotations
 
-import math
 import re
 import tomllib
-from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from evolve.config import GAConfig
+from evolve.study_fields import MAX_RUNS, check_label, fail, ga_of, physics_of, problem_of, seeds_of, table, text
 from landscape.biped.config import SimConfig
 from landscape.errors import InputError
 from landscape.numerics import FMA_FLOOR, PLAIN_FLOOR
-from landscape.registry import rebuild
 
 _TOP = {"study", "protocol", "physics", "stages", "sets"}
 _STUDY = {"name", "description", "archive", "work", "numerics"}
 _SET = {"run_set", "problem", "transplant", "seeds"}
-_MAX_SEED = 2**63 - 1
-_MAX_RUNS = 10_000
 
 
 @dataclass(frozen=True)
@@ -110,86 +106,63 @@ class StudyFile:
         return next(s for s in self.sets if s.label == label)
 
 
-def _fail(path: Path, where: str, what: str) -> InputError:
-    return InputError(f"{path}: {where}: {what}")
-
-
-def _seeds(path: Path, where: str, value: Any) -> tuple[int, ...]:
-    """``"1-30"``, ``"1-10,15"`` or a list of whole numbers."""
-    items: list[int] = []
-    if isinstance(value, str):
-        for part in filter(None, (p.strip() for p in value.split(","))):
-            low, sep, high = part.partition("-")
-            try:
-                a, b = (int(low), int(high)) if sep else (int(part), int(part))
-            except ValueError:
-                raise _fail(path, where, f"{part!r} is not a seed or a range like 1001-1030") from None
-            if b < a:
-                raise _fail(path, where, f"range {part!r} runs backwards; write it low-high")
-            if b - a >= _MAX_RUNS:
-                raise _fail(path, where, f"range {part!r} holds {b - a + 1} seeds; at most {_MAX_RUNS} a set")
-            items += range(a, b + 1)
-    elif isinstance(value, list) and all(isinstance(v, int) and not isinstance(v, bool) for v in value):
-        items = list(value)
-    else:
-        raise _fail(path, where, "expected a list of whole numbers or a string like \"1001-1030\"")
-    if not items:
-        raise _fail(path, where, "no seeds; give at least one")
-    bad = [s for s in items if not 0 <= s <= _MAX_SEED]
-    if bad:
-        raise _fail(path, where, f"seed {bad[0]} is out of range; expected 0 to 2**63 - 1")
-    if len(items) > _MAX_RUNS:
-        raise _fail(path, where, f"{len(items)} seeds; at most {_MAX_RUNS} a set")
-    return tuple(items)
-
-
-def _table(path: Path, where: str, value: Any, known: set[str]) -> Mapping[str, Any]:
-    if not isinstance(value, dict):
-        raise _fail(path, where, "expected a table")
-    unknown = sorted(set(value) - known)
-    if unknown:
-        raise _fail(path, f"{where}.{unknown[0]}" if where else unknown[0],
-                    f"unknown key; expected one of {', '.join(sorted(known))}")
-    return value
-
-
-def _set(path: Path, label: str, value: Any, earlier: list[str]) -> RunSetPlan:
+def _set(path: Path, label: str, value: Any, earlier: list[str]) -> tuple[RunSetPlan, Any]:
+    """A set, and the problem it evolves when that can be built now (``None``: a transplant or a user's function)."""
+    check_label(path, label)
     where = f"sets.{label}"
-    table = _table(path, where, value, _SET)
-    if "seeds" not in table:
-        raise _fail(path, where, "no seeds; add e.g. seeds = \"1001-1010\"")
-    seeds = _seeds(path, f"{where}.seeds", table["seeds"])
-    kinds = [k for k in ("run_set", "problem", "transplant") if k in table]
+    table_ = table(path, where, value, _SET)
+    if "seeds" not in table_:
+        raise fail(path, where, "no seeds; add e.g. seeds = \"1001-1010\"")
+    seeds = seeds_of(path, f"{where}.seeds", table_["seeds"])
+    kinds = [k for k in ("run_set", "problem", "transplant") if k in table_]
     if len(kinds) != 1:
-        raise _fail(path, where, "give exactly one of run_set (the biped), problem or transplant"
-                    + (f"; it gives {' and '.join(kinds)}" if kinds else ""))
+        raise fail(path, where, "give exactly one of run_set (the biped), problem or transplant"
+                   + (f"; it gives {' and '.join(kinds)}" if kinds else ""))
     kind = kinds[0]
-    value = table[kind]
+    value = table_[kind]
     if kind == "run_set":
         if not isinstance(value, int) or isinstance(value, bool) or value not in (1, 2, 3, 4):
-            raise _fail(path, f"{where}.run_set", f"unknown run set {value!r}; expected 1, 2, 3 or 4 (Table 2)")
-        return RunSetPlan(label, seeds, run_set=value)
+            raise fail(path, f"{where}.run_set", f"unknown run set {value!r}; expected 1, 2, 3 or 4 (Table 2)")
+        return RunSetPlan(label, seeds, run_set=value), None
     if kind == "problem":
-        if not (isinstance(value, dict) and isinstance(value.get("factory"), str)
-                and isinstance(value.get("args", {}), dict) and set(value) <= {"factory", "args"}):
-            raise _fail(path, f"{where}.problem", "expected {factory = \"NAME\", args = {...}}")
-        description = {"factory": value["factory"], "args": dict(value.get("args", {}))}
-        try:
-            rebuild(description)
-        except (InputError, TypeError, ValueError) as exc:
-            raise _fail(path, f"{where}.problem", str(exc)) from None
-        return RunSetPlan(label, seeds, problem=description)
+        description, problem = problem_of(path, f"{where}.problem", value)
+        return RunSetPlan(label, seeds, problem=description), problem
     if not isinstance(value, str) or value not in earlier:
-        raise _fail(path, f"{where}.transplant", f"{value!r} names no set listed before it; expected one of "
-                    f"{', '.join(earlier) or '(none)'}")
-    return RunSetPlan(label, seeds, transplant=value)
+        raise fail(path, f"{where}.transplant", f"{value!r} names no set listed before it; expected one of "
+                   f"{', '.join(earlier) or '(none)'}")
+    return RunSetPlan(label, seeds, transplant=value), None
+
+
+def _loci(path: Path, sets: list[RunSetPlan], built: dict[str, Any], physics: SimConfig) -> dict[str, int]:
+    """The loci each set's runs mutate (a transplant's: its donor's control loci), where known before any run."""
+    from landscape.biped.problem import make_problem
+
+    loci: dict[str, int] = {}
+    for plan in sets:
+        problem = make_problem(plan.run_set, physics) if plan.run_set is not None else built.get(plan.label)
+        if plan.transplant is not None:
+            donor = built.get(plan.transplant)
+            if donor is None:
+                continue
+            morphology = int(donor.layout.morphology_loci.size)
+            if morphology == 0:
+                raise fail(path, f"sets.{plan.label}.transplant", f"set {plan.transplant} evolves no body "
+                           f"({donor.name} is control-only); a transplant takes its bodies from a set that does")
+            loci[plan.label] = len(donor.layout) - morphology
+        elif problem is not None:
+            loci[plan.label] = len(problem.layout)
+        built[plan.label] = problem
+    return loci
 
 
 def read_study(path: str | Path) -> StudyFile:
-    """Reads and checks a study file; every fault is one line naming the field.
+    """Reads and checks a study file, every field, before any run; every fault is one line naming the field.
+
+    Reading imports nothing of a user's (a problem over a registered function is built when a run needs it).
 
     Raises:
-        InputError: If the file is missing, not TOML, or a field is unknown, missing or out of range.
+        InputError: If the file is missing, not TOML, or a field is unknown, missing, of the wrong type or
+            out of the bounds the command line's flags have.
     """
     p = Path(path)
     try:
@@ -200,57 +173,56 @@ def read_study(path: str | Path) -> StudyFile:
         raise InputError(f"{p}: cannot read it ({exc})") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{p}: not valid TOML: {exc}") from None
-    _table(p, "", data, _TOP)
-    study = _table(p, "study", data.get("study", {}), _STUDY)
+    table(p, "", data, _TOP)
+    study = table(p, "study", data.get("study", {}), _STUDY)
     if not isinstance(study.get("name"), str) or not study["name"]:
-        raise _fail(p, "study.name", "missing; name the study, e.g. name = \"replication\"")
+        raise fail(p, "study.name", "missing; name the study, e.g. name = \"replication\"")
+    name = text(p, "study.name", study["name"], most=200, required=True)
+    description = text(p, "study.description", study.get("description"), most=10_000, required=False)
     for key in ("archive", "work"):
         if not isinstance(study.get(key), str) or not study[key]:
-            raise _fail(p, f"study.{key}", "missing; give a folder relative to the study file")
+            raise fail(p, f"study.{key}", "missing; give a folder relative to the study file")
+        text(p, f"study.{key}", study[key], most=1000, required=True)
     numerics = study.get("numerics")
     if numerics is not None and (not isinstance(numerics, str) or not (
             numerics in (FMA_FLOOR, PLAIN_FLOOR) or re.fullmatch(r"libm [0-9a-f]{12}", numerics))):
-        raise _fail(p, "study.numerics", f"{numerics!r}; expected {FMA_FLOOR!r}, {PLAIN_FLOOR!r} or the 'libm "
-                    "<digest>' that 'landscape --version' prints for another machine")
+        raise fail(p, "study.numerics", f"{numerics!r}; expected {FMA_FLOOR!r}, {PLAIN_FLOOR!r} or the 'libm "
+                   "<digest>' that 'landscape --version' prints for another machine")
     folder = p.resolve().parent
-    protocol = dict(_table(p, "protocol", data.get("protocol", {}), set(GAConfig().to_dict())))
-    try:
-        ga = GAConfig.scaled(protocol.pop("population", 300), **protocol)
-    except (TypeError, ValueError) as exc:
-        raise _fail(p, "protocol", str(exc)) from None
-    physics = dict(_table(p, "physics", data.get("physics", {}), set(SimConfig().to_dict())))
-    try:
-        config = SimConfig(**{**SimConfig().to_dict(), **physics})
-    except (TypeError, ValueError) as exc:
-        raise _fail(p, "physics", str(exc)) from None
-    stages = _table(p, "stages", data.get("stages", {}), {"first"})
+    protocol = dict(table(p, "protocol", data.get("protocol", {}), set(GAConfig().to_dict())))
+    ga = ga_of(p, dict(protocol))
+    config = physics_of(p, dict(table(p, "physics", data.get("physics", {}), set(SimConfig().to_dict()))))
+    stages = table(p, "stages", data.get("stages", {}), {"first"})
     first = stages.get("first")
-    if first is not None and (not isinstance(first, int) or isinstance(first, bool) or first < 1):
-        raise _fail(p, "stages.first", f"{first!r}; expected a whole number of runs a set, at least 1")
+    if first is not None and (not isinstance(first, int) or isinstance(first, bool) or not 1 <= first <= MAX_RUNS):
+        raise fail(p, "stages.first", f"{first!r}; expected a whole number of runs a set, 1 to {MAX_RUNS:,}")
     raw_sets = data.get("sets")
     if not isinstance(raw_sets, dict) or not raw_sets:
-        raise _fail(p, "sets", "no sets; add at least one, e.g. [sets.1] with run_set = 1 and seeds")
+        raise fail(p, "sets", "no sets; add at least one, e.g. [sets.1] with run_set = 1 and seeds")
     sets: list[RunSetPlan] = []
+    built: dict[str, Any] = {}
     owner: dict[int, str] = {}
     for label, value in raw_sets.items():
-        plan = _set(p, label, value, [s.label for s in sets])
+        plan, problem = _set(p, label, value, [s.label for s in sets])
+        built[label] = problem
         for seed in plan.seeds:
             if seed in owner:
                 where = "the same set" if owner[seed] == label else f"sets.{owner[seed]}"
-                raise _fail(p, f"sets.{label}.seeds", f"seed {seed} is given twice (also in {where}); every run "
-                            "needs a seed of its own")
+                raise fail(p, f"sets.{label}.seeds", f"seed {seed} is given twice (also in {where}); every run "
+                           "needs a seed of its own")
             owner[seed] = label
         sets.append(plan)
     for plan in sets:
         if plan.transplant is not None and len(plan.seeds) > len(next(s for s in sets if s.label == plan.transplant)
                                                                   .seeds):
-            raise _fail(p, f"sets.{plan.label}.seeds", f"{len(plan.seeds)} seeds, but set {plan.transplant} has "
-                        "fewer runs to take bodies from")
-    if not math.isfinite(ga.mutations_mean):
-        raise _fail(p, "protocol.mutations_mean", "expected a finite number")
-    for key, bound in (("population", 100_000), ("generations", 100_000)):
-        if getattr(ga, key) > bound:
-            raise _fail(p, f"protocol.{key}", f"{getattr(ga, key)} is more than {bound:,}, the most a study runs")
-    return StudyFile(path=p, name=study["name"], description=str(study.get("description", "")),
-                     archive=(folder / study["archive"]).resolve(), work=(folder / study["work"]).resolve(),
+            raise fail(p, f"sets.{plan.label}.seeds", f"{len(plan.seeds)} seeds, but set {plan.transplant} has "
+                       "fewer runs to take bodies from")
+    for label, n in _loci(p, sets, built, config).items():
+        if "mutations_mean" in protocol and ga.mutations_mean > n:  # as --mutations: at most the genome's loci
+            raise fail(p, "protocol.mutations_mean", f"{ga.mutations_mean:g} is more than the {n} loci set {label}'s "
+                       f"runs mutate; expected at most {n}")
+    archive, work = (folder / study["archive"]).resolve(), (folder / study["work"]).resolve()
+    if archive == work:
+        raise fail(p, "study.work", "is the archive folder too; give the full stores a folder of their own")
+    return StudyFile(path=p, name=name, description=description, archive=archive, work=work,
                      ga=ga, physics=config, sets=tuple(sets), first_stage=first, numerics=numerics)

@@ -35,6 +35,7 @@ from evolve.executors import Where
 from evolve.lineage import Lineage
 from landscape.biped.config import SimConfig
 from landscape.biped.problem import RUN_SETS, make_problem
+from landscape.bounds import FLAT_FACTORIES, PHYSICS_MOST
 from landscape.errors import InputError
 
 EXIT_USAGE = 2
@@ -112,7 +113,7 @@ def lean(value: str) -> float:
     return x
 
 
-_CLI_FACTORIES = ("bypass", "bypass_family", "rugged", "multilinear", "funnels")
+_CLI_FACTORIES = FLAT_FACTORIES
 """The registered problems whose arguments are flat."""
 
 
@@ -193,6 +194,9 @@ def physics_overrides(args: argparse.Namespace) -> dict[str, Any]:
         if not sep or key not in base:
             raise InputError(f"--physics {item!r}: expected KEY=VALUE with KEY one of {', '.join(sorted(base))}")
         over[key] = _physics_value(key, text, base[key])
+        most = PHYSICS_MOST.get(key)
+        if most is not None and over[key] > most:
+            raise InputError(f"--physics {key}={text} is above the {most:,} allowed; pass at most {most:,}")
     return over
 
 

@@ -12,7 +12,11 @@ import argparse
 import os
 from collections.abc import Callable
 
+from landscape.bounds import MAX_SEED, MAX_STARTS, MAX_STEPS
 from landscape.errors import InputError
+
+__all__ = ["MAX_SEED", "MAX_STARTS", "MAX_STEPS", "check_memory", "count", "cpu_count", "default_workers",
+           "max_workers", "memory_bytes", "seed", "size_text", "workers"]
 
 
 def _whole(value: str) -> int | None:
@@ -27,8 +31,6 @@ def cpu_count() -> int:
     return os.cpu_count() or 1
 
 
-MAX_SEED = 2**63 - 1
-"""The largest seed (an SQLite INTEGER, and what every seed of a store or report is kept as)."""
 
 WORKERS_ENV, MAX_WORKERS_ENV = "LANDSCAPE_WORKERS", "LANDSCAPE_MAX_WORKERS"
 """Environment variables: the default number of workers, and the most a command may start."""
@@ -125,10 +127,3 @@ def size_text(n: float) -> str:
     while n >= 1000 and i < len(units) - 1:
         n, i = n / 1000, i + 1
     return f"{n:.3g} {units[i]}"
-
-
-MAX_STARTS = 1000
-"""The most leaned starts a smoothed landscape scores each genome over (``--starts K``: K times the cost)."""
-
-MAX_STEPS = 1_000_000
-"""The most simulation steps an evaluation may run (the paper's 2000 is the default; 500 s of the biped's time)."""

@@ -70,6 +70,41 @@ def _after_sqlite_error(command: str, exc: sqlite3.Error) -> str:
     return "run the command again once the cause (a locked file, a full disk) is fixed"
 
 
+_REMEDIES = (
+    ("pass --resume to continue it or --force to replace it", ("--resume", "--force"),
+     "move it away or give another path"),
+    ("pass --force to make it again", ("--force",), "delete it and make it again with the command that wrote it"),
+    ("then pass --resume", ("--resume",), "then run the same command again"),
+    ("pass --resume to continue a run", ("--resume",), "run the same command again to continue"),
+    ("pass another --db", ("--db",), "give another file"),
+)
+"""Remedies the lower layers word for the commands that write stores, and their words for a command without
+those flags (a message names only flags its command has)."""
+
+
+def command_flags(parser: argparse.ArgumentParser, argv: Sequence[str]) -> set[str]:
+    """The option strings of the (sub)command ``argv`` runs: ``study run``'s, not ``landscape``'s."""
+    flags: set[str] = set()
+    words = [a for a in argv if not a.startswith("-")]
+    current = parser
+    while True:
+        flags = {o for a in current._actions for o in a.option_strings}
+        sub = next((a for a in current._actions if isinstance(a, argparse._SubParsersAction)), None)
+        name = next((w for w in words if sub is not None and w in sub.choices), None)
+        if sub is None or name is None:
+            return flags
+        words = words[words.index(name) + 1:]
+        current = sub.choices[name]
+
+
+def remedy(message: str, flags: set[str]) -> str:
+    """The message with each remedy that names a flag the command lacks said in that command's terms."""
+    for phrase, needs, instead in _REMEDIES:
+        if phrase in message and not set(needs) <= flags:
+            message = message.replace(phrase, instead)
+    return message
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Runs the command line; returns the exit status."""
     parser = build_parser()
@@ -80,16 +115,24 @@ def main(argv: Sequence[str] | None = None) -> int:
         with running(sys.argv[1:] if argv is None else argv):
             return func(args)
     except (ValueError, WorkersDiedError, CanaryError) as exc:  # InputError, and what a user can act on
-        print(f"{prog}: error: {exc}", file=sys.stderr)
+        flags = command_flags(parser, sys.argv[1:] if argv is None else argv)
+        print(f"{prog}: error: {remedy(str(exc), flags)}", file=sys.stderr)
         return EXIT_USAGE
     except sqlite3.Error as exc:  # a locked or full disk, a file changed under us: one line, not a traceback
-        print(f"{prog}: error: SQLite: {exc}; {_after_sqlite_error(args.command, exc)}", file=sys.stderr)
+        flags = command_flags(parser, sys.argv[1:] if argv is None else argv)
+        print(f"{prog}: error: SQLite: {remedy(f'{exc}; {_after_sqlite_error(args.command, exc)}', flags)}",
+              file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print(f"{prog}: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
         return 0
+    except OSError as exc:  # what no check foresaw (a full disk, a folder made read-only meanwhile): one line
+        where = f" {exc.filename}" if exc.filename else ""
+        print(f"{prog}: error: cannot use{where}: {exc.strerror or exc}; fix that path (a folder where a file goes, "
+              "permissions, free space) and run again", file=sys.stderr)
+        return EXIT_USAGE
 
 
 if __name__ == "__main__":  # pragma: no cover

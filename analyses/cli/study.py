@@ -10,6 +10,7 @@ folder; on a log or a pipe a plain line every minute replaces the bar.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from datetime import UTC, datetime
@@ -20,7 +21,9 @@ from analyses.output.progress import progress_bar
 from evolve.archive import ArchiveInfo
 from evolve.ga import GenerationStats
 from evolve.study import PlannedRun, format_seconds, planned_runs, run_study, study_status
+from evolve.study_fields import user_modules
 from evolve.study_file import StudyFile, read_study
+from landscape.errors import InputError
 
 _PLAIN_EVERY = 60.0
 
@@ -104,8 +107,42 @@ class _Progress:
         self.log.close()
 
 
+def say_imports(study: StudyFile) -> None:
+    """Says, on stderr, which user's modules the runs about to be evolved or checked will import (their code runs).
+
+    Reading the study file imported none of them; a set whose problem is a registered function
+    imports that function's module when one of its runs is built.
+    """
+    for plan in study.sets:
+        modules = [m for m in user_modules(plan.problem) if m not in sys.modules]
+        if modules:
+            print(f"set {plan.label}'s problem imports the user's module{'s' if len(modules) > 1 else ''} "
+                  f"{', '.join(repr(m) for m in modules)} when its runs are built (its top-level code runs)",
+                  file=sys.stderr)
+
+
+def check_folders(study: StudyFile, *, write: bool) -> None:
+    """The archive and work folders are folders (or can be made), and writable for ``run``: before any run.
+
+    Raises:
+        InputError: Naming the field, the file in the way or the folder that cannot be written.
+    """
+    for key, folder in (("archive", study.archive), ("work", study.work)):
+        there = folder
+        while not there.exists() and there != there.parent:
+            there = there.parent
+        if not there.is_dir():
+            raise InputError(f"{study.path}: study.{key}: {folder} cannot be a folder: {there} is a file; move it "
+                             f"or give study.{key} another folder")
+        if write and not os.access(there, os.W_OK | os.X_OK):
+            raise InputError(f"{study.path}: study.{key}: {there} is read-only, so {folder} cannot be written; "
+                             f"make it writable or give study.{key} another folder")
+
+
 def _run(args: argparse.Namespace) -> int:
     study = read_study(args.file)
+    check_folders(study, write=True)
+    say_imports(study)
     progress = _Progress(study, args.stage)
     progress.line(f"start: {progress.total} generations to evolve, {where_of(args)}")
     try:
@@ -124,7 +161,9 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _status(args: argparse.Namespace) -> int:
-    print_status(read_study(args.file), args.stage)
+    study = read_study(args.file)
+    check_folders(study, write=False)
+    print_status(study, args.stage)
     return 0
 
 
