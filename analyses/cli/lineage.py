@@ -7,8 +7,10 @@ import json
 from typing import Any
 
 from analyses.cli.args import check_stores, run_set
+from analyses.cli.runs import reported
 from analyses.selection import in_run_set, open_lineage
 from evolve.lineage import Individual, Lineage
+from landscape.problem import SUMMARY_COLUMNS
 
 
 def _step(ind: Individual, parent: Individual | None) -> dict[str, Any]:
@@ -52,16 +54,22 @@ def _operator(s: dict[str, Any]) -> str:
     return f"mutation of {s['parent1']} ({n} {'locus' if n == 1 else 'loci'})"
 
 
-def format_steps(steps: list[dict[str, Any]]) -> str:
-    """A readable table of the steps, with each mutation on its own line beneath its step."""
-    lines = [f"{'gen':>4} {'id':>8} {'fitness':>9} {'gain':>8} {'steps':>5} {'halt':<16} {'alt':>3}  operator"]
+def format_steps(steps: list[dict[str, Any]], columns: tuple[str, ...] = SUMMARY_COLUMNS) -> str:
+    """A readable table of the steps, with each mutation on its own line beneath its step.
+
+    ``columns`` are the summary columns the problem has (the biped's steps, halt and gait; none for a function).
+    """
+    heads = {"steps": f" {'steps':>5}", "halt": f" {'halt':<16}", "gait": f" {'alt':>3}"}
+    lines = [f"{'gen':>4} {'id':>8} {'fitness':>9} {'gain':>8}" + "".join(heads[c] for c in columns) + "  operator"]
+    indent = 44 - sum(len(heads[c]) for c in heads if c not in columns)
     for s in steps:
         gain = "" if s["gain"] is None else f"{s['gain']:+.3f}"
         alt = "" if s["alternating_touchdowns"] is None else s["alternating_touchdowns"]
-        lines.append(f"{s['generation']:>4} {s['individual']:>8} {s['fitness']:>9.3f} {gain:>8} {s['steps']:>5} "
-                     f"{s['halt']:<16} {alt!s:>3}  {_operator(s)}")
+        cells = {"steps": f" {s['steps']:>5}", "halt": f" {s['halt']:<16}", "gait": f" {alt!s:>3}"}
+        lines.append(f"{s['generation']:>4} {s['individual']:>8} {s['fitness']:>9.3f} {gain:>8}"
+                     + "".join(cells[c] for c in columns) + f"  {_operator(s)}")
         for m in s["mutations"]:
-            lines.append(f"{'':>44}locus {m['locus']:>3} {m['kind']:<11} {m['old']:+.4f} -> {m['new']:+.4f}")
+            lines.append(f"{'':>{indent}}locus {m['locus']:>3} {m['kind']:<11} {m['old']:+.4f} -> {m['new']:+.4f}")
     return "\n".join(lines)
 
 
@@ -71,10 +79,11 @@ def run(args: argparse.Namespace) -> int:
     with open_lineage(args.db, args.run_set) as lin:
         in_run_set(lin, lin.individual(args.individual), args.run_set)
         steps = ancestry_steps(lin, args.individual)
+        columns = reported(lin, [lin.individual(args.individual).run])[1]
     if args.json:
         print(json.dumps(steps, indent=2))
     else:
-        print(format_steps(steps))
+        print(format_steps(steps, columns))
     return 0
 
 
