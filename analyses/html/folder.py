@@ -3,6 +3,12 @@
 A folder is an index when a folder below it holds a study (``reports/``, and an archive folder
 inside it); otherwise it is a study when it holds a README.md or a summary.json. Anything else
 is refused with one line. Nothing here writes.
+
+Only regular files and folders inside the folder are read: a symbolic link is never followed (a
+``passwd.csv -> /etc/passwd`` or a ``loop -> .`` is listed as skipped, said so on the page), a
+figure's path may not leave the folder, folders are read :data:`MAX_DEPTH` deep at most, and sizes
+are bounded (:data:`MAX_TEXT_BYTES` for a README or summary, :data:`MAX_FILE_BYTES` a file embedded,
+:data:`MAX_PAGE_BYTES` in all), so a page stays one a browser opens.
 """
 
 from __future__ import annotations
@@ -11,7 +17,9 @@ import csv
 import io
 import json
 import mimetypes
+import os
 import re
+import stat
 from pathlib import Path
 from typing import Any
 
@@ -42,18 +50,72 @@ MAX_CSV_ROWS = 500
 MAX_FILE_BYTES = 2_000_000
 """Files larger than this are listed, not embedded (a page stays one that a browser opens at once)."""
 
+MAX_TEXT_BYTES = 2_000_000
+"""The largest README.md or summary.json a page renders (a longer one is refused: shorten it)."""
+
+MAX_PAGE_BYTES = 50_000_000
+"""The most file bytes one page embeds in all; files beyond it are listed, not embedded."""
+
+MAX_DEPTH = 8
+"""How many folders deep an index is read (reports/ is 2)."""
+
 _STUDY_FILES = ("README.md", "summary.json")
 
 
-def holds_study(path: Path) -> bool:
-    """Whether a folder is a study or holds one somewhere below it."""
-    if any((path / name).is_file() for name in _STUDY_FILES):
+class _Budget:
+    """What a page may still embed, in bytes, over every study of it."""
+
+    def __init__(self) -> None:
+        self.left = MAX_PAGE_BYTES
+
+    def take(self, size: int) -> bool:
+        if size > MAX_FILE_BYTES or size > self.left:
+            return False
+        self.left -= size
         return True
-    return any(holds_study(d) for d in _subfolders(path))
+
+
+def is_regular(path: Path) -> bool:
+    """Whether ``path`` is a regular file itself (not a link to one, not a device or a pipe)."""
+    try:
+        return stat.S_ISREG(os.lstat(path).st_mode)
+    except (OSError, ValueError):
+        return False
+
+
+def _is_folder(path: Path) -> bool:
+    try:
+        return stat.S_ISDIR(os.lstat(path).st_mode)
+    except (OSError, ValueError):
+        return False
+
+
+def _inside(folder: Path, src: str) -> Path | None:
+    """The regular file ``src`` names inside ``folder``, through no link and not above it; else ``None``."""
+    parts = Path(src).parts
+    if not parts or Path(src).is_absolute() or ".." in parts:
+        return None
+    target = folder
+    for part in parts[:-1]:
+        target = target / part
+        if not _is_folder(target):
+            return None
+    target = target / parts[-1]
+    return target if is_regular(target) else None
+
+
+def holds_study(path: Path, depth: int = 0) -> bool:
+    """Whether a folder is a study or holds one somewhere below it (links not followed, :data:`MAX_DEPTH` deep)."""
+    if any(is_regular(path / name) for name in _STUDY_FILES):
+        return True
+    return depth < MAX_DEPTH and any(holds_study(d, depth + 1) for d in _subfolders(path))
 
 
 def _subfolders(path: Path) -> list[Path]:
-    return sorted(d for d in path.iterdir() if d.is_dir() and not d.name.startswith((".", "_")))
+    try:
+        return sorted(d for d in path.iterdir() if _is_folder(d) and not d.name.startswith((".", "_")))
+    except OSError:
+        return []
 
 
 def read_folder(path: str | Path) -> Study | Index:
@@ -68,43 +130,56 @@ def read_folder(path: str | Path) -> Study | Index:
                          "or a folder of them such as reports/)")
     if not p.is_dir():
         raise InputError(f"{p} is a file, not a report folder; pass the folder that holds it")
-    if any(holds_study(d) for d in _subfolders(p)):
-        return _read_index(p, p.name or p.resolve().name)
+    budget = _Budget()
+    if any(holds_study(d, 1) for d in _subfolders(p)):
+        return _read_index(p, p.name or p.resolve().name, budget=budget)
     if not holds_study(p):
-        raise InputError(f"{p} holds no study: no README.md or summary.json in it or in any folder below it; "
-                         "pass a report folder such as reports/replication")
-    return read_study(p)
+        raise InputError(f"{p} holds no study: no README.md or summary.json in it or in any folder below it "
+                         "(links are not followed); pass a report folder such as reports/replication")
+    return read_study(p, budget=budget)
+
+
+def _read_bounded(path: Path) -> bytes:
+    """A README or summary, refused above :data:`MAX_TEXT_BYTES` (a page renders it whole)."""
+    try:
+        size = path.stat().st_size
+        if size > MAX_TEXT_BYTES:
+            raise InputError(f"{path} is {size / 1e6:.1f} MB, above the {MAX_TEXT_BYTES / 1e6:g} MB a page renders; "
+                             "shorten it, or move the bulk into a file beside it")
+        return path.read_bytes()[:MAX_TEXT_BYTES]
+    except OSError as exc:
+        raise InputError(f"cannot read {path}: {exc.strerror}") from None
 
 
 def _read_text(path: Path) -> str:
     try:
-        return path.read_text(encoding="utf-8")
+        return _read_bounded(path).decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read {path}: {getattr(exc, 'strerror', None) or exc}") from None
 
 
-def _figure_loader(folder: Path) -> Any:
+def _figure_loader(folder: Path, budget: _Budget) -> Any:
     def load(src: str) -> Figure:
-        target = folder / src
-        mime = IMAGE_TYPES.get(target.suffix.lower())
-        if "://" in src or mime is None or not target.is_file():
-            return Figure(src, src, None, mime or "image/png")
+        target = None if "://" in src else _inside(folder, src)
+        mime = IMAGE_TYPES.get(Path(src).suffix.lower())
+        if target is None or mime is None or not budget.take(target.stat().st_size):
+            return Figure(src, src, None, mime or "image/png")  # named but not embedded: the page says so
         return Figure(src, src, target.read_bytes(), mime)
     return load
 
 
-def _readme(folder: Path) -> Markdown | None:
+def _readme(folder: Path, budget: _Budget) -> Markdown | None:
     path = folder / "README.md"
-    if not path.is_file():
+    if not is_regular(path):
         return None
-    return read_markdown(_read_text(path), _figure_loader(folder))
+    return read_markdown(_read_text(path), _figure_loader(folder, budget))
 
 
 def _summary(folder: Path) -> tuple[dict[str, Any] | None, Attachment | None, str]:
     path = folder / "summary.json"
-    if not path.is_file():
+    if not is_regular(path):
         return None, None, ""
-    data = path.read_bytes()
+    data = _read_bounded(path)
     file = Attachment("summary.json", data, "application/json")
     try:
         summary = json.loads(data.decode("utf-8"))
@@ -128,15 +203,20 @@ def csv_table(name: str, data: bytes) -> Table | None:
                  total_rows=len(body) if len(body) > MAX_CSV_ROWS else None)
 
 
-def _files(folder: Path, referenced: set[str]) -> tuple[list[Attachment], list[Figure], list[str]]:
-    """The folder's other files: attachments (CSVs with their tables), unreferenced figures, files too large."""
+def _files(folder: Path, referenced: set[str], budget: _Budget) -> tuple[list[Attachment], list[Figure], list[str]]:
+    """The folder's other files: attachments (CSVs with their tables), unreferenced figures, files not embedded."""
     files, figures, large = [], [], []
-    for f in sorted(p for p in folder.iterdir() if p.is_file() and not p.name.startswith(".")):
+    for f in sorted(p for p in folder.iterdir() if not p.name.startswith(".")):
+        if _is_folder(f):
+            continue
+        if not is_regular(f):
+            large.append(f"{f.name} (a link or special file: only regular files inside the folder are read)")
+            continue
         if f.name in _STUDY_FILES or f.name in referenced or f.suffix.lower() in (".html", ".htm"):
             continue  # a page made from the folder is not part of it
         size = f.stat().st_size
         mime = IMAGE_TYPES.get(f.suffix.lower())
-        if size > MAX_FILE_BYTES:
+        if not budget.take(size):
             large.append(f"{f.name} ({size / 1e6:.1f} MB)")
         elif mime is not None:
             figures.append(Figure(f.name, f.name, f.read_bytes(), mime))
@@ -169,18 +249,20 @@ def _figure_names(readme: Markdown | None) -> set[str]:
     return {b.name for b in (readme.blocks() if readme else []) if isinstance(b, Figure) and b.data is not None}
 
 
-def read_study(folder: str | Path, *, answers: str = "", anchor: str = "") -> Study:
+def read_study(folder: str | Path, *, answers: str = "", anchor: str = "", budget: _Budget | None = None) -> Study:
     """One study folder as a document: README sections, figures, files, verdicts and provenance.
 
     Args:
         folder: The study's folder.
         answers: What it answers, when an index says so.
         anchor: Its id inside an index page; empty for a page of its own.
+        budget: What the page may still embed (a page of its own: :data:`MAX_PAGE_BYTES`).
     """
     p = Path(folder)
-    readme = _readme(p)
+    budget = _Budget() if budget is None else budget
+    readme = _readme(p, budget)
     summary, summary_file, problem = _summary(p)
-    files, figures, large = _files(p, _figure_names(readme))
+    files, figures, large = _files(p, _figure_names(readme), budget)
     sections = list(readme.sections) if readme else []
     if (v := _verdicts(summary)) is not None:
         sections.append(v)
@@ -189,7 +271,9 @@ def read_study(folder: str | Path, *, answers: str = "", anchor: str = "") -> St
                                                   *figures)))
     facts = list(provenance(summary, readme, summary_file, problem))
     if large:
-        facts.append(Fact("Files not embedded", (Prose("Too large to embed; open them from the folder: "
+        facts.append(Fact("Files not embedded", (Prose("Too large to embed (over "
+                                                       f"{MAX_FILE_BYTES / 1e6:g} MB each, {MAX_PAGE_BYTES / 1e6:g} MB "
+                                                       "a page) or not regular files; open them from the folder: "
                                                        + ", ".join(large) + "."),)))
     prefix = f"{anchor}-" if anchor else ""
     links = tuple((f.name, f"#{prefix}file-{slug(f.name)}") for f in files)
@@ -213,20 +297,20 @@ def _answers(readme: Markdown | None) -> dict[str, str]:
     return out
 
 
-def _read_index(folder: Path, title: str, anchor: str = "") -> Index:
-    readme = _readme(folder)
+def _read_index(folder: Path, title: str, anchor: str = "", *, budget: _Budget, depth: int = 0) -> Index:
+    readme = _readme(folder, budget)
     answers = _answers(readme)
-    subs = [d for d in _subfolders(folder) if holds_study(d)]
+    subs = [d for d in _subfolders(folder) if holds_study(d, depth + 1)] if depth < MAX_DEPTH else []
     order = list(answers)  # the README's own order first (current studies at the top), then the rest by name
     subs.sort(key=lambda d: (order.index(d.name) if d.name in order else len(order), d.name))
     entries: list[Study | Index] = []
     links: list[tuple[str, str]] = []
     for d in subs:
         sub_anchor = f"{anchor or 'study'}-{slug(d.name)}"
-        if any(holds_study(s) for s in _subfolders(d)):
-            entries.append(_read_index(d, d.name, sub_anchor))
+        if depth + 1 < MAX_DEPTH and any(holds_study(s, depth + 2) for s in _subfolders(d)):
+            entries.append(_read_index(d, d.name, sub_anchor, budget=budget, depth=depth + 1))
         else:
-            entries.append(read_study(d, answers=answers.get(d.name, ""), anchor=sub_anchor))
+            entries.append(read_study(d, answers=answers.get(d.name, ""), anchor=sub_anchor, budget=budget))
         links += [(f"{d.name}/README.md", f"#{sub_anchor}"), (f"{d.name}/", f"#{sub_anchor}"),
                   (d.name, f"#{sub_anchor}")]
     return Index(title=readme.title if readme and readme.title else title, entries=tuple(entries),
