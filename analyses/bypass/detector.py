@@ -41,13 +41,14 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from analyses.bypass.body_curve import CurveSettings, body_curve
+from analyses.bypass.follow import FollowSettings, follow, frozen_projection, jitter
 from analyses.bypass.path import Path, PathSettings, best_path, remeasure
 from analyses.bypass.verdict import Verdict, check_settings, decide
 from evolve.evaluator import Evaluator
 from landscape.bypass_family import BypassVerdict
 from landscape.errors import InputError
 
-SEARCHES = ("body", "random")
+SEARCHES = ("body", "random", "follow")
 
 
 @dataclass(frozen=True)
@@ -110,6 +111,9 @@ class Detection:
         line: ``(points, fitness)`` of the straight segment's profile, for figures.
         search: ``body`` or ``random``.
         decision: The rule, the barriers it compared, the difference and its interval.
+        noise: How far tiny steps move fitness at A and B (a standard deviation; the follow search only).
+        margin: What the verdict adds to the tolerance for it: ``noise * sqrt(2 ln n)``, n the
+            longest profile's points.
     """
 
     verdict: BypassVerdict
@@ -127,6 +131,8 @@ class Detection:
     line: tuple[np.ndarray, np.ndarray] = field(repr=False)
     search: str = "body"
     decision: Verdict | None = None
+    noise: float = 0.0
+    margin: float = 0.0
 
     @property
     def difference(self) -> float:
@@ -163,7 +169,8 @@ class _Measure:
 def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: int = 3,
            settings: PathSettings | None = None, quantile: float = 0.0, tolerance: float | None = None,
            seed: int = 0, search: str = "body", rule: str | None = None, alpha: float = 0.05,
-           measure: Evaluator | None = None, curve: CurveSettings | None = None) -> Detection:
+           measure: Evaluator | None = None, curve: CurveSettings | None = None,
+           chase: FollowSettings | None = None) -> Detection:
     """Frozen against free paths from A to B, ``replicates`` searches each: the verdict and its numbers.
 
     Args:
@@ -183,6 +190,7 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
         measure: Profiles the paths found and the straight segment (default: ``evaluator``); give
             the smoothed problem's evaluator for a chaotic fitness.
         curve: Settings of the body search.
+        chase: Settings of the follow search.
 
     Raises:
         InputError: On fewer than 1 replicate, genomes of different lengths, a problem without
@@ -193,7 +201,7 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
         raise InputError(f"{replicates} replicates: expected at least 1")
     if search not in SEARCHES:
         raise InputError(f"bypass search {search!r}: expected one of {', '.join(SEARCHES)}")
-    rule = rule if rule is not None else ("best" if search == "body" else "median")
+    rule = rule if rule is not None else ("median" if search == "random" else "best")
     check_settings(tolerance, alpha)
     check_quantile(quantile)  # before any evaluation
     problem = evaluator.problem
@@ -211,7 +219,7 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     s = settings or PathSettings()
     # the body search's paths are profiled as densely per gene unit as the straight segment (a march step
     # that moves the body far is one long segment, which a fixed count of points would sample coarsely)
-    spacing = float(np.linalg.norm(b - a)) / ((s.pivots + 1) * (2 * s.density + 2)) if search == "body" else None
+    spacing = float(np.linalg.norm(b - a)) / ((s.pivots + 1) * (2 * s.density + 2)) if search != "random" else None
     m = _Measure(evaluator, measure, s.density, quantile, spacing)
     # the straight segment, profiled at the resolution every found path is profiled at; it is a
     # path of either space (its bodies lie on the line between A's and B's), so no search reports
@@ -230,6 +238,15 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     barriers: dict[str, list[float]] = {"frozen": [], "free": []}
     found: dict[str, list[Path]] = {"frozen": [], "free": []}
     used = 0
+    noise = search_noise = 0.0
+    if search == "follow":  # how far tiny steps move fitness: the floor of the march, and the verdict's margin
+        noise, spent = jitter(m.measure, [a, b], seed=seed)
+        m.used += spent
+        search_noise = noise
+        if measure is not None:
+            search_noise, spent = jitter(evaluator, [a, b], seed=seed)
+            used += spent
+    longest = len(straight.fitness)
     for r in range(replicates):
         frozen = best_path(evaluator, a, b, space="frozen", settings=s, seed=seed + r)
         used += frozen.evaluations
@@ -242,23 +259,39 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
             base, partner = (measured if measure is None else m.path(frozen, on_search=True)), measured
             if m.barrier(base) >= line_barrier - tol:  # no better than the straight segment: the simpler path
                 base, partner = searched_line, straight
-            free = body_curve(evaluator, base, tolerance=tol, budget=s.budget, settings=curve, seed=seed + r,
-                              spacing=2 * spacing if spacing is not None else None)
+            wide = 2 * spacing if spacing is not None else None
+            if search == "follow":
+                free = follow(evaluator, base, tolerance=tol, budget=s.budget, settings=chase, seed=seed + r,
+                              spacing=wide, noise=search_noise)
+            else:
+                free = body_curve(evaluator, base, tolerance=tol, budget=s.budget, settings=curve, seed=seed + r,
+                                  spacing=wide)
             used += free.evaluations
             free_measured = replace(partner, space="free") if free.pivots is base.pivots else m.path(free)
+        projected = None
+        if search == "follow" and free_measured.pivots is not measured.pivots:
+            # the guard: the free path's controller with the body frozen is a frozen path; if it crosses as
+            # well, the controller lowered the barrier, not the body
+            projected = m.path(frozen_projection(free_measured, a, b, layout.morphology_loci))
         for space, path in (("frozen", measured), ("free", free_measured)):
             # the straight segment is a path of both spaces: a search that ended lower reports it
             found[space].append(path if m.barrier(path) <= straight_barrier else replace(straight, space=space))
         frozen_value = min(m.barrier(measured), straight_barrier)
+        if projected is not None and m.barrier(projected) < frozen_value:
+            frozen_value, found["frozen"][-1] = m.barrier(projected), projected
         free_value = min(m.barrier(free_measured), straight_barrier)
-        if search == "body" and frozen_value < free_value:  # a frozen path is a free path too
+        longest = max(longest, len(measured.fitness), len(free_measured.fitness))
+        if search != "random" and frozen_value < free_value:  # a frozen path is a free path too
             free_value, found["free"][-1] = frozen_value, replace(found["frozen"][-1], space="free")
         barriers["frozen"].append(frozen_value)
         barriers["free"].append(free_value)
     best = {space: found[space][int(np.argmin(barriers[space]))] for space in found}
-    decision = decide(barriers["frozen"], barriers["free"], rule=rule, tolerance=tol, lower=min(fa, fb), alpha=alpha,
-                      seed=seed)
+    # a chaotic fitness: the lowest of n draws falls about noise * sqrt(2 ln n) below the level, so two
+    # profiles of different lengths differ by that much with no difference in the landscape
+    margin = noise * float(np.sqrt(2 * np.log(max(longest, 2))))
+    decision = decide(barriers["frozen"], barriers["free"], rule=rule, tolerance=tol + margin, lower=min(fa, fb),
+                      alpha=alpha, seed=seed)
     frozen_med, free_med = float(np.median(barriers["frozen"])), float(np.median(barriers["free"]))
     return Detection(decision.verdict, fa, fb, barrier(straight_f, quantile=quantile), tuple(barriers["frozen"]),
                      tuple(barriers["free"]), frozen_med, free_med, decision.spread, float(tol), used + m.used, best,
-                     (straight.points, straight_f), search, decision)
+                     (straight.points, straight_f), search, decision, noise, margin)

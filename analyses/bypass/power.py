@@ -51,7 +51,8 @@ class DetectorSpec:
     replicates: int
 
 
-DETECTORS = {"old": DetectorSpec("old", "random", "median", 5), "new": DetectorSpec("new", "body", "best", 3)}
+DETECTORS = {"old": DetectorSpec("old", "random", "median", 5), "new": DetectorSpec("new", "body", "best", 3),
+             "follow": DetectorSpec("follow", "follow", "best", 3)}
 """The detectors the power curve compares."""
 
 TARGET_RATE, FALSE_MAX = 0.9, 0.05
@@ -163,6 +164,8 @@ def path_budget(total: int, spec: DetectorSpec, settings: PathSettings | None = 
     straight = s.pivots + 2 + (s.pivots + 1) * (2 * s.density + 1)
     remeasure = 2 * (s.pivots + 1) * (2 * s.density + 1)
     per_path = (total - straight - spec.replicates * remeasure) // (2 * spec.replicates)
+    if spec.search == "follow":  # it also profiles each free path's controller with the body frozen, and
+        per_path = int(per_path * 0.9)  # its paths of many pivots are profiled densely: 10 % kept for them
     least = 2 + s.pivots + (s.pivots + 1) * s.density
     if per_path < least:
         raise InputError(f"a budget of {total} evaluations a detection leaves the {spec.name} detector "

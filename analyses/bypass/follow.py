@@ -1,0 +1,301 @@
+"""The free path that follows the ridge the body opens, moving the controller too (issue 29).
+
+Issue 20's body curve (:mod:`analyses.bypass.body_curve`) keeps the frozen path's controller and
+searches only the body along it. A ridge whose crest bends away from that controller is then lost
+where the bend exceeds a ridge width or two, and a narrow ridge is lost in the march. This search
+is the same continuation, a predictor-corrector march from the dip to each end, with two changes:
+
+1. **The controller is corrected.** Each point of the march is the frozen path's genome at a share
+   ``t`` of its length, with its body replaced and an *offset* added to its control loci. The
+   offset is predicted by extrapolating the last two points (a crest bends smoothly), and when a
+   point falls below the march's floor after the body's CMA-ES, the controller is corrected: a
+   forward-difference gradient over the control loci (one evaluation a locus, ``probe`` gene units),
+   less its component along the path, and a line search along it. At the dip, where the body was
+   found, the controller is corrected the same way until it stops gaining, so a ridge the frozen
+   controller only grazes is climbed to its crest.
+2. **The seed scales with the budget**: the dip's scrambled Sobol sample of the body's box takes up
+   to a third of the budget (issue 20's stopped at 128 points), so a body ridge along a random
+   direction of a few loci is found where it can be found at all.
+
+A step that still falls below the floor is retried at half its length; at ``step_min`` it is kept,
+dip and all, so the path always joins A and B and its profile is an honest bound. The guard
+against a controller path that needs no body is in the detector
+(:func:`analyses.bypass.detector.detect`): the free path's controller is profiled again with the
+body frozen, and that is a frozen path.
+
+Everything is evaluated through the :class:`evolve.Evaluator` in a fixed order, with draws from
+one generator seeded by ``seed``, so a search has the same bits for its seed on any executor.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import qmc
+
+from analyses.bypass.body_curve import _axis_sample, _Curve, maximise
+from analyses.bypass.path import Path, points_on, segment_points
+from evolve.evaluator import Evaluator
+from landscape.errors import InputError
+from landscape.genome import GENE_HIGH, GENE_LOW
+
+
+@dataclass(frozen=True)
+class FollowSettings:
+    """How the ridge is followed.
+
+    Attributes:
+        axis: Bodies at the dip that move one locus over its range, per locus.
+        seed_share: The share of the budget the dip's seed may take (axis, Sobol and CMA-ES).
+        sobol_max: Sobol points at most (a power of 2).
+        local_budget: Evaluations of each march step's CMA-ES over the body, per body locus.
+        local_step: Its first step over all body loci, gene units.
+        probe: The forward difference's step on a control locus, gene units.
+        line: The line search's first step along the controller's gradient, gene units (doubled
+            up to five times while it gains).
+        corrections: Controller corrections at most at the dip.
+        graze: The share of the tolerance a body must lift the dip by for the controller to be
+            corrected there (the tail of a ridge the controller misses by a few widths); after the
+            corrections it must lift it by the whole tolerance to be followed.
+        step: First march step, as a share of the path's length.
+        step_max: Largest march step.
+        step_min: Smallest; a segment still dipping there is kept.
+        density: Points checked on each new segment.
+    """
+
+    axis: int = 16
+    seed_share: float = 1 / 3
+    sobol_max: int = 1024
+    local_budget: int = 10
+    local_step: float = 0.17
+    probe: float = 0.01
+    line: float = 0.02
+    corrections: int = 6
+    graze: float = 0.1
+    step: float = 0.05
+    step_max: float = 0.1
+    step_min: float = 1 / 256
+    density: int = 3
+
+    def __post_init__(self) -> None:
+        if self.sobol_max < 2 or self.sobol_max & (self.sobol_max - 1) or not 0 < self.seed_share < 1:
+            raise InputError(f"sobol_max {self.sobol_max}, seed_share {self.seed_share}: expected a power of 2 and a "
+                             "share strictly between 0 and 1")
+        if not 0 < self.step_min <= self.step <= self.step_max <= 1 or min(self.local_budget, self.density) < 1:
+            raise InputError("0 < step_min <= step <= step_max <= 1, and local_budget and density at least 1")
+        if min(self.probe, self.line, self.local_step) <= 0 or self.corrections < 0 or self.axis < 0:
+            raise InputError("probe, line and local_step must be positive; axis and corrections 0 or more")
+
+
+class _Follow(_Curve):
+    """The frozen path with a body and a controller offset at each share of its length."""
+
+    def __init__(self, evaluator: Evaluator, base: Path, budget: int, s: FollowSettings) -> None:
+        super().__init__(evaluator, base, budget)
+        self.s = s
+        self.ctrl = evaluator.problem.layout.control_loci
+
+    def point(self, t: float, body: np.ndarray, offset: np.ndarray) -> np.ndarray:
+        g = self.at(t, body)
+        g[self.ctrl] += offset
+        return np.clip(g, GENE_LOW, GENE_HIGH)
+
+    def bodies_at(self, t: float, offset: np.ndarray):
+        return lambda xs: self.fit([self.point(t, x, offset) for x in xs])
+
+    def tangent(self, t: float) -> np.ndarray:
+        """The path's direction over the control loci at share ``t`` (unit, or zero)."""
+        i = int(np.clip(np.searchsorted(self.share, t, side="right") - 1, 0, len(self.share) - 2))
+        d = (self.pivots[i + 1] - self.pivots[i])[self.ctrl]
+        n = float(np.sqrt(np.sum(d * d)))
+        return d / n if n > 0 else d
+
+    def correct(self, t: float, body: np.ndarray, offset: np.ndarray, value: float) -> tuple[np.ndarray, float]:
+        """One controller correction: the gradient across the path over the control loci, and a line search."""
+        s = self.s
+        if self.left() < self.ctrl.size + 6:
+            return offset, value
+        g0 = self.point(t, body, offset)
+        probes, signs = [], []
+        for i in self.ctrl:
+            g = g0.copy()
+            sign = 1.0 if g[i] + s.probe <= GENE_HIGH else -1.0
+            g[i] += sign * s.probe
+            probes.append(g)
+            signs.append(sign)
+        grad = (self.fit(probes) - value) / (np.array(signs) * s.probe)
+        tau = self.tangent(t)
+        grad = grad - float(np.sum(grad * tau)) * tau  # across the path: along it is the march's business
+        norm = float(np.sqrt(np.sum(grad * grad)))
+        if norm == 0:
+            return offset, value
+        step, best, where = s.line, value, offset
+        for _ in range(6):
+            trial = offset + step * grad / norm
+            (f,) = self.fit([self.point(t, body, trial)])
+            if f <= best:
+                break
+            best, where, step = float(f), trial, 2 * step
+        return where, best
+
+
+def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, settings: FollowSettings | None = None,
+           seed: int = 0, spacing: float | None = None, noise: float = 0.0) -> Path:
+    """The best free path found by following the body's ridge from the frozen path's dip, controller included.
+
+    Args:
+        evaluator: Evaluates genomes of the full problem.
+        base: The frozen path to start from, with its profile.
+        tolerance: How much the body must lift the dip to be followed; half of it is how far a
+            new point may dip below the march's floor.
+        budget: Evaluations at most.
+        settings: The search's settings.
+        seed: Seed of the Sobol sample and of CMA-ES.
+        spacing: The farthest apart two checked points of a new segment may be, gene units.
+        noise: The fitness's jitter under tiny steps (a standard deviation): the floor is lowered
+            by 2.5 of it, so that a chaotic fitness does not refuse every step.
+
+    Returns:
+        The free path, or ``base`` itself (as a free path) when no body lifts the dip.
+    """
+    s = settings or FollowSettings()
+    rng = np.random.default_rng(seed)
+    c = _Follow(evaluator, base, budget, s)
+    arc = base.arc_length()
+    dip = int(np.argmin(base.fitness))
+    t_dip = float(arc[dip] / arc[-1])
+    m = c.morph.size
+    seed_budget = int(budget * s.seed_share)
+    axis = min(s.axis, seed_budget // (3 * max(m, 1)))
+    room = max(seed_budget // 2 - m * axis, 1)
+    sobol = min(s.sobol_max, 1 << max(int(np.log2(room)), 0))
+    if not 0 < t_dip < 1 or m == 0 or sobol < 2:
+        return Path("free", base.pivots, base.points, base.fitness, 0, 0, 0)
+    zero = np.zeros(c.ctrl.size)
+    here = c.at(t_dip)[c.morph]
+    xs = np.vstack([*_axis_sample(here, axis, rng),
+                    GENE_LOW + (GENE_HIGH - GENE_LOW) * qmc.Sobol(m, scramble=True, seed=rng).random(sobol)])
+    values = c.bodies(t_dip)(xs)
+    k = int(np.argmax(values))
+    best, body, _ = maximise(c.bodies(t_dip), xs[k], 0.2, seed_budget - len(xs), rng)
+    if values[k] >= best:
+        best, body = float(values[k]), xs[k]
+    low = float(base.fitness[dip])
+    if best <= low + s.graze * tolerance:
+        return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
+    offset = zero
+    for _ in range(s.corrections):  # climb from where the body grazes the ridge to its crest
+        new, value = c.correct(t_dip, body, offset, best)
+        if value <= best + tolerance / 10:
+            break
+        offset, best = new, value
+        more, where, _ = maximise(c.bodies_at(t_dip, offset), body, 0.05, 10 * m, rng)
+        if more > best:
+            best, body = more, where
+    if best <= low + tolerance:
+        return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
+    halves, steps, kept = [], 0, 0
+    slack = tolerance / 2 + 2.5 * noise
+    for end in (0.0, 1.0):
+        half, n, k_ = _march(c, rng, t_dip, body, offset, best, end, slack, spacing)
+        halves.append(half)
+        steps, kept = steps + n, kept + k_
+    (p0, q0, f0), (p1, q1, f1) = halves
+    start = c.point(t_dip, body, offset)
+    return Path("free", np.array([*p0[::-1], start, *p1]), np.array([*q0[::-1], start, *q1]),
+                np.array([*f0[::-1], best, *f1]), c.used, steps, kept)
+
+
+def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, offset: np.ndarray, value: float,
+           end: float, slack: float, spacing: float | None,
+           ) -> tuple[tuple[list[np.ndarray], list[np.ndarray], list[float]], int, int]:
+    """Pivots, profile points and fitness from the dip (excluded) to the end (included); steps tried and kept."""
+    s = c.s
+    sign = 1.0 if end > t else -1.0
+    end_genome = c.pivots[-1] if end == 1.0 else c.pivots[0]
+    (f_end,) = c.fit([end_genome])
+    level = value
+    pivots: list[np.ndarray] = []
+    points: list[np.ndarray] = []
+    fitness: list[float] = []
+    step, previous, steps, kept = s.step, None, 0, 0
+    here = c.point(t, body, offset)
+    sigma = s.local_step / np.sqrt(c.morph.size)
+    local = s.local_budget * c.morph.size
+    cost = local + s.density + c.ctrl.size + 8
+    while t != end:
+        steps += 1
+        broke = c.left() < cost + s.density + 1
+        t_new = end if broke or abs(end - t) <= step else t + sign * step
+        floor = min(level, f_end) - slack
+        if t_new == end:
+            b_new, o_new, f_new, there = end_genome[c.morph], np.zeros_like(offset), f_end, end_genome
+        else:
+            share = 0.0 if previous is None else (t_new - t) / (t - previous[0])
+            guess = body if previous is None else body + (body - previous[1]) * share
+            o_guess = offset if previous is None else offset + (offset - previous[2]) * share
+            o_new = o_guess
+            f_new, b_new, _ = maximise(lambda xs, tn=t_new, o=o_guess: c.fit([c.point(tn, x, o) for x in xs]),
+                                       np.clip(guess, GENE_LOW, GENE_HIGH), sigma, local, rng, popsize=6)
+            if f_new < floor and not broke:
+                o_new, f_new = c.correct(t_new, b_new, o_guess, f_new)
+            there = c.point(t_new, b_new, o_new)
+        between = segment_points(here, there, points_on(here, there, s.density, spacing))
+        keep = step <= s.step_min or broke
+        f_between = np.empty(0)
+        if f_new >= floor or keep:
+            f_between = c.fit(list(between))
+            keep = keep or min(float(f_between.min()), f_new) >= floor
+        if keep:
+            level = min(level, float(f_between.min()), float(f_new))
+            kept += 1
+            previous = (t, body, offset)
+            points += [*list(between), there]
+            fitness += [*f_between.tolist(), float(f_new)]
+            pivots.append(there)
+            t, body, offset, here = t_new, b_new, o_new, there
+            step = min(step * 1.5, s.step_max)
+        else:
+            step /= 2
+    return (pivots, points, fitness), steps, kept
+
+
+def frozen_projection(path: Path, a: np.ndarray, b: np.ndarray, morph: np.ndarray) -> Path:
+    """The path's controller with the body frozen: each pivot's body on the line from A's to B's, at its share.
+
+    This is a path of the frozen space. When it is as low as the free path, the free path's
+    controller crosses without the body, and the barrier it lowers is the controller's, not the body's.
+    """
+    pivots = np.array(path.pivots, dtype=float, copy=True)
+    steps = np.sqrt(np.sum(np.diff(pivots, axis=0) ** 2, axis=1))
+    share = np.concatenate([[0.0], np.cumsum(steps)])
+    share = share / share[-1] if share[-1] > 0 else np.linspace(0, 1, len(pivots))
+    pivots[:, morph] = (1 - share)[:, None] * a[morph] + share[:, None] * b[morph]
+    pivots[0], pivots[-1] = a, b
+    return Path("frozen", pivots, np.empty((0, a.size)), np.empty(0), 0, 0, 0)
+
+
+def jitter(evaluator: Evaluator, genomes: list[np.ndarray], *, per_genome: int = 8, size: float = 1e-4,
+           seed: int = 0) -> tuple[float, int]:
+    """How far tiny steps move fitness: a standard deviation, from ``per_genome`` one-gene steps of ``size`` each.
+
+    For two independent draws ``f(g)`` and ``f(g + step)`` of a chaotic fitness the squared
+    difference has mean ``2 sigma**2``, so ``sigma`` is the root of half the mean squared
+    difference; a smooth fitness gives about 0. Returns ``sigma`` and the evaluations used.
+    """
+    rng = np.random.default_rng([seed, 29])
+    batch, owners = [], []
+    for j, g in enumerate(genomes):
+        batch.append(g)
+        for _ in range(per_genome):
+            h = g.copy()
+            i = int(rng.integers(g.size))
+            h[i] = h[i] + size if h[i] + size <= GENE_HIGH else h[i] - size
+            batch.append(h)
+            owners.append(j)
+    values = np.array([e.fitness for e in evaluator.evaluate(batch)])
+    base = values[:: per_genome + 1]
+    moved = np.delete(values, np.arange(0, len(values), per_genome + 1))
+    diff = moved - base[np.array(owners)]
+    return float(np.sqrt(np.mean(diff * diff) / 2)), len(batch)
