@@ -4,8 +4,12 @@
   final bests, and again on the final bests scored on the smoothed landscape (the winner's curse);
 * **H3** set 2 above set 1t (the body of each set-2 final best, fixed, evolved again from a new
   seed): the search through the body mattered, beyond the body it found;
-* **H4** set 4 (variable body, blocks) no better than set 3 (fixed, blocks): two one-sided tests of
-  equivalence within a margin of A12, and the non-superiority test alone.
+* **H4** set 4 (variable body, blocks) no better than set 3 (fixed, blocks): the paper's claim is
+  one-sided, so its primary is the non-superiority test (set 4 not above set 3 by the margin, A12
+  0.71: the smallest effect of interest, Vargha and Delaney's "large", the effect H1 is judged by);
+  the two one-sided tests of equivalence ("a large effect is excluded either way") stand beside it.
+  Declared at 16 runs a set, before the planned 20 (issue 28 section 4); its power at 20/20 for
+  equal sets, simulated, is 0.71 (TOST: 0.41; ``docs/statistics.md``).
 
 The paper ran two experiments, bodies without mass blocks (sets 1 and 2, Fig. 2) and with them
 (sets 3 and 4, Fig. 3), and each claim belongs to one; so Holm's correction runs over each
@@ -54,7 +58,7 @@ class Claims:
         h1: Set 2 > set 1 on the final bests (``None`` until both have 2 runs).
         h1_smoothed: The same on the final bests scored on the smoothed landscape.
         h3: Set 2 > set 1t.
-        h4: Set 4 ~ set 3 (equivalence within ``H4_MARGIN``).
+        h4: Set 4 ~ set 3 within ``H4_MARGIN``, its primary the non-superiority half (``p_upper``).
         families: Holm's correction over each experiment's tests present (without mass blocks, then
             with them; an experiment with none is left out).
         missing: Claims left out, each with why.
@@ -112,7 +116,8 @@ def assess_claims(runs: StudyRuns, rescores: Rescores | None, *, alpha: float = 
     else:
         missing.append("H3: sets 2 and 1t need 2 archived runs each")
     if _enough(s3, s4):
-        h4 = equivalence_test(s4, s3, margin=H4_MARGIN, alpha=alpha, names=("set 4", "set 3"), seed=seed)
+        h4 = equivalence_test(s4, s3, margin=H4_MARGIN, alpha=alpha, names=("set 4", "set 3"), seed=seed,
+                              primary="non-superiority")
     else:
         missing.append("H4: sets 3 and 4 need 2 archived runs each")
     families = []

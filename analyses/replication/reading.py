@@ -11,7 +11,7 @@ test cannot reject the other way, and a reader should not take "not shown" for "
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from enum import StrEnum
 from typing import Any
 
@@ -23,9 +23,9 @@ from analyses.stats import (
     HolmFamily,
     detectable_a12,
     detectable_margin,
-    equivalence_power,
     mann_whitney_power,
 )
+from analyses.stats.sequential import simulate_looks
 
 
 class Verdict(StrEnum):
@@ -36,6 +36,7 @@ class Verdict(StrEnum):
     NOT_SHOWN = "not shown"
     UNDERPOWERED = "not shown, and this many runs could not have shown it"
     NOT_TESTED = "not yet tested"
+    INTERIM = "interim look: no verdict before the planned counts"
 
 
 @dataclass(frozen=True)
@@ -62,6 +63,9 @@ class ClaimReading:
         p_upper: H4's non-superiority half alone (set 4 not better by the margin), unadjusted.
         level: The level the detectable effects are at: Holm's strictest, ``alpha / k`` over the
             family's k tests (a test's own ``detectable`` in ``summary.json``'s claims is at alpha).
+        interval: H4's TOST interval (``1 - 2 alpha``), None for the others.
+        equivalent: H4's two-sided equivalence (TOST) at its level, beside the primary; None for the others.
+        tost_power_planned: H4's TOST's power at ``planned`` for equal sets, simulated.
     """
 
     name: str
@@ -80,6 +84,9 @@ class ClaimReading:
     margin: float | None = None
     p_upper: float | None = None
     level: float | None = None
+    interval: tuple[float, float] | None = None
+    equivalent: bool | None = None
+    tost_power_planned: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready."""
@@ -91,7 +98,8 @@ QUESTIONS = (("H1", "h1", ("2", "1"), "does a variable body (set 2) evolve fitte
                                              "over several starts, not only the one they were selected on?"),
              ("H3", "h3", ("2", "1t"), "does the search through the body matter beyond the body found (set 2 "
                                        "above set 1t, its bodies fixed and evolved again)?"),
-             ("H4", "h4", ("4", "3"), "are mass-block bodies no easier when variable (set 4 equivalent to set 3)?"))
+             ("H4", "h4", ("4", "3"), "are mass-block bodies no easier when variable (set 4 not better than set 3 "
+                                      "by a large effect)?"))
 
 
 def _level(family: HolmFamily) -> float:
@@ -118,25 +126,39 @@ def _superiority(name: str, question: str, test: GroupComparison, family: HolmFa
 
 def _equivalence(name: str, question: str, test: EquivalenceTest, family: HolmFamily, planned: tuple[int, int]
                  ) -> ClaimReading:
+    """H4: its primary, non-superiority, decides; its power at the planned counts is simulated for equal sets."""
     level = _level(family)
     detectable = detectable_margin(*test.n, alpha=level, power=test.power)
-    if family.is_rejected(test.label):
-        verdict = Verdict.SHOWN
-    elif detectable is None or detectable > test.margin:
-        verdict = Verdict.UNDERPOWERED
-    else:
-        verdict = Verdict.NOT_SHOWN
+    verdict = Verdict.SHOWN if family.is_rejected(test.label) else Verdict.NOT_SHOWN
+    power = {t: simulate_looks(t, (planned,), a12=0.5, alpha=level, margin=test.margin, draws=POWER_DRAWS).final
+             for t in ("non-superiority", "tost")}
     return ClaimReading(name=name, question=question, verdict=verdict, a12=test.a12.estimate, low=test.a12.low,
                         high=test.a12.high, holm_p=family.adjusted_p(test.label), family=family.family, n=test.n,
                         planned=planned, level=level,
                         detectable=detectable, detectable_planned=detectable_margin(*planned, alpha=level,
                                                                                     power=test.power),
-                        power_planned=equivalence_power(*planned, test.margin, alpha=level),
-                        margin=test.margin, p_upper=test.p_upper)
+                        power_planned=power["non-superiority"], margin=test.margin, p_upper=test.p_upper,
+                        interval=test.interval, equivalent=test.equivalent, tost_power_planned=power["tost"])
+
+
+POWER_DRAWS = 4000
+"""Simulated studies behind H4's power at the planned counts (its standard error below 0.008)."""
+
+
+def _interim(reading: ClaimReading) -> ClaimReading:
+    """A claim short of its planned counts: its numbers stay, its verdict goes (issue 28 section 2)."""
+    if reading.verdict is Verdict.NOT_TESTED or all(a >= b for a, b in zip(reading.n, reading.planned, strict=True)):
+        return reading
+    return replace(reading, verdict=Verdict.INTERIM)
 
 
 def read_claims(claims: Claims, runs: StudyRuns) -> tuple[ClaimReading, ...]:
-    """Each of the paper's claims at this stage, in the order H1, H1 smoothed, H3, H4."""
+    """Each of the paper's claims at this stage, in the order H1, H1 smoothed, H3, H4.
+
+    A claim gets a verdict only when both its sets are at their planned counts; before, it is an
+    interim look (:attr:`Verdict.INTERIM`) with its estimates and intervals (``docs/statistics.md``:
+    a verdict at every look would err 0.16 of the time at alpha 0.05 over this study's looks).
+    """
     readings = []
     for name, attribute, (first, second), question in QUESTIONS:
         test = getattr(claims, attribute)
@@ -145,7 +167,7 @@ def read_claims(claims: Claims, runs: StudyRuns) -> tuple[ClaimReading, ...]:
         if test is None or family is None or min(planned) < 2:
             readings.append(ClaimReading(name=name, question=question, verdict=Verdict.NOT_TESTED, planned=planned))
         elif isinstance(test, EquivalenceTest):
-            readings.append(_equivalence(name, question, test, family, planned))
+            readings.append(_interim(_equivalence(name, question, test, family, planned)))
         else:
-            readings.append(_superiority(name, question, test, family, planned))
+            readings.append(_interim(_superiority(name, question, test, family, planned)))
     return tuple(readings)

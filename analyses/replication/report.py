@@ -62,6 +62,7 @@ def _walker(result: Replication) -> str:
 
 def _claims(result: Replication) -> list[str]:
     c = result.claims
+    final = {r.name: r.verdict is not Verdict.INTERIM for r in result.reading}
     lines = ["## The claims", ""]
     if c.families:
         lines += ["Holm's correction runs over each experiment's claims: "
@@ -71,16 +72,19 @@ def _claims(result: Replication) -> list[str]:
                              ("H1, smoothed", c.h1_smoothed, "the same on the final bests scored again over "
                               f"{_starts(result.rescores.starts, result) if result.rescores else '-'}"),
                              ("H3", c.h3, "set 2 above set 1t (its bodies fixed, evolved again)"),
-                             ("H4", c.h4, f"set 4 no better than set 3: equivalence within A12 0.5 +- {H4_MARGIN}")):
+                             ("H4", c.h4, f"set 4 no better than set 3 by A12 {0.5 + H4_MARGIN:g} or more "
+                                          "(non-superiority, the primary), and equivalence within 0.5 +- "
+                                          f"{H4_MARGIN}")):
         if test is not None:
-            lines.append(f"- **{name}** ({what}): {render(test, c.family_of(test.label))}")
+            verdict = final.get(name.replace(",", ""), True)
+            lines.append(f"- **{name}** ({what}): {render(test, c.family_of(test.label), verdict=verdict)}")
     if c.h3_paired is not None:
         lines.append(f"- **H3, paired by body** (run i of set 1t holds the body of set 2's run i, so the runs pair; "
                      "one-sided Wilcoxon signed-rank, a check on the unpaired test, outside Holm's families): "
-                     f"{render(c.h3_paired)}")
+                     f"{render(c.h3_paired, verdict=final.get('H3', True))}")
     lines += [f"- not yet tested: {m}" for m in c.missing]
     if c.families:
-        lines += ["", *(f"- Holm: {render_family(f)}" for f in c.families)]
+        lines += ["", *(f"- Holm: {render_family(f, verdict=_family_final(result, f.family))}" for f in c.families)]
     return [*lines, ""]
 
 
@@ -88,20 +92,38 @@ def _n(n: tuple[int, int]) -> str:
     return f"n = {n[0]}/{n[1]}"
 
 
+def _interim_line(r: ClaimReading) -> str:
+    """A claim short of its planned counts: estimates and intervals, labelled interim, no verdict words."""
+    head = (f"- **{r.name}** (interim look at {_n(r.n)} of the planned {_n(r.planned)[4:]}: no verdict before the "
+            f"planned counts): {r.question} A12 = {r.a12:.2f}, 95 % interval [{r.low:.2f}, {r.high:.2f}]")
+    if r.margin is not None:
+        interval = "" if r.interval is None else (f"; the {1 - 2 * r.level:.0%} interval [{r.interval[0]:.2f}, "
+                                                  f"{r.interval[1]:.2f}] (the margin: {0.5 - r.margin:.2f}-"
+                                                  f"{0.5 + r.margin:.2f})")
+        return (f"{head}{interval}. At the planned counts, equal sets would be shown not superior with power "
+                f"{r.power_planned:.2f} (equivalent with power {r.tost_power_planned:.2f}), simulated.")
+    later = ("none would be detected" if r.detectable_planned is None else
+             f"an A12 of {r.detectable_planned:.2f} or more would be detected with power 0.8")
+    return f"{head}. At the planned counts {later}."
+
+
 def _claim_line(r: ClaimReading) -> str:
+    if r.verdict is Verdict.INTERIM:
+        return _interim_line(r)
     head = f"- **{r.name}**: {r.question} **{r.verdict.value.capitalize()}**"
     if r.verdict is Verdict.NOT_TESTED:
         return f"{head}."
     effect = f"A12 = {r.a12:.2f} [{r.low:.2f}, {r.high:.2f}], Holm p = {r.holm_p:.2g} at {_n(r.n)}"
-    if r.margin is not None:  # H4, an equivalence test: what matters is the margin it could show
-        now = ("no margin under 0.5 could be shown" if r.detectable is None else
-               f"the smallest margin shown with power 0.8 is {r.detectable:.2f}")
-        later = ("none under 0.5" if r.detectable_planned is None else f"{r.detectable_planned:.2f}")
-        reach = (f" (so even then equal sets would be shown equivalent within {r.margin:g} with power only "
-                 f"{r.power_planned:.2f})" if r.detectable_planned is None or r.detectable_planned > r.margin else "")
-        return (f"{head} within A12 0.5 +- {r.margin:g}: {effect}; at this size {now}; at the planned "
-                f"{_n(r.planned)}, {later}{reach}. The non-superiority half alone (set 4 not better by A12 "
-                f"{0.5 + r.margin:g} or more): p = {r.p_upper:.2g}, unadjusted.")
+    if r.margin is not None:  # H4: non-superiority its primary, the equivalence (TOST) beside it
+        interval = ("" if r.interval is None else
+                    f"{1 - 2 * r.level:.0%} interval [{r.interval[0]:.2f}, {r.interval[1]:.2f}]")
+        excluded = (f"a large effect is excluded either way: {interval}" if r.equivalent else
+                    f"a large effect the other way is not excluded: {interval}")
+        shown = ("set 4 is not better than set 3 by a large effect (A12 0.71 or more, the smallest effect of "
+                 "interest: Vargha and Delaney's large, the effect H1 is judged by)" if r.verdict is Verdict.SHOWN
+                 else "that set 4 is not better than set 3 by a large effect is not shown")
+        return (f"{head}: {shown}: non-superiority {effect}; {excluded}. Its power at {_n(r.planned)} for equal "
+                f"sets, simulated: {r.power_planned:.2f} (the equivalence's: {r.tost_power_planned:.2f}).")
     if r.verdict is Verdict.SHOWN:
         return f"{head}: {effect}."
     now = ("no A12 could have been detected" if r.detectable is None else
@@ -119,10 +141,11 @@ def _reading(result: Replication) -> list[str]:
     level = "" if not families else (f" (Holm's correction over each experiment's claims, alpha "
                                      f"{families[0].alpha:g}; each detectable effect is the smallest detected "
                                      "with power 0.8 at Holm's strictest level, alpha / k, over k claims)")
-    interim = any(s.runs < result.runs.planned.get(s.label, 0) for s in result.sets)
-    looks = (" These are interim looks: the study runs to its planned counts whatever a stage shows, and its "
-             "confirmatory tests are those at the planned counts. Each look holds its level on its own; taking the "
-             "first look that rejects as the answer would not." if interim else "")
+    interim = _is_interim(result)
+    looks = (" These are interim looks: a claim gets a verdict only when both its sets reach their planned "
+             "counts; before, it shows its estimates and intervals, labelled interim. (Over this study's looks a "
+             "verdict at every look would falsely reject H1 at alpha 0.05 in 0.16 of studies; at the planned "
+             "counts alone, 0.05: docs/statistics.md.)" if interim else "")
     lines = ["## What this stage says", "", f"The paper's claims{level}; the tests in full are under "
              f"[The claims](#the-claims).{looks}", "", *(_claim_line(r) for r in result.reading)]
     k = result.knockout_family
@@ -148,6 +171,16 @@ def _reading(result: Replication) -> list[str]:
                              f"{test.r_rb.estimate:.2f} [{test.r_rb.low:.2f}, {test.r_rb.high:.2f}], Holm p = "
                              f"{k.adjusted_p(test.label):.2g} over {test.nonzero} pairs{power}{marginal}.{lean}")
     return [*lines, ""]
+
+
+def _family_final(result: Replication, family: str) -> bool:
+    """Whether every claim of a Holm family is at its planned counts (so the family gives verdicts)."""
+    return all(r.verdict is not Verdict.INTERIM for r in result.reading if r.family == family)
+
+
+def _is_interim(result: Replication) -> bool:
+    """Whether any set is short of its planned count (then no claim of it gets a verdict)."""
+    return any(s.runs < result.runs.planned.get(s.label, 0) for s in result.sets)
 
 
 def _starts(k: int, result: Replication) -> str:

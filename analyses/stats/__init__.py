@@ -34,6 +34,12 @@ Power::
     wilcoxon_power(r_rb, n, ...) -> float;  detectable_rank_biserial(n, ...) -> float | None
     mann_whitney_smallest_p(m, n, *, alternative="greater") -> float;  wilcoxon_smallest_p(n, ...) -> float
 
+Looks at growing data::
+
+    simulate_looks(test, looks, *, a12=0.5, alpha=0.05, margin=0.21, draws=4000, seed=0) -> LookErrors
+        The rejection rate at each look, at the final look alone and at any look (``mann-whitney``,
+        ``tost``, ``non-superiority``); ``brunner_munzel_p(x, y, value, alternative)`` row by row.
+
 Run sets::
 
     ecdf(values, *, name="", confidence=0.95) -> ECDF;  ecdfs({name: values}) -> tuple[ECDF, ...]
@@ -68,6 +74,7 @@ _WHERE = {
     "RunningTime": "running_time", "expected_running_time": "running_time", "hitting_time": "running_time",
     "draw_ecdfs": "figure",
     "render": "text", "render_family": "text",
+    "LookErrors": "sequential", "simulate_looks": "sequential", "brunner_munzel_p": "sequential",
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

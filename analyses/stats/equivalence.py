@@ -36,8 +36,10 @@ from analyses.stats import validate
 from analyses.stats.effect_size import EffectSize
 from analyses.stats.power import POWER
 from analyses.stats.vargha_delaney import a12_effect
+from landscape.errors import InputError
 
 MARGIN = 0.21
+PRIMARIES = ("equivalence", "non-superiority")
 
 
 @dataclass(frozen=True)
@@ -63,6 +65,9 @@ class EquivalenceTest:
         detectable_margin: The smallest margin the test shows with that power when the groups are
             equal, at these sizes and alpha (normal approximation; the tests check it by simulation);
             None when even a margin of 0.5 is out of reach.
+        primary: The claim the test stands for, declared before the data: ``equivalence`` (both
+            halves, ``p``) or ``non-superiority`` (the first group not above the second by the margin,
+            ``p_upper`` alone); a Holm family takes :attr:`primary_p`.
     """
 
     label: str
@@ -79,6 +84,12 @@ class EquivalenceTest:
     smallest_margin: float | None
     power: float
     detectable_margin: float | None
+    primary: str = "equivalence"
+
+    @property
+    def primary_p(self) -> float:
+        """The p of the declared primary claim: the TOST's ``p``, or ``p_upper`` for non-superiority."""
+        return self.p_upper if self.primary == "non-superiority" else self.p
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready."""
@@ -116,7 +127,7 @@ def _null_se_and_t(m: int, n: int, alpha: float) -> tuple[float, float]:
 
 def equivalence_test(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray, *, margin: float = MARGIN,
                      alpha: float = 0.05, names: Sequence[str] = ("x", "y"), seed: int = 0,
-                     label: str | None = None) -> EquivalenceTest:
+                     label: str | None = None, primary: str = "equivalence") -> EquivalenceTest:
     """Test whether A12 of ``x`` over ``y`` lies within ``margin`` of 0.5 (TOST, Brunner-Munzel).
 
     Args:
@@ -127,11 +138,15 @@ def equivalence_test(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.nd
         names: The groups' names, used in the label.
         seed: Seed of A12's bootstrap.
         label: What was tested, when not ``"<x name> ~ <y name>"``.
+        primary: ``equivalence`` or ``non-superiority``: which p a Holm family takes
+            (:attr:`EquivalenceTest.primary_p`).
 
     Raises:
         InputError: Fewer than 2 values in a group, a non-finite value, a margin or alpha outside
-            (0, 0.5), or not two names.
+            (0, 0.5), not two names, or another primary.
     """
+    if primary not in PRIMARIES:
+        raise InputError(f"primary must be one of {', '.join(PRIMARIES)}, not {primary!r}")
     first, second = validate.names(names)
     xs, ys = validate.sample(x, f"group {first!r}"), validate.sample(y, f"group {second!r}")
     width = validate.probability(margin, "margin (in A12 units)", high=0.5)
@@ -151,4 +166,4 @@ def equivalence_test(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.nd
         alpha=level, p_lower=p_lower, p_upper=p_upper, p=p, equivalent=p <= level,
         interval=(low, high) if spread else None, a12=a12_effect(xs, ys, seed=seed),
         smallest_margin=max(0.5 - low, high - 0.5) if spread else None, power=POWER,
-        detectable_margin=detectable_margin(len(xs), len(ys), alpha=level))
+        detectable_margin=detectable_margin(len(xs), len(ys), alpha=level), primary=primary)

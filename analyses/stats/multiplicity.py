@@ -88,14 +88,16 @@ def holm(tests: Mapping[str, float] | Sequence[Tested], *, family: str, alpha: f
     """Holm's correction over ``tests``, a family named ``family``.
 
     Args:
-        tests: ``{label: p}``, or results with ``label`` and ``p`` (comparisons, equivalence tests).
+        tests: ``{label: p}``, or results with ``label`` and ``p`` (comparisons, equivalence tests; an
+            equivalence test gives its declared primary's p, ``primary_p``).
         family: The family's name, stated wherever an adjusted p is.
         alpha: The family-wise level.
 
     Raises:
         InputError: No tests, a label twice, a p outside [0, 1] or NaN, alpha outside (0, 1), no name.
     """
-    pairs = list(tests.items()) if isinstance(tests, Mapping) else [(t.label, t.p) for t in tests]
+    pairs = (list(tests.items()) if isinstance(tests, Mapping)
+             else [(t.label, getattr(t, "primary_p", t.p)) for t in tests])
     if not pairs:
         raise InputError(f"the family {family!r} holds no tests; give at least one label and its p")
     if not str(family).strip():

@@ -21,6 +21,7 @@ from analyses.stats.running_time import RunningTime
 from analyses.stats.two_groups import GroupComparison
 from landscape.errors import InputError
 
+INTERIM = "interim, no verdict before the planned counts"
 Result = GroupComparison | PairedComparison | EquivalenceTest | RunningTime
 
 
@@ -49,7 +50,7 @@ def _level(family: HolmFamily | None) -> str:
     return f" (alpha {family.alpha:g}/{family.size})" if family is not None and family.size > 1 else ""
 
 
-def _comparison(r: GroupComparison | PairedComparison, family: HolmFamily | None) -> str:
+def _comparison(r: GroupComparison | PairedComparison, family: HolmFamily | None, verdict: bool = True) -> str:
     if isinstance(r, GroupComparison):
         effect, sizes = r.a12, f"n = {r.n[0]}/{r.n[1]}"
     else:
@@ -57,6 +58,8 @@ def _comparison(r: GroupComparison | PairedComparison, family: HolmFamily | None
     name = effect.name
     head = (f"{r.label}: {_effect(effect)}, p = {_p(r.p)} ({r.method})"
             f"{_holm(r.label, family)}")
+    if not verdict:
+        return f"{head}; {INTERIM}, {sizes}"
     rejected = family.is_rejected(r.label) if family is not None else r.rejected
     if rejected:
         return f"{head}; rejected, {sizes}"
@@ -68,13 +71,24 @@ def _comparison(r: GroupComparison | PairedComparison, family: HolmFamily | None
     return f"{head}; not rejected, smallest detectable {name} at {sizes}{_level(family)}: {detectable:.2f}"
 
 
-def _equivalence(r: EquivalenceTest, family: HolmFamily | None) -> str:
+def _equivalence(r: EquivalenceTest, family: HolmFamily | None, verdict: bool = True) -> str:
     interval = ("no interval (no spread)" if r.interval is None else
                 f"the TOST's {1 - 2 * r.alpha:.0%} Brunner-Munzel interval [{r.interval[0]:.2f}, {r.interval[1]:.2f}]")
-    head = (f"{r.label} (margin {r.margin:g} in A12): {_effect(r.a12)}, "
-            f"{interval}, TOST p = {_p(r.p)}{_holm(r.label, family)}")
-    shown = family.is_rejected(r.label) if family is not None else r.equivalent
+    upper = f"{r.names[0]} not above {r.names[1]} by A12 {0.5 + r.margin:g} or more"
+    if r.primary == "non-superiority":  # the declared claim first, the two-sided equivalence beside it
+        head = (f"{r.label} (margin {r.margin:g} in A12): {_effect(r.a12)}, {interval}, non-superiority "
+                f"({upper}, the primary) p = {_p(r.p_upper)}{_holm(r.label, family)}, TOST p = {_p(r.p)}")
+    else:
+        head = (f"{r.label} (margin {r.margin:g} in A12): {_effect(r.a12)}, "
+                f"{interval}, TOST p = {_p(r.p)}{_holm(r.label, family)}")
     sizes = f"n = {r.n[0]}/{r.n[1]}"
+    if not verdict:
+        return f"{head}; {INTERIM}, {sizes}"
+    shown = family.is_rejected(r.label) if family is not None else r.primary_p <= r.alpha
+    if r.primary == "non-superiority":
+        both = ("a large effect either way is excluded too (TOST)" if r.equivalent else
+                "a large effect the other way is not excluded (TOST not shown)")
+        return (f"{head}; {'not superior' if shown else 'not shown not superior'}, {both}, {sizes}")
     if shown:
         return f"{head}; equivalent, {sizes}"
     alpha = family.alpha / family.size if family is not None else r.alpha
@@ -94,23 +108,26 @@ def _running_time(r: RunningTime) -> str:
             f"({r.hits}/{r.runs} runs hit)")
 
 
-def render(result: Result, family: HolmFamily | None = None) -> str:
+def render(result: Result, family: HolmFamily | None = None, *, verdict: bool = True) -> str:
     """One line for ``result``; with ``family``, its Holm p and the family's verdict.
+
+    With ``verdict=False`` (an interim look, short of a study's planned counts) the line gives the
+    effect, its interval and p, says ``interim, no verdict``, and gives no verdict or detectable effect.
 
     Raises:
         InputError: ``result`` is not in ``family``, or is not a result of this package.
     """
     if isinstance(result, GroupComparison | PairedComparison):
-        return _comparison(result, family)
+        return _comparison(result, family, verdict)
     if isinstance(result, EquivalenceTest):
-        return _equivalence(result, family)
+        return _equivalence(result, family, verdict)
     if isinstance(result, RunningTime):
         return _running_time(result)
     raise InputError(f"cannot render a {type(result).__name__}; give a comparison, an equivalence test or an ERT")
 
 
-def render_family(family: HolmFamily) -> str:
-    """One line for a Holm family: each test's p, adjusted p and verdict."""
-    tests = "; ".join(f"{label}: p = {_p(p)}, Holm p = {_p(a)}{' (rejected)' if r else ''}"
+def render_family(family: HolmFamily, *, verdict: bool = True) -> str:
+    """One line for a Holm family: each test's p, adjusted p and verdict (none with ``verdict=False``)."""
+    tests = "; ".join(f"{label}: p = {_p(p)}, Holm p = {_p(a)}{' (rejected)' if r and verdict else ''}"
                       for label, p, a, r in zip(family.labels, family.p, family.adjusted, family.rejected, strict=True))
     return f"family {family.family} (Holm, alpha {family.alpha:g}, {_tests(family.size)}): {tests}"

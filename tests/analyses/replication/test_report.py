@@ -105,11 +105,13 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
     assert "interim looks" not in text  # every set at its planned count: these are the confirmatory tests
     assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
-    h4 = result.reading[3]  # at the planned 3/3 no margin can be shown: its power says so, not a vague bound
-    assert f"shown equivalent within 0.21 with power only {h4.power_planned:.2f})" in text
+    h4 = result.reading[3]  # at the planned 3/3: non-superiority its primary, its power simulated
+    assert h4.verdict.value in ("shown", "not shown") and h4.p_upper == c.h4.p_upper
+    assert c.family_of(c.h4.label).p == (c.h4.p_upper,)  # Holm takes the primary's p
+    assert f"Its power at n = 3/3 for equal sets, simulated: {h4.power_planned:.2f}" in text
     settings = json.loads((tmp_path / "summary.json").read_text())["settings"]
     assert settings["planned"] == {"1": 3, "2": 3, "3": 3, "4": 3, "1t": 3} and settings["knockouts"] is True
-    assert (tmp_path / "study.toml").exists() and len(list((tmp_path / "archive").iterdir())) == 15
+    assert (tmp_path / "study.toml").exists() and len(list((tmp_path / "archive").glob("*.lineage"))) == 15
     assert 0 < result.knockouts.simulated <= result.knockouts.evaluations
     replicate(study, knockouts=True, cache=tmp_path / "c.db")
     again = replicate(study, knockouts=True, cache=tmp_path / "c.db")  # all read from the cache: the same tests
@@ -195,3 +197,9 @@ def test_a_stage_short_of_the_planned_counts_says_its_tests_are_interim_looks(tm
     write_replication(result, tmp_path / "rep")
     text = (tmp_path / "rep" / "README.md").read_text()
     assert "2, 2, 2, 2, 2 of 3, 3, 3, 3, 3" in text and "These are interim looks" in text
+    assert all(r.verdict.value.startswith("interim") for r in result.reading if r.name != "H1 smoothed")
+    head, claims = text.split("## What this stage says")[1].split("## Table 2")[0], text.split("## The claims")[1]
+    claims = claims.split("![fitness]")[0]
+    for words in ("**Shown", "**Not shown", "rejected", "; equivalent,", "; not superior,"):  # no verdict words
+        assert words not in head and words not in claims, words
+    assert head.count("(interim look at n = 2/2 of the planned 3/3: no verdict before the planned counts)") == 3

@@ -65,3 +65,18 @@ def test_data_without_spread_show_nothing():
     r = equivalence_test([1.0, 1.0, 1.0], [1.0, 1.0, 1.0])
     assert r.p == 1.0 and not r.equivalent and r.interval is None and r.smallest_margin is None
     assert not equivalence_test([5, 6, 7.0], [1, 2, 3.0]).equivalent
+
+
+def test_the_declared_primary_picks_the_p_holm_takes_and_another_is_refused():
+    import numpy as np
+    import pytest
+
+    from analyses.stats import equivalence_test
+    from landscape.errors import InputError
+
+    rng = np.random.default_rng(0)
+    x, y = rng.normal(size=15), rng.normal(size=15) + 0.3
+    both, upper = equivalence_test(x, y), equivalence_test(x, y, primary="non-superiority")
+    assert both.primary_p == both.p and upper.primary_p == upper.p_upper != upper.p
+    with pytest.raises(InputError, match="primary"):
+        equivalence_test(x, y, primary="superiority")

@@ -61,3 +61,21 @@ def test_a_test_outside_the_family_is_an_error():
         render(H1, holm({"x": 0.1}, family="other"))
     with pytest.raises(InputError, match="cannot render"):
         render(0.5)
+
+
+def test_an_interim_line_gives_the_effect_and_no_verdict_and_non_superiority_names_its_primary():
+    from analyses.stats import compare_groups, equivalence_test, holm, render, render_family
+
+    rng = np.random.default_rng(4)
+    x, y = rng.normal(size=12), rng.normal(size=12)
+    g = compare_groups(x + 3, y, names=("a", "b"))
+    fam = holm([g], family="F")
+    assert "; rejected" in render(g, fam) and "(rejected)" in render_family(fam)
+    interim = render(g, fam, verdict=False)
+    assert "interim, no verdict before the planned counts" in interim and "rejected" not in interim
+    assert f"A12 = {g.a12.estimate:.2f}" in interim and "(rejected)" not in render_family(fam, verdict=False)
+    e = equivalence_test(x, y, names=("a", "b"), primary="non-superiority")
+    assert e.primary_p == e.p_upper and holm([e], family="G").p == (e.p_upper,)
+    line = render(e, holm([e], family="G"))
+    assert f"the primary) p = {e.p_upper:.2g}" in line and f"TOST p = {e.p:.2g}" in line
+    assert ("; not superior," in line) == (e.p_upper <= 0.05)
