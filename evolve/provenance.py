@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import platform
 from importlib import metadata
-
 from typing import Any
 
 from landscape.numerics import FMA_FLOOR, floor_of, numerics_floor

@@ -1,7 +1,10 @@
 """What runs in a worker process: the problem rebuilt from its description, checked by a canary.
 
-Before its first evaluation each worker evaluates a canary genome and must reproduce the
-coordinator's fitness to the last bit; a worker that does not is refused (:class:`CanaryError`).
+Before its first evaluation each worker names its numerics floor (:mod:`landscape.numerics`)
+and evaluates a handful of canary genomes (two random, one of every gene at its low end
+alternating with its high end, another random: bodies across each body locus's range, and for
+run sets with blocks, two-part segments), and must reproduce the coordinator's floor and
+fitnesses to the last bit; a worker that does not is refused (:class:`CanaryError`).
 A replacement worker (after one died) is a new process and is checked again. A worker exits
 on its own when its coordinator is gone (:func:`start_worker`).
 """
@@ -21,6 +24,8 @@ from typing import Any
 import numpy as np
 
 from landscape.errors import InputError
+from landscape.genome import GENE_HIGH, GENE_LOW
+from landscape.numerics import numerics_floor
 from landscape.evaluation import Evaluation
 from landscape.problem import Problem
 from landscape.registry import normalize, rebuild
@@ -44,13 +49,21 @@ class CanaryError(RuntimeError):
 
 
 def canary_genome(length: int) -> np.ndarray:
-    """A fixed genome every worker must evaluate to the coordinator's bits."""
+    """The first canary genome (the one canary of older versions)."""
     return np.random.default_rng(20011234).uniform(-1.0, 1.0, length)
 
 
+def canary_genomes(length: int) -> list[np.ndarray]:
+    """The fixed genomes every worker must evaluate to the coordinator's bits."""
+    ends = np.where(np.arange(length) % 2 == 0, GENE_LOW, GENE_HIGH).astype(np.float64)
+    return [canary_genome(length), np.random.default_rng(20011235).uniform(-1.0, 1.0, length), ends,
+            np.random.default_rng(20011236).uniform(-1.0, 1.0, length)]
+
+
 def canary_fitness(problem: Problem) -> str:
-    """The canary's fitness under ``problem``, as hex (what every worker must reproduce)."""
-    return problem.evaluate(canary_genome(len(problem.layout))).fitness.hex()
+    """The floor and the canaries' fitnesses under ``problem``, as text (what every worker must reproduce)."""
+    fitnesses = " ".join(problem.evaluate(g).fitness.hex() for g in canary_genomes(len(problem.layout)))
+    return f"{numerics_floor()}: {fitnesses}"
 
 
 _WORKER: dict[str, Any] = {}
@@ -64,9 +77,9 @@ def _worker_problem(description: dict[str, Any], expected: str) -> Any:
         got = canary_fitness(problem)
         if got != expected:
             raise CanaryError(
-                f"worker computed canary fitness {got}, the coordinator {expected}: this worker's pybullet or "
-                "numpy build or CPU features differ from the coordinator's, so its results would not replay; "
-                "install the same package versions on every worker"
+                f"worker computed canary {got!r}, the coordinator {expected!r}: this worker's pybullet or numpy "
+                "build or numerics floor (its C library's FMA variants) differ from the coordinator's, so its results "
+                "would not replay; install the same package versions on every worker, on CPUs of the same floor"
             )
         _WORKER.update(key=key, problem=problem)
     return _WORKER["problem"]

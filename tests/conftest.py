@@ -27,6 +27,7 @@ SLOW_MODULES = (
     "tests/analyses/report/test_networks.py",  # the network report end to end
     "tests/analyses/replication/test_report.py",  # the replication report end to end
     "tests/landscape/test_exactness.py",  # the biped's bits across processes
+    "tests/landscape/test_kernels.py",  # the golden and exactness tests again under six BLAS/SIMD variants
     "tests/evolve/test_exact.py",  # a run's bits on every executor
     "tests/evolve/test_dask_cluster.py",  # a local Dask cluster
     "tests/evolve/test_pool.py",  # worker pools started, killed and replaced: 8-19 s a test at load 10

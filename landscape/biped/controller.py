@@ -65,6 +65,8 @@ class Controller:
             inputs are +1.0 (foot on the ground) or -1.0, ``angles`` the six joint angles in
             radians; it returns the six desired joint angles, each inside its joint's range.
         reset: ``reset()`` clears the hidden state (all neurons at 0).
+        hidden_weights: Each hidden neuron's 12 weights as the step uses them (halved, the
+            proprioceptive scaling folded in).
     """
 
     act: Callable[[float, float, Sequence[float]], list[float]]
@@ -90,6 +92,7 @@ class Controller:
         outputs = [
             (*row, 0.5 * (lo + hi), 0.5 * (hi - lo)) for row, (lo, hi) in zip(output.tolist(), ranges, strict=True)
         ]
+        self.hidden_weights: tuple[tuple[float, ...], ...] = tuple(tuple(row) for row in folded.tolist())
         self.act, self.reset, self._hidden = _network(folded.tolist(), outputs)
 
     @property

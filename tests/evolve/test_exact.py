@@ -75,12 +75,32 @@ def test_sigkill_mid_run_then_resume_equals_an_unbroken_run(tmp_path):
 
 
 def test_a_worker_that_misses_the_canary_is_refused():
-    from evolve.workers import CanaryError, canary_genome, evaluate_chunk
+    from evolve.workers import CanaryError, canary_fitness, canary_genome, evaluate_chunk
 
-    right = BIPED.evaluate(canary_genome(len(BIPED.layout))).fitness.hex()
-    assert evaluate_chunk(BIPED.describe(), right, [canary_genome(63)])[0].fitness.hex() == right
+    right = canary_fitness(BIPED)
+    first = BIPED.evaluate(canary_genome(len(BIPED.layout))).fitness.hex()
+    assert evaluate_chunk(BIPED.describe(), right, [canary_genome(63)])[0].fitness.hex() == first
     with pytest.raises(CanaryError, match="differ from the coordinator"):
-        evaluate_chunk(BIPED.describe(), (1.5).hex(), [canary_genome(63)])
+        evaluate_chunk(BIPED.describe(), right.replace(first, (1.5).hex()), [canary_genome(63)])
+
+
+def test_a_worker_on_another_numerics_floor_is_refused(monkeypatch):
+    import evolve.workers as workers
+
+    right = workers.canary_fitness(BIPED)
+    monkeypatch.setattr(workers, "numerics_floor", lambda: "libm 0123456789ab")
+    workers._WORKER.clear()
+    with pytest.raises(workers.CanaryError, match="numerics floor"):
+        workers.evaluate_chunk(BIPED.describe(), right, [workers.canary_genome(63)])
+
+
+def test_the_canaries_cover_the_body_loci_range_and_differ():
+    from evolve.workers import canary_genomes
+    from landscape.genome import GENE_HIGH, GENE_LOW
+
+    genomes = canary_genomes(68)
+    assert len(genomes) == 4 and len({g.tobytes() for g in genomes}) == 4
+    assert genomes[2].min() == GENE_LOW and genomes[2].max() == GENE_HIGH
 
 
 def test_extending_a_completed_run_equals_a_longer_run(tmp_path, serial_store):

@@ -1,0 +1,35 @@
+"""The golden, fixed-order and exactness tests under every BLAS kernel and with numpy's SIMD off.
+
+The evaluation path calls no BLAS (:mod:`landscape.fixed_order`), so the kernel OpenBLAS picks
+for the CPU, or ``OPENBLAS_CORETYPE`` forces, must change no bit. Each variant runs those tests
+in a fresh process; SkylakeX is forced even on a CPU without AVX-512 (a path that called BLAS
+would then die of an illegal instruction rather than pass).
+"""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+_ROOT = Path(__file__).resolve().parents[2]
+_FILES = ["tests/landscape/test_golden.py", "tests/landscape/test_fixed_order.py", "tests/landscape/test_exactness.py"]
+_VARIANTS = {
+    "Haswell": {"OPENBLAS_CORETYPE": "Haswell"},
+    "SkylakeX": {"OPENBLAS_CORETYPE": "SkylakeX"},
+    "Zen": {"OPENBLAS_CORETYPE": "Zen"},
+    "Prescott": {"OPENBLAS_CORETYPE": "Prescott"},
+    "Sandybridge": {"OPENBLAS_CORETYPE": "Sandybridge"},
+    "numpy without SIMD": {"NPY_DISABLE_CPU_FEATURES": "AVX512F AVX512_SKX AVX2 FMA3 F16C AVX"},
+}
+
+
+@pytest.mark.parametrize("variant", list(_VARIANTS))
+def test_the_bits_do_not_depend_on_the_kernel(variant):
+    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES")}
+    env.update(_VARIANTS[variant])
+    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *_FILES], cwd=_ROOT,
+                          env=env, capture_output=True, text=True, timeout=1800)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
+    assert " passed" in done.stdout and "failed" not in done.stdout
