@@ -19,7 +19,9 @@ It cannot answer what needs the rest of the store: whole populations and their c
 of populations, an STN of whole generations), knockouts of improvements that never became the
 run's best, which genomes were simulated (``Lineage.simulated``; ``generation_stats`` keeps the
 counts), and the real walkers beyond the kept individuals (``generation_stats`` keeps the counts).
-``meta`` says it is an archive (``archive_of``, ``archive_keeps``).
+``meta`` says it is an archive (``archive_of``, ``archive_keeps``) and holds its content digest
+(``archive_digest``); the folder's ``DIGESTS`` holds its bytes' SHA-256 (:mod:`evolve.archive_check`).
+An archive is written once, whole (under a temporary name, renamed), and never opened to write again.
 """
 
 from __future__ import annotations
@@ -27,17 +29,20 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import sqlite3
-from contextlib import closing
+from contextlib import closing, suppress
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from evolve.archive_check import DIGEST_KEY, content_digest, record_digest
 from evolve.lineage import Lineage
 from evolve.records import blob_to_genome
-from evolve.store import content_rows, open_store
+from evolve.store import LINEAGE_STORE, content_rows, open_store
+from evolve.store import is_archive as is_archive  # where it was read from before
 from landscape.errors import InputError
 
 _FINAL = """
@@ -91,11 +96,6 @@ class ArchiveInfo:
     of_individuals: int
     bytes: int
     digest: str
-
-
-def is_archive(con: sqlite3.Connection) -> bool:
-    """Whether a lineage store is an archive (pruned) rather than a full store."""
-    return con.execute("SELECT 1 FROM meta WHERE key = 'archive_of'").fetchone() is not None
 
 
 def archive_digest(path: str | Path) -> str:
@@ -170,8 +170,11 @@ def _stats(lin: Lineage, con: sqlite3.Connection, run: int) -> list[tuple[Any, .
 def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> ArchiveInfo:
     """Writes the archive of a completed run of a store (under a temporary name, renamed when whole).
 
+    Its digests are recorded (``meta.archive_digest`` and the folder's ``DIGESTS``), and what a
+    killed archive writer left in the folder is removed first (:func:`sweep`).
+
     Raises:
-        InputError: If the run is not completed, or the target exists.
+        InputError: If the run is not completed, the target exists, or it cannot be written.
     """
     source, out = Path(store), Path(target)
     if out.exists():
@@ -197,15 +200,20 @@ def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> Archi
                              (run, last))]
     # A kept individual's parents may be pruned: their ids are kept (the store's ids), and only ids in
     # the archive resolve, so the references are written with foreign keys off.
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-    tmp.unlink(missing_ok=True)
     try:
-        con = open_store(tmp, mode="create")
-        try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot write {out}: {exc.strerror}") from None
+    sweep(out.parent)
+    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+    try:
+        for leftover in _beside(tmp):
+            leftover.unlink(missing_ok=True)
+        with closing(sqlite3.connect(str(tmp))) as con:  # made whole under tmp's name: no lock, no .creating
+            con.execute("PRAGMA journal_mode = OFF")  # an unfinished file is thrown away, never rolled back
             con.execute("PRAGMA foreign_keys = OFF")
+            LINEAGE_STORE.create(con, LINEAGE_STORE.schema + _STATS + _FINAL)
             with con:
-                con.executescript(_STATS + _FINAL)
                 con.execute(f"INSERT INTO runs VALUES ({','.join('?' * len(run_row))})", run_row)
                 con.executemany(f"INSERT INTO individuals VALUES ({','.join('?' * 12)})", individuals)
                 con.executemany("INSERT INTO mutations VALUES (?, ?, ?, ?, ?)", mutations)
@@ -216,13 +224,72 @@ def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> Archi
                                 [("archive_of", json.dumps({"store": source.name, "run": run,
                                                             "individuals": int(total)})),
                                  ("archive_keeps", json.dumps(KEEPS))])
-        finally:
-            con.close()
-        with closing(sqlite3.connect(tmp)) as raw:
-            raw.execute("VACUUM")
+            with con:
+                con.execute("INSERT INTO meta (key, value) VALUES (?, ?)", (DIGEST_KEY, content_digest(con)))
+            con.execute("VACUUM")
+        _fsync(tmp)
+        if out.exists():
+            raise InputError(f"{out} already exists; an archive is written once (remove it to write it again)")
         os.replace(tmp, out)
+        _fsync(out.parent)
+        record_digest(out, replace=True)
+    except sqlite3.Error as exc:
+        raise InputError(f"cannot write {out}: {exc}") from None
+    except OSError as exc:
+        raise InputError(f"cannot write {out}: {exc.strerror}") from None
     finally:
-        for suffix in ("", "-wal", "-shm", ".lock", ".creating", ".creating-wal", ".creating-shm"):
-            Path(str(tmp) + suffix).unlink(missing_ok=True)
+        for leftover in _beside(tmp):
+            leftover.unlink(missing_ok=True)
     return ArchiveInfo(path=out, individuals=len(keep), of_individuals=int(total), bytes=out.stat().st_size,
                        digest=archive_digest(out))
+
+
+_LEFTOVER = re.compile(r"\.(?:.+\.lineage|DIGESTS)\.(\d+)\.tmp(?:\.creating|\.lock)?(?:-journal|-wal|-shm)?")
+"""What writing an archive (or DIGESTS) leaves in its folder when killed: ``.<name>.<pid>.tmp`` and
+the files beside it (older versions also made ``.tmp.creating`` and ``.tmp.lock``)."""
+
+
+def _beside(tmp: Path) -> list[Path]:
+    return [Path(str(tmp) + s) for s in ("", "-journal", "-wal", "-shm", ".lock", ".creating", ".creating-journal",
+                                         ".creating-wal", ".creating-shm")]
+
+
+def sweep(folder: Path) -> list[Path]:
+    """Removes what killed archive writers left in an archive folder; returns what was removed.
+
+    Only the files of a process that is gone: a writer still alive (of this version or an older
+    one) keeps its own.
+    """
+    removed = []
+    try:
+        names = [p for p in folder.iterdir() if p.name.startswith(".")]
+    except OSError:
+        return removed
+    for path in names:
+        match = _LEFTOVER.fullmatch(path.name)
+        if match is None or _alive(int(match.group(1))):
+            continue
+        with suppress(OSError):
+            path.unlink()
+            removed.append(path)
+    return removed
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True  # this process's own are removed by the writer that made them
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError):
+        return True
+    return True
+
+
+def _fsync(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)

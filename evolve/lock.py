@@ -38,27 +38,43 @@ def acquire(store: Path) -> str:
     key = str(store.resolve())
     if key in _HELD:
         raise InputError(f"{store} is already open for writing in this process; close that connection first")
+    while True:
+        fd = _locked(store, key + ".lock")
+        try:
+            same = os.path.samestat(os.fstat(fd), os.stat(key + ".lock"))
+        except FileNotFoundError:
+            same = False
+        if same:
+            break
+        os.close(fd)  # its holder removed it as we waited for it: lock the file that has the name now
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, str(os.getpid()).encode(), 0)
+    _HELD[key] = fd
+    return key
+
+
+def _locked(store: Path, name: str) -> int:
+    """A descriptor of the lock file, exclusively locked.
+
+    Raises:
+        InputError: If another process holds it, or it cannot be made.
+    """
     try:
-        fd = os.open(key + ".lock", os.O_RDWR | os.O_CREAT, 0o644)
+        fd = os.open(name, os.O_RDWR | os.O_CREAT, 0o644)
     except OSError as exc:
         raise InputError(f"cannot write beside {store}: {exc.strerror}; check the directory exists and is "
                          "writable") from None
     for attempt in range(20):  # a reader's status probe (being_written) holds the lock for microseconds
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            break
+            return fd
         except BlockingIOError:
             if attempt < 19:
                 time.sleep(0.005)
-                continue
-            holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
-            os.close(fd)
-            raise InputError(f"{store} is being written by process {holder}; wait for it to finish or stop it, "
-                             "then pass --resume") from None
-    os.ftruncate(fd, 0)
-    os.pwrite(fd, str(os.getpid()).encode(), 0)
-    _HELD[key] = fd
-    return key
+    holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another"
+    os.close(fd)
+    raise InputError(f"{store} is being written by process {holder}; wait for it to finish or stop it, "
+                     "then pass --resume")
 
 
 def hold_file(key: str, store: Path) -> None:
@@ -103,11 +119,18 @@ def _flock_holder(st: os.stat_result) -> str | None:
 
 
 def release(key: str) -> None:
-    """Releases a lock :func:`acquire` took (the file stays, empty of meaning, for the next writer)."""
+    """Releases a lock :func:`acquire` took, removing its file first (nothing is left beside the store)."""
     fd = _FILES.pop(key, None)
     if fd is not None:
         os.close(fd)
-    os.close(_HELD.pop(key))
+    held = _HELD.pop(key)
+    try:
+        if os.path.samestat(os.fstat(held), os.stat(key + ".lock")):
+            os.unlink(key + ".lock")  # still ours, and locked: nobody else can be holding it
+    except OSError:
+        pass  # gone already, or a read-only folder: the lock is released all the same
+    finally:
+        os.close(held)
 
 
 def being_written(store: Path) -> bool:

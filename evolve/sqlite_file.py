@@ -21,6 +21,20 @@ from pathlib import Path
 from landscape.errors import InputError
 
 
+def _corrupt(exc: sqlite3.DatabaseError) -> bool:
+    """Whether SQLite found the file damaged (a page it cannot read), rather than not one of its files."""
+    return getattr(exc, "sqlite_errorname", "") == "SQLITE_CORRUPT" or "malformed" in str(exc)
+
+
+def _sqlite_header(path: Path) -> bool:
+    """Whether a file begins as an SQLite database does (so a corrupt one is a damaged database)."""
+    try:
+        with path.open("rb") as f:
+            return f.read(16) == b"SQLite format 3\x00"
+    except OSError:
+        return False
+
+
 @lru_cache(maxsize=8)
 def layout_of(schema: str) -> dict[str, tuple[str, ...]]:
     """The tables a schema creates and their columns, read by SQLite itself (``meta`` included)."""
@@ -152,10 +166,15 @@ class FileKind:
         except sqlite3.DatabaseError:
             return False
 
+    def _damaged(self, path: Path, exc: sqlite3.DatabaseError) -> str:
+        return f"{path} is damaged (SQLite: {exc}); restore it from a backup, or {self.fix}"
+
     def _tables(self, con: sqlite3.Connection, path: Path) -> set[str]:
         try:
             return {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
-        except sqlite3.DatabaseError:
+        except sqlite3.DatabaseError as exc:
+            if _corrupt(exc) and _sqlite_header(path):
+                raise InputError(self._damaged(path, exc)) from None
             raise InputError(f"{path} is not an SQLite database (corrupt or another kind of file); "
                              f"{self.fix}") from None
 
@@ -164,7 +183,9 @@ class FileKind:
             raise InputError(f"{path} is not {self.what} (no meta table); {self.fix}")
         try:
             meta = dict(con.execute("SELECT key, value FROM meta").fetchall())
-        except sqlite3.DatabaseError:
+        except sqlite3.DatabaseError as exc:
+            if _corrupt(exc):
+                raise InputError(self._damaged(path, exc)) from None
             raise InputError(f"{path} is not {self.what} (its meta table is not ours); {self.fix}") from None
         if meta.get("application") != self.application:
             raise InputError(f"{path} is not {self.what} (application {meta.get('application')!r}); {self.fix}")

@@ -53,6 +53,7 @@ from typing import Any
 
 import numpy as np
 
+from evolve.archive_check import check_bytes, check_content, check_size, recorded_digest
 from evolve.lock import acquire, hold_file, release
 from evolve.records import gait_to_json, genome_to_blob
 from evolve.sqlite_file import FileKind
@@ -175,10 +176,15 @@ def open_store(path: str | Path, *, mode: str,
     a single file (rollback journal) when the writer closes it. A reader never leaves ``-wal`` or
     ``-shm`` files behind, and a refused open leaves no file beside the path.
 
+    An archive is read-only: ``append`` and ``overwrite`` refuse it before anything is written,
+    and ``read`` checks it first against its digests (:mod:`evolve.archive_check`), refusing a
+    damaged one.
+
     Raises:
         InputError: If the file is missing, exists when it must not, is a directory, is not a store
-            of ours, is damaged, has another schema version, or is written by another process
-            (under this name or another). Nothing is changed in that case.
+            of ours, is damaged, has another schema version, is written by another process
+            (under this name or another), or is an archive opened to write (or a damaged one).
+            Nothing is changed in that case.
     """
     p = Path(path)
     if mode not in ("read", "append", "create", "overwrite"):
@@ -189,20 +195,29 @@ def open_store(path: str | Path, *, mode: str,
         raise InputError(f"{p} does not exist; evolve a store first with 'landscape evolve --db {p}'")
     if mode == "create" and p.exists():
         raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
+    digest = recorded_digest(p) if p.is_file() else None  # an archive's, in DIGESTS beside it
     if mode == "read":
+        if digest is not None:
+            check_bytes(p, digest)  # before SQLite reads a byte of it
         con = _open_reader(p)
         try:
             LINEAGE_STORE.check(con, p)
+            if digest is None and is_archive(con):
+                check_size(p)
+                check_content(p, con)
         except BaseException:
             con.close()
             raise
         return con
+    if digest is not None:
+        raise InputError(_read_only(p))
     if mode == "append" or (mode == "overwrite" and p.exists() and p.stat().st_size):
         with closing(_open_reader(p)) as probe:  # is it ours? asked before any file is made beside it
             if mode == "append":
                 LINEAGE_STORE.check(probe, p)
             else:
                 LINEAGE_STORE.check_replaceable(probe, p)
+            check_not_archive(probe, p)
     key = acquire(p)  # before anything is changed: a store being written is never replaced
     try:
         if p.exists():
@@ -219,6 +234,29 @@ def open_store(path: str | Path, *, mode: str,
         raise
     con.lock_key = key  # type: ignore[attr-defined]
     return con
+
+
+def is_archive(con: sqlite3.Connection) -> bool:
+    """Whether a store is an archive (:mod:`evolve.archive`): a finished run's pruned record."""
+    try:
+        return con.execute("SELECT 1 FROM meta WHERE key = 'archive_of'").fetchone() is not None
+    except sqlite3.DatabaseError:
+        return False  # no meta of ours: the kind check says what it is
+
+
+def check_not_archive(con: sqlite3.Connection, path: Path) -> None:
+    """Refuses, for a writer, a store that is an archive (read-only to every writer).
+
+    Raises:
+        InputError: If it is one.
+    """
+    if is_archive(con):
+        raise InputError(_read_only(path))
+
+
+def _read_only(p: Path) -> str:
+    return (f"{p} is an archive, read-only to every writer (it keeps too few individuals to continue its run, and "
+            "it is committed data); resume the run's full store, or evolve a new store under another name")
 
 
 def creating_path(store: Path) -> Path:
@@ -305,12 +343,20 @@ def _open_reader(path: Path) -> sqlite3.Connection:
     a writer that resumes the store while such a read is still going could be read half-written,
     so do not resume an old store while a long read of it (a report, a backup) runs.
     """
-    quiet = _in_wal_mode(path) and not any(Path(str(path) + s).exists() for s in ("-wal", "-shm"))
-    return _open(path, read_only=True, immutable=quiet)
+    wal = _in_wal_mode(path)
+    quiet = wal and not any(Path(str(path) + s).exists() for s in ("-wal", "-shm"))
+    return _open(path, read_only=True, immutable=quiet, shm_read_only=wal and not quiet)
 
 
-def _open(path: Path, *, read_only: bool, immutable: bool = False) -> sqlite3.Connection:
-    query = ("?mode=ro" + ("&immutable=1" if immutable else "")) if read_only else ""
+def _open(path: Path, *, read_only: bool, immutable: bool = False, shm_read_only: bool = False) -> sqlite3.Connection:
+    """A connection; a reader of a store in WAL mode reads its ``-shm`` without writing to it.
+
+    SQLite's ``readonly_shm`` lets a reader use a writer's ``-shm`` (or, with no writer, an index of
+    the ``-wal`` in its own memory) without marking its reads there, so reading a store, or backing
+    it up, changes no byte of any of its files.
+    """
+    query = ("?mode=ro" + ("&immutable=1" if immutable else "") + ("&readonly_shm=1" if shm_read_only else "")
+             if read_only else "")
     uri = path.resolve().as_uri() + query  # as_uri escapes '#', '?' and '%'
     try:
         con = sqlite3.connect(uri, uri=True, factory=sqlite3.Connection if read_only else _WriterConnection)

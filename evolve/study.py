@@ -22,12 +22,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from evolve.archive import ArchiveInfo, archive_run, is_archive
+from evolve.archive import ArchiveInfo, archive_run, sweep
+from evolve.archive_check import record_digest, recorded
 from evolve.executors import Executor
 from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
 from evolve.runs import create_runs, evolve_runs
-from evolve.store import open_store
+from evolve.store import is_archive, open_store
 from evolve.study_file import StudyFile
 from landscape.biped.problem import make_problem
 from landscape.errors import InputError
@@ -137,8 +138,12 @@ def _check_run_row(path: Path, con: sqlite3.Connection, study: StudyFile, run: P
 def check_archives(study: StudyFile) -> dict[str, Path]:
     """The archives the study holds, each checked against the study file.
 
+    Each is read through :func:`evolve.store.open_store`, which refuses a damaged archive
+    (:mod:`evolve.archive_check`).
+
     Raises:
-        InputError: If an archive is of no planned run, or contradicts the file's protocol, physics or seed.
+        InputError: If an archive is of no planned run, is damaged, or contradicts the file's
+            protocol, physics or seed.
     """
     planned = {r.name: r for r in planned_runs(study)}
     found: dict[str, Path] = {}
@@ -156,6 +161,19 @@ def check_archives(study: StudyFile) -> dict[str, Path]:
             _check_run_row(path, con, study, run, problem_of(study, run))
         found[run.name] = path
     return found
+
+
+def record_digests(study: StudyFile, archives: dict[str, Path] | None = None) -> list[Path]:
+    """Records in ``DIGESTS`` the SHA-256 of each archive that has none; returns those recorded.
+
+    Archives written before digests existed (or by an older version still running a study) get
+    theirs here, once :func:`check_archives` has found each whole (SQLite's check of every page and
+    its size) and of the study (``archives``, if the caller has just done so); an archive is never
+    rewritten, and a recorded digest never changed.
+    """
+    archives = check_archives(study) if archives is None else archives
+    have = recorded(study.archive) if archives else {}
+    return [path for path in archives.values() if path.name not in have and record_digest(path)]
 
 
 def check_floor(study: StudyFile, archives: dict[str, Path]) -> str:
@@ -364,11 +382,14 @@ def run_study(study: StudyFile, start: Callable[[Any], Executor], *, stage: int 
         on_archived: Called after each archive is written.
 
     Raises:
-        InputError: If an archive or a work store contradicts the study file (nothing is written then).
+        InputError: If an archive is damaged, or an archive or a work store contradicts the study
+            file (nothing is written then).
         KeyboardInterrupt: After the running run is marked stopped (it resumes exactly).
     """
     archives = check_archives(study)
     check_floor(study, archives)
+    sweep(study.archive)  # what an archive writer killed before left
+    record_digests(study, archives)
     executors = _Executors(start)
     try:
         return _run_all(study, archives, executors.start, stage, max_runs, on_generation, on_archived)

@@ -56,6 +56,8 @@ SLOW_MODULES = (
 """Modules whose every test is slow."""
 
 SLOW_TESTS = (
+    "tests/evolve/test_archive_integrity.py::test_a_study_killed_while_archiving_leaves_nothing_once_resumed",  # 5 s
+    "tests/evolve/test_archive_integrity.py::test_backup_changes_no_byte_of_the_source_beside_a_killed_writer",  # 5 s
     "tests/analyses/test_budget.py::test_cli_plans_against_what_each_command_spent",
     "tests/analyses/test_budget.py::test_the_landscape_report_plans_above_what_it_spends",
     "tests/analyses/cli/test_evolve.py::test_a_store_being_written_is_refused_to_a_second_process",  # 959 s measured

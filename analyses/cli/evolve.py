@@ -7,6 +7,7 @@ Also what ``landscape compare`` shares with it: opening a store as ``--resume`` 
 from __future__ import annotations
 
 import argparse
+import json
 import sqlite3
 import sys
 from pathlib import Path
@@ -31,8 +32,8 @@ from analyses.output.progress import progress_bar
 from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
 from evolve.resume import ResumeRequest, resume_conflicts
-from evolve.runs import create_runs, evolve_runs, generations_left, resume_targets
-from evolve.store import open_store
+from evolve.runs import check_floors, create_runs, evolve_runs, generations_left, resume_targets
+from evolve.store import check_not_archive, open_store
 from landscape.errors import InputError
 from landscape.problem import Problem
 
@@ -49,12 +50,19 @@ def start_runs(args: argparse.Namespace, problems: list[Problem] | None) -> tupl
         raise InputError("--resume continues a store and --force replaces it; pass one of them")
     path = Path(args.db)
     if args.resume:  # every flag is checked before the store is touched
-        check_resume_flags(args, path)
+        probe = open_store(path, mode="read")
+        try:
+            check_not_archive(probe, path)
+            check_resume_flags(args, path)
+            idle = not _anything_to_resume(probe, path, args.generations)
+        except BaseException:
+            probe.close()
+            raise
+        if idle:
+            return probe, []  # a reader: closing it writes nothing
+        probe.close()
         con = open_store(path, mode="append")
         try:
-            if con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 0:
-                raise InputError(f"{path} holds no runs (its creation stopped before they were added); pass "
-                                 "--force to make it again")
             return con, resume_targets(con, args.generations)
         except BaseException:
             con.close()
@@ -74,6 +82,25 @@ def start_runs(args: argparse.Namespace, problems: list[Problem] | None) -> tupl
                                     problem=problem.describe(), ga=ga))
 
     return open_store(path, mode="overwrite" if args.force else "create", setup=add_runs), runs
+
+
+def _anything_to_resume(con: sqlite3.Connection, path: Path, generations: int | None) -> bool:
+    """Whether a resume has a run to evolve or raise, asked of a reader: a store is opened to write only then.
+
+    The refusals a writer would make are made here first (no runs; a run on another numerics
+    floor), so a refused or idle resume writes not a byte, and leaves no file beside the store.
+
+    Raises:
+        InputError: If the store holds no runs, or a run to continue was evolved on another floor.
+    """
+    if con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 0:
+        raise InputError(f"{path} holds no runs (its creation stopped before they were added); pass "
+                         "--force to make it again")
+    rows = con.execute("SELECT run, status, ga FROM runs ORDER BY run").fetchall()
+    todo = [r for r, status, ga in rows if status != "completed"
+            or (generations is not None and generations != json.loads(ga)["generations"])]
+    check_floors(con, todo)
+    return bool(todo)
 
 
 MAX_RUNS = 100_000

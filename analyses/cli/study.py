@@ -1,8 +1,9 @@
-"""``landscape study run FILE`` and ``landscape study status FILE``: a study that outlives its machine.
+"""``landscape study run|status|digest FILE``: a study that outlives its machine.
 
 ``run`` evolves every run the study file names and its archives lack, archiving each as it
 completes; it resumes after a stop, a kill or a move to another machine (where the archives came
 along and the stores did not), on local workers or a Dask cluster, the same bits on either.
+``digest`` records the digests of archives an older version wrote (:mod:`evolve.archive_check`).
 Progress (rate and ETA) goes to a bar on a terminal and, always, to ``study.log`` in the work
 folder; on a log or a pipe a plain line every minute replaces the bar.
 """
@@ -20,7 +21,7 @@ from analyses.cli.args import add_executor_arguments, positive, where_of
 from analyses.output.progress import progress_bar
 from evolve.archive import ArchiveInfo
 from evolve.ga import GenerationStats
-from evolve.study import PlannedRun, format_seconds, planned_runs, run_study, study_status
+from evolve.study import PlannedRun, format_seconds, planned_runs, record_digests, run_study, study_status
 from evolve.study_fields import user_modules
 from evolve.study_file import StudyFile, read_study
 from landscape.errors import InputError
@@ -167,6 +168,15 @@ def _status(args: argparse.Namespace) -> int:
     return 0
 
 
+def _digest(args: argparse.Namespace) -> int:
+    study = read_study(args.file)
+    added = record_digests(study)
+    print(f"{study.archive / 'DIGESTS'}: {len(added)} archive{'s' if len(added) != 1 else ''} recorded"
+          + (f" ({', '.join(p.name for p in added)})" if 0 < len(added) <= 5 else "")
+          + ("" if added else " (every archive had its digest)"))
+    return 0
+
+
 def add_command(sub: Any) -> None:
     """Registers ``landscape study run`` and ``landscape study status``."""
     p = sub.add_parser("study", help="run a study file's runs, archiving each, or say how far it has come",
@@ -183,3 +193,9 @@ def add_command(sub: Any) -> None:
     s.add_argument("file", metavar="FILE", help="the study file (TOML)")
     s.add_argument("--stage", type=_stage, help="count only the runs of stage 1 (default: all)")
     s.set_defaults(func=_status)
+    d = verbs.add_parser("digest", help="record the SHA-256 of each archive without one in DIGESTS (once checked)",
+                         description="Archives written before digests existed get theirs in the archive folder's "
+                                     "DIGESTS once SQLite finds every page whole and the study its run; readers "
+                                     "then refuse any changed byte. No archive is rewritten.")
+    d.add_argument("file", metavar="FILE", help="the study file (TOML)")
+    d.set_defaults(func=_digest)

@@ -204,7 +204,7 @@ def test_a_store_killed_at_any_step_of_its_creation_is_absent_or_whole_with_a_wa
         _finish(path, serial)
         with closing(sqlite3.connect(path)) as con:
             assert content_digest(con) == want, f"kill at step {k}"
-        assert sorted(p.name for p in path.parent.iterdir()) == ["s.db", "s.db.lock"]
+        assert sorted(p.name for p in path.parent.iterdir()) == ["s.db"]  # no lock file outlives its writer
     assert outcomes["absent"] > 0 and outcomes["whole"] > 0, outcomes
 
 
@@ -279,7 +279,7 @@ def test_a_damaged_store_is_never_written_nor_backed_up(tmp_path):
     with pytest.raises(InputError, match=r"is damaged .*no copy was made"):
         backup(path, tmp_path / "copy.db")
     assert path.read_bytes() == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.db", "s.db.lock"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.db"]
 
 
 def test_a_store_without_its_tables_is_refused_in_one_place(tmp_path):

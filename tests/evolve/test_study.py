@@ -236,6 +236,17 @@ def test_a_study_keeps_at_most_five_executors_open_the_least_recently_used_close
     assert all(f.closed for f in made.values())
 
 
+def _reseal(con, path):
+    """Gives an archive edited by a test the digests of its new content, as if it had been written so."""
+    from evolve.archive_check import MANIFEST, content_digest, record_digest
+
+    with con:
+        con.execute("UPDATE meta SET value = ? WHERE key = 'archive_digest'", (content_digest(con),))
+    con.close()
+    record_digest(path, replace=True)
+    assert (path.parent / MANIFEST).exists()
+
+
 def test_the_time_left_goes_at_the_pace_of_the_runs_archived_last(tmp_path):
     from evolve.study import PACE_RUNS
 
@@ -250,6 +261,6 @@ def test_the_time_left_goes_at_the_pace_of_the_runs_archived_last(tmp_path):
         with con:
             con.execute("UPDATE runs SET seconds = ?, updated = ?", (per_run * (100 if i == 0 else i),
                                                                      f"2026-01-0{i + 1}T00:00:00+00:00"))
-        con.close()
+        _reseal(con, path)
     status = study_status(study)
     assert status.paced_on == PACE_RUNS and status.seconds_per_generation == 3.0  # the median of 1-5, not 100
