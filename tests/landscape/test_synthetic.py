@@ -1,4 +1,5 @@
 import itertools
+import math
 
 import numpy as np
 import pytest
@@ -189,3 +190,77 @@ def test_family_peaks_of_another_problem_are_refused():
 
     with pytest.raises(InputError, match="not of the bypass family"):
         bypass_family_peaks(bypass_problem())
+
+
+# --- issue 29: the split twin, detours along random directions, white noise ------------------------------------------
+
+
+def test_split_twin_lifts_the_middle_through_two_bodies_that_do_not_join():
+    p, a, _ = _member("split", seed=1)
+    land = p.function
+    one, two = land.pieces
+    assert one.hi == pytest.approx(math.pi / 2) and two.lo == pytest.approx(math.pi / 2)
+    crest = land.crest_genomes
+    half = len(one.theta)
+    end_one, start_two = np.clip(crest[half - 1], -1, 1), np.clip(crest[half], -1, 1)
+    fa = p.evaluate(a).fitness
+    # each half ridge rises from its peak to the middle, and the middle is lifted above A
+    v = np.array([p.evaluate(np.clip(g, -1, 1)).fitness for g in crest[::8]])
+    assert v.min() >= fa - 0.02
+    # the two halves meet the middle with bodies far apart (many ridge widths), and the join between them dips
+    morph = p.layout.morphology_loci
+    assert np.linalg.norm(end_one[morph] - start_two[morph]) > 1.0
+    join = [p.evaluate(end_one + t * (start_two - end_one)).fitness for t in np.linspace(0, 1, 41)]
+    assert min(join) < 0.05 * fa
+    assert p.config.parameters["right_verdict"] == "no bypass (barrier in both)"
+
+
+def test_a_detour_along_a_random_direction_of_eight_body_loci():
+    from landscape.synthetic import BypassShape, bypass_family_peaks, bypass_family_problem
+
+    p = bypass_family_problem(60, 8, kind="ridge", seed=3, shape=BypassShape(detour_loci=8))
+    a, _ = bypass_family_peaks(p)
+    land = p.function
+    morph = p.layout.morphology_loci
+    middle = land.crest_genomes[len(land.crest_genomes) // 2]
+    move = middle[morph] - a[morph]
+    assert np.all(np.abs(move) > 1e-3) and np.linalg.norm(move) == pytest.approx(1.2)  # every body locus moves
+    assert np.max(np.abs(move)) < 1.0 and np.all(np.abs(middle[morph]) <= 0.95)  # none by half its range; in range
+    assert p.evaluate(middle).fitness > p.evaluate(a).fitness
+    # along any one body locus, moved over its whole range, the middle stays in the gulf
+    base = middle.copy()
+    base[morph] = a[morph]
+    for i in morph:
+        best = max(p.evaluate(np.where(np.arange(a.size) == i, x, base)).fitness for x in np.linspace(-1, 1, 41))
+        assert best < 0.05
+
+
+def test_white_noise_is_deterministic_chaotic_and_of_its_scale():
+    from landscape import rebuild
+    from landscape.synthetic import BypassShape, bypass_family_peaks, bypass_family_problem
+
+    p = bypass_family_problem(16, 2, kind="none", seed=0, shape=BypassShape(white=0.2))
+    quiet = bypass_family_problem(16, 2, kind="none", seed=0)
+    a, b = bypass_family_peaks(p)
+    g = np.clip(0.5 * (a + b), -1, 1)
+    assert p.evaluate(g).fitness == rebuild(p.describe()).evaluate(g).fitness  # the same bits, rebuilt
+    steps = [g + 1e-12 * np.eye(g.size)[i] for i in range(g.size)]
+    noise = np.array([p.evaluate(h).fitness - quiet.evaluate(h).fitness for h in steps])
+    assert len(set(noise.tolist())) == len(steps)  # every tiny step draws a new value
+    rng = np.random.default_rng(0)
+    many = np.array([p.function.white(np.clip(g + rng.normal(0, 0.1, g.size), -1, 1)) for _ in range(400)])
+    assert abs(many.mean()) < 0.15 and 0.85 < many.std() < 1.15  # a standard normal deviate, times white
+
+
+@pytest.mark.parametrize(("shape", "fragment"), [({"detour_loci": 0}, "detour_loci 0"),
+                                                 ({"detour_loci": 1.5}, "whole number"),
+                                                 ({"white": -0.1}, "white -0.1")])
+def test_issue29_shape_bad_input_is_one_line(shape, fragment):
+    from landscape.errors import InputError
+    from landscape.synthetic import BypassShape, bypass_family_problem
+
+    with pytest.raises(InputError, match=fragment) as err:
+        BypassShape(**shape)
+    assert "\n" not in str(err.value)
+    with pytest.raises(InputError, match="split twin needs at least 2"):
+        bypass_family_problem(8, 1, kind="split")

@@ -1,0 +1,112 @@
+"""The follow search (issue 29) on small landscapes whose answer is known: it climbs a ridge the
+frozen controller misses, and its guard keeps a ridge of the controller alone from passing for a bypass."""
+
+import math
+
+import numpy as np
+import pytest
+
+from analyses.bypass.body_curve import body_curve
+from analyses.bypass.detector import barrier, detect
+from analyses.bypass.follow import FollowSettings, follow, frozen_projection, jitter
+from analyses.bypass.path import Path, PathSettings, remeasure
+from evolve import Evaluator
+from landscape.errors import InputError
+from landscape.function_problem import FunctionProblem
+from landscape.genome import GenomeLayout, Locus
+from landscape.registry import register_function
+from landscape.synthetic import BypassShape, BypassVerdict, bypass_family_peaks, bypass_family_problem
+
+
+def _straight(ev, a, b):
+    pivots = a + np.linspace(0, 1, 5)[:, None] * (b - a)
+    pivots[-1] = b
+    return remeasure(ev, Path("frozen", pivots, np.empty((0, a.size)), np.empty(0), 0, 0, 0), 9)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_follow_climbs_a_ridge_bent_three_widths_that_the_body_curve_misses(seed):
+    p = bypass_family_problem(16, 2, kind="ridge", seed=seed, shape=BypassShape(peak_width=0.3, bend=0.3))
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        old = remeasure(ev, body_curve(ev, base, tolerance=0.07, budget=1500, seed=seed), 9)
+        path = follow(ev, base, tolerance=0.07, budget=1500, seed=seed)
+        new = remeasure(ev, path, 9)
+    assert barrier(old.fitness).below_lower > 0.9  # the frozen controller misses the crest by 3 widths
+    assert barrier(new.fitness).below_lower < 0.2 and path.evaluations <= 1500
+    ctrl = p.layout.control_loci
+    on_line = a[ctrl] + np.outer((new.pivots[:, ctrl] - a[ctrl]) @ (b - a)[ctrl] / np.sum((b - a)[ctrl] ** 2),
+                                 (b - a)[ctrl])
+    assert np.max(np.linalg.norm(new.pivots[:, ctrl] - on_line, axis=1)) > 0.1  # it moved the controller off the line
+    assert np.array_equal(new.pivots[0], a) and np.array_equal(new.pivots[-1], b)
+
+
+def test_without_a_body_ridge_follow_returns_the_frozen_path():
+    p = bypass_family_problem(16, 2, kind="none", seed=1, shape=BypassShape(peak_width=0.3))
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        free = follow(ev, base, tolerance=0.07, budget=1500, seed=1)
+    assert free.pivots is base.pivots and 0 < free.evaluations <= 1500
+
+
+_LAYOUT = GenomeLayout.interleaved([Locus(f"c{i}", "control", -1.0, 1.0) for i in range(6)],
+                                   [Locus("m0", "morphology", -1.0, 1.0)])
+_CTRL, (_M,) = _LAYOUT.control_loci, _LAYOUT.morphology_loci
+_A, _B, _SIDE = np.zeros(7), np.zeros(7), np.zeros(7)
+_A[_CTRL], _B[_CTRL], _SIDE[_CTRL] = -0.5, 0.5, np.array([1, -1, 1, -1, 0, 0]) / 2.0
+_THETA = np.linspace(0, math.pi, 401)
+_CREST = _A + ((1 - np.cos(_THETA)) / 2)[:, None] * (_B - _A) + (0.15 * np.sin(_THETA))[:, None] * _SIDE
+
+
+@register_function
+def _control_ridge_and_a_body_bump(g: np.ndarray) -> float:
+    """Peaks apart on 6 control loci, joined by a ridge of the controller alone, bent 1.5 widths off the
+    straight line; a small bump of the body, the same everywhere, lifts every point a little."""
+    c = np.array(g, dtype=float)
+    c[_M] = 0.0  # the ridge is the controller's: the body does not enter it
+    d2 = np.sum((_CREST - c) ** 2, axis=1)
+    k = int(np.argmin(d2))
+    peaks = max(math.exp(-float(np.sum((g - _A) ** 2)) / 0.18), 1.5 * math.exp(-float(np.sum((g - _B) ** 2)) / 0.18))
+    ridge = (1 + 0.5 * float(_THETA[k]) / math.pi) * math.exp(-float(d2[k]) / 0.02)
+    return max(peaks, ridge) + 0.02 * math.exp(-(g[_M] - 0.6) ** 2 / 0.02)
+
+
+def test_the_guard_a_ridge_the_controller_alone_crosses_is_no_bypass():
+    p = FunctionProblem(_control_ridge_and_a_body_bump, _LAYOUT, name="control-ridge-and-body-bump")
+    a, b = _A, _B
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        free = remeasure(ev, follow(ev, base, tolerance=0.075, budget=1500, seed=0), 9)
+        projected = remeasure(ev, frozen_projection(free, a, b, p.layout.morphology_loci), 9)
+        d = detect(ev, a, b, replicates=1, settings=PathSettings(budget=200), seed=0, search="follow", tolerance=0.075)
+        plain = detect(ev, a, b, replicates=1, settings=PathSettings(budget=200), seed=0, search="body",
+                       tolerance=0.075)
+    # the follow search found a free path over the controller's ridge (grazing it through the body's bump) ...
+    assert barrier(base.fitness).below_lower > 0.5 and barrier(free.fitness).below_lower < 0.1
+    # ... and the same controller with the body frozen crosses too: a frozen path, so no bypass
+    assert np.all(projected.pivots[:, p.layout.morphology_loci] == 0)
+    assert barrier(projected.fitness).below_lower < 0.1
+    assert d.verdict == BypassVerdict.CONTROL_HIGH and d.decision.free < 0.1
+    # the frozen search alone did not find that controller path: the guard's projection did
+    assert plain.frozen[0] > 0.2 and d.frozen[0] < 0.075
+
+
+def test_jitter_is_zero_on_a_smooth_fitness_and_the_noise_on_a_white_one():
+    smooth = bypass_family_problem(16, 2, kind="ridge", seed=0)
+    white = bypass_family_problem(16, 2, kind="ridge", seed=0, shape=BypassShape(white=0.2))
+    a, b = bypass_family_peaks(smooth)
+    with Evaluator(smooth) as ev:
+        quiet, used = jitter(ev, [a, b], per_genome=8)
+    with Evaluator(white) as ev:
+        loud, _ = jitter(ev, [a, b], per_genome=32)
+    assert used == 18 and quiet < 1e-3
+    assert 0.12 < loud < 0.3  # 64 draws of a standard deviation of 0.2
+
+
+def test_bad_settings_are_one_line():
+    with pytest.raises(InputError, match="power of 2"):
+        FollowSettings(sobol_max=1000)
+    with pytest.raises(InputError, match="step_min"):
+        FollowSettings(step=0.5, step_max=0.1)
