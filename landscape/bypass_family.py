@@ -107,6 +107,10 @@ class BypassShape:
         white: Standard deviation of a white noise added to every genome: a normal deviate drawn
             from a hash of the genome's bits, so deterministic, yet any change of any gene, however
             small, draws a new one (a chaotic fitness, as the biped's single start).
+        starts: The white noise's starts: the deviate is the lower median of this many, drawn from
+            hashes of the genome's bits and each start's index, as the biped smoothed over K starts
+            is scored by the lower median of K starts (1: one deviate; its standard deviation falls
+            about as ``1.25 / sqrt(starts)``). Without white noise it changes nothing.
     """
 
     height_a: float = 1.0
@@ -119,6 +123,7 @@ class BypassShape:
     wavelength: float = 0.1
     detour_loci: float = 1.0
     white: float = 0.0
+    starts: float = 1.0
 
     def __post_init__(self) -> None:
         if not 0 < self.height_a <= self.height_b:
@@ -131,6 +136,8 @@ class BypassShape:
         if self.detour_loci < 1 or self.detour_loci != int(self.detour_loci) or not 0 <= self.white < 10:
             raise InputError(f"detour_loci {self.detour_loci}, white {self.white}: expected a whole number of loci, "
                              "at least 1, and a white noise of 0 or more (below 10)")
+        if not 1 <= self.starts <= 1000 or self.starts != int(self.starts):
+            raise InputError(f"starts {self.starts}: expected a whole number of starts from 1 to 1,000")
 
 
 class BypassLandscape:
@@ -273,13 +280,20 @@ class BypassLandscape:
         return float(np.cos((self.features * g).sum(axis=1) + self.phases).sum()) / math.sqrt(_FEATURES / 2)
 
     def white(self, g: np.ndarray) -> float:
-        """A standard normal deviate from a hash of the genome's bits and the seed (0 without white noise)."""
+        """A standard normal deviate from a hash of the genome's bits and the seed (0 without white noise).
+
+        With ``starts`` above 1, the lower median of that many, one hash a start.
+        """
         if self.shape.white == 0:
             return 0.0
-        digest = hashlib.blake2b(np.ascontiguousarray(g, dtype="<f8").tobytes(), digest_size=8,
-                                 key=f"bypass-family-{self.seed}".encode()).digest()
-        u = (int.from_bytes(digest[:7], "little") + 0.5) / 2.0**56
-        return _NORMAL.inv_cdf(u)
+        bits = np.ascontiguousarray(g, dtype="<f8").tobytes()
+        draws = []
+        for k in range(int(self.shape.starts)):
+            key = f"bypass-family-{self.seed}" + (f"-start{k}" if k else "")
+            digest = hashlib.blake2b(bits, digest_size=8, key=key.encode()).digest()
+            draws.append(_NORMAL.inv_cdf((int.from_bytes(digest[:7], "little") + 0.5) / 2.0**56))
+        draws.sort()
+        return draws[(len(draws) - 1) // 2]
 
     def __call__(self, g: np.ndarray) -> float:
         """The fitness of a genome."""
@@ -385,7 +399,31 @@ def bypass_family_problem(n_control: int = 60, n_morphology: int = 3, *, kind: s
     recipe = ("bypass_family", {"n_control": n_control, "n_morphology": n_morphology, "kind": kind, "seed": seed,
                                 **asdict(s)})
     name = f"bypass-family-{kind}-{n_control}c{n_morphology}m-seed{seed}"
-    return FunctionProblem(land, layout, name=name, config=config, recipe=recipe)
+    if s.starts > 1:
+        name += f"-starts{int(s.starts)}"
+    return BypassFamilyProblem(land, layout, name=name, config=config, recipe=recipe)
+
+
+class BypassFamilyProblem(FunctionProblem):
+    """A member of the family; with white noise, it can be smoothed over starts as the biped can."""
+
+    def with_starts(self, starts: int) -> FunctionProblem:
+        """The same member with its white noise the lower median of ``starts`` deviates.
+
+        Raises:
+            InputError: On fewer than 1 start.
+        """
+        if starts < 1:
+            raise InputError(f"--starts {starts}: expected 1 or more")
+        _, args = self.recipe
+        return rebuild_member(args | {"starts": float(starts)})
+
+
+def rebuild_member(args: dict[str, Any]) -> FunctionProblem:
+    """The member of these recipe arguments (sizes, kind, seed and shape)."""
+    shape = {k: v for k, v in args.items() if k in BypassShape.__dataclass_fields__}
+    return bypass_family_problem(args["n_control"], args["n_morphology"], kind=args["kind"], seed=args["seed"],
+                                 shape=BypassShape(**shape))
 
 
 @register_problem("bypass_family")

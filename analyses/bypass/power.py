@@ -298,7 +298,8 @@ def family_problem(family: dict[str, Any], kind: str, seed: int) -> Any:
 
 def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequence[int],
                 detectors: Sequence[str] = ("old", "new"), kinds: Sequence[str] = KINDS,
-                progress: Callable[[Trial], None] | None = None) -> PowerCurve:
+                progress: Callable[[Trial], None] | None = None, starts: int | None = None,
+                measure_starts: int | None = None) -> PowerCurve:
     """Every detector at every budget on every member of every seed: the trials and their summary.
 
     Args:
@@ -308,6 +309,9 @@ def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequen
         detectors: Names in :data:`DETECTORS`.
         kinds: The members to try.
         progress: Called after each trial.
+        starts: Search on the member smoothed over this many starts (its white noise the lower
+            median of that many deviates; ``None``: one start).
+        measure_starts: Profile the paths found on the member smoothed over this many starts.
 
     Raises:
         InputError: On an unknown detector or kind, no seed or budget, or a budget too small.
@@ -327,9 +331,12 @@ def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequen
             for kind in kinds:
                 problem = problems[kind, seed]
                 a, b = bypass_family_peaks(problem)
-                with Evaluator(problem) as ev:
+                searched = problem if starts is None else problem.with_starts(starts)
+                measured = None if measure_starts is None else problem.with_starts(measure_starts)
+                with Evaluator(searched) as ev, Evaluator(measured or searched) as mv:
                     d = detect(ev, a, b, replicates=spec.replicates, settings=PathSettings(budget=per_path),
-                               seed=seed, search=spec.search, rule=spec.rule)
+                               seed=seed, search=spec.search, rule=spec.rule,
+                               measure=mv if measured is not None else None)
                 assert d.decision is not None
                 low, high = d.decision.interval if d.decision.interval is not None else (None, None)
                 trial = Trial(name, int(budget), kind, int(seed), d.verdict, d.verdict == RIGHT_VERDICT[kind],
@@ -337,4 +344,5 @@ def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequen
                 trials.append(trial)
                 if progress is not None:
                     progress(trial)
-    return PowerCurve(dict(family), tuple(trials), tuple(summarise(trials)))
+    extra = {k: v for k, v in (("starts", starts), ("measure_starts", measure_starts)) if v is not None}
+    return PowerCurve(dict(family) | extra, tuple(trials), tuple(summarise(trials)))
