@@ -19,8 +19,10 @@ evaluation path took from numpy.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from fractions import Fraction
+
+import numpy as np
 
 _PAIRWISE_BLOCK = 128  # numpy's PW_BLOCKSIZE
 
@@ -108,3 +110,15 @@ def _pairwise(v: list[float], start: int, n: int) -> float:
     half = n // 2
     half -= half % 8
     return _pairwise(v, start, half) + _pairwise(v, start + half, n - half)
+
+
+def libm_map(fn: Callable[..., float], *arrays: np.ndarray | float) -> np.ndarray:
+    """``fn`` (a ``math`` function) element by element over broadcast arrays, as a float64 array.
+
+    numpy's own ``exp``, ``cos``, ``arctan2`` ... dispatch on the CPU's SIMD (AVX-512 builds round
+    their own way); the C library's are the numerics floor every evaluation already stands on
+    (:mod:`landscape.numerics`), so the synthetic problems call those.
+    """
+    args = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in arrays])
+    flat = [a.ravel().tolist() for a in args]
+    return np.array([fn(*xs) for xs in zip(*flat, strict=True)], dtype=np.float64).reshape(args[0].shape)

@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from landscape.fixed_order import libm_map
 from landscape.function_problem import FunctionConfig, FunctionProblem
 from landscape.genome import GenomeLayout, Locus
 from landscape.registry import register_problem
@@ -56,8 +57,8 @@ def funnel_problem(n_control: int = 2, n_morphology: int = 0, *, funnels: int = 
     scale = math.sqrt(n)
 
     def fitness(g: np.ndarray) -> float:
-        cone = max(h - slope * float(np.linalg.norm(g - c)) / scale for c, h in tops)
-        return cone + amplitude * float(np.mean((1.0 - np.cos(2.0 * math.pi * bumps * g)) / 2.0))
+        cone = max(h - slope * _distance(g, c) / scale for c, h in tops)
+        return cone + amplitude * float(np.mean((1.0 - libm_map(math.cos, 2.0 * math.pi * bumps * g)) / 2.0))
 
     config = FunctionConfig(
         description=f"{funnels} cone{'s' if funnels == 2 else ''} with bumps: {funnels} funnel"
@@ -72,6 +73,12 @@ def funnel_problem(n_control: int = 2, n_morphology: int = 0, *, funnels: int = 
 
 
 register_problem("funnels")(funnel_problem)
+
+
+def _distance(g: np.ndarray, c: np.ndarray | float) -> float:
+    """Euclidean distance in numpy's fixed summation order (``np.linalg.norm`` asks BLAS)."""
+    d = g - c
+    return math.sqrt(float(np.sum(d * d)))
 
 
 def funnel_of(problem: FunctionProblem, genome: np.ndarray) -> int:
@@ -93,6 +100,6 @@ def funnel_of(problem: FunctionProblem, genome: np.ndarray) -> int:
     if p["funnels"] == 1:
         return 0
     scale = math.sqrt(p["n_loci"])
-    first = 1.0 - p["slope"] * float(np.linalg.norm(g - p["centre"])) / scale
-    second = p["second"] - p["slope"] * float(np.linalg.norm(g + p["centre"])) / scale
+    first = 1.0 - p["slope"] * _distance(g, p["centre"]) / scale
+    second = p["second"] - p["slope"] * _distance(g, -p["centre"]) / scale
     return 0 if first >= second else 1

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import minimize_scalar
 
+from landscape.fixed_order import libm_map
 from landscape.function_problem import FunctionConfig, FunctionProblem
 from landscape.genome import GenomeLayout, Locus
 from landscape.registry import register_problem
@@ -64,13 +65,13 @@ class Bypass:
         """Fitness at control trait ``c`` and body trait ``m`` (broadcasting)."""
         c, m = np.asarray(c, dtype=float), np.abs(np.asarray(m, dtype=float))
         s2, w2 = 2 * self.peak_width**2, 2 * self.ridge_width**2
-        a = self.height_a * np.exp(-((c + self.radius) ** 2 + m**2) / s2)
-        b = self.height_b * np.exp(-((c - self.radius) ** 2 + m**2) / s2)
+        a = self.height_a * libm_map(math.exp, -((c + self.radius) ** 2 + m**2) / s2)
+        b = self.height_b * libm_map(math.exp, -((c - self.radius) ** 2 + m**2) / s2)
         if not self.ridge:
             return np.maximum(a, b)
-        theta = np.arctan2(m, -c)
+        theta = libm_map(math.atan2, m, -c)
         crest = self.height_a + (self.height_b - self.height_a) * theta / math.pi
-        ridge = crest * np.exp(-((np.hypot(c, m) - self.radius) ** 2) / w2)
+        ridge = crest * libm_map(math.exp, -((libm_map(math.hypot, c, m) - self.radius) ** 2) / w2)
         return np.maximum(np.maximum(a, b), ridge)
 
     def ridge_path(self, n: int = 101) -> np.ndarray:
@@ -105,7 +106,7 @@ def bypass_problem(n_control: int = 2, n_morphology: int = 1, *, bypass: Bypass 
 
     def fitness(g: np.ndarray) -> float:
         rest = g[others]
-        return float(shape.value(g[ci], g[mi])) - penalty * float(rest @ rest)
+        return float(shape.value(g[ci], g[mi])) - penalty * float(np.sum(rest * rest))
 
     config = FunctionConfig(
         description=(
@@ -156,7 +157,7 @@ class Bumps:
     def value(self, x: np.ndarray | float) -> np.ndarray:
         """``g`` at genes ``x`` in [-1, 1]."""
         u = (np.asarray(x, dtype=float) + 1.0) / 2.0
-        return (1.0 + self.slope * u) * (1.0 - np.cos(2.0 * math.pi * self.k * u)) / 2.0
+        return (1.0 + self.slope * u) * (1.0 - libm_map(math.cos, 2.0 * math.pi * self.k * u)) / 2.0
 
     def optima(self) -> np.ndarray:
         """The ``k`` local maxima of one locus, as genes, ascending (found numerically)."""

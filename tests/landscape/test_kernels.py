@@ -6,6 +6,7 @@ in a fresh process; SkylakeX is forced even on a CPU without AVX-512 (a path tha
 would then die of an illegal instruction rather than pass).
 """
 
+import json
 import os
 import subprocess
 import sys
@@ -33,3 +34,34 @@ def test_the_bits_do_not_depend_on_the_kernel(variant):
                           env=env, capture_output=True, text=True, timeout=1800)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
     assert " passed" in done.stdout and "failed" not in done.stdout
+
+
+_SYNTHETIC = [{"factory": "bypass", "args": {"n_control": 60, "n_morphology": 3}},
+              {"factory": "rugged", "args": {"n_control": 8, "k": 3}},
+              {"factory": "funnels", "args": {"n_control": 20}},
+              {"factory": "multilinear", "args": {}},
+              {"factory": "bypass_family", "args": {}}]
+_SYNTHETIC_CODE = """
+import json, sys
+import numpy as np
+from landscape.registry import rebuild
+out = []
+for d in json.loads(sys.argv[1]):
+    p, rng = rebuild(d), np.random.default_rng(0)
+    out.append([p.evaluate(p.layout.random(rng)).fitness.hex() for _ in range(50)])
+print(json.dumps(out))
+"""
+
+
+def _synthetic_bits(env):
+    done = subprocess.run([sys.executable, "-c", _SYNTHETIC_CODE, json.dumps(_SYNTHETIC)], cwd=_ROOT, env=env,
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return json.loads(done.stdout)
+
+
+def test_the_synthetic_problems_do_not_depend_on_the_kernel():
+    base = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES")}
+    here = _synthetic_bits(base)
+    for variant, extra in _VARIANTS.items():
+        assert _synthetic_bits({**base, **extra}) == here, variant
