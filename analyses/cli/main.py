@@ -40,6 +40,7 @@ from analyses.cli import (
 from analyses.cli.args import EXIT_USAGE, Parser
 from analyses.output.provenance import running
 from evolve.pool import WorkersDiedError
+from evolve.provenance import versions
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
@@ -51,10 +52,19 @@ COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, rep
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every command."""
     parser = Parser(prog="landscape", description="Fitness landscapes of the Bongard & Paul (2001) biped.")
+    parser.add_argument("--version", action="version", version=version_line(),
+                        help="the version, the package versions that decide a fitness, and the numerics floor")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
     for command in COMMANDS:
         command.add_command(sub)
     return parser
+
+
+def version_line() -> str:
+    """``landscape 0.1.0 (pybullet 3.2.7, numpy 2.4.6; numerics: x86-64 glibc libm, FMA variants)``."""
+    v = versions()
+    return (f"landscape {v['landscape']} (pybullet {v['pybullet']}, numpy {v['numpy']}, Python {v['python']} on "
+            f"{v['machine']}; numerics: {v['numerics']})")
 
 
 RESUMABLE = ("evolve", "compare")
