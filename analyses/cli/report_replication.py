@@ -7,11 +7,13 @@ from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import add_executor_arguments, command_line, positive, where_of
+from analyses.knockout.matched_null import NullSettings
 from analyses.replication.manifest import check_report, differences, recorded_set, study_archives
 from analyses.replication.report import write_replication
 from analyses.replication.study_result import replicate
 from evolve.cache import MEMORY
 from evolve.study_file import read_study
+from landscape.errors import InputError
 
 
 def run(args: argparse.Namespace) -> int:
@@ -21,9 +23,12 @@ def run(args: argparse.Namespace) -> int:
     if args.check:  # reads the archives' bytes and the report's record; writes nothing
         print(check_report(out / "summary.json", study_archives(study)))
         return 0
+    if args.null_draws and not args.knockouts:
+        raise InputError("--null-draws sets the knockouts' matched null: pass --knockouts with it")
     old = recorded_set(out / "summary.json")
     result = replicate(study, where=where_of(args), cache=args.cache or MEMORY, starts=args.starts,
-                       rescoring=not args.no_rescore, knockouts=args.knockouts, gaits=args.gaits)
+                       rescoring=not args.no_rescore, knockouts=args.knockouts, gaits=args.gaits,
+                       null=NullSettings(draws=args.null_draws) if args.null_draws else None)
     written = write_replication(result, out, command=command_line())
     print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
     if old is not None and differences(old, result.runs.archives):
@@ -45,6 +50,9 @@ def add_command(sub: Any) -> None:
     p.add_argument("--no-rescore", action="store_true", help="skip scoring the final bests again")
     p.add_argument("--knockouts", action="store_true",
                    help="knock out every best-so-far improvement of every run, against random edits of its kind")
+    p.add_argument("--null-draws", type=positive, metavar="N", help="with --knockouts, set every body-editing "
+                   "improvement against N random children of its parent kept, like it, for beating the previous best "
+                   "(at least 20 advised; costly on the biped: about 100 tries a kept child)")
     p.add_argument("--gaits", action="store_true", help="film each set's fittest final best as a GIF in the report "
                    "(about 10-70 s of one core a film)")
     p.add_argument("--cache", metavar="FILE", help="an evaluation cache for the re-scoring (default: in memory)")

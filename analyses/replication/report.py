@@ -21,6 +21,7 @@ from analyses.replication.claims import H4_MARGIN
 from analyses.replication.figure_files import write_figures
 from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.reading import ClaimReading, Verdict
+from analyses.replication.selected_null import null_headline, null_section
 from analyses.replication.study_result import Replication
 from analyses.stats import render, render_family
 from evolve.study import format_seconds
@@ -148,28 +149,8 @@ def _reading(result: Replication) -> list[str]:
              "counts alone, 0.05: docs/statistics.md.)" if interim else "")
     lines = ["## What this stage says", "", f"The paper's claims{level}; the tests in full are under "
              f"[The claims](#the-claims).{looks}", "", *(_claim_line(r) for r in result.reading)]
-    k = result.knockout_family
-    if k is not None and result.knockouts is not None:
-        for s in result.knockouts.sets:
-            for test, measure in ((s.test, "measured by their Moebius part"),
-                                  (s.paper_test, "measured as the paper did: the child minus the child with its "
-                                                 "body edits undone")):
-                if test is None:
-                    continue
-                shown = k.is_rejected(test.label)
-                detectable = None if shown else test.detectable_at(k.alpha / k.size)
-                power = ("" if shown else "; this many pairs could detect no r_rb" if detectable is None else
-                         f"; this many pairs would detect an r_rb of {detectable:.2f} or more with power 0.8")
-                marginal = (" (its two-sided 95 % interval reaches 0: a marginal result)"
-                            if shown and test.r_rb.low <= 0 else "")
-                lean = (" This measure scores a child kept for its fitness against random children that were not, "
-                        "so it leans toward shown; the Moebius part is the fairer test."
-                        if test is s.paper_test else "")
-                lines.append(f"- **Knockouts, set {s.label}**: do the body edits of its improvements score higher "
-                             f"than random edits of as many loci of each kind (fresh uniform genes) on the same parent "
-                             f"({measure})? **{'Shown' if shown else 'Not shown'}**: r_rb = "
-                             f"{test.r_rb.estimate:.2f} [{test.r_rb.low:.2f}, {test.r_rb.high:.2f}], Holm p = "
-                             f"{k.adjusted_p(test.label):.2g} over {test.nonzero} pairs{power}{marginal}.{lean}")
+    if result.knockout_null is not None:  # the unmatched null's tests stay in their section, as description
+        lines += null_headline(result.knockout_null, verdict=not _is_interim(result))
     return [*lines, ""]
 
 
@@ -275,14 +256,24 @@ def _knockouts(result: Replication) -> list[str]:
                      f"{share(m.morphology_share if has_body else None)} | "
                      f"{share(m.paper_morphology_share if has_body else None)} | "
                      f"{share(m.positive_interaction_share)} |")
-    lines.append("")
+    lines += ["", "The random edits here were not selected: an event that edits only the body has a Moebius part "
+              "equal to its gain, always positive, and a random one has not, so a real edit's excess over them "
+              "mostly shows that selection happened. They are given as description, without verdicts; the test is "
+              "against random children selected as the real ones were"
+              + (" (below)." if result.knockout_null is not None else
+                 " (`--null-draws`, not run for this report)."), ""]
     for s in k.sets:
         for test in (s.test, s.paper_test):
             if test is not None:
-                lines.append(f"- {render(test, result.knockout_family)}")
+                lines.append(f"- {render(test, result.knockout_family, verdict=False)}".replace(
+                    "interim, no verdict before the planned counts", "unselected null, no verdict"))
     if result.knockout_family is not None:
-        lines += ["", f"Holm over {result.knockout_family.family}: {render_family(result.knockout_family)}"]
-    return [*lines, ""]
+        lines += ["", f"Holm over {result.knockout_family.family}: "
+                      f"{render_family(result.knockout_family, verdict=False)}"]
+    lines.append("")
+    if result.knockout_null is not None:
+        lines += null_section(result.knockout_null)
+    return lines
 
 
 def _protocol(ga: Any) -> str:
@@ -332,6 +323,12 @@ def _summary(result: Replication) -> dict[str, Any]:
             {"set": s.label, "summary": asdict(s.summary), "test": None if s.test is None else s.test.to_dict(),
              "paper_test": None if s.paper_test is None else s.paper_test.to_dict()} for s in result.knockouts.sets],
         "knockout_holm": None if result.knockout_family is None else result.knockout_family.to_dict(),
+        "knockout_null": None if result.knockout_null is None else {
+            "settings": asdict(result.knockout_null.settings), "evaluations": result.knockout_null.evaluations,
+            "sets": [{"set": s.label, "tests": [t.to_dict() for t in s.tests], "tries": s.null.tries,
+                      "short": s.null.short} for s in result.knockout_null.sets],
+            "contrast": None if result.knockout_null.contrast is None else result.knockout_null.contrast.to_dict(),
+            "holm": None if result.knockout_null.family is None else result.knockout_null.family.to_dict()},
     })
 
 

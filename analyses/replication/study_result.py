@@ -14,12 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
+from analyses.knockout.matched_null import NullSettings
 from analyses.replication.claims import Claims, assess_claims
 from analyses.replication.collect import StudyRuns, collect
 from analyses.replication.gaits import FilmedGait, film_gaits
 from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.reading import ClaimReading, read_claims
 from analyses.replication.rescore import Rescores, biped_description, rescore
+from analyses.replication.selected_null import KnockoutNull, knockout_null
 from analyses.stats import HolmFamily, RunningTime, expected_running_time, holm
 from evolve.cache import MEMORY
 from evolve.evaluator import Evaluator
@@ -85,6 +87,8 @@ class Replication:
         knockout_family: Holm's correction over the sets' knockout tests.
         gaits: Each set's fittest final best, filmed (empty if not asked for).
         reading: Each claim's verdict at this stage, with what this stage and the planned counts could detect.
+        knockout_null: The knockouts against random children selected as the real ones were, tested at
+            run level (``None`` if not asked for).
     """
 
     study: StudyFile
@@ -96,6 +100,7 @@ class Replication:
     knockout_family: HolmFamily | None = None
     gaits: tuple[FilmedGait, ...] = ()
     reading: tuple[ClaimReading, ...] = ()
+    knockout_null: KnockoutNull | None = None
 
 
 def _what(runs: StudyRuns, label: str) -> str:
@@ -132,15 +137,18 @@ def summarize(runs: StudyRuns) -> tuple[SetSummary, ...]:
 
 
 def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path = MEMORY, starts: int = 5,
-              rescoring: bool = True, knockouts: bool = False, gaits: bool = False) -> Replication:
+              rescoring: bool = True, knockouts: bool = False, gaits: bool = False,
+              null: NullSettings | None = None) -> Replication:
     """Everything the replication report states, from the study's archives (nothing is written).
 
-    With ``gaits``, each set's fittest final best is filmed too (:mod:`analyses.replication.gaits`).
+    With ``gaits``, each set's fittest final best is filmed too (:mod:`analyses.replication.gaits`);
+    with ``null`` (and ``knockouts``), every body-editing improvement is set against random children
+    selected as it was (:mod:`analyses.replication.selected_null`).
     """
     runs = collect(study)
     biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
     scores = rescore(runs, starts=starts, where=where, cache=cache) if rescoring and biped else None
-    knocked = family = None
+    knocked = family = matched = None
     if knockouts:
         evaluators: dict[str, Evaluator] = {}
 
@@ -152,6 +160,8 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
 
         try:
             knocked = knockout_runs(runs, evaluator_for)
+            if null is not None:
+                matched = knockout_null(runs, knocked, evaluator_for, null)
         finally:
             for ev in evaluators.values():
                 ev.close()
@@ -160,7 +170,7 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     claims = assess_claims(runs, scores)
     return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores, claims=claims,
                        knockouts=knocked, knockout_family=family, gaits=film_gaits(runs.runs) if gaits else (),
-                       reading=read_claims(claims, runs))
+                       reading=read_claims(claims, runs), knockout_null=matched)
 
 
 KNOCKOUT_FAMILY = "the knockouts (each set's body edits above random body edits, by both measures)"

@@ -203,3 +203,30 @@ def test_a_stage_short_of_the_planned_counts_says_its_tests_are_interim_looks(tm
     for words in ("**Shown", "**Not shown", "rejected", "; equivalent,", "; not superior,"):  # no verdict words
         assert words not in head and words not in claims, words
     assert head.count("(interim look at n = 2/2 of the planned 3/3: no verdict before the planned counts)") == 3
+
+
+def test_the_knockouts_are_tested_against_random_children_selected_as_the_real_ones(tmp_path):
+    from analyses.knockout.matched_null import NullSettings
+
+    study = _study(tmp_path, SYNTHETIC)
+    result = replicate(study, rescoring=False, knockouts=True, null=NullSettings(draws=5, max_tries=300, batch=25))
+    n = result.knockout_null
+    assert [s.label for s in n.sets] == ["1", "2", "3", "4"]  # every set with body loci (1t's body is held)
+    by_set = {s.label: s for s in result.knockouts.sets}
+    for s in n.sets:
+        body = [e for e in by_set[s.label].events if e.knockout.morphology_edits]
+        assert len(s.null.events) == len(body) and [t.measure for t in s.tests] == ["body", "body", "body", "paper",
+                                                                                   "control"]
+        assert all(e.kept <= 5 and e.tries <= 300 for e in s.null.events)
+        for e in s.null.events:  # every kept child beat the threshold: its gain is the paper's measure + control part
+            assert all(p + c > e.threshold_gain for p, c in zip(e.null["paper"], e.null["control"], strict=True))
+    write_replication(result, tmp_path / "rep")
+    text = (tmp_path / "rep" / "README.md").read_text()
+    head = text.split("## What this stage says")[1].split("## Table 2")[0]
+    assert "- **Knockouts, set 2** (against random children of the same parent that, like the real ones" in head
+    assert "than random edits of as many loci" not in head  # the unselected null is no longer a headline
+    assert "## Knockouts against selected random children" in text and "unselected null, no verdict" in text
+    assert "Moebius body part plus the morphology x control interaction" in text
+    saved = json.loads((tmp_path / "rep" / "summary.json").read_text())["knockout_null"]
+    assert [s["set"] for s in saved["sets"]] == ["1", "2", "3", "4"] and saved["settings"]["draws"] == 5
+    assert (n.contrast is None) == (min(n.sets[1].primary.runs, n.sets[3].primary.runs) < 2)
