@@ -142,3 +142,41 @@ def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, f
     ax.grid(True, alpha=0.3, which="both")
     ax.legend(fontsize=8, loc="center right")
     return ax
+
+
+def plot_cases(rows: Sequence[dict], detection: Axes, false: Axes, *, target: float = 0.9,
+               false_max: float = 0.05) -> None:
+    """Per case of a widened family, the detection rate (left) and the false-bypass rate (right), per detector.
+
+    Each row is one case, detector and budget: ``case`` (the family's arguments), ``kind``,
+    ``detector``, ``rate``, ``low`` and ``high`` (its 95 % Clopper-Pearson interval) and ``n``.
+    Rows of the bypass kind are drawn on ``detection``, the twins' on ``false``, as horizontal
+    bars with their intervals, one colour a detector; the targets are dotted.
+    """
+    colours = {"old": "tab:blue", "new": "tab:orange", "follow": "tab:red"}
+    for ax, mine, limit, what in ((detection, [r for r in rows if r["kind"] == "ridge"], target,
+                                   "detection (right on the bypass)"),
+                                  (false, [r for r in rows if r["kind"] != "ridge"], false_max,
+                                   "false bypass (on the twin)")):
+        cases = list(dict.fromkeys(f"{r['case']}: {r['kind']}" if ax is false else r["case"] for r in mine))
+        order = ["old", "new", "follow"]
+        detectors = sorted(dict.fromkeys(r["detector"] for r in mine), key=lambda d: [*order, d].index(d))
+        height = 0.8 / max(len(detectors), 1)
+        labelled: set[str] = set()
+        for j, name in enumerate(detectors):
+            for r in (r for r in mine if r["detector"] == name):
+                label = f"{r['case']}: {r['kind']}" if ax is false else r["case"]
+                y = cases.index(label) + (j - (len(detectors) - 1) / 2) * height
+                ax.barh(y, r["rate"], height=height * 0.9, color=colours.get(name, "grey"),
+                        label=None if name in labelled else f"{name} ({r['budget']:,} a detection)")
+                labelled.add(name)
+                ax.errorbar(r["rate"], y, xerr=[[r["rate"] - r["low"]], [r["high"] - r["rate"]]], fmt="none",
+                            color="k", capsize=2, lw=0.8)
+                ax.annotate(f"{round(r['rate'] * r['n'])}/{r['n']}", (1.03, y), fontsize=7, va="center")
+        ax.axvline(limit, color="k", ls=":", lw=1)
+        ax.set_yticks(range(len(cases)), cases, fontsize=8)
+        ax.set_xlim(0, 1.13)
+        ax.invert_yaxis()
+        ax.set_xlabel(f"{what}, share of seeds (95 % CI)")
+        ax.grid(True, axis="x", alpha=0.3)
+        ax.legend(fontsize=7, loc="lower right")

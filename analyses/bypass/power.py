@@ -346,3 +346,37 @@ def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequen
                     progress(trial)
     extra = {k: v for k, v in (("starts", starts), ("measure_starts", measure_starts)) if v is not None}
     return PowerCurve(dict(family) | extra, tuple(trials), tuple(summarise(trials)))
+
+
+def family_label(family: dict[str, Any]) -> str:
+    """The family's arguments as a command line gives them (``defaults`` for none)."""
+    return ",".join(f"{k}={v}" for k, v in family.items()) or "defaults"
+
+
+def case_rows(curves: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per family, kind, detector and budget of some power curves (``power.json`` contents): the rate that matters.
+
+    On the bypass kind it is the detection rate (right verdicts); on a twin the false-bypass rate.
+    Each row has its 95 % Clopper-Pearson interval, the seeds, and the evaluations a detection
+    (mean and most).
+
+    Raises:
+        InputError: For a curve without trials.
+    """
+    rows = []
+    for curve in curves:
+        trials = curve.get("trials")
+        if not trials:
+            raise InputError("a power curve without trials: give the power.json that bypass-power --out wrote")
+        case = family_label(curve["family"])
+        for key in sorted({(t["kind"], t["detector"], t["budget"]) for t in trials}, key=lambda k: (KINDS.index(k[0]),
+                                                                                                     k[1], k[2])):
+            mine = [t for t in trials if (t["kind"], t["detector"], t["budget"]) == key]
+            hits = sum(t["right"] if key[0] == "ridge" else t["verdict"] == BypassVerdict.BYPASS for t in mine)
+            rate, ci = _share(hits, len(mine))
+            assert rate is not None and ci is not None
+            rows.append({"case": case, "kind": key[0], "detector": key[1], "budget": key[2], "n": len(mine),
+                         "rate": rate, "low": ci[0], "high": ci[1],
+                         "mean_evaluations": float(np.mean([t["evaluations"] for t in mine])),
+                         "max_evaluations": int(max(t["evaluations"] for t in mine))})
+    return rows

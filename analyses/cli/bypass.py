@@ -105,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
     check_cache(args.cache)
     if args.budget < 1:
         raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
-    replicates = args.replicates if args.replicates is not None else (3 if args.search == "body" else 5)
+    replicates = args.replicates if args.replicates is not None else (5 if args.search == "random" else 3)
     settings = PathSettings(budget=args.budget)
     settings.check_budget()
     problem, pairs = _individuals(args)
@@ -120,7 +120,7 @@ def run(args: argparse.Namespace) -> int:
     genomes = [ind.genome for pair in pairs for ind in pair]
     parts = [Part(searched, len(pairs) * search, genomes), Part(measured or searched, len(pairs) * profile, genomes)]
     advise("bypass", parts if measured is not None else [Part(searched, len(pairs) * (search + profile), genomes)],
-           where_of(args), bound="about" if args.search == "body" else "at most",
+           where_of(args), bound="at most" if args.search == "random" else "about",
            timed_on="the pairs' stored genomes", warnings=[warning, pairs_warning(len(pairs))])
     rows, found = [], []
     started = time.perf_counter()
@@ -215,8 +215,11 @@ def add_command(sub: Any) -> None:
                    "docs/bypass.md validated for the body search at 3 replicates, a warning is printed)")
     p.add_argument("--replicates", type=count("replicates", 1_000),
                    help="path searches per space (default 3 for the body search, 5 for the random one)")
-    p.add_argument("--search", choices=("body", "random"), default="body", help="body: the body's curve along each "
-                   "frozen path, by CMA-ES (default); random: issue 13's random steps in both spaces")
+    p.add_argument("--search", choices=("body", "follow", "random"), default="body", help="body: the body's curve "
+                   "along each frozen path, by CMA-ES (default); follow: the same march with the controller corrected "
+                   "where the ridge bends away from it, the free path's controller profiled again with the body "
+                   "frozen (a frozen path), and a noise margin from tiny steps (issue 29, docs/bypass.md); random: "
+                   "issue 13's random steps in both spaces")
     p.add_argument("--rule", choices=("best", "median"), help="the verdict from the best re-measured replicate of "
                    "each space (default for the body search) or from medians and their spread (default for random)")
     p.add_argument("--tolerance", type=_tolerance, help="the barrier that counts as none, fitness units (default 5 "

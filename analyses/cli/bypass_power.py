@@ -5,11 +5,37 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import check_output, int_list, non_negative, positive, progress
+from analyses.cli.args import check_output, int_list, non_negative, progress
+from analyses.cli.bounds import MAX_SEED, count
+from landscape.errors import InputError
 
 _budgets = int_list("evaluations a detection", 1, "2000,5000,10000,20000")
+
+MAX_SEEDS = 1000
+"""The most seeds of a power curve: at 1000 a rate's 95 % interval is within 3 points; more costs hours for nothing."""
+
+MAX_EVALUATIONS = 1_000_000_000
+"""The most evaluations one ``bypass-power`` may ask for in all (seeds x kinds x detectors x budgets)."""
+
+
+def check_scale(args: argparse.Namespace) -> int:
+    """The evaluations the flags ask for, refused above :data:`MAX_EVALUATIONS` before any trial.
+
+    Raises:
+        InputError: Stating the evaluations and the bound.
+    """
+    if args.first_seed + args.seeds - 1 > MAX_SEED:
+        raise InputError(f"--first-seed {args.first_seed} with --seeds {args.seeds} runs past the largest seed, "
+                         "2**63 - 1; pass a smaller --first-seed")
+    total = len(args.detector) * len(args.kinds) * args.seeds * sum(args.budgets)
+    if total > MAX_EVALUATIONS:
+        raise InputError(f"--seeds {args.seeds} x {len(args.kinds)} kinds x {len(args.detector)} detectors at "
+                         f"--budgets {','.join(map(str, args.budgets))} is up to {total:,} evaluations, above the "
+                         f"{MAX_EVALUATIONS:,} allowed; pass fewer --seeds or smaller --budgets")
+    return total
 
 
 def _family(value: str) -> dict[str, Any]:
@@ -55,8 +81,14 @@ def run(args: argparse.Namespace) -> int:
 
     if args.out is not None:
         check_output(args.out, directory=True)
+    if args.collect:
+        return _collect(args)
+    check_scale(args)
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
-    family_problem(args.family, args.kinds[0], seeds[0])  # a bad family is refused before any trial
+    first = family_problem(args.family, args.kinds[0], seeds[0])  # a bad family is refused before any trial
+    for k in (args.starts, args.measure_starts):
+        if k is not None:
+            first.with_starts(k)
     for d in args.detector:
         for b in args.budgets:
             path_budget(b, DETECTORS[d])
@@ -64,7 +96,8 @@ def run(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     with progress(total, "bypass-power", "detection") as bar:
         curve = power_curve(args.family, seeds=seeds, budgets=args.budgets, detectors=args.detector,
-                            kinds=args.kinds, progress=lambda _: bar.update(1))
+                            kinds=args.kinds, progress=lambda _: bar.update(1), starts=args.starts,
+                            measure_starts=args.measure_starts)
     minutes = (time.perf_counter() - started) / 60
     data = curve.to_dict() | {"minutes": minutes, "evaluations": sum(t.evaluations for t in curve.trials),
                               "seeds": seeds, "budgets": list(args.budgets), "kinds": list(args.kinds)}
@@ -103,6 +136,51 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _collect(args: argparse.Namespace) -> int:
+    """The cases of earlier runs (their power.json) in one table and one figure, no trial run."""
+    import matplotlib.pyplot as plt
+
+    from analyses.bypass.figure import plot_cases
+    from analyses.bypass.power import case_rows
+    from analyses.output.figures import save_figure
+    from analyses.output.report_folder import ReportFolder
+
+    curves = []
+    for folder in args.collect:
+        path = Path(folder) / "power.json"
+        if not path.is_file():
+            raise InputError(f"--collect {folder}: no power.json there; give folders that bypass-power --out wrote")
+        try:
+            curves.append(json.loads(path.read_text()))
+        except json.JSONDecodeError:
+            raise InputError(f"--collect {folder}: its power.json is not JSON") from None
+    rows = case_rows(curves)
+    if args.out is not None:
+        out = ReportFolder(args.out)
+        cols = ["case", "kind", "detector", "budget", "n", "rate", "low", "high", "mean_evaluations",
+                "max_evaluations"]
+        out.write_csv("cases.csv", cols, [[r[c] for c in cols] for r in rows])
+        out.write_json("cases.json", {"rows": rows, "from": [str(f) for f in args.collect]})
+        n_left = len({r["case"] for r in rows if r["kind"] == "ridge"})
+        n_right = len({(r["case"], r["kind"]) for r in rows if r["kind"] != "ridge"})
+        fig, (left, right) = plt.subplots(1, 2, figsize=(13, 1.2 + 0.55 * max(n_left, n_right, 2)),
+                                          layout="constrained")
+        plot_cases(rows, left, right)
+        fig.suptitle("bypass detectors on the widened family: detection (target 90 %) and false bypass (limit 5 %)",
+                     fontsize=10)
+        save_figure(fig, out.file("cases.png"))
+    if args.json:
+        print(json.dumps(rows, indent=2, allow_nan=False))
+        return 0
+    print("case                                      kind     detector  budget   rate [95 % CI]      mean (max) evals")
+    for r in rows:
+        what = "right" if r["kind"] == "ridge" else "false"
+        print(f"{r['case'][:40]:40s}  {r['kind']:7s}  {r['detector']:8s} {r['budget']:7d}  {what} "
+              f"{round(r['rate'] * r['n']):2d}/{r['n']:<2d} {r['rate']:.2f} [{r['low']:.2f}, {r['high']:.2f}]  "
+              f"{r['mean_evaluations']:8.0f} ({r['max_evaluations']})")
+    return 0
+
+
 def add_command(sub: Any) -> None:
     """Registers ``landscape bypass-power``."""
     from analyses.bypass.power import DETECTORS
@@ -116,7 +194,8 @@ def add_command(sub: Any) -> None:
                                    "two), with Clopper-Pearson intervals, against the evaluations a detection took.")
     p.add_argument("--family", type=_family, default={}, metavar="KEY=VALUE,...",
                    help="sizes and shape of the family (default n_control=60,n_morphology=3 and the shape's defaults)")
-    p.add_argument("--seeds", type=positive, default=20, help="seeds of the family (default 20)")
+    p.add_argument("--seeds", type=count("seeds", MAX_SEEDS), default=20,
+                   help=f"seeds of the family (default 20, at most {MAX_SEEDS:,})")
     p.add_argument("--first-seed", type=non_negative, default=0, help="the first seed (default 0)")
     p.add_argument("--budgets", type=_budgets, default=(2000, 5000, 10000, 20000), metavar="EVALS,...",
                    help="evaluations a detection, both spaces and every replicate (default 2000,5000,10000,20000)")
@@ -125,7 +204,13 @@ def add_command(sub: Any) -> None:
                    "replicate), or both (default)")
     p.add_argument("--kinds", type=_names("kinds", KINDS), default=KINDS, metavar="KIND,...",
                    help="landscapes of each seed (default ridge,control,none)")
+    p.add_argument("--starts", type=count("starts", 1000), metavar="K", help="search on the family smoothed "
+                   "over K starts (its white noise the lower median of K deviates)")
+    p.add_argument("--measure-starts", type=count("starts", 1000), metavar="K", help="profile the paths found on "
+                   "the family smoothed over K starts (the chaotic twin's smoothed landscape)")
     p.add_argument("--out", metavar="DIR", help="write power.json, power.csv, trials.csv and power.png into DIR")
+    p.add_argument("--collect", nargs="+", metavar="DIR", help="run nothing: put the power.json of earlier runs "
+                   "(one a family) into one table, and with --out into cases.csv and cases.png")
     p.add_argument("--json", action="store_true", help="print JSON (without the trials)")
     p.set_defaults(func=run)
 
