@@ -3,6 +3,7 @@
 Modules: :mod:`~analyses.bypass.align` (B's hidden neurons relabelled to A's),
 :mod:`~analyses.bypass.path` (the random-step path search, body frozen or free),
 :mod:`~analyses.bypass.body_curve` (the body's curve along a frozen path, by CMA-ES; issue 20),
+:mod:`~analyses.bypass.follow` (the same with the controller corrected, and the guard; issue 29),
 :mod:`~analyses.bypass.verdict` (the verdict, the difference and its interval over replicates),
 :mod:`~analyses.bypass.detector` (barriers over replicates, and the verdict),
 :mod:`~analyses.bypass.power` (detection and false-bypass rates against the budget, on the bypass
@@ -17,6 +18,7 @@ _WHERE = {
     "Barrier": "detector",
     "CurveSettings": "body_curve",
     "Detection": "detector",
+    "FollowSettings": "follow",
     "Path": "path",
     "PathSettings": "path",
     "PowerCurve": "power",
@@ -28,6 +30,8 @@ _WHERE = {
     "budget_warning": "power",
     "decide": "verdict",
     "detect": "detector",
+    "follow": "follow",
+    "frozen_projection": "follow",
     "plot_power": "figure",
     "power_curve": "power",
 }

@@ -16,6 +16,17 @@ ends lower than the straight line it started from reports the line. Two searches
   differs from its frozen partner only by what the body adds.
 - ``random`` (issue 13's): the same random-step search in both spaces, the free one moving the
   body too; blind in 60+ dimensions (``docs/bypass.md`` has its power curve).
+- ``follow`` (issue 29): the body's curve with the controller corrected where the ridge bends
+  away from it (:func:`analyses.bypass.follow.follow`). Its free path may then leave the frozen
+  path's controller, so the **guard**: that controller is profiled again with the body frozen
+  (:func:`~analyses.bypass.follow.frozen_projection`), and that is a frozen path like any. A
+  ``bypass`` verdict thus says that along the best controller path found, *this one included*, the
+  body lowers the barrier; a free path whose controller crosses as well without the body makes the
+  frozen barrier as low, so the verdict is "control path high" or "barrier in both". The tolerance
+  also gets a **noise margin**: ``sigma * sqrt(2 ln n)``, with ``sigma`` how far 8 one-gene steps
+  of 1e-4 move fitness at A and at B (:func:`~analyses.bypass.follow.jitter`, about 0 on a
+  smooth landscape) and ``n`` the longest profile's points, since the lowest of n draws of a
+  chaotic fitness falls about that far below its level.
 
 **Barrier.** For a path's profile ``f`` with endpoint fitness ``f_A`` and ``f_B``: the barrier is
 ``max(0, min(f_A, f_B) - low(f))``, how far the path dips below its lower endpoint; the

@@ -19,7 +19,7 @@ SMALL = {"n_control": 16, "n_morphology": 2, "peak_width": 0.3}
 
 
 def test_the_new_detector_is_right_on_every_member_of_a_small_family():
-    curve = power_curve(SMALL, seeds=[0, 1], budgets=[4000], detectors=["new"])
+    curve = power_curve(SMALL, seeds=[0, 1], budgets=[4000], detectors=["new"], kinds=("ridge", "control", "none"))
     (point,) = curve.points
     assert len(curve.trials) == 6 and point.seeds == 2
     assert point.detection == 1.0 and point.false_bypass == 0.0  # the bypasses found, and no false one
@@ -91,3 +91,18 @@ def test_the_share_of_bypasses_none_of_n_verdicts_leaves_possible():
     assert detection_rate(8, 1000) == (1, 20) and detection_rate(8, 3290) == (20, 20) and detection_rate(5, 790) is None
     assert validated_budget("body", 8) == 3290 and validated_budget("body", 3) == validated_budget("body") == 790
     assert budget_warning(790, 3, "body", 3) is None and "with 8 body loci" in budget_warning(790, 3, "body", 8)
+
+
+def test_case_rows_give_detection_on_the_bypass_and_false_bypass_on_the_twins():
+    from analyses.bypass.power import case_rows, family_label
+
+    trials = [_trial("follow", 20000, "ridge", s, s < 9) for s in range(10)]
+    trials += [_trial("follow", 20000, "split", s, s != 0, verdict="bypass" if s == 0 else None) for s in range(10)]
+    curve = {"family": {"bend": 0.3}, "trials": [t.__dict__ for t in trials]}
+    ridge, split = case_rows([curve])
+    assert (ridge["kind"], ridge["rate"], ridge["n"]) == ("ridge", 0.9, 10)  # detection: right verdicts
+    assert (split["kind"], split["rate"]) == ("split", 0.1)  # false bypass: bypass verdicts
+    assert ridge["low"] < 0.9 < ridge["high"] and ridge["case"] == "bend=0.3" == family_label({"bend": 0.3})
+    assert family_label({}) == "defaults"
+    with pytest.raises(InputError, match="without trials"):
+        case_rows([{"family": {}, "trials": []}])
