@@ -28,15 +28,40 @@ _PAIRWISE_BLOCK = 128  # numpy's PW_BLOCKSIZE
 
 
 def fma(a: float, b: float, c: float) -> float:
-    """``a * b + c`` rounded once, as a fused multiply-add does (exact rational arithmetic)."""
+    """``a * b + c`` rounded once, as a fused multiply-add does (exact integer arithmetic).
+
+    Each operand is an integer times a power of two (:func:`math.frexp`), so the exact value is
+    one integer ``n * 2**e``; Python rounds ``float(n)`` correctly (to nearest, ties to even), and
+    scaling by ``2**e`` is exact where the result is a normal number. Operands far apart, zeros,
+    subnormal results and non-finite values take the slower rational route.
+    """
     if hasattr(math, "fma"):  # Python 3.13 and newer
         return math.fma(a, b, c)
+    ma, ea = math.frexp(a)
+    mb, eb = math.frexp(b)
+    mc, ec = math.frexp(c)
+    ep, ec = ea + eb - 106, ec - 53
+    if a and b and c and math.isfinite(a * b) and math.isfinite(c) and abs(ep - ec) < 900:
+        e = min(ep, ec)
+        n = (int(ma * 2**53) * int(mb * 2**53) << (ep - e)) + (int(mc * 2**53) << (ec - e))
+        if n:
+            r = float(n)  # one correct rounding to 53 bits; huge n is refused by the checks above
+            out = math.ldexp(r, e)
+            if abs(out) >= 2.2250738585072014e-308 and math.isfinite(out):
+                return out
+    return _fma_rational(a, b, c)
+
+
+def _fma_rational(a: float, b: float, c: float) -> float:
     if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(c)):
         return a * b + c
     exact = Fraction(a) * Fraction(b) + Fraction(c)
     if exact == 0:
         return a * b + c  # the sign of zero, as IEEE's fma gives it
-    return float(exact)
+    try:
+        return float(exact)
+    except OverflowError:
+        return math.inf if exact > 0 else -math.inf
 
 
 def weighted_sum(weights: Sequence[float], rows: Sequence[Sequence[float]]) -> list[float]:
@@ -62,7 +87,8 @@ def weighted_sum(weights: Sequence[float], rows: Sequence[Sequence[float]]) -> l
             t = t + fma(col[i + 2], w[i + 2], col[i + 3] * w[i + 3])
             i += 4
         while i < n:
-            t = fma(col[i], w[i], t)
+            # from t == 0 the fused and the plain product round alike (+ 0.0 turns -0 into +0, as fma does)
+            t = col[i] * w[i] + 0.0 if t == 0.0 else fma(col[i], w[i], t)
             i += 1
         out.append(t)
     return out

@@ -45,9 +45,16 @@ def test_fma_rounds_once():
     assert fma(a, b, c) == -(2.0**-60)  # a * b rounds to 1.0 first, so a * b + c would give 0
     assert a * b + c == 0.0
     rng = np.random.default_rng(0)
-    for x, y, z in rng.standard_normal((200, 3)).tolist():
+    wide = rng.standard_normal((3000, 3)) * 10.0 ** rng.integers(-30, 30, (3000, 3))
+    for x, y, z in wide.tolist():
+        assert fma(x, y, z) == float(Fraction(x) * Fraction(y) + Fraction(z))
+    for x, y in rng.standard_normal((3000, 2)).tolist():  # near cancellation, where one rounding matters most
+        z = -(x * y) * (1 + int(rng.integers(-3, 4)) * 2.0**-52)
         assert fma(x, y, z) == float(Fraction(x) * Fraction(y) + Fraction(z))
     assert math.isnan(fma(math.inf, 0.0, 1.0))
+    assert fma(1e308, 10.0, -1e308) == math.inf and fma(1e-160, 1e-160, 1e-310) == float(
+        Fraction(1e-160) ** 2 + Fraction(1e-310))
+    assert str(fma(-0.0, 1.0, 0.0)) == "0.0" and str(fma(-0.0, 1.0, -0.0)) == "-0.0"
 
 
 @pytest.mark.parametrize("case", _CASES, ids=lambda c: f"{len(c['weights'])} rows")
