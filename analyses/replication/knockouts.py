@@ -18,7 +18,8 @@ from typing import Any
 
 import numpy as np
 
-from analyses.knockout.edits import Edit, Knockout, apply, decompose, plan
+from analyses.knockout.edits import Knockout, apply, decompose, plan
+from analyses.knockout.matched_null import null_edits
 from analyses.knockout.study import (
     KnockoutEvent,
     KnockoutSummary,
@@ -72,20 +73,6 @@ class Knockouts:
     evaluations: int
     seconds: float
     simulated: int | None = None
-
-
-def null_edits(edits: list[Edit], parent: np.ndarray, layout: Any, rng: np.random.Generator) -> list[Edit]:
-    """Random edits of the same kinds and sizes as ``edits``, at distinct loci of each kind, on ``parent``."""
-    pools = {"morphology": list(layout.morphology_loci), "control": list(layout.control_loci)}
-    out = []
-    for e in edits:
-        pool = pools[e.kind]
-        picks = sorted(int(x) for x in rng.choice(pool, size=len(e.loci), replace=False))
-        for x in picks:
-            pool.remove(x)
-        new = tuple(float(v) for v in rng.uniform(-1.0, 1.0, len(picks)))
-        out.append(Edit(e.kind, tuple(picks), tuple(float(parent[i]) for i in picks), new, f"random {e.kind}"))
-    return out
 
 
 def _null_of(event: KnockoutEvent, lin: Lineage, problem: Problem, ev: Evaluator, rng: np.random.Generator,

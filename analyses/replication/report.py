@@ -21,6 +21,7 @@ from analyses.replication.claims import H4_MARGIN
 from analyses.replication.figure_files import write_figures
 from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.reading import ClaimReading, Verdict
+from analyses.replication.secondary import secondary_lines
 from analyses.replication.selected_null import null_headline, null_section
 from analyses.replication.study_result import Replication
 from analyses.stats import render, render_family
@@ -322,6 +323,7 @@ def _summary(result: Replication) -> dict[str, Any]:
         "knockouts": None if result.knockouts is None else [
             {"set": s.label, "summary": asdict(s.summary), "test": None if s.test is None else s.test.to_dict(),
              "paper_test": None if s.paper_test is None else s.paper_test.to_dict()} for s in result.knockouts.sets],
+        "secondary": None if result.secondary is None else asdict(result.secondary),
         "knockout_holm": None if result.knockout_family is None else result.knockout_family.to_dict(),
         "knockout_null": None if result.knockout_null is None else {
             "settings": asdict(result.knockout_null.settings), "evaluations": result.knockout_null.evaluations,
@@ -361,7 +363,10 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",
                  "![means](means.png)" if "means.png" in figures else "", "",
-                 *_rescores(result), *_bodies(result), *_knockouts(result), *gait_lines(films)]
+                 *_rescores(result), *_bodies(result),
+                 *([] if result.secondary is None else secondary_lines(result.secondary,
+                                                                       verdict=not _is_interim(result))),
+                 *_knockouts(result), *gait_lines(films)]
         folder.write_readme(lines)
         folder.write_json("summary.json", {**_summary(result), "gaits": [asdict(g) for g in films] or None})
         folder.write_csv("runs.csv", ["set", "seed", "fitness", "steps", "halt", "walker", "first_walker",

@@ -21,6 +21,7 @@ from analyses.replication.gaits import FilmedGait, film_gaits
 from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.reading import ClaimReading, read_claims
 from analyses.replication.rescore import Rescores, biped_description, rescore
+from analyses.replication.secondary import SecondaryClaims, assess_secondary
 from analyses.replication.selected_null import KnockoutNull, knockout_null
 from analyses.stats import HolmFamily, RunningTime, expected_running_time, holm
 from evolve.cache import MEMORY
@@ -89,6 +90,8 @@ class Replication:
         reading: Each claim's verdict at this stage, with what this stage and the planned counts could detect.
         knockout_null: The knockouts against random children selected as the real ones were, tested at
             run level (``None`` if not asked for).
+        secondary: The paper's other claims as pre-specified tests (stagnation, mass blocks, the centre
+            of mass against random bodies, H2).
     """
 
     study: StudyFile
@@ -101,6 +104,7 @@ class Replication:
     gaits: tuple[FilmedGait, ...] = ()
     reading: tuple[ClaimReading, ...] = ()
     knockout_null: KnockoutNull | None = None
+    secondary: SecondaryClaims | None = None
 
 
 def _what(runs: StudyRuns, label: str) -> str:
@@ -170,7 +174,7 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     claims = assess_claims(runs, scores)
     return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores, claims=claims,
                        knockouts=knocked, knockout_family=family, gaits=film_gaits(runs.runs) if gaits else (),
-                       reading=read_claims(claims, runs), knockout_null=matched)
+                       reading=read_claims(claims, runs), knockout_null=matched, secondary=assess_secondary(runs))
 
 
 KNOCKOUT_FAMILY = "the knockouts (each set's body edits above random body edits, by both measures)"

@@ -105,6 +105,13 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
     assert "interim looks" not in text  # every set at its planned count: these are the confirmatory tests
     assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
+    sec = result.secondary  # the pre-specified secondary tests, counted here from the curves
+    flat = [sum(r.best_curve[-1] <= r.best_curve[len(r.best_curve) // 2] for r in result.runs.of(x)) for x in "12"]
+    assert sec.stagnation.counts == ((flat[0], 3), (flat[1], 3))
+    assert sec.stagnation.p == stats.fisher_exact([[flat[0], 3 - flat[0]], [flat[1], 3 - flat[1]]],
+                                                  alternative="greater")[1]
+    assert sec.blocks.n == (6, 6) and sec.com == ()  # no centre of mass off the biped
+    assert [b.label for b in sec.bodies] == ["2", "4"] and "## The paper's other claims, as pre-specified tests" in text
     h4 = result.reading[3]  # at the planned 3/3: non-superiority its primary, its power simulated
     assert h4.verdict.value in ("shown", "not shown") and h4.p_upper == c.h4.p_upper
     assert c.family_of(c.h4.label).p == (c.h4.p_upper,)  # Holm takes the primary's p
@@ -134,6 +141,18 @@ def test_the_biped_final_bests_are_scored_again_on_the_smoothed_landscape(tmp_pa
     default[make_problem(2).layout.morphology_loci] = 0
     assert r.rows[1].default_body == make_problem(2, SimConfig(max_steps=60)).evaluate(default).fitness
     assert r.rows[0].default_body is None and r.rows[2].default_body is None
+    from analyses.replication.collect import StudyRuns
+    from analyses.replication.secondary import assess_secondary
+
+    twice = StudyRuns(study=study, runs=(run2, run2), planned=result.runs.planned)  # the centre of mass needs 2 runs
+    (com,) = assess_secondary(twice, com_samples=50).com
+    biped = make_problem(2, SimConfig(max_steps=60))
+    rng, genome, ratios = np.random.default_rng([0, 50]), run2.full_genome.copy(), []
+    for _ in range(50):  # the reference drawn again by hand: uniform genes at the body loci
+        genome[biped.layout.morphology_loci] = rng.uniform(-1.0, 1.0, biped.layout.morphology_loci.size)
+        ratios.append(biped.morphology(genome).com_height_ratio)
+    assert (com.low, com.high) == (np.quantile(ratios, 0.025), np.quantile(ratios, 0.975))
+    assert com.final_median == run2.com_height_ratio and com.test.n == (2, 50)
     transplant = result.runs.of("1t")[0]
     assert np.array_equal(transplant.full_genome[make_problem(2).layout.morphology_loci], run2.body_genes)
     assert r.evaluations == 4 and r.simulations == 3 * 3 + 1 and r.simulated == 4
