@@ -26,6 +26,8 @@ SLOW_MODULES = (
     "tests/analyses/report/test_landscape.py",  # the landscape report end to end
     "tests/analyses/report/test_networks.py",  # the network report end to end
     "tests/analyses/replication/test_report.py",  # the replication report end to end
+    "tests/analyses/replication/test_contradictions.py",  # 13 contradicting study files: 16 s
+    "tests/analyses/replication/test_manifest.py",  # studies evolved and reported twice: 12 s
     "tests/landscape/test_exactness.py",  # the biped's bits across processes
     "tests/landscape/test_kernels.py",  # the golden and exactness tests again under six BLAS/SIMD variants
     "tests/evolve/test_exact.py",  # a run's bits on every executor
@@ -76,6 +78,10 @@ SLOW_TESTS = (
     # 11.1 s
     "tests/analyses/walks/test_smoothing.py::test_k_1_is_the_problem_itself_and_every_k_scores_the_same_neighbours",
     "tests/analyses/cli/test_synthetic.py::test_knockouts_and_both_reports_work_on_it",  # 9.1 s
+    "tests/analyses/knockout/test_matched_null.py::test_body_edits_chosen_better_than_random_are_found_at_run_level",
+    # 6.3 s and 3.0 s: the matched null's known answers
+    "tests/analyses/knockout/test_matched_null.py::"
+    "test_real_children_drawn_as_the_null_draws_them_show_nothing_while_the_unmatched_null_shows_selection",
     "tests/analyses/walks/test_information.py::test_white_noise_has_the_analytic_information_content",  # 7.7 s
     "tests/analyses/cli/test_bounds.py::test_a_walk_study_beyond_memory_is_refused_with_the_memory_it_needs",  # 7.1 s
     # 6.5 s
