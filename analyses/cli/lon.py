@@ -10,6 +10,7 @@ from analyses.cli.args import (
     add_executor_arguments,
     add_physics_arguments,
     biped_of,
+    check_cache,
     check_output,
     check_stores,
     int_list,
@@ -23,6 +24,9 @@ from analyses.cli.args import (
     where_of,
 )
 from analyses.cli.bounds import count
+from analyses.cli.problem_spec import HELP as PROBLEM_HELP
+from analyses.cli.problem_spec import METAVAR as SPEC
+from analyses.cli.problem_spec import problem_of_store
 from analyses.output.progress import open_ended
 from landscape.errors import InputError
 
@@ -34,9 +38,18 @@ def _spaces(args: argparse.Namespace) -> dict[str, Any]:
     from analyses.walks.smoothing import smoothed
     from landscape.subspace import freeze_morphology
 
-    problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
-    problem = smoothed(problem, args.starts)
     wanted = args.space or ("full", "control")
+    if args.body is not None and "body" not in wanted:
+        raise InputError("--body applies to --space body (the body frozen at that individual's): add --space body, "
+                         "or drop --body")
+    if args.store is not None and args.problem is None:  # the store's own problem (of --run-set's runs)
+        if args.steps is not None or args.physics:
+            raise InputError("with --store the problem and its physics are the store's: drop --steps and --physics")
+        check_stores([args.store], run_set=args.run_set)
+        problem = problem_of_store(args.store, args.run_set)
+    else:
+        problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
+    problem = smoothed(problem, args.starts)
     unknown = [s for s in wanted if s not in SPACES]
     if unknown:
         raise InputError(f"--space {unknown[0]!r}: expected full, control or body")
@@ -181,8 +194,7 @@ def _sample(args: argparse.Namespace) -> dict[str, Any]:
 
     if args.out is None:
         raise InputError("sampling writes traces, graphs and figures: add --out DIR")
-    if args.cache is not None:
-        check_output(args.cache, directory=False, flag="--cache")
+    check_cache(args.cache)  # before the plan's trial evaluations
     settings = sampling_settings(args)
     identities, basin = identity_settings(args)
     spaces = _spaces(args)
@@ -250,8 +262,9 @@ def run(args: argparse.Namespace) -> int:
     if args.out is not None:
         check_output(args.out, directory=True)
     if args.trace is not None:
-        if args.problem is not None or args.run_set is not None or args.space:
-            raise InputError("--trace analyses a trace already sampled: drop --problem, --run-set and --space")
+        if args.problem is not None or args.run_set is not None or args.space or args.store or args.body is not None:
+            raise InputError("--trace analyses a trace already sampled: drop --problem, --run-set, --space, --store "
+                             "and --body")
         given = [flag for flag, value, default in (
             ("--runs", args.runs, 10), ("--budget", args.budget, 1000), ("--climb", args.climb, "replace:1"),
             ("--kick", args.kick, "replace:6"), ("--patience", args.patience, 30), ("--seed", args.seed, 0),
@@ -293,12 +306,13 @@ def add_command(sub: Any) -> None:
                                    "pilot climb warns first when the budget is too small to reach an optimum. Or "
                                    "read a trace from any tool (--trace) and give its networks and metrics.")
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--run-set", type=run_set, help="the biped of this run set (default 2)")
-    src.add_argument("--problem", type=problem_spec, metavar="NAME[:ARGS]", help="a registered problem, e.g. bypass")
+    src.add_argument("--run-set", type=run_set, help="the biped of this run set (default 2); with --store, its runs'")
+    src.add_argument("--problem", type=problem_spec, metavar=SPEC, help=PROBLEM_HELP)
     src.add_argument("--trace", metavar="FILE", help="read this trace instead of sampling")
     p.add_argument("--space", type=lambda v: tuple(v.split(",")), metavar="S,S",
                    help="spaces: full, control (body at the midpoints), body (at --body's); default full,control")
-    p.add_argument("--store", metavar="DB", help="with --space body: the store of --body")
+    p.add_argument("--store", metavar="DB", help="the problem of this store's runs (and with --space body, the store "
+                   "of --body)")
     p.add_argument("--body", type=non_negative, metavar="ID", help="with --space body: the individual whose body")
     add_sampling_arguments(p, precision=2)  # one default for a flag two commands share (report-networks: 2)
     p.add_argument("--minimize", action="store_true", help="with --trace: lower fitness is better")

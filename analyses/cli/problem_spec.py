@@ -141,3 +141,29 @@ def spec_text(factory: str, args: dict[str, Any]) -> str:
     """The spec as typed back: ``factory[:KEY=VALUE,...]`` (an import path's arguments after its second colon)."""
     given = ",".join(f"{k}={json.dumps(v) if not isinstance(v, str) else v}" for k, v in args.items())
     return factory + (f":{given}" if given else "")
+
+
+def problem_of_store(path: str, run_set: int | None = None) -> Any:
+    """The one problem of a store's runs (of ``run_set``'s, if given), rebuilt: what ``--store`` names.
+
+    The caller checks the store first (``analyses.cli.args.check_stores``).
+
+    Raises:
+        InputError: If the store's runs are of several problems (naming them and the flag that picks
+            one) or of none, or the problem cannot be rebuilt here (saying how to fix it).
+    """
+    from evolve.lineage import Lineage
+
+    with Lineage(path) as lin:
+        runs = [int(r) for r in lin.runs()["run"] if run_set is None or lin.run_set(int(r)) == run_set]
+        descriptions: list[dict[str, Any]] = []
+        for r in runs:
+            if lin.problem(r) not in descriptions:
+                descriptions.append(lin.problem(r))
+        if not descriptions:
+            raise InputError(f"{path} holds no run; evolve into it first")
+        if len(descriptions) > 1:
+            names = ", ".join(str(d.get("name")) for d in descriptions)
+            raise InputError(f"{path} holds runs of {len(descriptions)} problems ({names}); pick one with --run-set, "
+                             "or name it with --problem")
+        return lin.rebuild(runs[0])
