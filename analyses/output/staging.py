@@ -54,6 +54,7 @@ def staged_folder(path: str | Path, *, flag: str = "--out") -> Iterator[Path]:
         raise InputError(f"cannot write the report into {target}: {exc.strerror}; pass another {flag}") from None
     try:
         yield temp
+        _publish(temp)
         target.parent.mkdir(parents=True, exist_ok=True)
         if target.is_dir():
             _merge(temp, target)
@@ -81,6 +82,32 @@ def staged_file(path: str | Path) -> Iterator[Path]:
     temp = Path(name)
     try:
         yield temp
+        _publish(temp)
         os.replace(temp, target)
     finally:
         temp.unlink(missing_ok=True)
+
+
+def _umask() -> int:
+    """The process's file-creation mask (read by setting it, then set back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _publish(path: Path) -> None:
+    """Gives a staged folder (and everything in it) or file the modes a plain write would have.
+
+    ``mkdtemp`` and ``mkstemp`` make their folder and file private (0700, 0600); a report is for
+    reading, so it gets 0777 / 0666 less the umask (755 / 644 under the usual 022).
+    """
+    mask = _umask()
+    if path.is_dir():
+        for folder, _, files in os.walk(path):
+            os.chmod(folder, 0o777 & ~mask)
+            for name in files:
+                f = Path(folder) / name
+                if not f.is_symlink():
+                    os.chmod(f, os.stat(f).st_mode & 0o777 | (0o666 & ~mask))
+    else:
+        os.chmod(path, 0o666 & ~mask)

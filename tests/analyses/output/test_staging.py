@@ -36,3 +36,25 @@ def test_a_file_keeps_its_suffix_while_written_and_appears_only_at_the_end(tmp_p
     with staged_file(tmp_path / "f5.png") as temp:
         temp.write_bytes(b"whole")
     assert [p.name for p in tmp_path.iterdir()] == ["f5.png"]
+
+
+def test_a_staged_report_and_file_are_readable_by_everyone(tmp_path):
+    import os
+    import stat
+
+    from analyses.output.staging import staged_file, staged_folder
+
+    old = os.umask(0o022)
+    try:
+        with staged_folder(tmp_path / "rep") as d:
+            (d / "README.md").write_text("x")
+            (d / "sub").mkdir()
+            (d / "sub" / "t.csv").write_text("1")
+        with staged_file(tmp_path / "f.png") as f:
+            f.write_bytes(b"png")
+    finally:
+        os.umask(old)
+    mode = lambda p: stat.S_IMODE(os.stat(p).st_mode)  # noqa: E731
+    assert mode(tmp_path / "rep") == 0o755 and mode(tmp_path / "rep" / "sub") == 0o755
+    assert mode(tmp_path / "rep" / "README.md") == 0o644 and mode(tmp_path / "rep" / "sub" / "t.csv") == 0o644
+    assert mode(tmp_path / "f.png") == 0o644
