@@ -27,9 +27,9 @@ class GAConfig:
         mutations_mean: Mean point mutations per mutant (5): each locus is replaced, by a new
             uniform gene in [-1, 1], with probability ``mutations_mean / genome_length``; a mutant
             that drew none gets one at a uniformly chosen locus, so no mutant is a clone. The
-            realised mean is therefore :func:`realised_mutations` (5.006 for the paper's 5 on 63
-            loci, 1.37 for 1): the paper's "on average five" is kept as its operator, not rescaled,
-            so every store resumes exactly as it began.
+            realised mean is therefore ``L p + (1 - p) ** L`` with ``p = min(1, mean / L)`` on
+            ``L`` loci (5.005 for the paper's 5 on 63 loci, 1.36 for 1): the paper's "on average
+            five" is kept as its operator, not rescaled, so every store resumes exactly as it began.
         reuse_clones: A child whose genome the run has already evaluated (a crossover of an elite
             with itself, or at a point where the parents agree) takes that evaluation instead of
             being simulated again; it is still logged as its own individual. Fitness is
@@ -109,11 +109,3 @@ class GAConfig:
 LEGACY_GA_VALUES: dict[str, Any] = {"reuse_clones": False}
 """Settings added after stores were first written, with the value a stored config without them meant."""
 
-def realised_mutations(mean: float, loci: int) -> float:
-    """The mean number of mutations a mutant carries: ``mean`` plus the chance of drawing none.
-
-    Each of ``loci`` loci mutates with probability ``p = min(1, mean / loci)``; a mutant that drew
-    none gets one, which adds ``(1 - p) ** loci`` to the mean.
-    """
-    p = min(1.0, mean / loci)
-    return loci * p + (1.0 - p) ** loci

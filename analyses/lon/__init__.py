@@ -29,7 +29,6 @@ _WHERE = {
     "lon_study": "study",
     "networks": "metrics",
     "pilot_climb": "pilot",
-    "plot_network": "figure",
     "precision_sensitivity": "identity",
     "read_trace": "trace",
     "sample_lon": "sample",

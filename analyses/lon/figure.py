@@ -20,7 +20,6 @@ import numpy as np
 from matplotlib.axes import Axes
 
 from analyses.lon.metrics import sinks
-from analyses.output.figures import save_figure
 
 
 def write_graphml(graph: nx.DiGraph, out: str | Path) -> Path:
@@ -30,21 +29,11 @@ def write_graphml(graph: nx.DiGraph, out: str | Path) -> Path:
     return p
 
 
-def plot_network(graph: nx.DiGraph, out: str | Path, *, title: str = "", maximize: bool = True,
-                 best: float | None = None, seed: int = 0, limits: tuple[float, float] | None = None) -> Path:
-    """Draws one network (a LON or a CMLON) as the module docstring says and saves it.
-
-    ``limits`` fixes the colour scale's ends, so the networks of a study that are compared (the
-    body free and frozen, say) share one scale; by default it spans this network's fitness.
-    """
-    fig, ax = plt.subplots(figsize=(7, 6))
-    draw_network(graph, ax, title=title, maximize=maximize, best=best, seed=seed, limits=limits)
-    return save_figure(fig, out)
-
-
 def draw_network(graph: nx.DiGraph, ax: Axes, *, title: str = "", maximize: bool = True, best: float | None = None,
                  seed: int = 0, limits: tuple[float, float] | None = None) -> Axes:
-    """The network of :func:`plot_network` on a given axes (its colour bar taken from the axes' figure).
+    """One network (a LON or a CMLON), as the module docstring says, on the axes given.
+
+    Its colour bar is taken from the axes' figure.
 
     Nodes are drawn largest first, each over the larger ones, and a little transparent, so a small
     optimum beside a large sink (a circle beside a square) is never hidden under it.

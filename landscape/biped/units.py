@@ -18,13 +18,3 @@ UL_IN_M: float = 0.05
 
 UM_IN_KG: float = 1.0
 """Kilograms in one ``um``."""
-
-
-def ul_to_m(value: float) -> float:
-    """Converts a length from ``ul`` to metres."""
-    return value * UL_IN_M
-
-
-def m_to_ul(value: float) -> float:
-    """Converts a length from metres to ``ul``."""
-    return value / UL_IN_M
