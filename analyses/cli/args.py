@@ -340,17 +340,27 @@ def check_output(path: str | Path, *, directory: bool, flag: str = "--out") -> N
     """An output path can be written: refused before any work, not after it.
 
     Raises:
-        InputError: If a directory is asked for where a file is (or the reverse), or the folder to
-            write into does not exist.
+        InputError: If a directory is asked for where a file is (or the reverse), the folder to write
+            into does not exist or is under a file, or it is read-only.
     """
     p = Path(path)
+    if "\0" in str(p):
+        raise InputError(f"cannot write {str(p)!r} ({flag}): a path cannot hold NUL; pass another {flag}")
     if directory and p.exists() and not p.is_dir():
         raise InputError(f"cannot write the report into {p}: it is a file; pass another {flag}")
     if not directory and p.is_dir():
         raise InputError(f"cannot write {p} ({flag}): it is a directory; pass a file name")
     if not directory and not p.parent.is_dir():
         raise InputError(f"cannot write {p} ({flag}): its directory {p.parent} does not exist; create it or pass "
-                         "another path")
+                         f"another {flag}")
+    there = p if directory else p.parent
+    while not there.exists() and there != there.parent:
+        there = there.parent
+    if not there.is_dir():
+        raise InputError(f"cannot write {p} ({flag}): {there} is a file, not a folder; pass another {flag}")
+    if not os.access(there, os.W_OK | os.X_OK) or (p.exists() and not os.access(p, os.W_OK)):
+        raise InputError(f"cannot write {p} ({flag}): {there if not p.exists() else p} is read-only; make it "
+                         f"writable or pass another {flag}")
 
 
 def check_cache(path: str | None) -> None:

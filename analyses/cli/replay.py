@@ -8,18 +8,27 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import time
 from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import add_executor_arguments, check_stores, positive, print_json, run_set, where_of, \
-    write_trajectory
-from evolve.replay import ReplayCheck, replay_stores
+from analyses.cli.args import (
+    add_executor_arguments,
+    check_stores,
+    print_json,
+    run_set,
+    where_of,
+    write_trajectory,
+)
+from analyses.cli.bounds import MAX_STEPS, check_memory, count, size_text
 from analyses.selection import in_run_set, open_lineage
+from evolve.replay import ReplayCheck, replay_stores
 from landscape.biped.animation import FORMATS, check_animation_path, frame_milliseconds, write_animation
 from landscape.biped.render import Camera, film
 from landscape.errors import InputError
+from landscape.registry import physics_of
 
 DEFAULT_EVERY = 12
 """Physics steps between frames: 20 frames a second of simulated time at the 1/240 s step."""
@@ -31,6 +40,55 @@ def frame_size(value: str) -> tuple[int, int]:
     if m is None or not all(32 <= int(v) <= 4096 for v in m.groups()):
         raise argparse.ArgumentTypeError(f"{value!r} is not WIDTHxHEIGHT in pixels of 32-4096 (e.g. 320x240)")
     return int(m[1]), int(m[2])
+
+
+MAX_FILM_BYTES = 500_000_000
+"""The most a film's frames may hold before they are encoded (RGB, 3 bytes a pixel): 1,300 frames of 320x400."""
+
+MAX_FRAME_MS = 655_350
+"""The longest a GIF frame may last (its delay is 16 bits of hundredths of a second)."""
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """The files replay writes are two different files, and neither is the store it reads.
+
+    Raises:
+        InputError: Naming the flags that give the same file.
+    """
+    named = [(flag, Path(v)) for flag, v in (("--animation", args.animation), ("--trajectory", args.trajectory))
+             if v is not None]
+    for i, (flag, path) in enumerate(named):
+        for other, earlier in named[:i]:
+            if path.resolve() == earlier.resolve() or (path.exists() and earlier.exists()
+                                                       and os.path.samefile(path, earlier)):
+                raise InputError(f"{other} and {flag} name the same file {path}; give each its own file")
+        if path.exists() and os.path.exists(args.db) and os.path.samefile(path, args.db):
+            raise InputError(f"{flag} {path} is the store being replayed; give another file")
+
+
+def check_film(args: argparse.Namespace, physics: dict[str, Any]) -> None:
+    """Refuses, before any simulation, a film whose frames would not fit the bounds (stated) or a GIF's delays.
+
+    Raises:
+        InputError: Stating the frames, their bytes and the bound.
+    """
+    width, height = args.size if args.size is not None else (Camera.width, Camera.height)
+    every = args.every if args.every is not None else DEFAULT_EVERY
+    step = float(physics.get("time_step", 1 / 240))
+    ms = every * step * 1000
+    if ms > MAX_FRAME_MS:
+        most = int(MAX_FRAME_MS / 1000 / step)
+        raise InputError(f"--every {every} makes each frame last {ms / 1000:,.0f} s of simulated time, above the "
+                         f"{MAX_FRAME_MS / 1000:g} s a GIF frame can; pass at most --every {most:,}")
+    steps = int(physics.get("max_steps", 2000))
+    frames = steps // every + 2
+    needed = frames * width * height * 3
+    if needed > MAX_FILM_BYTES:
+        most = max(1, MAX_FILM_BYTES // (width * height * 3) - 2)
+        raise InputError(f"--every {every} --size {width}x{height} films up to {frames:,} frames of {steps:,} steps, "
+                         f"about {size_text(needed)} of frames, above the {size_text(MAX_FILM_BYTES)} allowed; "
+                         f"pass a larger --every (at least {-(-steps // most):,}) or a smaller --size")
+    check_memory(f"--every {every} --size {width}x{height}", needed * 2, "pass a larger --every or a smaller --size")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -46,10 +104,14 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--every and --size set the frames of an animation; pass --animation OUT.gif too")
     if args.animation is not None:
         check_animation_path(args.animation)  # before any simulation
+    check_outputs(args)
     check_stores([args.db], run_set=args.run_set)
     with open_lineage(args.db, args.run_set) as lin:
         ind = in_run_set(lin, lin.individual(args.individual), args.run_set)
         problem = lin.rebuild(ind.run)
+        physics = physics_of(lin.problem(ind.run)) or {}
+    if args.animation is not None:
+        check_film(args, physics)
     animation: dict[str, Any] | None = None
     t = time.perf_counter()
     if args.animation is None:
@@ -132,7 +194,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("--animation", metavar="OUT.gif",
                    help=f"film the replay headless and write it ({formats}): a camera that follows the waist, "
                         "the time and the distance so far on each frame")
-    p.add_argument("--every", type=positive, metavar="STEPS",
+    p.add_argument("--every", type=count("steps between frames", MAX_STEPS), metavar="STEPS",
                    help=f"physics steps between frames of the animation (default {DEFAULT_EVERY}: 20 frames a "
                         "second, real time at the 1/240 s step)")
     p.add_argument("--size", type=frame_size, metavar="WxH",
