@@ -33,7 +33,7 @@ from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
 from evolve.resume import ResumeRequest, resume_conflicts
 from evolve.runs import check_floors, create_runs, evolve_runs, generations_left, resume_targets
-from evolve.store import check_not_archive, open_store
+from evolve.store import LINEAGE_STORE, check_not_archive, open_store
 from landscape.errors import InputError
 from landscape.problem import Problem
 
@@ -53,6 +53,7 @@ def start_runs(args: argparse.Namespace, problems: list[Problem] | None) -> tupl
         probe = open_store(path, mode="read")
         try:
             check_not_archive(probe, path)
+            LINEAGE_STORE.check_intact(probe, path)  # a damaged store is refused, not found finished
             check_resume_flags(args, path)
             idle = not _anything_to_resume(probe, path, args.generations)
         except BaseException:
@@ -221,9 +222,10 @@ def add_command(sub: Any) -> None:
                        description="The paper's GA; every individual and mutation goes to an SQLite store.")
     what = p.add_mutually_exclusive_group()
     what.add_argument("--run-set", type=run_set, help="1-4 (default 2)")
-    what.add_argument("--problem", type=problem_spec, metavar="NAME[:ARGS]",
-                      help="a synthetic problem instead of the biped, e.g. bypass:n_control=60,n_morphology=3 "
-                           "(bypass, rugged or multilinear; ARGS are its keyword arguments)")
+    what.add_argument("--problem", type=problem_spec, metavar="SPEC",
+                      help="a problem instead of the biped: a synthetic one (bypass:n_control=60,n_morphology=3), "
+                           "your own factory or fitness function (MODULE:FACTORY[:KEY=VALUE,...]), or an installed "
+                           "package's (its NAME); see docs/your-own-problem.md")
     p.add_argument("--runs", type=positive, help="independent runs (seeds derived from --seed; default 1)")
     add_ga_arguments(p, population=300, generations=299)
     p.add_argument("--seed", type=non_negative, help="experiment seed (default 0)")

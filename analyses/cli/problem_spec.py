@@ -72,13 +72,13 @@ def split_spec(value: str) -> tuple[str, dict[str, Any]]:
     """
     head, _, rest = value.partition(":")
     second, _, tail = rest.partition(":")
-    if second and "=" not in second:  # MODULE:FACTORY[:ARGS]
-        factory = f"{head}:{second}"
-        return factory, _arguments(tail, value, f"{factory}:n=4")
-    if head in flat_factories():
+    if head in flat_factories():  # a built-in name is never a module's
         args = _arguments(rest, value, f"{head}:n_control=4")
         check_problem_args(head, args)
         return head, args
+    if second and "=" not in second:  # MODULE:FACTORY[:ARGS]
+        factory = f"{head}:{second}"
+        return factory, _arguments(tail, value, f"{factory}:n=4")
     found = resolve(head) if head and head in installed_problems() else None
     if found is None:
         raise argparse.ArgumentTypeError(f"unknown problem {head!r}; expected {_known()} (for the biped, use "

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +26,7 @@ from analyses.cli.args import (
 )
 from analyses.cli.bounds import MAX_SEED
 from analyses.cli.lon import add_sampling_arguments, identity_settings, sampling_settings
+from analyses.cli.problem_spec import problem_of_store
 from analyses.output.progress import open_ended
 from analyses.output.staging import staged_folder
 from landscape.errors import InputError
@@ -50,7 +52,17 @@ def run(args: argparse.Namespace) -> int:
         from analyses.stn.study import trajectories_of
 
         trajectories_of(args.stores)  # stores of problems that share no frame: refused before the plan and the sample
-    problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
+    if args.problem is None and args.run_set is None and args.stores:  # the LONs of the stores' own problem
+        if args.steps is not None or args.physics:
+            raise InputError("the LONs are of --stores' problem, with its physics: drop --steps and --physics, or "
+                             "name the problem with --run-set or --problem")
+        problems = {json.dumps(problem_of_store(db).describe(), sort_keys=True) for db in args.stores}
+        if len(problems) > 1:
+            raise InputError("--stores hold runs of different problems: name the LONs' problem with --run-set or "
+                             "--problem")
+        problem = problem_of_store(args.stores[0])
+    else:
+        problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
     body = None
     if (args.body_store is None) != (args.body is None):
         raise InputError("--body-store DB and --body ID go together: the stored individual whose body is frozen")
@@ -60,7 +72,8 @@ def run(args: argparse.Namespace) -> int:
 
         check_stores([args.body_store])
         with Lineage(args.body_store) as lin:
-            ind = in_run_set(lin, lin.individual(args.body), None if args.problem is not None else args.run_set or 2)
+            own = args.problem is not None or (args.run_set is None and bool(args.stores))
+            ind = in_run_set(lin, lin.individual(args.body), None if own else args.run_set or 2)
         if len(ind.genome) != len(problem.layout):
             raise InputError(f"individual {args.body} has {len(ind.genome)} genes; {problem.name} has "
                              f"{len(problem.layout)}: pick a store of the same run set")
@@ -95,7 +108,8 @@ def add_command(sub: Any) -> None:
                                    "shows about the paper's claim, and the cost.")
     src = p.add_mutually_exclusive_group()
     src.add_argument("--run-set", type=run_set, help="the biped of this run set (default 2)")
-    src.add_argument("--problem", type=problem_spec, metavar="NAME[:ARGS]", help="a registered problem")
+    src.add_argument("--problem", type=problem_spec, metavar="SPEC", help="a synthetic problem (bypass), or your "
+                     "own (MODULE:FACTORY[:KEY=VALUE,...], or an installed package's NAME)")
     p.add_argument("--out", required=True, metavar="DIR", help="the report's folder")
     p.add_argument("--body-store", metavar="DB", help="the store of --body")
     p.add_argument("--body", type=non_negative, metavar="ID", help="also freeze the body at this individual's")

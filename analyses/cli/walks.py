@@ -169,8 +169,9 @@ def add_command(sub: Any) -> None:
     src = p.add_mutually_exclusive_group()
     src.add_argument("--run-set", type=run_set, help="the biped of this run set (default 2); with --store, only "
                      "the store's runs of this run set")
-    src.add_argument("--problem", type=problem_spec, metavar="NAME[:ARGS]",
-                     help="a synthetic problem, e.g. bypass:n_control=60,n_morphology=3")
+    src.add_argument("--problem", type=problem_spec, metavar="SPEC",
+                     help="a synthetic problem (bypass:n_control=60,n_morphology=3), or your own "
+                          "(MODULE:FACTORY[:KEY=VALUE,...], or an installed package's NAME)")
     p.add_argument("--store", metavar="DB", help="start from individuals of this lineage store (its problem)")
     p.add_argument("--individual", type=non_negative, action="append", default=[], metavar="ID",
                    help="a start from --store (repeatable)")
