@@ -10,9 +10,9 @@ is the same continuation, a predictor-corrector march from the dip to each end, 
    offset is predicted by extrapolating the last two points (a crest bends smoothly), and when a
    point falls below the march's floor after the body's CMA-ES, the controller is corrected: a
    forward-difference gradient over the control loci (one evaluation a locus, ``probe`` gene units),
-   less its component along the path, and a line search along it. At the dip, where the body was
-   found, the controller is corrected the same way until it stops gaining, so a ridge the frozen
-   controller only grazes is climbed to its crest.
+   less its component along the path, and a line search along it. At the dip, when the body lifts
+   it by less than the tolerance, the controller is corrected the same way until it stops gaining,
+   so a ridge the frozen controller only grazes is climbed to its crest.
 2. **The seed scales with the budget**: the dip's scrambled Sobol sample of the body's box takes up
    to a third of the budget (issue 20's stopped at 128 points), so a body ridge along a random
    direction of a few loci is found where it can be found at all.
@@ -55,6 +55,10 @@ class FollowSettings:
         line: The line search's first step along the controller's gradient, gene units (doubled
             up to five times while it gains).
         corrections: Controller corrections at most at the dip.
+        correction_share: The share of what is left at the start of each half of the march that
+            its controller corrections may take (each costs a gradient, one evaluation a control
+            locus, so that a narrow straight ridge, whose steps fail for the body's sake, keeps its
+            budget for the body).
         graze: The share of the tolerance a body must lift the dip by for the controller to be
             corrected there (the tail of a ridge the controller misses by a few widths); after the
             corrections it must lift it by the whole tolerance to be followed.
@@ -72,6 +76,7 @@ class FollowSettings:
     probe: float = 0.01
     line: float = 0.02
     corrections: int = 6
+    correction_share: float = 0.8
     graze: float = 0.1
     step: float = 0.05
     step_max: float = 0.1
@@ -185,7 +190,7 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     if best <= low + s.graze * tolerance:
         return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
     offset = zero
-    for _ in range(s.corrections):  # climb from where the body grazes the ridge to its crest
+    for _ in range(s.corrections if best <= low + tolerance else 0):  # climb from a graze to the crest
         new, value = c.correct(t_dip, body, offset, best)
         if value <= best + tolerance / 10:
             break
@@ -223,7 +228,9 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
     here = c.point(t, body, offset)
     sigma = s.local_step / np.sqrt(c.morph.size)
     local = s.local_budget * c.morph.size
-    cost = local + s.density + c.ctrl.size + 8
+    cost = local + s.density
+    gradient = c.ctrl.size + 8
+    allowed = int(s.correction_share * c.left() / gradient)  # corrections this half may pay for
     while t != end:
         steps += 1
         broke = c.left() < cost + s.density + 1
@@ -238,8 +245,9 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
             o_new = o_guess
             f_new, b_new, _ = maximise(lambda xs, tn=t_new, o=o_guess: c.fit([c.point(tn, x, o) for x in xs]),
                                        np.clip(guess, GENE_LOW, GENE_HIGH), sigma, local, rng, popsize=6)
-            if f_new < floor and not broke:
-                o_new, f_new = c.correct(t_new, b_new, o_guess, f_new)
+            if f_new < floor and allowed > 0 and c.left() > gradient + cost + s.density:
+                o_new, f_new = c.correct(t_new, b_new, o_guess, f_new)  # the crest may have left the controller
+                allowed -= 1
             there = c.point(t_new, b_new, o_new)
         between = segment_points(here, there, points_on(here, there, s.density, spacing))
         keep = step <= s.step_min or broke
