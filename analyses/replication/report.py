@@ -117,13 +117,13 @@ def _claim_line(r: ClaimReading) -> str:
         return f"{head}."
     effect = f"A12 = {r.a12:.2f} [{r.low:.2f}, {r.high:.2f}], Holm p = {r.holm_p:.2g} at {_n(r.n)}"
     if r.margin is not None:  # H4: non-superiority its primary, the equivalence (TOST) beside it
-        interval = ("" if r.interval is None else
+        interval = ("no interval (the data have no spread)" if r.interval is None else
                     f"{1 - 2 * r.level:.0%} interval [{r.interval[0]:.2f}, {r.interval[1]:.2f}]")
         excluded = (f"a large effect is excluded either way: {interval}" if r.equivalent else
                     f"a large effect the other way is not excluded: {interval}")
         shown = ("set 4 is not better than set 3 by a large effect (A12 0.71 or more, the smallest effect of "
                  "interest: Vargha and Delaney's large, the effect H1 is judged by)" if r.verdict is Verdict.SHOWN
-                 else "that set 4 is not better than set 3 by a large effect is not shown")
+                 else "set 4 may be better than set 3 by a large effect")
         return (f"{head}: {shown}: non-superiority {effect}; {excluded}. Its power at {_n(r.planned)} for equal "
                 f"sets, simulated: {r.power_planned:.2f} (the equivalence's: {r.tost_power_planned:.2f}).")
     if r.verdict is Verdict.SHOWN:

@@ -173,7 +173,7 @@ def null_headline(result: KnockoutNull, *, verdict: bool) -> list[str]:
     for s in result.sets:
         t = s.primary
         lines.append(f"- **Knockouts, set {s.label}** (against random children of the same parent that, like the "
-                     f"real ones, beat the previous best; {result.settings.draws} kept a event): "
+                     f"real ones, beat the previous best; up to {result.settings.draws} kept an event): "
                      f"{_reading(t, result.family, verdict=verdict)}. Median Moebius body part: real "
                      f"{_fmt(t.median_real)} ul, selected random {_fmt(t.median_null)} ul.")
     c = result.contrast
@@ -190,8 +190,9 @@ def null_section(result: KnockoutNull) -> list[str]:
              "Each body-editing improvement's parent given random edits of the same kinds and sizes (distinct "
              "loci of each kind, fresh uniform genes), kept only if the child beats the best of the generation "
              f"before the real one, as the real child did: up to {result.settings.draws} kept of at most "
-             f"{result.settings.max_tries} tried an event ({sum(s.null.short for s in result.sets)} events kept "
-             "fewer). Tests are at run level: each run's events averaged, real and random apart, "
+             f"{result.settings.max_tries} tried an event ({sum(s.null.short for s in result.sets)} of "
+             f"{sum(len(s.null.events) for s in result.sets)} events kept fewer). Tests are at run level: each "
+             "run's events averaged, real and random apart, "
              "then a two-sided Wilcoxon signed-rank over runs; the spread is the same test with one draw an event "
              "in place of the mean. The paper's measure (child minus child with its body edits undone) is the "
              "Moebius body part plus the morphology x control interaction; on body-only events they are equal. "
