@@ -1,6 +1,7 @@
 """Reading a lineage store: runs, per-generation statistics, individuals and their ancestry.
 
-Read-only (the store is opened with SQLite's ``mode=ro``). Tables come back as pandas
+Read-only (the store is opened with SQLite's ``mode=ro``; an archive is first checked against its
+digests, :mod:`evolve.archive_check`, and a damaged one refused). Tables come back as pandas
 DataFrames, single records as frozen dataclasses.
 
 Example:

@@ -34,9 +34,11 @@ one), and nothing consistent if the copy is taken while a checkpoint is being wr
 Nothing is pickled. A writer holds an exclusive lock on ``<store>.lock`` and on the file itself
 while its connection is open (:mod:`evolve.lock`), so a second process cannot write (or replace)
 a store that is being evolved, under its name or another (a hard link); the lock dies with its
-process. A new store is made whole under ``<store>.creating`` and renamed when complete, so a
-store is never seen half-made; a store about to be written is checked page by page first, so a
-damaged one is never written.
+process, and its file goes when it is released. An archive (:mod:`evolve.archive`) is read-only:
+no writer opens it, and a reader checks it against its digests first (:mod:`evolve.archive_check`).
+A reader writes nothing, not even to a writer's ``-shm``. A new store is made whole under
+``<store>.creating`` and renamed when complete, so a store is never seen half-made; a store about
+to be written is checked page by page first, so a damaged one is never written.
 """
 
 from __future__ import annotations

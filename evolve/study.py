@@ -231,6 +231,8 @@ class StudyStatus:
             run that shared its cores with other work (measured: 1.1-9.6 s a generation over one
             study's archives, 1.1-1.6 on quiet cores).
         paced_on: How many runs that pace was taken over.
+        undigested: Archives without a line in ``DIGESTS`` (written by an older version;
+            :func:`record_digests` records them).
         stage: The stage the study has reached: every run of stage 1 archived gives 1, of all gives 2.
     """
 
@@ -239,6 +241,7 @@ class StudyStatus:
     seconds_per_generation: float | None
     stage: int
     paced_on: int = 0
+    undigested: int = 0
 
     @property
     def seconds_left(self) -> float | None:
@@ -289,7 +292,9 @@ def study_status(study: StudyFile, *, stage: int | None = None) -> StudyStatus:
     first = planned_runs(study, stage=1)
     reached = 2 if all(r.name in archives for r in planned_runs(study)) else (
         1 if all(r.name in archives for r in first) else 0)
-    return StudyStatus(tuple(rows), left, statistics.median(recent) if recent else None, reached, len(recent))
+    have = recorded(study.archive) if archives else {}
+    return StudyStatus(tuple(rows), left, statistics.median(recent) if recent else None, reached, len(recent),
+                       sum(path.name not in have for path in archives.values()))
 
 
 def _evolve_one(study: StudyFile, run: PlannedRun, problem: dict[str, Any], start: Callable[[Any], Executor],

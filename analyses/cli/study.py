@@ -48,6 +48,10 @@ def print_status(study: StudyFile, stage: int | None, out: TextIO | None = None)
     pace = ("" if status.seconds_per_generation is None
             else f" at {status.seconds_per_generation:.2f} s a generation (the median of the "
                  f"{status.paced_on} run{'s' if status.paced_on != 1 else ''} archived last)")
+    if status.undigested:
+        print(f"{status.undigested} archive{'s have' if status.undigested > 1 else ' has'} no digest in "
+              f"{study.archive / 'DIGESTS'} yet (written by an older version, checked page by page): "
+              f"landscape study digest {study.path} records them", file=out)
     if status.stage == 2:
         print("every run archived", file=out)
         return

@@ -178,7 +178,7 @@ def _old(path: Path, to: Path) -> Path:
     return to
 
 
-def test_an_archive_of_an_older_version_is_read_and_its_digest_recorded_once_checked(study):
+def test_an_archive_of_an_older_version_is_read_and_its_digest_recorded_once_checked(capsys, study):
     old = sorted(REPLICATION.glob("*.lineage"))[0]
     assert recorded(REPLICATION)[old.name] == hashlib.sha256(old.read_bytes()).hexdigest()  # committed beside it
     archive = _archive(study)
@@ -187,9 +187,16 @@ def test_an_archive_of_an_older_version_is_read_and_its_digest_recorded_once_che
     (archive.parent / MANIFEST).unlink()
     before = archive.read_bytes()
     Lineage(archive).close()
+    code, out, _ = run(capsys, "study", "status", str(study / "study.toml"))
+    assert code == 0 and "1 archive has no digest in" in out and "landscape study digest" in out
+    assert not (archive.parent / MANIFEST).exists()  # status writes nothing
     assert run_study(read_study(study / "study.toml"), SerialExecutor) == []  # nothing to evolve; it records
     assert archive.read_bytes() == before
     assert recorded(archive.parent) == {archive.name: hashlib.sha256(before).hexdigest()}
+    code, out, _ = run(capsys, "study", "status", str(study / "study.toml"))
+    assert code == 0 and "no digest" not in out
+    code, out, _ = run(capsys, "study", "digest", str(study / "study.toml"))
+    assert code == 0 and "0 archives recorded (every archive had its digest)" in out
     _row(archive)
     with pytest.raises(InputError, match="is damaged: its SHA-256 is not the one"):
         Lineage(archive)
@@ -272,3 +279,11 @@ def test_a_study_killed_while_archiving_leaves_nothing_once_resumed(made, tmp_pa
     assert run_study(read_study(folder / "study.toml"), SerialExecutor)  # archived now
     assert sorted(p.name for p in archive.parent.iterdir()) == [MANIFEST, archive.name]
     assert sorted(p.name for p in (folder / "work").iterdir()) == ["seta-seed1.db"]  # no .db.lock once it ends
+
+
+def test_every_committed_archive_is_the_one_its_digest_was_recorded_for():
+    lines = recorded(REPLICATION)
+    assert len(lines) >= 81  # the archives committed before digests, and those since
+    for name, digest in lines.items():
+        path = REPLICATION / name
+        assert path.exists() and hashlib.sha256(path.read_bytes()).hexdigest() == digest, name

@@ -28,13 +28,13 @@ def store(tmp_path_factory):
 
 
 def test_a_finished_store_is_one_file_and_readers_leave_none(capsys, store):
-    assert _names(store.parent) == ["s.db", "s.db.lock"]
+    assert _names(store.parent) == ["s.db"]  # no lock file outlives its writer
     for argv in (["runs", str(store)], ["lineage", str(store), "--individual", "20"],
                  ["replay", str(store), "--individual", "20"], ["report-evolution", str(store), "--out",
                                                                str(store.parent / "rep")]):
         code, _, _ = run(capsys, *argv)
         assert code == 0
-    assert [n for n in _names(store.parent) if n.startswith("s.db")] == ["s.db", "s.db.lock"]
+    assert [n for n in _names(store.parent) if n.startswith("s.db")] == ["s.db"]
 
 
 def test_an_old_store_left_in_wal_mode_is_read_without_new_files(capsys, store, tmp_path):
@@ -171,4 +171,4 @@ def test_a_damaged_store_is_never_written_and_only_writers_offer_resume(capsys, 
         code, _, err = run(capsys, *argv)
         assert code == 2 and one_line_error(err) and "damaged" in err and "--resume" not in err, err
     assert db.read_bytes() == before
-    assert [n for n in _names(tmp_path) if n != "r"] == ["d.db", "d.db.lock"]
+    assert [n for n in _names(tmp_path) if n != "r"] == ["d.db"]  # a refused resume leaves no lock
