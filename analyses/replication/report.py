@@ -18,6 +18,7 @@ import numpy as np
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.replication.claims import H4_MARGIN
+from analyses.replication.fig5_events import fig5_lines
 from analyses.replication.figure_files import write_figures
 from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.reading import ClaimReading, Verdict
@@ -271,7 +272,7 @@ def _knockouts(result: Replication) -> list[str]:
     if result.knockout_family is not None:
         lines += ["", f"Holm over {result.knockout_family.family}: "
                       f"{render_family(result.knockout_family, verdict=False)}"]
-    lines.append("")
+    lines += ["", *fig5_lines(k)]
     if result.knockout_null is not None:
         lines += null_section(result.knockout_null)
     return lines

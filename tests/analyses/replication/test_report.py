@@ -246,6 +246,12 @@ def test_the_knockouts_are_tested_against_random_children_selected_as_the_real_o
     assert "than random edits of as many loci" not in head  # the unselected null is no longer a headline
     assert "## Knockouts against selected random children" in text and "unselected null, no verdict" in text
     assert "Moebius body part plus the morphology x control interaction" in text
+    from analyses.knockout.study import FIG5_TIERS
+
+    _, meets = FIG5_TIERS[0]  # the Fig. 5 analogue's rate, counted here
+    two = next(s for s in result.knockouts.sets if s.label == "2")
+    like = sum(meets(e.knockout, e.origin) for e in two.events)
+    assert f"- set 2: {like} of {len(two.events)} improvements are a mutant with a body edit" in text
     saved = json.loads((tmp_path / "rep" / "summary.json").read_text())["knockout_null"]
     assert [s["set"] for s in saved["sets"]] == ["1", "2", "3", "4"] and saved["settings"]["draws"] == 5
     assert (n.contrast is None) == (min(n.sets[1].primary.runs, n.sets[3].primary.runs) < 2)
