@@ -191,7 +191,7 @@ def read_study(path: str | Path) -> StudyFile:
     folder = p.resolve().parent
     protocol = dict(table(p, "protocol", data.get("protocol", {}), set(GAConfig().to_dict())))
     ga = ga_of(p, dict(protocol))
-    config = physics_of(p, dict(table(p, "physics", data.get("physics", {}), set(SimConfig().to_dict()))))
+    config = physics_of(p, dict(table(p, "physics", data.get("physics", {}), set(SimConfig.settings()))))
     stages = table(p, "stages", data.get("stages", {}), {"first"})
     first = stages.get("first")
     if first is not None and (not isinstance(first, int) or isinstance(first, bool) or not 1 <= first <= MAX_RUNS):

@@ -187,7 +187,7 @@ _OPTIONAL = ("solver_residual_threshold", "global_cfm")
 
 def physics_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """The settings ``--steps`` and each ``--physics KEY=VALUE`` ask for (only those)."""
-    base = SimConfig().to_dict()
+    base = SimConfig.settings()
     over: dict[str, Any] = {} if args.steps is None else {"max_steps": args.steps}
     for item in args.physics:
         key, sep, text = item.partition("=")
@@ -203,7 +203,7 @@ def physics_overrides(args: argparse.Namespace) -> dict[str, Any]:
 def sim_config_of(args: argparse.Namespace) -> SimConfig:
     """The physics of the flags: defaults, ``--steps``, then each ``--physics KEY=VALUE``."""
     try:
-        return SimConfig(**(SimConfig().to_dict() | physics_overrides(args)))
+        return SimConfig(**(SimConfig.settings() | physics_overrides(args)))
     except ValueError as exc:
         raise InputError(f"--physics: {exc}") from None
 

@@ -14,6 +14,7 @@ from typing import Any, Literal
 FallRule = Literal["upright", "literal"]
 Solver = Literal["pgs", "dantzig"]
 ServoMode = Literal["position", "torque"]
+Engine = Literal["pybullet", "mujoco"]
 
 
 @dataclass(frozen=True)
@@ -113,6 +114,9 @@ class SimConfig:
             standing still. The biped's gaits are chaotic, so one deterministic start rewards
             luck; with several, a genome scores what it reaches from most of them, at one
             evaluation's cost each. Measured: docs/physics.md, section starts.
+        engine: The physics engine: ``"pybullet"`` (every store before 2026-12-24, and the
+            default) or ``"mujoco"`` (:mod:`landscape.biped.mujoco_world`, the same body, servos and
+            ground in MuJoCo; the pybullet solver settings do not apply to it).
         start_lean: The lean of the extra starts, radians north (the k-th pair leans
             ``+-k * start_lean``); 0.001 rad (0.06 degrees) moves the waist 0.02 ul, far less
             than any gait's own variation, yet enough for a chaotic gait to diverge. Measured:
@@ -144,6 +148,7 @@ class SimConfig:
     blowup_limit: float = 1000.0
     starts: int = 1
     start_lean: float = 1e-3
+    engine: Engine = "pybullet"
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -179,6 +184,15 @@ class SimConfig:
             raise ValueError(f"servo_damping is {self.servo_damping} N m s/rad; expected a positive gain")
         if self.fall_rule not in ("upright", "literal"):
             raise ValueError(f"fall_rule is {self.fall_rule!r}; expected 'upright' or 'literal'")
+        if self.engine not in ("pybullet", "mujoco"):
+            raise ValueError(f"engine is {self.engine!r}; expected 'pybullet' or 'mujoco'")
+        if self.engine == "mujoco":
+            pybullet_only = [name for name, value in (("solver", "pgs"), ("solver_residual_threshold", None),
+                                                      ("global_cfm", None), ("servo_mode", "position"))
+                             if getattr(self, name) != value]
+            if pybullet_only:
+                raise ValueError(f"{', '.join(pybullet_only)} set pybullet's solver or servos; the mujoco engine "
+                                 "has its own (drop them, or use engine=pybullet)")
 
     @property
     def position_gain(self) -> float:
@@ -186,8 +200,22 @@ class SimConfig:
         return self.time_step / self.servo_time_constant
 
     def to_dict(self) -> dict[str, Any]:
-        """The settings as plain JSON-ready values."""
-        return asdict(self)
+        """The settings as plain JSON-ready values.
+
+        A field added after the replication's archives (:data:`QUIET_FIELDS`) is written only when
+        it differs from what a config without it means, so a store, cache or study of today's
+        physics reads exactly as one written before the field existed.
+        """
+        d = asdict(self)
+        for name, value in QUIET_FIELDS.items():
+            if d[name] == value:
+                del d[name]
+        return d
+
+    @classmethod
+    def settings(cls) -> dict[str, Any]:
+        """Every setting at its default, the quiet ones included (what ``--physics`` and study files may set)."""
+        return asdict(cls())
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> SimConfig:
@@ -215,3 +243,7 @@ LEGACY_VALUES: dict[str, Any] = {
     "servo_damping": 10.0,
 }
 """Fields added after stores were first written, with the value a config without them meant."""
+
+QUIET_FIELDS: dict[str, Any] = {"engine": "pybullet"}
+"""Fields left out of :meth:`SimConfig.to_dict` at their legacy value (and read back as it)."""
+LEGACY_VALUES.update(QUIET_FIELDS)

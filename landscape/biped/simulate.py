@@ -16,8 +16,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -25,8 +24,10 @@ from landscape.biped._pybullet import pb, silenced
 from landscape.biped.body import BipedHandle, build_biped
 from landscape.biped.config import SimConfig
 from landscape.biped.kinematics import HeightModel
-from landscape.biped.morphology import HIP_HEIGHT, Morphology
+from landscape.biped.morphology import Morphology
+from landscape.biped.start_pose import StartPose
 from landscape.biped.units import UL_IN_M
+from landscape.errors import InputError
 from landscape.evaluation import Evaluation, GaitSummary, Halt
 
 
@@ -43,34 +44,6 @@ class Policy(Protocol):
 StepObserver = Callable[[int, BipedHandle], None]
 """Sees the world after each physics step of :meth:`Simulator.run` (step 0: the start), for
 rendering (:mod:`landscape.biped.render`); it may read the world but must not change it."""
-
-
-@dataclass(frozen=True)
-class StartPose:
-    """Where the body starts, if not standing still on the ground.
-
-    Attributes:
-        lean: Rotation of the whole straight-legged body about the lateral axis through the feet's
-            ground contact, radians; positive leans north.
-        yaw: Rotation about the vertical axis, radians; ``pi`` faces the body south.
-        roll: Rotation of the whole body about the north axis through the ground under the
-            waist, radians (``pi / 2`` lays it on its side, off the ground at first).
-        lift: Extra height of the whole body, ul.
-        velocity: Initial velocity of the waist, ul/s (east, north, up).
-    """
-
-    lean: float = 0.0
-    yaw: float = 0.0
-    roll: float = 0.0
-    lift: float = 0.0
-    velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)
-
-    def base_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
-        """The waist's position (m) and orientation for this start."""
-        orn = pb.getQuaternionFromEuler((self.lean * -1.0, 0.0, 0.0))
-        orn = pb.multiplyTransforms((0, 0, 0), pb.getQuaternionFromEuler((0.0, self.roll, self.yaw)), (0, 0, 0), orn)[1]
-        waist = pb.rotateVector(orn, (0.0, 0.0, HIP_HEIGHT * UL_IN_M))
-        return (waist[0], waist[1], waist[2] + self.lift * UL_IN_M), orn
 
 
 class Simulator:
@@ -174,9 +147,6 @@ class Simulator:
             The evaluation; fitness is the centre of mass's northern displacement in ul.
         """
         cfg = self.config
-        c = self.client
-        _, h = self.build_world(morphology, start)
-        body, joints = h.body, list(h.joints)
         fk = HeightModel(morphology).heights
         limit = cfg.blowup_limit * UL_IN_M
         margin = cfg.upright_margin * UL_IN_M
@@ -186,19 +156,20 @@ class Simulator:
         cos_twist = math.cos(math.radians(cfg.twist_limit_deg))
         twist_bound = max(cos_twist, 0.0)  # |horizontal forward| <= 1, so a cheap pre-test
         n_steps = cfg.max_steps if max_steps is None else max_steps
-        step = self.step_function
-        joint_states = pb.getJointStates
-        base_pose = pb.getBasePositionAndOrientation
-        servos = self.servos(body, joints)
-        start_com = self.centre_of_mass(h)
+        if cfg.engine == "mujoco":
+            if observer is not None:
+                raise InputError("filming is pybullet's for now: replay with the engine=pybullet physics")
+            from landscape.biped.mujoco_world import world_at  # mujoco is an optional extra
+
+            world = world_at(morphology, cfg, start)
+            servos, step, read, com_of = world.set_targets, world.step, world.read, world.centre_of_mass
+            start_com = com_of()
+        else:
+            servos, step, read, com_of, start_com = self._pybullet_loop(morphology, start, observer)
         path = [start_com] if trajectory else None
-        if observer is not None:
-            observer(0, h)
-            step = _observed(step, observer, h)
         policy.reset()
         act = policy.act
-        (wx, wy, wz), q = base_pose(body, c)
-        angles = tuple(s[0] for s in joint_states(body, joints, c))
+        wx, wy, wz, q, angles = read()
         _, _, foot_l, foot_r, lowest = fk(wz, q, angles)
         down_l, down_r = foot_l < touch_z, foot_r < touch_z
         touch_l = 1.0 if down_l else -1.0
@@ -209,15 +180,11 @@ class Simulator:
         steps = 0
         for steps in range(1, n_steps + 1):  # noqa: B007 (steps is read after the loop)
             servos(act(touch_l, touch_r, angles))
-            step(c)
-            (wx, wy, wz), q = base_pose(body, c)
-            (q0, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _), (q4, _, _, _), (q5, _, _, _) = joint_states(
-                body, joints, c
-            )
-            angles = (q0, q1, q2, q3, q4, q5)
+            step()
+            wx, wy, wz, q, angles = read()
             knee_l, knee_r, foot_l, foot_r, com_z = fk(wz, q, angles)
             if path is not None:
-                path.append(self.centre_of_mass(h))
+                path.append(com_of())
             if com_z < lowest:
                 lowest = com_z
             now_l = foot_l < touch_z
@@ -265,7 +232,7 @@ class Simulator:
             if not (now_l or now_r):
                 halt = "feet_off_ground"
                 break
-        end = self.centre_of_mass(h)
+        end = com_of()
         gait = GaitSummary(
             touchdowns_left=touchdowns_l,
             touchdowns_right=touchdowns_r,
@@ -279,6 +246,39 @@ class Simulator:
             fitness, halt = 0.0, "blowup"
         traj = None if path is None else np.asarray(path) / UL_IN_M
         return Evaluation(fitness=fitness, steps=steps, halt=halt, gait=gait, trajectory=traj)
+
+    def _pybullet_loop(self, morphology: Morphology, start: StartPose | None, observer: StepObserver | None) -> tuple[
+            Callable[[list[float]], None], Callable[[], None], Callable[[], tuple[float, float, float, Any, Any]],
+            Callable[[], tuple[float, float, float]], tuple[float, float, float]]:
+        """The world built, and the loop's servos, step, reading and centre of mass as pybullet calls.
+
+        The calls and their order are those the loop always made, so every stored evaluation replays.
+        """
+        c = self.client
+        _, h = self.build_world(morphology, start)
+        body, joints = h.body, list(h.joints)
+        joint_states, base_pose = pb.getJointStates, pb.getBasePositionAndOrientation
+        servos = self.servos(body, joints)
+        start_com = self.centre_of_mass(h)
+        step_function = self.step_function
+        if observer is not None:
+            observer(0, h)
+            step_function = _observed(step_function, observer, h)
+        first = [True]
+
+        def step() -> None:
+            step_function(c)
+
+        def read() -> tuple[float, float, float, Any, Any]:
+            (wx, wy, wz), q = base_pose(body, c)
+            if first[0]:
+                first[0] = False
+                return wx, wy, wz, q, tuple(s[0] for s in joint_states(body, joints, c))
+            (q0, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _), (q4, _, _, _), (q5, _, _, _) = joint_states(
+                body, joints, c)
+            return wx, wy, wz, q, (q0, q1, q2, q3, q4, q5)
+
+        return servos, step, read, lambda: self.centre_of_mass(h), start_com
 
     def servos(self, body: int, joints: list[int]) -> Callable[[list[float]], None]:
         """What sets the six servo targets (radians) before a step, under ``servo_mode``.

@@ -1,0 +1,211 @@
+"""The biped in MuJoCo: the same body, joints, servos and ground as :mod:`landscape.biped.body`.
+
+A second engine asks whether a conclusion about the landscape belongs to the biped or to its
+simulator. The model is written as MJCF from :meth:`Morphology.parts` and
+:meth:`Morphology.segment_inertia` (so masses, centres and inertias are the pybullet body's,
+exactly), with the waist on a free joint, each leg a chain of hinges at the same frames and with
+the same axes and limits, and only one leg colliding with the other (contact bits: ground 1,
+left leg 2, right leg 4).
+
+The servo is the law of pybullet's ``servo_mode="torque"``: each step a velocity actuator of
+gain ``servo_damping`` is asked for ``(target - angle) / servo_time_constant`` rad/s, its torque
+clipped at ``servo_force`` (the ``implicitfast`` integrator treats the gain implicitly). A stiffer
+gain, to stand for pybullet's position motor (a velocity constraint the solver meets together
+with the contacts), kicked the feet off the ground: an actuator's force is applied before the
+contact solve, not with it. At gain 100 or 1000 the median random genome of run set 2 halted
+after 10-11 steps (feet off the ground), at 10 after 256, against pybullet's 200 (30 genomes).
+A servo solved with the contacts (friction loss on a tendon against a driven reference joint)
+is the fidelity bench's to choose (issue 32). Foot
+friction: ``friction`` sliding and ``spinning_friction`` torsional (condim 4). Contact softness
+and the solver are MuJoCo's defaults until the fidelity bench chooses them (issue 32).
+
+``mujoco`` is an optional extra (``pip install "landscape[mujoco]"``); without it,
+``SimConfig(engine="mujoco")`` is refused in one line.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from landscape.biped.body import JOINT_NAMES, JOINT_RANGES
+from landscape.biped.config import SimConfig
+from landscape.biped.morphology import HIP_HEIGHT, Morphology, Part
+from landscape.biped.start_pose import StartPose
+from landscape.biped.units import UL_IN_M, UM_IN_KG
+from landscape.errors import InputError
+
+_AXES = {"hip": "0 1 0", "thigh": "1 0 0", "shank": "1 0 0"}
+_ZAXIS = {"x": "1 0 0", "y": "0 1 0", "z": "0 0 1"}
+
+
+def mujoco_module():
+    """``mujoco``, or a one-line refusal naming the extra to install."""
+    try:
+        import mujoco
+    except ImportError:
+        raise InputError("engine 'mujoco' needs the mujoco package: pip install 'landscape[mujoco]' "
+                         "(or pip install mujoco)") from None
+    return mujoco
+
+
+def _f(values: Sequence[float]) -> str:
+    return " ".join(repr(float(v)) for v in values)
+
+
+def _geom(p: Part, origin: Sequence[float], group: tuple[int, int], friction: str) -> str:
+    pos = _f([(c - o) * UL_IN_M for c, o in zip(p.centre, origin, strict=True)])
+    kind = {"sphere": "sphere", "box": "box", "cylinder": "cylinder"}[p.shape]
+    if p.shape == "sphere":
+        size = _f([p.size[0] * UL_IN_M])
+        extra = ""
+    elif p.shape == "box":
+        size = _f([0.5 * s * UL_IN_M for s in p.size])
+        extra = ""
+    else:
+        size = _f([p.size[0] * UL_IN_M, 0.5 * p.size[1] * UL_IN_M])
+        extra = f' zaxis="{_ZAXIS[p.axis]}"'
+    return (f'<geom name="{p.name}" type="{kind}" size="{size}" pos="{pos}"{extra} contype="{group[0]}" '
+            f'conaffinity="{group[1]}" condim="4" friction="{friction}" mass="0"/>')
+
+
+def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
+         base_orientation: Sequence[float], fixed_base: bool = False) -> str:
+    """The MJCF text of the ground and the biped standing with straight legs at the given waist pose.
+
+    Args:
+        morphology: The body.
+        config: Time step, gravity, friction, servo force and self-collision.
+        base_position: The waist's centre, m.
+        base_orientation: The waist's orientation, ``(x, y, z, w)`` as pybullet writes it.
+        fixed_base: Weld the waist in space (servo tests).
+    """
+    by_segment: dict[str, list[Part]] = {}
+    for p in morphology.parts():
+        by_segment.setdefault(p.segment, []).append(p)
+    friction = _f([config.friction, config.spinning_friction * UL_IN_M, 0.0])
+    legs = {"left": (2, 1 | 4) if config.self_collision else (2, 1),
+            "right": (4, 1 | 2) if config.self_collision else (4, 1)}
+
+    def inertial(segment: str, origin: Sequence[float]) -> str:
+        mass, com, moments = morphology.segment_inertia(segment, tuple(origin))
+        return (f'<inertial pos="{_f(com * UL_IN_M)}" mass="{mass * UM_IN_KG!r}" '
+                f'diaginertia="{_f(moments * UM_IN_KG * UL_IN_M**2)}"/>')
+
+    waist_origin = (0.0, 0.0, HIP_HEIGHT)
+    x, y, z, w = base_orientation
+    body = [f'<body name="waist" pos="{_f(base_position)}" quat="{_f([w, x, y, z])}">',
+            "" if fixed_base else '<freejoint name="root"/>', inertial("waist", waist_origin)]
+    body += [_geom(p, waist_origin, (0, 1), friction) for p in by_segment["waist"]]
+    actuators = []
+    for side, sx in (("left", -1.0), ("right", 1.0)):
+        hip = (sx * 4.0, 0.0, HIP_HEIGHT)
+        frames = {"hip": hip, "thigh": hip, "shank": (hip[0], 0.0, hip[2] - 8.0),
+                  "foot": (hip[0], 0.0, hip[2] - 16.0)}
+        parent = waist_origin
+        opened = 0
+        for link in ("hip", "thigh", "shank", "foot"):
+            name, frame = f"{side}_{link}", frames[link]
+            rel = [(a - b) * UL_IN_M for a, b in zip(frame, parent, strict=True)]
+            body.append(f'<body name="{name}" pos="{_f(rel)}">')
+            opened += 1
+            if link != "foot":
+                joint = JOINT_NAMES[("left", "right").index(side) * 3 + ("hip", "thigh", "shank").index(link)]
+                low, high = JOINT_RANGES[JOINT_NAMES.index(joint)]
+                body.append(f'<joint name="{joint}" type="hinge" axis="{_AXES[link]}" limited="true" '
+                            f'range="{low!r} {high!r}"/>')
+                actuators.append(f'<velocity name="{joint}" joint="{joint}" kv="{config.servo_damping!r}" '
+                                 f'forcelimited="true" forcerange="{-config.servo_force!r} {config.servo_force!r}"/>')
+            body.append(inertial(name, frame))
+            body += [_geom(p, frame, legs[side], friction) for p in by_segment[name]]
+            parent = frame
+        body += ["</body>"] * opened
+    body.append("</body>")
+    return "\n".join([
+        '<mujoco model="biped">',
+        '<compiler angle="radian" inertiafromgeom="false"/>',
+        f'<option timestep="{config.time_step!r}" gravity="0 0 {-config.gravity!r}" integrator="implicitfast"/>',
+        "<worldbody>",
+        f'<geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="0" condim="4" friction="{friction}"/>',
+        *body,
+        "</worldbody>",
+        "<actuator>", *actuators, "</actuator>",
+        "</mujoco>",
+    ])
+
+
+class MujocoWorld:
+    """One evaluation's world: the model built for a body, stepped under servo targets.
+
+    Attributes:
+        model, data: MuJoCo's ``MjModel`` and ``MjData``.
+        masses: Mass of the waist then of each leg link, kg (as :class:`BipedHandle`).
+    """
+
+    def __init__(self, morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
+                 base_orientation: Sequence[float], velocity: Sequence[float] = (0.0, 0.0, 0.0),
+                 fixed_base: bool = False) -> None:
+        mj = mujoco_module()
+        self._mj = mj
+        self.config = config
+        self.model = mj.MjModel.from_xml_string(mjcf(morphology, config, base_position=base_position,
+                                                     base_orientation=base_orientation, fixed_base=fixed_base))
+        self.data = mj.MjData(self.model)
+        self._q = [int(self.model.jnt_qposadr[self.model.joint(n).id]) for n in JOINT_NAMES]
+        self._free = not fixed_base
+        if self._free:
+            self.data.qvel[0:3] = list(velocity)
+        mj.mj_forward(self.model, self.data)
+        self._rate = 1.0 / config.servo_time_constant
+        self._waist = self.model.body("waist").id
+
+    def base_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+        """The waist's centre (m) and orientation ``(x, y, z, w)``."""
+        d = self.data
+        if self._free:
+            x, y, z, qw, qx, qy, qz = d.qpos[0:7].tolist()
+        else:
+            x, y, z = d.xpos[self._waist].tolist()
+            qw, qx, qy, qz = d.xquat[self._waist].tolist()
+        return (x, y, z), (qx, qy, qz, qw)
+
+    def read(self) -> tuple[float, float, float, tuple[float, float, float, float], tuple[float, ...]]:
+        """What the loop senses after a step: the waist's centre, its orientation, the joint angles."""
+        (x, y, z), q = self.base_pose()
+        return x, y, z, q, self.joint_angles()
+
+    def joint_angles(self) -> tuple[float, ...]:
+        """The six joint angles, radians, in controller order."""
+        q = self.data.qpos
+        return tuple(float(q[i]) for i in self._q)
+
+    def set_targets(self, targets: Sequence[float]) -> None:
+        """Asks each servo for the velocity that closes its error with ``servo_time_constant``."""
+        q, ctrl, rate = self.data.qpos, self.data.ctrl, self._rate
+        for k, (i, target) in enumerate(zip(self._q, targets, strict=True)):
+            ctrl[k] = (target - q[i]) * rate
+
+    def step(self) -> None:
+        """One time step."""
+        self._mj.mj_step(self.model, self.data)
+
+    def centre_of_mass(self) -> tuple[float, float, float]:
+        """The whole body's centre of mass now, m (kinematics recomputed, as the step leaves it a step behind)."""
+        self._mj.mj_kinematics(self.model, self.data)
+        self._mj.mj_comPos(self.model, self.data)
+        x, y, z = self.data.subtree_com[self._waist].tolist()
+        return x, y, z
+
+
+def tilt(q: Sequence[float]) -> float:
+    """How far from upright a quaternion ``(x, y, z, w)`` turns the vertical, radians (for tests)."""
+    qx, qy, _, _ = q
+    return math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (qx * qx + qy * qy))))
+
+
+def world_at(morphology: Morphology, config: SimConfig, start: StartPose | None) -> MujocoWorld:
+    """A MuJoCo world of the body at the start's pose (standing still by default)."""
+    start = start if start is not None else StartPose()
+    position, orientation = start.base_pose()
+    return MujocoWorld(morphology, config, base_position=position, base_orientation=orientation,
+                       velocity=[v * UL_IN_M for v in start.velocity])
