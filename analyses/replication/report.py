@@ -25,7 +25,7 @@ from analyses.replication.reading import ClaimReading, Verdict
 from analyses.replication.secondary import secondary_lines
 from analyses.replication.selected_null import null_headline, null_section
 from analyses.replication.study_result import Replication
-from analyses.stats import render, render_family
+from analyses.stats import compare_pairs, render, render_family
 from evolve.study import format_seconds
 from landscape.biped.starts import start_poses
 from landscape.evaluation import WALK_MIN_DISTANCE
@@ -187,19 +187,27 @@ def _rescores(result: Replication) -> list[str]:
     lines = ["## The winner's curse, and the bodies' share", "",
              f"Every final best scored again as the lower median of {_starts(r.starts, result)}, and each "
              "variable-body final controller on the default body (every body gene at the middle of its range: set "
-             "1's body for set 2, set 3's for set 4), from the one standing start it was evolved on: "
-             f"{r.evaluations} evaluations{_simulated(r)}, {r.simulations} simulations, "
+             "1's body for set 2, set 3's for set 4), from the one standing start it was evolved on and over the "
+             f"same {r.starts} starts: {r.evaluations} evaluations{_simulated(r)}, {r.simulations} simulations, "
              f"{format_seconds(r.seconds)}. "
              "The drop is each run's own (as evolved minus smoothed), and its median is given; the default "
-             "body's scores, from one start, compare with the scores as evolved.", "",
-             "| set | median as evolved | median smoothed | median drop | median on the default body (one start) |",
-             "|---|---|---|---|---|"]
+             "body's one-start scores compare with the scores as evolved, which carry the winner's curse, its "
+             "smoothed scores with the smoothed ones (the fair comparison, tested below).", "",
+             "| set | median as evolved | median smoothed | median drop | median on the default body (one start) | "
+             "median on the default body (smoothed) |", "|---|---|---|---|---|---|"]
+    tests = []
     for s in result.sets:
         f, sm = r.of(s.label, "fitness"), r.of(s.label, "smoothed")
-        default = [x.default_body for x in r.rows if x.label == s.label and x.default_body is not None]
-        lines.append(f"| {s.label} | {np.median(f):.2f} | {np.median(sm):.2f} | {np.median(f - sm):.2f} | "
-                     f"{np.median(default):.2f} |" if default else
-                     f"| {s.label} | {np.median(f):.2f} | {np.median(sm):.2f} | {np.median(f - sm):.2f} | - |")
+        pairs = [(x.smoothed, x.default_body, x.default_body_smoothed) for x in r.rows
+                 if x.label == s.label and x.default_body is not None]
+        cells = (f"{np.median([p[1] for p in pairs]):.2f} | {np.median([p[2] for p in pairs]):.2f}" if pairs
+                 else "- | -")
+        lines.append(f"| {s.label} | {np.median(f):.2f} | {np.median(sm):.2f} | {np.median(f - sm):.2f} | {cells} |")
+        if len(pairs) >= 2:
+            tests.append(compare_pairs([p[0] for p in pairs], [p[2] for p in pairs], alternative="two-sided",
+                                       names=(f"set {s.label} smoothed", "its controllers on the default body, "
+                                              "smoothed")))
+    lines += ["", *(f"- {render(t, verdict=not _is_interim(result))}" for t in tests)]
     return [*lines, ""]
 
 

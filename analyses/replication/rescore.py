@@ -33,6 +33,8 @@ class Rescore:
         fitness: Its fitness as evolved (one start).
         smoothed: The lower median over ``starts`` leaned starts.
         default_body: Its controller on the default body, one start (``None`` for a fixed-body set).
+        default_body_smoothed: The same over the ``starts`` leaned starts, to compare with ``smoothed``
+            (against the one-start score the comparison carries the winner's curse).
     """
 
     label: str
@@ -40,6 +42,7 @@ class Rescore:
     fitness: float
     smoothed: float
     default_body: float | None
+    default_body_smoothed: float | None = None
 
 
 @dataclass(frozen=True)
@@ -86,20 +89,20 @@ def rescore(runs: StudyRuns, *, starts: int = 5, where: Where | None = None,
             cache: str | Path = MEMORY) -> Rescores:
     """Scores every archived final best on the smoothed landscape and (variable bodies) on the default body."""
     t0 = time.perf_counter()
-    jobs: dict[tuple[int, str, int], list[tuple[int, np.ndarray]]] = {}
+    jobs: dict[tuple[int, str, int], list[tuple[tuple[str, int], np.ndarray]]] = {}
     configs: dict[str, Any] = {}
     for i, run in enumerate(runs.runs):
         run_set, config = _biped(run.problem)
         configs[repr(config)] = config
         key = (run_set, repr(config), starts)
-        jobs.setdefault(key, []).append((i, run.full_genome))
+        jobs.setdefault(key, []).append((("smoothed", i), run.full_genome))
         if run.body_genes.size:
             body_free = rebuild(run.problem)
             default = run.full_genome.copy()
             default[body_free.layout.morphology_loci] = 0.0
-            jobs.setdefault((run_set, repr(config), 1), []).append((-1 - i, default))
-    smoothed: dict[int, float] = {}
-    default_body: dict[int, float] = {}
+            jobs.setdefault((run_set, repr(config), 1), []).append((("default", i), default))
+            jobs[key].append((("default smoothed", i), default))
+    scores: dict[str, dict[int, float]] = {"smoothed": {}, "default": {}, "default smoothed": {}}
     evaluations = simulations = simulated = 0
     for (run_set, config_key, k), items in jobs.items():
         problem = make_problem(run_set, replace(configs[config_key], starts=k))
@@ -108,9 +111,10 @@ def rescore(runs: StudyRuns, *, starts: int = 5, where: Where | None = None,
             simulated += ev.simulated
         evaluations += len(items)
         simulations += len(items) * k
-        for (i, _), e in zip(items, results, strict=True):
-            (smoothed if i >= 0 else default_body)[i if i >= 0 else -1 - i] = float(e.fitness)
-    rows = tuple(Rescore(label=r.label, seed=r.seed, fitness=r.fitness, smoothed=smoothed[i],
-                         default_body=default_body.get(i)) for i, r in enumerate(runs.runs))
+        for ((what, i), _), e in zip(items, results, strict=True):
+            scores[what][i] = float(e.fitness)
+    rows = tuple(Rescore(label=r.label, seed=r.seed, fitness=r.fitness, smoothed=scores["smoothed"][i],
+                         default_body=scores["default"].get(i), default_body_smoothed=scores["default smoothed"].get(i))
+                 for i, r in enumerate(runs.runs))
     return Rescores(rows=rows, starts=starts, evaluations=evaluations, simulations=simulations,
                     seconds=time.perf_counter() - t0, simulated=simulated)

@@ -155,14 +155,15 @@ def test_the_biped_final_bests_are_scored_again_on_the_smoothed_landscape(tmp_pa
     assert com.final_median == run2.com_height_ratio and com.test.n == (2, 50)
     transplant = result.runs.of("1t")[0]
     assert np.array_equal(transplant.full_genome[make_problem(2).layout.morphology_loci], run2.body_genes)
-    assert r.evaluations == 4 and r.simulations == 3 * 3 + 1 and r.simulated == 4
+    assert r.rows[1].default_body_smoothed == make_problem(2, config).evaluate(default).fitness
+    assert r.evaluations == 5 and r.simulations == 3 * 3 + 1 + 3 and r.simulated == 5
     again = replicate(study, starts=3, cache=tmp_path / "c.db")
-    assert again.rescores.simulated == 4
+    assert again.rescores.simulated == 5
     cached = replicate(study, starts=3, cache=tmp_path / "c.db").rescores
     assert cached.simulated == 0 and cached.rows == r.rows  # the cache answers all, to the same scores
     write_replication(replicate(study, starts=3, cache=tmp_path / "c.db"), tmp_path / "rep")
     text = (tmp_path / "rep" / "README.md").read_text()
-    assert "4 evaluations (0 simulated this time, the rest read from the cache" in text
+    assert "5 evaluations (0 simulated this time, the rest read from the cache" in text
     assert "3 starts (standing still, and leaned +0.001, -0.001 rad)" in text
 
 
