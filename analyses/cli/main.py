@@ -20,6 +20,7 @@ from analyses.cli import (
     compare,
     evaluate,
     evolve,
+    import_lineage,
     knockout,
     lineage,
     lon,
@@ -43,8 +44,8 @@ from evolve.pool import WorkersDiedError
 from evolve.provenance import versions
 from evolve.workers import CanaryError
 
-COMMANDS = (agents, evaluate, evolve, runs, replay, lineage, bench, compare, report_evolution, knockout, robustness,
-            smoothing, walks, project, bypass, bypass_power, report_landscape, report_networks, lon, stn,
+COMMANDS = (agents, evaluate, evolve, import_lineage, runs, replay, lineage, bench, compare, report_evolution, knockout,
+            robustness, smoothing, walks, project, bypass, bypass_power, report_landscape, report_networks, lon, stn,
             study, report_replication, report, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
