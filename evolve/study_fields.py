@@ -9,6 +9,7 @@ is checked for its form here and built, importing its module, only when a run ne
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import math
 import re
@@ -111,12 +112,13 @@ def ga_of(path: Path, protocol: dict[str, Any]) -> GAConfig:
 
 def physics_of(path: Path, physics: dict[str, Any]) -> SimConfig:
     """The physics, every key of its default's type and within the command line's bounds."""
-    defaults = SimConfig().to_dict()
+    defaults = SimConfig.settings()
     for key, value in physics.items():
         _typed(path, f"physics.{key}", value, defaults[key], optional=defaults[key] is None)
         most = PHYSICS_MOST.get(key)
         if most is not None and value > most:
-            raise fail(path, f"physics.{key}", f"{value:,} is above the {most:,} allowed (as --physics)")
+            raise fail(path, f"physics.{key}", f"{value:,} is above the {most:,} allowed (the command line's "
+                       "bound too)")
     try:
         return SimConfig(**{**defaults, **physics})
     except (TypeError, ValueError) as exc:
@@ -217,6 +219,11 @@ def problem_of(path: Path, where: str, value: Any) -> tuple[dict[str, Any], Any]
             if not (isinstance(key, str) and _FUNCTION_KEY.fullmatch(key)):
                 raise fail(path, f"{where}.args.function", f"{key!r}; expected a registered function as "
                            "\"module:name\"")
+        for module in modules:
+            top = module.partition(".")[0]
+            if not top or importlib.util.find_spec(top) is None:  # found, not imported: none of its code runs
+                raise fail(path, where, f"module {module!r} is not found (on sys.path or PYTHONPATH); install it or "
+                           "add its folder to PYTHONPATH")
         return description, None
     if name in FLAT_FACTORIES:
         fault = problem_args_fault(name, args)

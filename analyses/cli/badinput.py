@@ -2,13 +2,20 @@
 
 ``python -m analyses.cli.badinput`` makes a folder of
 small inputs (stores of a synthetic problem and of the biped's run sets 1 and 2, a store whose
-tables are gone, junk and empty files, genomes, a trace, a cache), then runs each case of
-:func:`cases` in it and counts, case by case, the house rule for bad input: exactly one line on
-stderr, a non-zero exit, no traceback, nothing on stdout, every input unchanged (hashed before
-and after) and nothing new written (no file, no folder). Cases run in this process by default
-(``main(argv)``: fast, as a command meets them), or each in a fresh process with
-``--subprocess`` (slower, what a shell sees). A case that takes longer than ``--timeout`` seconds
-started work it should have refused.
+tables are gone, a half-made one, junk and empty files, genomes, a trace, study files with every
+field wrong (:mod:`analyses.cli.badinput_studies`), report folders with links and a README too
+large), four folders deep in a temporary folder that also holds a sentinel folder ``outside``, then
+runs each case of :func:`cases` in it and counts, case by case, the house rule for bad input:
+exactly one line on stderr, a non-zero exit, no traceback, nothing on stdout, every input
+unchanged (hashed before and after), nothing new written (no file, no folder), nothing written
+or changed outside the inputs' folder (the whole temporary folder hashed), and a message that
+names only flags its command has. Cases run in this process by default (``main(argv)``: fast, as
+a command meets them), or each in a fresh process with ``--subprocess`` (slower, what a shell
+sees). A case that takes longer than ``--timeout`` seconds started work it should have refused.
+
+The cases of a read-only folder (``ro``) run where one can be made: as a user other than root
+(a folder of mode 555), or with ``--read-only DIR`` naming a read-only mount; otherwise they are
+counted as skipped.
 """
 
 from __future__ import annotations
@@ -19,6 +26,7 @@ import hashlib
 import io
 import json
 import os
+import re
 import shutil
 import signal
 import sqlite3
@@ -31,9 +39,11 @@ from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from analyses.cli.badinput_cases import cases
+from analyses.cli.badinput_cases import READ_ONLY_FOLDER, cases
+from analyses.cli.badinput_studies import BASE, study_variants
 
-CHECKS = ("one line", "non-zero exit", "no traceback", "quiet stdout", "inputs unchanged", "nothing new")
+CHECKS = ("one line", "non-zero exit", "no traceback", "quiet stdout", "inputs unchanged", "nothing new",
+          "nothing outside", "own flags")
 
 
 @dataclass(frozen=True)
@@ -86,6 +96,21 @@ def make_inputs(folder: Path) -> None:
         Path("badtrace.txt").write_text("1 x y\n")
         Path("adir").mkdir()
         Path("afile").write_text("a file\n")
+        run("evolve", "--run-set", "1", "--population", "4", "--generations", "0", "--db", "bip.db", "--workers", "1")
+        shutil.copy("syn.db", "halfmade.db")  # what a creation killed before its runs leaves: every table empty
+        with contextlib.closing(sqlite3.connect("halfmade.db")) as con:
+            for (table,) in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'").fetchall():
+                con.execute(f'DELETE FROM "{table}"')
+            con.commit()
+        Path("studies").mkdir()
+        Path("studies/base.toml").write_text(BASE)
+        for name, text in study_variants().items():
+            Path(f"studies/{name}.toml").write_text(text)
+        Path("bigreport").mkdir()
+        Path("bigreport/README.md").write_text("# big\n\n" + "word " * 420_000)  # 2.1 MB, above the bound
+        Path("loopreport").mkdir()
+        os.symlink(".", "loopreport/loop")
+        os.symlink(os.path.abspath("afile"), "loopreport/README.md")  # a link is no study
         for p in folder.glob("*.lock"):
             p.unlink()
 
@@ -100,16 +125,24 @@ def _cwd(path: Path) -> Iterator[None]:
         os.chdir(old)
 
 
-def snapshot(folder: Path) -> dict[str, str]:
-    """Every file and folder under ``folder`` (hidden ones too) with its content's hash ("dir" for a folder)."""
+def snapshot(folder: Path, *, leave_out: Path | None = None) -> dict[str, str]:
+    """Every file and folder under ``folder`` (hidden ones too) with its content's hash.
+
+    A folder is "dir", a link "link to X" (links are not followed); ``leave_out`` and what it holds are left out.
+    """
     out: dict[str, str] = {}
     for root, dirs, files in os.walk(folder):
-        for d in dirs:
-            out[os.path.relpath(os.path.join(root, d), folder)] = "dir"
-        for f in files:
-            p = os.path.join(root, f)
-            with open(p, "rb") as fh:
-                out[os.path.relpath(p, folder)] = hashlib.sha256(fh.read()).hexdigest()
+        dirs[:] = [d for d in dirs if leave_out is None or Path(root, d) != leave_out]
+        for name in (*dirs, *files):
+            p = os.path.join(root, name)
+            key = os.path.relpath(p, folder)
+            if os.path.islink(p):
+                out[key] = f"link to {os.readlink(p)}"
+            elif os.path.isdir(p):
+                out[key] = "dir"
+            else:
+                with open(p, "rb") as fh:
+                    out[key] = hashlib.sha256(fh.read()).hexdigest()
     return out
 
 
@@ -153,49 +186,109 @@ def _subprocess(argv: list[str], timeout: float) -> tuple[int, str, str]:
     return done.returncode, done.stderr, done.stdout
 
 
+def foreign_flags(argv: tuple[str, ...], stderr: str) -> list[str]:
+    """The flags a message names that its command does not have (quoted commands and the argv's own excepted)."""
+    from analyses.cli.main import build_parser, command_flags
+
+    text = re.sub(r"'[^']*'|\"[^\"]*\"|`[^`]*`", "", stderr)
+    named = set(re.findall(r"(?<![\w-])--[a-z][a-z-]*", text))
+    given = {a.split("=")[0] for a in argv}
+    return sorted(named - command_flags(build_parser(), argv) - given)
+
+
 def judge(argv: tuple[str, ...], code: int, stderr: str, stdout: str, before: dict[str, str],
-          after: dict[str, str], seconds: float) -> Outcome:
-    """The outcome of a case against each check of :data:`CHECKS`."""
+          after: dict[str, str], seconds: float, outside: tuple[dict[str, str], dict[str, str]] = ({}, {}),
+          ) -> Outcome:
+    """The outcome of a case against each check of :data:`CHECKS`.
+
+    ``outside`` is the temporary folder around the inputs, hashed before and after (the inputs left out).
+    """
     lines = [line for line in stderr.splitlines() if line.strip()]
     changed = [k for k in before if after.get(k) != before[k]]
     new = [k for k in after if k not in before]
+    out_before, out_after = outside
+    escaped = sorted(k for k in set(out_before) | set(out_after) if out_before.get(k) != out_after.get(k))
+    foreign = foreign_flags(argv, stderr)
     failed = [name for name, ok in (("one line", len(lines) == 1), ("non-zero exit", code != 0),
                                     ("no traceback", "Traceback" not in stderr), ("quiet stdout", not stdout.strip()),
-                                    ("inputs unchanged", not changed), ("nothing new", not new)) if not ok]
-    extra = "".join(f"\n  changed: {k}" for k in changed) + "".join(f"\n  new: {k}" for k in new)
+                                    ("inputs unchanged", not changed), ("nothing new", not new),
+                                    ("nothing outside", not escaped), ("own flags", not foreign)) if not ok]
+    extra = ("".join(f"\n  changed: {k}" for k in changed) + "".join(f"\n  new: {k}" for k in new)
+             + "".join(f"\n  outside the inputs: {k}" for k in escaped)
+             + (f"\n  names flags the command lacks: {', '.join(foreign)}" if foreign else ""))
     return Outcome(argv, code, stderr + extra, stdout[:400], tuple(failed), seconds)
 
 
+DEPTH = 4
+"""Folders between the temporary folder and the inputs: a path that climbs out (``../../x``) lands in it."""
+
+
+def _read_only(folder: Path, given: str | None) -> bool:
+    """Makes ``folder/ro`` read-only (a link to ``given``, or a folder of mode 555 for a user other than root)."""
+    ro = folder / READ_ONLY_FOLDER
+    if given is not None:
+        os.symlink(os.path.abspath(given), ro)
+        return not os.access(ro, os.W_OK)
+    if os.geteuid() == 0:  # root writes a folder of any mode: only a read-only mount is read-only to it
+        return False
+    ro.mkdir()
+    ro.chmod(0o555)
+    return True
+
+
 def sweep(*, fresh_process: bool = False, timeout: float = 60.0, only: str | None = None,
-          progress: Callable[[int], None] | None = None) -> list[Outcome]:
-    """Runs every case (those of one command with ``only``) in a folder of inputs made for the sweep."""
+          progress: Callable[[int], None] | None = None, read_only: str | None = None) -> list[Outcome]:
+    """Runs every case (those of one command with ``only``) in a folder of inputs made for the sweep.
+
+    ``read_only`` names a read-only folder for the cases that need one (see the module docstring).
+    """
     env = {"LANDSCAPE_WORKERS": "1", "LANDSCAPE_PROGRESS_SECONDS": "100000"}
     saved = {k: os.environ.get(k) for k in (*env, "LANDSCAPE_MAX_WORKERS")}
     os.environ.pop("LANDSCAPE_MAX_WORKERS", None)  # the cap is the cores, as a user meets it
     os.environ.update(env)
     outcomes = []
     with tempfile.TemporaryDirectory(prefix="badinput-") as tmp:
-        folder = Path(tmp) / "inputs"
-        folder.mkdir()
+        root = Path(tmp)
+        folder = root.joinpath(*[f"d{i}" for i in range(DEPTH)], "inputs")
+        folder.mkdir(parents=True)
+        (root / "outside").mkdir()
+        (root / "outside" / "sentinel.txt").write_text("nothing may touch this\n")
         try:
             make_inputs(folder)
+            has_read_only = _read_only(folder, read_only)
             run = _subprocess if fresh_process else _in_process
-            for argv in cases():
+            for argv in cases(read_only=has_read_only):
                 if only is not None and argv[:1] != (only,):
                     continue
-                before = snapshot(folder)
+                before, around = snapshot(folder), _around(root, folder)
                 started = time.perf_counter()
                 with _cwd(folder), _no_children_left():
                     code, err, out = run(list(argv), timeout)
                 after = snapshot(folder)
-                outcomes.append(judge(argv, code, err, out, before, after, time.perf_counter() - started))
+                outcomes.append(judge(argv, code, err, out, before, after, time.perf_counter() - started,
+                                      (around, _around(root, folder))))
                 _restore(folder, before, after)
+                _restore_around(root, folder, around)
                 if progress is not None:
                     progress(1)
         finally:
+            ro = folder / READ_ONLY_FOLDER
+            if ro.is_dir() and not ro.is_symlink():
+                ro.chmod(0o755)
             for k, v in saved.items():
                 os.environ.pop(k, None) if v is None else os.environ.__setitem__(k, v)
     return outcomes
+
+
+def _around(root: Path, folder: Path) -> dict[str, str]:
+    """The temporary folder hashed, the inputs' folder left out (its own snapshot judges it)."""
+    return snapshot(root, leave_out=folder)
+
+
+def _restore_around(root: Path, folder: Path, before: dict[str, str]) -> None:
+    """Removes what a case left outside the inputs, so the next case is judged on its own."""
+    after = _around(root, folder)
+    _restore(root, before, after)
 
 
 @contextlib.contextmanager
@@ -230,13 +323,16 @@ def _restore(folder: Path, before: dict[str, str], after: dict[str, str]) -> Non
     """Removes what a failed case left, so the next case meets the same inputs (changed inputs stay changed)."""
     for k in sorted((k for k in after if k not in before), key=len, reverse=True):
         p = folder / k
-        shutil.rmtree(p, ignore_errors=True) if p.is_dir() else p.unlink(missing_ok=True)
+        shutil.rmtree(p, ignore_errors=True) if p.is_dir() and not p.is_symlink() else p.unlink(missing_ok=True)
 
 
 def format_sweep(outcomes: list[Outcome]) -> str:
     """Counts per check and per command, then each failing case with its output."""
     n = len(outcomes)
-    lines = [f"{n} bad-input cases; passed every check: {sum(not o.failed for o in outcomes)}"]
+    skipped = len(cases(read_only=True)) - len(cases(read_only=False))
+    ran_read_only = any(READ_ONLY_FOLDER + "/" in " ".join(o.argv) for o in outcomes)
+    lines = [f"{n} bad-input cases; passed every check: {sum(not o.failed for o in outcomes)}"
+             + ("" if ran_read_only else f" ({skipped} cases of a read-only folder skipped: none could be made)")]
     lines += [f"  {c:<17} {sum(c not in o.failed for o in outcomes):>4} of {n}" for c in CHECKS]
     def command(o: Outcome) -> str:
         return o.argv[0] if o.argv else "(none)"
@@ -259,8 +355,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--timeout", type=float, default=60.0, help="seconds a case may take (default 60)")
     p.add_argument("--only", metavar="COMMAND", help="only the cases of this command")
     p.add_argument("--json", metavar="FILE", help="also write every outcome as JSON")
+    p.add_argument("--read-only", metavar="DIR", help="a read-only folder (a read-only mount, for root) for the "
+                   "cases that need one")
     args = p.parse_args(argv)
-    outcomes = sweep(fresh_process=args.subprocess, timeout=args.timeout, only=args.only)
+    outcomes = sweep(fresh_process=args.subprocess, timeout=args.timeout, only=args.only, read_only=args.read_only)
     print(format_sweep(outcomes))
     if args.json:
         Path(args.json).write_text(json.dumps([asdict(o) for o in outcomes], indent=2) + "\n")

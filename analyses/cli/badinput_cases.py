@@ -2,11 +2,20 @@
 
 Each case is a command line after ``landscape``, run in the folder :func:`analyses.cli.badinput.make_inputs`
 writes: ``syn.db`` (a synthetic bypass problem, 2 runs), ``two.db`` (the biped's run sets 1 and 2, one run
-each), ``corrupt.db`` (a store whose individuals table is gone), ``junk.db``, ``empty.db``, ``notes.txt``,
-genome files, a trace, a folder ``adir`` and a file ``afile``. Every case must be refused.
+each, 10 steps), ``bip.db`` (run set 1 at the paper's 2000 steps), ``corrupt.db`` (a store whose individuals
+table is gone), ``halfmade.db`` (every table empty, as a creation killed early leaves it), ``junk.db``,
+``empty.db``, ``notes.txt``, genome files, a trace, a folder ``adir``, a file ``afile``, study files with
+every field wrong (``studies/``, :mod:`analyses.cli.badinput_studies`), report folders ``bigreport``
+(a README above the bound) and ``loopreport`` (links only), and, where one can be made, a read-only
+folder ``ro``. Every case must be refused.
 """
 
 from __future__ import annotations
+
+from analyses.cli.badinput_studies import READ_ONLY, STUDY_COMMANDS, study_variants
+
+READ_ONLY_FOLDER = "ro"
+"""The read-only folder of the inputs (its cases run only where one can be made)."""
 
 BAD_COUNTS = ("0", "-1", "abc", "1.5", "nan", "10**9", "99999999999999999999999")
 """What a count is given: zero, negative, words, fractions, NaN, an expression, far too many."""
@@ -31,8 +40,113 @@ def _stores(command: list[str], after: list[str] = ()) -> list[tuple[str, ...]]:
     return [(*command, s, *after) for s in BAD_STORES]
 
 
-def cases() -> list[tuple[str, ...]]:
-    """Every case, command by command."""
+def cases(*, read_only: bool = True) -> list[tuple[str, ...]]:
+    """Every case, command by command (without those of the read-only folder, unless ``read_only``)."""
+    out = _cases() + _study_cases() + _issue_30_cases()
+    if not read_only:
+        out = [c for c in out if not any(a.startswith(f"{READ_ONLY_FOLDER}/") or a == READ_ONLY_FOLDER
+                                         or any(f"{v}.toml" in a for v in READ_ONLY) for a in c)]
+    return out
+
+
+FOLDER_VARIANTS = ("archive-a-file", "archive-under-a-file", "work-a-file", "work-under-a-file", *READ_ONLY)
+"""The study files whose fault is a folder (read whole, refused before a run): ``study digest`` writes no
+folder but its archive's DIGESTS, and is left out of them."""
+
+
+def _study_cases() -> list[tuple[str, ...]]:
+    """Every bad study file given to every command that reads one."""
+    out: list[tuple[str, ...]] = []
+    for name in study_variants():
+        for command in STUDY_COMMANDS:
+            if name in FOLDER_VARIANTS and command == ("study", "digest"):
+                continue
+            out.append((*command, f"studies/{name}.toml"))
+    out += [("study", "run", "studies/base.toml", "--max-runs", "0"), ("study", "run", "studies/base.toml",
+                                                                        "--stage", "3"),
+            ("study", "status", "studies/base.toml", "--stage", "0"), ("study", "run", "junk.db"),
+            ("study", "status", "adir"), ("study", "digest", "missing.toml"), ("report-replication", "missing.toml"),
+            ("report-replication", "studies/base.toml", "--out", "afile"),
+            ("report-replication", "studies/base.toml", "--out", "afile/r"),
+            ("report-replication", "studies/base.toml", "--out", f"{READ_ONLY_FOLDER}/r"),
+            ("report-replication", "studies/base.toml", "--null-draws", "10"),
+            ("report-replication", "studies/base.toml", "--starts", "0")]
+    return out
+
+
+READERS = (("runs",), ("lineage", "--individual", "1"), ("replay", "--individual", "1"),
+           ("report-evolution", "--out", "rep"), ("robustness",), ("smoothing",), ("knockout", "--improvements"),
+           ("walks", "--final-bests", "--store"), ("project", "--out", "pr"), ("bypass", "--final-bests"),
+           ("report-landscape", "--out", "rl"), ("stn", "--out", "st"), ("backup",),
+           ("replay", "--all"), ("evolve", "--resume", "--db"), ("compare", "--resume", "--db"))
+"""The commands that read a store, with what each needs besides it (the store goes after the flag ending one)."""
+
+
+def _issue_30_cases() -> list[tuple[str, ...]]:
+    """What issue 30's audit found.
+
+    Outputs under files, films and power curves beyond their bounds, the same file twice, reports of links
+    and of a README too large, remedies naming flags a command lacks.
+    """
+    out: list[tuple[str, ...]] = []
+    for command in READERS:  # a half-made store: each says how to make it again, in its own flags
+        name, *rest = command
+        if rest and rest[-1] in ("--store", "--db"):
+            out.append((name, *rest, "halfmade.db"))
+        elif name == "backup":
+            out.append(("backup", "halfmade.db", "copy.db"))
+        else:
+            out.append((name, "halfmade.db", *rest))
+    rp = ["replay", "bip.db", "--individual", "1"]
+    out += [(*rp, "--animation", "x.gif", "--trajectory", "x.gif"), (*rp, "--animation", "x.gif", "--trajectory",
+                                                                     "./x.gif"),
+            (*rp, "--trajectory", "bip.db"), (*rp, "--animation", "x.gif", "--every", "1", "--size", "1920x1080"),
+            (*rp, "--animation", "x.gif", "--every", "2", "--size", "4096x4096"),
+            (*rp, "--animation", "x.gif", "--every", str(10**9)), (*rp, "--animation", "x.gif", "--every", "1000000"),
+            (*rp, "--animation", "x.gif", "--every", "-1"), (*rp, "--animation", "afile/x.gif"),
+            (*rp, "--trajectory", "afile/x.csv"), (*rp, "--animation", f"{READ_ONLY_FOLDER}/x.gif"),
+            (*rp, "--size", "10x10", "--animation", "x.gif"), (*rp, "--size", "1920", "--animation", "x.gif")]
+    out += [("bypass-power", "--seeds", s) for s in (str(10**9), str(10**6), "1001", "0", "abc")]
+    out += [("bypass-power", "--seeds", "1000", "--budgets", "2000000"),
+            ("bypass-power", "--first-seed", str(2**63 - 1), "--seeds", "2"), ("bypass-power", "--out", "afile"),
+            ("bypass-power", "--out", "afile/p"), ("bypass-power", "--budgets", "0"),
+            ("bypass-power", "--family", "n_control=1000000000"), ("bypass-power", "--detector", "nosuch"),
+            ("bypass-power", "--kinds", "sideways")]
+    where = {"lon": ["lon", "--problem", "bypass:n_control=8", "--runs", "2", "--budget", "20"],
+             "bypass": ["bypass", "syn.db", "--final-bests"], "report-landscape": ["report-landscape", "syn.db"],
+             "report-networks": ["report-networks", "--problem", "bypass:n_control=8", "--runs", "2", "--budget",
+                                 "20"],
+             "knockout": ["knockout", "syn.db", "--improvements"], "project": ["project", "syn.db"],
+             "stn": ["stn", "syn.db"], "report-evolution": ["report-evolution", "syn.db"]}
+    for name, base in where.items():  # outputs under a file, or in a read-only folder: refused before the plan
+        flag = "--out"
+        if name in ("knockout",):
+            out += [(*base, "--out", "afile/k.csv"), (*base, "--out", f"{READ_ONLY_FOLDER}/k.csv"),
+                    (*base, "--report", "afile/r.md"), (*base, "--plot", f"{READ_ONLY_FOLDER}/f.png")]
+        else:
+            out += [(*base, flag, "afile/o"), (*base, flag, f"{READ_ONLY_FOLDER}/o"), (*base, flag, "afile/o/p")]
+        if name not in ("stn", "report-evolution", "project", "knockout"):
+            out += [(*base, "--out", "o", "--cache", "afile/c.db"), (*base, "--out", "o", "--cache",
+                                                                      f"{READ_ONLY_FOLDER}/c.db")]
+    out += [("knockout", "syn.db", "--improvements", "--cache", f"{READ_ONLY_FOLDER}/c.db"),
+            ("knockout", "syn.db", "--improvements", "--cache", "afile/c.db")]
+    wb = ["walks", "--length", "3", "--problem", "bypass"]
+    out += [(*wb, "--csv", "afile/w"), (*wb, "--csv", f"{READ_ONLY_FOLDER}/w"), (*wb, "--cache", "afile/c.db"),
+            (*wb, "--cache", f"{READ_ONLY_FOLDER}/c.db"), (*wb, "--csv", "w", "--cache", "syn.db")]
+    out += [("report", "bigreport"), ("report", "loopreport"), ("report", "adir", "--out", "afile/p.html"),
+            ("report", "bigreport", "--out", f"{READ_ONLY_FOLDER}/p.html")]
+    out += [("evolve", "--db", "afile/x.db", "--problem", "bypass"), ("evolve", "--db", f"{READ_ONLY_FOLDER}/x.db",
+                                                                      "--problem", "bypass"),
+            ("evolve", "--problem", "bypass", "--db", "n.db", "--physics", "max_steps=1000000000000"),
+            ("evolve", "--db", "n.db", "--physics", "starts=100000"),
+            ("evolve", "--db", "n.db", "--tournament", "1000"),
+            ("evolve", "--db", "n.db", "--mutations", "1000"), ("backup", "syn.db", f"{READ_ONLY_FOLDER}/c.db"),
+            ("backup", "syn.db", "afile/c.db")]
+    return out
+
+
+def _cases() -> list[tuple[str, ...]]:
+    """The cases of the sweep's first audit (issue 27), command by command."""
     out: list[tuple[str, ...]] = []
     # agents, evaluate
     out += _each(["agents"], "--samples", BAD_COUNTS) + _each(["agents"], "--seed", ("-1", "abc", str(2**64)))

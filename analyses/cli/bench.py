@@ -105,7 +105,7 @@ def _rerender(args: argparse.Namespace) -> dict[str, Any]:
     if measuring:
         raise InputError(f"--from-summary re-renders a saved measurement; {', '.join(measuring)} belong to a new one")
     if args.figure is not None:
-        check_output(args.figure, directory=False)
+        check_output(args.figure, directory=False, flag="--figure")
     if args.report is not None:
         check_output(args.report, directory=True, flag="--report")
     saved = read_fidelity_report(args.from_summary)  # everything read and checked before anything is written
@@ -131,7 +131,7 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
         return _rerender(args)
     check_stores(args.store)
     if args.figure is not None:
-        check_output(args.figure, directory=False)
+        check_output(args.figure, directory=False, flag="--figure")
     if args.report is not None:
         check_output(args.report, directory=True, flag="--report")
     base = sim_config_of(args)

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import add_executor_arguments, check_output, command_line, positive, where_of
+from analyses.cli.study import check_folders
 from analyses.knockout.matched_null import NullSettings
 from analyses.replication.manifest import check_report, differences, recorded_set, study_archives
 from analyses.replication.report import write_replication
@@ -19,6 +20,7 @@ from landscape.errors import InputError
 def run(args: argparse.Namespace) -> int:
     """Reads the archives, scores the final bests again, tests the claims and writes the report."""
     study = read_study(args.file)
+    check_folders(study, write=False)  # an archive folder that is a file would read as no archives
     out = Path(args.out) if args.out else study.path.parent
     check_output(out, directory=True)  # before the archives are read and scored again
     if args.check:  # reads the archives' bytes and the report's record; writes nothing

@@ -98,3 +98,23 @@ def test_report_evolution_refuses_an_archive_without_its_statistics(capsys, tmp_
     code, _, err = run(capsys, "report-evolution", str(archive), "--out", str(tmp_path / "rep"))
     assert code == 2 and one_line_error(err) and "without its generation_stats table" in err, err
     assert not (tmp_path / "rep").exists()
+
+
+@pytest.mark.parametrize(("field", "value", "message"), [
+    ("archive", "afile", r"study\.archive: .*afile cannot be a folder: .*afile is a file"),
+    ("archive", "afile/a", r"study\.archive: .*afile is a file"),
+    ("work", "afile", r"study\.work: .*afile is a file"),
+    ("work", "afile/w", r"study\.work: .*afile is a file"),
+])
+@pytest.mark.parametrize("verb", ["run", "status"])
+def test_a_study_whose_folder_is_a_file_is_refused_before_any_run(capsys, tmp_path, field, value, message, verb):
+    import re
+
+    from analyses.cli.badinput_studies import BASE
+
+    (tmp_path / "afile").write_text("x")
+    study = tmp_path / "study.toml"
+    study.write_text(BASE.replace(f'{field} = "{field}"', f'{field} = "{value}"'))
+    code, out, err = run(capsys, "study", verb, str(study))
+    assert code == 2 and one_line_error(err) and re.search(message, err) and not out, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["afile", "study.toml"]
