@@ -15,6 +15,7 @@ FallRule = Literal["upright", "literal"]
 Solver = Literal["pgs", "dantzig"]
 ServoMode = Literal["position", "torque"]
 Engine = Literal["pybullet", "mujoco"]
+MujocoServo = Literal["constraint", "actuator"]
 
 
 @dataclass(frozen=True)
@@ -117,6 +118,11 @@ class SimConfig:
         engine: The physics engine: ``"pybullet"`` (every store before 2026-12-24, and the
             default) or ``"mujoco"`` (:mod:`landscape.biped.mujoco_world`, the same body, servos and
             ground in MuJoCo; the pybullet solver settings do not apply to it).
+        mujoco_servo: The mujoco engine's servo: ``"constraint"`` (default: friction loss on a
+            tendon against a reference joint driven at the asked velocity, a bounded-force
+            velocity constraint solved with the contacts, as Bullet's motor; 1.30 degrees at most
+            from the converged pybullet servo on a held drive) or ``"actuator"`` (the torque law
+            of ``servo_mode="torque"``, 8.15 degrees). Measured: docs/physics.md, section engine.
         start_lean: The lean of the extra starts, radians north (the k-th pair leans
             ``+-k * start_lean``); 0.001 rad (0.06 degrees) moves the waist 0.02 ul, far less
             than any gait's own variation, yet enough for a chaotic gait to diverge. Measured:
@@ -149,6 +155,7 @@ class SimConfig:
     starts: int = 1
     start_lean: float = 1e-3
     engine: Engine = "pybullet"
+    mujoco_servo: MujocoServo = "constraint"
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -186,6 +193,10 @@ class SimConfig:
             raise ValueError(f"fall_rule is {self.fall_rule!r}; expected 'upright' or 'literal'")
         if self.engine not in ("pybullet", "mujoco"):
             raise ValueError(f"engine is {self.engine!r}; expected 'pybullet' or 'mujoco'")
+        if self.mujoco_servo not in ("constraint", "actuator"):
+            raise ValueError(f"mujoco_servo is {self.mujoco_servo!r}; expected 'constraint' or 'actuator'")
+        if self.engine == "pybullet" and self.mujoco_servo != "constraint":
+            raise ValueError("mujoco_servo is a setting of the mujoco engine; pass engine=mujoco with it, or drop it")
         if self.engine == "mujoco":
             pybullet_only = [name for name, value in (("solver", "pgs"), ("solver_residual_threshold", None),
                                                       ("global_cfm", None), ("servo_mode", "position"))
@@ -244,6 +255,6 @@ LEGACY_VALUES: dict[str, Any] = {
 }
 """Fields added after stores were first written, with the value a config without them meant."""
 
-QUIET_FIELDS: dict[str, Any] = {"engine": "pybullet"}
+QUIET_FIELDS: dict[str, Any] = {"engine": "pybullet", "mujoco_servo": "constraint"}
 """Fields left out of :meth:`SimConfig.to_dict` at their legacy value (and read back as it)."""
 LEGACY_VALUES.update(QUIET_FIELDS)

@@ -7,15 +7,14 @@ exactly), with the waist on a free joint, each leg a chain of hinges at the same
 the same axes and limits, and only one leg colliding with the other (contact bits: ground 1,
 left leg 2, right leg 4).
 
-The servo is the law of pybullet's ``servo_mode="torque"``: each step a velocity actuator of
-gain ``servo_damping`` is asked for ``(target - angle) / servo_time_constant`` rad/s, its torque
-clipped at ``servo_force`` (the ``implicitfast`` integrator treats the gain implicitly). A stiffer
-gain, to stand for pybullet's position motor (a velocity constraint the solver meets together
-with the contacts), kicked the feet off the ground: an actuator's force is applied before the
-contact solve, not with it. At gain 100 or 1000 the median random genome of run set 2 halted
-after 10-11 steps (feet off the ground), at 10 after 256, against pybullet's 200 (30 genomes).
-A servo solved with the contacts (friction loss on a tendon against a driven reference joint)
-is the fidelity bench's to choose (issue 32). Foot
+The servo is Bullet's position motor in MuJoCo's terms (``SimConfig.mujoco_servo``, default
+``"constraint"``): a heavy reference joint per servo, its velocity set each step to
+``(target - angle) / servo_time_constant``, and friction loss of ``servo_force`` on a tendon
+that joins it to the servo's joint. Friction loss is a bounded-force velocity constraint that
+MuJoCo solves together with the contacts, as Bullet solves its motor (time constant two steps,
+the stiffest MuJoCo keeps stable). ``"actuator"`` is the torque law of pybullet's
+``servo_mode="torque"`` as a velocity actuator of gain ``servo_damping``; a stiffer actuator
+kicked the feet off the ground, its force applied before the contact solve. Foot
 friction: ``friction`` sliding and ``spinning_friction`` torsional (condim 4). Contact softness
 and the solver are MuJoCo's defaults until the fidelity bench chooses them (issue 32).
 
@@ -70,7 +69,7 @@ def _geom(p: Part, origin: Sequence[float], group: tuple[int, int], friction: st
 
 
 def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
-         base_orientation: Sequence[float], fixed_base: bool = False) -> str:
+         base_orientation: Sequence[float], fixed_base: bool = False, servo: str = "constraint") -> str:
     """The MJCF text of the ground and the biped standing with straight legs at the given waist pose.
 
     Args:
@@ -79,6 +78,9 @@ def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[f
         base_position: The waist's centre, m.
         base_orientation: The waist's orientation, ``(x, y, z, w)`` as pybullet writes it.
         fixed_base: Weld the waist in space (servo tests).
+        servo: ``"actuator"`` (the torque law) or ``"constraint"`` (friction loss on a tendon
+            between the joint and a heavy reference joint whose velocity is set each step: a
+            velocity constraint of bounded force, solved with the contacts, as Bullet's motor).
     """
     by_segment: dict[str, list[Part]] = {}
     for p in morphology.parts():
@@ -114,13 +116,24 @@ def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[f
                 low, high = JOINT_RANGES[JOINT_NAMES.index(joint)]
                 body.append(f'<joint name="{joint}" type="hinge" axis="{_AXES[link]}" limited="true" '
                             f'range="{low!r} {high!r}"/>')
-                actuators.append(f'<velocity name="{joint}" joint="{joint}" kv="{config.servo_damping!r}" '
-                                 f'forcelimited="true" forcerange="{-config.servo_force!r} {config.servo_force!r}"/>')
+                if servo == "actuator":
+                    actuators.append(f'<velocity name="{joint}" joint="{joint}" kv="{config.servo_damping!r}" '
+                                     f'forcelimited="true" forcerange="{-config.servo_force!r} '
+                                     f'{config.servo_force!r}"/>')
             body.append(inertial(name, frame))
             body += [_geom(p, frame, legs[side], friction) for p in by_segment[name]]
             parent = frame
         body += ["</body>"] * opened
     body.append("</body>")
+    references, tendons = [], []
+    if servo == "constraint":
+        for k, joint in enumerate(JOINT_NAMES):
+            references.append(f'<body name="ref_{joint}" pos="{k} 0 -1"><joint name="ref_{joint}" type="hinge" '
+                              'axis="1 0 0" armature="1e9"/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>'
+                              "</body>")
+            tendons.append(f'<fixed name="servo_{joint}" solreffriction="{2 * config.time_step!r} 1" '
+                           f'frictionloss="{config.servo_force!r}">'
+                           f'<joint joint="{joint}" coef="1"/><joint joint="ref_{joint}" coef="-1"/></fixed>')
     return "\n".join([
         '<mujoco model="biped">',
         '<compiler angle="radian" inertiafromgeom="false"/>',
@@ -128,8 +141,10 @@ def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[f
         "<worldbody>",
         f'<geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="0" condim="4" friction="{friction}"/>',
         *body,
+        *references,
         "</worldbody>",
         "<actuator>", *actuators, "</actuator>",
+        "<tendon>", *tendons, "</tendon>",
         "</mujoco>",
     ])
 
@@ -144,12 +159,17 @@ class MujocoWorld:
 
     def __init__(self, morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
                  base_orientation: Sequence[float], velocity: Sequence[float] = (0.0, 0.0, 0.0),
-                 fixed_base: bool = False) -> None:
+                 fixed_base: bool = False, servo: str | None = None) -> None:
         mj = mujoco_module()
         self._mj = mj
+        servo = servo if servo is not None else config.mujoco_servo
         self.config = config
         self.model = mj.MjModel.from_xml_string(mjcf(morphology, config, base_position=base_position,
-                                                     base_orientation=base_orientation, fixed_base=fixed_base))
+                                                     base_orientation=base_orientation, fixed_base=fixed_base,
+                                                     servo=servo))
+        self._servo = servo
+        self._ref = [int(self.model.jnt_dofadr[self.model.joint(f"ref_{n}").id]) for n in JOINT_NAMES] \
+            if servo == "constraint" else []
         self.data = mj.MjData(self.model)
         self._q = [int(self.model.jnt_qposadr[self.model.joint(n).id]) for n in JOINT_NAMES]
         self._free = not fixed_base
@@ -181,9 +201,11 @@ class MujocoWorld:
 
     def set_targets(self, targets: Sequence[float]) -> None:
         """Asks each servo for the velocity that closes its error with ``servo_time_constant``."""
-        q, ctrl, rate = self.data.qpos, self.data.ctrl, self._rate
-        for k, (i, target) in enumerate(zip(self._q, targets, strict=True)):
-            ctrl[k] = (target - q[i]) * rate
+        q, rate = self.data.qpos, self._rate
+        out = self.data.qvel if self._servo == "constraint" else self.data.ctrl
+        where = self._ref if self._servo == "constraint" else range(6)
+        for k, i, target in zip(where, self._q, targets, strict=True):
+            out[k] = (target - q[i]) * rate
 
     def step(self) -> None:
         """One time step."""

@@ -76,3 +76,38 @@ def test_without_mujoco_the_engine_is_one_line(monkeypatch):
     monkeypatch.setitem(sys.modules, "mujoco", None)
     with pytest.raises(InputError, match=r"pip install 'landscape\[mujoco\]'"):
         mw.mujoco_module()
+
+
+def test_the_constraint_servo_follows_pybullets_converged_servo_on_a_held_drive():
+    import math
+
+    from landscape.biped.morphology import Morphology
+    from landscape.biped.mujoco_world import MujocoWorld
+    from landscape.biped.simulate import Simulator
+    from landscape.biped.start_pose import StartPose
+
+    def targets(i):
+        r = 0.25 * math.sin(2 * math.pi * 1.5 * i / 240.0)
+        return [r, math.pi / 7, -math.pi / 4, -r, -math.pi / 7, -math.pi / 3]
+
+    body, steps = Morphology(), 240
+    ref = Simulator(SimConfig(solver_iterations=1000, solver_inner_iterations=1)).drive(body, targets, steps=steps)
+    pos, orn = StartPose().base_pose()
+    worst = {}
+    for servo in ("constraint", "actuator"):
+        w = MujocoWorld(body, SimConfig(engine="mujoco", mujoco_servo=servo), base_position=pos,
+                        base_orientation=orn, fixed_base=True)
+        out = []
+        for i in range(steps):
+            w.set_targets(targets(i + 1))
+            w.step()
+            out.append(w.joint_angles())
+        worst[servo] = float(np.degrees(np.abs(np.array(out) - ref)).max())
+    assert worst["constraint"] < 2.0 < worst["actuator"]  # 1.30 and 8.15 degrees when measured
+
+
+def test_a_mujoco_setting_given_to_pybullet_is_refused():
+    with pytest.raises(ValueError, match="mujoco_servo is a setting of the mujoco engine"):
+        SimConfig(mujoco_servo="actuator")
+    assert "mujoco_servo" not in SimConfig(engine="mujoco").to_dict()
+    assert SimConfig(engine="mujoco", mujoco_servo="actuator").to_dict()["mujoco_servo"] == "actuator"
