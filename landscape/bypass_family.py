@@ -54,6 +54,7 @@ from typing import Any
 import numpy as np
 
 from landscape.errors import InputError
+from landscape.fixed_order import libm_map
 from landscape.function_problem import FunctionConfig, FunctionProblem
 from landscape.genome import GenomeLayout, Locus
 from landscape.registry import register_problem
@@ -247,7 +248,7 @@ class BypassLandscape:
         for out, (lo, hi) in zip(outs, ranges, strict=True):
             theta = np.linspace(lo, hi, _CREST_POINTS if len(outs) == 1 else _CREST_POINTS // 2 + 1)
             e = out + bend
-            points = ((1 - np.cos(theta)) / 2)[:, None] * d + np.sin(theta)[:, None] * e
+            points = ((1 - libm_map(math.cos, theta)) / 2)[:, None] * d + libm_map(math.sin, theta)[:, None] * e
             basis = _gram_schmidt([d, e] if s.bend == 0 else [d, out, bend])
             crest = np.stack([np.sum(points * basis[:, j], axis=1) for j in range(basis.shape[1])], axis=1)
             axes = (np.sum(d[:, None] * basis, axis=0), np.sum(e[:, None] * basis, axis=0))
@@ -277,7 +278,7 @@ class BypassLandscape:
 
     def background(self, g: np.ndarray) -> float:
         """The rugged background ``r(g)``: mean 0 and variance 1 over random genomes."""
-        return float(np.cos((self.features * g).sum(axis=1) + self.phases).sum()) / math.sqrt(_FEATURES / 2)
+        return float(libm_map(math.cos, (self.features * g).sum(axis=1) + self.phases).sum()) / math.sqrt(_FEATURES / 2)
 
     def white(self, g: np.ndarray) -> float:
         """A standard normal deviate from a hash of the genome's bits and the seed (0 without white noise).
@@ -329,7 +330,8 @@ class _Piece:
         """The angle nearest to coordinates ``y`` and the squared distance (to about 1e-4 of pi)."""
         k = int((self.crest_norms - 2.0 * (self.crest * y).sum(axis=1)).argmin())
         theta = np.clip(self.theta[k] + _REFINE, self.lo, self.hi)
-        fine = np.outer((1 - np.cos(theta)) / 2, self.axes[0]) + np.outer(np.sin(theta), self.axes[1])
+        fine = (np.outer((1 - libm_map(math.cos, theta)) / 2, self.axes[0])
+                + np.outer(libm_map(math.sin, theta), self.axes[1]))
         d2 = ((fine - y) ** 2).sum(axis=1)
         j = int(np.argmin(d2))
         return float(theta[j]), float(d2[j])
