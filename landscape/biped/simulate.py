@@ -89,6 +89,9 @@ class Simulator:
             The ground's body id and the biped.
         """
         c, cfg = self.client, self.config
+        if cfg.engine != "pybullet":
+            raise InputError(f"build_world and drive build pybullet worlds; the {cfg.engine} engine's world is "
+                             "landscape.biped.mujoco_world.MujocoWorld")
         pb.resetSimulation(physicsClientId=c)
         pb.setGravity(0.0, 0.0, -cfg.gravity, physicsClientId=c)
         pb.setPhysicsEngineParameter(
