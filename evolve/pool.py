@@ -17,11 +17,13 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import signal
+import sys
 import threading
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
+from pathlib import Path
 
 import numpy as np
 
@@ -51,6 +53,21 @@ def _sigint_ignored() -> Iterator[None]:
 
 class WorkersDiedError(RuntimeError):
     """Worker processes kept dying; the message names the likely causes."""
+
+
+def _likely_cause() -> str:
+    """Why workers die: a script of the user's without a main guard, or else killed or out of memory.
+
+    Spawned workers import the coordinator's ``__main__`` again; a script that starts an
+    evaluator at its top level then starts one in every worker, and each worker dies of it.
+    """
+    main = sys.modules.get("__main__")
+    script = getattr(main, "__file__", None)
+    if script and not getattr(main, "__spec__", None):  # a script run as a file, not `python -m` or the CLI
+        return (f"if {Path(script).name} starts workers at its top level, put that code under "
+                "'if __name__ == \"__main__\":' (each spawned worker imports the script again); else killed, or "
+                "out of memory?")
+    return "killed, or out of memory?"
 
 
 class PoolExecutor:
@@ -93,8 +110,8 @@ class PoolExecutor:
             except BrokenProcessPool:
                 deaths += 1
                 if deaths > self.replacements:
-                    raise WorkersDiedError(f"worker processes died {deaths} times while starting (killed, or out of "
-                                           "memory?); free memory or use fewer --workers") from None
+                    raise WorkersDiedError(f"worker processes died {deaths} times while starting ({_likely_cause()}); "
+                                           "free memory or use fewer --workers") from None
                 self.replaced += 1
 
     def _spawn(self) -> ProcessPoolExecutor:
@@ -167,9 +184,9 @@ class PoolExecutor:
                     break
                 self.replaced += 1
                 self._pool, deaths = self._start(deaths)
-        raise WorkersDiedError(f"worker processes died {deaths} times while evaluating one batch (killed, or out of "
-                               "memory?); the store keeps every finished generation: free memory or use fewer "
-                               "--workers, then pass --resume")
+        raise WorkersDiedError(f"worker processes died {deaths} times while evaluating one batch ({_likely_cause()}); "
+                               "the store keeps every finished generation: free memory or use fewer --workers, then "
+                               "pass --resume")
 
     def close(self) -> None:
         """Stops the workers after their tasks."""

@@ -224,3 +224,17 @@ def test_a_ctrl_c_while_workers_spawn_is_held_not_lost():
             "print(seen)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[1]"  # ignored meanwhile, delivered on the way out
+
+
+def test_a_script_without_a_main_guard_is_told_so(tmp_path):
+    import subprocess
+    import sys
+
+    script = tmp_path / "mine.py"
+    script.write_text("import numpy as np\nfrom evolve import Evaluator, Where\nfrom landscape import rugged_problem\n"
+                      "p = rugged_problem(4, 1)\nwith Evaluator(p, where=Where(workers=2)) as ev:\n"
+                      "    ev.evaluate([p.layout.random(np.random.default_rng(i)) for i in range(8)])\n")
+    done = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert done.returncode != 0
+    assert "if mine.py starts workers at its top level, put that code under 'if __name__ == \"__main__\":'" in (
+        done.stderr.splitlines()[-1])
