@@ -55,6 +55,8 @@ SLOW_MODULES = (
     "tests/analyses/walks/test_walk.py",  # 84 s over 11 tests, measured at load 7-150
     "tests/evolve/test_store.py",  # 21 s over 13 tests, measured at load 7-150
     "tests/evolve/test_study.py",  # 50 s over 17 tests, measured at load 7-150
+    "tests/analyses/cli/test_own_problem.py",  # two problems through 12 commands: 77-85 s each at load 15
+    "tests/evolve/test_import_docs.py",  # docs/import.md's DEAP run, import and knockout: 80 s at load 15
 )
 """Modules whose every test is slow."""
 
