@@ -29,6 +29,7 @@ SLOW_MODULES = (
     "tests/analyses/replication/test_contradictions.py",  # 13 contradicting study files: 16 s
     "tests/analyses/replication/test_manifest.py",  # studies evolved and reported twice: 12 s
     "tests/landscape/test_exactness.py",  # the biped's bits across processes
+    "tests/evolve/test_replay.py",  # a committed set-4 archive replayed whole (37 biped simulations)
     "tests/landscape/test_mujoco.py",  # the biped in MuJoCo: check_problem for every run set, a held drive
     "tests/landscape/test_kernels.py",  # the golden and exactness tests again under six BLAS/SIMD variants
     "tests/evolve/test_exact.py",  # a run's bits on every executor
