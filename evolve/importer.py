@@ -258,3 +258,25 @@ def import_lineage(source: str | Path, problem: Any, db: str | Path, *, fmt: str
     con.close()
     return Imported(store=str(db), source=str(path), format=kind, sha256=digest, individuals=len(rows),
                     runs=plan["last"], crossover_then_mutation=plan["both"])
+
+
+def imported_operators(path: str | Path, ids: Sequence[int]) -> dict[int, dict[str, Any]]:
+    """What an imported store says of these individuals' making (operators, crossover points, mutated loci).
+
+    Empty for a store that was not imported (it has no ``imported`` table).
+    """
+    con = open_store(path, mode="read")
+    try:
+        if con.execute("SELECT 1 FROM sqlite_master WHERE name = 'imported'").fetchone() is None:
+            return {}
+        out = {}
+        for i in ids:
+            row = con.execute("SELECT source_id, operators, crossover_points, mutated_loci FROM imported "
+                              "WHERE individual = ?", (int(i),)).fetchone()
+            if row is not None:
+                out[int(i)] = {"source_id": row[0], "operators": json.loads(row[1]),
+                               "crossover_points": None if row[2] is None else json.loads(row[2]),
+                               "mutated_loci": None if row[3] is None else json.loads(row[3])}
+        return out
+    finally:
+        con.close()

@@ -9,6 +9,7 @@ from typing import Any
 from analyses.cli.args import check_stores, run_set
 from analyses.cli.runs import reported
 from analyses.selection import in_run_set, open_lineage
+from evolve.importer import imported_operators
 from evolve.lineage import Individual, Lineage
 from landscape.problem import SUMMARY_COLUMNS
 
@@ -48,8 +49,17 @@ def ancestry_steps(lineage: Lineage, individual_id: int) -> list[dict[str, Any]]
 def _operator(s: dict[str, Any]) -> str:
     if s["origin"] == "initial":
         return "initial"
+    made = s.get("imported") or {}
     if s["origin"] == "crossover":
-        return f"crossover {s['parent1']} x {s['parent2']} at {s['crossover_point']}"
+        points = made.get("crossover_points")
+        at = (f" at {s['crossover_point']}" if s["crossover_point"] is not None else
+              f" at {', '.join(map(str, points))}" if points else "")
+        then = ""
+        if "mutation" in made.get("operators", ()):
+            loci = made.get("mutated_loci")
+            then = " then mutation" + ("" if loci is None else f" ({len(loci)} {'locus' if len(loci) == 1 else 'loci'}"
+                                       f"{': ' + ', '.join(map(str, loci)) if loci else ''})")
+        return f"crossover {s['parent1']} x {s['parent2']}{at}{then}"
     n = len(s["mutations"])
     return f"mutation of {s['parent1']} ({n} {'locus' if n == 1 else 'loci'})"
 
@@ -79,6 +89,10 @@ def run(args: argparse.Namespace) -> int:
     with open_lineage(args.db, args.run_set) as lin:
         in_run_set(lin, lin.individual(args.individual), args.run_set)
         steps = ancestry_steps(lin, args.individual)
+        made = imported_operators(args.db, [s["individual"] for s in steps])  # a lineage from another EA
+        for s in steps:
+            if s["individual"] in made:
+                s["imported"] = made[s["individual"]]
         columns = reported(lin, [lin.individual(args.individual).run])[1]
     if args.json:
         print(json.dumps(steps, indent=2))

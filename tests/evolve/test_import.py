@@ -143,3 +143,13 @@ def test_the_cli_imports_and_knocks_out(tmp_path, capsys):
     event = json.loads(capsys.readouterr().out)
     assert event["origin"] == "crossover" and event["parent1"] == 2 and event["parent2"] == 3
     assert event["child_fitness"] == pytest.approx(_lineage()[6]["fitness"], abs=0)
+
+
+def test_lineage_says_a_child_was_made_by_crossover_then_mutation(tmp_path, capsys):
+    db = str(tmp_path / "x.db")
+    import_lineage(_write(tmp_path / "l.jsonl", _lineage()), _problem(), db)
+    assert main(["lineage", db, "--individual", "7"]) == 0
+    out = capsys.readouterr().out
+    assert "crossover 2 x 3 then mutation (1 locus: 3)" in out and "halt" not in out
+    assert main(["lineage", db, "--individual", "5"]) == 0
+    assert "crossover 0 x 1 at 2\n" in capsys.readouterr().out
