@@ -1,5 +1,7 @@
 """The golden, fixed-order and exactness tests under every BLAS kernel and with numpy's SIMD off.
 
+(The exactness test that starts a process of its own runs once, in the suite itself.)
+
 The evaluation path calls no BLAS (:mod:`landscape.fixed_order`), so the kernel OpenBLAS picks
 for the CPU, or ``OPENBLAS_CORETYPE`` forces, must change no bit. Each variant runs those tests
 in a fresh process; SkylakeX is forced even on a CPU without AVX-512 (a path that called BLAS
@@ -30,7 +32,9 @@ _VARIANTS = {
 def test_the_bits_do_not_depend_on_the_kernel(variant):
     env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES")}
     env.update(_VARIANTS[variant])
-    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *_FILES], cwd=_ROOT,
+    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *_FILES, "--deselect",
+                           "tests/landscape/test_exactness.py::test_another_problem_instance_and_another_process_agree"],
+                          cwd=_ROOT,
                           env=env, capture_output=True, text=True, timeout=1800)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
     assert " passed" in done.stdout and "failed" not in done.stdout
