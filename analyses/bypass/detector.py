@@ -23,10 +23,10 @@ ends lower than the straight line it started from reports the line. Two searches
   ``bypass`` verdict thus says that along the best controller path found, *this one included*, the
   body lowers the barrier; a free path whose controller crosses as well without the body makes the
   frozen barrier as low, so the verdict is "control path high" or "barrier in both". The tolerance
-  also gets a **noise margin**: ``sigma * sqrt(2 ln n)``, with ``sigma`` how far 8 one-gene steps
+  also gets a **noise margin** (:func:`noise_margin`), from ``sigma``, how far 8 one-gene steps
   of 1e-4 move fitness at A and at B (:func:`~analyses.bypass.follow.jitter`, about 0 on a
-  smooth landscape) and ``n`` the longest profile's points, since the lowest of n draws of a
-  chaotic fitness falls about that far below its level.
+  smooth landscape): the lowest of n draws of a chaotic fitness falls further below its level
+  the more draws, so profiles of different lengths differ with no difference in the landscape.
 
 **Barrier.** For a path's profile ``f`` with endpoint fitness ``f_A`` and ``f_B``: the barrier is
 ``max(0, min(f_A, f_B) - low(f))``, how far the path dips below its lower endpoint; the
@@ -47,6 +47,7 @@ offset common to the whole landscape (a sum over 63 loci, say) does not inflate.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -75,6 +76,19 @@ class Barrier:
     below_lower: float
     below_mean: float
     low: float
+
+
+def noise_margin(noise: float, longest: int, shortest: int) -> float:
+    """How far two profiles' minima of a chaotic fitness may differ with no difference in the landscape.
+
+    The lowest of n normal draws of standard deviation ``noise`` lies about ``noise * sqrt(2 ln n)``
+    below their mean, with a spread of about 0.6 ``noise`` for the difference of two such minima;
+    so profiles of ``longest`` and ``shortest`` points differ by up to
+    ``noise * (sqrt(2 ln longest) - sqrt(2 ln shortest) + 1.2)`` (the bias and two spreads).
+    """
+    if noise <= 0:
+        return 0.0
+    return noise * (math.sqrt(2 * math.log(max(longest, 2))) - math.sqrt(2 * math.log(max(shortest, 2))) + 1.2)
 
 
 def check_quantile(quantile: float) -> None:
@@ -123,8 +137,7 @@ class Detection:
         search: ``body`` or ``random``.
         decision: The rule, the barriers it compared, the difference and its interval.
         noise: How far tiny steps move fitness at A and B (a standard deviation; the follow search only).
-        margin: What the verdict adds to the tolerance for it: ``noise * sqrt(2 ln n)``, n the
-            longest profile's points.
+        margin: What the verdict adds to the tolerance for it (:func:`noise_margin`).
     """
 
     verdict: BypassVerdict
@@ -257,7 +270,7 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
         if measure is not None:
             search_noise, spent = jitter(evaluator, [a, b], seed=seed)
             used += spent
-    longest = len(straight.fitness)
+    longest = shortest = len(straight.fitness)
     for r in range(replicates):
         frozen = best_path(evaluator, a, b, space="frozen", settings=s, seed=seed + r)
         used += frozen.evaluations
@@ -292,14 +305,13 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
             frozen_value, found["frozen"][-1] = m.barrier(projected), projected
         free_value = min(m.barrier(free_measured), straight_barrier)
         longest = max(longest, len(measured.fitness), len(free_measured.fitness))
+        shortest = min(shortest, len(measured.fitness), len(free_measured.fitness))
         if search != "random" and frozen_value < free_value:  # a frozen path is a free path too
             free_value, found["free"][-1] = frozen_value, replace(found["frozen"][-1], space="free")
         barriers["frozen"].append(frozen_value)
         barriers["free"].append(free_value)
     best = {space: found[space][int(np.argmin(barriers[space]))] for space in found}
-    # a chaotic fitness: the lowest of n draws falls about noise * sqrt(2 ln n) below the level, so two
-    # profiles of different lengths differ by that much with no difference in the landscape
-    margin = noise * float(np.sqrt(2 * np.log(max(longest, 2))))
+    margin = noise_margin(noise, longest, shortest)
     decision = decide(barriers["frozen"], barriers["free"], rule=rule, tolerance=tol + margin, lower=min(fa, fb),
                       alpha=alpha, seed=seed)
     frozen_med, free_med = float(np.median(barriers["frozen"])), float(np.median(barriers["free"]))
