@@ -161,7 +161,8 @@ class Simulator:
         n_steps = cfg.max_steps if max_steps is None else max_steps
         if cfg.engine == "mujoco":
             if observer is not None:
-                raise InputError("filming uses pybullet's renderer; an evaluation under the mujoco engine cannot be filmed yet")
+                raise InputError("filming uses pybullet's renderer; an evaluation under the mujoco engine cannot be "
+                                 "filmed yet")
             from landscape.biped.mujoco_world import world_at  # mujoco is an optional extra
 
             world = world_at(morphology, cfg, start)
