@@ -110,3 +110,15 @@ def test_bad_settings_are_one_line():
         FollowSettings(sobol_max=1000)
     with pytest.raises(InputError, match="step_min"):
         FollowSettings(step=0.5, step_max=0.1)
+
+
+def test_the_noise_margin_grows_with_the_noise_and_the_profiles_lengths():
+    from analyses.bypass.detector import noise_margin
+
+    assert noise_margin(0.0, 2000, 40) == 0.0  # a smooth fitness: the tolerance alone
+    assert noise_margin(0.2, 100, 100) == pytest.approx(0.24)  # equal lengths: two spreads of the minima
+    assert noise_margin(0.2, 2000, 40) > noise_margin(0.2, 200, 40) > noise_margin(0.2, 40, 40)
+    # the difference of the minima of 2,000 and 40 normal draws, measured, stays within it in 95 % of draws
+    rng = np.random.default_rng(0)
+    gaps = rng.normal(0, 0.2, (2000, 2000)).min(axis=1) - rng.normal(0, 0.2, (2000, 40)).min(axis=1)
+    assert np.quantile(-gaps, 0.95) < noise_margin(0.2, 2000, 40) < np.quantile(-gaps, 0.995)
