@@ -59,13 +59,16 @@ TARGET_RATE, FALSE_MAX = 0.9, 0.05
 """What a validated budget must reach: right in 90 % of bypasses, a false bypass in at most 5 %."""
 
 
-VALIDATED = {"body": 790, "random": None}
+VALIDATED = {"body": 790, "random": None, "follow": 2961}
 """The smallest budget a path search at which the power curve in ``docs/bypass.md`` found each search
 right in at least 90 % of seeds, with at most 5 % false bypasses, at that budget and every larger one
 (at its detector's replicates): 790 a path is the new detector's share of 5,000 evaluations a
-detection (:func:`path_budget`); ``None``: at no budget measured (the random search, up to 20,000)."""
+detection (:func:`path_budget`); ``None``: at no budget measured (the random search, up to 20,000).
+The follow search's 2,961 is its share of 20,000, the one budget measured on the widened family
+(issue 29: a crest bent 3 widths, 18 of 20, no false bypass on its control twin; docs/bypass.md
+has the other cases, where the geometry lets any search see at all)."""
 
-VALIDATED_REPLICATES = {"body": 3, "random": 5}
+VALIDATED_REPLICATES = {"body": 3, "random": 5, "follow": 3}
 
 MEASURED_RIGHT = {
     3: {290: (0, 20), 790: (20, 20), 1623: (20, 20), 3290: (20, 20)},

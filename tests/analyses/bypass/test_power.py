@@ -106,3 +106,10 @@ def test_case_rows_give_detection_on_the_bypass_and_false_bypass_on_the_twins():
     assert family_label({}) == "defaults"
     with pytest.raises(InputError, match="without trials"):
         case_rows([{"family": {}, "trials": []}])
+
+
+def test_the_follow_search_is_warned_of_below_its_share_of_20000():
+    warning = budget_warning(1000, 3, "follow")
+    assert warning is not None and "follow search" in warning and "2961 x 3" in warning
+    assert budget_warning(2961, 3, "follow") is None
+    assert DETECTORS["follow"].search == "follow" and path_budget(20000, DETECTORS["follow"]) == 2961
