@@ -78,8 +78,8 @@ def test_a_csv_lineage_imports_as_its_json_lines_twin(tmp_path):
     lines = ["id,generation,parents,operators,genome,fitness,populations,crossover_points"]
     for r in rows:
         cells = [r["id"], r["generation"], " ".join(map(str, r.get("parents", []))), " ".join(r.get("operators", [])),
-                 " ".join(repr(float(x)) for x in r["genome"]), repr(r["fitness"]), " ".join(map(str, r["populations"])),
-                 " ".join(map(str, r.get("crossover_points", [])))]
+                 " ".join(repr(float(x)) for x in r["genome"]), repr(r["fitness"]),
+                 " ".join(map(str, r["populations"])), " ".join(map(str, r.get("crossover_points", [])))]
         lines.append(",".join(map(str, cells)))
     (tmp_path / "l.csv").write_text("\n".join(lines) + "\n")
     import_lineage(tmp_path / "l.csv", _problem(), tmp_path / "c.db")
