@@ -59,7 +59,8 @@ def _study_cases() -> list[tuple[str, ...]]:
     out: list[tuple[str, ...]] = []
     for name in study_variants():
         for command in STUDY_COMMANDS:
-            if name in FOLDER_VARIANTS and command == ("study", "digest"):
+            if (name in FOLDER_VARIANTS and command == ("study", "digest")) or (
+                    name in READ_ONLY and command != ("study", "run")):  # a reader may read a read-only folder
                 continue
             out.append((*command, f"studies/{name}.toml"))
     out += [("study", "run", "studies/base.toml", "--max-runs", "0"), ("study", "run", "studies/base.toml",

@@ -118,3 +118,18 @@ def test_a_study_whose_folder_is_a_file_is_refused_before_any_run(capsys, tmp_pa
     code, out, err = run(capsys, "study", verb, str(study))
     assert code == 2 and one_line_error(err) and re.search(message, err) and not out, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["afile", "study.toml"]
+
+
+def test_study_run_says_which_users_module_its_runs_import(capsys, tmp_path, monkeypatch):
+    from analyses.cli.badinput_studies import BASE
+    from analyses.cli.study import say_imports
+    from evolve.study_file import read_study
+
+    (tmp_path / "sweep_probe_mod.py").write_text("raise SystemExit(3)\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    study = tmp_path / "study.toml"
+    study.write_text(BASE.replace('problem = {factory = "bypass", args = {n_control = 3}}',
+                                  'problem = {factory = "sweep_probe_mod:make"}'))
+    say_imports(read_study(study))  # read, and said; never imported (it would exit)
+    err = capsys.readouterr().err
+    assert "set a's problem imports the user's module 'sweep_probe_mod' when its runs are built" in err
