@@ -55,6 +55,9 @@ DETECTORS = {"old": DetectorSpec("old", "random", "median", 5), "new": DetectorS
              "follow": DetectorSpec("follow", "follow", "best", 3)}
 """The detectors the power curve compares."""
 
+DEFAULT_KINDS = ("ridge", "control", "none")
+"""The members a power curve tries unless told: issue 20's three (the split twin is asked for by name)."""
+
 TARGET_RATE, FALSE_MAX = 0.9, 0.05
 """What a validated budget must reach: right in 90 % of bypasses, a false bypass in at most 5 %."""
 
@@ -300,7 +303,7 @@ def family_problem(family: dict[str, Any], kind: str, seed: int) -> Any:
 
 
 def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequence[int],
-                detectors: Sequence[str] = ("old", "new"), kinds: Sequence[str] = KINDS,
+                detectors: Sequence[str] = ("old", "new"), kinds: Sequence[str] = DEFAULT_KINDS,
                 progress: Callable[[Trial], None] | None = None, starts: int | None = None,
                 measure_starts: int | None = None) -> PowerCurve:
     """Every detector at every budget on every member of every seed: the trials and their summary.

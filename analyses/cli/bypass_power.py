@@ -183,7 +183,7 @@ def _collect(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape bypass-power``."""
-    from analyses.bypass.power import DETECTORS
+    from analyses.bypass.power import DEFAULT_KINDS, DETECTORS
     from landscape.synthetic import KINDS
 
     p = sub.add_parser("bypass-power", help="the bypass detectors' power curves on synthetic bypass landscapes",
@@ -199,11 +199,12 @@ def add_command(sub: Any) -> None:
     p.add_argument("--first-seed", type=non_negative, default=0, help="the first seed (default 0)")
     p.add_argument("--budgets", type=_budgets, default=(2000, 5000, 10000, 20000), metavar="EVALS,...",
                    help="evaluations a detection, both spaces and every replicate (default 2000,5000,10000,20000)")
-    p.add_argument("--detector", type=_names("detectors", tuple(DETECTORS)), default=tuple(DETECTORS),
+    p.add_argument("--detector", type=_names("detectors", tuple(DETECTORS)), default=("old", "new"),
                    metavar="NAME,...", help="old (issue 13's random steps, median rule), new (the body's curve, best "
-                   "replicate), or both (default)")
-    p.add_argument("--kinds", type=_names("kinds", KINDS), default=KINDS, metavar="KIND,...",
-                   help="landscapes of each seed (default ridge,control,none)")
+                   "replicate), follow (issue 29's: the controller corrected, the guard, a noise margin); default "
+                   "old,new")
+    p.add_argument("--kinds", type=_names("kinds", KINDS), default=DEFAULT_KINDS, metavar="KIND,...",
+                   help="landscapes of each seed: ridge, control, none, split (default ridge,control,none)")
     p.add_argument("--starts", type=count("starts", 1000), metavar="K", help="search on the family smoothed "
                    "over K starts (its white noise the lower median of K deviates)")
     p.add_argument("--measure-starts", type=count("starts", 1000), metavar="K", help="profile the paths found on "
