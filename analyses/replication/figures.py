@@ -92,7 +92,7 @@ def draw_body_distances(ax: Axes, runs: Sequence[ArchivedRun], names: Sequence[s
         best = np.array([abs(r.body_genes[j]) / 2 for r in runs])
         ax.scatter(j + rng.uniform(-0.12, 0.12, best.size), best, color=colour(label), s=18, zorder=3,
                    label="final bests" if j == 0 else None)
-    ax.plot([], [], color="0.5", label="final populations (boxes)")
+    ax.plot([], [], color="0.5", label="final populations, runs pooled (boxes)")
     ax.set_xticks(np.arange(n), [x.replace("_", " ") for x in names], rotation=20, ha="right", fontsize=8)
     ax.set_ylim(0, 0.6)  # nothing lies beyond 0.5 (a range's end): the legend goes above it
     ax.axhline(0.5, color="0.7", ls=":", lw=1)

@@ -232,8 +232,10 @@ def _bodies(result: Replication) -> list[str]:
     if not lines:
         return []
     return ["## H2: do variable bodies stay near the default?", "",
-            "Described, not tested: each set's final bests and, in brackets, every individual of its final "
-            "populations pooled.", "", *lines, "", "![bodies](bodies.png)", ""]
+            "Described here (tested under the paper's other claims): each set's final bests and, in brackets, "
+            "every individual of its final populations pooled over runs; each population converges tightly, so "
+            "the pooled boxes of `bodies.png` show mostly the spread between runs.", "", *lines, "",
+            "![bodies](bodies.png)", ""]
 
 
 def _knockouts(result: Replication) -> list[str]:
