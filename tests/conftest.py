@@ -58,6 +58,7 @@ SLOW_MODULES = (
     "tests/evolve/test_study.py",  # 50 s over 17 tests, measured at load 7-150
     "tests/analyses/cli/test_own_problem.py",  # two problems through 12 commands: 77-85 s each at load 15
     "tests/evolve/test_import_docs.py",  # docs/import.md's DEAP run, import and knockout: 80 s at load 15
+    "tests/analyses/cli/test_your_own_problem_guide.py",  # docs/your-own-problem.md's 13 commands: 546 s at load 17
 )
 """Modules whose every test is slow."""
 
