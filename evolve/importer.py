@@ -280,3 +280,13 @@ def imported_operators(path: str | Path, ids: Sequence[int]) -> dict[int, dict[s
         return out
     finally:
         con.close()
+
+
+def imported_from(path: str | Path) -> dict[str, Any] | None:
+    """Where an imported store's lineage came from (``meta.imported_from``); ``None`` for a store evolved here."""
+    con = open_store(path, mode="read")
+    try:
+        row = con.execute("SELECT value FROM meta WHERE key = 'imported_from'").fetchone()
+    finally:
+        con.close()
+    return None if row is None else json.loads(row[0])

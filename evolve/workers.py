@@ -24,9 +24,9 @@ from typing import Any
 import numpy as np
 
 from landscape.errors import InputError
+from landscape.evaluation import Evaluation
 from landscape.genome import GENE_HIGH, GENE_LOW
 from landscape.numerics import numerics_floor
-from landscape.evaluation import Evaluation
 from landscape.problem import Problem
 from landscape.registry import normalize, rebuild
 

@@ -44,6 +44,14 @@ def run(args: argparse.Namespace) -> int:
 
     check_stores(args.db, run_set=args.run_set)
     check_archive_stats(args.db)
+    from evolve.importer import imported_from
+
+    for path in args.db:
+        source = imported_from(path)
+        if source is not None:
+            raise InputError(f"{path} is a lineage imported from {source['file']}: it has no GA config or evaluation "
+                             "time of this toolkit's to report; read it with runs, lineage, knockout, walks, project "
+                             "or stn")
     check_output(args.out, directory=True)
     command = command_line() if args.record_command else None
     report = evolution_report(args.db, run_set=args.run_set)  # everything computed; then only written

@@ -54,7 +54,7 @@ def test_a_run_is_not_continued_on_another_floor(tmp_path, monkeypatch):
     before = dump(path)
     monkeypatch.setattr(evolve.runs, "numerics_floor", lambda: "libm 0123456789ab")
     con = open_store(path, mode="append")
-    with pytest.raises(InputError, match="run 0 was evolved on numerics .* resume it on a machine of its floor"):
+    with pytest.raises(InputError, match=r"run 0 was evolved on numerics .* resume it on a machine of its floor"):
         evolve.runs.evolve_runs(con, [0], lambda p: SerialExecutor(p))
     con.close()
     assert dump(path) == before
@@ -79,7 +79,8 @@ seeds = [1]
 
 def test_a_study_pinned_to_another_floor_is_refused_before_any_run(tmp_path):
     f = tmp_path / "s.toml"
-    f.write_text(_STUDY.format(numerics=f'numerics = "{PLAIN_FLOOR if numerics_floor() != PLAIN_FLOOR else FMA_FLOOR}"'))
+    other = PLAIN_FLOOR if numerics_floor() != PLAIN_FLOOR else FMA_FLOOR
+    f.write_text(_STUDY.format(numerics=f'numerics = "{other}"'))
     study = read_study(f)
     with pytest.raises(InputError, match="this machine evaluates on numerics"):
         evolve.study.run_study(study, lambda p: SerialExecutor(p))

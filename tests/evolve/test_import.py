@@ -153,3 +153,13 @@ def test_lineage_says_a_child_was_made_by_crossover_then_mutation(tmp_path, caps
     assert "crossover 2 x 3 then mutation (1 locus: 3)" in out and "halt" not in out
     assert main(["lineage", db, "--individual", "5"]) == 0
     assert "crossover 0 x 1 at 2\n" in capsys.readouterr().out
+
+
+def test_an_imported_store_is_read_by_walks_and_refused_by_the_evolution_report(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    import_lineage(_write(tmp_path / "l.jsonl", _lineage()), _problem(), "x.db")
+    assert main(["walks", "--store", "x.db", "--final-bests", "--length", "3"]) == 0
+    capsys.readouterr()
+    assert main(["report-evolution", "x.db", "--out", "ev"]) == 2
+    err = capsys.readouterr().err
+    assert one_line_error(err) and "imported from l.jsonl" in err and not (tmp_path / "ev").exists()

@@ -33,7 +33,7 @@ def test_replay_refuses_the_same_file_for_the_film_and_the_path(tmp_path, monkey
     with pytest.raises(InputError, match="--animation and --trajectory name the same file"):
         replay.check_outputs(_film_args(trajectory="./x.gif"))
     (tmp_path / "s.db").write_bytes(b"")
-    with pytest.raises(InputError, match="--trajectory s.db is the store being replayed"):
+    with pytest.raises(InputError, match=r"--trajectory s\.db is the store being replayed"):
         replay.check_outputs(_film_args(animation=None, trajectory="s.db"))
     replay.check_outputs(_film_args(trajectory="x.csv"))
 
