@@ -42,7 +42,15 @@ EXIT_USAGE = 2
 
 
 class Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose errors are one line."""
+    """An ArgumentParser whose errors are one line, and which takes flags only by their exact names.
+
+    ``allow_abbrev=False``: argparse would take ``--walk`` for ``--walks``, so a typo or a flag of
+    another command ran with a meaning nobody typed.
+    """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str) -> NoReturn:
         """Prints the usage error as one line and exits 2."""

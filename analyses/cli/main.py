@@ -116,6 +116,17 @@ def remedy(message: str, flags: set[str]) -> str:
     return message
 
 
+def interrupted(args: argparse.Namespace) -> str:
+    """What a Ctrl-C lost, and how ``--cache`` keeps it, for a command that has the flag."""
+    if not hasattr(args, "cache"):
+        return "interrupted; nothing it computed was kept and what it was writing is incomplete: run it again"
+    if args.cache is None:
+        return ("interrupted; the evaluations done so far were in memory only and are lost, and what it was writing "
+                "is incomplete: pass --cache FILE to keep evaluations, so that a rerun does not simulate them again")
+    return (f"interrupted; what it was writing is incomplete, but the evaluations done so far are kept in "
+            f"{args.cache}: run the same command again and they are read from it, not simulated again")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Runs the command line; returns the exit status."""
     parser = build_parser()
@@ -135,7 +146,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        print(f"{prog}: interrupted", file=sys.stderr)
+        print(f"{prog}: {interrupted(args)}", file=sys.stderr)
         return 130
     except BrokenPipeError:
         return 0

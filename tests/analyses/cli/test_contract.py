@@ -1,0 +1,62 @@
+"""The command contract: exact flag names, and a Ctrl-C that says what it lost and how --cache keeps it."""
+
+import sqlite3
+
+import pytest
+
+from analyses.cli.main import build_parser
+from tests.analyses.helpers import run
+
+
+def test_a_flag_is_taken_only_by_its_exact_name(capsys):
+    with pytest.raises(SystemExit) as exc:
+        build_parser().parse_args(["walks", "--walk", "3"])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and "unrecognized arguments: --walk 3" in err
+    assert build_parser().parse_args(["walks", "--walks", "3"]).walks == 3
+
+
+def test_every_command_refuses_abbreviations():
+    parser = build_parser()
+    commands = next(a for a in parser._actions if a.dest == "command").choices
+    for name, sub in commands.items():
+        assert not sub.allow_abbrev, name
+
+
+def _interrupt(*_args, **_kwargs):
+    raise KeyboardInterrupt
+
+
+WALK = ["walks", "--problem", "bypass", "--walks", "2", "--length", "30", "--workers", "1"]
+
+
+def test_ctrl_c_without_cache_says_the_evaluations_are_lost_and_names_cache(capsys, monkeypatch):
+    monkeypatch.setattr("analyses.walks.study.spread", _interrupt)  # after the walks, before any output
+    code, out, err = run(capsys, *WALK)
+    assert code == 130 and out == ""
+    assert "in memory only and are lost" in err and "pass --cache FILE" in err
+
+
+def test_ctrl_c_with_cache_keeps_the_evaluations_and_a_rerun_simulates_none(capsys, monkeypatch, tmp_path):
+    cache = tmp_path / "c.db"
+    monkeypatch.setattr("analyses.walks.study.spread", _interrupt)
+    code, _, err = run(capsys, *WALK, "--cache", str(cache))
+    assert code == 130 and f"kept in {cache}" in err and "--cache FILE" not in err
+    with sqlite3.connect(cache) as con:
+        kept = con.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
+    assert kept > 2 * 31  # the walks finished: their distinct genomes, over both spaces
+    monkeypatch.undo()
+    calls = []
+    monkeypatch.setattr("evolve.evaluator.Evaluator._simulate",
+                        lambda self, genomes, trajectory: calls.append(genomes))  # a rerun simulates nothing
+    code, out, _ = run(capsys, *WALK, "--cache", str(cache))
+    assert code == 0 and not calls and "bypass" in out
+
+
+def test_ctrl_c_of_a_command_without_cache_says_nothing_was_kept(capsys, monkeypatch, tmp_path):
+    store = tmp_path / "s.db"
+    assert run(capsys, "evolve", "--problem", "bypass", "--population", "10", "--generations", "1", "--workers", "1",
+               "--db", str(store))[0] == 0
+    monkeypatch.setattr("analyses.cli.lineage.format_steps", _interrupt)
+    code, _, err = run(capsys, "lineage", str(store), "--individual", "12")
+    assert code == 130 and "nothing it computed was kept" in err and "--cache" not in err
