@@ -36,6 +36,7 @@ from analyses.cli import (
     smoothing,
     stn,
     study,
+    test_bypass,
     walks,
 )
 from analyses.cli.args import EXIT_USAGE, Parser
@@ -45,8 +46,8 @@ from evolve.provenance import versions
 from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, import_lineage, runs, replay, lineage, bench, compare, report_evolution, knockout,
-            robustness, smoothing, walks, project, bypass, bypass_power, report_landscape, report_networks, lon, stn,
-            study, report_replication, report, backup)
+            robustness, smoothing, walks, project, bypass, bypass_power, test_bypass, report_landscape, report_networks,
+            lon, stn, study, report_replication, report, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

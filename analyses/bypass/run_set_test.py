@@ -1,0 +1,394 @@
+"""One bypass verdict a run set: the detector over its pairs, the share that hold a bypass, and set against set.
+
+For each run set of the stores (:mod:`analyses.bypass.run_set_pairs`: parent and child of
+body-editing best-so-far improvements, final bests of different runs), every pair gets the
+detector's verdict (:func:`analyses.bypass.detector.detect`, on the landscape searched, ``starts``,
+and measured, ``measure_starts``, as ``landscape bypass`` runs it), and the run set one verdict:
+
+- the **share** of pairs that hold a bypass, bounded above at a stated joint confidence, and the
+  test that some pairs hold one, with the share it could detect (:mod:`analyses.bypass.share`);
+- the **paired effect**: frozen minus free barrier relative to the lower endpoint, its median over
+  pairs with a bootstrap interval, and the one-sided Wilcoxon test of the barriers with r_rb
+  (:func:`analyses.bypass.pairs.pairs_test`);
+- **set against set** (the first two run sets in order: set 2 against set 4, where the paper
+  expects bypasses in set 2 and fewer in set 4): Fisher's exact test on the verdicts and a
+  Mann-Whitney test on the relative differences, both one-sided.
+
+The detection rate a share is bounded with is the power curve's for the run set's body size and
+budget (:func:`analyses.bypass.power.detection_rate`), or one given. The budget defaults, run set
+by run set, to the one the power curve validated for that body (:func:`~analyses.bypass.power.validated_budget`).
+:func:`plan_bypass_test` chooses the pairs and counts and times the work (cut to ``minutes``
+when given); :func:`run_bypass_test` evaluates, and writes nothing.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import stats
+
+from analyses.budget.counts import detection_evaluations
+from analyses.budget.plan import Plan, time_problem, workers_of
+from analyses.bypass.align import align_hidden
+from analyses.bypass.detector import SEARCHES, Detection, check_quantile, detect
+from analyses.bypass.pairs import PairsTest, pairs_test
+from analyses.bypass.path import PathSettings
+from analyses.bypass.power import FALSE_MAX, budget_warning, detection_rate, validated_budget
+from analyses.bypass.run_set_pairs import PairChoice, RunSet, read_run_sets
+from analyses.bypass.share import ShareBound, share_bound
+from analyses.output.progress import duration_text
+from analyses.stats.bootstrap import median_interval
+from analyses.stats.two_groups import GroupComparison, compare_groups
+from analyses.walks.smoothing import smoothed
+from evolve.cache import MEMORY, EvaluationCache
+from evolve.evaluator import Evaluator
+from evolve.executors import Where
+from landscape.bounds import MAX_STARTS
+from landscape.errors import InputError
+from landscape.problem import Problem
+
+FALLBACK_BUDGET = 1000
+"""The budget a path where the power curve validated none for the search and body (``landscape bypass``'s default)."""
+
+
+@dataclass(frozen=True)
+class BypassTestSettings:
+    """The flags of ``landscape test-bypass``: what is tested, on which landscape, at which confidence.
+
+    Attributes:
+        improvements: Most body-editing improvements a run set (taken run by run in turns).
+        finals: Most pairs of final bests of different runs a run set.
+        budget: Evaluations a path search (None: the validated budget for each run set's body).
+        replicates: Path searches a space and pair.
+        search: The detector's free search (``body``, ``follow``, ``random``).
+        starts: Search on the problem scored over this many starts (1: as the store's).
+        measure_starts: Profile the paths over this many starts (None: on the searched problem).
+        quantile: The profile's low point (0: its minimum).
+        confidence: The joint confidence of the share's bound.
+        alpha: The level of every test, and one minus the confidence of every interval.
+        false_rate: The false-bypass rate the test that some pairs hold a bypass is against.
+        detection: ``(right, tried)`` to bound the share with instead of the power curve's.
+        minutes: The time available: fewer pairs a run set (as many in each) so that the plan fits.
+        seed: The first search's seed.
+    """
+
+    improvements: int = 10
+    finals: int = 5
+    budget: int | None = None
+    replicates: int = 3
+    search: str = "body"
+    starts: int = 1
+    measure_starts: int | None = None
+    quantile: float = 0.0
+    confidence: float = 0.95
+    alpha: float = 0.05
+    false_rate: float = FALSE_MAX
+    detection: tuple[int, int] | None = None
+    minutes: float | None = None
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        """Refuses every value out of range, before any store is read.
+
+        Raises:
+            InputError: Naming the setting, the value and what it takes.
+        """
+        for name, k in (("--starts", self.starts), ("--measure-starts", self.measure_starts)):
+            if k is not None and not 1 <= k <= MAX_STARTS:
+                raise InputError(f"{name} {k}: expected 1 to {MAX_STARTS:,} starts (K times the cost)")
+        if self.improvements < 0 or self.finals < 0 or self.improvements + self.finals == 0:
+            raise InputError(f"--improvements {self.improvements} and --final-pairs {self.finals}: expected 0 or more "
+                             "of each, and at least one pair a run set")
+        if self.budget is not None and self.budget < 1:
+            raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
+        if self.replicates < 1:
+            raise InputError(f"--replicates {self.replicates}: expected at least 1")
+        if self.search not in SEARCHES:
+            raise InputError(f"--search {self.search!r}: expected one of {', '.join(SEARCHES)}")
+        check_quantile(self.quantile)
+        for name, p in (("--confidence", self.confidence), ("--alpha", self.alpha),
+                        ("--false-rate", self.false_rate)):
+            if not 0 < p < 1:
+                raise InputError(f"{name} {p}: expected a number strictly between 0 and 1")
+        if self.detection is not None and not 0 <= self.detection[0] <= self.detection[1] >= 1:
+            raise InputError(f"--detection {self.detection[0]}/{self.detection[1]}: expected RIGHT/TRIED, at least 1 "
+                             "tried and at most all right")
+        if self.minutes is not None and not self.minutes > 0:
+            raise InputError(f"--minutes {self.minutes}: expected a positive time")
+
+
+@dataclass(frozen=True)
+class RunSetPlan:
+    """One run set's share of the work.
+
+    Attributes:
+        run_set: The run set and its candidate pairs.
+        searched: The problem the paths are searched on.
+        measured: The problem they are profiled on (None: the searched one).
+        budget: Evaluations a path search.
+        rate: The detection rate its share is bounded with (None: none measured).
+        pairs: The pairs to test.
+        per_pair: ``(search, profile)`` evaluations a pair (:func:`analyses.budget.detection_evaluations`).
+        seconds: Seconds a pair, timed here on its genomes (None: untimed).
+    """
+
+    run_set: RunSet
+    searched: Problem = field(repr=False)
+    measured: Problem | None = field(repr=False)
+    budget: int
+    rate: tuple[int, int] | None
+    pairs: tuple[PairChoice, ...]
+    per_pair: tuple[int, int]
+    seconds: float | None
+
+    @property
+    def body_loci(self) -> int:
+        """The morphological loci of its problem (what the detector's power depends on)."""
+        return int(self.searched.layout.morphology_loci.size)
+
+    @property
+    def simulations(self) -> int:
+        """Single-start simulations of its pairs (an evaluation over K starts counted as K)."""
+        search, profile = self.per_pair
+        k_search = _starts(self.searched)
+        k_measure = _starts(self.measured) if self.measured is not None else k_search
+        return len(self.pairs) * (search * k_search + profile * k_measure)
+
+
+def _starts(problem: Problem) -> int:
+    physics = getattr(problem, "physics", None)
+    return int(physics().get("starts", 1)) if callable(physics) else 1
+
+
+@dataclass(frozen=True)
+class BypassTestPlan:
+    """What the test will do and spend, before it starts (``--dry-run`` prints it and stops).
+
+    Attributes:
+        settings: The settings.
+        run_sets: Each run set's plan, in order.
+        advice: The budget advisor's plan (evaluations, time, warnings).
+        cut: How many pairs a run set ``minutes`` allowed (None: no limit given).
+    """
+
+    settings: BypassTestSettings
+    run_sets: tuple[RunSetPlan, ...]
+    advice: Plan
+    cut: int | None = None
+
+
+def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run_sets: Sequence[int] = (),
+                     where: Where | None = None, timed: bool = True) -> BypassTestPlan:
+    """The run sets, their pairs, budgets and detection rates, and the work counted and timed.
+
+    Raises:
+        InputError: A run set whose runs are of two problems, one without a body, a K the
+            problem cannot take (not smoothable), no pair at all, or no pair within ``minutes``.
+    """
+    s, where = settings, where or Where()
+    plans = []
+    for rs in read_run_sets(stores, run_sets):
+        if rs.problem.layout.morphology_loci.size == 0:
+            raise InputError(f"{rs.name} ({rs.problem.name}) has no morphological locus: a fixed body has no bypass "
+                             "to test; give the stores of a run set with a body (the biped's 2 or 4)")
+        searched = smoothed(rs.problem, s.starts if s.starts > 1 else None)
+        measured = smoothed(rs.problem, s.measure_starts) if s.measure_starts is not None else None
+        loci = int(rs.problem.layout.morphology_loci.size)
+        budget = s.budget or validated_budget(s.search, loci) or FALLBACK_BUDGET
+        PathSettings(budget=budget).check_budget()
+        rate = s.detection or (detection_rate(loci, budget, s.replicates) if s.search == "body" else None)
+        pairs = rs.candidates(s.improvements, s.finals)
+        per_pair = detection_evaluations(budget, s.replicates, measured=measured is not None)
+        seconds = None
+        if timed and pairs:
+            genomes = [g for p in pairs[:2] for g in (p.a.genome, p.b.genome)]
+            t_search, _ = time_problem(searched, genomes)
+            t_measure = time_problem(measured, genomes)[0] if measured is not None else t_search
+            if t_search is not None and t_measure is not None:
+                seconds = (per_pair[0] * t_search + per_pair[1] * t_measure) / workers_of(where)
+        plans.append(RunSetPlan(rs, searched, measured, budget, rate, pairs, per_pair, seconds))
+    if not any(p.pairs for p in plans):
+        raise InputError("no pair to test: no run set holds a body-editing best-so-far improvement or two runs")
+    cut = None
+    if s.minutes is not None and all(p.seconds is not None for p in plans if p.pairs):
+        each = sum(p.seconds or 0.0 for p in plans if p.pairs)  # one pair of every run set
+        cut = int(s.minutes * 60 // each)
+        if cut < 1:
+            raise InputError(f"--minutes {s.minutes:g}: one pair of each run set takes about {duration_text(each)} "
+                             "here; give more time, fewer --starts or --measure-starts, or a smaller --budget")
+        plans = [RunSetPlan(p.run_set, p.searched, p.measured, p.budget, p.rate, p.pairs[:cut], p.per_pair, p.seconds)
+                 for p in plans]
+    return BypassTestPlan(s, tuple(plans), _advice(plans, s, where), cut)
+
+
+def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where) -> Plan:
+    from analyses.budget.power import pairs_warning
+
+    evaluations = sum(len(p.pairs) * sum(p.per_pair) for p in plans)
+    timed = [p for p in plans if p.seconds is not None and p.pairs]
+    seconds = (sum(len(p.pairs) * (p.seconds or 0.0) for p in timed) * workers_of(where) /
+               sum(len(p.pairs) * sum(p.per_pair) for p in timed)) if timed else None
+    warnings: list[str | None] = []
+    for p in plans:
+        line = budget_warning(p.budget, s.replicates, s.search, p.body_loci)
+        warnings.append(None if line is None else f"{p.run_set.name}: {line.removeprefix('warning: ')}")
+        warnings.append(pairs_warning(len(p.pairs), f" of {p.run_set.name}"))
+        if p.rate is None:
+            warnings.append(f"{p.run_set.name}: no detection rate measured for {p.body_loci} body loci at "
+                            f"{p.budget} x {s.replicates} ({s.search} search): its share has no bound")
+    return Plan(command="test-bypass", evaluations=evaluations, bound="about", seconds=seconds, timed=3 * len(timed),
+                timed_on="the pairs' stored genomes", workers=workers_of(where),
+                warnings=tuple(w for w in warnings if w))
+
+
+@dataclass(frozen=True)
+class PairResult:
+    """One pair's answer.
+
+    Attributes:
+        choice: The pair.
+        detection: The detector's answer.
+        aligned: Whether B's hidden neurons were relabelled to A's (the biped's controller).
+    """
+
+    choice: PairChoice
+    detection: Detection = field(repr=False)
+    aligned: bool
+
+
+@dataclass(frozen=True)
+class RunSetVerdict:
+    """One run set's verdict.
+
+    Attributes:
+        plan: Its plan (problem, budget, detection rate, pairs).
+        pairs: Each pair's answer, in order.
+        test: The share of bypass verdicts and the paired Wilcoxon test of the barriers.
+        bound: What the count allows about the share that hold a bypass (:class:`ShareBound`).
+        median_relative: Median over pairs of frozen minus free barrier over the lower endpoint.
+        interval: Its bootstrap interval over pairs (None under 3 pairs).
+        evaluations: Evaluations asked for.
+        minutes: Wall time.
+    """
+
+    plan: RunSetPlan
+    pairs: tuple[PairResult, ...]
+    test: PairsTest
+    bound: ShareBound
+    median_relative: float
+    interval: tuple[float, float] | None
+    evaluations: int
+    minutes: float
+
+    @property
+    def name(self) -> str:
+        """``run set 2``."""
+        return self.plan.run_set.name
+
+    def relative(self) -> list[float]:
+        """Each pair's frozen minus free barrier over its lower endpoint."""
+        return [r.detection.decision.relative if r.detection.decision is not None else 0.0 for r in self.pairs]
+
+
+@dataclass(frozen=True)
+class SetComparison:
+    """The first run set against the second (the paper: more bypasses in set 2 than in set 4).
+
+    Attributes:
+        first: The first run set's name.
+        second: The second's.
+        fisher_p: One-sided Fisher exact p that the first's share of bypass verdicts is larger.
+        relative: One-sided Mann-Whitney of the relative differences, first above second (None under 2 a set).
+        same_rate: Whether both shares were bounded with the same detection rate (else the raw
+            shares of verdicts do not compare like with like).
+    """
+
+    first: str
+    second: str
+    fisher_p: float
+    relative: GroupComparison | None
+    same_rate: bool
+
+
+@dataclass(frozen=True)
+class BypassTestResult:
+    """The verdicts of every run set, and the first two against each other.
+
+    Attributes:
+        stores: The stores read.
+        settings: The settings.
+        verdicts: One a run set with pairs, in order.
+        comparison: The first two run sets against each other (None with fewer than two).
+    """
+
+    stores: tuple[str, ...]
+    settings: BypassTestSettings
+    verdicts: tuple[RunSetVerdict, ...]
+    comparison: SetComparison | None
+
+    @property
+    def evaluations(self) -> int:
+        """Evaluations asked for, every run set."""
+        return sum(v.evaluations for v in self.verdicts)
+
+    @property
+    def minutes(self) -> float:
+        """Wall time, every run set."""
+        return sum(v.minutes for v in self.verdicts)
+
+
+def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, where: Where | None,
+             progress: Callable[[str], None] | None) -> RunSetVerdict:
+    started = time.perf_counter()
+    results = []
+    with Evaluator(plan.searched, cache, where=where) as ev, \
+            Evaluator(plan.measured or plan.searched, cache, where=where) as mv:
+        for k, choice in enumerate(plan.pairs):
+            if progress is not None:
+                progress(f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})")
+            al = align_hidden(plan.searched.layout, choice.a.genome, choice.b.genome)
+            d = detect(ev, choice.a.genome, al.genome, replicates=s.replicates,
+                       settings=PathSettings(budget=plan.budget), quantile=s.quantile, seed=s.seed, search=s.search,
+                       alpha=s.alpha, measure=mv if plan.measured is not None else None)
+            results.append(PairResult(choice, d, bool(al.applies)))
+    detections = [r.detection for r in results]
+    test = pairs_test(detections)
+    bound = share_bound(test.bypasses, test.pairs, rate=plan.rate, confidence=s.confidence, false_rate=s.false_rate,
+                        alpha=s.alpha)
+    relative = [d.decision.relative if d.decision is not None else 0.0 for d in detections]
+    low, high = median_interval(relative, seed=s.seed, confidence=1 - s.alpha)
+    return RunSetVerdict(plan, tuple(results), test, bound, float(np.median(relative)),
+                         None if low is None or high is None else (low, high), sum(d.evaluations for d in detections),
+                         (time.perf_counter() - started) / 60)
+
+
+def compare_run_sets(first: RunSetVerdict, second: RunSetVerdict, *, alpha: float = 0.05,
+                     seed: int = 0) -> SetComparison:
+    """The first run set's verdicts and relative differences against the second's, one-sided (first larger)."""
+    a, b = first.test, second.test
+    table = [[a.bypasses, a.pairs - a.bypasses], [b.bypasses, b.pairs - b.bypasses]]
+    fisher = float(stats.fisher_exact(table, alternative="greater").pvalue)
+    x, y = first.relative(), second.relative()
+    relative = (compare_groups(x, y, names=(first.name, second.name), alternative="greater", alpha=alpha, seed=seed,
+                               label=f"{first.name} above {second.name}: frozen minus free barrier, relative")
+                if len(x) >= 2 and len(y) >= 2 else None)
+    return SetComparison(first.name, second.name, fisher, relative, first.plan.rate == second.plan.rate)
+
+
+def run_bypass_test(plan: BypassTestPlan, *, stores: Sequence[str] = (), where: Where | None = None,
+                    cache: str | EvaluationCache = MEMORY,
+                    progress: Callable[[str], None] | None = None) -> BypassTestResult:
+    """Runs every planned pair and gives each run set its verdict (writes nothing but the cache)."""
+    own = not isinstance(cache, EvaluationCache)
+    shared = EvaluationCache(cache) if own else cache
+    try:
+        verdicts = tuple(_verdict(p, plan.settings, shared, where, progress) for p in plan.run_sets if p.pairs)
+    finally:
+        if own:
+            shared.close()
+    comparison = (compare_run_sets(verdicts[0], verdicts[1], alpha=plan.settings.alpha, seed=plan.settings.seed)
+                  if len(verdicts) >= 2 else None)
+    return BypassTestResult(tuple(map(str, stores)), plan.settings, verdicts, comparison)

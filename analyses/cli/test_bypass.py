@@ -1,0 +1,134 @@
+"""``landscape test-bypass``: one bypass verdict a run set, from stores or a study's archives."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from analyses.bypass.run_set_test import BypassTestSettings
+from analyses.cli.args import (
+    add_cache_argument,
+    add_executor_arguments,
+    check_cache,
+    check_output,
+    check_stores,
+    command_line,
+    positive_float,
+    progress,
+    run_sets,
+    where_of,
+)
+from analyses.cli.bounds import MAX_STARTS, count, seed
+
+DEFAULTS = BypassTestSettings()
+
+
+def _rate(value: str) -> tuple[int, int]:
+    try:
+        right, tried = (int(v) for v in value.split("/"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{value!r}: expected RIGHT/TRIED, e.g. 18/20") from None
+    return right, tried
+
+
+def _share(value: str) -> float:
+    try:
+        x = float(value)
+    except ValueError:
+        x = float("nan")
+    if not 0 < x < 1:
+        raise argparse.ArgumentTypeError(f"{value!r}: expected a number strictly between 0 and 1")
+    return x
+
+
+def settings_of(args: argparse.Namespace) -> BypassTestSettings:
+    """The flags as the study's settings (checked there, once)."""
+    return BypassTestSettings(improvements=args.improvements, finals=args.final_pairs, budget=args.budget,
+                              replicates=args.replicates, search=args.search, starts=args.starts,
+                              measure_starts=args.measure_starts, quantile=args.quantile, confidence=args.confidence,
+                              alpha=args.alpha, false_rate=args.false_rate, detection=args.detection,
+                              minutes=args.minutes, seed=args.seed)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Settings, the study's plan, run, the renderer, the summary."""
+    from analyses.bypass.run_set_report import plan_lines, summary_lines, write_bypass_test
+    from analyses.bypass.run_set_test import plan_bypass_test, run_bypass_test
+    from analyses.output.staging import staged_folder
+
+    check_stores(args.db)
+    if args.out is not None:
+        check_output(args.out, directory=True)
+    check_cache(args.cache)
+    settings = settings_of(args)
+    plan = plan_bypass_test(args.db, settings, run_sets=args.run_sets or (), where=where_of(args))
+    for line in plan_lines(plan):
+        print(line if line.startswith("landscape ") else f"landscape test-bypass: {line}", file=sys.stderr)
+    if args.dry_run:
+        return 0
+    with progress(sum(len(p.pairs) for p in plan.run_sets), "test-bypass", "pair") as bar:
+        def step(what: str) -> None:
+            bar.set_description(what[:100])
+            bar.update(1)
+
+        result = run_bypass_test(plan, stores=args.db, where=where_of(args), cache=args.cache or ":memory:",
+                                 progress=step)
+    if args.out is not None:
+        with staged_folder(args.out) as out:
+            write_bypass_test(result, out, command=command_line())
+    for line in summary_lines(result):
+        print(line)
+    if args.out is not None:
+        print(f"report written to {Path(args.out) / 'README.md'}")
+    return 0
+
+
+def add_command(sub: Any) -> None:
+    """Registers ``landscape test-bypass``."""
+    d = DEFAULTS
+    p = sub.add_parser("test-bypass", help="one bypass verdict a run set: the share of pairs holding a bypass",
+                       description="For each run set of the stores (or a study's .lineage archives, read only): the "
+                                   "bypass detector on its pairs (parent and child of body-editing best-so-far "
+                                   "improvements, final bests of different runs), then one verdict: the share of "
+                                   "pairs that hold a bypass with its one-sided bound at a joint confidence, the "
+                                   "test that some do and the share it could detect, the paired frozen-minus-free "
+                                   "effect with its interval, and the first run set against the second (set 2 "
+                                   "against set 4). docs/test-bypass.md says how each is computed.")
+    p.add_argument("db", nargs="+", metavar="STORE", help="lineage stores or .lineage archives")
+    p.add_argument("--run-sets", type=run_sets, metavar="N[,N...]", help="only these run sets (default: every one "
+                   "the stores hold)")
+    p.add_argument("--improvements", type=count("improvements", 100_000, minimum=0), default=d.improvements,
+                   help=f"most body-editing improvements a run set, run by run in turns (default {d.improvements})")
+    p.add_argument("--final-pairs", type=count("pairs of final bests", 100_000, minimum=0), default=d.finals,
+                   help=f"most pairs of final bests of different runs a run set (default {d.finals})")
+    p.add_argument("--budget", type=count("evaluations a path", 10_000_000), metavar="EVALS",
+                   help="evaluations a path search (default: the budget the power curve validated for each run set's "
+                   "body, docs/bypass.md)")
+    p.add_argument("--replicates", type=count("replicates", 1_000), default=d.replicates,
+                   help=f"path searches a space and pair (default {d.replicates})")
+    p.add_argument("--search", choices=("body", "follow", "random"), default=d.search,
+                   help=f"the detector's free search (default {d.search}; landscape bypass --help)")
+    p.add_argument("--starts", type=count("starts", MAX_STARTS), default=d.starts, metavar="K",
+                   help="search the biped scored over K leaned starts (a smoothed landscape, K times the cost; "
+                   f"default {d.starts}, the store's own)")
+    p.add_argument("--measure-starts", type=count("starts", MAX_STARTS), metavar="K",
+                   help="profile the paths found on the biped scored over K starts (searching stays on --starts)")
+    p.add_argument("--quantile", type=float, default=d.quantile, help="the profile's low point: 0 its minimum "
+                   "(default), or a low quantile below 0.5 for a chaotic fitness")
+    p.add_argument("--confidence", type=_share, default=d.confidence,
+                   help=f"the joint confidence of the share's bound (default {d.confidence:g})")
+    p.add_argument("--alpha", type=_share, default=d.alpha, help=f"level of every test (default {d.alpha:g})")
+    p.add_argument("--false-rate", type=_share, default=d.false_rate, help="the false-bypass rate the test that "
+                   f"some pairs hold a bypass is against (default {d.false_rate:g}, the validated maximum)")
+    p.add_argument("--detection", type=_rate, metavar="RIGHT/TRIED", help="the detection rate to bound the share "
+                   "with (default: the power curve's for the body and budget, docs/bypass.md)")
+    p.add_argument("--minutes", type=positive_float, help="the time available: as many pairs in each run set as fit "
+                   "in it by the plan's timing")
+    p.add_argument("--seed", type=seed, default=d.seed, help=f"seed of the first search (default {d.seed})")
+    p.add_argument("--out", metavar="DIR", help="write README, pairs.csv, replicates.csv, summary.json and figures")
+    p.add_argument("--dry-run", action="store_true", help="print the plan (pairs, budgets, evaluations, time) and stop")
+    add_cache_argument(p)
+    add_executor_arguments(p)
+    p.set_defaults(func=run)

@@ -1,0 +1,88 @@
+"""One verdict a run set, on stores whose answer is known: the family's peaks as final bests and as an improvement."""
+
+import numpy as np
+import pytest
+
+from analyses.bypass.run_set_pairs import read_run_sets
+from analyses.bypass.run_set_test import BypassTestSettings, plan_bypass_test, run_bypass_test
+from landscape.bypass_family import BypassVerdict
+from landscape.errors import InputError
+from tests.analyses.bypass.run_set_stores import member, peak_store
+
+FAST = BypassTestSettings(budget=400, replicates=2)
+
+
+@pytest.fixture(scope="module")
+def stores(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("run-set-test")
+    return {kind: peak_store(tmp, kind) for kind in ("ridge", "control")}
+
+
+def test_the_pairs_join_the_peaks_and_interleave_the_kinds(stores):
+    (rs,) = read_run_sets([str(stores["ridge"])])
+    a, b = (member("ridge").config.parameters[k] for k in ("a", "b"))
+    assert [p.kind for p in rs.candidates(10, 5)] == ["improvement", "final bests", "final bests"]
+    assert [p.kind for p in rs.candidates(0, 1)] == ["final bests"]
+    improvement = rs.improvements[0]
+    assert (improvement.a.id, improvement.b.id) == (2, 3) and improvement.b.fitness > improvement.a.fitness
+    assert [(p.a.run, p.b.run) for p in rs.finals] == [(0, 1), (2, 3)]  # each final best in one pair
+    for p in rs.candidates(10, 5):
+        ends = sorted([p.a.genome, p.b.genome], key=lambda g: float(np.linalg.norm(g - np.array(a))))
+        assert np.allclose(ends[0], a) and np.allclose(ends[1], b, atol=0.011)
+
+
+def test_a_ridge_through_the_body_is_found_in_every_pair_and_a_control_ridge_in_none(stores):
+    plan = plan_bypass_test([str(stores["control"]), str(stores["ridge"])], FAST, timed=False)
+    result = run_bypass_test(plan)
+    by = {v.plan.run_set.problem.config.parameters["kind"]: v for v in result.verdicts}
+    ridge, control = by["ridge"], by["control"]
+    assert [r.detection.verdict for r in ridge.pairs] == [BypassVerdict.BYPASS] * 3
+    assert BypassVerdict.BYPASS not in [r.detection.verdict for r in control.pairs]
+    assert ridge.bound.shown and not control.bound.shown
+    assert ridge.median_relative > 0.5 and control.median_relative == 0
+    assert result.evaluations == sum(r.detection.evaluations for v in result.verdicts for r in v.pairs) > 0
+    c = result.comparison
+    assert c is not None and {c.first, c.second} == {ridge.name, control.name}
+
+
+def test_the_plan_counts_and_cuts(stores, monkeypatch):
+    plan = plan_bypass_test([str(stores["ridge"])], BypassTestSettings(budget=400, replicates=2, finals=1),
+                            timed=False)
+    (p,) = plan.run_sets
+    assert len(p.pairs) == 2 and p.budget == 400 and p.rate is None  # no rate measured for 2 body loci
+    assert plan.advice.evaluations == 2 * sum(p.per_pair) and p.seconds is None
+    validated = plan_bypass_test([str(stores["ridge"])], BypassTestSettings(), timed=False).run_sets[0]
+    assert validated.budget == 790  # the body search's validated budget, no rate measured at 2 loci
+    import analyses.bypass.run_set_test as study
+
+    monkeypatch.setattr(study, "time_problem", lambda problem, genomes: (0.01, 3))  # 10 ms an evaluation
+    pair = sum(p.per_pair) * 0.01 / 60  # minutes a pair
+    cut = plan_bypass_test([str(stores["ridge"])], BypassTestSettings(budget=400, replicates=2, minutes=2.5 * pair))
+    assert cut.cut == 2 and len(cut.run_sets[0].pairs) == 2
+    assert cut.advice.estimate == pytest.approx(2 * pair * 60)
+    with pytest.raises(InputError, match="one pair of each run set takes about"):
+        plan_bypass_test([str(stores["ridge"])], BypassTestSettings(budget=400, replicates=2, minutes=0.5 * pair))
+
+
+def test_a_run_set_of_two_problems_and_a_fixed_body_are_refused(stores, tmp_path):
+    other = peak_store(tmp_path, "ridge", name="wider", peak_width=0.35)  # same name, another landscape
+    with pytest.raises(InputError, match="two problems"):
+        plan_bypass_test([str(stores["ridge"]), str(other)], FAST, timed=False)
+    from analyses.cli.main import main
+
+    flat = tmp_path / "flat.db"
+    assert main(["evolve", "--problem", "rugged:n_morphology=0", "--runs", "2", "--population", "6",
+                 "--generations", "1", "--db", str(flat)]) == 0
+    with pytest.raises(InputError, match="no morphological locus"):
+        plan_bypass_test([str(flat)], FAST, timed=False)
+
+
+@pytest.mark.parametrize(("field", "value", "fragment"), [
+    ("starts", 0, "--starts 0"), ("starts", 1001, "1 to 1,000"), ("measure_starts", 0, "--measure-starts 0"),
+    ("replicates", 0, "--replicates"), ("confidence", 1.0, "--confidence"), ("quantile", 0.7, "quantile"),
+    ("detection", (3, 2), "--detection"), ("improvements", 0, "at least one pair"), ("minutes", 0.0, "--minutes"),
+])
+def test_settings_out_of_range_are_refused(field, value, fragment):
+    more = {"finals": 0} if field == "improvements" else {}
+    with pytest.raises(InputError, match=fragment):
+        BypassTestSettings(**{field: value}, **more)
