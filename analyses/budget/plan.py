@@ -4,20 +4,25 @@ The seconds come from a short timing of the problem at hand: a few of the genome
 from (evolved genomes walk longer than random ones), or random genomes when it starts from none,
 each evaluated by ``problem.evaluate`` directly, outside every evaluator and cache, so the timing
 changes no result and no count. It costs at most :data:`TIMED` evaluations a problem, and no more
-once :data:`TIMING_SECONDS` have passed. :func:`advise` prints the plan in one line and each
-warning in one line on stderr, so stdout and ``--json`` stay clean.
+once :data:`TIMING_SECONDS` have passed. The study's own work an evaluation (steps proposed,
+genomes checked, the cache, the measures), which on a cheap problem is most of its time, is timed
+apart: a small trial of the study (a part's ``trial``; by default its evaluations through an
+:class:`~evolve.evaluator.Evaluator`, one at a time) on :class:`~analyses.budget.free.FreeProblem`.
+:func:`advise` prints the plan in one line and each warning in one line on stderr, so stdout and
+``--json`` stay clean.
 """
 
 from __future__ import annotations
 
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from analyses.budget.free import FreeProblem
 from analyses.output.progress import duration_text
 from evolve.executors import Where
 from landscape.problem import Problem
@@ -27,6 +32,9 @@ TIMED = 3
 
 TIMING_SECONDS = 2.0
 """No further genome is timed once this much has been spent (an evolved biped walks ~0.3 s)."""
+
+TRIAL_EVALUATIONS = 200
+"""Evaluations of the default trial (through an evaluator, one at a time) that times a study's own work."""
 
 BOUNDS = ("exactly", "at most", "about")
 
@@ -39,11 +47,15 @@ class Part:
         problem: What is evaluated.
         evaluations: How many (in this problem's evaluations).
         genomes: The genomes the work starts from, timed (``None``: random genomes are timed).
+        trial: A small run of the study on the problem it is given (a :class:`FreeProblem`), returning
+            the evaluations it asked for: its own work an evaluation. ``None``: the evaluations
+            through an evaluator, one at a time (:func:`evaluator_trial`).
     """
 
     problem: Problem
     evaluations: int
     genomes: Sequence[np.ndarray] | None = None
+    trial: Callable[[Problem], int] | None = None
 
 
 @dataclass(frozen=True)
@@ -57,6 +69,8 @@ class Plan:
         bound: ``exactly``, ``at most`` (the search may stop sooner) or ``about`` (a search's
             re-measured paths are counted at a typical length; see :func:`detection_evaluations`).
         seconds: Seconds an evaluation, measured (None when nothing could be timed).
+        overhead: Seconds of the study's own work an evaluation, in this process (not shared by the
+            workers), measured by the parts' trials.
         timed: Evaluations timed (not counted in the study's results).
         timed_on: What was timed, in words (``random genomes``, ``the pairs' stored genomes``).
         workers: Workers the evaluations are shared by.
@@ -71,11 +85,14 @@ class Plan:
     timed_on: str
     workers: int
     warnings: tuple[str, ...] = ()
+    overhead: float = 0.0
 
     @property
     def estimate(self) -> float | None:
-        """Seconds the evaluations should take on the workers (None when untimed)."""
-        return None if self.seconds is None else self.evaluations * self.seconds / max(self.workers, 1)
+        """Seconds the study should take: evaluations shared by the workers, its own work in this process."""
+        if self.seconds is None:
+            return None
+        return self.evaluations * (self.seconds / max(self.workers, 1) + self.overhead)
 
 
 def time_problem(problem: Problem, genomes: Sequence[np.ndarray] | None = None, *, most: int = TIMED,
@@ -106,6 +123,25 @@ def time_problem(problem: Problem, genomes: Sequence[np.ndarray] | None = None, 
     return (spent / n if n else None), n
 
 
+def evaluator_trial(problem: Problem, evaluations: int = TRIAL_EVALUATIONS) -> int:
+    """Random genomes through an evaluator (in-memory cache, this process), one at a time; returns the count."""
+    from evolve.evaluator import Evaluator
+
+    rng = np.random.default_rng(0)
+    with Evaluator(problem) as evaluator:
+        for _ in range(evaluations):
+            evaluator.evaluate([problem.layout.random(rng)])
+    return evaluations
+
+
+def time_overhead(part: Part) -> float:
+    """Seconds of a study's own work an evaluation: its trial on the part's problem made free."""
+    trial = part.trial or evaluator_trial
+    t = time.perf_counter()
+    n = trial(FreeProblem.of(part.problem))
+    return (time.perf_counter() - t) / max(n, 1)
+
+
 def workers_of(where: Where) -> int:
     """The workers evaluations are shared by (a Dask scheduler's are unknown here: 1)."""
     if where.dask_workers is not None:
@@ -119,7 +155,7 @@ def make_plan(command: str, parts: Sequence[Part], where: Where, *, bound: str =
     if bound not in BOUNDS:
         raise ValueError(f"bound {bound!r}: expected one of {BOUNDS}")
     total = sum(p.evaluations for p in parts)
-    spent, timed, weighted = 0.0, 0, 0
+    spent, own, timed, weighted = 0.0, 0.0, 0, 0
     for p in parts:
         if p.evaluations <= 0:
             continue
@@ -127,9 +163,10 @@ def make_plan(command: str, parts: Sequence[Part], where: Where, *, bound: str =
         timed += n
         if seconds is not None:
             spent += seconds * p.evaluations
+            own += time_overhead(p) * p.evaluations
             weighted += p.evaluations
     return Plan(command, int(total), bound, spent / weighted if weighted else None, timed, timed_on,
-                workers_of(where), tuple(w for w in warnings if w))
+                workers_of(where), tuple(w for w in warnings if w), own / weighted if weighted else 0.0)
 
 
 def _per_evaluation(seconds: float) -> str:
@@ -146,8 +183,9 @@ def render(plan: Plan) -> list[str]:
         took = "under 1 s" if plan.estimate < 0.5 else \
             f"{'up to ' if plan.bound == 'at most' else ''}about {duration_text(plan.estimate)}"
         of = "of " if plan.timed_on.startswith("the ") else ""
+        own = f", and {_per_evaluation(plan.overhead)} of the study's own work each" if plan.overhead else ""
         when = (f"{took} on {workers} ({_per_evaluation(plan.seconds or 0.0)} an evaluation, timed on {plan.timed} "
-                f"{of}{plan.timed_on}; not counted)")
+                f"{of}{plan.timed_on}{own}; not counted)")
     lines = [f"{head} plan: {plan.bound} {plan.evaluations:,} evaluations, {when}"]
     lines += [f"{head} warning: {w.removeprefix('warning: ')}" for w in plan.warnings]
     return lines

@@ -94,7 +94,8 @@ def test_the_plan_weights_each_part_and_divides_by_the_workers():
     plan = make_plan("x", [Part(fast, 100), Part(slow, 100), Part(slow, 0)], Where(workers=2),
                      warnings=[None, "too few"])
     assert plan.evaluations == 200 and plan.timed == 6 and plan.workers == 2 and plan.warnings == ("too few",)
-    assert 0.005 <= plan.seconds <= 0.05 and plan.estimate == pytest.approx(200 * plan.seconds / 2)
+    assert 0.005 <= plan.seconds <= 0.05 and plan.overhead > 0  # the default trial: an evaluator's own work
+    assert plan.estimate == pytest.approx(200 * (plan.seconds / 2 + plan.overhead))
     assert make_plan("x", [Part(fast, 5)], Where(dask_workers=3)).workers == 3
     with pytest.raises(ValueError):
         make_plan("x", [], Where(), bound="roughly")
@@ -108,6 +109,8 @@ def test_render_is_one_line_and_one_a_warning(capsys):
                         "evaluation, timed on 3 of the pairs' stored genomes; not counted)")
     assert lines[1:] == ["landscape bypass: warning: below the validated budget",
                          "landscape bypass: warning: 3 pairs: too few"]
+    own = render(Plan("walks", 10_000, "exactly", 1e-4, 3, "random genomes", 1, overhead=7e-4))[0]
+    assert "about 8 s on 1 worker (0.1 ms an evaluation" in own and "and 0.7 ms of the study's own work each" in own
     assert "up to about" in render(Plan("walks", 10_000, "at most", 0.01, 3, "random genomes", 1))[0]
     assert "under 1 s" in render(Plan("walks", 10, "exactly", 1e-5, 3, "random genomes", 1))[0]
     advise("walks", [Part(Counting(), 0)], Where())  # nothing to do: nothing printed
