@@ -13,19 +13,22 @@ what each line means and where each number comes from.
 - :mod:`.counts`: ``walk_evaluations``, ``detection_evaluations``, ``lon_evaluations``,
   ``knockout_evaluations``, ``ga_evaluations``;
 - :mod:`.studies`: ``advise_knockout``, ``advise_evolution``, ``advise_landscape_report``,
-  ``advise_network_report``, ``advise_lon``, ``advise_walks``, ``check_moves``.
+  ``advise_network_report``, ``advise_lon``, ``check_moves`` (the walks plan themselves:
+  :meth:`analyses.walks.walks_study.WalksStudy.plan`).
 """
 
 from analyses.output.lazy import lazy_exports
 
 _WHERE = {
     **dict.fromkeys(("Part", "Plan", "time_problem", "workers_of", "make_plan", "render", "advise", "TIMED",
-                     "TIMING_SECONDS", "BOUNDS"), "plan"),
+                     "TIMING_SECONDS", "BOUNDS", "TRIAL_EVALUATIONS", "evaluator_trial",
+                     "time_overhead"), "plan"),
+    "FreeProblem": "free",
     **dict.fromkeys(("ALPHA", "pairs_warning", "groups_warning", "least_pairs", "least_group"), "power"),
     **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "knockout_evaluations",
                      "ga_evaluations"), "counts"),
     **dict.fromkeys(("advise_knockout", "advise_evolution", "advise_landscape_report", "advise_network_report",
-                     "advise_lon", "advise_walks", "check_moves"), "studies"),
+                     "advise_lon", "check_moves"), "studies"),
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

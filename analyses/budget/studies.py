@@ -139,23 +139,6 @@ def check_moves(spaces: Sequence[Any], *steps: Any) -> None:
             step(rng, np.zeros(len(problem.layout)))
 
 
-def advise_walks(problem: Problem, starts: Sequence[tuple[str, Any]], settings: Any, spaces: Sequence[str],
-                 where: Where, timed_on: str) -> Plan | None:
-    """The walks' plan, timed on their starts; nothing when the walks will be refused (no body to freeze).
-
-    Raises:
-        InputError: The step's own refusal, before any work (a replacement of more loci than a space has).
-    """
-    from landscape.subspace import freeze_morphology
-
-    if "control" in spaces and problem.layout.morphology_loci.size == 0:
-        return None  # run_walks refuses it, in one line
-    check_moves([problem, *([freeze_morphology(problem)] if "control" in spaces else [])], settings.step)
-    each = walk_evaluations(settings.kind, settings.length, settings.budget, settings.patience, settings.batch)
-    return advise("walks", [Part(problem, len(starts) * len(spaces) * each, [g for _, g in starts])], where,
-                  bound="exactly" if settings.kind == "random" else "at most", timed_on=timed_on)
-
-
 def advise_lon(spaces: dict[str, Any], lon: Any, basin: Any, where: Where) -> Plan:
     """The LON sample's plan: every run's budget in every space, and the basin identity's segments."""
     check_moves(spaces.values(), lon.climb, lon.kick)

@@ -31,7 +31,7 @@ WALK = ["walks", "--problem", "bypass", "--walks", "2", "--length", "30", "--wor
 
 
 def test_ctrl_c_without_cache_says_the_evaluations_are_lost_and_names_cache(capsys, monkeypatch):
-    monkeypatch.setattr("analyses.walks.study.spread", _interrupt)  # after the walks, before any output
+    monkeypatch.setattr("analyses.walks.walks_study.spread", _interrupt)  # after the walks, before any output
     code, out, err = run(capsys, *WALK)
     assert code == 130 and out == ""
     assert "in memory only and are lost" in err and "pass --cache FILE" in err
@@ -39,16 +39,24 @@ def test_ctrl_c_without_cache_says_the_evaluations_are_lost_and_names_cache(caps
 
 def test_ctrl_c_with_cache_keeps_the_evaluations_and_a_rerun_simulates_none(capsys, monkeypatch, tmp_path):
     cache = tmp_path / "c.db"
-    monkeypatch.setattr("analyses.walks.study.spread", _interrupt)
+    monkeypatch.setattr("analyses.walks.walks_study.spread", _interrupt)
     code, _, err = run(capsys, *WALK, "--cache", str(cache))
     assert code == 130 and f"kept in {cache}" in err and "--cache FILE" not in err
     with sqlite3.connect(cache) as con:
         kept = con.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
     assert kept > 2 * 31  # the walks finished: their distinct genomes, over both spaces
     monkeypatch.undo()
-    calls = []
-    monkeypatch.setattr("evolve.evaluator.Evaluator._simulate",
-                        lambda self, genomes, trajectory: calls.append(genomes))  # a rerun simulates nothing
+    from analyses.budget.free import FreeProblem
+    from evolve.evaluator import Evaluator
+
+    calls, simulate = [], Evaluator._simulate
+
+    def counted(self, genomes, trajectory):
+        if not isinstance(self.problem, FreeProblem):  # the plan's trial of the walks' own work is not the walks'
+            calls.append(genomes)
+        return simulate(self, genomes, trajectory)
+
+    monkeypatch.setattr(Evaluator, "_simulate", counted)  # a rerun simulates nothing
     code, out, _ = run(capsys, *WALK, "--cache", str(cache))
     assert code == 0 and not calls and "bypass" in out
 
@@ -60,3 +68,31 @@ def test_ctrl_c_of_a_command_without_cache_says_nothing_was_kept(capsys, monkeyp
     monkeypatch.setattr("analyses.cli.lineage.format_steps", _interrupt)
     code, _, err = run(capsys, "lineage", str(store), "--individual", "12")
     assert code == 130 and "nothing it computed was kept" in err and "--cache" not in err
+
+
+def test_walks_settings_come_from_one_dataclass_and_dry_run_stops_after_the_plan(capsys, tmp_path):
+    from analyses.cli.settings import settings_of
+    from analyses.walks.walks_study import WalksSettings
+
+    args = build_parser().parse_args(["walks", "--problem", "bypass"])
+    assert settings_of(WalksSettings, args) == WalksSettings()  # no flag: the dataclass's defaults, all of them
+    args = build_parser().parse_args(["walks", "--problem", "bypass", "--kind", "ridge", "--share", "0.5"])
+    assert settings_of(WalksSettings, args) == WalksSettings(kind="ridge", share=0.5)
+    help_text = build_parser()._subparsers._group_actions[0].choices["walks"].format_help()
+    assert f"(default {WalksSettings.length})" in help_text and f"(default {WalksSettings.patience})" in help_text
+    code, out, err = run(capsys, *WALK, "--dry-run", "--csv", str(tmp_path / "w"), "--cache", str(tmp_path / "c.db"))
+    assert code == 0 and out == "" and "landscape walks: plan: exactly 124 evaluations" in err
+    assert not list(tmp_path.iterdir())  # nothing written: no walk, no cache
+
+
+def test_the_walks_plan_counts_the_studys_own_work(capsys):
+    """On a cheap problem the walks' own work is most of their time: the plan's estimate holds it."""
+    from analyses.walks.walks_study import WalksSettings, WalksStudy, random_starts
+    from evolve.executors import Where
+    from landscape.registry import rebuild
+
+    problem = rebuild({"factory": "bypass", "args": {}})
+    study = WalksStudy(problem, random_starts(problem, 2, 0), WalksSettings(length=300))
+    plan = study.plan(Where(workers=1))
+    assert plan.evaluations == 2 * 2 * 301 and plan.overhead > 0
+    assert plan.estimate == pytest.approx(plan.evaluations * (plan.seconds + plan.overhead))
