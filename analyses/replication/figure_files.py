@@ -2,8 +2,8 @@
 
 Fig. 2's curves per set, Fig. 4's means, the final bests' ECDFs and the bodies' distances.
 
-The figures that compare sets have one panel per experiment (Holm's families), so that every
-band stays legible and a panel holds only sets that are compared.
+The figures that compare sets have one panel per experiment (Holm's families), and the ECDFs one
+per claim, so that every band stays legible and a panel holds only sets that are compared.
 """
 
 from __future__ import annotations
@@ -22,6 +22,9 @@ from landscape.registry import rebuild
 
 # the two experiments (Holm's families), one panel each in the figures that compare sets
 PANELS = (("a) without mass blocks", ("1", "2", "1t")), ("b) with mass blocks", ("3", "4")))
+ECDF_PANELS = (("H1: set 2 against set 1", ("2", "1")), ("H3: set 2 against set 1t", ("2", "1t")),
+               ("H4: set 4 against set 3", ("4", "3")))
+"""The ECDFs' panels: each claim's two sets, so that no more than two bands overlap."""
 
 
 def write_figures(result: Replication, folder: ReportFolder) -> list[str]:
@@ -46,22 +49,24 @@ def write_figures(result: Replication, folder: ReportFolder) -> list[str]:
         fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 3.8), squeeze=False)
         for ax, (title, by) in zip(axes[0], panels, strict=True):
             draw_means(ax, by, title=title)
-        fig.suptitle("The populations' mean fitness over generations (cf. the paper's Fig. 4; bands: "
-                     "interquartile over runs)", y=0.99, fontsize=10)
+        fig.suptitle("Each generation's population mean fitness: the median over a set's runs (cf. the paper's "
+                     "Fig. 4; bands: the interquartile range of the runs' means)", y=0.99, fontsize=10)
         fig.tight_layout()
         save_figure(fig, folder.file("means.png"))
         names.append("means.png")
-    # an ECDF (and its band) needs two runs; one panel per experiment, as Holm's families are, so bands stay legible
-    groups = [(t, {x: result.runs.fitness(x) for x in by if len(by[x]) >= 2}) for t, by in panels]
+    # an ECDF (and its band) needs two runs; one panel a claim's two sets, so that two bands at most overlap
+    groups = [(t, {x: result.runs.fitness(x) for x in labels if len(result.runs.of(x)) >= 2})
+              for t, labels in (*ECDF_PANELS, ("other sets", others))]
     groups = [(t, g) for t, g in groups if g]
     if groups:
-        fig, axes = plt.subplots(1, len(groups), figsize=(5.2 * len(groups), 4.0), sharex=True, squeeze=False)
+        fig, axes = plt.subplots(1, len(groups), figsize=(4.4 * len(groups), 4.0), sharex=True, sharey=True,
+                                 squeeze=False)
         for ax, (title, g) in zip(axes[0], groups, strict=True):
             draw_ecdfs(ax, ecdfs({f"set {x}": v for x, v in g.items()}), xlabel="final best fitness (ul)",
                        colours=[colour(x) for x in g])
-            ax.set_title(title)
-        fig.suptitle("Final bests: empirical distribution per set (bands: 95 % DKW; sets of 2 runs or more)",
-                     y=0.99, fontsize=10)
+            ax.set_title(title, fontsize=10)
+        fig.suptitle("Final bests: empirical distribution per set, one panel a claim (shaded: each curve's "
+                     "simultaneous 95 % DKW band; sets of 2 runs or more)", y=0.99, fontsize=10)
         fig.tight_layout()
         save_figure(fig, folder.file("ecdf.png"))
         names.append("ecdf.png")

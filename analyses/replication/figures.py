@@ -2,8 +2,9 @@
 
 * :func:`draw_curves`: the paper's Fig. 2 for a set, the median best fitness over generations with
   the interquartile band over runs beneath, and every run on top, named by seed;
-* :func:`draw_means`: the paper's Fig. 4, the population's mean fitness over generations, the
-  median over each set's runs with its interquartile band, the sets compared on one axes;
+* :func:`draw_means`: the paper's Fig. 4, the population's mean fitness over generations: each
+  run's mean a generation, then the median of those run means over a set's runs with their
+  interquartile band, the sets compared on one axes;
 * :func:`draw_body_distances`: how far each final best's and final population's body is from the
   default body, per body locus, as a share of the locus's range.
 """
@@ -67,9 +68,10 @@ def draw_means(ax: Axes, runs_by_set: dict[str, Sequence[ArchivedRun]], *, title
         if len(runs) > 1:
             ax.fill_between(generations, q1, q3, color=colour(label), alpha=0.2, lw=0)
         ax.plot(generations, median, color=colour(label), lw=1.6,
-                label=f"set {label}: median of {len(runs)} runs" if len(runs) > 1 else f"set {label}: the one run")
+                label=f"set {label}: median of {len(runs)} run means" if len(runs) > 1 else
+                f"set {label}: the one run's mean")
     ax.set_xlabel("generation")
-    ax.set_ylabel("population mean fitness (ul)")
+    ax.set_ylabel("population mean fitness (ul):\nmedian over runs")
     ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)  # mean fitness rises from near 0: the lower right stays empty
