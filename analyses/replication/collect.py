@@ -48,6 +48,8 @@ class ArchivedRun:
         com_height_ratio: The final best's centre-of-mass height over body height.
         seconds: The run's evaluation time.
         problem: The run's problem description.
+        start_body_genes: The body genes of generation 0's best (empty for a fixed body): where selection
+            on random genomes started, for H2's test against generation 0.
     """
 
     label: str
@@ -71,6 +73,7 @@ class ArchivedRun:
     com_height_ratio: float
     seconds: float
     problem: dict[str, Any]
+    start_body_genes: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def first_walker(self) -> int | None:
@@ -96,6 +99,7 @@ def read_run(run: PlannedRun, path: Path) -> ArchivedRun:
     with Lineage(path) as lin:
         (best,) = final_bests(lin)
         genome = lin.best(0).genome
+        start = lin.best(0, 0).genome
         problem = lin.rebuild(0)
         stats = lin.generation_stats(0)
         runs = lin.runs()
@@ -117,7 +121,8 @@ def read_run(run: PlannedRun, path: Path) -> ArchivedRun:
         walkers_born=stats["real_walkers"].to_numpy(dtype=int),
         body_genes=body if own_morph.size else np.zeros(0),
         population_body_genes=population_bodies if own_morph.size else np.zeros((len(population_bodies), 0)),
-        com_height_ratio=float(ratio), seconds=float(runs["seconds"].iloc[0]), problem=description)
+        com_height_ratio=float(ratio), seconds=float(runs["seconds"].iloc[0]), problem=description,
+        start_body_genes=embed(start)[morph] if own_morph.size else np.zeros(0))
 
 
 @dataclass(frozen=True)

@@ -22,6 +22,7 @@ from analyses.replication.fig5_events import fig5_lines
 from analyses.replication.figure_files import write_figures
 from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.reading import ClaimReading, Verdict
+from analyses.replication.scale import scale_lines
 from analyses.replication.secondary import secondary_lines
 from analyses.replication.selected_null import null_headline, null_section
 from analyses.replication.study_result import Replication
@@ -374,7 +375,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",
                  "![means](means.png)" if "means.png" in figures else "", "",
-                 *_rescores(result), *_bodies(result),
+                 *scale_lines(runs, study.physics), *_rescores(result), *_bodies(result),
                  *([] if result.secondary is None else secondary_lines(result.secondary,
                                                                        verdict=not _is_interim(result))),
                  *_knockouts(result), *gait_lines(films)]

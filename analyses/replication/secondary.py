@@ -10,8 +10,10 @@
   ratio of uniformly random bodies of each variable set's problem (its 95 % range), and the final
   bests' ratios against that sample, two-sided Mann-Whitney.
 * **H2 as a test**: each body locus of a variable set's final bests against uniform genes
-  (Kolmogorov-Smirnov, Holm over the loci), and the final populations' spread within a run against
-  between runs (Kruskal-Wallis of each locus over the runs' final populations; the median SDs).
+  (Kolmogorov-Smirnov, Holm over the loci: generation 0 is uniform genes, so this is the test against
+  generation 0's population) and against generation 0's bests, the first bodies selection kept
+  (two-sample Kolmogorov-Smirnov, Holm over the loci), and the final populations' spread within a
+  run against between runs (Kruskal-Wallis of each locus over the runs' final populations; the median SDs).
 
 Each is a family of its own, tested at alpha 0.05; like the main claims, a test gets a verdict
 only when its sets are at their planned counts (the renderer's ``verdict``).
@@ -97,6 +99,8 @@ class BodyTest:
         loci: The body loci's names.
         ks_p: Each locus's Kolmogorov-Smirnov p of the final bests against Uniform(-1, 1).
         ks_holm: Those p's, Holm-adjusted over the loci.
+        start_p: Each locus's two-sample Kolmogorov-Smirnov p of the final bests against generation 0's bests.
+        start_holm: Those p's, Holm-adjusted over the loci.
         within_sd: The median over runs of each locus's SD in a run's final population.
         between_sd: Each locus's SD over the runs' final bests.
         kruskal_p: Each locus's Kruskal-Wallis p over the runs' final populations (runs differ).
@@ -106,6 +110,8 @@ class BodyTest:
     loci: tuple[str, ...]
     ks_p: tuple[float, ...]
     ks_holm: tuple[float, ...]
+    start_p: tuple[float, ...]
+    start_holm: tuple[float, ...]
     within_sd: tuple[float, ...]
     between_sd: tuple[float, ...]
     kruskal_p: tuple[float, ...]
@@ -154,6 +160,10 @@ def _body_test(runs: StudyRuns, label: str) -> BodyTest | None:
     finals = np.array([r.body_genes for r in mine])
     ks = [float(stats.kstest(finals[:, j], "uniform", args=(-1.0, 2.0)).pvalue) for j in range(len(names))]
     family = holm({n: p for n, p in zip(names, ks, strict=True)}, family=f"H2, set {label}'s body loci")
+    starts = np.array([r.start_body_genes for r in mine])
+    start = [float(stats.ks_2samp(finals[:, j], starts[:, j]).pvalue) for j in range(len(names))]
+    start_family = holm({n: p for n, p in zip(names, start, strict=True)},
+                        family=f"H2, set {label}'s body loci against generation 0")
     within = [float(np.median([np.std(r.population_body_genes[:, j], ddof=1) for r in mine]))
               for j in range(len(names))]
     kruskal = []
@@ -161,7 +171,7 @@ def _body_test(runs: StudyRuns, label: str) -> BodyTest | None:
         groups = [r.population_body_genes[:, j] for r in mine]
         spread = any(np.ptp(g) > 0 for g in groups) or np.ptp(np.concatenate(groups)) > 0
         kruskal.append(float(stats.kruskal(*groups).pvalue) if spread else 1.0)
-    return BodyTest(label, names, tuple(ks), family.adjusted, tuple(within),
+    return BodyTest(label, names, tuple(ks), family.adjusted, tuple(start), start_family.adjusted, tuple(within),
                     tuple(float(np.std(finals[:, j], ddof=1)) for j in range(len(names))), tuple(kruskal))
 
 
@@ -215,11 +225,12 @@ def secondary_lines(s: SecondaryClaims, *, verdict: bool) -> list[str]:
                      f"0.52-0.57 {c.within_paper[1]:.0%} of the time; its final bests' median {c.final_median:.3f}, "
                      f"{c.within_paper[0]} within 0.52-0.57{test}.")
     for b in s.bodies:
-        cells = "; ".join(f"{n}: KS p {p:.2g} (Holm {h:.2g}), SD within a run {w:.2f}, between runs {v:.2f}, "
+        cells = "; ".join(f"{n}: KS p {p:.2g} (Holm {h:.2g}), against generation 0's bests {q:.2g} (Holm {g:.2g}), "
+                          f"SD within a run {w:.2f}, between runs {v:.2f}, "
                           f"Kruskal-Wallis over runs p {'< 1e-300' if k == 0 else f'{k:.2g}'}"
-                          for n, p, h, w, v, k in zip(b.loci, b.ks_p, b.ks_holm, b.within_sd, b.between_sd,
-                                                      b.kruskal_p, strict=True))
-        lines.append(f"- **H2, set {b.label}** (final bests' body genes against uniform genes, and each run's final "
-                     f"population's spread against the spread between runs; `bodies.png`'s pooled boxes show the "
-                     f"spread between runs): {cells}.")
+                          for n, p, h, q, g, w, v, k in zip(b.loci, b.ks_p, b.ks_holm, b.start_p, b.start_holm,
+                                                            b.within_sd, b.between_sd, b.kruskal_p, strict=True))
+        lines.append(f"- **H2, set {b.label}** (final bests' body genes against uniform genes, the genes of "
+                     f"generation 0, and against generation 0's bests; each run's final population's spread against "
+                     f"the spread between runs; `bodies.png`'s pooled boxes show the spread between runs): {cells}.")
     return [*lines, ""]

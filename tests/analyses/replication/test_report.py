@@ -104,6 +104,7 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert "## Knockouts over every run" in text and "**H3, paired by body**" in text
     assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
     assert "interim looks" not in text  # every set at its planned count: these are the confirmatory tests
+    assert "## Scale, the walker rule" not in text  # not the biped: the paper's scale and walker rule do not apply
     assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
     sec = result.secondary  # the pre-specified secondary tests, counted here from the curves
     flat = [sum(r.best_curve[-1] <= r.best_curve[len(r.best_curve) // 2] for r in result.runs.of(x)) for x in "12"]
@@ -112,6 +113,17 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
                                                   alternative="greater")[1]
     assert sec.blocks.n == (6, 6) and sec.com == ()  # no centre of mass off the biped
     assert [b.label for b in sec.bodies] == ["2", "4"] and "## The paper's other claims, as pre-specified tests" in text
+    from evolve.lineage import Lineage
+
+    for b in sec.bodies:  # H2 recomputed from the archives: against uniform genes and against generation 0's bests
+        starts, finals = [], np.array([r.body_genes for r in result.runs.of(b.label)])
+        for r in result.runs.of(b.label):
+            with Lineage(r.path) as lin:
+                starts.append(lin.best(0, 0).genome[lin.rebuild(0).layout.morphology_loci])
+        starts, loci = np.array(starts), range(len(b.loci))
+        assert b.ks_p == tuple(stats.kstest(finals[:, j], "uniform", args=(-1.0, 2.0)).pvalue for j in loci)
+        assert b.start_p == tuple(stats.ks_2samp(finals[:, j], starts[:, j]).pvalue for j in loci)
+    assert "against generation 0's bests" in text
     h4 = result.reading[3]  # at the planned 3/3: non-superiority its primary, its power simulated
     assert h4.verdict.value in ("shown", "not shown") and h4.p_upper == c.h4.p_upper
     assert c.family_of(c.h4.label).p == (c.h4.p_upper,)  # Holm takes the primary's p
@@ -187,12 +199,15 @@ def test_each_sets_fittest_final_best_is_filmed_to_its_logged_fitness(tmp_path):
         gif = tmp_path / "rep" / f"gait-set{label}.gif"
         with Image.open(gif) as im:
             assert im.n_frames == run.steps // 12 + 1 + (run.steps % 12 > 0)
-        assert f"![set {label}](gait-set{label}.gif)" in text
+        assert f"![set {label}, fittest final best](gait-set{label}.gif)" in text
     import json
 
     gaits = json.loads((tmp_path / "rep" / "summary.json").read_text())["gaits"]
     assert [g["filmed"] for g in gaits] == [g["fitness"] for g in gaits]
-    assert [g["label"] for g in gaits] == ["1", "2", "1t"]
+    assert [(g["label"], g["role"]) for g in gaits] == [("1", "fittest"), ("2", "fittest"), ("1t", "fittest")]
+    assert "Set 2 (no final best of this set is a real walker): ![set 2, fittest final best](gait-set2.gif)" in text
+    assert "## Scale, the walker rule, and departures from the paper" in text  # a biped study: its scale and rule
+    assert "- **weight scale**: a synapse weight is 4 x its gene" in text
 
 
 def test_the_mean_curves_are_the_archives_population_means(tmp_path):
