@@ -3,35 +3,94 @@
 from __future__ import annotations
 
 import argparse
+import sys
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import add_executor_arguments, check_output, command_line, positive, where_of
 from analyses.cli.study import check_folders
 from analyses.knockout.matched_null import NullSettings
+from analyses.replication.collect import collect
 from analyses.replication.manifest import check_report, differences, recorded_set, study_archives
+from analyses.replication.null_cost import null_cost
+from analyses.replication.plan import plan_lines, replication_plan
 from analyses.replication.report import write_replication
 from analyses.replication.study_result import replicate
 from evolve.cache import MEMORY
-from evolve.study_file import read_study
+from evolve.executors import Where
+from evolve.study_file import StudyFile, read_study
 from landscape.errors import InputError
+
+
+@dataclass(frozen=True)
+class Settings:
+    """The command's settings, from its flags (see :func:`add_command` for each).
+
+    Attributes:
+        file: The study file.
+        out: The report's folder (None: the study file's).
+        check: Only check the report against the folder's archives.
+        plan: Only print what the report would cost (``--dry-run``; with ``null``, the matched null sampled).
+        starts: The smoothed re-scoring's starts.
+        rescoring: Score the final bests again.
+        knockouts: Knock out every improvement.
+        null: The matched null (None: not drawn).
+        gaits: Film the final bests.
+        cache: The evaluation cache (None: in memory).
+        where: Where evaluations run.
+    """
+
+    file: str
+    out: str | None
+    check: bool
+    plan: bool
+    starts: int
+    rescoring: bool
+    knockouts: bool
+    null: NullSettings | None
+    gaits: bool
+    cache: str | None
+    where: Where
+
+    @classmethod
+    def of(cls, args: argparse.Namespace) -> Settings:
+        """From the parsed flags, refusing those that do not go together."""
+        if args.null_draws and not args.knockouts:
+            raise InputError("--null-draws sets the knockouts' matched null: pass --knockouts with it")
+        if args.dry_run and args.check:
+            raise InputError("--dry-run and --check each only read: pass one of them")
+        return cls(file=args.file, out=args.out, check=args.check, plan=args.dry_run, starts=args.starts,
+                   rescoring=not args.no_rescore, knockouts=args.knockouts,
+                   null=NullSettings(draws=args.null_draws) if args.null_draws else None, gaits=args.gaits,
+                   cache=args.cache, where=where_of(args))
+
+
+def plan(s: Settings, study: StudyFile) -> list[str]:
+    """What the report would cost, counted from the archives (the matched null sampled when asked for)."""
+    runs = collect(study)
+    sample = None if s.null is None else null_cost(runs, settings=s.null)
+    return plan_lines(replication_plan(runs, starts=s.starts, rescoring=s.rescoring, knockouts=s.knockouts,
+                                       gaits=s.gaits, null=s.null, sample=sample))
 
 
 def run(args: argparse.Namespace) -> int:
     """Reads the archives, scores the final bests again, tests the claims and writes the report."""
-    study = read_study(args.file)
+    s = Settings.of(args)
+    study = read_study(s.file)
     check_folders(study, write=False)  # an archive folder that is a file would read as no archives
-    out = Path(args.out) if args.out else study.path.parent
+    out = Path(s.out) if s.out else study.path.parent
+    if s.plan:  # counts, writes nothing; on stderr, as every command's plan (stdout stays the report's summary)
+        for line in plan(s, study):
+            print(f"landscape report-replication: plan: {line}", file=sys.stderr)
+        return 0
     check_output(out, directory=True)  # before the archives are read and scored again
-    if args.check:  # reads the archives' bytes and the report's record; writes nothing
+    if s.check:  # reads the archives' bytes and the report's record; writes nothing
         print(check_report(out / "summary.json", study_archives(study)))
         return 0
-    if args.null_draws and not args.knockouts:
-        raise InputError("--null-draws sets the knockouts' matched null: pass --knockouts with it")
     old = recorded_set(out / "summary.json")
-    result = replicate(study, where=where_of(args), cache=args.cache or MEMORY, starts=args.starts,
-                       rescoring=not args.no_rescore, knockouts=args.knockouts, gaits=args.gaits,
-                       null=NullSettings(draws=args.null_draws) if args.null_draws else None)
+    result = replicate(study, where=s.where, cache=s.cache or MEMORY, starts=s.starts, rescoring=s.rescoring,
+                       knockouts=s.knockouts, gaits=s.gaits, null=s.null)
     written = write_replication(result, out, command=command_line())
     print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
     if old is not None and differences(old, result.runs.archives):
@@ -49,15 +108,19 @@ def add_command(sub: Any) -> None:
     p.add_argument("--out", metavar="DIR", help="the report's folder (default: the study file's)")
     p.add_argument("--check", action="store_true", help="only say whether the report in the folder was made from "
                    "exactly the archives the folder holds (names and SHA-256), and fail if not; writes nothing")
+    p.add_argument("--dry-run", action="store_true", help="print the plan and stop: the evaluations the report would "
+                   "take with these flags, and their time at the study's own rate; writes nothing and simulates "
+                   "nothing, except with --null-draws: the matched null's acceptance is then sampled (40 random "
+                   "children of 12 events a variable set, about 1,000 evaluations)")
     p.add_argument("--starts", type=positive, default=5, help="leaned starts of the smoothed re-scoring (default 5)")
     p.add_argument("--no-rescore", action="store_true", help="skip scoring the final bests again")
     p.add_argument("--knockouts", action="store_true",
                    help="knock out every best-so-far improvement of every run, against random edits of its kind")
     p.add_argument("--null-draws", type=positive, metavar="N", help="with --knockouts, set every body-editing "
                    "improvement against N random children of its parent kept, like it, for beating the previous best "
-                   "(at least 20 advised; costly on the biped: about 100 tries a kept child)")
-    p.add_argument("--gaits", action="store_true", help="film each set's fittest final best as a GIF in the report "
-                   "(about 10-70 s of one core a film)")
+                   "(at least 20 advised; costly on the biped: see --dry-run)")
+    p.add_argument("--gaits", action="store_true", help="film each set's fittest final best, its fittest real walker "
+                   "and its median run as GIFs in the report (about 5-70 s of one core a film)")
     p.add_argument("--cache", metavar="FILE", help="an evaluation cache for the re-scoring (default: in memory)")
     add_executor_arguments(p)
     p.set_defaults(func=run)

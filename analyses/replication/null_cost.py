@@ -121,7 +121,7 @@ def cost_lines(cost: NullCost) -> list[str]:
     per = cost.cpu_seconds / max(cost.evaluations, 1)
     lines.append(f"in all about {cost.needed:,.0f} evaluations for {cost.settings.draws} kept an event (at most "
                  f"{cost.settings.max_tries} tried); the sample's {cost.evaluations} took {per * 1000:.1f} ms of CPU "
-                 f"each here: {cost.needed * per / 3600:.1f} h of one core")
+                 f"each here: {cost.needed * per / 60:,.0f} min of one core")
     return lines
 
 
