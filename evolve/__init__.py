@@ -2,7 +2,8 @@
 
 Public names:
 
-* The GA: :class:`GAConfig`, :func:`breed`, :func:`evolve_run`, :func:`generation_rng`.
+* The GA: :class:`GAConfig`, :class:`GeneticAlgorithm` (ask and tell), :func:`breed`,
+  :func:`evolve_into` (a run into a sink), :func:`evolve_run` (a run of a store), :func:`generation_rng`.
 * Runs of a store: :func:`create_runs`, :func:`extend_runs`, :func:`resume_targets`,
   :func:`evolve_runs`.
 * The store: :func:`open_store` (:mod:`evolve.store`), :class:`Lineage` (reading it),
@@ -17,7 +18,7 @@ from evolve.cache import EvaluationCache, cache_path_for
 from evolve.config import GAConfig
 from evolve.evaluator import Evaluator
 from evolve.executors import DaskExecutor, PoolExecutor, SerialExecutor, Where
-from evolve.ga import breed, evolve_run, generation_rng
+from evolve.ga import GeneticAlgorithm, breed, evolve_into, evolve_run, generation_rng
 from evolve.lineage import Individual, Lineage
 from evolve.runs import create_runs, evolve_runs, extend_runs, resume_targets
 from evolve.sqlite_file import FileKind
@@ -29,6 +30,7 @@ __all__ = [
     "Evaluator",
     "FileKind",
     "GAConfig",
+    "GeneticAlgorithm",
     "Individual",
     "Lineage",
     "PoolExecutor",
@@ -37,6 +39,7 @@ __all__ = [
     "breed",
     "cache_path_for",
     "create_runs",
+    "evolve_into",
     "evolve_run",
     "evolve_runs",
     "extend_runs",

@@ -1,28 +1,35 @@
-"""The paper's genetic algorithm, run generation by generation into a lineage store.
+"""The paper's genetic algorithm, as ask and tell over a population, and its run into a lineage store.
 
 Generation 0 is ``population`` uniform random genomes. Each later generation keeps the
 ``elites`` fittest of the previous one (not evaluated again) and breeds the rest from them:
 ``crossover_pairs`` one-point crossings, then ``mutants`` mutated copies, every parent picked by
 a tournament among the elites. Generation ``g`` of run ``r`` draws all its random numbers from
-``SeedSequence(seed, spawn_key=(r, g))``, and reads its parents from the store, so a run stopped
-after any generation resumes to exactly the lineage it would have had.
+``SeedSequence(seed, spawn_key=(r, g))``, and breeds from the elites its sink gives back, so a run
+stopped after any generation resumes to exactly the lineage it would have had.
+
+:class:`GeneticAlgorithm` is pure: :meth:`~GeneticAlgorithm.ask` breeds a generation's children
+from its parents, :meth:`~GeneticAlgorithm.tell` takes their evaluations and gives the
+:class:`Generation`. :func:`evolve_into` drives it generation by generation into a :class:`Sink`; the
+lineage store's is :class:`evolve.lineage_sink.LineageSink` (all of the SQL), which
+:func:`evolve.runs.evolve_runs` feeds, and :func:`evolve_run` evolves one run of a store.
 """
 
 from __future__ import annotations
 
-import json
 import sqlite3
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
 
 from evolve.config import GAConfig
 from evolve.executors import Executor
+from evolve.lineage_sink import LineageSink
 from evolve.operators import Mutation, mutate, one_point_crossover, tournament
-from evolve.records import blob_to_genome, evaluation_from_row, gait_to_dict, genome_to_blob
-from evolve.store import NewIndividual, checkpoint, write_generation
+from evolve.records import gait_to_dict, genome_to_blob
+from evolve.store import NewIndividual
 from landscape.evaluation import Evaluation
 from landscape.genome import GenomeLayout
 from landscape.seeds import spawned
@@ -90,23 +97,6 @@ class GenerationStats:
     simulated: int
 
 
-def _population(
-    con: sqlite3.Connection, run: int, generation: int, top: int
-) -> tuple[list[int], np.ndarray, np.ndarray]:
-    rows = con.execute(
-        "SELECT i.id, i.genome, i.fitness FROM populations p JOIN individuals i ON i.id = p.individual "
-        "WHERE p.run = ? AND p.generation = ? AND p.rank < ? ORDER BY p.rank",
-        (run, generation, top),
-    ).fetchall()
-    return [r[0] for r in rows], np.array([blob_to_genome(r[1]) for r in rows]), np.array([r[2] for r in rows])
-
-
-def _evaluated(con: sqlite3.Connection, run: int) -> dict[bytes, Evaluation]:
-    """Every genome the run has evaluated so far, by its bytes (rebuilt from the store on a resume)."""
-    rows = con.execute("SELECT genome, fitness, steps, halt, gait FROM individuals WHERE run = ?", (run,))
-    return {blob: evaluation_from_row(*rest) for blob, *rest in rows}
-
-
 def _evaluate(executor: Executor, bred: list[Offspring],
               known: dict[bytes, Evaluation] | None) -> tuple[list[Evaluation], int]:
     """The evaluations of a generation's children, and how many were simulated.
@@ -127,6 +117,137 @@ def _evaluate(executor: Executor, bred: list[Offspring],
     return [known[blob] for blob in blobs], len(todo)
 
 
+@dataclass(frozen=True)
+class Population:
+    """The elites a generation breeds from.
+
+    Attributes:
+        ids: Their ids, fittest first.
+        genomes: Their genomes, one a row, in the same order.
+        fitness: Their fitnesses, in the same order.
+    """
+
+    ids: list[int]
+    genomes: np.ndarray
+    fitness: np.ndarray
+
+
+@dataclass(frozen=True)
+class Generation:
+    """A generation told: the survivors it kept and its children, each with its evaluation.
+
+    Attributes:
+        number: The generation.
+        survivors: ``(id, fitness)`` of the elites kept from the generation before (none for generation 0).
+        children: The children bred, in order.
+        evaluations: Their evaluations, in the same order.
+        simulated: Children simulated (the rest took an evaluation the run had).
+        seconds: The evaluations' wall time.
+    """
+
+    number: int
+    survivors: list[tuple[int, float]]
+    children: list[Offspring]
+    evaluations: list[Evaluation]
+    simulated: int
+    seconds: float
+
+    def born(self, kinds: Sequence[str]) -> list[NewIndividual]:
+        """The children as the individuals a store writes (``kinds``: each locus's kind, for the mutations)."""
+        return [
+            NewIndividual(
+                origin=b.origin, parent1=b.parent1, parent2=b.parent2, crossover_point=b.crossover_point,
+                genome=b.genome, fitness=e.fitness, steps=e.steps, halt=e.halt,
+                gait=gait_to_dict(e.gait),
+                mutations=[(m.locus, kinds[m.locus], m.old, m.new) for m in b.mutations],
+            )
+            for b, e in zip(self.children, self.evaluations, strict=True)
+        ]
+
+    def stats(self, run: int, checkpoint_seconds: float) -> GenerationStats:
+        """What the progress bar sees."""
+        values = [f for _, f in self.survivors] + [e.fitness for e in self.evaluations]
+        return GenerationStats(run, self.number, max(values), float(np.mean(values)), len(self.children),
+                               self.seconds, checkpoint_seconds, self.simulated)
+
+
+@dataclass(frozen=True)
+class GeneticAlgorithm:
+    """The paper's GA for one run: breeds children (``ask``) and takes their evaluations (``tell``).
+
+    Attributes:
+        ga: Its settings.
+        layout: The problem's genome layout.
+        seed: The experiment's seed.
+        run: The run (generation ``g`` draws from ``(seed, run, g)``).
+    """
+
+    ga: GAConfig
+    layout: GenomeLayout
+    seed: int
+    run: int
+
+    def ask(self, generation: int, parents: Population | None) -> list[Offspring]:
+        """The children of a generation: random genomes for generation 0, else bred from the parents."""
+        rng = generation_rng(self.seed, self.run, generation)
+        if generation == 0:
+            return [Offspring("initial", None, None, None, self.layout.random(rng)) for _ in range(self.ga.population)]
+        if parents is None:
+            raise ValueError(f"generation {generation} breeds from the elites of generation {generation - 1}")
+        return breed(rng, parents.ids, parents.genomes, parents.fitness, self.ga)
+
+    def tell(self, generation: int, parents: Population | None, children: list[Offspring],
+             evaluations: list[Evaluation], *, simulated: int, seconds: float) -> Generation:
+        """The generation: the parents kept as survivors, the children with their evaluations."""
+        survivors = [] if parents is None else list(zip(parents.ids, parents.fitness.tolist(), strict=True))
+        return Generation(generation, survivors, children, evaluations, simulated, seconds)
+
+
+class Sink(Protocol):
+    """Where a run's generations come from and go (the lineage store's: :class:`LineageSink`)."""
+
+    def start(self) -> tuple[int, dict[str, Any], int]:
+        """The run's seed, its GA config (JSON) and its last completed generation."""
+
+    def elites(self, generation: int, top: int) -> tuple[list[int], np.ndarray, np.ndarray]:
+        """The ``top`` fittest of a generation: ids, genomes, fitnesses."""
+
+    def evaluated(self) -> dict[bytes, Evaluation]:
+        """Every genome the run has evaluated, by its bytes."""
+
+    def write(self, generation: int, survivors: Sequence[tuple[int, float]], born: Sequence[NewIndividual],
+              seconds: float, *, completed: bool) -> float:
+        """Keeps a generation; returns the seconds it took to make it durable."""
+
+
+def evolve_into(sink: Sink, run: int, layout: GenomeLayout, executor: Executor, *,
+           on_generation: Callable[[GenerationStats], None] | None = None) -> None:
+    """Evolves one run from where its sink stands to its last generation: ask, evaluate, tell, write.
+
+    Args:
+        sink: The run's source and sink.
+        run: The run number.
+        layout: The problem's genome layout (for mutation kinds).
+        executor: Where evaluations run.
+        on_generation: Called after each generation is written.
+    """
+    seed, ga_dict, done = sink.start()
+    ga = GAConfig.from_dict(ga_dict)
+    algorithm = GeneticAlgorithm(ga, layout, seed, run)
+    known = sink.evaluated() if ga.reuse_clones else None
+    for g in range(done + 1, ga.generations + 1):
+        parents = None if g == 0 else Population(*sink.elites(g - 1, ga.elites))
+        children = algorithm.ask(g, parents)
+        t = time.perf_counter()
+        evaluations, simulated = _evaluate(executor, children, known)
+        generation = algorithm.tell(g, parents, children, evaluations, simulated=simulated,
+                                    seconds=time.perf_counter() - t)
+        checkpoint_seconds = sink.write(g, generation.survivors, generation.born(layout.kinds), generation.seconds,
+                                        completed=g == ga.generations)
+        if on_generation is not None:
+            on_generation(generation.stats(run, checkpoint_seconds))
+
+
 def evolve_run(
     con: sqlite3.Connection,
     run: int,
@@ -135,7 +256,7 @@ def evolve_run(
     *,
     on_generation: Callable[[GenerationStats], None] | None = None,
 ) -> None:
-    """Runs (or resumes) one run of a store to its last generation.
+    """Runs (or resumes) one run of a store to its last generation (:func:`evolve_into` its :class:`LineageSink`).
 
     Args:
         con: The store, writable.
@@ -144,38 +265,4 @@ def evolve_run(
         executor: Where evaluations run.
         on_generation: Called after each generation is committed and checkpointed.
     """
-    seed, ga_json, done = con.execute(
-        "SELECT seed, ga, generations_completed FROM runs WHERE run = ?", (run,)
-    ).fetchone()
-    ga = GAConfig.from_dict(json.loads(ga_json))
-    kinds = layout.kinds
-    known = _evaluated(con, run) if ga.reuse_clones else None
-    for g in range(done + 1, ga.generations + 1):
-        rng = generation_rng(seed, run, g)
-        if g == 0:
-            survivors: list[tuple[int, float]] = []
-            bred = [Offspring("initial", None, None, None, layout.random(rng)) for _ in range(ga.population)]
-        else:
-            ids, genomes, fitness = _population(con, run, g - 1, ga.elites)
-            survivors = list(zip(ids, fitness.tolist(), strict=True))
-            bred = breed(rng, ids, genomes, fitness, ga)
-        t = time.perf_counter()
-        evaluations, simulated = _evaluate(executor, bred, known)
-        seconds = time.perf_counter() - t
-        born = [
-            NewIndividual(
-                origin=b.origin, parent1=b.parent1, parent2=b.parent2, crossover_point=b.crossover_point,
-                genome=b.genome, fitness=e.fitness, steps=e.steps, halt=e.halt,
-                gait=gait_to_dict(e.gait),
-                mutations=[(m.locus, kinds[m.locus], m.old, m.new) for m in b.mutations],
-            )
-            for b, e in zip(bred, evaluations, strict=True)
-        ]
-        write_generation(con, run, g, survivors, born, seconds, completed=g == ga.generations)
-        t = time.perf_counter()
-        checkpoint(con)
-        checkpoint_seconds = time.perf_counter() - t
-        if on_generation is not None:
-            values = [f for _, f in survivors] + [e.fitness for e in evaluations]
-            on_generation(GenerationStats(run, g, max(values), float(np.mean(values)), len(bred), seconds,
-                                          checkpoint_seconds, simulated))
+    evolve_into(LineageSink(con, run), run, layout, executor, on_generation=on_generation)

@@ -3,7 +3,9 @@
 :func:`create_runs` adds runs of a problem (none evaluated yet); :func:`resume_targets` gives the
 runs a ``--resume`` continues, after :func:`extend_runs` if the last generation is raised;
 :func:`evolve_runs` evolves them one after another, on one executor for consecutive runs of the
-same problem, and on Ctrl-C marks every running run stopped before passing the interrupt on.
+same problem, each run's generations asked of the GA (:mod:`evolve.ga`) and fed into the store
+(:class:`evolve.lineage_sink.LineageSink`), and on Ctrl-C marks every running run stopped before
+passing the interrupt on.
 """
 
 from __future__ import annotations
@@ -15,7 +17,8 @@ from typing import Any
 
 from evolve.config import GAConfig
 from evolve.executors import Executor
-from evolve.ga import GenerationStats, evolve_run
+from evolve.ga import GenerationStats, evolve_into
+from evolve.lineage_sink import LineageSink
 from evolve.provenance import versions
 from evolve.store import checkpoint, now
 from landscape.errors import InputError
@@ -134,7 +137,7 @@ def evolve_runs(con: sqlite3.Connection, runs: list[int], start: Callable[[Any],
                 if executor is not None:
                     executor.close()
                 executor, current = start(problem), description
-            evolve_run(con, r, problem.layout, executor, on_generation=on_generation)
+            evolve_into(LineageSink(con, r), r, problem.layout, executor, on_generation=on_generation)
     except KeyboardInterrupt:
         if executor is not None:  # the workers stop now, not after their tasks
             executor.terminate()

@@ -116,3 +116,54 @@ def test_clones_take_the_run_s_evaluation_and_the_store_is_the_one_re_simulating
     assert simulated_without == 16 + 6 * 8 and simulated_with < simulated_without
     with Lineage(path) as lin:
         assert len(lin.simulated(0)) == simulated_with  # the store tells which individuals were simulated
+
+
+class _MemorySink:
+    """A sink that is a list: ids and ranks as a store gives them, no SQL."""
+
+    def __init__(self, seed, ga):
+        self.seed, self.ga, self.done, self.individuals, self.populations = seed, ga, -1, [], {}
+
+    def start(self):
+        return self.seed, self.ga.to_dict(), self.done
+
+    def elites(self, generation, top):
+        ranked = self.populations[generation][:top]
+        return ([i for i, _ in ranked], np.array([self.individuals[i].genome for i, _ in ranked]),
+                np.array([f for _, f in ranked]))
+
+    def evaluated(self):
+        return {}
+
+    def write(self, generation, survivors, born, seconds, *, completed):
+        ids = list(range(len(self.individuals), len(self.individuals) + len(born)))
+        self.individuals += born
+        members = list(survivors) + [(i, b.fitness) for i, b in zip(ids, born, strict=True)]
+        self.populations[generation] = sorted(members, key=lambda m: (-m[1], m[0]))
+        self.done = generation
+        return 0.0
+
+
+def test_the_ga_is_ask_and_tell_and_a_sink_of_lists_gets_the_stores_lineage(tmp_path):
+    """The GA knows no store: driven into lists it breeds, to the bit, the lineage the store holds."""
+    from dataclasses import replace
+
+    from evolve import create_runs, evolve_into, evolve_run, open_store
+    from landscape import rugged_problem
+
+    problem = rugged_problem(8, 2, k=3)
+    ga = replace(GAConfig.scaled(20, generations=5), reuse_clones=False)
+    con = open_store(tmp_path / "s.db", mode="create")
+    (run,) = create_runs(con, 1, seed=3, problem=problem.describe(), ga=ga)
+    evolve_run(con, run, problem.layout, SerialExecutor(problem))
+    con.close()
+    sink = _MemorySink(3, ga)
+    evolve_into(sink, run, problem.layout, SerialExecutor(problem))
+    with sqlite3.connect(tmp_path / "s.db") as db:
+        stored = db.execute("SELECT origin, parent1, parent2, genome, fitness FROM individuals ORDER BY id").fetchall()
+        ranks = db.execute("SELECT generation, individual FROM populations ORDER BY generation, rank").fetchall()
+    assert len(stored) == len(sink.individuals) == 20 + 5 * (20 - ga.elites)
+    for (origin, p1, p2, genome, fitness), mine in zip(stored, sink.individuals, strict=True):
+        assert (origin, p1, p2, fitness) == (mine.origin, mine.parent1, mine.parent2, mine.fitness)
+        assert blob_to_genome(genome).tobytes() == np.asarray(mine.genome, dtype=np.float64).tobytes()
+    assert ranks == [(g, i) for g, members in sink.populations.items() for i, _ in members]
