@@ -1,8 +1,9 @@
 """``landscape bench --part fidelity``: what each solver setting costs, and what it gives up.
 
-A physics setting is judged against a converged reference (Bullet's PGS solver at 1000
-iterations; PGS at 2000 and at 500 are measured beside it, to show how far the reference itself
-has converged) on three things, all measured in one run:
+A physics setting is judged against a converged reference of its engine (Bullet's PGS solver at
+1000 iterations, PGS at 2000 and at 500 measured beside it to show how far the reference itself
+has converged; under the mujoco engine, :mod:`analyses.bench.mujoco_candidates`) on three things,
+all measured in one run:
 
 1. **Servo tracking** on the fixed drives of :mod:`analyses.bench.servo`: the largest deviation
    from the reference's joint angles over the first 200 steps, the overshoot of a step to the
@@ -252,9 +253,27 @@ def _agreement(group: str, ref: list[Any], got: list[Any], max_steps: int) -> Ag
     )
 
 
+def reference_of(base: SimConfig) -> Candidate:
+    """The converged reference of the base physics's engine."""
+    if base.engine == "mujoco":
+        from analyses.bench.mujoco_candidates import MUJOCO_REFERENCE
+
+        return MUJOCO_REFERENCE
+    return REFERENCE
+
+
+def candidates_of(base: SimConfig) -> tuple[Candidate, ...]:
+    """The settings judged by default under the base physics's engine."""
+    if base.engine == "mujoco":
+        from analyses.bench.mujoco_candidates import MUJOCO_CANDIDATES
+
+        return MUJOCO_CANDIDATES
+    return CANDIDATES
+
+
 def timed_rows(base: SimConfig, candidates: Sequence[Candidate]) -> tuple[Candidate, ...]:
     """The reference, the candidates, and the base physics if no candidate is it (the ratios need it)."""
-    everyone: tuple[Candidate, ...] = (REFERENCE, *candidates)
+    everyone: tuple[Candidate, ...] = (reference_of(base), *candidates)
     if all(c.config(base) != base or c.lean for c in everyone):
         everyone = (*everyone, Candidate("base"))
     return everyone
@@ -264,7 +283,7 @@ def bench_fidelity(
     base: SimConfig,
     mix: Sequence[Genome],
     *,
-    candidates: Sequence[Candidate] = CANDIDATES,
+    candidates: Sequence[Candidate] | None = None,
     passes: int = 2,
     progress: Callable[[int], None] | None = None,
 ) -> FidelityBench:
@@ -273,7 +292,8 @@ def bench_fidelity(
     Args:
         base: The physics the candidates change, and that the ratios compare with.
         mix: The genomes to evaluate.
-        candidates: The settings to judge; the reference is always measured first.
+        candidates: The settings to judge (:func:`candidates_of` the base by default); the engine's
+            reference (:func:`reference_of`) is always measured first.
         passes: Timed passes over the mix; every pass must repeat the first to the bit.
         progress: Called with the number of evaluations (or drives) just done; the total is
             ``len(timed_rows(base, candidates)) * (len(mix) * passes + len(DRIVES))``.
@@ -281,7 +301,7 @@ def bench_fidelity(
     Returns:
         The measurement.
     """
-    everyone = timed_rows(base, candidates)
+    everyone = timed_rows(base, candidates_of(base) if candidates is None else candidates)
     configs = [c.config(base) for c in everyone]
     rows = list(zip(configs, [c.lean for c in everyone], strict=True))
     d = rows.index((base, 0.0))

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from analyses.bench.fidelity import NOT_A_BENCH, FidelityBench, format_fidelity_bench
+from analyses.bench.frontier import frontier_line
 from analyses.bench.servo import DRIVE_STEPS, DRIVES
 from analyses.bench.tradeoff import plot_tradeoff
 from analyses.output.report_folder import ReportFolder
@@ -99,10 +100,14 @@ def write_fidelity_report(bench: FidelityBench, out: str | Path, *, command: str
     groups = Counter((group, run_set) for group, run_set, _ in bench.mix)
     mix = ", ".join(f"{n} {group} of run set {s}" for (group, s), n in sorted(groups.items()))
     stores = sorted({source.split(" run ")[0] for group, _, source in bench.mix if group == "evolved"})
+    mujoco = base.config.get("engine") == "mujoco"
+    engine = ("; engine mujoco, the pybullet solver settings unused, the mujoco_* settings "
+              + (", ".join(f"{k}={v}" for k, v in base.config.items() if k.startswith("mujoco_")) or "at MuJoCo's own")
+              ) if mujoco else ""
     lines = [
-        "# Solver settings against a converged reference: servos, genomes, cost", "",
-        _GENERATED, "", "```sh", command, "```", "",
-        f"Base physics (the speeds compare with it): {physics_text(base.config)}.", "",
+        f"# {'MuJoCo settings' if mujoco else 'Solver settings'} against a converged reference: servos, genomes, cost",
+        "", _GENERATED, "", "```sh", command, "```", "",
+        f"Base physics (the speeds compare with it): {physics_text(base.config)}{engine}.", "",
         f"{_MACHINE}{cores}.", "",
         f"Mix: {len(bench.mix)} genomes ({mix})"
         + (f"; the evolved ones are the best of evenly spread generations, and the fittest real walkers, of the "
@@ -111,7 +116,7 @@ def write_fidelity_report(bench: FidelityBench, out: str | Path, *, command: str
         + "; ".join(f"`{d.name}` ({'waist held' if d.held else 'body free on the ground'})" for d in DRIVES)
         + " (`analyses/bench/servo.py` says what each does).", "",
         "![cost against fidelity](tradeoff.png)", "",
-        format_fidelity_bench(bench), "",
+        format_fidelity_bench(bench), "", frontier_line(bench), "",
         "rho is the Spearman rank correlation of fitness with the reference's; same halt, the share of genomes that "
         "halt for the same reason; same walker, the share with the same real-walker verdict. summary.json holds "
         "every number, with each setting's full physics.",

@@ -1,7 +1,9 @@
 """``landscape bench``: how much of an evaluation is physics, and how much is our Python.
 
-The question a user asks is "how close to bare pybullet does the evaluation loop run?". The
-answer is measured in one run, on the same body, settings and genomes:
+The question a user asks is "how close to bare physics does the evaluation loop run?". The
+answer is measured in one run, on the same body, settings and genomes (under the mujoco engine
+the bare physics is the MuJoCo world's step, ``mj_step``, and world building its compiling of the
+model; :func:`bench_engines` measures several engines alternated in one run, for their ratio):
 
 1. **Loop.** Every genome is evaluated as evolution would evaluate it. The time spent building
    worlds is measured apart, so the loop's rate counts only the stepping loop.
@@ -19,6 +21,7 @@ time over loop time (1.0 would mean the loop adds nothing to the physics), and
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
@@ -68,6 +71,28 @@ class SimulationBench:
         return asdict(self)
 
 
+@dataclass(frozen=True)
+class EngineComparison:
+    """Two or more engines measured on the same genomes, alternated genome by genome in one run.
+
+    Attributes:
+        benches: One measurement per engine, in the order given.
+        loop_ratio: Per engine, its loop time per step over the first engine's (median over passes
+            of the ratio within each pass, so a burst of load from elsewhere falls on both).
+        physics_ratio: The same for the bare physics step.
+        evaluation_ratio: The same for whole evaluations per 1000 steps, world building included.
+    """
+
+    benches: tuple[SimulationBench, ...]
+    loop_ratio: tuple[float, ...]
+    physics_ratio: tuple[float, ...]
+    evaluation_ratio: tuple[float, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-ready dict."""
+        return asdict(self)
+
+
 def bench_simulation(
     problem: BipedProblem,
     genomes: Sequence[np.ndarray],
@@ -87,77 +112,138 @@ def bench_simulation(
     Returns:
         The measurement.
     """
-    sim = problem.simulator
-    build = sim.build_world
-    built = [0.0]
-    clock = time.perf_counter
+    return bench_engines([problem], genomes, repeats=repeats, progress=progress).benches[0]
 
-    def timed_build(*args: Any, **kwargs: Any) -> Any:
-        t = clock()
-        out = build(*args, **kwargs)
-        built[0] += clock() - t
-        return out
 
-    stepped = [0.0]
-    bare = pb.stepSimulation
+class _Timers:
+    """Wraps one problem's world building and physics step with timers (pybullet's or MuJoCo's calls)."""
 
-    def timed_step(client: int) -> None:
-        t = clock()
-        bare(client)
-        stepped[0] += clock() - t
+    def __init__(self, problem: BipedProblem) -> None:
+        self.problem, self.sim = problem, problem.simulator
+        self.mujoco = problem.config.engine == "mujoco"
+        self.built = self.stepped = 0.0
+        self.timing = False
+        clock = time.perf_counter
+        name = "mujoco_world" if self.mujoco else "build_world"
+        self._name, build = name, getattr(self.sim, name)
 
-    problem.evaluate(genomes[0])  # warm up the client and the caches
-    loops, raws, builds, totals = [], [], [], []
-    reference: list[tuple[str, int]] | None = None
-    sim.build_world = timed_build  # type: ignore[method-assign]
-    try:
-        for _ in range(repeats):
-            loop = raw = build_time = total = 0.0
-            seen = []
-            for g in genomes:
-                sim.step_function = bare
-                built[0] = 0.0
+        def timed_build(*args: Any, **kwargs: Any) -> Any:
+            t = clock()
+            out = build(*args, **kwargs)
+            self.built += clock() - t
+            return out
+
+        self._timed_build = timed_build
+        bare = pb.stepSimulation
+
+        def timed_step(client: int) -> None:
+            t = clock()
+            bare(client)
+            self.stepped += clock() - t
+
+        def wrap(step: Callable[[], None]) -> Callable[[], None]:
+            def timed() -> None:
                 t = clock()
-                e = problem.evaluate(g)
-                dt = clock() - t
-                total += dt
-                build_time += built[0]
-                loop += dt - built[0]
-                sim.step_function = timed_step
-                stepped[0] = 0.0
-                again = problem.evaluate(g)
-                raw += stepped[0]
-                if (again.fitness, again.steps) != (e.fitness, e.steps):
-                    raise RuntimeError("a timed evaluation did not repeat the untimed one: not deterministic")
-                seen.append((e.fitness.hex(), e.steps))
-                if progress is not None:
-                    progress(2)
-            if reference is None:
-                reference = seen
-            elif seen != reference:
-                raise RuntimeError("a pass did not repeat the first one: evaluation is not deterministic")
-            loops.append(loop)
-            raws.append(raw)
-            builds.append(build_time)
-            totals.append(total)
-    finally:
-        sim.step_function = bare
-        sim.build_world = build  # type: ignore[method-assign]
-    assert reference is not None
-    steps = sum(n for _, n in reference)
-    loop, raw = float(np.median(loops)), float(np.median(raws))
-    ratios = [r / lo for r, lo in zip(raws, loops, strict=True)]
-    return SimulationBench(
-        problem=problem.name,
-        genomes=len(genomes),
-        steps=steps,
-        repeats=repeats,
-        loop_steps_per_s=steps / loop,
-        raw_steps_per_s=steps / raw,
-        ratio=float(np.median(ratios)),
-        ratio_min=float(np.min(ratios)),
-        ratio_max=float(np.max(ratios)),
-        overhead_us=float(np.median([(lo - r) / steps * 1e6 for r, lo in zip(raws, loops, strict=True)])),
-        build_ms=float(np.median(builds)) / len(genomes) * 1e3,
-        evaluations_per_s=len(genomes) / float(np.median(totals)),
-    )
+                step()
+                self.stepped += clock() - t
+            return timed
+
+        self._timed_step, self._wrap = timed_step, wrap
+
+    def __enter__(self) -> _Timers:
+        setattr(self.sim, self._name, self._timed_build)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        delattr(self.sim, self._name)  # the instance attribute goes; the method shows again
+        self.sim.step_function = pb.stepSimulation
+        self.sim.mujoco_step_wrapper = None
+
+    def raw(self, on: bool) -> None:
+        """Times the physics steps of the next evaluations (or stops timing them)."""
+        if self.mujoco:
+            self.sim.mujoco_step_wrapper = self._wrap if on else None
+        else:
+            self.sim.step_function = self._timed_step if on else pb.stepSimulation
+
+
+def bench_engines(
+    problems: Sequence[BipedProblem],
+    genomes: Sequence[np.ndarray],
+    *,
+    repeats: int = 5,
+    progress: Callable[[int], None] | None = None,
+) -> EngineComparison:
+    """:func:`bench_simulation` for several problems (an engine each) at once, alternated genome by genome.
+
+    Each genome is evaluated by every problem in turn (the order rotating from genome to genome),
+    loop pass then raw pass, so load from elsewhere on the machine falls on every engine alike.
+
+    Args:
+        problems: The problems, e.g. one run set under each engine; the ratios compare with the first.
+        genomes: The genomes (of the problems' common layout).
+        repeats: Pairs of passes; medians over them are reported.
+        progress: Called with 2 after each genome's two evaluations by one problem.
+    """
+    clock = time.perf_counter
+    n = len(problems)
+    loops, raws, builds, totals = (np.zeros((repeats, n)) for _ in range(4))
+    references: list[list[tuple[str, int]] | None] = [None] * n
+    with contextlib.ExitStack() as stack:
+        timers = [stack.enter_context(_Timers(p)) for p in problems]
+        for p in problems:
+            p.evaluate(genomes[0])  # warm up the clients and the caches
+        for r in range(repeats):
+            seen: list[list[tuple[str, int]]] = [[] for _ in problems]
+            for k, g in enumerate(genomes):
+                for i in np.roll(np.arange(n), k):
+                    tm = timers[i]
+                    tm.raw(False)
+                    tm.built = 0.0
+                    t = clock()
+                    e = tm.problem.evaluate(g)
+                    dt = clock() - t
+                    totals[r, i] += dt
+                    builds[r, i] += tm.built
+                    loops[r, i] += dt - tm.built
+                    tm.raw(True)
+                    tm.stepped = 0.0
+                    again = tm.problem.evaluate(g)
+                    tm.raw(False)
+                    raws[r, i] += tm.stepped
+                    if (again.fitness, again.steps) != (e.fitness, e.steps):
+                        raise RuntimeError("a timed evaluation did not repeat the untimed one: not deterministic")
+                    seen[i].append((e.fitness.hex(), e.steps))
+                    if progress is not None:
+                        progress(2)
+            for i in range(n):
+                if references[i] is None:
+                    references[i] = seen[i]
+                elif seen[i] != references[i]:
+                    raise RuntimeError("a pass did not repeat the first one: evaluation is not deterministic")
+    steps = np.array([sum(m for _, m in ref) for ref in references if ref is not None], dtype=float)
+    benches = []
+    for i, p in enumerate(problems):
+        loop, raw = float(np.median(loops[:, i])), float(np.median(raws[:, i]))
+        ratios = raws[:, i] / loops[:, i]
+        benches.append(SimulationBench(
+            problem=p.name if n == 1 else f"{p.name} ({p.config.engine})",
+            genomes=len(genomes),
+            steps=int(steps[i]),
+            repeats=repeats,
+            loop_steps_per_s=steps[i] / loop,
+            raw_steps_per_s=steps[i] / raw,
+            ratio=float(np.median(ratios)),
+            ratio_min=float(np.min(ratios)),
+            ratio_max=float(np.max(ratios)),
+            overhead_us=float(np.median((loops[:, i] - raws[:, i]) / steps[i] * 1e6)),
+            build_ms=float(np.median(builds[:, i])) / len(genomes) * 1e3,
+            evaluations_per_s=len(genomes) / float(np.median(totals[:, i])),
+        ))
+
+    def against_first(times: np.ndarray) -> tuple[float, ...]:
+        per_step = times / steps
+        return tuple(float(np.median(per_step[:, i] / per_step[:, 0])) for i in range(n))
+
+    return EngineComparison(benches=tuple(benches), loop_ratio=against_first(loops),
+                            physics_ratio=against_first(raws), evaluation_ratio=against_first(totals))

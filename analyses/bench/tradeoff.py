@@ -45,7 +45,10 @@ def plot_tradeoff(bench: FidelityBench, out: str | Path) -> Path:
     numbered = draw_tradeoff(bench, left, right)
     fig.text(0.835, 0.5, "\n".join(f"{i}  {n}" for i, n in enumerate(numbered.names, start=1)), fontsize=8,
              va="center", family="monospace")
-    fig.suptitle("Solver settings: cost against fidelity (reference: PGS at 1000 iterations, at zero on both axes)")
+    first = bench.results[0]
+    reference = "PGS at 1000 iterations" if (getattr(first, "config", None) or {}).get("engine", "pybullet") == \
+        "pybullet" else "MuJoCo " + first.name.removesuffix(" (reference)")
+    fig.suptitle(f"Solver settings: cost against fidelity (reference: {reference}, at zero on both axes)")
     fig.tight_layout(rect=(0, 0, 0.83, 1))
     numbered.place()  # once the layout is final
     return save_figure(fig, out)

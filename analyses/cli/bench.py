@@ -39,23 +39,61 @@ def _executors(value: str) -> tuple[str, ...]:
     return names
 
 
+def _engines(value: str) -> tuple[str, ...]:
+    names = tuple(dict.fromkeys(v.strip() for v in value.split(",") if v.strip()))
+    bad = [n for n in names if n not in ("pybullet", "mujoco")]
+    if bad or not names:
+        raise argparse.ArgumentTypeError(f"{value!r}: pick from pybullet, mujoco, comma-separated")
+    return names
+
+
+def _print_simulation(result: Any, seed: int) -> None:
+    print(f"{result.problem}: {result.genomes} random genomes (seed {seed}), {result.steps} steps a pass, "
+          f"median of {result.repeats} interleaved passes")
+    print(f"evaluation loop   {result.loop_steps_per_s:10.0f} steps/s")
+    print(f"bare physics step {result.raw_steps_per_s:10.0f} steps/s")
+    print(f"ratio             {result.ratio:10.3f}   (raw / loop time; 1.0 = no overhead; "
+          f"{result.ratio_min:.3f}-{result.ratio_max:.3f} over passes)")
+    print(f"overhead          {result.overhead_us:10.2f} us per step")
+    print(f"world build       {result.build_ms:10.2f} ms per evaluation")
+    print(f"evaluations       {result.evaluations_per_s:10.1f} per second (world building included)")
+
+
 def _simulation(args: argparse.Namespace) -> dict[str, Any]:
-    problem = biped_of(args, args.run_set)
+    if args.engines is None:
+        problem = biped_of(args, args.run_set)
+        rng = np.random.default_rng(args.seed)
+        genomes = [problem.layout.random(rng) for _ in range(args.genomes)]
+        with progress(2 * args.genomes * args.repeats, "bench simulation", "eval") as bar:
+            result = bench_simulation(problem, genomes, repeats=args.repeats, progress=bar.update)
+        if not args.json:
+            _print_simulation(result, args.seed)
+        return result.to_dict()
+    from analyses.bench.simulation import bench_engines
+    from landscape.biped.problem import make_problem
+
+    base = sim_config_of(args).to_dict()
+    problems = []
+    for engine in args.engines:
+        try:
+            problems.append(make_problem(args.run_set, SimConfig.from_dict(base | {"engine": engine})))
+        except ValueError as exc:
+            raise InputError(f"--engines {engine}: {exc}") from None
     rng = np.random.default_rng(args.seed)
-    genomes = [problem.layout.random(rng) for _ in range(args.genomes)]
-    with progress(2 * args.genomes * args.repeats, "bench simulation", "eval") as bar:
-        result = bench_simulation(problem, genomes, repeats=args.repeats, progress=bar.update)
+    genomes = [problems[0].layout.random(rng) for _ in range(args.genomes)]
+    n = len(problems)
+    with progress(2 * n * args.genomes * args.repeats, "bench simulation", "eval") as bar:
+        both = bench_engines(problems, genomes, repeats=args.repeats, progress=bar.update)
     if not args.json:
-        print(f"{result.problem}: {result.genomes} random genomes (seed {args.seed}), {result.steps} steps a pass, "
-              f"median of {result.repeats} interleaved passes")
-        print(f"evaluation loop   {result.loop_steps_per_s:10.0f} steps/s")
-        print(f"bare stepSimulation {result.raw_steps_per_s:8.0f} steps/s")
-        print(f"ratio             {result.ratio:10.3f}   (raw / loop time; 1.0 = no overhead; "
-              f"{result.ratio_min:.3f}-{result.ratio_max:.3f} over passes)")
-        print(f"overhead          {result.overhead_us:10.2f} us per step")
-        print(f"world build       {result.build_ms:10.2f} ms per evaluation")
-        print(f"evaluations       {result.evaluations_per_s:10.1f} per second (world building included)")
-    return result.to_dict()
+        for result in both.benches:
+            _print_simulation(result, args.seed)
+            print()
+        first = args.engines[0]
+        for engine, loop, raw, whole in zip(args.engines[1:], both.loop_ratio[1:], both.physics_ratio[1:],
+                                            both.evaluation_ratio[1:], strict=True):
+            print(f"{engine} against {first}, time per step (median over passes of the ratio within each; "
+                  f"below 1 is faster): loop {loop:.3f}, bare physics {raw:.3f}, whole evaluations {whole:.3f}")
+    return both.to_dict()
 
 
 def _ga(args: argparse.Namespace) -> dict[str, Any]:
@@ -123,7 +161,7 @@ def _rerender(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
-    from analyses.bench.fidelity import CANDIDATES, Candidate, bench_fidelity, format_fidelity_bench, timed_rows
+    from analyses.bench.fidelity import Candidate, bench_fidelity, candidates_of, format_fidelity_bench, timed_rows
     from analyses.bench.mix import evolved_genomes, random_genomes
     from analyses.bench.servo import DRIVES
 
@@ -135,7 +173,7 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
     if args.report is not None:
         check_output(args.report, directory=True, flag="--report")
     base = sim_config_of(args)
-    candidates = list(CANDIDATES)
+    candidates = list(candidates_of(base))
     for name, items in args.candidate:  # KEY=VALUE items through the same parser as --physics
         try:
             over = physics_overrides(argparse.Namespace(steps=None, physics=items))
@@ -154,7 +192,10 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
     with progress(n, "bench fidelity", "eval") as bar:
         result = bench_fidelity(base, mix, candidates=candidates, passes=args.passes, progress=bar.update)
     if not args.json:
+        from analyses.bench.frontier import frontier_line
+
         print(format_fidelity_bench(result))
+        print(frontier_line(result))
     if args.figure is not None:
         from analyses.bench.tradeoff import plot_tradeoff
 
@@ -213,6 +254,9 @@ def add_command(sub: Any) -> None:
     s.add_argument("--genomes", type=count("genomes", 100_000), default=40, help="random genomes per pass (default 40)")
     s.add_argument("--repeats", type=count("repeats", 10_000), default=5,
                    help="interleaved pass pairs; medians are reported")
+    s.add_argument("--engines", type=_engines, metavar="E1,E2",
+                   help="measure these engines (pybullet, mujoco) on the same genomes, alternated genome by genome, "
+                        "with their ratio to the first (default: only --physics's engine)")
     g = p.add_argument_group("ga")
     g.add_argument("--population", type=count("individuals", 100_000), default=100,
                    help="population of the evolution (default 100)")

@@ -7,7 +7,9 @@ section genome_transfer.
 
 from __future__ import annotations
 
+import importlib.util
 import math
+import sys
 from dataclasses import asdict, dataclass, fields
 from typing import Any, Literal
 
@@ -16,6 +18,7 @@ Solver = Literal["pgs", "dantzig"]
 ServoMode = Literal["position", "torque"]
 Engine = Literal["pybullet", "mujoco"]
 MujocoServo = Literal["constraint", "actuator"]
+MujocoCone = Literal["pyramidal", "elliptic"]
 
 
 @dataclass(frozen=True)
@@ -123,6 +126,23 @@ class SimConfig:
             velocity constraint solved with the contacts, as Bullet's motor; 1.30 degrees at most
             from the converged pybullet servo on a held drive) or ``"actuator"`` (the torque law
             of ``servo_mode="torque"``, 8.15 degrees). Measured: docs/physics.md, section engine.
+        mujoco_substeps: MuJoCo steps per step of the loop, each ``time_step / mujoco_substeps``
+            long (the servos' targets are set once per loop step, as pybullet's are); more than 1
+            only for the fidelity bench's converged reference.
+        mujoco_iterations, mujoco_tolerance: MuJoCo's ``iterations`` and ``tolerance`` of its
+            Newton solver (its defaults, 100 and 1e-8).
+        mujoco_contact_timeconst, mujoco_contact_dampratio: Every contact's and joint limit's
+            ``solref``: the time constant (s) and damping ratio with which it pushes a penetration
+            out (MuJoCo's defaults 0.02 and 1; at least two of its steps, which MuJoCo needs to
+            stay stable).
+        mujoco_contact_dmin, mujoco_contact_dmax, mujoco_contact_width: Every contact's and joint
+            limit's ``solimp``: the impedance at no and at ``width`` of penetration (m, or rad;
+            MuJoCo's 0.9, 0.95, 0.001); nearer 1 is harder.
+        mujoco_impratio: MuJoCo's ratio of frictional to normal impedance (1: its default; larger
+            makes friction harder, so feet slide less).
+        mujoco_noslip_iterations: Iterations of MuJoCo's noslip post-solve, which removes the
+            slip soft friction allows (0: off, its default).
+        mujoco_cone: MuJoCo's friction cone, ``"pyramidal"`` (its default) or ``"elliptic"``.
         start_lean: The lean of the extra starts, radians north (the k-th pair leans
             ``+-k * start_lean``); 0.001 rad (0.06 degrees) moves the waist 0.02 ul, far less
             than any gait's own variation, yet enough for a chaotic gait to diverge. Measured:
@@ -156,6 +176,17 @@ class SimConfig:
     start_lean: float = 1e-3
     engine: Engine = "pybullet"
     mujoco_servo: MujocoServo = "constraint"
+    mujoco_substeps: int = 1
+    mujoco_iterations: int = 100
+    mujoco_tolerance: float = 1e-8
+    mujoco_contact_timeconst: float = 0.02
+    mujoco_contact_dampratio: float = 1.0
+    mujoco_contact_dmin: float = 0.9
+    mujoco_contact_dmax: float = 0.95
+    mujoco_contact_width: float = 0.001
+    mujoco_impratio: float = 1.0
+    mujoco_noslip_iterations: int = 0
+    mujoco_cone: MujocoCone = "pyramidal"
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -195,8 +226,17 @@ class SimConfig:
             raise ValueError(f"engine is {self.engine!r}; expected 'pybullet' or 'mujoco'")
         if self.mujoco_servo not in ("constraint", "actuator"):
             raise ValueError(f"mujoco_servo is {self.mujoco_servo!r}; expected 'constraint' or 'actuator'")
-        if self.engine == "pybullet" and self.mujoco_servo != "constraint":
-            raise ValueError("mujoco_servo is a setting of the mujoco engine; pass engine=mujoco with it, or drop it")
+        if self.engine == "pybullet":
+            given = [f.name for f in fields(self)
+                     if f.name.startswith("mujoco_") and getattr(self, f.name) != f.default]
+            if given:
+                one = len(given) == 1
+                raise ValueError(f"{', '.join(given)} {'is a setting' if one else 'are settings'} of the mujoco "
+                                 f"engine; pass engine=mujoco with {'it, or drop it' if one else 'them, or drop them'}")
+        self._check_mujoco()
+        if self.engine == "mujoco" and not mujoco_installed():
+            raise ValueError("engine 'mujoco' needs the mujoco package: pip install 'landscape[mujoco]' (or "
+                             "pip install mujoco)")
         if self.engine == "mujoco":
             pybullet_only = [name for name, value in (("solver", "pgs"), ("solver_residual_threshold", None),
                                                       ("global_cfm", None), ("servo_mode", "position"))
@@ -204,6 +244,27 @@ class SimConfig:
             if pybullet_only:
                 raise ValueError(f"{', '.join(pybullet_only)} set pybullet's solver or servos; the mujoco engine "
                                  "has its own (drop them, or use engine=pybullet)")
+
+    def _check_mujoco(self) -> None:
+        if self.mujoco_cone not in ("pyramidal", "elliptic"):
+            raise ValueError(f"mujoco_cone is {self.mujoco_cone!r}; expected 'pyramidal' or 'elliptic'")
+        for name, low, high in (("mujoco_substeps", 1, 64), ("mujoco_iterations", 1, 10_000),
+                                ("mujoco_noslip_iterations", 0, 10_000)):
+            value = getattr(self, name)
+            if not low <= value <= high:
+                raise ValueError(f"{name} is {value}; expected a whole number in {low}..{high}")
+        if not (self.mujoco_tolerance >= 0 and self.mujoco_impratio >= 1 and self.mujoco_contact_dampratio > 0
+                and self.mujoco_contact_width > 0):
+            raise ValueError("mujoco_tolerance must be >= 0, mujoco_impratio >= 1, mujoco_contact_dampratio and "
+                             "mujoco_contact_width > 0")
+        if not 0 < self.mujoco_contact_dmin <= self.mujoco_contact_dmax < 1:
+            raise ValueError(f"mujoco_contact_dmin {self.mujoco_contact_dmin} and dmax {self.mujoco_contact_dmax}: "
+                             "expected 0 < dmin <= dmax < 1")
+        step = self.time_step / self.mujoco_substeps
+        if self.mujoco_contact_timeconst < 2 * step:
+            raise ValueError(f"mujoco_contact_timeconst is {self.mujoco_contact_timeconst} s, under two MuJoCo steps "
+                             f"({2 * step:.6g} s), which MuJoCo would silently raise; pass at least that, or more "
+                             "mujoco_substeps")
 
     @property
     def position_gain(self) -> float:
@@ -243,6 +304,13 @@ class SimConfig:
         return cls(**{**LEGACY_VALUES, **data})
 
 
+def mujoco_installed() -> bool:
+    """Whether ``mujoco`` can be imported (asked of every mujoco config, so that nothing starts that cannot run)."""
+    if "mujoco" in sys.modules:
+        return sys.modules["mujoco"] is not None
+    return importlib.util.find_spec("mujoco") is not None
+
+
 LEGACY_VALUES: dict[str, Any] = {
     "spinning_friction": 0.0,
     "starts": 1,
@@ -255,6 +323,7 @@ LEGACY_VALUES: dict[str, Any] = {
 }
 """Fields added after stores were first written, with the value a config without them meant."""
 
-QUIET_FIELDS: dict[str, Any] = {"engine": "pybullet", "mujoco_servo": "constraint"}
+QUIET_FIELDS: dict[str, Any] = {"engine": "pybullet", **{f.name: f.default for f in fields(SimConfig)
+                                                         if f.name.startswith("mujoco_")}}
 """Fields left out of :meth:`SimConfig.to_dict` at their legacy value (and read back as it)."""
 LEGACY_VALUES.update(QUIET_FIELDS)

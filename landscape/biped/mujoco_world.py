@@ -15,8 +15,9 @@ MuJoCo solves together with the contacts, as Bullet solves its motor (time const
 the stiffest MuJoCo keeps stable). ``"actuator"`` is the torque law of pybullet's
 ``servo_mode="torque"`` as a velocity actuator of gain ``servo_damping``; a stiffer actuator
 kicked the feet off the ground, its force applied before the contact solve. Foot
-friction: ``friction`` sliding and ``spinning_friction`` torsional (condim 4). Contact softness
-and the solver are MuJoCo's defaults until the fidelity bench chooses them (issue 32).
+friction: ``friction`` sliding and ``spinning_friction`` torsional (condim 4). The softness of
+the contacts and joint limits, the friction cone, ``impratio``, noslip, the solver's iterations
+and substeps are ``SimConfig``'s ``mujoco_*`` settings (docs/physics.md, section engine).
 
 ``mujoco`` is an optional extra (``pip install "landscape[mujoco]"``); without it,
 ``SimConfig(engine="mujoco")`` is refused in one line.
@@ -52,7 +53,26 @@ def _f(values: Sequence[float]) -> str:
     return " ".join(repr(float(v)) for v in values)
 
 
-def _geom(p: Part, origin: Sequence[float], group: tuple[int, int], friction: str) -> str:
+def _contact(config: SimConfig) -> str:
+    """Every contact's softness (also each joint limit's, as ``solreflimit``), or nothing at MuJoCo's defaults."""
+    ref = (config.mujoco_contact_timeconst, config.mujoco_contact_dampratio)
+    imp = (config.mujoco_contact_dmin, config.mujoco_contact_dmax, config.mujoco_contact_width)
+    out = f' solref="{_f(ref)}"' if ref != (0.02, 1.0) else ""
+    return out + (f' solimp="{_f(imp)}"' if imp != (0.9, 0.95, 0.001) else "")
+
+
+def _option(config: SimConfig) -> str:
+    """The ``<option>`` element: the step, gravity, and the solver settings that differ from MuJoCo's defaults."""
+    step = config.time_step if config.mujoco_substeps == 1 else config.time_step / config.mujoco_substeps
+    extra = "".join(f' {key}="{value}"' for key, value, default in (
+        ("iterations", config.mujoco_iterations, 100), ("tolerance", repr(config.mujoco_tolerance), repr(1e-8)),
+        ("impratio", repr(config.mujoco_impratio), repr(1.0)),
+        ("noslip_iterations", config.mujoco_noslip_iterations, 0),
+        ("cone", config.mujoco_cone, "pyramidal")) if value != default)
+    return f'<option timestep="{step!r}" gravity="0 0 {-config.gravity!r}" integrator="implicitfast"{extra}/>'
+
+
+def _geom(p: Part, origin: Sequence[float], group: tuple[int, int], friction: str, soft: str) -> str:
     pos = _f([(c - o) * UL_IN_M for c, o in zip(p.centre, origin, strict=True)])
     kind = {"sphere": "sphere", "box": "box", "cylinder": "cylinder"}[p.shape]
     if p.shape == "sphere":
@@ -65,7 +85,7 @@ def _geom(p: Part, origin: Sequence[float], group: tuple[int, int], friction: st
         size = _f([p.size[0] * UL_IN_M, 0.5 * p.size[1] * UL_IN_M])
         extra = f' zaxis="{_ZAXIS[p.axis]}"'
     return (f'<geom name="{p.name}" type="{kind}" size="{size}" pos="{pos}"{extra} contype="{group[0]}" '
-            f'conaffinity="{group[1]}" condim="4" friction="{friction}" mass="0"/>')
+            f'conaffinity="{group[1]}" condim="4" friction="{friction}"{soft} mass="0"/>')
 
 
 def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
@@ -86,6 +106,8 @@ def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[f
     for p in morphology.parts():
         by_segment.setdefault(p.segment, []).append(p)
     friction = _f([config.friction, config.spinning_friction * UL_IN_M, 0.0])
+    soft = _contact(config)
+    limit = soft.replace("solref=", "solreflimit=").replace("solimp=", "solimplimit=")
     legs = {"left": (2, 1 | 4) if config.self_collision else (2, 1),
             "right": (4, 1 | 2) if config.self_collision else (4, 1)}
 
@@ -98,7 +120,7 @@ def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[f
     x, y, z, w = base_orientation
     body = [f'<body name="waist" pos="{_f(base_position)}" quat="{_f([w, x, y, z])}">',
             "" if fixed_base else '<freejoint name="root"/>', inertial("waist", waist_origin)]
-    body += [_geom(p, waist_origin, (0, 1), friction) for p in by_segment["waist"]]
+    body += [_geom(p, waist_origin, (0, 1), friction, soft) for p in by_segment["waist"]]
     actuators = []
     for side, sx in (("left", -1.0), ("right", 1.0)):
         hip = (sx * 4.0, 0.0, HIP_HEIGHT)
@@ -115,31 +137,33 @@ def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[f
                 joint = JOINT_NAMES[("left", "right").index(side) * 3 + ("hip", "thigh", "shank").index(link)]
                 low, high = JOINT_RANGES[JOINT_NAMES.index(joint)]
                 body.append(f'<joint name="{joint}" type="hinge" axis="{_AXES[link]}" limited="true" '
-                            f'range="{low!r} {high!r}"/>')
+                            f'range="{low!r} {high!r}"{limit}/>')
                 if servo == "actuator":
                     actuators.append(f'<velocity name="{joint}" joint="{joint}" kv="{config.servo_damping!r}" '
                                      f'forcelimited="true" forcerange="{-config.servo_force!r} '
                                      f'{config.servo_force!r}"/>')
             body.append(inertial(name, frame))
-            body += [_geom(p, frame, legs[side], friction) for p in by_segment[name]]
+            body += [_geom(p, frame, legs[side], friction, soft) for p in by_segment[name]]
             parent = frame
         body += ["</body>"] * opened
     body.append("</body>")
     references, tendons = [], []
+    step = config.time_step if config.mujoco_substeps == 1 else config.time_step / config.mujoco_substeps
     if servo == "constraint":
         for k, joint in enumerate(JOINT_NAMES):
             references.append(f'<body name="ref_{joint}" pos="{k} 0 -1"><joint name="ref_{joint}" type="hinge" '
                               'axis="1 0 0" armature="1e9"/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>'
                               "</body>")
-            tendons.append(f'<fixed name="servo_{joint}" solreffriction="{2 * config.time_step!r} 1" '
+            tendons.append(f'<fixed name="servo_{joint}" solreffriction="{2 * step!r} 1" '
                            f'frictionloss="{config.servo_force!r}">'
                            f'<joint joint="{joint}" coef="1"/><joint joint="ref_{joint}" coef="-1"/></fixed>')
     return "\n".join([
         '<mujoco model="biped">',
         '<compiler angle="radian" inertiafromgeom="false"/>',
-        f'<option timestep="{config.time_step!r}" gravity="0 0 {-config.gravity!r}" integrator="implicitfast"/>',
+        _option(config),
         "<worldbody>",
-        f'<geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="0" condim="4" friction="{friction}"/>',
+        f'<geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="0" condim="4" friction="{friction}"'
+        f'{soft}/>',
         *body,
         *references,
         "</worldbody>",
@@ -178,6 +202,7 @@ class MujocoWorld:
         mj.mj_forward(self.model, self.data)
         self._rate = 1.0 / config.servo_time_constant
         self._waist = self.model.body("waist").id
+        self._substeps = config.mujoco_substeps
 
     def base_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
         """The waist's centre (m) and orientation ``(x, y, z, w)``."""
@@ -208,8 +233,14 @@ class MujocoWorld:
             out[k] = (target - q[i]) * rate
 
     def step(self) -> None:
-        """One time step."""
-        self._mj.mj_step(self.model, self.data)
+        """One time step of the loop (``mujoco_substeps`` MuJoCo steps)."""
+        self._mj.mj_step(self.model, self.data, self._substeps)
+
+    def set_angles(self, angles: Sequence[float]) -> None:
+        """Puts the six joints at these angles, at rest (servo tests start from them)."""
+        for i, a in zip(self._q, angles, strict=True):
+            self.data.qpos[i] = a
+        self._mj.mj_forward(self.model, self.data)
 
     def centre_of_mass(self) -> tuple[float, float, float]:
         """The whole body's centre of mass now, m (kinematics recomputed, as the step leaves it a step behind)."""

@@ -176,6 +176,9 @@ def film(
                          "problems (run sets 1-4) can be animated")
     if isinstance(every, bool) or not isinstance(every, int) or every < 1:
         raise InputError(f"every {every!r} is not a positive whole number of steps between frames")
+    if getattr(problem.config, "engine", "pybullet") != "pybullet":
+        raise InputError("filming uses pybullet's renderer; an evaluation under the mujoco engine cannot be "
+                         "filmed yet")
     cam = camera if camera is not None else Camera()
     body, policy = problem.morphology(genome), problem.controller(genome)
     clock = time.perf_counter()

@@ -16,7 +16,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -29,6 +29,9 @@ from landscape.biped.start_pose import StartPose
 from landscape.biped.units import UL_IN_M
 from landscape.errors import InputError
 from landscape.evaluation import Evaluation, GaitSummary, Halt
+
+if TYPE_CHECKING:
+    from landscape.biped.mujoco_world import MujocoWorld
 
 
 class Policy(Protocol):
@@ -43,7 +46,9 @@ class Policy(Protocol):
 
 StepObserver = Callable[[int, BipedHandle], None]
 """Sees the world after each physics step of :meth:`Simulator.run` (step 0: the start), for
-rendering (:mod:`landscape.biped.render`); it may read the world but must not change it."""
+rendering (:mod:`landscape.biped.render`) and contact probes (:mod:`landscape.biped.slip`); it may
+read the world but must not change it. Under the mujoco engine it is given the
+:class:`~landscape.biped.mujoco_world.MujocoWorld` instead of the pybullet body."""
 
 
 class Simulator:
@@ -58,6 +63,8 @@ class Simulator:
         self._client: int | None = None
         self.step_function = pb.stepSimulation
         """What steps the world; ``landscape bench`` swaps in a timed wrapper."""
+        self.mujoco_step_wrapper: Callable[[Callable[[], None]], Callable[[], None]] | None = None
+        """Wraps a MuJoCo world's step when set (``landscape bench`` times it); ``None``, the bare step."""
 
     @property
     def client(self) -> int:
@@ -78,7 +85,7 @@ class Simulator:
             self._client = None
 
     def __getstate__(self) -> dict[str, object]:
-        return {"config": self.config, "_client": None, "step_function": pb.stepSimulation}
+        return {"config": self.config, "_client": None, "step_function": pb.stepSimulation, "mujoco_step_wrapper": None}
 
     def build_world(
         self, morphology: Morphology, start: StartPose | None = None, *, fixed_base: bool = False
@@ -160,14 +167,7 @@ class Simulator:
         twist_bound = max(cos_twist, 0.0)  # |horizontal forward| <= 1, so a cheap pre-test
         n_steps = cfg.max_steps if max_steps is None else max_steps
         if cfg.engine == "mujoco":
-            if observer is not None:
-                raise InputError("filming uses pybullet's renderer; an evaluation under the mujoco engine cannot be "
-                                 "filmed yet")
-            from landscape.biped.mujoco_world import world_at  # mujoco is an optional extra
-
-            world = world_at(morphology, cfg, start)
-            servos, step, read, com_of = world.set_targets, world.step, world.read, world.centre_of_mass
-            start_com = com_of()
+            servos, step, read, com_of, start_com = self._mujoco_loop(morphology, start, observer)
         else:
             servos, step, read, com_of, start_com = self._pybullet_loop(morphology, start, observer)
         path = [start_com] if trajectory else None
@@ -284,6 +284,28 @@ class Simulator:
 
         return servos, step, read, lambda: self.centre_of_mass(h), start_com
 
+    def _mujoco_loop(self, morphology: Morphology, start: StartPose | None, observer: StepObserver | None) -> tuple[
+            Callable[[list[float]], None], Callable[[], None], Callable[[], tuple[float, float, float, Any, Any]],
+            Callable[[], tuple[float, float, float]], tuple[float, float, float]]:
+        """As :meth:`_pybullet_loop`, for a MuJoCo world; an observer sees the :class:`MujocoWorld`."""
+        world = self.mujoco_world(morphology, start)
+        step = world.step if self.mujoco_step_wrapper is None else self.mujoco_step_wrapper(world.step)
+        if observer is not None:
+            observer(0, world)  # type: ignore[arg-type]
+            count, bare = itertools.count(1), step
+
+            def step() -> None:
+                bare()
+                observer(next(count), world)  # type: ignore[arg-type]
+
+        return world.set_targets, step, world.read, world.centre_of_mass, world.centre_of_mass()
+
+    def mujoco_world(self, morphology: Morphology, start: StartPose | None = None) -> MujocoWorld:
+        """A fresh MuJoCo world of the body at the start (the mujoco engine's :meth:`build_world`)."""
+        from landscape.biped.mujoco_world import world_at  # mujoco is an optional extra
+
+        return world_at(morphology, self.config, start)
+
     def servos(self, body: int, joints: list[int]) -> Callable[[list[float]], None]:
         """What sets the six servo targets (radians) before a step, under ``servo_mode``.
 
@@ -340,6 +362,8 @@ class Simulator:
         Returns:
             The joint angles after each step, radians, shape ``(steps, 6)``.
         """
+        if self.config.engine == "mujoco":
+            return self._mujoco_drive(morphology, targets, steps=steps, start=start, angles=angles, held=held)
         c = self.client
         _, h = self.build_world(morphology, start, fixed_base=held)
         joints = list(h.joints)
@@ -351,6 +375,22 @@ class Simulator:
             servos(list(targets(i + 1)))
             self.step_function(c)
             out[i] = [s[0] for s in pb.getJointStates(h.body, joints, c)]
+        return out
+
+    def _mujoco_drive(self, morphology: Morphology, targets: Callable[[int], Sequence[float]], *, steps: int,
+                      start: StartPose | None, angles: Sequence[float] | None, held: bool) -> np.ndarray:
+        """:meth:`drive` in a MuJoCo world (the held waist welded in space, as pybullet's fixed base)."""
+        from landscape.biped.mujoco_world import MujocoWorld
+
+        position, orientation = (start if start is not None else StartPose()).base_pose()
+        world = MujocoWorld(morphology, self.config, base_position=position, base_orientation=orientation,
+                            fixed_base=held)
+        world.set_angles([0.0] * 6 if angles is None else angles)
+        out = np.empty((steps, 6))
+        for i in range(steps):
+            world.set_targets(list(targets(i + 1)))
+            world.step()
+            out[i] = world.joint_angles()
         return out
 
     def centre_of_mass(self, biped: BipedHandle) -> tuple[float, float, float]:
