@@ -18,7 +18,7 @@ import numpy as np
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.replication.claims import H4_MARGIN
-from analyses.replication.fig5_events import fig5_lines
+from analyses.replication.fig5_events import FIG5_FILE, fig5_lines, write_fig5_figure
 from analyses.replication.figure_files import write_figures
 from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.reading import ClaimReading, Verdict
@@ -284,6 +284,10 @@ def _knockouts(result: Replication) -> list[str]:
         lines += ["", f"Holm over {result.knockout_family.family}: "
                       f"{render_family(result.knockout_family, verdict=False)}"]
     lines += ["", *fig5_lines(k)]
+    if result.fig5:
+        lines += ["Their centre-of-mass paths: the parent (light grey), the child (dark grey, dashed) and the child "
+                  "with its body edits undone (black, dotted), as the paper's Fig. 5 draws them; the endpoints' "
+                  "distances north are the fitnesses in the legend.", "", f"![fig5]({FIG5_FILE})", ""]
     if result.knockout_null is not None:
         lines += null_section(result.knockout_null)
     return lines
@@ -358,6 +362,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
     try:
         figures = write_figures(result, folder)
         films = write_gaits(result.gaits, folder.path)
+        write_fig5_figure(result.fig5, folder.file(FIG5_FILE))
         study, runs = result.study, result.runs
         evaluations = sum(r.evaluations for r in runs.runs)
         seconds = sum(r.seconds for r in runs.runs)

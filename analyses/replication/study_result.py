@@ -11,12 +11,14 @@ import json
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from analyses.knockout.matched_null import NullSettings
 from analyses.replication.claims import Claims, assess_claims
 from analyses.replication.collect import StudyRuns, collect
+from analyses.replication.fig5_events import fig5_trajectories
 from analyses.replication.gaits import FilmedGait, film_gaits
 from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.reading import ClaimReading, read_claims
@@ -92,6 +94,8 @@ class Replication:
             run level (``None`` if not asked for).
         secondary: The paper's other claims as pre-specified tests (stagnation, mass blocks, the centre
             of mass against random bodies, H2).
+        fig5: ``(set, paths)`` of each variable set's most Fig.-5-like improvement, with its trajectories
+            (empty without the knockouts, or off the biped).
     """
 
     study: StudyFile
@@ -105,6 +109,7 @@ class Replication:
     reading: tuple[ClaimReading, ...] = ()
     knockout_null: KnockoutNull | None = None
     secondary: SecondaryClaims | None = None
+    fig5: tuple[tuple[str, Any], ...] = ()
 
 
 def _what(runs: StudyRuns, label: str) -> str:
@@ -153,6 +158,7 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
     scores = rescore(runs, starts=starts, where=where, cache=cache) if rescoring and biped else None
     knocked = family = matched = None
+    fig5: tuple[tuple[str, Any], ...] = ()
     if knockouts:
         evaluators: dict[str, Evaluator] = {}
 
@@ -164,6 +170,7 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
 
         try:
             knocked = knockout_runs(runs, evaluator_for)
+            fig5 = fig5_trajectories(knocked, cache)  # 3 simulations a variable set, with their paths
             if null is not None:
                 matched = knockout_null(runs, knocked, evaluator_for, null)
         finally:
@@ -174,7 +181,8 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     claims = assess_claims(runs, scores)
     return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores, claims=claims,
                        knockouts=knocked, knockout_family=family, gaits=film_gaits(runs.runs) if gaits else (),
-                       reading=read_claims(claims, runs), knockout_null=matched, secondary=assess_secondary(runs))
+                       reading=read_claims(claims, runs), knockout_null=matched, secondary=assess_secondary(runs),
+                       fig5=fig5)
 
 
 KNOCKOUT_FAMILY = "the knockouts (each set's body edits above random body edits, by both measures)"

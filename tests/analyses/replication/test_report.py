@@ -105,6 +105,7 @@ def test_the_claims_are_tested_with_holm_over_those_present(tmp_path):
     assert "## What this stage says" in text and "- **H1 smoothed**: " in text and "**Not yet tested**" in text
     assert "interim looks" not in text  # every set at its planned count: these are the confirmatory tests
     assert "## Scale, the walker rule" not in text  # not the biped: the paper's scale and walker rule do not apply
+    assert result.fig5 == () and "fig5.png" not in written  # no centre-of-mass paths off the biped
     assert [r.name for r in result.reading] == ["H1", "H1 smoothed", "H3", "H4"]
     sec = result.secondary  # the pre-specified secondary tests, counted here from the curves
     flat = [sum(r.best_curve[-1] <= r.best_curve[len(r.best_curve) // 2] for r in result.runs.of(x)) for x in "12"]
@@ -271,3 +272,20 @@ def test_the_knockouts_are_tested_against_random_children_selected_as_the_real_o
     saved = json.loads((tmp_path / "rep" / "summary.json").read_text())["knockout_null"]
     assert [s["set"] for s in saved["sets"]] == ["1", "2", "3", "4"] and saved["settings"]["draws"] == 5
     assert (n.contrast is None) == (min(n.sets[1].primary.runs, n.sets[3].primary.runs) < 2)
+
+
+def test_each_variable_sets_most_fig5_like_improvement_is_drawn_with_its_paths(tmp_path):
+    study = _study(tmp_path, BIPED.replace("population = 6", "population = 8").replace("generations = 1",
+                                                                                       "generations = 4"))
+    result = replicate(study, rescoring=False, knockouts=True)
+    from analyses.knockout.study import fig5_choice
+
+    (label, paths), = result.fig5  # set 2 alone: set 1's body is fixed, set 1t's held
+    two = next(s for s in result.knockouts.sets if s.label == "2")
+    event, _ = fig5_choice(two.events)
+    k = event.knockout
+    assert label == "2" and paths.event == event
+    assert [(p.label, p.fitness) for p in paths.paths] == [("parent", k.parent_fitness), ("child", k.child_fitness),
+                                                           ("child, morphology undone", k.morphology_undone_fitness)]
+    written = {p.name for p in write_replication(result, tmp_path / "rep")}
+    assert "fig5.png" in written and "![fig5](fig5.png)" in (tmp_path / "rep" / "README.md").read_text()
