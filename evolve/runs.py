@@ -96,6 +96,25 @@ def run_problem(con: sqlite3.Connection, run: int) -> dict[str, Any]:
     return json.loads(text)
 
 
+def runs_to_resume(con: sqlite3.Connection, path: Any, generations: int | None) -> list[int]:
+    """The runs a resume would evolve or raise, asked of a reader: a store is opened to write only then.
+
+    The refusals a writer would make are made here first (no runs; a run on another numerics
+    floor), so a refused or idle resume writes not a byte, and leaves no file beside the store.
+
+    Raises:
+        InputError: If the store holds no runs, or a run to continue was evolved on another floor.
+    """
+    if con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 0:
+        raise InputError(f"{path} holds no runs (its creation stopped before they were added); pass "
+                         "--force to make it again")
+    rows = con.execute("SELECT run, status, ga FROM runs ORDER BY run").fetchall()
+    todo = [r for r, status, ga in rows if status != "completed"
+            or (generations is not None and generations != json.loads(ga)["generations"])]
+    check_floors(con, todo)
+    return todo
+
+
 def check_floors(con: sqlite3.Connection, runs: list[int]) -> None:
     """Refuses to continue a run on another numerics floor than its own (it would evolve other bits).
 

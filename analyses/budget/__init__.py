@@ -12,9 +12,9 @@ what each line means and where each number comes from.
 - :mod:`.power`: ``pairs_warning``, ``groups_warning``, ``least_pairs``, ``least_group``;
 - :mod:`.counts`: ``walk_evaluations``, ``detection_evaluations``, ``lon_evaluations``,
   ``knockout_evaluations``, ``ga_evaluations``;
-- :mod:`.studies`: ``advise_knockout``, ``advise_evolution``, ``advise_landscape_report``,
-  ``advise_network_report``, ``advise_lon``, ``check_moves`` (the walks plan themselves:
-  :meth:`analyses.walks.walks_study.WalksStudy.plan`).
+- :mod:`.studies`: ``advise_knockout``, ``advise_landscape_report``,
+  ``advise_network_report``, ``advise_lon``, ``check_moves`` (the walks and the evolution plan themselves:
+  :meth:`analyses.walks.walks_study.WalksStudy.plan`, :mod:`analyses.evolution.plan`).
 """
 
 from analyses.output.lazy import lazy_exports
@@ -27,7 +27,7 @@ _WHERE = {
     **dict.fromkeys(("ALPHA", "pairs_warning", "groups_warning", "least_pairs", "least_group"), "power"),
     **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "knockout_evaluations",
                      "ga_evaluations"), "counts"),
-    **dict.fromkeys(("advise_knockout", "advise_evolution", "advise_landscape_report", "advise_network_report",
+    **dict.fromkeys(("advise_knockout", "advise_landscape_report", "advise_network_report",
                      "advise_lon", "check_moves"), "studies"),
 }
 

@@ -1,4 +1,4 @@
-"""The plans of the commands that read stores or sample networks: knockouts, evolution, the two reports.
+"""The plans of the commands that read stores or sample networks: knockouts, the two reports, a LON sample.
 
 Each reads what its command will read (no evaluation), counts with :mod:`analyses.budget.counts`,
 times with :func:`analyses.budget.plan.advise`, and adds the warnings of its analysis.
@@ -7,25 +7,21 @@ times with :func:`analyses.budget.plan.advise`, and adds the warnings of its ana
 from __future__ import annotations
 
 import json
-import sqlite3
 import sys
-from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import replace
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from analyses.budget.counts import (
     detection_evaluations,
-    ga_evaluations,
     knockout_evaluations,
     lon_evaluations,
     walk_evaluations,
 )
 from analyses.budget.plan import Part, Plan, advise
-from analyses.budget.power import groups_warning, pairs_warning
+from analyses.budget.power import pairs_warning
 from evolve.executors import Where
 from landscape.problem import Problem
 
@@ -45,39 +41,6 @@ def advise_knockout(stores: Sequence[str], ids_of: Callable[[Any], list[int]], m
                 part[2] += children
             parts += [Part(lin.rebuild(run), n, children) for run, n, children in problems.values()]
     return advise("knockout", parts, where, bound="at most", timed_on="the stored children")
-
-
-def advise_evolution(con: sqlite3.Connection, runs: Sequence[int], path: str | Path, command: str,
-                     where: Where) -> Plan:
-    """The GA's plan for these runs of the store (``compare``: and whether its Mann-Whitney test can reject)."""
-    from evolve.config import GAConfig
-    from evolve.lineage import Lineage
-    from landscape.registry import rebuild
-
-    rows = {r: con.execute("SELECT ga, generations_completed, problem FROM runs WHERE run = ?", (r,)).fetchone()
-            for r in runs}
-    parts: dict[str, list[Any]] = {}
-    for r, (ga_text, done, problem) in rows.items():
-        ga = GAConfig.from_dict(json.loads(ga_text))
-        part = parts.setdefault(problem, [0, r, []])
-        part[0] += ga_evaluations(ga.generations, ga.population, ga.elites, done)
-        if done >= 0:
-            part[2].append(r)
-    built = []
-    for problem, (n, _, resumed) in parts.items():
-        genomes = None
-        if resumed:
-            with Lineage(path) as lin:
-                genomes = [lin.best(r).genome for r in resumed]
-        built.append(Part(rebuild(json.loads(problem)), n, genomes))
-    warnings = []
-    if command == "compare":
-        sizes = list(Counter(p for (p,) in con.execute("SELECT problem FROM runs ORDER BY run")).values())
-        warnings = [groups_warning(sizes[0], min(sizes[1:]))] if len(sizes) > 1 else []
-    evolved = any(p.genomes for p in built)
-    return advise(command, built, where, bound="at most", warnings=warnings,
-                  timed_on="the runs' bests so far" if evolved else "random genomes (generation 0's kind; evolved "
-                  "ones may run longer)")
 
 
 def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,

@@ -9,7 +9,8 @@ from typing import Any
 
 from analyses.cli.args import add_ga_arguments, biped_of, non_negative, positive, run_sets
 from analyses.cli.bounds import WORKERS_HELP, default_workers, workers
-from analyses.cli.evolve import evolve_with_progress, start_runs
+from analyses.cli.evolve import dry_run, evolve_with_progress, start_runs
+from analyses.cli.settings import add_dry_run
 from evolve.lineage import Lineage
 
 
@@ -22,6 +23,8 @@ def run(args: argparse.Namespace) -> int:
 
     path = Path(args.db)
     problems = None if args.resume else [biped_of(args, s) for s in args.run_sets or (1, 2)]
+    if args.dry_run:
+        return dry_run(args, problems)
     con, runs = start_runs(args, problems)
     try:
         code = evolve_with_progress(con, runs, args, path) if runs else 0
@@ -54,4 +57,5 @@ def add_command(sub: Any) -> None:
     p.add_argument("--resume", action="store_true", help="continue an interrupted comparison")
     p.add_argument("--force", action="store_true", help="replace an existing store")
     p.add_argument("--json", action="store_true", help="print JSON")
+    add_dry_run(p)
     p.set_defaults(func=run, scheduler=None, dask_workers=None, default_runs=4)

@@ -7,7 +7,6 @@ Also what ``landscape compare`` shares with it: opening a store as ``--resume`` 
 from __future__ import annotations
 
 import argparse
-import json
 import sqlite3
 import sys
 from pathlib import Path
@@ -28,11 +27,13 @@ from analyses.cli.args import (
 )
 from analyses.cli.bounds import MAX_SEED, check_memory, memory_bytes
 from analyses.cli.runs import print_runs
+from analyses.cli.settings import add_dry_run, default, print_plan
 from analyses.output.progress import progress_bar
+from evolve.config import GAConfig
 from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
 from evolve.resume import ResumeRequest, resume_conflicts
-from evolve.runs import check_floors, create_runs, evolve_runs, generations_left, resume_targets
+from evolve.runs import create_runs, evolve_runs, generations_left, resume_targets, runs_to_resume
 from evolve.store import LINEAGE_STORE, check_not_archive, open_store
 from landscape.errors import InputError
 from landscape.problem import Problem
@@ -46,20 +47,10 @@ def start_runs(args: argparse.Namespace, problems: list[Problem] | None) -> tupl
     ``--generations`` if given). ``problems`` are built from the flags before the store is touched
     (``None`` when resuming). The store is closed again if anything fails.
     """
-    if args.resume and args.force:
-        raise InputError("--resume continues a store and --force replaces it; pass one of them")
     path = Path(args.db)
     if args.resume:  # every flag is checked before the store is touched
-        probe = open_store(path, mode="read")
-        try:
-            check_not_archive(probe, path)
-            LINEAGE_STORE.check_intact(probe, path)  # a damaged store is refused, not found finished
-            check_resume_flags(args, path)
-            idle = not _anything_to_resume(probe, path, args.generations)
-        except BaseException:
-            probe.close()
-            raise
-        if idle:
+        probe, todo = probe_resume(args)
+        if not todo:
             return probe, []  # a reader: closing it writes nothing
         probe.close()
         con = open_store(path, mode="append")
@@ -68,13 +59,7 @@ def start_runs(args: argparse.Namespace, problems: list[Problem] | None) -> tupl
         except BaseException:
             con.close()
             raise
-    ga = ga_of(args)
-    check_scale(args)
-    for problem in problems or []:
-        n = len(problem.layout)
-        if args.mutations is not None and ga.mutations_mean > n:
-            raise InputError(f"--mutations {ga.mutations_mean:g} is more than the {n} loci of {problem.name}; "
-                             f"expected at most {n}")
+    ga = new_ga(args, problems or [])
     runs: list[int] = []
 
     def add_runs(con: sqlite3.Connection) -> None:
@@ -85,23 +70,61 @@ def start_runs(args: argparse.Namespace, problems: list[Problem] | None) -> tupl
     return open_store(path, mode="overwrite" if args.force else "create", setup=add_runs), runs
 
 
-def _anything_to_resume(con: sqlite3.Connection, path: Path, generations: int | None) -> bool:
-    """Whether a resume has a run to evolve or raise, asked of a reader: a store is opened to write only then.
-
-    The refusals a writer would make are made here first (no runs; a run on another numerics
-    floor), so a refused or idle resume writes not a byte, and leaves no file beside the store.
+def probe_resume(args: argparse.Namespace) -> tuple[sqlite3.Connection, list[int]]:
+    """The store opened as a reader, checked against the flags, and the runs a resume would evolve or raise.
 
     Raises:
-        InputError: If the store holds no runs, or a run to continue was evolved on another floor.
+        InputError: If ``--force`` is given too, the store is an archive or damaged, a flag contradicts
+            it, it holds no runs, or a run to continue was evolved on another numerics floor.
     """
-    if con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 0:
-        raise InputError(f"{path} holds no runs (its creation stopped before they were added); pass "
-                         "--force to make it again")
-    rows = con.execute("SELECT run, status, ga FROM runs ORDER BY run").fetchall()
-    todo = [r for r, status, ga in rows if status != "completed"
-            or (generations is not None and generations != json.loads(ga)["generations"])]
-    check_floors(con, todo)
-    return bool(todo)
+    if args.force:
+        raise InputError("--resume continues a store and --force replaces it; pass one of them")
+    path = Path(args.db)
+    probe = open_store(path, mode="read")
+    try:
+        check_not_archive(probe, path)
+        LINEAGE_STORE.check_intact(probe, path)  # a damaged store is refused, not found finished
+        check_resume_flags(args, path)
+        return probe, runs_to_resume(probe, path, args.generations)
+    except BaseException:
+        probe.close()
+        raise
+
+
+def new_ga(args: argparse.Namespace, problems: list[Problem]) -> GAConfig:
+    """The GA of a new store's runs, refused before any work when the flags ask for what cannot be.
+
+    Raises:
+        InputError: On a seed, runs or population beyond a store's or memory's bound, or more mean
+            mutations than a problem has loci.
+    """
+    ga = ga_of(args)
+    check_scale(args)
+    for problem in problems:
+        n = len(problem.layout)
+        if args.mutations is not None and ga.mutations_mean > n:
+            raise InputError(f"--mutations {ga.mutations_mean:g} is more than the {n} loci of {problem.name}; "
+                             f"expected at most {n}")
+    return ga
+
+
+def dry_run(args: argparse.Namespace, problems: list[Problem] | None) -> int:
+    """``--dry-run``: the plan of what the command would evolve, printed; nothing is written."""
+    from analyses.evolution.plan import new_evolution_plan, store_evolution_plan
+
+    if problems is None:
+        probe, todo = probe_resume(args)
+        try:
+            plan = store_evolution_plan(probe, todo, args.db, args.command, where_of(args), args.generations)
+        finally:
+            probe.close()
+    else:
+        if Path(args.db).exists() and not args.force:  # the refusal the run would make, before the plan
+            raise InputError(f"{args.db} already exists; pass --resume to continue it or --force to replace it")
+        plan = new_evolution_plan(problems, args.runs or args.default_runs, new_ga(args, problems), where_of(args),
+                                  args.command)
+    print_plan(plan)
+    return 0
 
 
 MAX_RUNS = 100_000
@@ -172,9 +195,9 @@ def evolve_with_progress(con: sqlite3.Connection, runs: list[int], args: argpars
     On Ctrl-C the running runs are marked stopped (their last committed generation stays) and the
     resume command is printed.
     """
-    from analyses.budget import advise_evolution
+    from analyses.evolution.plan import store_evolution_plan
 
-    advise_evolution(con, runs, path, args.command, where_of(args))
+    print_plan(store_evolution_plan(con, runs, path, args.command, where_of(args)))
     bar = progress_bar(generations_left(con, runs), "evolve", "gen")
     spent = [0, 0.0]
 
@@ -201,6 +224,8 @@ def run(args: argparse.Namespace) -> int:
     problems = None
     if not args.resume:
         problems = [synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)]
+    if args.dry_run:
+        return dry_run(args, problems)
     con, runs = start_runs(args, problems)
     try:
         if not runs:
@@ -227,10 +252,11 @@ def add_command(sub: Any) -> None:
                            "your own factory or fitness function (MODULE:FACTORY[:KEY=VALUE,...]), or an installed "
                            "package's (its NAME); see docs/your-own-problem.md")
     p.add_argument("--runs", type=positive, help="independent runs (seeds derived from --seed; default 1)")
-    add_ga_arguments(p, population=300, generations=299)
+    add_ga_arguments(p, population=default(GAConfig, "population"), generations=default(GAConfig, "generations"))
     p.add_argument("--seed", type=non_negative, help="experiment seed (default 0)")
     add_executor_arguments(p)
     p.add_argument("--db", required=True, metavar="FILE", help="the lineage store (SQLite)")
     p.add_argument("--resume", action="store_true", help="continue the unfinished runs of an existing store")
     p.add_argument("--force", action="store_true", help="replace an existing store")
+    add_dry_run(p)
     p.set_defaults(func=run, default_runs=1)

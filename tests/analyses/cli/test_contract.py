@@ -96,3 +96,22 @@ def test_the_walks_plan_counts_the_studys_own_work(capsys):
     plan = study.plan(Where(workers=1))
     assert plan.evaluations == 2 * 2 * 301 and plan.overhead > 0
     assert plan.estimate == pytest.approx(plan.evaluations * (plan.seconds + plan.overhead))
+
+
+def test_evolve_and_compare_dry_runs_plan_and_write_nothing(capsys, tmp_path):
+    store = tmp_path / "s.db"
+    evolve = ["evolve", "--problem", "bypass", "--population", "10", "--generations", "2", "--workers", "1"]
+    code, out, err = run(capsys, *evolve, "--runs", "3", "--db", str(store), "--dry-run")
+    assert code == 0 and out == "" and not list(tmp_path.iterdir())
+    assert "plan: at most 60 evaluations" in err and "of the study's own work each" in err
+    assert run(capsys, *evolve, "--db", str(store))[0] == 0
+    before = store.read_bytes()
+    code, _, err = run(capsys, *evolve, "--db", str(store), "--dry-run")
+    assert code == 2 and "already exists" in err
+    code, _, err = run(capsys, "evolve", "--db", str(store), "--resume", "--generations", "4", "--dry-run")
+    assert code == 0 and "plan: at most 10 evaluations" in err  # 2 generations more of 5 children
+    assert store.read_bytes() == before and sorted(p.name for p in tmp_path.iterdir()) == ["s.db"]
+    code, out, err = run(capsys, "compare", "--run-sets", "1,2", "--runs", "2", "--population", "10",
+                         "--generations", "1", "--steps", "20", "--db", str(tmp_path / "c.db"), "--dry-run")
+    assert code == 0 and out == "" and "landscape compare: plan: at most 60 evaluations" in err
+    assert "warning" in err and not (tmp_path / "c.db").exists()  # 2 runs a set: the test cannot reject
