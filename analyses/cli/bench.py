@@ -221,6 +221,31 @@ def run(args: argparse.Namespace) -> int:
         out["ga"] = _ga(args)
     if args.part == "fidelity":  # not in "all": minutes of reference physics
         out["fidelity"] = _fidelity(args)
+    if args.part == "slip":  # not in "all": a measurement of gaits, not a speed
+        from analyses.bench.slip import format_slip_bench, run_slips
+
+        check_stores(args.store)
+        if not args.store:
+            raise InputError("--part slip probes the final bests of stores: give --store DB (repeatable)")
+        with progress(None, "bench slip", "run") as bar:
+            slips = run_slips(args.store, progress=bar.update)
+        out["slip"] = [{"label": s.label, "source": s.source, "engine": s.engine, "walker": s.walker,
+                        "fitness": s.fitness, "loaded": s.slip.loaded,
+                        "slip_share": s.slip.share() if s.slip.loaded else None} for s in slips]
+        if not args.json:
+            print(format_slip_bench(slips))
+    if args.part == "chaos":  # not in "all": a measurement of landscapes, not a speed
+        from analyses.bench.chaos import bench_chaos, format_chaos
+
+        check_stores(args.store)
+        if not args.store:
+            raise InputError("--part chaos steps around the final bests of stores: give --store DB (repeatable)")
+        with progress(None, "bench chaos", "best") as bar:
+            rows = bench_chaos(args.store, neighbours=args.neighbours, sigma=1e-4, seed=args.seed,
+                               progress=bar.update)
+        out["chaos"] = [r.to_dict() for r in rows]
+        if not args.json:
+            print(format_chaos(rows, 1e-4))
     if args.part == "crash":  # not in "all": it is an audit of stops, not a speed
         from analyses.bench.crash import crash_test, format_crash_test
 
@@ -242,10 +267,11 @@ def add_command(sub: Any) -> None:
                     "bookkeeping and logging in a run and the speed-up of the workers. crash: SIGKILL a real "
                     "evolve as its store is made, as its pool starts and at random moments, take the store out, "
                     "compare it with an unbroken run, and look for orphan workers.")
-    p.add_argument("--part", choices=("all", "simulation", "ga", "fidelity", "crash"), default="all",
+    p.add_argument("--part", choices=("all", "simulation", "ga", "fidelity", "slip", "chaos", "crash"), default="all",
                    help="what to measure (default all: simulation and ga; fidelity judges solver settings "
-                        "against a converged reference; crash is the SIGKILL audit; the sweep of bad input is "
-                        "python -m analyses.cli.badinput)")
+                        "against a converged reference; slip probes the loaded feet of stored final bests "
+                        "(--store); chaos steps 1e-4 around them; crash is the SIGKILL audit; the sweep of bad "
+                        "input is python -m analyses.cli.badinput)")
     p.add_argument("--run-set", type=run_set, default=2, help="1-4 (default 2)")
     add_physics_arguments(p)
     p.add_argument("--seed", type=seed, default=0, help="seed of the genomes and of the evolution (default 0)")
@@ -285,6 +311,9 @@ def add_command(sub: Any) -> None:
                    "(with --report, --figure), keeping the command and machine its README states")
     f.add_argument("--candidate", type=_candidate, action="append", default=[], metavar="NAME:K=V,...",
                    help="one more setting to judge, e.g. pgs-40:solver_iterations=40 (repeatable)")
+    h = p.add_argument_group("chaos")
+    h.add_argument("--neighbours", type=count("steps", 10_000), default=8,
+                   help="Gaussian and one-gene steps of 1e-4 around each final best, of each kind (default 8)")
     c = p.add_argument_group("crash")
     c.add_argument("--kills", type=count("kills", 10_000), default=20,
                    help="SIGKILLs in turn within 30 ms of the store's first "
