@@ -27,6 +27,7 @@ from analyses.cli.bounds import count
 from analyses.cli.problem_spec import HELP as PROBLEM_HELP
 from analyses.cli.problem_spec import METAVAR as SPEC
 from analyses.cli.problem_spec import problem_of_store
+from analyses.cli.settings import add_dry_run
 from analyses.output.progress import open_ended
 from landscape.errors import InputError
 
@@ -186,7 +187,7 @@ def warn(line: str) -> None:
     print(f"landscape lon: warning: {line}", file=sys.stderr)
 
 
-def _sample(args: argparse.Namespace) -> dict[str, Any]:
+def _sample(args: argparse.Namespace) -> dict[str, Any] | None:
     from analyses.lon.pilot import pilot_climb
     from analyses.lon.render import write_lon_report
     from analyses.lon.study import lon_study
@@ -201,6 +202,8 @@ def _sample(args: argparse.Namespace) -> dict[str, Any]:
     from analyses.budget import advise_lon
 
     advise_lon(spaces, settings, basin, where_of(args))
+    if args.dry_run:
+        return None
     cache = EvaluationCache(args.cache or ":memory:")
     warnings = []
     try:
@@ -284,6 +287,8 @@ def run(args: argparse.Namespace) -> int:
         if args.minimize:
             raise InputError("--minimize applies to a --trace; the problems here are maximised")
         summary = _sample(args)
+        if summary is None:  # --dry-run: the plan alone
+            return 0
     if args.json:
         print_json(summary)
     else:
@@ -320,5 +325,6 @@ def add_command(sub: Any) -> None:
     p.add_argument("--out", metavar="DIR", help="folder for traces, GraphML, figures and summary.json")
     p.add_argument("--json", action="store_true", help="print JSON")
     add_physics_arguments(p)
+    add_dry_run(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

@@ -19,6 +19,7 @@ from analyses.cli.args import (
     where_of,
 )
 from analyses.cli.bounds import count, seed
+from analyses.cli.settings import add_dry_run
 from analyses.output.staging import staged_folder
 from landscape.errors import InputError
 
@@ -41,6 +42,8 @@ def run(args: argparse.Namespace) -> int:
     from analyses.budget import advise_landscape_report
 
     advise_landscape_report(args.db, settings, where_of(args), args.run_set)
+    if args.dry_run:
+        return 0
     with progress(None, "report-landscape", "analysis") as bar:
         def step(name: str) -> None:
             bar.set_description(name[:100])
@@ -90,5 +93,6 @@ def add_command(sub: Any) -> None:
     p.add_argument("--cache", metavar="FILE", help="evaluation cache file: run the same report again after a kill "
                    "and nothing already simulated is simulated again (default: in memory)")
     p.add_argument("--seed", type=seed, default=0, help="seed of starts, walks and searches (default 0)")
+    add_dry_run(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

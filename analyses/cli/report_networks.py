@@ -27,6 +27,7 @@ from analyses.cli.args import (
 from analyses.cli.bounds import MAX_SEED
 from analyses.cli.lon import add_sampling_arguments, identity_settings, sampling_settings
 from analyses.cli.problem_spec import problem_of_store
+from analyses.cli.settings import add_dry_run
 from analyses.output.progress import open_ended
 from analyses.output.staging import staged_folder
 from landscape.errors import InputError
@@ -88,6 +89,8 @@ def run(args: argparse.Namespace) -> int:
     from analyses.budget import advise_network_report
 
     advise_network_report(problem, lon, body, args.starts, basin, where_of(args))
+    if args.dry_run:
+        return 0
     with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar:
         report = study_networks(problem, settings, body=body, stores=args.stores or (), where=where_of(args),
                                 cache=args.cache or ":memory:",
@@ -123,5 +126,6 @@ def add_command(sub: Any) -> None:
     p.add_argument("--stn-grids", type=int_list("cells", 2, "10,20"), metavar="N,N,...",
                    help="STN sensitivity: PCA grids (default 10,20)")
     add_physics_arguments(p)
+    add_dry_run(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

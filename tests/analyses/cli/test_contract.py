@@ -115,3 +115,20 @@ def test_evolve_and_compare_dry_runs_plan_and_write_nothing(capsys, tmp_path):
                          "--generations", "1", "--steps", "20", "--db", str(tmp_path / "c.db"), "--dry-run")
     assert code == 0 and out == "" and "landscape compare: plan: at most 60 evaluations" in err
     assert "warning" in err and not (tmp_path / "c.db").exists()  # 2 runs a set: the test cannot reject
+
+
+@pytest.mark.parametrize("command", [
+    ["project", "{db}", "--plane", "0,1,2", "--grid", "5"],
+    ["lon", "--problem", "bypass", "--runs", "2", "--budget", "50", "--kick", "replace:2"],
+    ["report-landscape", "{db}", "--walks", "1", "--length", "5"],
+    ["report-networks", "--stores", "{db}", "--runs", "2", "--budget", "50", "--kick", "replace:2"],
+])
+def test_every_command_that_plans_stops_after_the_plan_with_dry_run(capsys, tmp_path, command):
+    db = tmp_path / "s.db"
+    assert run(capsys, "evolve", "--problem", "bypass", "--population", "10", "--generations", "2", "--workers", "1",
+               "--db", str(db))[0] == 0
+    out_dir = tmp_path / "out"
+    argv = [a.format(db=db) for a in command] + ["--out", str(out_dir), "--workers", "1", "--dry-run"]
+    code, out, err = run(capsys, *argv)
+    assert code == 0 and out == "", err
+    assert f"landscape {command[0]}: plan:" in err and not out_dir.exists()
