@@ -26,7 +26,10 @@ and substeps are ``SimConfig``'s ``mujoco_*`` settings (docs/physics.md, section
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Sequence
+
+import numpy as np
 
 from landscape.biped.body import JOINT_NAMES, JOINT_RANGES
 from landscape.biped.config import SimConfig
@@ -203,6 +206,12 @@ class MujocoWorld:
         self._rate = 1.0 / config.servo_time_constant
         self._waist = self.model.body("waist").id
         self._substeps = config.mujoco_substeps
+        # The loop's reads and writes, bound once: one copy of qpos a call instead of an indexing a joint
+        # (a third of the loop's own time, profiled; the same floats, so the same bits).
+        self._qpos = self.data.qpos
+        self._out = self.data.qvel if servo == "constraint" else self.data.ctrl
+        self._where = np.array(self._ref if servo == "constraint" else range(6), dtype=np.intp)
+        self._angles = operator.itemgetter(*self._q)
 
     def base_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
         """The waist's centre (m) and orientation ``(x, y, z, w)``."""
@@ -216,8 +225,12 @@ class MujocoWorld:
 
     def read(self) -> tuple[float, float, float, tuple[float, float, float, float], tuple[float, ...]]:
         """What the loop senses after a step: the waist's centre, its orientation, the joint angles."""
-        (x, y, z), q = self.base_pose()
-        return x, y, z, q, self.joint_angles()
+        if not self._free:
+            (x, y, z), q = self.base_pose()
+            return x, y, z, q, self.joint_angles()
+        v = self._qpos.tolist()
+        x, y, z, qw, qx, qy, qz = v[0:7]
+        return x, y, z, (qx, qy, qz, qw), self._angles(v)
 
     def joint_angles(self) -> tuple[float, ...]:
         """The six joint angles, radians, in controller order."""
@@ -226,11 +239,8 @@ class MujocoWorld:
 
     def set_targets(self, targets: Sequence[float]) -> None:
         """Asks each servo for the velocity that closes its error with ``servo_time_constant``."""
-        q, rate = self.data.qpos, self._rate
-        out = self.data.qvel if self._servo == "constraint" else self.data.ctrl
-        where = self._ref if self._servo == "constraint" else range(6)
-        for k, i, target in zip(where, self._q, targets, strict=True):
-            out[k] = (target - q[i]) * rate
+        v, rate = self._qpos.tolist(), self._rate
+        self._out[self._where] = [(target - v[i]) * rate for i, target in zip(self._q, targets, strict=True)]
 
     def step(self) -> None:
         """One time step of the loop (``mujoco_substeps`` MuJoCo steps)."""
