@@ -5,7 +5,8 @@ set by that rate. :func:`null_cost` draws ``tries`` random children (as the null
 ``events`` body-editing improvements sampled from each set, counts those that beat their threshold,
 and extrapolates the evaluations the full null needs at ``draws`` kept an event and at most
 ``max_tries`` tried: an event of the sample that kept ``k`` of ``tries`` needs ``draws * tries / k``
-tries (the cap when ``k`` is 0). It also times each evaluation in CPU seconds of this process.
+tries, rounded up to whole batches as the null draws them (the cap when ``k`` is 0). It also
+times each evaluation in CPU seconds of this process.
 
 Run it with ``nice -n 15 python -m analyses.replication.null_cost STUDY.toml [TRIES] [EVENTS]``.
 """
@@ -103,8 +104,8 @@ def null_cost(runs: StudyRuns, *, labels: tuple[str, ...] = ("2", "4"), tries: i
             cpu += time.process_time() - t0
             evaluations += len(genomes)
             kept.append(int(np.sum(f > threshold)))
-            needed.append(settings.max_tries if kept[-1] == 0 else min(settings.max_tries,
-                                                                         settings.draws * tries / kept[-1]))
+            rounds = 0 if kept[-1] == 0 else np.ceil(settings.draws * tries / kept[-1] / settings.batch)
+            needed.append(settings.max_tries if kept[-1] == 0 else min(settings.max_tries, rounds * settings.batch))
         share_both = np.mean([x[4] for x in found])
         out.append(SetCost(label=label, events=len(found), sampled=len(picks), kept=sum(kept),
                            none_kept=sum(k == 0 for k in kept), tries_needed=float(np.mean(needed) * len(found)),

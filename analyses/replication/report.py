@@ -178,7 +178,8 @@ def _simulated(r: Any) -> str:
     """How many of a cost's evaluations were simulated this time: a remade report reads the rest from its cache."""
     if r.simulated is None or r.simulated >= r.evaluations:
         return ""
-    return f" ({r.simulated:,} simulated this time, the rest read from the cache of earlier remakes)"
+    return (f" ({r.simulated:,} simulated this time, the rest read from the cache: earlier remakes', or for the "
+            "knockouts the parents and children the archives logged)")
 
 
 def _rescores(result: Replication) -> list[str]:

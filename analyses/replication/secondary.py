@@ -230,7 +230,7 @@ def secondary_lines(s: SecondaryClaims, *, verdict: bool) -> list[str]:
                           f"Kruskal-Wallis over runs p {'< 1e-300' if k == 0 else f'{k:.2g}'}"
                           for n, p, h, q, g, w, v, k in zip(b.loci, b.ks_p, b.ks_holm, b.start_p, b.start_holm,
                                                             b.within_sd, b.between_sd, b.kruskal_p, strict=True))
-        lines.append(f"- **H2, set {b.label}** (final bests' body genes against uniform genes, the genes of "
-                     f"generation 0, and against generation 0's bests; each run's final population's spread against "
+        lines.append(f"- **H2, set {b.label}** (final bests' body genes against uniform genes, which generation 0 is "
+                     f"drawn from, and against generation 0's bests; each run's final population's spread against "
                      f"the spread between runs; `bodies.png`'s pooled boxes show the spread between runs): {cells}.")
     return [*lines, ""]
