@@ -22,7 +22,7 @@ from analyses.replication.fig5_events import FIG5_FILE, fig5_lines, write_fig5_f
 from analyses.replication.figure_files import write_figures
 from analyses.replication.gaits import gait_lines, write_gaits
 from analyses.replication.reading import ClaimReading, Verdict
-from analyses.replication.scale import scale_lines
+from analyses.replication.scale import scale_lines, scale_summary
 from analyses.replication.secondary import secondary_lines
 from analyses.replication.selected_null import null_headline, null_section
 from analyses.replication.study_result import Replication
@@ -341,6 +341,11 @@ def _summary(result: Replication) -> dict[str, Any]:
             {"set": s.label, "summary": asdict(s.summary), "test": None if s.test is None else s.test.to_dict(),
              "paper_test": None if s.paper_test is None else s.paper_test.to_dict()} for s in result.knockouts.sets],
         "secondary": None if result.secondary is None else asdict(result.secondary),
+        "scale": scale_summary(result.runs, result.study.physics),
+        "fig5": [{"set": label, "store": Path(p.event.store).name, "individual": p.event.individual,
+                  "generation": p.event.generation,
+                  "paths": [{"label": x.label, "fitness": x.fitness} for x in p.paths]} for label, p in result.fig5]
+        or None,
         "knockout_holm": None if result.knockout_family is None else result.knockout_family.to_dict(),
         "knockout_null": None if result.knockout_null is None else {
             "settings": asdict(result.knockout_null.settings), "evaluations": result.knockout_null.evaluations,

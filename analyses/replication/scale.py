@@ -18,7 +18,7 @@ Three descriptions for the report (issue 28 section 5), no tests among them:
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
@@ -213,12 +213,25 @@ def departures(physics: Any) -> tuple[tuple[str, str, str], ...]:
     )
 
 
+def _biped(runs: StudyRuns) -> bool:
+    return bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
+
+
+def scale_summary(runs: StudyRuns, physics: Any) -> dict[str, Any] | None:
+    """The section's numbers for ``summary.json`` (None off the biped, as the section)."""
+    if not _biped(runs):
+        return None
+    return {"scales": [asdict(s) for s in set_scales(runs)],
+            "walker_rule": [asdict(w) for w in walker_sensitivity(runs, physics.max_steps)],
+            "departures": [{"what": a, "here": b, "why": c} for a, b, c in departures(physics)]}
+
+
 def scale_lines(runs: StudyRuns, physics: Any) -> list[str]:
     """The report's section on scale, the walker rule's sensitivity and the departures (a description, no tests).
 
     Only for a study of the biped (the paper's numbers, its walker rule and its physics are the biped's).
     """
-    if not runs.runs or any(biped_description(r.problem) is None for r in runs.runs):
+    if not _biped(runs):
         return []
     scales = set_scales(runs)
     if not scales:

@@ -289,3 +289,10 @@ def test_each_variable_sets_most_fig5_like_improvement_is_drawn_with_its_paths(t
                                                            ("child, morphology undone", k.morphology_undone_fitness)]
     written = {p.name for p in write_replication(result, tmp_path / "rep")}
     assert "fig5.png" in written and "![fig5](fig5.png)" in (tmp_path / "rep" / "README.md").read_text()
+    saved = json.loads((tmp_path / "rep" / "summary.json").read_text())
+    assert saved["fig5"] == [{"set": "2", "store": "set2-seed2.lineage", "individual": event.individual,
+                              "generation": event.generation,
+                              "paths": [{"label": p.label, "fitness": p.fitness} for p in paths.paths]}]
+    rule = saved["scale"]["walker_rule"]
+    assert [w["label"] for w in rule] == ["1", "2", "1t"]
+    assert [w["stored"] for w in rule] == [sum(r.walker for r in result.runs.of(x)) for x in ("1", "2", "1t")]
