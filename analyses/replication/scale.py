@@ -191,8 +191,8 @@ def departures(physics: Any) -> tuple[tuple[str, str, str], ...]:
     engine = getattr(physics, "engine", "pybullet")
     return (
         ("engine", f"{engine} (the paper: MathEngine PLC's real-time simulator)",
-         "the paper's simulator was a commercial product that is not to be had; pybullet is open, and every archive "
-         "replays on it to the bit on one numerics floor"),
+         "the paper's simulator was MathEngine's commercial package, not available to this project; pybullet is "
+         "open, and every archive replays on it to the bit on one numerics floor"),
         ("time step and solver", f"1/{1 / physics.time_step:.0f} s a step, "
          f"{physics.solver_iterations} solver iterations with {physics.solver_inner_iterations} inner sweeps "
          "over the servos (the paper gives neither; 1/240 s is pybullet's native step)",
