@@ -10,7 +10,9 @@ the work is fixed by the archives:
 * the knockouts: every subset of edits of each best-so-far improvement (:func:`analyses.knockout.edits.plan`),
   and as many for the unselected random edits of each body-editing one; a cache answers the
   parent and the child from the log, so this is an upper bound by at most two an event;
-* the films: one evaluation each (:func:`analyses.replication.gaits.film_choices`).
+* the films: one evaluation each (:func:`analyses.replication.gaits.film_choices`), and the Fig. 5
+  paths: 3 evaluations a set with a body-editing improvement
+  (:func:`analyses.replication.fig5_events.fig5_trajectories`).
 
 The matched null's cost is not fixed: it keeps random children until ``draws`` beat the previous
 best, so it is given as bounds (every event keeps its ``draws`` at once; every event spends its
@@ -62,6 +64,7 @@ class ReplicationPlan:
         improvements: Best-so-far improvements over all runs.
         knockout_evaluations: The knockouts' evaluations, real and unselected random (0 without them).
         films: Films (0 without ``--gaits``).
+        paths: The Fig. 5 paths' evaluations (0 without the knockouts).
         null: The matched null's bounds (None without it).
         sample: The matched null's sampled estimate (None unless sampled).
         seconds_per_evaluation: The study's wall seconds an evaluation, from its archives.
@@ -77,11 +80,12 @@ class ReplicationPlan:
     null: NullBounds | None
     sample: NullCost | None
     seconds_per_evaluation: float
+    paths: int = 0
 
     @property
     def simulations(self) -> int:
-        """Simulations outside the matched null (re-scoring, knockouts, films)."""
-        return self.rescore_simulations + self.knockout_evaluations + self.films
+        """Simulations outside the matched null (re-scoring, knockouts, films, Fig. 5 paths)."""
+        return self.rescore_simulations + self.knockout_evaluations + self.films + self.paths
 
 
 def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True, knockouts: bool = False,
@@ -93,6 +97,7 @@ def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True
     evaluations = (len(runs.runs) + 2 * variable) if rescoring else 0  # as replicate: the biped's alone
     simulations = (len(runs.runs) * starts + variable * (1 + starts)) if rescoring else 0
     found = knocked = body = both = 0
+    drawn: set[str] = set()  # the sets with a body-editing improvement: their Fig. 5 paths are drawn
     for run in runs.runs if knockouts else ():
         with Lineage(run.path) as lin:
             layout = lin.rebuild(0).layout
@@ -104,6 +109,8 @@ def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True
                 kinds = {e.kind for e in edits}
                 knocked += n * (2 if "morphology" in kinds else 1)  # a body-editing event: its unselected null too
                 body += "morphology" in kinds
+                if "morphology" in kinds:
+                    drawn.add(run.label)
                 both += kinds == {"morphology", "control"}
     bounds = None
     if null is not None and knockouts:
@@ -114,7 +121,7 @@ def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True
     return ReplicationPlan(runs=len(runs.runs), starts=starts, rescore_evaluations=evaluations,
                            rescore_simulations=simulations, improvements=found, knockout_evaluations=knocked,
                            films=len(film_choices(runs.runs)) if gaits else 0, null=bounds, sample=sample,
-                           seconds_per_evaluation=seconds)
+                           seconds_per_evaluation=seconds, paths=3 * len(drawn))
 
 
 def _time(evaluations: float, rate: float) -> str:
@@ -137,6 +144,8 @@ def plan_lines(p: ReplicationPlan) -> list[str]:
                      f"{_time(p.knockout_evaluations, rate)}")
     if p.films:
         lines.append(f"films: {p.films} (one evaluation each, rendered: about 5-70 s of one core a film)")
+    if p.paths:
+        lines.append(f"Fig. 5 paths: {p.paths} evaluations with trajectories (3 a variable set)")
     if p.null is not None:
         n = p.null
         lines.append(f"matched null: {n.events:,} body-editing events ({n.both:,} with control edits too): between "

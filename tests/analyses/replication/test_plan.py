@@ -45,6 +45,7 @@ def test_the_knockouts_count_is_what_they_evaluate_and_the_null_lies_within_its_
     done = replicate(study, rescoring=False, knockouts=True, null=null)
     assert plan.knockout_evaluations == done.knockouts.evaluations  # every subset, real and unselected random
     assert plan.improvements == sum(len(s.events) for s in done.knockouts.sets)
+    assert plan.paths == 3 * sum(any(e.knockout.morphology_edits for e in s.events) for s in done.knockouts.sets)
     assert plan.null.events == sum(len(s.null.events) for s in done.knockout_null.sets)
     assert plan.null.fewest <= done.knockout_null.evaluations <= plan.null.most
     assert plan.seconds_per_evaluation == pytest.approx(sum(r.seconds for r in runs.runs) /
