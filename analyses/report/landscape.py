@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 
 from analyses.bypass.figure import plot_detection
-from analyses.bypass.power import bypass_share_bound, detection_rate
+from analyses.bypass.power import detection_rate
+from analyses.bypass.share import share_bound
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.output.tables import plural
@@ -30,7 +31,15 @@ from analyses.stats.text import render
 RANDOM_MEASURES = ("r1", "correlation_length", "h_max", "neutral_share")
 RIDGE_MEASURES = ("steps", "acceptance", "max_distance", "plane_spread", "best_fitness")
 FIGURES = 3  # bypass profile figures drawn per group and landscape
-BYPASS_COLUMNS = ["A", "B", "pair", "f(A)", "f(B)", "straight", "frozen", "free", "spread", "verdict"]
+BYPASS_COLUMNS = ["A", "B", "pair", "f(A)", "f(B)", "straight", "frozen", "free", "frozen median", "free median",
+                  "spread", "verdict"]
+REPLICATE_COLUMNS = ["A", "B", "replicate", "frozen", "free"]
+CHAOS = ("A barrier is how far a path's re-measured profile dips below its lower end, so it is the profile's lowest "
+         "point. On a chaotic fitness (the biped's single start: a 1e-4 step of one gene moves an evolved genome by "
+         "several ul) the profile jags, and the lowest of more points of a jagged profile lies deeper: a larger budget "
+         "finds paths of more pivots, profiled at more points, so the barriers need not fall with budget, and can "
+         "rise (docs/test-bypass.md). The smoothed landscape (`--starts`) and `landscape test-bypass "
+         "--measure-starts K` measure above the chaos.")
 
 
 def fmt(x: Any) -> str:
@@ -96,14 +105,22 @@ def _plane_record(p: PlaneStudy) -> dict[str, Any]:
 
 def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportFolder,
             family: HolmFamily | None) -> list[str]:
-    rows = [[pa.id, pb.id, kind, d.fitness_a, d.fitness_b, d.straight.below_lower, d.frozen_median, d.free_median,
-             d.spread, d.verdict] for (pa, pb, kind), d in zip(b.pairs, b.detections, strict=True)]
+    rows = [[pa.id, pb.id, kind, d.fitness_a, d.fitness_b, d.straight.below_lower, *_used(d), d.frozen_median,
+             d.free_median, d.spread, d.verdict] for (pa, pb, kind), d in zip(b.pairs, b.detections, strict=True)]
     for r, d in list(zip(rows, b.detections, strict=True))[:FIGURES]:
         plot_detection(d, folder.file(f"{g.tag}-pair-{r[0]}-{r[1]}.png"), unit="ul" if g.simulated else None)
     folder.write_csv(f"{g.tag}-bypass.csv", BYPASS_COLUMNS, rows)
+    folder.write_csv(f"{g.tag}-bypass-replicates.csv", REPLICATE_COLUMNS,
+                     [[pa.id, pb.id, i, f, h] for (pa, pb, _), d in zip(b.pairs, b.detections, strict=True)
+                      for i, (f, h) in enumerate(zip(d.frozen, d.free, strict=True))])
+    rule = b.detections[0].decision.rule if b.detections and b.detections[0].decision is not None else "median"
+    used = (f"the best of {plural(s.replicates, 're-measured search', 're-measured searches')}, as the verdict and "
+            "the test use them" if rule == "best" else
+            f"the median over {plural(s.replicates, 'search', 'searches')}, as the verdict uses them")
     lines = ["**Bypass verdicts** on pairs taken within runs, one per event: the parent and child of each best-so-far "
              "improvement that edits the body, largest gains first (barriers: how far the path dips below the lower "
-             f"endpoint, ul, median over {plural(s.replicates, 'search', 'searches')})", "",
+             f"endpoint{', ul' if g.simulated else ''}; frozen and free: {used}; the medians over the searches beside "
+             f"them; every search's barriers in `{g.tag}-bypass-replicates.csv`)", "",
              "| " + " | ".join(BYPASS_COLUMNS) + " |",
              "|---" * len(BYPASS_COLUMNS) + "|"]
     lines += ["| " + " | ".join(fmt(x) for x in r) + " |" for r in rows]
@@ -119,22 +136,37 @@ def _bypass(b: BypassStudy, g: GroupStudy, s: LandscapeSettings, folder: ReportF
                     f"one-sided Wilcoxon p = {fmt(test.wilcoxon_p)}: {said}") + ".")
     if b.finding.test is not None:
         lines.append(f"- {render(b.finding.test, family)}")
+    if g.simulated:
+        lines.append(f"- {CHAOS}")
     lines.append("")
     return lines + [f"![pair {r[0]}-{r[1]}]({g.tag}-pair-{r[0]}-{r[1]}.png)" for r in rows[:FIGURES]] + [""]
 
 
+def _used(d: Any) -> tuple[float, float]:
+    """The frozen and free barriers the verdict compared (the best replicates, or the medians)."""
+    v = d.decision
+    return (v.frozen, v.free) if v is not None else (d.frozen_median, d.free_median)
+
+
 def _share(bypasses: int, pairs: int, rate: tuple[int, int] | None, body: str) -> str:
-    """What a count of bypass verdicts allows: the share of bypass verdicts, and of real bypasses, at most."""
-    verdicts, events = bypass_share_bound(bypasses, pairs, rate=rate)
-    text = f"at most {verdicts:.2f} of such pairs would get a bypass verdict (one-sided 95 % Clopper-Pearson)"
+    """What a count of bypass verdicts allows: the share of bypass verdicts, and of real bypasses, at most.
+
+    Both bounds at a joint 95 %: each one-sided Clopper-Pearson bound at its square root
+    (:func:`analyses.bypass.share.share_bound`), not a ratio of two 95 % bounds.
+    """
+    bound = share_bound(bypasses, pairs, rate=rate)
+    verdicts, events = bound.verdict_upper, bound.share_upper
+    text = (f"at most {verdicts:.2f} of such pairs would get a bypass verdict (one-sided Clopper-Pearson at "
+            f"{bound.each:.4f})")
     if rate is None:
         return text + (f"; the power curve measured no detection rate at this budget for {body}, so no bound on real "
                        "bypasses")
     right, tried = rate
     blind = (" (an underpowered budget for this body: the count says little)" if right < 0.9 * tried else
              " (too few pairs for a tight bound)" if events is not None and events >= 0.5 else "")
-    return (text + f", and at most {events:.2f} hold a bypass like the validated family's, the detector finding "
-            f"{right} of {tried} of the family's bypasses for {body} at this budget (docs/bypass.md){blind}")
+    return (text + f", and at most {events:.2f} hold a bypass like the validated family's (both bounds together at "
+            f"{bound.confidence:.0%}), the detector finding {right} of {tried} of the family's bypasses for {body} at "
+            f"this budget (docs/bypass.md){blind}")
 
 
 def _rate(g: GroupStudy, s: LandscapeSettings) -> tuple[int, int] | None:

@@ -192,7 +192,7 @@ def _bypass(problem: Problem, pairs: Sequence[tuple[Individual, Individual, str]
                                 settings=PathSettings(budget=s.budget), seed=s.seed))
     costs.append(Cost("bypass verdicts", sum(d.evaluations for d in found), (time.perf_counter() - t) / 60))
     test = pairs_test(found)
-    diffs = [d.frozen_median - d.free_median for d in found]
+    diffs = [d.difference for d in found]  # the verdict's barriers (the best replicates), as the test ranks them
     finding = bypass_finding(f"bypass verdicts, {BYPASS_LABEL}: frozen minus free barrier", test, diffs, seed=s.seed)
     return BypassStudy(tuple(pairs), tuple(found), test, finding)
 

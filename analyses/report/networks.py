@@ -118,6 +118,9 @@ class NetworkReport:
         landscapes: ``{K: its LONs}``, in the order of ``settings.starts``.
         stn: The STNs of the stores, or None without stores.
         family: Holm's correction over every per-run test of the report (None without any).
+        body: Where the frozen evolved body comes from among the STN stores' final bests (None without a
+            body or stores): "the fittest of their N runs" or which it is, so a reader knows of which runs.
+        loci: The genome's loci (how many dimensions a location of the STNs is shared in).
     """
 
     problem: str
@@ -126,6 +129,8 @@ class NetworkReport:
     landscapes: dict[int, LandscapeNetworks]
     stn: StnStudy | None
     family: HolmFamily | None = None
+    body: str | None = None
+    loci: int = 0
 
     def per_run(self) -> list[GroupComparison]:
         """Every per-run test, landscape by landscape."""
@@ -138,6 +143,41 @@ how many distinct optima it stood on (at the study's precision), and the share o
 climb ended at an optimum at least as fit (how easily it left the funnel it was in). Network
 metrics such as the funnel count are one number per sample; these have a value per run, so a
 rank test, its effect size and its detectable effect apply."""
+
+
+def run_rows(sample: LonSample, precision: int) -> list[dict[str, Any]]:
+    """Each run's values behind the per-run tests (None where a run gives none), and what they come from."""
+    rows = []
+    for i, r in enumerate(sample.runs):
+        accepted = sum(a for *_, a in r.transitions)
+        rows.append({"run": i, "best fitness": float(np.max(r.fitness)) if len(r.fitness) else None,
+                     "optima reached": len(np.unique(np.round(r.optima, precision), axis=0))
+                     if len(r.fitness) else None,
+                     "kicks": len(r.transitions), "kicks climbing at least as fit": int(accepted),
+                     "kicks accepted": accepted / len(r.transitions) if r.transitions else None,
+                     "evaluations": r.evaluations})
+    return rows
+
+
+def body_source(stores: Sequence[str], genome: np.ndarray) -> str:
+    """Which of the stores' final bests the body is (by its body genes), and its rank by fitness among them."""
+    from analyses.selection import final_bests
+    from evolve.lineage import Lineage
+
+    finals = []
+    for path in stores:
+        with Lineage(path) as lin:
+            for best in final_bests(lin):
+                morph = lin.rebuild(best.run).layout.morphology_loci
+                finals.append((best, path, morph))
+    ranked = sorted(finals, key=lambda f: -f[0].fitness)
+    for rank, (best, path, morph) in enumerate(ranked, start=1):
+        if len(best.genome) == len(genome) and np.array_equal(best.genome[morph], np.asarray(genome)[morph]):
+            which = ("the fittest" if rank == 1 else f"number {rank} by fitness") + f" of the {len(finals)} runs' " \
+                "final bests of the STN stores"
+            return (f"the body of the final best of run {best.run} of {path} (fitness {best.fitness:.4g}), {which} "
+                    "(the runs this report read, not necessarily every run of its run set)")
+    return f"a body that is no final best of the {len(finals)} runs of the STN stores"
 
 
 def run_measures(sample: LonSample, precision: int) -> dict[str, list[float]]:
@@ -219,4 +259,5 @@ def study_networks(problem: Problem, settings: NetworkSettings, *, body: tuple[s
     physics = physics_text(problem.physics()) if isinstance(problem, Simulated) else None
     tests = [c for ls in landscapes.values() for c in ls.per_run]
     family = holm(tests, family="the report's per-run tests") if tests else None
-    return NetworkReport(problem.name, physics, s, landscapes, stn, family)
+    source = body_source(stores, body[1]) if body is not None and stores else None
+    return NetworkReport(problem.name, physics, s, landscapes, stn, family, source, len(problem.layout))

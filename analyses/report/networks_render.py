@@ -16,7 +16,7 @@ from typing import Any
 
 from analyses.lon.render import file_tag, write_lon_study
 from analyses.output.report_folder import ReportFolder
-from analyses.report.networks import LandscapeNetworks, NetworkReport, NetworkSettings
+from analyses.report.networks import LandscapeNetworks, NetworkReport, NetworkSettings, run_rows
 from analyses.stats.multiplicity import HolmFamily
 from analyses.stats.text import render
 from analyses.stn.render import write_stn_files
@@ -25,6 +25,13 @@ from analyses.stn.study import StnStudy
 SHOWN = ("optima", "funnels", "local_funnels", "global_funnel_proportion", "sink_strength", "neutral_share",
          "success", "sink_fitness", "best")
 CLAIM = ("local_funnels", "global_funnel_proportion", "funnels")
+MAXIMA = {"best": "best fitness"}
+"""Metrics that are a maximum over runs, and the per-run test of the same quantity: a percentile bootstrap of a
+maximum is no test of it (a resample cannot exceed the sample's own maximum), so the per-run test decides."""
+RUN_COLUMNS = ["landscape", "space", "run", "best fitness", "optima reached", "kicks", "kicks climbing at least as fit",
+               "kicks accepted", "evaluations"]
+LARGE = 10
+"""Loci above which the report says that STN locations shared between runs are uninformative."""
 
 
 def _move(step: Any) -> str:
@@ -44,8 +51,28 @@ def _per_run_lines(landscape: LandscapeNetworks, family: HolmFamily | None) -> l
     return ["**Run against run** (each run's value: its fittest optimum, the distinct optima it stood on, the share "
             "of its kicks that climbed to an optimum at least as fit; two-sided Mann-Whitney, A12 of the control-only "
             "space over the full one with its 95 % bootstrap interval, Holm over every per-run test of the report; "
-            "beside a non-rejection, the smallest A12 those runs could have detected with power 0.8)", "",
+            "beside a non-rejection, the smallest A12 those runs could have detected with power 0.8; every run's "
+            "values in `per-run.csv`)", "",
             *[f"- {render(c, family)}" for c in landscape.per_run], ""]
+
+
+def _mark(landscape: LandscapeNetworks, name: str, metric: str, interval: bool, family: HolmFamily | None) -> str:
+    """``*shown*`` when the interval excludes 0, unless the metric is a maximum the per-run test does not back."""
+    if metric not in MAXIMA:
+        return " *shown*" if interval else ""
+    test = next((c for c in landscape.per_run if c.names[0] == name and c.label.endswith(f": {MAXIMA[metric]}")), None)
+    backed = test is not None and (family.is_rejected(test.label) if family is not None else test.rejected)
+    if interval and backed:
+        return " *shown*"
+    return " (interval excludes 0; the per-run test does not reject: not shown)" if interval else ""
+
+
+def run_table(landscape: LandscapeNetworks, precision: int) -> list[list[Any]]:
+    """The per-run values behind every per-run test of one landscape, one row a run and space."""
+    name = "single start" if landscape.starts == 1 else f"{landscape.starts} starts"
+    return [[name, label, *(row[c] for c in RUN_COLUMNS[2:])]
+            for label, r in zip(landscape.labels, landscape.study.spaces, strict=True)
+            for row in run_rows(r.sample, precision)]
 
 
 def _saturated(record: dict[str, Any]) -> bool:
@@ -71,14 +98,16 @@ def _lon_section(landscape: LandscapeNetworks, s: NetworkSettings,
     lines += [""] + [f"![{label}]({file_tag(r.space, s.identity)}-cmlon.png)"
                      for label, r in zip(labels, results, strict=True)] + [""]
     differences = landscape.differences
-    lines += ["**Control-only minus full** (95 % bootstrap interval; *shown* when it excludes 0)", "",
+    lines += ["**Control-only minus full** (95 % bootstrap interval over runs; *shown* when it excludes 0; for "
+              + ", ".join(f"{m} (a maximum over runs)" for m in MAXIMA) + " only when the per-run test of "
+              + ", ".join(MAXIMA.values()) + " rejects after Holm too)", "",
               "| metric | " + " | ".join(labels[1:]) + " |", "|---" * len(labels) + "|"]
     for metric in SHOWN:
         cells = []
         for name in labels[1:]:
             d = differences[name][metric]
             ci = "" if d["low"] is None else f" [{d['low']:.3g}, {d['high']:.3g}]"
-            cells.append(f"{d['difference']:.3g}{ci}{' *shown*' if d['shown'] else ''}")
+            cells.append(f"{d['difference']:.3g}{ci}{_mark(landscape, name, metric, d['shown'], family)}")
         lines.append(f"| {metric} | " + " | ".join(cells) + " |")
     lines += ["", "**Precision sensitivity** (optima / funnels / local funnels / global funnel proportion)", "",
               "| decimals | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
@@ -94,7 +123,7 @@ def _lon_section(landscape: LandscapeNetworks, s: NetworkSettings,
 
 
 def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None,
-             family: HolmFamily | None = None) -> list[str]:
+             family: HolmFamily | None = None, loci: int = 0) -> list[str]:
     """The claim read off the intervals: each metric of ``CLAIM`` against the sign the claim predicts.
 
     The claim predicts more funnels and local funnels and a smaller global funnel with the body
@@ -146,12 +175,21 @@ def _reading(records: dict[int, dict[str, Any]], stn: dict[str, Any] | None,
                                f"{(row.get('merged') or {}).get('nodes', 0)}" for row in stn["sensitivity"])
             lines.append(f"- STNs ({stn['partition']}): the run sets share {merged['shared_nodes']} of "
                          f"{merged['nodes']} locations (over the partitions: {shared}); the pooled best "
-                         f"({merged['best']:.3g}) is reached by {', '.join(reach) if reach else 'no run set'}.")
+                         f"({merged['best']:.3g}) is reached by {', '.join(reach) if reach else 'no run set'}."
+                         + (f" In {loci} dimensions that overlap is uninformative (the STN section says why)."
+                            if loci > LARGE else ""))
     return [*lines, ""]
 
 
 
-def _stn_section(study: StnStudy) -> list[str]:
+def uninformative(loci: int, precision_text: str = "") -> str:
+    """Why, in many dimensions, runs sharing no STN location says nothing about the landscape."""
+    return (f"In {loci} dimensions two runs share a location only where they agree on every one of {loci} loci at the "
+            f"partition's resolution{precision_text}: runs from different random starts almost never do, on any "
+            "landscape, so the shared locations (0 or not) are uninformative about funnels or bypasses here.")
+
+
+def _stn_section(study: StnStudy, loci: int = 0) -> list[str]:
     stn = study.to_dict()
     nets = stn["networks"]
     names = ["nodes", "edges", "best_nodes", "end_nodes", "components", "best_strength", "mean_path_length",
@@ -165,6 +203,8 @@ def _stn_section(study: StnStudy) -> list[str]:
     for row in stn["sensitivity"]:
         merged = row.get("merged") or next(v for key, v in row.items() if key != "partition")
         lines.append(f"| {row['partition']} | {merged['nodes']} | {merged['shared_nodes']} |")
+    if loci > LARGE:
+        lines += ["", uninformative(loci)]
     return [*lines, ""]
 
 
@@ -207,20 +247,28 @@ def write_network_report(report: NetworkReport, out: str | Path, *, command: str
              f"better; seed {s.lon.seed}.", ""]
     if report.physics is not None:  # the physics its LONs were sampled under (the STN stores' own
         lines += [f"Physics: {report.physics}.", ""]  # are in their run records)
+    if report.body is not None:
+        body = next(label for label in next(iter(report.landscapes.values())).labels if "body of" in label)
+        lines += [f"The {body.removeprefix('control (').removesuffix(')')}: {report.body}.", ""]
     summary: dict[str, Any] = {"problem": report.problem, "settings": {**asdict(s), "lon": {
         "runs": s.lon.runs, "budget": s.lon.budget, "climb": _move(s.lon.climb), "kick": _move(s.lon.kick),
         "patience": s.lon.patience, "seed": s.lon.seed}}, "landscapes": {}}
     records: dict[int, dict[str, Any]] = {}
+    runs: list[list[Any]] = []
     for k, landscape in report.landscapes.items():
         write_lon_study(landscape.study, folder)
         more, records[k] = _lon_section(landscape, s, report.family)
         lines += more
         summary["landscapes"][str(k)] = records[k]
+        runs += run_table(landscape, s.precision)
+    folder.write_csv("per-run.csv", RUN_COLUMNS, runs)
+    if report.body is not None:
+        summary["body"] = report.body
     if report.stn is not None:
         write_stn_files(report.stn, folder)
-        lines += _stn_section(report.stn)
+        lines += _stn_section(report.stn, report.loci)
         summary["stn"] = report.stn.to_dict()
-    lines += _reading(records, summary.get("stn"), report.family)
+    lines += _reading(records, summary.get("stn"), report.family, report.loci)
     if report.family is not None:
         summary["holm"] = report.family.to_dict()
     lines += _cost(records)
