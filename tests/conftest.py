@@ -67,6 +67,8 @@ SLOW_TESTS = (
     "tests/evolve/test_archive_integrity.py::test_backup_changes_no_byte_of_the_source_beside_a_killed_writer",  # 5 s
     "tests/analyses/test_budget.py::test_cli_plans_against_what_each_command_spent",
     "tests/analyses/test_budget.py::test_the_landscape_report_plans_above_what_it_spends",
+    "tests/analyses/bypass/test_run_set_test.py::test_a_ridge_through_the_body_is_found_in_every_pair_and_a_control",
+    "tests/analyses/cli/test_test_bypass.py::test_a_report_of_one_verdict",  # 6 and 2 detections: 8-9 s at load 10
     "tests/analyses/cli/test_evolve.py::test_a_store_being_written_is_refused_to_a_second_process",  # 959 s measured
     "tests/analyses/cli/test_evolve.py::test_runs_json",
     "tests/analyses/cli/test_evolve.py::test_physics_overrides_are_stored_and_bad_ones_refused",
