@@ -172,10 +172,14 @@ def null_headline(result: KnockoutNull, *, verdict: bool) -> list[str]:
     lines = []
     for s in result.sets:
         t = s.primary
+        y = s.tests[-1]  # the yardstick: the control part of the events with both kinds
+        yardstick = ("" if y.test is None else
+                     f" The yardstick beside it, the control edits of the events with both kinds against the random "
+                     f"children's: r_rb = {y.test.r_rb.estimate:.2f}, p = {y.test.p:.2g} over {y.runs} runs.")
         lines.append(f"- **Knockouts, set {s.label}** (against random children of the same parent that, like the "
                      f"real ones, beat the previous best; up to {result.settings.draws} kept an event): "
                      f"{_reading(t, result.family, verdict=verdict)}. Median Moebius body part: real "
-                     f"{_fmt(t.median_real)} ul, selected random {_fmt(t.median_null)} ul.")
+                     f"{_fmt(t.median_real)} ul, selected random {_fmt(t.median_null)} ul.{yardstick}")
     c = result.contrast
     if c is not None:
         lines.append(f"- **Knockouts, set 2 against set 4** (the paper: a benefit of the body without mass blocks, "

@@ -260,6 +260,10 @@ def test_the_knockouts_are_tested_against_random_children_selected_as_the_real_o
     text = (tmp_path / "rep" / "README.md").read_text()
     head = text.split("## What this stage says")[1].split("## Table 2")[0]
     assert "- **Knockouts, set 2** (against random children of the same parent that, like the real ones" in head
+    yardstick = next(s for s in n.sets if s.label == "4").tests[-1]  # the control part, beside the body's
+    assert yardstick.measure == "control" and yardstick.test is not None
+    assert (f"against the random children's: r_rb = {yardstick.test.r_rb.estimate:.2f}, p = {yardstick.test.p:.2g} "
+            f"over {yardstick.runs} runs") in head
     assert "than random edits of as many loci" not in head  # the unselected null is no longer a headline
     assert "## Knockouts against selected random children" in text and "unselected null, no verdict" in text
     assert "Moebius body part plus the morphology x control interaction" in text
