@@ -21,7 +21,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from analyses.output.tables import group_name, group_order
-from analyses.selection import check_run_set, within_run_pairs
+from analyses.selection import within_run_pairs
 from evolve.lineage import Individual, Lineage
 from landscape.errors import InputError
 from landscape.problem import Problem
@@ -83,6 +83,14 @@ def _turns(per_run: Sequence[Sequence[PairChoice]]) -> list[PairChoice]:
     return [p for row in itertools.zip_longest(*per_run) for p in row if p is not None]
 
 
+def _held(stores: Sequence[str]) -> list[str]:
+    out = []
+    for path in map(str, stores):
+        with Lineage(path) as lin:
+            out += [str(lin.group(r)) for r in lin.evaluated_runs()]
+    return out
+
+
 def read_run_sets(stores: Sequence[str], run_sets: Sequence[int] = ()) -> list[RunSet]:
     """Every run set of the stores (those of ``run_sets`` only, when given), in the project's group order.
 
@@ -90,8 +98,6 @@ def read_run_sets(stores: Sequence[str], run_sets: Sequence[int] = ()) -> list[R
         InputError: When a run set's runs are of two problems (a pair of them would join two
             landscapes), or a run set asked for matches no run.
     """
-    for r in run_sets:
-        check_run_set(stores, r)
     found: dict[int | str, dict[str, list]] = {}
     for path in map(str, stores):
         with Lineage(path) as lin:
@@ -111,6 +117,11 @@ def read_run_sets(stores: Sequence[str], run_sets: Sequence[int] = ()) -> list[R
                 mine = [(p, c) for p, c in body if c.run == run]
                 mine.sort(key=lambda pc: (-(pc[1].fitness - pc[0].fitness), pc[1].id))
                 g["improvements"].append([PairChoice("improvement", path, p, path, c) for p, c in mine])
+    missing = [r for r in run_sets if r not in found]
+    if missing:
+        held = sorted({str(k) for k in found} | set(_held(stores)), key=str)
+        raise InputError(f"--run-sets {','.join(map(str, missing))}: no evaluated run of {', '.join(map(str, stores))} "
+                         f"is of it (they hold: {', '.join(held) or 'none'})")
     out = []
     for key in sorted(found, key=group_order):
         g = found[key]

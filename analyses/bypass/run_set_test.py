@@ -190,6 +190,7 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
     """
     s, where = settings, where or Where()
     plans = []
+    counted = 0
     for rs in read_run_sets(stores, run_sets):
         if rs.problem.layout.morphology_loci.size == 0:
             raise InputError(f"{rs.name} ({rs.problem.name}) has no morphological locus: a fixed body has no bypass "
@@ -205,8 +206,9 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
         seconds = None
         if timed and pairs:
             genomes = [g for p in pairs[:2] for g in (p.a.genome, p.b.genome)]
-            t_search, _ = time_problem(searched, genomes)
-            t_measure = time_problem(measured, genomes)[0] if measured is not None else t_search
+            t_search, n = time_problem(searched, genomes)
+            t_measure, m = time_problem(measured, genomes) if measured is not None else (t_search, 0)
+            counted += n + m
             if t_search is not None and t_measure is not None:
                 seconds = (per_pair[0] * t_search + per_pair[1] * t_measure) / workers_of(where)
         plans.append(RunSetPlan(rs, searched, measured, budget, rate, pairs, per_pair, seconds))
@@ -221,10 +223,10 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
                              "here; give more time, fewer --starts or --measure-starts, or a smaller --budget")
         plans = [RunSetPlan(p.run_set, p.searched, p.measured, p.budget, p.rate, p.pairs[:cut], p.per_pair, p.seconds)
                  for p in plans]
-    return BypassTestPlan(s, tuple(plans), _advice(plans, s, where), cut)
+    return BypassTestPlan(s, tuple(plans), _advice(plans, s, where, counted), cut)
 
 
-def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where) -> Plan:
+def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where, counted: int) -> Plan:
     from analyses.budget.power import pairs_warning
 
     evaluations = sum(len(p.pairs) * sum(p.per_pair) for p in plans)
@@ -239,7 +241,7 @@ def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where) ->
         if p.rate is None:
             warnings.append(f"{p.run_set.name}: no detection rate measured for {p.body_loci} body loci at "
                             f"{p.budget} x {s.replicates} ({s.search} search): its share has no bound")
-    return Plan(command="test-bypass", evaluations=evaluations, bound="about", seconds=seconds, timed=3 * len(timed),
+    return Plan(command="test-bypass", evaluations=evaluations, bound="about", seconds=seconds, timed=counted,
                 timed_on="the pairs' stored genomes", workers=workers_of(where),
                 warnings=tuple(w for w in warnings if w))
 

@@ -49,7 +49,7 @@ def test_bad_input_is_one_line_and_writes_nothing(capsys, ridge, tmp_path):
     capsys.readouterr()
     cases = [([str(ridge), str(other)], "two problems"), ([str(flat)], "no morphological locus"),
              ([str(plain), "--starts", "3"], "has no starts"), ([str(ridge), "--detection", "5/4"], "--detection"),
-             ([str(ridge), "--quantile", "0.6"], "quantile")]
+             ([str(ridge), "--quantile", "0.6"], "quantile"), ([str(ridge), "--run-sets", "2"], "--run-sets 2: no")]
     for argv, fragment in cases:
         code, _, err = run(capsys, "test-bypass", *argv, "--out", str(out))
         assert code == 2 and one_line_error(err) and fragment in err and not out.exists(), (argv, err)
