@@ -16,6 +16,7 @@ from analyses.budget.plan import render as render_plan
 from analyses.bypass.figure import plot_detection, summary_line
 from analyses.bypass.run_set_figure import plot_verdicts
 from analyses.bypass.run_set_test import BypassTestPlan, BypassTestResult, RunSetPlan, RunSetVerdict
+from analyses.output.progress import duration_text
 from analyses.output.report_folder import ReportFolder
 from analyses.output.tables import plural
 from analyses.stats.text import render
@@ -57,10 +58,11 @@ def plan_lines(plan: BypassTestPlan) -> list[str]:
     for p in plan.run_sets:
         kinds = [c.kind for c in p.pairs]
         rate = "none measured" if p.rate is None else f"{p.rate[0]} of {p.rate[1]}"
-        time = "untimed" if p.seconds is None else f"{len(p.pairs) * p.seconds / 60:.1f} min"
-        lines.append(f"{p.run_set.name} ({p.searched.name}): {len(p.pairs)} pairs ({kinds.count('improvement')} "
-                     f"improvements of {len(p.run_set.improvements)}, {kinds.count('final bests')} of final bests of "
-                     f"{len(p.run_set.finals)}), {p.budget} evaluations a path x {plan.settings.replicates}, "
+        time = "untimed" if p.seconds is None else duration_text(len(p.pairs) * p.seconds)
+        lines.append(f"{p.run_set.name} ({p.searched.name}): {plural(len(p.pairs), 'pair')} "
+                     f"({kinds.count('improvement')} of {len(p.run_set.improvements)} improvements, "
+                     f"{kinds.count('final bests')} of {len(p.run_set.finals)} pairs of final bests), {p.budget} "
+                     f"evaluations a path x {plan.settings.replicates}, "
                      f"detection rate {rate}; {len(p.pairs) * sum(p.per_pair):,} evaluations, "
                      f"{p.simulations:,} simulations, about {time}")
     if plan.cut is not None:
