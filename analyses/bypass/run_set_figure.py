@@ -71,11 +71,10 @@ def draw_bounds(ax: Axes, verdicts: Sequence[RunSetVerdict]) -> None:
                     label="detectable share (power 0.8)" if x == 0 else None)
     ax.set_xticks(range(len(verdicts)), [_name(v.name) for v in verdicts], fontsize=8)
     ax.set_xlim(-0.6, len(verdicts) - 0.4)
-    ax.set_ylim(0, 1.35)
-    ax.set_yticks([0, 0.2, 0.4, 0.6, 0.8, 1.0])
+    ax.set_ylim(0, 1.05)
     ax.set_ylabel("share of pairs")
     ax.set_title("upper bounds (one-sided)", fontsize=9)
-    ax.legend(fontsize=7, loc="upper center", ncol=2)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
 
 
 def plot_verdicts(verdicts: Sequence[RunSetVerdict], out: str | Path, *, title: str = "") -> Path:
