@@ -7,13 +7,25 @@ Modules: :mod:`~analyses.bypass.align` (B's hidden neurons relabelled to A's),
 :mod:`~analyses.bypass.verdict` (the verdict, the difference and its interval over replicates),
 :mod:`~analyses.bypass.detector` (barriers over replicates, and the verdict),
 :mod:`~analyses.bypass.power` (detection and false-bypass rates against the budget, on the bypass
-family), :mod:`~analyses.bypass.pairs` (many pairs) and :mod:`~analyses.bypass.figure`.
+family), :mod:`~analyses.bypass.pairs` (many pairs) and :mod:`~analyses.bypass.figure`; one verdict a run
+set (``landscape test-bypass``, issue 29): :mod:`~analyses.bypass.run_set_pairs` (its pairs from stores),
+:mod:`~analyses.bypass.share` (the share holding a bypass at a joint confidence),
+:mod:`~analyses.bypass.run_set_test` (settings, plan, run), :mod:`~analyses.bypass.run_set_report` and
+:mod:`~analyses.bypass.run_set_figure`.
 """
 
 from analyses.output.lazy import lazy_exports
 
 _WHERE = {
     "DETECTORS": "power",
+    "BypassTestSettings": "run_set_test",
+    "ShareBound": "share",
+    "plan_bypass_test": "run_set_test",
+    "plot_verdicts": "run_set_figure",
+    "read_run_sets": "run_set_pairs",
+    "run_bypass_test": "run_set_test",
+    "share_bound": "share",
+    "write_bypass_test": "run_set_report",
     "Alignment": "align",
     "Barrier": "detector",
     "CurveSettings": "body_curve",
