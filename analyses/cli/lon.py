@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from typing import Any
 
@@ -27,11 +28,16 @@ from analyses.cli.bounds import count
 from analyses.cli.problem_spec import HELP as PROBLEM_HELP
 from analyses.cli.problem_spec import METAVAR as SPEC
 from analyses.cli.problem_spec import problem_of_store
-from analyses.cli.settings import add_dry_run
+from analyses.cli.settings import add_dry_run, default, print_plan, settings_of
+from analyses.lon.basin import BasinSettings
+from analyses.lon.sampling import LonSampling, SamplingSettings, lon_table, trace_networks
 from analyses.output.progress import open_ended
 from landscape.errors import InputError
 
 SPACES = ("full", "control", "body")
+S = SamplingSettings
+MOST_RUNS, MOST_BUDGET, MOST_PATIENCE, MOST_RESAMPLES, MOST_BATCH = 10_000, 10_000_000, 1_000_000, 100_000, 10_000
+"""The largest values the flags take (a bound, not a default)."""
 
 
 def _spaces(args: argparse.Namespace) -> dict[str, Any]:
@@ -77,62 +83,41 @@ def _spaces(args: argparse.Namespace) -> dict[str, Any]:
     return out
 
 
-def _from_trace(args: argparse.Namespace) -> dict[str, Any]:
-    from analyses.lon.metrics import edge_kinds, lon_metrics, networks
-    from analyses.lon.render import write_networks
-    from analyses.lon.trace import read_trace
-    from analyses.output.report_folder import ReportFolder
+def add_sampling_arguments(p: argparse.ArgumentParser) -> None:
+    """The flags of a LON sample and its node identity, shared by ``lon`` and ``report-networks``.
 
-    trace = read_trace(args.trace)
-    maximize = not args.minimize
-    try:
-        nets = networks(trace, maximize=maximize)
-    except ValueError as e:
-        raise InputError(f"{args.trace}: {e}") from None
-    metrics = lon_metrics(trace, maximize=maximize)
-    kinds = edge_kinds(nets.lon, maximize=maximize)
-    summary = {"trace": args.trace, "maximize": maximize, "transitions": len(trace), "edges": kinds,
-               "metrics": metrics.to_dict(), "warnings": []}
-    if kinds["worsening"] and not kinds["improving"]:
-        flag = "pass --minimize" if maximize else "drop --minimize"
-        summary["warnings"].append(f"every one of the trace's {kinds['worsening']} non-neutral edges worsens fitness "
-                                   f"when {'maximising' if maximize else 'minimising'}: is lower fitness better? "
-                                   f"{flag}")
-    if args.out is not None:
-        folder = ReportFolder(args.out)
-        write_networks(nets, folder, "", maximize=maximize,
-                       title=f"{args.trace}: CMLON of {metrics.optima} optima, {metrics.funnels} funnels")
-        folder.write_json("summary.json", summary)
-    return summary
+    Their defaults are :class:`SamplingSettings`'s fields' (one place).
+    """
+    def flag(name: str, *, help: str, **kwargs: Any) -> None:
+        dest = name.removeprefix("--").replace("-", "_")
+        p.add_argument(name, default=default(S, dest), help=help.format(default=default(S, dest)), **kwargs)
 
-
-def add_sampling_arguments(p: argparse.ArgumentParser, *, precision: int) -> None:
-    """The flags of a LON sample and its node identity, shared by ``lon`` and ``report-networks``."""
-    p.add_argument("--runs", type=count("runs", 10_000), default=10, help="runs per space (default 10)")
-    p.add_argument("--budget", type=count("evaluations a run", 10_000_000, minimum=None), default=1000,
-                   metavar="EVALS", help="evaluations per run (default 1000)")
-    p.add_argument("--climb", default="replace:1", help="the local search's move (default replace:1)")
-    p.add_argument("--kick", default="replace:6",
-                   help="the perturbation: replace:K, gaussian:SIGMA or uniform:SHARE (default replace:6)")
-    p.add_argument("--patience", type=count("failed tries", 1_000_000), default=30,
-                   help="failed tries that end a climb (default 30)")
-    p.add_argument("--precision", type=int, default=precision, help=f"decimals of node identity (default {precision})")
+    flag("--runs", type=count("runs", MOST_RUNS), help="runs per space (default {default})")
+    flag("--budget", type=count("evaluations a run", MOST_BUDGET, minimum=None), metavar="EVALS",
+         help="evaluations per run (default {default})")
+    flag("--climb", help="the local search's move (default {default})")
+    flag("--kick", help="the perturbation: replace:K, gaussian:SIGMA or uniform:SHARE (default {default})")
+    flag("--patience", type=count("failed tries", MOST_PATIENCE), help="failed tries that end a climb (default "
+         "{default})")
+    flag("--precision", type=int, help="decimals of node identity (default {default})")
     p.add_argument("--precisions", type=int_list("decimals", 0, "0,1,2,3,4"), metavar="P,P,...",
                    help="also give the metrics at these precisions (the sensitivity)")
     p.add_argument("--fitness-precision", type=int, metavar="P", help="round fitness to P decimals")
-    p.add_argument("--identity", type=lambda v: tuple(v.split(",")), default=("rounded",), metavar="I[,I]",
-                   help="node identity: rounded (genes rounded at --precision), basin (those joined by "
-                        "barrier-free segments) or rounded,basin side by side (default rounded)")
+    flag("--identity", type=lambda v: tuple(v.split(",")), metavar="I[,I]",
+         help="node identity: rounded (genes rounded at --precision), basin (those joined by barrier-free segments) "
+              "or rounded,basin side by side (default rounded)")
+    basin = BasinSettings()
     p.add_argument("--basin-tolerance", type=float, metavar="SHARE",
-                   help="with basin: the barrier allowed, a share of the lower optimum's |fitness| (default 0.05)")
+                   help=f"with basin: the barrier allowed, a share of the lower optimum's |fitness| (default "
+                        f"{basin.tolerance})")
     p.add_argument("--basin-neighbours", type=positive, metavar="K",
-                   help="with basin: nearest optima each optimum is tested against (default 5)")
+                   help=f"with basin: nearest optima each optimum is tested against (default {basin.neighbours})")
     p.add_argument("--basin-points", type=positive, metavar="N",
-                   help="with basin: points evaluated inside each segment (default 9)")
-    p.add_argument("--resamples", type=count("resamples", 100_000), default=200,
-                   help="bootstrap resamples of the runs (default 200)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seed of the sample (default 0)")
-    p.add_argument("--batch", type=count("candidates at once", 10_000),
+                   help=f"with basin: points evaluated inside each segment (default {basin.points})")
+    flag("--resamples", type=count("resamples", MOST_RESAMPLES), help="bootstrap resamples of the runs (default "
+         "{default})")
+    flag("--seed", type=non_negative, help="seed of the sample (default {default})")
+    p.add_argument("--batch", type=count("candidates at once", MOST_BATCH),
                    help="candidates of a climb evaluated at once (default: the workers)")
     p.add_argument("--cache", metavar="FILE", help="evaluation cache file (a rerun simulates nothing again)")
 
@@ -144,17 +129,11 @@ def sampling_settings(args: argparse.Namespace, *more_precisions: int) -> Any:
         InputError: On a budget under 2 or a precision out of range.
     """
     from analyses.lon.identity import check_precision
-    from analyses.lon.sample import LonSettings
-    from analyses.walks.steps import step_of
 
-    if args.budget < 2:
-        raise InputError(f"--budget {args.budget}: expected at least 2 evaluations a run (a start and a step)")
-    for p in (args.precision, *more_precisions, *(args.precisions or ()),
-              *(() if args.fitness_precision is None else (args.fitness_precision,))):
+    settings = settings_of(SamplingSettings, args)
+    for p in more_precisions:
         check_precision(p)
-    workers = args.workers if args.dask_workers is None else args.dask_workers
-    return LonSettings(runs=args.runs, budget=args.budget, climb=step_of(args.climb), kick=step_of(args.kick),
-                       patience=args.patience, seed=args.seed, batch=args.batch or max(1, workers))
+    return settings.lon(args.workers if args.dask_workers is None else args.dask_workers)
 
 
 def identity_settings(args: argparse.Namespace) -> tuple[tuple[str, ...], Any]:
@@ -164,22 +143,8 @@ def identity_settings(args: argparse.Namespace) -> tuple[tuple[str, ...], Any]:
         InputError: On an unknown identity, a basin flag without the basin identity, or a basin
             setting out of range.
     """
-    from analyses.lon.basin import BasinSettings
-    from analyses.lon.study import check_identities
-
-    identities = check_identities(args.identity)
-    given = {f"--basin-{k}": v for k, v in (("tolerance", args.basin_tolerance), ("neighbours", args.basin_neighbours),
-                                             ("points", args.basin_points)) if v is not None}
-    if "basin" not in identities:
-        if given:
-            raise InputError(f"{next(iter(given))} applies to the basin identity: add --identity basin "
-                             "(or rounded,basin)")
-        return identities, None
-    defaults = BasinSettings()
-    return identities, BasinSettings(
-        tolerance=defaults.tolerance if args.basin_tolerance is None else args.basin_tolerance,
-        neighbours=defaults.neighbours if args.basin_neighbours is None else args.basin_neighbours,
-        points=defaults.points if args.basin_points is None else args.basin_points)
+    settings = settings_of(SamplingSettings, args)
+    return settings.identity, settings.basin()
 
 
 def warn(line: str) -> None:
@@ -187,77 +152,43 @@ def warn(line: str) -> None:
     print(f"landscape lon: warning: {line}", file=sys.stderr)
 
 
+def _check_trace_flags(args: argparse.Namespace) -> None:
+    """A trace is read, not sampled: the flags of a sample are refused with it."""
+    if args.problem is not None or args.run_set is not None or args.space or args.store or args.body is not None:
+        raise InputError("--trace analyses a trace already sampled: drop --problem, --run-set, --space, --store "
+                         "and --body")
+    given = [f"--{name.replace('_', '-')}" for name in ("runs", "budget", "climb", "kick", "patience", "seed")
+             if getattr(args, name) != default(S, name)]
+    given += [flag for flag, value in (("--batch", args.batch), ("--cache", args.cache), ("--starts", args.starts))
+              if value is not None]
+    if given:
+        raise InputError(f"--trace reads a sample already taken; {', '.join(given)} set how to sample: drop "
+                         f"{'it' if len(given) == 1 else 'them'}")
+    if "basin" in args.identity or any(v is not None for v in (args.basin_tolerance, args.basin_neighbours,
+                                                                 args.basin_points)):
+        raise InputError("a trace names its nodes but holds no genomes, so it has no basin identity: drop "
+                         "--identity basin and the --basin flags (sample instead)")
+
+
 def _sample(args: argparse.Namespace) -> dict[str, Any] | None:
-    from analyses.lon.pilot import pilot_climb
+    """The sample of the flags' spaces: plan (with the pilots), run, written into ``--out``; None for a dry run."""
     from analyses.lon.render import write_lon_report
-    from analyses.lon.study import lon_study
     from evolve.cache import EvaluationCache
 
+    if args.minimize:
+        raise InputError("--minimize applies to a --trace; the problems here are maximised")
     if args.out is None:
         raise InputError("sampling writes traces, graphs and figures: add --out DIR")
     check_cache(args.cache)  # before the plan's trial evaluations
-    settings = sampling_settings(args)
-    identities, basin = identity_settings(args)
-    spaces = _spaces(args)
-    from analyses.budget import advise_lon
-
-    advise_lon(spaces, settings, basin, where_of(args))
-    if args.dry_run:
-        return None
-    cache = EvaluationCache(args.cache or ":memory:")
-    warnings = []
-    try:
-        for name, problem in spaces.items():  # a pilot climb, whose evaluations the sample finds cached
-            line = pilot_climb(problem, settings, where=where_of(args), cache=cache).warning()
-            if line is not None:
-                warnings.append(f"{name}: {line}")
-                warn(warnings[-1])
-        with progress(len(spaces) * args.runs * args.budget, "lon", "eval") as bar:  # a refusal: no folder yet
-            study = lon_study(spaces, settings, precision=args.precision, precisions=args.precisions or (),
-                              fitness_precision=args.fitness_precision, resamples=args.resamples,
-                              identities=identities, basin=basin, where=where_of(args), cache=cache,
-                              progress=open_ended(bar, "lon (basin segments)"))
-    finally:
-        cache.close()
-    given = {"runs": args.runs, "budget": args.budget, "climb": args.climb, "kick": args.kick,
-             "patience": args.patience, "seed": args.seed, "precision": args.precision,
-             "fitness_precision": args.fitness_precision, "starts": args.starts, "identities": list(identities),
-             "basin": None if basin is None else {"tolerance": basin.tolerance, "neighbours": basin.neighbours,
-                                                  "points": basin.points}}
-    return write_lon_report(study, args.out, settings=given, warnings=warnings)
-
-
-SHOWN = ["optima", "edges", "funnels", "global_sinks", "local_funnels", "global_funnel_proportion",
-         "sink_strength", "global_strength", "neutral_share", "lon_funnels", "lon_global_sinks", "lon_neutral",
-         "lon_global_strength", "lon_sink_strength", "success", "final_success", "deviation", "sink_fitness", "best"]
-
-
-def _format(summary: dict[str, Any]) -> str:
-    if "trace" in summary:
-        m = summary["metrics"]
-        return f"{summary['trace']}: " + ", ".join(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}"
-                                                 for k, v in m.items())
-    columns = [(r, identity) for r in summary["spaces"] for identity in r["identities"]]
-    several = len(summary["settings"]["identities"]) > 1
-    heads = [f"{r['space']} ({identity})" if several else r["space"] for r, identity in columns]
-    lines = [f"{'metric':26s}" + "".join(f"{h[:28]:>30s}" for h in heads)]
-    for n in SHOWN:
-        cells = []
-        for r, identity in columns:
-            m = r["identities"][identity][n]
-            ci = "" if m["low"] is None else f" [{m['low']:.3g}, {m['high']:.3g}]"
-            cells.append(f"{m['value']:.3g}{ci}" if isinstance(m["value"], float) else f"{m['value']}{ci}")
-        lines.append(f"{n:26s}" + "".join(f"{c:>30s}" for c in cells))
-    lines.append(f"{'evaluations':26s}" + "".join(
-        f"{r['evaluations'] + (r['basins']['evaluations'] if identity == 'basin' else 0):>30d}"
-        for r, identity in columns))
-    for r in summary["spaces"]:
-        b = r["basins"]
-        if b is not None:
-            lines.append(f"{r['space']}: {b['nodes']} rounded nodes in {b['basins']} basins; {b['pairs']} segments "
-                         f"tested, {b['joined']} joined; {b['evaluations']} segment points ({b['simulated']} "
-                         f"simulated), {b['minutes']:.1f} min")
-    return "\n".join(lines)
+    sampling = LonSampling(_spaces(args), settings_of(SamplingSettings, args), args.starts)
+    with contextlib.closing(EvaluationCache(":memory:" if args.dry_run else args.cache or ":memory:")) as cache:
+        plan = sampling.plan(where_of(args), cache=cache)  # the pilots' evaluations: the sample finds them cached
+        print_plan(plan)
+        if args.dry_run:
+            return None
+        with progress(len(sampling.spaces) * sampling.settings.runs * sampling.settings.budget, "lon", "eval") as bar:
+            study = sampling.run(where_of(args), cache=cache, progress=open_ended(bar, "lon (basin segments)"))
+    return write_lon_report(study, args.out, settings=sampling.given, warnings=plan.warnings)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -265,34 +196,18 @@ def run(args: argparse.Namespace) -> int:
     if args.out is not None:
         check_output(args.out, directory=True)
     if args.trace is not None:
-        if args.problem is not None or args.run_set is not None or args.space or args.store or args.body is not None:
-            raise InputError("--trace analyses a trace already sampled: drop --problem, --run-set, --space, --store "
-                             "and --body")
-        given = [flag for flag, value, default in (
-            ("--runs", args.runs, 10), ("--budget", args.budget, 1000), ("--climb", args.climb, "replace:1"),
-            ("--kick", args.kick, "replace:6"), ("--patience", args.patience, 30), ("--seed", args.seed, 0),
-            ("--batch", args.batch, None), ("--cache", args.cache, None), ("--starts", args.starts, None))
-            if value != default]
-        if given:
-            raise InputError(f"--trace reads a sample already taken; {', '.join(given)} set how to sample: drop "
-                             f"{'it' if len(given) == 1 else 'them'}")
-        if "basin" in args.identity or any(v is not None for v in (args.basin_tolerance, args.basin_neighbours,
-                                                                     args.basin_points)):
-            raise InputError("a trace names its nodes but holds no genomes, so it has no basin identity: drop "
-                             "--identity basin and the --basin flags (sample instead)")
-        summary = _from_trace(args)
+        _check_trace_flags(args)
+        summary = trace_networks(args.trace, maximize=not args.minimize, out=args.out)
         for line in summary["warnings"]:
             warn(line)
     else:
-        if args.minimize:
-            raise InputError("--minimize applies to a --trace; the problems here are maximised")
         summary = _sample(args)
         if summary is None:  # --dry-run: the plan alone
             return 0
     if args.json:
         print_json(summary)
     else:
-        print(_format(summary))
+        print(lon_table(summary))
         if args.out is not None:
             print(f"written to {args.out}/")
     return 0
@@ -319,7 +234,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("--store", metavar="DB", help="the problem of this store's runs (and with --space body, the store "
                    "of --body)")
     p.add_argument("--body", type=non_negative, metavar="ID", help="with --space body: the individual whose body")
-    add_sampling_arguments(p, precision=2)  # one default for a flag two commands share (report-networks: 2)
+    add_sampling_arguments(p)
     p.add_argument("--minimize", action="store_true", help="with --trace: lower fitness is better")
     p.add_argument("--starts", type=positive, metavar="K", help="score the biped over K leaned starts (smoothed)")
     p.add_argument("--out", metavar="DIR", help="folder for traces, GraphML, figures and summary.json")

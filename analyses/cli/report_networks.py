@@ -117,7 +117,7 @@ def add_command(sub: Any) -> None:
     p.add_argument("--body-store", metavar="DB", help="the store of --body")
     p.add_argument("--body", type=non_negative, metavar="ID", help="also freeze the body at this individual's")
     p.add_argument("--stores", nargs="*", metavar="DB", help="lineage stores for the STNs")
-    add_sampling_arguments(p, precision=2)
+    add_sampling_arguments(p)
     p.add_argument("--starts", type=start_counts, default=(1,), metavar="K[,K...]",
                    help="landscapes: 1 the single start, K > 1 the biped over K starts (default 1)")
     p.add_argument("--stn-precision", type=int, default=1, help="decimals of the STN's hypercube (default 1)")
