@@ -23,6 +23,7 @@ when given); :func:`run_bypass_test` evaluates, and writes nothing.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -346,15 +347,16 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
              progress: Callable[[str], None] | None) -> RunSetVerdict:
     started = time.perf_counter()
     results = []
-    with Evaluator(plan.searched, cache, where=where) as ev, \
-            Evaluator(plan.measured or plan.searched, cache, where=where) as mv:
+    with contextlib.ExitStack() as stack:
+        ev = stack.enter_context(Evaluator(plan.searched, cache, where=where))
+        mv = stack.enter_context(Evaluator(plan.measured, cache, where=where)) if plan.measured is not None else None
         for k, choice in enumerate(plan.pairs):
             if progress is not None:
                 progress(f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})")
             al = align_hidden(plan.searched.layout, choice.a.genome, choice.b.genome)
             d = detect(ev, choice.a.genome, al.genome, replicates=s.replicates,
                        settings=PathSettings(budget=plan.budget), quantile=s.quantile, seed=s.seed, search=s.search,
-                       alpha=s.alpha, measure=mv if plan.measured is not None else None)
+                       alpha=s.alpha, measure=mv)
             results.append(PairResult(choice, d, bool(al.applies)))
     detections = [r.detection for r in results]
     test = pairs_test(detections)
