@@ -160,6 +160,41 @@ class EvolutionReport:
         return {(r.store, r.run): r for r in self.robustness}
 
 
+ARCHIVE_STATS = ("generation", "best", "mean", "real_walkers")
+"""The per-generation columns an archive keeps in place of the individuals it pruned (the report reads them)."""
+
+
+def check_reportable(paths: Sequence[str | Path]) -> None:
+    """Every store can be reported: an archive keeps its per-generation statistics, and none is an imported lineage.
+
+    Raises:
+        InputError: Naming the archive and the table or columns it lacks, or the imported lineage
+            (it has no GA config or evaluation time of this toolkit's to report).
+    """
+    import contextlib
+
+    from evolve.importer import imported_from
+    from evolve.store import is_archive, open_store
+
+    for path in paths:
+        with contextlib.closing(open_store(path, mode="read")) as con:
+            if not is_archive(con):
+                continue
+            cols = {r[1] for r in con.execute("PRAGMA table_info(generation_stats)")}
+        missing = [c for c in ARCHIVE_STATS if c not in cols]
+        if missing:
+            what = "its generation_stats table" if not cols else f"the columns {', '.join(missing)} of generation_stats"
+            raise InputError(f"{path} is an archive without {what} (damaged, or written by something else); an "
+                             "archive's report reads them in place of the individuals it pruned: restore it from "
+                             "git or a backup")
+    for path in paths:
+        source = imported_from(path)
+        if source is not None:
+            raise InputError(f"{path} is a lineage imported from {source['file']}: it has no GA config or evaluation "
+                             "time of this toolkit's to report; read it with runs, lineage, knockout, walks, project "
+                             "or stn")
+
+
 def evolution_report(paths: Sequence[str | Path], *, run_set: int | None = None) -> EvolutionReport:
     """The report of the stores (their runs of ``run_set``, if given); the final bests' leaned starts are simulated.
 
