@@ -13,8 +13,9 @@ what each line means and where each number comes from.
 - :mod:`.counts`: ``walk_evaluations``, ``detection_evaluations``, ``lon_evaluations``,
   ``knockout_evaluations``, ``ga_evaluations``;
 - :mod:`.studies`: ``advise_knockout``, ``advise_landscape_report``,
-  ``advise_network_report``, ``advise_lon``, ``check_moves`` (the walks and the evolution plan themselves:
-  :meth:`analyses.walks.walks_study.WalksStudy.plan`, :mod:`analyses.evolution.plan`).
+  ``advise_network_report``, ``check_moves`` (the walks, the evolution, a LON sample and a plane plan
+  themselves: :meth:`analyses.walks.walks_study.WalksStudy.plan`, :mod:`analyses.evolution.plan`,
+  :meth:`analyses.lon.sampling.LonSampling.plan`, :meth:`analyses.projection.plane_study.PlaneStudy.plan`).
 """
 
 from analyses.output.lazy import lazy_exports
@@ -28,7 +29,7 @@ _WHERE = {
     **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "knockout_evaluations",
                      "ga_evaluations"), "counts"),
     **dict.fromkeys(("advise_knockout", "advise_landscape_report", "advise_network_report",
-                     "advise_lon", "check_moves"), "studies"),
+                     "check_moves"), "studies"),
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

@@ -1,4 +1,4 @@
-"""The plans of the commands that read stores or sample networks: knockouts, the two reports, a LON sample.
+"""The plans of the commands that read stores: knockouts and the two reports.
 
 Each reads what its command will read (no evaluation), counts with :mod:`analyses.budget.counts`,
 times with :func:`analyses.budget.plan.advise`, and adds the warnings of its analysis.
@@ -100,13 +100,6 @@ def check_moves(spaces: Sequence[Any], *steps: Any) -> None:
     for problem in spaces:
         for step in steps:
             step(rng, np.zeros(len(problem.layout)))
-
-
-def advise_lon(spaces: dict[str, Any], lon: Any, basin: Any, where: Where) -> Plan:
-    """The LON sample's plan: every run's budget in every space, and the basin identity's segments."""
-    check_moves(spaces.values(), lon.climb, lon.kick)
-    n = len(spaces) * lon_evaluations(lon.runs, lon.budget, lon.patience, basin)
-    return advise("lon", [Part(next(iter(spaces.values())), n)], where, bound="at most")
 
 
 def advise_network_report(problem: Problem, lon: Any, body: tuple[str, Any] | None, starts: Sequence[int], basin: Any,

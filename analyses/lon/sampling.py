@@ -55,11 +55,11 @@ class SamplingSettings:
         batch: Candidates of a climb evaluated at once (``None``: the workers; the sample is the same).
     """
 
-    runs: int = 10
-    budget: int = 1000
+    runs: int = LonSettings.runs  # the sample's own defaults stay LonSettings'
+    budget: int = LonSettings.budget
     climb: str = "replace:1"
     kick: str = "replace:6"
-    patience: int = 30
+    patience: int = LonSettings.patience
     precision: int = 2
     precisions: tuple[int, ...] = ()
     fitness_precision: int | None = None
@@ -68,7 +68,7 @@ class SamplingSettings:
     basin_neighbours: int | None = None
     basin_points: int | None = None
     resamples: int = 200
-    seed: int = 0
+    seed: int = LonSettings.seed
     batch: int | None = None
 
     def __post_init__(self) -> None:

@@ -57,13 +57,13 @@ class WalksSettings:
 
     kind: str = "random"
     step: str = "replace:1"
-    length: int = 200
+    length: int = WalkSettings.length  # a walk's own defaults stay WalkSettings'
     space: str = "both"
-    share: float = 0.9
-    patience: int = 50
-    budget: int = 10_000
+    share: float = WalkSettings.share
+    patience: int = WalkSettings.patience
+    budget: int = WalkSettings.budget
     walks: int = 4
-    seed: int = 0
+    seed: int = WalkSettings.seed
     batch: int | None = None
 
     def __post_init__(self) -> None:
