@@ -147,3 +147,34 @@ def being_written(store: Path) -> bool:
     finally:
         os.close(fd)  # closing also drops the shared lock, if it was taken
     return False
+
+
+def check_no_writer(store: Path) -> None:
+    """Refuses a store another process writes, by this name or another (a hard link); takes no lock.
+
+    A resume that finds nothing to do writes nothing, so it never takes the writer lock; it must
+    still not report a store "completed" while a writer may be extending it. Call it before opening
+    a reader of the store (probing the file's own lock closes a descriptor of it, which would drop
+    the POSIX locks a connection of this process holds on it).
+
+    Raises:
+        InputError: Naming the writer's process, as :func:`acquire` and :func:`hold_file` do.
+    """
+    if being_written(store):
+        holder = os.pread(fd := os.open(lock_path(store), os.O_RDONLY), 32, 0).decode(errors="replace").strip()
+        os.close(fd)
+        raise InputError(f"{store} is being written by process {holder or 'another'}; wait for it to finish or stop "
+                         "it, then pass --resume")
+    try:
+        fd = os.open(store, os.O_RDONLY)
+    except OSError:
+        return  # missing or unreadable: the store's opening says so
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = _flock_holder(os.fstat(fd)) or "another"
+        raise InputError(f"{store} is the same file as a store being written by process {holder} under another "
+                         "name (a hard link); a store has one writer at a time: wait for it to finish or stop it, "
+                         "then pass --resume") from None
+    finally:
+        os.close(fd)

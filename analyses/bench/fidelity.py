@@ -26,19 +26,18 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, fields
 from typing import Any
 
 import numpy as np
 from scipy import stats
 
+from analyses.bench.candidates import CANDIDATES, CHAOS_LEAN, REFERENCE, Candidate
+from analyses.bench.mujoco_candidates import MUJOCO_CANDIDATES, MUJOCO_REFERENCE
 from analyses.bench.servo import DRIVES, Tracking, run_drive, tracking
 from landscape.biped.config import SimConfig
 from landscape.biped.problem import make_problem
 from landscape.biped.simulate import StartPose
-
-CHAOS_LEAN = 1e-4
-"""Radians: the lean of the reference's own second start (the agreement no setting can beat)."""
 
 NOT_A_BENCH = "not a fidelity bench summary"
 """How a dict that :meth:`FidelityBench.from_dict` cannot read is refused (a ValueError, the CLI's one line)."""
@@ -68,49 +67,6 @@ def _list_of(d: dict[str, Any], key: str, where: str = "") -> list[Any]:
     return d[key]
 
 
-@dataclass(frozen=True)
-class Candidate:
-    """A physics setting to judge: settings over the bench's base physics.
-
-    Attributes:
-        name: A short label for the table.
-        settings: ``SimConfig`` fields that differ from the base physics.
-        lean: Evaluate from a start leaned this many radians (only the chaos row does).
-    """
-
-    name: str
-    settings: dict[str, Any] = field(default_factory=dict)
-    lean: float = 0.0
-
-    def config(self, base: SimConfig) -> SimConfig:
-        """The full physics of this candidate."""
-        return replace(base, **self.settings)
-
-
-PGS = {"solver": "pgs", "solver_inner_iterations": 1, "solver_residual_threshold": None, "global_cfm": None,
-       "servo_mode": "position"}
-
-REFERENCE = Candidate("pgs-1000 (reference)", {**PGS, "solver_iterations": 1000})
-CANDIDATES: tuple[Candidate, ...] = (
-    Candidate("pgs-2000", {**PGS, "solver_iterations": 2000}),
-    Candidate("pgs-500", {**PGS, "solver_iterations": 500}),
-    Candidate("pgs-100", {**PGS, "solver_iterations": 100}),
-    Candidate("pgs-50", {**PGS, "solver_iterations": 50}),
-    Candidate("pgs-30", {**PGS, "solver_iterations": 30}),
-    Candidate("pgs-100 r1e-4", {**PGS, "solver_iterations": 100, "solver_residual_threshold": 1e-4}),
-    Candidate("pgs-50 r1e-5", {**PGS, "solver_iterations": 50, "solver_residual_threshold": 1e-5}),
-    Candidate("pgs-20 inner-3", {**PGS, "solver_iterations": 20, "solver_inner_iterations": 3}),
-    Candidate("pgs-20 inner-5", {**PGS, "solver_iterations": 20, "solver_inner_iterations": 5}),
-    Candidate("pgs-5 inner-10", {**PGS, "solver_iterations": 5, "solver_inner_iterations": 10}),
-    Candidate("pgs-10 inner-10", {**PGS, "solver_iterations": 10, "solver_inner_iterations": 10}),
-    Candidate("pgs-5 inner-20", {**PGS, "solver_iterations": 5, "solver_inner_iterations": 20}),
-    Candidate("dantzig", {**PGS, "solver": "dantzig"}),
-    Candidate("dantzig cfm1e-6", {**PGS, "solver": "dantzig", "global_cfm": 1e-6}),
-    Candidate("dantzig cfm1e-4", {**PGS, "solver": "dantzig", "global_cfm": 1e-4}),
-    Candidate("torque-pd pgs-20", {**PGS, "servo_mode": "torque", "servo_damping": 10.0, "solver_iterations": 20}),
-    Candidate(f"reference leaned {CHAOS_LEAN:g}", {**PGS, "solver_iterations": 1000}, lean=CHAOS_LEAN),
-)
-"""The settings the bench judges by default, after the reference."""
 
 
 @dataclass(frozen=True)
@@ -256,8 +212,6 @@ def _agreement(group: str, ref: list[Any], got: list[Any], max_steps: int) -> Ag
 def reference_of(base: SimConfig) -> Candidate:
     """The converged reference of the base physics's engine."""
     if base.engine == "mujoco":
-        from analyses.bench.mujoco_candidates import MUJOCO_REFERENCE
-
         return MUJOCO_REFERENCE
     return REFERENCE
 
@@ -265,8 +219,6 @@ def reference_of(base: SimConfig) -> Candidate:
 def candidates_of(base: SimConfig) -> tuple[Candidate, ...]:
     """The settings judged by default under the base physics's engine."""
     if base.engine == "mujoco":
-        from analyses.bench.mujoco_candidates import MUJOCO_CANDIDATES
-
         return MUJOCO_CANDIDATES
     return CANDIDATES
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from analyses.bench.fidelity import CHAOS_LEAN, Candidate
+from analyses.bench.candidates import CHAOS_LEAN, Candidate
 
 _STEP = 1.0 / 240.0
 

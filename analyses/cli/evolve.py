@@ -32,6 +32,7 @@ from analyses.output.progress import progress_bar
 from evolve.config import GAConfig
 from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
+from evolve.lock import check_no_writer
 from evolve.resume import ResumeRequest, resume_conflicts
 from evolve.runs import create_runs, evolve_runs, generations_left, resume_targets, runs_to_resume
 from evolve.store import LINEAGE_STORE, check_not_archive, open_store
@@ -80,6 +81,7 @@ def probe_resume(args: argparse.Namespace) -> tuple[sqlite3.Connection, list[int
     if args.force:
         raise InputError("--resume continues a store and --force replaces it; pass one of them")
     path = Path(args.db)
+    check_no_writer(path)  # before the reader opens: a store being written is not "completed"
     probe = open_store(path, mode="read")
     try:
         check_not_archive(probe, path)

@@ -52,7 +52,7 @@ def test_every_mutant_adds_up_and_replays_its_parent_and_child(capsys, synthetic
     code, out, err = run(capsys, "knockout", str(store), "--mutants", "--cache", str(cache), "--json")
     again = json.loads(out)
     assert code == 0 and again["cache"]["simulated"] == 0 and again["events"] == data["events"]
-    assert "0 genomes simulated" in err
+    assert "0 genomes evaluated" in err  # a synthetic problem is evaluated, not simulated
 
 
 def test_improvements_include_crossovers_and_write_a_table(capsys, store, tmp_path):
