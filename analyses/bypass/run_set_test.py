@@ -26,13 +26,13 @@ from __future__ import annotations
 import contextlib
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy import stats
 
 from analyses.budget.counts import detection_evaluations
-from analyses.budget.plan import Plan, time_problem, workers_of
+from analyses.budget.plan import Part, Plan, time_overhead, time_problem, workers_of
 from analyses.bypass.align import align_hidden
 from analyses.bypass.detector import SEARCHES, Detection, check_quantile, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
@@ -133,7 +133,8 @@ class RunSetPlan:
         rate: The detection rate its share is bounded with (None: none measured).
         pairs: The pairs to test.
         per_pair: ``(search, profile)`` evaluations a pair (:func:`analyses.budget.detection_evaluations`).
-        seconds: Seconds a pair, timed here on its genomes (None: untimed).
+        seconds: Seconds a pair: its evaluations (timed here on its genomes) shared by the workers, and the
+            detector's own work (timed by a trial on a free stand-in); None: untimed.
     """
 
     run_set: RunSet
@@ -215,6 +216,8 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
         plans.append(RunSetPlan(rs, searched, measured, budget, rate, pairs, per_pair, seconds))
     if not any(p.pairs for p in plans):
         raise InputError("no pair to test: no run set holds a body-editing best-so-far improvement or two runs")
+    overhead = _overhead(plans, s) if timed else 0.0  # in this process, whatever the workers
+    plans = [replace(p, seconds=p.seconds + sum(p.per_pair) * overhead) if p.seconds is not None else p for p in plans]
     cut = None
     if s.minutes is not None and all(p.seconds is not None for p in plans if p.pairs):
         each = sum(p.seconds or 0.0 for p in plans if p.pairs)  # one pair of every run set
@@ -222,18 +225,35 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
         if cut < 1:
             raise InputError(f"--minutes {s.minutes:g}: one pair of each run set takes about {duration_text(each)} "
                              "here; give more time, fewer --starts or --measure-starts, or a smaller --budget")
-        plans = [RunSetPlan(p.run_set, p.searched, p.measured, p.budget, p.rate, p.pairs[:cut], p.per_pair, p.seconds)
-                 for p in plans]
-    return BypassTestPlan(s, tuple(plans), _advice(plans, s, where, counted), cut)
+        plans = [replace(p, pairs=p.pairs[:cut]) for p in plans]
+    return BypassTestPlan(s, tuple(plans), _advice(plans, s, where, counted, overhead), cut)
 
 
-def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where, counted: int) -> Plan:
+TRIAL_BUDGET = 200
+"""Evaluations a path, at most, of the trial detection that times the detector's own work (on a free stand-in)."""
+
+
+def _overhead(plans: Sequence[RunSetPlan], s: BypassTestSettings) -> float:
+    """Seconds of the detector's own work an evaluation: one small detection of the first pair on a free problem."""
+    first = next(p for p in plans if p.pairs)
+    pair = first.pairs[0]
+
+    def trial(free: Problem) -> int:
+        with Evaluator(free) as ev:
+            return detect(ev, pair.a.genome, pair.b.genome, replicates=1, search=s.search, seed=s.seed,
+                          settings=PathSettings(budget=min(first.budget, TRIAL_BUDGET))).evaluations
+
+    return time_overhead(Part(first.searched, 1, None, trial))
+
+
+def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where, counted: int,
+            overhead: float = 0.0) -> Plan:
     from analyses.budget.power import pairs_warning
 
     evaluations = sum(len(p.pairs) * sum(p.per_pair) for p in plans)
     timed = [p for p in plans if p.seconds is not None and p.pairs]
-    seconds = (sum(len(p.pairs) * (p.seconds or 0.0) for p in timed) * workers_of(where) /
-               sum(len(p.pairs) * sum(p.per_pair) for p in timed)) if timed else None
+    seconds = (sum(len(p.pairs) * ((p.seconds or 0.0) - sum(p.per_pair) * overhead) for p in timed) *
+               workers_of(where) / sum(len(p.pairs) * sum(p.per_pair) for p in timed)) if timed else None
     warnings: list[str | None] = []
     for p in plans:
         line = budget_warning(p.budget, s.replicates, s.search, p.body_loci)
@@ -244,7 +264,7 @@ def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where, co
                             f"{p.budget} x {s.replicates} ({s.search} search): its share has no bound")
     return Plan(command="test-bypass", evaluations=evaluations, bound="about", seconds=seconds, timed=counted,
                 timed_on="the pairs' stored genomes", workers=workers_of(where),
-                warnings=tuple(w for w in warnings if w))
+                warnings=tuple(w for w in warnings if w), overhead=overhead)
 
 
 @dataclass(frozen=True)

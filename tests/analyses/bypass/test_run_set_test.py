@@ -56,9 +56,10 @@ def test_the_plan_counts_and_cuts(stores, monkeypatch):
     import analyses.bypass.run_set_test as study
 
     monkeypatch.setattr(study, "time_problem", lambda problem, genomes: (0.01, 3))  # 10 ms an evaluation
-    pair = sum(p.per_pair) * 0.01 / 60  # minutes a pair
+    monkeypatch.setattr(study, "_overhead", lambda plans, s: 0.001)  # and 1 ms of the detector's own work
+    pair = sum(p.per_pair) * 0.011 / 60  # minutes a pair
     cut = plan_bypass_test([str(stores["ridge"])], BypassTestSettings(budget=400, replicates=2, minutes=2.5 * pair))
-    assert cut.cut == 2 and len(cut.run_sets[0].pairs) == 2
+    assert cut.cut == 2 and len(cut.run_sets[0].pairs) == 2 and cut.advice.overhead == 0.001
     assert cut.advice.estimate == pytest.approx(2 * pair * 60)
     with pytest.raises(InputError, match="one pair of each run set takes about"):
         plan_bypass_test([str(stores["ridge"])], BypassTestSettings(budget=400, replicates=2, minutes=0.5 * pair))
@@ -86,3 +87,20 @@ def test_settings_out_of_range_are_refused(field, value, fragment):
     more = {"finals": 0} if field == "improvements" else {}
     with pytest.raises(InputError, match=fragment):
         BypassTestSettings(**{field: value}, **more)
+
+
+def test_the_detector_s_own_work_is_timed_on_a_free_problem(stores, monkeypatch):
+    import analyses.bypass.run_set_test as study
+    from analyses.budget.free import FreeProblem
+
+    plans = plan_bypass_test([str(stores["ridge"])], FAST, timed=False).run_sets
+    seen = []
+    real = study.detect
+
+    def spy(ev, *args, **kwargs):
+        seen.append(ev.problem)
+        return real(ev, *args, **kwargs)
+
+    monkeypatch.setattr(study, "detect", spy)
+    overhead = study._overhead(plans, FAST)
+    assert overhead > 0 and len(seen) == 1 and isinstance(seen[0], FreeProblem)
