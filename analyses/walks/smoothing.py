@@ -77,6 +77,44 @@ class SmoothingLevel:
 
 
 @dataclass(frozen=True)
+class SmoothingSettings:
+    """What a smoothing study measures; ``landscape smoothing``'s flags take their defaults from these fields.
+
+    Attributes:
+        starts: The start counts K to compare.
+        sigma: The Gaussian step a locus.
+        neighbours: Steps scored around each genome.
+        plateau: How close to the largest K's relative spread the suggested K must come.
+        seed: Seed of the steps.
+    """
+
+    starts: tuple[int, ...] = (1, 3, 5, 9)
+    sigma: float = 1e-4
+    neighbours: int = 8
+    plateau: float = 1.25
+    seed: int = 0
+
+    def plan(self, genomes: Sequence[tuple[str, Any, np.ndarray]], where: Where) -> Any:
+        """Each genome and its neighbours under each K (an evaluation over K starts counts K), timed on the genomes."""
+        from analyses.budget.plan import Part, make_plan
+
+        per_problem: dict[str, tuple[Any, list[np.ndarray]]] = {}
+        for _, problem, genome in genomes:
+            smoothed(problem, max(self.starts))  # a problem without starts is refused before the plan
+            per_problem.setdefault(json.dumps(problem.describe(), sort_keys=True), (problem, []))[1].append(genome)
+        each = (self.neighbours + 1) * sum(sorted(set(self.starts)))
+        parts = [Part(problem, len(chosen) * each, chosen) for problem, chosen in per_problem.values()]
+        return make_plan("smoothing", parts, where, bound="at most",
+                         timed_on="the final bests (an evaluation over K starts counted as K)")
+
+    def run(self, genomes: Sequence[tuple[str, Any, np.ndarray]], *, where: Where | None = None,
+            cache: EvaluationCache | str = MEMORY) -> SmoothingStudy:
+        """The study of these genomes (:func:`smoothing_study`)."""
+        return smoothing_study(genomes, self.starts, sigma=self.sigma, neighbours=self.neighbours,
+                               plateau=self.plateau, seed=self.seed, where=where, cache=cache)
+
+
+@dataclass(frozen=True)
 class SmoothingStudy:
     """How the spread shrinks with K, and the K it suggests.
 
@@ -111,9 +149,10 @@ class SmoothingStudy:
                                for row in self.per_genome]}
 
 
-def smoothing_study(genomes: Sequence[tuple[str, Any, np.ndarray]], ks: Sequence[int], *, sigma: float = 1e-4,
-                    neighbours: int = 8, plateau: float = 1.25, seed: int = 0, where: Where | None = None,
-                    cache: EvaluationCache | str = MEMORY) -> SmoothingStudy:
+def smoothing_study(genomes: Sequence[tuple[str, Any, np.ndarray]], ks: Sequence[int], *,
+                    sigma: float = SmoothingSettings.sigma, neighbours: int = SmoothingSettings.neighbours,
+                    plateau: float = SmoothingSettings.plateau, seed: int = SmoothingSettings.seed,
+                    where: Where | None = None, cache: EvaluationCache | str = MEMORY) -> SmoothingStudy:
     """Scores each genome and its neighbours under each K and summarises the spread.
 
     Args:
@@ -173,3 +212,40 @@ def suggest(levels: Sequence[SmoothingLevel], plateau: float = 1.25) -> int | No
         return None
     floor = ordered[-1].relative_spread
     return next(lv.k for lv in ordered if lv.relative_spread <= plateau * floor)
+
+
+def smoothing_table(study: SmoothingStudy) -> str:
+    """The spread at each K, with its interval, and the K suggested."""
+    lines = [f"{len(study.per_genome) // len(study.levels)} final bests, {study.neighbours} Gaussian steps of "
+             f"{study.sigma:g} each; spread = median |f(step) - f(genome)|, median over the genomes [95 % bootstrap "
+             "interval]",
+             f"{'K':>3}  {'spread (ul)':>26}  {'spread/fitness':>14}  {'fitness':>8}  {'simulations':>11}"]
+    for lv in study.levels:
+        ci = "" if lv.low is None else f" [{lv.low:.3g}, {lv.high:.3g}]"
+        lines.append(f"{lv.k:>3}  {f'{lv.median_spread:.3g}{ci}':>26}  {lv.relative_spread:>14.3g}  "
+                     f"{lv.median_fitness:>8.3g}  {lv.simulations:>11}")
+    if study.plateaued:
+        lines.append(f"suggested K: {study.suggested} (the smallest K whose relative spread is within "
+                     f"{study.plateau:g} times the largest K's)")
+    else:
+        lines.append("suggested K: none yet (the spread may still shrink at the largest K: measure larger K)"
+                     if study.suggested else "suggested K: none (measure two K or more)")
+    return "\n".join(lines)
+
+
+def final_best_genomes(paths: Sequence[str], run_set: int | None = None) -> list[tuple[str, Any, np.ndarray]]:
+    """``(label, problem, genome)`` of every run's final best in the stores (of ``run_set``'s runs, if given).
+
+    Raises:
+        InputError: If no run holds an evaluated generation.
+    """
+    from analyses.selection import final_bests, open_lineage
+
+    genomes = []
+    for path in paths:
+        with open_lineage(path, run_set) as lin:
+            for best in final_bests(lin):
+                genomes.append((f"{path} id {best.id}", lin.rebuild(best.run), best.genome))
+    if not genomes:
+        raise InputError(f"{', '.join(paths)}: no run holds an evaluated generation; evolve first")
+    return genomes

@@ -132,3 +132,20 @@ def test_every_command_that_plans_stops_after_the_plan_with_dry_run(capsys, tmp_
     code, out, err = run(capsys, *argv)
     assert code == 0 and out == "", err
     assert f"landscape {command[0]}: plan:" in err and not out_dir.exists()
+
+
+def test_smoothing_plans_and_stops_with_dry_run(capsys, tmp_path):
+    from analyses.walks.smoothing import SmoothingSettings
+
+    db = tmp_path / "s.db"
+    assert run(capsys, "evolve", "--run-set", "2", "--population", "6", "--generations", "1", "--steps", "60",
+               "--workers", "1", "--db", str(db))[0] == 0
+    capsys.readouterr()
+    args = build_parser().parse_args(["smoothing", str(db)])
+    from analyses.cli.settings import settings_of
+
+    assert settings_of(SmoothingSettings, args) == SmoothingSettings()
+    code, out, err = run(capsys, "smoothing", str(db), "--starts", "1,3", "--neighbours", "2", "--workers", "1",
+                         "--dry-run", "--cache", str(tmp_path / "c.db"))
+    assert code == 0 and out == "" and "landscape smoothing: plan: at most 12 evaluations" in err  # 1 x 3 x (1 + 3)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.db"]
