@@ -10,17 +10,17 @@ Modules: :mod:`~analyses.bypass.align` (B's hidden neurons relabelled to A's),
 family), :mod:`~analyses.bypass.pairs` (many pairs) and :mod:`~analyses.bypass.figure`; one verdict a run
 set (``landscape test-bypass``, issue 29): :mod:`~analyses.bypass.run_set_pairs` (its pairs from stores),
 :mod:`~analyses.bypass.share` (the share holding a bypass at a joint confidence),
-:mod:`~analyses.bypass.run_set_test` (settings, plan, run), :mod:`~analyses.bypass.run_set_report` and
-:mod:`~analyses.bypass.run_set_figure`.
+:mod:`~analyses.bypass.run_set_plan` (settings and plan), :mod:`~analyses.bypass.run_set_test` (run),
+:mod:`~analyses.bypass.run_set_report` and :mod:`~analyses.bypass.run_set_figure`.
 """
 
 from analyses.output.lazy import lazy_exports
 
 _WHERE = {
     "DETECTORS": "power",
-    "BypassTestSettings": "run_set_test",
+    "BypassTestSettings": "run_set_plan",
     "ShareBound": "share",
-    "plan_bypass_test": "run_set_test",
+    "plan_bypass_test": "run_set_plan",
     "plot_verdicts": "run_set_figure",
     "read_run_sets": "run_set_pairs",
     "run_bypass_test": "run_set_test",

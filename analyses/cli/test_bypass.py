@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from analyses.bypass.run_set_test import BypassTestSettings
+from analyses.bypass.run_set_plan import BypassTestSettings
 from analyses.cli.args import (
     add_cache_argument,
     add_executor_arguments,
@@ -54,8 +54,9 @@ def settings_of(args: argparse.Namespace) -> BypassTestSettings:
 
 def run(args: argparse.Namespace) -> int:
     """Settings, the study's plan, run, the renderer, the summary."""
+    from analyses.bypass.run_set_plan import plan_bypass_test
     from analyses.bypass.run_set_report import plan_lines, summary_lines, write_bypass_test
-    from analyses.bypass.run_set_test import plan_bypass_test, run_bypass_test
+    from analyses.bypass.run_set_test import run_bypass_test
     from analyses.output.staging import staged_folder
 
     check_stores(args.db)

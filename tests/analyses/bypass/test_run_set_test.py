@@ -53,7 +53,7 @@ def test_the_plan_counts_and_cuts(stores, monkeypatch):
     assert plan.advice.evaluations == 2 * sum(p.per_pair) and p.seconds is None
     validated = plan_bypass_test([str(stores["ridge"])], BypassTestSettings(), timed=False).run_sets[0]
     assert validated.budget == 790  # the body search's validated budget, no rate measured at 2 loci
-    import analyses.bypass.run_set_test as study
+    import analyses.bypass.run_set_plan as study
 
     monkeypatch.setattr(study, "time_problem", lambda problem, genomes: (0.01, 3))  # 10 ms an evaluation
     monkeypatch.setattr(study, "_overhead", lambda plans, s: 0.001)  # and 1 ms of the detector's own work
@@ -90,7 +90,7 @@ def test_settings_out_of_range_are_refused(field, value, fragment):
 
 
 def test_the_detector_s_own_work_is_timed_on_a_free_problem(stores, monkeypatch):
-    import analyses.bypass.run_set_test as study
+    import analyses.bypass.run_set_plan as study
     from analyses.budget.free import FreeProblem
 
     plans = plan_bypass_test([str(stores["ridge"])], FAST, timed=False).run_sets
