@@ -57,6 +57,7 @@ def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,
     from analyses.output.tables import group_name
     from analyses.projection.plane import axis, grid_for, plane_along
     from analyses.report.landscape_study import read_groups  # the groups the report itself reads
+    from analyses.walks.study import WalkSettings
     from landscape.problem import Smoothable
 
     s = settings
@@ -67,8 +68,9 @@ def advise_landscape_report(stores: Sequence[str], settings: Any, where: Where,
             return None  # the report refuses a landscape over starts of a problem without any, in one line
         body = problem.layout.morphology_loci.size > 0
         spaces = 2 if body else 1
-        n = (s.walks + len(finals)) * spaces * walk_evaluations("random", s.length, 10_000, 50, s.batch)
-        n += len(finals) * spaces * walk_evaluations("ridge", s.length, 10_000, 50, s.batch)
+        budget, patience = WalkSettings.budget, WalkSettings.patience  # the report's walks take a walk's own
+        n = (s.walks + len(finals)) * spaces * walk_evaluations("random", s.length, budget, patience, s.batch)
+        n += len(finals) * spaces * walk_evaluations("ridge", s.length, budget, patience, s.batch)
         if body and len(finals) >= 2:
             a, b = sorted(finals, key=lambda f: -f.fitness)[:2]
             xs, ys = grid_for(plane_along(a.genome, b.genome, axis(len(problem.layout),
