@@ -121,11 +121,12 @@ def _settings_line(result: BypassTestResult) -> str:
     measured = "" if s.measure_starts is None else f", paths profiled smoothed over {s.measure_starts} starts"
     budget = "the power curve's validated budget for each body" if s.budget is None else f"{s.budget} evaluations"
     low = "minimum" if s.quantile == 0 else f"{s.quantile:g} quantile"
-    return (f"Settings: up to {s.improvements} body-editing improvements and {s.finals} pairs of final bests a run "
-            f"set; {plural(s.replicates, 'path search', 'path searches')} a space of {budget} a path ({s.search} "
-            f"search, barrier at the profile's {low}); paths searched on {landscape}{measured}; joint confidence "
-            f"{s.confidence:g}, tests at {s.alpha:g}, false-bypass rate "
-            f"{s.false_rate:g}; seed {s.seed}.")
+    return (f"Settings: up to {plural(s.improvements, 'body-editing improvement')} and "
+            f"{plural(s.finals, 'pair')} of final bests a run set; "
+            f"{plural(s.replicates, 'path search', 'path searches')} a space of {budget} a path "
+            f"({s.search} search, barrier at the profile's {low}); paths searched on {landscape}{measured}; "
+            f"joint confidence {s.confidence:g}, tests at {s.alpha:g}, false-bypass rate {s.false_rate:g}; "
+            f"seed {s.seed}.")
 
 
 def _method() -> list[str]:
