@@ -270,8 +270,11 @@ class Lineage:
             "SELECT id, run, generation, origin, parent1, parent2, crossover_point, genome, fitness, steps, halt, "
             "gait FROM individuals WHERE id = ?", (int(individual_id),)).fetchone()
         if row is None:
-            (n,) = self._con.execute("SELECT COUNT(*) FROM individuals").fetchone()
-            raise InputError(f"no individual {individual_id} in {self.path} (its ids run from 0 to {n - 1})")
+            n, low, high = self._con.execute("SELECT COUNT(*), MIN(id), MAX(id) FROM individuals").fetchone()
+            held = ("it holds no individuals" if n == 0 else
+                    f"its ids run from {low} to {high}" if n == high - low + 1 else
+                    f"it holds {n:,} ids from {low} to {high}, the lineages of its final bests")  # an archive
+            raise InputError(f"no individual {individual_id} in {self.path} ({held})")
         muts = tuple(self._con.execute(
             "SELECT locus, kind, old, new FROM mutations WHERE individual = ? ORDER BY locus", (row[0],)).fetchall())
         return Individual(*row[:7], blob_to_genome(row[7]), row[8], row[9], row[10],

@@ -100,10 +100,12 @@ def runs_to_resume(con: sqlite3.Connection, path: Any, generations: int | None) 
     """The runs a resume would evolve or raise, asked of a reader: a store is opened to write only then.
 
     The refusals a writer would make are made here first (no runs; a run on another numerics
-    floor), so a refused or idle resume writes not a byte, and leaves no file beside the store.
+    floor; a problem that cannot be built here, as a MuJoCo run without mujoco), so a refused or
+    idle resume writes not a byte, and leaves no file beside the store.
 
     Raises:
-        InputError: If the store holds no runs, or a run to continue was evolved on another floor.
+        InputError: If the store holds no runs, a run to continue was evolved on another floor, or
+            its problem cannot be rebuilt on this machine.
     """
     if con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 0:
         raise InputError(f"{path} holds no runs (its creation stopped before they were added); pass "
@@ -112,6 +114,8 @@ def runs_to_resume(con: sqlite3.Connection, path: Any, generations: int | None) 
     todo = [r for r, status, ga in rows if status != "completed"
             or (generations is not None and generations != json.loads(ga)["generations"])]
     check_floors(con, todo)
+    for r in todo:  # before generations are raised: the writer rebuilds each run's problem to evolve it
+        rebuild(run_problem(con, r))
     return todo
 
 

@@ -112,6 +112,7 @@ SLOW_TESTS = (
     # 2.1 s
     "tests/analyses/cli/test_synthetic.py::test_the_store_holds_the_problem_and_every_logged_evaluation_replays",
     "tests/analyses/cli/test_replay.py::test_the_text_output_names_the_file_written",  # 2.0 s
+    "tests/analyses/cli/test_engine_absent.py::test_a_fresh_interpreter_without_mujoco_refuses_the_study_in_one_line",
     # the bad-input sweep (issue 30): every case, 1,270+, about 5 min of cases at load 13; one command's, 9 s
     "tests/analyses/cli/test_badinput.py::test_the_whole_sweep_passes_every_check",
     "tests/analyses/cli/test_badinput.py::test_the_sweep_of_one_command_passes",

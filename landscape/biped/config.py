@@ -13,6 +13,8 @@ import sys
 from dataclasses import asdict, dataclass, fields
 from typing import Any, Literal
 
+from landscape.errors import InputError
+
 FallRule = Literal["upright", "literal"]
 Solver = Literal["pgs", "dantzig"]
 ServoMode = Literal["position", "torque"]
@@ -235,8 +237,7 @@ class SimConfig:
                                  f"engine; pass engine=mujoco with {'it, or drop it' if one else 'them, or drop them'}")
         self._check_mujoco()
         if self.engine == "mujoco" and not mujoco_installed():
-            raise ValueError("engine 'mujoco' needs the mujoco package: pip install 'landscape[mujoco]' (or "
-                             "pip install mujoco)")
+            raise InputError(MUJOCO_ABSENT)
         if self.engine == "mujoco":
             pybullet_only = [name for name, value in (("solver", "pgs"), ("solver_residual_threshold", None),
                                                       ("global_cfm", None), ("servo_mode", "position"))
@@ -302,6 +303,11 @@ class SimConfig:
         if unknown:
             raise ValueError(f"unknown SimConfig keys {sorted(unknown)}; expected some of {sorted(known)}")
         return cls(**{**LEGACY_VALUES, **data})
+
+
+MUJOCO_ABSENT = ("engine 'mujoco' (asked for, or the physics a store, archive or study was made with) needs the "
+                 "mujoco package, not installed here: pip install 'landscape[mujoco]' (or pip install mujoco)")
+"""The one line every command prints for a MuJoCo config where ``mujoco`` cannot be imported."""
 
 
 def mujoco_installed() -> bool:

@@ -32,7 +32,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from landscape.biped.body import JOINT_NAMES, JOINT_RANGES
-from landscape.biped.config import SimConfig
+from landscape.biped.config import MUJOCO_ABSENT, SimConfig
 from landscape.biped.morphology import HIP_HEIGHT, Morphology, Part
 from landscape.biped.start_pose import StartPose
 from landscape.biped.units import UL_IN_M, UM_IN_KG
@@ -47,8 +47,7 @@ def mujoco_module():
     try:
         import mujoco
     except ImportError:
-        raise InputError("engine 'mujoco' needs the mujoco package: pip install 'landscape[mujoco]' "
-                         "(or pip install mujoco)") from None
+        raise InputError(MUJOCO_ABSENT) from None
     return mujoco
 
 
