@@ -12,7 +12,8 @@ the work is fixed by the archives:
   parent and the child from the log, so this is an upper bound by at most two an event;
 * the films: one evaluation each (:func:`analyses.replication.gaits.film_choices`), and the Fig. 5
   paths: 3 evaluations a set with a body-editing improvement
-  (:func:`analyses.replication.fig5_events.fig5_trajectories`).
+  (:func:`analyses.replication.fig5_events.fig5_trajectories`);
+* the slip rule: 2 simulations a real walker (:func:`analyses.replication.scale.slip_walkers`).
 
 The matched null's cost is not fixed: it keeps random children until ``draws`` beat the previous
 best, so it is given as bounds (every event keeps its ``draws`` at once; every event spends its
@@ -65,6 +66,7 @@ class ReplicationPlan:
         knockout_evaluations: The knockouts' evaluations, real and unselected random (0 without them).
         films: Films (0 without ``--gaits``).
         paths: The Fig. 5 paths' evaluations (0 without the knockouts).
+        slip: The slip rule's simulations (2 a real walker; 0 off the biped).
         null: The matched null's bounds (None without it).
         sample: The matched null's sampled estimate (None unless sampled).
         seconds_per_evaluation: The study's wall seconds an evaluation, from its archives.
@@ -81,18 +83,20 @@ class ReplicationPlan:
     sample: NullCost | None
     seconds_per_evaluation: float
     paths: int = 0
+    slip: int = 0
 
     @property
     def simulations(self) -> int:
         """Simulations outside the matched null (re-scoring, knockouts, films, Fig. 5 paths)."""
-        return self.rescore_simulations + self.knockout_evaluations + self.films + self.paths
+        return self.rescore_simulations + self.knockout_evaluations + self.films + self.paths + self.slip
 
 
 def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True, knockouts: bool = False,
                      gaits: bool = False, null: NullSettings | None = None, sample: NullCost | None = None
                      ) -> ReplicationPlan:
     """Counts the report's evaluations from the archives (nothing is simulated)."""
-    rescoring = rescoring and bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
+    biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
+    rescoring = rescoring and biped
     variable = sum(bool(r.body_genes.size) for r in runs.runs)
     evaluations = (len(runs.runs) + 2 * variable) if rescoring else 0  # as replicate: the biped's alone
     simulations = (len(runs.runs) * starts + variable * (1 + starts)) if rescoring else 0
@@ -121,7 +125,8 @@ def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True
     return ReplicationPlan(runs=len(runs.runs), starts=starts, rescore_evaluations=evaluations,
                            rescore_simulations=simulations, improvements=found, knockout_evaluations=knocked,
                            films=len(film_choices(runs.runs)) if gaits else 0, null=bounds, sample=sample,
-                           seconds_per_evaluation=seconds, paths=3 * len(drawn))
+                           seconds_per_evaluation=seconds, paths=3 * len(drawn),
+                           slip=2 * sum(r.walker for r in runs.runs) if biped else 0)
 
 
 def _time(evaluations: float, rate: float) -> str:
@@ -144,6 +149,8 @@ def plan_lines(p: ReplicationPlan) -> list[str]:
                      f"{_time(p.knockout_evaluations, rate)}")
     if p.films:
         lines.append(f"films: {p.films} (one evaluation each, rendered: about 5-70 s of one core a film)")
+    if p.slip:
+        lines.append(f"the slip rule: {p.slip} simulations (each real walker again, with its contacts)")
     if p.paths:
         lines.append(f"Fig. 5 paths: {p.paths} evaluations with trajectories (3 a variable set)")
     if p.null is not None:

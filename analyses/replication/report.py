@@ -341,7 +341,7 @@ def _summary(result: Replication) -> dict[str, Any]:
             {"set": s.label, "summary": asdict(s.summary), "test": None if s.test is None else s.test.to_dict(),
              "paper_test": None if s.paper_test is None else s.paper_test.to_dict()} for s in result.knockouts.sets],
         "secondary": None if result.secondary is None else asdict(result.secondary),
-        "scale": scale_summary(result.runs, result.study.physics),
+        "scale": scale_summary(result.runs, result.study.physics, result.slips),
         "fig5": [{"set": label, "store": Path(p.event.store).name, "individual": p.event.individual,
                   "generation": p.event.generation,
                   "paths": [{"label": x.label, "fitness": x.fitness} for x in p.paths]} for label, p in result.fig5]
@@ -386,7 +386,7 @@ def write_replication(result: Replication, out: str | Path, *, command: str = ""
                  "![fitness](fitness.png)" if "fitness.png" in figures else "", "",
                  "![ecdf](ecdf.png)" if "ecdf.png" in figures else "", "",
                  "![means](means.png)" if "means.png" in figures else "", "",
-                 *scale_lines(runs, study.physics), *_rescores(result), *_bodies(result),
+                 *scale_lines(runs, study.physics, result.slips), *_rescores(result), *_bodies(result),
                  *([] if result.secondary is None else secondary_lines(result.secondary,
                                                                        verdict=not _is_interim(result))),
                  *_knockouts(result), *gait_lines(films)]

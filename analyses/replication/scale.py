@@ -10,7 +10,9 @@ Three descriptions for the report (issue 28 section 5), no tests among them:
   from the sample, so that p is an approximation, on the high side).
 * **The walker rule's sensitivity** (:func:`walker_sensitivity`): the count of real walkers under
   the rule (:meth:`landscape.evaluation.GaitSummary.is_walk`) and under each of its thresholds
-  loosened or tightened alone, and the final bests that miss it by one criterion, with by how much.
+  loosened or tightened alone, and the final bests that miss it by one criterion, with by how much;
+  beside them, the walkers that also pass the slip rule (:func:`slip_walkers`: their loaded feet do
+  not slide, :mod:`landscape.biped.slip`; each walker evaluated once more, probed, 2 simulations).
 * **The departures** (:func:`departures`): where this model departs from the paper's, each with its
   reason, read from the study's physics.
 """
@@ -24,9 +26,10 @@ from typing import Any
 import numpy as np
 from scipy import stats
 
-from analyses.replication.collect import ArchivedRun, StudyRuns
+from analyses.replication.collect import ArchivedRun, StudyRuns, biped_of
 from analyses.replication.rescore import biped_description
 from landscape.evaluation import WALK_MIN_DISTANCE
+from landscape.registry import rebuild
 
 PAPER_FIG5 = (15.03, 23.17)
 """The paper's only fitness numbers: Fig. 5's parent (set 2, the fittest at generation 170) and its child at 171."""
@@ -168,8 +171,25 @@ def _misses(r: ArchivedRun, max_steps: int) -> list[tuple[str, bool]]:
     return out
 
 
-def walker_sensitivity(runs: StudyRuns, max_steps: int) -> tuple[WalkerSensitivity, ...]:
-    """Each set's walkers under the rule and its variants, and its near misses.
+SLIP_VARIANT = "the rule and the slip rule (loaded feet sliding faster than 1 ul/s on at most 20 % of their steps)"
+
+
+def slip_walkers(runs: StudyRuns) -> dict[str, int]:
+    """Each set's real walkers (final bests) that also pass the slip rule, each evaluated again with its contacts."""
+    from landscape.biped.slip import foot_slip
+
+    out = {s.label: 0 for s in runs.study.sets if runs.of(s.label)}
+    for r in runs.runs:
+        if r.walker:
+            biped, _ = biped_of(rebuild(r.problem))  # a transplant's subspace probed whole, its body filled in
+            _, slip = foot_slip(biped, r.full_genome)
+            out[r.label] += slip.passes()
+    return out
+
+
+def walker_sensitivity(runs: StudyRuns, max_steps: int, slips: dict[str, int] | None = None
+                       ) -> tuple[WalkerSensitivity, ...]:
+    """Each set's walkers under the rule and its variants (and the slip rule's, given), and its near misses.
 
     A final best's fitness is taken for its distance north, as the biped's is.
     """
@@ -180,6 +200,8 @@ def walker_sensitivity(runs: StudyRuns, max_steps: int) -> tuple[WalkerSensitivi
             continue
         counts = tuple((v.name, sum(v.test(r.steps, max_steps, r.steps_upright, r.alternating_touchdowns, r.fitness)
                                     for r in mine)) for v in VARIANTS)
+        if slips is not None:
+            counts += ((SLIP_VARIANT, slips.get(s.label, 0)),)
         near = tuple(NearMiss(r.label, r.seed, r.fitness, m[0][0]) for r in mine
                      if len(m := _misses(r, max_steps)) == 1 and m[0][1])
         out.append(WalkerSensitivity(s.label, len(mine), sum(r.walker for r in mine), counts, near))
@@ -217,16 +239,16 @@ def _biped(runs: StudyRuns) -> bool:
     return bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
 
 
-def scale_summary(runs: StudyRuns, physics: Any) -> dict[str, Any] | None:
+def scale_summary(runs: StudyRuns, physics: Any, slips: dict[str, int] | None = None) -> dict[str, Any] | None:
     """The section's numbers for ``summary.json`` (None off the biped, as the section)."""
     if not _biped(runs):
         return None
     return {"scales": [asdict(s) for s in set_scales(runs)],
-            "walker_rule": [asdict(w) for w in walker_sensitivity(runs, physics.max_steps)],
+            "walker_rule": [asdict(w) for w in walker_sensitivity(runs, physics.max_steps, slips)],
             "departures": [{"what": a, "here": b, "why": c} for a, b, c in departures(physics)]}
 
 
-def scale_lines(runs: StudyRuns, physics: Any) -> list[str]:
+def scale_lines(runs: StudyRuns, physics: Any, slips: dict[str, int] | None = None) -> list[str]:
     """The report's section on scale, the walker rule's sensitivity and the departures (a description, no tests).
 
     Only for a study of the biped (the paper's numbers, its walker rule and its physics are the biped's).
@@ -259,7 +281,7 @@ def scale_lines(runs: StudyRuns, physics: Any) -> list[str]:
               f"{pooled.skewness:.2f} (0 for a uniform spread; above 0, a long right tail: a few runs far above the "
               f"rest), and KS p = {pooled.ks_uniform_p:.2g} against a uniform spread over their range (the range taken "
               "from the data, so p is on the high side).", ""]
-    sens = walker_sensitivity(runs, physics.max_steps)
+    sens = walker_sensitivity(runs, physics.max_steps, slips)
     if sens:
         names = [n for n, _ in sens[0].counts]
         lines += ["The walker rule's sensitivity: the real walkers among each set's final bests under the rule and "

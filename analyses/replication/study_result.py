@@ -23,6 +23,7 @@ from analyses.replication.gaits import FilmedGait, film_gaits
 from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.reading import ClaimReading, read_claims
 from analyses.replication.rescore import Rescores, biped_description, rescore
+from analyses.replication.scale import slip_walkers
 from analyses.replication.secondary import SecondaryClaims, assess_secondary
 from analyses.replication.selected_null import KnockoutNull, knockout_null
 from analyses.stats import HolmFamily, RunningTime, expected_running_time, holm
@@ -96,6 +97,7 @@ class Replication:
             of mass against random bodies, H2).
         fig5: ``(set, paths)`` of each variable set's most Fig.-5-like improvement, with its trajectories
             (empty without the knockouts, or off the biped).
+        slips: Each set's real walkers that also pass the slip rule (None off the biped).
     """
 
     study: StudyFile
@@ -110,6 +112,7 @@ class Replication:
     knockout_null: KnockoutNull | None = None
     secondary: SecondaryClaims | None = None
     fig5: tuple[tuple[str, Any], ...] = ()
+    slips: dict[str, int] | None = None
 
 
 def _what(runs: StudyRuns, label: str) -> str:
@@ -182,7 +185,7 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     return Replication(study=study, runs=runs, sets=summarize(runs), rescores=scores, claims=claims,
                        knockouts=knocked, knockout_family=family, gaits=film_gaits(runs.runs) if gaits else (),
                        reading=read_claims(claims, runs), knockout_null=matched, secondary=assess_secondary(runs),
-                       fig5=fig5)
+                       fig5=fig5, slips=slip_walkers(runs) if biped else None)
 
 
 KNOCKOUT_FAMILY = "the knockouts (each set's body edits above random body edits, by both measures)"

@@ -49,3 +49,26 @@ def test_the_scale_gives_generation_0_170_and_the_final_bests_with_their_skew_an
     assert two.skewness == pytest.approx(stats.skew(fitness)) and two.skewness > 1
     low, high = fitness.min(), fitness.max()
     assert two.ks_uniform_p == stats.kstest(fitness, "uniform", args=(low, high - low)).pvalue < 0.05
+
+
+def test_the_slip_rules_count_is_the_bench_walker_counts_on_a_committed_walker(tmp_path):
+    import shutil
+    from pathlib import Path
+
+    from analyses.bench.slip import run_slips, walker_counts
+    from analyses.replication.collect import collect
+    from analyses.replication.scale import SLIP_VARIANT, slip_walkers
+    from evolve.study_file import read_study
+
+    repo = Path(__file__).resolve().parents[3] / "reports" / "replication"
+    (tmp_path / "archive").mkdir()
+    archive = shutil.copy(repo / "archive" / "set4-seed4006.lineage", tmp_path / "archive")  # set 4's fittest walks
+    text = (repo / "study.toml").read_text()
+    text = text[:text.index("[sets.1]")].replace('work = "../../scratch/replication"', 'work = "work"')
+    (tmp_path / "study.toml").write_text(text + '[sets.4]\nrun_set = 4\nseeds = "4006"\n')
+    runs = collect(read_study(tmp_path / "study.toml"))
+    assert [r.walker for r in runs.runs] == [True]
+    slips = slip_walkers(runs)
+    assert slips == {"4": walker_counts(run_slips([archive]))["set4"][2]}
+    (w,) = walker_sensitivity(runs, 2000, slips)
+    assert w.counts[-1] == (SLIP_VARIANT, slips["4"])
