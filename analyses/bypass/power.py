@@ -12,9 +12,10 @@ straight segment and the re-measured profiles. A nominal budget per detection is
 budget of each path search (:func:`path_budget`), and the evaluations each detection really
 asked for are kept beside it, so the curve is drawn against what was spent.
 
-Two detectors (:data:`DETECTORS`): ``old``, issue 13's (random steps in both spaces, the median
-rule, 5 replicates, as ``landscape bypass`` ran before issue 20), and ``new`` (the body's curve
-along each frozen path, the best re-measured replicate, 3 replicates).
+Three detectors (:data:`DETECTORS`): ``old``, issue 13's (random steps in both spaces, the median
+rule, 5 replicates, as ``landscape bypass`` ran before issue 20), ``new`` (the body's curve along
+each frozen path, the best re-measured replicate, 3 replicates) and ``follow`` (issue 29's: the
+body's curve with the controller corrected, its guard and its noise margin, 3 replicates).
 """
 
 from __future__ import annotations
@@ -39,8 +40,8 @@ class DetectorSpec:
     """A detector as the power curve runs it.
 
     Attributes:
-        name: ``old`` or ``new``.
-        search: ``random`` or ``body`` (:func:`analyses.bypass.detector.detect`).
+        name: ``old``, ``new`` or ``follow``.
+        search: ``random``, ``body`` or ``follow`` (:func:`analyses.bypass.detector.detect`).
         rule: ``median`` or ``best``.
         replicates: Searches per space.
     """
@@ -65,11 +66,26 @@ TARGET_RATE, FALSE_MAX = 0.9, 0.05
 VALIDATED = {"body": 790, "random": None, "follow": 2961}
 """The smallest budget a path search at which the power curve in ``docs/bypass.md`` found each search
 right in at least 90 % of seeds, with at most 5 % false bypasses, at that budget and every larger one
-(at its detector's replicates): 790 a path is the new detector's share of 5,000 evaluations a
-detection (:func:`path_budget`); ``None``: at no budget measured (the random search, up to 20,000).
-The follow search's 2,961 is its share of 20,000, the one budget measured on the widened family
-(issue 29: a crest bent 3 widths, 18 of 20, no false bypass on its control twin; docs/bypass.md
-has the other cases, where the geometry lets any search see at all)."""
+(at its detector's replicates), on the smooth family: 790 a path is the new detector's share of 5,000
+evaluations a detection (:func:`path_budget`); ``None``: at no budget measured (the random search, up
+to 20,000). The follow search was not measured on the smooth family; its 2,961 (its share of 20,000)
+is where it met the targets on the chaotic twin (:data:`CHAOTIC_MEASURED`), which is no easier."""
+
+CHAOTIC_MEASURED: dict[str, dict[int, tuple[tuple[int, int], tuple[int, int]]]] = {
+    "random": {459: ((0, 20), (0, 20)), 959: ((0, 20), (0, 20)), 1959: ((0, 20), (0, 20))},
+    "body": {790: ((9, 20), (6, 20)), 1623: ((10, 20), (2, 20)), 3290: ((8, 9), (0, 9))},
+    "follow": {711: ((12, 20), (0, 20)), 2961: ((19, 20), (0, 20))},
+}
+"""The chaotic twin's measurements (``docs/bypass.md``: the family with ``white=0.2``, 3 body loci,
+one start), by search and budget a path: (right, tried) on the bypass member and (``bypass``
+verdicts, tried) on the split twin. Where the biped lives, these decide (:func:`validated_budget`
+with ``landscape="chaotic"``)."""
+
+CHAOTIC_LOCI = 3
+"""The body the chaotic twin was measured with (the family's default)."""
+
+LANDSCAPES = ("smooth", "chaotic")
+"""What a validated budget is read from: the smooth family, or its chaotic twin."""
 
 VALIDATED_REPLICATES = {"body": 3, "random": 5, "follow": 3}
 
@@ -84,14 +100,26 @@ replicates), as docs/bypass.md measured them on the family in 63 and 68 dimensio
 one of 8 (run set 4's) only from 3,290."""
 
 
-def detection_rate(body_loci: int, budget: int, replicates: int = 3) -> tuple[int, int] | None:
+def detection_rate(body_loci: int, budget: int, replicates: int = 3, *, landscape: str = "smooth",
+                   search: str = "body") -> tuple[int, int] | None:
     """Right over tried at the largest budget measured at or below ``budget`` for this many body loci.
 
-    None when nothing was measured at or below it, for another body size, or for other than 3
-    replicates (the power curve's).
+    On the smooth family, the body search's (:data:`MEASURED_RIGHT`); on the chaotic twin
+    (``landscape="chaotic"``), ``search``'s with 3 body loci (:data:`CHAOTIC_MEASURED`). None when
+    nothing was measured at or below it, for another body size, or for other replicates than the
+    power curve's (:data:`VALIDATED_REPLICATES`).
+
+    Raises:
+        InputError: On a landscape other than ``smooth`` or ``chaotic``.
     """
-    measured = MEASURED_RIGHT.get(body_loci)
-    if measured is None or replicates != 3:
+    if landscape not in LANDSCAPES:
+        raise InputError(f"landscape {landscape!r}: expected one of {', '.join(LANDSCAPES)}")
+    if landscape == "chaotic":
+        chaotic = CHAOTIC_MEASURED.get(search, {}) if body_loci == CHAOTIC_LOCI else {}
+        measured = {b: right for b, (right, _) in chaotic.items()}
+    else:
+        measured = MEASURED_RIGHT.get(body_loci, {}) if search == "body" else {}
+    if not measured or replicates != VALIDATED_REPLICATES.get(search):
         return None
     below = [b for b in measured if b <= budget]
     return measured[max(below)] if below else None
@@ -120,37 +148,74 @@ def bypass_share_bound(bypasses: int, pairs: int, *, rate: tuple[int, int] | Non
     return upper, min(1.0, upper / low) if low > 0 else 1.0
 
 
-def validated_budget(search: str, body_loci: int | None = None) -> int | None:
+def _met(right: tuple[int, int], false: tuple[int, int] | None = None) -> bool:
+    return right[0] >= TARGET_RATE * right[1] and (false is None or false[0] <= FALSE_MAX * false[1])
+
+
+def chaotic_validated_budget(search: str) -> int | None:
+    """The smallest budget a path from which the search met both targets on the chaotic twin, at every larger one too.
+
+    ``None`` when it met them at no budget measured, or was not measured.
+    """
+    measured = CHAOTIC_MEASURED.get(search, {})
+    budgets = sorted(measured)
+    good = [b for i, b in enumerate(budgets) if all(_met(*measured[c]) for c in budgets[i:])]
+    return good[0] if good else None
+
+
+def validated_budget(search: str, body_loci: int | None = None, *, landscape: str = "smooth") -> int | None:
     """The smallest budget a path from which the power curve found the search right in at least 90 %.
 
-    With ``body_loci`` measured (:data:`MEASURED_RIGHT`), from that body's curve (every larger budget
-    right too); otherwise the family's defaults (:data:`VALIDATED`).
+    On the smooth family (``landscape="smooth"``, the default): with ``body_loci`` measured
+    (:data:`MEASURED_RIGHT`), from that body's curve (every larger budget right too); otherwise the
+    family's defaults (:data:`VALIDATED`). On the chaotic twin (``landscape="chaotic"``), where the
+    biped's single start lives: :func:`chaotic_validated_budget`, measured with 3 body loci; for
+    another body measured on the smooth family (8 loci), the larger of that and the smooth family's for
+    the body (a chaotic fitness makes no body easier), ``None`` when either is or the search was not
+    measured with that body; a body measured nowhere gets the family's, as on the smooth family.
+
+    Raises:
+        InputError: On a landscape other than ``smooth`` or ``chaotic``.
     """
+    if landscape not in LANDSCAPES:
+        raise InputError(f"landscape {landscape!r}: expected one of {', '.join(LANDSCAPES)}")
+    if landscape == "chaotic":
+        chaotic = chaotic_validated_budget(search)
+        if body_loci is None or body_loci == CHAOTIC_LOCI or chaotic is None:
+            return chaotic
+        if body_loci not in MEASURED_RIGHT:  # a body measured nowhere: the family's, as on the smooth family
+            return chaotic
+        smooth = validated_budget(search, body_loci) if search == "body" else None  # 8 loci: the body search's only
+        return None if smooth is None else max(chaotic, smooth)
     measured = MEASURED_RIGHT.get(body_loci) if search == "body" and body_loci is not None else None
     if measured is None:
         return VALIDATED.get(search)
     budgets = sorted(measured)
-    good = [b for i, b in enumerate(budgets) if all(measured[c][0] >= 0.9 * measured[c][1] for c in budgets[i:])]
+    good = [b for i, b in enumerate(budgets) if all(_met(measured[c]) for c in budgets[i:])]
     return good[0] if good else None
 
 
-def budget_warning(budget: int, replicates: int, search: str, body_loci: int | None = None) -> str | None:
+def budget_warning(budget: int, replicates: int, search: str, body_loci: int | None = None, *,
+                   landscape: str = "smooth") -> str | None:
     """One line when a detection's budget is below the one the power curve validated, else ``None``.
 
     Args:
         budget: Evaluations a path search.
         replicates: Searches per space.
-        search: ``body`` or ``random``.
+        search: ``body``, ``follow`` or ``random``.
         body_loci: The body's loci, when the curve was measured for that body (run set 4's 8 need more).
+        landscape: ``smooth`` (the family) or ``chaotic`` (its chaotic twin, where the biped lives).
     """
-    valid = validated_budget(search, body_loci)
+    valid = validated_budget(search, body_loci, landscape=landscape)
+    where = "" if landscape == "smooth" else " on the chaotic twin"
     if valid is None:
-        return (f"warning: the {search} search was right in under 90 % of seeds at every budget of the power curve "
-                "(docs/bypass.md): a real bypass may well be missed")
+        return (f"warning: the {search} search was right in under 90 % of seeds, or gave over 5 % false bypasses, or "
+                f"was not measured, at every budget of the power curve{where} (docs/bypass.md): a real bypass may well "
+                "be missed")
     if budget * replicates < valid * VALIDATED_REPLICATES[search]:
         body = "" if body_loci is None or body_loci not in MEASURED_RIGHT else f" with {body_loci} body loci"
         return (f"warning: {budget} evaluations a path x {replicates} replicates is below the {valid} x "
-                f"{VALIDATED_REPLICATES[search]} the power curve validated for the {search} search{body} "
+                f"{VALIDATED_REPLICATES[search]} the power curve validated{where} for the {search} search{body} "
                 "(docs/bypass.md); a real bypass may be missed")
     return None
 
@@ -386,3 +451,33 @@ def case_rows(curves: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                          "mean_evaluations": float(np.mean([t["evaluations"] for t in mine])),
                          "max_evaluations": int(max(t["evaluations"] for t in mine))})
     return rows
+
+
+def pool_curves(curves: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Power curves (``power.json`` contents) of one family pooled: one curve a family, its trials together.
+
+    A long curve may be run in pieces (detectors, budgets or seeds in separate commands); pooled,
+    each detector, budget, kind and seed counts once (the first curve's trial where two hold it:
+    the same seed and settings give the same bits). Curves keep their first appearance's order.
+
+    Raises:
+        InputError: For a curve without trials.
+    """
+    pooled: dict[str, dict[str, Any]] = {}
+    for curve in curves:
+        trials = curve.get("trials")
+        if not trials:
+            raise InputError("a power curve without trials: give the power.json that bypass-power --out wrote")
+        case = family_label(curve["family"])
+        into = pooled.setdefault(case, {"family": curve["family"], "trials": [], "seen": set()})
+        for t in trials:
+            key = (t["detector"], t["budget"], t["kind"], t["seed"])
+            if key not in into["seen"]:
+                into["seen"].add(key)
+                into["trials"].append(t)
+    return [{"family": c["family"], "trials": c["trials"]} for c in pooled.values()]
+
+
+def curve_points(curve: dict[str, Any]) -> list[PowerPoint]:
+    """The power points of a curve read back from JSON (``power.json`` or :func:`pool_curves`)."""
+    return summarise([Trial(**t) for t in curve["trials"]])

@@ -140,8 +140,8 @@ def _collect(args: argparse.Namespace) -> int:
     """The cases of earlier runs (their power.json) in one table and one figure, no trial run."""
     import matplotlib.pyplot as plt
 
-    from analyses.bypass.figure import plot_cases
-    from analyses.bypass.power import case_rows
+    from analyses.bypass.figure import plot_cases, plot_power
+    from analyses.bypass.power import case_rows, curve_points, family_label, pool_curves
     from analyses.output.figures import save_figure
     from analyses.output.report_folder import ReportFolder
 
@@ -154,6 +154,7 @@ def _collect(args: argparse.Namespace) -> int:
             curves.append(json.loads(path.read_text()))
         except json.JSONDecodeError:
             raise InputError(f"--collect {folder}: its power.json is not JSON") from None
+    curves = pool_curves(curves)
     rows = case_rows(curves)
     if args.out is not None:
         out = ReportFolder(args.out)
@@ -161,14 +162,25 @@ def _collect(args: argparse.Namespace) -> int:
                 "max_evaluations"]
         out.write_csv("cases.csv", cols, [[r[c] for c in cols] for r in rows])
         out.write_json("cases.json", {"rows": rows, "from": [str(f) for f in args.collect]})
-        n_left = len({r["case"] for r in rows if r["kind"] == "ridge"})
-        n_right = len({(r["case"], r["kind"]) for r in rows if r["kind"] != "ridge"})
+        drawn = largest_budgets(rows)
+        n_left = len({r["case"] for r in drawn if r["kind"] == "ridge"})
+        n_right = len({(r["case"], r["kind"]) for r in drawn if r["kind"] != "ridge"})
         fig, (left, right) = plt.subplots(1, 2, figsize=(13, 1.2 + 0.55 * max(n_left, n_right, 2)),
                                           layout="constrained")
-        plot_cases(rows, left, right)
-        fig.suptitle("bypass detectors on the widened family: detection (target 90 %) and false bypass (limit 5 %)",
-                     fontsize=10)
+        plot_cases(drawn, left, right)
+        budgets = sorted({r["budget"] for r in drawn})
+        fig.suptitle("bypass detectors on the widened family, each case at its largest budget ("
+                     + ", ".join(f"{b:,}" for b in budgets) + " evaluations a detection): detection (target 90 %) "
+                     "and false bypass (limit 5 %)", fontsize=10)
         save_figure(fig, out.file("cases.png"))
+        curved = [c for c in curves if len({t["budget"] for t in c["trials"]}) > 1]
+        if curved:  # the cases measured at several budgets: their power curves, one panel each
+            fig, axes = plt.subplots(1, len(curved), figsize=(7 * len(curved), 4.8), layout="constrained",
+                                     squeeze=False)
+            for ax, curve in zip(axes[0], curved, strict=True):
+                plot_power(curve_points(curve), ax)
+                ax.set_title(f"{family_label(curve['family'])}: {ax.get_title()}", fontsize=10)
+            save_figure(fig, out.file("curves.png"))
     if args.json:
         print(json.dumps(rows, indent=2, allow_nan=False))
         return 0
@@ -179,6 +191,15 @@ def _collect(args: argparse.Namespace) -> int:
               f"{round(r['rate'] * r['n']):2d}/{r['n']:<2d} {r['rate']:.2f} [{r['low']:.2f}, {r['high']:.2f}]  "
               f"{r['mean_evaluations']:8.0f} ({r['max_evaluations']})")
     return 0
+
+
+def largest_budgets(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Each case, kind and detector's rows at its largest budget: one bar each in the figure (the table has all)."""
+    top: dict[tuple[str, str, str], int] = {}
+    for r in rows:
+        key = (r["case"], r["kind"], r["detector"])
+        top[key] = max(top.get(key, 0), r["budget"])
+    return [r for r in rows if r["budget"] == top[r["case"], r["kind"], r["detector"]]]
 
 
 def add_command(sub: Any) -> None:
@@ -211,7 +232,8 @@ def add_command(sub: Any) -> None:
                    "the family smoothed over K starts (the chaotic twin's smoothed landscape)")
     p.add_argument("--out", metavar="DIR", help="write power.json, power.csv, trials.csv and power.png into DIR")
     p.add_argument("--collect", nargs="+", metavar="DIR", help="run nothing: put the power.json of earlier runs "
-                   "(one a family) into one table, and with --out into cases.csv and cases.png")
+                   "(pooled by family: a curve may be run in pieces) into one table, and with --out into cases.csv, "
+                   "cases.png (each case at its largest budget) and curves.png (the cases of several budgets)")
     p.add_argument("--json", action="store_true", help="print JSON (without the trials)")
     p.set_defaults(func=run)
 

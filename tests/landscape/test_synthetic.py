@@ -264,3 +264,69 @@ def test_issue29_shape_bad_input_is_one_line(shape, fragment):
     assert "\n" not in str(err.value)
     with pytest.raises(InputError, match="split twin needs at least 2"):
         bypass_family_problem(8, 1, kind="split")
+
+
+def _peaks(land, g):
+    s, two = land.shape, 2 * land.shape.peak_width ** 2
+    da, db = g - land.a, g - land.b
+    return max(s.height_a * math.exp(-float(np.sum(da * da)) / two),
+               s.height_b * math.exp(-float(np.sum(db * db)) / two))
+
+
+def _most_lift_from_the_line(bend, seed=0):
+    """The most the ridge lifts a genome above the peaks with the controller on the straight segment, body free."""
+    from landscape.synthetic import BypassShape, bypass_family_problem
+
+    p = bypass_family_problem(60, 3, kind="ridge", seed=seed, shape=BypassShape(bend=bend, noise=0.0))
+    land, morph = p.function, p.layout.morphology_loci
+    crest = land.crest_genomes
+    best = 0.0
+    for s in np.linspace(0, 1, 41):
+        for body in crest[::4, morph]:
+            g = land.a + s * (land.b - land.a)
+            g[morph] = body
+            best = max(best, land.ridge(g) - _peaks(land, g))
+    return best
+
+
+def test_a_crest_bent_six_widths_shows_nowhere_from_the_straight_line():
+    # docs/bypass.md, what no search can see: bent 1 and 3 widths the ridge still shows from the straight
+    # segment's controller; at 6 widths it lies under the peaks or below 2e-8 everywhere
+    assert 0.9 < _most_lift_from_the_line(0.1) < 1.0
+    assert 0.03 < _most_lift_from_the_line(0.3) < 0.075
+    assert _most_lift_from_the_line(0.6) < 2e-8
+
+
+def test_a_tube_of_eight_body_loci_shows_only_near_its_direction():
+    from landscape.synthetic import BypassShape, bypass_family_problem
+
+    p = bypass_family_problem(60, 8, kind="ridge", seed=0, shape=BypassShape(detour_loci=8, noise=0.0))
+    land, morph = p.function, p.layout.morphology_loci
+    crest = land.crest_genomes
+    rng = np.random.default_rng(0)
+    middle = crest[len(crest) // 2]
+    for _ in range(5):  # at the dip, the ridge lifts fitness by the tolerance (0.075) only within 0.24 of its body
+        d = rng.normal(size=morph.size)
+        d /= np.linalg.norm(d)
+        near, far = middle.copy(), middle.copy()
+        near[morph] += 0.22 * d
+        far[morph] += 0.26 * d
+        assert land.ridge(near) > 0.075 > land.ridge(far)
+    # near the end, at 0.3 rad (t = 0.022 of the way) the tube shows above the peak only along its own direction
+    theta = 0.3
+    k = round(theta / math.pi * (len(crest) - 1))
+    out = crest[len(crest) // 2][morph] - land.a[morph]
+    u = out / np.linalg.norm(out)
+
+    def lift(beta):
+        v = rng.normal(size=morph.size)
+        v -= float(np.sum(v * u)) * u
+        v /= np.linalg.norm(v)
+        best = 0.0
+        for r in np.linspace(0, 1.6, 161):
+            g = crest[k].copy()
+            g[morph] = land.a[morph] + r * (math.cos(beta) * u + math.sin(beta) * v)
+            best = max(best, land.ridge(g) - _peaks(land, g))
+        return best
+
+    assert lift(0.1) > 0.01 and lift(0.35) < 0.005

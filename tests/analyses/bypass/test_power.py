@@ -113,3 +113,51 @@ def test_the_follow_search_is_warned_of_below_its_share_of_20000():
     assert warning is not None and "follow search" in warning and "2961 x 3" in warning
     assert budget_warning(2961, 3, "follow") is None
     assert DETECTORS["follow"].search == "follow" and path_budget(20000, DETECTORS["follow"]) == 2961
+
+
+def test_curves_run_in_pieces_are_pooled_by_family_each_trial_once():
+    from analyses.bypass.power import curve_points, family_label, pool_curves
+
+    def trial(seed, budget, right=True):
+        return {"detector": "follow", "budget": budget, "kind": "ridge", "seed": seed,
+                "verdict": "bypass" if right else "no bypass (barrier in both)", "right": right,
+                "evaluations": budget, "relative": 0.5, "low": None, "high": None}
+
+    one = {"family": {"white": 0.2}, "trials": [trial(0, 5000, False), trial(1, 5000)]}
+    two = {"family": {"white": 0.2}, "trials": [trial(1, 5000, False), trial(2, 5000), trial(0, 20000)]}
+    other = {"family": {}, "trials": [trial(0, 5000)]}
+    pooled = pool_curves([one, other, two])
+    assert [family_label(c["family"]) for c in pooled] == ["white=0.2", "defaults"]
+    assert len(pooled[0]["trials"]) == 4  # seed 1 at 5,000 once: the first curve's
+    low, high = curve_points(pooled[0])
+    assert (low.budget, low.detection, high.budget, high.detection) == (5000, 2 / 3, 20000, 1.0)
+    with pytest.raises(InputError, match="without trials"):
+        pool_curves([{"family": {}, "trials": []}])
+
+
+def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements():
+    from analyses.bypass.power import CHAOTIC_MEASURED, chaotic_validated_budget, detection_rate, validated_budget
+
+    # the body search missed a target at every budget measured on the chaotic twin (5,000 and 10,000 a
+    # detection: about half the bypasses found, false bypasses on the split twin above 5 %)
+    assert chaotic_validated_budget("random") is None and chaotic_validated_budget("body") is None
+    assert CHAOTIC_MEASURED["body"][790] == ((9, 20), (6, 20))
+    assert validated_budget("body", landscape="chaotic") is None
+    assert validated_budget("body", 8, landscape="chaotic") is None
+    warning = budget_warning(100_000, 3, "body", landscape="chaotic")
+    assert warning is not None and "on the chaotic twin" in warning and "\n" not in warning
+    # the smooth family's budgets stay the default reading
+    assert validated_budget("body") == 790 and budget_warning(790, 3, "body") is None
+    assert detection_rate(3, 1000, landscape="chaotic") == (9, 20)
+    assert detection_rate(8, 3290, landscape="chaotic") is None
+    assert detection_rate(3, 1000, 5, landscape="chaotic", search="random") == (0, 20)
+    # the follow search met both at 20,000 a detection (2,961 a path): 19 of 20 bypasses, no false one in 20
+    assert chaotic_validated_budget("follow") == 2961 == validated_budget("follow", 3, landscape="chaotic")
+    assert budget_warning(2961, 3, "follow", landscape="chaotic") is None
+    assert "below the 2961 x 3 the power curve validated on the chaotic twin" in budget_warning(
+        1000, 3, "follow", landscape="chaotic")
+    assert detection_rate(3, 1000, landscape="chaotic", search="follow") == (12, 20)
+    assert validated_budget("follow", 8, landscape="chaotic") is None  # not measured with run set 4's body
+    assert validated_budget("follow", 2, landscape="chaotic") == 2961  # a body measured nowhere: the family's
+    with pytest.raises(InputError, match="landscape 'rough'"):
+        validated_budget("body", landscape="rough")

@@ -54,3 +54,39 @@ def test_bad_values_are_one_line_and_write_nothing(capsys, tmp_path, argv, fragm
     code, _, err = run(capsys, "bypass-power", *argv, "--out", str(out))
     assert code == 2 and one_line_error(err) and fragment in err, err
     assert not out.exists()
+
+
+def _trial(detector, budget, kind, seed, verdict, right):
+    return {"detector": detector, "budget": budget, "kind": kind, "seed": seed, "verdict": verdict, "right": right,
+            "evaluations": budget - 10, "relative": 0.0, "low": None, "high": None}
+
+
+def test_collect_puts_earlier_runs_in_one_table_and_draws_each_case_at_its_largest_budget(capsys, tmp_path):
+    curves = {"bent": {"family": {"bend": 0.3}, "trials": [
+                  _trial("follow", b, "ridge", s, "bypass" if s or b == 20000 else "no bypass (barrier in both)",
+                         bool(s or b == 20000)) for b in (5000, 20000) for s in range(2)]
+                  + [_trial("follow", b, "control", s, "bypass", False) for b in (5000, 20000) for s in range(2)]},
+              "plain": {"family": {}, "trials": [_trial("new", 20000, "ridge", 0, "bypass", True)]},
+              # a piece of the first curve run apart: its seed 2 is pooled with it, its seed 0 (again) counted once
+              "more": {"family": {"bend": 0.3}, "trials": [_trial("follow", 20000, "ridge", s, "bypass", True)
+                                                           for s in (0, 2)]}}
+    folders = []
+    for name, curve in curves.items():
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "power.json").write_text(json.dumps(curve))
+        folders.append(str(tmp_path / name))
+    code, text, _ = run(capsys, "bypass-power", "--collect", *folders, "--out", str(tmp_path / "cases"))
+    assert code == 0 and "right  1/2" in text and "right  3/3" in text and "false  2/2" in text
+    rows = (tmp_path / "cases" / "cases.csv").read_text().splitlines()
+    assert rows[0].startswith("case,kind,detector,budget") and len(rows) == 1 + 5
+    assert (tmp_path / "cases" / "cases.png").stat().st_size > 0
+    assert (tmp_path / "cases" / "curves.png").stat().st_size > 0  # bend=0.3 was measured at two budgets
+
+    from analyses.cli.bypass_power import largest_budgets
+
+    data = json.loads((tmp_path / "cases" / "cases.json").read_text())["rows"]
+    drawn = largest_budgets(data)
+    assert sorted((r["case"], r["kind"], r["budget"]) for r in drawn) == [
+        ("bend=0.3", "control", 20000), ("bend=0.3", "ridge", 20000), ("defaults", "ridge", 20000)]
+    code, _, err = run(capsys, "bypass-power", "--collect", str(tmp_path / "nowhere"), "--out", str(tmp_path / "no"))
+    assert code == 2 and one_line_error(err) and "no power.json" in err and not (tmp_path / "no").exists()
