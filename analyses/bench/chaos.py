@@ -17,8 +17,8 @@ from typing import Any
 
 import numpy as np
 
+from analyses.bench.slip import biped_final_bests
 from analyses.walks.steps import GaussianStep
-from evolve.lineage import Lineage
 from landscape.genome import GENE_HIGH, GENE_LOW
 
 
@@ -63,21 +63,17 @@ def bench_chaos(stores: Sequence[str], *, neighbours: int = 8, sigma: float = 1e
     rng = np.random.default_rng(seed)
     gaussian = GaussianStep(sigma)
     changes: dict[str, tuple[list[float], list[float], list[int]]] = {}
-    for store in stores:
-        with Lineage(store) as lin:
-            picks = [(lin.best(int(r.run)), lin.rebuild(int(r.run))) for r in lin.runs().itertuples()
-                     if r.generations_completed >= 0]
-        for best, problem in picks:
-            genome = np.asarray(best.genome, dtype=float)
-            base = problem.evaluate(genome).fitness
-            engine = problem.config.engine if hasattr(problem, "config") else problem.problem.config.engine
-            g, o, n = changes.setdefault(engine, ([], [], [0]))
-            for _ in range(neighbours):
-                g.append(abs(problem.evaluate(gaussian(rng, genome)).fitness - base))
-                o.append(abs(problem.evaluate(one_gene_step(rng, genome, sigma)).fitness - base))
-            n[0] += 1
-            if progress is not None:
-                progress(1)
+    for _, _, best, problem, _ in biped_final_bests(stores, "chaos"):
+        genome = np.asarray(best.genome, dtype=float)
+        base = problem.evaluate(genome).fitness
+        engine = problem.config.engine if hasattr(problem, "config") else problem.problem.config.engine
+        g, o, n = changes.setdefault(engine, ([], [], [0]))
+        for _ in range(neighbours):
+            g.append(abs(problem.evaluate(gaussian(rng, genome)).fitness - base))
+            o.append(abs(problem.evaluate(one_gene_step(rng, genome, sigma)).fitness - base))
+        n[0] += 1
+        if progress is not None:
+            progress(1)
     out = []
     for engine, (g, o, n) in sorted(changes.items()):
         both = np.array(g + o)

@@ -14,11 +14,13 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from evolve.lineage import Lineage
 from landscape.biped.slip import SLIP_SHARE, SLIP_SPEED, FootSlip, foot_slip
+from landscape.errors import InputError
 
 SPEEDS = (0.1, 0.3, 1.0, 3.0, 10.0)
 """ul/s: the speeds at which the bench reports the share of loaded foot-steps moving faster."""
@@ -50,26 +52,42 @@ def _label(path: Path, run_set: int | None) -> str:
     return match.group(1) if match else f"run set {run_set}"
 
 
-def run_slips(stores: Sequence[str | Path], progress: Callable[[int], None] | None = None) -> list[RunSlip]:
-    """Every run's final best of the stores, probed (the stores are only read)."""
+def biped_final_bests(stores: Sequence[str | Path], part: str) -> list[tuple[Path, int, Any, Any, int]]:
+    """Every run's final best of the stores with its problem and run set: ``(path, run, best, problem, run_set)``.
+
+    Raises:
+        InputError: Before any evaluation, when a run is not of the biped (these parts probe its feet and gaits).
+    """
     out = []
     for store in stores:
         path = Path(store)
         with Lineage(path) as lin:
-            runs = lin.runs()
-            picks = [(int(r.run), lin.best(int(r.run)), lin.rebuild(int(r.run)), lin.run_set(int(r.run)))
-                     for r in runs.itertuples() if r.generations_completed >= 0]
-        for run, best, problem, run_set in picks:
-            biped, genome = problem, np.asarray(best.genome, dtype=float)
-            if hasattr(problem, "embed") and hasattr(problem, "problem"):  # a subspace of the biped
-                biped, genome = problem.problem, problem.embed(best.genome)
-            evaluation, slip = foot_slip(biped, genome)
-            walker = evaluation.gait is not None and evaluation.gait.is_walk(
-                evaluation.steps, biped.config.max_steps, evaluation.fitness)
-            out.append(RunSlip(_label(path, run_set), f"{path} run {run}", biped.config.engine, walker,
-                               evaluation.fitness, slip))
-            if progress is not None:
-                progress(1)
+            for r in lin.runs().itertuples():
+                run = int(r.run)
+                if r.generations_completed < 0:
+                    continue
+                run_set = lin.run_set(run)
+                if run_set is None:
+                    raise InputError(f"{path} run {run} is of {lin.problem(run).get('name', 'a problem')!r}, not the "
+                                     f"biped; --part {part} reads the biped's final bests: give stores of the biped")
+                out.append((path, run, lin.best(run), lin.rebuild(run), run_set))
+    return out
+
+
+def run_slips(stores: Sequence[str | Path], progress: Callable[[int], None] | None = None) -> list[RunSlip]:
+    """Every run's final best of the stores, probed (the stores are only read)."""
+    out = []
+    for path, run, best, problem, run_set in biped_final_bests(stores, "slip"):
+        biped, genome = problem, np.asarray(best.genome, dtype=float)
+        if hasattr(problem, "embed") and hasattr(problem, "problem"):  # a subspace of the biped
+            biped, genome = problem.problem, problem.embed(best.genome)
+        evaluation, slip = foot_slip(biped, genome)
+        walker = evaluation.gait is not None and evaluation.gait.is_walk(
+            evaluation.steps, biped.config.max_steps, evaluation.fitness)
+        out.append(RunSlip(_label(path, run_set), f"{path} run {run}", biped.config.engine, walker,
+                           evaluation.fitness, slip))
+        if progress is not None:
+            progress(1)
     return out
 
 

@@ -12,6 +12,7 @@ folder ``ro``. Every case must be refused.
 
 from __future__ import annotations
 
+from analyses.cli.badinput_engine import engine_cases
 from analyses.cli.badinput_studies import READ_ONLY, STUDY_COMMANDS, study_variants
 
 READ_ONLY_FOLDER = "ro"
@@ -42,7 +43,7 @@ def _stores(command: list[str], after: list[str] = ()) -> list[tuple[str, ...]]:
 
 def cases(*, read_only: bool = True) -> list[tuple[str, ...]]:
     """Every case, command by command (without those of the read-only folder, unless ``read_only``)."""
-    out = _cases() + _study_cases() + _issue_30_cases()
+    out = _cases() + _study_cases() + _issue_30_cases() + engine_cases()
     if not read_only:
         out = [c for c in out if not any(a.startswith(f"{READ_ONLY_FOLDER}/") or a == READ_ONLY_FOLDER
                                          or any(f"{v}.toml" in a for v in READ_ONLY) for a in c)]

@@ -55,6 +55,18 @@ _PHYSICS_RANGE = {
 }
 """Values out of each physics setting's range (the command line's ``--physics`` bounds)."""
 
+_MUJOCO_RANGE = {
+    "mujoco_substeps": ("0", "65"), "mujoco_iterations": ("0",), "mujoco_tolerance": ("-1.0",),
+    "mujoco_contact_timeconst": ("0.001",), "mujoco_contact_dampratio": ("0.0",), "mujoco_contact_dmin": ("0.99",),
+    "mujoco_contact_dmax": ("1.0",), "mujoco_contact_width": ("0.0",), "mujoco_impratio": ("0.5",),
+    "mujoco_noslip_iterations": ("-1",), "mujoco_cone": ('"round"',), "mujoco_servo": ('"spring"',),
+    "solver": ('"dantzig"',),
+}
+"""Values refused under ``engine = "mujoco"`` (out of range, or pybullet's solver given to MuJoCo)."""
+
+_TO_PYBULLET = {"mujoco_substeps": "8", "mujoco_cone": '"elliptic"', "mujoco_impratio": "10.0"}
+"""Valid MuJoCo settings, refused in a study of the default engine, pybullet."""
+
 _PROTOCOL = {
     "population": ("12.5", "true", '"8"', "3", "1000000000", "-1"), "generations": ("-1", "1.5", "1000000"),
     "elites": ("0", "8", "1.5"), "crossover_pairs": ("-1", "100"), "mutants": ("-1",),
@@ -102,6 +114,13 @@ def study_variants() -> dict[str, str]:
             out[f"physics-{key}{i}"] = (_replace("max_steps = 100\n", line) if key == "max_steps" else
                                         _replace("max_steps = 100\n", "max_steps = 100\n" + line))
     out["physics-unknown"] = _replace("max_steps = 100\n", "max_steps = 100\nsteps = 3\n")
+    out["physics-engine-unknown"] = _replace("max_steps = 100\n", 'max_steps = 100\nengine = "ode"\n')
+    for key, v in _TO_PYBULLET.items():
+        out[f"physics-pybullet-{key}"] = _replace("max_steps = 100\n", f"max_steps = 100\n{key} = {v}\n")
+    for key, values in _MUJOCO_RANGE.items():
+        for i, v in enumerate(values):
+            out[f"physics-mujoco-{key}{i}"] = _replace("max_steps = 100\n",
+                                                       f'max_steps = 100\nengine = "mujoco"\n{key} = {v}\n')
     for i, v in enumerate(_SEEDS):
         out[f"seeds{i}"] = _replace('seeds = "1-2"', f"seeds = {v}")
     out["seeds-missing"] = _replace('seeds = "1-2"\n', "")

@@ -212,6 +212,12 @@ def run(args: argparse.Namespace) -> int:
     """Runs the chosen parts of the benchmark; JSON has one key per part."""
     if args.from_summary is not None and args.part != "fidelity":
         raise InputError("--from-summary re-renders a fidelity report: give --part fidelity")
+    if args.engines is not None and args.part not in ("all", "simulation"):
+        raise InputError(f"--engines sets the engines of the simulation part, not of --part {args.part}: give --part "
+                         "simulation, or drop --engines (--physics engine=... sets the other parts' engine)")
+    if args.part in ("slip", "chaos") and (args.physics or args.steps is not None):
+        raise InputError(f"--part {args.part} evaluates each stored run under its own physics: drop --physics and "
+                         "--steps")
     out: dict[str, Any] = {}
     if args.part in ("all", "simulation"):
         out["simulation"] = _simulation(args)

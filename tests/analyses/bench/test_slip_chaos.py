@@ -56,3 +56,17 @@ def test_the_chaos_bench_steps_around_each_final_best(capsys, store):
 def test_without_a_store_the_parts_say_so(capsys, part):
     code, _, err = run(capsys, "bench", "--part", part)
     assert code == 2 and one_line_error(err) and "--store" in err
+
+
+@pytest.mark.parametrize("part", ["slip", "chaos"])
+def test_a_store_of_another_problem_or_physics_given_is_refused_in_one_line(capsys, tmp_path, store, part):
+    from analyses.cli.main import main
+
+    other = tmp_path / "syn.db"
+    assert main(["evolve", "--problem", "bypass:n_control=3", "--population", "8", "--generations", "1",
+                 "--workers", "1", "--db", str(other)]) == 0
+    capsys.readouterr()
+    code, out, err = run(capsys, "bench", "--part", part, "--store", str(store), "--store", str(other))
+    assert code == 2 and one_line_error(err) and "not the biped" in err and out == ""
+    code, out, err = run(capsys, "bench", "--part", part, "--store", str(store), "--physics", "servo_force=40")
+    assert code == 2 and one_line_error(err) and "its own physics" in err and out == ""

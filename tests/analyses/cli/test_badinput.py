@@ -5,6 +5,7 @@ import os
 
 from analyses.cli.badinput import CHECKS, judge, sweep
 from analyses.cli.badinput_cases import cases, registered_commands
+from analyses.cli.badinput_engine import PHYSICS_COMMANDS, PHYSICS_SHORT
 from analyses.cli.badinput_studies import study_variants
 from analyses.cli.main import COMMANDS
 from evolve.config import GAConfig
@@ -28,6 +29,21 @@ def test_the_study_files_get_every_field_wrong():
                   "study-work", "study-numerics", "study-description"):
         assert any(v.startswith(field) for v in variants), field
     assert sum(1 for a in cases() if a[:1] in (("study",), ("report-replication",))) >= len(variants) * 3
+
+
+def test_the_engine_is_given_wrong_to_every_command_that_takes_physics_and_to_the_bench_parts():
+    argvs = cases()
+    for command in PHYSICS_COMMANDS:
+        for value in PHYSICS_SHORT:  # a mujoco key to pybullet, an unknown engine, out of range, wrong type, ...
+            assert any(a[:len(command)] == command and a[-1] == value for a in argvs), (command, value)
+    for part in ("slip", "chaos"):
+        assert ("bench", "--part", part) in argvs and ("bench", "--part", part, "--store", "syn.db") in argvs
+    assert ("bench", "--part", "chaos", "--store", "two.db", "--neighbours", "0") in argvs
+    assert ("bench", "--part", "ga", "--engines", "pybullet,mujoco") in argvs
+    variants = study_variants()
+    assert {"physics-engine-unknown", "physics-pybullet-mujoco_substeps", "physics-mujoco-mujoco_substeps0"} <= set(
+        variants)
+    assert 'engine = "mujoco"' in variants["physics-mujoco-mujoco_cone0"]
 
 
 def test_a_case_fails_each_check_it_breaks():
