@@ -187,7 +187,8 @@ def _physics_value(key: str, text: str, default: Any) -> Any:
     try:
         return type(default)(text)
     except ValueError:
-        raise InputError(f"--physics {key}={text}: expected a {type(default).__name__}") from None
+        kind = {int: "whole number", float: "number"}.get(type(default), "word")
+        raise InputError(f"--physics {key}={text}: expected a {kind}") from None
 
 
 _OPTIONAL = ("solver_residual_threshold", "global_cfm")
@@ -212,6 +213,8 @@ def sim_config_of(args: argparse.Namespace) -> SimConfig:
     """The physics of the flags: defaults, ``--steps``, then each ``--physics KEY=VALUE``."""
     try:
         return SimConfig(**(SimConfig.settings() | physics_overrides(args)))
+    except InputError:
+        raise  # already names its --physics item
     except ValueError as exc:
         raise InputError(f"--physics: {exc}") from None
 

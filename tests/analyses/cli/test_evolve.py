@@ -157,7 +157,7 @@ def test_physics_overrides_are_stored_and_bad_ones_refused(capsys, tmp_path):
     config = json.loads(con.execute("SELECT problem FROM runs").fetchone()[0])["args"]["config"]
     con.close()
     assert config["servo_force"] == 40.0 and config["self_collision"] is False and config["max_steps"] == 40
-    for bad, says in (("servo=3", "expected KEY=VALUE"), ("servo_force=abc", "expected a float"),
+    for bad, says in (("servo=3", "expected KEY=VALUE"), ("servo_force=abc", "expected a number"),
                       ("self_collision=maybe", "true or false"), ("servo_force=-1", "must be positive")):
         code, _, err = run(capsys, "evolve", "--run-set", "1", "--physics", bad, "--db", str(tmp_path / "x.db"))
         assert code == 2 and one_line_error(err) and says in err
