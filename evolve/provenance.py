@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import platform
 from importlib import metadata
 from typing import Any
@@ -17,6 +18,8 @@ def versions() -> dict[str, str]:
             out[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             out[name] = "unknown"
+    with contextlib.suppress(metadata.PackageNotFoundError):  # the optional engine, recorded where installed
+        out["mujoco"] = metadata.version("mujoco")
     return out
 
 
