@@ -12,8 +12,9 @@ from pathlib import Path
 
 import networkx as nx
 
+from tests.test_layers import _imports, _modules
+
 ROOT = Path.cwd()
-PACKAGES = ("landscape", "evolve", "analyses")
 SWEEP = {"badinput.py", "badinput_cases.py", "badinput_studies.py"}  # the bad-input sweep's cases, not commands
 SHARED = {"args.py", "bounds.py", "problem_args.py", "problem_spec.py", "main.py", "__init__.py", "__main__.py"}
 
@@ -23,32 +24,11 @@ def lines(paths):
 
 
 def modules():
-    out = {}
-    for package in PACKAGES:
-        for path in sorted((ROOT / package).rglob("*.py")):
-            parts = list(path.relative_to(ROOT).with_suffix("").parts)
-            if parts[-1] == "__init__":
-                parts.pop()
-            out[".".join(parts)] = path
-    return out
+    return _modules()
 
 
 def imports(path, mods):
-    ours = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.Import):
-            targets = [a.name for a in node.names]
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            targets = [f"{node.module}.{a.name}" if f"{node.module}.{a.name}" in mods else node.module
-                       for a in node.names]
-        else:
-            continue
-        for t in targets:
-            while t and t not in mods and "." in t:
-                t = t.rsplit(".", 1)[0]
-            if t in mods:
-                ours.add(t)
-    return ours
+    return _imports(path, mods)[0]
 
 
 def layer(name):
