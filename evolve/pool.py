@@ -33,21 +33,21 @@ from landscape.problem import Problem
 
 
 @contextmanager
-def _sigint_ignored() -> Iterator[None]:
-    """SIGINT ignored while worker processes are spawned, so that they inherit the disposition.
+def _sigint_held() -> Iterator[None]:
+    """SIGINT blocked while worker processes are spawned: a Ctrl-C meanwhile waits, for them and for us.
 
-    It is also blocked meanwhile, so that a Ctrl-C in this window is not lost: Linux keeps a
-    blocked signal pending even while it is ignored, and it reaches the handler restored on the
-    way out (the handler first, then the unblock). Without the block, a Ctrl-C that came while a
-    pool started was dropped. The block is this thread's (threads started meanwhile, as the pool's
-    manager, inherit it); a Ctrl-C the kernel gives another thread already running is still dropped.
+    A spawned child inherits the signal mask across fork and exec, so a Ctrl-C that reaches the
+    process group before a worker's initializer has run stays pending there, and the initializer
+    discards it as it ignores SIGINT (:func:`evolve.workers.ignore_interrupts`). Here it stays
+    pending too, and reaches the coordinator's handler when the mask is restored. Only blocking is
+    relied on: whether an ignored signal stays pending while blocked differs between kernels (a
+    CI machine dropped it). The block is this thread's (threads started meanwhile, as the pool's
+    manager, inherit it); a Ctrl-C the kernel gives another thread already running is not held.
     """
     blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, handler)
         signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
 
 
@@ -115,7 +115,7 @@ class PoolExecutor:
                 self.replaced += 1
 
     def _spawn(self) -> ProcessPoolExecutor:
-        """A new pool, every worker started while SIGINT is ignored (spawned children inherit that).
+        """A new pool, every worker started while SIGINT is blocked (spawned children inherit the mask).
 
         Workers watch this process and exit when it is gone (:func:`evolve.workers.start_worker`).
         A Ctrl-C that arrives meanwhile is held, and raised once the coordinator's handler is back.
@@ -128,7 +128,7 @@ class PoolExecutor:
         pool = None
         lasting = threading.current_thread() is threading.main_thread()  # the workers' parent thread
         try:
-            with _sigint_ignored():
+            with _sigint_held():
                 pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=start_worker,
                                            initargs=(os.getpid(), lasting))
                 warm = [pool.submit(int, 0) for _ in range(self.workers)]  # start every worker now

@@ -92,8 +92,13 @@ def evaluate_chunk(description: dict[str, Any], expected: str, genomes: list[np.
 
 
 def ignore_interrupts() -> None:
-    """A worker ignores Ctrl-C: the coordinator alone decides to stop, and stops the workers."""
+    """A worker ignores Ctrl-C: the coordinator alone decides to stop, and stops the workers.
+
+    The worker was spawned with SIGINT blocked (:func:`evolve.pool._sigint_held`); ignoring it
+    discards a Ctrl-C pending since then, and only then is it unblocked.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
 
 
 PARENT_POLL_S = 0.5

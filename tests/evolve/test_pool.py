@@ -205,25 +205,87 @@ def test_workers_exit_when_their_coordinator_is_killed(moment):
     assert not [p for p in alive if p.status() != psutil.STATUS_ZOMBIE]
 
 
-def test_a_ctrl_c_while_workers_spawn_is_held_not_lost():
-    """SIGINT in the window where it is ignored for the workers' sake reaches the handler once it is back.
+def _fresh(code: str) -> str:
+    """What ``code`` prints in a fresh interpreter whose SIGINT is unblocked and handled by default.
 
-    In a fresh interpreter: the block is the calling thread's, and a test process holds other threads
-    (a signal the kernel gives one of them is not held), as the coordinator does not while it spawns.
+    Fresh, because the block is the calling thread's and a test process holds other threads (a
+    signal the kernel gives one of them is not held), as the coordinator does not while it
+    spawns; unblocked and default, because a CI runner may start its tests with SIGINT blocked
+    or ignored, and the mask and an ignored disposition pass to every process it starts.
     """
     import subprocess
     import sys
+    import tempfile
+    from pathlib import Path
 
-    code = ("import os, signal\n"
-            "from evolve.pool import _sigint_ignored\n"
+    setup = ("import os, signal\n"
+             "if __name__ == '__main__':  # not again in a spawned child, which imports this file\n"
+             "    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})\n"
+             "    signal.signal(signal.SIGINT, signal.default_int_handler)\n")
+    with tempfile.TemporaryDirectory() as scratch:  # a file, so that spawned children can import its functions
+        script = Path(scratch) / "fresh.py"
+        script.write_text(setup + code)
+        done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return done.stdout.strip()
+
+
+def test_a_ctrl_c_while_workers_spawn_is_held_not_lost():
+    """SIGINT in the window where it is blocked for the workers' sake reaches the handler once it is over."""
+    code = ("import threading\n"
+            "from evolve.pool import _sigint_held\n"
             "seen = []\n"
             "signal.signal(signal.SIGINT, lambda *_: seen.append(1))\n"
-            "with _sigint_ignored():\n"
-            "    os.kill(os.getpid(), signal.SIGINT)\n"
+            "with _sigint_held():  # to this thread: numpy's threads, not blocked, would take a Ctrl-C to the process\n"
+            "    signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)\n"
             "    assert seen == []\n"
             "print(seen)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.strip() == "[1]"  # ignored meanwhile, delivered on the way out
+    assert _fresh(code) == "[1]"  # held meanwhile, delivered on the way out
+
+
+def test_a_ctrl_c_to_the_process_while_workers_spawn_is_never_lost():
+    """Whichever thread the kernel gives it (numpy's threads are not blocked), the Ctrl-C reaches the handler.
+
+    Under the former SIG_IGN window a Ctrl-C given to such a thread was dropped (a CI failure).
+    """
+    code = ("import time\n"
+            "from evolve.pool import _sigint_held\n"
+            "seen = []\n"
+            "signal.signal(signal.SIGINT, lambda *_: seen.append(1))\n"
+            "for _ in range(50):\n"
+            "    with _sigint_held():\n"
+            "        os.kill(os.getpid(), signal.SIGINT)\n"
+            "    time.sleep(0.001)\n"
+            "print(len(seen))\n")
+    assert _fresh(code) == "50"
+
+
+def test_a_worker_spawned_in_the_window_inherits_the_block():
+    """The mask passes through spawn's fork and exec: a Ctrl-C cannot reach a worker before its initializer."""
+    code = ("import multiprocessing as mp\n"
+            "from evolve.pool import _sigint_held\n"
+            "def report(q):\n"
+            "    q.put(signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, set()))\n"
+            "if __name__ == '__main__':\n"
+            "    ctx = mp.get_context('spawn')\n"
+            "    q = ctx.Queue()\n"
+            "    with _sigint_held():\n"
+            "        p = ctx.Process(target=report, args=(q,))\n"
+            "        p.start()\n"
+            "    print(q.get(timeout=60))\n"
+            "    p.join()\n")
+    assert _fresh(code) == "True"
+
+
+def test_a_ctrl_c_pending_in_a_starting_worker_is_discarded_and_interrupts_stay_ignored():
+    """The initializer ignores SIGINT before unblocking it: the Ctrl-C of the window never raises in the worker."""
+    code = ("signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})  # as spawned: numpy's threads inherit it\n"
+            "from evolve.workers import ignore_interrupts\n"
+            "os.kill(os.getpid(), signal.SIGINT)\n"
+            "ignore_interrupts()\n"
+            "os.kill(os.getpid(), signal.SIGINT)\n"
+            "print(signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, set()), signal.sigpending())\n")
+    assert _fresh(code) == "False set()"
 
 
 def test_a_script_without_a_main_guard_is_told_so(tmp_path):
