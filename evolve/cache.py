@@ -63,7 +63,7 @@ def problem_key(description: dict[str, Any]) -> str:
     if d.get("factory") is None:
         raise InputError(f"problem {d.get('name')!r} cannot be cached: it cannot be rebuilt from its description; "
                          "register its function with @landscape.register_function")
-    blob = json.dumps({"problem": d, **fitness_identity()}, sort_keys=True)
+    blob = json.dumps({"problem": d, **fitness_identity(description=d)}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()
 
 

@@ -27,16 +27,44 @@ FITNESS_PACKAGES = ("pybullet", "numpy")
 """The packages whose versions decide a fitness bit for bit (a cache entry is valid only under them)."""
 
 
-def fitness_identity(recorded: dict[str, Any] | None = None) -> dict[str, Any]:
+def uses_mujoco(description: Any) -> bool:
+    """Whether a problem's description (or any problem it wraps) simulates under MuJoCo.
+
+    A biped config names its engine only when it is not pybullet (``SimConfig.to_dict``), so
+    a pybullet problem's description, and so its cache key, is what it was before MuJoCo.
+    """
+    if isinstance(description, dict):
+        return description.get("engine") == "mujoco" or any(uses_mujoco(v) for v in description.values())
+    if isinstance(description, list):
+        return any(uses_mujoco(v) for v in description)
+    return False
+
+
+def mujoco_version_of(recorded: dict[str, Any], description: Any) -> str | None:
+    """The MuJoCo version a run's bits depend on: ``None`` for a run that does not use MuJoCo.
+
+    A MuJoCo run from before the version was recorded gives ``"unrecorded"``, and is taken as
+    any version (nothing can say which made it).
+    """
+    if not uses_mujoco(description):
+        return None
+    return recorded.get("mujoco", "unrecorded")
+
+
+def fitness_identity(recorded: dict[str, Any] | None = None, description: Any = None) -> dict[str, Any]:
     """What must match for two evaluations to be the same bits: the packages and the numerics floor.
 
     ``recorded`` is a run's stored versions (``None``: this process). The floor is named only
     when it is not :data:`landscape.numerics.FMA_FLOOR`, the floor of every store and cache
-    written before floors were recorded, so those stay valid as they are.
+    written before floors were recorded, so those stay valid as they are. MuJoCo's version is
+    named for a problem of ``description`` that uses it, and only then (a pybullet result does not
+    depend on it).
     """
     v = versions() if recorded is None else recorded
     out: dict[str, Any] = {k: v.get(k) for k in FITNESS_PACKAGES}
     floor = floor_of(v)
     if floor != FMA_FLOOR:
         out["numerics"] = floor
+    if uses_mujoco(description):
+        out["mujoco"] = v.get("mujoco")
     return out

@@ -19,10 +19,10 @@ from evolve.config import GAConfig
 from evolve.executors import Executor
 from evolve.ga import GenerationStats, evolve_into
 from evolve.lineage_sink import LineageSink
-from evolve.provenance import versions
+from evolve.provenance import mujoco_version_of, versions
 from evolve.store import checkpoint, now
 from landscape.errors import InputError
-from landscape.numerics import floor_of, numerics_floor
+from landscape.numerics import floor_of
 from landscape.registry import rebuild
 
 
@@ -120,18 +120,27 @@ def runs_to_resume(con: sqlite3.Connection, path: Any, generations: int | None) 
 
 
 def check_floors(con: sqlite3.Connection, runs: list[int]) -> None:
-    """Refuses to continue a run on another numerics floor than its own (it would evolve other bits).
+    """Refuses to continue a run on another numerics floor, or another MuJoCo, than its own.
+
+    Either would evolve other bits: continued, it would not be the run it is.
 
     Raises:
-        InputError: Naming the run, its floor and this machine's.
+        InputError: Naming the run, what it was evolved on, and this machine's.
     """
-    here = numerics_floor()
+    here = versions()
     for r in runs:
-        (text,) = con.execute("SELECT versions FROM runs WHERE run = ?", (r,)).fetchone()
-        floor = floor_of(json.loads(text))
-        if floor != here:
-            raise InputError(f"run {r} was evolved on numerics {floor!r} and this machine evaluates on {here!r}; "
-                             "continued here it would not be the run it is: resume it on a machine of its floor")
+        text, problem = con.execute("SELECT versions, problem FROM runs WHERE run = ?", (r,)).fetchone()
+        recorded = json.loads(text)
+        floor = floor_of(recorded)
+        if floor != here["numerics"]:
+            raise InputError(f"run {r} was evolved on numerics {floor!r} and this machine evaluates on "
+                             f"{here['numerics']!r}; continued here it would not be the run it is: resume it on a "
+                             "machine of its floor")
+        made = mujoco_version_of(recorded, json.loads(problem))
+        if made not in (None, "unrecorded") and "mujoco" in here and made != here["mujoco"]:  # none: rebuild says
+            raise InputError(f"run {r} was evolved under MuJoCo {made} and this machine has "
+                             f"{here['mujoco']}; continued here it would not be the run it is: "
+                             f"pip install mujoco=={made} to resume it")
 
 
 def evolve_runs(con: sqlite3.Connection, runs: list[int], start: Callable[[Any], Executor], *,

@@ -30,9 +30,10 @@ from evolve.lineage import Lineage
 from evolve.runs import create_runs, evolve_runs
 from evolve.store import is_archive, open_store
 from evolve.study_file import StudyFile
+from evolve.study_numerics import check_floor
 from landscape.biped.problem import make_problem
 from landscape.errors import InputError
-from landscape.numerics import floor_of, numerics_floor
+from landscape.numerics import floor_of
 from landscape.problem import Problem
 from landscape.registry import normalize, rebuild
 from landscape.subspace import freeze_morphology
@@ -163,6 +164,17 @@ def check_archives(study: StudyFile) -> dict[str, Path]:
     return found
 
 
+def check_study(study: StudyFile) -> dict[str, Path]:
+    """The archives the study holds, checked against the study file and this machine; nothing is written.
+
+    Raises:
+        InputError: As :func:`check_archives` and :func:`evolve.study_numerics.check_floor`.
+    """
+    archives = check_archives(study)
+    check_floor(study, archives)
+    return archives
+
+
 def record_digests(study: StudyFile, archives: dict[str, Path] | None = None) -> list[Path]:
     """Records in ``DIGESTS`` the SHA-256 of each archive that has none; returns those recorded.
 
@@ -174,31 +186,6 @@ def record_digests(study: StudyFile, archives: dict[str, Path] | None = None) ->
     archives = check_archives(study) if archives is None else archives
     have = recorded(study.archive) if archives else {}
     return [path for path in archives.values() if path.name not in have and record_digest(path)]
-
-
-def check_floor(study: StudyFile, archives: dict[str, Path]) -> str:
-    """The floor the study's runs are on, refused unless it is this machine's (a study never mixes numerics).
-
-    Raises:
-        InputError: If this machine's floor is not the study file's ``numerics``, or (with none
-            pinned) not the floor of the archives already made, or the archives disagree.
-    """
-    floors = {}
-    for name, path in archives.items():
-        with closing(open_store(path, mode="read")) as con:
-            (text,) = con.execute("SELECT versions FROM runs WHERE run = 0").fetchone()
-        floors.setdefault(floor_of(json.loads(text)), name)
-    if len(floors) > 1:
-        (a, x), (b, y) = list(floors.items())[:2]
-        raise InputError(f"{study.path.name}: archive {x} was evolved on numerics {a!r} and {y} on {b!r}; a study's "
-                         "runs must share one floor: move the odd ones out of the archive folder")
-    wanted = study.numerics if study.numerics is not None else next(iter(floors), None)
-    here = numerics_floor()
-    if wanted is not None and here != wanted:
-        raise InputError(f"{study.path.name}: this machine evaluates on numerics {here!r}, the study's runs on "
-                         f"{wanted!r}; evolve its runs on a machine of that floor (x86-64 CPUs with FMA and AVX2 "
-                         "under glibc give the FMA variants)")
-    return here
 
 
 @dataclass(frozen=True)
@@ -391,8 +378,7 @@ def run_study(study: StudyFile, start: Callable[[Any], Executor], *, stage: int 
             file (nothing is written then).
         KeyboardInterrupt: After the running run is marked stopped (it resumes exactly).
     """
-    archives = check_archives(study)
-    check_floor(study, archives)
+    archives = check_study(study)
     sweep(study.archive)  # what an archive writer killed before left
     record_digests(study, archives)
     executors = _Executors(start)

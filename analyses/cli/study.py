@@ -21,7 +21,15 @@ from analyses.cli.args import add_executor_arguments, positive, where_of
 from analyses.output.progress import progress_bar
 from evolve.archive import ArchiveInfo
 from evolve.ga import GenerationStats
-from evolve.study import PlannedRun, format_seconds, planned_runs, record_digests, run_study, study_status
+from evolve.study import (
+    PlannedRun,
+    check_study,
+    format_seconds,
+    planned_runs,
+    record_digests,
+    run_study,
+    study_status,
+)
 from evolve.study_fields import user_modules
 from evolve.study_file import StudyFile, read_study
 from landscape.errors import InputError
@@ -148,6 +156,7 @@ def _run(args: argparse.Namespace) -> int:
     study = read_study(args.file)
     check_folders(study, write=True)
     say_imports(study)
+    check_study(study)  # refused before the log or the work folder is written
     progress = _Progress(study, args.stage)
     progress.line(f"start: {progress.total} generations to evolve, {where_of(args)}")
     try:

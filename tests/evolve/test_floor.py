@@ -15,8 +15,8 @@ import evolve.study
 from evolve import SerialExecutor, open_store
 from evolve.cache import problem_key
 from evolve.provenance import versions
-from evolve.study import check_floor
 from evolve.study_file import read_study
+from evolve.study_numerics import check_floor
 from landscape.errors import InputError
 from landscape.numerics import FMA_FLOOR, PLAIN_FLOOR, floor_of, numerics_floor
 from landscape.registry import normalize
@@ -52,7 +52,7 @@ def test_a_run_is_not_continued_on_another_floor(tmp_path, monkeypatch):
         con.execute("UPDATE runs SET status = 'stopped'")
     con.close()
     before = dump(path)
-    monkeypatch.setattr(evolve.runs, "numerics_floor", lambda: "libm 0123456789ab")
+    monkeypatch.setattr(evolve.runs, "versions", lambda: {**versions(), "numerics": "libm 0123456789ab"})
     con = open_store(path, mode="append")
     with pytest.raises(InputError, match=r"run 0 was evolved on numerics .* resume it on a machine of its floor"):
         evolve.runs.evolve_runs(con, [0], lambda p: SerialExecutor(p))

@@ -12,32 +12,11 @@ from pathlib import Path
 import pytest
 
 from analyses.cli.main import main
+from tests.analyses.helpers import TINY_MUJOCO_STUDY as STUDY
 from tests.analyses.helpers import one_line_error, run
 
 pytest.importorskip("mujoco", reason="the mujoco extra is not installed (pip install 'landscape[mujoco]')")
 
-STUDY = """
-[study]
-name = "tiny-mujoco"
-archive = "archive"
-work = "work"
-
-[protocol]
-population = 12
-generations = 1
-
-[physics]
-engine = "mujoco"
-max_steps = 50
-
-[sets.1]
-run_set = 1
-seeds = "11"
-
-[sets.2]
-run_set = 2
-seeds = "12"
-"""
 
 SAID = "pip install 'landscape[mujoco]'"
 
