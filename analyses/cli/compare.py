@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 from typing import Any
 
-from analyses.cli.args import add_ga_arguments, biped_of, non_negative, positive, run_sets
+from analyses.cli.args import add_ga_arguments, biped_of, non_negative, positive, run_sets, where_of
 from analyses.cli.bounds import WORKERS_HELP, default_workers, workers
-from analyses.cli.evolve import dry_run, evolve_with_progress, start_runs
-from analyses.cli.settings import add_dry_run
+from analyses.cli.evolve import evolve_settings, evolve_with_progress
+from analyses.cli.settings import add_dry_run, print_plan
 from evolve.lineage import Lineage
 
 
@@ -20,19 +19,17 @@ def run(args: argparse.Namespace) -> int:
         compare_runs,
         format_comparison,
     )
+    from analyses.evolution.evolve_study import EvolveStudy
 
-    path = Path(args.db)
     problems = None if args.resume else [biped_of(args, s) for s in args.run_sets or (1, 2)]
+    study = EvolveStudy(evolve_settings(args, problems))
     if args.dry_run:
-        return dry_run(args, problems)
-    con, runs = start_runs(args, problems)
-    try:
-        code = evolve_with_progress(con, runs, args, path) if runs else 0
-    finally:
-        con.close()
+        print_plan(study.plan(where_of(args)))
+        return 0
+    code, _ = evolve_with_progress(study, args)
     if code:
         return code
-    with Lineage(path) as lin:
+    with Lineage(args.db) as lin:
         result = compare_runs([lin])
     if args.json:
         print(json.dumps([c.to_dict() for c in result], indent=2, allow_nan=False))
