@@ -7,64 +7,17 @@ import json
 from typing import Any
 
 from analyses.cli.args import check_stores, run_set
+from analyses.output.runs_table import reported, run_rows, runs_table
 from analyses.output.tables import incomplete_text
 from analyses.selection import open_lineage
 from evolve.lineage import Lineage
-from landscape.problem import SUMMARY_COLUMNS
-from landscape.registry import reported_of
 
-
-def run_rows(lineage: Lineage, runs: list[int] | None = None) -> list[dict[str, Any]]:
-    """One dict per run (of ``runs``, if given): its settings, status and final best."""
-    out = []
-    for r in lineage.runs().itertuples():
-        if runs is not None and r.run not in runs:
-            continue
-        row: dict[str, Any] = {"run": r.run, "run_set": lineage.group(r.run), "seed": r.seed, "status": r.status,
-                               "generations_completed": r.generations_completed, "seconds": r.seconds,
-                               "best_individual": None, "best_fitness": None}
-        if r.generations_completed >= 0:
-            best = lineage.best(r.run)
-            gait = best.gait
-            row.update(best_individual=best.id, best_fitness=best.fitness, best_steps=best.steps, best_halt=best.halt,
-                       best_alternating_touchdowns=None if gait is None else gait["alternating_touchdowns"],
-                       best_steps_upright=None if gait is None else gait["steps_upright"])
-        out.append(row)
-    return out
-
-
-def reported(lineage: Lineage, runs: list[int] | None = None) -> tuple[str, tuple[str, ...]]:
-    """The fitness unit the runs share (``""`` if none or they differ) and the summary columns any of them fills.
-
-    Each run's problem says them (:func:`landscape.registry.reported_of`); one that cannot be
-    rebuilt here says nothing, and its runs get fitness alone.
-    """
-    units, columns = set(), set()
-    for r in lineage.runs()["run"]:
-        if runs is None or int(r) in runs:
-            got = reported_of(lineage.problem(int(r)))
-            units.add("" if got is None else got[0])
-            columns.update(() if got is None else got[1])
-    return (units.pop() if len(units) == 1 else ""), tuple(c for c in SUMMARY_COLUMNS if c in columns)
+__all__ = ["add_command", "print_runs", "reported", "run"]  # reported: still read from here by cli/knockout.py
 
 
 def print_runs(lineage: Lineage, runs: list[int] | None = None) -> None:
-    """Prints :func:`run_rows` as a table: the steps, halt and gait columns only for a problem that has them."""
-    unit, columns = reported(lineage, runs)
-    best = f"best ({unit})" if unit else "best"
-    tail = "".join(t for c, t in (("steps", "  steps"), ("halt", "  halt            "), ("gait", "  alt  upright"))
-                   if c in columns)
-    print(f"run  set  seed  status      gens  best id   {best:<9}{tail}".rstrip())
-    for r in run_rows(lineage, runs):
-        head = (f"{r['run']:<4} {r['run_set']!s:<4} {r['seed']:<5} {r['status']:<11} "
-                f"{r['generations_completed']:<5}")
-        if r["best_individual"] is None:
-            print(head)
-            continue
-        cells = {"steps": f"  {r['best_steps']:<5}", "halt": f"  {r['best_halt']:<16}",
-                 "gait": f"  {r['best_alternating_touchdowns']!s:<4} {r['best_steps_upright']}"}
-        print((f"{head} {r['best_individual']:<9} {r['best_fitness']:<9.3f}"
-               + "".join(cells[c] for c in columns)).rstrip())
+    """Prints the table of the runs (:func:`analyses.output.runs_table.runs_table`)."""
+    print(runs_table(lineage, runs))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -74,7 +27,7 @@ def run(args: argparse.Namespace) -> int:
         if args.json:
             print(json.dumps(run_rows(lin), indent=2))
         else:
-            print_runs(lin)
+            print(runs_table(lin))
             for run_, status, generation in lin.incomplete():
                 print(incomplete_text(args.db, run_, status, generation))
     return 0

@@ -65,7 +65,7 @@ def test_ctrl_c_of_a_command_without_cache_says_nothing_was_kept(capsys, monkeyp
     store = tmp_path / "s.db"
     assert run(capsys, "evolve", "--problem", "bypass", "--population", "10", "--generations", "1", "--workers", "1",
                "--db", str(store))[0] == 0
-    monkeypatch.setattr("analyses.cli.lineage.format_steps", _interrupt)
+    monkeypatch.setattr("analyses.cli.lineage.format_steps", _interrupt)  # as imported there
     code, _, err = run(capsys, "lineage", str(store), "--individual", "12")
     assert code == 130 and "nothing it computed was kept" in err and "--cache" not in err
 
