@@ -1,7 +1,7 @@
 """``landscape replay``: re-simulate a logged individual under its run's stored problem and compare.
 
-With ``--animation`` the re-simulation is filmed (:mod:`landscape.biped.render`): the frames come from
-the very run whose fitness is compared, so a film that says "identical" shows the logged gait.
+One individual: :mod:`analyses.replay.individual` (with ``--animation``, filmed by the very
+simulation whose fitness is compared); ``--all``: :func:`evolve.replay.replay_stores`.
 """
 
 from __future__ import annotations
@@ -10,7 +10,6 @@ import argparse
 import json
 import os
 import re
-import time
 from pathlib import Path
 from typing import Any
 
@@ -23,15 +22,12 @@ from analyses.cli.args import (
     write_trajectory,
 )
 from analyses.cli.bounds import MAX_STEPS, check_memory, count, size_text
-from analyses.selection import in_run_set, open_lineage
-from evolve.replay import ReplayCheck, replay_stores
-from landscape.biped.animation import FORMATS, check_animation_path, frame_milliseconds, write_animation
-from landscape.biped.render import Camera, film
+from analyses.cli.settings import default
+from analyses.replay.individual import FilmSettings, physics_of_individual, replay_individual
+from analyses.replay.stores import replay_check_dict, replay_check_text
+from evolve.replay import replay_stores
+from landscape.biped.animation import FORMATS, check_animation_path
 from landscape.errors import InputError
-from landscape.registry import physics_of
-
-DEFAULT_EVERY = 12
-"""Physics steps between frames: 20 frames a second of simulated time at the 1/240 s step."""
 
 
 def frame_size(value: str) -> tuple[int, int]:
@@ -66,14 +62,13 @@ def check_outputs(args: argparse.Namespace) -> None:
             raise InputError(f"{flag} {path} is the store being replayed; give another file")
 
 
-def check_film(args: argparse.Namespace, physics: dict[str, Any]) -> None:
+def check_film(film: FilmSettings, physics: dict[str, Any]) -> None:
     """Refuses, before any simulation, a film whose frames would not fit the bounds (stated) or a GIF's delays.
 
     Raises:
         InputError: Stating the frames, their bytes and the bound.
     """
-    width, height = args.size if args.size is not None else (Camera.width, Camera.height)
-    every = args.every if args.every is not None else DEFAULT_EVERY
+    (width, height), every = film.size, film.every
     step = float(physics.get("time_step", 1 / 240))
     ms = every * step * 1000
     if ms > MAX_FRAME_MS:
@@ -91,6 +86,15 @@ def check_film(args: argparse.Namespace, physics: dict[str, Any]) -> None:
     check_memory(f"--every {every} --size {width}x{height}", needed * 2, "pass a larger --every or a smaller --size")
 
 
+def film_settings(args: argparse.Namespace) -> FilmSettings | None:
+    """The film the flags ask for (``None``: none)."""
+    if args.animation is None:
+        return None
+    size = args.size if args.size is not None else default(FilmSettings, "size")
+    every = args.every if args.every is not None else default(FilmSettings, "every")
+    return FilmSettings(path=args.animation, every=every, size=size)
+
+
 def run(args: argparse.Namespace) -> int:
     """Re-simulates one logged individual (or all); exit 0 if each gives its logged evaluation, 1 if not."""
     if args.all:
@@ -106,48 +110,18 @@ def run(args: argparse.Namespace) -> int:
         check_animation_path(args.animation)  # before any simulation
     check_outputs(args)
     check_stores([args.db], run_set=args.run_set)
-    with open_lineage(args.db, args.run_set) as lin:
-        ind = in_run_set(lin, lin.individual(args.individual), args.run_set)
-        problem = lin.rebuild(ind.run)
-        physics = physics_of(lin.problem(ind.run)) or {}
-    if args.animation is not None:
-        check_film(args, physics)
-    animation: dict[str, Any] | None = None
-    t = time.perf_counter()
-    if args.animation is None:
-        e = problem.evaluate(ind.genome, trajectory=args.trajectory is not None)
-        seconds = time.perf_counter() - t
-    else:
-        width, height = args.size if args.size is not None else (Camera.width, Camera.height)
-        every = args.every if args.every is not None else DEFAULT_EVERY
-        shot = film(problem, ind.genome, every=every, camera=Camera(width=width, height=height),
-                    title=f"{problem.name}, run {ind.run}, individual {args.individual}",
-                    trajectory=args.trajectory is not None)
-        e = shot.evaluation
-        seconds = time.perf_counter() - t
-        size = write_animation(shot.frames, shot.frame_seconds, args.animation)
-        animation = {"path": str(args.animation), "frames": len(shot.frames), "every": every,
-                     "frame_ms": frame_milliseconds(shot.frame_seconds), "width": width, "height": height,
-                     "bytes": size, "seconds": time.perf_counter() - t}
+    film = film_settings(args)
+    if film is not None:
+        check_film(film, physics_of_individual(args.db, args.individual, args.run_set))
+    result, e = replay_individual(args.db, args.individual, run_set=args.run_set,
+                                  trajectory=args.trajectory is not None, film_settings=film)
     if args.trajectory is not None:
         write_trajectory(Path(args.trajectory), e.trajectory)
-    match = e.fitness == ind.fitness and e.steps == ind.steps and e.halt == ind.halt
-    out = {"individual": args.individual, "run": ind.run, "logged_fitness": ind.fitness,
-           "replayed_fitness": e.fitness, "logged_steps": ind.steps, "replayed_steps": e.steps,
-           "logged_halt": ind.halt, "replayed_halt": e.halt, "match": match, "seconds": seconds}
-    if animation is not None:
-        out["animation"] = animation
     if args.json:
-        print(json.dumps(out, indent=2))
+        print(json.dumps(result.to_dict(), indent=2))
     else:
-        verdict = "identical" if match else "DIFFERENT"
-        print(f"individual {args.individual} (run {ind.run}): logged {ind.fitness!r}, replayed {e.fitness!r}: "
-              f"{verdict}")
-        if animation is not None:
-            print(f"wrote {animation['path']}: {animation['frames']} frames of {width}x{height}, one every "
-                  f"{animation['every']} steps ({animation['frame_ms']} ms each), {animation['bytes'] / 1e6:.2f} MB, "
-                  f"{animation['seconds']:.1f} s")
-    return 0 if match else 1
+        print(result.text())
+    return 0 if result.match else 1
 
 
 def run_all(args: argparse.Namespace) -> int:
@@ -159,22 +133,10 @@ def run_all(args: argparse.Namespace) -> int:
     check_stores(args.db, run_set=args.run_set)
     result = replay_stores(args.db, where=where_of(args), run_set=args.run_set)
     if args.json:
-        print_json(_as_dict(result))
+        print_json(replay_check_dict(result))
     else:
-        print(f"{result.identical} of {result.individuals} logged individuals replayed to the bit "
-              f"({result.simulated} genomes simulated, {result.seconds:.0f} s, numerics: {result.numerics})")
-        for m in result.mismatches[:20]:
-            print(f"  {m.store}: individual {m.individual} (run {m.run}) logged {m.logged}, replayed {m.replayed} "
-                  f"({', '.join(m.what)} differ)")
-        if len(result.mismatches) > 20:
-            print(f"  ... and {len(result.mismatches) - 20} more (--json lists them all)")
+        print(replay_check_text(result))
     return 0 if not result.mismatches else 1
-
-
-def _as_dict(result: ReplayCheck) -> dict[str, Any]:
-    return {"stores": list(result.stores), "individuals": result.individuals, "simulated": result.simulated,
-            "identical": result.identical, "seconds": result.seconds, "numerics": result.numerics,
-            "mismatches": [m.__dict__ | {"what": list(m.what)} for m in result.mismatches]}
 
 
 def add_command(sub: Any) -> None:
@@ -195,10 +157,10 @@ def add_command(sub: Any) -> None:
                    help=f"film the replay headless and write it ({formats}): a camera that follows the waist, "
                         "the time and the distance so far on each frame")
     p.add_argument("--every", type=count("steps between frames", MAX_STEPS), metavar="STEPS",
-                   help=f"physics steps between frames of the animation (default {DEFAULT_EVERY}: 20 frames a "
-                        "second, real time at the 1/240 s step)")
+                   help=f"physics steps between frames of the animation (default {default(FilmSettings, 'every')}: "
+                        "20 frames a second, real time at the 1/240 s step)")
     p.add_argument("--size", type=frame_size, metavar="WxH",
-                   help=f"frame size of the animation in pixels (default {Camera.width}x{Camera.height})")
+                   help="frame size of the animation in pixels (default {}x{})".format(*default(FilmSettings, "size")))
     p.add_argument("--json", action="store_true", help="print JSON")
     add_executor_arguments(p)
     p.set_defaults(func=run)

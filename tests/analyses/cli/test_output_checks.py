@@ -42,11 +42,11 @@ def test_a_film_beyond_its_frames_bound_is_refused_with_the_bound():
     physics = {"max_steps": 2000, "time_step": 1 / 240}
     with pytest.raises(InputError, match=r"2,002 frames of 2,000 steps, about 12\.5 GB of frames, above the "
                                          r"500 MB allowed; pass a larger --every \(at least 26\)"):
-        replay.check_film(_film_args(every=1, size=(1920, 1080)), physics)
+        replay.check_film(replay.film_settings(_film_args(every=1, size=(1920, 1080))), physics)
     with pytest.raises(InputError, match=r"above the 655\.35 s a GIF frame can; pass at most --every 157,284"):
-        replay.check_film(_film_args(every=10**6), physics)
-    replay.check_film(_film_args(), physics)  # the default: 168 frames of 320x240, 39 MB
-    replay.check_film(_film_args(every=26, size=(1920, 1080)), physics)
+        replay.check_film(replay.film_settings(_film_args(every=10**6)), physics)
+    replay.check_film(replay.film_settings(_film_args()), physics)  # the default: 168 frames of 320x240, 39 MB
+    replay.check_film(replay.film_settings(_film_args(every=26, size=(1920, 1080))), physics)
 
 
 def test_replay_every_is_bounded_when_parsed(capsys):
