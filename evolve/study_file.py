@@ -36,6 +36,7 @@ that set). Seeds are unique over the whole study, so no two runs share a random 
 
 from __future__ import annotations
 
+import os
 import re
 import tomllib
 from dataclasses import dataclass
@@ -226,3 +227,21 @@ def read_study(path: str | Path) -> StudyFile:
         raise fail(p, "study.work", "is the archive folder too; give the full stores a folder of their own")
     return StudyFile(path=p, name=name, description=description, archive=archive, work=work,
                      ga=ga, physics=config, sets=tuple(sets), first_stage=first, numerics=numerics)
+
+
+def check_folders(study: StudyFile, *, write: bool) -> None:
+    """The archive and work folders are folders (or can be made), and writable for ``run``: before any run.
+
+    Raises:
+        InputError: Naming the field, the file in the way or the folder that cannot be written.
+    """
+    for key, folder in (("archive", study.archive), ("work", study.work)):
+        there = folder
+        while not there.exists() and there != there.parent:
+            there = there.parent
+        if not there.is_dir():
+            raise InputError(f"{study.path}: study.{key}: {folder} cannot be a folder: {there} is a file; move it "
+                             f"or give study.{key} another folder")
+        if write and not os.access(there, os.W_OK | os.X_OK):
+            raise InputError(f"{study.path}: study.{key}: {there} is read-only, so {folder} cannot be written; "
+                             f"make it writable or give study.{key} another folder")

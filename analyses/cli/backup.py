@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from analyses.cli.args import print_json
 from evolve.backup import backup
 from evolve.lineage import Lineage
 
@@ -15,8 +16,13 @@ def run(args: argparse.Namespace) -> int:
     with Lineage(args.dst) as lin:
         runs = lin.runs()
         individuals = len(lin.individuals())
-    print(f"{args.dst}: {len(runs)} runs, {individuals} individuals (generations "
-          f"{', '.join(str(g) for g in runs['generations_completed'])} completed)")
+    completed = [int(g) for g in runs["generations_completed"]]
+    if args.json:
+        print_json({"source": args.src, "copy": args.dst, "runs": len(runs), "individuals": individuals,
+                    "generations_completed": completed})
+    else:
+        print(f"{args.dst}: {len(runs)} runs, {individuals} individuals (generations "
+              f"{', '.join(map(str, completed))} completed)")
     return 0
 
 
@@ -28,4 +34,5 @@ def add_command(sub: Any) -> None:
                                    "the source (copying the .db file by hand may miss what is still in its -wal).")
     p.add_argument("src", metavar="SRC", help="the lineage store")
     p.add_argument("dst", metavar="DST", help="the copy (must not exist)")
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)

@@ -19,16 +19,17 @@ from analyses.cli.args import (
     non_negative,
     physics_overrides,
     positive,
+    print_json,
     problem_spec,
     run_set,
     synthetic_of,
     where_of,
 )
 from analyses.cli.bounds import MAX_SEED, check_memory, memory_bytes
-from analyses.cli.runs import print_runs
 from analyses.cli.settings import add_dry_run, default, print_plan
 from analyses.evolution.evolve_study import EvolveSettings, EvolveStudy
 from analyses.output.progress import progress_bar
+from analyses.output.runs_table import run_rows, runs_table
 from evolve.config import GAConfig
 from evolve.ga import GenerationStats
 from evolve.lineage import Lineage
@@ -134,12 +135,13 @@ def run(args: argparse.Namespace) -> int:
         print_plan(study.plan(where_of(args)))
         return 0
     code, runs = evolve_with_progress(study, args)
-    if code or not runs:
-        if not code:
-            print(f"{args.db}: every run is completed; nothing to resume")
+    if code:
         return code
+    if not runs and not args.json:
+        print(f"{args.db}: every run is completed; nothing to resume")
+        return 0
     with Lineage(args.db) as lin:
-        print_runs(lin, runs)
+        print_json(run_rows(lin, runs)) if args.json else print(runs_table(lin, runs))
     return 0
 
 
@@ -161,4 +163,5 @@ def add_command(sub: Any) -> None:
     p.add_argument("--resume", action="store_true", help="continue the unfinished runs of an existing store")
     p.add_argument("--force", action="store_true", help="replace an existing store")
     add_dry_run(p)
+    p.add_argument("--json", action="store_true", help="print the runs evolved as JSON (as 'landscape runs --json')")
     p.set_defaults(func=run, default_runs=1)

@@ -9,7 +9,6 @@ from pathlib import Path
 from typing import Any
 
 from analyses.cli.args import add_executor_arguments, check_output, command_line, positive, where_of
-from analyses.cli.study import check_folders
 from analyses.knockout.matched_null import NullSettings
 from analyses.replication.collect import collect
 from analyses.replication.manifest import check_report, differences, recorded_set, study_archives
@@ -19,7 +18,7 @@ from analyses.replication.report import write_replication
 from analyses.replication.study_result import replicate
 from evolve.cache import MEMORY
 from evolve.executors import Where
-from evolve.study_file import StudyFile, read_study
+from evolve.study_file import StudyFile, check_folders, read_study
 from landscape.errors import InputError
 
 

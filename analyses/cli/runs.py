@@ -10,14 +10,8 @@ from analyses.cli.args import check_stores, run_set
 from analyses.output.runs_table import reported, run_rows, runs_table
 from analyses.output.tables import incomplete_text
 from analyses.selection import open_lineage
-from evolve.lineage import Lineage
 
-__all__ = ["add_command", "print_runs", "reported", "run"]  # reported: still read from here by cli/knockout.py
-
-
-def print_runs(lineage: Lineage, runs: list[int] | None = None) -> None:
-    """Prints the table of the runs (:func:`analyses.output.runs_table.runs_table`)."""
-    print(runs_table(lineage, runs))
+__all__ = ["add_command", "reported", "run"]  # reported: still read from here by cli/knockout.py
 
 
 def run(args: argparse.Namespace) -> int:

@@ -11,13 +11,13 @@ folder; on a log or a pipe a plain line every minute replaces the bar.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from datetime import UTC, datetime
-from typing import Any, TextIO
+from typing import Any
 
-from analyses.cli.args import add_executor_arguments, positive, where_of
+from analyses.cli.args import add_executor_arguments, positive, print_json, where_of
+from analyses.evolution.study_text import study_status_dict, study_status_text
 from analyses.output.progress import progress_bar
 from evolve.archive import ArchiveInfo
 from evolve.ga import GenerationStats
@@ -25,14 +25,12 @@ from evolve.study import (
     PlannedRun,
     check_study,
     format_seconds,
-    planned_runs,
     record_digests,
     run_study,
     study_status,
 )
 from evolve.study_fields import user_modules
-from evolve.study_file import StudyFile, read_study
-from landscape.errors import InputError
+from evolve.study_file import StudyFile, check_folders, read_study
 
 _PLAIN_EVERY = 60.0
 
@@ -41,37 +39,6 @@ def _stage(value: str) -> int:
     if value not in ("1", "2"):
         raise argparse.ArgumentTypeError(f"stage {value!r}: expected 1 (the first runs of every set) or 2 (all)")
     return int(value)
-
-
-def print_status(study: StudyFile, stage: int | None, out: TextIO | None = None) -> None:
-    """The table of what each set holds and what is left, and the estimated time left (on stdout by default)."""
-    out = sys.stdout if out is None else out  # looked up now: a default bound at import outlives a redirect
-    status = study_status(study, stage=stage)
-    print(f"{study.path}: study {study.name!r}, {len(planned_runs(study, stage=stage))} runs"
-          + (f" up to stage {stage}" if stage else "") + f" of {study.ga.evaluations:,} evaluations each", file=out)
-    print(f"{'set':>5} {'archived':>9} {'planned':>8}  in progress", file=out)
-    for s in status.sets:
-        going = ", ".join(f"seed {seed} at generation {g}" for seed, g in s.in_progress) or "-"
-        print(f"{s.label:>5} {s.archived:>9} {s.planned:>8}  {going}", file=out)
-    pace = ("" if status.seconds_per_generation is None
-            else f" at {status.seconds_per_generation:.2f} s a generation (the median of the "
-                 f"{status.paced_on} run{'s' if status.paced_on != 1 else ''} archived last)")
-    if status.undigested:
-        print(f"{status.undigested} archive{'s have' if status.undigested > 1 else ' has'} no digest in "
-              f"{study.archive / 'DIGESTS'} yet (written by an older version, checked page by page): "
-              f"landscape study digest {study.path} records them", file=out)
-    if status.stage == 2:
-        print("every run archived", file=out)
-        return
-    first = status if stage == 1 else study_status(study, stage=1)
-    if status.stage == 0:
-        print(f"stage 1 not yet complete: {first.generations_left:,} generations left, about "
-              f"{format_seconds(first.seconds_left)}{pace}", file=out)
-    else:
-        print("stage 1 complete", file=out)
-    if stage != 1:
-        print(f"{'every run' if stage is None else 'up to stage 2'}: {status.generations_left:,} generations left, "
-              f"about {format_seconds(status.seconds_left)}", file=out)
 
 
 class _Progress:
@@ -134,24 +101,6 @@ def say_imports(study: StudyFile) -> None:
                   file=sys.stderr)
 
 
-def check_folders(study: StudyFile, *, write: bool) -> None:
-    """The archive and work folders are folders (or can be made), and writable for ``run``: before any run.
-
-    Raises:
-        InputError: Naming the field, the file in the way or the folder that cannot be written.
-    """
-    for key, folder in (("archive", study.archive), ("work", study.work)):
-        there = folder
-        while not there.exists() and there != there.parent:
-            there = there.parent
-        if not there.is_dir():
-            raise InputError(f"{study.path}: study.{key}: {folder} cannot be a folder: {there} is a file; move it "
-                             f"or give study.{key} another folder")
-        if write and not os.access(there, os.W_OK | os.X_OK):
-            raise InputError(f"{study.path}: study.{key}: {there} is read-only, so {folder} cannot be written; "
-                             f"make it writable or give study.{key} another folder")
-
-
 def _run(args: argparse.Namespace) -> int:
     study = read_study(args.file)
     check_folders(study, write=True)
@@ -170,14 +119,17 @@ def _run(args: argparse.Namespace) -> int:
     progress.line(f"end: {len(done)} runs archived")
     progress.close()
     print(f"{len(done)} runs archived this time")
-    print_status(study, args.stage)
+    print(study_status_text(study, args.stage))
     return 0
 
 
 def _status(args: argparse.Namespace) -> int:
     study = read_study(args.file)
     check_folders(study, write=False)
-    print_status(study, args.stage)
+    if args.json:
+        print_json(study_status_dict(study, args.stage))
+    else:
+        print(study_status_text(study, args.stage))
     return 0
 
 
@@ -205,6 +157,7 @@ def add_command(sub: Any) -> None:
     s = verbs.add_parser("status", help="what is archived, what is in progress, what is left and how long")
     s.add_argument("file", metavar="FILE", help="the study file (TOML)")
     s.add_argument("--stage", type=_stage, help="count only the runs of stage 1 (default: all)")
+    s.add_argument("--json", action="store_true", help="print JSON")
     s.set_defaults(func=_status)
     d = verbs.add_parser("digest", help="record the SHA-256 of each archive without one in DIGESTS (once checked)",
                          description="Archives written before digests existed get theirs in the archive folder's "

@@ -10,20 +10,32 @@ from landscape.registry import reported_of
 
 
 def run_rows(lineage: Lineage, runs: list[int] | None = None) -> list[dict[str, Any]]:
-    """One dict per run (of ``runs``, if given): its settings, status and final best."""
+    """One dict per run (of ``runs``, if given): its settings, status and final best.
+
+    The best's steps, halt and gait come only for a problem whose evaluations fill them (the
+    biped's), and its unit only where the problem names one.
+    """
     out = []
     for r in lineage.runs().itertuples():
         if runs is not None and r.run not in runs:
             continue
+        unit, columns = reported(lineage, [int(r.run)])
         row: dict[str, Any] = {"run": r.run, "run_set": lineage.group(r.run), "seed": r.seed, "status": r.status,
                                "generations_completed": r.generations_completed, "seconds": r.seconds,
                                "best_individual": None, "best_fitness": None}
+        if unit:
+            row["fitness_unit"] = unit
         if r.generations_completed >= 0:
             best = lineage.best(r.run)
             gait = best.gait
-            row.update(best_individual=best.id, best_fitness=best.fitness, best_steps=best.steps, best_halt=best.halt,
-                       best_alternating_touchdowns=None if gait is None else gait["alternating_touchdowns"],
-                       best_steps_upright=None if gait is None else gait["steps_upright"])
+            row.update(best_individual=best.id, best_fitness=best.fitness)
+            if "steps" in columns:
+                row["best_steps"] = best.steps
+            if "halt" in columns:
+                row["best_halt"] = best.halt
+            if "gait" in columns:
+                row.update(best_alternating_touchdowns=None if gait is None else gait["alternating_touchdowns"],
+                           best_steps_upright=None if gait is None else gait["steps_upright"])
         out.append(row)
     return out
 
@@ -56,8 +68,8 @@ def runs_table(lineage: Lineage, runs: list[int] | None = None) -> str:
         if r["best_individual"] is None:
             lines.append(head)
             continue
-        cells = {"steps": f"  {r['best_steps']:<5}", "halt": f"  {r['best_halt']:<16}",
-                 "gait": f"  {r['best_alternating_touchdowns']!s:<4} {r['best_steps_upright']}"}
+        cells = {"steps": f"  {r.get('best_steps', ''):<5}", "halt": f"  {r.get('best_halt', ''):<16}",
+                 "gait": f"  {r.get('best_alternating_touchdowns', '')!s:<4} {r.get('best_steps_upright', '')}"}
         lines.append((f"{head} {r['best_individual']:<9} {r['best_fitness']:<9.3f}"
                       + "".join(cells[c] for c in columns)).rstrip())
     return "\n".join(lines)

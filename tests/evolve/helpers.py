@@ -41,3 +41,21 @@ def count_evaluations(problem):
 
     problem.evaluate = counted
     return calls
+
+
+def tiny_study(seeds: str = "[1]") -> str:
+    """A study file of one set of a rugged problem, 12 genomes and 4 generations a run, of ``seeds``."""
+    return f"""
+[study]
+name = "tiny"
+archive = "archive"
+work = "work"
+
+[protocol]
+population = 12
+generations = 4
+
+[sets.a]
+problem = {{factory = "rugged", args = {{n_control = 8, k = 3}}}}
+seeds = {seeds}
+"""

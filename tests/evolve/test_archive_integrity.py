@@ -23,22 +23,9 @@ from evolve.study import run_study, study_status
 from evolve.study_file import read_study
 from landscape.errors import InputError
 from tests.analyses.helpers import one_line_error, run
-from tests.evolve.helpers import GA, SYNTHETIC
+from tests.evolve.helpers import GA, SYNTHETIC, tiny_study
 
-STUDY = """
-[study]
-name = "tiny"
-archive = "archive"
-work = "work"
-
-[protocol]
-population = 12
-generations = 4
-
-[sets.a]
-problem = {factory = "rugged", args = {n_control = 8, k = 3}}
-seeds = [1]
-"""
+STUDY = tiny_study()
 
 REPLICATION = Path(__file__).parents[2] / "reports" / "replication" / "archive"
 

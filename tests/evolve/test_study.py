@@ -14,25 +14,9 @@ from evolve.lineage import Lineage
 from evolve.study import archive_path, planned_runs, run_study, store_path, study_status
 from evolve.study_file import read_study
 from landscape.errors import InputError
-from tests.evolve.helpers import dump
+from tests.evolve.helpers import dump, tiny_study
 
-STUDY = """
-[study]
-name = "tiny"
-archive = "archive"
-work = "work"
-
-[protocol]
-population = 12
-generations = 4
-
-[stages]
-first = 1
-
-[sets.a]
-problem = {factory = "rugged", args = {n_control = 8, k = 3}}
-seeds = "1-2"
-
+STUDY = tiny_study('"1-2"') + """
 [sets.b]
 problem = {factory = "bypass", args = {n_control = 4}}
 seeds = [11, 12]
@@ -40,6 +24,9 @@ seeds = [11, 12]
 [sets.bt]
 transplant = "b"
 seeds = "21-22"
+
+[stages]
+first = 1
 """
 
 
