@@ -208,6 +208,42 @@ def _fidelity(args: argparse.Namespace) -> dict[str, Any]:
     return result.to_dict()
 
 
+_PART_FLAGS: dict[str, dict[str, Any]] = {
+    "simulation": {"genomes": 40, "repeats": 5, "engines": None},
+    "ga": {"population": 100, "generations": 4, "workers": None, "executors": _EXECUTORS, "ga_repeats": 3},
+    "fidelity": {"store": [], "random": 6, "per_run": 5, "passes": 2, "figure": None, "report": None,
+                 "machine": None, "from_summary": None, "candidate": []},
+    "slip": {"store": []},
+    "chaos": {"store": [], "neighbours": 8},
+    "crash": {"kills": 20, "worker_kills": 4},
+}
+"""Each part's own flags and their defaults (``None``: none); a flag given to a part not measured is refused,
+never ignored."""
+
+
+def _check_part_flags(args: argparse.Namespace) -> None:
+    """Refuses a flag of a part not measured, then gives each flag not given its default.
+
+    Raises:
+        InputError: Naming the flag and the parts it belongs to.
+    """
+    parts = ("simulation", "ga") if args.part == "all" else (args.part,)
+    for dest in sorted({d for flags in _PART_FLAGS.values() for d in flags}):
+        if getattr(args, dest) is None:
+            continue
+        owners = [p for p, flags in _PART_FLAGS.items() if dest in flags]
+        if not any(p in parts for p in owners):
+            flag = "--" + dest.replace("_", "-")
+            raise InputError(f"{flag} is a flag of --part {' or '.join(owners)}, not of --part {args.part}: drop it, "
+                             f"or give --part {owners[0]}")
+    for part in parts:
+        for dest, value in _PART_FLAGS[part].items():
+            if getattr(args, dest) is None:
+                setattr(args, dest, value)
+    if getattr(args, "workers", None) is None:
+        args.workers = min(2, max_workers())
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs the chosen parts of the benchmark; JSON has one key per part."""
     if args.from_summary is not None and args.part != "fidelity":
@@ -218,6 +254,7 @@ def run(args: argparse.Namespace) -> int:
     if args.part in ("slip", "chaos") and (args.physics or args.steps is not None):
         raise InputError(f"--part {args.part} evaluates each stored run under its own physics: drop --physics and "
                          "--steps")
+    _check_part_flags(args)
     out: dict[str, Any] = {}
     if args.part in ("all", "simulation"):
         out["simulation"] = _simulation(args)
@@ -283,31 +320,31 @@ def add_command(sub: Any) -> None:
     p.add_argument("--seed", type=seed, default=0, help="seed of the genomes and of the evolution (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON")
     s = p.add_argument_group("simulation")
-    s.add_argument("--genomes", type=count("genomes", 100_000), default=40, help="random genomes per pass (default 40)")
-    s.add_argument("--repeats", type=count("repeats", 10_000), default=5,
+    s.add_argument("--genomes", type=count("genomes", 100_000), help="random genomes per pass (default 40)")
+    s.add_argument("--repeats", type=count("repeats", 10_000),
                    help="interleaved pass pairs; medians are reported")
     s.add_argument("--engines", type=_engines, metavar="E1,E2",
                    help="measure these engines (pybullet, mujoco) on the same genomes, alternated genome by genome, "
                         "with their ratio to the first (default: only --physics's engine)")
     g = p.add_argument_group("ga")
-    g.add_argument("--population", type=count("individuals", 100_000), default=100,
+    g.add_argument("--population", type=count("individuals", 100_000),
                    help="population of the evolution (default 100)")
-    g.add_argument("--generations", type=count("generations", 100_000, minimum=0), default=4,
+    g.add_argument("--generations", type=count("generations", 100_000, minimum=0),
                    help="generations after the initial one (default 4)")
-    g.add_argument("--workers", type=workers, default=min(2, max_workers()),
+    g.add_argument("--workers", type=workers,
                    help="workers of the pool and of Dask (default 2; at most the cores, as everywhere)")
-    g.add_argument("--executors", type=_executors, default=_EXECUTORS,
+    g.add_argument("--executors", type=_executors,
                    help="comma-separated, from serial,pool,dask (default all; serial is always measured)")
-    g.add_argument("--ga-repeats", type=count("repeats", 1000), default=3,
+    g.add_argument("--ga-repeats", type=count("repeats", 1000),
                    help="timed evolutions per executor (default 3)")
     f = p.add_argument_group("fidelity")
-    f.add_argument("--store", action="append", default=[], metavar="DB",
+    f.add_argument("--store", action="append", metavar="DB",
                    help="a lineage store whose runs give evolved genomes to the mix (repeatable)")
-    f.add_argument("--random", type=count("genomes", 100_000, minimum=0), default=6,
+    f.add_argument("--random", type=count("genomes", 100_000, minimum=0),
                    help="random genomes of each run set (default 6)")
-    f.add_argument("--per-run", type=count("generations", 100_000), default=5,
+    f.add_argument("--per-run", type=count("generations", 100_000),
                    help="generations of each stored run whose best joins the mix (default 5, spread evenly)")
-    f.add_argument("--passes", type=count("passes", 1000), default=2, help="timed passes over the mix (default 2)")
+    f.add_argument("--passes", type=count("passes", 1000), help="timed passes over the mix (default 2)")
     f.add_argument("--figure", metavar="FILE", help="also draw the trade-off curve, speed against fidelity (PNG/SVG)")
     f.add_argument("--report", metavar="DIR", help="also write a report folder: README.md with both tables, the "
                    "trade-off figure, summary.json")
@@ -315,18 +352,18 @@ def add_command(sub: Any) -> None:
                    f"'{cpu_count()} cores, nothing else running')")
     f.add_argument("--from-summary", metavar="JSON", help="simulate nothing: re-render a saved report's summary.json "
                    "(with --report, --figure), keeping the command and machine its README states")
-    f.add_argument("--candidate", type=_candidate, action="append", default=[], metavar="NAME:K=V,...",
+    f.add_argument("--candidate", type=_candidate, action="append", metavar="NAME:K=V,...",
                    help="one more setting to judge, e.g. pgs-40:solver_iterations=40 (repeatable)")
     h = p.add_argument_group("chaos")
-    h.add_argument("--neighbours", type=count("steps", 10_000), default=8,
+    h.add_argument("--neighbours", type=count("steps", 10_000),
                    help="Gaussian and one-gene steps of 1e-4 around each final best, of each kind (default 8)")
     c = p.add_argument_group("crash")
-    c.add_argument("--kills", type=count("kills", 10_000), default=20,
+    c.add_argument("--kills", type=count("kills", 10_000),
                    help="SIGKILLs in turn within 30 ms of the store's first "
                    "file, within 1 s of the pool's first worker and at random moments, every other one on 2 workers; "
                    "each store taken out (rerun, --resume or --force) and compared with an unbroken run, and the "
                    "killed process's workers checked for orphans (default 20)")
-    c.add_argument("--worker-kills", type=count("kills", 10_000, minimum=0), default=4,
+    c.add_argument("--worker-kills", type=count("kills", 10_000, minimum=0),
                    help="2-worker runs whose first worker is killed "
                    "as the pool starts; each must finish on its own, identical (default 4)")
     p.set_defaults(func=run)

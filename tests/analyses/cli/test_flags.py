@@ -90,3 +90,15 @@ def test_a_resume_compares_problems_whole_and_old_physics_as_they_read(capsys, t
     code, out, _ = run(capsys, "evolve", "--db", str(old), "--resume", "--physics", "starts=1", "--physics",
                        "spinning_friction=0", "--steps", "30")
     assert code == 0 and "nothing to resume" in out
+
+
+@pytest.mark.parametrize(("argv", "said"), [
+    (("--part", "ga", "--neighbours", "3"), "--neighbours is a flag of --part chaos, not of --part ga"),
+    (("--part", "chaos", "--store", "x.db", "--genomes", "3"), "--genomes is a flag of --part simulation"),
+    (("--part", "simulation", "--kills", "2"), "--kills is a flag of --part crash"),
+    (("--part", "crash", "--store", "x.db"), "--store is a flag of --part fidelity or slip or chaos"),
+    (("--genomes", "3", "--passes", "1"), "--passes is a flag of --part fidelity, not of --part all"),
+])
+def test_a_bench_flag_of_another_part_is_refused_not_ignored(capsys, argv, said):
+    code, out, err = run(capsys, "bench", *argv)
+    assert code == 2 and one_line_error(err) and said in err and out == ""
