@@ -8,14 +8,15 @@ control edits and a positive morphology effect, the largest such effect;
 measured it, child minus child with morphology undone, when that is another event),
 ``events.csv`` and ``summary.json``. Everything is drawn from a
 :class:`~analyses.knockout.report.KnockoutReport` already computed: nothing is read from a store or
-evaluated here.
+evaluated here. :func:`write_knockout` writes what the command's flags ask of a study's result.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from analyses.knockout.figure import plot_paths
 from analyses.knockout.report import Fig5Paths, KnockoutReport
@@ -24,6 +25,11 @@ from analyses.knockout.table import write_events_csv
 from analyses.output.groups import group_of
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
+from analyses.output.staging import staged_file, staged_folder
+from landscape.errors import InputError
+
+if TYPE_CHECKING:
+    from analyses.knockout.knockout_study import KnockoutResult
 
 # Fig. 5 of the paper (section 3): set 2, generation 170 -> 171, eight point mutations, one of them
 # morphological (lower-leg radius 0.578 -> 0.8 ul).
@@ -139,3 +145,25 @@ def _why(tier: str | None) -> str:
     if tier is not None:
         return f"{tier}, the one with the largest morphology effect. {rule}"
     return f"the event asked for. {rule}"
+
+
+def write_knockout(result: KnockoutResult, *, report: str | Path | None = None, plot: str | Path | None = None,
+                   out: str | Path | None = None, command: str | None = None) -> None:
+    """Writes what is asked of a knockout study's result: its report folder, Fig. 5, the events table.
+
+    Each output is staged and appears whole only once every one is written (none, if one fails).
+
+    Raises:
+        InputError: For a report or a figure the result was run without (``report=True``, ``fig5=True``).
+    """
+    if (report is not None and result.report is None) or (plot is not None and result.fig5 is None):
+        raise InputError("the knockouts were run without their report or figure; run them with report=True, "
+                         "fig5=True")
+    with contextlib.ExitStack() as stack:
+        if report is not None and result.report is not None:
+            write_knockout_report(result.report, stack.enter_context(staged_folder(report, flag="--report")),
+                                  command=command)
+        if plot is not None and result.fig5 is not None:
+            write_fig5(result.fig5, stack.enter_context(staged_file(plot)))
+        if out is not None:
+            write_events_csv(stack.enter_context(staged_file(out)), result.events)

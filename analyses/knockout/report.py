@@ -12,7 +12,7 @@ elsewhere, with no problem and no evaluator.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
@@ -25,8 +25,9 @@ from analyses.output.settings import physics_json
 from analyses.output.tables import incomplete_text
 from evolve.cache import EvaluationCache
 from evolve.evaluator import Evaluator
-from evolve.lineage import Lineage
+from evolve.lineage import Individual, Lineage
 from landscape.errors import InputError
+from landscape.problem import Problem
 
 Selection = Literal["improvements", "mutants", "individual"]
 
@@ -72,6 +73,12 @@ def fig5_paths(event: KnockoutEvent, cache: EvaluationCache) -> Fig5Paths:
     with Lineage(event.store) as lin:
         child, parent = lin.individual(event.individual), lin.individual(event.parent1)
         problem = lin.rebuild(child.run)
+    return child_paths(event, child, parent, problem, cache)
+
+
+def child_paths(event: KnockoutEvent, child: Individual, parent: Individual, problem: Problem,
+                cache: EvaluationCache) -> Fig5Paths:
+    """:func:`fig5_paths` of a child and parent already read, on their run's problem (no store is opened)."""
     edits = edits_of(child, parent, problem.layout)
     control = sum(1 << i for i, e in enumerate(edits) if e.kind == "control")
     genomes = [("parent", parent.genome), ("child", child.genome)]
@@ -84,6 +91,41 @@ def fig5_paths(event: KnockoutEvent, cache: EvaluationCache) -> Fig5Paths:
     return Fig5Paths(event=event, paths=paths, simulated=ev.simulated,
                      title=f"{Path(event.store).name}: individual {event.individual} "
                            f"(run {event.run}, generation {event.generation})")
+
+
+@dataclass(frozen=True)
+class StoreFacts:
+    """What a knockout report states of a store besides its events.
+
+    Attributes:
+        incomplete: Its incomplete runs, in words.
+        physics: Its runs' physics, as sorted JSON texts (distinct).
+        synthetic: The names of its runs' problems without physics (distinct, sorted).
+    """
+
+    incomplete: tuple[str, ...]
+    physics: tuple[str, ...]
+    synthetic: tuple[str, ...]
+
+
+def store_facts(lineage: Lineage) -> StoreFacts:
+    """The facts of an open store."""
+    store = str(lineage.path)
+    physics: set[str] = set()
+    synthetic: set[str] = set()
+    for r in lineage.runs()["run"]:
+        text = physics_json(lineage.physics(r))
+        if text:
+            physics.add(text)
+        else:
+            synthetic.add(str(lineage.problem(r)["name"]))
+    return StoreFacts(tuple(incomplete_text(store, *x) for x in lineage.incomplete()), tuple(sorted(physics)),
+                      tuple(sorted(synthetic)))
+
+
+def _read_facts(store: str) -> StoreFacts:
+    with Lineage(store) as lin:
+        return store_facts(lin)
 
 
 @dataclass(frozen=True)
@@ -119,7 +161,8 @@ class KnockoutReport:
 
 
 def knockout_report(events: Sequence[KnockoutEvent], cache: EvaluationCache, *, selection: Selection = "improvements",
-                    focus: KnockoutEvent | None = None) -> KnockoutReport:
+                    focus: KnockoutEvent | None = None, paths: Callable[[KnockoutEvent], Fig5Paths] | None = None,
+                    facts: Mapping[str, StoreFacts] | None = None) -> KnockoutReport:
     """The report of the events: the stores read and the Fig. 5 paths evaluated (or taken from ``cache``).
 
     Args:
@@ -127,6 +170,8 @@ def knockout_report(events: Sequence[KnockoutEvent], cache: EvaluationCache, *, 
         cache: The evaluation cache (trajectories are taken from it, or simulated into it).
         selection: What the events are.
         focus: The event to draw as Fig. 5 (default :func:`analyses.knockout.study.fig5_focus`).
+        paths: An event's Fig. 5 paths (default :func:`fig5_paths` through ``cache``, which opens its store).
+        facts: Each store's facts, already read (default: each store with events is read).
 
     Raises:
         InputError: For no events.
@@ -134,23 +179,20 @@ def knockout_report(events: Sequence[KnockoutEvent], cache: EvaluationCache, *, 
     focus = focus if focus is not None else fig5_focus(events)
     if focus is None:
         raise InputError("no events to report (no run improved, or no mutant matched)")
-    fig5 = fig5_paths(focus, cache)
+    paths_of = paths or (lambda e: fig5_paths(e, cache))
+    fig5 = paths_of(focus)
     incomplete: list[str] = []
     physics: set[str] = set()
     synthetic: set[str] = set()
     for store in sorted({e.store for e in events}):
-        with Lineage(store) as lin:
-            incomplete += [incomplete_text(store, *x) for x in lin.incomplete()]
-            for r in lin.runs()["run"]:
-                text = physics_json(lin.physics(r))
-                if text:
-                    physics.add(text)
-                else:
-                    synthetic.add(str(lin.problem(r)["name"]))
+        f = facts[store] if facts is not None else _read_facts(store)
+        incomplete += f.incomplete
+        physics.update(f.physics)
+        synthetic.update(f.synthetic)
     top = tuple(sorted(events, key=lambda e: e.knockout.paper_morphology_contribution, reverse=True)[:TOP_EVENTS])
     choice = fig5_choice(events)
     return KnockoutReport(
         events=tuple(events), selection=selection, summaries=tuple(summarize(events)), focus=focus,
         tier=choice[1] if choice is not None and choice[0] is focus else None, fig5=fig5, top=top,
-        paper_style=fig5_paths(top[0], cache) if top[0] is not focus else None,
+        paper_style=paths_of(top[0]) if top[0] is not focus else None,
         incomplete=tuple(incomplete), physics=tuple(sorted(physics)), synthetic=tuple(sorted(synthetic)))

@@ -10,7 +10,7 @@ in the evaluation cache, and only the missing ones are simulated, on any executo
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
@@ -97,58 +97,108 @@ def edits_of(child: Individual, parent: Individual, layout: GenomeLayout) -> lis
     return edits
 
 
-def knockout_events(lineage: Lineage, ids: Sequence[int], evaluator_for: Callable[[Any], Evaluator], *,
-                    max_subset_edits: int = 10, tol: float = 1e-9) -> list[KnockoutEvent]:
-    """Knocks out each child against its parent; genomes are evaluated in one batch per problem.
+@dataclass(frozen=True)
+class Child:
+    """A child to knock out and what its knockout needs of its store, read once.
 
-    Args:
-        lineage: The store.
-        ids: The children (mutants or crossover children).
-        evaluator_for: The cached evaluator of a problem (called once per distinct problem).
-        max_subset_edits: Children with at most this many edits get every subset evaluated.
-        tol: Interactions no larger than this count as none in the labels.
+    Attributes:
+        store: The lineage store.
+        child: The child.
+        parent: Its first parent, knocked against.
+        problem: Its run's problem, rebuilt (one object a run).
+        description: Its run's problem as stored (children of equal descriptions share an evaluator).
+        current: Whether its run's evaluations were made under today's versions (only then do the
+            logged ones stand in for simulations).
+        group: Its run set (for a problem other than the biped, the problem's name).
+    """
+
+    store: str
+    child: Individual
+    parent: Individual
+    problem: Any = field(repr=False)
+    description: dict[str, Any] = field(repr=False)
+    current: bool
+    group: int | str
+
+    def edits(self) -> list[Edit]:
+        """Its edits over its parent (:func:`edits_of`)."""
+        return edits_of(self.child, self.parent, self.problem.layout)
+
+
+def read_children(lineage: Lineage, ids: Sequence[int]) -> list[Child]:
+    """The children and what their knockouts need, read from the store (each run's problem rebuilt once).
 
     Raises:
-        InputError: For an unknown id, an initial individual, or an inconsistent log.
+        InputError: For an unknown id or an initial individual.
     """
-    problems: dict[int, Any] = {}  # run -> its problem, rebuilt once
-    jobs = []
+    runs: dict[int, tuple[Any, dict[str, Any], bool, int | str]] = {}
+    now = fitness_identity()
+    out = []
     for i in ids:
         child = lineage.individual(i)
         if child.parent1 is None:
             raise InputError(f"individual {i} is from the initial population; it has no parent to knock out against")
         parent = lineage.individual(child.parent1)
-        if child.run not in problems:
-            problems[child.run] = lineage.rebuild(child.run)
-        edits = edits_of(child, parent, problems[child.run].layout)
-        jobs.append((child, parent, edits, plan(edits, max_subset_edits=max_subset_edits)))
+        if child.run not in runs:
+            runs[child.run] = (lineage.rebuild(child.run), lineage.problem(child.run),
+                               fitness_identity(lineage.versions(child.run)) == now, lineage.group(child.run))
+        problem, description, current, group = runs[child.run]
+        out.append(Child(str(lineage.path), child, parent, problem, description, current, group))
+    return out
+
+
+def knock(children: Sequence[Child], evaluator_for: Callable[[Any], Evaluator], *, max_subset_edits: int = 10,
+          tol: float = 1e-9) -> list[KnockoutEvent]:
+    """Knocks out each child against its parent; genomes are evaluated in one batch per problem.
+
+    Args:
+        children: The children (:func:`read_children`).
+        evaluator_for: The cached evaluator of a problem (called once per distinct problem).
+        max_subset_edits: Children with at most this many edits get every subset evaluated.
+        tol: Interactions no larger than this count as none in the labels.
+
+    Raises:
+        InputError: For an inconsistent log.
+    """
+    jobs = []
+    for c in children:
+        edits = c.edits()
+        jobs.append((c, edits, plan(edits, max_subset_edits=max_subset_edits)))
     groups: list[tuple[dict[str, Any], Any, list[int]]] = []  # one per distinct problem description
-    for j, (child, _, _, _) in enumerate(jobs):
-        description = lineage.problem(child.run)
-        group = next((g for g in groups if g[0] == description), None)
+    for j, (c, _, _) in enumerate(jobs):
+        group = next((g for g in groups if g[0] == c.description), None)
         if group is None:
-            group = (description, problems[child.run], [])
+            group = (c.description, c.problem, [])
             groups.append(group)
         group[2].append(j)
     fitness: dict[int, dict[int, float]] = {}
-    now = fitness_identity()
     for _, problem, members in groups:
         ev = evaluator_for(problem)
-        same = [j for j in members if fitness_identity(lineage.versions(jobs[j][0].run)) == now]
+        same = [jobs[j][0] for j in members if jobs[j][0].current]
         # a logged evaluation stands in for a simulation only under the versions it was made with
-        ev.seed([g for j in same for g in (jobs[j][0].genome, jobs[j][1].genome)],
-                [e for j in same for e in (jobs[j][0].evaluation, jobs[j][1].evaluation)])
-        wanted = [(j, m) for j in members for m in jobs[j][3]]
-        results = ev.evaluate([apply(jobs[j][1].genome, jobs[j][2], m) for j, m in wanted])
+        ev.seed([g for c in same for g in (c.child.genome, c.parent.genome)],
+                [e for c in same for e in (c.child.evaluation, c.parent.evaluation)])
+        wanted = [(j, m) for j in members for m in jobs[j][2]]
+        results = ev.evaluate([apply(jobs[j][0].parent.genome, jobs[j][1], m) for j, m in wanted])
         for (j, m), e in zip(wanted, results, strict=True):
             fitness.setdefault(j, {})[m] = e.fitness
     out = []
-    for j, (child, parent, edits, _) in enumerate(jobs):
-        k = decompose(edits, fitness[j], tol=tol)
-        out.append(KnockoutEvent(store=str(lineage.path), run_set=lineage.group(child.run),
-                                 run=child.run, generation=child.generation, individual=child.id,
-                                 origin=child.origin, parent1=parent.id, parent2=child.parent2, knockout=k))
+    for j, (c, edits, _) in enumerate(jobs):
+        child, parent = c.child, c.parent
+        out.append(KnockoutEvent(store=c.store, run_set=c.group, run=child.run, generation=child.generation,
+                                 individual=child.id, origin=child.origin, parent1=parent.id, parent2=child.parent2,
+                                 knockout=decompose(edits, fitness[j], tol=tol)))
     return out
+
+
+def knockout_events(lineage: Lineage, ids: Sequence[int], evaluator_for: Callable[[Any], Evaluator], *,
+                    max_subset_edits: int = 10, tol: float = 1e-9) -> list[KnockoutEvent]:
+    """Knocks out each child of the store against its parent (:func:`read_children`, then :func:`knock`).
+
+    Raises:
+        InputError: For an unknown id, an initial individual, or an inconsistent log.
+    """
+    return knock(read_children(lineage, ids), evaluator_for, max_subset_edits=max_subset_edits, tol=tol)
 
 
 @dataclass(frozen=True)

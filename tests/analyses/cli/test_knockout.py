@@ -124,3 +124,15 @@ def test_report_and_plot_of_the_most_fig5_like_event(capsys, store, tmp_path):
     (with_paths,) = c._con.execute("SELECT COUNT(*) FROM evaluations WHERE trajectory IS NOT NULL").fetchone()
     c.close()
     assert with_paths >= 2
+
+
+def test_dry_run_prints_the_studys_plan_and_writes_nothing(capsys, synthetic_store, tmp_path):
+    outputs = ["--cache", str(tmp_path / "c.db"), "--report", str(tmp_path / "r"), "--plot", str(tmp_path / "f.png"),
+               "--out", str(tmp_path / "e.csv")]
+    code, out, err = run(capsys, "knockout", str(synthetic_store), "--mutants", "--workers", "1", "--dry-run",
+                         *outputs)
+    assert code == 0 and out == "" and not list(tmp_path.iterdir())
+    (line,) = [x for x in err.splitlines() if x.startswith("landscape knockout: plan: at most ")]
+    planned = int(line.removeprefix("landscape knockout: plan: at most ").split()[0].replace(",", ""))
+    code, out, _ = run(capsys, "knockout", str(synthetic_store), "--mutants", "--workers", "1", "--json", *outputs)
+    assert code == 0 and planned == sum(e["evaluations"] for e in json.loads(out)["events"])  # every subset counted
