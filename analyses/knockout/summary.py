@@ -53,14 +53,11 @@ def summary_line(s: dict[str, Any], *, unit: str = "ul") -> str:
 
 
 def knockout_lines(result: KnockoutResult) -> list[str]:
-    """The result in words: one child's knockout, or one line a run set.
-
-    The fitness unit is stated when the stores share one, on the first run set's line.
-    """
+    """The result in words: one child's knockout, or one line a run set (the unit stated if the stores share one)."""
     if result.settings.individual is not None:
         return event_lines(result.events[0])
     unit = result.units[0] if len(result.units) == 1 else ""
-    return [summary_line(s.__dict__, unit=unit if i == 0 else "") for i, s in enumerate(summarize(result.events))]
+    return [summary_line(s.__dict__, unit=unit) for s in summarize(result.events)]
 
 
 def cache_lines(result: KnockoutResult) -> list[str]:
