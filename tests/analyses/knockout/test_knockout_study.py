@@ -87,3 +87,14 @@ def test_the_studys_refusals(stores, tmp_path):
     assert all(not s.children for s in empty.stores)
     with pytest.raises(InputError, match="no events to plot or report"):
         empty.run(Where(workers=1), cache=MEMORY, fig5=True)
+
+
+def test_the_command_plans_with_dry_run_and_writes_nothing(stores, tmp_path, capsys):
+    from tests.analyses.helpers import run
+
+    outputs = ["--cache", str(tmp_path / "c.db"), "--report", str(tmp_path / "r"), "--out", str(tmp_path / "e.csv")]
+    code, out, err = run(capsys, "knockout", *stores, "--improvements", "--workers", "1", "--dry-run", *outputs)
+    study = KnockoutStudy.read(stores, KnockoutSettings())
+    expected = study.plan(Where(workers=1)).evaluations
+    assert code == 0 and out == "" and not list(tmp_path.iterdir())
+    assert f"landscape knockout: plan: at most {expected:,} evaluations" in err and expected > 0
