@@ -23,6 +23,7 @@ from evolve.lineage import Individual, Lineage
 from evolve.provenance import fitness_identity
 from landscape.errors import InputError
 from landscape.genome import GenomeLayout
+from landscape.problem import Problem
 
 
 def improvements(lineage: Lineage, run_set: int | None = None) -> list[int]:
@@ -115,7 +116,7 @@ class Child:
     store: str
     child: Individual
     parent: Individual
-    problem: Any = field(repr=False)
+    problem: Problem = field(repr=False)
     description: dict[str, Any] = field(repr=False)
     current: bool
     group: int | str
@@ -131,7 +132,7 @@ def read_children(lineage: Lineage, ids: Sequence[int]) -> list[Child]:
     Raises:
         InputError: For an unknown id or an initial individual.
     """
-    runs: dict[int, tuple[Any, dict[str, Any], bool, int | str]] = {}
+    runs: dict[int, tuple[Problem, dict[str, Any], bool, int | str]] = {}
     now = fitness_identity()
     out = []
     for i in ids:
