@@ -7,7 +7,9 @@ Modules: :mod:`~analyses.bypass.align` (B's hidden neurons relabelled to A's),
 :mod:`~analyses.bypass.verdict` (the verdict, the difference and its interval over replicates),
 :mod:`~analyses.bypass.detector` (barriers over replicates, and the verdict),
 :mod:`~analyses.bypass.power` (detection and false-bypass rates against the budget, on the bypass
-family), :mod:`~analyses.bypass.pairs` (many pairs) and :mod:`~analyses.bypass.figure`; one verdict a run
+family), :mod:`~analyses.bypass.pairs` (many pairs) and :mod:`~analyses.bypass.figure`; the studies of
+``landscape bypass`` (:mod:`~analyses.bypass.bypass_study`) and ``bypass-power``
+(:mod:`~analyses.bypass.power_study`, earlier curves collected: :mod:`~analyses.bypass.power_cases`); one verdict a run
 set (``landscape test-bypass``, issue 29): :mod:`~analyses.bypass.run_set_pairs` (its pairs from stores),
 :mod:`~analyses.bypass.share` (the share holding a bypass at a joint confidence),
 :mod:`~analyses.bypass.run_set_plan` (settings and plan), :mod:`~analyses.bypass.run_set_test` (run),
@@ -18,6 +20,11 @@ from analyses.output.lazy import lazy_exports
 
 _WHERE = {
     "DETECTORS": "power",
+    "BypassSettings": "bypass_study",
+    "BypassStudy": "bypass_study",
+    "PowerSettings": "power_study",
+    "PowerStudy": "power_study",
+    "read_cases": "power_cases",
     "BypassTestSettings": "run_set_plan",
     "ShareBound": "share",
     "plan_bypass_test": "run_set_plan",

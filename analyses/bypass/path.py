@@ -53,7 +53,9 @@ class PathSettings:
     """How a path is searched for.
 
     Attributes:
-        budget: Evaluations at most, the straight path's included.
+        budget: Evaluations at most, the straight path's included. The default, ``landscape bypass``'s,
+            is above the 790 at which the power curve validated the body search at 3 replicates
+            (:data:`analyses.bypass.power.VALIDATED`), where it was right in 20 of 20 seeds.
         pivots: Interior pivots of the starting path.
         max_pivots: Interior pivots at most, after insertions.
         density: Profile points inside each segment.
@@ -63,7 +65,7 @@ class PathSettings:
         insert_every: Proposals between pivot insertions.
     """
 
-    budget: int = 2000
+    budget: int = 1000
     pivots: int = 3
     max_pivots: int = 12
     density: int = 4

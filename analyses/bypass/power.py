@@ -52,8 +52,13 @@ class DetectorSpec:
     replicates: int
 
 
-DETECTORS = {"old": DetectorSpec("old", "random", "median", 5), "new": DetectorSpec("new", "body", "best", 3),
-             "follow": DetectorSpec("follow", "follow", "best", 3)}
+VALIDATED_REPLICATES = {"body": 3, "random": 5, "follow": 3}
+"""Path searches a space at which the power curve ran each search: its detectors' replicates, and what
+``landscape bypass --replicates`` is by default for the search (a validated budget holds at these)."""
+
+DETECTORS = {"old": DetectorSpec("old", "random", "median", VALIDATED_REPLICATES["random"]),
+             "new": DetectorSpec("new", "body", "best", VALIDATED_REPLICATES["body"]),
+             "follow": DetectorSpec("follow", "follow", "best", VALIDATED_REPLICATES["follow"])}
 """The detectors the power curve compares."""
 
 DEFAULT_KINDS = ("ridge", "control", "none")
@@ -86,8 +91,6 @@ CHAOTIC_LOCI = 3
 
 LANDSCAPES = ("smooth", "chaotic")
 """What a validated budget is read from: the smooth family, or its chaotic twin."""
-
-VALIDATED_REPLICATES = {"body": 3, "random": 5, "follow": 3}
 
 MEASURED_RIGHT = {
     3: {290: (0, 20), 790: (20, 20), 1623: (20, 20), 3290: (20, 20)},
@@ -303,7 +306,8 @@ class PowerPoint:
     max_evaluations: int
 
 
-def _share(k: int, n: int) -> tuple[float | None, tuple[float, float] | None]:
+def rate_interval(k: int, n: int) -> tuple[float | None, tuple[float, float] | None]:
+    """``k`` of ``n`` as a share and its 95 % Clopper-Pearson interval (``None``, ``None`` for no trial)."""
     if n == 0:
         return None, None
     ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="exact")
@@ -317,8 +321,8 @@ def summarise(trials: Sequence[Trial]) -> list[PowerPoint]:
         mine = [t for t in trials if (t.detector, t.budget) == (detector, budget)]
         ridge = [t for t in mine if t.kind == "ridge"]
         others = [t for t in mine if t.kind != "ridge"]
-        detection, d_ci = _share(sum(t.right for t in ridge), len(ridge))
-        false, f_ci = _share(sum(t.verdict == BypassVerdict.BYPASS for t in others), len(others))
+        detection, d_ci = rate_interval(sum(t.right for t in ridge), len(ridge))
+        false, f_ci = rate_interval(sum(t.verdict == BypassVerdict.BYPASS for t in others), len(others))
         right = {k: float(np.mean([t.right for t in mine if t.kind == k])) for k in KINDS
                  if any(t.kind == k for t in mine)}
         points.append(PowerPoint(detector, budget, len({t.seed for t in mine}), detection, d_ci, false, f_ci, right,
@@ -367,6 +371,20 @@ def family_problem(family: dict[str, Any], kind: str, seed: int) -> Any:
     return rebuild({"factory": "bypass_family", "args": {**family, "kind": kind, "seed": seed}})
 
 
+def check_request(detectors: Sequence[str], kinds: Sequence[str], seeds: Sequence[int], budgets: Sequence[int]) -> None:
+    """Refuses an unknown detector or kind, and a curve of no seed, budget, detector or kind.
+
+    Raises:
+        InputError: Naming the first unknown name, or what is missing.
+    """
+    unknown = [d for d in detectors if d not in DETECTORS] + [k for k in kinds if k not in KINDS]
+    if unknown:
+        raise InputError(f"unknown detector or kind {unknown[0]!r}; detectors: {', '.join(DETECTORS)}; kinds: "
+                         f"{', '.join(KINDS)}")
+    if not seeds or not budgets or not detectors or not kinds:
+        raise InputError("the power curve needs at least one seed, budget, detector and kind")
+
+
 def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequence[int],
                 detectors: Sequence[str] = ("old", "new"), kinds: Sequence[str] = DEFAULT_KINDS,
                 progress: Callable[[Trial], None] | None = None, starts: int | None = None,
@@ -387,12 +405,7 @@ def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequen
     Raises:
         InputError: On an unknown detector or kind, no seed or budget, or a budget too small.
     """
-    unknown = [d for d in detectors if d not in DETECTORS] + [k for k in kinds if k not in KINDS]
-    if unknown:
-        raise InputError(f"unknown detector or kind {unknown[0]!r}; detectors: {', '.join(DETECTORS)}; kinds: "
-                         f"{', '.join(KINDS)}")
-    if not seeds or not budgets or not detectors or not kinds:
-        raise InputError("the power curve needs at least one seed, budget, detector and kind")
+    check_request(detectors, kinds, seeds, budgets)
     plans = {(d, b): path_budget(b, DETECTORS[d]) for d in detectors for b in budgets}  # refuse before any trial
     problems = {(k, s): family_problem(family, k, s) for k in kinds for s in seeds}
     trials = []
@@ -417,67 +430,3 @@ def power_curve(family: dict[str, Any], *, seeds: Sequence[int], budgets: Sequen
                     progress(trial)
     extra = {k: v for k, v in (("starts", starts), ("measure_starts", measure_starts)) if v is not None}
     return PowerCurve(dict(family) | extra, tuple(trials), tuple(summarise(trials)))
-
-
-def family_label(family: dict[str, Any]) -> str:
-    """The family's arguments as a command line gives them (``defaults`` for none)."""
-    return ",".join(f"{k}={v}" for k, v in family.items()) or "defaults"
-
-
-def case_rows(curves: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Per family, kind, detector and budget of some power curves (``power.json`` contents): the rate that matters.
-
-    On the bypass kind it is the detection rate (right verdicts); on a twin the false-bypass rate.
-    Each row has its 95 % Clopper-Pearson interval, the seeds, and the evaluations a detection
-    (mean and most).
-
-    Raises:
-        InputError: For a curve without trials.
-    """
-    rows = []
-    for curve in curves:
-        trials = curve.get("trials")
-        if not trials:
-            raise InputError("a power curve without trials: give the power.json that bypass-power --out wrote")
-        case = family_label(curve["family"])
-        for key in sorted({(t["kind"], t["detector"], t["budget"]) for t in trials}, key=lambda k: (KINDS.index(k[0]),
-                                                                                                     k[1], k[2])):
-            mine = [t for t in trials if (t["kind"], t["detector"], t["budget"]) == key]
-            hits = sum(t["right"] if key[0] == "ridge" else t["verdict"] == BypassVerdict.BYPASS for t in mine)
-            rate, ci = _share(hits, len(mine))
-            assert rate is not None and ci is not None
-            rows.append({"case": case, "kind": key[0], "detector": key[1], "budget": key[2], "n": len(mine),
-                         "rate": rate, "low": ci[0], "high": ci[1],
-                         "mean_evaluations": float(np.mean([t["evaluations"] for t in mine])),
-                         "max_evaluations": int(max(t["evaluations"] for t in mine))})
-    return rows
-
-
-def pool_curves(curves: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Power curves (``power.json`` contents) of one family pooled: one curve a family, its trials together.
-
-    A long curve may be run in pieces (detectors, budgets or seeds in separate commands); pooled,
-    each detector, budget, kind and seed counts once (the first curve's trial where two hold it:
-    the same seed and settings give the same bits). Curves keep their first appearance's order.
-
-    Raises:
-        InputError: For a curve without trials.
-    """
-    pooled: dict[str, dict[str, Any]] = {}
-    for curve in curves:
-        trials = curve.get("trials")
-        if not trials:
-            raise InputError("a power curve without trials: give the power.json that bypass-power --out wrote")
-        case = family_label(curve["family"])
-        into = pooled.setdefault(case, {"family": curve["family"], "trials": [], "seen": set()})
-        for t in trials:
-            key = (t["detector"], t["budget"], t["kind"], t["seed"])
-            if key not in into["seen"]:
-                into["seen"].add(key)
-                into["trials"].append(t)
-    return [{"family": c["family"], "trials": c["trials"]} for c in pooled.values()]
-
-
-def curve_points(curve: dict[str, Any]) -> list[PowerPoint]:
-    """The power points of a curve read back from JSON (``power.json`` or :func:`pool_curves`)."""
-    return summarise([Trial(**t) for t in curve["trials"]])

@@ -16,19 +16,19 @@ from dataclasses import dataclass, field, replace
 
 from analyses.budget.counts import detection_evaluations
 from analyses.budget.plan import Part, Plan, time_overhead, time_problem, workers_of
-from analyses.bypass.detector import SEARCHES, check_quantile, detect
+from analyses.bypass.bypass_study import detection_trial
+from analyses.bypass.detector import SEARCHES, check_quantile
 from analyses.bypass.path import PathSettings
 from analyses.bypass.power import FALSE_MAX, budget_warning, detection_rate, validated_budget
 from analyses.bypass.run_set_pairs import PairChoice, RunSet, read_run_sets
 from analyses.output.progress import duration_text
 from analyses.walks.smoothing import smoothed
-from evolve.evaluator import Evaluator
 from evolve.executors import Where
 from landscape.bounds import MAX_STARTS
 from landscape.errors import InputError
 from landscape.problem import Problem
 
-FALLBACK_BUDGET = 1000
+FALLBACK_BUDGET = PathSettings.budget
 """The budget a path where the power curve validated none for the search and body (``landscape bypass``'s default)."""
 
 
@@ -206,20 +206,11 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
     return BypassTestPlan(s, tuple(plans), _advice(plans, s, where, counted, overhead), cut)
 
 
-TRIAL_BUDGET = 200
-"""Evaluations a path, at most, of the trial detection that times the detector's own work (on a free stand-in)."""
-
-
 def _overhead(plans: Sequence[RunSetPlan], s: BypassTestSettings) -> float:
     """Seconds of the detector's own work an evaluation: one small detection of the first pair on a free problem."""
     first = next(p for p in plans if p.pairs)
     pair = first.pairs[0]
-
-    def trial(free: Problem) -> int:
-        with Evaluator(free) as ev:
-            return detect(ev, pair.a.genome, pair.b.genome, replicates=1, search=s.search, seed=s.seed,
-                          settings=PathSettings(budget=min(first.budget, TRIAL_BUDGET))).evaluations
-
+    trial = detection_trial(pair.a.genome, pair.b.genome, s.search, first.budget, s.seed)
     return time_overhead(Part(first.searched, 1, None, trial))
 
 

@@ -94,7 +94,7 @@ def test_the_share_of_bypasses_none_of_n_verdicts_leaves_possible():
 
 
 def test_case_rows_give_detection_on_the_bypass_and_false_bypass_on_the_twins():
-    from analyses.bypass.power import case_rows, family_label
+    from analyses.bypass.power_cases import case_rows, family_label
 
     trials = [_trial("follow", 20000, "ridge", s, s < 9) for s in range(10)]
     trials += [_trial("follow", 20000, "split", s, s != 0, verdict="bypass" if s == 0 else None) for s in range(10)]
@@ -116,7 +116,7 @@ def test_the_follow_search_is_warned_of_below_its_share_of_20000():
 
 
 def test_curves_run_in_pieces_are_pooled_by_family_each_trial_once():
-    from analyses.bypass.power import curve_points, family_label, pool_curves
+    from analyses.bypass.power_cases import curve_points, family_label, pool_curves
 
     def trial(seed, budget, right=True):
         return {"detector": "follow", "budget": budget, "kind": "ridge", "seed": seed,

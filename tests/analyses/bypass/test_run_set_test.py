@@ -95,12 +95,14 @@ def test_the_detector_s_own_work_is_timed_on_a_free_problem(stores, monkeypatch)
 
     plans = plan_bypass_test([str(stores["ridge"])], FAST, timed=False).run_sets
     seen = []
-    real = study.detect
+    import analyses.bypass.bypass_study as trial  # the trial detection, shared with landscape bypass's plan
+
+    real = trial.detect
 
     def spy(ev, *args, **kwargs):
         seen.append(ev.problem)
         return real(ev, *args, **kwargs)
 
-    monkeypatch.setattr(study, "detect", spy)
+    monkeypatch.setattr(trial, "detect", spy)
     overhead = study._overhead(plans, FAST)
     assert overhead > 0 and len(seen) == 1 and isinstance(seen[0], FreeProblem)

@@ -152,13 +152,36 @@ def test_a_cache_makes_a_second_run_identical_and_a_failed_run_leaves_no_folder(
                        "--out", str(tmp_path / "never"))
     assert code == 2 and one_line_error(err) and not (tmp_path / "never").exists()
 
-    import analyses.bypass.pairs as pairs
+    from analyses.output.report_folder import ReportFolder
 
-    def fail(found):
+    def fail(*_args, **_kwargs):
         raise RuntimeError("the test stops here")
 
-    monkeypatch.setattr(pairs, "pairs_test", fail)
+    monkeypatch.setattr(ReportFolder, "write_json", fail)  # the figures are written, summary.json fails
     with pytest.raises(RuntimeError):
         main(["bypass", str(store), "--pair", "0,5", "--replicates", "1", "--budget", "300",
               "--out", str(tmp_path / "half")])
     assert not (tmp_path / "half").exists() and not list(tmp_path.glob(".half.*"))
+
+
+def test_settings_come_from_one_dataclass_and_dry_run_stops_after_the_plan(capsys, store, tmp_path):
+    from analyses.bypass.bypass_study import BypassSettings
+    from analyses.cli.main import build_parser
+    from analyses.cli.settings import settings_of
+
+    args = build_parser().parse_args(["bypass", str(store), "--pair", "0,5"])
+    assert settings_of(BypassSettings, args) == BypassSettings()  # no flag: the dataclass's defaults, all of them
+    args = build_parser().parse_args(["bypass", str(store), "--pair", "0,5", "--budget", "400", "--no-align",
+                                      "--search", "random", "--alpha", "0.1"])
+    assert settings_of(BypassSettings, args) == BypassSettings(budget=400, align=False, search="random", alpha=0.1)
+    help_text = build_parser()._subparsers._group_actions[0].choices["bypass"].format_help()
+    assert f"(default {BypassSettings.budget};" in help_text and "3 body, 5 random, 3 follow" in " ".join(
+        help_text.split())
+    out_dir, cache = tmp_path / "never", tmp_path / "c.db"
+    code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--final-bests", "--dry-run", "--workers", "1",
+                         "--out", str(out_dir), "--cache", str(cache))
+    assert code == 0 and out == "" and not list(tmp_path.iterdir())  # nothing run, nothing written
+    from analyses.budget.counts import detection_evaluations
+
+    each = sum(detection_evaluations(1000, 3))  # 3 searches a space of 1000 evaluations, and the profiles
+    assert f"landscape bypass: plan: about {4 * each:,} evaluations" in err and "below 5 pairs" in err

@@ -82,7 +82,7 @@ def test_collect_puts_earlier_runs_in_one_table_and_draws_each_case_at_its_large
     assert (tmp_path / "cases" / "cases.png").stat().st_size > 0
     assert (tmp_path / "cases" / "curves.png").stat().st_size > 0  # bend=0.3 was measured at two budgets
 
-    from analyses.cli.bypass_power import largest_budgets
+    from analyses.bypass.power_cases import largest_budgets
 
     data = json.loads((tmp_path / "cases" / "cases.json").read_text())["rows"]
     drawn = largest_budgets(data)
@@ -90,3 +90,23 @@ def test_collect_puts_earlier_runs_in_one_table_and_draws_each_case_at_its_large
         ("bend=0.3", "control", 20000), ("bend=0.3", "ridge", 20000), ("defaults", "ridge", 20000)]
     code, _, err = run(capsys, "bypass-power", "--collect", str(tmp_path / "nowhere"), "--out", str(tmp_path / "no"))
     assert code == 2 and one_line_error(err) and "no power.json" in err and not (tmp_path / "no").exists()
+
+
+def test_settings_come_from_one_dataclass_and_dry_run_stops_after_the_plan(capsys, tmp_path):
+    from analyses.bypass.power_study import PowerSettings
+    from analyses.cli.main import build_parser
+    from analyses.cli.settings import settings_of
+
+    assert settings_of(PowerSettings, build_parser().parse_args(["bypass-power"])) == PowerSettings()
+    args = build_parser().parse_args(["bypass-power", "--family", SMALL, "--detector", "new", "--budgets", "3000"])
+    assert settings_of(PowerSettings, args) == PowerSettings(family={"n_control": 16, "n_morphology": 2,
+                                                                     "peak_width": 0.3}, detectors=("new",),
+                                                             budgets=(3000,))
+    help_text = " ".join(build_parser()._subparsers._group_actions[0].choices["bypass-power"].format_help().split())
+    assert "(default 20, at most 1,000)" in help_text and "(default 2000,5000,10000,20000)" in help_text
+    out = tmp_path / "never"
+    code, text, err = run(capsys, "bypass-power", "--family", SMALL, "--seeds", "2", "--budgets", "4000",
+                          "--detector", "new", "--out", str(out), "--dry-run")
+    assert code == 0 and text == "" and "landscape bypass-power: plan: about" in err and not out.exists()
+    code, text, _ = run(capsys, "bypass-power", "--collect", str(tmp_path), "--dry-run")
+    assert code == 2  # the folders are read (and refused) before a dry run stops
