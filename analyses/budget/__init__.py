@@ -11,11 +11,12 @@ what each line means and where each number comes from.
 - :mod:`.plan`: ``Part``, ``Plan``, ``time_problem``, ``make_plan``, ``render``, ``advise``;
 - :mod:`.power`: ``pairs_warning``, ``groups_warning``, ``least_pairs``, ``least_group``;
 - :mod:`.counts`: ``walk_evaluations``, ``detection_evaluations``, ``lon_evaluations``,
-  ``knockout_evaluations``, ``ga_evaluations``;
-- :mod:`.studies`: ``advise_knockout``, ``advise_landscape_report``,
-  ``advise_network_report``, ``check_moves`` (the walks, the evolution, a LON sample and a plane plan
-  themselves: :meth:`analyses.walks.walks_study.WalksStudy.plan`, :mod:`analyses.evolution.plan`,
-  :meth:`analyses.lon.sampling.LonSampling.plan`, :meth:`analyses.projection.plane_study.PlaneStudy.plan`).
+  ``knockout_evaluations``, ``ga_evaluations``, ``smoothing_evaluations``;
+- :mod:`.studies`: ``advise_knockout`` (the walks, the evolution, a LON sample, a plane and the two
+  reports plan themselves: :meth:`analyses.walks.walks_study.WalksStudy.plan`, :mod:`analyses.evolution.plan`,
+  :meth:`analyses.lon.sampling.LonSampling.plan`, :meth:`analyses.projection.plane_study.PlaneStudy.plan`,
+  :meth:`analyses.report.landscape_study.LandscapeReportStudy.plan`,
+  :meth:`analyses.report.networks.NetworkReportStudy.plan`).
 """
 
 from analyses.output.lazy import lazy_exports
@@ -27,9 +28,8 @@ _WHERE = {
     "FreeProblem": "free",
     **dict.fromkeys(("ALPHA", "pairs_warning", "groups_warning", "least_pairs", "least_group"), "power"),
     **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "knockout_evaluations",
-                     "ga_evaluations"), "counts"),
-    **dict.fromkeys(("advise_knockout", "advise_landscape_report", "advise_network_report",
-                     "check_moves"), "studies"),
+                     "ga_evaluations", "smoothing_evaluations"), "counts"),
+    "advise_knockout": "studies",
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

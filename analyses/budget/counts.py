@@ -82,3 +82,8 @@ def ga_evaluations(generations: int, population: int, elites: int, done: int) ->
     Clones take the run's evaluation, so a run simulates at most that.
     """
     return (population if done < 0 else 0) + (generations - max(done, 0)) * (population - elites)
+
+
+def smoothing_evaluations(genomes: int, neighbours: int, starts: Sequence[int]) -> int:
+    """A smoothing study's: each genome and its neighbours under each K, an evaluation over K starts counted K."""
+    return genomes * (neighbours + 1) * sum(sorted(set(starts)))

@@ -19,29 +19,25 @@ from analyses.cli.args import (
     where_of,
 )
 from analyses.cli.bounds import count, seed
-from analyses.cli.settings import add_dry_run
+from analyses.cli.settings import add_dry_run, add_setting, print_plan, settings_of
 from analyses.output.staging import staged_folder
-from landscape.errors import InputError
+from analyses.report.landscape_study import LandscapeSettings
+
+S = LandscapeSettings
 
 
 def run(args: argparse.Namespace) -> int:
     """Writes the landscape report of the stores into ``--out``."""
     from analyses.report.landscape import write_landscape_report
-    from analyses.report.landscape_study import LandscapeSettings, study_landscape
+    from analyses.report.landscape_study import LandscapeReportStudy
 
     check_stores(args.db, run_set=args.run_set)
     check_output(args.out, directory=True)
     check_cache(args.cache)
-    if args.budget < 1:
-        raise InputError(f"--budget {args.budget}: expected at least 1 evaluation a path")
-    settings = LandscapeSettings(walks=args.walks, length=args.length, ridge_sigma=args.ridge_sigma, grid=args.grid,
-                                 budget=args.budget, replicates=args.replicates, improvements=args.improvements,
-                                 seed=args.seed, batch=max(1, args.workers if args.dask_workers is None
-                                                           else args.dask_workers),
-                                 starts=args.starts, choose=args.choose or ())
-    from analyses.budget import advise_landscape_report
-
-    advise_landscape_report(args.db, settings, where_of(args), args.run_set)
+    study = LandscapeReportStudy(tuple(args.db), settings_of(S, args, batch=max(1, args.workers if args.dask_workers
+                                                                               is None else args.dask_workers)),
+                                 args.run_set)
+    print_plan(study.plan(where_of(args)))
     if args.dry_run:
         return 0
     with progress(None, "report-landscape", "analysis") as bar:
@@ -49,8 +45,7 @@ def run(args: argparse.Namespace) -> int:
             bar.set_description(name[:100])
             bar.update(1)
 
-        result = study_landscape(args.db, settings=settings, where=where_of(args), cache=args.cache or ":memory:",
-                                 progress=step, run_set=args.run_set)
+        result = study.run(where_of(args), cache=args.cache or ":memory:", progress=step)
     with staged_folder(args.out) as out:
         path = write_landscape_report(result, out, command=command_line())
     print(f"landscape report written to {Path(args.out) / path.name}")
@@ -71,28 +66,27 @@ def add_command(sub: Any) -> None:
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")
     p.add_argument("--out", required=True, metavar="DIR", help="the report's folder")
     p.add_argument("--run-set", type=run_set, help="only the stores' runs of this run set")
-    p.add_argument("--walks", type=count("walks", 10_000), default=4, help="random starts per group (default 4)")
-    p.add_argument("--length", type=count("steps a walk", 100_000), default=100,
-                   help="steps of each walk (default 100)")
-    p.add_argument("--ridge-sigma", type=positive_float, default=0.01, help="ridge walks' Gaussian step (default 0.01)")
-    p.add_argument("--grid", type=count("grid points a side", 1000, minimum=2), default=31,
-                   help="plane grid points from A's side to B's (default 31)")
-    p.add_argument("--budget", type=count("evaluations a path", 10**7, minimum=None), default=1000, metavar="EVALS",
-                   help="evaluations per path search (default 1000)")
-    p.add_argument("--replicates", type=count("path searches", 1000), default=3,
-                   help="path searches per space and pair (default 3)")
-    p.add_argument("--improvements", type=count("improvements", 1000, minimum=0), default=10,
-                   help="bypass pairs per group: the parent and child of up to this many best-so-far improvements "
-                   "that edit the body, largest gains first, one pair an event (default 10; a one-sided signed-rank "
-                   "test needs 5 nonzero pairs to reach p < 0.05)")
-    p.add_argument("--starts", type=start_counts, default=(1,), metavar="K[,K...]", help="the landscapes: 1 is the "
-                   "single start the GA climbs, K > 1 the biped scored over K leaned starts (K times the cost); "
-                   "with two or more, the report says which conclusions hold on all (default 1)")
-    p.add_argument("--choose", type=start_counts, metavar="K,K,...", help="first measure how the spread of fitness "
+    add_setting(p, "--walks", S, type=count("walks", 10_000), help="random starts per group (default {default})")
+    add_setting(p, "--length", S, type=count("steps a walk", 100_000), help="steps of each walk (default {default})")
+    add_setting(p, "--ridge-sigma", S, type=positive_float, help="ridge walks' Gaussian step (default {default})")
+    add_setting(p, "--grid", S, type=count("grid points a side", 1000, minimum=2),
+                help="plane grid points from A's side to B's (default {default})")
+    add_setting(p, "--budget", S, type=count("evaluations a path", 10**7, minimum=None), metavar="EVALS",
+                help="evaluations per path search (default {default})")
+    add_setting(p, "--replicates", S, type=count("path searches", 1000),
+                help="path searches per space and pair (default {default})")
+    add_setting(p, "--improvements", S, type=count("improvements", 1000, minimum=0),
+                help="bypass pairs per group: the parent and child of up to this many best-so-far improvements "
+                "that edit the body, largest gains first, one pair an event (default {default}; a one-sided "
+                "signed-rank test needs 5 nonzero pairs to reach p < 0.05)")
+    add_setting(p, "--starts", S, type=start_counts, metavar="K[,K...]", help="the landscapes: 1 is the "
+                "single start the GA climbs, K > 1 the biped scored over K leaned starts (K times the cost); "
+                "with two or more, the report says which conclusions hold on all (default 1)")
+    add_setting(p, "--choose", S, type=start_counts, metavar="K,K,...", help="first measure how the spread of fitness "
                    "under tiny steps around the final bests shrinks over these start counts (how K is chosen)")
     p.add_argument("--cache", metavar="FILE", help="evaluation cache file: run the same report again after a kill "
                    "and nothing already simulated is simulated again (default: in memory)")
-    p.add_argument("--seed", type=seed, default=0, help="seed of starts, walks and searches (default 0)")
+    add_setting(p, "--seed", S, type=seed, help="seed of starts, walks and searches (default {default})")
     add_dry_run(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

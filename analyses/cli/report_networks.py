@@ -27,15 +27,19 @@ from analyses.cli.args import (
 from analyses.cli.bounds import MAX_SEED
 from analyses.cli.lon import add_sampling_arguments, identity_settings, sampling_settings
 from analyses.cli.problem_spec import problem_of_store
-from analyses.cli.settings import add_dry_run
+from analyses.cli.settings import add_dry_run, add_setting, print_plan, settings_of
 from analyses.output.progress import open_ended
 from analyses.output.staging import staged_folder
+from analyses.report.networks import NetworkSettings
 from landscape.errors import InputError
+
+N = NetworkSettings
 
 
 def run(args: argparse.Namespace) -> int:
     """Samples every LON, builds the STNs of ``--stores``, then writes the report into ``--out``."""
-    from analyses.report.networks import NetworkSettings, study_networks
+    from analyses.lon.identity import check_precision
+    from analyses.report.networks import NetworkReportStudy
     from analyses.report.networks_render import write_network_report
 
     check_output(args.out, directory=True)
@@ -44,8 +48,12 @@ def run(args: argparse.Namespace) -> int:
                               ("--resamples", args.resamples, 100_000), ("--seed", args.seed, MAX_SEED)):
         if value > most:
             raise InputError(f"{flag} {value:,} is above the {most:,} allowed; pass at most {most:,}")
-    lon = sampling_settings(args, args.stn_precision, *(args.stn_precisions or ()))
+    lon = sampling_settings(args)
     identities, basin = identity_settings(args)
+    settings = settings_of(NetworkSettings, args, lon=lon, identity=identities[0],
+                           **({} if basin is None else {"basin": basin}))
+    for p in (settings.stn_precision, *settings.stn_precisions):
+        check_precision(p)
     if len(identities) > 1:
         raise InputError("report-networks takes one --identity, rounded or basin (lon gives both side by side)")
     if args.stores:
@@ -79,22 +87,13 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(f"individual {args.body} has {len(ind.genome)} genes; {problem.name} has "
                              f"{len(problem.layout)}: pick a store of the same run set")
         body = (f"id {ind.id}", ind.genome)
-    settings = NetworkSettings(
-        lon=lon, precision=args.precision, identity=identities[0], **({} if basin is None else {"basin": basin}),
-        precisions=args.precisions or (0, 1, 2, 3, 4),
-        fitness_precision=args.fitness_precision, resamples=args.resamples, starts=args.starts,
-        stn_precision=args.stn_precision, stn_precisions=args.stn_precisions or (0, 1, 2),
-        stn_grids=args.stn_grids or (10, 20))
-    spaces = 3 if body is not None else 2
-    from analyses.budget import advise_network_report
-
-    advise_network_report(problem, lon, body, args.starts, basin, where_of(args))
+    study = NetworkReportStudy(problem, settings, body, tuple(args.stores or ()))
+    print_plan(study.plan(where_of(args)))
     if args.dry_run:
         return 0
-    with progress(spaces * len(args.starts) * args.runs * args.budget, "networks", "eval") as bar:
-        report = study_networks(problem, settings, body=body, stores=args.stores or (), where=where_of(args),
-                                cache=args.cache or ":memory:",
-                                progress=open_ended(bar, "networks (basin segments on)"))
+    with progress(len(study.spaces) * len(settings.starts) * lon.runs * lon.budget, "networks", "eval") as bar:
+        report = study.run(where_of(args), cache=args.cache or ":memory:",
+                           progress=open_ended(bar, "networks (basin segments on)"))
     with staged_folder(args.out) as out:
         path = write_network_report(report, out, command=command_line())
     print(f"network report written to {Path(args.out) / path.name}")
@@ -118,13 +117,13 @@ def add_command(sub: Any) -> None:
     p.add_argument("--body", type=non_negative, metavar="ID", help="also freeze the body at this individual's")
     p.add_argument("--stores", nargs="*", metavar="DB", help="lineage stores for the STNs")
     add_sampling_arguments(p)
-    p.add_argument("--starts", type=start_counts, default=(1,), metavar="K[,K...]",
-                   help="landscapes: 1 the single start, K > 1 the biped over K starts (default 1)")
-    p.add_argument("--stn-precision", type=int, default=1, help="decimals of the STN's hypercube (default 1)")
-    p.add_argument("--stn-precisions", type=int_list("decimals", 0, "0,1,2"), metavar="P,P,...",
-                   help="STN sensitivity: hypercubes (default 0,1,2)")
-    p.add_argument("--stn-grids", type=int_list("cells", 2, "10,20"), metavar="N,N,...",
-                   help="STN sensitivity: PCA grids (default 10,20)")
+    add_setting(p, "--starts", N, type=start_counts, metavar="K[,K...]",
+                help="landscapes: 1 the single start, K > 1 the biped over K starts (default 1)")
+    add_setting(p, "--stn-precision", N, type=int, help="decimals of the STN's hypercube (default {default})")
+    add_setting(p, "--stn-precisions", N, type=int_list("decimals", 0, "0,1,2"), metavar="P,P,...",
+                help="STN sensitivity: hypercubes (default 0,1,2)")
+    add_setting(p, "--stn-grids", N, type=int_list("cells", 2, "10,20"), metavar="N,N,...",
+                help="STN sensitivity: PCA grids (default 10,20)")
     add_physics_arguments(p)
     add_dry_run(p)
     add_executor_arguments(p)

@@ -20,7 +20,7 @@ choice made afterwards, at any precision, without sampling again.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -66,6 +66,17 @@ class LonSettings:
             raise InputError(f"a budget of {self.budget} evaluations a run: expected at least 2 (a start and a step)")
         if self.patience < 1 or self.batch < 1:
             raise InputError("patience and batch must each be at least 1")
+
+    def check_moves(self, spaces: Iterable[Problem]) -> None:
+        """Tries the climb and the kick once on a genome of each space: a move a space cannot take, refused now.
+
+        Raises:
+            InputError: The move's own refusal (a replacement of more loci than the space has), before any work.
+        """
+        rng = np.random.default_rng(0)
+        for problem in spaces:
+            for step in (self.climb, self.kick):
+                step(rng, np.zeros(len(problem.layout)))
 
 
 @dataclass(frozen=True)

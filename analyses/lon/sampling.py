@@ -138,11 +138,10 @@ class LonSampling:
         Raises:
             InputError: A move a space cannot take (a replacement of more loci than it has), before any work.
         """
-        from analyses.budget.studies import check_moves
         from analyses.lon.pilot import pilot_climb
 
         lon, basin = self.settings.lon(workers_of(where)), self.settings.basin()
-        check_moves(self.spaces.values(), lon.climb, lon.kick)
+        lon.check_moves(self.spaces.values())
         n = len(self.spaces) * lon_evaluations(lon.runs, lon.budget, lon.patience, basin)
         short = replace(lon, runs=1, budget=min(lon.budget, 200))
 

@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from analyses.budget.counts import detection_evaluations, walk_evaluations
 from analyses.bypass.align import align_hidden
 from analyses.bypass.detector import Detection, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
@@ -132,19 +133,31 @@ class GroupStudy:
     costs: tuple[Cost, ...]
 
 
-def _walk_sets(problem: Problem, finals: Sequence[Individual], spaces: tuple[str, ...], s: Any, cache: EvaluationCache,
-               where: Where | None, say: Callable[[str], None], costs: list[Cost],
-               findings: list[Finding]) -> tuple[WalkSet, ...]:
+def _walks(problem: Problem, finals: Sequence[Individual],
+           s: Any) -> tuple[tuple[str, WalkSettings, list[tuple[str, np.ndarray]]], ...]:
+    """``(label, settings, starts)`` of each walk set: random walks, then ridge walks.
+
+    Random walks start from random genomes and the final bests, ridge walks from the final bests:
+    what :func:`_walk_sets` runs and :func:`group_evaluations` counts.
+    """
     rng = np.random.default_rng(s.seed)
     starts = [(f"random {r}", problem.layout.random(rng)) for r in range(s.walks)]
     from_finals = [(f"final best id {f.id}", f.genome) for f in finals]
+    return (("random walks", WalkSettings("random", ReplaceStep(1), length=s.length, seed=s.seed, batch=s.batch),
+             starts + from_finals),
+            ("ridge walks", WalkSettings("ridge", GaussianStep(s.ridge_sigma), length=s.length, seed=s.seed,
+                                         batch=s.batch), from_finals))
+
+
+def _walk_sets(problem: Problem, finals: Sequence[Individual], spaces: tuple[str, ...], s: Any, cache: EvaluationCache,
+               where: Where | None, say: Callable[[str], None], costs: list[Cost],
+               findings: list[Finding]) -> tuple[WalkSet, ...]:
     sets = []
-    for label, step, kind, from_ in (("random walks", ReplaceStep(1), "random", starts + from_finals),
-                                    ("ridge walks", GaussianStep(s.ridge_sigma), "ridge", from_finals)):
+    for label, settings, from_ in _walks(problem, finals, s):
+        kind, step = settings.kind, settings.step
         say(label)
         t = time.perf_counter()
-        done = run_walks(problem, from_, WalkSettings(kind, step, length=s.length, seed=s.seed, batch=s.batch),
-                         spaces=spaces, where=where, cache=cache)
+        done = run_walks(problem, from_, settings, spaces=spaces, where=where, cache=cache)
         walks = tuple(w for w, _ in done)
         costs.append(Cost(label, sum(w.evaluations for w in walks), (time.perf_counter() - t) / 60))
         by = {}
@@ -164,12 +177,17 @@ def _walk_sets(problem: Problem, finals: Sequence[Individual], spaces: tuple[str
     return tuple(sets)
 
 
+def _plane_of(problem: Problem, finals: Sequence[Individual]) -> tuple[Individual, Individual, Any]:
+    """The two fittest final bests and the Fig. 6 plane through them along the first body locus."""
+    a, b = sorted(finals, key=lambda f: -f.fitness)[:2]
+    return a, b, plane_along(a.genome, b.genome, axis(len(problem.layout), int(problem.layout.morphology_loci[0])))
+
+
 def _plane(problem: Problem, finals: Sequence[Individual], s: Any, cache: EvaluationCache, where: Where | None,
            costs: list[Cost]) -> PlaneStudy:
-    a, b = sorted(finals, key=lambda f: -f.fitness)[:2]
+    a, b, plane = _plane_of(problem, finals)
     locus = int(problem.layout.morphology_loci[0])
     t = time.perf_counter()
-    plane = plane_along(a.genome, b.genome, axis(len(problem.layout), locus))
     with Evaluator(problem, cache, where=where) as ev:
         sample = sample_plane(ev, plane, *grid_for(plane, s.grid))
     costs.append(Cost("Fig. 6 plane", sample.evaluations, (time.perf_counter() - t) / 60))
@@ -197,6 +215,34 @@ def _bypass(problem: Problem, pairs: Sequence[tuple[Individual, Individual, str]
     return BypassStudy(tuple(pairs), tuple(found), test, finding)
 
 
+def _spaces(problem: Problem) -> tuple[str, ...]:
+    """The spaces walked: the full one, and with the body frozen when there is a body."""
+    return ("full", "control") if problem.layout.morphology_loci.size else ("full",)
+
+
+def _pairs(steps: Sequence[tuple[Individual, Individual, float]],
+           s: Any) -> list[tuple[Individual, Individual, str]]:
+    """The bypass pairs: the ``s.improvements`` largest gains (ties by the child's id), one pair an event."""
+    return [(p, c, "improvement") for p, c, _ in sorted(steps, key=lambda x: (-x[2], x[1].id))[:s.improvements]]
+
+
+def group_evaluations(problem: Problem, finals: Sequence[Individual],
+                      steps: Sequence[tuple[Individual, Individual, float]], settings: Any) -> tuple[int, int]:
+    """What :func:`analyse_group` will ask of one landscape (``problem``): its evaluations and its bypass pairs.
+
+    The walk sets, plane and pairs are the ones it runs; the counts are :mod:`analyses.budget.counts`' (a ridge
+    walk at its patience a step, a detection's searches at their typical length: about, not at most).
+    """
+    s, spaces = settings, _spaces(problem)
+    n = sum(len(starts) * len(spaces) * walk_evaluations(w.kind, w.length, w.budget, w.patience, w.batch)
+            for _, w, starts in _walks(problem, finals, s))
+    if len(spaces) > 1 and len(finals) >= 2:
+        xs, ys = grid_for(_plane_of(problem, finals)[2], s.grid)
+        n += len(xs) * len(ys)
+    pairs = len(_pairs(steps, s)) if len(spaces) > 1 else 0
+    return n + pairs * sum(detection_evaluations(s.budget, s.replicates)), pairs
+
+
 def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Sequence[Individual],
                   steps: Sequence[tuple[Individual, Individual, float]], *, settings: Any, cache: EvaluationCache,
                   where: Where | None = None, physics: dict[str, Any] | None = None,
@@ -218,7 +264,7 @@ def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Seq
     """
     s = settings
     has_body = problem.layout.morphology_loci.size > 0
-    spaces = ("full", "control") if has_body else ("full",)
+    spaces = _spaces(problem)
     costs: list[Cost] = []
     findings: list[Finding] = []
 
@@ -233,7 +279,7 @@ def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Seq
         plane = _plane(problem, finals, s, cache, where, costs)
     bypass = None
     if has_body:
-        pairs = [(p, c, "improvement") for p, c, _ in sorted(steps, key=lambda x: (-x[2], x[1].id))[:s.improvements]]
+        pairs = _pairs(steps, s)
         if pairs:
             say(f"bypass verdicts over {len(pairs)} pairs")
             bypass = _bypass(problem, pairs, s, cache, where, costs, say)

@@ -22,15 +22,17 @@ from typing import Any
 
 import numpy as np
 
+from analyses.budget.plan import Part, Plan, make_plan
+from analyses.budget.power import pairs_warning
 from analyses.output.groups import RunSetGroup, group_of
 from analyses.output.tables import group_name, group_order
 from analyses.projection.figure import Chain
 from analyses.projection.lineages import read_lineages
 from analyses.projection.pca import Projection, fit_pca
-from analyses.report.landscape_group import Cost, GroupStudy, analyse_group
+from analyses.report.landscape_group import Cost, GroupStudy, analyse_group, group_evaluations
 from analyses.selection import open_lineage, within_run_pairs
 from analyses.stats.multiplicity import HolmFamily, holm
-from analyses.walks.smoothing import SmoothingStudy, smoothed, smoothing_study
+from analyses.walks.smoothing import SmoothingSettings, SmoothingStudy, smoothed
 from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
 from evolve.lineage import Individual
@@ -73,6 +75,15 @@ class LandscapeSettings:
     choose: tuple[int, ...] = ()
     smoothing_sigma: float = 1e-4
     smoothing_neighbours: int = 8
+
+    def __post_init__(self) -> None:
+        if self.budget < 1:
+            raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
+
+    def smoothing(self) -> SmoothingSettings:
+        """The smoothing study's settings (K = 1 always among its start counts, the landscape the GA climbs)."""
+        return SmoothingSettings(starts=tuple(sorted({1, *self.choose})), sigma=self.smoothing_sigma,
+                                 neighbours=self.smoothing_neighbours, seed=self.seed)
 
 
 @dataclass(frozen=True)
@@ -203,8 +214,7 @@ def _smoothing(groups: dict[Any, StoredGroup], s: LandscapeSettings, cache: Eval
         return None
     t = time.perf_counter()
     genomes = [(f"final best id {f.id}", g.problem, f.genome) for g in biped for f in g.finals]
-    study = smoothing_study(genomes, sorted({1, *s.choose}), sigma=s.smoothing_sigma,
-                            neighbours=s.smoothing_neighbours, seed=s.seed, where=where, cache=cache)
+    study = s.smoothing().run(genomes, where=where, cache=cache)
     return Smoothing(study, len(genomes), sum(level.simulations for level in study.levels),
                      (time.perf_counter() - t) / 60)
 
@@ -291,3 +301,60 @@ def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where
         shared.close()
     labelled, families = with_families(landscapes)
     return LandscapeStudy(tuple(stores), s, smoothing, lineages, labelled, families)
+
+
+@dataclass(frozen=True)
+class LandscapeReportStudy:
+    """The landscape report's study of stores: its own plan, then its run (``landscape report-landscape``).
+
+    Attributes:
+        stores: Lineage stores.
+        settings: Budgets and landscapes.
+        run_set: Only the stores' runs of this run set.
+    """
+
+    stores: tuple[str, ...]
+    settings: LandscapeSettings = LandscapeSettings()
+    run_set: int | None = None
+
+    def plan(self, where: Where) -> Plan:
+        """Walks, planes, bypass verdicts and the smoothing study of every group, as :func:`study_landscape` runs them.
+
+        Counted in single-start evaluations (one scored over K starts counts K, as the report's cost
+        table counts simulations), timed on each group's final bests. Warns when the bypass budget is
+        below the validated one, and when a group has too few pairs for its Wilcoxon test.
+
+        Raises:
+            InputError: What the run refuses first, before any work: no evaluated run, or K > 1 starts
+                of a problem without starts.
+        """
+        from analyses.budget.counts import smoothing_evaluations
+        from analyses.bypass.power import budget_warning
+
+        s = self.settings
+        groups = read_groups(self.stores, self.run_set)
+        landscapes = {(group, k): landscape_of(g.problem, k) for group, g in groups.items() for k in s.starts}
+        parts, warnings = [], [budget_warning(s.budget, s.replicates, "body")]
+        for group, g in groups.items():
+            n, pairs = 0, 0
+            for k in s.starts:
+                evaluations, pairs = group_evaluations(landscapes[(group, k)], g.finals, g.steps, s)
+                n += evaluations * k
+            if s.choose and isinstance(g.problem, Smoothable):
+                n += smoothing_evaluations(len(g.finals), s.smoothing_neighbours, s.smoothing().starts)
+            parts.append(Part(g.problem, n, [f.genome for f in g.finals]))
+            loci = int(g.problem.layout.morphology_loci.size)
+            if loci:
+                warnings.append(pairs_warning(pairs, f" of bypass verdicts in {group_name(group)}"))
+                line = budget_warning(s.budget, s.replicates, "body", loci)
+                if pairs and line != warnings[0]:
+                    warnings.append(None if line is None else
+                                    f"warning: {group_name(group)}: {line.removeprefix('warning: ')}")
+        return make_plan("report-landscape", parts, where, bound="about", warnings=warnings,
+                         timed_on="the final bests (an evaluation over K starts counted as K)")
+
+    def run(self, where: Where | None = None, *, cache: str | Path = MEMORY,
+            progress: Callable[[str], None] | None = None) -> LandscapeStudy:
+        """Every analysis of every group and landscape (:func:`study_landscape`)."""
+        return study_landscape(self.stores, settings=self.settings, where=where, cache=cache, progress=progress,
+                               run_set=self.run_set)

@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from analyses.budget.plan import Plan
 from analyses.lon.basin import BasinSettings
 from analyses.lon.bootstrap import bootstrap_difference
 from analyses.lon.sample import LonSample, LonSettings
@@ -208,11 +209,15 @@ def _landscape_name(k: int) -> str:
     return "single start" if k == 1 else f"{k} starts"
 
 
+def _base(problem: Problem, k: int) -> Problem:
+    """The landscape ``k``: the problem itself at one start, else smoothed over ``k`` (refused without starts)."""
+    return problem if k == 1 else smoothed(problem, k)
+
+
 def _landscape(problem: Problem, body: tuple[str, np.ndarray] | None, k: int, s: NetworkSettings,
                cache: EvaluationCache, where: Where | None,
                progress: Callable[[int], None] | None) -> LandscapeNetworks:
-    base = problem if k == 1 else smoothed(problem, k)
-    spaces = spaces_of(base, body)
+    spaces = spaces_of(_base(problem, k), body)
     named = {_tag(name, k): space for name, space in spaces.items()}
     study = lon_study(named, s.lon, precision=s.precision, precisions=s.precisions,
                       fitness_precision=s.fitness_precision, resamples=s.resamples, identities=(s.identity,),
@@ -261,3 +266,57 @@ def study_networks(problem: Problem, settings: NetworkSettings, *, body: tuple[s
     family = holm(tests, family="the report's per-run tests") if tests else None
     source = body_source(stores, body[1]) if body is not None and stores else None
     return NetworkReport(problem.name, physics, s, landscapes, stn, family, source, len(problem.layout))
+
+
+@dataclass(frozen=True)
+class NetworkReportStudy:
+    """The network report's study: its own plan, then its run (``landscape report-networks``).
+
+    Attributes:
+        problem: The problem of the LONs (with a body).
+        settings: The budgets and choices.
+        body: ``(label, genome)`` of an evolved body to freeze as well (None: the midpoints alone).
+        stores: Lineage stores for the STNs.
+    """
+
+    problem: Problem
+    settings: NetworkSettings = NetworkSettings()
+    body: tuple[str, np.ndarray] | None = None
+    stores: tuple[str, ...] = ()
+
+    @property
+    def spaces(self) -> dict[str, Any]:
+        """The spaces sampled on every landscape (:func:`spaces_of`)."""
+        return spaces_of(self.problem, self.body)
+
+    def plan(self, where: Where) -> Plan:
+        """Every run's budget in every space of every landscape (its STNs evaluate nothing), and the pilot's warning.
+
+        An evaluation over K starts counts K. The pilot (:func:`analyses.lon.pilot.pilot_climb`) climbs
+        run 0's first climb in the full space through a cache of its own, so the report's counts stay as
+        they were: it costs at most one climb, or one run's budget.
+
+        Raises:
+            InputError: What the run refuses, before any work: a problem without a body, K > 1 starts
+                of a problem without starts, a move a space cannot take.
+        """
+        from analyses.budget.counts import lon_evaluations
+        from analyses.budget.plan import Part, make_plan
+        from analyses.lon.pilot import pilot_climb
+
+        s, n = self.settings, 0
+        spaces_of(self.problem, self.body)  # a problem without a body is refused first, as the run refuses it
+        basin = s.basin if s.identity == "basin" else None
+        for k in s.starts:
+            spaces = spaces_of(_base(self.problem, k), self.body)  # the spaces _landscape samples
+            s.lon.check_moves(spaces.values())
+            n += k * len(spaces) * lon_evaluations(s.lon.runs, s.lon.budget, s.lon.patience, basin)
+        line = pilot_climb(self.problem, s.lon, where=where).warning()
+        return make_plan("report-networks", [Part(self.problem, n)], where, bound="at most",
+                         warnings=[] if line is None else [f"full: {line}"])
+
+    def run(self, where: Where | None = None, *, cache: str | Path = MEMORY,
+            progress: Callable[[int], None] | None = None) -> NetworkReport:
+        """Every LON and STN (:func:`study_networks`)."""
+        return study_networks(self.problem, self.settings, body=self.body, stores=self.stores, where=where,
+                              cache=cache, progress=progress)
