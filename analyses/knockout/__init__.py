@@ -41,7 +41,6 @@ _WHERE = {
     "moebius": "epistasis",
     "mutants": "study",
     "mutation_edits": "edits",
-    "paper_kind": "study",
     "plan": "edits",
     "plot_paths": "figure",
     "read_children": "study",

@@ -248,11 +248,6 @@ def summarize(events: Sequence[KnockoutEvent]) -> list[KnockoutSummary]:
     return out
 
 
-def paper_kind(event: KnockoutEvent) -> bool:
-    """Whether an event is of the kind the paper's Fig. 5 shows: a mutant with morphological and control edits."""
-    return event.origin == "mutation" and event.knockout.morphology_edits > 0 and event.knockout.control_edits > 0
-
-
 FIG5_TIERS: tuple[tuple[str, Callable[[Knockout, str], bool]], ...] = (
     ("a mutant with a body edit, at least two control edits and a positive morphology effect",
      lambda k, origin: origin == "mutation" and k.morphology_edits >= 1 and k.control_edits >= 2
