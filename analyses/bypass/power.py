@@ -99,8 +99,8 @@ MEASURED_RIGHT = {
 """The body search's bypass landscapes right over tried, by body loci and budget a path (3
 replicates), as docs/bypass.md measured them on the family in 63 and 68 dimensions (20 seeds; with
 8 body loci, ``--family n_morphology=8``): what a run of no bypass verdicts is weighed against
-(:func:`detection_rate`, :func:`bypass_share_bound`). A body of 3 loci is found from 790 a path,
-one of 8 (run set 4's) only from 3,290."""
+(:func:`detection_rate`; the bound: :func:`analyses.bypass.share.share_bound`). A body of 3 loci
+is found from 790 a path, one of 8 (run set 4's) only from 3,290."""
 
 
 def detection_rate(body_loci: int, budget: int, replicates: int = 3, *, landscape: str = "smooth",
@@ -126,29 +126,6 @@ def detection_rate(body_loci: int, budget: int, replicates: int = 3, *, landscap
         return None
     below = [b for b in measured if b <= budget]
     return measured[max(below)] if below else None
-
-
-def bypass_share_bound(bypasses: int, pairs: int, *, rate: tuple[int, int] | None = None,
-                       confidence: float = 0.95) -> tuple[float, float | None]:
-    """How large a share of bypasses ``bypasses`` verdicts in ``pairs`` leave possible.
-
-    Returns the one-sided Clopper-Pearson upper bound of the share of pairs the detector would call
-    a bypass, and of the share of pairs that hold a bypass of the kind the power curve was measured
-    on: the first over the lower bound of the detection rate ``rate`` (right, tried; None: no
-    bound). A detector that finds a bypass with probability at least r calls at least r q of the
-    pairs bypasses when a share q of them hold one.
-
-    Raises:
-        InputError: Under 1 pair, or more bypasses than pairs.
-    """
-    if pairs < 1 or not 0 <= bypasses <= pairs:
-        raise InputError(f"{bypasses} bypasses of {pairs} pairs: expected at least 1 pair and no more bypasses")
-    upper = float(stats.binomtest(bypasses, pairs, alternative="less").proportion_ci(confidence).high)
-    if rate is None:
-        return upper, None
-    right, tried = rate
-    low = float(stats.binomtest(right, tried, alternative="greater").proportion_ci(confidence).low) if right else 0.0
-    return upper, min(1.0, upper / low) if low > 0 else 1.0
 
 
 def _met(right: tuple[int, int], false: tuple[int, int] | None = None) -> bool:

@@ -19,7 +19,7 @@ from analyses.budget.plan import Part, Plan, time_overhead, time_problem, worker
 from analyses.bypass.bypass_study import detection_trial
 from analyses.bypass.detector import SEARCHES, check_quantile
 from analyses.bypass.path import PathSettings
-from analyses.bypass.power import FALSE_MAX, budget_warning, detection_rate, validated_budget
+from analyses.bypass.power import FALSE_MAX, VALIDATED_REPLICATES, budget_warning, detection_rate, validated_budget
 from analyses.bypass.run_set_pairs import PairChoice, RunSet, read_run_sets
 from analyses.output.progress import duration_text
 from analyses.walks.smoothing import smoothed
@@ -40,7 +40,8 @@ class BypassTestSettings:
         improvements: Most body-editing improvements a run set (taken run by run in turns).
         finals: Most pairs of final bests of different runs a run set.
         budget: Evaluations a path search (None: the validated budget for each run set's body).
-        replicates: Path searches a space and pair.
+        replicates: Path searches a space and pair (None: the power curve's for the search,
+            :data:`analyses.bypass.power.VALIDATED_REPLICATES`, at which its validated budgets hold).
         search: The detector's free search (``body``, ``follow``, ``random``).
         starts: Search on the problem scored over this many starts (1: as the store's).
         measure_starts: Profile the paths over this many starts (None: on the searched problem).
@@ -56,7 +57,7 @@ class BypassTestSettings:
     improvements: int = 10
     finals: int = 5
     budget: int | None = None
-    replicates: int = 3
+    replicates: int | None = None
     search: str = "body"
     starts: int = 1
     measure_starts: int | None = None
@@ -82,10 +83,12 @@ class BypassTestSettings:
                              "of each, and at least one pair a run set")
         if self.budget is not None and self.budget < 1:
             raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
-        if self.replicates < 1:
-            raise InputError(f"--replicates {self.replicates}: expected at least 1")
         if self.search not in SEARCHES:
             raise InputError(f"--search {self.search!r}: expected one of {', '.join(SEARCHES)}")
+        if self.replicates is None:
+            object.__setattr__(self, "replicates", VALIDATED_REPLICATES[self.search])
+        if self.replicates < 1:
+            raise InputError(f"--replicates {self.replicates}: expected at least 1")
         check_quantile(self.quantile)
         for name, p in (("--confidence", self.confidence), ("--alpha", self.alpha),
                         ("--false-rate", self.false_rate)):

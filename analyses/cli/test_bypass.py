@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from analyses.bypass.power import VALIDATED_REPLICATES
 from analyses.bypass.run_set_plan import BypassTestSettings
 from analyses.cli.args import (
     add_cache_argument,
@@ -107,8 +108,9 @@ def add_command(sub: Any) -> None:
     p.add_argument("--budget", type=count("evaluations a path", 10_000_000), metavar="EVALS",
                    help="evaluations a path search (default: the budget the power curve validated for each run set's "
                    "body, docs/bypass.md)")
-    p.add_argument("--replicates", type=count("replicates", 1_000), default=d.replicates,
-                   help=f"path searches a space and pair (default {d.replicates})")
+    p.add_argument("--replicates", type=count("replicates", 1_000),
+                   help="path searches a space and pair (default: the power curve's for the search, "
+                        + ", ".join(f"{n} {k}" for k, n in VALIDATED_REPLICATES.items()) + ")")
     p.add_argument("--search", choices=("body", "follow", "random"), default=d.search,
                    help=f"the detector's free search (default {d.search}; landscape bypass --help)")
     p.add_argument("--starts", type=count("starts", MAX_STARTS), default=d.starts, metavar="K",

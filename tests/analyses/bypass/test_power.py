@@ -75,17 +75,9 @@ def test_a_budget_below_the_validated_one_is_warned_of_in_one_line():
     assert "under 90 %" in budget_warning(100_000, 5, "random")
 
 
-def test_the_share_of_bypasses_none_of_n_verdicts_leaves_possible():
-    from analyses.bypass.power import budget_warning, bypass_share_bound, detection_rate, validated_budget
+def test_the_detection_rate_behind_a_share_is_the_bodys():
+    from analyses.bypass.power import budget_warning, detection_rate, validated_budget
 
-    verdicts, events = bypass_share_bound(0, 14, rate=(20, 20))
-    assert abs(verdicts - (1 - 0.05 ** (1 / 14))) < 1e-9  # Clopper-Pearson upper bound of 0 of n, by hand
-    assert abs(events - verdicts / 0.05 ** (1 / 20)) < 1e-9  # over the lower bound of 20 right of 20
-    assert bypass_share_bound(0, 14)[1] is None and bypass_share_bound(0, 14, rate=(0, 20))[1] == 1.0
-    more, _ = bypass_share_bound(3, 14)
-    assert verdicts < more < 1 and bypass_share_bound(14, 14, rate=(20, 20)) == (1.0, 1.0)
-    with pytest.raises(InputError):
-        bypass_share_bound(3, 2)
     # the rate is the body's: 3 loci are found from 790 a path, run set 4's 8 only from 3,290
     assert detection_rate(3, 790) == detection_rate(3, 1000) == (20, 20) and detection_rate(3, 289) is None
     assert detection_rate(8, 1000) == (1, 20) and detection_rate(8, 3290) == (20, 20) and detection_rate(5, 790) is None

@@ -106,3 +106,11 @@ def test_the_detector_s_own_work_is_timed_on_a_free_problem(stores, monkeypatch)
     monkeypatch.setattr(trial, "detect", spy)
     overhead = study._overhead(plans, FAST)
     assert overhead > 0 and len(seen) == 1 and isinstance(seen[0], FreeProblem)
+
+
+def test_the_replicates_are_by_default_the_power_curves_for_the_search():
+    from analyses.bypass.power import VALIDATED_REPLICATES
+
+    for search, n in VALIDATED_REPLICATES.items():
+        assert BypassTestSettings(search=search).replicates == n  # the budgets validated hold at these
+    assert BypassTestSettings(search="random").replicates == 5 and BypassTestSettings(replicates=2).replicates == 2
