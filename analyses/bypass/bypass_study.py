@@ -30,7 +30,7 @@ from analyses.bypass.align import Alignment, align_hidden
 from analyses.bypass.detector import SEARCHES, Detection, check_quantile, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings
-from analyses.bypass.power import VALIDATED_REPLICATES, budget_warning
+from analyses.bypass.power import VALIDATED_REPLICATES, budget_warning, validated_budget
 from analyses.bypass.verdict import RULES, check_settings
 from analyses.walks.smoothing import smoothed
 from evolve.cache import EvaluationCache
@@ -49,7 +49,9 @@ class BypassSettings:
     """What every pair's detection does; ``landscape bypass``'s flags take their defaults from these fields.
 
     Attributes:
-        budget: Evaluations a path search, the same in both spaces (the path search's own default).
+        budget: Evaluations a path search, the same in both spaces (``None``: the budget the power
+            curve validated for the search on the chaotic twin, where the biped lives; the path
+            search's own default where it validated none).
         replicates: Path searches a space (``None``: the power curve's for the search,
             :data:`~analyses.bypass.power.VALIDATED_REPLICATES`).
         search: ``body``, ``follow`` or ``random`` (:func:`~analyses.bypass.detector.detect`).
@@ -64,9 +66,9 @@ class BypassSettings:
         measure_starts: Profile the paths over this many starts (``None``: on the searched problem).
     """
 
-    budget: int = PathSettings.budget
+    budget: int | None = None
     replicates: int | None = None
-    search: str = "body"
+    search: str = "follow"
     rule: str | None = None
     tolerance: float | None = None
     alpha: float = 0.05
@@ -82,11 +84,13 @@ class BypassSettings:
         Raises:
             InputError: A budget under 1 or under the straight path, a search, rule or count out of range.
         """
+        if self.search not in SEARCHES:
+            raise InputError(f"--search {self.search!r}: expected one of {', '.join(SEARCHES)}")
+        if self.budget is None:
+            object.__setattr__(self, "budget", validated_budget(self.search) or PathSettings.budget)
         if self.budget < 1:
             raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
         self.path.check_budget()
-        if self.search not in SEARCHES:
-            raise InputError(f"--search {self.search!r}: expected one of {', '.join(SEARCHES)}")
         if self.rule is not None and self.rule not in RULES:
             raise InputError(f"--rule {self.rule!r}: expected one of {', '.join(RULES)}")
         if self.replicates is not None and self.replicates < 1:

@@ -92,6 +92,11 @@ CHAOTIC_LOCI = 3
 LANDSCAPES = ("smooth", "chaotic")
 """What a validated budget is read from: the smooth family, or its chaotic twin."""
 
+DEFAULT_LANDSCAPE = "chaotic"
+"""Where the advisor reads validated budgets and detection rates from unless told: the chaotic twin,
+whose small-step spread is the biped's single start's (docs/bypass.md, a chaotic twin); the smooth
+family's budgets are smaller, and hold only on a landscape as smooth as it."""
+
 MEASURED_RIGHT = {
     3: {290: (0, 20), 790: (20, 20), 1623: (20, 20), 3290: (20, 20)},
     8: {790: (1, 20), 1623: (0, 20), 3290: (20, 20)},
@@ -103,7 +108,7 @@ replicates), as docs/bypass.md measured them on the family in 63 and 68 dimensio
 is found from 790 a path, one of 8 (run set 4's) only from 3,290."""
 
 
-def detection_rate(body_loci: int, budget: int, replicates: int = 3, *, landscape: str = "smooth",
+def detection_rate(body_loci: int, budget: int, replicates: int = 3, *, landscape: str = DEFAULT_LANDSCAPE,
                    search: str = "body") -> tuple[int, int] | None:
     """Right over tried at the largest budget measured at or below ``budget`` for this many body loci.
 
@@ -143,13 +148,14 @@ def chaotic_validated_budget(search: str) -> int | None:
     return good[0] if good else None
 
 
-def validated_budget(search: str, body_loci: int | None = None, *, landscape: str = "smooth") -> int | None:
+def validated_budget(search: str, body_loci: int | None = None, *,
+                     landscape: str = DEFAULT_LANDSCAPE) -> int | None:
     """The smallest budget a path from which the power curve found the search right in at least 90 %.
 
-    On the smooth family (``landscape="smooth"``, the default): with ``body_loci`` measured
+    On the smooth family (``landscape="smooth"``): with ``body_loci`` measured
     (:data:`MEASURED_RIGHT`), from that body's curve (every larger budget right too); otherwise the
     family's defaults (:data:`VALIDATED`). On the chaotic twin (``landscape="chaotic"``), where the
-    biped's single start lives: :func:`chaotic_validated_budget`, measured with 3 body loci; for
+    biped's single start lives, the default: :func:`chaotic_validated_budget`, measured with 3 body loci; for
     another body measured on the smooth family (8 loci), the larger of that and the smooth family's for
     the body (a chaotic fitness makes no body easier), ``None`` when either is or the search was not
     measured with that body; a body measured nowhere gets the family's, as on the smooth family.
@@ -176,7 +182,7 @@ def validated_budget(search: str, body_loci: int | None = None, *, landscape: st
 
 
 def budget_warning(budget: int, replicates: int, search: str, body_loci: int | None = None, *,
-                   landscape: str = "smooth") -> str | None:
+                   landscape: str = DEFAULT_LANDSCAPE) -> str | None:
     """One line when a detection's budget is below the one the power curve validated, else ``None``.
 
     Args:

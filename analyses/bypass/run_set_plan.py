@@ -58,7 +58,7 @@ class BypassTestSettings:
     finals: int = 5
     budget: int | None = None
     replicates: int | None = None
-    search: str = "body"
+    search: str = "follow"
     starts: int = 1
     measure_starts: int | None = None
     quantile: float = 0.0
@@ -182,7 +182,7 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
         loci = int(rs.problem.layout.morphology_loci.size)
         budget = s.budget or validated_budget(s.search, loci) or FALLBACK_BUDGET
         PathSettings(budget=budget).check_budget()
-        rate = s.detection or (detection_rate(loci, budget, s.replicates) if s.search == "body" else None)
+        rate = s.detection or detection_rate(loci, budget, s.replicates, search=s.search)
         pairs = rs.candidates(s.improvements, s.finals)
         per_pair = detection_evaluations(budget, s.replicates, measured=measured is not None)
         seconds = None

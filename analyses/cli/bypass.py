@@ -11,7 +11,8 @@ from typing import Any
 
 from analyses.bypass.bypass_study import BypassSettings
 from analyses.bypass.detector import SEARCHES
-from analyses.bypass.power import VALIDATED, VALIDATED_REPLICATES
+from analyses.bypass.path import PathSettings
+from analyses.bypass.power import VALIDATED_REPLICATES, validated_budget
 from analyses.bypass.verdict import RULES
 from analyses.cli.args import (
     add_cache_argument,
@@ -142,9 +143,10 @@ def add_command(sub: Any) -> None:
     add_setting(p, "--starts", S, type=positive, metavar="K", help="score the biped over K leaned starts (a "
                 "smoothed landscape, K times the cost) instead of the store's own physics")
     add_setting(p, "--budget", S, type=count("evaluations a path", MOST_BUDGET, minimum=None), metavar="EVALS",
-                help="evaluations per path search, the same in both spaces (default {default}; below the "
-                f"{VALIDATED['body']} that the power curve in docs/bypass.md validated for the body search at "
-                f"{VALIDATED_REPLICATES['body']} replicates, a warning is printed)")
+                help="evaluations per path search, the same in both spaces (default: the budget the power curve "
+                "in docs/bypass.md validated for the search on its chaotic twin, where the biped lives: "
+                f"{validated_budget('follow'):,} for follow at {VALIDATED_REPLICATES['follow']} replicates; "
+                f"{PathSettings.budget:,} where it validated none; below the validated budget a warning is printed)")
     add_setting(p, "--replicates", S, type=count("replicates", MOST_REPLICATES),
                 help="path searches per space (default by search: "
                 + ", ".join(f"{n} {k}" for k, n in VALIDATED_REPLICATES.items()) + ")")

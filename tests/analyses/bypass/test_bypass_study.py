@@ -8,7 +8,7 @@ import pytest
 from analyses.budget.counts import detection_evaluations
 from analyses.bypass.bypass_study import BypassSettings, BypassStudy, bypass_summary, write_bypass
 from analyses.bypass.path import PathSettings
-from analyses.bypass.power import DETECTORS, VALIDATED_REPLICATES, path_budget
+from analyses.bypass.power import DETECTORS, VALIDATED_REPLICATES, path_budget, validated_budget
 from evolve.executors import Where
 from evolve.lineage import Individual
 from landscape.errors import InputError
@@ -31,7 +31,9 @@ def _pair(problem):
 def test_each_default_lives_once():
     from analyses.bypass.run_set_plan import FALLBACK_BUDGET
 
-    assert BypassSettings().budget == PathSettings().budget == FALLBACK_BUDGET == 1000  # the command's, as before
+    # by default the follow search at the budget validated on the chaotic twin; the path search's own where none was
+    assert validated_budget("follow") == 2961 and (BypassSettings().search, BypassSettings().budget) == ("follow", 2961)
+    assert BypassSettings(search="body").budget == PathSettings().budget == FALLBACK_BUDGET == 1000
     for search, n in VALIDATED_REPLICATES.items():  # 5 random, 3 body and follow, unless told
         assert BypassSettings(search=search).searches == n and BypassSettings(search=search, replicates=2).searches == 2
     assert {s.search: s.replicates for s in DETECTORS.values()} == VALIDATED_REPLICATES

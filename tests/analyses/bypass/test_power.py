@@ -69,20 +69,28 @@ def test_budgets_and_bad_input():
 
 
 def test_a_budget_below_the_validated_one_is_warned_of_in_one_line():
-    warning = budget_warning(100, 3, "body")
-    assert warning is not None and "\n" not in warning and "below" in warning
-    assert budget_warning(100_000, 3, "body") is None
+    warning = budget_warning(100, 3, "follow")  # the chaotic twin's, by default
+    assert warning is not None and "\n" not in warning and "below the 2961 x 3" in warning
+    assert budget_warning(100_000, 3, "follow") is None
     assert "under 90 %" in budget_warning(100_000, 5, "random")
+    smooth = budget_warning(100, 3, "body", landscape="smooth")
+    assert smooth is not None and "below the 790 x 3" in smooth
+    assert budget_warning(100_000, 3, "body", landscape="smooth") is None
 
 
 def test_the_detection_rate_behind_a_share_is_the_bodys():
     from analyses.bypass.power import budget_warning, detection_rate, validated_budget
 
-    # the rate is the body's: 3 loci are found from 790 a path, run set 4's 8 only from 3,290
-    assert detection_rate(3, 790) == detection_rate(3, 1000) == (20, 20) and detection_rate(3, 289) is None
-    assert detection_rate(8, 1000) == (1, 20) and detection_rate(8, 3290) == (20, 20) and detection_rate(5, 790) is None
-    assert validated_budget("body", 8) == 3290 and validated_budget("body", 3) == validated_budget("body") == 790
-    assert budget_warning(790, 3, "body", 3) is None and "with 8 body loci" in budget_warning(790, 3, "body", 8)
+    # on the smooth family the rate is the body's: 3 loci are found from 790 a path, run set 4's 8 only from 3,290
+    def rate(*a):
+        return detection_rate(*a, landscape="smooth")
+
+    assert rate(3, 790) == rate(3, 1000) == (20, 20) and rate(3, 289) is None
+    assert rate(8, 1000) == (1, 20) and rate(8, 3290) == (20, 20) and rate(5, 790) is None
+    assert (validated_budget("body", 8, landscape="smooth") == 3290
+            and validated_budget("body", 3, landscape="smooth") == validated_budget("body", landscape="smooth") == 790)
+    assert (budget_warning(790, 3, "body", 3, landscape="smooth") is None
+            and "with 8 body loci" in budget_warning(790, 3, "body", 8, landscape="smooth"))
 
 
 def test_case_rows_give_detection_on_the_bypass_and_false_bypass_on_the_twins():
@@ -138,8 +146,10 @@ def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements():
     assert validated_budget("body", 8, landscape="chaotic") is None
     warning = budget_warning(100_000, 3, "body", landscape="chaotic")
     assert warning is not None and "on the chaotic twin" in warning and "\n" not in warning
-    # the smooth family's budgets stay the default reading
-    assert validated_budget("body") == 790 and budget_warning(790, 3, "body") is None
+    # the chaotic twin is the default reading (the biped's single start is as chaotic); the smooth family on request
+    assert validated_budget("body") is None and validated_budget("follow") == 2961
+    assert validated_budget("body", landscape="smooth") == 790
+    assert budget_warning(790, 3, "body", landscape="smooth") is None
     assert detection_rate(3, 1000, landscape="chaotic") == (9, 20)
     assert detection_rate(8, 3290, landscape="chaotic") is None
     assert detection_rate(3, 1000, 5, landscape="chaotic", search="random") == (0, 20)

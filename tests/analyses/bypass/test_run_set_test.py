@@ -52,7 +52,8 @@ def test_the_plan_counts_and_cuts(stores, monkeypatch):
     assert len(p.pairs) == 2 and p.budget == 400 and p.rate is None  # no rate measured for 2 body loci
     assert plan.advice.evaluations == 2 * sum(p.per_pair) and p.seconds is None
     validated = plan_bypass_test([str(stores["ridge"])], BypassTestSettings(), timed=False).run_sets[0]
-    assert validated.budget == 790  # the body search's validated budget, no rate measured at 2 loci
+    # the follow search's budget validated on the chaotic twin (by default), no rate measured at 2 loci
+    assert validated.budget == 2961 and validated.rate is None
     import analyses.bypass.run_set_plan as study
 
     monkeypatch.setattr(study, "time_problem", lambda problem, genomes: (0.01, 3))  # 10 ms an evaluation

@@ -93,9 +93,9 @@ def test_a_budget_below_the_validated_one_warns_in_one_line_and_still_runs(capsy
     code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--replicates", "1", "--budget", "200")
     warnings = [line for line in err.splitlines() if "warning" in line]
     assert code == 0 and len(warnings) == 1 and "below" in warnings[0] and "docs/bypass.md" in warnings[0]
-    assert "difference" in out and "body search, best replicate" in out
-    code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--budget", "1000")
-    assert code == 0 and "warning" not in err  # 1000 a path at 3 replicates is above the validated budget
+    assert "difference" in out and "follow search, best replicate" in out  # the default search
+    code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--budget", "3000")
+    assert code == 0 and "warning" not in err  # 3000 a path at 3 replicates is above the validated 2961
     code, out, _ = run(capsys, "bypass", str(store), "--pair", "0,5", "--replicates", "2", "--budget", "200",
                        "--search", "random", "--json")
     data = json.loads(out)
@@ -175,13 +175,14 @@ def test_settings_come_from_one_dataclass_and_dry_run_stops_after_the_plan(capsy
                                       "--search", "random", "--alpha", "0.1"])
     assert settings_of(BypassSettings, args) == BypassSettings(budget=400, align=False, search="random", alpha=0.1)
     help_text = build_parser()._subparsers._group_actions[0].choices["bypass"].format_help()
-    assert f"(default {BypassSettings.budget};" in help_text and "3 body, 5 random, 3 follow" in " ".join(
-        help_text.split())
+    flat = " ".join(help_text.split())
+    assert "validated for the search on its chaotic twin" in flat and "2,961 for follow" in flat
+    assert "3 body, 5 random, 3 follow" in flat
     out_dir, cache = tmp_path / "never", tmp_path / "c.db"
     code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--final-bests", "--dry-run", "--workers", "1",
                          "--out", str(out_dir), "--cache", str(cache))
     assert code == 0 and out == "" and not list(tmp_path.iterdir())  # nothing run, nothing written
     from analyses.budget.counts import detection_evaluations
 
-    each = sum(detection_evaluations(1000, 3))  # 3 searches a space of 1000 evaluations, and the profiles
+    each = sum(detection_evaluations(2961, 3))  # 3 searches a space at the follow's validated 2961, and the profiles
     assert f"landscape bypass: plan: about {4 * each:,} evaluations" in err and "below 5 pairs" in err

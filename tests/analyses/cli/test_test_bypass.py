@@ -33,7 +33,7 @@ def test_a_dry_run_plans_and_writes_nothing(capsys, ridge, tmp_path):
     code, stdout, err = run(capsys, "test-bypass", str(ridge), "--dry-run", "--measure-starts", "3",
                             "--out", str(tmp_path / "rep"))
     assert code == 0 and stdout == "" and not (tmp_path / "rep").exists()
-    assert "3 pairs (1 of 1 improvements, 2 of 2 pairs of final bests), 790 evaluations a path x 3" in err
+    assert "3 pairs (1 of 1 improvements, 2 of 2 pairs of final bests), 2961 evaluations a path x 3" in err
     assert "landscape test-bypass: plan: about" in err
 
 
