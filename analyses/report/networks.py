@@ -307,8 +307,8 @@ class NetworkReportStudy:
         s, n = self.settings, 0
         spaces_of(self.problem, self.body)  # a problem without a body is refused first, as the run refuses it
         basin = s.basin if s.identity == "basin" else None
-        for k in s.starts:
-            spaces = spaces_of(_base(self.problem, k), self.body)  # the spaces _landscape samples
+        landscapes = {k: spaces_of(_base(self.problem, k), self.body) for k in s.starts}  # as _landscape samples
+        for k, spaces in landscapes.items():
             s.lon.check_moves(spaces.values())
             n += k * len(spaces) * lon_evaluations(s.lon.runs, s.lon.budget, s.lon.patience, basin)
         line = pilot_climb(self.problem, s.lon, where=where).warning()

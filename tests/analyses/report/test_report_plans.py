@@ -37,7 +37,9 @@ def test_the_landscape_plan_bounds_what_its_run_spends_and_counts_each_random_wa
     more = LandscapeReportStudy((store,), LandscapeSettings(**{**settings.__dict__, "walks": 3})).plan(HERE)
     assert more.evaluations - plan.evaluations == 2 * 11
     assert spent["random walks"] == (2 + 3) * 2 * 11  # two random starts and three final bests, two spaces
-    assert any("60 evaluations a path x 2 replicates is below the 790 x 3" in w for w in plan.warnings)
+    from analyses.bypass.power import budget_warning
+
+    assert plan.warnings[0] == budget_warning(60, 2, "body")  # the power curve's word on this budget, first
 
 
 def test_the_landscape_plan_refuses_what_its_run_refuses(store):
@@ -63,9 +65,9 @@ def test_the_network_plan_refuses_before_any_work():
     problem = bypass_problem(3)
     with pytest.raises(InputError, match="replacement step of 6 loci"):
         NetworkReportStudy(problem).plan(HERE)  # the default kick replaces 6 loci; the control space has 3
+    with pytest.raises(InputError, match="has no starts"):  # before the move, as the run refuses it
+        NetworkReportStudy(problem, NetworkSettings(starts=(1, 3))).plan(HERE)
     kick = NetworkSettings(lon=LonSettings(runs=2, budget=50, kick=ReplaceStep(2)), starts=(1, 3))
-    with pytest.raises(InputError, match="has no starts"):
-        NetworkReportStudy(problem, kick).plan(HERE)
     with pytest.raises(InputError, match="no morphological locus"):
         NetworkReportStudy(rugged_problem(3, 0), kick).plan(HERE)
 
