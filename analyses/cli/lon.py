@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import contextlib
 import sys
 from typing import Any
 
@@ -173,21 +172,21 @@ def _check_trace_flags(args: argparse.Namespace) -> None:
 def _sample(args: argparse.Namespace) -> dict[str, Any] | None:
     """The sample of the flags' spaces: plan (with the pilots), run, written into ``--out``; None for a dry run."""
     from analyses.lon.render import write_lon_report
-    from evolve.cache import EvaluationCache
 
     if args.minimize:
         raise InputError("--minimize applies to a --trace; the problems here are maximised")
     if args.out is None:
         raise InputError("sampling writes traces, graphs and figures: add --out DIR")
     check_cache(args.cache)  # before the plan's trial evaluations
-    sampling = LonSampling(_spaces(args), settings_of(SamplingSettings, args), args.starts)
-    with contextlib.closing(EvaluationCache(":memory:" if args.dry_run else args.cache or ":memory:")) as cache:
-        plan = sampling.plan(where_of(args), cache=cache)  # the pilots' evaluations: the sample finds them cached
+    sampling = LonSampling(_spaces(args), settings_of(SamplingSettings, args), args.starts,
+                           cache=None if args.dry_run else args.cache)  # a dry run writes no cache
+    with sampling.opened() as sampling:  # the pilots' evaluations: the sample finds them in its cache
+        plan = sampling.plan(where_of(args))
         print_plan(plan)
         if args.dry_run:
             return None
         with progress(len(sampling.spaces) * sampling.settings.runs * sampling.settings.budget, "lon", "eval") as bar:
-            study = sampling.run(where_of(args), cache=cache, progress=open_ended(bar, "lon (basin segments)"))
+            study = sampling.run(where_of(args), progress=open_ended(bar, "lon (basin segments)"))
     return write_lon_report(study, args.out, settings=sampling.given, warnings=plan.warnings)
 
 

@@ -2,9 +2,9 @@
 
 ``landscape lon`` is these steps (``report-networks`` takes the same settings):
 
-    sampling = LonSampling(spaces, SamplingSettings(runs=20))
-    plan = sampling.plan(Where())          # counts, times, and pilots a climb a space
-    study = sampling.run(Where(), cache="lon-cache.db")
+    with LonSampling(spaces, SamplingSettings(runs=20), cache="lon-cache.db").opened() as sampling:
+        plan = sampling.plan(Where())      # counts, times, and pilots a climb a space
+        study = sampling.run(Where())      # finds the pilots' evaluations in the cache
     summary = write_lon_report(study, "lon/", settings=sampling.given, warnings=plan.warnings)
     print(lon_table(summary))
 
@@ -14,7 +14,7 @@ A trace sampled by another tool is read by :func:`trace_networks`.
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -26,7 +26,7 @@ from analyses.lon.identity import check_precision
 from analyses.lon.sample import LonSettings
 from analyses.lon.study import LonStudy, check_identities, lon_study
 from analyses.walks.steps import step_of
-from evolve.cache import EvaluationCache
+from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
 from landscape.errors import InputError
 from landscape.problem import Problem
@@ -111,11 +111,23 @@ class LonSampling:
         spaces: ``{name: problem}``, every problem maximised.
         settings: The sample's settings.
         starts: K of a smoothed problem (``None``: one start), for the record.
+        cache: The evaluation cache: a file (a rerun simulates nothing again), one already open, or
+            ``None``, in memory. Open it once with :meth:`opened` so the plan's pilots and the run share it.
     """
 
     spaces: Mapping[str, Problem]
     settings: SamplingSettings = SamplingSettings()
     starts: int | None = None
+    cache: EvaluationCache | str | None = None
+
+    @contextlib.contextmanager
+    def opened(self) -> Iterator[LonSampling]:
+        """This sampling with its cache open until the block ends: the pilots' evaluations are the run's, not lost."""
+        if isinstance(self.cache, EvaluationCache):
+            yield self
+            return
+        with contextlib.closing(EvaluationCache(self.cache or MEMORY)) as shared:
+            yield replace(self, cache=shared)
 
     @property
     def given(self) -> dict[str, Any]:
@@ -132,8 +144,8 @@ class LonSampling:
 
         The warnings are the pilots' (``full: ...``), as ``summary.json`` records them.
 
-        The pilots climb run 0's first climb through ``cache`` (the sample's), so the sample finds
-        their evaluations there and nothing is spent twice.
+        The pilots climb run 0's first climb through ``cache`` (default: the sampling's), so the sample
+        finds their evaluations there and nothing is spent twice.
 
         Raises:
             InputError: A move a space cannot take (a replacement of more loci than it has), before any work.
@@ -152,7 +164,7 @@ class LonSampling:
 
         warnings = []
         for name, problem in self.spaces.items():
-            line = pilot_climb(problem, lon, where=where, cache=cache or ":memory:").warning()
+            line = pilot_climb(problem, lon, where=where, cache=cache or self.cache or MEMORY).warning()
             if line is not None:
                 warnings.append(f"{name}: {line}")
         return make_plan("lon", [Part(next(iter(self.spaces.values())), n, None, trial)], where, bound="at most",
@@ -160,9 +172,13 @@ class LonSampling:
 
     def run(self, where: Where, *, cache: EvaluationCache | str | None = None,
             progress: Callable[[int], None] | None = None) -> LonStudy:
-        """The study: every space sampled, named under each identity, measured with its bootstrap."""
+        """The study: every space sampled, named under each identity, measured with its bootstrap.
+
+        ``cache`` (default: the sampling's) is closed after unless it was open already.
+        """
         s = self.settings
-        shared = cache if isinstance(cache, EvaluationCache) else EvaluationCache(cache or ":memory:")
+        cache = self.cache if cache is None else cache
+        shared = cache if isinstance(cache, EvaluationCache) else EvaluationCache(cache or MEMORY)
         try:
             return lon_study(self.spaces, s.lon(workers_of(where)), precision=s.precision, precisions=s.precisions,
                              fitness_precision=s.fitness_precision, resamples=s.resamples, identities=s.identity,
