@@ -38,7 +38,6 @@ N = NetworkSettings
 
 def run(args: argparse.Namespace) -> int:
     """Samples every LON, builds the STNs of ``--stores``, then writes the report into ``--out``."""
-    from analyses.lon.identity import check_precision
     from analyses.report.networks import NetworkReportStudy
     from analyses.report.networks_render import write_network_report
 
@@ -52,8 +51,6 @@ def run(args: argparse.Namespace) -> int:
     identities, basin = identity_settings(args)
     settings = settings_of(NetworkSettings, args, lon=lon, identity=identities[0],
                            **({} if basin is None else {"basin": basin}))
-    for p in (settings.stn_precision, *settings.stn_precisions):
-        check_precision(p)
     if len(identities) > 1:
         raise InputError("report-networks takes one --identity, rounded or basin (lon gives both side by side)")
     if args.stores:

@@ -68,6 +68,12 @@ class NetworkSettings:
     stn_precisions: tuple[int, ...] = (0, 1, 2)
     stn_grids: tuple[int, ...] = (10, 20)
 
+    def __post_init__(self) -> None:
+        from analyses.lon.identity import check_precision
+
+        for p in (self.stn_precision, *self.stn_precisions):  # an STN's hypercube: decimals as a LON node's
+            check_precision(p)
+
 
 def spaces_of(problem: Problem, body: tuple[str, np.ndarray] | None) -> dict[str, Any]:
     """Full; control with the body at the midpoints; and, given ``(label, genome)``, at that genome's body.
