@@ -33,16 +33,15 @@ from analyses.lon.sampling import LonSampling, SamplingSettings, lon_table, trac
 from analyses.output.progress import open_ended
 from landscape.errors import InputError
 
-SPACES = ("full", "control", "body")
 S = SamplingSettings
 MOST_RUNS, MOST_BUDGET, MOST_PATIENCE, MOST_RESAMPLES, MOST_BATCH = 10_000, 10_000_000, 1_000_000, 100_000, 10_000
 """The largest values the flags take (a bound, not a default)."""
 
 
 def _spaces(args: argparse.Namespace) -> dict[str, Any]:
-    """The problems to sample: full, control (body at the midpoints), body (frozen at a stored genome's)."""
+    """The problems to sample (:func:`analyses.lon.sampling.lon_spaces`) of the flags' problem and body."""
+    from analyses.lon.sampling import lon_spaces
     from analyses.walks.smoothing import smoothed
-    from landscape.subspace import freeze_morphology
 
     wanted = args.space or ("full", "control")
     if args.body is not None and "body" not in wanted:
@@ -56,30 +55,25 @@ def _spaces(args: argparse.Namespace) -> dict[str, Any]:
     else:
         problem = synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)
     problem = smoothed(problem, args.starts)
-    unknown = [s for s in wanted if s not in SPACES]
-    if unknown:
-        raise InputError(f"--space {unknown[0]!r}: expected full, control or body")
-    if problem.layout.morphology_loci.size == 0 and set(wanted) - {"full"}:
-        raise InputError(f"{problem.name} has no morphological locus, so no control-only space; use --space full")
-    out: dict[str, Any] = {}
-    for space in wanted:
-        if space == "full":
-            out["full"] = problem
-        elif space == "control":
-            out["control"] = freeze_morphology(problem)
-        else:
-            if args.store is None or args.body is None:
-                raise InputError("--space body freezes the body at a stored individual's: add --store DB --body ID")
-            from evolve.lineage import Lineage
+    given = args.store is not None and args.body is not None
+    return lon_spaces(problem, wanted, (lambda: _body(args, problem)) if given else None)
 
-            check_stores([args.store])
-            with Lineage(args.store) as lin:
-                ind = lin.individual(args.body)
-                if len(ind.genome) != len(problem.layout):
-                    raise InputError(f"individual {args.body} of {args.store} has {len(ind.genome)} genes; "
-                                     f"{problem.name} has {len(problem.layout)}: pick the store's run set")
-            out[f"body-{args.body}"] = freeze_morphology(problem, ind.genome)
-    return out
+
+def _body(args: argparse.Namespace, problem: Any) -> tuple[int, Any]:
+    """``--body``'s id and genome, read from ``--store``.
+
+    Raises:
+        InputError: On a store that cannot be read, or an individual of another layout.
+    """
+    from evolve.lineage import Lineage
+
+    check_stores([args.store])
+    with Lineage(args.store) as lin:
+        ind = lin.individual(args.body)
+    if len(ind.genome) != len(problem.layout):
+        raise InputError(f"individual {args.body} of {args.store} has {len(ind.genome)} genes; "
+                         f"{problem.name} has {len(problem.layout)}: pick the store's run set")
+    return args.body, ind.genome
 
 
 def add_sampling_arguments(p: argparse.ArgumentParser) -> None:

@@ -14,10 +14,12 @@ A trace sampled by another tool is read by :func:`trace_networks`.
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from analyses.budget.counts import lon_evaluations
 from analyses.budget.plan import Part, Plan, make_plan, workers_of
@@ -30,6 +32,40 @@ from evolve.cache import MEMORY, EvaluationCache
 from evolve.executors import Where
 from landscape.errors import InputError
 from landscape.problem import Problem
+from landscape.subspace import freeze_morphology
+
+SPACES = ("full", "control", "body")
+"""The spaces a sample takes: the full space, the body frozen at the midpoints, or at a stored genome's."""
+
+
+def lon_spaces(problem: Problem, wanted: Sequence[str],
+               body: Callable[[], tuple[int, np.ndarray]] | None = None) -> dict[str, Problem]:
+    """The problems to sample, in ``wanted``'s order: ``full``, ``control`` and ``body-ID``.
+
+    ``body`` gives the stored individual's id and genome; it is read only once the body space is
+    reached, so the spaces' own refusals come first.
+
+    Raises:
+        InputError: On an unknown space, a control-only space of a problem without a body, or the
+            body space without a stored individual.
+    """
+    unknown = [s for s in wanted if s not in SPACES]
+    if unknown:
+        raise InputError(f"--space {unknown[0]!r}: expected full, control or body")
+    if problem.layout.morphology_loci.size == 0 and set(wanted) - {"full"}:
+        raise InputError(f"{problem.name} has no morphological locus, so no control-only space; use --space full")
+    out: dict[str, Problem] = {}
+    for space in wanted:
+        if space == "full":
+            out["full"] = problem
+        elif space == "control":
+            out["control"] = freeze_morphology(problem)
+        else:
+            if body is None:
+                raise InputError("--space body freezes the body at a stored individual's: add --store DB --body ID")
+            ident, genome = body()
+            out[f"body-{ident}"] = freeze_morphology(problem, genome)
+    return out
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,6 @@
 """A LON sampling holds its cache: the plan's pilots and the run share it, so nothing is simulated twice."""
 
+import numpy as np
 import pytest
 
 from analyses.budget.free import FreeProblem
@@ -56,3 +57,26 @@ def test_a_cache_file_keeps_the_sample_and_a_rerun_simulates_nothing(simulated, 
     simulated.clear()
     _sampling(cache=str(path)).run(HERE)
     assert simulated == []
+
+
+def test_the_spaces_are_built_in_order_and_the_body_is_read_only_when_reached():
+    from analyses.lon.sampling import lon_spaces
+    from landscape.errors import InputError
+    from landscape.synthetic import rugged_problem
+
+    problem, reads = bypass_problem(4, 2), []
+
+    def body():
+        reads.append(1)
+        return 7, problem.layout.random(np.random.default_rng(0))
+
+    spaces = lon_spaces(problem, ("control", "body", "full"), body)
+    assert list(spaces) == ["control", "body-7", "full"] and reads == [1]
+    assert len(spaces["control"].layout) == 4 and spaces["full"] is problem
+    with pytest.raises(InputError, match="--space 'bogus'"):
+        lon_spaces(problem, ("body", "bogus"), body)  # refused before the body is read
+    with pytest.raises(InputError, match="add --store DB --body ID"):
+        lon_spaces(problem, ("full", "body"))
+    with pytest.raises(InputError, match="no morphological locus"):
+        lon_spaces(rugged_problem(3, 0), ("full", "control"), body)
+    assert reads == [1]
