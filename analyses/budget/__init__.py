@@ -11,12 +11,13 @@ what each line means and where each number comes from.
 - :mod:`.plan`: ``Part``, ``Plan``, ``time_problem``, ``make_plan``, ``render``, ``advise``;
 - :mod:`.power`: ``pairs_warning``, ``groups_warning``, ``least_pairs``, ``least_group``;
 - :mod:`.counts`: ``walk_evaluations``, ``detection_evaluations``, ``lon_evaluations``,
-  ``knockout_evaluations``, ``ga_evaluations``, ``smoothing_evaluations``;
-- :mod:`.studies`: ``advise_knockout`` (the walks, the evolution, a LON sample, a plane and the two
-  reports plan themselves: :meth:`analyses.walks.walks_study.WalksStudy.plan`, :mod:`analyses.evolution.plan`,
-  :meth:`analyses.lon.sampling.LonSampling.plan`, :meth:`analyses.projection.plane_study.PlaneStudy.plan`,
-  :meth:`analyses.report.landscape_study.LandscapeReportStudy.plan`,
-  :meth:`analyses.report.networks.NetworkReportStudy.plan`).
+  ``ga_evaluations``, ``smoothing_evaluations``.
+
+Every study plans itself with these (:meth:`analyses.walks.walks_study.WalksStudy.plan`,
+:mod:`analyses.evolution.plan`, :meth:`analyses.lon.sampling.LonSampling.plan`,
+:meth:`analyses.projection.plane_study.PlaneStudy.plan`,
+:meth:`analyses.report.landscape_study.LandscapeReportStudy.plan`,
+:meth:`analyses.report.networks.NetworkReportStudy.plan`, the knockout's and the bypass studies').
 """
 
 from analyses.output.lazy import lazy_exports
@@ -27,9 +28,8 @@ _WHERE = {
                      "time_overhead"), "plan"),
     "FreeProblem": "free",
     **dict.fromkeys(("ALPHA", "pairs_warning", "groups_warning", "least_pairs", "least_group"), "power"),
-    **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "knockout_evaluations",
-                     "ga_evaluations", "smoothing_evaluations"), "counts"),
-    "advise_knockout": "studies",
+    **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "ga_evaluations",
+                     "smoothing_evaluations"), "counts"),
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

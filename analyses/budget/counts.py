@@ -1,7 +1,7 @@
 """The evaluations each analysis asks for, counted from its settings before it runs.
 
 Exact where the count is fixed (random walks, a plane's grid), a bound where a search or the
-store decides (climbs that stop early, clones the GA does not simulate, seeded knockouts).
+store decides (climbs that stop early, clones the GA does not simulate).
 """
 
 from __future__ import annotations
@@ -54,25 +54,6 @@ def lon_evaluations(runs: int, budget: int, patience: int, basin: Any = None) ->
     out = runs * budget
     if basin is not None:
         out += runs * (budget // (patience + 1) + 1) * basin.neighbours * basin.points
-    return out
-
-
-def knockout_evaluations(lineage: Any, ids: Sequence[int], max_subset_edits: int) -> dict[int, tuple[int, list[Any]]]:
-    """Per run: the genomes a knockout of its children evaluates (parent and child included) and the children."""
-    from analyses.knockout.edits import plan
-    from analyses.knockout.study import edits_of
-
-    layouts: dict[int, Any] = {}
-    out: dict[int, tuple[int, list[Any]]] = {}
-    for i in ids:
-        child = lineage.individual(i)
-        if child.parent1 is None:
-            continue  # the knockout refuses it, as it always has
-        if child.run not in layouts:
-            layouts[child.run] = lineage.rebuild(child.run).layout
-        n, children = out.get(child.run, (0, []))
-        out[child.run] = (n + len(plan(edits_of(child, lineage.individual(child.parent1), layouts[child.run]),
-                                       max_subset_edits=max_subset_edits)), [*children, child.genome])
     return out
 
 
