@@ -101,6 +101,10 @@ def draw_detection(detection: Detection, left: Axes, right: Axes, *, unit: str |
     right.grid(True, alpha=0.3)
 
 
+DETECTOR_COLOURS = {"old": "tab:blue", "new": "tab:red", "follow": "tab:green"}
+"""One colour a detector in every figure of the power curve, so that two figures read alike."""
+
+
 def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, false_max: float = 0.05) -> Axes:
     """The power curve on a given axes: detection and false-bypass rates against evaluations a detection.
 
@@ -116,11 +120,10 @@ def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, f
         target: The detection rate to reach.
         false_max: The false-bypass rate not to exceed.
     """
-    colours = {"old": "tab:blue", "new": "tab:red"}
     for i, name in enumerate(sorted({p.detector for p in points})):
         mine = sorted((p for p in points if p.detector == name), key=lambda p: p.mean_evaluations)
         x = np.array([p.mean_evaluations for p in mine])
-        colour = colours.get(name, f"C{i + 2}")
+        colour = DETECTOR_COLOURS.get(name, f"C{i + 3}")
         for key, interval, style, shift, face, what in (
                 ("detection", "detection_interval", "-o", 1.0, colour, "detection"),
                 ("false_bypass", "false_interval", "--s", 1.03, "white", "false bypass")):
@@ -151,9 +154,9 @@ def plot_cases(rows: Sequence[dict], detection: Axes, false: Axes, *, target: fl
     Each row is one case, detector and budget: ``case`` (the family's arguments), ``kind``,
     ``detector``, ``rate``, ``low`` and ``high`` (its 95 % Clopper-Pearson interval) and ``n``.
     Rows of the bypass kind are drawn on ``detection``, the twins' on ``false``, as horizontal
-    bars with their intervals, one colour a detector; the targets are dotted.
+    bars with their intervals, one colour a detector; the targets are dotted. A rate of 0 gets a tick
+    of its detector's colour at 0, so that an empty bar still says whose it is.
     """
-    colours = {"old": "tab:blue", "new": "tab:orange", "follow": "tab:red"}
     for ax, mine, limit, what in ((detection, [r for r in rows if r["kind"] == "ridge"], target,
                                    "detection (right on the bypass)"),
                                   (false, [r for r in rows if r["kind"] != "ridge"], false_max,
@@ -167,8 +170,10 @@ def plot_cases(rows: Sequence[dict], detection: Axes, false: Axes, *, target: fl
             for r in (r for r in mine if r["detector"] == name):
                 label = f"{r['case']}: {r['kind']}" if ax is false else r["case"]
                 y = cases.index(label) + (j - (len(detectors) - 1) / 2) * height
-                ax.barh(y, r["rate"], height=height * 0.9, color=colours.get(name, "grey"),
+                colour = DETECTOR_COLOURS.get(name, "grey")
+                ax.barh(y, r["rate"], height=height * 0.9, color=colour,
                         label=None if name in labelled else f"{name} ({r['budget']:,} a detection)")
+                ax.plot([0, 0.012], [y, y], color=colour, lw=4, solid_capstyle="butt")
                 labelled.add(name)
                 ax.errorbar(r["rate"], y, xerr=[[r["rate"] - r["low"]], [r["high"] - r["rate"]]], fmt="none",
                             color="k", capsize=2, lw=0.8)
@@ -179,4 +184,4 @@ def plot_cases(rows: Sequence[dict], detection: Axes, false: Axes, *, target: fl
         ax.invert_yaxis()
         ax.set_xlabel(f"{what}, share of seeds (95 % CI)")
         ax.grid(True, axis="x", alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=len(detectors), frameon=False)
