@@ -6,10 +6,10 @@ import argparse
 import json
 from typing import Any
 
-from analyses.cli.args import add_ga_arguments, biped_of, non_negative, positive, run_sets, where_of
+from analyses.cli.args import add_ga_arguments, biped_of, non_negative, positive, run_sets
 from analyses.cli.bounds import WORKERS_HELP, default_workers, workers
-from analyses.cli.evolve import evolve_settings, evolve_with_progress
-from analyses.cli.settings import add_dry_run, print_plan
+from analyses.cli.evolve import evolve_as_asked
+from analyses.cli.settings import add_dry_run
 from evolve.lineage import Lineage
 
 
@@ -19,15 +19,9 @@ def run(args: argparse.Namespace) -> int:
         compare_runs,
         format_comparison,
     )
-    from analyses.evolution.evolve_study import EvolveStudy
-
     problems = None if args.resume else [biped_of(args, s) for s in args.run_sets or (1, 2)]
-    study = EvolveStudy(evolve_settings(args, problems))
-    if args.dry_run:
-        print_plan(study.plan(where_of(args)))
-        return 0
-    code, _ = evolve_with_progress(study, args)
-    if code:
+    code, runs = evolve_as_asked(args, problems)
+    if code or runs is None:
         return code
     with Lineage(args.db) as lin:
         result = compare_runs([lin])

@@ -125,17 +125,25 @@ def evolve_with_progress(study: EvolveStudy, args: argparse.Namespace) -> tuple[
         con.close()
 
 
+def evolve_as_asked(args: argparse.Namespace, problems: list[Problem] | None) -> tuple[int, list[int] | None]:
+    """The evolution the flags ask for: planned and stopped with ``--dry-run`` (no runs: ``None``), else evolved.
+
+    Returns the exit status and the runs evolved.
+    """
+    study = EvolveStudy(evolve_settings(args, problems))
+    if args.dry_run:
+        print_plan(study.plan(where_of(args)))
+        return 0, None
+    return evolve_with_progress(study, args)
+
+
 def run(args: argparse.Namespace) -> int:
     """Evolves (or resumes) runs of one run set, or of a synthetic problem, into a lineage store."""
     problems = None
     if not args.resume:
         problems = [synthetic_of(args) if args.problem is not None else biped_of(args, args.run_set or 2)]
-    study = EvolveStudy(evolve_settings(args, problems))
-    if args.dry_run:
-        print_plan(study.plan(where_of(args)))
-        return 0
-    code, runs = evolve_with_progress(study, args)
-    if code:
+    code, runs = evolve_as_asked(args, problems)
+    if code or runs is None:
         return code
     if not runs and not args.json:
         print(f"{args.db}: every run is completed; nothing to resume")
