@@ -115,18 +115,13 @@ def add_sampling_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--cache", metavar="FILE", help="evaluation cache file (a rerun simulates nothing again)")
 
 
-def sampling_settings(args: argparse.Namespace, *more_precisions: int) -> Any:
-    """The :class:`LonSettings` of the flags, after checking the budget and every precision.
+def sampling_settings(args: argparse.Namespace) -> Any:
+    """The :class:`LonSettings` of the flags (:class:`SamplingSettings` checks the budget and every precision).
 
     Raises:
         InputError: On a budget under 2 or a precision out of range.
     """
-    from analyses.lon.identity import check_precision
-
-    settings = settings_of(SamplingSettings, args)
-    for p in more_precisions:
-        check_precision(p)
-    return settings.lon(args.workers if args.dask_workers is None else args.dask_workers)
+    return settings_of(SamplingSettings, args).lon(args.workers if args.dask_workers is None else args.dask_workers)
 
 
 def identity_settings(args: argparse.Namespace) -> tuple[tuple[str, ...], Any]:
