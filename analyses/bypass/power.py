@@ -78,7 +78,7 @@ is where it met the targets on the chaotic twin (:data:`CHAOTIC_MEASURED`), whic
 
 CHAOTIC_MEASURED: dict[str, dict[int, tuple[tuple[int, int], tuple[int, int]]]] = {
     "random": {459: ((0, 20), (0, 20)), 959: ((0, 20), (0, 20)), 1959: ((0, 20), (0, 20))},
-    "body": {790: ((9, 20), (6, 20)), 1623: ((10, 20), (2, 20)), 3290: ((8, 9), (0, 9))},
+    "body": {790: ((9, 20), (6, 20)), 1623: ((10, 20), (2, 20)), 3290: ((17, 20), (0, 20))},
     "follow": {711: ((12, 20), (0, 20)), 2961: ((19, 20), (0, 20))},
 }
 """The chaotic twin's measurements (``docs/bypass.md``: the family with ``white=0.2``, 3 body loci,
