@@ -155,6 +155,7 @@ class Study:
         source: Where it came from (the folder's path), shown under the title.
         answers: What it answers, in a sentence (for an index).
         physics: The physics it was made under, in words; empty when its source does not say.
+        simulated: False when none of its runs is a simulation (it has no physics to state).
         anchor: Its id inside an index page (its sections' and files' ids start with it); empty alone.
         links: Link targets the page rewrites, as (target, ``#id``) pairs: a file it embeds, a study it holds.
     """
@@ -167,6 +168,7 @@ class Study:
     source: str = ""
     answers: str = ""
     physics: tuple[str, ...] = ()
+    simulated: bool = True
     anchor: str = ""
     links: tuple[tuple[str, str], ...] = ()
 

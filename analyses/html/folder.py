@@ -37,7 +37,7 @@ from analyses.html.document import (
 )
 from analyses.html.inline import plain_text, slug
 from analyses.html.markdown import Markdown, read_markdown
-from analyses.html.provenance import physics_texts, provenance
+from analyses.html.provenance import physics_texts, provenance, simulated
 from landscape.errors import InputError
 
 IMAGE_TYPES = {".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".gif": "image/gif",
@@ -279,7 +279,8 @@ def read_study(folder: str | Path, *, answers: str = "", anchor: str = "", budge
     links = tuple((f.name, f"#{prefix}file-{slug(f.name)}") for f in files)
     return Study(title=readme.title if readme and readme.title else p.name, intro=readme.intro if readme else (),
                  sections=tuple(sections), provenance=tuple(facts), files=tuple(files), source=str(p),
-                 answers=answers, physics=physics_texts(summary, readme), anchor=anchor, links=links)
+                 answers=answers, physics=physics_texts(summary, readme), simulated=simulated(summary), anchor=anchor,
+                 links=links)
 
 
 def _answers(readme: Markdown | None) -> dict[str, str]:

@@ -216,7 +216,7 @@ def _study(st: Study, level: int, ids: _Ids) -> str:
                     + "".join(_attachment(a, prefix, ids, link) for a in st.files) + "</section>")
     source = f'<p class="source">From <code>{_e(st.source)}</code></p>' if st.source else ""
     return (f'<article class="study" id="{article_id}">{_heading(level, st.title, link)}{source}'
-            f"{_physics_line(st.physics)}{_toc(toc)}{''.join(body)}</article>")
+            f"{_physics_line(st.physics) if st.simulated else ''}{_toc(toc)}{''.join(body)}</article>")
 
 
 def _counts(entry: Study | Index) -> str:
@@ -245,7 +245,8 @@ def _index(ix: Index, level: int, ids: _Ids) -> str:
             what, physics = f"a folder of {len(e.entries)}: see its own table below", "see its studies"
         else:
             what = e.answers or "its README does not say beyond its title"
-            physics = "; ".join(e.physics) if e.physics else "not stated in the folder"
+            physics = ("; ".join(e.physics) if e.physics else "not stated in the folder" if e.simulated
+                       else "none (not a simulation)")
         rows.append(f'<tr><td><a href="#{_e(e.anchor)}"><strong>{_e(e.title)}</strong></a><br>'
                     f"<code>{_e(name)}/</code></td><td>{_e(what)}</td><td>{_e(physics)}</td>"
                     f"<td>{_counts(e)}</td></tr>")

@@ -112,8 +112,17 @@ def physics_texts(summary: dict[str, Any] | None, readme: Markdown | None) -> tu
     return tuple(_distinct(texts) or readme_physics(readme))
 
 
+def simulated(summary: dict[str, Any] | None) -> bool:
+    """False when the summary's stores say that none of their runs is a simulation: it then has no physics."""
+    runs = [r for s in (summary or {}).get("store_runs") or () if isinstance(s, dict)
+            for r in (s.get("runs") if isinstance(s.get("runs"), list) else ())]
+    return not runs or any(not isinstance(r, dict) or r.get("simulated", True) is not False for r in runs)
+
+
 def _physics_fact(summary: dict[str, Any] | None, readme: Markdown | None) -> Fact:
     texts = physics_texts(summary, readme)
+    if not texts and not simulated(summary):
+        return Fact("Physics", (Prose("none: no run of the study's stores is a simulation"),))
     if not texts:
         return Fact("Physics", note="neither summary.json (no 'physics' key) nor the README states the physics")
     blocks: list[Block] = [Prose(t) for t in texts]

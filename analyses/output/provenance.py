@@ -62,6 +62,20 @@ def package_versions() -> dict[str, str]:
     return out
 
 
+def _simulated(description: dict[str, Any]) -> bool | None:
+    """Whether a run's problem is a simulation (``None``: it cannot be rebuilt here to ask)."""
+    from landscape.errors import InputError
+    from landscape.problem import Simulated
+    from landscape.registry import physics_of, rebuild
+
+    if physics_of(description) is not None:  # the biped, known without building it
+        return True
+    try:
+        return isinstance(rebuild(description), Simulated)
+    except (InputError, ValueError, TypeError):
+        return None
+
+
 def _store_facts(paths: Sequence[str]) -> tuple[list[dict[str, Any]], dict[str, Any] | None]:
     """Each store's runs (run, seed, problem) and the one GA they share (None when they differ)."""
     from evolve.lineage import Lineage
@@ -71,7 +85,8 @@ def _store_facts(paths: Sequence[str]) -> tuple[list[dict[str, Any]], dict[str, 
         try:
             with Lineage(p) as lin:
                 runs = lin.runs()
-                stores.append({"store": p, "runs": [{"run": int(r.run), "seed": int(r.seed), "problem": r.problem}
+                stores.append({"store": p, "runs": [{"run": int(r.run), "seed": int(r.seed), "problem": r.problem,
+                                                     "simulated": _simulated(lin.problem(int(r.run)))}
                                                     for r in runs.itertuples()]})
                 gas += [lin.ga(int(r)) for r in runs["run"]]
         except (sqlite3.Error, OSError, ValueError):  # a store gone or changed since it was read: stated, not fatal

@@ -1,0 +1,17 @@
+"""A page of a study whose problem is not a simulation states no physics (issue 31 §4), and the study says why."""
+
+import json
+
+from tests.analyses.helpers import run
+
+
+def test_a_study_of_a_function_problem_has_no_physics_line(capsys, tmp_path):
+    store, folder, page = tmp_path / "s.db", tmp_path / "stn", tmp_path / "p.html"
+    assert run(capsys, "evolve", "--problem", "bypass", "--runs", "2", "--population", "12", "--generations", "3",
+               "--workers", "1", "--db", str(store))[0] == 0
+    assert run(capsys, "stn", str(store), "--out", str(folder))[0] == 0
+    runs = json.loads((folder / "summary.json").read_text())["store_runs"][0]["runs"]
+    assert [r["simulated"] for r in runs] == [False, False]  # recorded with the study, from each run's problem
+    assert run(capsys, "report", str(folder), "--out", str(page))[0] == 0
+    html = page.read_text()
+    assert "Physics:</strong> not stated" not in html and "none: no run of the study's stores is a simulation" in html
