@@ -1,4 +1,4 @@
-"""The page's style sheet and its one script (tables sorted by a click on a header), inlined in every page.
+"""The page's style sheet and its one script (sortable tables, figures full size on a click), inlined in every page.
 
 No font, script or style is fetched: the page's Content-Security-Policy allows nothing but its own
 inline style and script and ``data:`` images, so a page that tried to load anything would say so
@@ -40,7 +40,9 @@ table.sortable thead th { cursor: pointer; user-select: none; white-space: nowra
 table.sortable thead th::after { content: " \\2195"; color: var(--muted); font-size: 0.85em; }
 table.sortable thead th[aria-sort=ascending]::after { content: " \\25B2"; color: var(--ink); }
 table.sortable thead th[aria-sort=descending]::after { content: " \\25BC"; color: var(--ink); }
-figure { margin: 1em 0; } figure img { max-width: 100%; height: auto; border: 1px solid var(--line); }
+figure { margin: 1em 0; overflow-x: auto; }
+figure img { max-width: 100%; height: auto; border: 1px solid var(--line); cursor: zoom-in; }
+figure img.full { max-width: none; cursor: zoom-out; }
 figcaption { color: var(--muted); font-size: 0.9em; }
 .warning { color: var(--warn); font-weight: 600; }
 .verdict { border: 1px solid var(--line); border-left: 4px solid var(--accent); border-radius: 6px;
@@ -91,6 +93,10 @@ SCRIPT = """
         if (e.key === "Enter" || e.key === " ") { e.preventDefault(); sortBy(table, heads, th, col); }
       });
     });
+  });
+  document.querySelectorAll("figure img").forEach(function (img) {
+    img.title = "click for full size";
+    img.addEventListener("click", function () { img.classList.toggle("full"); });
   });
 }());
 """

@@ -170,6 +170,8 @@ def _commands_fact(summary: dict[str, Any] | None, readme: Markdown | None) -> F
             blocks.append(Code(value, "sh"))
         elif isinstance(value, list) and value:
             blocks.append(Code("\n".join(value_text(v) for v in value), "sh"))
+    shown = {b.text.strip(): b for b in blocks if isinstance(b, Code)}  # a command the README and summary share, once
+    blocks = list(shown.values())
     return Fact("Commands", tuple(blocks), note="" if blocks else
                 "the README shows no landscape command and summary.json names none")
 
