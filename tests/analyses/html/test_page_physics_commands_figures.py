@@ -1,4 +1,4 @@
-"""A page of a study whose problem is not a simulation states no physics (issue 31 §4), and the study says why."""
+"""What a page states: no physics for a study of no simulation, a shared command once, figures full size on a click."""
 
 import json
 
