@@ -59,6 +59,8 @@ SLOW_MODULES = (
     "tests/analyses/cli/test_own_problem.py",  # two problems through 12 commands: 77-85 s each at load 15
     "tests/evolve/test_import_docs.py",  # docs/import.md's DEAP run, import and knockout: 80 s at load 15
     "tests/analyses/cli/test_your_own_problem_guide.py",  # docs/your-own-problem.md's 13 commands: 546 s at load 17
+    "tests/analyses/report/test_report_plans.py",  # both reports planned and run: 30-35 s at load 6
+    "tests/analyses/lon/test_sampling.py",  # LON samplings with their pilots and caches: 30-35 s at load 6
 )
 """Modules whose every test is slow."""
 

@@ -96,14 +96,15 @@ class SmoothingSettings:
 
     def plan(self, genomes: Sequence[tuple[str, Any, np.ndarray]], where: Where) -> Any:
         """Each genome and its neighbours under each K (an evaluation over K starts counts K), timed on the genomes."""
+        from analyses.budget.counts import smoothing_evaluations
         from analyses.budget.plan import Part, make_plan
 
         per_problem: dict[str, tuple[Any, list[np.ndarray]]] = {}
         for _, problem, genome in genomes:
             smoothed(problem, max(self.starts))  # a problem without starts is refused before the plan
             per_problem.setdefault(json.dumps(problem.describe(), sort_keys=True), (problem, []))[1].append(genome)
-        each = (self.neighbours + 1) * sum(sorted(set(self.starts)))
-        parts = [Part(problem, len(chosen) * each, chosen) for problem, chosen in per_problem.values()]
+        parts = [Part(problem, smoothing_evaluations(len(chosen), self.neighbours, self.starts), chosen)
+                 for problem, chosen in per_problem.values()]
         return make_plan("smoothing", parts, where, bound="at most",
                          timed_on="the final bests (an evaluation over K starts counted as K)")
 
