@@ -90,6 +90,17 @@ class Lineage:
     def __enter__(self) -> Lineage:
         return self
 
+    def check_readable(self) -> None:
+        """Reads a row of every table a reader reads, and every run's group: a damaged store fails here.
+
+        Raises:
+            sqlite3.DatabaseError: If a page a reader needs cannot be read.
+        """
+        for run in self.runs()["run"]:
+            self.group(int(run))
+        for table in ("individuals", "populations", "mutations"):
+            self._con.execute(f"SELECT * FROM {table} LIMIT 1").fetchall()
+
     def __exit__(self, *exc: object) -> None:
         self.close()
 

@@ -8,7 +8,6 @@ prints it as one line, ``landscape <command>: error: ...``, and exits 2. Argumen
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import json
 import math
@@ -327,16 +326,11 @@ def check_stores(paths: Sequence[str], *, run_set: int | None = None) -> None:
             filter that matches nothing.
     """
     from analyses.selection import check_run_set
-    from evolve.store import open_store
 
     for i, p in enumerate(paths):
         try:
-            with Lineage(p) as lin:
-                for run in lin.runs()["run"]:
-                    lin.group(int(run))
-            with contextlib.closing(open_store(p, mode="read")) as con:  # as a reader: no -wal or -shm left
-                for table in ("individuals", "populations", "mutations"):  # what every reader reads
-                    con.execute(f"SELECT * FROM {table} LIMIT 1").fetchall()
+            with Lineage(p) as lin:  # opened as a reader: no -wal or -shm left
+                lin.check_readable()
         except (sqlite3.Error, pd.errors.DatabaseError) as exc:
             raise InputError(f"{p} cannot be read as a lineage store ({str(exc).splitlines()[-1]}); restore it "
                              "from a backup (landscape backup) or evolve it again") from None
