@@ -201,12 +201,31 @@ def _seeds_fact(summary: dict[str, Any] | None) -> Fact:
     for path, value in _keyed(summary, ("seed", "seeds")):
         owner = _at(summary, path[:-1])
         named = ", ".join(f"{k} {value_text(owner[k])}" for k in _NAMING_KEYS if k in owner)
-        rows.append((" / ".join(path), named, value_text(value)))
+        rows.append((_readable_path(summary, path[:-1]) or "the summary", named, value_text(value)))
     if not rows:
         return Fact("Seeds", note="summary.json records no seed")
     shown = rows[:MAX_ROWS]
     return Fact("Seeds", (Table(("where", "whose", "seed"), tuple(shown),
                                 total_rows=len(rows) if len(rows) > len(shown) else None),))
+
+
+def _readable_path(summary: Any, path: tuple[str, ...]) -> str:
+    """A path of keys as a reader says it: a list's item by the name it gives itself, not its position.
+
+    ``store_runs / 0 / runs / 1`` reads "store_runs ridge.db / runs run 1" (a store's first item names
+    it by its ``store``); an item that names itself by nothing keeps its place, counted from 1.
+    """
+    words, here = [], summary
+    for key in path:
+        if isinstance(here, list):
+            here = here[int(key)]
+            named = next((f"{k} {value_text(here[k])}" if k in ("run", "run_set", "group") else value_text(here[k])
+                          for k in _NAMING_KEYS if isinstance(here, dict) and k in here), None)
+            words[-1] += f" {named}" if named else f" #{int(key) + 1}"
+        else:
+            here = here[key]
+            words.append(key)
+    return " / ".join(words)
 
 
 def _settings_fact(summary: dict[str, Any] | None) -> Fact:

@@ -21,7 +21,7 @@ def test_what_the_summary_and_readme_hold_is_present_and_the_rest_absent_with_a_
     assert all(f.note for f in facts.values() if not f.present)
     assert isinstance(facts["Commands"].blocks[0], Code)
     seeds = facts["Seeds"].blocks[0]
-    assert seeds.rows == (("settings / seed", "", "7"),)
+    assert seeds.rows == (("settings", "", "7"),)  # where the seed is: the key that holds it
     settings = dict(facts["Settings and budgets"].blocks[0].rows)
     assert settings["walks"] == "4" and settings["budget"] == "200"
 
@@ -42,3 +42,11 @@ def test_a_committed_walking_study_gives_its_biped_physics_ga_and_seeds():
     seeds = facts["Seeds"].blocks[0].rows
     assert [r[2] for r in seeds] == ["51", "51"] and "store scratch/solver100/set1.db" in seeds[0][1]
     assert not facts["Package versions"].present
+
+
+def test_a_seed_in_a_list_is_where_its_item_names_itself():
+    summary = {"store_runs": [{"store": "a.db", "runs": [{"run": 0, "seed": 5}, {"run": 1, "seed": 6}]}],
+               "walks": [{"seed": 9}]}
+    rows = _facts(summary, readme=None)["Seeds"].blocks[0].rows
+    assert rows == (("store_runs a.db / runs run 0", "run 0", "5"), ("store_runs a.db / runs run 1", "run 1", "6"),
+                    ("walks #1", "", "9"))
