@@ -77,6 +77,10 @@ def run(args: argparse.Namespace) -> int:
     if args.out is not None:
         check_output(args.out, directory=True)
     if args.collect:
+        given = [flag for flag, name in _STUDY_FLAGS if getattr(args, name, None) not in (None, False)]
+        if given:
+            raise InputError(f"--collect runs nothing, so {', '.join(given)} would set nothing: drop "
+                             f"{'it' if len(given) == 1 else 'them'}, or run the curve without --collect")
         return _collect(args)
     settings = settings_of(PowerSettings, args)
     check_scale(settings)
@@ -94,6 +98,12 @@ def run(args: argparse.Namespace) -> int:
         return 0
     print(power_table(result))
     return 0
+
+
+_STUDY_FLAGS = (("--family", "family"), ("--seeds", "seeds"), ("--first-seed", "first_seed"), ("--budgets", "budgets"),
+                ("--detector", "detectors"), ("--kinds", "kinds"), ("--starts", "starts"),
+                ("--measure-starts", "measure_starts"), ("--dry-run", "dry_run"))
+"""The flags of a run of the curve, which ``--collect`` (it runs nothing) refuses rather than ignores."""
 
 
 def _collect(args: argparse.Namespace) -> int:

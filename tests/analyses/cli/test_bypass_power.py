@@ -110,3 +110,8 @@ def test_settings_come_from_one_dataclass_and_dry_run_stops_after_the_plan(capsy
     assert code == 0 and text == "" and "landscape bypass-power: plan: about" in err and not out.exists()
     code, text, _ = run(capsys, "bypass-power", "--collect", str(tmp_path), "--dry-run")
     assert code == 2  # the folders are read (and refused) before a dry run stops
+
+
+def test_collect_refuses_the_flags_of_a_run_rather_than_ignoring_them(capsys, tmp_path):
+    code, out, err = run(capsys, "bypass-power", "--collect", str(tmp_path), "--seeds", "3", "--kinds", "ridge")
+    assert code == 2 and one_line_error(err) and "--seeds, --kinds would set nothing" in err and out == ""
