@@ -298,5 +298,8 @@ def test_a_script_without_a_main_guard_is_told_so(tmp_path):
                       "    ev.evaluate([p.layout.random(np.random.default_rng(i)) for i in range(8)])\n")
     done = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert done.returncode != 0
-    assert "if mine.py starts workers at its top level, put that code under 'if __name__ == \"__main__\":'" in (
-        done.stderr.splitlines()[-1])
+    # multiprocessing's resource tracker, a process of its own that outlives this one, may warn after it of the
+    # semaphores the dead workers' own pools left; the script's last line is the one before those warnings
+    ours = [line for line in done.stderr.splitlines()
+            if "resource_tracker" not in line and not line.startswith("  warnings.warn(")]
+    assert "if mine.py starts workers at its top level, put that code under 'if __name__ == \"__main__\":'" in ours[-1]
