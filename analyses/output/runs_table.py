@@ -19,7 +19,8 @@ def run_rows(lineage: Lineage, runs: list[int] | None = None) -> list[dict[str, 
     for r in lineage.runs().itertuples():
         if runs is not None and r.run not in runs:
             continue
-        unit, columns = reported(lineage, [int(r.run)])
+        got = reported_of(lineage.problem(int(r.run)))
+        unit, columns = ("", ()) if got is None else got
         row: dict[str, Any] = {"run": r.run, "run_set": lineage.group(r.run), "seed": r.seed, "status": r.status,
                                "generations_completed": r.generations_completed, "seconds": r.seconds,
                                "best_individual": None, "best_fitness": None}
