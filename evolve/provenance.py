@@ -41,14 +41,12 @@ def uses_mujoco(description: Any) -> bool:
 
 
 def mujoco_version_of(recorded: dict[str, Any], description: Any) -> str | None:
-    """The MuJoCo version a run's bits depend on: ``None`` for a run that does not use MuJoCo.
+    """The MuJoCo version a run's bits depend on, which a machine must match to continue it.
 
-    A MuJoCo run from before the version was recorded gives ``"unrecorded"``, and is taken as
-    any version (nothing can say which made it).
+    ``None`` for a run that does not use MuJoCo, and for a MuJoCo run from before the version was
+    recorded: nothing can say which made it, so it is taken as any.
     """
-    if not uses_mujoco(description):
-        return None
-    return recorded.get("mujoco", "unrecorded")
+    return recorded.get("mujoco") if uses_mujoco(description) else None
 
 
 def fitness_identity(recorded: dict[str, Any] | None = None, description: Any = None) -> dict[str, Any]:

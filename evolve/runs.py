@@ -137,7 +137,7 @@ def check_floors(con: sqlite3.Connection, runs: list[int]) -> None:
                              f"{here['numerics']!r}; continued here it would not be the run it is: resume it on a "
                              "machine of its floor")
         made = mujoco_version_of(recorded, json.loads(problem))
-        if made not in (None, "unrecorded") and "mujoco" in here and made != here["mujoco"]:  # none: rebuild says
+        if made is not None and "mujoco" in here and made != here["mujoco"]:  # no MuJoCo here: the rebuild says
             raise InputError(f"run {r} was evolved under MuJoCo {made} and this machine has "
                              f"{here['mujoco']}; continued here it would not be the run it is: "
                              f"pip install mujoco=={made} to resume it")

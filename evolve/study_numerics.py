@@ -44,11 +44,11 @@ def check_floor(study: StudyFile, archives: dict[str, Path]) -> str:
         recorded = json.loads(text)
         floors.setdefault(floor_of(recorded), name)
         made = mujoco_version_of(recorded, json.loads(problem))
-        if made not in (None, "unrecorded"):
+        if made is not None:
             engines.setdefault(made, name)
     here = versions()
-    wanted = study.numerics if study.numerics is not None else _one(study, "numerics", floors)
-    _one(study, "numerics", floors)
+    shared = _one(study, "numerics", floors)
+    wanted = study.numerics if study.numerics is not None else shared
     if wanted is not None and here["numerics"] != wanted:
         raise InputError(f"{study.path.name}: this machine evaluates on numerics {here['numerics']!r}, the study's "
                          f"runs on {wanted!r}; evolve its runs on a machine of that floor (x86-64 CPUs with FMA and "

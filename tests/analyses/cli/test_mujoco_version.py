@@ -76,5 +76,5 @@ def test_a_mujoco_problem_is_cached_under_its_mujoco_and_a_pybullet_one_is_not(m
 
 def test_a_run_from_before_the_version_was_recorded_is_taken_as_any():
     mj = make_problem(2, SimConfig(engine="mujoco", max_steps=50)).describe()
-    assert mujoco_version_of({"numpy": "2"}, mj) == "unrecorded"
+    assert mujoco_version_of({"numpy": "2"}, mj) is None and mujoco_version_of({"mujoco": "3.2.0"}, mj) == "3.2.0"
     assert mujoco_version_of({"mujoco": "3.2.0"}, {"factory": "rugged", "args": {}}) is None
