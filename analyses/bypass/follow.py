@@ -59,6 +59,9 @@ class FollowSettings:
             its controller corrections may take (each costs a gradient, one evaluation a control
             locus, so that a narrow straight ridge, whose steps fail for the body's sake, keeps its
             budget for the body).
+        futile: Corrections in a row that leave their step below the floor, after which this half
+            of the march corrects no more (on a narrow straight ridge the steps fail for the body's
+            sake, and each correction costs a gradient that the march needs for its steps).
         graze: The share of the tolerance a body must lift the dip by for the controller to be
             corrected there (the tail of a ridge the controller misses by a few widths); after the
             corrections it must lift it by the whole tolerance to be followed.
@@ -77,6 +80,7 @@ class FollowSettings:
     line: float = 0.02
     corrections: int = 6
     correction_share: float = 0.8
+    futile: int = 2
     graze: float = 0.1
     step: float = 0.05
     step_max: float = 0.1
@@ -84,6 +88,8 @@ class FollowSettings:
     density: int = 3
 
     def __post_init__(self) -> None:
+        if self.futile < 1:
+            raise InputError(f"futile {self.futile}: expected at least 1 correction before the march stops correcting")
         if self.sobol_max < 2 or self.sobol_max & (self.sobol_max - 1) or not 0 < self.seed_share < 1:
             raise InputError(f"sobol_max {self.sobol_max}, seed_share {self.seed_share}: expected a power of 2 and a "
                              "share strictly between 0 and 1")
@@ -231,6 +237,7 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
     cost = local + s.density
     gradient = c.ctrl.size + 8
     allowed = int(s.correction_share * c.left() / gradient)  # corrections this half may pay for
+    futile = 0  # corrections in a row that did not save their step
     while t != end:
         steps += 1
         broke = c.left() < cost + s.density + 1
@@ -245,9 +252,10 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
             o_new = o_guess
             f_new, b_new, _ = maximise(lambda xs, tn=t_new, o=o_guess: c.fit([c.point(tn, x, o) for x in xs]),
                                        np.clip(guess, GENE_LOW, GENE_HIGH), sigma, local, rng, popsize=6)
-            if f_new < floor and allowed > 0 and c.left() > gradient + cost + s.density:
+            if f_new < floor and allowed > 0 and futile < s.futile and c.left() > gradient + cost + s.density:
                 o_new, f_new = c.correct(t_new, b_new, o_guess, f_new)  # the crest may have left the controller
                 allowed -= 1
+                futile = 0 if f_new >= floor else futile + 1
             there = c.point(t_new, b_new, o_new)
         between = segment_points(here, there, points_on(here, there, s.density, spacing))
         keep = step <= s.step_min or broke

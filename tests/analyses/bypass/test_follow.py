@@ -122,3 +122,18 @@ def test_the_noise_margin_grows_with_the_noise_and_the_profiles_lengths():
     rng = np.random.default_rng(0)
     gaps = rng.normal(0, 0.2, (2000, 2000)).min(axis=1) - rng.normal(0, 0.2, (2000, 40)).min(axis=1)
     assert np.quantile(-gaps, 0.95) < noise_margin(0.2, 2000, 40) < np.quantile(-gaps, 0.995)
+
+
+def test_on_a_narrow_straight_ridge_the_march_stops_correcting_the_controller_once_it_does_not_pay():
+    # width 0.05: the march's steps fail for the body's sake; each correction costs a gradient over the
+    # 60 control loci, so the march keeps its budget for steps after `futile` corrections in a row that fail
+    p = bypass_family_problem(60, 3, kind="ridge", seed=1, shape=BypassShape(ridge_width=0.05))
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        paths = {f: follow(ev, base, tolerance=0.075, budget=2961, seed=1, settings=FollowSettings(futile=f))
+                 for f in (2, 10 ** 6)}
+    assert paths[2].proposals > paths[10 ** 6].proposals + 10  # more march steps for the same budget
+    assert paths[2].fitness.min() > 0.3 > 0.1 > paths[10 ** 6].fitness.min()  # it crosses; the other dips to the gulf
+    with pytest.raises(InputError, match="futile 0"):
+        FollowSettings(futile=0)
