@@ -69,6 +69,27 @@ class HeightModel:
         self.heights = _heights(self)
 
 
+_MODELS: dict[str, HeightModel] = {}
+_KEPT = 64
+
+
+def height_model(morphology: Morphology) -> HeightModel:
+    """The :class:`HeightModel` of a body, kept per process for the bodies last asked for.
+
+    Every evaluation of a fixed-body run set, and of a control-gene neighbour, asks for the same
+    body; its five segment inertias cost more than a hundred loop steps' kinematics. The key is
+    the body's ``repr`` (every field's float written exactly, ``-0.0`` apart from ``0.0``), so a
+    kept model is the one a fresh one would be, to the bit.
+    """
+    key = repr(morphology)
+    model = _MODELS.get(key)
+    if model is None:
+        if len(_MODELS) >= _KEPT:
+            del _MODELS[next(iter(_MODELS))]  # the oldest first
+        model = _MODELS[key] = HeightModel(morphology)
+    return model
+
+
 def _heights(model: HeightModel) -> Callable[..., tuple[float, ...]]:
     """The per-step kinematics as a closure over ``model``'s constants (see the module doc)."""
     m_waist, m_hip, m_thigh, m_shank, m_foot = model.m_waist, model.m_hip, model.m_thigh, model.m_shank, model.m_foot

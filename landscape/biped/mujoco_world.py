@@ -25,9 +25,12 @@ and substeps are ``SimConfig``'s ``mujoco_*`` settings (docs/physics.md, section
 
 from __future__ import annotations
 
+import functools
 import math
 import operator
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -178,38 +181,51 @@ def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[f
 class MujocoWorld:
     """One evaluation's world: the model built for a body, stepped under servo targets.
 
+    The model is compiled once per process for each body, settings and pose (:func:`compiled`)
+    and shared by the worlds built from them; ``reuse`` also takes the model's kept ``MjData``,
+    reset, instead of allocating one (0.45 ms, a third of a world's building), so a world built
+    with it lasts only until the next such world of the same model: for a loop that runs one
+    world at a time (:meth:`Simulator.run <landscape.biped.simulate.Simulator.run>`).
+
     Attributes:
-        model, data: MuJoCo's ``MjModel`` and ``MjData``.
-        masses: Mass of the waist then of each leg link, kg (as :class:`BipedHandle`).
+        model, data: MuJoCo's ``MjModel`` (shared: read it, never change it) and ``MjData``.
     """
 
     def __init__(self, morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
                  base_orientation: Sequence[float], velocity: Sequence[float] = (0.0, 0.0, 0.0),
-                 fixed_base: bool = False, servo: str | None = None) -> None:
+                 fixed_base: bool = False, servo: str | None = None, reuse: bool = False) -> None:
         mj = mujoco_module()
         self._mj = mj
         servo = servo if servo is not None else config.mujoco_servo
         self.config = config
-        self.model = mj.MjModel.from_xml_string(mjcf(morphology, config, base_position=base_position,
-                                                     base_orientation=base_orientation, fixed_base=fixed_base,
-                                                     servo=servo))
+        kept = compiled(morphology, config, base_position=base_position, base_orientation=base_orientation,
+                        fixed_base=fixed_base, servo=servo)
+        self.model = kept.model
         self._servo = servo
-        self._ref = [int(self.model.jnt_dofadr[self.model.joint(f"ref_{n}").id]) for n in JOINT_NAMES] \
-            if servo == "constraint" else []
-        self.data = mj.MjData(self.model)
-        self._q = [int(self.model.jnt_qposadr[self.model.joint(n).id]) for n in JOINT_NAMES]
+        self._ref = list(kept.refs)
+        if not reuse:
+            self.data = mj.MjData(self.model)
+        elif kept.spare is None:
+            self.data = kept.spare = mj.MjData(self.model)
+        else:  # a reset MjData is a new one (mj_makeData ends in mj_resetData): 3 us, not 0.45 ms
+            self.data = kept.spare
+            mj.mj_resetData(self.model, self.data)
+        self._q = list(kept.qpos)
         self._free = not fixed_base
         if self._free:
             self.data.qvel[0:3] = list(velocity)
         mj.mj_forward(self.model, self.data)
         self._rate = 1.0 / config.servo_time_constant
-        self._waist = self.model.body("waist").id
+        self._waist = kept.waist
         self._substeps = config.mujoco_substeps
         # The loop's reads and writes, bound once: one copy of qpos a call instead of an indexing a joint
         # (a third of the loop's own time, profiled; the same floats, so the same bits).
         self._qpos = self.data.qpos
-        self._out = self.data.qvel if servo == "constraint" else self.data.ctrl
-        self._where = np.array(self._ref if servo == "constraint" else range(6), dtype=np.intp)
+        where = self._ref if servo == "constraint" else list(range(6))
+        out = self.data.qvel if servo == "constraint" else self.data.ctrl
+        # the six servo outputs are consecutive dofs (or controls): a slice, written without fancy indexing
+        self._out = out[where[0]:where[0] + 6] if where == list(range(where[0], where[0] + 6)) else None
+        self._full_out, self._where = out, np.array(where, dtype=np.intp)
         self._angles = operator.itemgetter(*self._q)
 
     def base_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
@@ -238,8 +254,19 @@ class MujocoWorld:
 
     def set_targets(self, targets: Sequence[float]) -> None:
         """Asks each servo for the velocity that closes its error with ``servo_time_constant``."""
-        v, rate = self._qpos.tolist(), self._rate
-        self._out[self._where] = [(target - v[i]) * rate for i, target in zip(self._q, targets, strict=True)]
+        q0, q1, q2, q3, q4, q5 = self._angles(self._qpos.tolist())
+        t0, t1, t2, t3, t4, t5 = targets
+        rate = self._rate
+        v = [(t0 - q0) * rate, (t1 - q1) * rate, (t2 - q2) * rate, (t3 - q3) * rate, (t4 - q4) * rate,
+             (t5 - q5) * rate]
+        if self._out is not None:
+            self._out[:] = v
+        else:
+            self._full_out[self._where] = v
+
+    def stepper(self) -> Callable[[], None]:
+        """:meth:`step` as one bound call (the loop's), without the method's attribute reads."""
+        return functools.partial(self._mj.mj_step, self.model, self.data, self._substeps)
 
     def step(self) -> None:
         """One time step of the loop (``mujoco_substeps`` MuJoCo steps)."""
@@ -265,9 +292,64 @@ def tilt(q: Sequence[float]) -> float:
     return math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (qx * qx + qy * qy))))
 
 
-def world_at(morphology: Morphology, config: SimConfig, start: StartPose | None) -> MujocoWorld:
-    """A MuJoCo world of the body at the start's pose (standing still by default)."""
+def world_at(morphology: Morphology, config: SimConfig, start: StartPose | None, *,
+             reuse: bool = False) -> MujocoWorld:
+    """A MuJoCo world of the body at the start's pose (standing still by default).
+
+    ``reuse``: the :class:`MujocoWorld` ``reuse`` flag (for a loop that runs one world at a time).
+    """
     start = start if start is not None else StartPose()
     position, orientation = start.base_pose()
     return MujocoWorld(morphology, config, base_position=position, base_orientation=orientation,
-                       velocity=[v * UL_IN_M for v in start.velocity])
+                       velocity=[v * UL_IN_M for v in start.velocity], reuse=reuse)
+
+
+@dataclass
+class Compiled:
+    """One compiled model and what the loop looks up in it, kept per process (:func:`compiled`).
+
+    Attributes:
+        model: The ``MjModel``; shared by every world of the same body, so never to be changed.
+        qpos: The six joints' ``qpos`` addresses, controller order.
+        refs: The reference joints' ``qvel`` addresses (the constraint servo), else empty.
+        waist: The waist's body id.
+        spare: The ``MjData`` that worlds built with ``reuse`` take in turn.
+    """
+
+    model: Any
+    qpos: tuple[int, ...]
+    refs: tuple[int, ...]
+    waist: int
+    spare: Any = None
+
+
+_COMPILED: dict[str, Compiled] = {}
+_KEPT = 8
+
+
+def compiled(morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
+             base_orientation: Sequence[float], fixed_base: bool = False, servo: str = "constraint") -> Compiled:
+    """The model of :func:`mjcf`'s text for these arguments, compiled once per process for the last few asked.
+
+    The key is the ``repr`` of every argument the text is written from (each float exactly, ``-0.0``
+    apart from ``0.0``), so equal keys are equal texts and a kept model is the one compiling anew
+    would give (MuJoCo's compiler is deterministic). A fixed-body run set compiles once per start;
+    a new body still compiles: reshaping one model per body cannot be made exact, as the compiler
+    derives the geoms' bounding boxes and the bodies' bounding-volume trees from the sizes
+    (docs/physics.md, section engine_speed).
+    """
+    key = repr((morphology, config, [float(v) for v in base_position], [float(v) for v in base_orientation],
+                fixed_base, servo))
+    kept = _COMPILED.pop(key, None)
+    if kept is None:
+        if len(_COMPILED) >= _KEPT:
+            del _COMPILED[next(iter(_COMPILED))]  # the least recently asked for
+        model = mujoco_module().MjModel.from_xml_string(mjcf(
+            morphology, config, base_position=base_position, base_orientation=base_orientation,
+            fixed_base=fixed_base, servo=servo))
+        refs = tuple(int(model.jnt_dofadr[model.joint(f"ref_{n}").id]) for n in JOINT_NAMES) \
+            if servo == "constraint" else ()
+        kept = Compiled(model, tuple(int(model.jnt_qposadr[model.joint(n).id]) for n in JOINT_NAMES), refs,
+                        model.body("waist").id)
+    _COMPILED[key] = kept  # now the most recent
+    return kept

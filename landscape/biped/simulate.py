@@ -1,4 +1,4 @@
-"""The evaluation loop: one fresh pybullet world per evaluation, stepped under a controller.
+"""The simulator: one fresh world per evaluation, stepped under a controller.
 
 Each evaluation resets the world (``resetSimulation``), re-applies every physics setting (which
 ``resetSimulation`` silently clears), and builds the ground and the body anew, so that it repeats
@@ -6,42 +6,31 @@ bit for bit across clients, processes and pools; reusing a world through ``resto
 ``reset*`` calls does not (stale contact points survive). Measured: docs/physics.md, section
 fresh_world.
 
-One step of the loop, in order: the controller reads the sensors of the current state and sets
-the six servo targets; the world steps; the new state is sensed once, and that one reading
-serves the halt checks, the gait summary and the next controller update.
+The stepping loop itself, sensing, halts and gait summary, is :mod:`landscape.biped.loop`, the
+same for both engines; this builds each engine's world and gives the loop its calls.
 """
 
 from __future__ import annotations
 
 import itertools
-import math
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from landscape.biped._pybullet import pb, silenced
 from landscape.biped.body import BipedHandle, build_biped
 from landscape.biped.config import SimConfig
-from landscape.biped.kinematics import HeightModel
+from landscape.biped.kinematics import height_model
+from landscape.biped.loop import Policy, WorldCalls, stepped
 from landscape.biped.morphology import Morphology
 from landscape.biped.start_pose import StartPose
 from landscape.biped.units import UL_IN_M
 from landscape.errors import InputError
-from landscape.evaluation import Evaluation, GaitSummary, Halt
+from landscape.evaluation import Evaluation
 
 if TYPE_CHECKING:
     from landscape.biped.mujoco_world import MujocoWorld
-
-
-class Policy(Protocol):
-    """Anything that drives the six servos: the paper's network, or a fixed pose."""
-
-    def reset(self) -> None:
-        """Called once before the first step."""
-
-    def act(self, touch_left: float, touch_right: float, angles: Sequence[float]) -> list[float]:
-        """Returns six desired joint angles (radians) from the sensors."""
 
 
 StepObserver = Callable[[int, BipedHandle], None]
@@ -156,104 +145,13 @@ class Simulator:
         Returns:
             The evaluation; fitness is the centre of mass's northern displacement in ul.
         """
-        cfg = self.config
-        fk = HeightModel(morphology).heights
-        limit = cfg.blowup_limit * UL_IN_M
-        margin = cfg.upright_margin * UL_IN_M
-        upright_z = cfg.upright_height * UL_IN_M
-        touch_z = cfg.touch_tolerance * UL_IN_M
-        literal = cfg.fall_rule == "literal"
-        cos_twist = math.cos(math.radians(cfg.twist_limit_deg))
-        twist_bound = max(cos_twist, 0.0)  # |horizontal forward| <= 1, so a cheap pre-test
-        n_steps = cfg.max_steps if max_steps is None else max_steps
-        if cfg.engine == "mujoco":
-            servos, step, read, com_of, start_com = self._mujoco_loop(morphology, start, observer)
-        else:
-            servos, step, read, com_of, start_com = self._pybullet_loop(morphology, start, observer)
-        path = [start_com] if trajectory else None
-        policy.reset()
-        act = policy.act
-        wx, wy, wz, q, angles = read()
-        _, _, foot_l, foot_r, lowest = fk(wz, q, angles)
-        down_l, down_r = foot_l < touch_z, foot_r < touch_z
-        touch_l = 1.0 if down_l else -1.0
-        touch_r = 1.0 if down_r else -1.0
-        touchdowns_l = touchdowns_r = alternating = single = upright = 0
-        last_touchdown = 0  # -1 left, +1 right, 0 none yet
-        halt: Halt = "completed"
-        steps = 0
-        for steps in range(1, n_steps + 1):  # noqa: B007 (steps is read after the loop)
-            servos(act(touch_l, touch_r, angles))
-            step()
-            wx, wy, wz, q, angles = read()
-            knee_l, knee_r, foot_l, foot_r, com_z = fk(wz, q, angles)
-            if path is not None:
-                path.append(com_of())
-            if com_z < lowest:
-                lowest = com_z
-            now_l = foot_l < touch_z
-            now_r = foot_r < touch_z
-            if now_l is not down_l or now_r is not down_r:
-                if now_l and not down_l:
-                    touchdowns_l += 1
-                    alternating += last_touchdown == 1
-                    last_touchdown = -1
-                if now_r and not down_r:
-                    touchdowns_r += 1
-                    alternating += last_touchdown == -1
-                    last_touchdown = 1
-                down_l, down_r = now_l, now_r
-                touch_l = 1.0 if now_l else -1.0
-                touch_r = 1.0 if now_r else -1.0
-            if now_l is not now_r:
-                single += 1
-            if wz >= upright_z:
-                upright += 1
-            # Halts: one fast test that every healthy step passes (NaN fails it too), then,
-            # only when it fails, the halt by name, most severe first.
-            qx, qy, qz, qw = q
-            fy = 1.0 - 2.0 * (qx * qx + qz * qz)
-            fallen = (wz < min(knee_l, knee_r)) if literal else (wz - 0.5 * (knee_l + knee_r) < margin)
-            if (
-                (now_l or now_r)
-                and fy >= twist_bound
-                and not fallen
-                and -limit < wx < limit
-                and -limit < wy < limit
-                and -limit < wz < limit
-                and com_z == com_z
-            ):
-                continue
-            if not (-limit < wx < limit and -limit < wy < limit and -limit < wz < limit and com_z == com_z):
-                halt = "blowup"
-                break
-            if fallen:
-                halt = "fallen"
-                break
-            if fy < cos_twist * math.hypot(2.0 * (qx * qy - qw * qz), fy):
-                halt = "twisted"
-                break
-            if not (now_l or now_r):
-                halt = "feet_off_ground"
-                break
-        end = com_of()
-        gait = GaitSummary(
-            touchdowns_left=touchdowns_l,
-            touchdowns_right=touchdowns_r,
-            alternating_touchdowns=alternating,
-            single_support_share=single / steps if steps else 0.0,
-            steps_upright=upright,
-            lowest_com_height=lowest / UL_IN_M,
-        )
-        fitness = (end[1] - start_com[1]) / UL_IN_M
-        if not math.isfinite(fitness):
-            fitness, halt = 0.0, "blowup"
-        traj = None if path is None else np.asarray(path) / UL_IN_M
-        return Evaluation(fitness=fitness, steps=steps, halt=halt, gait=gait, trajectory=traj)
+        built = self._mujoco_loop if self.config.engine == "mujoco" else self._pybullet_loop
+        world = built(morphology, start, observer)
+        n_steps = self.config.max_steps if max_steps is None else max_steps
+        return stepped(world, policy, height_model(morphology).heights, self.config, n_steps, trajectory=trajectory)
 
-    def _pybullet_loop(self, morphology: Morphology, start: StartPose | None, observer: StepObserver | None) -> tuple[
-            Callable[[list[float]], None], Callable[[], None], Callable[[], tuple[float, float, float, Any, Any]],
-            Callable[[], tuple[float, float, float]], tuple[float, float, float]]:
+    def _pybullet_loop(self, morphology: Morphology, start: StartPose | None,
+                       observer: StepObserver | None) -> WorldCalls:
         """The world built, and the loop's servos, step, reading and centre of mass as pybullet calls.
 
         The calls and their order are those the loop always made, so every stored evaluation replays.
@@ -282,14 +180,15 @@ class Simulator:
                 body, joints, c)
             return wx, wy, wz, q, (q0, q1, q2, q3, q4, q5)
 
-        return servos, step, read, lambda: self.centre_of_mass(h), start_com
+        return WorldCalls(servos, step, read, lambda: self.centre_of_mass(h), start_com)
 
-    def _mujoco_loop(self, morphology: Morphology, start: StartPose | None, observer: StepObserver | None) -> tuple[
-            Callable[[list[float]], None], Callable[[], None], Callable[[], tuple[float, float, float, Any, Any]],
-            Callable[[], tuple[float, float, float]], tuple[float, float, float]]:
+    def _mujoco_loop(self, morphology: Morphology, start: StartPose | None,
+                     observer: StepObserver | None) -> WorldCalls:
         """As :meth:`_pybullet_loop`, for a MuJoCo world; an observer sees the :class:`MujocoWorld`."""
         world = self.mujoco_world(morphology, start)
-        step = world.step if self.mujoco_step_wrapper is None else self.mujoco_step_wrapper(world.step)
+        step = world.stepper()
+        if self.mujoco_step_wrapper is not None:
+            step = self.mujoco_step_wrapper(step)
         if observer is not None:
             observer(0, world)  # type: ignore[arg-type]
             count, bare = itertools.count(1), step
@@ -298,13 +197,17 @@ class Simulator:
                 bare()
                 observer(next(count), world)  # type: ignore[arg-type]
 
-        return world.set_targets, step, world.read, world.centre_of_mass, world.centre_of_mass()
+        return WorldCalls(world.set_targets, step, world.read, world.centre_of_mass, world.centre_of_mass())
 
     def mujoco_world(self, morphology: Morphology, start: StartPose | None = None) -> MujocoWorld:
-        """A fresh MuJoCo world of the body at the start (the mujoco engine's :meth:`build_world`)."""
+        """A fresh MuJoCo world of the body at the start (the mujoco engine's :meth:`build_world`).
+
+        Its ``MjData`` is the one this process's previous world of the same model had, reset
+        (``MujocoWorld``'s ``reuse``): the world lasts until the next one of the same body and start.
+        """
         from landscape.biped.mujoco_world import world_at  # mujoco is an optional extra
 
-        return world_at(morphology, self.config, start)
+        return world_at(morphology, self.config, start, reuse=True)
 
     def servos(self, body: int, joints: list[int]) -> Callable[[list[float]], None]:
         """What sets the six servo targets (radians) before a step, under ``servo_mode``.
