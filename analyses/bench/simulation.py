@@ -17,6 +17,11 @@ load from elsewhere on the machine falls on both alike; a pass covers every geno
 way, and the medians over passes are reported. ``ratio`` is raw
 time over loop time (1.0 would mean the loop adds nothing to the physics), and
 ``overhead_us`` is what the loop adds per step. Evaluations per second include building worlds.
+
+Every figure is wall-clock time; the ``cpu_`` figures are the same measurements in the process's
+CPU time, which a busy machine (this one shares its cores with a study at a higher priority)
+stretches far less than it stretches wall-clock time. A CPU clock is read by a system call, a
+fraction of a microsecond that the timed physics steps carry.
 """
 
 from __future__ import annotations
@@ -51,6 +56,11 @@ class SimulationBench:
         overhead_us: Loop time per step beyond the physics step, microseconds.
         build_ms: Time to reset and build one world, milliseconds.
         evaluations_per_s: Whole evaluations per second, world building included.
+        cpu_loop_us: CPU time of the loop per step, microseconds (world building excluded).
+        cpu_physics_us: CPU time of the bare physics step, microseconds.
+        cpu_ratio: ``cpu_physics_us / cpu_loop_us`` (median over pairs of passes).
+        cpu_overhead_us: CPU time per step of the loop beyond the physics step, microseconds.
+        cpu_build_ms: CPU time to build one world, milliseconds.
     """
 
     problem: str
@@ -65,6 +75,11 @@ class SimulationBench:
     overhead_us: float
     build_ms: float
     evaluations_per_s: float
+    cpu_loop_us: float
+    cpu_physics_us: float
+    cpu_ratio: float
+    cpu_overhead_us: float
+    cpu_build_ms: float
 
     def to_dict(self) -> dict[str, Any]:
         """The fields as a JSON-ready dict."""
@@ -121,15 +136,16 @@ class _Timers:
     def __init__(self, problem: BipedProblem) -> None:
         self.problem, self.sim = problem, problem.simulator
         self.mujoco = problem.config.engine == "mujoco"
-        self.built = self.stepped = 0.0
+        self.built = self.stepped = self.cpu_built = self.cpu_stepped = 0.0
         self.timing = False
-        clock = time.perf_counter
+        clock, cpu = time.perf_counter, time.process_time
         name = "mujoco_world" if self.mujoco else "build_world"
         self._name, build = name, getattr(self.sim, name)
 
         def timed_build(*args: Any, **kwargs: Any) -> Any:
-            t = clock()
+            t, c = clock(), cpu()
             out = build(*args, **kwargs)
+            self.cpu_built += cpu() - c
             self.built += clock() - t
             return out
 
@@ -137,14 +153,16 @@ class _Timers:
         bare = pb.stepSimulation
 
         def timed_step(client: int) -> None:
-            t = clock()
+            t, c = clock(), cpu()
             bare(client)
+            self.cpu_stepped += cpu() - c
             self.stepped += clock() - t
 
         def wrap(step: Callable[[], None]) -> Callable[[], None]:
             def timed() -> None:
-                t = clock()
+                t, c = clock(), cpu()
                 step()
+                self.cpu_stepped += cpu() - c
                 self.stepped += clock() - t
             return timed
 
@@ -185,9 +203,10 @@ def bench_engines(
         repeats: Pairs of passes; medians over them are reported.
         progress: Called with 2 after each genome's two evaluations by one problem.
     """
-    clock = time.perf_counter
+    clock, cpu = time.perf_counter, time.process_time
     n = len(problems)
     loops, raws, builds, totals = (np.zeros((repeats, n)) for _ in range(4))
+    cpu_loops, cpu_raws, cpu_builds = (np.zeros((repeats, n)) for _ in range(3))
     references: list[list[tuple[str, int]] | None] = [None] * n
     with contextlib.ExitStack() as stack:
         timers = [stack.enter_context(_Timers(p)) for p in problems]
@@ -199,18 +218,22 @@ def bench_engines(
                 for i in np.roll(np.arange(n), k):
                     tm = timers[i]
                     tm.raw(False)
-                    tm.built = 0.0
-                    t = clock()
+                    tm.built = tm.cpu_built = 0.0
+                    t, c = clock(), cpu()
                     e = tm.problem.evaluate(g)
+                    dc = cpu() - c
                     dt = clock() - t
                     totals[r, i] += dt
                     builds[r, i] += tm.built
                     loops[r, i] += dt - tm.built
+                    cpu_builds[r, i] += tm.cpu_built
+                    cpu_loops[r, i] += dc - tm.cpu_built
                     tm.raw(True)
-                    tm.stepped = 0.0
+                    tm.stepped = tm.cpu_stepped = 0.0
                     again = tm.problem.evaluate(g)
                     tm.raw(False)
                     raws[r, i] += tm.stepped
+                    cpu_raws[r, i] += tm.cpu_stepped
                     if (again.fitness, again.steps) != (e.fitness, e.steps):
                         raise RuntimeError("a timed evaluation did not repeat the untimed one: not deterministic")
                     seen[i].append((e.fitness.hex(), e.steps))
@@ -239,6 +262,11 @@ def bench_engines(
             overhead_us=float(np.median((loops[:, i] - raws[:, i]) / steps[i] * 1e6)),
             build_ms=float(np.median(builds[:, i])) / len(genomes) * 1e3,
             evaluations_per_s=len(genomes) / float(np.median(totals[:, i])),
+            cpu_loop_us=float(np.median(cpu_loops[:, i])) / steps[i] * 1e6,
+            cpu_physics_us=float(np.median(cpu_raws[:, i])) / steps[i] * 1e6,
+            cpu_ratio=float(np.median(cpu_raws[:, i] / cpu_loops[:, i])),
+            cpu_overhead_us=float(np.median((cpu_loops[:, i] - cpu_raws[:, i]) / steps[i] * 1e6)),
+            cpu_build_ms=float(np.median(cpu_builds[:, i])) / len(genomes) * 1e3,
         ))
 
     def against_first(times: np.ndarray) -> tuple[float, ...]:

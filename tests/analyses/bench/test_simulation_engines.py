@@ -22,4 +22,6 @@ def test_both_engines_are_timed_on_the_same_genomes_and_count_their_own_steps(ca
         rng = np.random.default_rng(3)
         assert bench["steps"] == sum(problem.evaluate(problem.layout.random(rng)).steps for _ in range(2))
         assert bench["ratio"] > 0 and bench["build_ms"] > 0
+        assert bench["cpu_loop_us"] > 0 and bench["cpu_physics_us"] > 0 and bench["cpu_build_ms"] > 0
+        assert bench["cpu_ratio"] == pytest.approx(bench["cpu_physics_us"] / bench["cpu_loop_us"], rel=0.5)
     assert data["loop_ratio"][0] == 1.0 and data["physics_ratio"][1] > 0 and data["evaluation_ratio"][1] > 0
