@@ -3,7 +3,7 @@
 Each study command, once its input is checked and before any work, prints (stderr, so stdout and
 ``--json`` stay clean) one line with its planned evaluations and an estimated time from a short
 timing of the problem at hand divided by its workers, and one line for each budget below the one
-its analysis was validated at: the bypass power curve (:func:`analyses.bypass.power.budget_warning`,
+its analysis was validated at: the bypass power curve (:func:`analyses.bypass.validated.budget_warning`,
 ``docs/bypass.md``), the LON pilot (:mod:`analyses.lon.pilot`, ``docs/lon.md``), and the smallest p
 of the rank tests (:mod:`analyses.budget.power`, ``docs/statistics.md``). ``docs/budget.md`` says
 what each line means and where each number comes from.

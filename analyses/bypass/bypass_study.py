@@ -30,7 +30,7 @@ from analyses.bypass.align import Alignment, align_hidden
 from analyses.bypass.detector import SEARCHES, Detection, check_quantile, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings
-from analyses.bypass.power import VALIDATED_REPLICATES, budget_warning, validated_budget
+from analyses.bypass.validated import VALIDATED_REPLICATES, budget_warning, validated_budget
 from analyses.bypass.verdict import RULES, check_settings
 from analyses.walks.smoothing import smoothed
 from evolve.cache import EvaluationCache
@@ -53,7 +53,7 @@ class BypassSettings:
             curve validated for the search on the chaotic twin, where the biped lives; the path
             search's own default where it validated none).
         replicates: Path searches a space (``None``: the power curve's for the search,
-            :data:`~analyses.bypass.power.VALIDATED_REPLICATES`).
+            :data:`~analyses.bypass.validated.VALIDATED_REPLICATES`).
         search: ``body``, ``follow`` or ``random`` (:func:`~analyses.bypass.detector.detect`).
         rule: ``best`` or ``median`` (``None``: the search's own).
         tolerance: The barrier that counts as none, fitness units (``None``: 5 % of the straight

@@ -55,7 +55,7 @@ class PathSettings:
     Attributes:
         budget: Evaluations at most, the straight path's included. The default, ``landscape bypass``'s,
             is above the 790 at which the power curve validated the body search at 3 replicates
-            (:data:`analyses.bypass.power.VALIDATED`), where it was right in 20 of 20 seeds.
+            (:data:`analyses.bypass.validated.VALIDATED`), where it was right in 20 of 20 seeds.
         pivots: Interior pivots of the starting path.
         max_pivots: Interior pivots at most, after insertions.
         density: Profile points inside each segment.

@@ -3,7 +3,7 @@
 :func:`plan_bypass_test` reads the stores (:mod:`analyses.bypass.run_set_pairs`), refuses what cannot
 be tested (a run set of two problems, a fixed body, a K the problem cannot take), gives each run
 set its budget (by default the one the power curve validated for its body,
-:func:`~analyses.bypass.power.validated_budget`) and detection rate, counts each pair's
+:func:`~analyses.bypass.validated.validated_budget`) and detection rate, counts each pair's
 evaluations (:func:`analyses.budget.detection_evaluations`), times them on the pairs' genomes and
 the detector's own work on a free stand-in, and cuts the pairs to ``minutes`` when given. It
 evaluates nothing that a result keeps; :mod:`analyses.bypass.run_set_test` runs the plan.
@@ -19,8 +19,8 @@ from analyses.budget.plan import Part, Plan, time_overhead, time_problem, worker
 from analyses.bypass.bypass_study import detection_trial
 from analyses.bypass.detector import SEARCHES, check_quantile
 from analyses.bypass.path import PathSettings
-from analyses.bypass.power import FALSE_MAX, VALIDATED_REPLICATES, budget_warning, detection_rate, validated_budget
 from analyses.bypass.run_set_pairs import PairChoice, RunSet, read_run_sets
+from analyses.bypass.validated import FALSE_MAX, VALIDATED_REPLICATES, budget_warning, detection_rate, validated_budget
 from analyses.output.progress import duration_text
 from analyses.walks.smoothing import smoothed
 from evolve.executors import Where
@@ -41,7 +41,7 @@ class BypassTestSettings:
         finals: Most pairs of final bests of different runs a run set.
         budget: Evaluations a path search (None: the validated budget for each run set's body).
         replicates: Path searches a space and pair (None: the power curve's for the search,
-            :data:`analyses.bypass.power.VALIDATED_REPLICATES`, at which its validated budgets hold).
+            :data:`analyses.bypass.validated.VALIDATED_REPLICATES`, at which its validated budgets hold).
         search: The detector's free search (``body``, ``follow``, ``random``).
         starts: Search on the problem scored over this many starts (1: as the store's).
         measure_starts: Profile the paths over this many starts (None: on the searched problem).

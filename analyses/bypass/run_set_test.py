@@ -15,8 +15,8 @@ and measured, ``measure_starts``, as ``landscape bypass`` runs it), and the run 
   Mann-Whitney test on the relative differences, both one-sided.
 
 The detection rate a share is bounded with is the power curve's for the run set's body size and
-budget (:func:`analyses.bypass.power.detection_rate`), or one given. The budget defaults, run set
-by run set, to the one the power curve validated for that body (:func:`~analyses.bypass.power.validated_budget`).
+budget (:func:`analyses.bypass.validated.detection_rate`), or one given. The budget defaults, run set
+by run set, to the one the power curve validated for that body (:func:`~analyses.bypass.validated.validated_budget`).
 :func:`~analyses.bypass.run_set_plan.plan_bypass_test` chooses the pairs and counts and times the
 work (cut to ``minutes`` when given); :func:`run_bypass_test` evaluates, and writes nothing.
 """

@@ -15,7 +15,7 @@ two bounds' confidences; each is taken at ``sqrt(confidence)`` (0.9747 for 0.95)
 ``docs/test-bypass.md``.) Each bound is one-sided Clopper-Pearson (``scipy.stats.binomtest``).
 
 Whether some pairs hold a bypass at all is a one-sided binomial test of ``k`` against the largest
-false-bypass rate the detector was validated at (:data:`analyses.bypass.power.FALSE_MAX`, 5 %):
+false-bypass rate the detector was validated at (:data:`analyses.bypass.validated.FALSE_MAX`, 5 %):
 more bypass verdicts than false ones alone would give. Its **detectable share** is the smallest
 ``q`` that this test finds with power 0.8 when the detector finds bypasses at ``r_L``.
 """
@@ -127,7 +127,7 @@ def share_bound(bypasses: int, pairs: int, *, rate: tuple[int, int] | None, conf
         bypasses: Pairs called a bypass.
         pairs: Pairs tested.
         rate: ``(right, tried)`` of the detector on bypasses of a known family, at the body size and
-            budget used (:func:`analyses.bypass.power.detection_rate`); None: not measured.
+            budget used (:func:`analyses.bypass.validated.detection_rate`); None: not measured.
         confidence: The joint confidence of the bound.
         false_rate: The false-bypass rate the test is against.
         alpha: The test's level.

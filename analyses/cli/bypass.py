@@ -12,7 +12,7 @@ from typing import Any
 from analyses.bypass.bypass_study import BypassSettings
 from analyses.bypass.detector import SEARCHES
 from analyses.bypass.path import PathSettings
-from analyses.bypass.power import VALIDATED_REPLICATES, validated_budget
+from analyses.bypass.validated import VALIDATED_REPLICATES, validated_budget
 from analyses.bypass.verdict import RULES
 from analyses.cli.args import (
     add_cache_argument,

@@ -7,8 +7,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from analyses.bypass.power import VALIDATED_REPLICATES
 from analyses.bypass.run_set_plan import BypassTestSettings
+from analyses.bypass.validated import VALIDATED_REPLICATES
 from analyses.cli.args import (
     add_cache_argument,
     add_executor_arguments,

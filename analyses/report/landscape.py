@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 
 from analyses.bypass.figure import plot_detection
-from analyses.bypass.power import detection_rate
 from analyses.bypass.share import share_bound
+from analyses.bypass.validated import detection_rate
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text
 from analyses.output.tables import plural

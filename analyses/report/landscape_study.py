@@ -329,7 +329,7 @@ class LandscapeReportStudy:
                 of a problem without starts.
         """
         from analyses.budget.counts import smoothing_evaluations
-        from analyses.bypass.power import budget_warning
+        from analyses.bypass.validated import budget_warning
 
         s = self.settings
         groups = read_groups(self.stores, self.run_set)

@@ -3,16 +3,8 @@
 import numpy as np
 import pytest
 
-from analyses.bypass.power import (
-    DETECTORS,
-    PowerCurve,
-    Trial,
-    budget_warning,
-    family_problem,
-    path_budget,
-    power_curve,
-    summarise,
-)
+from analyses.bypass.power import DETECTORS, PowerCurve, Trial, family_problem, path_budget, power_curve, summarise
+from analyses.bypass.validated import budget_warning
 from landscape.errors import InputError
 
 SMALL = {"n_control": 16, "n_morphology": 2, "peak_width": 0.3}
@@ -79,7 +71,7 @@ def test_a_budget_below_the_validated_one_is_warned_of_in_one_line():
 
 
 def test_the_detection_rate_behind_a_share_is_the_bodys():
-    from analyses.bypass.power import budget_warning, detection_rate, validated_budget
+    from analyses.bypass.validated import budget_warning, detection_rate, validated_budget
 
     # on the smooth family the rate is the body's: 3 loci are found from 790 a path, run set 4's 8 only from 3,290
     def rate(*a):
@@ -136,7 +128,7 @@ def test_curves_run_in_pieces_are_pooled_by_family_each_trial_once():
 
 
 def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements():
-    from analyses.bypass.power import CHAOTIC_MEASURED, chaotic_validated_budget, detection_rate, validated_budget
+    from analyses.bypass.validated import CHAOTIC_MEASURED, chaotic_validated_budget, detection_rate, validated_budget
 
     # the body search missed a target at every budget measured on the chaotic twin (5,000 and 10,000 a
     # detection: about half the bypasses found, false bypasses on the split twin above 5 %)

@@ -110,7 +110,7 @@ def test_the_detector_s_own_work_is_timed_on_a_free_problem(stores, monkeypatch)
 
 
 def test_the_replicates_are_by_default_the_power_curves_for_the_search():
-    from analyses.bypass.power import VALIDATED_REPLICATES
+    from analyses.bypass.validated import VALIDATED_REPLICATES
 
     for search, n in VALIDATED_REPLICATES.items():
         assert BypassTestSettings(search=search).replicates == n  # the budgets validated hold at these

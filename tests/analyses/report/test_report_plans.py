@@ -37,7 +37,7 @@ def test_the_landscape_plan_bounds_what_its_run_spends_and_counts_each_random_wa
     more = LandscapeReportStudy((store,), LandscapeSettings(**{**settings.__dict__, "walks": 3})).plan(HERE)
     assert more.evaluations - plan.evaluations == 2 * 11
     assert spent["random walks"] == (2 + 3) * 2 * 11  # two random starts and three final bests, two spaces
-    from analyses.bypass.power import budget_warning
+    from analyses.bypass.validated import budget_warning
 
     assert plan.warnings[0] == budget_warning(60, 2, "body")  # the power curve's word on this budget, first
 
