@@ -21,16 +21,10 @@ from analyses.evolution.study_text import study_status_dict, study_status_text
 from analyses.output.progress import progress_bar
 from evolve.archive import ArchiveInfo
 from evolve.ga import GenerationStats
-from evolve.study import (
-    PlannedRun,
-    check_study,
-    format_seconds,
-    record_digests,
-    run_study,
-    study_status,
-)
+from evolve.study import PlannedRun, check_study, record_digests, run_study
 from evolve.study_fields import user_modules
 from evolve.study_file import StudyFile, check_folders, read_study
+from evolve.study_status import format_seconds, study_status
 
 _PLAIN_EVERY = 60.0
 

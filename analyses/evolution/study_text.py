@@ -6,8 +6,9 @@ import io
 from dataclasses import asdict
 from typing import Any
 
-from evolve.study import format_seconds, planned_runs, study_status
+from evolve.study import planned_runs
 from evolve.study_file import StudyFile
+from evolve.study_status import format_seconds, study_status
 
 
 def study_status_text(study: StudyFile, stage: int | None) -> str:

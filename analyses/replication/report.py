@@ -27,7 +27,7 @@ from analyses.replication.secondary import secondary_lines
 from analyses.replication.selected_null import null_headline, null_section
 from analyses.replication.study_result import Replication
 from analyses.stats import compare_pairs, render, render_family
-from evolve.study import format_seconds
+from evolve.study_status import format_seconds
 from landscape.biped.starts import start_poses
 from landscape.evaluation import WALK_MIN_DISTANCE
 from landscape.registry import rebuild

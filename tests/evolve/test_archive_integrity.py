@@ -19,8 +19,9 @@ from analyses.cli.main import main
 from evolve import Lineage, SerialExecutor, open_store
 from evolve.archive_check import MANIFEST, content_digest, recorded
 from evolve.backup import backup
-from evolve.study import run_study, study_status
+from evolve.study import run_study
 from evolve.study_file import read_study
+from evolve.study_status import study_status
 from landscape.errors import InputError
 from tests.analyses.helpers import one_line_error, run
 from tests.evolve.helpers import GA, SYNTHETIC, tiny_study

@@ -11,8 +11,9 @@ from analyses.evolution.report import run_costs
 from evolve import SerialExecutor, Where
 from evolve.archive import archive_digest, archive_run, final_population, is_archive
 from evolve.lineage import Lineage
-from evolve.study import archive_path, planned_runs, run_study, store_path, study_status
+from evolve.study import archive_path, planned_runs, run_study, store_path
 from evolve.study_file import read_study
+from evolve.study_status import study_status
 from landscape.errors import InputError
 from tests.evolve.helpers import dump, tiny_study
 
@@ -235,7 +236,7 @@ def _reseal(con, path):
 
 
 def test_the_time_left_goes_at_the_pace_of_the_runs_archived_last(tmp_path):
-    from evolve.study import PACE_RUNS
+    from evolve.study_status import PACE_RUNS
 
     study = read_study(_study(tmp_path))
     run_study(study, SerialExecutor)
