@@ -33,6 +33,7 @@ from scipy import stats
 
 from analyses.bypass.align import align_hidden
 from analyses.bypass.detector import Detection, detect
+from analyses.bypass.journal import Journal, pair_key
 from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings
 from analyses.bypass.run_set_pairs import PairChoice
@@ -143,8 +144,20 @@ class BypassTestResult:
         return sum(v.minutes for v in self.verdicts)
 
 
+def _key(plan: RunSetPlan, s: BypassTestSettings, a: np.ndarray, b: np.ndarray) -> str:
+    return pair_key(plan.searched, plan.measured, a, b, {"budget": plan.budget, "replicates": s.replicates,
+                                                         "search": s.search, "quantile": s.quantile, "seed": s.seed,
+                                                         "alpha": s.alpha})
+
+
+def journaled(plan: BypassTestPlan, journal: Journal) -> int:
+    """How many of the plan's pairs the journal holds already (they are read, not searched)."""
+    return sum(_key(p, plan.settings, c.a.genome, align_hidden(p.searched.layout, c.a.genome, c.b.genome).genome)
+               in journal.lines for p in plan.run_sets for c in p.pairs)
+
+
 def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, where: Where | None,
-             progress: Callable[[str], None] | None) -> RunSetVerdict:
+             progress: Callable[[str], None] | None, journal: Journal | None) -> RunSetVerdict:
     started = time.perf_counter()
     results = []
     with contextlib.ExitStack() as stack:
@@ -154,10 +167,17 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
             if progress is not None:
                 progress(f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})")
             al = align_hidden(plan.searched.layout, choice.a.genome, choice.b.genome)
+            key = _key(plan, s, choice.a.genome, al.genome)
+            kept = journal.get(key) if journal is not None else None
+            if kept is not None:
+                results.append(PairResult(choice, kept[0], kept[1]))
+                continue
             d = detect(ev, choice.a.genome, al.genome, replicates=s.replicates,
                        settings=PathSettings(budget=plan.budget), quantile=s.quantile, seed=s.seed, search=s.search,
                        alpha=s.alpha, measure=mv)
             results.append(PairResult(choice, d, bool(al.applies)))
+            if journal is not None:
+                journal.add(key, plan.run_set.name, choice.label(), d, bool(al.applies))
     detections = [r.detection for r in results]
     test = pairs_test(detections)
     bound = share_bound(test.bypasses, test.pairs, rate=plan.rate, confidence=s.confidence, false_rate=s.false_rate,
@@ -183,13 +203,17 @@ def compare_run_sets(first: RunSetVerdict, second: RunSetVerdict, *, alpha: floa
 
 
 def run_bypass_test(plan: BypassTestPlan, *, stores: Sequence[str] = (), where: Where | None = None,
-                    cache: str | EvaluationCache = MEMORY,
-                    progress: Callable[[str], None] | None = None) -> BypassTestResult:
-    """Runs every planned pair and gives each run set its verdict (writes nothing but the cache)."""
+                    cache: str | EvaluationCache = MEMORY, progress: Callable[[str], None] | None = None,
+                    journal: Journal | None = None) -> BypassTestResult:
+    """Runs every planned pair and gives each run set its verdict (writes nothing but the cache and the journal).
+
+    With a journal, a pair it holds is read from it, not searched, and each pair searched is added
+    to it as it finishes (:mod:`analyses.bypass.journal`).
+    """
     own = not isinstance(cache, EvaluationCache)
     shared = EvaluationCache(cache) if own else cache
     try:
-        verdicts = tuple(_verdict(p, plan.settings, shared, where, progress) for p in plan.run_sets if p.pairs)
+        verdicts = tuple(_verdict(p, plan.settings, shared, where, progress, journal) for p in plan.run_sets if p.pairs)
     finally:
         if own:
             shared.close()

@@ -325,6 +325,7 @@ def _cases() -> list[tuple[str, ...]]:
             ("nosuchcommand",), ()]
     out += _each(["bench", "--part", "fidelity"], "--from-summary", ("missing.json", "notes.txt", "junk.db", "adir"))
     out += [("bench", "--part", "ga", "--from-summary", "notes.txt")]
+    out += _each(["test-bypass", "syn.db"], "--journal", ("adir", "nodir/j.jsonl", "notes.txt", "junk.db"))
     out += [(name, "--no-such-flag") for name in registered_commands()]  # every command, those added since included
     return out
 

@@ -55,19 +55,31 @@ def settings_of(args: argparse.Namespace) -> BypassTestSettings:
 
 def run(args: argparse.Namespace) -> int:
     """Settings, the study's plan, run, the renderer, the summary."""
+    from analyses.bypass.journal import Journal
     from analyses.bypass.run_set_plan import plan_bypass_test
     from analyses.bypass.run_set_report import plan_lines, summary_lines, write_bypass_test
-    from analyses.bypass.run_set_test import run_bypass_test
+    from analyses.bypass.run_set_test import journaled, run_bypass_test
     from analyses.output.staging import staged_folder
 
     check_stores(args.db)
     if args.out is not None:
         check_output(args.out, directory=True)
     check_cache(args.cache)
+    journal = None
+    if args.journal is not None:
+        out = Path(args.out) if args.out is not None else None
+        inside_out = out is not None and Path(args.journal).parent == out and not out.exists()
+        if not inside_out:  # a journal in the --out folder still to be made is checked with that folder
+            check_output(args.journal, directory=False, flag="--journal")
+        journal = Journal(args.journal)
     settings = settings_of(args)
     plan = plan_bypass_test(args.db, settings, run_sets=args.run_sets or (), where=where_of(args))
     for line in plan_lines(plan):
         print(line if line.startswith("landscape ") else f"landscape test-bypass: {line}", file=sys.stderr)
+    if journal is not None:
+        done, planned = journaled(plan, journal), sum(len(p.pairs) for p in plan.run_sets)
+        print(f"landscape test-bypass: journal {args.journal}: {done} of the {planned} pairs done (read, not searched)",
+              file=sys.stderr)
     if args.dry_run:
         return 0
     with progress(sum(len(p.pairs) for p in plan.run_sets), "test-bypass", "pair") as bar:
@@ -76,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
             bar.update(1)
 
         result = run_bypass_test(plan, stores=args.db, where=where_of(args), cache=args.cache or ":memory:",
-                                 progress=step)
+                                 progress=step, journal=journal)
     if args.out is not None:
         with staged_folder(args.out) as out:
             write_bypass_test(result, out, command=command_line())
@@ -132,6 +144,9 @@ def add_command(sub: Any) -> None:
     p.add_argument("--seed", type=seed, default=d.seed, help=f"seed of the first search (default {d.seed})")
     p.add_argument("--out", metavar="DIR", help="write README, pairs.csv, replicates.csv, summary.json and figures")
     p.add_argument("--dry-run", action="store_true", help="print the plan (pairs, budgets, evaluations, time) and stop")
+    p.add_argument("--journal", metavar="FILE", help="append each finished pair to FILE (JSON lines, small enough to "
+                   "commit), and read the pairs it holds instead of searching them: a test stopped, killed or moved "
+                   "to a fresh machine resumes, losing at most the pair in progress, to the same bits")
     add_cache_argument(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

@@ -1,0 +1,131 @@
+"""A journal of the pairs a bypass test has finished, so that a test of many hours resumes on any machine.
+
+``landscape test-bypass`` on the smoothed biped takes longer than a session of the project's machine
+(docs/test-bypass.md), and its evaluation cache is scratch, lost with the machine. So each finished
+pair is appended as one JSON line to a journal (``--journal FILE``), small enough to commit as it
+grows: its run set, its label, a key, and the detector's numbers. A test started again with the
+same journal reads the pairs it holds instead of searching them, and loses at most the pair in
+progress. The numbers are written with ``repr``'s shortest round-trip digits, so a resumed test
+gives the same bits as one run through.
+
+A line is used only for the pair it was made for under the settings that decide its detection:
+the key is a SHA-256 of both problems' cache keys (their descriptions and the versions that decide
+a fitness, :func:`evolve.cache.problem_key`), A's and B's genome bits, and the budget, replicates,
+search, quantile, seed and alpha. A pair whose key is not in the journal is searched afresh, so
+changing a setting never reuses a line made under another. The best paths' genomes are not kept:
+a restored pair carries their evaluations, pivots and lowest point, which is all that the report
+reads of them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analyses.bypass.detector import Barrier, Detection
+from analyses.bypass.path import Path as SearchPath
+from analyses.bypass.verdict import Verdict
+from evolve.cache import problem_key
+from landscape.bypass_family import BypassVerdict
+from landscape.errors import InputError
+from landscape.problem import Problem
+
+VERSION = 1
+"""The journal's line format."""
+
+
+def pair_key(searched: Problem, measured: Problem | None, a: np.ndarray, b: np.ndarray,
+             settings: dict[str, Any]) -> str:
+    """What decides a pair's detection, as one SHA-256: the problems, the genomes' bits and the settings."""
+    blob = {"searched": problem_key(searched.describe()),
+            "measured": None if measured is None else problem_key(measured.describe()),
+            "a": hashlib.sha256(np.ascontiguousarray(a, dtype="<f8").tobytes()).hexdigest(),
+            "b": hashlib.sha256(np.ascontiguousarray(b, dtype="<f8").tobytes()).hexdigest(),
+            "settings": settings}
+    return hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()
+
+
+def detection_record(d: Detection) -> dict[str, Any]:
+    """The detection's numbers, JSON-ready, without its paths' genomes."""
+    return {"verdict": str(d.verdict), "fitness_a": d.fitness_a, "fitness_b": d.fitness_b,
+            "straight": d.straight.__dict__, "frozen": list(d.frozen), "free": list(d.free),
+            "frozen_median": d.frozen_median, "free_median": d.free_median, "spread": d.spread,
+            "tolerance": d.tolerance, "evaluations": d.evaluations, "search": d.search,
+            "decision": None if d.decision is None else d.decision.to_dict(), "noise": d.noise, "margin": d.margin,
+            "paths": {s: {"evaluations": p.evaluations, "pivots": len(p.pivots), "low": float(p.fitness.min())}
+                      for s, p in d.paths.items()}}
+
+
+def detection_of(r: dict[str, Any]) -> Detection:
+    """The detection a record holds; its paths keep their evaluations, pivot count and lowest point only."""
+    dec = r["decision"]
+    decision = None if dec is None else Verdict(**{**dec, "verdict": BypassVerdict(dec["verdict"]),
+                                                   "interval": None if dec["interval"] is None
+                                                   else tuple(dec["interval"])})
+    paths = {s: SearchPath(s, np.empty((p["pivots"], 0)), np.empty((0, 0)), np.array([p["low"]]), p["evaluations"],
+                           0, 0) for s, p in r["paths"].items()}
+    return Detection(BypassVerdict(r["verdict"]), r["fitness_a"], r["fitness_b"], Barrier(**r["straight"]),
+                     tuple(r["frozen"]), tuple(r["free"]), r["frozen_median"], r["free_median"], r["spread"],
+                     r["tolerance"], r["evaluations"], paths, (np.empty((0, 0)), np.empty(0)), r["search"], decision,
+                     r["noise"], r["margin"])
+
+
+class Journal:
+    """The finished pairs of a journal file, read once, and each new one appended as it finishes.
+
+    Raises:
+        InputError: When the file holds a line that is not a journal line of this version.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.lines: dict[str, dict[str, Any]] = {}
+        self._whole: int | None = None  # the length of the file's whole lines, when a cut line follows them
+        if self.path.exists():
+            for n, line in enumerate(self._complete(), start=1):
+                try:
+                    record = json.loads(line)
+                    ok = record.get("version") == VERSION and {"key", "detection", "aligned"} <= record.keys()
+                except (json.JSONDecodeError, AttributeError):
+                    ok = False
+                if not ok:
+                    raise InputError(f"{self.path} line {n} is not a test-bypass journal line (version {VERSION}): "
+                                     "give another --journal")
+                self.lines[record["key"]] = record
+        self.restored = 0
+
+    def _complete(self) -> Iterator[str]:
+        """The file's whole lines; a last line cut by a kill (the pair in progress) is dropped at the first add."""
+        data = self.path.read_bytes()
+        whole = data[: data.rfind(b"\n") + 1]
+        if len(whole) < len(data):
+            self._whole = len(whole)
+        yield from (line for line in whole.decode(errors="replace").split("\n") if line.strip())
+
+    def get(self, key: str) -> tuple[Detection, bool] | None:
+        """The pair's detection and whether B was aligned to A, if the journal holds it."""
+        record = self.lines.get(key)
+        if record is None:
+            return None
+        self.restored += 1
+        return detection_of(record["detection"]), bool(record["aligned"])
+
+    def add(self, key: str, run_set: str, label: str, detection: Detection, aligned: bool) -> None:
+        """Appends a finished pair and makes it durable before the next pair starts."""
+        record = {"version": VERSION, "key": key, "run_set": run_set, "pair": label, "aligned": aligned,
+                  "detection": detection_record(detection)}
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        if self._whole is not None:
+            os.truncate(self.path, self._whole)
+            self._whole = None
+        with self.path.open("a") as f:
+            f.write(json.dumps(record, sort_keys=True) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+        self.lines[key] = record
