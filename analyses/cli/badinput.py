@@ -40,7 +40,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from analyses.cli.badinput_cases import READ_ONLY_FOLDER, cases
-from analyses.cli.badinput_studies import BASE, study_variants
+from analyses.cli.badinput_studies import BASE, ENGINE_STUDIES, study_variants
 
 CHECKS = ("one line", "non-zero exit", "no traceback", "quiet stdout", "inputs unchanged", "nothing new",
           "nothing outside", "own flags")
@@ -104,7 +104,7 @@ def make_inputs(folder: Path) -> None:
             con.commit()
         Path("studies").mkdir()
         Path("studies/base.toml").write_text(BASE)
-        for name, text in study_variants().items():
+        for name, text in (study_variants() | ENGINE_STUDIES).items():
             Path(f"studies/{name}.toml").write_text(text)
         Path("bigreport").mkdir()
         Path("bigreport/README.md").write_text("# big\n\n" + "word " * 420_000)  # 2.1 MB, above the bound

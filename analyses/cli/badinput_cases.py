@@ -43,7 +43,7 @@ def _stores(command: list[str], after: list[str] = ()) -> list[tuple[str, ...]]:
 
 def cases(*, read_only: bool = True) -> list[tuple[str, ...]]:
     """Every case, command by command (without those of the read-only folder, unless ``read_only``)."""
-    out = _cases() + _study_cases() + _issue_30_cases() + engine_cases()
+    out = _cases() + _study_cases() + _issue_30_cases() + engine_cases() + engines_report_cases()
     if not read_only:
         out = [c for c in out if not any(a.startswith(f"{READ_ONLY_FOLDER}/") or a == READ_ONLY_FOLDER
                                          or any(f"{v}.toml" in a for v in READ_ONLY) for a in c)]
@@ -73,6 +73,28 @@ def _study_cases() -> list[tuple[str, ...]]:
             ("report-replication", "studies/base.toml", "--out", f"{READ_ONLY_FOLDER}/r"),
             ("report-replication", "studies/base.toml", "--null-draws", "10"),
             ("report-replication", "studies/base.toml", "--starts", "0")]
+    return out
+
+
+def engines_report_cases() -> list[tuple[str, ...]]:
+    """``report-engines``: every bad study file on either side, studies that cannot answer each other, flags."""
+    base, muj = "studies/base.toml", "studies/engines-mujoco.toml"
+    out: list[tuple[str, ...]] = []
+    for name in study_variants():
+        if name not in READ_ONLY:  # a reader may read a read-only folder
+            out += [("report-engines", f"studies/{name}.toml", "--against", muj),
+                    ("report-engines", base, "--against", f"studies/{name}.toml")]
+    e = ["report-engines", base, "--against", muj]
+    out += [("report-engines", base, "--against", base), ("report-engines", base, "--against",
+                                                           "studies/engines-other-set.toml"),
+            tuple(e), ("report-engines", base), ("report-engines", "missing.toml", "--against", muj),
+            ("report-engines", base, "--against", "missing.toml"), ("report-engines", base, "--against", "adir"),
+            (*e, "--null-draws", "10"), (*e, "--chaos-starts", "3"), (*e, "--neighbours", "2"),
+            (*e, "--out", "afile"), (*e, "--out", "afile/r"), (*e, "--out", f"{READ_ONLY_FOLDER}/r")]
+    out += _each([*e, "--knockouts"], "--null-draws", BAD_COUNTS) + _each([*e, "--chaos"], "--chaos-starts",
+                                                                          ("0", "abc", "100000"))
+    out += _each([*e, "--chaos"], "--neighbours", ("0", "1.5", "10**9")) + _each(e, "--bypass-pairs", BAD_COUNTS)
+    out += _each(e, "--cache", BAD_CACHES) + _each(e, "--workers", ("0", "abc", "1000"))
     return out
 
 

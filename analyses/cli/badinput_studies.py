@@ -162,5 +162,13 @@ def study_variants() -> dict[str, str]:
     return out
 
 
+ENGINE_STUDIES = {
+    "engines-mujoco": BASE.replace("max_steps = 100\n", 'max_steps = 100\nengine = "mujoco"\n'),
+    "engines-other-set": BASE[:BASE.index("[sets.bt]")].replace("max_steps = 100\n", 'max_steps = 100\nengine = '
+                                                                '"mujoco"\n').replace("run_set = 2", "run_set = 1"),
+}
+"""Valid study files for ``report-engines``: the base under MuJoCo (no archive yet), and MuJoCo with only run set 1
+(none in common with the base's run set 2)."""
+
 READ_ONLY = ("archive-read-only", "work-read-only")
 """The variants that need a read-only folder ``ro`` beside ``studies`` (not made where none can be)."""

@@ -27,6 +27,7 @@ from analyses.cli import (
     project,
     replay,
     report,
+    report_engines,
     report_evolution,
     report_landscape,
     report_networks,
@@ -47,7 +48,7 @@ from evolve.workers import CanaryError
 
 COMMANDS = (agents, evaluate, evolve, import_lineage, runs, replay, lineage, bench, compare, report_evolution, knockout,
             robustness, smoothing, walks, project, bypass, bypass_power, test_bypass, report_landscape, report_networks,
-            lon, stn, study, report_replication, report, backup)
+            lon, stn, study, report_replication, report_engines, report, backup)
 """The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
 
 

@@ -1,0 +1,162 @@
+"""``landscape report-engines``: two tiny studies (pybullet and MuJoCo) end to end, its plan, and its refusals."""
+
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+from analyses.cli.main import main
+from analyses.replication.collect import collect
+from analyses.stats import compare_groups
+from evolve.study_file import read_study
+from tests.analyses.helpers import one_line_error, run
+
+STUDY = """
+[study]
+name = "tiny-{engine}"
+archive = "archive"
+work = "work"
+[protocol]
+population = 6
+generations = 1
+[physics]
+max_steps = 60
+{physics}
+[sets.1]
+run_set = 1
+seeds = "{first}"
+[sets.2]
+run_set = 2
+seeds = "{second}"
+"""
+
+
+def _file(folder: Path, engine: str, first: str = "1-2", second: str = "11-12", name: str = "study.toml") -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    physics = 'engine = "mujoco"' if engine == "mujoco" else ""
+    (folder / name).write_text(STUDY.format(engine=engine, physics=physics, first=first, second=second))
+    return folder / name
+
+
+def _tree(folder: Path) -> dict[str, str]:
+    return {str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest() if p.is_file() else "dir"
+            for p in sorted(folder.rglob("*"))}
+
+
+def _refused(capsys, folder, *argv):
+    before = _tree(folder)
+    code, out, err = run(capsys, "report-engines", *argv)
+    assert code != 0 and one_line_error(err) and out == "", err
+    assert _tree(folder) == before
+    return err
+
+
+def test_two_studies_on_one_engine_are_refused(tmp_path, capsys):
+    a, b = _file(tmp_path / "a", "pybullet"), _file(tmp_path / "b", "pybullet", "21-22", "31-32")
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b))
+    assert "both on pybullet" in err and "--against" in err
+
+
+def test_flags_of_a_part_not_asked_for_are_refused(tmp_path, capsys):
+    a, b = _file(tmp_path / "a", "pybullet"), _file(tmp_path / "b", "pybullet", "21-22", "31-32")
+    for flag, part in (("--null-draws", "--knockouts"), ("--chaos-starts", "--chaos"), ("--neighbours", "--chaos")):
+        err = _refused(capsys, tmp_path, str(a), "--against", str(b), flag, "3")
+        assert f"pass {part} with it" in err
+
+
+@pytest.fixture
+def mujoco_present():
+    pytest.importorskip("mujoco", reason="the mujoco extra is not installed (pip install 'landscape[mujoco]')")
+
+
+def test_studies_without_a_shared_run_set_or_without_archives_are_refused(tmp_path, capsys, mujoco_present):
+    a = _file(tmp_path / "a", "pybullet")
+    b = _file(tmp_path / "b", "mujoco", "21-22", "31-32")
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b))
+    assert "no archived run" in err and f"landscape study run {a}" in err
+    (tmp_path / "c").mkdir()
+    only = tmp_path / "c/study.toml"
+    only.write_text(b.read_text().split("[sets.1]")[0] + '[sets.4]\nrun_set = 4\nseeds = "41"\n')
+    err = _refused(capsys, tmp_path, str(a), "--against", str(only))
+    assert "no run set in common" in err
+
+
+def test_a_mujoco_study_without_mujoco_is_one_line(tmp_path, capsys, monkeypatch):
+    a, b = _file(tmp_path / "a", "pybullet"), _file(tmp_path / "b", "mujoco", "21-22", "31-32")
+    monkeypatch.setitem(sys.modules, "mujoco", None)  # as on a machine without the extra
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b))
+    assert "pip install 'landscape[mujoco]'" in err
+
+
+@pytest.fixture(scope="module")
+def studies(tmp_path_factory):
+    """Two tiny studies of run sets 1 and 2, 2 runs a set, one under each engine, evolved and archived."""
+    pytest.importorskip("mujoco", reason="the mujoco extra is not installed (pip install 'landscape[mujoco]')")
+    root = tmp_path_factory.mktemp("engines")
+    files = _file(root / "pyb", "pybullet"), _file(root / "muj", "mujoco", "21-22", "31-32")
+    for f in files:
+        assert main(["study", "run", str(f), "--workers", "1"]) == 0
+    return root, files
+
+
+@pytest.mark.slow
+def test_the_report_of_two_tiny_studies(studies, capsys):
+    root, (pyb, muj) = studies
+    out = root / "report"
+    code, text, err = run(capsys, "report-engines", str(muj), "--against", str(pyb), "--out", str(out), "--chaos",
+                          "--chaos-starts", "2", "--neighbours", "1", "--workers", "1")
+    assert code == 0, err
+    assert sorted(p.name for p in out.iterdir()) == ["README.md", "final-bests.png", "summary.json"]
+    summary = json.loads((out / "summary.json").read_text())
+    h1 = summary["conclusions"][0]
+    assert h1["name"] == "H1" and h1["final"] and h1["agreement"] in ("both", "neither", "one (mujoco)",
+                                                                     "one (pybullet)")
+    for reading, file in zip(h1["readings"], (muj, pyb), strict=True):
+        runs = collect(read_study(file))
+        t = compare_groups(runs.fitness("2"), runs.fitness("1"), names=("set 2", "set 1"))
+        assert reading["estimate"] == pytest.approx(t.a12.estimate) and reading["p"] == pytest.approx(t.p)
+        assert reading["verdict"] == ("holds" if t.rejected else "does not hold")
+        side = next(s for s in summary["sides"] if s["study"] == str(file))
+        for label in ("1", "2"):
+            assert side["walkers"][label]["runs"] == 2
+            assert side["walkers"][label]["old_rule"] == sum(r.walker for r in runs.of(label))
+        assert len(side["chaos"]["bests"]) == 4
+    chaos = summary["conclusions"][2]
+    assert chaos["name"] == "chaos" and all(r["holds"] is not None for r in chaos["readings"])
+    assert [r["verdict"] for r in summary["conclusions"][1]["readings"]] == [
+        "not tested: not asked for (--knockouts)"] * 2
+    readme = (out / "README.md").read_text()
+    assert "| H1 |" in readme and "## Real walkers, old rule and slip rule" in readme and "final-bests.png" in readme
+    assert text.splitlines()[0].startswith("mujoco: runs so far") and "H1:" in text
+
+
+@pytest.mark.slow
+def test_an_interim_study_gives_estimates_and_no_verdict_words(studies, capsys):
+    root, (pyb, muj) = studies
+    more = muj.parent / "more.toml"  # the same archives, one seed more planned in set 2: an interim look
+    more.write_text(muj.read_text().replace('"31-32"', '"31-33"'))
+    out = root / "interim"
+    code, _, err = run(capsys, "report-engines", str(pyb), "--against", str(more), "--out", str(out),
+                          "--workers", "1")
+    assert code == 0, err
+    h1 = json.loads((out / "summary.json").read_text())["conclusions"][0]
+    assert not h1["final"] and h1["agreement"].startswith("interim")
+    assert all(r["verdict"].startswith("interim") and r["estimate"] is not None for r in h1["readings"])
+    row = next(line for line in (out / "README.md").read_text().splitlines() if line.startswith("| H1 |"))
+    assert "holds" not in row and "both" not in row and "neither" not in row and "interim" in row
+
+
+@pytest.mark.slow
+def test_dry_run_prints_the_plan_and_writes_nothing(studies, capsys):
+    root, (pyb, muj) = studies
+    before = _tree(root)
+    code, text, err = run(capsys, "report-engines", str(pyb), "--against", str(muj), "--dry-run", "--knockouts",
+                          "--chaos", "--workers", "1")
+    assert code == 0 and text == ""
+    lines = err.splitlines()
+    assert all(line.startswith("landscape report-engines: plan: ") for line in lines)
+    assert sum("chaos, " in line for line in lines) == 2 and sum("knockouts, " in line for line in lines) == 2
+    assert "4 final bests, 17 genomes each at 1 start and at 5" in err  # 8 neighbours of each kind, K 5
+    assert _tree(root) == before
