@@ -228,7 +228,10 @@ class EnginesStudy:
                 out.append(PartPlan("chaos", engine, evaluations, simulations, simulations * rate,
                                     f"{len(runs.runs)} final bests, {1 + 2 * s.neighbours} genomes each at 1 start "
                                     f"and at {s.chaos_starts}"))
-            if byp is not None:
+            if s.bypass_pairs is not None and byp is None:
+                out.append(PartPlan("bypass", engine, 0, 0, 0.0, "not tested: no body-editing improvement to pair "
+                                    "in both studies"))
+            elif byp is not None:
                 n = bypass_evaluations(byp[which])
                 out.append(PartPlan("bypass", engine, n, n, n * rate,
                                     f"{len(byp[which].run_sets[0].pairs)} pairs at {byp[which].run_sets[0].budget:,}"
