@@ -1,11 +1,11 @@
 """The biped in MuJoCo: the same body, joints, servos and ground as :mod:`landscape.biped.body`.
 
 A second engine asks whether a conclusion about the landscape belongs to the biped or to its
-simulator. The model is written as MJCF from :meth:`Morphology.parts` and
-:meth:`Morphology.segment_inertia` (so masses, centres and inertias are the pybullet body's,
-exactly), with the waist on a free joint, each leg a chain of hinges at the same frames and with
-the same axes and limits, and only one leg colliding with the other (contact bits: ground 1,
-left leg 2, right leg 4).
+simulator. The model (:mod:`landscape.biped.mujoco_model`) is written as MJCF from
+:meth:`Morphology.parts` and :meth:`Morphology.segment_inertia` (so masses, centres and inertias
+are the pybullet body's, exactly), with the waist on a free joint, each leg a chain of hinges at
+the same frames and with the same axes and limits, and only one leg colliding with the other
+(contact bits: ground 1, left leg 2, right leg 4).
 
 The servo is Bullet's position motor in MuJoCo's terms (``SimConfig.mujoco_servo``, default
 ``"constraint"``): a heavy reference joint per servo, its velocity set each step to
@@ -29,153 +29,16 @@ import functools
 import math
 import operator
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
-from landscape.biped.body import JOINT_NAMES, JOINT_RANGES
-from landscape.biped.config import MUJOCO_ABSENT, SimConfig
-from landscape.biped.morphology import HIP_HEIGHT, Morphology, Part
+from landscape.biped.config import SimConfig
+from landscape.biped.morphology import Morphology
+from landscape.biped.mujoco_model import compiled, mjcf, mujoco_module
 from landscape.biped.start_pose import StartPose
-from landscape.biped.units import UL_IN_M, UM_IN_KG
-from landscape.errors import InputError
+from landscape.biped.units import UL_IN_M
 
-_AXES = {"hip": "0 1 0", "thigh": "1 0 0", "shank": "1 0 0"}
-_ZAXIS = {"x": "1 0 0", "y": "0 1 0", "z": "0 0 1"}
-
-
-def mujoco_module():
-    """``mujoco``, or a one-line refusal naming the extra to install."""
-    try:
-        import mujoco
-    except ImportError:
-        raise InputError(MUJOCO_ABSENT) from None
-    return mujoco
-
-
-def _f(values: Sequence[float]) -> str:
-    return " ".join(repr(float(v)) for v in values)
-
-
-def _contact(config: SimConfig) -> str:
-    """Every contact's softness (also each joint limit's, as ``solreflimit``), or nothing at MuJoCo's defaults."""
-    ref = (config.mujoco_contact_timeconst, config.mujoco_contact_dampratio)
-    imp = (config.mujoco_contact_dmin, config.mujoco_contact_dmax, config.mujoco_contact_width)
-    out = f' solref="{_f(ref)}"' if ref != (0.02, 1.0) else ""
-    return out + (f' solimp="{_f(imp)}"' if imp != (0.9, 0.95, 0.001) else "")
-
-
-def _option(config: SimConfig) -> str:
-    """The ``<option>`` element: the step, gravity, and the solver settings that differ from MuJoCo's defaults."""
-    step = config.time_step if config.mujoco_substeps == 1 else config.time_step / config.mujoco_substeps
-    extra = "".join(f' {key}="{value}"' for key, value, default in (
-        ("iterations", config.mujoco_iterations, 100), ("tolerance", repr(config.mujoco_tolerance), repr(1e-8)),
-        ("impratio", repr(config.mujoco_impratio), repr(1.0)),
-        ("noslip_iterations", config.mujoco_noslip_iterations, 0),
-        ("cone", config.mujoco_cone, "pyramidal")) if value != default)
-    return f'<option timestep="{step!r}" gravity="0 0 {-config.gravity!r}" integrator="implicitfast"{extra}/>'
-
-
-def _geom(p: Part, origin: Sequence[float], group: tuple[int, int], friction: str, soft: str) -> str:
-    pos = _f([(c - o) * UL_IN_M for c, o in zip(p.centre, origin, strict=True)])
-    kind = {"sphere": "sphere", "box": "box", "cylinder": "cylinder"}[p.shape]
-    if p.shape == "sphere":
-        size = _f([p.size[0] * UL_IN_M])
-        extra = ""
-    elif p.shape == "box":
-        size = _f([0.5 * s * UL_IN_M for s in p.size])
-        extra = ""
-    else:
-        size = _f([p.size[0] * UL_IN_M, 0.5 * p.size[1] * UL_IN_M])
-        extra = f' zaxis="{_ZAXIS[p.axis]}"'
-    return (f'<geom name="{p.name}" type="{kind}" size="{size}" pos="{pos}"{extra} contype="{group[0]}" '
-            f'conaffinity="{group[1]}" condim="4" friction="{friction}"{soft} mass="0"/>')
-
-
-def mjcf(morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
-         base_orientation: Sequence[float], fixed_base: bool = False, servo: str = "constraint") -> str:
-    """The MJCF text of the ground and the biped standing with straight legs at the given waist pose.
-
-    Args:
-        morphology: The body.
-        config: Time step, gravity, friction, servo force and self-collision.
-        base_position: The waist's centre, m.
-        base_orientation: The waist's orientation, ``(x, y, z, w)`` as pybullet writes it.
-        fixed_base: Weld the waist in space (servo tests).
-        servo: ``"actuator"`` (the torque law) or ``"constraint"`` (friction loss on a tendon
-            between the joint and a heavy reference joint whose velocity is set each step: a
-            velocity constraint of bounded force, solved with the contacts, as Bullet's motor).
-    """
-    by_segment: dict[str, list[Part]] = {}
-    for p in morphology.parts():
-        by_segment.setdefault(p.segment, []).append(p)
-    friction = _f([config.friction, config.spinning_friction * UL_IN_M, 0.0])
-    soft = _contact(config)
-    limit = soft.replace("solref=", "solreflimit=").replace("solimp=", "solimplimit=")
-    legs = {"left": (2, 1 | 4) if config.self_collision else (2, 1),
-            "right": (4, 1 | 2) if config.self_collision else (4, 1)}
-
-    def inertial(segment: str, origin: Sequence[float]) -> str:
-        mass, com, moments = morphology.segment_inertia(segment, tuple(origin))
-        return (f'<inertial pos="{_f(com * UL_IN_M)}" mass="{mass * UM_IN_KG!r}" '
-                f'diaginertia="{_f(moments * UM_IN_KG * UL_IN_M**2)}"/>')
-
-    waist_origin = (0.0, 0.0, HIP_HEIGHT)
-    x, y, z, w = base_orientation
-    body = [f'<body name="waist" pos="{_f(base_position)}" quat="{_f([w, x, y, z])}">',
-            "" if fixed_base else '<freejoint name="root"/>', inertial("waist", waist_origin)]
-    body += [_geom(p, waist_origin, (0, 1), friction, soft) for p in by_segment["waist"]]
-    actuators = []
-    for side, sx in (("left", -1.0), ("right", 1.0)):
-        hip = (sx * 4.0, 0.0, HIP_HEIGHT)
-        frames = {"hip": hip, "thigh": hip, "shank": (hip[0], 0.0, hip[2] - 8.0),
-                  "foot": (hip[0], 0.0, hip[2] - 16.0)}
-        parent = waist_origin
-        opened = 0
-        for link in ("hip", "thigh", "shank", "foot"):
-            name, frame = f"{side}_{link}", frames[link]
-            rel = [(a - b) * UL_IN_M for a, b in zip(frame, parent, strict=True)]
-            body.append(f'<body name="{name}" pos="{_f(rel)}">')
-            opened += 1
-            if link != "foot":
-                joint = JOINT_NAMES[("left", "right").index(side) * 3 + ("hip", "thigh", "shank").index(link)]
-                low, high = JOINT_RANGES[JOINT_NAMES.index(joint)]
-                body.append(f'<joint name="{joint}" type="hinge" axis="{_AXES[link]}" limited="true" '
-                            f'range="{low!r} {high!r}"{limit}/>')
-                if servo == "actuator":
-                    actuators.append(f'<velocity name="{joint}" joint="{joint}" kv="{config.servo_damping!r}" '
-                                     f'forcelimited="true" forcerange="{-config.servo_force!r} '
-                                     f'{config.servo_force!r}"/>')
-            body.append(inertial(name, frame))
-            body += [_geom(p, frame, legs[side], friction, soft) for p in by_segment[name]]
-            parent = frame
-        body += ["</body>"] * opened
-    body.append("</body>")
-    references, tendons = [], []
-    step = config.time_step if config.mujoco_substeps == 1 else config.time_step / config.mujoco_substeps
-    if servo == "constraint":
-        for k, joint in enumerate(JOINT_NAMES):
-            references.append(f'<body name="ref_{joint}" pos="{k} 0 -1"><joint name="ref_{joint}" type="hinge" '
-                              'axis="1 0 0" armature="1e9"/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>'
-                              "</body>")
-            tendons.append(f'<fixed name="servo_{joint}" solreffriction="{2 * step!r} 1" '
-                           f'frictionloss="{config.servo_force!r}">'
-                           f'<joint joint="{joint}" coef="1"/><joint joint="ref_{joint}" coef="-1"/></fixed>')
-    return "\n".join([
-        '<mujoco model="biped">',
-        '<compiler angle="radian" inertiafromgeom="false"/>',
-        _option(config),
-        "<worldbody>",
-        f'<geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="0" condim="4" friction="{friction}"'
-        f'{soft}/>',
-        *body,
-        *references,
-        "</worldbody>",
-        "<actuator>", *actuators, "</actuator>",
-        "<tendon>", *tendons, "</tendon>",
-        "</mujoco>",
-    ])
+__all__ = ["MujocoWorld", "mjcf", "mujoco_module", "tilt", "world_at"]
 
 
 class MujocoWorld:
@@ -302,54 +165,3 @@ def world_at(morphology: Morphology, config: SimConfig, start: StartPose | None,
     position, orientation = start.base_pose()
     return MujocoWorld(morphology, config, base_position=position, base_orientation=orientation,
                        velocity=[v * UL_IN_M for v in start.velocity], reuse=reuse)
-
-
-@dataclass
-class Compiled:
-    """One compiled model and what the loop looks up in it, kept per process (:func:`compiled`).
-
-    Attributes:
-        model: The ``MjModel``; shared by every world of the same body, so never to be changed.
-        qpos: The six joints' ``qpos`` addresses, controller order.
-        refs: The reference joints' ``qvel`` addresses (the constraint servo), else empty.
-        waist: The waist's body id.
-        spare: The ``MjData`` that worlds built with ``reuse`` take in turn.
-    """
-
-    model: Any
-    qpos: tuple[int, ...]
-    refs: tuple[int, ...]
-    waist: int
-    spare: Any = None
-
-
-_COMPILED: dict[str, Compiled] = {}
-_KEPT = 8
-
-
-def compiled(morphology: Morphology, config: SimConfig, *, base_position: Sequence[float],
-             base_orientation: Sequence[float], fixed_base: bool = False, servo: str = "constraint") -> Compiled:
-    """The model of :func:`mjcf`'s text for these arguments, compiled once per process for the last few asked.
-
-    The key is the ``repr`` of every argument the text is written from (each float exactly, ``-0.0``
-    apart from ``0.0``), so equal keys are equal texts and a kept model is the one compiling anew
-    would give (MuJoCo's compiler is deterministic). A fixed-body run set compiles once per start;
-    a new body still compiles: reshaping one model per body cannot be made exact, as the compiler
-    derives the geoms' bounding boxes and the bodies' bounding-volume trees from the sizes
-    (docs/physics.md, section engine_speed).
-    """
-    key = repr((morphology, config, [float(v) for v in base_position], [float(v) for v in base_orientation],
-                fixed_base, servo))
-    kept = _COMPILED.pop(key, None)
-    if kept is None:
-        if len(_COMPILED) >= _KEPT:
-            del _COMPILED[next(iter(_COMPILED))]  # the least recently asked for
-        model = mujoco_module().MjModel.from_xml_string(mjcf(
-            morphology, config, base_position=base_position, base_orientation=base_orientation,
-            fixed_base=fixed_base, servo=servo))
-        refs = tuple(int(model.jnt_dofadr[model.joint(f"ref_{n}").id]) for n in JOINT_NAMES) \
-            if servo == "constraint" else ()
-        kept = Compiled(model, tuple(int(model.jnt_qposadr[model.joint(n).id]) for n in JOINT_NAMES), refs,
-                        model.body("waist").id)
-    _COMPILED[key] = kept  # now the most recent
-    return kept

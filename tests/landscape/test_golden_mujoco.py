@@ -46,3 +46,39 @@ def test_old_mujoco_evaluations_replay_to_the_bit_in_any_order():
     expected = [_expected(c) for c in cases]
     assert first == expected
     assert again == expected
+
+
+def _arrays(model) -> dict:
+    """Every array of an ``MjModel``, its options and its statistics, as bytes."""
+    out = {}
+    for owner, prefix in ((model, ""), (model.opt, "opt."), (model.stat, "stat.")):
+        for name in dir(owner):
+            value = getattr(owner, name, None) if not name.startswith("_") else None
+            if isinstance(value, (np.ndarray, float, int)) and not isinstance(value, bool):
+                out[prefix + name] = np.asarray(value).tobytes()
+    return out
+
+
+@pytest.mark.parametrize("settings", [{}, {"mujoco_servo": "actuator", "self_collision": False}])
+@pytest.mark.parametrize("run_set", [1, 2, 3, 4])
+def test_a_body_compiled_from_its_layouts_spec_is_the_text_compiled_array_by_array(monkeypatch, run_set, settings):
+    import mujoco
+
+    from landscape.biped import mujoco_model
+    from landscape.biped.config import SimConfig
+    from landscape.biped.problem import make_problem
+    from landscape.biped.start_pose import StartPose
+
+    monkeypatch.setattr(mujoco_model, "_COMPILED", {})
+    monkeypatch.setattr(mujoco_model, "_SPECS", {})
+    problem = make_problem(run_set, SimConfig(engine="mujoco", **settings))
+    rng = np.random.default_rng(run_set)
+    for lean in (0.0, 0.0, 0.0, 0.05, 0.0):
+        body = problem.morphology(problem.layout.random(rng))
+        position, orientation = StartPose(lean=lean).base_pose()
+        pose = {"base_position": position, "base_orientation": orientation, "servo": problem.config.mujoco_servo}
+        kept = mujoco_model.compiled(body, problem.config, **pose).model
+        text = mujoco.MjModel.from_xml_string(mujoco_model.mjcf(body, problem.config, **pose))
+        mine, theirs = _arrays(kept), _arrays(text)
+        assert len(mine) > 200 and [k for k in theirs if mine.get(k) != theirs[k]] == []
+    assert len(mujoco_model._SPECS) == 2  # one layout a start: the later bodies were written into a parsed spec
