@@ -80,12 +80,14 @@ class StudyChaos:
         bests: One a final best, in the study's order.
         test: Single-start Gaussian spread above the smoothed one (None under 2 bests).
         evaluations: Genomes asked for.
+        simulated: Of those, simulated this time (the rest came from the cache).
     """
 
     settings: ChaosSettings
     bests: tuple[BestChaos, ...]
     test: PairedComparison | None
     evaluations: int
+    simulated: int = 0
 
     def medians(self) -> dict[str, Any]:
         """Median spread over bests with its bootstrap interval, by kind of step and K."""
@@ -119,7 +121,7 @@ def study_chaos(runs: Sequence[ArchivedRun], settings: ChaosSettings, cache: Eva
         problem = rebuild(run.problem)
         groups.setdefault(json.dumps(run.problem, sort_keys=True), (problem, []))[1].append((run, points))
     measured: dict[int, BestChaos] = {}
-    evaluations = 0
+    evaluations = simulated = 0
     for problem, chosen in groups.values():
         with Evaluator(problem, cache, where=where) as raw, Evaluator(smoothed(problem, s.starts), cache,
                                                                        where=where) as smooth:
@@ -128,9 +130,10 @@ def study_chaos(runs: Sequence[ArchivedRun], settings: ChaosSettings, cache: Eva
                 gk, ok = _spreads(smooth, points, s.neighbours)
                 measured[id(run)] = BestChaos(run.label, run.seed, (g1, gk), (o1, ok))
                 evaluations += 2 * len(points)
+            simulated += raw.simulated + smooth.simulated
     bests = tuple(measured[id(r)] for r in runs)
     test = None
     if len(bests) >= 2:
         test = compare_pairs([b.gaussian[0] for b in bests], [b.gaussian[1] for b in bests],
                              names=("single start", f"{s.starts} starts"), alternative="greater", seed=s.seed)
-    return StudyChaos(s, bests, test, evaluations)
+    return StudyChaos(s, bests, test, evaluations, simulated)

@@ -140,6 +140,7 @@ def summary(result: EnginesResult, command: str) -> dict[str, Any]:
                       "walkers": {k: {"runs": v[0], "old_rule": v[1], "slip_rule": v[2]} for k, v in s.walkers.items()},
                       "chaos": None if s.chaos is None else {
                           "medians": s.chaos.medians(), "evaluations": s.chaos.evaluations,
+                          "simulated": s.chaos.simulated,
                           "bests": [{"set": b.label, "seed": b.seed, "gaussian": b.gaussian, "one_gene": b.one_gene}
                                     for b in s.chaos.bests]},
                       "knockouts": None if s.knockout_null is None else {

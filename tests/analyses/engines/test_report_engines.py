@@ -160,3 +160,18 @@ def test_dry_run_prints_the_plan_and_writes_nothing(studies, capsys):
     assert sum("chaos, " in line for line in lines) == 2 and sum("knockouts, " in line for line in lines) == 2
     assert "4 final bests, 17 genomes each at 1 start and at 5" in err  # 8 neighbours of each kind, K 5
     assert _tree(root) == before
+
+
+@pytest.mark.slow
+def test_a_rerun_with_the_cache_simulates_nothing_and_gives_the_same_report(studies, capsys):
+    root, (pyb, muj) = studies
+    argv = ["report-engines", str(muj), "--against", str(pyb), "--chaos", "--chaos-starts", "2", "--neighbours", "1",
+            "--workers", "1", "--cache", str(root / "cache.db")]
+    summaries = []
+    for out in ("first", "second"):
+        code, _, err = run(capsys, *argv, "--out", str(root / out))
+        assert code == 0, err
+        summaries.append(json.loads((root / out / "summary.json").read_text()))
+    first, second = ([s["chaos"]["simulated"] for s in x["sides"]] for x in summaries)
+    assert min(first) > 0 and second == [0, 0]
+    assert summaries[0]["conclusions"] == summaries[1]["conclusions"]
