@@ -6,6 +6,7 @@ study file and archives in the same folder are left as they are.
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +15,7 @@ import numpy as np
 from analyses.engines.study import EngineSide, EnginesResult
 from analyses.engines.verdict import Conclusion, interval_text
 from analyses.output.report_folder import ReportFolder
-from analyses.output.settings import physics_text
+from analyses.output.settings import physics_text, solver_text
 
 FIGURE = "final-bests.png"
 
@@ -95,6 +96,29 @@ def chaos_lines(result: EnginesResult) -> list[str]:
     return [*lines, ""]
 
 
+def knockout_lines(result: EnginesResult) -> list[str]:
+    """The body's share of the improvements' gain on each engine, and the test against the matched null."""
+    measured = [s for s in result.sides if s.knocked is not None]
+    if not measured:
+        return []
+    lines = ["## Knockouts: the body's share of the improvements", "",
+             "Every best-so-far improvement of the body sets knocked out (its edits undone in every combination): "
+             "the share of their summed gain carried by the body edits alone (the Moebius body part) and by the "
+             "paper's measure (the child minus the child with its body edits undone); the test against the "
+             f"selection-matched null ({result.settings.null_draws} random children of the same parent kept for "
+             "beating the previous best, an event) is the conclusion `knockouts` above.", "",
+             "| engine | set | improvements | with body and control edits | body share (Moebius) | "
+             "body share (paper's measure) |", "|---|---|---|---|---|---|"]
+    for side in measured:
+        assert side.knocked is not None
+        for k in side.knocked.sets:
+            m = k.summary
+            share = "-" if m.morphology_share is None else f"{m.morphology_share:.2f}"
+            paper = "-" if m.paper_morphology_share is None else f"{m.paper_morphology_share:.2f}"
+            lines.append(f"| {side.engine} | {k.label} | {m.events} | {m.events_with_both} | {share} | {paper} |")
+    return [*lines, ""]
+
+
 def _figure(result: EnginesResult, folder: ReportFolder) -> bool:
     """The final bests of every shared run set, engine beside engine (a strip of points and their medians)."""
     import matplotlib
@@ -125,10 +149,20 @@ def _figure(result: EnginesResult, folder: ReportFolder) -> bool:
     return True
 
 
+def physics_words(config: dict[str, Any]) -> str:
+    """The physics in words; under MuJoCo its own settings stand where pybullet's solver would."""
+    text = physics_text(config)
+    if config.get("engine", "pybullet") != "mujoco":
+        return text
+    mine = ", ".join(f"{k.removeprefix('mujoco_')} {v:g}" if isinstance(v, float) else f"{k.removeprefix('mujoco_')} "
+                     f"{v}" for k, v in sorted(config.items()) if k.startswith("mujoco_") and v is not None)
+    return text.replace(solver_text(config), f"MuJoCo ({mine})")
+
+
 def _study_lines(side: EngineSide, role: str) -> list[str]:
     study = side.runs.study
     return [f"- **{side.engine}** ({role}): `{study.path}`, {side.runs.stage_text}; archives' SHA-256 "
-            f"`{side.runs.archives.digest}`. Physics: {physics_text(study.physics.to_dict())}."]
+            f"`{side.runs.archives.digest}`. Physics: {physics_words(study.physics.to_dict())}."]
 
 
 def summary(result: EnginesResult, command: str) -> dict[str, Any]:
@@ -143,8 +177,9 @@ def summary(result: EnginesResult, command: str) -> dict[str, Any]:
                           "simulated": s.chaos.simulated,
                           "bests": [{"set": b.label, "seed": b.seed, "gaussian": b.gaussian, "one_gene": b.one_gene}
                                     for b in s.chaos.bests]},
-                      "knockouts": None if s.knockout_null is None else {
-                          "evaluations": s.knockout_null.evaluations,
+                      "knockouts": None if s.knockout_null is None or s.knocked is None else {
+                          "evaluations": s.knocked.evaluations + s.knockout_null.evaluations,
+                          "summaries": [asdict(k.summary) for k in s.knocked.sets],
                           "sets": [{"set": x.label, "tests": [t.to_dict() for t in x.tests]}
                                    for x in s.knockout_null.sets]},
                       "bypass": None if s.bypass is None else {"bound": s.bypass.bound.to_dict(),
@@ -177,7 +212,7 @@ def write_engines(result: EnginesResult, out: str | Path, *, command: str = "") 
                  *_study_lines(result.sides[0], "the study"), *_study_lines(result.sides[1], "--against"), "",
                  "## The conclusions", "", *conclusion_lines(result),
                  *([f"![final bests]({FIGURE})", ""] if drew else []),
-                 *walker_lines(result), *chaos_lines(result)]
+                 *walker_lines(result), *knockout_lines(result), *chaos_lines(result)]
         folder.write_readme(lines)
         folder.write_json("summary.json", summary(result, command))
         names = sorted(p.name for p in tmp.iterdir())

@@ -41,6 +41,7 @@ from analyses.engines.parts import (
 from analyses.engines.verdict import Conclusion
 from analyses.knockout.matched_null import NullSettings
 from analyses.replication.collect import StudyRuns, collect
+from analyses.replication.knockouts import Knockouts
 from analyses.replication.plan import replication_plan
 from analyses.replication.selected_null import KnockoutNull
 from evolve.cache import MEMORY, EvaluationCache
@@ -121,6 +122,7 @@ class EngineSide:
         runs: Its archived runs of the shared run sets.
         labels: Its labels of the shared run sets, in run-set order.
         walkers: Per set: (runs, real walkers under the old rule, and under the slip rule as well).
+        knocked: Every improvement of the body sets knocked out (None: not asked for).
         knockout_null: The knockouts against the matched null (None: not asked for).
         chaos: The chaos (None: not asked for).
         bypass: The bypass verdict of the body set (None: not asked for, or no pair).
@@ -131,6 +133,7 @@ class EngineSide:
     runs: StudyRuns
     labels: tuple[str, ...]
     walkers: dict[str, tuple[int, int, int]]
+    knocked: Knockouts | None = None
     knockout_null: KnockoutNull | None = None
     chaos: StudyChaos | None = None
     bypass: RunSetVerdict | None = None
@@ -261,13 +264,13 @@ class EnginesStudy:
         for which, runs in enumerate(self.runs):
             labels = self.labels(which)
             side = EngineSide(self.pair.engines[which], runs, labels, walker_counts(runs, labels))
-            null = knockouts(runs, labels, s.null, cache, where)[1] if s.knockouts else None
+            knocked, null = knockouts(runs, labels, s.null, cache, where) if s.knockouts else (None, None)
             chaos = study_chaos(runs.runs, s.chaos_settings, cache, where) if s.chaos else None
             bypass, why = None, side.bypass_why
             if s.bypass_pairs is not None:
                 bypass = None if byp is None else bypass_verdict(byp[which], cache, where)
                 why = "" if bypass is not None else "no body-editing improvement to pair on one engine"
-            sides.append(EngineSide(side.engine, runs, labels, side.walkers, null, chaos, bypass, why))
+            sides.append(EngineSide(side.engine, runs, labels, side.walkers, knocked, null, chaos, bypass, why))
         return (sides[0], sides[1]), tuple(describe_pairs(p) for p in byp or ())
 
     def _conclusions(self, sides: tuple[EngineSide, EngineSide]) -> tuple[Conclusion, ...]:

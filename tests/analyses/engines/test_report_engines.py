@@ -106,7 +106,8 @@ def test_the_report_of_two_tiny_studies(studies, capsys):
     root, (pyb, muj) = studies
     out = root / "report"
     code, text, err = run(capsys, "report-engines", str(muj), "--against", str(pyb), "--out", str(out), "--chaos",
-                          "--chaos-starts", "2", "--neighbours", "1", "--workers", "1")
+                          "--chaos-starts", "2", "--neighbours", "1", "--knockouts", "--null-draws", "2",
+                          "--workers", "1")
     assert code == 0, err
     assert sorted(p.name for p in out.iterdir()) == ["README.md", "final-bests.png", "summary.json"]
     summary = json.loads((out / "summary.json").read_text())
@@ -125,10 +126,15 @@ def test_the_report_of_two_tiny_studies(studies, capsys):
         assert len(side["chaos"]["bests"]) == 4
     chaos = summary["conclusions"][2]
     assert chaos["name"] == "chaos" and all(r["holds"] is not None for r in chaos["readings"])
-    assert [r["verdict"] for r in summary["conclusions"][1]["readings"]] == [
-        "not tested: not asked for (--knockouts)"] * 2
+    knocked = summary["conclusions"][1]
+    assert knocked["name"] == "knockouts" and all(  # one generation: too few body-editing improvements to test
+        r["holds"] is not None or r["verdict"].startswith("not tested: fewer than 2 runs") for r in knocked["readings"])
+    assert all(s["knockouts"] is not None for s in summary["sides"])  # the part ran on both engines
+    assert [r["verdict"] for r in summary["conclusions"][3]["readings"]] == [
+        "not tested: not asked for (--bypass-pairs)"] * 2
     readme = (out / "README.md").read_text()
     assert "| H1 |" in readme and "## Real walkers, old rule and slip rule" in readme and "final-bests.png" in readme
+    assert "## Knockouts: the body's share" in readme and "## The chaos, engine beside engine" in readme
     assert text.splitlines()[0].startswith("mujoco: runs so far") and "H1:" in text
 
 
