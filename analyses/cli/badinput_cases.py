@@ -87,7 +87,9 @@ def engines_report_cases() -> list[tuple[str, ...]]:
     e = ["report-engines", base, "--against", muj]
     out += [("report-engines", base, "--against", base), ("report-engines", base, "--against",
                                                            "studies/engines-other-set.toml"),
-            tuple(e), ("report-engines", base), ("report-engines", "missing.toml", "--against", muj),
+            tuple(e), ("report-engines", base), ("report-engines", base, "--against", "studies/engines-protocol.toml"),
+            ("report-engines", base, "--against", "studies/engines-steps.toml"),
+            ("report-engines", "missing.toml", "--against", muj),
             ("report-engines", base, "--against", "missing.toml"), ("report-engines", base, "--against", "adir"),
             (*e, "--null-draws", "10"), (*e, "--chaos-starts", "3"), (*e, "--neighbours", "2"),
             (*e, "--out", "afile"), (*e, "--out", "afile/r"), (*e, "--out", f"{READ_ONLY_FOLDER}/r")]

@@ -166,9 +166,12 @@ ENGINE_STUDIES = {
     "engines-mujoco": BASE.replace("max_steps = 100\n", 'max_steps = 100\nengine = "mujoco"\n'),
     "engines-other-set": BASE[:BASE.index("[sets.bt]")].replace("max_steps = 100\n", 'max_steps = 100\nengine = '
                                                                 '"mujoco"\n').replace("run_set = 2", "run_set = 1"),
+    "engines-protocol": BASE.replace("max_steps = 100\n", 'max_steps = 100\nengine = "mujoco"\n').replace(
+        "population = 8", "population = 10"),
+    "engines-steps": BASE.replace("max_steps = 100\n", 'max_steps = 90\nengine = "mujoco"\n'),
 }
-"""Valid study files for ``report-engines``: the base under MuJoCo (no archive yet), and MuJoCo with only run set 1
-(none in common with the base's run set 2)."""
+"""Valid study files for ``report-engines``: the base under MuJoCo (no archive yet), MuJoCo with only run set 1
+(none in common with the base's run set 2), at another population, and at other steps."""
 
 READ_ONLY = ("archive-read-only", "work-read-only")
 """The variants that need a read-only folder ``ro`` beside ``studies`` (not made where none can be)."""

@@ -51,17 +51,35 @@ def pair_studies(study: StudyFile, other: StudyFile) -> EnginePair:
     """The two studies, refused when they cannot answer each other.
 
     Raises:
-        InputError: Both on one engine, or no run set in common.
+        InputError: Both on one engine, two protocols, fitness scored apart, or no run set in common.
     """
     a, b = engine_of(study), engine_of(other)
     if a == b:
         raise InputError(f"{study.path} and {other.path} are both on {a}: give --against a study evolved under the "
                          "other engine (its [physics] engine)")
+    if study.ga != other.ga:
+        raise InputError(f"{study.path} and {other.path} evolve under two protocols ({_ga(study)}; {_ga(other)}): "
+                         "engines are compared at one protocol; give studies whose [protocol] agrees")
+    for key in FITNESS_KEYS:
+        mine, theirs = getattr(study.physics, key), getattr(other.physics, key)
+        if mine != theirs:
+            raise InputError(f"{study.path} and {other.path} score fitness differently ({key} {mine} against "
+                             f"{theirs}): give studies whose [physics] {key} agrees")
     common = sorted(set(run_set_labels(study)) & set(run_set_labels(other)))
     if not common:
         raise InputError(f"{study.path} (run sets {_sets(study)}) and {other.path} (run sets {_sets(other)}) have no "
                          "run set in common: give studies whose [sets] share a run_set")
     return EnginePair((study, other), tuple(common))
+
+
+FITNESS_KEYS = ("max_steps", "time_step", "starts", "servo_force", "spinning_friction", "fall_rule")
+"""The physics both studies must share: what a fitness is (its steps, step, starts, halt) and the body's drive
+and feet as the replication pins them; the rest may differ with the engine (its solver, its contacts)."""
+
+
+def _ga(study: StudyFile) -> str:
+    ga = study.ga
+    return f"population {ga.population}, generations 0-{ga.generations}"
 
 
 def _sets(study: StudyFile) -> str:

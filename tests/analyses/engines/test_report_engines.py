@@ -83,6 +83,17 @@ def test_studies_without_a_shared_run_set_or_without_archives_are_refused(tmp_pa
     assert "no run set in common" in err
 
 
+def test_studies_of_two_protocols_or_two_fitnesses_are_refused(tmp_path, capsys, mujoco_present):
+    a = _file(tmp_path / "a", "pybullet")
+    b = _file(tmp_path / "b", "mujoco", "21-22", "31-32")
+    b.write_text(b.read_text().replace("population = 6", "population = 8"))
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b))
+    assert "two protocols" in err and "population 6" in err and "population 8" in err
+    b.write_text(b.read_text().replace("population = 8", "population = 6").replace("max_steps = 60", "max_steps = 70"))
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b))
+    assert "max_steps 60 against 70" in err
+
+
 def test_a_mujoco_study_without_mujoco_is_one_line(tmp_path, capsys, monkeypatch):
     a, b = _file(tmp_path / "a", "pybullet"), _file(tmp_path / "b", "mujoco", "21-22", "31-32")
     monkeypatch.setitem(sys.modules, "mujoco", None)  # as on a machine without the extra
