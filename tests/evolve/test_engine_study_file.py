@@ -23,7 +23,7 @@ def test_the_engine_study_is_the_replications_protocol_under_the_chosen_mujoco_s
     assert (p.mujoco_substeps, p.mujoco_contact_dmin, p.mujoco_contact_dmax, p.mujoco_cone, p.mujoco_noslip_iterations,
             p.mujoco_iterations, p.mujoco_tolerance) == (8, 0.99, 0.999, "elliptic", 20, 200, 1e-10)
     assert p.mujoco_contact_timeconst == 2 * p.time_step / p.mujoco_substeps
-    assert {s.label: len(s.seeds) for s in study.sets} == {"1": 20, "2": 20}
+    assert {s.label: len(s.seeds) for s in study.sets} == {"1": 10, "2": 10}
     assert {s.label: s.run_set for s in study.sets} == {"1": 1, "2": 2}
     ours = {seed for s in study.sets for seed in s.seeds}
     assert not ours & {seed for s in replication.sets for seed in s.seeds}
