@@ -16,6 +16,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from analyses.bypass.run_set_test import RunSetVerdict
@@ -38,8 +40,10 @@ BYPASS_QUESTION = ("Bypass: do some of set 2's pairs (parent and child of body-e
                    "verdicts, at most the share bounded at joint 95 %")
 
 
-def _counts(runs: StudyRuns, labels: tuple[str, ...]) -> tuple[tuple[int, ...], tuple[int, ...]]:
-    return tuple(len(runs.of(x)) for x in labels), tuple(runs.planned[x] for x in labels)
+def _counts(runs: StudyRuns, labels: tuple[str, ...]) -> dict[str, tuple[Any, ...]]:
+    """The sets read, their runs and their planned runs, as a reading's fields."""
+    return {"sets": labels, "n": tuple(len(runs.of(x)) for x in labels),
+            "planned": tuple(runs.planned[x] for x in labels)}
 
 
 def h1_reading(engine: str, runs: StudyRuns, labels: tuple[str, str] | None, *, alpha: float = 0.05,
@@ -47,55 +51,58 @@ def h1_reading(engine: str, runs: StudyRuns, labels: tuple[str, str] | None, *, 
     """H1 on one study (``labels``: its sets of run sets 2 and 1; None when the studies do not share both)."""
     if labels is None:
         return not_tested(engine, "A12", "the studies do not share run sets 1 and 2")
-    n, planned = _counts(runs, labels)
+    counts = _counts(runs, labels)
+    n, planned = counts["n"], counts["planned"]
     if min(n) < 2:
-        return not_tested(engine, "A12", "sets 1 and 2 need 2 archived runs each", n=n, planned=planned)
+        return not_tested(engine, "A12", "sets 1 and 2 need 2 archived runs each", **counts)
     t = compare_groups(runs.fitness(labels[0]), runs.fitness(labels[1]), names=("set 2", "set 1"), alpha=alpha,
                        seed=seed)
     later = detectable_a12(*planned, alpha=alpha)
+    other = ("; its interval lies wholly the other way (set 2 below set 1)" if t.a12.method != "degenerate"
+             and t.a12.high < 0.5 else "")
     now = "none" if t.detectable is None else f"{t.detectable:.2f}"
-    note = (f"medians {t.medians[0]:.2f} and {t.medians[1]:.2f} ul at n = {n[0]}/{n[1]}; detectable A12 (power 0.8, "
+    note = (f"medians {t.medians[0]:.2f} and {t.medians[1]:.2f} ul; detectable A12 (power 0.8, "
             f"alpha {alpha:g}): {now} at these counts, "
-            + ("none" if later is None else f"{later:.2f}") + f" at the planned {planned[0]}/{planned[1]}")
+            + ("none" if later is None else f"{later:.2f}") + f" at the planned {planned[0]}/{planned[1]}{other}")
     return EngineReading(engine=engine, statistic="A12", estimate=t.a12.estimate, low=t.a12.low, high=t.a12.high,
-                         p=t.p, n=n, planned=planned, holds=bool(t.rejected), note=note)
+                         p=t.p, **counts, holds=bool(t.rejected), note=note)
 
 
 def knockout_reading(engine: str, runs: StudyRuns, label: str | None, null: KnockoutNull | None) -> EngineReading:
     """The matched-null knockout test of the body set ``label`` (None: not asked for, or no body set)."""
     if label is None:
         return not_tested(engine, "r_rb", "the studies share no set that evolves the body")
-    n, planned = _counts(runs, (label,))
+    counts = _counts(runs, (label,))
     if null is None:
-        return not_tested(engine, "r_rb", "not asked for (--knockouts)", n=n, planned=planned)
+        return not_tested(engine, "r_rb", "not asked for (--knockouts)", **counts)
     mine = next((s for s in null.sets if s.label == label), None)
     if mine is None or mine.primary.test is None:
         return not_tested(engine, "r_rb", f"fewer than 2 runs of set {label} with a body-editing improvement that "
-                          "kept a random child", n=n, planned=planned)
+                          "kept a random child", **counts)
     t, test = mine.primary, mine.primary.test
     direction = "" if not test.rejected or test.r_rb.estimate > 0 else "; rejected the other way (body edits below)"
     note = (f"{t.events} events over {t.runs} runs, {mine.null.short} kept fewer than {null.settings.draws} random "
             f"children; median body part real {t.median_real:+.2f}, selected random {t.median_null:+.2f} ul"
             f"{direction}")
     return EngineReading(engine=engine, statistic="r_rb", estimate=test.r_rb.estimate, low=test.r_rb.low,
-                         high=test.r_rb.high, p=test.p, n=n, planned=planned,
+                         high=test.r_rb.high, p=test.p, **counts,
                          holds=bool(test.rejected and test.r_rb.estimate > 0), note=note)
 
 
 def chaos_reading(engine: str, runs: StudyRuns, labels: tuple[str, ...], chaos: StudyChaos | None) -> EngineReading:
     """Smoothing tempers the chaos, over the final bests of ``labels``."""
-    n, planned = _counts(runs, labels)
+    counts = _counts(runs, labels)
     if chaos is None:
-        return not_tested(engine, "r_rb", "not asked for (--chaos)", n=n, planned=planned)
+        return not_tested(engine, "r_rb", "not asked for (--chaos)", **counts)
     if chaos.test is None:
-        return not_tested(engine, "r_rb", "fewer than 2 final bests", n=n, planned=planned)
+        return not_tested(engine, "r_rb", "fewer than 2 final bests", **counts)
     t = chaos.test
     raw = np.median([b.gaussian[0] for b in chaos.bests])
     smooth = np.median([b.gaussian[1] for b in chaos.bests])
     note = (f"{len(chaos.bests)} final bests; median Gaussian spread {raw:.3f} ul at 1 start, {smooth:.3f} at "
             f"{chaos.settings.starts}")
     return EngineReading(engine=engine, statistic="r_rb", estimate=t.r_rb.estimate, low=t.r_rb.low,
-                         high=t.r_rb.high, p=t.p, n=n, planned=planned, holds=bool(t.rejected), note=note)
+                         high=t.r_rb.high, p=t.p, **counts, holds=bool(t.rejected), note=note)
 
 
 def bypass_reading(engine: str, runs: StudyRuns, label: str | None, verdict: RunSetVerdict | None, why: str
@@ -103,14 +110,14 @@ def bypass_reading(engine: str, runs: StudyRuns, label: str | None, verdict: Run
     """The share of bypass verdicts of the body set ``label`` (``why``: why there is no verdict)."""
     if label is None:
         return not_tested(engine, "share of bypass verdicts", "the studies share no set that evolves the body")
-    n, planned = _counts(runs, (label,))
+    counts = _counts(runs, (label,))
     if verdict is None:
-        return not_tested(engine, "share of bypass verdicts", why, n=n, planned=planned)
+        return not_tested(engine, "share of bypass verdicts", why, **counts)
     b = verdict.bound
     upper = "no bound (no detection rate measured)" if b.share_upper is None else (
         f"at most {b.share_upper:.2f} of such pairs hold one (joint {b.confidence:.0%})")
     note = (f"{b.bypasses} of {b.pairs} pairs at {verdict.plan.budget:,} evaluations a path; {upper}; detectable "
             + ("share: none" if b.detectable is None else f"share {b.detectable:.2f}"))
     return EngineReading(engine=engine, statistic="share of bypass verdicts", estimate=b.bypasses / b.pairs,
-                         low=None, high=b.share_upper, p=b.p_some, n=n, planned=planned, holds=bool(b.shown),
+                         low=None, high=b.share_upper, p=b.p_some, **counts, holds=bool(b.shown),
                          note=note)

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from analyses.engines.study import EngineSide, EnginesResult
-from analyses.engines.verdict import Conclusion, interval_text
+from analyses.engines.verdict import Conclusion, counts_text, interval_text
 from analyses.output.report_folder import ReportFolder
 from analyses.output.settings import physics_text, solver_text
 
@@ -50,8 +50,7 @@ def conclusion_lines(result: EnginesResult) -> list[str]:
               "no verdict.", ""]
     for c in result.conclusions:
         lines.append(f"- **{c.question}**")
-        lines += [f"  - {r.engine}: {interval_text(r)} at n = {'/'.join(map(str, r.n)) or '-'} of "
-                  f"{'/'.join(map(str, r.planned)) or '-'}" + (f"; {r.note}" if r.note else "")
+        lines += [f"  - {r.engine}: {interval_text(r)}, {counts_text(r)}" + (f"; {r.note}" if r.note else "")
                   + ("" if r.tested else f" ({c.verdict(r)})") for r in c.readings]
     return [*lines, ""]
 
@@ -156,7 +155,8 @@ def physics_words(config: dict[str, Any]) -> str:
         return text
     mine = ", ".join(f"{k.removeprefix('mujoco_')} {v:g}" if isinstance(v, float) else f"{k.removeprefix('mujoco_')} "
                      f"{v}" for k, v in sorted(config.items()) if k.startswith("mujoco_") and v is not None)
-    return text.replace(solver_text(config), f"MuJoCo ({mine})")
+    return text.replace(solver_text(config), f"MuJoCo ({mine}; the rest at its defaults)" if mine else
+                        "MuJoCo at its defaults")
 
 
 def _study_lines(side: EngineSide, role: str) -> list[str]:

@@ -34,7 +34,8 @@ class EngineReading:
         low: Its interval's low end (None: none).
         high: Its high end.
         p: The test's p.
-        n: Runs read, per set the conclusion reads, in the study.
+        sets: The sets the conclusion reads, in the study's labels.
+        n: Runs read, per set of ``sets``.
         planned: Runs the study plans in those sets.
         holds: Whether the test rejects in the conclusion's direction (None: not tested).
         why: Why it was not tested (empty when tested).
@@ -47,6 +48,7 @@ class EngineReading:
     low: float | None = None
     high: float | None = None
     p: float | None = None
+    sets: tuple[str, ...] = ()
     n: tuple[int, ...] = ()
     planned: tuple[int, ...] = ()
     holds: bool | None = None
@@ -68,10 +70,18 @@ class EngineReading:
         return asdict(self) | {"interim": self.interim}
 
 
-def not_tested(engine: str, statistic: str, why: str, *, n: tuple[int, ...] = (),
+def not_tested(engine: str, statistic: str, why: str, *, sets: tuple[str, ...] = (), n: tuple[int, ...] = (),
                planned: tuple[int, ...] = ()) -> EngineReading:
     """A reading without a test, saying why."""
-    return EngineReading(engine=engine, statistic=statistic, n=n, planned=planned, why=why)
+    return EngineReading(engine=engine, statistic=statistic, sets=sets, n=n, planned=planned, why=why)
+
+
+def counts_text(r: EngineReading) -> str:
+    """``runs 3 and 2 of 3 and 2 planned (sets 2 and 1)``."""
+    if not r.n:
+        return "no runs read"
+    return (f"runs {' and '.join(map(str, r.n))} of {' and '.join(map(str, r.planned))} planned "
+            f"(set{'s' if len(r.sets) > 1 else ''} {' and '.join(r.sets)})")
 
 
 @dataclass(frozen=True)
