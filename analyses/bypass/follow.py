@@ -62,6 +62,9 @@ class FollowSettings:
         futile: Corrections in a row that leave their step below the floor, after which this half
             of the march corrects no more (on a narrow straight ridge the steps fail for the body's
             sake, and each correction costs a gradient that the march needs for its steps).
+        means: On a chaotic fitness (a jitter whose 2.5 standard deviations exceed half the tolerance),
+            judge each march step by the mean of its segment's points, not by their lowest (issue 29:
+            on the twin as chaotic as today's biped, one point cannot tell the ridge from the gulf).
         graze: The share of the tolerance a body must lift the dip by for the controller to be
             corrected there (the tail of a ridge the controller misses by a few widths); after the
             corrections it must lift it by the whole tolerance to be followed.
@@ -81,6 +84,7 @@ class FollowSettings:
     corrections: int = 6
     correction_share: float = 0.8
     futile: int = 2
+    means: bool = True
     graze: float = 0.1
     step: float = 0.05
     step_max: float = 0.1
@@ -208,8 +212,10 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
         return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
     halves, steps, kept = [], 0, 0
     slack = tolerance / 2 + 2.5 * noise
+    noisy = s.means and 2.5 * noise > tolerance / 2  # the jitter would set the floor: judge segments by their means
     for end in (0.0, 1.0):
-        half, n, k_ = _march(c, rng, t_dip, body, offset, best, end, slack, spacing)
+        half, n, k_ = _march(c, rng, t_dip, body, offset, best, end, slack, spacing, noise if noisy else 0.0,
+                             tolerance)
         halves.append(half)
         steps, kept = steps + n, kept + k_
     (p0, q0, f0), (p1, q1, f1) = halves
@@ -219,14 +225,21 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
 
 
 def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, offset: np.ndarray, value: float,
-           end: float, slack: float, spacing: float | None,
+           end: float, slack: float, spacing: float | None, noise: float = 0.0, tolerance: float = 0.0,
            ) -> tuple[tuple[list[np.ndarray], list[np.ndarray], list[float]], int, int]:
-    """Pivots, profile points and fitness from the dip (excluded) to the end (included); steps tried and kept."""
+    """Pivots, profile points and fitness from the dip (excluded) to the end (included); steps tried and kept.
+
+    With ``noise`` above 0 (a jitter that would set the floor), a step is judged by the mean of its
+    new segment's points against the lowest mean kept so far, less half the tolerance and 2.5 standard
+    errors of that mean: on a fitness whose tiny steps move it by half a ridge's height, one point
+    cannot tell the ridge from the gulf, and the mean of several can.
+    """
     s = c.s
     sign = 1.0 if end > t else -1.0
     end_genome = c.pivots[-1] if end == 1.0 else c.pivots[0]
     (f_end,) = c.fit([end_genome])
     level = value
+    level_mean = value  # the lowest mean of a kept segment (the noisy rule's level)
     pivots: list[np.ndarray] = []
     points: list[np.ndarray] = []
     fitness: list[float] = []
@@ -260,10 +273,17 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
         between = segment_points(here, there, points_on(here, there, s.density, spacing))
         keep = step <= s.step_min or broke
         f_between = np.empty(0)
-        if f_new >= floor or keep:
+        if noise > 0:
+            f_between = c.fit(list(between))
+            values = [*f_between.tolist(), float(f_new)]
+            mean = float(np.mean(values))
+            keep = keep or mean >= min(level_mean, f_end) - tolerance / 2 - 2.5 * noise / np.sqrt(len(values))
+        elif f_new >= floor or keep:
             f_between = c.fit(list(between))
             keep = keep or min(float(f_between.min()), f_new) >= floor
         if keep:
+            if noise > 0:
+                level_mean = min(level_mean, mean)
             level = min(level, float(f_between.min()), float(f_new))
             kept += 1
             previous = (t, body, offset)

@@ -137,3 +137,21 @@ def test_on_a_narrow_straight_ridge_the_march_stops_correcting_the_controller_on
     assert paths[2].fitness.min() > 0.3 > 0.1 > paths[10 ** 6].fitness.min()  # it crosses; the other dips to the gulf
     with pytest.raises(InputError, match="futile 0"):
         FollowSettings(futile=0)
+
+
+def test_on_a_fitness_as_chaotic_as_the_biped_the_march_judges_segments_by_their_means():
+    # the twin at white=0.5 searched over 5 starts (docs/bypass.md: its tiny steps move it as today's biped's do);
+    # by their lowest point every segment is noise, by their mean the ridge stands out
+    p = bypass_family_problem(60, 3, kind="ridge", seed=7, shape=BypassShape(white=0.5)).with_starts(5)
+    a, b = bypass_family_peaks(p)
+    smooth = p.with_starts(15)
+    with Evaluator(p) as ev, Evaluator(smooth) as mv:
+        base = _straight(ev, a, b)
+        noise, _ = jitter(ev, [a, b], seed=7)
+        lows = {}
+        for means in (True, False):
+            path = follow(ev, base, tolerance=0.1, budget=2961, seed=8, noise=noise,
+                          settings=FollowSettings(means=means))
+            lows[means] = float(np.quantile(remeasure(mv, path, 9).fitness, 0.05))
+    assert 2.5 * noise > 0.05  # the noisy rule applies
+    assert lows[True] > 0.3 > 0.0 > lows[False]  # on the ridge by the means (0.55); in the gulf by the lowest points
