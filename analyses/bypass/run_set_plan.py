@@ -26,7 +26,7 @@ from analyses.walks.smoothing import smoothed
 from evolve.executors import Where
 from landscape.bounds import MAX_STARTS
 from landscape.errors import InputError
-from landscape.problem import Problem
+from landscape.problem import Problem, Simulated
 
 FALLBACK_BUDGET = PathSettings.budget
 """The budget a path where the power curve validated none for the search and body (``landscape bypass``'s default)."""
@@ -233,6 +233,10 @@ def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where, co
         if p.rate is None:
             warnings.append(f"{p.run_set.name}: no detection rate measured for {p.body_loci} body loci at "
                             f"{p.budget} x {s.replicates} ({s.search} search): its share has no bound")
+        if s.starts == 1 and isinstance(p.run_set.problem, Simulated):
+            warnings.append(f"{p.run_set.name}: searched on one start, a simulated fitness as chaotic as today's "
+                            "biped hides its bypasses: on the twin that matches it the follow search found 0 of 20 "
+                            "searched on one start, 13 of 20 with --starts 5 --measure-starts 15 (docs/bypass.md)")
     return Plan(command="test-bypass", evaluations=evaluations, bound="about", seconds=seconds, timed=counted,
                 timed_on="the pairs' stored genomes", workers=workers_of(where),
                 warnings=tuple(w for w in warnings if w), overhead=overhead)

@@ -115,3 +115,19 @@ def test_the_replicates_are_by_default_the_power_curves_for_the_search():
     for search, n in VALIDATED_REPLICATES.items():
         assert BypassTestSettings(search=search).replicates == n  # the budgets validated hold at these
     assert BypassTestSettings(search="random").replicates == 5 and BypassTestSettings(replicates=2).replicates == 2
+
+
+def test_a_biped_searched_on_one_start_is_warned_that_its_chaos_hides_bypasses(tmp_path):
+    from analyses.cli.main import main
+
+    db = tmp_path / "biped.db"
+    assert main(["evolve", "--run-set", "2", "--runs", "2", "--population", "6", "--generations", "1",
+                 "--steps", "60", "--db", str(db)]) == 0
+
+    def warned(**more):
+        plan = plan_bypass_test([str(db)], BypassTestSettings(budget=400, replicates=2, **more), timed=False)
+        return any("searched on one start" in w for w in plan.advice.warnings)
+
+    assert warned() and not warned(starts=5, measure_starts=15)
+    assert not any("searched on one start" in w for w in plan_bypass_test(
+        [str(peak_store(tmp_path, "ridge"))], FAST, timed=False).advice.warnings)  # a synthetic landscape is not
