@@ -10,15 +10,19 @@ gives the same bits as one run through.
 
 A line is used only for the pair it was made for under the settings that decide its detection:
 the key is a SHA-256 of both problems' cache keys (their descriptions and the versions that decide
-a fitness, :func:`evolve.cache.problem_key`), A's and B's genome bits, and the budget, replicates,
-search, quantile, seed and alpha. A pair whose key is not in the journal is searched afresh, so
-changing a setting never reuses a line made under another. The best paths' genomes are not kept:
-a restored pair carries their evaluations, pivots and lowest point, which is all that the report
-reads of them.
+a fitness, :func:`evolve.cache.problem_key`), A's and B's genome bits (B as aligned to A), and the
+budget, replicates, search, quantile, seed and alpha, with every field of the path, body-curve and
+follow searches' settings (their defaults decide a detection too, and change with the code: the
+follow search's ``futile`` and ``means``). A pair whose key is not in the journal is searched
+afresh, so changing a setting never reuses a line made under another. The best paths' genomes are
+kept only for the pairs the report draws (``figure``, its first :data:`FIGURES` of a run set, as
+exact float64 bytes): the others carry their paths' evaluations, pivots and lowest point, which is
+all the report reads of them, so that a journal of the biped's pairs stays small.
 """
 
 from __future__ import annotations
 
+import base64
 import hashlib
 import json
 import os
@@ -38,6 +42,8 @@ from landscape.problem import Problem
 
 VERSION = 1
 """The journal's line format."""
+FIGURES = 2
+"""Pairs a run set whose profile figure the test-bypass report draws (its first), whose paths a line keeps whole."""
 
 
 def pair_key(searched: Problem, measured: Problem | None, a: np.ndarray, b: np.ndarray,
@@ -51,9 +57,28 @@ def pair_key(searched: Problem, measured: Problem | None, a: np.ndarray, b: np.n
     return hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()
 
 
-def detection_record(d: Detection) -> dict[str, Any]:
-    """The detection's numbers, JSON-ready, without its paths' genomes."""
-    return {"verdict": str(d.verdict), "fitness_a": d.fitness_a, "fitness_b": d.fitness_b,
+def _array(x: np.ndarray) -> dict[str, Any]:
+    """An array as its shape and little-endian float64 bytes (base64): exact, and smaller than decimal text."""
+    a = np.ascontiguousarray(x, dtype="<f8")
+    return {"shape": list(a.shape), "f8": base64.b64encode(a.tobytes()).decode("ascii")}
+
+
+def _unarray(r: dict[str, Any]) -> np.ndarray:
+    return np.frombuffer(base64.b64decode(r["f8"]), dtype="<f8").reshape(r["shape"]).astype(float)
+
+
+def _figure(d: Detection) -> dict[str, Any]:
+    """What the pair's figure draws: the straight profile and each best path whole."""
+    return {"line": [_array(d.line[0]), _array(d.line[1])],
+            "paths": {s: {"space": p.space, "pivots": _array(p.pivots), "points": _array(p.points),
+                          "fitness": _array(p.fitness), "evaluations": p.evaluations, "proposals": p.proposals,
+                          "accepted": p.accepted} for s, p in d.paths.items()}}
+
+
+def detection_record(d: Detection, *, figure: bool = False) -> dict[str, Any]:
+    """The detection's numbers, JSON-ready; its paths' genomes only with ``figure`` (a pair the report draws)."""
+    return ({"figure": _figure(d)} if figure else {}) | {
+            "verdict": str(d.verdict), "fitness_a": d.fitness_a, "fitness_b": d.fitness_b,
             "straight": d.straight.__dict__, "frozen": list(d.frozen), "free": list(d.free),
             "frozen_median": d.frozen_median, "free_median": d.free_median, "spread": d.spread,
             "tolerance": d.tolerance, "evaluations": d.evaluations, "search": d.search,
@@ -63,17 +88,23 @@ def detection_record(d: Detection) -> dict[str, Any]:
 
 
 def detection_of(r: dict[str, Any]) -> Detection:
-    """The detection a record holds; its paths keep their evaluations, pivot count and lowest point only."""
+    """The detection a record holds (without its figure: its paths' evaluations, pivots and lowest point only)."""
     dec = r["decision"]
     decision = None if dec is None else Verdict(**{**dec, "verdict": BypassVerdict(dec["verdict"]),
                                                    "interval": None if dec["interval"] is None
                                                    else tuple(dec["interval"])})
-    paths = {s: SearchPath(s, np.empty((p["pivots"], 0)), np.empty((0, 0)), np.array([p["low"]]), p["evaluations"],
-                           0, 0) for s, p in r["paths"].items()}
+    fig = r.get("figure")
+    if fig is None:
+        paths = {s: SearchPath(s, np.empty((p["pivots"], 0)), np.empty((0, 0)), np.array([p["low"]]),
+                               p["evaluations"], 0, 0) for s, p in r["paths"].items()}
+        line = (np.empty((0, 0)), np.empty(0))
+    else:
+        paths = {s: SearchPath(p["space"], _unarray(p["pivots"]), _unarray(p["points"]), _unarray(p["fitness"]),
+                               p["evaluations"], p["proposals"], p["accepted"]) for s, p in fig["paths"].items()}
+        line = (_unarray(fig["line"][0]), _unarray(fig["line"][1]))
     return Detection(BypassVerdict(r["verdict"]), r["fitness_a"], r["fitness_b"], Barrier(**r["straight"]),
                      tuple(r["frozen"]), tuple(r["free"]), r["frozen_median"], r["free_median"], r["spread"],
-                     r["tolerance"], r["evaluations"], paths, (np.empty((0, 0)), np.empty(0)), r["search"], decision,
-                     r["noise"], r["margin"])
+                     r["tolerance"], r["evaluations"], paths, line, r["search"], decision, r["noise"], r["margin"])
 
 
 class Journal:
@@ -108,18 +139,28 @@ class Journal:
             self._whole = len(whole)
         yield from (line for line in whole.decode(errors="replace").split("\n") if line.strip())
 
-    def get(self, key: str) -> tuple[Detection, bool] | None:
-        """The pair's detection and whether B was aligned to A, if the journal holds it."""
+    def holds(self, key: str, *, figure: bool = False) -> bool:
+        """Whether the journal holds the pair (with its figure's paths, when ``figure``)."""
         record = self.lines.get(key)
-        if record is None:
+        return record is not None and (not figure or "figure" in record["detection"])
+
+    def get(self, key: str, *, figure: bool = False) -> tuple[Detection, bool] | None:
+        """The pair's detection and whether B was aligned to A, if the journal holds it.
+
+        With ``figure`` (a pair the report draws), a line without the paths whole counts as absent:
+        the pair is searched again, to the same bits, and its fuller line added.
+        """
+        if not self.holds(key, figure=figure):
             return None
+        record = self.lines[key]
         self.restored += 1
         return detection_of(record["detection"]), bool(record["aligned"])
 
-    def add(self, key: str, run_set: str, label: str, detection: Detection, aligned: bool) -> None:
-        """Appends a finished pair and makes it durable before the next pair starts."""
+    def add(self, key: str, run_set: str, label: str, detection: Detection, aligned: bool, *,
+            figure: bool = False) -> None:
+        """Appends a finished pair (its paths whole with ``figure``), durable before the next pair starts."""
         record = {"version": VERSION, "key": key, "run_set": run_set, "pair": label, "aligned": aligned,
-                  "detection": detection_record(detection)}
+                  "detection": detection_record(detection, figure=figure)}
         self.path.parent.mkdir(parents=True, exist_ok=True)
         if self._whole is not None:
             os.truncate(self.path, self._whole)

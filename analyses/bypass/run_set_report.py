@@ -14,6 +14,7 @@ from typing import Any
 
 from analyses.budget.plan import render as render_plan
 from analyses.bypass.figure import plot_detection, summary_line
+from analyses.bypass.journal import FIGURES
 from analyses.bypass.run_set_figure import plot_verdicts
 from analyses.bypass.run_set_test import BypassTestPlan, BypassTestResult, RunSetPlan, RunSetVerdict
 from analyses.output.progress import duration_text
@@ -26,8 +27,6 @@ PAIR_COLUMNS = ["run_set", "kind", "store_a", "run_a", "a", "store_b", "run_b", 
                 "straight", "frozen", "free", "frozen_median", "free_median", "difference", "relative", "low", "high",
                 "tolerance", "verdict", "evaluations"]
 REPLICATE_COLUMNS = ["run_set", "a", "b", "replicate", "frozen", "free"]
-FIGURES = 2
-"""Pair profile figures drawn a run set (its first pairs)."""
 
 
 def _f(x: float | None, digits: int = 3) -> str:

@@ -26,14 +26,16 @@ from __future__ import annotations
 import contextlib
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 from scipy import stats
 
 from analyses.bypass.align import align_hidden
+from analyses.bypass.body_curve import CurveSettings
 from analyses.bypass.detector import Detection, detect
-from analyses.bypass.journal import Journal, pair_key
+from analyses.bypass.follow import FollowSettings
+from analyses.bypass.journal import FIGURES, Journal, pair_key
 from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings
 from analyses.bypass.run_set_pairs import PairChoice
@@ -145,15 +147,23 @@ class BypassTestResult:
 
 
 def _key(plan: RunSetPlan, s: BypassTestSettings, a: np.ndarray, b: np.ndarray) -> str:
+    """The journal's key: every setting :func:`detect` is called with below, the searches' defaults included."""
     return pair_key(plan.searched, plan.measured, a, b, {"budget": plan.budget, "replicates": s.replicates,
                                                          "search": s.search, "quantile": s.quantile, "seed": s.seed,
-                                                         "alpha": s.alpha})
+                                                         "alpha": s.alpha, "path": asdict(_path(plan)),
+                                                         "curve": asdict(CurveSettings()),
+                                                         "follow": asdict(FollowSettings())})
+
+
+def _path(plan: RunSetPlan) -> PathSettings:
+    return PathSettings(budget=plan.budget)
 
 
 def journaled(plan: BypassTestPlan, journal: Journal) -> int:
     """How many of the plan's pairs the journal holds already (they are read, not searched)."""
-    return sum(_key(p, plan.settings, c.a.genome, align_hidden(p.searched.layout, c.a.genome, c.b.genome).genome)
-               in journal.lines for p in plan.run_sets for c in p.pairs)
+    return sum(journal.holds(_key(p, plan.settings, c.a.genome,
+                                  align_hidden(p.searched.layout, c.a.genome, c.b.genome).genome), figure=k < FIGURES)
+               for p in plan.run_sets for k, c in enumerate(p.pairs))
 
 
 def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, where: Where | None,
@@ -168,16 +178,15 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
                 progress(f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})")
             al = align_hidden(plan.searched.layout, choice.a.genome, choice.b.genome)
             key = _key(plan, s, choice.a.genome, al.genome)
-            kept = journal.get(key) if journal is not None else None
+            kept = journal.get(key, figure=k < FIGURES) if journal is not None else None
             if kept is not None:
                 results.append(PairResult(choice, kept[0], kept[1]))
                 continue
-            d = detect(ev, choice.a.genome, al.genome, replicates=s.replicates,
-                       settings=PathSettings(budget=plan.budget), quantile=s.quantile, seed=s.seed, search=s.search,
-                       alpha=s.alpha, measure=mv)
+            d = detect(ev, choice.a.genome, al.genome, replicates=s.replicates, settings=_path(plan),
+                       quantile=s.quantile, seed=s.seed, search=s.search, alpha=s.alpha, measure=mv)
             results.append(PairResult(choice, d, bool(al.applies)))
             if journal is not None:
-                journal.add(key, plan.run_set.name, choice.label(), d, bool(al.applies))
+                journal.add(key, plan.run_set.name, choice.label(), d, bool(al.applies), figure=k < FIGURES)
     detections = [r.detection for r in results]
     test = pairs_test(detections)
     bound = share_bound(test.bypasses, test.pairs, rate=plan.rate, confidence=s.confidence, false_rate=s.false_rate,

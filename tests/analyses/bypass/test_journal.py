@@ -78,3 +78,47 @@ def test_a_journal_may_live_in_the_report_folder_the_test_makes(whole, tmp_path)
     assert main(["test-bypass", store, "--budget", "400", "--replicates", "2", "--journal", str(copy),
                  "--out", str(out)]) == 0
     assert copy.read_text() == path.read_text() and (out / "README.md").exists()  # the same lines, and the report
+
+
+def _report(folder):
+    """Every file of a test-bypass report, its wall times (a restored pair takes none) and command left out."""
+    out = {}
+    for p in sorted(folder.iterdir()):
+        if p.name == "summary.json":
+            s = json.loads(p.read_text())
+            del s["minutes"], s["command"]
+            for v in s["run_sets"].values():
+                del v["minutes"]
+            out[p.name] = s
+        elif p.name == "README.md":
+            text = p.read_text()
+            head, cost = text.split("## Cost")
+            out[p.name] = (head, [row.rsplit("|", 2)[0] for row in cost.splitlines()])  # the minutes column
+        else:
+            out[p.name] = p.read_bytes()
+    return out
+
+
+def test_a_report_from_restored_pairs_is_the_report_of_fresh_ones(whole, tmp_path):
+    store, _, _, path = whole
+    args = ["test-bypass", store, "--budget", "400", "--replicates", "2", "--workers", "1"]
+    assert main([*args, "--out", str(tmp_path / "fresh")]) == 0
+    copy = tmp_path / "copy.jsonl"
+    copy.write_text(path.read_text())
+    assert main([*args, "--journal", str(copy), "--out", str(tmp_path / "restored")]) == 0
+    assert copy.read_text() == path.read_text()  # every pair read, none searched again
+    fresh, restored = _report(tmp_path / "fresh"), _report(tmp_path / "restored")
+    assert sum(name.endswith(".png") for name in fresh) == 3 and fresh == restored  # the figures too, byte for byte
+
+
+def test_a_drawn_pair_whose_line_lacks_its_paths_is_searched_again(whole, tmp_path):
+    _, plan, result, path = whole
+    lines = [json.loads(x) for x in path.read_text().splitlines()]
+    assert ["figure" in x["detection"] for x in lines] == [True, True, False]  # the report draws the first two
+    del lines[0]["detection"]["figure"]
+    thin = tmp_path / "thin.jsonl"
+    thin.write_text("".join(json.dumps(x, sort_keys=True) + "\n" for x in lines))
+    journal = Journal(thin)
+    assert journaled(plan, journal) == 2
+    assert _numbers(run_bypass_test(plan, journal=journal)) == _numbers(result) and journal.restored == 2
+    assert "figure" in json.loads(thin.read_text().splitlines()[-1])["detection"]  # its fuller line added
