@@ -100,8 +100,13 @@ class Conclusion:
 
     @property
     def final(self) -> bool:
-        """Whether every tested reading is at its planned counts (verdict words allowed)."""
-        return not any(r.tested and r.interim for r in self.readings)
+        """Whether every reading is at its planned counts (verdict words allowed).
+
+        An untested reading counts too: a study too short to test (1 run of 10, say) is still short,
+        and a verdict on the other engine beside it would come and go as its runs arrive (given at
+        1 run, withheld at 2 to 9, given at 10): a verdict at a look.
+        """
+        return not any(r.interim for r in self.readings)
 
     def verdict(self, reading: EngineReading) -> str:
         """``holds``, ``does not hold``, ``not tested: <why>``, or the interim label."""

@@ -41,6 +41,11 @@ def test_an_untested_engine_says_why_and_the_row_has_no_answer():
     assert c.verdict(c.readings[1]) == "not tested: not asked for"
     assert c.verdict(c.readings[0]) == HOLDS  # the tested engine keeps its verdict
     assert c.agreement == "no answer: not tested on mujoco"
-    # an untested reading short of its counts does not make the tested one interim
-    c2 = Conclusion("k", "q", (_reading("pybullet", False), not_tested("mujoco", "r_rb", "why", n=(1,), planned=(2,))))
+    # an untested reading at its counts leaves the tested one its verdict; one short of them makes it interim
+    # (else the tested engine's verdict would be given at 1 run of the other's, withheld at 2 and given again)
+    c2 = Conclusion("k", "q", (_reading("pybullet", False), not_tested("mujoco", "r_rb", "why", n=(2,), planned=(2,))))
     assert c2.final and c2.verdict(c2.readings[0]) == DOES_NOT_HOLD
+    c3 = Conclusion("k", "q", (_reading("pybullet", True), not_tested("mujoco", "r_rb", "why", n=(1,), planned=(2,))))
+    assert not c3.final and c3.verdict(c3.readings[0]) == INTERIM
+    assert c3.verdict(c3.readings[1]) == "not tested: why" and c3.agreement == "no answer: not tested on mujoco"
+    assert not Conclusion("k", "q", (not_tested("a", "r", "no body set"), _reading("b", True))).readings[0].interim
