@@ -65,6 +65,8 @@ class FollowSettings:
         means: On a chaotic fitness (a jitter whose 2.5 standard deviations exceed half the tolerance),
             judge each march step by the mean of its segment's points, not by their lowest (issue 29:
             on the twin as chaotic as today's biped, one point cannot tell the ridge from the gulf).
+        recheck: Under the means rule, the dip's best bodies whose neighbourhoods are measured.
+        copies: Bodies 1e-4 from each of them that are evaluated (:func:`_steady`).
         graze: The share of the tolerance a body must lift the dip by for the controller to be
             corrected there (the tail of a ridge the controller misses by a few widths); after the
             corrections it must lift it by the whole tolerance to be followed.
@@ -85,6 +87,8 @@ class FollowSettings:
     correction_share: float = 0.8
     futile: int = 2
     means: bool = True
+    recheck: int = 8
+    copies: int = 4
     graze: float = 0.1
     step: float = 0.05
     step_max: float = 0.1
@@ -192,10 +196,15 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     xs = np.vstack([*_axis_sample(here, axis, rng),
                     GENE_LOW + (GENE_HIGH - GENE_LOW) * qmc.Sobol(m, scramble=True, seed=rng).random(sobol)])
     values = c.bodies(t_dip)(xs)
-    k = int(np.argmax(values))
+    noisy = s.means and 2.5 * noise > tolerance / 2  # the jitter would set the floor: judge by means, not maxima
+    top = np.argsort(-values, kind="stable")[: s.recheck if noisy else 1]
+    scores = [_steady(c, t_dip, xs[i], float(values[i]), s.copies if noisy else 0, rng) for i in top]
+    k = int(top[int(np.argmax(scores))])
     best, body, _ = maximise(c.bodies(t_dip), xs[k], 0.2, seed_budget - len(xs), rng)
-    if values[k] >= best:
-        best, body = float(values[k]), xs[k]
+    if noisy:  # CMA-ES's best is the highest of many draws of the noise too: kept if its neighbourhood is as high
+        best = _steady(c, t_dip, body, best, s.copies, rng)
+    if max(scores) >= best:
+        best, body = float(max(scores)), xs[k]
     low = float(base.fitness[dip])
     if best <= low + s.graze * tolerance:
         return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
@@ -212,7 +221,6 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
         return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
     halves, steps, kept = [], 0, 0
     slack = tolerance / 2 + 2.5 * noise
-    noisy = s.means and 2.5 * noise > tolerance / 2  # the jitter would set the floor: judge segments by their means
     for end in (0.0, 1.0):
         half, n, k_ = _march(c, rng, t_dip, body, offset, best, end, slack, spacing, noise if noisy else 0.0,
                              tolerance)
@@ -222,6 +230,18 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     start = c.point(t_dip, body, offset)
     return Path("free", np.array([*p0[::-1], start, *p1]), np.array([*q0[::-1], start, *q1]),
                 np.array([*f0[::-1], best, *f1]), c.used, steps, kept)
+
+
+def _steady(c: _Follow, t: float, body: np.ndarray, value: float, copies: int, rng: np.random.Generator) -> float:
+    """The mean of a body's value and of ``copies`` bodies 1e-4 from it: on a chaotic fitness, its neighbourhood.
+
+    The highest of a thousand draws of a chaotic fitness is mostly the noise's highest; each copy
+    draws the noise afresh (any change of a gene does), so the mean tells a ridge from a lucky draw.
+    """
+    if copies == 0:
+        return value
+    near = [np.clip(body + rng.normal(0.0, 1e-4, body.size), GENE_LOW, GENE_HIGH) for _ in range(copies)]
+    return float(np.mean([value, *c.bodies(t)(np.array(near)).tolist()]))
 
 
 def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, offset: np.ndarray, value: float,

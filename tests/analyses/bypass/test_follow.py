@@ -155,3 +155,17 @@ def test_on_a_fitness_as_chaotic_as_the_biped_the_march_judges_segments_by_their
             lows[means] = float(np.quantile(remeasure(mv, path, 9).fitness, 0.05))
     assert 2.5 * noise > 0.05  # the noisy rule applies
     assert lows[True] > 0.3 > 0.0 > lows[False]  # on the ridge by the means (0.55); in the gulf by the lowest points
+
+
+def test_a_bodys_neighbourhood_redraws_a_chaotic_fitness_and_not_a_smooth_one():
+    from analyses.bypass.follow import _Follow, _steady
+
+    for white, moved in ((0.0, False), (0.5, True)):
+        p = bypass_family_problem(16, 2, kind="ridge", seed=0, shape=BypassShape(peak_width=0.3, white=white))
+        a, b = bypass_family_peaks(p)
+        with Evaluator(p) as ev:
+            c = _Follow(ev, _straight(ev, a, b), 1000, FollowSettings())
+            body = c.at(0.5)[c.morph]
+            (value,) = c.bodies(0.5)(body[None, :])
+            mean = _steady(c, 0.5, body, float(value), 4, np.random.default_rng(0))
+        assert bool(abs(mean - value) > 0.05) is moved and _steady(c, 0.5, body, 1.0, 0, None) == 1.0
