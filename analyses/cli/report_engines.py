@@ -35,10 +35,16 @@ def settings(args: argparse.Namespace) -> EnginesSettings:
 
 
 def plan_lines(parts: tuple[PartPlan, ...]) -> list[str]:
-    """The plan in words, a part an engine, and the total."""
+    """The plan in words, a part an engine, and the total.
+
+    The knockouts' count is a bound (the matched null draws until its children beat the previous
+    best); the bypass part's is test-bypass's own estimate, ``about``: the follow search's guard
+    profiles and noise steps are not in it (6,829 asked against 6,495 planned on the test's ridge).
+    """
     from analyses.output.progress import duration_text
 
-    lines = [f"{p.part}, {p.engine}: {'at most ' if p.part == 'knockouts' else ''}{p.evaluations:,} evaluations, "
+    bound = {"knockouts": "at most ", "bypass": "about "}  # the matched null's draws; the follow search's extras
+    lines = [f"{p.part}, {p.engine}: {bound.get(p.part, '')}{p.evaluations:,} evaluations, "
              f"{p.simulations:,} simulations, about {duration_text(p.seconds)} at the study's rate ({p.note})"
              for p in parts]
     total = sum(p.seconds for p in parts)

@@ -53,6 +53,15 @@ def _refused(capsys, folder, *argv):
     return err
 
 
+def test_the_plan_says_which_counts_are_bounds_and_which_estimates():
+    from analyses.cli.report_engines import plan_lines
+    from analyses.engines.study import PartPlan
+
+    lines = plan_lines((PartPlan("knockouts", "mujoco", 10, 10, 1.0), PartPlan("bypass", "mujoco", 20, 20, 1.0),
+                        PartPlan("chaos", "mujoco", 30, 60, 1.0)))
+    assert [x.split(": ")[1].split(" evaluations")[0] for x in lines[:3]] == ["at most 10", "about 20", "30"]
+
+
 def test_two_studies_on_one_engine_are_refused(tmp_path, capsys):
     a, b = _file(tmp_path / "a", "pybullet"), _file(tmp_path / "b", "pybullet", "21-22", "31-32")
     err = _refused(capsys, tmp_path, str(a), "--against", str(b))
