@@ -31,6 +31,9 @@ def settings(args: argparse.Namespace) -> EnginesSettings:
                              ("--neighbours", "neighbours", "chaos")):
         if getattr(args, name) is not None and not getattr(args, part):
             raise InputError(f"{flag} is a setting of --{part}: pass --{part} with it")
+    for flag, name in (("--bypass-starts", "bypass_starts"), ("--bypass-measure-starts", "bypass_measure_starts")):
+        if getattr(args, name) is not None and args.bypass_pairs is None:
+            raise InputError(f"{flag} is a setting of --bypass-pairs: pass --bypass-pairs N with it")
     return settings_of(EnginesSettings, args)
 
 
@@ -120,6 +123,11 @@ def add_command(sub: Any) -> None:
     add_setting(p, "--bypass-pairs", EnginesSettings, type=count("pairs", MOST_PAIRS), metavar="N",
                 help="bypass verdicts of the body set on N pairs an engine at most, as many on both, at the "
                      "validated budget (default: not measured)")
+    add_setting(p, "--bypass-starts", EnginesSettings, type=count("starts", MAX_STARTS), metavar="K",
+                help="with --bypass-pairs, search the paths over K starts (default {default}: on a twin as chaotic "
+                     "as today's biped a one-start search found no bypass, docs/bypass.md)")
+    add_setting(p, "--bypass-measure-starts", EnginesSettings, type=count("starts", MAX_STARTS), metavar="K",
+                help="with --bypass-pairs, profile the paths found over K starts (default {default})")
     add_cache_argument(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

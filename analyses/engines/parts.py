@@ -68,14 +68,14 @@ def knockouts(runs: StudyRuns, labels: Sequence[str], null: NullSettings, cache:
             ev.close()
 
 
-def bypass_plans(runs: tuple[StudyRuns, StudyRuns], labels: tuple[str, str], pairs: int, where: Where | None
-                 ) -> tuple[BypassTestPlan, BypassTestPlan] | None:
+def bypass_plans(runs: tuple[StudyRuns, StudyRuns], labels: tuple[str, str], pairs: int, where: Where | None, *,
+                 starts: int = 1, measure_starts: int | None = None) -> tuple[BypassTestPlan, BypassTestPlan] | None:
     """Each study's bypass plan for one body set, at the validated budget, cut to the same number of pairs.
 
     Pairs are parent and child of body-editing best-so-far improvements (what a bypass is about), taken run by
     run in turns, as ``test-bypass`` takes them; ``None`` when either study has none.
     """
-    settings = BypassTestSettings(improvements=pairs, finals=0)
+    settings = BypassTestSettings(improvements=pairs, finals=0, starts=starts, measure_starts=measure_starts)
     plans = []
     for got, label in zip(runs, labels, strict=True):
         stores = [str(r.path) for r in got.of(label)]

@@ -61,6 +61,9 @@ class EnginesSettings:
         chaos_starts: The smoothed landscape's K.
         neighbours: Steps of each kind around each final best.
         bypass_pairs: Pairs a body set on each engine for the bypass verdicts (None: not measured).
+        bypass_starts: The starts the bypass paths are searched over: on a twin as chaotic as today's
+            biped a search on one start found no bypass (docs/bypass.md), one over 5 did.
+        bypass_measure_starts: The starts their profiles are measured over.
         alpha: The level of every test.
         seed: Seed of the tests' intervals and of the chaos's steps.
     """
@@ -71,11 +74,13 @@ class EnginesSettings:
     chaos_starts: int = ChaosSettings.starts
     neighbours: int = ChaosSettings.neighbours
     bypass_pairs: int | None = None
+    bypass_starts: int = 5
+    bypass_measure_starts: int = 15
     alpha: float = 0.05
     seed: int = 0
 
     def __post_init__(self) -> None:
-        for name in ("null_draws", "chaos_starts", "neighbours"):
+        for name in ("null_draws", "chaos_starts", "neighbours", "bypass_starts", "bypass_measure_starts"):
             if getattr(self, name) < 1:
                 raise InputError(f"--{name.replace('_', '-')} {getattr(self, name)}: expected at least 1")
         if self.bypass_pairs is not None and self.bypass_pairs < 1:
@@ -206,7 +211,9 @@ class EnginesStudy:
         body = self.body_label(0), self.body_label(1)
         if self.settings.bypass_pairs is None or body[0] is None or body[1] is None:
             return None
-        return bypass_plans(self.runs, (body[0], body[1]), self.settings.bypass_pairs, where)
+        s = self.settings
+        return bypass_plans(self.runs, (body[0], body[1]), s.bypass_pairs, where, starts=s.bypass_starts,
+                            measure_starts=s.bypass_measure_starts)
 
     def plan(self, where: Where | None = None) -> tuple[PartPlan, ...]:
         """Each part's evaluations on each engine, counted from the archives (nothing is simulated)."""

@@ -33,10 +33,11 @@ def _runs(paths):
 
 def test_both_engines_get_the_same_number_of_pairs_the_fewer_of_the_two(monkeypatch):
     found = {"a.lineage": 5, "b.lineage": 3}
-    asked = []
+    asked, searched = [], []
 
     def plan(stores, settings, *, where, timed):
         asked.append((settings.improvements, settings.finals, settings.budget, timed))
+        searched.append((settings.starts, settings.measure_starts))
         return FakePlan((FakeRunSet(tuple(range(min(found[stores[0]], settings.improvements)))),))  # as it takes them
 
     monkeypatch.setattr(parts, "plan_bypass_test", plan)
@@ -46,6 +47,8 @@ def test_both_engines_get_the_same_number_of_pairs_the_fewer_of_the_two(monkeypa
     assert bypass_evaluations(first) == 3 * 12
     first, _ = bypass_plans((_runs(["a.lineage"]), _runs(["a.lineage"])), ("2", "2"), 2, None)
     assert len(first.run_sets[0].pairs) == 2 and asked[-1][0] == 2  # never more than asked for
+    bypass_plans((_runs(["a.lineage"]), _runs(["b.lineage"])), ("2", "2"), 4, None, starts=5, measure_starts=15)
+    assert searched[0] == (1, None) and searched[-1] == (5, 15)  # the starts reach test-bypass's settings
 
 
 def test_no_pair_on_one_engine_is_no_bypass_part_and_other_refusals_pass_through(monkeypatch):

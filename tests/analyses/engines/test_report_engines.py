@@ -73,6 +73,9 @@ def test_flags_of_a_part_not_asked_for_are_refused(tmp_path, capsys):
     for flag, part in (("--null-draws", "--knockouts"), ("--chaos-starts", "--chaos"), ("--neighbours", "--chaos")):
         err = _refused(capsys, tmp_path, str(a), "--against", str(b), flag, "3")
         assert f"pass {part} with it" in err
+    for flag in ("--bypass-starts", "--bypass-measure-starts"):
+        err = _refused(capsys, tmp_path, str(a), "--against", str(b), flag, "3")
+        assert "pass --bypass-pairs N with it" in err
 
 
 @pytest.fixture
