@@ -205,7 +205,7 @@ def write_engines(result: EnginesResult, out: str | Path, *, command: str = "") 
         folder = ReportFolder(tmp)
         drew = _figure(result, folder)
         lines = [f"# Engine robustness: {e[0]} against {e[1]}", "",
-                 "Each conclusion of the landscape asked of two simulators: does it hold on both engines, on one, or "
+                 "Each conclusion of the landscape asked of two simulators: is it shown on both engines, on one, or "
                  "on neither, with its interval. Made from the two studies' archives, run sets "
                  f"{', '.join(map(str, result.pair.run_sets))} (matched by run set), by:", "",
                  "```sh", command, "```", "",

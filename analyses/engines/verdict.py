@@ -2,8 +2,9 @@
 
 A conclusion of the landscape (set 2 above set 1, the body's share of improvements, ...) belongs to
 the biped only if it holds whatever simulates it; so each row gives the statistic with its interval
-on each engine, a verdict on each (``holds``, ``does not hold``, ``not tested: <why>``) and their
-agreement: ``both``, ``one (<engine>)`` or ``neither``.
+on each engine, a verdict on each (``shown``, ``not shown``, ``not tested: <why>``; "not shown" as the
+replication says it: a test that did not reject, not evidence of absence) and their agreement:
+``both``, ``one (<engine>)`` or ``neither``, the engines on which it is shown.
 
 Verdict words follow the replication's rule (``docs/statistics.md``, "Looks";
 :func:`analyses.replication.reading.read_claims`): a test whose sets are short of their planned
@@ -18,8 +19,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
-HOLDS = "holds"
-DOES_NOT_HOLD = "does not hold"
+HOLDS = "shown"
+DOES_NOT_HOLD = "not shown"
 INTERIM = "interim look: no verdict before the planned counts"
 
 
@@ -109,7 +110,7 @@ class Conclusion:
         return not any(r.interim for r in self.readings)
 
     def verdict(self, reading: EngineReading) -> str:
-        """``holds``, ``does not hold``, ``not tested: <why>``, or the interim label."""
+        """``shown``, ``not shown``, ``not tested: <why>``, or the interim label."""
         if not reading.tested:
             return f"not tested: {reading.why}"
         if not self.final:

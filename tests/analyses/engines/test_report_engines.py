@@ -141,7 +141,7 @@ def test_the_report_of_two_tiny_studies(studies, capsys):
         runs = collect(read_study(file))
         t = compare_groups(runs.fitness("2"), runs.fitness("1"), names=("set 2", "set 1"))
         assert reading["estimate"] == pytest.approx(t.a12.estimate) and reading["p"] == pytest.approx(t.p)
-        assert reading["verdict"] == ("holds" if t.rejected else "does not hold")
+        assert reading["verdict"] == ("shown" if t.rejected else "not shown")
         side = next(s for s in summary["sides"] if s["study"] == str(file))
         for label in ("1", "2"):
             assert side["walkers"][label]["runs"] == 2
@@ -174,7 +174,7 @@ def test_an_interim_study_gives_estimates_and_no_verdict_words(studies, capsys):
     assert not h1["final"] and h1["agreement"].startswith("interim")
     assert all(r["verdict"].startswith("interim") and r["estimate"] is not None for r in h1["readings"])
     row = next(line for line in (out / "README.md").read_text().splitlines() if line.startswith("| H1 |"))
-    assert "holds" not in row and "both" not in row and "neither" not in row and "interim" in row
+    assert "shown" not in row and "both" not in row and "neither" not in row and "interim" in row
 
 
 @pytest.mark.slow
