@@ -235,7 +235,7 @@ def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where, co
                             f"{p.budget} x {s.replicates} ({s.search} search): its share has no bound")
         if s.starts == 1 and isinstance(p.run_set.problem, Simulated):
             warnings.append(f"{p.run_set.name}: searched on one start, a simulated fitness as chaotic as today's "
-                            "biped hides its bypasses: on the twin that matches it the follow search found 0 of 20 "
+                            "biped hides its bypasses: on the twin that matches it the follow search found 1 of 20 "
                             "searched on one start, 17 of 20 with --starts 5 --measure-starts 15 (docs/bypass.md)")
     return Plan(command="test-bypass", evaluations=evaluations, bound="about", seconds=seconds, timed=counted,
                 timed_on="the pairs' stored genomes", workers=workers_of(where),
