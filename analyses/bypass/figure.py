@@ -167,12 +167,13 @@ def plot_cases(rows: Sequence[dict], detection: Axes, false: Axes, *, target: fl
         height = 0.8 / max(len(detectors), 1)
         labelled: set[str] = set()
         for j, name in enumerate(detectors):
+            budgets = ", ".join(f"{b:,}" for b in sorted({r["budget"] for r in mine if r["detector"] == name}))
             for r in (r for r in mine if r["detector"] == name):
                 label = f"{r['case']}: {r['kind']}" if ax is false else r["case"]
                 y = cases.index(label) + (j - (len(detectors) - 1) / 2) * height
                 colour = DETECTOR_COLOURS.get(name, "grey")
                 ax.barh(y, r["rate"], height=height * 0.9, color=colour,
-                        label=None if name in labelled else f"{name} ({r['budget']:,} a detection)")
+                        label=None if name in labelled else f"{name} ({budgets} a detection)")
                 ax.plot([0, 0.012], [y, y], color=colour, lw=4, solid_capstyle="butt")
                 labelled.add(name)
                 ax.errorbar(r["rate"], y, xerr=[[r["rate"] - r["low"]], [r["high"] - r["rate"]]], fmt="none",
@@ -180,7 +181,7 @@ def plot_cases(rows: Sequence[dict], detection: Axes, false: Axes, *, target: fl
                 ax.annotate(f"{round(r['rate'] * r['n'])}/{r['n']}", (1.03, y), fontsize=7, va="center")
         ax.axvline(limit, color="k", ls=":", lw=1)
         ax.set_yticks(range(len(cases)), cases, fontsize=8)
-        ax.set_xlim(0, 1.13)
+        ax.set_xlim(0, 1.16)
         ax.invert_yaxis()
         ax.set_xlabel(f"{what}, share of seeds (95 % CI)")
         ax.grid(True, axis="x", alpha=0.3)

@@ -145,7 +145,9 @@ def write_cases(cases: Cases, folder: str | Path) -> None:
     drawn = largest_budgets(rows)
     n_left = len({r["case"] for r in drawn if r["kind"] == "ridge"})
     n_right = len({(r["case"], r["kind"]) for r in drawn if r["kind"] != "ridge"})
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 1.2 + 0.55 * max(n_left, n_right, 2)), layout="constrained")
+    longest = max((len(f"{r['case']}: {r['kind']}") for r in drawn), default=0)  # the tick labels take this much
+    width = 13 + 0.12 * max(0, longest - 35)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(width, 1.2 + 0.55 * max(n_left, n_right, 2)), layout="constrained")
     plot_cases(drawn, left, right)
     budgets = sorted({r["budget"] for r in drawn})
     fig.suptitle("bypass detectors on the widened family, each case at its largest budget ("
