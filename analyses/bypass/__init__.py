@@ -46,7 +46,7 @@ _WHERE = {
     "barrier": "detector",
     "best_path": "path",
     "body_curve": "body_curve",
-    "budget_warning": "power",
+    "budget_warning": "validated",
     "decide": "verdict",
     "detect": "detector",
     "follow": "follow",

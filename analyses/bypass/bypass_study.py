@@ -30,7 +30,7 @@ from analyses.bypass.align import Alignment, align_hidden
 from analyses.bypass.detector import SEARCHES, Detection, check_quantile, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings
-from analyses.bypass.validated import VALIDATED_REPLICATES, budget_warning, validated_budget
+from analyses.bypass.validated import VALIDATED_REPLICATES, advised_budget, budget_warning, landscape_for, smoothing_for
 from analyses.bypass.verdict import RULES, check_settings
 from analyses.walks.smoothing import smoothed
 from evolve.cache import EvaluationCache
@@ -49,9 +49,10 @@ class BypassSettings:
     """What every pair's detection does; ``landscape bypass``'s flags take their defaults from these fields.
 
     Attributes:
-        budget: Evaluations a path search, the same in both spaces (``None``: the budget the power
-            curve validated for the search on the chaotic twin, where the biped lives; the path
-            search's own default where it validated none).
+        budget: Evaluations a path search, the same in both spaces (``None``: the search's advised budget,
+            :func:`~analyses.bypass.validated.advised_budget`: the one the power curve validated on the
+            chaotic twin, where the biped lives, else the one it measured best at there, else the smooth
+            family's; the path search's own default where there is none).
         replicates: Path searches a space (``None``: the power curve's for the search,
             :data:`~analyses.bypass.validated.VALIDATED_REPLICATES`).
         search: ``body``, ``follow`` or ``random`` (:func:`~analyses.bypass.detector.detect`).
@@ -62,8 +63,10 @@ class BypassSettings:
         quantile: The profile's low point (0: its minimum).
         align: Relabel B's hidden neurons to A's first (the biped only).
         seed: The first search's seed.
-        starts: Search on the problem scored over this many starts (``None``: as stored).
-        measure_starts: Profile the paths over this many starts (``None``: on the searched problem).
+        starts: Search on the problem scored over this many starts (``None``: 5 for a simulated problem,
+            whose single start hides bypasses, else as stored; :func:`~analyses.bypass.validated.smoothing_for`).
+        measure_starts: Profile the paths over this many starts (``None``: 15 for a simulated problem, else
+            on the searched problem).
     """
 
     budget: int | None = None
@@ -87,7 +90,7 @@ class BypassSettings:
         if self.search not in SEARCHES:
             raise InputError(f"--search {self.search!r}: expected one of {', '.join(SEARCHES)}")
         if self.budget is None:
-            object.__setattr__(self, "budget", validated_budget(self.search) or PathSettings.budget)
+            object.__setattr__(self, "budget", advised_budget(self.search) or PathSettings.budget)
         if self.budget < 1:
             raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
         self.path.check_budget()
@@ -156,6 +159,7 @@ class BypassResult:
         test: The share of bypasses and the paired test of the barriers.
         warning: The budget's warning (below the validated one), or ``None``.
         minutes: Wall time of the detections.
+        smoothing: (starts searched on, starts profiled on or None: as searched), as resolved for the problem.
     """
 
     problem: Problem
@@ -164,6 +168,7 @@ class BypassResult:
     test: PairsTest
     warning: str | None
     minutes: float
+    smoothing: tuple[int, int | None] = (1, None)
 
     @property
     def evaluations(self) -> int:
@@ -183,9 +188,13 @@ class BypassResult:
                 "warning": self.warning,
                 "settings": {"budget_per_path": s.budget, "replicates": s.searches, "quantile": s.quantile,
                              "search": s.search, "rule": self.rule, "tolerance": s.tolerance, "alpha": s.alpha,
-                             "align": s.align, "seed": s.seed, "starts": s.starts,
-                             "measure_starts": s.measure_starts},
+                             "align": s.align, "seed": s.seed, "starts": self.smoothing[0],
+                             "measure_starts": self.smoothing[1]},
                 "evaluations": self.evaluations, "minutes": self.minutes}
+
+
+def _own(problem: Problem) -> int:
+    return int(problem.physics().get("starts", 1)) if isinstance(problem, Simulated) else 1
 
 
 @dataclass(frozen=True)
@@ -213,21 +222,29 @@ class BypassStudy:
             raise InputError(f"{searched.name} has no morphological locus: there is no body to free")
 
     @cached_property
+    def smoothing(self) -> tuple[int, int | None]:
+        """(starts searched on, starts profiled on or None): the settings', else by problem."""
+        return smoothing_for(self.problem, self.settings.starts, self.settings.measure_starts)
+
+    @cached_property
     def searched(self) -> Problem:
         """The problem the paths are searched on."""
-        return smoothed(self.problem, self.settings.starts)
+        k = self.smoothing[0]
+        return smoothed(self.problem, None if self.settings.starts is None and k == _own(self.problem) else k)
 
     @cached_property
     def measured(self) -> Problem | None:
         """The problem the paths are profiled on (``None``: the searched one)."""
-        k = self.settings.measure_starts
+        k = self.smoothing[1]
         return smoothed(self.problem, k) if k is not None else None
 
     @property
     def warning(self) -> str | None:
         """One line when the budget is below the one the power curve validated, else ``None``."""
         s = self.settings
-        return budget_warning(s.budget, s.searches, s.search)
+        k, m = self.smoothing
+        return budget_warning(s.budget, s.searches, s.search, int(self.problem.layout.morphology_loci.size),
+                              landscape=landscape_for(self.problem), starts=k, measure_starts=m)
 
     def plan(self, where: Where) -> Plan:
         """The detections' evaluations, timed on the pairs' genomes, their own work by a trial detection."""
@@ -266,7 +283,7 @@ class BypassStudy:
                     progress(1)
         minutes = (time.perf_counter() - started) / 60
         return BypassResult(self.searched, s, tuple(done), pairs_test([p.detection for p in done]), self.warning,
-                            minutes)
+                            minutes, self.smoothing)
 
 
 def write_bypass(result: BypassResult, folder: str | Path) -> None:

@@ -3,7 +3,7 @@
 :func:`plan_bypass_test` reads the stores (:mod:`analyses.bypass.run_set_pairs`), refuses what cannot
 be tested (a run set of two problems, a fixed body, a K the problem cannot take), gives each run
 set its budget (by default the one the power curve validated for its body,
-:func:`~analyses.bypass.validated.validated_budget`) and detection rate, counts each pair's
+:func:`~analyses.bypass.validated.advised_budget`) and detection rate, counts each pair's
 evaluations (:func:`analyses.budget.detection_evaluations`), times them on the pairs' genomes and
 the detector's own work on a free stand-in, and cuts the pairs to ``minutes`` when given. It
 evaluates nothing that a result keeps; :mod:`analyses.bypass.run_set_test` runs the plan.
@@ -20,7 +20,15 @@ from analyses.bypass.bypass_study import detection_trial
 from analyses.bypass.detector import SEARCHES, check_quantile
 from analyses.bypass.path import PathSettings
 from analyses.bypass.run_set_pairs import PairChoice, RunSet, read_run_sets
-from analyses.bypass.validated import FALSE_MAX, VALIDATED_REPLICATES, budget_warning, detection_rate, validated_budget
+from analyses.bypass.validated import (
+    FALSE_MAX,
+    VALIDATED_REPLICATES,
+    advised_budget,
+    budget_warning,
+    detection_rate,
+    landscape_for,
+    smoothing_for,
+)
 from analyses.output.progress import duration_text
 from analyses.walks.smoothing import smoothed
 from evolve.executors import Where
@@ -39,12 +47,15 @@ class BypassTestSettings:
     Attributes:
         improvements: Most body-editing improvements a run set (taken run by run in turns).
         finals: Most pairs of final bests of different runs a run set.
-        budget: Evaluations a path search (None: the validated budget for each run set's body).
+        budget: Evaluations a path search (None: the advised budget for each run set's body and smoothing,
+            :func:`~analyses.bypass.validated.advised_budget`).
         replicates: Path searches a space and pair (None: the power curve's for the search,
             :data:`analyses.bypass.validated.VALIDATED_REPLICATES`, at which its validated budgets hold).
         search: The detector's free search (``body``, ``follow``, ``random``).
-        starts: Search on the problem scored over this many starts (1: as the store's).
-        measure_starts: Profile the paths over this many starts (None: on the searched problem).
+        starts: Search on the problem scored over this many starts (None: 5 for a simulated problem, whose
+            single start hides bypasses, else 1, the store's own; :data:`SIMULATED_SMOOTHING`).
+        measure_starts: Profile the paths over this many starts (None: 15 for a simulated problem, else
+            on the searched problem).
         quantile: The profile's low point (0: its minimum).
         confidence: The joint confidence of the share's bound.
         alpha: The level of every test, and one minus the confidence of every interval.
@@ -59,7 +70,7 @@ class BypassTestSettings:
     budget: int | None = None
     replicates: int | None = None
     search: str = "follow"
-    starts: int = 1
+    starts: int | None = None
     measure_starts: int | None = None
     quantile: float = 0.0
     confidence: float = 0.95
@@ -100,6 +111,10 @@ class BypassTestSettings:
         if self.minutes is not None and not self.minutes > 0:
             raise InputError(f"--minutes {self.minutes}: expected a positive time")
 
+    def smoothing(self, problem: Problem) -> tuple[int, int | None]:
+        """(starts searched on, starts profiled on or None) for a run set of this problem: the flags, else by problem."""
+        return smoothing_for(problem, self.starts, self.measure_starts)
+
 
 @dataclass(frozen=True)
 class RunSetPlan:
@@ -109,6 +124,8 @@ class RunSetPlan:
         run_set: The run set and its candidate pairs.
         searched: The problem the paths are searched on.
         measured: The problem they are profiled on (None: the searched one).
+        starts: The starts it is searched on.
+        measure_starts: The starts it is profiled on (None: as searched).
         budget: Evaluations a path search.
         rate: The detection rate its share is bounded with (None: none measured).
         pairs: The pairs to test.
@@ -120,6 +137,8 @@ class RunSetPlan:
     run_set: RunSet
     searched: Problem = field(repr=False)
     measured: Problem | None = field(repr=False)
+    starts: int
+    measure_starts: int | None
     budget: int
     rate: tuple[int, int] | None
     pairs: tuple[PairChoice, ...]
@@ -177,23 +196,27 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
         if rs.problem.layout.morphology_loci.size == 0:
             raise InputError(f"{rs.name} ({rs.problem.name}) has no morphological locus: a fixed body has no bypass "
                              "to test; give the stores of a run set with a body (the biped's 2 or 4)")
-        searched = smoothed(rs.problem, s.starts if s.starts > 1 else None)
-        measured = smoothed(rs.problem, s.measure_starts) if s.measure_starts is not None else None
+        k, m = s.smoothing(rs.problem)
+        searched = smoothed(rs.problem, k if k > 1 else None)
+        measured = smoothed(rs.problem, m) if m is not None else None
         loci = int(rs.problem.layout.morphology_loci.size)
-        budget = s.budget or validated_budget(s.search, loci) or FALLBACK_BUDGET
+        where_measured = landscape_for(rs.problem)
+        budget = (s.budget or advised_budget(s.search, loci, landscape=where_measured, starts=k, measure_starts=m)
+                  or FALLBACK_BUDGET)
         PathSettings(budget=budget).check_budget()
-        rate = s.detection or detection_rate(loci, budget, s.replicates, search=s.search)
+        rate = s.detection or detection_rate(loci, budget, s.replicates, landscape=where_measured, search=s.search,
+                                             starts=k, measure_starts=m)
         pairs = rs.candidates(s.improvements, s.finals)
         per_pair = detection_evaluations(budget, s.replicates, measured=measured is not None)
         seconds = None
         if timed and pairs:
             genomes = [g for p in pairs[:2] for g in (p.a.genome, p.b.genome)]
-            t_search, n = time_problem(searched, genomes)
-            t_measure, m = time_problem(measured, genomes) if measured is not None else (t_search, 0)
-            counted += n + m
+            t_search, n_search = time_problem(searched, genomes)
+            t_measure, n_measure = time_problem(measured, genomes) if measured is not None else (t_search, 0)
+            counted += n_search + n_measure
             if t_search is not None and t_measure is not None:
                 seconds = (per_pair[0] * t_search + per_pair[1] * t_measure) / workers_of(where)
-        plans.append(RunSetPlan(rs, searched, measured, budget, rate, pairs, per_pair, seconds))
+        plans.append(RunSetPlan(rs, searched, measured, k, m, budget, rate, pairs, per_pair, seconds))
     if not any(p.pairs for p in plans):
         raise InputError("no pair to test: no run set holds a body-editing best-so-far improvement or two runs")
     overhead = _overhead(plans, s) if timed else 0.0  # in this process, whatever the workers
@@ -227,16 +250,14 @@ def _advice(plans: Sequence[RunSetPlan], s: BypassTestSettings, where: Where, co
                workers_of(where) / sum(len(p.pairs) * sum(p.per_pair) for p in timed)) if timed else None
     warnings: list[str | None] = []
     for p in plans:
-        line = budget_warning(p.budget, s.replicates, s.search, p.body_loci)
+        line = budget_warning(p.budget, s.replicates, s.search, p.body_loci, landscape=landscape_for(p.run_set.problem),
+                              starts=p.starts, measure_starts=p.measure_starts)
         warnings.append(None if line is None else f"{p.run_set.name}: {line.removeprefix('warning: ')}")
         warnings.append(pairs_warning(len(p.pairs), f" of {p.run_set.name}"))
         if p.rate is None:
             warnings.append(f"{p.run_set.name}: no detection rate measured for {p.body_loci} body loci at "
-                            f"{p.budget} x {s.replicates} ({s.search} search): its share has no bound")
-        if s.starts == 1 and isinstance(p.run_set.problem, Simulated):
-            warnings.append(f"{p.run_set.name}: searched on one start, a simulated fitness as chaotic as today's "
-                            "biped hides its bypasses: on the twin that matches it the follow search found 1 of 20 "
-                            "searched on one start, 17 of 20 with --starts 5 --measure-starts 15 (docs/bypass.md)")
+                            f"{p.budget} x {s.replicates} ({s.search} search) at this smoothing: its share has no "
+                            "bound")
     return Plan(command="test-bypass", evaluations=evaluations, bound="about", seconds=seconds, timed=counted,
                 timed_on="the pairs' stored genomes", workers=workers_of(where),
                 warnings=tuple(w for w in warnings if w), overhead=overhead)

@@ -114,16 +114,24 @@ def _table(result: BypassTestResult) -> list[str]:
     return [*lines, ""]
 
 
+def _smoothing(starts: int, measure: int | None, names: list[str], named: bool) -> str:
+    landscape = "the stores' own (single start)" if starts == 1 else f"smoothed over {starts} starts"
+    measured = "" if measure is None else f", paths profiled smoothed over {measure} starts"
+    return landscape + measured + (f" ({', '.join(names)})" if named else "")
+
+
 def _settings_line(result: BypassTestResult) -> str:
     s = result.settings
-    landscape = "the stores' own (single start)" if s.starts == 1 else f"smoothed over {s.starts} starts"
-    measured = "" if s.measure_starts is None else f", paths profiled smoothed over {s.measure_starts} starts"
+    smoothings = sorted({(v.plan.starts, v.plan.measure_starts) for v in result.verdicts}, key=str)
+    landscape = "; ".join(_smoothing(k, m, [v.name for v in result.verdicts
+                                             if (v.plan.starts, v.plan.measure_starts) == (k, m)], len(smoothings) > 1)
+                          for k, m in smoothings) or "the stores' own (single start)"
     budget = "the power curve's validated budget for each body" if s.budget is None else f"{s.budget} evaluations"
     low = "minimum" if s.quantile == 0 else f"{s.quantile:g} quantile"
     return (f"Settings: up to {plural(s.improvements, 'body-editing improvement')} and "
             f"{plural(s.finals, 'pair')} of final bests a run set; "
             f"{plural(s.replicates, 'path search', 'path searches')} a space of {budget} a path "
-            f"({s.search} search, barrier at the profile's {low}); paths searched on {landscape}{measured}; "
+            f"({s.search} search, barrier at the profile's {low}); paths searched on {landscape}; "
             f"joint confidence {s.confidence:g}, tests at {s.alpha:g}, false-bypass rate {s.false_rate:g}; "
             f"seed {s.seed}.")
 

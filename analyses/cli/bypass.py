@@ -12,7 +12,7 @@ from typing import Any
 from analyses.bypass.bypass_study import BypassSettings
 from analyses.bypass.detector import SEARCHES
 from analyses.bypass.path import PathSettings
-from analyses.bypass.validated import VALIDATED_REPLICATES, validated_budget
+from analyses.bypass.validated import SIMULATED_SMOOTHING, VALIDATED_REPLICATES, advised_budget
 from analyses.bypass.verdict import RULES
 from analyses.cli.args import (
     add_cache_argument,
@@ -140,13 +140,15 @@ def add_command(sub: Any) -> None:
                    "job's compare.db)")
     p.add_argument("--improvements", type=positive, metavar="N", help="the N largest morphological improvements of "
                    "the stores' lineages: a mutant fitter than its parent, with a body mutation (parent, child)")
-    add_setting(p, "--starts", S, type=positive, metavar="K", help="score the biped over K leaned starts (a "
-                "smoothed landscape, K times the cost) instead of the store's own physics")
+    add_setting(p, "--starts", S, type=positive, metavar="K", help="search on the problem scored over K starts (a "
+                f"smoothed landscape, K times the cost; default {SIMULATED_SMOOTHING[0]} for a simulated problem such "
+                "as the biped, whose single start hides bypasses, else the store's own)")
     add_setting(p, "--budget", S, type=count("evaluations a path", MOST_BUDGET, minimum=None), metavar="EVALS",
-                help="evaluations per path search, the same in both spaces (default: the budget the power curve "
-                "in docs/bypass.md validated for the search on its chaotic twin, where the biped lives: "
-                f"{validated_budget('follow'):,} for follow at {VALIDATED_REPLICATES['follow']} replicates; "
-                f"{PathSettings.budget:,} where it validated none; below the validated budget a warning is printed)")
+                help="evaluations per path search, the same in both spaces (default: the search's advised budget, "
+                "docs/bypass.md: the one its power curve validated on the chaotic twin where the biped lives, else "
+                "the one it did best at there, else the smooth family's: "
+                f"{advised_budget('follow'):,} for follow at {VALIDATED_REPLICATES['follow']} replicates; "
+                f"{PathSettings.budget:,} where there is none; short of a validated budget a warning is printed)")
     add_setting(p, "--replicates", S, type=count("replicates", MOST_REPLICATES),
                 help="path searches per space (default by search: "
                 + ", ".join(f"{n} {k}" for k, n in VALIDATED_REPLICATES.items()) + ")")
@@ -161,9 +163,9 @@ def add_command(sub: Any) -> None:
                 "5 %% of the straight segment's fitness range)")
     add_setting(p, "--alpha", S, type=_alpha, help="one minus the confidence of the difference's "
                 "bootstrap interval over replicates (default {default})")
-    add_setting(p, "--measure-starts", S, type=positive, metavar="K", help="search on the store's physics (or "
-                "--starts) but profile the straight segment and the paths found on the biped smoothed over K "
-                "starts, for a chaotic fitness")
+    add_setting(p, "--measure-starts", S, type=positive, metavar="K", help="search on --starts but profile the "
+                "straight segment and the paths found on the problem smoothed over K starts, for a chaotic fitness "
+                f"(default {SIMULATED_SMOOTHING[1]} for a simulated problem, else as searched)")
     add_setting(p, "--quantile", S, type=_quantile, help="the profile's low point: 0 its minimum (default "
                 "{default}), or a low quantile for a chaotic fitness, e.g. 0.05")
     add_setting(p, "--no-align", S, name="align", action="store_false", help="do not relabel B's hidden neurons")

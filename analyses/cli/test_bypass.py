@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from analyses.bypass.run_set_plan import BypassTestSettings
-from analyses.bypass.validated import VALIDATED_REPLICATES
+from analyses.bypass.validated import SIMULATED_SMOOTHING, VALIDATED_REPLICATES
 from analyses.cli.args import (
     add_cache_argument,
     add_executor_arguments,
@@ -119,17 +119,20 @@ def add_command(sub: Any) -> None:
                    help=f"most pairs of final bests of different runs a run set (default {d.finals})")
     p.add_argument("--budget", type=count("evaluations a path", 10_000_000), metavar="EVALS",
                    help="evaluations a path search (default: the budget the power curve validated for each run set's "
-                   "body, docs/bypass.md)")
+                   "body and smoothing, else the one it measured best at; docs/bypass.md)")
     p.add_argument("--replicates", type=count("replicates", 1_000),
                    help="path searches a space and pair (default: the power curve's for the search, "
                         + ", ".join(f"{n} {k}" for k, n in VALIDATED_REPLICATES.items()) + ")")
     p.add_argument("--search", choices=("body", "follow", "random"), default=d.search,
                    help=f"the detector's free search (default {d.search}; landscape bypass --help)")
-    p.add_argument("--starts", type=count("starts", MAX_STARTS), default=d.starts, metavar="K",
-                   help="search the biped scored over K leaned starts (a smoothed landscape, K times the cost; "
-                   f"default {d.starts}, the store's own)")
+    k, m = SIMULATED_SMOOTHING
+    p.add_argument("--starts", type=count("starts", MAX_STARTS), metavar="K",
+                   help="search the stores' problem scored over K starts (a smoothed landscape, K times the cost; "
+                   f"default {k} for a simulated problem such as the biped, whose single start hides bypasses, 1 "
+                   "for any other, the store's own)")
     p.add_argument("--measure-starts", type=count("starts", MAX_STARTS), metavar="K",
-                   help="profile the paths found on the biped scored over K starts (searching stays on --starts)")
+                   help=f"profile the paths found on the problem scored over K starts (default {m} for a simulated "
+                   "problem, else as searched; searching stays on --starts)")
     p.add_argument("--quantile", type=float, default=d.quantile, help="the profile's low point: 0 its minimum "
                    "(default), or a low quantile below 0.5 for a chaotic fitness")
     p.add_argument("--confidence", type=_share, default=d.confidence,

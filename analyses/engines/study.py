@@ -17,6 +17,7 @@ from typing import Any
 
 from analyses.bypass.run_set_plan import BypassTestPlan
 from analyses.bypass.run_set_test import RunSetVerdict
+from analyses.bypass.validated import SIMULATED_SMOOTHING
 from analyses.engines.chaos import ChaosSettings, StudyChaos, study_chaos
 from analyses.engines.conclusions import (
     BYPASS_QUESTION,
@@ -62,7 +63,7 @@ class EnginesSettings:
         neighbours: Steps of each kind around each final best.
         bypass_pairs: Pairs a body set on each engine for the bypass verdicts (None: not measured).
         bypass_starts: The starts the bypass paths are searched over: on a twin as chaotic as today's
-            biped a search on one start found no bypass (docs/bypass.md), one over 5 did.
+            biped a search on one start found 1 bypass in 20 (docs/bypass.md), one over 5 found 17.
         bypass_measure_starts: The starts their profiles are measured over.
         alpha: The level of every test.
         seed: Seed of the tests' intervals and of the chaos's steps.
@@ -74,8 +75,8 @@ class EnginesSettings:
     chaos_starts: int = ChaosSettings.starts
     neighbours: int = ChaosSettings.neighbours
     bypass_pairs: int | None = None
-    bypass_starts: int = 5
-    bypass_measure_starts: int = 15
+    bypass_starts: int = SIMULATED_SMOOTHING[0]
+    bypass_measure_starts: int = SIMULATED_SMOOTHING[1]
     alpha: float = 0.05
     seed: int = 0
 

@@ -170,7 +170,7 @@ def _share(bypasses: int, pairs: int, rate: tuple[int, int] | None, body: str) -
 
 
 def _rate(g: GroupStudy, s: LandscapeSettings) -> tuple[int, int] | None:
-    return detection_rate(g.body_loci, s.budget, s.replicates)
+    return detection_rate(g.body_loci, s.budget, s.replicates, landscape="chaotic" if g.simulated else "smooth")
 
 
 def _body(n: int) -> str:

@@ -329,12 +329,13 @@ class LandscapeReportStudy:
                 of a problem without starts.
         """
         from analyses.budget.counts import smoothing_evaluations
-        from analyses.bypass.validated import budget_warning
+        from analyses.bypass.validated import budget_warning, landscape_for
 
         s = self.settings
         groups = read_groups(self.stores, self.run_set)
         landscapes = {(group, k): landscape_of(g.problem, k) for group, g in groups.items() for k in s.starts}
-        parts, warnings = [], [budget_warning(s.budget, s.replicates, "body")]
+        chaotic = any(landscape_for(g.problem) == "chaotic" for g in groups.values())
+        parts, warnings = [], [budget_warning(s.budget, s.replicates, "body", landscape="chaotic" if chaotic else "smooth")]
         for group, g in groups.items():
             n, pairs = 0, 0
             for k in s.starts:
@@ -346,7 +347,7 @@ class LandscapeReportStudy:
             loci = int(g.problem.layout.morphology_loci.size)
             if loci:
                 warnings.append(pairs_warning(pairs, f" of bypass verdicts in {group_name(group)}"))
-                line = budget_warning(s.budget, s.replicates, "body", loci)
+                line = budget_warning(s.budget, s.replicates, "body", loci, landscape=landscape_for(g.problem))
                 if pairs and line != warnings[0]:
                     warnings.append(None if line is None else
                                     f"warning: {group_name(group)}: {line.removeprefix('warning: ')}")

@@ -9,7 +9,7 @@ from analyses.budget.counts import detection_evaluations
 from analyses.bypass.bypass_study import BypassSettings, BypassStudy, bypass_summary, write_bypass
 from analyses.bypass.path import PathSettings
 from analyses.bypass.power import DETECTORS, path_budget
-from analyses.bypass.validated import VALIDATED_REPLICATES, validated_budget
+from analyses.bypass.validated import VALIDATED_REPLICATES, advised_budget, validated_budget
 from evolve.executors import Where
 from evolve.lineage import Individual
 from landscape.errors import InputError
@@ -32,9 +32,13 @@ def _pair(problem):
 def test_each_default_lives_once():
     from analyses.bypass.run_set_plan import FALLBACK_BUDGET
 
-    # by default the follow search at the budget validated on the chaotic twin; the path search's own where none was
-    assert validated_budget("follow") == 2961 and (BypassSettings().search, BypassSettings().budget) == ("follow", 2961)
-    assert BypassSettings(search="body").budget == PathSettings().budget == FALLBACK_BUDGET == 1000
+    # by default the follow search at its advised budget: on the chaotic twin none is validated (17 of 20 at best,
+    # over 5 starts), the one it did best at there; the body search, not measured there, the smooth family's
+    assert validated_budget("follow", starts=5, measure_starts=15) is None
+    assert advised_budget("follow", starts=5, measure_starts=15) == advised_budget("follow") == 2961
+    assert (BypassSettings().search, BypassSettings().budget) == ("follow", 2961)
+    assert BypassSettings(search="body").budget == validated_budget("body", landscape="smooth") == 790
+    assert BypassSettings(search="random").budget == PathSettings().budget == FALLBACK_BUDGET == 1000
     for search, n in VALIDATED_REPLICATES.items():  # 5 random, 3 body and follow, unless told
         assert BypassSettings(search=search).searches == n and BypassSettings(search=search, replicates=2).searches == 2
     assert {s.search: s.replicates for s in DETECTORS.values()} == VALIDATED_REPLICATES
@@ -99,3 +103,22 @@ def test_a_measuring_problem_is_planned_apart_and_a_random_search_is_a_bound():
     assert measured.measured is not None and measured.searched is problem
     assert measured.plan(Where()).evaluations == 2 * sum(detection_evaluations(300, 5, measured=True))
     assert any("below 5 pairs" in w for w in plan.warnings) and any("random search" in w for w in plan.warnings)
+
+
+def test_a_simulation_is_searched_over_5_starts_and_profiled_over_15_unless_told():
+    from landscape.biped.problem import make_problem
+
+    biped = make_problem(2)
+    g = biped.layout.random(np.random.default_rng(0))
+    one = Individual(1, 0, 0, "initial", None, None, None, g, 0.0, 0, "none", None, ())
+    default = BypassStudy(biped, ((one, one),))
+    assert default.smoothing == (5, 15)
+    assert default.searched.physics()["starts"] == 5 and default.measured.physics()["starts"] == 15
+    assert "found at best 17 of 20 bypasses on the chaotic twin searched on 5 starts" in default.warning
+    told = BypassStudy(biped, ((one, one),), BypassSettings(starts=1, measure_starts=5))
+    assert told.smoothing == (1, 5) and told.searched.physics()["starts"] == 1
+    assert "at best 1 of 20" in told.warning
+    ridge = _member("ridge")  # not a simulation: its own landscape, the smooth family's word on the budget
+    a, b = _pair(ridge)
+    own = BypassStudy(ridge, ((a, b),))
+    assert own.smoothing == (1, None) and own.searched is ridge and own.measured is None and own.warning is None

@@ -60,14 +60,20 @@ def test_budgets_and_bad_input():
         family_problem({"n_control": "many"}, "ridge", 0)
 
 
-def test_a_budget_below_the_validated_one_is_warned_of_in_one_line():
-    warning = budget_warning(100, 3, "follow")  # the chaotic twin's, by default
-    assert warning is not None and "\n" not in warning and "below the 2961 x 3" in warning
-    assert budget_warning(100_000, 3, "follow") is None
-    assert "under 90 %" in budget_warning(100_000, 5, "random")
+def test_a_budget_below_the_validated_one_is_warned_of_in_one_line(monkeypatch):
+    import analyses.bypass.validated as validated
+
     smooth = budget_warning(100, 3, "body", landscape="smooth")
-    assert smooth is not None and "below the 790 x 3" in smooth
+    assert smooth is not None and "\n" not in smooth and "below the 790 x 3" in smooth
     assert budget_warning(100_000, 3, "body", landscape="smooth") is None
+    assert budget_warning(2961, 3, "follow", landscape="smooth") is None
+    assert "under 90 %" in budget_warning(100_000, 5, "random", landscape="smooth")
+    # on the chaotic twin (the default) a budget validated at a smoothing warns below it, at that smoothing only
+    monkeypatch.setitem(validated.CHAOTIC_MEASURED, ("follow", 3, 7, 7), {500: ((19, 20), (0, 20))})
+    warning = budget_warning(100, 3, "follow", starts=7)
+    assert warning is not None and "\n" not in warning and "below the 500 x 3" in warning
+    assert "searched on 7 starts" in warning and budget_warning(500, 3, "follow", starts=7) is None
+    assert "was not measured on the chaotic twin searched on 6 starts" in budget_warning(500, 3, "follow", starts=6)
 
 
 def test_the_detection_rate_behind_a_share_is_the_bodys():
@@ -101,9 +107,9 @@ def test_case_rows_give_detection_on_the_bypass_and_false_bypass_on_the_twins():
 
 
 def test_the_follow_search_is_warned_of_below_its_share_of_20000():
-    warning = budget_warning(1000, 3, "follow")
+    warning = budget_warning(1000, 3, "follow", landscape="smooth")
     assert warning is not None and "follow search" in warning and "2961 x 3" in warning
-    assert budget_warning(2961, 3, "follow") is None
+    assert budget_warning(2961, 3, "follow", landscape="smooth") is None
     assert DETECTORS["follow"].search == "follow" and path_budget(20000, DETECTORS["follow"]) == 2961
 
 
@@ -127,31 +133,38 @@ def test_curves_run_in_pieces_are_pooled_by_family_each_trial_once():
         pool_curves([{"family": {}, "trials": []}])
 
 
-def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements():
-    from analyses.bypass.validated import CHAOTIC_MEASURED, chaotic_validated_budget, detection_rate, validated_budget
+def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements_at_their_smoothing():
+    from analyses.bypass.validated import (
+        CHAOTIC_FAMILY,
+        CHAOTIC_MEASURED,
+        SIMULATED_SMOOTHING,
+        advised_budget,
+        detection_rate,
+        validated_budget,
+    )
 
-    # the body search missed a target at every budget measured on the chaotic twin (5,000 and 10,000 a
-    # detection: about half the bypasses found, false bypasses on the split twin above 5 %)
-    assert chaotic_validated_budget("random") is None and chaotic_validated_budget("body") is None
-    assert CHAOTIC_MEASURED["body"][790] == ((9, 20), (6, 20))
-    assert validated_budget("body", landscape="chaotic") is None
-    assert validated_budget("body", 8, landscape="chaotic") is None
-    warning = budget_warning(100_000, 3, "body", landscape="chaotic")
-    assert warning is not None and "on the chaotic twin" in warning and "\n" not in warning
-    # the chaotic twin is the default reading (the biped's single start is as chaotic); the smooth family on request
-    assert validated_budget("body") is None and validated_budget("follow") == 2961
-    assert validated_budget("body", landscape="smooth") == 790
-    assert budget_warning(790, 3, "body", landscape="smooth") is None
-    assert detection_rate(3, 1000, landscape="chaotic") == (9, 20)
-    assert detection_rate(8, 3290, landscape="chaotic") is None
-    assert detection_rate(3, 1000, 5, landscape="chaotic", search="random") == (0, 20)
-    # the follow search met both at 20,000 a detection (2,961 a path): 19 of 20 bypasses, no false one in 20
-    assert chaotic_validated_budget("follow") == 2961 == validated_budget("follow", 3, landscape="chaotic")
-    assert budget_warning(2961, 3, "follow", landscape="chaotic") is None
-    assert "below the 2961 x 3 the power curve validated on the chaotic twin" in budget_warning(
-        1000, 3, "follow", landscape="chaotic")
-    assert detection_rate(3, 1000, landscape="chaotic", search="follow") == (12, 20)
-    assert validated_budget("follow", 8, landscape="chaotic") is None  # not measured with run set 4's body
-    assert validated_budget("follow", 2, landscape="chaotic") == 2961  # a body measured nowhere: the family's
+    # the twin as chaotic as today's biped; the follow search there, searched over 5 starts and profiled over 15
+    assert CHAOTIC_FAMILY == {"white": 0.5} and SIMULATED_SMOOTHING == (5, 15)
+    assert CHAOTIC_MEASURED[("follow", 3, 5, 15)][2961] == ((17, 20), (0, 20))
+    five = {"starts": 5, "measure_starts": 15}
+    assert detection_rate(3, 2961, search="follow", **five) == (17, 20)
+    assert detection_rate(3, 2000, search="follow", **five) == (15, 20)  # the largest budget measured below it
+    assert detection_rate(3, 1000, search="follow", **five) is None
+    assert detection_rate(3, 2961, 5, search="follow", **five) is None  # another replicate count: not measured
+    assert detection_rate(3, 2961, search="follow", starts=1, measure_starts=5) == (1, 20)
+    assert detection_rate(3, 2961, search="follow") is None  # one start, profiled on it: not measured
+    assert detection_rate(8, 2961, search="follow", **five) == (0, 20)
+    assert detection_rate(3, 2961, search="body", **five) is None  # the body curve: not measured on this twin
+    # 17 of 20 is short of 90 %: no budget validated; the advised budget is the smallest at the best rate
+    assert validated_budget("follow", 3, **five) is None and advised_budget("follow", 3, **five) == 2961
+    assert validated_budget("follow", 8, **five) is None
+    assert validated_budget("follow", 2, **five) is None  # a body measured nowhere reads the 3-locus twin
+    warning = budget_warning(2961, 3, "follow", 3, **five)
+    assert "found at best 17 of 20 bypasses on the chaotic twin searched on 5 starts, profiled over 15" in warning
+    one = budget_warning(2961, 3, "follow", 3)
+    assert "not measured on the chaotic twin searched on one start" in one and "1 of 20 searched on one start" in one
+    assert "nothing measured there" in budget_warning(790, 3, "body")
+    # not measured on the twin: the smooth family's budget is the advice
+    assert advised_budget("body") == 790 and advised_budget("body", 8) == 3290 and advised_budget("random") is None
     with pytest.raises(InputError, match="landscape 'rough'"):
         validated_budget("body", landscape="rough")

@@ -39,7 +39,8 @@ def test_the_landscape_plan_bounds_what_its_run_spends_and_counts_each_random_wa
     assert spent["random walks"] == (2 + 3) * 2 * 11  # two random starts and three final bests, two spaces
     from analyses.bypass.validated import budget_warning
 
-    assert plan.warnings[0] == budget_warning(60, 2, "body")  # the power curve's word on this budget, first
+    # the power curve's word on this budget first, the smooth family's for a problem that is not a simulation
+    assert plan.warnings[0] == budget_warning(60, 2, "body", landscape="smooth")
 
 
 def test_the_landscape_plan_refuses_what_its_run_refuses(store):
