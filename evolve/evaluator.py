@@ -122,3 +122,36 @@ class Evaluator:
             if self.progress is not None:
                 self.progress(len(part))
         return [found[b] for b in blobs]
+
+
+class Evaluators:
+    """One :class:`Evaluator` a problem description, all through one cache, closed together.
+
+    For a study over many stores of a few problems (the replication's runs, an engine's): each
+    problem's workers start once, however many runs share it. Use as a context manager, or call
+    :meth:`close`.
+    """
+
+    def __init__(self, cache: EvaluationCache | str | Path = MEMORY, *, where: Where | None = None) -> None:
+        self.cache = cache
+        self.where = where if where is not None else Where()
+        self._by_key: dict[str, Evaluator] = {}
+
+    def __call__(self, problem: Problem) -> Evaluator:
+        """The evaluator of this problem's description (made on first use)."""
+        key = problem_key(problem.describe())
+        if key not in self._by_key:
+            self._by_key[key] = Evaluator(problem, self.cache, where=self.where)
+        return self._by_key[key]
+
+    def __enter__(self) -> Evaluators:
+        return self
+
+    def __exit__(self, kind: object, *exc: object) -> None:
+        self.close(now=kind is not None)
+
+    def close(self, *, now: bool = False) -> None:
+        """Closes every evaluator made (see :meth:`Evaluator.close`)."""
+        for ev in self._by_key.values():
+            ev.close(now=now)
+        self._by_key.clear()

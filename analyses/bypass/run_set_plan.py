@@ -34,7 +34,7 @@ from analyses.walks.smoothing import smoothed
 from evolve.executors import Where
 from landscape.bounds import MAX_STARTS
 from landscape.errors import InputError
-from landscape.problem import Problem, Simulated
+from landscape.problem import Problem
 
 FALLBACK_BUDGET = PathSettings.budget
 """The budget a path where the power curve validated none for the search and body (``landscape bypass``'s default)."""
@@ -112,7 +112,7 @@ class BypassTestSettings:
             raise InputError(f"--minutes {self.minutes}: expected a positive time")
 
     def smoothing(self, problem: Problem) -> tuple[int, int | None]:
-        """(starts searched on, starts profiled on or None) for a run set of this problem: the flags, else by problem."""
+        """(starts searched on, starts profiled on or None) for a run set of this problem: flags, else by problem."""
         return smoothing_for(problem, self.starts, self.measure_starts)
 
 

@@ -1,4 +1,4 @@
-"""What the power curves validated: the budget a path search needs, and its detection rate, by landscape, body and smoothing.
+"""What the power curves validated: a path search's budget and detection rate, by landscape, body and smoothing.
 
 The power curves of ``docs/bypass.md`` (:mod:`analyses.bypass.power`) are measured once and kept here
 as numbers, so that ``landscape bypass``, ``test-bypass`` and the reports can warn, before they spend
@@ -94,7 +94,7 @@ path, one of 8 (run set 4's) only from 3,290; the follow search at 2,961 found 2
 
 
 def landscape_for(problem: Problem) -> str:
-    """The landscape whose measurements speak for this problem: the chaotic twin for a simulation, else the smooth family."""
+    """Whose measurements speak for this problem: the chaotic twin for a simulation, else the smooth family."""
     return "chaotic" if isinstance(problem, Simulated) else "smooth"
 
 
@@ -176,7 +176,7 @@ def validated_budget(search: str, body_loci: int | None = None, *, landscape: st
 
 def advised_budget(search: str, body_loci: int | None = None, *, landscape: str = DEFAULT_LANDSCAPE, starts: int = 1,
                    measure_starts: int | None = None) -> int | None:
-    """The budget a path the commands default to: validated on the chaotic twin, else its best measured, else the smooth family's.
+    """The budget a path commands default to: validated on the chaotic twin, else its best, else the smooth one.
 
     Where no budget met the targets on the chaotic twin, the smallest at which the search had its
     highest measured rate there with at most 5 % false bypasses (more budget bought nothing); where
@@ -220,7 +220,8 @@ def _measured_text(search: str, body_loci: int) -> str:
 
 
 def budget_warning(budget: int, replicates: int, search: str, body_loci: int | None = None, *,
-                   landscape: str = DEFAULT_LANDSCAPE, starts: int = 1, measure_starts: int | None = None) -> str | None:
+                   landscape: str = DEFAULT_LANDSCAPE, starts: int = 1,
+                   measure_starts: int | None = None) -> str | None:
     """One line when a detection's budget is below the one the power curve validated, else ``None``.
 
     Args:

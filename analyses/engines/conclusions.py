@@ -26,6 +26,7 @@ from analyses.engines.verdict import EngineReading, not_tested
 from analyses.replication.collect import StudyRuns
 from analyses.replication.selected_null import KnockoutNull
 from analyses.stats import compare_groups, detectable_a12
+from analyses.stats.paired import PairedComparison
 
 H1_QUESTION = ("H1: does a variable body (set 2) evolve fitter final bests than a fixed one (set 1)? One-sided "
                "exact Mann-Whitney, A12 of set 2 over set 1")
@@ -68,7 +69,15 @@ def h1_reading(engine: str, runs: StudyRuns, labels: tuple[str, str] | None, *, 
                          p=t.p, **counts, holds=bool(t.rejected), note=note)
 
 
-def knockout_reading(engine: str, runs: StudyRuns, label: str | None, null: KnockoutNull | None) -> EngineReading:
+def _detectable(test: PairedComparison, alpha: float, unit: str) -> str:
+    """The smallest r_rb the test detects with power 0.8 at its pairs and ``alpha``, for beside a non-rejection."""
+    d = test.detectable_at(alpha)
+    return (f"; detectable |r_rb| (power {test.power:g}, alpha {alpha:g}): " +
+            (f"none at {test.nonzero} {unit}" if d is None else f"{abs(d):.2f} at these {test.nonzero} {unit}"))
+
+
+def knockout_reading(engine: str, runs: StudyRuns, label: str | None, null: KnockoutNull | None, *,
+                     alpha: float = 0.05) -> EngineReading:
     """The matched-null knockout test of the body set ``label`` (None: not asked for, or no body set)."""
     if label is None:
         return not_tested(engine, "r_rb", "the studies share no set that evolves the body")
@@ -80,16 +89,18 @@ def knockout_reading(engine: str, runs: StudyRuns, label: str | None, null: Knoc
         return not_tested(engine, "r_rb", f"fewer than 2 runs of set {label} with a body-editing improvement that "
                           "kept a random child", **counts)
     t, test = mine.primary, mine.primary.test
-    direction = "" if not test.rejected or test.r_rb.estimate > 0 else "; rejected the other way (body edits below)"
+    rejected = test.p <= alpha
+    direction = "" if not rejected or test.r_rb.estimate > 0 else "; rejected the other way (body edits below)"
     note = (f"{t.events} events over {t.runs} runs, {mine.null.short} kept fewer than {null.settings.draws} random "
             f"children; median body part real {t.median_real:+.2f}, selected random {t.median_null:+.2f} ul"
-            f"{direction}")
+            f"{direction}{'' if rejected else _detectable(test, alpha, 'runs')}")
     return EngineReading(engine=engine, statistic="r_rb", estimate=test.r_rb.estimate, low=test.r_rb.low,
                          high=test.r_rb.high, p=test.p, **counts,
-                         holds=bool(test.rejected and test.r_rb.estimate > 0), note=note)
+                         holds=bool(rejected and test.r_rb.estimate > 0), note=note)
 
 
-def chaos_reading(engine: str, runs: StudyRuns, labels: tuple[str, ...], chaos: StudyChaos | None) -> EngineReading:
+def chaos_reading(engine: str, runs: StudyRuns, labels: tuple[str, ...], chaos: StudyChaos | None, *,
+                  alpha: float = 0.05) -> EngineReading:
     """Smoothing tempers the chaos, over the final bests of ``labels``."""
     counts = _counts(runs, labels)
     if chaos is None:
@@ -99,10 +110,11 @@ def chaos_reading(engine: str, runs: StudyRuns, labels: tuple[str, ...], chaos: 
     t = chaos.test
     raw = np.median([b.gaussian[0] for b in chaos.bests])
     smooth = np.median([b.gaussian[1] for b in chaos.bests])
+    rejected = t.p <= alpha
     note = (f"{len(chaos.bests)} final bests; median Gaussian spread {raw:.3f} ul at 1 start, {smooth:.3f} at "
-            f"{chaos.settings.starts}")
+            f"{chaos.settings.starts}{'' if rejected else _detectable(t, alpha, 'final bests')}")
     return EngineReading(engine=engine, statistic="r_rb", estimate=t.r_rb.estimate, low=t.r_rb.low,
-                         high=t.r_rb.high, p=t.p, **counts, holds=bool(t.rejected), note=note)
+                         high=t.r_rb.high, p=t.p, **counts, holds=bool(rejected), note=note)
 
 
 def bypass_reading(engine: str, runs: StudyRuns, label: str | None, verdict: RunSetVerdict | None, why: str

@@ -10,7 +10,6 @@ shared cache, so a second run of the command simulates nothing it already did.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
@@ -23,10 +22,9 @@ from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.scale import slip_walkers
 from analyses.replication.selected_null import KnockoutNull, knockout_null
 from evolve.cache import EvaluationCache
-from evolve.evaluator import Evaluator
+from evolve.evaluator import Evaluators
 from evolve.executors import Where
 from landscape.errors import InputError
-from landscape.problem import Problem
 from landscape.registry import rebuild
 
 
@@ -52,30 +50,21 @@ def knockouts(runs: StudyRuns, labels: Sequence[str], null: NullSettings, cache:
               where: Where | None) -> tuple[Knockouts, KnockoutNull]:
     """Every improvement of the body sets knocked out, and its selection-matched null (the replication's code)."""
     mine = restrict(runs, [x for x in labels if has_body(runs, x)])
-    evaluators: dict[str, Evaluator] = {}
-
-    def evaluator_for(problem: Problem) -> Evaluator:
-        key = json.dumps(problem.describe(), sort_keys=True)
-        if key not in evaluators:
-            evaluators[key] = Evaluator(problem, cache, where=where or Where())
-        return evaluators[key]
-
-    try:
+    with Evaluators(cache, where=where) as evaluator_for:
         knocked = knockout_runs(mine, evaluator_for)
         return knocked, knockout_null(mine, knocked, evaluator_for, null)
-    finally:
-        for ev in evaluators.values():
-            ev.close()
 
 
 def bypass_plans(runs: tuple[StudyRuns, StudyRuns], labels: tuple[str, str], pairs: int, where: Where | None, *,
-                 starts: int = 1, measure_starts: int | None = None) -> tuple[BypassTestPlan, BypassTestPlan] | None:
+                 starts: int = 1, measure_starts: int | None = None, alpha: float = 0.05
+                 ) -> tuple[BypassTestPlan, BypassTestPlan] | None:
     """Each study's bypass plan for one body set, at the validated budget, cut to the same number of pairs.
 
     Pairs are parent and child of body-editing best-so-far improvements (what a bypass is about), taken run by
     run in turns, as ``test-bypass`` takes them; ``None`` when either study has none.
     """
-    settings = BypassTestSettings(improvements=pairs, finals=0, starts=starts, measure_starts=measure_starts)
+    settings = BypassTestSettings(improvements=pairs, finals=0, starts=starts, measure_starts=measure_starts,
+                                  alpha=alpha)
     plans = []
     for got, label in zip(runs, labels, strict=True):
         stores = [str(r.path) for r in got.of(label)]

@@ -45,7 +45,9 @@ def conclusion_lines(result: EnginesResult) -> list[str]:
     lines += [f"| {c.name} | {_cell(c, 0)} | {_cell(c, 1)} | {c.agreement} |" for c in result.conclusions]
     lines += ["", f"Each test at alpha {result.settings.alpha:g} alone (the report asks each conclusion of two "
               "engines and claims no family; the replication report's H1 is Holm-adjusted over its own three "
-              "claims). Verdict words only where every set a row reads is at its planned counts in both studies "
+              "claims), with the smallest effect it could detect at that level beside a test that did not reject; "
+              "intervals are 95 % whatever the level. Verdict words only where every set a row reads is at its planned "
+              "counts in both studies "
               "(docs/statistics.md, \"Looks\"); before, the row is an interim look: its estimates and intervals, "
               "no verdict.", ""]
     for c in result.conclusions:

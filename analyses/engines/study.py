@@ -214,7 +214,7 @@ class EnginesStudy:
             return None
         s = self.settings
         return bypass_plans(self.runs, (body[0], body[1]), s.bypass_pairs, where, starts=s.bypass_starts,
-                            measure_starts=s.bypass_measure_starts)
+                            measure_starts=s.bypass_measure_starts, alpha=s.alpha)
 
     def plan(self, where: Where | None = None) -> tuple[PartPlan, ...]:
         """Each part's evaluations on each engine, counted from the archives (nothing is simulated)."""
@@ -289,8 +289,9 @@ class EnginesStudy:
             labels = (sets[2], sets[1]) if 1 in sets and 2 in sets else None
             h1.append(h1_reading(side.engine, side.runs, labels, alpha=s.alpha, seed=s.seed))
         body = self.body_label(0), self.body_label(1)
-        ko = tuple(knockout_reading(x.engine, x.runs, body[i], x.knockout_null) for i, x in enumerate(sides))
-        chaos = tuple(chaos_reading(x.engine, x.runs, x.labels, x.chaos) for x in sides)
+        ko = tuple(knockout_reading(x.engine, x.runs, body[i], x.knockout_null, alpha=s.alpha)
+                   for i, x in enumerate(sides))
+        chaos = tuple(chaos_reading(x.engine, x.runs, x.labels, x.chaos, alpha=s.alpha) for x in sides)
         byp = tuple(bypass_reading(x.engine, x.runs, body[i], x.bypass, x.bypass_why) for i, x in enumerate(sides))
         return (Conclusion("H1", H1_QUESTION, tuple(h1)), Conclusion("knockouts", KNOCKOUT_QUESTION, ko),
                 Conclusion("chaos", CHAOS_QUESTION, chaos), Conclusion("bypass", BYPASS_QUESTION, byp))

@@ -7,7 +7,6 @@ variable-body controllers on the default body) and tests the claims; it writes n
 
 from __future__ import annotations
 
-import json
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,10 +27,9 @@ from analyses.replication.secondary import SecondaryClaims, assess_secondary
 from analyses.replication.selected_null import KnockoutNull, knockout_null
 from analyses.stats import HolmFamily, RunningTime, expected_running_time, holm
 from evolve.cache import MEMORY
-from evolve.evaluator import Evaluator
+from evolve.evaluator import Evaluators
 from evolve.executors import Where
 from evolve.study_file import StudyFile
-from landscape.problem import Problem
 
 SET_NAMES = {1: "fixed body", 2: "variable body", 3: "fixed body, mass blocks", 4: "variable body, mass blocks"}
 
@@ -163,22 +161,11 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     knocked = family = matched = None
     fig5: tuple[tuple[str, Any], ...] = ()
     if knockouts:
-        evaluators: dict[str, Evaluator] = {}
-
-        def evaluator_for(problem: Problem) -> Evaluator:
-            key = json.dumps(problem.describe(), sort_keys=True)
-            if key not in evaluators:
-                evaluators[key] = Evaluator(problem, cache, where=where or Where())
-            return evaluators[key]
-
-        try:
+        with Evaluators(cache, where=where) as evaluator_for:
             knocked = knockout_runs(runs, evaluator_for)
             fig5 = fig5_trajectories(knocked, cache)  # 3 simulations a variable set, with their paths
             if null is not None:
                 matched = knockout_null(runs, knocked, evaluator_for, null)
-        finally:
-            for ev in evaluators.values():
-                ev.close()
         tests = [t for s in knocked.sets for t in (s.test, s.paper_test) if t is not None]
         family = holm(tests, family=KNOCKOUT_FAMILY) if tests else None
     claims = assess_claims(runs, scores)

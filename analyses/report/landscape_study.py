@@ -335,7 +335,8 @@ class LandscapeReportStudy:
         groups = read_groups(self.stores, self.run_set)
         landscapes = {(group, k): landscape_of(g.problem, k) for group, g in groups.items() for k in s.starts}
         chaotic = any(landscape_for(g.problem) == "chaotic" for g in groups.values())
-        parts, warnings = [], [budget_warning(s.budget, s.replicates, "body", landscape="chaotic" if chaotic else "smooth")]
+        first = budget_warning(s.budget, s.replicates, "body", landscape="chaotic" if chaotic else "smooth")
+        parts, warnings = [], [first]
         for group, g in groups.items():
             n, pairs = 0, 0
             for k in s.starts:

@@ -131,3 +131,18 @@ def test_an_evaluator_left_on_an_error_kills_its_workers_and_one_left_normally_l
         if error:
             raise error
     assert stops == [stop]
+
+
+def test_evaluators_keep_one_evaluator_a_problem_description_and_close_them_together(tmp_path):
+    from evolve.evaluator import Evaluators
+
+    one, same, other = rugged_problem(4, 1), rugged_problem(4, 1), rugged_problem(4, 1, k=5)
+    genome = one.layout.random(np.random.default_rng(0))
+    cache = EvaluationCache(tmp_path / "c.db")
+    with Evaluators(cache) as evaluators:
+        first = evaluators(one)
+        assert evaluators(same) is first and evaluators(other) is not first  # by description, not by object
+        assert first.evaluate([genome])[0].fitness == one.evaluate(genome).fitness
+        assert evaluators(same).evaluate([genome]) and first.simulated == 1 and first.from_cache == 1
+    assert cache.get(problem_key(one.describe()), genome) is not None  # the shared cache stays open, its owner's
+    cache.close()

@@ -49,6 +49,17 @@ def test_the_knockouts_hold_only_when_the_body_edits_beat_the_selected_null(shif
     assert r.holds is holds and r.n == (8,) and not r.interim
     assert (r.estimate > 0) == (shift > 0) and r.low <= r.estimate <= r.high
     assert ("the other way" in r.note) == (shift < 0)  # rejected, but body edits below the null: not the conclusion
+    assert ("detectable |r_rb|" in r.note) == (shift == 0)  # beside a non-rejection, the smallest it could detect
+
+
+def test_the_knockouts_are_judged_at_the_reports_alpha_with_the_detectable_effect_at_it():
+    runs = FakeRuns({"2": [0.0] * 8}, {"2": 8})
+    null = _null(1.0)
+    p = null.sets[0].primary.test.p  # 8 runs all one way: the exact two-sided p, 2/256
+    assert knockout_reading("x", runs, "2", null, alpha=0.05).holds
+    strict = knockout_reading("x", runs, "2", null, alpha=p / 2)
+    assert not strict.holds and "alpha" in strict.note
+    assert "none at 8 runs" in strict.note  # 8 runs cannot reach a level below their smallest p
 
 
 def test_an_unasked_or_too_thin_knockout_part_says_why():
