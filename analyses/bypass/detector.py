@@ -53,7 +53,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from analyses.bypass.body_curve import CurveSettings, body_curve
-from analyses.bypass.follow import FollowSettings, follow, frozen_projection, jitter
+from analyses.bypass.follow import FollowSettings, chaotic, follow, frozen_projection, jitter
 from analyses.bypass.path import Path, PathSettings, best_path, remeasure
 from analyses.bypass.verdict import Verdict, check_settings, decide
 from evolve.evaluator import Evaluator
@@ -281,7 +281,9 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
             free_measured = m.path(free)
         else:
             base, partner = (measured if measure is None else m.path(frozen, on_search=True)), measured
-            if m.barrier(base) >= line_barrier - tol:  # no better than the straight segment: the simpler path
+            # no better than the straight segment: the simpler path; on a chaotic fitness always, since there
+            # the frozen search's gain is the noise's, and its controller drifts off the crest (issue 29)
+            if m.barrier(base) >= line_barrier - tol or (search == "follow" and chaotic(search_noise, tol, chase)):
                 base, partner = searched_line, straight
             wide = 2 * spacing if spacing is not None else None
             if search == "follow":

@@ -196,7 +196,7 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     xs = np.vstack([*_axis_sample(here, axis, rng),
                     GENE_LOW + (GENE_HIGH - GENE_LOW) * qmc.Sobol(m, scramble=True, seed=rng).random(sobol)])
     values = c.bodies(t_dip)(xs)
-    noisy = s.means and 2.5 * noise > tolerance / 2  # the jitter would set the floor: judge by means, not maxima
+    noisy = chaotic(noise, tolerance, s)  # the jitter would set the floor: judge by means, not maxima
     top = np.argsort(-values, kind="stable")[: s.recheck if noisy else 1]
     scores = [_steady(c, t_dip, xs[i], float(values[i]), s.copies if noisy else 0, rng) for i in top]
     k = int(top[int(np.argmax(scores))])
@@ -232,7 +232,14 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
                 np.array([*f0[::-1], best, *f1]), c.used, steps, kept)
 
 
-def _steady(c: _Follow, t: float, body: np.ndarray, value: float, copies: int, rng: np.random.Generator) -> float:
+def chaotic(noise: float, tolerance: float, settings: FollowSettings | None = None) -> bool:
+    """Whether the means rule holds: a jitter whose 2.5 standard deviations exceed half the tolerance."""
+    s = settings or FollowSettings()
+    return s.means and 2.5 * noise > tolerance / 2
+
+
+def _steady(c: _Follow, t: float, body: np.ndarray, value: float, copies: int, rng: np.random.Generator,
+            offset: np.ndarray | None = None) -> float:
     """The mean of a body's value and of ``copies`` bodies 1e-4 from it: on a chaotic fitness, its neighbourhood.
 
     The highest of a thousand draws of a chaotic fitness is mostly the noise's highest; each copy
@@ -241,7 +248,8 @@ def _steady(c: _Follow, t: float, body: np.ndarray, value: float, copies: int, r
     if copies == 0:
         return value
     near = [np.clip(body + rng.normal(0.0, 1e-4, body.size), GENE_LOW, GENE_HIGH) for _ in range(copies)]
-    return float(np.mean([value, *c.bodies(t)(np.array(near)).tolist()]))
+    fit = c.bodies(t) if offset is None else c.bodies_at(t, offset)
+    return float(np.mean([value, *np.asarray(fit(np.array(near))).tolist()]))
 
 
 def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, offset: np.ndarray, value: float,
@@ -283,8 +291,14 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
             guess = body if previous is None else body + (body - previous[1]) * share
             o_guess = offset if previous is None else offset + (offset - previous[2]) * share
             o_new = o_guess
+            guess = np.clip(guess, GENE_LOW, GENE_HIGH)
             f_new, b_new, _ = maximise(lambda xs, tn=t_new, o=o_guess: c.fit([c.point(tn, x, o) for x in xs]),
-                                       np.clip(guess, GENE_LOW, GENE_HIGH), sigma, local, rng, popsize=6)
+                                       guess, sigma, local, rng, popsize=6)
+            if noise > 0:  # CMA-ES's best is the highest of many draws of the noise: kept if its neighbourhood beats
+                (f_guess,) = c.fit([c.point(t_new, guess, o_guess)])  # the prediction's
+                if _steady(c, t_new, guess, float(f_guess), s.copies, rng, o_guess) >= _steady(
+                        c, t_new, b_new, float(f_new), s.copies, rng, o_guess):
+                    f_new, b_new = float(f_guess), guess
             if f_new < floor and allowed > 0 and futile < s.futile and c.left() > gradient + cost + s.density:
                 o_new, f_new = c.correct(t_new, b_new, o_guess, f_new)  # the crest may have left the controller
                 allowed -= 1

@@ -169,3 +169,31 @@ def test_a_bodys_neighbourhood_redraws_a_chaotic_fitness_and_not_a_smooth_one():
             (value,) = c.bodies(0.5)(body[None, :])
             mean = _steady(c, 0.5, body, float(value), 4, np.random.default_rng(0))
         assert bool(abs(mean - value) > 0.05) is moved and _steady(c, 0.5, body, 1.0, 0, None) == 1.0
+
+
+def test_on_a_chaotic_fitness_the_follow_search_starts_from_the_straight_segment():
+    # the frozen random search's gains there are the noise's, and its controller drifts off the crest: on the
+    # white=0.5 twin with 8 body loci (seed 1) it handed a controller 0.36 gene units off the straight line at
+    # its dip, where the ridge was 0.007 of its height; the straight segment's dip holds it (issue 29)
+    import analyses.bypass.detector as detector
+
+    bases = []
+
+    def spy(evaluator, base, **kw):
+        bases.append(base)
+        return Path("free", base.pivots, base.points, base.fitness, 0, 0, 0)
+
+    original = detector.follow
+    detector.follow = spy
+    try:
+        for white, starts in ((0.5, 5), (0.0, 1)):
+            p = bypass_family_problem(60, 8, kind="ridge", seed=1, shape=BypassShape(white=white)).with_starts(starts)
+            a, b = bypass_family_peaks(p)
+            with Evaluator(p) as ev:
+                detect(ev, a, b, replicates=1, settings=PathSettings(budget=2961), search="follow", seed=1)
+    finally:
+        detector.follow = original
+    straight = a + np.linspace(0, 1, len(bases[0].pivots))[:, None] * (b - a)
+    assert len(bases) == 2 and bases[0].space == "straight"  # chaotic: the straight segment
+    assert np.allclose(bases[0].pivots[1:-1], straight[1:-1])
+    assert bases[1].space == "straight"  # smooth: the frozen path only where it beats the segment, not here
