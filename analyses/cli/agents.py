@@ -29,7 +29,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape agents``."""
-    p = sub.add_parser("agents", help="the paper's four agents and a sample of their landscapes",
+    p = sub.add_parser("agents",
                        description="Evaluate the four agents of Table 2: body, fall baseline, zero genome, "
                                    "and random genomes with their halts and gaits.")
     p.add_argument("--samples", type=count("samples", 100_000), default=50,

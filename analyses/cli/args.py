@@ -1,4 +1,4 @@
-"""What the commands share: the parser, argument types, flag groups, and small printers.
+"""What the commands share: argument types, flag groups, and small printers (the parser: :mod:`.parser`).
 
 Every user error is :class:`landscape.InputError` (a ``ValueError``): :func:`analyses.cli.main.main`
 prints it as one line, ``landscape <command>: error: ...``, and exits 2. Argument types raise
@@ -17,7 +17,7 @@ import sqlite3
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -36,24 +36,6 @@ from landscape.biped.config import SimConfig
 from landscape.biped.problem import RUN_SETS, make_problem
 from landscape.bounds import FLAT_FACTORIES, PHYSICS_MOST
 from landscape.errors import InputError
-
-EXIT_USAGE = 2
-
-
-class Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose errors are one line, and which takes flags only by their exact names.
-
-    ``allow_abbrev=False``: argparse would take ``--walk`` for ``--walks``, so a typo or a flag of
-    another command ran with a meaning nobody typed.
-    """
-
-    def __init__(self, *args: Any, **kwargs: Any) -> None:
-        kwargs.setdefault("allow_abbrev", False)
-        super().__init__(*args, **kwargs)
-
-    def error(self, message: str) -> NoReturn:
-        """Prints the usage error as one line and exits 2."""
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def _whole(value: str) -> int | None:

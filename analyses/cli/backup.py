@@ -28,7 +28,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape backup``."""
-    p = sub.add_parser("backup", help="copy a store safely, even while a run is writing it",
+    p = sub.add_parser("backup",
                        description="Copy a lineage store into a new single file through SQLite's backup API: a "
                                    "consistent snapshot of every committed generation, safe while a run is writing "
                                    "the source (copying the .db file by hand may miss what is still in its -wal).")

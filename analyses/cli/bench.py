@@ -304,7 +304,7 @@ def run(args: argparse.Namespace) -> int:
 def add_command(sub: Any) -> None:
     """Registers ``landscape bench``."""
     p = sub.add_parser(
-        "bench", help="speed: the loop against bare physics; the GA against its evaluations; solver fidelity",
+        "bench",
         description="simulation: the evaluation loop against bare stepSimulation calls on the same genomes. "
                     "ga: one small evolution run serially, on a process pool and on Dask, for the share of "
                     "bookkeeping and logging in a run and the speed-up of the workers. crash: SIGKILL a real "

@@ -119,7 +119,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape bypass``."""
-    p = sub.add_parser("bypass", help="does freeing the body lower the barrier between two genomes?",
+    p = sub.add_parser("bypass",
                        description="For each pair of stored genomes: the fitness profile of the straight segment, "
                                    "then the best path found with the body frozen and with it free (the body's "
                                    "curve along each frozen path; same budget, --replicates searches each), the "

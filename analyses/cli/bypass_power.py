@@ -128,7 +128,7 @@ def add_command(sub: Any) -> None:
     from analyses.bypass.power import DETECTORS
     from landscape.synthetic import KINDS
 
-    p = sub.add_parser("bypass-power", help="the bypass detectors' power curves on synthetic bypass landscapes",
+    p = sub.add_parser("bypass-power",
                        description="For each seed of the bypass family (60+ loci, peaks apart on every control "
                                    "locus), its three landscapes (a ridge through the body, a ridge through the "
                                    "controller, none) are put to each detector at each budget: the detection rate "

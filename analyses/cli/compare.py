@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
 def add_command(sub: Any) -> None:
     """Registers ``landscape compare``."""
     p = sub.add_parser(
-        "compare", help="evolve run sets side by side and compare their final bests (the main job)",
+        "compare",
         description="Evolve R runs of each run set (default sets 1 and 2: fixed against variable morphology) "
                     "into one lineage store, then print each run's final best with its halt and gait, the "
                     "median per run set, and a one-sided Mann-Whitney test against the first set.")

@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape evaluate``."""
-    p = sub.add_parser("evaluate", help="evaluate one genome",
+    p = sub.add_parser("evaluate",
                        description="Simulate one genome and print its fitness, steps, halt and gait.")
     p.add_argument("--run-set", type=run_set, required=True, help="1-4 (Table 2)")
     src = p.add_mutually_exclusive_group(required=True)

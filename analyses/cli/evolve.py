@@ -155,7 +155,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape evolve``."""
-    p = sub.add_parser("evolve", help="evolve runs of a run set into a lineage store",
+    p = sub.add_parser("evolve",
                        description="The paper's GA; every individual and mutation goes to an SQLite store.")
     what = p.add_mutually_exclusive_group()
     what.add_argument("--run-set", type=run_set, help="1-4 (default 2)")

@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape import``."""
-    p = sub.add_parser("import", help="a lineage from another EA into a store (docs/import.md)",
+    p = sub.add_parser("import",
                        description="Import a lineage file (one row per evaluated individual: id, run, generation, "
                                    "parents, operators, genome, fitness, populations; optional crossover_points "
                                    "and mutated_loci) into a new store every command reads. Every row is checked "

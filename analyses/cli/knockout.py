@@ -61,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
 def add_command(sub: Any) -> None:
     """Registers ``landscape knockout``."""
     p = sub.add_parser(
-        "knockout", help="what each mutation, and morphology, contributed to a child (Fig. 5)",
+        "knockout",
         description="Re-evaluate a child with its morphological edits undone, its control edits undone, each "
                     "edit undone and each alone, and every subset of up to --max-subset-edits edits; "
                     "decompose its gain into morphology, control and their interaction. Evaluations are "

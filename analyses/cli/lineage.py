@@ -26,7 +26,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape lineage``."""
-    p = sub.add_parser("lineage", help="the ancestry of a logged individual, step by step",
+    p = sub.add_parser("lineage",
                        description="Follow an individual back to the initial population: each step's operator, "
                                    "parents, crossover point, mutations and fitness.")
     p.add_argument("db", metavar="DB", help="the lineage store")

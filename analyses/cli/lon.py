@@ -203,7 +203,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape lon``."""
-    p = sub.add_parser("lon", help="local optima networks, full space against morphology frozen, or of a trace",
+    p = sub.add_parser("lon",
                        description="Sample local optima networks by iterated local search (climbs by the GA's "
                                    "move, kicks, accept equal or better) in the full space and with the body "
                                    "frozen, on the same budget; write each space's trace (run, fitness1, node1, "

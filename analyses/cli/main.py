@@ -11,63 +11,83 @@ import sqlite3
 import sys
 from collections.abc import Callable, Sequence
 
-from analyses.cli import (
-    agents,
-    backup,
-    bench,
-    bypass,
-    bypass_power,
-    compare,
-    evaluate,
-    evolve,
-    import_lineage,
-    knockout,
-    lineage,
-    lon,
-    project,
-    replay,
-    report,
-    report_engines,
-    report_evolution,
-    report_landscape,
-    report_networks,
-    report_replication,
-    robustness,
-    runs,
-    smoothing,
-    stn,
-    study,
-    test_bypass,
-    walks,
+from analyses.cli.parser import EXIT_USAGE, Commands, Parser
+
+COMMANDS = (
+    ("agents", "agents", "the paper's four agents and a sample of their landscapes"),
+    ("evaluate", "evaluate", "evaluate one genome"),
+    ("evolve", "evolve", "evolve runs of a run set into a lineage store"),
+    ("import", "import_lineage", "a lineage from another EA into a store (docs/import.md)"),
+    ("runs", "runs", "the runs of a lineage store"),
+    ("replay", "replay", "re-simulate a logged individual (and film it)"),
+    ("lineage", "lineage", "the ancestry of a logged individual, step by step"),
+    ("bench", "bench", "speed: the loop against bare physics; the GA against its evaluations; solver fidelity"),
+    ("compare", "compare", "evolve run sets side by side and compare their final bests (the main job)"),
+    ("report-evolution", "report_evolution", "an evolution report: Fig. 2, final bests and gaits, timings"),
+    ("knockout", "knockout", "what each mutation, and morphology, contributed to a child (Fig. 5)"),
+    ("robustness", "robustness", "each final best's fitness from imperceptibly leaned starts"),
+    ("smoothing", "smoothing", "how many starts smooth the biped: the spread under tiny steps, against K"),
+    ("walks", "walks", "random, adaptive or ridge walks, full space against morphology frozen"),
+    ("project", "project", "lineages in a PCA plane, or fitness on a plane through stored genomes"),
+    ("bypass", "bypass", "does freeing the body lower the barrier between two genomes?"),
+    ("bypass-power", "bypass_power", "the bypass detectors' power curves on synthetic bypass landscapes"),
+    ("test-bypass", "test_bypass", "one bypass verdict a run set: the share of pairs holding a bypass"),
+    ("report-landscape", "report_landscape", "a landscape report: walks, a Fig. 6 plane, bypass verdicts"),
+    ("report-networks", "report_networks", "a network report: LONs body free against frozen, STNs of runs"),
+    ("lon", "lon", "local optima networks, full space against morphology frozen, or of a trace"),
+    ("stn", "stn", "search trajectory networks of stored runs, per run set and merged"),
+    ("study", "study", "run a study file's runs, archiving each, or say how far it has come"),
+    ("report-replication", "report_replication", "the replication report from a study's archives"),
+    ("report-engines", "report_engines", "each landscape conclusion on two engines, from two studies' archives"),
+    ("report", "report", "one self-contained HTML page of a report folder (or of a folder of them)"),
+    ("backup", "backup", "copy a store safely, even while a run is writing it"),
 )
-from analyses.cli.args import EXIT_USAGE, Parser
-from analyses.output.provenance import running
-from evolve.pool import WorkersDiedError
-from evolve.provenance import versions
-from evolve.workers import CanaryError
-
-COMMANDS = (agents, evaluate, evolve, import_lineage, runs, replay, lineage, bench, compare, report_evolution, knockout,
-            robustness, smoothing, walks, project, bypass, bypass_power, test_bypass, report_landscape, report_networks,
-            lon, stn, study, report_replication, report_engines, report, backup)
-"""The command modules; each has ``add_command(subparsers)`` and ``run(args)``."""
+"""Each command in help order: its name, its module ``analyses.cli.<module>`` (with ``add_command(subparsers)``
+and ``run(args)``), and its line in ``landscape --help``. A module is imported only when its command is parsed."""
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of every command."""
+def build_parser(*, lazy: bool = False) -> argparse.ArgumentParser:
+    """The argument parser of every command; ``lazy``: each command's built only when it is parsed (as ``main``)."""
     parser = Parser(prog="landscape", description="Fitness landscapes of the Bongard & Paul (2001) biped.")
-    parser.add_argument("--version", action="version", version=version_line(),
+    parser.add_argument("--version", action=_Version,
                         help="the version, the package versions that decide a fitness, and the numerics floor")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
-    for command in COMMANDS:
-        command.add_command(sub)
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser,
+                                action=Commands)
+    for name, module, help in COMMANDS:
+        sub.register(name, module, help)
+    if not lazy:
+        sub.build_all()
     return parser
 
 
 def version_line() -> str:
     """``landscape 0.1.0 (pybullet 3.2.7, numpy 2.4.6; numerics: x86-64 glibc libm, FMA variants)``."""
+    from evolve.provenance import versions
+
     v = versions()
     return (f"landscape {v['landscape']} (pybullet {v['pybullet']}, numpy {v['numpy']}, Python {v['python']} on "
             f"{v['machine']}; numerics: {v['numerics']})")
+
+
+class _Version(argparse._VersionAction):
+    """``--version``, its line read only when asked for (the versions import numpy and the engines)."""
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: object) -> None:
+        self.version = version_line()
+        super().__call__(parser, *args)  # type: ignore[arg-type]
+
+
+def _actionable() -> tuple[type[Exception], ...]:
+    """What a user can act on: ``ValueError`` (``InputError``), and the worker errors of the evolve modules loaded.
+
+    An error's module is loaded before it is raised, so one not loaded raised nothing, and the CLI
+    does not load evolve only to learn that.
+    """
+    errors: list[type[Exception]] = [ValueError]
+    for module, name in (("evolve.pool", "WorkersDiedError"), ("evolve.workers", "CanaryError")):
+        if module in sys.modules:
+            errors.append(getattr(sys.modules[module], name))
+    return tuple(errors)
 
 
 RESUMABLE = ("evolve", "compare")
@@ -131,14 +151,16 @@ def interrupted(args: argparse.Namespace) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Runs the command line; returns the exit status."""
-    parser = build_parser()
+    parser = build_parser(lazy=True)
     args = parser.parse_args(argv)
     func: Callable[[argparse.Namespace], int] = args.func
     prog = f"landscape {args.command}"
+    from analyses.output.provenance import running
+
     try:
         with running(sys.argv[1:] if argv is None else argv):
             return func(args)
-    except (ValueError, WorkersDiedError, CanaryError) as exc:  # InputError, and what a user can act on
+    except _actionable() as exc:  # InputError, and what a user can act on
         flags = command_flags(parser, sys.argv[1:] if argv is None else argv)
         print(f"{prog}: error: {remedy(str(exc), flags)}", file=sys.stderr)
         return EXIT_USAGE

@@ -105,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape project``."""
-    p = sub.add_parser("project", help="lineages in a PCA plane, or fitness on a plane through stored genomes",
+    p = sub.add_parser("project",
                        description="Without --plane: a PCA of every run's best of each generation (or of the "
                                    "populations of chosen --generations), the runs drawn in its PC1-PC2 plane, one "
                                    "panel per run set. With --plane A,B,C: fitness on "

@@ -141,7 +141,7 @@ def run_all(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape replay``."""
-    p = sub.add_parser("replay", help="re-simulate a logged individual (and film it)",
+    p = sub.add_parser("replay",
                        description="Re-simulate one individual with its run's stored physics and compare; "
                                    "--animation films that very simulation.")
     p.add_argument("db", metavar="DB", nargs="+", help="the lineage store (with --all, any number of stores)")

@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape report``."""
-    p = sub.add_parser("report", help="one self-contained HTML page of a report folder (or of a folder of them)",
+    p = sub.add_parser("report",
                        description="Write one HTML page for a report folder: its README rendered, every figure "
                                    "embedded, tables sortable by a click on a header, CSVs as tables and downloads, "
                                    "and the provenance the folder records (commands, stores, versions, physics, GA, "

@@ -97,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape report-engines``."""
-    p = sub.add_parser("report-engines", help="each landscape conclusion on two engines, from two studies' archives",
+    p = sub.add_parser("report-engines",
                        description="Two studies of the same run sets under two engines (matched by run_set; each "
                                    "study's engine from its physics): H1 (set 2 above set 1) with its detectable A12, "
                                    "the real walkers under the old rule and the slip rule, and, when asked for, the "

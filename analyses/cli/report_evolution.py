@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape report-evolution``."""
-    p = sub.add_parser("report-evolution", help="an evolution report: Fig. 2, final bests and gaits, timings",
+    p = sub.add_parser("report-evolution",
                        description="Write README.md, fitness.png (the paper's Fig. 2) and summary.json for one or "
                                    "more lineage stores.")
     p.add_argument("db", nargs="+", metavar="DB", help="lineage stores")

@@ -54,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape report-landscape``."""
-    p = sub.add_parser("report-landscape", help="a landscape report: walks, a Fig. 6 plane, bypass verdicts",
+    p = sub.add_parser("report-landscape",
                        description="For each run set (or problem) of the stores: random walks from random genomes "
                                    "and from the final bests, and ridge walks from the final bests, in the full "
                                    "space and with the body frozen; a Fig. 6 plane through the two fittest final "

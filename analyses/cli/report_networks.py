@@ -99,7 +99,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape report-networks``."""
-    p = sub.add_parser("report-networks", help="a network report: LONs body free against frozen, STNs of runs",
+    p = sub.add_parser("report-networks",
                        description="LONs sampled on one budget in the full space and with the body frozen (at "
                                    "the midpoints, and at --body's), on each landscape of --starts, with their "
                                    "metrics, bootstrap intervals over runs, differences from the full space and "

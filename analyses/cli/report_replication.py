@@ -100,7 +100,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape report-replication``."""
-    p = sub.add_parser("report-replication", help="the replication report from a study's archives",
+    p = sub.add_parser("report-replication",
                        description="Table 2 at this stage of the study, Fig. 2 bands, ECDFs, H1-H4 with A12, Holm "
                                    "and detectable effects, the winner's curse and the bodies, from the archives.")
     p.add_argument("file", metavar="FILE", help="the study file (TOML)")

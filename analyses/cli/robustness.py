@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape robustness``."""
-    p = sub.add_parser("robustness", help="each final best's fitness from imperceptibly leaned starts",
+    p = sub.add_parser("robustness",
                        description="Re-evaluate each run's final best (or one individual) from starts leaned by "
                                    "tiny angles, under the run's stored physics, and report the median distance "
                                    "it keeps. A best that keeps little is a lucky trajectory of a chaotic gait.")

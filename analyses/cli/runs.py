@@ -29,7 +29,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape runs``."""
-    p = sub.add_parser("runs", help="the runs of a lineage store", description="List the runs of a store.")
+    p = sub.add_parser("runs", description="List the runs of a store.")
     p.add_argument("db", metavar="DB", help="the lineage store")
     p.add_argument("--run-set", type=run_set, help="only runs of this run set")
     p.add_argument("--json", action="store_true", help="print JSON")

@@ -46,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape smoothing``."""
-    p = sub.add_parser("smoothing", help="how many starts smooth the biped: the spread under tiny steps, against K",
+    p = sub.add_parser("smoothing",
                        description="Score every run's final best and the same Gaussian steps around it over K "
                                    "leaned starts, for each K, and report how the median |change| per step "
                                    "shrinks with K: the measurement that chooses the K of a smoothed landscape "

@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape stn``."""
-    p = sub.add_parser("stn", help="search trajectory networks of stored runs, per run set and merged",
+    p = sub.add_parser("stn",
                        description="Each run's best-of-generation chain is a trajectory through locations of a "
                                    "partition of genome space (a hypercube at --precision decimals, or a grid of "
                                    "--pca-grid cells in the PCA plane of all runs); one STN per run set and one "

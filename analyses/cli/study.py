@@ -138,7 +138,7 @@ def _digest(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape study run`` and ``landscape study status``."""
-    p = sub.add_parser("study", help="run a study file's runs, archiving each, or say how far it has come",
+    p = sub.add_parser("study",
                        description="A study file (TOML) names run sets, seeds, protocol and physics; its runs are "
                                    "evolved into stores in its work folder and archived, compactly, beside it.")
     verbs = p.add_subparsers(dest="verb", required=True, metavar="VERB", parser_class=type(p))

@@ -102,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
 def add_command(sub: Any) -> None:
     """Registers ``landscape test-bypass``."""
     d = DEFAULTS
-    p = sub.add_parser("test-bypass", help="one bypass verdict a run set: the share of pairs holding a bypass",
+    p = sub.add_parser("test-bypass",
                        description="For each run set of the stores (or a study's .lineage archives, read only): the "
                                    "bypass detector on its pairs (parent and child of body-editing best-so-far "
                                    "improvements, final bests of different runs), then one verdict: the share of "

@@ -107,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_command(sub: Any) -> None:
     """Registers ``landscape walks``."""
-    p = sub.add_parser("walks", help="random, adaptive or ridge walks, full space against morphology frozen",
+    p = sub.add_parser("walks",
                        description="Walk from random genomes of a problem, or from individuals of a store, in the "
                                    "full space and in the control-only space (morphology held at each start's "
                                    "body), and measure each walk: autocorrelation, correlation length, flacco's "
