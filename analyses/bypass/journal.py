@@ -25,8 +25,6 @@ from __future__ import annotations
 import base64
 import hashlib
 import json
-import os
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -35,9 +33,9 @@ import numpy as np
 from analyses.bypass.detector import Barrier, Detection
 from analyses.bypass.path import Path as SearchPath
 from analyses.bypass.verdict import Verdict
+from analyses.output.line_journal import LineJournal
 from evolve.cache import problem_key
 from landscape.bypass_family import BypassVerdict
-from landscape.errors import InputError
 from landscape.problem import Problem
 
 VERSION = 1
@@ -107,7 +105,7 @@ def detection_of(r: dict[str, Any]) -> Detection:
                      r["tolerance"], r["evaluations"], paths, line, r["search"], decision, r["noise"], r["margin"])
 
 
-class Journal:
+class Journal(LineJournal):
     """The finished pairs of a journal file, read once, and each new one appended as it finishes.
 
     Raises:
@@ -115,29 +113,9 @@ class Journal:
     """
 
     def __init__(self, path: str | Path) -> None:
-        self.path = Path(path)
-        self.lines: dict[str, dict[str, Any]] = {}
-        self._whole: int | None = None  # the length of the file's whole lines, when a cut line follows them
-        if self.path.exists():
-            for n, line in enumerate(self._complete(), start=1):
-                try:
-                    record = json.loads(line)
-                    ok = record.get("version") == VERSION and {"key", "detection", "aligned"} <= record.keys()
-                except (json.JSONDecodeError, AttributeError):
-                    ok = False
-                if not ok:
-                    raise InputError(f"{self.path} line {n} is not a test-bypass journal line (version {VERSION}): "
-                                     "give another --journal")
-                self.lines[record["key"]] = record
+        super().__init__(path, version=VERSION, what="a test-bypass journal", fields={"detection", "aligned"},
+                         flag="--journal")
         self.restored = 0
-
-    def _complete(self) -> Iterator[str]:
-        """The file's whole lines; a last line cut by a kill (the pair in progress) is dropped at the first add."""
-        data = self.path.read_bytes()
-        whole = data[: data.rfind(b"\n") + 1]
-        if len(whole) < len(data):
-            self._whole = len(whole)
-        yield from (line for line in whole.decode(errors="replace").split("\n") if line.strip())
 
     def holds(self, key: str, *, figure: bool = False) -> bool:
         """Whether the journal holds the pair (with its figure's paths, when ``figure``)."""
@@ -159,14 +137,5 @@ class Journal:
     def add(self, key: str, run_set: str, label: str, detection: Detection, aligned: bool, *,
             figure: bool = False) -> None:
         """Appends a finished pair (its paths whole with ``figure``), durable before the next pair starts."""
-        record = {"version": VERSION, "key": key, "run_set": run_set, "pair": label, "aligned": aligned,
-                  "detection": detection_record(detection, figure=figure)}
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        if self._whole is not None:
-            os.truncate(self.path, self._whole)
-            self._whole = None
-        with self.path.open("a") as f:
-            f.write(json.dumps(record, sort_keys=True) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-        self.lines[key] = record
+        self.append(key, {"run_set": run_set, "pair": label, "aligned": aligned,
+                          "detection": detection_record(detection, figure=figure)})

@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from analyses.knockout.matched_null import Improvement, MatchedNull, NullEvent, NullSettings, matched_null
+from analyses.knockout.null_journal import NullJournal, null_key
 from analyses.knockout.run_level import RunLevelTest, compare_sets, run_level_test
 from analyses.knockout.study import edits_of
 from analyses.replication.collect import StudyRuns
@@ -100,8 +101,11 @@ def _improvements(runs: StudyRuns, knocked: Knockouts, label: str) -> list[tuple
 
 
 def knockout_null(runs: StudyRuns, knocked: Knockouts, evaluator_for: Callable[[Any], Evaluator],
-                  settings: NullSettings | None = None) -> KnockoutNull:
-    """The matched null of every body-editing improvement, each set's run-level tests, and set 2 against set 4."""
+                  settings: NullSettings | None = None, journal: NullJournal | None = None) -> KnockoutNull:
+    """The matched null of every body-editing improvement, each set's run-level tests, and set 2 against set 4.
+
+    With a ``journal``, a run's null it holds is read, not drawn, and each run drawn is appended to it.
+    """
     settings = settings or NullSettings()
     t0 = time.perf_counter()
     met: dict[int, tuple[Evaluator, int]] = {}
@@ -115,8 +119,13 @@ def knockout_null(runs: StudyRuns, knocked: Knockouts, evaluator_for: Callable[[
         for problem, imps in grouped:
             ev = evaluator_for(problem)
             met.setdefault(id(ev), (ev, ev.simulated))
-            null = matched_null(imps, problem.layout, lambda gs, ev=ev: [x.fitness for x in ev.evaluate(gs)],
-                                settings)
+            key = null_key(problem, imps, settings) if journal is not None else ""
+            null = journal.get(key, settings) if journal is not None else None
+            if null is None:
+                null = matched_null(imps, problem.layout, lambda gs, ev=ev: [x.fitness for x in ev.evaluate(gs)],
+                                    settings)
+                if journal is not None:
+                    journal.add(key, imps[0].run, null)
             events += null.events
             spent += null.evaluations
         evaluations += spent

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from analyses.knockout.matched_null import NullSettings
+from analyses.knockout.null_journal import NullJournal
 from analyses.replication.claims import Claims, assess_claims
 from analyses.replication.collect import StudyRuns, collect
 from analyses.replication.fig5_events import fig5_trajectories
@@ -148,12 +149,13 @@ def summarize(runs: StudyRuns) -> tuple[SetSummary, ...]:
 
 def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path = MEMORY, starts: int = 5,
               rescoring: bool = True, knockouts: bool = False, gaits: bool = False,
-              null: NullSettings | None = None) -> Replication:
+              null: NullSettings | None = None, null_journal: str | Path | None = None) -> Replication:
     """Everything the replication report states, from the study's archives (nothing is written).
 
     With ``gaits``, each set's fittest final best is filmed too (:mod:`analyses.replication.gaits`);
     with ``null`` (and ``knockouts``), every body-editing improvement is set against random children
-    selected as it was (:mod:`analyses.replication.selected_null`).
+    selected as it was (:mod:`analyses.replication.selected_null`), each run's read from and added
+    to ``null_journal`` when given (:mod:`analyses.knockout.null_journal`).
     """
     runs = collect(study)
     biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
@@ -165,7 +167,8 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
             knocked = knockout_runs(runs, evaluator_for)
             fig5 = fig5_trajectories(knocked, cache)  # 3 simulations a variable set, with their paths
             if null is not None:
-                matched = knockout_null(runs, knocked, evaluator_for, null)
+                journal = NullJournal(null_journal) if null_journal is not None else None
+                matched = knockout_null(runs, knocked, evaluator_for, null, journal)
         tests = [t for s in knocked.sets for t in (s.test, s.paper_test) if t is not None]
         family = holm(tests, family=KNOCKOUT_FAMILY) if tests else None
     claims = assess_claims(runs, scores)
