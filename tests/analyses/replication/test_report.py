@@ -278,6 +278,24 @@ def test_the_knockouts_are_tested_against_random_children_selected_as_the_real_o
     assert (n.contrast is None) == (min(n.sets[1].primary.runs, n.sets[3].primary.runs) < 2)
 
 
+def test_a_null_journal_gives_the_same_null_and_draws_only_what_it_lacks(tmp_path):
+    from analyses.knockout.matched_null import NullSettings
+    from analyses.knockout.null_journal import NullJournal
+
+    study = _study(tmp_path, SYNTHETIC)
+    settings = NullSettings(draws=5, max_tries=300, batch=25)
+    fresh = replicate(study, rescoring=False, knockouts=True, null=settings).knockout_null
+    journal = tmp_path / "null.jsonl"
+    first = replicate(study, rescoring=False, knockouts=True, null=settings, null_journal=journal).knockout_null
+    runs = len(NullJournal(journal).lines)
+    assert runs >= 2 and first.sets == fresh.sets  # the same events, draws and tests, journal or not
+    lines = journal.read_text().splitlines()
+    journal.write_text("\n".join(lines[:-1]) + "\n" + lines[-1][:40])  # killed while writing the last run
+    resumed = replicate(study, rescoring=False, knockouts=True, null=settings, null_journal=journal).knockout_null
+    assert resumed.sets == fresh.sets and len(NullJournal(journal).lines) == runs
+    assert journal.read_text().splitlines()[:-1] == lines[:-1]  # the whole lines kept as they were
+
+
 def test_each_variable_sets_most_fig5_like_improvement_is_drawn_with_its_paths(tmp_path):
     study = _study(tmp_path, BIPED.replace("population = 6", "population = 8").replace("generations = 1",
                                                                                        "generations = 4"))
