@@ -76,11 +76,11 @@ def _check_flags(args: argparse.Namespace) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Writes pca.png and pca.csv, or plane.png and plane.csv, and summary.json into ``--out``."""
+    _check_flags(args)  # before the work's modules load: bad input is refused at once
     from analyses.output.report_folder import ReportFolder
     from analyses.projection.pca_study import lineage_pca, write_pca
     from analyses.projection.plane_study import write_plane
 
-    _check_flags(args)
     if args.plane is None:
         result, write = lineage_pca(args.db, args.generations or (), run_set=args.run_set), write_pca
     else:

@@ -13,12 +13,13 @@ from analyses.output.tables import group_name, runs_text
 
 def run(args: argparse.Namespace) -> int:
     """Writes the evolution report of the stores into a directory."""
-    from analyses.evolution.render import write_report  # matplotlib loads only when a report is made
+    check_stores(args.db, run_set=args.run_set)  # before the work's modules load: a wrong path is refused at once
     from analyses.evolution.report import check_reportable, evolution_report
 
-    check_stores(args.db, run_set=args.run_set)
     check_reportable(args.db)
     check_output(args.out, directory=True)
+    from analyses.evolution.render import write_report  # matplotlib loads only when a report is made
+
     command = command_line() if args.record_command else None
     report = evolution_report(args.db, run_set=args.run_set)  # everything computed; then only written
     with staged_folder(args.out) as out:

@@ -28,12 +28,12 @@ S = LandscapeSettings
 
 def run(args: argparse.Namespace) -> int:
     """Writes the landscape report of the stores into ``--out``."""
+    check_stores(args.db, run_set=args.run_set)  # before the work's modules load: bad input is refused at once
+    check_output(args.out, directory=True)
+    check_cache(args.cache)
     from analyses.report.landscape import write_landscape_report
     from analyses.report.landscape_study import LandscapeReportStudy
 
-    check_stores(args.db, run_set=args.run_set)
-    check_output(args.out, directory=True)
-    check_cache(args.cache)
     study = LandscapeReportStudy(tuple(args.db), settings_of(S, args, batch=max(1, args.workers if args.dask_workers
                                                                                is None else args.dask_workers)),
                                  args.run_set)

@@ -38,11 +38,11 @@ N = NetworkSettings
 
 def run(args: argparse.Namespace) -> int:
     """Samples every LON, builds the STNs of ``--stores``, then writes the report into ``--out``."""
+    check_output(args.out, directory=True)  # before the work's modules load: bad input is refused at once
+    check_cache(args.cache)
     from analyses.report.networks import NetworkReportStudy
     from analyses.report.networks_render import write_network_report
 
-    check_output(args.out, directory=True)
-    check_cache(args.cache)
     for flag, value, most in (("--runs", args.runs, 10_000), ("--budget", args.budget, 10**8),
                               ("--resamples", args.resamples, 100_000), ("--seed", args.seed, MAX_SEED)):
         if value > most:

@@ -10,12 +10,6 @@ from typing import Any
 
 from analyses.cli.args import add_executor_arguments, check_output, command_line, positive, where_of
 from analyses.knockout.matched_null import NullSettings
-from analyses.replication.collect import collect
-from analyses.replication.manifest import check_report, differences, recorded_set, study_archives
-from analyses.replication.null_cost import null_cost
-from analyses.replication.plan import plan_lines, replication_plan
-from analyses.replication.report import write_replication
-from analyses.replication.study_result import replicate
 from evolve.cache import MEMORY
 from evolve.executors import Where
 from evolve.study_file import StudyFile, check_folders, read_study
@@ -67,6 +61,10 @@ class Settings:
 
 def plan(s: Settings, study: StudyFile) -> list[str]:
     """What the report would cost, counted from the archives (the matched null sampled when asked for)."""
+    from analyses.replication.collect import collect
+    from analyses.replication.null_cost import null_cost
+    from analyses.replication.plan import plan_lines, replication_plan
+
     runs = collect(study)
     sample = None if s.null is None else null_cost(runs, settings=s.null)
     return plan_lines(replication_plan(runs, starts=s.starts, rescoring=s.rescoring, knockouts=s.knockouts,
@@ -75,6 +73,10 @@ def plan(s: Settings, study: StudyFile) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     """Reads the archives, scores the final bests again, tests the claims and writes the report."""
+    from analyses.replication.manifest import check_report, differences, recorded_set, study_archives
+    from analyses.replication.report import write_replication
+    from analyses.replication.study_result import replicate
+
     s = Settings.of(args)
     study = read_study(s.file)
     check_folders(study, write=False)  # an archive folder that is a file would read as no archives

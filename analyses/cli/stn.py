@@ -18,9 +18,9 @@ MOST_CELLS, MOST_BUDGET = 10_000, 10**12
 
 def run(args: argparse.Namespace) -> int:
     """Builds and writes the STNs of the stores, and prints their metrics."""
+    check_stores(args.db, run_set=args.run_set)  # before the work's modules load: a wrong path is refused at once
     from analyses.stn.render import write_stn_report
 
-    check_stores(args.db, run_set=args.run_set)
     if args.pca_grid is not None and args.precision is not None:
         raise InputError("--precision (a hypercube) and --pca-grid (cells in the PCA plane) are two partitions: "
                          "choose one")

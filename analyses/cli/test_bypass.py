@@ -55,16 +55,16 @@ def settings_of(args: argparse.Namespace) -> BypassTestSettings:
 
 def run(args: argparse.Namespace) -> int:
     """Settings, the study's plan, run, the renderer, the summary."""
+    check_stores(args.db)  # before the work's modules load: a wrong path is refused at once
+    if args.out is not None:
+        check_output(args.out, directory=True)
+    check_cache(args.cache)
     from analyses.bypass.journal import Journal
     from analyses.bypass.run_set_plan import plan_bypass_test
     from analyses.bypass.run_set_report import plan_lines, summary_lines, write_bypass_test
     from analyses.bypass.run_set_test import journaled, run_bypass_test
     from analyses.output.staging import staged_folder
 
-    check_stores(args.db)
-    if args.out is not None:
-        check_output(args.out, directory=True)
-    check_cache(args.cache)
     journal = None
     if args.journal is not None:
         out = Path(args.out) if args.out is not None else None
