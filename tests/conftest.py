@@ -118,6 +118,8 @@ SLOW_TESTS = (
     # the bad-input sweep (issue 30): every case, 1,270+, about 5 min of cases at load 13; one command's, 9 s
     "tests/analyses/cli/test_badinput.py::test_the_whole_sweep_passes_every_check",
     "tests/analyses/cli/test_badinput.py::test_the_sweep_of_one_command_passes",
+    # 27 fresh interpreters, one a command's parser: 38 s at load 4
+    "tests/analyses/cli/test_startup.py::test_a_commands_parser_loads_only_the_libraries_its_flags_need",
 )
 """Single tests that are slow in a module that is otherwise fast."""
 
