@@ -9,6 +9,8 @@ from pathlib import Path
 
 import networkx as nx
 
+from analyses.cli.main import COMMANDS
+
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("landscape", "evolve", "analyses")
 
@@ -53,6 +55,8 @@ def _graph():
         ours, names = _imports(path, modules)
         external[name] = names
         graph.add_edges_from((name, t) for t in ours if t != name)
+    # the command modules, which main imports by name when one is typed (analyses.cli.parser.Commands)
+    graph.add_edges_from(("analyses.cli.main", f"analyses.cli.{module}") for _, module, _ in COMMANDS)
     return graph, external
 
 
@@ -65,7 +69,8 @@ def _layer(module):
 
 def test_the_graph_is_read():
     assert len(GRAPH) > 40 and GRAPH.has_edge("evolve.store", "evolve.sqlite_file")
-    assert GRAPH.has_edge("analyses.cli.main", "analyses.cli.evolve")  # a `from analyses.cli import evolve`
+    assert GRAPH.has_edge("analyses.stats.paired", "analyses.stats.validate")  # a `from analyses.stats import validate`
+    assert GRAPH.has_edge("analyses.cli.main", "analyses.cli.test_bypass")  # a command's module, imported by name
 
 
 def test_landscape_imports_neither_evolve_nor_analyses():
