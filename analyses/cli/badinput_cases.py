@@ -72,7 +72,10 @@ def _study_cases() -> list[tuple[str, ...]]:
             ("report-replication", "studies/base.toml", "--out", "afile/r"),
             ("report-replication", "studies/base.toml", "--out", f"{READ_ONLY_FOLDER}/r"),
             ("report-replication", "studies/base.toml", "--null-draws", "10"),
-            ("report-replication", "studies/base.toml", "--starts", "0")]
+            ("report-replication", "studies/base.toml", "--starts", "0"),
+            ("report-replication", "studies/base.toml", "--null-journal", "j.jsonl"),
+            ("report-replication", "studies/base.toml", "--knockouts", "--null-draws", "5", "--null-journal", "adir"),
+            ("report-replication", "studies/base.toml", "--knockouts", "--null-draws", "5", "--null-journal", "afile")]
     return out
 
 

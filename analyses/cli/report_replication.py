@@ -44,6 +44,7 @@ class Settings:
     null: NullSettings | None
     gaits: bool
     cache: str | None
+    null_journal: str | None
     where: Where
 
     @classmethod
@@ -51,12 +52,14 @@ class Settings:
         """From the parsed flags, refusing those that do not go together."""
         if args.null_draws and not args.knockouts:
             raise InputError("--null-draws sets the knockouts' matched null: pass --knockouts with it")
+        if args.null_journal and not args.null_draws:
+            raise InputError("--null-journal keeps the matched null's runs: pass --knockouts --null-draws N with it")
         if args.dry_run and args.check:
             raise InputError("--dry-run and --check each only read: pass one of them")
         return cls(file=args.file, out=args.out, check=args.check, plan=args.dry_run, starts=args.starts,
                    rescoring=not args.no_rescore, knockouts=args.knockouts,
                    null=NullSettings(draws=args.null_draws) if args.null_draws else None, gaits=args.gaits,
-                   cache=args.cache, where=where_of(args))
+                   cache=args.cache, null_journal=args.null_journal, where=where_of(args))
 
 
 def plan(s: Settings, study: StudyFile) -> list[str]:
@@ -67,8 +70,15 @@ def plan(s: Settings, study: StudyFile) -> list[str]:
 
     runs = collect(study)
     sample = None if s.null is None else null_cost(runs, settings=s.null)
-    return plan_lines(replication_plan(runs, starts=s.starts, rescoring=s.rescoring, knockouts=s.knockouts,
-                                       gaits=s.gaits, null=s.null, sample=sample))
+    lines = plan_lines(replication_plan(runs, starts=s.starts, rescoring=s.rescoring, knockouts=s.knockouts,
+                                        gaits=s.gaits, null=s.null, sample=sample))
+    if s.null_journal is not None:
+        from analyses.knockout.null_journal import NullJournal
+
+        held = len(NullJournal(s.null_journal).lines)
+        lines.append(f"matched null journal {s.null_journal}: {held} runs' null held (each read, not drawn, when "
+                     "its run and settings are unchanged)")
+    return lines
 
 
 def run(args: argparse.Namespace) -> int:
@@ -86,12 +96,16 @@ def run(args: argparse.Namespace) -> int:
             print(f"landscape report-replication: plan: {line}", file=sys.stderr)
         return 0
     check_output(out, directory=True)  # before the archives are read and scored again
+    if s.null_journal is not None:  # a file that is not a null journal is refused before any work
+        from analyses.knockout.null_journal import NullJournal
+
+        NullJournal(s.null_journal)
     if s.check:  # reads the archives' bytes and the report's record; writes nothing
         print(check_report(out / "summary.json", study_archives(study)))
         return 0
     old = recorded_set(out / "summary.json")
     result = replicate(study, where=s.where, cache=s.cache or MEMORY, starts=s.starts, rescoring=s.rescoring,
-                       knockouts=s.knockouts, gaits=s.gaits, null=s.null)
+                       knockouts=s.knockouts, gaits=s.gaits, null=s.null, null_journal=s.null_journal)
     written = write_replication(result, out, command=command_line())
     print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
     if old is not None and differences(old, result.runs.archives):
@@ -122,6 +136,9 @@ def add_command(sub: Any) -> None:
                    "(at least 20 advised; costly on the biped: see --dry-run)")
     p.add_argument("--gaits", action="store_true", help="film each set's fittest final best, its fittest real walker "
                    "and its median run as GIFs in the report (about 5-70 s of one core a film)")
+    p.add_argument("--null-journal", metavar="FILE", help="with --null-draws, append each run's matched null to FILE "
+                   "as one JSON line once drawn, and read the runs it holds instead of drawing them: a report killed "
+                   "or moved to a fresh machine resumes losing at most the run in progress (commit FILE as it grows)")
     p.add_argument("--cache", metavar="FILE", help="an evaluation cache for the re-scoring (default: in memory)")
     add_executor_arguments(p)
     p.set_defaults(func=run)

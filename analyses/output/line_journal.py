@@ -39,6 +39,8 @@ class LineJournal:
         self.version = version
         self.lines: dict[str, dict[str, Any]] = {}
         self._whole: int | None = None  # the length of the file's whole lines, when a cut line follows them
+        if self.path.is_dir():
+            raise InputError(f"{self.path} is a folder: give {flag} a file (it is created on the first line)")
         if self.path.exists():
             for n, line in enumerate(self._complete(), start=1):
                 try:
