@@ -41,22 +41,22 @@ Measured = dict[int, tuple[tuple[int, int], tuple[int, int]]]
 """By budget a path: (right, tried) on the bypass member and (``bypass`` verdicts, tried) on the split twin."""
 
 CHAOTIC_MEASURED: dict[tuple[str, int, int, int], Measured] = {
-    ("follow", 3, 1, 5): {2961: ((1, 20), (0, 20))},
-    ("follow", 3, 5, 15): {1460: ((15, 20), (0, 20)), 2961: ((17, 20), (0, 20)), 5960: ((17, 20), (0, 20))},
-    ("follow", 8, 5, 15): {2961: ((0, 20), (0, 20))},
+    ("follow", 3, 5, 15): {2961: ((20, 20), (0, 20))},
+    ("follow", 8, 5, 15): {2961: ((1, 20), (0, 20))},
 }
-"""The chaotic twin's measurements (:data:`CHAOTIC_FAMILY`, 20 seeds, ``reports/bypass-widened/f4-*``),
-by (search, body loci, starts searched on, starts profiled on): what was right and falsely a bypass
-at each budget a path, at the search's replicates. Nothing else was measured on this twin (the body
-curve and the random search, on its predecessor only); where the biped lives, these decide."""
+"""The chaotic twin's measurements (:data:`CHAOTIC_FAMILY`, 20 seeds, ``reports/bypass-widened/f5-*``,
+the follow search of 2b0a897), by (search, body loci, starts searched on, starts profiled on): what
+was right and falsely a bypass at each budget a path, at the search's replicates. Nothing else was
+measured on this twin with this search (the body curve and the random search, on its predecessor
+only); where the biped lives, these decide."""
 
 CHAOTIC_LOCI = 3
 """The body the chaotic twin was measured with first (the family's default)."""
 
 SIMULATED_SMOOTHING = (5, 15)
 """Starts searched on and starts profiled on by default for a simulated problem (``test-bypass``,
-``bypass``, ``report-engines``): the smoothing at which the follow search had its highest measured
-rate on the chaotic twin; searched on one start it found 1 of 20."""
+``bypass``, ``report-engines``): the smoothing at which the follow search was validated on the
+chaotic twin (20 of 20 at 2,961 a path); searched on one start it found 1 of 20 before 2b0a897."""
 
 
 
