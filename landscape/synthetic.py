@@ -23,7 +23,6 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from landscape.fixed_order import libm_map
 from landscape.function_problem import FunctionConfig, FunctionProblem
@@ -161,6 +160,8 @@ class Bumps:
 
     def optima(self) -> np.ndarray:
         """The ``k`` local maxima of one locus, as genes, ascending (found numerically)."""
+        from scipy.optimize import minimize_scalar  # here: importing ``landscape`` (every command) skips scipy
+
         out = []
         for j in range(self.k):
             lo, hi = 2.0 * j / self.k - 1.0, 2.0 * (j + 1) / self.k - 1.0
