@@ -10,7 +10,7 @@ from analyses.cli.main import COMMANDS
 LIBRARIES = ("numpy", "scipy", "pandas", "matplotlib", "sklearn", "cma", "networkx", "statsmodels", "pybullet")
 
 WORK = ("scipy.stats", "matplotlib", "sklearn", "cma", "networkx", "statsmodels")
-"""The analyses' libraries: numpy, pandas and pybullet load with ``landscape`` and ``evolve`` (scipy.optimize only when used)."""
+"""The analyses' libraries: numpy, pandas and pybullet load with ``landscape`` and ``evolve``."""
 
 PARSER_NEEDS = {
     "smoothing": ("scipy.stats",),  # SmoothingSettings (analyses.walks.smoothing)
