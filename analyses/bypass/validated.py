@@ -41,7 +41,8 @@ Measured = dict[int, tuple[tuple[int, int], tuple[int, int]]]
 """By budget a path: (right, tried) on the bypass member and (``bypass`` verdicts, tried) on the split twin."""
 
 CHAOTIC_MEASURED: dict[tuple[str, int, int, int], Measured] = {
-    ("follow", 3, 5, 15): {2961: ((20, 20), (0, 20))},
+    ("follow", 3, 1, 5): {2961: ((1, 20), (0, 20))},
+    ("follow", 3, 5, 15): {1460: ((18, 20), (0, 20)), 2961: ((20, 20), (0, 20)), 5960: ((20, 20), (0, 20))},
     ("follow", 8, 5, 15): {2961: ((1, 20), (0, 20))},
 }
 """The chaotic twin's measurements (:data:`CHAOTIC_FAMILY`, 20 seeds, ``reports/bypass-widened/f5-*``,
@@ -56,7 +57,7 @@ CHAOTIC_LOCI = 3
 SIMULATED_SMOOTHING = (5, 15)
 """Starts searched on and starts profiled on by default for a simulated problem (``test-bypass``,
 ``bypass``, ``report-engines``): the smoothing at which the follow search was validated on the
-chaotic twin (20 of 20 at 2,961 a path); searched on one start it found 1 of 20 before 2b0a897."""
+chaotic twin (18 of 20 from 1,460 a path, 20 of 20 at 2,961); searched on one start, 1 of 20."""
 
 
 

@@ -32,10 +32,11 @@ def _pair(problem):
 def test_each_default_lives_once():
     from analyses.bypass.run_set_plan import FALLBACK_BUDGET
 
-    # by default the follow search at its advised budget: validated on the chaotic twin over 5 starts (20 of 20),
-    # not measured there on one start (the smooth family's); the body search, not measured there, the smooth family's
-    assert validated_budget("follow", starts=5, measure_starts=15) == 2961 and validated_budget("follow") is None
-    assert advised_budget("follow", starts=5, measure_starts=15) == advised_budget("follow") == 2961
+    # by default the follow search at its advised budget: validated on the chaotic twin over 5 starts (from 1,460),
+    # not measured there on one start (the smooth family's 2,961); the body search, not measured there, the smooth
+    # family's; BypassSettings takes its budget before it knows the problem (the study gives the smoothed one)
+    assert validated_budget("follow", starts=5, measure_starts=15) == 1460 and validated_budget("follow") is None
+    assert advised_budget("follow", starts=5, measure_starts=15) == 1460 and advised_budget("follow") == 2961
     assert (BypassSettings().search, BypassSettings().budget) == ("follow", 2961)
     assert BypassSettings(search="body").budget == validated_budget("body", landscape="smooth") == 790
     assert BypassSettings(search="random").budget == PathSettings().budget == FALLBACK_BUDGET == 1000
@@ -117,7 +118,7 @@ def test_a_simulation_is_searched_over_5_starts_and_profiled_over_15_unless_told
     assert default.warning is None  # validated at 2,961 a path over 5 starts, profiled over 15
     told = BypassStudy(biped, ((one, one),), BypassSettings(starts=1, measure_starts=5))
     assert told.smoothing == (1, 5) and told.searched.physics()["starts"] == 1
-    assert "not measured on the chaotic twin searched on one start, profiled over 5" in told.warning
+    assert "found at best 1 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in told.warning
     ridge = _member("ridge")  # not a simulation: its own landscape, the smooth family's word on the budget
     a, b = _pair(ridge)
     own = BypassStudy(ridge, ((a, b),))

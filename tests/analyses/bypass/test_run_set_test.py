@@ -129,12 +129,12 @@ def test_a_biped_is_searched_over_5_starts_and_profiled_over_15_by_default_and_w
         return plan_bypass_test([str(db)], BypassTestSettings(replicates=3, **more), timed=False)
 
     (default,) = plan().run_sets
-    assert (default.starts, default.measure_starts) == (5, 15) and default.rate == (20, 20) and default.budget == 2961
+    assert (default.starts, default.measure_starts) == (5, 15) and default.rate == (18, 20) and default.budget == 1460
     assert default.searched.physics()["starts"] == 5 and default.measured.physics()["starts"] == 15
     (one,) = plan(starts=1).run_sets
     assert (one.starts, one.measure_starts, one.rate) == (1, 15, None) and one.searched.physics()["starts"] == 1
     warned = " ".join(plan(starts=1, measure_starts=5).advice.warnings)
-    assert "not measured on the chaotic twin searched on one start, profiled over 5" in warned
+    assert "found at best 1 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in warned
     assert not any("chaotic twin" in w for w in plan().advice.warnings)  # validated there at its defaults
     monkeypatch.setattr(study, "time_problem", lambda problem, genomes: (0.01, 3))
     monkeypatch.setattr(study, "_overhead", lambda plans, s: 0.0)
