@@ -105,7 +105,8 @@ def run(args: argparse.Namespace) -> int:
         return 0
     old = recorded_set(out / "summary.json")
     result = replicate(study, where=s.where, cache=s.cache or MEMORY, starts=s.starts, rescoring=s.rescoring,
-                       knockouts=s.knockouts, gaits=s.gaits, null=s.null, null_journal=s.null_journal)
+                       knockouts=s.knockouts, gaits=s.gaits, null=s.null, null_journal=s.null_journal,
+                       progress=True)
     written = write_replication(result, out, command=command_line())
     print(f"{result.runs.stage_text}; wrote {out}/: {', '.join(p.name for p in written)}")
     if old is not None and differences(old, result.runs.archives):

@@ -28,6 +28,7 @@ from analyses.knockout.study import (
     knockout_events,
     summarize,
 )
+from analyses.output.progress import progress_bar
 from analyses.replication.collect import StudyRuns
 from analyses.stats import PairedComparison, compare_pairs
 from evolve.evaluator import Evaluator
@@ -85,9 +86,14 @@ def _null_of(event: KnockoutEvent, lin: Lineage, problem: Problem, ev: Evaluator
     return decompose(edits, {m: e.fitness for m, e in zip(masks, results, strict=True)})
 
 
-def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *, seed: int = 0) -> Knockouts:
-    """Every improvement of every archived run knocked out, each body-editing one against its null."""
+def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *, seed: int = 0,
+                  progress: bool = False) -> Knockouts:
+    """Every improvement of every archived run knocked out, each body-editing one against its null.
+
+    With ``progress``, a line of runs done, rate and ETA on stderr (a bar on a terminal).
+    """
     t0 = time.perf_counter()
+    bar = progress_bar(len(runs.runs), "knockouts", "run") if progress else None
     evaluated = 0
     simulated_before: dict[int, tuple[Evaluator, int]] = {}  # each evaluator met, with its count at first meeting
     sets = []
@@ -106,6 +112,9 @@ def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *,
                 evaluated += sum(e.knockout.evaluations for e in got) + sum(k.evaluations for k in mine_null)
                 events += got
                 nulls += mine_null
+            if bar is not None:
+                bar.set_postfix_str(f"set {plan_.label}, {evaluated:,} genomes asked")
+                bar.update(1)
         if not events:
             continue
         (summary,) = summarize([_relabel(e, plan_.label) for e in events])
@@ -120,6 +129,8 @@ def knockout_runs(runs: StudyRuns, evaluator_for: Callable[[Any], Evaluator], *,
                                   seed=seed)
         sets.append(SetKnockouts(plan_.label, summary, tuple(events), tuple(nulls), test, paper))
     simulated = sum(ev.simulated - n for ev, n in simulated_before.values())
+    if bar is not None:
+        bar.close()
     return Knockouts(sets=tuple(sets), evaluations=evaluated, seconds=time.perf_counter() - t0, simulated=simulated)
 
 

@@ -24,6 +24,7 @@ from analyses.knockout.matched_null import Improvement, MatchedNull, NullEvent, 
 from analyses.knockout.null_journal import NullJournal, null_key
 from analyses.knockout.run_level import RunLevelTest, compare_sets, run_level_test
 from analyses.knockout.study import edits_of
+from analyses.output.progress import progress_bar
 from analyses.replication.collect import StudyRuns
 from analyses.replication.knockouts import Knockouts
 from analyses.stats import GroupComparison, HolmFamily, holm
@@ -101,19 +102,24 @@ def _improvements(runs: StudyRuns, knocked: Knockouts, label: str) -> list[tuple
 
 
 def knockout_null(runs: StudyRuns, knocked: Knockouts, evaluator_for: Callable[[Any], Evaluator],
-                  settings: NullSettings | None = None, journal: NullJournal | None = None) -> KnockoutNull:
+                  settings: NullSettings | None = None, journal: NullJournal | None = None,
+                  progress: bool = False) -> KnockoutNull:
     """The matched null of every body-editing improvement, each set's run-level tests, and set 2 against set 4.
 
     With a ``journal``, a run's null it holds is read, not drawn, and each run drawn is appended to it.
+    With ``progress``, a line of runs done, rate and ETA on stderr (a bar on a terminal).
     """
     settings = settings or NullSettings()
     t0 = time.perf_counter()
     met: dict[int, tuple[Evaluator, int]] = {}
     sets, evaluations = [], 0
+    labels = {s.label for s in knocked.sets}
+    groups = {plan.label: _improvements(runs, knocked, plan.label) for plan in runs.study.sets if plan.label in labels}
+    bar = progress_bar(sum(map(len, groups.values())), "matched null", "run") if progress else None
     for plan in runs.study.sets:
-        if not any(s.label == plan.label for s in knocked.sets):
+        if plan.label not in groups:
             continue
-        grouped = _improvements(runs, knocked, plan.label)
+        grouped = groups[plan.label]
         events: list[NullEvent] = []
         spent = 0
         for problem, imps in grouped:
@@ -126,6 +132,9 @@ def knockout_null(runs: StudyRuns, knocked: Knockouts, evaluator_for: Callable[[
                                     settings)
                 if journal is not None:
                     journal.add(key, imps[0].run, null)
+            if bar is not None:
+                bar.set_postfix_str(f"set {plan.label}, {evaluations + spent + null.evaluations:,} genomes asked")
+                bar.update(1)
             events += null.events
             spent += null.evaluations
         evaluations += spent
@@ -135,6 +144,8 @@ def knockout_null(runs: StudyRuns, knocked: Knockouts, evaluator_for: Callable[[
         name = f"set {plan.label}"
         tests = tuple(run_level_test(events, m, k, name=name, seed=settings.seed) for m, k in TESTS)
         sets.append(SetNull(plan.label, whole, tests))
+    if bar is not None:
+        bar.close()
     by = {s.label: s for s in sets}
     contrast = (compare_sets(by["2"].null.events, by["4"].null.events, ("set 2", "set 4"), seed=settings.seed)
                 if "2" in by and "4" in by else None)

@@ -149,13 +149,15 @@ def summarize(runs: StudyRuns) -> tuple[SetSummary, ...]:
 
 def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path = MEMORY, starts: int = 5,
               rescoring: bool = True, knockouts: bool = False, gaits: bool = False,
-              null: NullSettings | None = None, null_journal: str | Path | None = None) -> Replication:
+              null: NullSettings | None = None, null_journal: str | Path | None = None,
+              progress: bool = False) -> Replication:
     """Everything the replication report states, from the study's archives (nothing is written).
 
     With ``gaits``, each set's fittest final best is filmed too (:mod:`analyses.replication.gaits`);
     with ``null`` (and ``knockouts``), every body-editing improvement is set against random children
     selected as it was (:mod:`analyses.replication.selected_null`), each run's read from and added
-    to ``null_journal`` when given (:mod:`analyses.knockout.null_journal`).
+    to ``null_journal`` when given (:mod:`analyses.knockout.null_journal`). With ``progress``, the
+    knockouts and the null show their runs done, rate and ETA on stderr.
     """
     runs = collect(study)
     biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
@@ -164,11 +166,11 @@ def replicate(study: StudyFile, *, where: Where | None = None, cache: str | Path
     fig5: tuple[tuple[str, Any], ...] = ()
     if knockouts:
         with Evaluators(cache, where=where) as evaluator_for:
-            knocked = knockout_runs(runs, evaluator_for)
+            knocked = knockout_runs(runs, evaluator_for, progress=progress)
             fig5 = fig5_trajectories(knocked, cache)  # 3 simulations a variable set, with their paths
             if null is not None:
                 journal = NullJournal(null_journal) if null_journal is not None else None
-                matched = knockout_null(runs, knocked, evaluator_for, null, journal)
+                matched = knockout_null(runs, knocked, evaluator_for, null, journal, progress=progress)
         tests = [t for s in knocked.sets for t in (s.test, s.paper_test) if t is not None]
         family = holm(tests, family=KNOCKOUT_FAMILY) if tests else None
     claims = assess_claims(runs, scores)

@@ -296,6 +296,17 @@ def test_a_null_journal_gives_the_same_null_and_draws_only_what_it_lacks(tmp_pat
     assert journal.read_text().splitlines()[:-1] == lines[:-1]  # the whole lines kept as they were
 
 
+def test_the_knockouts_and_the_null_show_their_progress_in_a_log(tmp_path, monkeypatch, capsys):
+    from analyses.knockout.matched_null import NullSettings
+
+    monkeypatch.setenv("LANDSCAPE_PROGRESS_SECONDS", "0")  # a line at every run, as a log gets one a minute
+    study = _study(tmp_path, SYNTHETIC)
+    replicate(study, rescoring=False, knockouts=True, null=NullSettings(draws=5, max_tries=300, batch=25), progress=True)
+    err = capsys.readouterr().err
+    assert "knockouts: " in err and "matched null: " in err and "genomes asked" in err
+    assert "matched null: done" in err and "knockouts: done" in err
+
+
 def test_each_variable_sets_most_fig5_like_improvement_is_drawn_with_its_paths(tmp_path):
     study = _study(tmp_path, BIPED.replace("population = 6", "population = 8").replace("generations = 1",
                                                                                        "generations = 4"))
