@@ -187,8 +187,9 @@ def test_cli_plans_against_what_each_command_spent(capsys, tmp_path):
     data = json.loads(out)
     _, bound, n = planned(err)
     assert bound == "about" and data["evaluations"] <= n <= 4 * data["evaluations"]
-    assert "warning: 60 evaluations a path x 3 replicates is below the 2961 x 3 the power curve validated on the " \
-           "chaotic twin for the follow search" in err
+    # a problem that is not a simulation reads the smooth family's budgets (the follow search's 2,961 a path)
+    assert "warning: 60 evaluations a path x 3 replicates is below the 2961 x 3 the power curve validated for the " \
+           "follow search" in err
     assert sum("warning" in line for line in err.splitlines()) == 1  # one pair: no test, nothing to warn of
 
     code, out, err = run(capsys, "lon", "--problem", "bypass:n_control=8", "--runs", "3", "--budget", "200",
@@ -221,7 +222,8 @@ def test_the_landscape_report_plans_above_what_it_spends(capsys, tmp_path):
     assert code == 0 and spent <= planned(err)[2]  # ridge walks counted at 50 tries a step: no factor above
     tested = [t["pairs"] for g in summary["landscapes"]["single start"]["groups"].values()
               for t in g.get("bypass", {}).values()]
-    assert "the body search was right in under 90 % of seeds" in err and "on the chaotic twin" in err
+    assert "below the 790 x 3 the power curve validated for the body search" in err  # the smooth family's
+    assert "chaotic twin" not in err  # a problem that is not a simulation
     assert tested == [3] and "3 pairs of bypass verdicts in problem bypass-3c1m: a one-sided Wilcoxon" in err
 
 
