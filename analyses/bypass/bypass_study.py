@@ -16,7 +16,7 @@ from __future__ import annotations
 import contextlib
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -49,9 +49,10 @@ class BypassSettings:
     """What every pair's detection does; ``landscape bypass``'s flags take their defaults from these fields.
 
     Attributes:
-        budget: Evaluations a path search, the same in both spaces (``None``: the search's advised budget,
+        budget: Evaluations a path search, the same in both spaces (``None``: the search's advised budget
+            for the problem, its body and its smoothing, which :class:`BypassStudy` fills in,
             :func:`~analyses.bypass.validated.advised_budget`: the one the power curve validated on the
-            chaotic twin, where the biped lives, else the one it measured best at there, else the smooth
+            chaotic twin for a simulation, else the one it measured best at there, else the smooth
             family's; the path search's own default where there is none).
         replicates: Path searches a space (``None``: the power curve's for the search,
             :data:`~analyses.bypass.validated.VALIDATED_REPLICATES`).
@@ -89,11 +90,10 @@ class BypassSettings:
         """
         if self.search not in SEARCHES:
             raise InputError(f"--search {self.search!r}: expected one of {', '.join(SEARCHES)}")
-        if self.budget is None:
-            object.__setattr__(self, "budget", advised_budget(self.search) or PathSettings.budget)
-        if self.budget < 1:
-            raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
-        self.path.check_budget()
+        if self.budget is not None:
+            if self.budget < 1:
+                raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
+            self.path.check_budget()
         if self.rule is not None and self.rule not in RULES:
             raise InputError(f"--rule {self.rule!r}: expected one of {', '.join(RULES)}")
         if self.replicates is not None and self.replicates < 1:
@@ -103,8 +103,8 @@ class BypassSettings:
 
     @property
     def path(self) -> PathSettings:
-        """Every path search's settings."""
-        return PathSettings(budget=self.budget)
+        """Every path search's settings (the budget filled in by :class:`BypassStudy` when not given)."""
+        return PathSettings(budget=self.budget or PathSettings.budget)
 
     @property
     def searches(self) -> int:
@@ -220,6 +220,13 @@ class BypassStudy:
         searched, _ = self.searched, self.measured  # starts a problem does not have are refused first
         if searched.layout.morphology_loci.size == 0:
             raise InputError(f"{searched.name} has no morphological locus: there is no body to free")
+        s = self.settings
+        if s.budget is None:  # the advised budget for this problem, body and smoothing (test-bypass's too)
+            k, m = self.smoothing
+            budget = advised_budget(s.search, int(self.problem.layout.morphology_loci.size),
+                                    landscape=landscape_for(self.problem), starts=k, measure_starts=m)
+            object.__setattr__(self, "settings", replace(s, budget=budget or PathSettings.budget))
+            self.settings.path.check_budget()
 
     @cached_property
     def smoothing(self) -> tuple[int, int | None]:

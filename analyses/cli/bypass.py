@@ -12,7 +12,7 @@ from typing import Any
 from analyses.bypass.bypass_study import BypassSettings
 from analyses.bypass.detector import SEARCHES
 from analyses.bypass.path import PathSettings
-from analyses.bypass.validated import SIMULATED_SMOOTHING, VALIDATED_REPLICATES, advised_budget
+from analyses.bypass.validated import SIMULATED_SMOOTHING, VALIDATED_REPLICATES
 from analyses.bypass.verdict import RULES
 from analyses.cli.args import (
     add_cache_argument,
@@ -144,10 +144,9 @@ def add_command(sub: Any) -> None:
                 f"smoothed landscape, K times the cost; default {SIMULATED_SMOOTHING[0]} for a simulated problem such "
                 "as the biped, whose single start hides bypasses, else the store's own)")
     add_setting(p, "--budget", S, type=count("evaluations a path", MOST_BUDGET, minimum=None), metavar="EVALS",
-                help="evaluations per path search, the same in both spaces (default: the search's advised budget, "
-                "docs/bypass.md: the one its power curve validated on the chaotic twin where the biped lives, else "
-                "the one it did best at there, else the smooth family's: "
-                f"{advised_budget('follow'):,} for follow at {VALIDATED_REPLICATES['follow']} replicates; "
+                help="evaluations per path search, the same in both spaces (default: the search's advised budget for "
+                "the problem, its body and its smoothing, docs/bypass.md: the one its power curve validated, on "
+                "the chaotic twin where the biped lives for a simulation, on the smooth family for any other; "
                 f"{PathSettings.budget:,} where there is none; short of a validated budget a warning is printed)")
     add_setting(p, "--replicates", S, type=count("replicates", MOST_REPLICATES),
                 help="path searches per space (default by search: "

@@ -32,14 +32,18 @@ def _pair(problem):
 def test_each_default_lives_once():
     from analyses.bypass.run_set_plan import FALLBACK_BUDGET
 
-    # by default the follow search at its advised budget: validated on the chaotic twin over 5 starts (from 1,460),
-    # not measured there on one start (the smooth family's 2,961); the body search, not measured there, the smooth
-    # family's; BypassSettings takes its budget before it knows the problem (the study gives the smoothed one)
+    # by default the follow search at its advised budget, filled in by the study for the problem, body and
+    # smoothing: on a simulation over 5 starts the matched twin's validated 1,460 (test-bypass's too); on a problem
+    # that is not a simulation the smooth family's: 2,961 for follow, 790 for the body search, none for random
     assert validated_budget("follow", starts=5, measure_starts=15) == 1460 and validated_budget("follow") is None
-    assert advised_budget("follow", starts=5, measure_starts=15) == 1460 and advised_budget("follow") == 2961
-    assert (BypassSettings().search, BypassSettings().budget) == ("follow", 2961)
-    assert BypassSettings(search="body").budget == validated_budget("body", landscape="smooth") == 790
-    assert BypassSettings(search="random").budget == PathSettings().budget == FALLBACK_BUDGET == 1000
+    assert advised_budget("follow", starts=5, measure_starts=15) == 1460
+    assert (BypassSettings().search, BypassSettings().budget) == ("follow", None)
+    ridge = _member("ridge")
+    pair = _pair(ridge)
+    assert BypassStudy(ridge, (pair,)).settings.budget == 2961
+    assert BypassStudy(ridge, (pair,), BypassSettings(search="body")).settings.budget == 790
+    assert BypassStudy(ridge, (pair,), BypassSettings(search="random")).settings.budget == FALLBACK_BUDGET == 1000
+    assert BypassStudy(ridge, (pair,), BypassSettings(budget=700)).settings.budget == 700  # given: kept
     for search, n in VALIDATED_REPLICATES.items():  # 5 random, 3 body and follow, unless told
         assert BypassSettings(search=search).searches == n and BypassSettings(search=search, replicates=2).searches == 2
     assert {s.search: s.replicates for s in DETECTORS.values()} == VALIDATED_REPLICATES
@@ -113,9 +117,9 @@ def test_a_simulation_is_searched_over_5_starts_and_profiled_over_15_unless_told
     g = biped.layout.random(np.random.default_rng(0))
     one = Individual(1, 0, 0, "initial", None, None, None, g, 0.0, 0, "none", None, ())
     default = BypassStudy(biped, ((one, one),))
-    assert default.smoothing == (5, 15)
+    assert default.smoothing == (5, 15) and default.settings.budget == 1460  # test-bypass's budget for run set 2
     assert default.searched.physics()["starts"] == 5 and default.measured.physics()["starts"] == 15
-    assert default.warning is None  # validated at 2,961 a path over 5 starts, profiled over 15
+    assert default.warning is None  # validated from 1,460 a path over 5 starts, profiled over 15
     told = BypassStudy(biped, ((one, one),), BypassSettings(starts=1, measure_starts=5))
     assert told.smoothing == (1, 5) and told.searched.physics()["starts"] == 1
     assert "found at best 1 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in told.warning

@@ -176,7 +176,7 @@ def test_settings_come_from_one_dataclass_and_dry_run_stops_after_the_plan(capsy
     assert settings_of(BypassSettings, args) == BypassSettings(budget=400, align=False, search="random", alpha=0.1)
     help_text = build_parser()._subparsers._group_actions[0].choices["bypass"].format_help()
     flat = " ".join(help_text.split())
-    assert "validated on the chaotic twin where the biped lives" in flat and "2,961 for follow" in flat
+    assert "on the chaotic twin where the biped lives for a simulation, on the smooth family for any other" in flat
     assert "3 body, 5 random, 3 follow" in flat
     out_dir, cache = tmp_path / "never", tmp_path / "c.db"
     code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--final-bests", "--dry-run", "--workers", "1",
