@@ -77,6 +77,12 @@ def run(args: argparse.Namespace) -> int:
 
     s = settings(args)
     check_cache(args.cache)
+    if args.null_journal is not None:
+        if not s.knockouts:
+            raise InputError("--null-journal keeps the knockouts' matched null: pass --knockouts with it")
+        from analyses.knockout.null_journal import NullJournal
+
+        NullJournal(args.null_journal)  # a file that is not a null journal is refused before any work
     pair = read_pair(args.study, args.against)
     out = Path(args.out) if args.out else pair.studies[0].path.parent
     check_output(out, directory=True)  # before the archives are read
@@ -87,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"landscape report-engines: plan: {line}", file=sys.stderr)
     if args.dry_run:
         return 0
-    result = study.run(where=where, cache=args.cache or ":memory:")
+    result = study.run(where=where, cache=args.cache or ":memory:", null_journal=args.null_journal)
     written = write_engines(result, out, command=command_line())
     for line in summary_lines(result):
         print(line)
@@ -128,6 +134,9 @@ def add_command(sub: Any) -> None:
                      "as today's biped a one-start search found no bypass, docs/bypass.md)")
     add_setting(p, "--bypass-measure-starts", EnginesSettings, type=count("starts", MAX_STARTS), metavar="K",
                 help="with --bypass-pairs, profile the paths found over K starts (default {default})")
+    p.add_argument("--null-journal", metavar="FILE", help="with --knockouts, append each run's matched null (both "
+                   "engines') to FILE as one JSON line once drawn, and read the runs it holds instead of drawing them: "
+                   "a report killed or moved to a fresh machine resumes losing at most the run in progress")
     add_cache_argument(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

@@ -12,11 +12,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 from analyses.bypass.run_set_plan import BypassTestPlan, BypassTestSettings, plan_bypass_test
 from analyses.bypass.run_set_test import RunSetVerdict, run_bypass_test
 from analyses.knockout.matched_null import NullSettings
+from analyses.knockout.null_journal import NullJournal
 from analyses.replication.collect import StudyRuns
 from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.scale import slip_walkers
@@ -47,12 +49,16 @@ def walker_counts(runs: StudyRuns, labels: Sequence[str]) -> dict[str, tuple[int
 
 
 def knockouts(runs: StudyRuns, labels: Sequence[str], null: NullSettings, cache: EvaluationCache,
-              where: Where | None) -> tuple[Knockouts, KnockoutNull]:
-    """Every improvement of the body sets knocked out, and its selection-matched null (the replication's code)."""
+              where: Where | None, journal: str | Path | None = None) -> tuple[Knockouts, KnockoutNull]:
+    """Every improvement of the body sets knocked out, and its selection-matched null (the replication's code).
+
+    With ``journal``, each run's null is read from that null journal or appended to it.
+    """
     mine = restrict(runs, [x for x in labels if has_body(runs, x)])
     with Evaluators(cache, where=where) as evaluator_for:
         knocked = knockout_runs(mine, evaluator_for)
-        return knocked, knockout_null(mine, knocked, evaluator_for, null)
+        return knocked, knockout_null(mine, knocked, evaluator_for, null,
+                                      NullJournal(journal) if journal is not None else None, progress=True)
 
 
 def bypass_plans(runs: tuple[StudyRuns, StudyRuns], labels: tuple[str, str], pairs: int, where: Where | None, *,

@@ -249,20 +249,25 @@ class EnginesStudy:
                                     " evaluations a path"))
         return tuple(out)
 
-    def run(self, *, where: Where | None = None, cache: str | EvaluationCache = MEMORY) -> EnginesResult:
-        """Measures what the settings ask for on both engines and reads each conclusion (writes only the cache)."""
+    def run(self, *, where: Where | None = None, cache: str | EvaluationCache = MEMORY,
+            null_journal: str | Path | None = None) -> EnginesResult:
+        """Measures what the settings ask for on both engines and reads each conclusion.
+
+        Writes only the cache, and the matched null's journal when given (each run's null read from it
+        or appended to it: :mod:`analyses.knockout.null_journal`; one file serves both engines).
+        """
         t0 = time.perf_counter()
         own = not isinstance(cache, EvaluationCache)
         shared = EvaluationCache(cache) if own else cache
         try:
-            sides, plans = self._measure(shared, where)
+            sides, plans = self._measure(shared, where, null_journal)
         finally:
             if own:
                 shared.close()
         return EnginesResult(self.settings, self.pair, sides, self._conclusions(sides), time.perf_counter() - t0,
                              plans)
 
-    def _measure(self, cache: EvaluationCache, where: Where | None
+    def _measure(self, cache: EvaluationCache, where: Where | None, null_journal: str | Path | None = None
                  ) -> tuple[tuple[EngineSide, EngineSide], tuple[dict[str, Any], ...]]:
         from analyses.engines.parts import describe_pairs
 
@@ -272,7 +277,8 @@ class EnginesStudy:
         for which, runs in enumerate(self.runs):
             labels = self.labels(which)
             side = EngineSide(self.pair.engines[which], runs, labels, walker_counts(runs, labels))
-            knocked, null = knockouts(runs, labels, s.null, cache, where) if s.knockouts else (None, None)
+            knocked, null = (knockouts(runs, labels, s.null, cache, where, null_journal) if s.knockouts else
+                             (None, None))
             chaos = study_chaos(runs.runs, s.chaos_settings, cache, where) if s.chaos else None
             bypass, why = None, side.bypass_why
             if s.bypass_pairs is not None:

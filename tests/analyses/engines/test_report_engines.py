@@ -76,6 +76,8 @@ def test_flags_of_a_part_not_asked_for_are_refused(tmp_path, capsys):
     for flag in ("--bypass-starts", "--bypass-measure-starts"):
         err = _refused(capsys, tmp_path, str(a), "--against", str(b), flag, "3")
         assert "pass --bypass-pairs N with it" in err
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b), "--null-journal", str(tmp_path / "j.jsonl"))
+    assert "pass --knockouts with it" in err
 
 
 @pytest.fixture
@@ -204,3 +206,18 @@ def test_a_rerun_with_the_cache_simulates_nothing_and_gives_the_same_report(stud
     first, second = ([s["chaos"]["simulated"] for s in x["sides"]] for x in summaries)
     assert min(first) > 0 and second == [0, 0]
     assert summaries[0]["conclusions"] == summaries[1]["conclusions"]
+
+
+
+def test_the_null_journal_is_handed_to_each_engines_matched_null(tmp_path, monkeypatch):
+    import analyses.engines.parts as parts
+    from analyses.knockout.null_journal import NullJournal
+
+    seen = []
+    monkeypatch.setattr(parts, "restrict", lambda runs, labels: runs)
+    monkeypatch.setattr(parts, "has_body", lambda runs, label: True)
+    monkeypatch.setattr(parts, "knockout_runs", lambda runs, evaluator_for: "knocked")
+    monkeypatch.setattr(parts, "knockout_null", lambda runs, knocked, ev, null, journal, progress: seen.append(journal))
+    for journal in (None, tmp_path / "null.jsonl"):
+        parts.knockouts("runs", ["2"], None, ":memory:", None, journal)
+    assert seen[0] is None and isinstance(seen[1], NullJournal) and seen[1].path == tmp_path / "null.jsonl"
