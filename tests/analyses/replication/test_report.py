@@ -301,7 +301,8 @@ def test_the_knockouts_and_the_null_show_their_progress_in_a_log(tmp_path, monke
 
     monkeypatch.setenv("LANDSCAPE_PROGRESS_SECONDS", "0")  # a line at every run, as a log gets one a minute
     study = _study(tmp_path, SYNTHETIC)
-    replicate(study, rescoring=False, knockouts=True, null=NullSettings(draws=5, max_tries=300, batch=25), progress=True)
+    replicate(study, rescoring=False, knockouts=True, null=NullSettings(draws=5, max_tries=300, batch=25),
+              progress=True)
     err = capsys.readouterr().err
     assert "knockouts: " in err and "matched null: " in err and "genomes asked" in err
     assert "matched null: done" in err and "knockouts: done" in err
