@@ -125,11 +125,12 @@ class Evaluator:
 
 
 class Evaluators:
-    """One :class:`Evaluator` a problem description, all through one cache, closed together.
+    """One :class:`Evaluator` a problem description, all on one cache argument, closed together.
 
     For a study over many stores of a few problems (the replication's runs, an engine's): each
-    problem's workers start once, however many runs share it. Use as a context manager, or call
-    :meth:`close`.
+    problem's workers start once, however many runs share it. Given an open
+    :class:`~evolve.cache.EvaluationCache`, they all share it; given a path, each opens it (the
+    entries are keyed by problem either way). Use as a context manager, or call :meth:`close`.
     """
 
     def __init__(self, cache: EvaluationCache | str | Path = MEMORY, *, where: Where | None = None) -> None:

@@ -30,7 +30,14 @@ from analyses.bypass.align import Alignment, align_hidden
 from analyses.bypass.detector import SEARCHES, Detection, check_quantile, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings
-from analyses.bypass.validated import VALIDATED_REPLICATES, advised_budget, budget_warning, landscape_for, smoothing_for
+from analyses.bypass.validated import (
+    VALIDATED_REPLICATES,
+    advised_budget,
+    budget_warning,
+    landscape_for,
+    own_starts,
+    smoothing_for,
+)
 from analyses.bypass.verdict import RULES, check_settings
 from analyses.walks.smoothing import smoothed
 from evolve.cache import EvaluationCache
@@ -193,10 +200,6 @@ class BypassResult:
                 "evaluations": self.evaluations, "minutes": self.minutes}
 
 
-def _own(problem: Problem) -> int:
-    return int(problem.physics().get("starts", 1)) if isinstance(problem, Simulated) else 1
-
-
 @dataclass(frozen=True)
 class BypassStudy:
     """One detection a pair, then the paired test over the pairs.
@@ -237,7 +240,7 @@ class BypassStudy:
     def searched(self) -> Problem:
         """The problem the paths are searched on."""
         k = self.smoothing[0]
-        return smoothed(self.problem, None if self.settings.starts is None and k == _own(self.problem) else k)
+        return smoothed(self.problem, None if self.settings.starts is None and k == own_starts(self.problem) else k)
 
     @cached_property
     def measured(self) -> Problem | None:

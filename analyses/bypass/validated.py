@@ -64,14 +64,20 @@ chaotic twin (18 of 20 from 1,460 a path, 20 of 20 at 2,961); searched on one st
 def smoothing_for(problem: Problem, starts: int | None, measure_starts: int | None) -> tuple[int, int | None]:
     """(starts searched on, starts profiled on or None: as searched): the ones given, else by problem.
 
-    A simulated problem that can be smoothed defaults to :data:`SIMULATED_SMOOTHING`; any other to
-    the starts it is scored on already (its physics' ``starts``, else one).
+    A simulated problem that can be smoothed defaults to :data:`SIMULATED_SMOOTHING` (searched over
+    as many starts as asked, it is profiled over 15 unless that is fewer); any other to the starts it
+    is scored on already (its physics' ``starts``, else one).
     """
     default = isinstance(problem, Simulated) and isinstance(problem, Smoothable)
-    own = int(problem.physics().get("starts", 1)) if isinstance(problem, Simulated) else 1
-    k = starts if starts is not None else SIMULATED_SMOOTHING[0] if default else own
-    m = measure_starts if measure_starts is not None else SIMULATED_SMOOTHING[1] if default else None
+    k = starts if starts is not None else SIMULATED_SMOOTHING[0] if default else own_starts(problem)
+    m = (measure_starts if measure_starts is not None else
+         SIMULATED_SMOOTHING[1] if default and k < SIMULATED_SMOOTHING[1] else None)
     return k, m
+
+
+def own_starts(problem: Problem) -> int:
+    """The starts a problem is scored on as it is: its physics' ``starts``, else one."""
+    return int(problem.physics().get("starts", 1)) if isinstance(problem, Simulated) else 1
 
 
 LANDSCAPES = ("smooth", "chaotic")

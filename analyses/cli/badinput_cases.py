@@ -75,7 +75,11 @@ def _study_cases() -> list[tuple[str, ...]]:
             ("report-replication", "studies/base.toml", "--starts", "0"),
             ("report-replication", "studies/base.toml", "--null-journal", "j.jsonl"),
             ("report-replication", "studies/base.toml", "--knockouts", "--null-draws", "5", "--null-journal", "adir"),
-            ("report-replication", "studies/base.toml", "--knockouts", "--null-draws", "5", "--null-journal", "afile")]
+            ("report-replication", "studies/base.toml", "--knockouts", "--null-draws", "5", "--null-journal", "afile"),
+            ("report-replication", "studies/base.toml", "--knockouts", "--null-draws", "5", "--null-journal",
+             "afile/j.jsonl"),
+            ("report-replication", "studies/base.toml", "--knockouts", "--null-draws", "5", "--null-journal",
+             f"{READ_ONLY_FOLDER}/j.jsonl")]
     return out
 
 

@@ -29,7 +29,9 @@ from evolve.cache import problem_key
 from landscape.problem import Problem
 
 VERSION = 1
-"""The journal's line format."""
+"""The journal's line format, and of the null it records: bump it whenever a run's null would be
+drawn differently for the same key (:func:`~analyses.knockout.matched_null.null_edits`, the kept
+children's parts), so that every older line is refused rather than served."""
 
 
 def null_key(problem: Problem, improvements: Sequence[Improvement], settings: NullSettings) -> str:

@@ -41,6 +41,11 @@ class LineJournal:
         self._whole: int | None = None  # the length of the file's whole lines, when a cut line follows them
         if self.path.is_dir():
             raise InputError(f"{self.path} is a folder: give {flag} a file (it is created on the first line)")
+        folder = self.path.parent
+        while not folder.exists():  # the first line creates the missing folders: the nearest that exists must take them
+            folder = folder.parent
+        if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
+            raise InputError(f"cannot write {self.path}: {folder} is not a writable folder; give {flag} a file in one")
         if self.path.exists():
             for n, line in enumerate(self._complete(), start=1):
                 try:

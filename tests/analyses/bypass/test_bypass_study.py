@@ -119,6 +119,9 @@ def test_a_simulation_is_searched_over_5_starts_and_profiled_over_15_unless_told
     assert default.smoothing == (5, 15) and default.settings.budget == 1460  # test-bypass's budget for run set 2
     assert default.searched.physics()["starts"] == 5 and default.measured.physics()["starts"] == 15
     assert default.warning is None  # validated from 1,460 a path over 5 starts, profiled over 15
+    assert BypassStudy(biped, ((one, one),), BypassSettings(starts=3)).smoothing == (3, 15)
+    # profiled over no fewer starts than searched
+    assert BypassStudy(biped, ((one, one),), BypassSettings(starts=20)).smoothing == (20, None)
     told = BypassStudy(biped, ((one, one),), BypassSettings(starts=1, measure_starts=5))
     assert told.smoothing == (1, 5) and told.searched.physics()["starts"] == 1
     assert "found at best 1 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in told.warning

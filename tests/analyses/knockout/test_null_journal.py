@@ -56,3 +56,10 @@ def test_a_line_cut_by_a_kill_is_dropped_and_a_foreign_file_refused(tmp_path):
     other.write_text('{"version": 1, "key": "k", "detection": {}, "aligned": true}\n')  # a test-bypass line
     with pytest.raises(InputError, match="is not a matched-null journal line"):
         NullJournal(other)
+
+
+def test_a_journal_that_could_not_be_written_is_refused_before_any_work(tmp_path):
+    (tmp_path / "afile").write_text("a file\n")
+    with pytest.raises(InputError, match="is not a writable folder"):
+        NullJournal(tmp_path / "afile" / "null.jsonl")  # its first line would fail hours in
+    assert not NullJournal(tmp_path / "new" / "deeper" / "null.jsonl").lines  # missing folders are made at the first
