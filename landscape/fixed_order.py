@@ -104,6 +104,16 @@ def dot(a: Sequence[float], b: Sequence[float]) -> float:
     return t
 
 
+def norm(x: np.ndarray) -> float:
+    """The Euclidean length of a 1-d float64 array, without BLAS.
+
+    ``np.linalg.norm`` of a vector is a BLAS dot, whose rounding differs between OpenBLAS kernels;
+    numpy's own pairwise sum does not.
+    """
+    v = np.asarray(x, dtype=np.float64).ravel()
+    return math.sqrt(float(np.add.reduce(v * v)))
+
+
 def numpy_sum(values: Sequence[float]) -> float:
     """``np.add.reduce`` of a contiguous 1-d float64 array, in numpy's order, in Python floats.
 

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from landscape.biped.controller import HIDDEN_PERMUTATIONS, WEIGHT_NAMES, permuted_weight_order
+from landscape.fixed_order import norm
 from landscape.genome import GenomeLayout
 
 
@@ -54,14 +55,14 @@ def align_hidden(layout: GenomeLayout, a: np.ndarray, b: np.ndarray) -> Alignmen
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     loci = network_loci(layout)
     ctrl = layout.control_loci
-    before = float(np.linalg.norm(a[ctrl] - b[ctrl]))
+    before = norm(a[ctrl] - b[ctrl])
     if loci is None:
         return Alignment(b, tuple(range(3)), False, before, before)
     best = None
     for perm in HIDDEN_PERMUTATIONS:
         moved = b.copy()
         moved[loci] = b[loci][permuted_weight_order(perm)]
-        d = float(np.linalg.norm(a[loci] - moved[loci]))
+        d = norm(a[loci] - moved[loci])
         if best is None or d < best[0]:
             best = (d, perm, moved)
     assert best is not None

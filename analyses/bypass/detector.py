@@ -59,6 +59,7 @@ from analyses.bypass.verdict import Verdict, check_settings, decide
 from evolve.evaluator import Evaluator
 from landscape.bypass_family import BypassVerdict
 from landscape.errors import InputError
+from landscape.fixed_order import norm
 
 SEARCHES = ("body", "random", "follow")
 
@@ -243,7 +244,7 @@ def detect(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, replicates: in
     s = settings or PathSettings()
     # the body search's paths are profiled as densely per gene unit as the straight segment (a march step
     # that moves the body far is one long segment, which a fixed count of points would sample coarsely)
-    spacing = float(np.linalg.norm(b - a)) / ((s.pivots + 1) * (2 * s.density + 2)) if search != "random" else None
+    spacing = norm(b - a) / ((s.pivots + 1) * (2 * s.density + 2)) if search != "random" else None
     m = _Measure(evaluator, measure, s.density, quantile, spacing)
     # the straight segment, profiled at the resolution every found path is profiled at; it is a
     # path of either space (its bodies lie on the line between A's and B's), so no search reports

@@ -45,6 +45,7 @@ import numpy as np
 
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError
+from landscape.fixed_order import norm
 from landscape.genome import GENE_HIGH, GENE_LOW
 
 
@@ -135,7 +136,7 @@ class _Search:
         morph[layout.morphology_loci] = True
         self.morph = morph
         self.a, self.b = a, b
-        self.length = float(np.linalg.norm(b - a))
+        self.length = norm(b - a)
         self.scale = float(np.max(np.abs(b - a)))
         gap = np.abs(b - a)[~morph]
         weights = gap + (gap.mean() if gap.any() else 1.0)
@@ -235,7 +236,7 @@ def points_on(p: np.ndarray, q: np.ndarray, density: int, spacing: float | None)
     """Points to sample strictly inside a segment: ``density``, or more to keep them ``spacing`` apart."""
     if spacing is None:
         return density
-    return max(density, int(np.ceil(float(np.linalg.norm(q - p)) / spacing)) - 1)
+    return max(density, int(np.ceil(norm(q - p) / spacing)) - 1)
 
 
 def remeasure(evaluator: Evaluator, path: Path, density: int, *, spacing: float | None = None) -> Path:

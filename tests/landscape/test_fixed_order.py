@@ -138,3 +138,15 @@ def test_segment_centres_use_the_fixed_order():
         parts = [p for p in body.parts() if p.segment == segment]
         want = weighted_sum([p.mass for p in parts], [p.centre for p in parts])
         assert com.tolist() == [v / mass for v in want]
+
+
+def test_norm_is_numpys_pairwise_sum_not_a_blas_dot():
+    import math
+
+    from landscape.fixed_order import norm, numpy_sum
+
+    rng = np.random.default_rng(5)
+    for n in (1, 3, 63, 68, 130):
+        x = rng.uniform(-1, 1, n)
+        assert norm(x) == math.sqrt(numpy_sum(x * x))  # the order numpy_sum reproduces, on every machine
+    assert norm(np.array([3.0, 4.0])) == 5.0

@@ -69,3 +69,39 @@ def test_the_synthetic_problems_do_not_depend_on_the_kernel():
     here = _synthetic_bits(base)
     for variant, extra in _VARIANTS.items():
         assert _synthetic_bits({**base, **extra}) == here, variant
+
+
+_DETECTION_CODE = """
+import json
+from analyses.bypass.detector import detect
+from analyses.bypass.path import PathSettings
+from evolve import Evaluator
+from landscape.synthetic import BypassShape, bypass_family_peaks, bypass_family_problem
+out = []
+for white, search in ((0.0, "follow"), (0.5, "follow"), (0.0, "random")):
+    p = bypass_family_problem(60, 3, kind="ridge", seed=2, shape=BypassShape(white=white))
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        d = detect(ev, a, b, replicates=1, settings=PathSettings(budget=500), search=search, seed=3)
+    out.append([d.verdict.value, *[x.hex() for x in (*d.frozen, *d.free)], d.evaluations])
+print(json.dumps(out))
+"""
+
+
+@pytest.mark.xfail(strict=True, reason="known (2026-12-24): on the white=0.5 twin the follow search evaluates 1,263 "
+                   "genomes under OPENBLAS_CORETYPE=Prescott or Sandybridge against 1,285, and dies under a forced "
+                   "SkylakeX: a BLAS call remains in its chaotic branch (the smooth follow and random searches agree)")
+def test_a_bypass_detection_does_not_depend_on_the_kernel():
+    # the search decides which genomes are evaluated: its lengths (spacing, segment points, alignment) are
+    # fixed-order sums, not BLAS dots, so every kernel evaluates the same genomes and reaches the same bits
+    base = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES")}
+
+    def bits(env):
+        done = subprocess.run([sys.executable, "-c", _DETECTION_CODE], cwd=_ROOT, env=env, capture_output=True,
+                              text=True, timeout=900)
+        assert done.returncode == 0, done.stderr[-2000:]
+        return json.loads(done.stdout)
+
+    here = bits(base)
+    for variant, extra in _VARIANTS.items():
+        assert bits({**base, **extra}) == here, variant
