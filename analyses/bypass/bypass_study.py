@@ -32,7 +32,7 @@ from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings
 from analyses.bypass.validated import (
     VALIDATED_REPLICATES,
-    advised_budget,
+    advised_for,
     budget_warning,
     landscape_for,
     own_starts,
@@ -225,9 +225,7 @@ class BypassStudy:
             raise InputError(f"{searched.name} has no morphological locus: there is no body to free")
         s = self.settings
         if s.budget is None:  # the advised budget for this problem, body and smoothing (test-bypass's too)
-            k, m = self.smoothing
-            budget = advised_budget(s.search, int(self.problem.layout.morphology_loci.size),
-                                    landscape=landscape_for(self.problem), starts=k, measure_starts=m)
+            budget = advised_for(self.problem, s.search, *self.smoothing)
             object.__setattr__(self, "settings", replace(s, budget=budget or PathSettings.budget))
             self.settings.path.check_budget()
 

@@ -23,7 +23,7 @@ from analyses.bypass.run_set_pairs import PairChoice, RunSet, read_run_sets
 from analyses.bypass.validated import (
     FALSE_MAX,
     VALIDATED_REPLICATES,
-    advised_budget,
+    advised_for,
     budget_warning,
     detection_rate,
     landscape_for,
@@ -201,8 +201,7 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
         measured = smoothed(rs.problem, m) if m is not None else None
         loci = int(rs.problem.layout.morphology_loci.size)
         where_measured = landscape_for(rs.problem)
-        budget = (s.budget or advised_budget(s.search, loci, landscape=where_measured, starts=k, measure_starts=m)
-                  or FALLBACK_BUDGET)
+        budget = s.budget or advised_for(rs.problem, s.search, k, m) or FALLBACK_BUDGET
         PathSettings(budget=budget).check_budget()
         rate = s.detection or detection_rate(loci, budget, s.replicates, landscape=where_measured, search=s.search,
                                              starts=k, measure_starts=m)

@@ -204,6 +204,12 @@ def advised_budget(search: str, body_loci: int | None = None, *, landscape: str 
     return validated_budget(search, body_loci, landscape="smooth")
 
 
+def advised_for(problem: Problem, search: str, starts: int, measure_starts: int | None) -> int | None:
+    """:func:`advised_budget` for a problem: its body, the landscape that speaks for it, this smoothing."""
+    return advised_budget(search, int(problem.layout.morphology_loci.size), landscape=landscape_for(problem),
+                          starts=starts, measure_starts=measure_starts)
+
+
 def _smoothing(starts: int, measure_starts: int | None) -> str:
     searched = "one start" if starts == 1 else f"{starts} starts"
     measured = measure_starts or starts
