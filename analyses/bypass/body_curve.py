@@ -12,7 +12,8 @@ which is a search in the body's few dimensions at each point of the way:
    one locus at a time, so the ridges evolution can take open along few loci; in 8 body loci a
    space-filling sample alone almost never holds 7 loci near where they were), a scrambled Sobol
    sample of the body's box (``sobol`` points: a ridge can be anywhere in it, and a space-filling
-   sample finds a narrow one where one Gaussian would not), and CMA-ES (``cma``) from the best. If
+   sample finds a narrow one where one Gaussian would not), and CMA-ES
+   (:mod:`analyses.bypass.maximise`) from the best. If
    no body lifts the dip by more than the tolerance, the body cannot help here, and the frozen
    path is returned as it is (a frozen path is a free path).
 2. **March, from the dip to each end** (numerical continuation): step the share ``t`` towards
@@ -35,10 +36,10 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-import cma
 import numpy as np
 from scipy.stats import qmc
 
+from analyses.bypass.maximise import maximise
 from analyses.bypass.path import Path, points_on, segment_points
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError
@@ -89,40 +90,6 @@ class CurveSettings:
         if not (0 < self.seed_sigma <= 1 and 0 < self.local_step <= 2):
             raise InputError(f"CMA-ES steps {self.seed_sigma}, {self.local_step}: expected a share in (0, 1] and a "
                              "length in (0, 2]")
-
-
-def maximise(f: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, sigma: float, budget: int,
-             rng: np.random.Generator, *, popsize: int | None = None) -> tuple[float, np.ndarray, int]:
-    """CMA-ES on a box of genes from ``x0``: the highest value seen (``x0``'s included), where, and the evaluations.
-
-    Args:
-        f: Values of a batch of points (rows), evaluated in order.
-        x0: The start, inside [-1, 1].
-        sigma: The first step, in gene units.
-        budget: Evaluations at most (whole generations only).
-        rng: The source of CMA-ES's normal draws.
-        popsize: Candidates a generation (CMA-ES's default for the dimension if ``None``).
-    """
-    opts = {"seed": np.nan, "randn": lambda *shape: rng.standard_normal(shape), "verbose": -9,
-            "bounds": [GENE_LOW, GENE_HIGH], "tolx": 1e-4 * sigma, "tolfun": 0.0, "tolflatfitness": 10 ** 6}
-    if popsize is not None:
-        opts["popsize"] = popsize
-    x0 = np.asarray(x0, dtype=float)
-    n = x0.size
-    start = np.clip(np.concatenate([x0, [0.0]]) if n == 1 else x0, GENE_LOW + 1e-12, GENE_HIGH - 1e-12)
-    es = cma.CMAEvolutionStrategy(start, sigma, opts)  # cma needs 2 dimensions: one locus gets an idle second
-    where = np.clip(x0, GENE_LOW, GENE_HIGH)
-    best, used = float(f(where[None, :])[0]), 1  # the start is a candidate too
-    while used + es.popsize <= budget and not es.stop():
-        asked = es.ask()
-        xs = np.clip(np.array(asked)[:, :n], GENE_LOW, GENE_HIGH)  # inside already, to rounding
-        values = f(xs)
-        used += len(xs)
-        es.tell(asked, list(-values))
-        k = int(np.argmax(values))
-        if values[k] > best:
-            best, where = float(values[k]), xs[k].copy()
-    return best, where, used
 
 
 class _Curve:

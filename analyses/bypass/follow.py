@@ -34,7 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.stats import qmc
 
-from analyses.bypass.body_curve import _axis_sample, _Curve, maximise
+from analyses.bypass.body_curve import _axis_sample, _Curve
+from analyses.bypass.maximise import maximise
 from analyses.bypass.path import Path, points_on, segment_points
 from evolve.evaluator import Evaluator
 from landscape.errors import InputError

@@ -38,8 +38,10 @@ from evolve.cache import problem_key
 from landscape.bypass_family import BypassVerdict
 from landscape.problem import Problem
 
-VERSION = 1
-"""The journal's line format."""
+VERSION = 2
+"""The journal's line format, and of the detection it records: bumped whenever the same pair and
+settings would be searched differently (2: CMA-ES in fixed-order arithmetic,
+:mod:`analyses.bypass.maximise`), so that an older line is refused rather than served."""
 FIGURES = 2
 """Pairs a run set whose profile figure the test-bypass report draws (its first), whose paths a line keeps whole."""
 

@@ -88,9 +88,6 @@ print(json.dumps(out))
 """
 
 
-@pytest.mark.xfail(strict=True, reason="known (2026-12-24): on the white=0.5 twin the follow search evaluates 1,263 "
-                   "genomes under OPENBLAS_CORETYPE=Prescott or Sandybridge against 1,285, and dies under a forced "
-                   "SkylakeX: a BLAS call remains in its chaotic branch (the smooth follow and random searches agree)")
 def test_a_bypass_detection_does_not_depend_on_the_kernel():
     # the search decides which genomes are evaluated: its lengths (spacing, segment points, alignment) are
     # fixed-order sums, not BLAS dots, so every kernel evaluates the same genomes and reaches the same bits

@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from analyses.bypass.body_curve import CurveSettings, body_curve, maximise
+from analyses.bypass.body_curve import CurveSettings, body_curve
 from analyses.bypass.detector import barrier
+from analyses.bypass.maximise import maximise
 from analyses.bypass.path import Path, remeasure
 from evolve import Evaluator
 from landscape.errors import InputError

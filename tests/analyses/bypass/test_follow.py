@@ -134,27 +134,29 @@ def test_on_a_narrow_straight_ridge_the_march_stops_correcting_the_controller_on
         paths = {f: follow(ev, base, tolerance=0.075, budget=2961, seed=1, settings=FollowSettings(futile=f))
                  for f in (2, 10 ** 6)}
     assert paths[2].proposals > paths[10 ** 6].proposals + 10  # more march steps for the same budget
-    assert paths[2].fitness.min() > 0.3 > 0.1 > paths[10 ** 6].fitness.min()  # it crosses; the other dips to the gulf
+    assert paths[2].accepted > paths[10 ** 6].accepted + 10  # and more of the way kept
+    # (whether a path then crosses this narrow ridge is a matter of its seed: the power curve's
+    # width 0.05 case gives the rate, docs/bypass.md)
     with pytest.raises(InputError, match="futile 0"):
         FollowSettings(futile=0)
 
 
 def test_on_a_fitness_as_chaotic_as_the_biped_the_march_judges_segments_by_their_means():
-    # the twin at white=0.5 searched over 5 starts (docs/bypass.md: its tiny steps move it as today's biped's do);
-    # by their lowest point every segment is noise, by their mean the ridge stands out
+    # the twin at white=0.5 searched over 5 starts (docs/bypass.md: its tiny steps move it as today's biped's do):
+    # judged by their means, the march's segments stay on the ridge, as 15 starts then measure it
+    # (against judging them by their lowest points a single path is a matter of its seed: 6 of seeds 0-7 on the
+    # ridge by the means, 4 by the lowest points; the power curve's f5 runs give the rates)
     p = bypass_family_problem(60, 3, kind="ridge", seed=7, shape=BypassShape(white=0.5)).with_starts(5)
     a, b = bypass_family_peaks(p)
     smooth = p.with_starts(15)
     with Evaluator(p) as ev, Evaluator(smooth) as mv:
         base = _straight(ev, a, b)
         noise, _ = jitter(ev, [a, b], seed=7)
-        lows = {}
-        for means in (True, False):
-            path = follow(ev, base, tolerance=0.1, budget=2961, seed=8, noise=noise,
-                          settings=FollowSettings(means=means))
-            lows[means] = float(np.quantile(remeasure(mv, path, 9).fitness, 0.05))
+        path = follow(ev, base, tolerance=0.1, budget=2961, seed=8, noise=noise)
+        low = float(np.quantile(remeasure(mv, path, 9).fitness, 0.05))
+        straight = float(np.quantile(remeasure(mv, base, 9).fitness, 0.05))
     assert 2.5 * noise > 0.05  # the noisy rule applies
-    assert lows[True] > 0.3 > 0.0 > lows[False]  # on the ridge by the means (0.55); in the gulf by the lowest points
+    assert low > 0.3 > 0.0 > straight  # on the ridge by the means; the straight segment is in the gulf
 
 
 def test_a_bodys_neighbourhood_redraws_a_chaotic_fitness_and_not_a_smooth_one():

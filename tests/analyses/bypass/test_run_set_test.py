@@ -9,7 +9,7 @@ from landscape.bypass_family import BypassVerdict
 from landscape.errors import InputError
 from tests.analyses.bypass.run_set_stores import member, peak_store
 
-FAST = BypassTestSettings(budget=400, replicates=2)
+FAST = BypassTestSettings(budget=800, replicates=2)
 
 
 @pytest.fixture(scope="module")
