@@ -13,6 +13,7 @@ body without mass blocks, none with them). Holm's correction runs over the prima
 
 from __future__ import annotations
 
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -115,26 +116,35 @@ def knockout_null(runs: StudyRuns, knocked: Knockouts, evaluator_for: Callable[[
     sets, evaluations = [], 0
     labels = {s.label for s in knocked.sets}
     groups = {plan.label: _improvements(runs, knocked, plan.label) for plan in runs.study.sets if plan.label in labels}
-    bar = progress_bar(sum(map(len, groups.values())), "matched null", "run") if progress else None
+    held: dict[tuple[str, int], tuple[str, MatchedNull | None]] = {}  # each run's journal key and the null it holds
+    for label, grouped in groups.items():
+        for i, (problem, imps) in enumerate(grouped):
+            key = null_key(problem, imps, settings) if journal is not None else ""
+            held[label, i] = key, journal.get(key, settings) if journal is not None else None
+    drawn = sum(null is None for _, null in held.values())
+    if progress and journal is not None and drawn < len(held):
+        print(f"matched null: {len(held) - drawn} of {len(held)} runs read from {journal.path}", file=sys.stderr)
+    bar = progress_bar(drawn, "matched null", "run") if progress else None  # the runs to draw: a true rate and ETA
+    asked = 0  # genomes asked by the runs drawn here
     for plan in runs.study.sets:
         if plan.label not in groups:
             continue
         grouped = groups[plan.label]
         events: list[NullEvent] = []
         spent = 0
-        for problem, imps in grouped:
+        for i, (problem, imps) in enumerate(grouped):
             ev = evaluator_for(problem)
             met.setdefault(id(ev), (ev, ev.simulated))
-            key = null_key(problem, imps, settings) if journal is not None else ""
-            null = journal.get(key, settings) if journal is not None else None
+            key, null = held[plan.label, i]
             if null is None:
                 null = matched_null(imps, problem.layout, lambda gs, ev=ev: [x.fitness for x in ev.evaluate(gs)],
                                     settings)
                 if journal is not None:
                     journal.add(key, imps[0].run, null)
-            if bar is not None:
-                bar.set_postfix_str(f"set {plan.label}, {evaluations + spent + null.evaluations:,} genomes asked")
-                bar.update(1)
+                asked += null.evaluations
+                if bar is not None:
+                    bar.set_postfix_str(f"set {plan.label}, {asked:,} genomes asked")
+                    bar.update(1)
             events += null.events
             spent += null.evaluations
         evaluations += spent

@@ -330,3 +330,24 @@ def test_each_variable_sets_most_fig5_like_improvement_is_drawn_with_its_paths(t
     rule = saved["scale"]["walker_rule"]
     assert [w["label"] for w in rule] == ["1", "2", "1t"]
     assert [w["stored"] for w in rule] == [sum(r.walker for r in result.runs.of(x)) for x in ("1", "2", "1t")]
+
+
+def test_a_resumed_null_counts_only_the_runs_it_draws(tmp_path, monkeypatch, capsys):
+    # the rate and ETA are of the runs drawn: runs read from the journal would make them look fast
+    from analyses.knockout.matched_null import NullSettings
+    from analyses.knockout.null_journal import NullJournal
+
+    monkeypatch.setenv("LANDSCAPE_PROGRESS_SECONDS", "0")
+    study = _study(tmp_path, SYNTHETIC)
+    settings = NullSettings(draws=5, max_tries=300, batch=25)
+    journal = tmp_path / "null.jsonl"
+    replicate(study, rescoring=False, knockouts=True, null=settings, null_journal=journal)
+    lines = journal.read_text().splitlines()
+    runs = len(lines)
+    journal.write_text(lines[0] + "\n")  # one run held, the others to draw
+    capsys.readouterr()
+    replicate(study, rescoring=False, knockouts=True, null=settings, null_journal=journal, progress=True)
+    err = capsys.readouterr().err
+    assert f"matched null: 1 of {runs} runs read from {journal}" in err
+    assert f"matched null: {runs - 1}/{runs - 1} runs" in err and f"/{runs} runs" not in err
+    assert len(NullJournal(journal).lines) == runs
