@@ -199,3 +199,38 @@ def test_on_a_chaotic_fitness_the_follow_search_starts_from_the_straight_segment
     assert len(bases) == 2 and bases[0].space == "straight"  # chaotic: the straight segment
     assert np.allclose(bases[0].pivots[1:-1], straight[1:-1])
     assert bases[1].space == "straight"  # smooth: the frozen path only where it beats the segment, not here
+
+
+def test_on_a_chaotic_fitness_a_march_step_keeps_cma_es_body_only_if_its_neighbourhood_beats_the_prediction(
+        monkeypatch):
+    # the march's CMA-ES runs are made to return the luckiest of 24 draws around one body far off the ridge, as a
+    # run that found only noise would: judged by its neighbourhood (the steady rule, on with the means rule) it
+    # mostly loses to the prediction (3 of 12 pivots keep it); believed, it is kept at nearly every step (18 of 19)
+    import analyses.bypass.follow as fl
+
+    true_maximise = fl.maximise
+    lucky = np.array([-0.99, 0.99])
+
+    def march_returns_luck(f, x0, sigma, budget, rng, *, popsize=None):
+        if popsize != 6:  # the dip's runs are CMA-ES's own
+            return true_maximise(f, x0, sigma, budget, rng, popsize=popsize)
+        near = np.clip(lucky + rng.normal(0.0, 1e-4, (24, lucky.size)), -1.0, 1.0)
+        values = f(near)
+        k = int(np.argmax(values))
+        return float(values[k]), near[k].copy(), len(near)
+
+    monkeypatch.setattr(fl, "maximise", march_returns_luck)
+    p = bypass_family_problem(16, 2, kind="ridge", seed=0,
+                              shape=BypassShape(peak_width=0.3, white=0.5)).with_starts(5)
+    a, b = bypass_family_peaks(p)
+    share = {}
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        noise, _ = jitter(ev, [a, b], seed=0)
+        for means in (True, False):
+            path = fl.follow(ev, base, tolerance=0.07, budget=3000, seed=0, noise=noise,
+                             settings=FollowSettings(means=means))
+            bodies = path.pivots[1:-1, p.layout.morphology_loci]
+            share[means] = (int(np.sum(np.all(np.abs(bodies - lucky) < 1e-3, axis=1))), len(bodies))
+    (kept, pivots), (believed, steps) = share[True], share[False]
+    assert kept <= pivots / 2 and believed >= 0.8 * steps
