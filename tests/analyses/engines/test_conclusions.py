@@ -5,7 +5,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pytest
 
-from analyses.engines.conclusions import h1_reading, knockout_reading
+from analyses.engines.conclusions import chaos_reading, h1_reading, knockout_reading
 from analyses.knockout.matched_null import MatchedNull, NullEvent, NullSettings
 from analyses.knockout.run_level import run_level_test
 from analyses.replication.selected_null import TESTS, KnockoutNull, SetNull
@@ -79,3 +79,31 @@ def test_h1_is_the_one_sided_mann_whitney_with_the_detectable_a12_at_the_planned
     assert h1_reading("pybullet", low, ("2", "1")).holds is False
     assert h1_reading("x", FakeRuns({"2": [1.0], "1": [1.0, 2.0]}, {"2": 2, "1": 2}), ("2", "1")).why
     assert h1_reading("x", high, None).why == "the studies do not share run sets 1 and 2"
+
+
+def _chaos(raw: list[float], smooth: list[float]):
+    from analyses.engines.chaos import BestChaos, ChaosSettings, StudyChaos
+    from analyses.stats import compare_pairs
+
+    bests = tuple(BestChaos("2", i, (r, s), (r, s)) for i, (r, s) in enumerate(zip(raw, smooth, strict=True)))
+    test = compare_pairs(raw, smooth, names=("single start", "5 starts"), alternative="greater", seed=0)
+    return StudyChaos(ChaosSettings(), bests, test, evaluations=0)
+
+
+def test_smoothing_tempers_the_chaos_only_when_the_single_start_spreads_are_higher_at_the_reports_alpha():
+    runs = FakeRuns({"2": [0.0] * 8}, {"2": 8})
+    raw = [2.0 + 0.1 * i for i in range(8)]
+    tempered = _chaos(raw, [r / 4 for r in raw])  # every best's spread 4 times smaller smoothed
+    r = chaos_reading("x", runs, ("2",), tempered)
+    assert r.holds and r.estimate > 0.9 and "detectable" not in r.note and "8 final bests" in r.note
+    p = tempered.test.p  # 8 pairs all one way: the exact one-sided p, 1/256
+    strict = chaos_reading("x", runs, ("2",), tempered, alpha=p / 2)
+    assert not strict.holds and "detectable |r_rb|" in strict.note and "alpha" in strict.note
+    untempered = _chaos(raw, [r + 0.05 * (-1) ** i for i, r in enumerate(raw)])  # smoothing changes nothing
+    r = chaos_reading("x", runs, ("2",), untempered)
+    assert not r.holds and "detectable |r_rb|" in r.note
+    assert chaos_reading("x", runs, ("2",), None).why == "not asked for (--chaos)"
+    from dataclasses import replace
+
+    one = replace(_chaos(raw[:2], raw[:2]), bests=tempered.bests[:1], test=None)
+    assert "fewer than 2 final bests" in chaos_reading("x", runs, ("2",), one).why
