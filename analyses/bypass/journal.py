@@ -114,9 +114,9 @@ class Journal(LineJournal):
         InputError: When the file holds a line that is not a journal line of this version.
     """
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, *, flag: str = "--journal") -> None:
         super().__init__(path, version=VERSION, what="a test-bypass journal", fields={"detection", "aligned"},
-                         flag="--journal")
+                         flag=flag)
         self.restored = 0
 
     def holds(self, key: str, *, figure: bool = False) -> bool:

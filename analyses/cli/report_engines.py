@@ -83,6 +83,13 @@ def run(args: argparse.Namespace) -> int:
         from analyses.knockout.null_journal import NullJournal
 
         NullJournal(args.null_journal)  # a file that is not a null journal is refused before any work
+    if args.bypass_journal is not None:
+        if s.bypass_pairs is None:
+            raise InputError("--bypass-journal keeps the bypass verdicts' pairs: pass --bypass-pairs N with it")
+        from analyses.bypass.journal import Journal
+
+        check_output(args.bypass_journal, directory=False, flag="--bypass-journal")
+        Journal(args.bypass_journal, flag="--bypass-journal")  # not a bypass journal: refused before any work
     pair = read_pair(args.study, args.against)
     out = Path(args.out) if args.out else pair.studies[0].path.parent
     check_output(out, directory=True)  # before the archives are read
@@ -93,7 +100,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"landscape report-engines: plan: {line}", file=sys.stderr)
     if args.dry_run:
         return 0
-    result = study.run(where=where, cache=args.cache or ":memory:", null_journal=args.null_journal)
+    result = study.run(where=where, cache=args.cache or ":memory:", null_journal=args.null_journal,
+                       bypass_journal=args.bypass_journal)
     written = write_engines(result, out, command=command_line())
     for line in summary_lines(result):
         print(line)
@@ -137,6 +145,9 @@ def add_command(sub: Any) -> None:
     p.add_argument("--null-journal", metavar="FILE", help="with --knockouts, append each run's matched null (both "
                    "engines') to FILE as one JSON line once drawn, and read the runs it holds instead of drawing them: "
                    "a report killed or moved to a fresh machine resumes losing at most the run in progress")
+    p.add_argument("--bypass-journal", metavar="FILE", help="with --bypass-pairs, append each finished pair (both "
+                   "engines') to FILE as one JSON line, and read the pairs it holds instead of searching them "
+                   "(test-bypass's --journal)")
     add_cache_argument(p)
     add_executor_arguments(p)
     p.set_defaults(func=run)

@@ -15,6 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from analyses.bypass.journal import Journal
 from analyses.bypass.run_set_plan import BypassTestPlan, BypassTestSettings, plan_bypass_test
 from analyses.bypass.run_set_test import RunSetVerdict, run_bypass_test
 from analyses.knockout.matched_null import NullSettings
@@ -94,9 +95,10 @@ def bypass_evaluations(plan: BypassTestPlan) -> int:
     return sum(len(p.pairs) * sum(p.per_pair) for p in plan.run_sets)
 
 
-def bypass_verdict(plan: BypassTestPlan, cache: EvaluationCache, where: Where | None) -> RunSetVerdict:
-    """The run set's verdict on the plan's pairs (``test-bypass``'s own)."""
-    (verdict,) = run_bypass_test(plan, where=where, cache=cache).verdicts
+def bypass_verdict(plan: BypassTestPlan, cache: EvaluationCache, where: Where | None,
+                   journal: Journal | None = None) -> RunSetVerdict:
+    """The run set's verdict on the plan's pairs (``test-bypass``'s own; each pair read from ``journal`` or added)."""
+    (verdict,) = run_bypass_test(plan, where=where, cache=cache, journal=journal).verdicts
     return verdict
 
 

@@ -250,27 +250,31 @@ class EnginesStudy:
         return tuple(out)
 
     def run(self, *, where: Where | None = None, cache: str | EvaluationCache = MEMORY,
-            null_journal: str | Path | None = None) -> EnginesResult:
+            null_journal: str | Path | None = None, bypass_journal: str | Path | None = None) -> EnginesResult:
         """Measures what the settings ask for on both engines and reads each conclusion.
 
-        Writes only the cache, and the matched null's journal when given (each run's null read from it
-        or appended to it: :mod:`analyses.knockout.null_journal`; one file serves both engines).
+        Writes only the cache, and the journals when given: the matched null's (each run's null read
+        from it or appended to it: :mod:`analyses.knockout.null_journal`) and the bypass pairs'
+        (:mod:`analyses.bypass.journal`, ``test-bypass``'s); one file of each serves both engines.
         """
         t0 = time.perf_counter()
         own = not isinstance(cache, EvaluationCache)
         shared = EvaluationCache(cache) if own else cache
         try:
-            sides, plans = self._measure(shared, where, null_journal)
+            sides, plans = self._measure(shared, where, null_journal, bypass_journal)
         finally:
             if own:
                 shared.close()
         return EnginesResult(self.settings, self.pair, sides, self._conclusions(sides), time.perf_counter() - t0,
                              plans)
 
-    def _measure(self, cache: EvaluationCache, where: Where | None, null_journal: str | Path | None = None
+    def _measure(self, cache: EvaluationCache, where: Where | None, null_journal: str | Path | None = None,
+                 bypass_journal: str | Path | None = None
                  ) -> tuple[tuple[EngineSide, EngineSide], tuple[dict[str, Any], ...]]:
+        from analyses.bypass.journal import Journal
         from analyses.engines.parts import describe_pairs
 
+        journal = Journal(bypass_journal, flag="--bypass-journal") if bypass_journal is not None else None
         s = self.settings
         byp = self._bypass_plans(where)
         sides = []
@@ -282,7 +286,7 @@ class EnginesStudy:
             chaos = study_chaos(runs.runs, s.chaos_settings, cache, where) if s.chaos else None
             bypass, why = None, side.bypass_why
             if s.bypass_pairs is not None:
-                bypass = None if byp is None else bypass_verdict(byp[which], cache, where)
+                bypass = None if byp is None else bypass_verdict(byp[which], cache, where, journal)
                 why = "" if bypass is not None else "no body-editing improvement to pair on one engine"
             sides.append(EngineSide(side.engine, runs, labels, side.walkers, knocked, null, chaos, bypass, why))
         return (sides[0], sides[1]), tuple(describe_pairs(p) for p in byp or ())

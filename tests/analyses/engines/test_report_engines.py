@@ -78,6 +78,20 @@ def test_flags_of_a_part_not_asked_for_are_refused(tmp_path, capsys):
         assert "pass --bypass-pairs N with it" in err
     err = _refused(capsys, tmp_path, str(a), "--against", str(b), "--null-journal", str(tmp_path / "j.jsonl"))
     assert "pass --knockouts with it" in err
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b), "--bypass-journal", str(tmp_path / "j.jsonl"))
+    assert "pass --bypass-pairs N with it" in err
+
+
+def test_a_bypass_journal_that_is_not_one_or_a_folder_is_refused(tmp_path, capsys):
+    a, b = _file(tmp_path / "a", "pybullet"), _file(tmp_path / "b", "pybullet", "21-22", "31-32")
+    other = tmp_path / "null.jsonl"
+    other.write_text(json.dumps({"version": 1, "key": "k", "run": "r", "events": [], "evaluations": 0}) + "\n")
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b), "--bypass-pairs", "2", "--bypass-journal",
+                   str(other))
+    assert "not a test-bypass journal line" in err and "give another --bypass-journal" in err
+    err = _refused(capsys, tmp_path, str(a), "--against", str(b), "--bypass-pairs", "2", "--bypass-journal",
+                   str(tmp_path))
+    assert "--bypass-journal" in err
 
 
 @pytest.fixture
@@ -207,6 +221,22 @@ def test_a_rerun_with_the_cache_simulates_nothing_and_gives_the_same_report(stud
     assert min(first) > 0 and second == [0, 0]
     assert summaries[0]["conclusions"] == summaries[1]["conclusions"]
 
+
+
+def test_the_bypass_journal_is_handed_to_each_engines_bypass_test(tmp_path, monkeypatch):
+    import analyses.engines.parts as parts
+    from analyses.bypass.journal import Journal
+
+    seen = []
+
+    class Done:
+        verdicts = ("verdict",)
+
+    monkeypatch.setattr(parts, "run_bypass_test", lambda plan, where, cache, journal: seen.append(journal) or Done)
+    journal = Journal(tmp_path / "bypass.jsonl")
+    assert parts.bypass_verdict("plan", ":memory:", None, journal) == "verdict"
+    assert parts.bypass_verdict("plan", ":memory:", None) == "verdict"
+    assert seen == [journal, None]
 
 
 def test_the_null_journal_is_handed_to_each_engines_matched_null(tmp_path, monkeypatch):
