@@ -35,6 +35,7 @@ import numpy as np
 from scipy.stats import qmc
 
 from analyses.bypass.body_curve import _axis_sample, _Curve
+from analyses.bypass.body_line import along_line
 from analyses.bypass.maximise import maximise
 from analyses.bypass.path import Path, points_on, segment_points
 from evolve.evaluator import Evaluator
@@ -68,6 +69,13 @@ class FollowSettings:
             on the twin as chaotic as today's biped, one point cannot tell the ridge from the gulf).
         recheck: Under the means rule, the dip's best bodies whose neighbourhoods are measured.
         copies: Bodies 1e-4 from each of them that are evaluated (:func:`_steady`).
+        along: Under the means rule, with ``along_loci`` body loci or more, the bodies a march step tries
+            on the line from the end's body to the dip's, instead of CMA-ES over every body locus
+            (:mod:`analyses.bypass.body_line`; 0: CMA-ES at every size).
+        along_step: Their spacing, as a share of that line.
+        along_loci: The body size from which the line replaces CMA-ES: on the chaotic twin CMA-ES
+            held the tube in 3 loci (20 of 20, the line 15) and lost it in 8 (1 of 20, the line 17);
+            sizes between were not measured, and take the line.
         graze: The share of the tolerance a body must lift the dip by for the controller to be
             corrected there (the tail of a ridge the controller misses by a few widths); after the
             corrections it must lift it by the whole tolerance to be followed.
@@ -90,6 +98,9 @@ class FollowSettings:
     means: bool = True
     recheck: int = 8
     copies: int = 4
+    along: int = 8
+    along_step: float = 0.05
+    along_loci: int = 4
     graze: float = 0.1
     step: float = 0.05
     step_max: float = 0.1
@@ -106,6 +117,9 @@ class FollowSettings:
             raise InputError("0 < step_min <= step <= step_max <= 1, and local_budget and density at least 1")
         if min(self.probe, self.line, self.local_step) <= 0 or self.corrections < 0 or self.axis < 0:
             raise InputError("probe, line and local_step must be positive; axis and corrections 0 or more")
+        if self.along < 0 or not 0 < self.along_step <= 1 or self.along_loci < 1:
+            raise InputError(f"along {self.along}, along_step {self.along_step}, along_loci {self.along_loci}: "
+                             "expected 0 or more bodies a step, spaced by a share in (0, 1], from 1 body locus or more")
 
 
 class _Follow(_Curve):
@@ -276,7 +290,9 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
     here = c.point(t, body, offset)
     sigma = s.local_step / np.sqrt(c.morph.size)
     local = s.local_budget * c.morph.size
-    cost = local + s.density
+    on_line = noise > 0 and s.along > 0 and c.morph.size >= s.along_loci  # the end-dip line, by neighbourhood means
+    dip_body, end_body = np.array(body, dtype=float), np.array(end_genome[c.morph], dtype=float)
+    cost = (s.along * (s.copies + 1) if on_line else local) + s.density
     gradient = c.ctrl.size + 8
     allowed = int(s.correction_share * c.left() / gradient)  # corrections this half may pay for
     futile = 0  # corrections in a row that did not save their step
@@ -293,8 +309,12 @@ def _march(c: _Follow, rng: np.random.Generator, t: float, body: np.ndarray, off
             o_guess = offset if previous is None else offset + (offset - previous[2]) * share
             o_new = o_guess
             guess = np.clip(guess, GENE_LOW, GENE_HIGH)
-            f_new, b_new, _ = maximise(lambda xs, tn=t_new, o=o_guess: c.fit([c.point(tn, x, o) for x in xs]),
-                                       guess, sigma, local, rng, popsize=6)
+            bodies = c.bodies_at(t_new, o_guess)
+            if on_line:
+                f_new, b_new, _ = along_line(bodies, guess, dip_body, end_body, points=s.along, step=s.along_step,
+                                             copies=s.copies, rng=rng)
+            else:
+                f_new, b_new, _ = maximise(bodies, guess, sigma, local, rng, popsize=6)
             if noise > 0:  # CMA-ES's best is the highest of many draws of the noise: kept if its neighbourhood beats
                 (f_guess,) = c.fit([c.point(t_new, guess, o_guess)])  # the prediction's
                 if _steady(c, t_new, guess, float(f_guess), s.copies, rng, o_guess) >= _steady(

@@ -234,3 +234,23 @@ def test_on_a_chaotic_fitness_a_march_step_keeps_cma_es_body_only_if_its_neighbo
             share[means] = (int(np.sum(np.all(np.abs(bodies - lucky) < 1e-3, axis=1))), len(bodies))
     (kept, pivots), (believed, steps) = share[True], share[False]
     assert kept <= pivots / 2 and believed >= 0.8 * steps
+
+
+def test_in_eight_body_loci_on_a_chaotic_fitness_the_march_holds_the_crest_along_the_end_dip_line():
+    # CMA-ES over 8 body loci drives the 7 the ridge does not use off the tube under the chaos (the crest's height
+    # decayed 1.23, 1.24, 0.95, 0.33, 0.11 in this seed); along the line from the end's body to the dip's the body
+    # is one share, judged by neighbourhood means (on seeds 0-5: 5 of 6 paths on the ridge, none with CMA-ES)
+    p = bypass_family_problem(60, 8, kind="ridge", seed=1, shape=BypassShape(white=0.5)).with_starts(5)
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev, Evaluator(p.with_starts(15)) as mv:
+        base = _straight(ev, a, b)
+        noise, _ = jitter(ev, [a, b], seed=1)
+        lows = {}
+        for along in (8, 0):
+            path = follow(ev, base, tolerance=0.1, budget=2961, seed=2, noise=noise,
+                          settings=FollowSettings(along=along))
+            lows[along] = float(np.quantile(remeasure(mv, path, 9).fitness, 0.05))
+        straight = float(np.quantile(remeasure(mv, base, 9).fitness, 0.05))
+    assert lows[8] > 0.5 > 0.0 > max(lows[0], straight)
+    with pytest.raises(InputError, match="along_loci"):
+        FollowSettings(along_loci=0)
