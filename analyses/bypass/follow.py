@@ -17,6 +17,12 @@ is the same continuation, a predictor-corrector march from the dip to each end, 
    to a third of the budget (issue 20's stopped at 128 points), so a body ridge along a random
    direction of a few loci is found where it can be found at all.
 
+3. **On a chaotic fitness** (the means rule) a march step is judged by its segment's mean, CMA-ES's
+   body is kept only if its neighbourhood beats the prediction's, and with 4 body loci or more the
+   step's body is searched along the line from the end's body to the dip's instead
+   (:mod:`analyses.bypass.body_line`): in 8 loci CMA-ES's luckiest draws walk the loci the ridge
+   does not use off its tube.
+
 A step that still falls below the floor is retried at half its length; at ``step_min`` it is kept,
 dip and all, so the path always joins A and B and its profile is an honest bound. The guard
 against a controller path that needs no body is in the detector
