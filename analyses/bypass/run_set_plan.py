@@ -49,6 +49,8 @@ class BypassTestSettings:
         finals: Most pairs of final bests of different runs a run set.
         budget: Evaluations a path search (None: the advised budget for each run set's body and smoothing,
             :func:`~analyses.bypass.validated.advised_budget`).
+        budgets: Evaluations a path search by run set (its key: a biped run set's number), over ``budget``
+            (a run set's body decides what it needs: 3 loci and 8 were validated at different budgets).
         replicates: Path searches a space and pair (None: the power curve's for the search,
             :data:`analyses.bypass.validated.VALIDATED_REPLICATES`, at which its validated budgets hold).
         search: The detector's free search (``body``, ``follow``, ``random``).
@@ -68,6 +70,7 @@ class BypassTestSettings:
     improvements: int = 10
     finals: int = 5
     budget: int | None = None
+    budgets: tuple[tuple[int | str, int], ...] = ()
     replicates: int | None = None
     search: str = "follow"
     starts: int | None = None
@@ -94,6 +97,9 @@ class BypassTestSettings:
                              "of each, and at least one pair a run set")
         if self.budget is not None and self.budget < 1:
             raise InputError(f"--budget {self.budget}: expected at least 1 evaluation a path")
+        for key, n in self.budgets:
+            if n < 1:
+                raise InputError(f"--budget {key}={n}: expected at least 1 evaluation a path")
         if self.search not in SEARCHES:
             raise InputError(f"--search {self.search!r}: expected one of {', '.join(SEARCHES)}")
         if self.replicates is None:
@@ -192,7 +198,12 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
     s, where = settings, where or Where()
     plans = []
     counted = 0
-    for rs in read_run_sets(stores, run_sets):
+    sets = read_run_sets(stores, run_sets)
+    unknown = [key for key, _ in s.budgets if key not in {rs.key for rs in sets}]
+    if unknown:
+        raise InputError(f"--budget {unknown[0]}=...: the stores hold no run set {unknown[0]} (they hold "
+                         f"{', '.join(str(rs.key) for rs in sets)}); give a budget of a run set they hold")
+    for rs in sets:
         if rs.problem.layout.morphology_loci.size == 0:
             raise InputError(f"{rs.name} ({rs.problem.name}) has no morphological locus: a fixed body has no bypass "
                              "to test; give the stores of a run set with a body (the biped's 2 or 4)")
@@ -201,7 +212,7 @@ def plan_bypass_test(stores: Sequence[str], settings: BypassTestSettings, *, run
         measured = smoothed(rs.problem, m) if m is not None else None
         loci = int(rs.problem.layout.morphology_loci.size)
         where_measured = landscape_for(rs.problem)
-        budget = s.budget or advised_for(rs.problem, s.search, k, m) or FALLBACK_BUDGET
+        budget = dict(s.budgets).get(rs.key) or s.budget or advised_for(rs.problem, s.search, k, m) or FALLBACK_BUDGET
         PathSettings(budget=budget).check_budget()
         rate = s.detection or detection_rate(loci, budget, s.replicates, landscape=where_measured, search=s.search,
                                              starts=k, measure_starts=m)

@@ -44,9 +44,32 @@ def _share(value: str) -> float:
     return x
 
 
+_MOST_BUDGET = 10_000_000
+
+
+def _budget(value: str) -> int | tuple[tuple[int, int], ...]:
+    """``EVALS`` for every run set, or ``SET=EVALS,...`` by run set (a biped run set's number)."""
+    if "=" not in value:
+        return count("evaluations a path", _MOST_BUDGET)(value)
+    out = []
+    for part in value.split(","):
+        key, _, n = part.partition("=")
+        try:
+            pair = int(key), int(n)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{part!r}: expected SET=EVALS, a run set's number and whole "
+                                             "evaluations a path, as 2=1460,4=2961") from None
+        if not 1 <= pair[1] <= _MOST_BUDGET or pair[0] in dict(out):
+            raise argparse.ArgumentTypeError(f"{part!r}: expected 1 to {_MOST_BUDGET:,} evaluations a path, each run "
+                                             "set once")
+        out.append(pair)
+    return tuple(out)
+
+
 def settings_of(args: argparse.Namespace) -> BypassTestSettings:
     """The flags as the study's settings (checked there, once)."""
-    return BypassTestSettings(improvements=args.improvements, finals=args.final_pairs, budget=args.budget,
+    budget, budgets = (None, args.budget) if isinstance(args.budget, tuple) else (args.budget, ())
+    return BypassTestSettings(improvements=args.improvements, finals=args.final_pairs, budget=budget, budgets=budgets,
                               replicates=args.replicates, search=args.search, starts=args.starts,
                               measure_starts=args.measure_starts, quantile=args.quantile, confidence=args.confidence,
                               alpha=args.alpha, false_rate=args.false_rate, detection=args.detection,
@@ -117,9 +140,10 @@ def add_command(sub: Any) -> None:
                    help=f"most body-editing improvements a run set, run by run in turns (default {d.improvements})")
     p.add_argument("--final-pairs", type=count("pairs of final bests", 100_000, minimum=0), default=d.finals,
                    help=f"most pairs of final bests of different runs a run set (default {d.finals})")
-    p.add_argument("--budget", type=count("evaluations a path", 10_000_000), metavar="EVALS",
-                   help="evaluations a path search (default: the budget the power curve validated for each run set's "
-                   "body and smoothing, else the one it measured best at; docs/bypass.md)")
+    p.add_argument("--budget", type=_budget, metavar="EVALS",
+                   help="evaluations a path search, or SET=EVALS,... a run set (default: the budget the power curve "
+                   "validated for each run set's body and smoothing, else the one it measured best at; "
+                   "docs/bypass.md)")
     p.add_argument("--replicates", type=count("replicates", 1_000),
                    help="path searches a space and pair (default: the power curve's for the search, "
                         + ", ".join(f"{n} {k}" for k, n in VALIDATED_REPLICATES.items()) + ")")

@@ -145,3 +145,21 @@ def test_a_biped_is_searched_over_5_starts_and_profiled_over_15_by_default_and_w
     synthetic = plan_bypass_test([str(peak_store(tmp_path, "ridge"))], FAST, timed=False)
     assert (synthetic.run_sets[0].starts, synthetic.run_sets[0].measure_starts) == (1, None)
     assert not any("searched on one start" in w for w in synthetic.advice.warnings)  # a synthetic landscape is not
+
+
+def test_each_run_set_may_have_its_own_budget(tmp_path):
+    # 3 body loci and 8 were validated at different budgets: a test of sets 2 and 4 gives each its own
+    from analyses.cli.main import main
+
+    stores = []
+    for run_set in (2, 4):
+        db = tmp_path / f"set{run_set}.db"
+        assert main(["evolve", "--run-set", str(run_set), "--runs", "2", "--population", "6", "--generations", "1",
+                     "--steps", "60", "--db", str(db)]) == 0
+        stores.append(str(db))
+    plan = plan_bypass_test(stores, BypassTestSettings(budget=700, budgets=((4, 2961),)), timed=False)
+    assert {p.run_set.key: p.budget for p in plan.run_sets} == {2: 700, 4: 2961}
+    with pytest.raises(InputError, match="no run set 3"):
+        plan_bypass_test(stores, BypassTestSettings(budgets=((3, 2961),)), timed=False)
+    with pytest.raises(InputError, match="--budget 4=0"):
+        BypassTestSettings(budgets=((4, 0),))

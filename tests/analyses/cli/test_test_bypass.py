@@ -49,11 +49,13 @@ def test_bad_input_is_one_line_and_writes_nothing(capsys, ridge, tmp_path):
     capsys.readouterr()
     cases = [([str(ridge), str(other)], "two problems"), ([str(flat)], "no morphological locus"),
              ([str(plain), "--starts", "3"], "has no starts"), ([str(ridge), "--detection", "5/4"], "--detection"),
-             ([str(ridge), "--quantile", "0.6"], "quantile"), ([str(ridge), "--run-sets", "2"], "--run-sets 2: no")]
+             ([str(ridge), "--quantile", "0.6"], "quantile"), ([str(ridge), "--run-sets", "2"], "--run-sets 2: no"),
+             ([str(ridge), "--budget", "2=500"], "no run set 2")]
     for argv, fragment in cases:
         code, _, err = run(capsys, "test-bypass", *argv, "--out", str(out))
         assert code == 2 and one_line_error(err) and fragment in err and not out.exists(), (argv, err)
-    for flag, k in (("--starts", "0"), ("--starts", "1001"), ("--measure-starts", "0"), ("--measure-starts", "2000")):
+    for flag, k in (("--starts", "0"), ("--starts", "1001"), ("--measure-starts", "0"), ("--measure-starts", "2000"),
+                    ("--budget", "2=x"), ("--budget", "2=100,2=200"), ("--budget", "4=0")):
         with pytest.raises(SystemExit) as stop:
             main(["test-bypass", str(ridge), flag, k, "--out", str(out)])
         err = capsys.readouterr().err
