@@ -76,8 +76,9 @@ def plan(s: Settings, study: StudyFile) -> list[str]:
         from analyses.knockout.null_journal import NullJournal
 
         held = len(NullJournal(s.null_journal).lines)
-        lines.append(f"matched null journal {s.null_journal}: {held} runs' null held (each read, not drawn, when "
-                     "its run and settings are unchanged)")
+        lines.append(f"matched null journal {s.null_journal}: {held} lines, each a run's null; a line is read, not "
+                     "drawn, when its run's knockouts and the null's settings match its key (known only once the "
+                     "knockouts are run), so the null's count above is what a fresh report draws at most")
     return lines
 
 

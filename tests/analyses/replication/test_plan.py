@@ -63,3 +63,15 @@ def test_dry_run_prints_the_plan_writes_nothing_and_refuses_check_beside_it(stud
     assert main(["report-replication", str(study.path), "--dry-run", "--check"]) == 2
     err = capsys.readouterr().err
     assert "--dry-run and --check each only read" in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_dry_run_counts_the_null_journals_lines_and_says_when_they_are_read(study, capsys, tmp_path):
+    null = NullSettings(draws=4, max_tries=60, batch=10)
+    journal = tmp_path / "null.jsonl"
+    replicate(study, rescoring=False, knockouts=True, null=null, null_journal=journal)
+    lines = len(journal.read_text().splitlines())
+    assert main(["report-replication", str(study.path), "--dry-run", "--knockouts", "--null-draws", "4",
+                 "--null-journal", str(journal)]) == 0
+    err = capsys.readouterr().err
+    assert f"matched null journal {journal}: {lines} lines, each a run's null" in err
+    assert "known only once the knockouts are run" in err
