@@ -129,7 +129,7 @@ def test_a_biped_is_searched_over_5_starts_and_profiled_over_15_by_default_and_w
         return plan_bypass_test([str(db)], BypassTestSettings(replicates=3, **more), timed=False)
 
     (default,) = plan().run_sets
-    assert (default.starts, default.measure_starts) == (5, 15) and default.rate == (18, 20) and default.budget == 1460
+    assert (default.starts, default.measure_starts) == (5, 15) and default.rate == (19, 20) and default.budget == 5960
     assert default.searched.physics()["starts"] == 5 and default.measured.physics()["starts"] == 15
     (one,) = plan(starts=1).run_sets
     assert (one.starts, one.measure_starts, one.rate) == (1, 15, None) and one.searched.physics()["starts"] == 1
