@@ -100,7 +100,9 @@ SMOOTH_MEASURED = {
 """Right over tried on the smooth family's bypass member, by search, body loci and budget a path (at
 the search's replicates, 20 seeds), as docs/bypass.md measured them in 63 and 68 dimensions (with 8
 body loci, ``--family n_morphology=8``): a body of 3 loci is found by the body curve from 790 a
-path, one of 8 (run set 4's) only from 3,290; the follow search at 2,961 found 20 of 20."""
+path, one of 8 (run set 4's) only from 3,290; the follow search at 2,961 found 20 of 20. Measured with
+``cma``'s main class, before eabc858 made CMA-ES fixed-order: not yet measured again (the ``g2-defaults``,
+``g2-smooth-new`` and ``g2-smooth-new-body8`` runs of ``reports/README.md`` will)."""
 
 
 def landscape_for(problem: Problem) -> str:
