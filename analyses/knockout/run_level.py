@@ -5,8 +5,9 @@ For a measure (the Moebius body part, the paper's measure, or the control part) 
 the mean of its kept random children's; each run's events are averaged, real and null apart; and
 the runs' pairs go to a two-sided Wilcoxon signed-rank test (:func:`analyses.stats.compare_pairs`),
 whose rank-biserial r_rb is the effect. The test is repeated with each single draw in place of the
-mean (draw k of every event), and the spread of r_rb and p over those draws is reported: a result
-that hangs on one null draw shows it. Each event's percentile among its own kept children
+mean (draw k of every event, cycling through the children of an event that kept fewer than k + 1),
+and the spread of r_rb and p over those draws is reported: a result that hangs on one null draw
+shows it. Each event's percentile among its own kept children
 (0.5: no different from them) is given as a description.
 """
 
@@ -41,8 +42,8 @@ class RunLevelTest:
             (ties count half): 0.5 when the real edits are like the selected random ones.
         test: Run means of the real measure against run means of the null's (two-sided Wilcoxon),
             ``None`` with fewer than 2 runs.
-        draw_r_rb: r_rb of the same test with draw k alone of every event, for each k that every
-            event kept.
+        draw_r_rb: r_rb of the same test with draw k alone of every event (cycling through an event's
+            kept children), for k up to the most children an event kept.
         draw_p: Their p.
     """
 
@@ -71,15 +72,17 @@ def run_means(events: Sequence[NullEvent], measure: str, kind: str, draw: int | 
               ) -> tuple[list[str], np.ndarray, np.ndarray]:
     """(runs, each run's mean real measure, each run's mean null measure) over its events of ``kind``.
 
-    With ``draw``, the null of each event is its ``draw``-th kept child alone (events that kept fewer are left out).
+    With ``draw``, the null of each event is one kept child alone: its ``draw``-th, cycling through what it
+    kept (an event that kept 3 gives its 1st, 2nd, 3rd, 1st, ...), so that every draw holds every event.
     """
-    chosen = [e for e in _pick(events, kind) if draw is None or e.kept > draw]
+    chosen = _pick(events, kind)
     runs = sorted({e.run for e in chosen})
     real, null = [], []
     for r in runs:
         mine = [e for e in chosen if e.run == r]
         real.append(np.mean([e.real[measure] for e in mine]))
-        null.append(np.mean([np.mean(e.null[measure]) if draw is None else e.null[measure][draw] for e in mine]))
+        null.append(np.mean([np.mean(e.null[measure]) if draw is None else e.null[measure][draw % e.kept]
+                             for e in mine]))
     return runs, np.array(real, dtype=float), np.array(null, dtype=float)
 
 
@@ -100,7 +103,7 @@ def run_level_test(events: Sequence[NullEvent], measure: str, kind: str, *, name
     if len(runs) >= 2:
         test = compare_pairs(real, null, names=("real", "selected random"), alternative="two-sided", seed=seed,
                              label=label)
-        for k in range(min(e.kept for e in chosen)):
+        for k in range(max(e.kept for e in chosen)):  # as many single draws as the most any event kept
             _, r_k, n_k = run_means(events, measure, kind, draw=k)
             t = compare_pairs(r_k, n_k, alternative="two-sided", seed=seed)
             spread_r.append(t.r_rb.estimate)
