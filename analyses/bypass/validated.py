@@ -30,7 +30,8 @@ right in at least 90 % of seeds, with at most 5 % false bypasses, at that budget
 (at its detector's replicates), on the smooth family: 790 a path is the body curve's share of 5,000
 evaluations a detection (:func:`analyses.bypass.power.path_budget`); ``None``: at no budget measured
 (the random search, up to 20,000); 2,961 is the follow search's share of 20,000, where it was right
-in 20 of 20 with no false bypass in 60 (``reports/bypass-widened/f2-defaults``)."""
+in 20 of 20 with no false bypass in 60 (``reports/bypass-widened/g2-defaults``; the body curve, 18 of 20
+at 790 in ``g2-smooth-new``)."""
 
 CHAOTIC_FAMILY = {"white": 0.5}
 """The chaotic twin the advisor reads: the family with white noise of half f(A) a step, whose
@@ -93,16 +94,16 @@ on a landscape as smooth as it (the commands read it for a problem that is not a
 :func:`landscape_for`)."""
 
 SMOOTH_MEASURED = {
-    "body": {3: {290: (0, 20), 790: (20, 20), 1623: (20, 20), 3290: (20, 20)},
-             8: {790: (1, 20), 1623: (0, 20), 3290: (20, 20)}},
+    "body": {3: {290: (2, 20), 790: (18, 20), 1623: (20, 20), 3290: (20, 20)},
+             8: {790: (1, 20), 1623: (0, 20), 3290: (14, 20)}},
     "follow": {3: {2961: (20, 20)}},
 }
 """Right over tried on the smooth family's bypass member, by search, body loci and budget a path (at
-the search's replicates, 20 seeds), as docs/bypass.md measured them in 63 and 68 dimensions (with 8
-body loci, ``--family n_morphology=8``): a body of 3 loci is found by the body curve from 790 a
-path, one of 8 (run set 4's) only from 3,290; the follow search at 2,961 found 20 of 20. Measured with
-``cma``'s main class, before eabc858 made CMA-ES fixed-order: not yet measured again (the ``g2-defaults``,
-``g2-smooth-new`` and ``g2-smooth-new-body8`` runs of ``reports/README.md`` will)."""
+the search's replicates, 20 seeds), in 63 and 68 dimensions (with 8 body loci, ``--family
+n_morphology=8``), with the body's CMA-ES in fixed-order arithmetic (a6cb873;
+``reports/bypass-widened/g2-smooth-new``, ``g2-smooth-new-body8``, ``g2-defaults``): a body of 3 loci
+is found by the body curve from 790 a path; one of 8 (run set 4's) at no budget measured (14 of 20 at
+3,290, where ``cma``'s main class had found 20 of 20); the follow search at 2,961 found 20 of 20."""
 
 
 def landscape_for(problem: Problem) -> str:
@@ -192,21 +193,28 @@ def advised_budget(search: str, body_loci: int | None = None, *, landscape: str 
 
     Where no budget met the targets on the chaotic twin, the smallest at which the search had its
     highest measured rate there with at most 5 % false bypasses (more budget bought nothing); where
-    the twin measured nothing for this body and smoothing, the smooth family's validated budget. On
-    the smooth family (``landscape="smooth"``), its validated budget.
+    the twin measured nothing for this body and smoothing, the smooth family's advice. On
+    the smooth family (``landscape="smooth"``), its validated budget, else its best measured one
+    for this body by the same rule (8 body loci: 3,290, 14 of 20).
     """
     valid = validated_budget(search, body_loci, landscape=landscape, starts=starts, measure_starts=measure_starts)
-    if landscape == "smooth":
-        return valid
     if valid is not None:
         return valid
+    if landscape == "smooth":
+        smooth = SMOOTH_MEASURED.get(search, {}).get(body_loci) if body_loci is not None else None
+        return _best_clean({b: (r, (0, r[1])) for b, r in smooth.items()}) if smooth else None
     loci = body_loci if body_loci in _measured_bodies(search) else CHAOTIC_LOCI
-    clean = {b: right for b, (right, false) in _chaotic(search, loci, starts, measure_starts).items()
-             if false[0] <= FALSE_MAX * false[1] and right[0] > 0}
-    if clean:
-        best = max(r[0] / r[1] for r in clean.values())
-        return min(b for b, r in clean.items() if r[0] / r[1] == best)
-    return validated_budget(search, body_loci, landscape="smooth")
+    best = _best_clean(_chaotic(search, loci, starts, measure_starts))
+    return best if best is not None else advised_budget(search, body_loci, landscape="smooth")
+
+
+def _best_clean(measured: Measured) -> int | None:
+    """The smallest budget at the highest rate right among those with at most 5 % false bypasses and any right."""
+    clean = {b: right for b, (right, false) in measured.items() if false[0] <= FALSE_MAX * false[1] and right[0] > 0}
+    if not clean:
+        return None
+    best = max(r[0] / r[1] for r in clean.values())
+    return min(b for b, r in clean.items() if r[0] / r[1] == best)
 
 
 def advised_for(problem: Problem, search: str, starts: int, measure_starts: int | None) -> int | None:
@@ -266,6 +274,12 @@ def budget_warning(budget: int, replicates: int, search: str, body_loci: int | N
         return (f"warning: the {search} search{body} found at best {right} of {tried} bypasses{where} ({b} "
                 f"evaluations a path x {VALIDATED_REPLICATES[search]}), short of the 90 % a validated budget needs "
                 "(docs/bypass.md): a real bypass may be missed")
+    smooth = SMOOTH_MEASURED.get(search, {}).get(body_loci) if body_loci is not None else None
+    if valid is None and smooth:
+        b, (right, tried) = _best({k: (r, (0, 0)) for k, r in smooth.items()})
+        return (f"warning: the {search} search{body} found at best {right} of {tried} bypasses on the smooth family "
+                f"({b} evaluations a path x {VALIDATED_REPLICATES[search]}), short of the 90 % a validated budget "
+                "needs (docs/bypass.md): a real bypass may be missed")
     if valid is None:
         return (f"warning: the {search} search was right in under 90 % of seeds, or gave over 5 % false bypasses, or "
                 "was not measured, at every budget of the power curve (docs/bypass.md): a real bypass may well be "
