@@ -44,13 +44,13 @@ Measured = dict[int, tuple[tuple[int, int], tuple[int, int]]]
 CHAOTIC_MEASURED: dict[tuple[str, int, int, int], Measured] = {
     ("follow", 3, 1, 5): {2961: ((1, 20), (0, 20))},
     ("follow", 3, 5, 15): {1460: ((18, 20), (0, 20)), 2961: ((17, 20), (0, 20)), 5960: ((19, 20), (0, 20))},
-    ("follow", 8, 5, 15): {1460: ((17, 20), (0, 20)), 2961: ((17, 20), (0, 20))},
+    ("follow", 8, 5, 15): {1460: ((17, 20), (0, 20)), 2961: ((17, 20), (0, 20)), 5960: ((17, 20), (0, 20))},
 }
 """The chaotic twin's measurements (:data:`CHAOTIC_FAMILY`, 20 seeds), by (search, body loci, starts searched
 on, starts profiled on): what was right and falsely a bypass at each budget a path, at the search's
 replicates. The follow search of a6cb873 (CMA-ES in fixed-order arithmetic; with 4 body loci or more,
 the march's body along the end-dip line): ``reports/bypass-widened/g1-chaotic05-s5m15`` (eabc858, the
-same bits at 3 loci), ``g2-chaotic05-s5m15-body8``, ``g2-chaotic05-s1m5``. Nothing else was measured
+same bits at 3 loci), ``g2-chaotic05-s5m15-body8`` (and ``-40k``, 5,960 a path), ``g2-chaotic05-s1m5``. Nothing else was measured
 on this twin with this search (the body curve and the random search, on its predecessor only); where
 the biped lives, these decide."""
 
@@ -61,7 +61,7 @@ SIMULATED_SMOOTHING = (5, 15)
 """Starts searched on and starts profiled on by default for a simulated problem (``test-bypass``,
 ``bypass``, ``report-engines``): the smoothing at which the follow search was measured best on the
 chaotic twin (3 body loci: 18, 17 and 19 of 20 at 1,460, 2,961 and 5,960 a path; 8: 17 of 20 at
-1,460 and 2,961); searched on one start, 1 of 20."""
+each of them); searched on one start, 1 of 20."""
 
 
 
