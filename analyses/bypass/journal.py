@@ -38,10 +38,11 @@ from evolve.cache import problem_key
 from landscape.bypass_family import BypassVerdict
 from landscape.problem import Problem
 
-VERSION = 2
+VERSION = 3
 """The journal's line format, and of the detection it records: bumped whenever the same pair and
 settings would be searched differently (2: CMA-ES in fixed-order arithmetic,
-:mod:`analyses.bypass.maximise`), so that an older line is refused rather than served."""
+:mod:`analyses.bypass.maximise`; 3: its step size by the main class's rule), so that an older line
+is refused rather than served."""
 FIGURES = 2
 """Pairs a run set whose profile figure the test-bypass report draws (its first), whose paths a line keeps whole."""
 

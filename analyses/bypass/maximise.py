@@ -11,6 +11,13 @@ normal draws from the caller's generator, it is the same bits on every kernel. I
 Python's ``sum``, which Python 3.12 made compensated; :data:`purecma.sum` is pinned here to the left
 fold of 3.11, so that the bits do not change with the interpreter either.
 
+Its step size follows ``cma``'s main class rather than the reference's simplifications: the step
+is adapted by the length of the evolution path (``purecma`` uses its squared length, the main
+class's ``CSA_squared``), and the path's time constant, the step's damping and the rank-mu rate
+are the main class's. An ablation on the widened family measured what this buys (``docs/bypass.md``,
+"What in the fixed-order CMA-ES costs the power"): 19 of 20 on 8 body loci and 16 of 20 on a bend
+of 3 widths, where the reference gave 14 and 12 and the main class 20 and 16.
+
 Bounds: CMA-ES searches the unbounded space, and a candidate is evaluated at its reflection into
 the box (folded back at each face, as a mirror would). Like ``cma``'s own ``BoundTransform``
 (which smooths the fold near a face), this keeps a body off the faces unless the fitness pulls it
@@ -19,6 +26,7 @@ there; clipping put the body of a narrow ridge on a face where the search then s
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable
 
 import numpy as np
@@ -36,6 +44,26 @@ def _left_fold(values: Iterable[float], start: float = 0) -> float:
 
 
 purecma.sum = _left_fold  # its module global shadows the builtin; see the module's docstring
+
+
+class _CMAES(purecma.CMAES):
+    """``purecma``'s CMA-ES with the step-size rule and constants of ``cma``'s main class (same bits everywhere)."""
+
+    def __init__(self, xstart: list[float], sigma: float, **kwargs: object) -> None:
+        super().__init__(xstart, sigma, **kwargs)
+        p = self.params
+        n, mueff = p.dimension, p.mueff
+        p.cs = min(0.5, (mueff + 2) / (n + mueff + 3))
+        p.damps = 1 + 2 * max(0.0, ((mueff - 1) / (n + 1)) ** 0.5 - 1) + p.cs
+        p.cmu = min(1 - p.c1, 2 * (0.25 + mueff + 1 / mueff - 2) / ((n + 2) ** 2 + mueff))
+
+    def tell(self, arx: list[list[float]], fitvals: list[float]) -> None:
+        """The reference's update, then the step adapted by the path's length instead of its square."""
+        sigma = self.sigma
+        super().tell(arx, fitvals)
+        p = self.params
+        length = math.sqrt(_left_fold(x * x for x in self.ps))
+        self.sigma = sigma * math.exp(min(1.0, p.cs / p.damps * (length / p.chiN - 1)))
 
 
 def reflect(x: np.ndarray) -> np.ndarray:
@@ -61,7 +89,7 @@ def maximise(f: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, sigma: float
         popsize: Candidates a generation (CMA-ES's default for the dimension if ``None``).
     """
     x0 = np.clip(np.asarray(x0, dtype=float), GENE_LOW, GENE_HIGH)
-    es = purecma.CMAES([float(v) for v in x0], float(sigma),
+    es = _CMAES([float(v) for v in x0], float(sigma),
                        popsize=popsize or purecma.CMAESParameters.default_popsize, maxfevals=max(int(budget), 1),
                        randn=lambda _mean, _sd: float(rng.standard_normal()))
     where = x0.copy()

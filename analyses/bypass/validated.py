@@ -50,7 +50,9 @@ CHAOTIC_MEASURED: dict[tuple[str, int, int, int], Measured] = {
 on, starts profiled on): what was right and falsely a bypass at each budget a path, at the search's
 replicates. The follow search of a6cb873 (CMA-ES in fixed-order arithmetic; with 4 body loci or more,
 the march's body along the end-dip line): ``reports/bypass-widened/g1-chaotic05-s5m15`` (eabc858, the
-same bits at 3 loci), ``g2-chaotic05-s5m15-body8`` (and ``-40k``, 5,960 a path), ``g2-chaotic05-s1m5``. Nothing else was measured
+same bits at 3 loci), ``g2-chaotic05-s5m15-body8`` (and ``-40k``, 5,960 a path), ``g2-chaotic05-s1m5``.
+The body's CMA-ES has since taken the main class's step-size rule (:mod:`analyses.bypass.maximise`):
+these are being measured again (the ``h`` runs of ``reports/README.md``). Nothing else was measured
 on this twin with this search (the body curve and the random search, on its predecessor only); where
 the biped lives, these decide."""
 
@@ -103,7 +105,8 @@ the search's replicates, 20 seeds), in 63 and 68 dimensions (with 8 body loci, `
 n_morphology=8``), with the body's CMA-ES in fixed-order arithmetic (a6cb873;
 ``reports/bypass-widened/g2-smooth-new``, ``g2-smooth-new-body8``, ``g2-defaults``): a body of 3 loci
 is found by the body curve from 790 a path; one of 8 (run set 4's) at no budget measured (14 of 20 at
-3,290, where ``cma``'s main class had found 20 of 20); the follow search at 2,961 found 20 of 20."""
+3,290, where ``cma``'s main class had found 20 of 20); the follow search at 2,961 found 20 of 20.
+Of the reference's step-size rule, since replaced (:mod:`analyses.bypass.maximise`): being measured again."""
 
 
 def landscape_for(problem: Problem) -> str:
