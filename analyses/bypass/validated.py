@@ -42,19 +42,19 @@ Measured = dict[int, tuple[tuple[int, int], tuple[int, int]]]
 """By budget a path: (right, tried) on the bypass member and (``bypass`` verdicts, tried) on the split twin."""
 
 CHAOTIC_MEASURED: dict[tuple[str, int, int, int], Measured] = {
-    ("follow", 3, 1, 5): {2961: ((1, 20), (0, 20))},
-    ("follow", 3, 5, 15): {1460: ((18, 20), (0, 20)), 2961: ((17, 20), (0, 20)), 5960: ((19, 20), (0, 20))},
+    ("follow", 3, 1, 5): {2961: ((3, 20), (0, 20))},
+    ("follow", 3, 5, 15): {1460: ((18, 20), (0, 20)), 2961: ((18, 20), (0, 20)), 5960: ((16, 20), (0, 20))},
     ("follow", 8, 5, 15): {1460: ((17, 20), (0, 20)), 2961: ((17, 20), (0, 20)), 5960: ((17, 20), (0, 20))},
 }
 """The chaotic twin's measurements (:data:`CHAOTIC_FAMILY`, 20 seeds), by (search, body loci, starts searched
 on, starts profiled on): what was right and falsely a bypass at each budget a path, at the search's
-replicates. The follow search of a6cb873 (CMA-ES in fixed-order arithmetic; with 4 body loci or more,
-the march's body along the end-dip line): ``reports/bypass-widened/g1-chaotic05-s5m15`` (eabc858, the
-same bits at 3 loci), ``g2-chaotic05-s5m15-body8`` (and ``-40k``, 5,960 a path), ``g2-chaotic05-s1m5``.
-The body's CMA-ES has since taken the main class's step-size rule (:mod:`analyses.bypass.maximise`):
-these are being measured again (the ``h`` runs of ``reports/README.md``). Nothing else was measured
-on this twin with this search (the body curve and the random search, on its predecessor only); where
+replicates. The follow search of 8237a65 (CMA-ES in fixed-order arithmetic with the main class's
+step-size rule; with 4 body loci or more, the march's body along the end-dip line):
+``reports/bypass-widened/h-chaotic05-s5m15``, ``h-chaotic05-s5m15-body8``, ``h-chaotic05-s1m5`` (their
+control and no-ridge twins: 0 of 40 false at 20,000 a detection each). Nothing else was measured on
+this twin with this search (the body curve and the random search, on its predecessor only); where
 the biped lives, these decide."""
+
 
 CHAOTIC_LOCI = 3
 """The body the chaotic twin was measured with first (the family's default)."""
@@ -62,8 +62,8 @@ CHAOTIC_LOCI = 3
 SIMULATED_SMOOTHING = (5, 15)
 """Starts searched on and starts profiled on by default for a simulated problem (``test-bypass``,
 ``bypass``, ``report-engines``): the smoothing at which the follow search was measured best on the
-chaotic twin (3 body loci: 18, 17 and 19 of 20 at 1,460, 2,961 and 5,960 a path; 8: 17 of 20 at
-each of them); searched on one start, 1 of 20."""
+chaotic twin (3 body loci: 18, 18 and 16 of 20 at 1,460, 2,961 and 5,960 a path; 8: 17 of 20 at
+each); searched on one start, 3 of 20."""
 
 
 

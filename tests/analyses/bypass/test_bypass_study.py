@@ -32,10 +32,11 @@ def test_each_default_lives_once():
     from analyses.bypass.run_set_plan import FALLBACK_BUDGET
 
     # by default the follow search at its advised budget, filled in by the study for the problem, body and
-    # smoothing: on a simulation over 5 starts the matched twin's validated 5,960 (test-bypass's too); on a problem
-    # that is not a simulation the smooth family's: 2,961 for follow, 790 for the body search, none for random
-    assert validated_budget("follow", starts=5, measure_starts=15) == 5960 and validated_budget("follow") is None
-    assert advised_budget("follow", starts=5, measure_starts=15) == 5960
+    # smoothing: on a simulation over 5 starts the matched twin's advised 1,460 (none validated there; test-bypass's
+    # too); on a problem that is not a simulation the smooth family's: 2,961 for follow, 790 for the body search,
+    # none for random
+    assert validated_budget("follow", starts=5, measure_starts=15) is None and validated_budget("follow") is None
+    assert advised_budget("follow", starts=5, measure_starts=15) == 1460
     assert (BypassSettings().search, BypassSettings().budget) == ("follow", None)
     ridge = _member("ridge")
     pair = _pair(ridge)
@@ -116,15 +117,15 @@ def test_a_simulation_is_searched_over_5_starts_and_profiled_over_15_unless_told
     g = biped.layout.random(np.random.default_rng(0))
     one = Individual(1, 0, 0, "initial", None, None, None, g, 0.0, 0, "none", None, ())
     default = BypassStudy(biped, ((one, one),))
-    assert default.smoothing == (5, 15) and default.settings.budget == 5960  # test-bypass's budget for run set 2
+    assert default.smoothing == (5, 15) and default.settings.budget == 1460  # test-bypass's budget for run set 2
     assert default.searched.physics()["starts"] == 5 and default.measured.physics()["starts"] == 15
-    assert default.warning is None  # validated from 1,460 a path over 5 starts, profiled over 15
+    assert "found at best 18 of 20" in default.warning  # no budget validated over 5 starts, profiled over 15
     assert BypassStudy(biped, ((one, one),), BypassSettings(starts=3)).smoothing == (3, 15)
     # profiled over no fewer starts than searched
     assert BypassStudy(biped, ((one, one),), BypassSettings(starts=20)).smoothing == (20, None)
     told = BypassStudy(biped, ((one, one),), BypassSettings(starts=1, measure_starts=5))
     assert told.smoothing == (1, 5) and told.searched.physics()["starts"] == 1
-    assert "found at best 1 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in told.warning
+    assert "found at best 3 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in told.warning
     ridge = _member("ridge")  # not a simulation: its own landscape, the smooth family's word on the budget
     a, b = _pair(ridge)
     own = BypassStudy(ridge, ((a, b),))

@@ -134,7 +134,8 @@ def test_curves_run_in_pieces_are_pooled_by_family_each_trial_once():
         pool_curves([{"family": {}, "trials": []}])
 
 
-def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements_at_their_smoothing():
+def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements_at_their_smoothing(monkeypatch):
+    from analyses.bypass import validated
     from analyses.bypass.validated import (
         CHAOTIC_FAMILY,
         CHAOTIC_MEASURED,
@@ -146,30 +147,36 @@ def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements_at_their_smo
 
     # the twin as chaotic as today's biped; the follow search there, searched over 5 starts and profiled over 15
     assert CHAOTIC_FAMILY == {"white": 0.5} and SIMULATED_SMOOTHING == (5, 15)
-    assert CHAOTIC_MEASURED[("follow", 3, 5, 15)][2961] == ((17, 20), (0, 20))
+    assert CHAOTIC_MEASURED[("follow", 3, 5, 15)][2961] == ((18, 20), (0, 20))
     five = {"starts": 5, "measure_starts": 15}
-    assert detection_rate(3, 2961, search="follow", **five) == (17, 20)
-    assert detection_rate(3, 2000, search="follow", **five) == (18, 20)  # the largest budget measured below it
+    assert detection_rate(3, 5960, search="follow", **five) == (16, 20)
+    assert detection_rate(3, 5000, search="follow", **five) == (18, 20)  # the largest budget measured below it
     assert detection_rate(3, 1000, search="follow", **five) is None
     assert detection_rate(3, 2961, 5, search="follow", **five) is None  # another replicate count: not measured
     assert detection_rate(3, 2961, search="follow") is None  # one start, profiled on it: not measured
-    assert detection_rate(3, 2961, search="follow", starts=1, measure_starts=5) == (1, 20)
+    assert detection_rate(3, 2961, search="follow", starts=1, measure_starts=5) == (3, 20)
     assert detection_rate(8, 2961, search="follow", **five) == (17, 20)
     assert detection_rate(3, 2961, search="body", **five) is None  # the body curve: not measured on this twin
-    # 18, 17 and 19 of 20 at 1,460, 2,961 and 5,960 a path, no false bypass: 90 % at 5,960 and every larger budget
-    # measured, not at 2,961, so validated from 5,960 (a dip of one seed below 90 % is enough to move it)
+    # 18, 18 and 16 of 20 at 1,460, 2,961 and 5,960 a path: 90 % at the first two, not at the largest, so none is
+    # validated (a budget needs 90 % at itself and every larger one), and the smallest at the best rate is advised
+    assert validated_budget("follow", 3, **five) is None and advised_budget("follow", 3, **five) == 1460
+    assert validated_budget("follow", 2, **five) is None  # a body measured nowhere reads the 3-locus twin
+    assert "found at best 18 of 20" in budget_warning(1460, 3, "follow", 3, **five)
+    # the rule on a table of 18, 17 and 19: validated from the largest, a dip of one seed is enough to move it
+    monkeypatch.setitem(validated.CHAOTIC_MEASURED, ("follow", 3, 5, 15),
+                        {1460: ((18, 20), (0, 20)), 2961: ((17, 20), (0, 20)), 5960: ((19, 20), (0, 20))})
     assert validated_budget("follow", 3, **five) == advised_budget("follow", 3, **five) == 5960
-    assert validated_budget("follow", 2, **five) == 5960  # a body measured nowhere reads the 3-locus twin
     assert budget_warning(5960, 3, "follow", 3, **five) is None
     assert "below the 5960 x 3 the power curve validated on the chaotic twin searched on 5 starts, profiled over 15" \
         in budget_warning(1460, 3, "follow", 3, **five)
-    # 8 loci: 17 of 20 at both budgets, short of 90 %: none validated, the smallest at the best rate advised
+    monkeypatch.undo()
+    # 8 loci: 17 of 20 at every budget, short of 90 %: none validated, the smallest at the best rate advised
     assert validated_budget("follow", 8, **five) is None and advised_budget("follow", 8, **five) == 1460
     assert "with 8 body loci found at best 17 of 20" in budget_warning(2961, 3, "follow", 8, **five)
     assert validated_budget("follow", 3, starts=1, measure_starts=5) is None  # 1 of 20: the smallest at it
     assert advised_budget("follow", 3, starts=1, measure_starts=5) == 2961
     one = budget_warning(2961, 3, "follow", 3)
-    assert "not measured on the chaotic twin searched on one start" in one and "19 of 20 searched on 5 starts" in one
+    assert "not measured on the chaotic twin searched on one start" in one and "18 of 20 searched on 5 starts" in one
     assert "nothing measured there" in budget_warning(790, 3, "body")
     # not measured on the twin: the smooth family's advice (8 loci: none validated, 14 of 20 at 3,290 its best)
     assert advised_budget("body") == 790 and advised_budget("body", 8) == 3290 and advised_budget("random") is None

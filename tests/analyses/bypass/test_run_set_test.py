@@ -129,19 +129,20 @@ def test_a_biped_is_searched_over_5_starts_and_profiled_over_15_by_default_and_w
         return plan_bypass_test([str(db)], BypassTestSettings(replicates=3, **more), timed=False)
 
     (default,) = plan().run_sets
-    assert (default.starts, default.measure_starts) == (5, 15) and default.rate == (19, 20) and default.budget == 5960
+    assert (default.starts, default.measure_starts) == (5, 15) and default.rate == (18, 20) and default.budget == 1460
     assert default.searched.physics()["starts"] == 5 and default.measured.physics()["starts"] == 15
     (one,) = plan(starts=1).run_sets
     assert (one.starts, one.measure_starts, one.rate) == (1, 15, None) and one.searched.physics()["starts"] == 1
     warned = " ".join(plan(starts=1, measure_starts=5).advice.warnings)
-    assert "found at best 1 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in warned
-    assert not any("chaotic twin" in w for w in plan().advice.warnings)  # validated there at its defaults
+    assert "found at best 3 of 20 bypasses on the chaotic twin searched on one start, profiled over 5" in warned
+    # no budget validated there at its defaults (18, 18, 16 of 20): the best rate measured is said
+    assert any("found at best 18 of 20" in w for w in plan().advice.warnings)
     monkeypatch.setattr(study, "time_problem", lambda problem, genomes: (0.01, 3))
     monkeypatch.setattr(study, "_overhead", lambda plans, s: 0.0)
     timed = plan_bypass_test([str(db)], BypassTestSettings(replicates=3))  # timing keeps the smoothing (a bug did not)
     assert (timed.run_sets[0].starts, timed.run_sets[0].measure_starts) == (5, 15)
-    assert "profiled over 15" in " ".join(plan(budget=1000).advice.warnings)  # below the validated budget
-    assert not any("profiled over" in w for w in timed.advice.warnings)
+    assert "profiled over 15" in " ".join(plan(budget=1000).advice.warnings)  # warned at any budget there
+    assert sum("profiled over 15" in w for w in timed.advice.warnings) == 1  # the best rate's line, once
     synthetic = plan_bypass_test([str(peak_store(tmp_path, "ridge"))], FAST, timed=False)
     assert (synthetic.run_sets[0].starts, synthetic.run_sets[0].measure_starts) == (1, None)
     assert not any("searched on one start" in w for w in synthetic.advice.warnings)  # a synthetic landscape is not
