@@ -274,9 +274,14 @@ def budget_warning(budget: int, replicates: int, search: str, body_loci: int | N
                     f"{_smoothing(starts, measure_starts)}, so its power on a fitness as chaotic as today's biped is "
                     f"unknown ({_measured_text(search, loci)}; docs/bypass.md)")
         b, (right, tried) = _best(measured)
-        return (f"warning: the {search} search{body} found at best {right} of {tried} bypasses{where} ({b} "
-                f"evaluations a path x {VALIDATED_REPLICATES[search]}), short of the 90 % a validated budget needs "
-                "(docs/bypass.md): a real bypass may be missed")
+        found = (f"warning: the {search} search{body} found at best {right} of {tried} bypasses{where} ({b} "
+                 f"evaluations a path x {VALIDATED_REPLICATES[search]})")
+        if right >= TARGET_RATE * tried:  # 90 % there, but not at every larger budget
+            top = max(measured)
+            (r, t), _ = measured[top]
+            return (f"{found}, but {r} of {t} at {top}, so no budget is validated (90 % at a budget and every larger "
+                    "one, docs/bypass.md): a real bypass may be missed")
+        return f"{found}, short of the 90 % a validated budget needs (docs/bypass.md): a real bypass may be missed"
     smooth = SMOOTH_MEASURED.get(search, {}).get(body_loci) if body_loci is not None else None
     if valid is None and smooth:
         b, (right, tried) = _best({k: (r, (0, 0)) for k, r in smooth.items()})

@@ -162,6 +162,7 @@ def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements_at_their_smo
     assert validated_budget("follow", 3, **five) is None and advised_budget("follow", 3, **five) == 1460
     assert validated_budget("follow", 2, **five) is None  # a body measured nowhere reads the 3-locus twin
     assert "found at best 18 of 20" in budget_warning(1460, 3, "follow", 3, **five)
+    assert "but 16 of 20 at 5960, so no budget is validated" in budget_warning(2961, 3, "follow", 3, **five)
     # the rule on a table of 18, 17 and 19: validated from the largest, a dip of one seed is enough to move it
     monkeypatch.setitem(validated.CHAOTIC_MEASURED, ("follow", 3, 5, 15),
                         {1460: ((18, 20), (0, 20)), 2961: ((17, 20), (0, 20)), 5960: ((19, 20), (0, 20))})
