@@ -30,8 +30,8 @@ right in at least 90 % of seeds, with at most 5 % false bypasses, at that budget
 (at its detector's replicates), on the smooth family: 790 a path is the body curve's share of 5,000
 evaluations a detection (:func:`analyses.bypass.power.path_budget`); ``None``: at no budget measured
 (the random search, up to 20,000); 2,961 is the follow search's share of 20,000, where it was right
-in 20 of 20 with no false bypass in 60 (``reports/bypass-widened/g2-defaults``; the body curve, 18 of 20
-at 790 in ``g2-smooth-new``)."""
+in 20 of 20 with no false bypass in 60 (``reports/bypass-widened/h-defaults``; the body curve, 19 of 20
+at 790 in ``h-smooth-new``)."""
 
 CHAOTIC_FAMILY = {"white": 0.5}
 """The chaotic twin the advisor reads: the family with white noise of half f(A) a step, whose
@@ -96,17 +96,16 @@ on a landscape as smooth as it (the commands read it for a problem that is not a
 :func:`landscape_for`)."""
 
 SMOOTH_MEASURED = {
-    "body": {3: {290: (2, 20), 790: (18, 20), 1623: (20, 20), 3290: (20, 20)},
-             8: {790: (1, 20), 1623: (0, 20), 3290: (14, 20)}},
+    "body": {3: {290: (1, 20), 790: (19, 20), 1623: (20, 20), 3290: (20, 20)},
+             8: {790: (1, 20), 1623: (0, 20), 3290: (19, 20)}},
     "follow": {3: {2961: (20, 20)}},
 }
 """Right over tried on the smooth family's bypass member, by search, body loci and budget a path (at
 the search's replicates, 20 seeds), in 63 and 68 dimensions (with 8 body loci, ``--family
-n_morphology=8``), with the body's CMA-ES in fixed-order arithmetic (a6cb873;
-``reports/bypass-widened/g2-smooth-new``, ``g2-smooth-new-body8``, ``g2-defaults``): a body of 3 loci
-is found by the body curve from 790 a path; one of 8 (run set 4's) at no budget measured (14 of 20 at
-3,290, where ``cma``'s main class had found 20 of 20); the follow search at 2,961 found 20 of 20.
-Of the reference's step-size rule, since replaced (:mod:`analyses.bypass.maximise`): being measured again."""
+n_morphology=8``), with the body's CMA-ES of 8237a65 (fixed-order, the main class's step-size rule;
+``reports/bypass-widened/h-smooth-new``, ``h-smooth-new-body8``, ``h-defaults``): a body of 3 loci is
+found by the body curve from 790 a path, one of 8 (run set 4's) from 3,290 (19 of 20; 14 under the
+reference's rule); the follow search at 2,961 found 20 of 20."""
 
 
 def landscape_for(problem: Problem) -> str:
@@ -198,7 +197,7 @@ def advised_budget(search: str, body_loci: int | None = None, *, landscape: str 
     highest measured rate there with at most 5 % false bypasses (more budget bought nothing); where
     the twin measured nothing for this body and smoothing, the smooth family's advice. On
     the smooth family (``landscape="smooth"``), its validated budget, else its best measured one
-    for this body by the same rule (8 body loci: 3,290, 14 of 20).
+    for this body by the same rule.
     """
     valid = validated_budget(search, body_loci, landscape=landscape, starts=starts, measure_starts=measure_starts)
     if valid is not None:

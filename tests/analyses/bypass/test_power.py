@@ -76,20 +76,32 @@ def test_a_budget_below_the_validated_one_is_warned_of_in_one_line(monkeypatch):
     assert "was not measured on the chaotic twin searched on 6 starts" in budget_warning(500, 3, "follow", starts=6)
 
 
-def test_the_detection_rate_behind_a_share_is_the_bodys():
-    from analyses.bypass.validated import budget_warning, detection_rate, validated_budget
+def test_the_detection_rate_behind_a_share_is_the_bodys(monkeypatch):
+    from analyses.bypass.validated import (
+        SMOOTH_MEASURED,
+        advised_budget,
+        budget_warning,
+        detection_rate,
+        validated_budget,
+    )
 
-    # on the smooth family the rate is the body's: 3 loci are found from 790 a path, run set 4's 8 at no budget
+    # on the smooth family the rate is the body's: 3 loci are found from 790 a path, run set 4's 8 only from 3,290
     def rate(*a):
         return detection_rate(*a, landscape="smooth")
 
-    assert rate(3, 790) == rate(3, 1000) == (18, 20) and rate(3, 289) is None
-    assert rate(8, 1000) == (1, 20) and rate(8, 3290) == (14, 20) and rate(5, 790) is None
-    assert (validated_budget("body", 8, landscape="smooth") is None
+    assert rate(3, 790) == rate(3, 1000) == (19, 20) and rate(3, 289) is None
+    assert rate(8, 1000) == (1, 20) and rate(8, 3290) == (19, 20) and rate(5, 790) is None
+    assert (validated_budget("body", 8, landscape="smooth") == 3290
             and validated_budget("body", 3, landscape="smooth") == validated_budget("body", landscape="smooth") == 790)
     assert (budget_warning(790, 3, "body", 3, landscape="smooth") is None
-            and "with 8 body loci found at best 14 of 20 bypasses on the smooth family (3290"
+            and "below the 3290 x 3 the power curve validated for the body search with 8 body loci"
             in budget_warning(790, 3, "body", 8, landscape="smooth"))
+    # a body measured on the smooth family with no budget validated: its best rate is said, and advised
+    monkeypatch.setitem(SMOOTH_MEASURED["body"], 8, {790: (1, 20), 3290: (14, 20)})
+    assert validated_budget("body", 8, landscape="smooth") is None
+    assert advised_budget("body", 8, landscape="smooth") == 3290
+    assert "with 8 body loci found at best 14 of 20 bypasses on the smooth family (3290" \
+        in budget_warning(790, 3, "body", 8, landscape="smooth")
 
 
 def test_case_rows_give_detection_on_the_bypass_and_false_bypass_on_the_twins():
@@ -179,7 +191,7 @@ def test_on_the_chaotic_twin_the_budgets_come_from_its_measurements_at_their_smo
     one = budget_warning(2961, 3, "follow", 3)
     assert "not measured on the chaotic twin searched on one start" in one and "18 of 20 searched on 5 starts" in one
     assert "nothing measured there" in budget_warning(790, 3, "body")
-    # not measured on the twin: the smooth family's advice (8 loci: none validated, 14 of 20 at 3,290 its best)
+    # not measured on the twin: the smooth family's advice
     assert advised_budget("body") == 790 and advised_budget("body", 8) == 3290 and advised_budget("random") is None
     with pytest.raises(InputError, match="landscape 'rough'"):
         validated_budget("body", landscape="rough")
