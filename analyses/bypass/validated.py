@@ -122,6 +122,12 @@ def _chaotic(search: str, body_loci: int, starts: int, measure_starts: int | Non
     return CHAOTIC_MEASURED.get((search, body_loci, starts, measure_starts or starts), {})
 
 
+def _smooth(search: str, body_loci: int | None) -> Measured:
+    """The smooth family's measurements for this body as :data:`Measured` (no false bypass was seen there)."""
+    rows = SMOOTH_MEASURED.get(search, {}).get(body_loci, {}) if body_loci is not None else {}
+    return {b: (right, (0, right[1])) for b, right in rows.items()}
+
+
 def _measured_bodies(search: str) -> set[int]:
     return {k[1] for k in CHAOTIC_MEASURED if k[0] == search} | set(SMOOTH_MEASURED.get(search, {}))
 
@@ -142,7 +148,7 @@ def detection_rate(body_loci: int, budget: int, replicates: int = 3, *, landscap
     if landscape == "chaotic":
         measured = {b: right for b, (right, _) in _chaotic(search, body_loci, starts, measure_starts).items()}
     else:
-        measured = SMOOTH_MEASURED.get(search, {}).get(body_loci, {})
+        measured = {b: right for b, (right, _) in _smooth(search, body_loci).items()}
     if not measured or replicates != VALIDATED_REPLICATES.get(search):
         return None
     below = [b for b in measured if b <= budget]
@@ -181,11 +187,11 @@ def validated_budget(search: str, body_loci: int | None = None, *, landscape: st
     if landscape == "chaotic":
         loci = body_loci if body_loci in _measured_bodies(search) else CHAOTIC_LOCI
         return chaotic_validated_budget(search, loci, starts, measure_starts)
-    measured = SMOOTH_MEASURED.get(search, {}).get(body_loci) if body_loci is not None else None
-    if measured is None:
+    measured = _smooth(search, body_loci)
+    if not measured:
         return VALIDATED.get(search)
     budgets = sorted(measured)
-    good = [b for i, b in enumerate(budgets) if all(_met(measured[c]) for c in budgets[i:])]
+    good = [b for i, b in enumerate(budgets) if all(_met(*measured[c]) for c in budgets[i:])]
     return good[0] if good else None
 
 
@@ -203,8 +209,7 @@ def advised_budget(search: str, body_loci: int | None = None, *, landscape: str 
     if valid is not None:
         return valid
     if landscape == "smooth":
-        smooth = SMOOTH_MEASURED.get(search, {}).get(body_loci) if body_loci is not None else None
-        return _best_clean({b: (r, (0, r[1])) for b, r in smooth.items()}) if smooth else None
+        return _best_clean(_smooth(search, body_loci))
     loci = body_loci if body_loci in _measured_bodies(search) else CHAOTIC_LOCI
     best = _best_clean(_chaotic(search, loci, starts, measure_starts))
     return best if best is not None else advised_budget(search, body_loci, landscape="smooth")
@@ -236,6 +241,19 @@ def _best(measured: Measured) -> tuple[int, tuple[int, int]]:
     top = max(r[0] / r[1] for r, _ in measured.values())
     b = min(b for b, (r, _) in measured.items() if r[0] / r[1] == top)
     return b, measured[b][0]
+
+
+def _unvalidated(search: str, body: str, where: str, measured: Measured) -> str:
+    """The warning where a search was measured and no budget validated: its best rate, and why it is not enough."""
+    b, (right, tried) = _best(measured)
+    found = (f"warning: the {search} search{body} found at best {right} of {tried} bypasses{where} ({b} "
+             f"evaluations a path x {VALIDATED_REPLICATES[search]})")
+    if right >= TARGET_RATE * tried:  # 90 % there, but not at every larger budget
+        top = max(measured)
+        (r, t), _ = measured[top]
+        return (f"{found}, but {r} of {t} at {top}, so no budget is validated (90 % at a budget and every larger "
+                "one, docs/bypass.md): a real bypass may be missed")
+    return f"{found}, short of the 90 % a validated budget needs (docs/bypass.md): a real bypass may be missed"
 
 
 def _measured_text(search: str, body_loci: int) -> str:
@@ -272,21 +290,9 @@ def budget_warning(budget: int, replicates: int, search: str, body_loci: int | N
             return (f"warning: the {search} search{body} was not measured on the chaotic twin "
                     f"{_smoothing(starts, measure_starts)}, so its power on a fitness as chaotic as today's biped is "
                     f"unknown ({_measured_text(search, loci)}; docs/bypass.md)")
-        b, (right, tried) = _best(measured)
-        found = (f"warning: the {search} search{body} found at best {right} of {tried} bypasses{where} ({b} "
-                 f"evaluations a path x {VALIDATED_REPLICATES[search]})")
-        if right >= TARGET_RATE * tried:  # 90 % there, but not at every larger budget
-            top = max(measured)
-            (r, t), _ = measured[top]
-            return (f"{found}, but {r} of {t} at {top}, so no budget is validated (90 % at a budget and every larger "
-                    "one, docs/bypass.md): a real bypass may be missed")
-        return f"{found}, short of the 90 % a validated budget needs (docs/bypass.md): a real bypass may be missed"
-    smooth = SMOOTH_MEASURED.get(search, {}).get(body_loci) if body_loci is not None else None
-    if valid is None and smooth:
-        b, (right, tried) = _best({k: (r, (0, 0)) for k, r in smooth.items()})
-        return (f"warning: the {search} search{body} found at best {right} of {tried} bypasses on the smooth family "
-                f"({b} evaluations a path x {VALIDATED_REPLICATES[search]}), short of the 90 % a validated budget "
-                "needs (docs/bypass.md): a real bypass may be missed")
+        return _unvalidated(search, body, where, measured)
+    if valid is None and _smooth(search, body_loci):
+        return _unvalidated(search, body, " on the smooth family", _smooth(search, body_loci))
     if valid is None:
         return (f"warning: the {search} search was right in under 90 % of seeds, or gave over 5 % false bypasses, or "
                 "was not measured, at every budget of the power curve (docs/bypass.md): a real bypass may well be "
