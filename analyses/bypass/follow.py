@@ -23,6 +23,12 @@ is the same continuation, a predictor-corrector march from the dip to each end, 
    (:mod:`analyses.bypass.body_line`): in 8 loci CMA-ES's luckiest draws walk the loci the ridge
    does not use off its tube.
 
+4. **Where the dip shows only the background**, the body's box is sampled again at a quarter and at
+   three quarters of the way (``sites``): a crest bent some three widths from the straight line
+   lifts the dip by no more than the ripple, and climbing that climbs the ripple; nearer the ends
+   the crest comes back towards the line while the peaks have not yet risen. The budget the dip's
+   failure leaves pays for it, so a search the dip starts is unchanged to the bit.
+
 A step that still falls below the floor is retried at half its length; at ``step_min`` it is kept,
 dip and all, so the path always joins A and B and its profile is an honest bound. The guard
 against a controller path that needs no body is in the detector
@@ -82,6 +88,11 @@ class FollowSettings:
         along_loci: The body size from which the line replaces CMA-ES: on the chaotic twin CMA-ES
             held the tube in 3 loci (20 of 20, the line 15) and lost it in 8 (1 of 20, the line 17);
             sizes between were not measured, and take the line.
+        sites: Shares of the path's length where the body's box is sampled again, in this order, when
+            nothing at the dip lifts it by the graze: a crest that bends away from the straight line
+            in the middle must come back to it near A and B, so where the dip shows only the
+            background it may show nearer the ends (issue 29, the bend of 3 widths).
+        site_share: Each site's seed, as a share of the dip's (tried while twice that is left).
         graze: The share of the tolerance a body must lift the dip by for the controller to be
             corrected there (the tail of a ridge the controller misses by a few widths); after the
             corrections it must lift it by the whole tolerance to be followed.
@@ -107,6 +118,8 @@ class FollowSettings:
     along: int = 8
     along_step: float = 0.05
     along_loci: int = 4
+    sites: tuple[float, ...] = (0.25, 0.75)
+    site_share: float = 0.5
     graze: float = 0.1
     step: float = 0.05
     step_max: float = 0.1
@@ -123,6 +136,9 @@ class FollowSettings:
             raise InputError("0 < step_min <= step <= step_max <= 1, and local_budget and density at least 1")
         if min(self.probe, self.line, self.local_step) <= 0 or self.corrections < 0 or self.axis < 0:
             raise InputError("probe, line and local_step must be positive; axis and corrections 0 or more")
+        if not all(0 < t < 1 for t in self.sites) or not 0 < self.site_share <= 1:
+            raise InputError(f"sites {self.sites}, site_share {self.site_share}: expected shares strictly between 0 "
+                             "and 1 of the path's length, and a share in (0, 1] of the dip's seed")
         if self.along < 0 or not 0 < self.along_step <= 1 or self.along_loci < 1:
             raise InputError(f"along {self.along}, along_step {self.along_step}, along_loci {self.along_loci}: "
                              "expected 0 or more bodies a step, spaced by a share in (0, 1], from 1 body locus or more")
@@ -207,50 +223,79 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     t_dip = float(arc[dip] / arc[-1])
     m = c.morph.size
     seed_budget = int(budget * s.seed_share)
-    axis = min(s.axis, seed_budget // (3 * max(m, 1)))
-    room = max(seed_budget // 2 - m * axis, 1)
-    sobol = min(s.sobol_max, 1 << max(int(np.log2(room)), 0))
-    if not 0 < t_dip < 1 or m == 0 or sobol < 2:
+    if not 0 < t_dip < 1 or m == 0 or _sobol(seed_budget, m, s) < 2:
         return Path("free", base.pivots, base.points, base.fitness, 0, 0, 0)
-    zero = np.zeros(c.ctrl.size)
-    here = c.at(t_dip)[c.morph]
-    xs = np.vstack([*_axis_sample(here, axis, rng),
-                    GENE_LOW + (GENE_HIGH - GENE_LOW) * qmc.Sobol(m, scramble=True, seed=rng).random(sobol)])
-    values = c.bodies(t_dip)(xs)
     noisy = chaotic(noise, tolerance, s)  # the jitter would set the floor: judge by means, not maxima
-    top = np.argsort(-values, kind="stable")[: s.recheck if noisy else 1]
-    scores = [_steady(c, t_dip, xs[i], float(values[i]), s.copies if noisy else 0, rng) for i in top]
-    k = int(top[int(np.argmax(scores))])
-    best, body, _ = maximise(c.bodies(t_dip), xs[k], 0.2, seed_budget - len(xs), rng)
-    if noisy:  # CMA-ES's best is the highest of many draws of the noise too: kept if its neighbourhood is as high
-        best = _steady(c, t_dip, body, best, s.copies, rng)
-    if max(scores) >= best:
-        best, body = float(max(scores)), xs[k]
     low = float(base.fitness[dip])
-    if best <= low + s.graze * tolerance:
-        return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
-    offset = zero
-    for _ in range(s.corrections if best <= low + tolerance else 0):  # climb from a graze to the crest
-        new, value = c.correct(t_dip, body, offset, best)
-        if value <= best + tolerance / 10:
+    start = _start(c, rng, t_dip, low, low, seed_budget, tolerance, noisy)
+    for t_site in s.sites if start is None else ():  # the dip shows nothing: where a bent crest nears the line
+        site_budget = int(seed_budget * s.site_share)
+        if c.left() < 2 * site_budget or _sobol(site_budget, m, s) < 2:
             break
-        offset, best = new, value
-        more, where, _ = maximise(c.bodies_at(t_dip, offset), body, 0.05, 10 * m, rng)
-        if more > best:
-            best, body = more, where
-    if best <= low + tolerance:
+        (here,) = c.fit([c.at(t_site)])
+        start = _start(c, rng, t_site, float(here), low, site_budget, tolerance, noisy)
+        if start is not None:
+            break
+    if start is None:
         return Path("free", base.pivots, base.points, base.fitness, c.used, 1, 0)
+    t0, body, offset, best = start
     halves, steps, kept = [], 0, 0
     slack = tolerance / 2 + 2.5 * noise
     for end in (0.0, 1.0):
-        half, n, k_ = _march(c, rng, t_dip, body, offset, best, end, slack, spacing, noise if noisy else 0.0,
+        half, n, k_ = _march(c, rng, t0, body, offset, best, end, slack, spacing, noise if noisy else 0.0,
                              tolerance)
         halves.append(half)
         steps, kept = steps + n, kept + k_
     (p0, q0, f0), (p1, q1, f1) = halves
-    start = c.point(t_dip, body, offset)
-    return Path("free", np.array([*p0[::-1], start, *p1]), np.array([*q0[::-1], start, *q1]),
+    origin = c.point(t0, body, offset)
+    return Path("free", np.array([*p0[::-1], origin, *p1]), np.array([*q0[::-1], origin, *q1]),
                 np.array([*f0[::-1], best, *f1]), c.used, steps, kept)
+
+
+def _sobol(seed_budget: int, m: int, s: FollowSettings) -> int:
+    """The Sobol points a start's seed of ``seed_budget`` evaluations samples in a body of ``m`` loci."""
+    axis = min(s.axis, seed_budget // (3 * max(m, 1)))
+    room = max(seed_budget // 2 - m * axis, 1)
+    return min(s.sobol_max, 1 << max(int(np.log2(room)), 0))
+
+
+def _start(c: _Follow, rng: np.random.Generator, t: float, here: float, low: float, seed_budget: int,
+           tolerance: float, noisy: bool) -> tuple[float, np.ndarray, np.ndarray, float] | None:
+    """Where the march starts at share ``t``: its share, body, controller offset and fitness, or None.
+
+    The body's box is sampled there (an axis sample and a scrambled Sobol sample) and the best body
+    refined by CMA-ES; a body that lifts the frozen path's fitness ``here`` by the graze has the
+    controller corrected up to the crest, and the start is kept if it then stands a tolerance above
+    both ``here`` and the frozen path's lowest point ``low`` (the barrier a free path must beat).
+    """
+    s, m = c.s, c.morph.size
+    axis = min(s.axis, seed_budget // (3 * max(m, 1)))
+    sobol = _sobol(seed_budget, m, s)
+    xs = np.vstack([*_axis_sample(c.at(t)[c.morph], axis, rng),
+                    GENE_LOW + (GENE_HIGH - GENE_LOW) * qmc.Sobol(m, scramble=True, seed=rng).random(sobol)])
+    values = c.bodies(t)(xs)
+    top = np.argsort(-values, kind="stable")[: s.recheck if noisy else 1]
+    scores = [_steady(c, t, xs[i], float(values[i]), s.copies if noisy else 0, rng) for i in top]
+    k = int(top[int(np.argmax(scores))])
+    best, body, _ = maximise(c.bodies(t), xs[k], 0.2, seed_budget - len(xs), rng)
+    if noisy:  # CMA-ES's best is the highest of many draws of the noise too: kept if its neighbourhood is as high
+        best = _steady(c, t, body, best, s.copies, rng)
+    if max(scores) >= best:
+        best, body = float(max(scores)), xs[k]
+    if best <= here + s.graze * tolerance:
+        return None
+    offset = np.zeros(c.ctrl.size)
+    for _ in range(s.corrections if best <= max(here, low) + tolerance else 0):  # climb from a graze to the crest
+        new, value = c.correct(t, body, offset, best)
+        if value <= best + tolerance / 10:
+            break
+        offset, best = new, value
+        more, where, _ = maximise(c.bodies_at(t, offset), body, 0.05, 10 * m, rng)
+        if more > best:
+            best, body = more, where
+    if best <= max(here, low) + tolerance:
+        return None
+    return t, body, offset, best
 
 
 def chaotic(noise: float, tolerance: float, settings: FollowSettings | None = None) -> bool:

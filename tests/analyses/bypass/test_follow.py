@@ -10,6 +10,7 @@ from analyses.bypass.body_curve import body_curve
 from analyses.bypass.detector import barrier, detect
 from analyses.bypass.follow import FollowSettings, follow, frozen_projection, jitter
 from analyses.bypass.path import Path, PathSettings, remeasure
+from analyses.bypass.power import DETECTORS, path_budget
 from evolve import Evaluator
 from landscape.errors import InputError
 from landscape.function_problem import FunctionProblem
@@ -261,3 +262,38 @@ def test_in_eight_body_loci_on_a_chaotic_fitness_the_march_holds_the_crest_along
     assert lows[8] > 0.5 > 0.0 > max(lows[0], straight)
     with pytest.raises(InputError, match="along_loci"):
         FollowSettings(along_loci=0)
+
+
+
+def test_where_the_dip_shows_only_the_background_the_search_starts_where_a_bent_crest_nears_the_line():
+    # the widened family's bend of 3 widths, seed 6, as its power curve tries it at 20,000 a detection: at the
+    # dip the crest lifts the frozen path by no more than the background's ripple, so a search that samples
+    # bodies only there climbs the ripple and stops; a quarter of the way along, the peaks have fallen and the
+    # crest is nearer the straight line
+    p = bypass_family_problem(60, 3, kind="ridge", seed=6, shape=BypassShape(bend=0.3))
+    a, b = bypass_family_peaks(p)
+    per_path = path_budget(20_000, DETECTORS["follow"])
+    verdicts = []
+    for sites in ((), (0.25, 0.75)):
+        with Evaluator(p) as ev:
+            d = detect(ev, a, b, replicates=3, settings=PathSettings(budget=per_path), seed=6, search="follow",
+                       chase=FollowSettings(sites=sites))
+        verdicts.append(d.verdict)
+        assert d.evaluations <= 21_000
+    assert verdicts == [BypassVerdict.BARRIER_BOTH, BypassVerdict.BYPASS]
+
+def test_the_sites_change_nothing_where_the_dip_is_followed():
+    p = bypass_family_problem(16, 2, kind="ridge", seed=1, shape=BypassShape(peak_width=0.3, bend=0.3))
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        runs = [follow(ev, base, tolerance=0.07, budget=1500, seed=1, settings=FollowSettings(sites=s))
+                for s in ((), (0.25, 0.75))]
+    assert runs[0].pivots is not base.pivots
+    assert np.array_equal(runs[0].points, runs[1].points) and np.array_equal(runs[0].fitness, runs[1].fitness)
+
+
+def test_sites_off_the_path_are_refused():
+    for bad in ({"sites": (0.0, 0.5)}, {"sites": (1.2,)}, {"site_share": 0.0}):
+        with pytest.raises(InputError, match="sites"):
+            FollowSettings(**bad)
