@@ -14,8 +14,9 @@ is the same continuation, a predictor-corrector march from the dip to each end, 
    it by less than the tolerance, the controller is corrected the same way until it stops gaining,
    so a ridge the frozen controller only grazes is climbed to its crest.
 2. **The seed scales with the budget**: the dip's scrambled Sobol sample of the body's box takes up
-   to a third of the budget (issue 20's stopped at 128 points), so a body ridge along a random
-   direction of a few loci is found where it can be found at all.
+   to a third of the budget on a chaotic fitness and 0.15 of it on a smooth one (issue 20's stopped
+   at 128 points), so a body ridge along a random direction of a few loci is found where it can be
+   found at all, and on a smooth fitness a narrow ridge's march keeps the steps it needs.
 
 3. **On a chaotic fitness** (the means rule) a march step is judged by its segment's mean, CMA-ES's
    body is kept only if its neighbourhood beats the prediction's, and with 4 body loci or more the
@@ -61,7 +62,10 @@ class FollowSettings:
 
     Attributes:
         axis: Bodies at the dip that move one locus over its range, per locus.
-        seed_share: The share of the budget the dip's seed may take (axis, Sobol and CMA-ES).
+        seed_share: The share of the budget the dip's seed may take (axis, Sobol and CMA-ES) on a chaotic
+            fitness (the means rule).
+        smooth_seed_share: The same on a smooth one, where a ridge the dip shows needs fewer bodies to
+            find and its march more steps (a ridge of width 0.05 took 60-112).
         sobol_max: Sobol points at most (a power of 2).
         local_budget: Evaluations of each march step's CMA-ES over the body, per body locus.
         local_step: Its first step over all body loci, gene units.
@@ -104,6 +108,7 @@ class FollowSettings:
 
     axis: int = 16
     seed_share: float = 1 / 3
+    smooth_seed_share: float = 0.15
     sobol_max: int = 1024
     local_budget: int = 10
     local_step: float = 0.17
@@ -129,9 +134,10 @@ class FollowSettings:
     def __post_init__(self) -> None:
         if self.futile < 1:
             raise InputError(f"futile {self.futile}: expected at least 1 correction before the march stops correcting")
-        if self.sobol_max < 2 or self.sobol_max & (self.sobol_max - 1) or not 0 < self.seed_share < 1:
-            raise InputError(f"sobol_max {self.sobol_max}, seed_share {self.seed_share}: expected a power of 2 and a "
-                             "share strictly between 0 and 1")
+        if self.sobol_max < 2 or self.sobol_max & (self.sobol_max - 1) or not (
+                0 < self.seed_share < 1 and 0 < self.smooth_seed_share < 1):
+            raise InputError(f"sobol_max {self.sobol_max}, seed_share {self.seed_share}, smooth_seed_share "
+                             f"{self.smooth_seed_share}: expected a power of 2 and shares strictly between 0 and 1")
         if not 0 < self.step_min <= self.step <= self.step_max <= 1 or min(self.local_budget, self.density) < 1:
             raise InputError("0 < step_min <= step <= step_max <= 1, and local_budget and density at least 1")
         if min(self.probe, self.line, self.local_step) <= 0 or self.corrections < 0 or self.axis < 0:
@@ -222,10 +228,10 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     dip = int(np.argmin(base.fitness))
     t_dip = float(arc[dip] / arc[-1])
     m = c.morph.size
-    seed_budget = int(budget * s.seed_share)
+    noisy = chaotic(noise, tolerance, s)  # the jitter would set the floor: judge by means, not maxima
+    seed_budget = int(budget * (s.seed_share if noisy else s.smooth_seed_share))
     if not 0 < t_dip < 1 or m == 0 or _sobol(seed_budget, m, s) < 2:
         return Path("free", base.pivots, base.points, base.fitness, 0, 0, 0)
-    noisy = chaotic(noise, tolerance, s)  # the jitter would set the floor: judge by means, not maxima
     low = float(base.fitness[dip])
     start = _start(c, rng, t_dip, low, low, seed_budget, tolerance, noisy)
     for t_site in s.sites if start is None else ():  # the dip shows nothing: where a bent crest nears the line

@@ -105,7 +105,8 @@ the search's replicates, 20 seeds), in 63 and 68 dimensions (with 8 body loci, `
 n_morphology=8``), with the body's CMA-ES of 8237a65 (fixed-order, the main class's step-size rule;
 ``reports/bypass-widened/h-smooth-new``, ``h-smooth-new-body8``, ``h-defaults``): a body of 3 loci is
 found by the body curve from 790 a path, one of 8 (run set 4's) from 3,290 (19 of 20; 14 under the
-reference's rule); the follow search at 2,961 found 20 of 20."""
+reference's rule); the follow search at 2,961 found 20 of 20 (and again with its sites and smooth seed,
+``j-defaults``)."""
 
 
 def landscape_for(problem: Problem) -> str:

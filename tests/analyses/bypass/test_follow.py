@@ -297,3 +297,20 @@ def test_sites_off_the_path_are_refused():
     for bad in ({"sites": (0.0, 0.5)}, {"sites": (1.2,)}, {"site_share": 0.0}):
         with pytest.raises(InputError, match="sites"):
             FollowSettings(**bad)
+
+
+def test_the_dips_seed_takes_its_share_of_the_budget_smooth_or_chaotic():
+    # on a smooth fitness the dip's seed is smaller (a ridge the dip shows is found with fewer bodies, and a
+    # narrow one's march needs the steps); where the dip shows nothing, the search ends after its seed
+    p = bypass_family_problem(16, 2, kind="none", seed=1, shape=BypassShape(peak_width=0.3))
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        spent = {share: follow(ev, base, tolerance=0.07, budget=3000, seed=1,
+                               settings=FollowSettings(sites=(), smooth_seed_share=share)).evaluations
+                 for share in (0.1, 0.3)}
+        chaotic = follow(ev, base, tolerance=0.07, budget=3000, seed=1, noise=0.05,
+                         settings=FollowSettings(sites=(), smooth_seed_share=0.1)).evaluations
+    # the share caps the seed (CMA-ES may stop before it); a correction or two may follow a graze
+    assert 0 < spent[0.1] <= 300 + 2 * (p.layout.control_loci.size + 6) and spent[0.1] < 0.7 * spent[0.3] <= 630
+    assert chaotic > 1.5 * spent[0.1]  # the chaotic fitness's seed is its third, whatever the smooth share
