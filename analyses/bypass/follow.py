@@ -28,7 +28,9 @@ is the same continuation, a predictor-corrector march from the dip to each end, 
    three quarters of the way (``sites``): a crest bent some three widths from the straight line
    lifts the dip by no more than the ripple, and climbing that climbs the ripple; nearer the ends
    the crest comes back towards the line while the peaks have not yet risen. The budget the dip's
-   failure leaves pays for it, so a search the dip starts is unchanged to the bit.
+   failure leaves pays for it, so a search the dip starts is unchanged to the bit. On a smooth
+   fitness only: on the chaotic twin the dip always held a body to follow, so the sites were never
+   measured under the means rule, and a chaotic search does without them.
 
 A step that still falls below the floor is retried at half its length; at ``step_min`` it is kept,
 dip and all, so the path always joins A and B and its profile is an honest bound. The guard
@@ -95,7 +97,8 @@ class FollowSettings:
         sites: Shares of the path's length where the body's box is sampled again, in this order, when
             nothing at the dip lifts it by the graze: a crest that bends away from the straight line
             in the middle must come back to it near A and B, so where the dip shows only the
-            background it may show nearer the ends (issue 29, the bend of 3 widths).
+            background it may show nearer the ends (issue 29, the bend of 3 widths). On a smooth
+            fitness only: under the means rule they were never measured.
         site_share: Each site's seed, as a share of the dip's (tried while twice that is left).
         graze: The share of the tolerance a body must lift the dip by for the controller to be
             corrected there (the tail of a ridge the controller misses by a few widths); after the
@@ -234,7 +237,9 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
         return Path("free", base.pivots, base.points, base.fitness, 0, 0, 0)
     low = float(base.fitness[dip])
     start = _start(c, rng, t_dip, low, low, seed_budget, tolerance, noisy)
-    for t_site in s.sites if start is None else ():  # the dip shows nothing: where a bent crest nears the line
+    # the dip shows nothing: where a bent crest nears the line (on a smooth fitness only, where it was measured;
+    # on the chaotic twin the dip always held a body to follow, so the sites were never tried there)
+    for t_site in s.sites if start is None and not noisy else ():
         site_budget = int(seed_budget * s.site_share)
         if c.left() < 2 * site_budget or _sobol(site_budget, m, s) < 2:
             break

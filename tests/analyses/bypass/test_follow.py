@@ -314,3 +314,16 @@ def test_the_dips_seed_takes_its_share_of_the_budget_smooth_or_chaotic():
     # the share caps the seed (CMA-ES may stop before it); a correction or two may follow a graze
     assert 0 < spent[0.1] <= 300 + 2 * (p.layout.control_loci.size + 6) and spent[0.1] < 0.7 * spent[0.3] <= 630
     assert chaotic > 1.5 * spent[0.1]  # the chaotic fitness's seed is its third, whatever the smooth share
+
+
+def test_on_a_chaotic_fitness_the_sites_are_not_tried():
+    # under the means rule the sites were never measured (the chaotic twin's dip always held a body to follow)
+    p = bypass_family_problem(16, 2, kind="none", seed=1, shape=BypassShape(peak_width=0.3))
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        spent = [follow(ev, base, tolerance=0.07, budget=3000, seed=1, noise=0.05,
+                        settings=FollowSettings(sites=sites)).evaluations for sites in ((), (0.25, 0.75))]
+        smooth = [follow(ev, base, tolerance=0.07, budget=3000, seed=1,
+                         settings=FollowSettings(sites=sites)).evaluations for sites in ((), (0.25, 0.75))]
+    assert spent[0] == spent[1] and smooth[1] > smooth[0]
