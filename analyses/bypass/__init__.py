@@ -37,7 +37,7 @@ _WHERE = {
     "Barrier": "detector",
     "CurveSettings": "body_curve",
     "Detection": "detector",
-    "FollowSettings": "follow",
+    "FollowSettings": "follow_settings",
     "Path": "path",
     "PathSettings": "path",
     "PowerCurve": "power",

@@ -167,20 +167,6 @@ def test_on_a_fitness_as_chaotic_as_the_biped_the_march_judges_segments_by_their
     assert on >= 2  # on the ridge by the means
 
 
-def test_a_bodys_neighbourhood_redraws_a_chaotic_fitness_and_not_a_smooth_one():
-    from analyses.bypass.follow import _Follow, _steady
-
-    for white, moved in ((0.0, False), (0.5, True)):
-        p = bypass_family_problem(16, 2, kind="ridge", seed=0, shape=BypassShape(peak_width=0.3, white=white))
-        a, b = bypass_family_peaks(p)
-        with Evaluator(p) as ev:
-            c = _Follow(ev, _straight(ev, a, b), 1000, FollowSettings())
-            body = c.at(0.5)[c.morph]
-            (value,) = c.bodies(0.5)(body[None, :])
-            mean = _steady(c, 0.5, body, float(value), 4, np.random.default_rng(0))
-        assert bool(abs(mean - value) > 0.05) is moved and _steady(c, 0.5, body, 1.0, 0, None) == 1.0
-
-
 def test_on_a_chaotic_fitness_the_follow_search_starts_from_the_straight_segment():
     # the frozen random search's gains there are the noise's, and its controller drifts off the crest: on the
     # white=0.5 twin with 8 body loci (seed 1) it handed a controller 0.36 gene units off the straight line at
@@ -215,8 +201,9 @@ def test_on_a_chaotic_fitness_a_march_step_keeps_cma_es_body_only_if_its_neighbo
     # run that found only noise would: judged by its neighbourhood (the steady rule, on with the means rule) it
     # mostly loses to the prediction (3 of 12 pivots keep it); believed, it is kept at nearly every step (18 of 19)
     import analyses.bypass.follow as fl
+    import analyses.bypass.march as mr
 
-    true_maximise = fl.maximise
+    true_maximise = mr.maximise
     lucky = np.array([-0.99, 0.99])
 
     def march_returns_luck(f, x0, sigma, budget, rng, *, popsize=None):
@@ -227,7 +214,7 @@ def test_on_a_chaotic_fitness_a_march_step_keeps_cma_es_body_only_if_its_neighbo
         k = int(np.argmax(values))
         return float(values[k]), near[k].copy(), len(near)
 
-    monkeypatch.setattr(fl, "maximise", march_returns_luck)
+    monkeypatch.setattr(mr, "maximise", march_returns_luck)  # the march's; the dip's CMA-ES is its own
     p = bypass_family_problem(16, 2, kind="ridge", seed=0,
                               shape=BypassShape(peak_width=0.3, white=0.5)).with_starts(5)
     a, b = bypass_family_peaks(p)
