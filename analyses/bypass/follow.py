@@ -86,7 +86,7 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     m = c.morph.size
     noisy = chaotic(noise, tolerance, s)  # the jitter would set the floor: judge by means, not maxima
     seed_budget = int(budget * (s.seed_share if noisy else s.smooth_seed_share))
-    if not 0 < t_dip < 1 or m == 0 or _sobol(seed_budget, m, s) < 2:
+    if not 0 < t_dip < 1 or m == 0 or _seed_sizes(seed_budget, m, s)[1] < 2:
         return Path("free", base.pivots, base.points, base.fitness, 0, 0, 0)
     low = float(base.fitness[dip])
     start = _start(c, rng, t_dip, low, low, seed_budget, tolerance, noisy)
@@ -94,7 +94,7 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
     # on the chaotic twin the dip always held a body to follow, so the sites were never tried there)
     for t_site in s.sites if start is None and not noisy else ():
         site_budget = int(seed_budget * s.site_share)
-        if c.left() < 2 * site_budget or _sobol(site_budget, m, s) < 2:
+        if c.left() < 2 * site_budget or _seed_sizes(site_budget, m, s)[1] < 2:
             break
         (here,) = c.fit([c.at(t_site)])
         start = _start(c, rng, t_site, float(here), low, site_budget, tolerance, noisy)
@@ -116,11 +116,11 @@ def follow(evaluator: Evaluator, base: Path, *, tolerance: float, budget: int, s
                 np.array([*f0[::-1], best, *f1]), c.used, steps, kept)
 
 
-def _sobol(seed_budget: int, m: int, s: FollowSettings) -> int:
-    """The Sobol points a start's seed of ``seed_budget`` evaluations samples in a body of ``m`` loci."""
+def _seed_sizes(seed_budget: int, m: int, s: FollowSettings) -> tuple[int, int]:
+    """The axis bodies a locus and the Sobol points a start's seed of ``seed_budget`` evaluations samples."""
     axis = min(s.axis, seed_budget // (3 * max(m, 1)))
     room = max(seed_budget // 2 - m * axis, 1)
-    return min(s.sobol_max, 1 << max(int(np.log2(room)), 0))
+    return axis, min(s.sobol_max, 1 << max(int(np.log2(room)), 0))
 
 
 def _start(c: Follow, rng: np.random.Generator, t: float, here: float, low: float, seed_budget: int,
@@ -133,8 +133,7 @@ def _start(c: Follow, rng: np.random.Generator, t: float, here: float, low: floa
     both ``here`` and the frozen path's lowest point ``low`` (the barrier a free path must beat).
     """
     s, m = c.s, c.morph.size
-    axis = min(s.axis, seed_budget // (3 * max(m, 1)))
-    sobol = _sobol(seed_budget, m, s)
+    axis, sobol = _seed_sizes(seed_budget, m, s)
     xs = np.vstack([*_axis_sample(c.at(t)[c.morph], axis, rng),
                     GENE_LOW + (GENE_HIGH - GENE_LOW) * qmc.Sobol(m, scramble=True, seed=rng).random(sobol)])
     values = c.bodies(t)(xs)

@@ -35,7 +35,7 @@ class FollowSettings:
             judge each march step by the mean of its segment's points, not by their lowest (issue 29:
             on the twin as chaotic as today's biped, one point cannot tell the ridge from the gulf).
         recheck: Under the means rule, the dip's best bodies whose neighbourhoods are measured.
-        copies: Bodies 1e-4 from each of them that are evaluated (:func:`_steady`).
+        copies: Bodies 1e-4 from each of them that are evaluated (:func:`analyses.bypass.march.steady`).
         along: Under the means rule, with ``along_loci`` body loci or more, the bodies a march step tries
             on the line from the end's body to the dip's, instead of CMA-ES over every body locus
             (:mod:`analyses.bypass.body_line`; 0: CMA-ES at every size).

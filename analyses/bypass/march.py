@@ -90,7 +90,7 @@ def steady(c: Follow, t: float, body: np.ndarray, value: float, copies: int, rng
 def march(c: Follow, rng: np.random.Generator, t: float, body: np.ndarray, offset: np.ndarray, value: float,
            end: float, slack: float, spacing: float | None, noise: float = 0.0, tolerance: float = 0.0,
            ) -> tuple[tuple[list[np.ndarray], list[np.ndarray], list[float]], int, int]:
-    """Pivots, profile points and fitness from the dip (excluded) to the end (included); steps tried and kept.
+    """Pivots, profile points and fitness from the start (excluded) to the end (included); steps tried and kept.
 
     With ``noise`` above 0 (a jitter that would set the floor), a step is judged by the mean of its
     new segment's points against the lowest mean kept so far, less half the tolerance and 2.5 standard
