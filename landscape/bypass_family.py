@@ -53,6 +53,7 @@ from typing import Any
 
 import numpy as np
 
+from landscape.crest import CrestPiece, gram_schmidt, orthogonal
 from landscape.errors import InputError
 from landscape.fixed_order import libm_map
 from landscape.function_problem import FunctionConfig, FunctionProblem
@@ -236,12 +237,12 @@ class BypassLandscape:
         in fixed-order sums, not LAPACK, so that they have the same bits on every machine.
         """
         a, b, s = self.a, self.b, self.shape
-        self.pieces: list[_Piece] = []
+        self.pieces: list[CrestPiece] = []
         self.crest_genomes = np.zeros((0, len(a)))
         if not outs:
             return
         d = b - a
-        bend = _orthogonal(bend, [d, *outs])
+        bend = orthogonal(bend, [d, *outs])
         bend *= s.bend / max(math.sqrt(float(np.sum(bend * bend))), 1e-12)
         ranges = [(0.0, math.pi)] if len(outs) == 1 else [(0.0, math.pi / 2), (math.pi / 2, math.pi)]
         genomes = []
@@ -249,10 +250,11 @@ class BypassLandscape:
             theta = np.linspace(lo, hi, _CREST_POINTS if len(outs) == 1 else _CREST_POINTS // 2 + 1)
             e = out + bend
             points = ((1 - libm_map(math.cos, theta)) / 2)[:, None] * d + libm_map(math.sin, theta)[:, None] * e
-            basis = _gram_schmidt([d, e] if s.bend == 0 else [d, out, bend])
+            basis = gram_schmidt([d, e] if s.bend == 0 else [d, out, bend])
             crest = np.stack([np.sum(points * basis[:, j], axis=1) for j in range(basis.shape[1])], axis=1)
             axes = (np.sum(d[:, None] * basis, axis=0), np.sum(e[:, None] * basis, axis=0))
-            self.pieces.append(_Piece(lo, hi, theta, basis, crest, np.sum(crest**2, axis=1), axes))
+            piece = CrestPiece(lo, hi, theta, basis, crest, np.sum(crest**2, axis=1), axes, _REFINE)
+            self.pieces.append(piece)
             genomes.append(a + points)
         self.crest_genomes = np.vstack(genomes)
 
@@ -305,58 +307,6 @@ class BypassLandscape:
         peak_b = s.height_b * math.exp(-float((db * db).sum()) / two)
         value = max(peak_a, peak_b, self.ridge(g)) + s.noise * self.background(g)
         return value + s.white * self.white(g) if s.white else value
-
-
-@dataclass(frozen=True)
-class _Piece:
-    """One piece of crest: ``theta`` in [lo, hi], sampled, in a basis of its span through A."""
-
-    lo: float
-    hi: float
-    theta: np.ndarray
-    basis: np.ndarray
-    crest: np.ndarray
-    crest_norms: np.ndarray
-    axes: tuple[np.ndarray, np.ndarray]  # crest(theta) = (1 - cos theta) / 2 * axes[0] + sin theta * axes[1]
-
-    @property
-    def basis_t(self) -> np.ndarray:
-        return self._basis_t
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "_basis_t", np.ascontiguousarray(self.basis.T))
-
-    def nearest(self, y: np.ndarray) -> tuple[float, float]:
-        """The angle nearest to coordinates ``y`` and the squared distance (to about 1e-4 of pi)."""
-        k = int((self.crest_norms - 2.0 * (self.crest * y).sum(axis=1)).argmin())
-        theta = np.clip(self.theta[k] + _REFINE, self.lo, self.hi)
-        fine = (np.outer((1 - libm_map(math.cos, theta)) / 2, self.axes[0])
-                + np.outer(libm_map(math.sin, theta), self.axes[1]))
-        d2 = ((fine - y) ** 2).sum(axis=1)
-        j = int(np.argmin(d2))
-        return float(theta[j]), float(d2[j])
-
-
-def _orthogonal(v: np.ndarray, span: list[np.ndarray]) -> np.ndarray:
-    """``v`` less its projection on the span (Gram-Schmidt, fixed-order sums)."""
-    out = v.copy()
-    for q in _gram_schmidt(span).T:
-        out = out - float(np.sum(out * q)) * q
-    return out
-
-
-def _gram_schmidt(vectors: list[np.ndarray]) -> np.ndarray:
-    """An orthonormal basis (columns) of the vectors' span, in their order (twice, for accuracy); zero ones dropped."""
-    basis: list[np.ndarray] = []
-    for v in vectors:
-        w = np.asarray(v, dtype=float).copy()
-        for _ in range(2):
-            for q in basis:
-                w = w - float(np.sum(w * q)) * q
-        norm = math.sqrt(float(np.sum(w * w)))
-        if norm > 1e-12:
-            basis.append(w / norm)
-    return np.column_stack(basis)
 
 
 def bypass_family_problem(n_control: int = 60, n_morphology: int = 3, *, kind: str = "ridge", seed: int = 0,
