@@ -167,26 +167,29 @@ def journaled(plan: BypassTestPlan, journal: Journal) -> int:
 
 
 def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, where: Where | None,
-             progress: Callable[[str], None] | None, journal: Journal | None) -> RunSetVerdict:
+             progress: Callable[[str, int], None] | None, journal: Journal | None) -> RunSetVerdict:
     started = time.perf_counter()
     results = []
     with contextlib.ExitStack() as stack:
         ev = stack.enter_context(Evaluator(plan.searched, cache, where=where))
         mv = stack.enter_context(Evaluator(plan.measured, cache, where=where)) if plan.measured is not None else None
         for k, choice in enumerate(plan.pairs):
-            if progress is not None:
-                progress(f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})")
             al = align_hidden(plan.searched.layout, choice.a.genome, choice.b.genome)
             key = _key(plan, s, choice.a.genome, al.genome)
             kept = journal.get(key, figure=k < FIGURES) if journal is not None else None
             if kept is not None:
                 results.append(PairResult(choice, kept[0], kept[1]))
                 continue
+            what = f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})"
+            if progress is not None:
+                progress(what, 0)
             d = detect(ev, choice.a.genome, al.genome, replicates=s.replicates, settings=_path(plan),
                        quantile=s.quantile, seed=s.seed, search=s.search, alpha=s.alpha, measure=mv)
             results.append(PairResult(choice, d, bool(al.applies)))
             if journal is not None:
                 journal.add(key, plan.run_set.name, choice.label(), d, bool(al.applies), figure=k < FIGURES)
+            if progress is not None:
+                progress(what, 1)
     detections = [r.detection for r in results]
     test = pairs_test(detections)
     bound = share_bound(test.bypasses, test.pairs, rate=plan.rate, confidence=s.confidence, false_rate=s.false_rate,
@@ -212,12 +215,14 @@ def compare_run_sets(first: RunSetVerdict, second: RunSetVerdict, *, alpha: floa
 
 
 def run_bypass_test(plan: BypassTestPlan, *, stores: Sequence[str] = (), where: Where | None = None,
-                    cache: str | EvaluationCache = MEMORY, progress: Callable[[str], None] | None = None,
+                    cache: str | EvaluationCache = MEMORY, progress: Callable[[str, int], None] | None = None,
                     journal: Journal | None = None) -> BypassTestResult:
     """Runs every planned pair and gives each run set its verdict (writes nothing but the cache and the journal).
 
     With a journal, a pair it holds is read from it, not searched, and each pair searched is added
-    to it as it finishes (:mod:`analyses.bypass.journal`).
+    to it as it finishes (:mod:`analyses.bypass.journal`). ``progress`` is called with a searched
+    pair's label and 0 as its search starts, and with 1 once it is done; a pair read is not reported,
+    so that a rate counts only the pairs this process searched.
     """
     own = not isinstance(cache, EvaluationCache)
     shared = EvaluationCache(cache) if own else cache

@@ -263,9 +263,9 @@ start_counts = int_list("start counts of the biped's landscapes", 1, "1,5", maxi
 """``1,5`` -> (1, 5): 1 is the single start, K > 1 the biped smoothed over K starts."""
 
 
-def progress(total: int | None, desc: str, unit: str = "eval") -> tqdm:
-    """A progress bar that disappears when done."""
-    return progress_bar(total, desc, unit, leave=False)
+def progress(total: int | None, desc: str, unit: str = "eval", *, initial: int = 0) -> tqdm:
+    """A progress bar that disappears when done (``initial``: units done before, outside its rate)."""
+    return progress_bar(total, desc, unit, leave=False, initial=initial)
 
 
 def print_json(data: Any) -> None:

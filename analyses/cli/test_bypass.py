@@ -99,16 +99,16 @@ def run(args: argparse.Namespace) -> int:
     plan = plan_bypass_test(args.db, settings, run_sets=args.run_sets or (), where=where_of(args))
     for line in plan_lines(plan):
         print(line if line.startswith("landscape ") else f"landscape test-bypass: {line}", file=sys.stderr)
+    done, planned = journaled(plan, journal) if journal is not None else 0, sum(len(p.pairs) for p in plan.run_sets)
     if journal is not None:
-        done, planned = journaled(plan, journal), sum(len(p.pairs) for p in plan.run_sets)
         print(f"landscape test-bypass: journal {args.journal}: {done} of the {planned} pairs done (read, not searched)",
               file=sys.stderr)
     if args.dry_run:
         return 0
-    with progress(sum(len(p.pairs) for p in plan.run_sets), "test-bypass", "pair") as bar:
-        def step(what: str) -> None:
+    with progress(planned, "test-bypass", "pair", initial=done) as bar:  # the pairs read count, outside the rate
+        def step(what: str, finished: int) -> None:
             bar.set_description(what[:100])
-            bar.update(1)
+            bar.update(finished)
 
         result = run_bypass_test(plan, stores=args.db, where=where_of(args), cache=args.cache or ":memory:",
                                  progress=step, journal=journal)

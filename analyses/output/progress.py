@@ -62,8 +62,9 @@ class PlainProgress(tqdm):
     ``refresh``, ``close``, ``with``), so a command uses either without knowing which it has.
     """
 
-    def __init__(self, total: int | None, desc: str, unit: str, *, every: float) -> None:
-        super().__init__(total=total, desc=desc, unit=unit, disable=True)
+    def __init__(self, total: int | None, desc: str, unit: str, *, every: float, initial: int = 0) -> None:
+        super().__init__(total=total, desc=desc, unit=unit, disable=True, initial=initial)
+        self.n, self.start_n = initial, initial  # done before this process (a journal's): counted, not in the rate
         self.label, self.unit_name, self.every = desc, unit, every
         self.postfix_text = ""
         self.started = self.last = time.monotonic()
@@ -73,7 +74,7 @@ class PlainProgress(tqdm):
     def text(self) -> str:
         """The line: ``walks: 12/40 walks (30 %), 0.35 walk/s, ETA 1 min 20 s``."""
         elapsed = time.monotonic() - self.started
-        rate = self.n / elapsed if elapsed > 0 else 0.0
+        rate = (self.n - self.start_n) / elapsed if elapsed > 0 else 0.0
         units = self.unit_name if (self.total or self.n) == 1 else _plural(self.unit_name)
         if self.total:
             left = (self.total - self.n) / rate if rate > 0 else None
@@ -112,19 +113,25 @@ class PlainProgress(tqdm):
             return
         self.closed = True
         if self.printed:
-            print(f"{self.label}: done, {self.n:,} {self.unit_name if self.n == 1 else _plural(self.unit_name)} in "
+            n = self.n - self.start_n
+            print(f"{self.label}: done, {n:,} {self.unit_name if n == 1 else _plural(self.unit_name)} in "
                   f"{duration_text(time.monotonic() - self.started)}", file=sys.stderr, flush=True)
 
 
-def progress_bar(total: int | None, desc: str, unit: str, *, leave: bool = True, plain: bool = True) -> tqdm:
-    """A tqdm bar on stderr when it is a terminal; otherwise plain periodic lines (or none, with ``plain=False``)."""
+def progress_bar(total: int | None, desc: str, unit: str, *, leave: bool = True, plain: bool = True,
+                 initial: int = 0) -> tqdm:
+    """A tqdm bar on stderr when it is a terminal; otherwise plain periodic lines (or none, with ``plain=False``).
+
+    ``initial`` units were done before (read from a journal, say): they count towards the total but
+    not in the rate, so the ETA is that of the work still to do.
+    """
     if not sys.stderr.isatty():
         if plain:
-            return PlainProgress(total, desc, unit, every=plain_every())
-        return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=leave, disable=True)
+            return PlainProgress(total, desc, unit, every=plain_every(), initial=initial)
+        return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=leave, disable=True, initial=initial)
     ncols, nrows = bar_size()
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=leave, disable=None, ncols=ncols,
-                nrows=nrows)
+                nrows=nrows, initial=initial)
 
 
 def open_ended(bar: tqdm, label: str) -> Callable[[int], None]:

@@ -36,8 +36,11 @@ def test_a_test_killed_after_its_first_pair_resumes_to_the_same_numbers(whole, t
     cut.write_text(lines[0] + lines[1][:40])  # the first pair, and the second's line cut by a kill
     journal = Journal(cut)
     assert journaled(plan, journal) == 1
-    resumed = run_bypass_test(plan, journal=journal)
+    seen = []
+    resumed = run_bypass_test(plan, journal=journal, progress=lambda what, done: seen.append((what, done)))
     assert journal.restored == 1 and _numbers(resumed) == _numbers(result)
+    searched = [f"pair {k} of 3 ({c.label()})" for k, c in enumerate(plan.run_sets[0].pairs[1:], 2)]
+    assert [(w.split(": ", 1)[1], d) for w, d in seen] == [(w, d) for w in searched for d in (0, 1)]  # pair 1 read
     assert cut.read_text() == "".join(lines)  # the cut line gone, each pair once, in order: the same journal
     again = Journal(cut)
     assert _numbers(run_bypass_test(plan, journal=again)) == _numbers(result) and again.restored == 3
