@@ -47,7 +47,7 @@ import hashlib
 import os
 import sqlite3
 from collections.abc import Callable, Iterator, Sequence
-from contextlib import closing, contextmanager, suppress
+from contextlib import closing, contextmanager
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
@@ -59,6 +59,7 @@ from evolve.archive_check import check_bytes, check_content, check_size, recorde
 from evolve.lock import acquire, hold_file, release
 from evolve.records import gait_to_json, genome_to_blob
 from evolve.sqlite_file import FileKind
+from evolve.sqlite_open import fsync, open_reader, open_writable
 from landscape.errors import InputError
 
 _SCHEMA = """
@@ -201,7 +202,7 @@ def open_store(path: str | Path, *, mode: str,
     if mode == "read":
         if digest is not None:
             check_bytes(p, digest)  # before SQLite reads a byte of it
-        con = _open_reader(p)
+        con = open_reader(p)
         try:
             LINEAGE_STORE.check(con, p)
             if digest is None and is_archive(con):
@@ -214,7 +215,7 @@ def open_store(path: str | Path, *, mode: str,
     if digest is not None:
         raise InputError(_read_only(p))
     if mode == "append" or (mode == "overwrite" and p.exists() and p.stat().st_size):
-        with closing(_open_reader(p)) as probe:  # is it ours? asked before any file is made beside it
+        with closing(open_reader(p)) as probe:  # is it ours? asked before any file is made beside it
             if mode == "append":
                 LINEAGE_STORE.check(probe, p)
             else:
@@ -228,9 +229,9 @@ def open_store(path: str | Path, *, mode: str,
             _create(p, mode, setup)
             hold_file(key, p)
         if mode == "append":
-            with closing(_open_reader(p)) as probe:  # every page, now that nobody else writes it
+            with closing(open_reader(p)) as probe:  # every page, now that nobody else writes it
                 LINEAGE_STORE.check_intact(probe, p)
-        con = _open_writable(p)
+        con = open_writable(p)
     except BaseException:
         release(key)
         raise
@@ -280,92 +281,19 @@ def _create(p: Path, mode: str, setup: Callable[[sqlite3.Connection], object] | 
                 setup(con)
         finally:
             con.close()
-        _fsync(tmp)
+        fsync(tmp)
         if mode == "create" and p.exists():
             raise InputError(f"{p} already exists; pass --resume to continue it or --force to replace it")
         for suffix in ("-wal", "-shm"):  # an old store's, or left beside no file: SQLite would replay them into ours
             Path(str(p) + suffix).unlink(missing_ok=True)
         os.replace(tmp, p)
-        _fsync(p.parent)
+        fsync(p.parent)
     except sqlite3.Error as exc:
         raise InputError(f"cannot write {p}: {exc}") from None
     except OSError as exc:
         raise InputError(f"cannot write {p}: {exc.strerror}") from None
     finally:
         tmp.unlink(missing_ok=True)
-
-
-def _fsync(path: Path) -> None:
-    """Makes a file (or a directory's entries) durable before the next step relies on it."""
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
-def _open_writable(p: Path) -> sqlite3.Connection:
-    con = _open(p, read_only=False)
-    try:
-        con.execute("PRAGMA journal_mode = WAL")
-    except sqlite3.Error as exc:
-        sqlite3.Connection.close(con)  # the writer lock is released by open_store
-        raise InputError(f"cannot write {p}: {exc}") from None
-    return con
-
-
-class _WriterConnection(sqlite3.Connection):
-    """A connection that holds the store's writer lock until it is closed, and leaves one file behind."""
-
-    lock_key: str | None = None
-
-    def close(self) -> None:
-        with suppress(sqlite3.Error):  # back to a single file; refused (harmless) while a reader has it open
-            self.execute("PRAGMA journal_mode = DELETE")
-        super().close()
-        if self.lock_key is not None:
-            key, self.lock_key = self.lock_key, None
-            release(key)
-
-
-def _in_wal_mode(path: Path) -> bool:
-    """Whether the file's header says WAL (bytes 18-19 of an SQLite header are 2 in WAL mode)."""
-    with path.open("rb") as f:
-        header = f.read(20)
-    return len(header) == 20 and header[:16] == b"SQLite format 3\x00" and header[18] == 2
-
-
-def _open_reader(path: Path) -> sqlite3.Connection:
-    """A read-only connection that creates no ``-wal``/``-shm`` file.
-
-    A store in WAL mode with neither file beside it has no writer (a writer in WAL mode keeps
-    both while it is connected): it is read as immutable, which makes SQLite create neither. An
-    old store left in WAL mode by an earlier version is such a file (a writer of this version
-    leaves the store in rollback mode, read with SQLite's locks). An immutable read takes no lock:
-    a writer that resumes the store while such a read is still going could be read half-written,
-    so do not resume an old store while a long read of it (a report, a backup) runs.
-    """
-    wal = _in_wal_mode(path)
-    quiet = wal and not any(Path(str(path) + s).exists() for s in ("-wal", "-shm"))
-    return _open(path, read_only=True, immutable=quiet, shm_read_only=wal and not quiet)
-
-
-def _open(path: Path, *, read_only: bool, immutable: bool = False, shm_read_only: bool = False) -> sqlite3.Connection:
-    """A connection; a reader of a store in WAL mode reads its ``-shm`` without writing to it.
-
-    SQLite's ``readonly_shm`` lets a reader use a writer's ``-shm`` (or, with no writer, an index of
-    the ``-wal`` in its own memory) without marking its reads there, so reading a store, or backing
-    it up, changes no byte of any of its files.
-    """
-    query = ("?mode=ro" + ("&immutable=1" if immutable else "") + ("&readonly_shm=1" if shm_read_only else "")
-             if read_only else "")
-    uri = path.resolve().as_uri() + query  # as_uri escapes '#', '?' and '%'
-    try:
-        con = sqlite3.connect(uri, uri=True, factory=sqlite3.Connection if read_only else _WriterConnection)
-    except sqlite3.OperationalError as exc:
-        raise InputError(f"cannot open {path}: {exc}") from None
-    con.execute("PRAGMA foreign_keys = ON")
-    return con
 
 
 @contextmanager
