@@ -41,6 +41,7 @@ import numpy as np
 from evolve.archive_check import DIGEST_KEY, content_digest, record_digest
 from evolve.lineage import Lineage
 from evolve.records import blob_to_genome
+from evolve.sqlite_open import fsync
 from evolve.store import LINEAGE_STORE, content_rows, open_store
 from evolve.store import is_archive as is_archive  # where it was read from before
 from landscape.errors import InputError
@@ -227,11 +228,11 @@ def archive_run(store: str | Path, target: str | Path, *, run: int = 0) -> Archi
             with con:
                 con.execute("INSERT INTO meta (key, value) VALUES (?, ?)", (DIGEST_KEY, content_digest(con)))
             con.execute("VACUUM")
-        _fsync(tmp)
+        fsync(tmp)
         if out.exists():
             raise InputError(f"{out} already exists; an archive is written once (remove it to write it again)")
         os.replace(tmp, out)
-        _fsync(out.parent)
+        fsync(out.parent)
         record_digest(out, replace=True)
     except sqlite3.Error as exc:
         raise InputError(f"cannot write {out}: {exc}") from None
@@ -286,10 +287,3 @@ def _alive(pid: int) -> bool:
         return True
     return True
 
-
-def _fsync(path: Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
