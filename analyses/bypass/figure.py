@@ -140,8 +140,9 @@ def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, f
     ax.set_ylim(-0.03, 1.03)
     ax.set_xlabel("evaluations a detection (both spaces, every replicate)")
     ax.set_ylabel("share of seeds")
-    seeds = max((p.seeds for p in points), default=0)
-    ax.set_title(f"bypass detectors' power over {seeds} seeds")
+    seeds = sorted({p.seeds for p in points})  # a collected curve may pool more seeds at one budget than at another
+    over = f"{seeds[0]}" if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}" if seeds else "0"
+    ax.set_title(f"bypass detectors' power over {over} seeds" + (" a point" if len(seeds) > 1 else ""))
     ax.grid(True, alpha=0.3, which="both")
     ax.legend(fontsize=8, loc="center right")
     return ax

@@ -31,3 +31,19 @@ def test_equal_paths_stay_visible_and_the_legend_gives_barriers():
     assert left.get_ylabel() == "fitness (ul)"
     assert right.get_aspect() == 1.0  # PC2 drawn to PC1's scale: the detour looks as small as it is
     plt.close(fig)
+
+
+def test_a_curve_that_pools_more_seeds_at_one_budget_says_so_in_its_title():
+    from analyses.bypass.figure import plot_power
+    from analyses.bypass.power import PowerPoint
+
+    def point(budget, seeds):
+        return PowerPoint("follow", budget, seeds, 0.5, (0.3, 0.7), 0.0, (0.0, 0.1), {"ridge": 0.5}, budget, budget)
+
+    fig, ax = plt.subplots()
+    plot_power([point(5000, 20), point(20000, 60)], ax)  # collected-j: 20 seeds at 5,000 a detection, 60 at 20,000
+    assert ax.get_title() == "bypass detectors' power over 20-60 seeds a point"
+    ax.clear()
+    plot_power([point(5000, 20), point(20000, 20)], ax)
+    assert ax.get_title() == "bypass detectors' power over 20 seeds"
+    plt.close(fig)
