@@ -140,6 +140,12 @@ class PowerStudy:
 
     def plan(self, where: Where | None = None) -> Plan:
         """The detections' evaluations, timed on the first member's peaks, their own work by a trial detection."""
+        random = all(DETECTORS[d].search == "random" for d in self.settings.detectors)
+        return make_plan("bypass-power", self.parts(), where or Where(), bound="at most" if random else "about",
+                         timed_on="the first member's peaks")
+
+    def parts(self) -> list[Part]:
+        """The plan's parts: the searches' evaluations (and the profiles' apart, when they are smoothed otherwise)."""
         s, first = self.settings, self.first
         searched = first if s.starts is None else first.with_starts(s.starts)
         measured = None if s.measure_starts is None else first.with_starts(s.measure_starts)
@@ -153,11 +159,8 @@ class PowerStudy:
         a, b = bypass_family_peaks(first)
         spec = DETECTORS[s.detectors[0]]
         trial = detection_trial(a, b, spec.search, min(path_budget(x, spec) for x in s.budgets), s.first_seed)
-        parts = ([Part(searched, search, [a, b], trial), Part(measured, profile, [a, b], trial)]
-                 if measured is not None else [Part(searched, search + profile, [a, b], trial)])
-        random = all(DETECTORS[d].search == "random" for d in s.detectors)
-        return make_plan("bypass-power", parts, where or Where(), bound="at most" if random else "about",
-                         timed_on="the first member's peaks")
+        return ([Part(searched, search, [a, b], trial), Part(measured, profile, [a, b], trial)]
+                if measured is not None else [Part(searched, search + profile, [a, b], trial)])
 
     def run(self, progress: Callable[[Trial], None] | None = None) -> PowerResult:
         """Every trial, in this process (``progress`` is called after each)."""

@@ -82,6 +82,10 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(f"--collect runs nothing, so {', '.join(given)} would set nothing: drop "
                              f"{'it' if len(given) == 1 else 'them'}, or run the curve without --collect")
         return _collect(args)
+    if args.suite is not None:
+        from analyses.cli.bypass_suite import run_suite
+
+        return run_suite(args, most=MAX_EVALUATIONS)
     settings = settings_of(PowerSettings, args)
     check_scale(settings)
     study = PowerStudy(settings)
@@ -102,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
 
 _STUDY_FLAGS = (("--family", "family"), ("--seeds", "seeds"), ("--first-seed", "first_seed"), ("--budgets", "budgets"),
                 ("--detector", "detectors"), ("--kinds", "kinds"), ("--starts", "starts"),
-                ("--measure-starts", "measure_starts"), ("--dry-run", "dry_run"))
+                ("--measure-starts", "measure_starts"), ("--suite", "suite"), ("--dry-run", "dry_run"))
 """The flags of a run of the curve, which ``--collect`` (it runs nothing) refuses rather than ignores."""
 
 
@@ -155,6 +159,12 @@ def add_command(sub: Any) -> None:
     p.add_argument("--collect", nargs="+", metavar="DIR", help="run nothing: put the power.json of earlier runs "
                    "(pooled by family: a curve may be run in pieces) into one table, and with --out into cases.csv, "
                    "cases.png (each case at its largest budget) and curves.png (the cases of several budgets)")
+    p.add_argument("--suite", metavar="NAME", help="run every case of a suite (widened: issue 29's bends, narrow "
+                   "ridge, 8 body loci and chaotic twins, each with its twins), a folder a case under --out and "
+                   "their collection in --out/collected; a case already written there is read, not run, so a "
+                   "killed suite resumes. --seeds, --first-seed, --budgets and --detector apply to every case "
+                   "(defaults 20 seeds, 5000,10000,20000, follow); the suite sets each case's family, kinds and "
+                   "starts")
     p.add_argument("--json", action="store_true", help="print JSON (without the trials)")
     add_dry_run(p)
     p.set_defaults(func=run)
