@@ -33,6 +33,13 @@ def _f(x: float | None, digits: int = 3) -> str:
     return "n/a" if x is None else f"{x:.{digits}g}"
 
 
+def _wilcoxon(v: RunSetVerdict) -> str:
+    """The paired test's p, or why there is none (no pair's barriers differ, or too few pairs to test)."""
+    if v.test.wilcoxon_p is not None:
+        return f"{v.test.wilcoxon_p:.3g}"
+    return "none: frozen and free equal in every pair" if v.test.comparison is not None else "n/a (under 2 pairs)"
+
+
 def verdict_text(v: RunSetVerdict) -> str:
     """The run set's verdict in one sentence, from its tests alone."""
     b = v.bound
@@ -74,9 +81,8 @@ def summary_lines(result: BypassTestResult) -> list[str]:
     lines = [verdict_text(v) + "." for v in result.verdicts]
     for v in result.verdicts:
         ci = "" if v.interval is None else f" [{v.interval[0]:.2f}, {v.interval[1]:.2f}]"
-        p = "n/a" if v.test.wilcoxon_p is None else f"{v.test.wilcoxon_p:.3g}"
         lines.append(f"{v.name}: frozen minus free barrier over the lower end, median {v.median_relative:.3g}{ci}; "
-                     f"one-sided Wilcoxon p = {p}")
+                     f"one-sided Wilcoxon p = {_wilcoxon(v)}")
     c = result.comparison
     if c is not None:
         lines.append(f"{c.first} against {c.second}: more bypass verdicts, one-sided Fisher p = {c.fisher_p:.3g}"
@@ -110,7 +116,7 @@ def _table(result: BypassTestResult) -> list[str]:
         lines.append(f"| {v.name} | {p.body_loci} | {p.budget} | {b.pairs} | {b.bypasses} | {b.verdict_upper:.3f} | "
                      f"{rate} | {'no bound' if b.share_upper is None else f'{b.share_upper:.3f}'} | "
                      f"{_f(b.p_some, 3)} | {_f(b.detectable, 3)} | {v.median_relative:.3g}{ci} | "
-                     f"{_f(v.test.wilcoxon_p, 3)} |")
+                     f"{_wilcoxon(v)} |")
     return [*lines, ""]
 
 

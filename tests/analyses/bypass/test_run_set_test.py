@@ -43,6 +43,12 @@ def test_a_ridge_through_the_body_is_found_in_every_pair_and_a_control_ridge_in_
     assert result.evaluations == sum(r.detection.evaluations for v in result.verdicts for r in v.pairs) > 0
     c = result.comparison
     assert c is not None and {c.first, c.second} == {ridge.name, control.name}
+    from analyses.bypass.run_set_report import summary_lines
+
+    lines = summary_lines(result)  # the control twin's barriers are equal in every pair: a test with no p
+    assert control.test.wilcoxon_p is None and control.test.comparison is not None
+    assert f"{control.name}: frozen minus free barrier over the lower end, median 0 [0.00, 0.00]; one-sided " \
+           "Wilcoxon p = none: frozen and free equal in every pair" in lines, lines
 
 
 def test_the_plan_counts_and_cuts(stores, monkeypatch):
