@@ -159,15 +159,16 @@ def _path(plan: RunSetPlan) -> PathSettings:
     return PathSettings(budget=plan.budget)
 
 
-def journaled(plan: BypassTestPlan, journal: Journal) -> int:
+def journaled(plan: BypassTestPlan, journal: Journal, *, figures: bool = True) -> int:
     """How many of the plan's pairs the journal holds already (they are read, not searched)."""
     return sum(journal.holds(_key(p, plan.settings, c.a.genome,
-                                  align_hidden(p.searched.layout, c.a.genome, c.b.genome).genome), figure=k < FIGURES)
+                                  align_hidden(p.searched.layout, c.a.genome, c.b.genome).genome),
+                             figure=figures and k < FIGURES)
                for p in plan.run_sets for k, c in enumerate(p.pairs))
 
 
 def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, where: Where | None,
-             progress: Callable[[str, int], None] | None, journal: Journal | None) -> RunSetVerdict:
+             progress: Callable[[str, int], None] | None, journal: Journal | None, figures: bool) -> RunSetVerdict:
     started = time.perf_counter()
     results = []
     with contextlib.ExitStack() as stack:
@@ -176,7 +177,8 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
         for k, choice in enumerate(plan.pairs):
             al = align_hidden(plan.searched.layout, choice.a.genome, choice.b.genome)
             key = _key(plan, s, choice.a.genome, al.genome)
-            kept = journal.get(key, figure=k < FIGURES) if journal is not None else None
+            figure = figures and k < FIGURES
+            kept = journal.get(key, figure=figure) if journal is not None else None
             if kept is not None:
                 results.append(PairResult(choice, kept[0], kept[1]))
                 continue
@@ -187,7 +189,7 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
                        quantile=s.quantile, seed=s.seed, search=s.search, alpha=s.alpha, measure=mv)
             results.append(PairResult(choice, d, bool(al.applies)))
             if journal is not None:
-                journal.add(key, plan.run_set.name, choice.label(), d, bool(al.applies), figure=k < FIGURES)
+                journal.add(key, plan.run_set.name, choice.label(), d, bool(al.applies), figure=figure)
             if progress is not None:
                 progress(what, 1)
     detections = [r.detection for r in results]
@@ -216,18 +218,20 @@ def compare_run_sets(first: RunSetVerdict, second: RunSetVerdict, *, alpha: floa
 
 def run_bypass_test(plan: BypassTestPlan, *, stores: Sequence[str] = (), where: Where | None = None,
                     cache: str | EvaluationCache = MEMORY, progress: Callable[[str, int], None] | None = None,
-                    journal: Journal | None = None) -> BypassTestResult:
+                    journal: Journal | None = None, figures: bool = True) -> BypassTestResult:
     """Runs every planned pair and gives each run set its verdict (writes nothing but the cache and the journal).
 
     With a journal, a pair it holds is read from it, not searched, and each pair searched is added
     to it as it finishes (:mod:`analyses.bypass.journal`). ``progress`` is called with a searched
     pair's label and 0 as its search starts, and with 1 once it is done; a pair read is not reported,
-    so that a rate counts only the pairs this process searched.
+    so that a rate counts only the pairs this process searched. With ``figures`` off (a caller that
+    draws no pair, as ``report-engines``), a journal's line serves without its figure's paths.
     """
     own = not isinstance(cache, EvaluationCache)
     shared = EvaluationCache(cache) if own else cache
     try:
-        verdicts = tuple(_verdict(p, plan.settings, shared, where, progress, journal) for p in plan.run_sets if p.pairs)
+        verdicts = tuple(_verdict(p, plan.settings, shared, where, progress, journal, figures)
+                         for p in plan.run_sets if p.pairs)
     finally:
         if own:
             shared.close()

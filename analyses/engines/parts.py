@@ -97,8 +97,12 @@ def bypass_evaluations(plan: BypassTestPlan) -> int:
 
 def bypass_verdict(plan: BypassTestPlan, cache: EvaluationCache, where: Where | None,
                    journal: Journal | None = None) -> RunSetVerdict:
-    """The run set's verdict on the plan's pairs (``test-bypass``'s own; each pair read from ``journal`` or added)."""
-    (verdict,) = run_bypass_test(plan, where=where, cache=cache, journal=journal).verdicts
+    """The run set's verdict on the plan's pairs (``test-bypass``'s own; each pair read from ``journal`` or added).
+
+    The engine report draws no pair, so a journal line serves without its figure's paths: a copy of
+    ``test-bypass``'s journal gives its pairs to the pybullet side unsearched (docs/engine-robustness.md).
+    """
+    (verdict,) = run_bypass_test(plan, where=where, cache=cache, journal=journal, figures=False).verdicts
     return verdict
 
 

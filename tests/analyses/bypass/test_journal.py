@@ -125,3 +125,16 @@ def test_a_drawn_pair_whose_line_lacks_its_paths_is_searched_again(whole, tmp_pa
     assert journaled(plan, journal) == 2
     assert _numbers(run_bypass_test(plan, journal=journal)) == _numbers(result) and journal.restored == 2
     assert "figure" in json.loads(thin.read_text().splitlines()[-1])["detection"]  # its fuller line added
+
+
+def test_a_caller_that_draws_no_pair_reads_lines_without_figures_and_writes_them(whole, tmp_path):
+    from analyses.bypass.journal import FIGURES
+
+    _, plan, result, _ = whole
+    bare = Journal(tmp_path / "bare.jsonl")
+    assert _numbers(run_bypass_test(plan, journal=bare, figures=False)) == _numbers(result)
+    lines = [json.loads(x) for x in (tmp_path / "bare.jsonl").read_text().splitlines()]
+    assert len(lines) == 3 and not any("figure" in x["detection"] for x in lines)  # report-engines' lines
+    again = Journal(tmp_path / "bare.jsonl")
+    assert journaled(plan, again, figures=False) == 3 and journaled(plan, again) == 3 - min(FIGURES, 3)
+    assert _numbers(run_bypass_test(plan, journal=again, figures=False)) == _numbers(result) and again.restored == 3
