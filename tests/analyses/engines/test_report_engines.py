@@ -232,11 +232,12 @@ def test_the_bypass_journal_is_handed_to_each_engines_bypass_test(tmp_path, monk
     class Done:
         verdicts = ("verdict",)
 
-    monkeypatch.setattr(parts, "run_bypass_test", lambda plan, where, cache, journal: seen.append(journal) or Done)
+    monkeypatch.setattr(parts, "run_bypass_test",
+                        lambda plan, where, cache, journal, figures: seen.append((journal, figures)) or Done)
     journal = Journal(tmp_path / "bypass.jsonl")
     assert parts.bypass_verdict("plan", ":memory:", None, journal) == "verdict"
     assert parts.bypass_verdict("plan", ":memory:", None) == "verdict"
-    assert seen == [journal, None]
+    assert seen == [(journal, False), (None, False)]  # the report draws no pair: lines without figures serve
 
 
 def test_the_null_journal_is_handed_to_each_engines_matched_null(tmp_path, monkeypatch):
