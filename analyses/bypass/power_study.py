@@ -11,16 +11,20 @@
 
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Any
 
 from analyses.budget.counts import detection_evaluations
 from analyses.budget.plan import Part, Plan, make_plan
+from analyses.bypass.body_curve import CurveSettings
 from analyses.bypass.bypass_study import detection_trial
+from analyses.bypass.follow_settings import FollowSettings
+from analyses.bypass.path import PathSettings
 from analyses.bypass.power import (
     DEFAULT_KINDS,
     DETECTORS,
@@ -32,6 +36,7 @@ from analyses.bypass.power import (
     power_curve,
 )
 from evolve.executors import Where
+from landscape.bypass_family import BypassShape
 from landscape.problem import Problem
 from landscape.synthetic import bypass_family_peaks
 
@@ -84,6 +89,18 @@ class PowerSettings:
         return len(self.detectors) * len(self.kinds) * self.seeds * sum(self.budgets)
 
 
+def search_defaults() -> dict[str, Any]:
+    """The searches' and the family's default settings, as a resumed suite must find them (JSON's types).
+
+    A case's flags do not say everything that decides its trials: a new rule of the follow search
+    comes with a setting of its own (its sites, its seed share), so a curve written under other
+    defaults is another measurement, and a suite must not pool it with this code's.
+    """
+    found = {"path": asdict(PathSettings()), "curve": asdict(CurveSettings()), "follow": asdict(FollowSettings()),
+             "shape": asdict(BypassShape())}
+    return dict(json.loads(json.dumps(found)))
+
+
 @dataclass(frozen=True)
 class PowerResult:
     """A power curve, what it was run with, and its cost.
@@ -104,10 +121,11 @@ class PowerResult:
         return sum(t.evaluations for t in self.curve.trials)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready (``power.json``): the curve, its trials, the cost, the seeds, budgets and kinds."""
+        """JSON-ready (``power.json``): the curve, its trials, the cost, the seeds, budgets and kinds, the defaults."""
         s = self.settings
         return self.curve.to_dict() | {"minutes": self.minutes, "evaluations": self.evaluations,
-                                       "seeds": s.seed_list, "budgets": list(s.budgets), "kinds": list(s.kinds)}
+                                       "seeds": s.seed_list, "budgets": list(s.budgets), "kinds": list(s.kinds),
+                                       "defaults": search_defaults()}
 
 
 @dataclass(frozen=True)

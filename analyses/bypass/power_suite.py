@@ -5,8 +5,8 @@ narrow ridge, tubes in 8 body loci, the chaotic twins, each with its twins), and
 was its own command, then a ``--collect``. The suite runs them in one: each case is a
 :class:`~analyses.bypass.power_study.PowerStudy`; the suite plans them together, runs each in turn
 and hands each finished curve to the caller, which writes it, so a suite killed between cases
-resumes from the curves written (a curve's own trials take minutes; the suite takes hours). The
-cases pool into one table as ``--collect`` pools them.
+resumes from the curves written (a case takes 10-30 minutes at the defaults; the suite hours).
+The cases pool into one table as ``--collect`` pools them.
 
     suite = PowerSuite(SuiteSettings(seeds=5))
     plan = suite.plan()
@@ -25,7 +25,7 @@ from typing import Any
 from analyses.budget.plan import Plan, make_plan
 from analyses.bypass.power import DETECTORS, Trial
 from analyses.bypass.power_cases import Cases, case_rows, pool_curves
-from analyses.bypass.power_study import PowerSettings, PowerStudy
+from analyses.bypass.power_study import PowerResult, PowerSettings, PowerStudy, search_defaults
 from evolve.executors import Where
 from landscape.errors import InputError
 
@@ -109,16 +109,24 @@ class SuiteSettings:
                              measure_starts=case.measure_starts)
 
 
-def settings_differ(curve: dict[str, Any], settings: PowerSettings) -> str | None:
-    """What in a written curve (``power.json`` contents) differs from the settings it is to stand for, else None."""
+def settings_differ(curve: Any, settings: PowerSettings) -> str | None:
+    """What in a written curve (``power.json`` contents) differs from the settings it is to stand for, else None.
+
+    A file that is no curve (not an object, or trials without their fields) differs in everything.
+    """
+    trials = curve.get("trials") if isinstance(curve, dict) else None
+    if not isinstance(trials, list) or not all(isinstance(t, dict) and "detector" in t for t in trials):
+        return "it is no power curve (an object with trials, as bypass-power --out writes)"
     extra = {k: v for k, v in (("starts", settings.starts), ("measure_starts", settings.measure_starts))
              if v is not None}
     wanted = {"family": dict(settings.family) | extra, "seeds": settings.seed_list, "budgets": list(settings.budgets),
-              "kinds": list(settings.kinds), "detectors": sorted(settings.detectors)}
-    have = {k: curve.get(k) for k in ("family", "seeds", "budgets", "kinds")}
-    have["detectors"] = sorted({t["detector"] for t in curve.get("trials", ())})
+              "kinds": list(settings.kinds), "detectors": sorted(settings.detectors), "defaults": search_defaults()}
+    have = {k: curve.get(k) for k in ("family", "seeds", "budgets", "kinds", "defaults")}
+    have["detectors"] = sorted({t["detector"] for t in trials})
     differ = [k for k in wanted if have[k] != wanted[k]]
-    return ", ".join(f"{k} {have[k]} (wanted {wanted[k]})" for k in differ) or None
+    if differ == ["defaults"]:
+        return "the searches' or the family's default settings (another version of the code)"
+    return ", ".join(f"{k} {have[k]} (wanted {wanted[k]})" for k in differ if k != "defaults") or None
 
 
 @dataclass(frozen=True)
@@ -166,7 +174,8 @@ class PowerSuite:
                          timed_on="the first member's peaks of each case")
 
     def run(self, *, held: Callable[[SuiteCase], dict[str, Any] | None],
-            done: Callable[[SuiteCase, Any], None], progress: Callable[[Trial], None] | None = None) -> SuiteResult:
+            done: Callable[[SuiteCase, PowerResult], None],
+            progress: Callable[[Trial], None] | None = None) -> SuiteResult:
         """Each case in turn: its curve from ``held`` when it gives one, else run and handed to ``done``.
 
         ``held`` returns a case's curve written earlier (``power.json`` contents) or None; ``done``

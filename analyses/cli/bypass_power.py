@@ -85,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
     if args.suite is not None:
         from analyses.cli.bypass_suite import run_suite
 
-        return run_suite(args, most=MAX_EVALUATIONS)
+        return run_suite(args, most=MAX_EVALUATIONS, check_scale=check_scale)
     settings = settings_of(PowerSettings, args)
     check_scale(settings)
     study = PowerStudy(settings)

@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import shutil
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from analyses.bypass.power_study import PowerResult, PowerSettings
 from analyses.bypass.power_suite import PowerSuite, SuiteCase, SuiteSettings, settings_differ
 from analyses.cli.args import print_json, progress
 from analyses.cli.settings import print_plan, settings_of
@@ -37,7 +41,7 @@ def held_curves(suite: PowerSuite, out: Path) -> dict[str, dict[str, Any]]:
                              "pass another --out, or move that folder away")
         try:
             curve = json.loads(path.read_text())
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, UnicodeDecodeError):
             raise InputError(f"{path} is not JSON; pass another --out, or move that folder away") from None
         differ = settings_differ(curve, study.settings)
         if differ is not None:
@@ -47,10 +51,32 @@ def held_curves(suite: PowerSuite, out: Path) -> dict[str, dict[str, Any]]:
     return held
 
 
-def run_suite(args: argparse.Namespace, *, most: int) -> int:
+def check_collected(out: Path, folders: list[str]) -> None:
+    """Refuses an ``out/collected`` that this suite did not write (its ``cases.json`` from other folders).
+
+    A collection this suite wrote is derived from its cases and is written again whole; any other
+    is someone's data and is never replaced.
+
+    Raises:
+        InputError: Naming the folder and what to do.
+    """
+    collected = out / "collected"
+    if not collected.exists():
+        return
+    try:
+        made = json.loads((collected / "cases.json").read_text()).get("from")
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError, AttributeError):
+        made = None
+    if made != folders:
+        raise InputError(f"{collected} exists and is not this suite's collection (its cases.json is from other "
+                         "folders); pass another --out, or move that folder away")
+
+
+def run_suite(args: argparse.Namespace, *, most: int, check_scale: Callable[[PowerSettings], int]) -> int:
     """Settings, the cases held, the plan of the rest, each case run and written, the collection, the table.
 
-    ``most`` is the most evaluations a suite may ask for in all (``bypass-power``'s bound).
+    ``most`` is the most evaluations a suite may ask for in all, and ``check_scale`` what one curve
+    is checked by (``bypass-power``'s own: each case is one of its curves).
     """
     from analyses.bypass.power_cases import cases_table, write_cases
     from analyses.bypass.power_study import write_power
@@ -62,6 +88,8 @@ def run_suite(args: argparse.Namespace, *, most: int) -> int:
     if args.out is None:
         raise InputError("--suite writes a folder a case (so that a killed suite resumes): pass --out DIR")
     suite = PowerSuite(settings_of(SuiteSettings, args))
+    for _, study in suite.studies:
+        check_scale(study.settings)  # a seed past the largest, as for one curve
     nominal = sum(study.settings.nominal for _, study in suite.studies)
     if nominal > most:
         raise InputError(f"--suite {suite.settings.suite} at these --seeds and --budgets is up to {nominal:,} "
@@ -69,6 +97,8 @@ def run_suite(args: argparse.Namespace, *, most: int) -> int:
     out = Path(args.out)
     held = held_curves(suite, out)
     cases = suite.settings.cases
+    folders = [str(out / c.name) for c in cases]
+    check_collected(out, folders)
     names = ", ".join(c.name for c in cases)
     print(f"landscape bypass-power: suite {suite.settings.suite}: {len(cases)} cases ({names}); {len(held)} held in "
           f"{out} (read, not run)", file=sys.stderr)
@@ -76,16 +106,19 @@ def run_suite(args: argparse.Namespace, *, most: int) -> int:
     if args.dry_run:
         return 0
 
-    def write(case: SuiteCase, result: Any) -> None:
+    def write(case: SuiteCase, result: PowerResult) -> None:
         with staged_folder(out / case.name) as folder:
             write_power(result, folder)
 
     todo = sum(study.settings.detections for case, study in suite.studies if case.name not in held)
     with progress(todo, "bypass-power suite", "detection") as bar:
         result = suite.run(held=lambda case: held.get(case.name), done=write, progress=lambda _: bar.update(1))
-    collected = result.cases(tuple(str(out / c.name) for c in cases))
-    with staged_folder(out / "collected") as folder:
+    collected = result.cases(tuple(folders))
+    with staged_folder(out / ".collected-new") as folder:  # then in place of the old, whole: no stale figure kept
         write_cases(collected, folder)
+    if (out / "collected").exists():
+        shutil.rmtree(out / "collected")  # this suite's own (checked above), derived from the cases kept beside it
+    os.replace(out / ".collected-new", out / "collected")
     if args.json:
         print_json(list(collected.rows))
         return 0

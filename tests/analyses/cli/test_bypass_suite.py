@@ -78,6 +78,36 @@ def test_a_case_written_under_other_settings_is_refused_and_kept(capsys, tmp_pat
     (tmp_path / "other" / "ridge").mkdir(parents=True)
     code, _, err = run(capsys, "bypass-power", *ARGS, "--out", str(tmp_path / "other"))
     assert code == 2 and one_line_error(err) and "holds no power.json" in err
+    for bad in ("[1, 2]", '{"trials": [{}]}', "\udcff"):  # not a curve; trials without fields; not UTF-8
+        (tmp_path / "other" / "ridge" / "power.json").write_text(bad, errors="surrogateescape")
+        code, _, err = run(capsys, "bypass-power", *ARGS, "--out", str(tmp_path / "other"))
+        assert code == 2 and one_line_error(err) and "ridge" in err, (bad, err)
+
+
+def test_a_case_written_under_other_defaults_is_refused(capsys, tmp_path, whole):
+    kept = tmp_path / "kept"
+    _copy(whole[0], kept, ("ridge",))
+    curve = json.loads((kept / "ridge" / "power.json").read_text())
+    curve["defaults"]["follow"]["sites"] = [0.5]  # as if written by a follow search of other rules
+    (kept / "ridge" / "power.json").write_text(json.dumps(curve))
+    code, _, err = run(capsys, "bypass-power", *ARGS, "--out", str(kept))
+    assert code == 2 and one_line_error(err) and "default settings (another version of the code)" in err, err
+
+
+def test_a_collected_folder_the_suite_did_not_write_is_refused_and_its_own_is_written_whole(capsys, tmp_path, whole):
+    out, _, _ = whole
+    mine = tmp_path / "mine"
+    _copy(out, mine, ("ridge", "bent"))
+    assert run(capsys, "bypass-power", *ARGS, "--out", str(mine))[0] == 0  # its own collection
+    (mine / "collected" / "stale.png").write_bytes(b"old")  # a figure an earlier collection left
+    assert run(capsys, "bypass-power", *ARGS, "--out", str(mine))[0] == 0
+    assert not (mine / "collected" / "stale.png").exists() and (mine / "collected" / "cases.csv").exists()
+    theirs = tmp_path / "theirs"
+    _copy(out, theirs, ("ridge", "bent", "collected"))  # a collection of whole's folders, not of these
+    (theirs / "collected" / "cases.json").write_text('{"rows": [], "from": ["elsewhere"]}')
+    code, _, err = run(capsys, "bypass-power", *ARGS, "--out", str(theirs))
+    assert code == 2 and one_line_error(err) and "is not this suite's collection" in err
+    assert (theirs / "collected" / "cases.json").read_text() == '{"rows": [], "from": ["elsewhere"]}'
 
 
 @pytest.mark.parametrize(("argv", "fragment"), [
@@ -86,6 +116,7 @@ def test_a_case_written_under_other_settings_is_refused_and_kept(capsys, tmp_pat
     (["--suite", "widened"], "pass --out DIR"),
     (["--suite", "narrow", "--out", "x"], "--suite 'narrow': expected one of widened"),
     (["--suite", "widened", "--seeds", "1000", "--budgets", "1000000", "--out", "x"], "above the"),
+    (["--suite", "widened", "--first-seed", str(2**63 - 5), "--seeds", "10", "--out", "x"], "past the largest seed"),
 ])
 def test_bad_suite_flags_are_one_line_and_write_nothing(capsys, tmp_path, monkeypatch, argv, fragment):
     monkeypatch.chdir(tmp_path)
@@ -103,6 +134,10 @@ def test_the_dry_run_plans_the_cases_not_held_and_writes_nothing(capsys, tmp_pat
 def test_the_widened_suite_holds_issue_29s_cases():
     names = [c.name for c in WIDENED]
     assert names[:6] == ["defaults", "bend020", "bend030", "bend045", "bend060", "bend100"] and len(set(names)) == 12
+    from analyses.bypass.power_cases import family_label
+
+    families = [family_label(SuiteSettings().power_settings(c).family | {"starts": c.starts}) for c in WIDENED]
+    assert len(set(families)) == 12  # the collection pools by family: two cases of one family would merge
     chaotic = [c for c in WIDENED if c.family.get("white") == 0.5]
     assert all((c.starts, c.measure_starts) == (5, 15) and "split" in c.kinds for c in chaotic)
     assert {c.family.get("n_morphology") for c in chaotic} == {None, 8}
