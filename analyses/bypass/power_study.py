@@ -97,7 +97,7 @@ def search_defaults() -> dict[str, Any]:
     defaults is another measurement, and a suite must not pool it with this code's.
     """
     found = {"path": asdict(PathSettings()), "curve": asdict(CurveSettings()), "follow": asdict(FollowSettings()),
-             "shape": asdict(BypassShape())}
+             "shape": asdict(BypassShape()), "detectors": {name: asdict(d) for name, d in DETECTORS.items()}}
     return dict(json.loads(json.dumps(found)))
 
 
