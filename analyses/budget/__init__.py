@@ -10,8 +10,9 @@ what each line means and where each number comes from.
 
 - :mod:`.plan`: ``Part``, ``Plan``, ``time_problem``, ``make_plan``, ``render``, ``advise``;
 - :mod:`.power`: ``pairs_warning``, ``groups_warning``, ``least_pairs``, ``least_group``;
-- :mod:`.counts`: ``walk_evaluations``, ``detection_evaluations``, ``lon_evaluations``,
-  ``ga_evaluations``, ``smoothing_evaluations``.
+- :mod:`.counts`: ``walk_evaluations``, ``lon_evaluations``, ``ga_evaluations``,
+  ``smoothing_evaluations`` (a bypass detection's, beside its path settings:
+  :func:`analyses.bypass.path.detection_evaluations`).
 
 Every study plans itself with these (:meth:`analyses.walks.walks_study.WalksStudy.plan`,
 :mod:`analyses.evolution.plan`, :meth:`analyses.lon.sampling.LonSampling.plan`,
@@ -28,8 +29,7 @@ _WHERE = {
                      "time_overhead"), "plan"),
     "FreeProblem": "free",
     **dict.fromkeys(("ALPHA", "pairs_warning", "groups_warning", "least_pairs", "least_group"), "power"),
-    **dict.fromkeys(("walk_evaluations", "detection_evaluations", "lon_evaluations", "ga_evaluations",
-                     "smoothing_evaluations"), "counts"),
+    **dict.fromkeys(("walk_evaluations", "lon_evaluations", "ga_evaluations", "smoothing_evaluations"), "counts"),
 }
 
 __getattr__, __dir__ = lazy_exports(__name__, _WHERE)

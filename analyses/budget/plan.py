@@ -67,7 +67,7 @@ class Plan:
         evaluations: The evaluations it will ask for (cache hits and clones included: an upper
             bound on what it simulates).
         bound: ``exactly``, ``at most`` (the search may stop sooner) or ``about`` (a search's
-            re-measured paths are counted at a typical length; see :func:`detection_evaluations`).
+            re-measured paths are counted at a typical length; see :func:`analyses.bypass.path.detection_evaluations`).
         seconds: Seconds an evaluation, measured (None when nothing could be timed).
         overhead: Seconds of the study's own work an evaluation, in this process (not shared by the
             workers), measured by the parts' trials.

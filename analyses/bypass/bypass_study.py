@@ -23,13 +23,12 @@ from typing import Any
 
 import numpy as np
 
-from analyses.budget.counts import detection_evaluations
 from analyses.budget.plan import Part, Plan, make_plan
 from analyses.budget.power import pairs_warning
 from analyses.bypass.align import Alignment, align_hidden
 from analyses.bypass.detector import SEARCHES, Detection, check_quantile, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
-from analyses.bypass.path import PathSettings
+from analyses.bypass.path import PathSettings, detection_evaluations
 from analyses.bypass.validated import (
     VALIDATED_REPLICATES,
     advised_for,

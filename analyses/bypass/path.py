@@ -280,3 +280,23 @@ def best_path(evaluator: Evaluator, a: np.ndarray, b: np.ndarray, *, space: str,
         if proposals % s.insert_every == 0:
             search.insert()
     return search.result(proposals, accepted)
+
+
+def detection_evaluations(budget: int, replicates: int, *, measured: bool = False,
+                          settings: PathSettings | None = None) -> tuple[int, int]:
+    """The evaluations of one bypass detection: (path searches, profiles).
+
+    Each search spends at most ``budget``. The straight segment's profile is counted exactly, each
+    re-measured path at ``max_pivots + 1`` segments of ``2 * density + 2`` points: a true bound for
+    the random search, and for the body search the length its paths take on the bypass family and
+    the synthetic bypass (planned over spent 1.04-2.84 there, ``docs/budget.md``),
+    so the plan calls it ``about``. ``measured``: the profiles are also taken on the measuring
+    problem (``--measure-starts``).
+    """
+    s = settings or PathSettings(budget=budget)
+    straight = s.pivots + 2 + (s.pivots + 1) * (2 * s.density + 1)
+    path = (s.max_pivots + 1) * (2 * s.density + 2) + 1
+    profiles = straight + replicates * 2 * path
+    if measured:  # the straight segment and each frozen path once more, on the search's problem
+        profiles += straight + replicates * path
+    return 2 * replicates * budget, profiles

@@ -19,12 +19,11 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from analyses.budget.counts import detection_evaluations
 from analyses.budget.plan import Part, Plan, make_plan
 from analyses.bypass.body_curve import CurveSettings
 from analyses.bypass.bypass_study import detection_trial
 from analyses.bypass.follow_settings import FollowSettings
-from analyses.bypass.path import PathSettings
+from analyses.bypass.path import PathSettings, detection_evaluations
 from analyses.bypass.power import (
     DEFAULT_KINDS,
     DETECTORS,

@@ -4,7 +4,7 @@
 be tested (a run set of two problems, a fixed body, a K the problem cannot take), gives each run
 set its budget (by default the one the power curve validated for its body,
 :func:`~analyses.bypass.validated.advised_budget`) and detection rate, counts each pair's
-evaluations (:func:`analyses.budget.detection_evaluations`), times them on the pairs' genomes and
+evaluations (:func:`analyses.bypass.path.detection_evaluations`), times them on the pairs' genomes and
 the detector's own work on a free stand-in, and cuts the pairs to ``minutes`` when given. It
 evaluates nothing that a result keeps; :mod:`analyses.bypass.run_set_test` runs the plan.
 """
@@ -14,11 +14,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
-from analyses.budget.counts import detection_evaluations
 from analyses.budget.plan import Part, Plan, time_overhead, time_problem, workers_of
 from analyses.bypass.bypass_study import detection_trial
 from analyses.bypass.detector import SEARCHES, check_quantile
-from analyses.bypass.path import PathSettings
+from analyses.bypass.path import PathSettings, detection_evaluations
 from analyses.bypass.run_set_pairs import PairChoice, RunSet, read_run_sets
 from analyses.bypass.validated import (
     FALSE_MAX,
@@ -135,7 +134,7 @@ class RunSetPlan:
         budget: Evaluations a path search.
         rate: The detection rate its share is bounded with (None: none measured).
         pairs: The pairs to test.
-        per_pair: ``(search, profile)`` evaluations a pair (:func:`analyses.budget.detection_evaluations`).
+        per_pair: ``(search, profile)`` evaluations a pair (:func:`analyses.bypass.path.detection_evaluations`).
         seconds: Seconds a pair: its evaluations (timed here on its genomes) shared by the workers, and the
             detector's own work (timed by a trial on a free stand-in); None: untimed.
     """

@@ -15,11 +15,11 @@ from typing import Any
 
 import numpy as np
 
-from analyses.budget.counts import detection_evaluations, walk_evaluations
+from analyses.budget.counts import walk_evaluations
 from analyses.bypass.align import align_hidden
 from analyses.bypass.detector import Detection, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
-from analyses.bypass.path import PathSettings
+from analyses.bypass.path import PathSettings, detection_evaluations
 from analyses.projection.plane import PlaneSample, axis, grid_for, plane_along, sample_plane
 from analyses.report.conclusions import Finding, bypass_finding, paired_finding
 from analyses.walks.steps import GaussianStep, ReplaceStep

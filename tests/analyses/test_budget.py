@@ -18,7 +18,6 @@ from analyses.budget import (
     Part,
     Plan,
     advise,
-    detection_evaluations,
     groups_warning,
     least_group,
     least_pairs,
@@ -29,7 +28,7 @@ from analyses.budget import (
     walk_evaluations,
 )
 from analyses.bypass.detector import detect
-from analyses.bypass.path import PathSettings
+from analyses.bypass.path import PathSettings, detection_evaluations
 from analyses.cli.main import main
 from evolve.evaluator import Evaluator
 from evolve.executors import Where

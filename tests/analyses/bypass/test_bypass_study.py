@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from analyses.budget.counts import detection_evaluations
 from analyses.bypass.bypass_study import BypassSettings, BypassStudy, bypass_summary, write_bypass
+from analyses.bypass.path import detection_evaluations
 from analyses.bypass.power import DETECTORS, path_budget
 from analyses.bypass.validated import VALIDATED_REPLICATES, advised_budget, validated_budget
 from evolve.executors import Where

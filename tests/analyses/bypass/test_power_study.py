@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from analyses.budget.counts import detection_evaluations
+from analyses.bypass.path import detection_evaluations
 from analyses.bypass.power import DETECTORS, path_budget
 from analyses.bypass.power_cases import cases_table, read_cases, write_cases
 from analyses.bypass.power_study import PowerSettings, PowerStudy, power_table, write_power

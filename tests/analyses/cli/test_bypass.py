@@ -182,7 +182,7 @@ def test_settings_come_from_one_dataclass_and_dry_run_stops_after_the_plan(capsy
     code, out, err = run(capsys, "bypass", str(store), "--pair", "0,5", "--final-bests", "--dry-run", "--workers", "1",
                          "--out", str(out_dir), "--cache", str(cache))
     assert code == 0 and out == "" and not list(tmp_path.iterdir())  # nothing run, nothing written
-    from analyses.budget.counts import detection_evaluations
+    from analyses.bypass.path import detection_evaluations
 
     each = sum(detection_evaluations(2961, 3))  # 3 searches a space at the follow's validated 2961, and the profiles
     assert f"landscape bypass: plan: about {4 * each:,} evaluations" in err and "below 5 pairs" in err
