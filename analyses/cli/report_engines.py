@@ -95,7 +95,7 @@ def run(args: argparse.Namespace) -> int:
     check_output(out, directory=True)  # before the archives are read
     study = EnginesStudy.read(pair, s)
     where = where_of(args)
-    parts = study.plan(where)
+    parts = study.plan(where, bypass_journal=args.bypass_journal)
     for line in plan_lines(parts):
         print(f"landscape report-engines: plan: {line}", file=sys.stderr)
     if args.dry_run:

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from analyses.bypass.run_set_plan import BypassTestPlan
-from analyses.bypass.run_set_test import RunSetVerdict
+from analyses.bypass.run_set_test import RunSetVerdict, journaled
 from analyses.bypass.validated import SIMULATED_SMOOTHING
 from analyses.engines.chaos import ChaosSettings, StudyChaos, study_chaos
 from analyses.engines.conclusions import (
@@ -41,6 +41,7 @@ from analyses.engines.parts import (
 )
 from analyses.engines.verdict import Conclusion
 from analyses.knockout.matched_null import NullSettings
+from analyses.output.tables import plural
 from analyses.replication.collect import StudyRuns, collect
 from analyses.replication.knockouts import Knockouts
 from analyses.replication.plan import replication_plan
@@ -216,10 +217,16 @@ class EnginesStudy:
         return bypass_plans(self.runs, (body[0], body[1]), s.bypass_pairs, where, starts=s.bypass_starts,
                             measure_starts=s.bypass_measure_starts, alpha=s.alpha)
 
-    def plan(self, where: Where | None = None) -> tuple[PartPlan, ...]:
-        """Each part's evaluations on each engine, counted from the archives (nothing is simulated)."""
+    def plan(self, where: Where | None = None, *, bypass_journal: str | Path | None = None) -> tuple[PartPlan, ...]:
+        """Each part's evaluations on each engine, counted from the archives (nothing is simulated).
+
+        With ``bypass_journal``, the bypass pairs it holds are counted as read, not searched.
+        """
+        from analyses.bypass.journal import Journal
+
         s, out = self.settings, []
         byp = self._bypass_plans(where)
+        journal = Journal(bypass_journal, flag="--bypass-journal") if bypass_journal is not None else None
         for which, runs in enumerate(self.runs):
             engine = self.pair.engines[which]
             rate = sum(r.seconds for r in runs.runs) / max(1, sum(r.evaluations for r in runs.runs))
@@ -243,10 +250,13 @@ class EnginesStudy:
                 out.append(PartPlan("bypass", engine, 0, 0, 0.0, "not tested: no body-editing improvement to pair "
                                     "in both studies"))
             elif byp is not None:
-                n = bypass_evaluations(byp[which])
+                pairs = len(byp[which].run_sets[0].pairs)
+                held = journaled(byp[which], journal, figures=False) if journal is not None else 0
+                n = bypass_evaluations(byp[which]) * (pairs - held) // pairs
+                read = f", {held} of them read from {bypass_journal}" if held else ""
+                budget = byp[which].run_sets[0].budget
                 out.append(PartPlan("bypass", engine, n, n, n * rate,
-                                    f"{len(byp[which].run_sets[0].pairs)} pairs at {byp[which].run_sets[0].budget:,}"
-                                    " evaluations a path"))
+                                    f"{plural(pairs, 'pair')} at {budget:,} evaluations a path{read}"))
         return tuple(out)
 
     def run(self, *, where: Where | None = None, cache: str | EvaluationCache = MEMORY,
