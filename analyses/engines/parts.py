@@ -17,9 +17,10 @@ from typing import Any
 
 from analyses.bypass.journal import Journal
 from analyses.bypass.run_set_plan import BypassTestPlan, BypassTestSettings, plan_bypass_test
-from analyses.bypass.run_set_test import RunSetVerdict, run_bypass_test
+from analyses.bypass.run_set_test import RunSetVerdict, journaled, run_bypass_test
 from analyses.knockout.matched_null import NullSettings
 from analyses.knockout.null_journal import NullJournal
+from analyses.output.progress import progress_bar
 from analyses.replication.collect import StudyRuns
 from analyses.replication.knockouts import Knockouts, knockout_runs
 from analyses.replication.scale import slip_walkers
@@ -96,13 +97,31 @@ def bypass_evaluations(plan: BypassTestPlan) -> int:
 
 
 def bypass_verdict(plan: BypassTestPlan, cache: EvaluationCache, where: Where | None,
-                   journal: Journal | None = None) -> RunSetVerdict:
+                   journal: Journal | None = None, *, progress: bool = False) -> RunSetVerdict:
     """The run set's verdict on the plan's pairs (``test-bypass``'s own; each pair read from ``journal`` or added).
 
     The engine report draws no pair, so a journal line serves without its figure's paths: a copy of
     ``test-bypass``'s journal gives its pairs to the pybullet side unsearched (docs/engine-robustness.md).
+    With ``progress``, a line of pairs done, rate and ETA on stderr (a bar on a terminal): a pair
+    on the smoothed biped takes a quarter of an hour.
     """
-    (verdict,) = run_bypass_test(plan, where=where, cache=cache, journal=journal, figures=False).verdicts
+    bar = None
+    if progress:
+        held = journaled(plan, journal, figures=False) if journal is not None else 0
+        bar = progress_bar(sum(len(p.pairs) for p in plan.run_sets), f"bypass ({plan.run_sets[0].name})", "pair",
+                           initial=held)
+
+    def step(what: str, finished: int) -> None:
+        if bar is not None:
+            bar.set_description(what[:100])
+            bar.update(finished)
+
+    try:
+        (verdict,) = run_bypass_test(plan, where=where, cache=cache, journal=journal, figures=False,
+                                     progress=step).verdicts
+    finally:
+        if bar is not None:
+            bar.close()
     return verdict
 
 

@@ -296,7 +296,7 @@ class EnginesStudy:
             chaos = study_chaos(runs.runs, s.chaos_settings, cache, where) if s.chaos else None
             bypass, why = None, side.bypass_why
             if s.bypass_pairs is not None:
-                bypass = None if byp is None else bypass_verdict(byp[which], cache, where, journal)
+                bypass = None if byp is None else bypass_verdict(byp[which], cache, where, journal, progress=True)
                 why = "" if bypass is not None else "no body-editing improvement to pair on one engine"
             sides.append(EngineSide(side.engine, runs, labels, side.walkers, knocked, null, chaos, bypass, why))
         return (sides[0], sides[1]), tuple(describe_pairs(p) for p in byp or ())

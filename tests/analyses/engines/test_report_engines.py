@@ -233,7 +233,7 @@ def test_the_bypass_journal_is_handed_to_each_engines_bypass_test(tmp_path, monk
         verdicts = ("verdict",)
 
     monkeypatch.setattr(parts, "run_bypass_test",
-                        lambda plan, where, cache, journal, figures: seen.append((journal, figures)) or Done)
+                        lambda plan, where, cache, journal, figures, progress: seen.append((journal, figures)) or Done)
     journal = Journal(tmp_path / "bypass.jsonl")
     assert parts.bypass_verdict("plan", ":memory:", None, journal) == "verdict"
     assert parts.bypass_verdict("plan", ":memory:", None) == "verdict"
