@@ -108,8 +108,8 @@ def bypass_verdict(plan: BypassTestPlan, cache: EvaluationCache, where: Where | 
     bar = None
     if progress:
         held = journaled(plan, journal, figures=False) if journal is not None else 0
-        bar = progress_bar(sum(len(p.pairs) for p in plan.run_sets), f"bypass ({plan.run_sets[0].name})", "pair",
-                           initial=held)
+        name = plan.run_sets[0].run_set.name
+        bar = progress_bar(sum(len(p.pairs) for p in plan.run_sets), f"bypass ({name})", "pair", initial=held)
 
     def step(what: str, finished: int) -> None:
         if bar is not None:

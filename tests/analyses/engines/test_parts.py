@@ -65,3 +65,22 @@ def test_no_pair_on_one_engine_is_no_bypass_part_and_other_refusals_pass_through
     monkeypatch.setattr(parts, "plan_bypass_test", broken)
     with pytest.raises(InputError, match="something else"):
         bypass_plans((_runs(["a"]), _runs(["b"])), ("2", "2"), 4, None)
+
+
+def test_the_bypass_part_shows_its_pairs_as_they_are_searched_and_reads_a_journal_without_figures(
+        tmp_path, capsys, monkeypatch):
+    from analyses.bypass.journal import Journal
+    from analyses.bypass.run_set_test import BypassTestSettings, plan_bypass_test
+    from analyses.output.progress import PROGRESS_ENV
+    from evolve.cache import EvaluationCache
+    from tests.analyses.bypass.run_set_stores import peak_store
+
+    monkeypatch.setenv(PROGRESS_ENV, "0")  # a line at every update
+    plan = plan_bypass_test([str(peak_store(tmp_path, "ridge"))], BypassTestSettings(budget=400, replicates=2),
+                            timed=False)
+    journal, cache = Journal(tmp_path / "pairs.jsonl"), EvaluationCache(":memory:")
+    first = parts.bypass_verdict(plan, cache, None, journal, progress=True)
+    err = capsys.readouterr().err
+    assert "pair 3 of 3" in err and "3/3 pairs (100 %)" in err, err
+    again = parts.bypass_verdict(plan, cache, None, Journal(tmp_path / "pairs.jsonl"), progress=True)
+    assert again.test == first.test and "pair/s" not in capsys.readouterr().err  # every pair read: no line
