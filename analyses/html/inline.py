@@ -75,5 +75,10 @@ def plain_text(text: str) -> str:
 
 
 def slug(text: str) -> str:
-    """An id from a title or a file name: lower-case words and digits joined by hyphens."""
-    return re.sub(r"[^a-z0-9]+", "-", plain_text(text).lower()).strip("-") or "part"
+    """An id from a title or a file name: lower-case words and digits joined by hyphens.
+
+    Apostrophes are dropped, not turned into hyphens, so that a README's link to a heading such
+    as "The family's runs" (``#the-familys-runs``, GitHub's form) lands on our page too.
+    """
+    words = re.sub(r"['\u2019]", "", plain_text(text).lower())
+    return re.sub(r"[^a-z0-9]+", "-", words).strip("-") or "part"

@@ -28,3 +28,4 @@ def test_escapes_and_plain_text():
     assert plain_text("**Run** [`set 1`](a) *x*") == "Run set 1 x"
     assert slug("Single start: run set 1 (biped-set1)") == "single-start-run-set-1-biped-set1"
     assert slug("***") == "part"
+    assert slug("The widened family's runs (`w/`)") == "the-widened-familys-runs-w"  # GitHub's form

@@ -1,5 +1,6 @@
 """The progress bar survives a terminal that reports no size."""
 
+import itertools
 import os
 
 from analyses.output import progress
@@ -51,9 +52,10 @@ def test_an_open_ended_bar_drops_its_total_once_passed(monkeypatch, capsys):
 def test_units_done_before_count_towards_the_total_but_not_the_rate(monkeypatch, capsys):
     from analyses.output.progress import PlainProgress
 
-    clock = iter([0.0, 100.0, 100.0])  # made at 0; one unit done at 100 s, its line written then
+    clock = itertools.chain([0.0, 100.0, 100.0], itertools.repeat(100.0))  # made at 0; a unit done at 100 s
     monkeypatch.setattr("analyses.output.progress.time.monotonic", lambda: next(clock))
     bar = PlainProgress(30, "test-bypass", "pair", every=0.0, initial=5)  # 5 read from a journal
     bar.update(1)
     err = capsys.readouterr().err
     assert "6/30 pairs (20 %), 0.01 pair/s" in err and "ETA 40 min 00 s" in err, err  # 24 left at 1 per 100 s
+    bar.close()  # with the clock still patched: closing reads it once more
