@@ -59,7 +59,7 @@ def summary_lines(result: Any) -> list[str]:
     """One line a conclusion (both engines, and the agreement), then the walkers."""
     from analyses.engines.verdict import interval_text
 
-    lines = [f"{s.engine}: {s.runs.stage_text}" for s in result.sides]
+    lines = [f"{s.engine}: {s.stage}" for s in result.sides]
     for c in result.conclusions:
         cells = "; ".join(f"{r.engine} {interval_text(r) if r.tested else ''} {c.verdict(r)}".replace("  ", " ")
                           for r in c.readings)
@@ -95,7 +95,7 @@ def run(args: argparse.Namespace) -> int:
     check_output(out, directory=True)  # before the archives are read
     study = EnginesStudy.read(pair, s)
     where = where_of(args)
-    parts = study.plan(where, bypass_journal=args.bypass_journal)
+    parts = study.plan(where, bypass_journal=args.bypass_journal, null_journal=args.null_journal)
     for line in plan_lines(parts):
         print(f"landscape report-engines: plan: {line}", file=sys.stderr)
     if args.dry_run:

@@ -69,16 +69,18 @@ def plan(s: Settings, study: StudyFile) -> list[str]:
     from analyses.replication.plan import plan_lines, replication_plan
 
     runs = collect(study)
-    sample = None if s.null is None else null_cost(runs, settings=s.null)
-    lines = plan_lines(replication_plan(runs, starts=s.starts, rescoring=s.rescoring, knockouts=s.knockouts,
-                                        gaits=s.gaits, null=s.null, sample=sample))
+    journaled: frozenset[str] = frozenset()
     if s.null_journal is not None:
         from analyses.knockout.null_journal import NullJournal
 
-        held = len(NullJournal(s.null_journal).lines)
-        lines.append(f"matched null journal {s.null_journal}: {held} lines, each a run's null; a line is read, not "
-                     "drawn, when its run's knockouts and the null's settings match its key (known only once the "
-                     "knockouts are run), so the null's count above is what a fresh report draws at most")
+        journaled = NullJournal(s.null_journal).runs
+    sample = None if s.null is None else null_cost(runs, settings=s.null, journaled=journaled)
+    lines = plan_lines(replication_plan(runs, starts=s.starts, rescoring=s.rescoring, knockouts=s.knockouts,
+                                        gaits=s.gaits, null=s.null, sample=sample, journaled=journaled))
+    if s.null_journal is not None:
+        lines.append(f"matched null journal {s.null_journal}: {len(journaled)} runs' null, left out of the count above "
+                     "for the runs of this study; a line is read, not drawn, when its run's knockouts and the null's "
+                     "settings match its key (known only once the knockouts are run)")
     return lines
 
 

@@ -163,7 +163,7 @@ def physics_words(config: dict[str, Any]) -> str:
 
 def _study_lines(side: EngineSide, role: str) -> list[str]:
     study = side.runs.study
-    return [f"- **{side.engine}** ({role}): `{study.path}`, {side.runs.stage_text}; archives' SHA-256 "
+    return [f"- **{side.engine}** ({role}): `{study.path}`, {side.stage}; archives' SHA-256 "
             f"`{side.runs.archives.digest}`. Physics: {physics_words(study.physics.to_dict())}."]
 
 
@@ -171,7 +171,7 @@ def summary(result: EnginesResult, command: str) -> dict[str, Any]:
     """The report's numbers as JSON."""
     sides = []
     for s in result.sides:
-        sides.append({"engine": s.engine, "study": str(s.runs.study.path), "stage": s.runs.stage_text,
+        sides.append({"engine": s.engine, "study": str(s.runs.study.path), "stage": s.stage,
                       "archive_digest": s.runs.archives.digest, "labels": list(s.labels),
                       "walkers": {k: {"runs": v[0], "old_rule": v[1], "slip_rule": v[2]} for k, v in s.walkers.items()},
                       "chaos": None if s.chaos is None else {

@@ -146,6 +146,14 @@ class EngineSide:
     bypass: RunSetVerdict | None = None
     bypass_why: str = "not asked for (--bypass-pairs)"
 
+    @property
+    def stage(self) -> str:
+        """The runs so far of the sets read, and which of the study's sets are not (they are restricted away)."""
+        rest = [s.label for s in self.runs.study.sets if s.label not in self.labels]
+        which = f"set {rest[0]} is" if len(rest) == 1 else f"sets {', '.join(rest)} are"
+        return self.runs.stage_of(self.labels) + (f" (its {which} not read: the other study has no such run set)"
+                                                  if rest else "")
+
 
 @dataclass(frozen=True)
 class EnginesResult:
@@ -217,22 +225,27 @@ class EnginesStudy:
         return bypass_plans(self.runs, (body[0], body[1]), s.bypass_pairs, where, starts=s.bypass_starts,
                             measure_starts=s.bypass_measure_starts, alpha=s.alpha)
 
-    def plan(self, where: Where | None = None, *, bypass_journal: str | Path | None = None) -> tuple[PartPlan, ...]:
+    def plan(self, where: Where | None = None, *, bypass_journal: str | Path | None = None,
+             null_journal: str | Path | None = None) -> tuple[PartPlan, ...]:
         """Each part's evaluations on each engine, counted from the archives (nothing is simulated).
 
-        With ``bypass_journal``, the bypass pairs it holds are counted as read, not searched.
+        With ``bypass_journal``, the bypass pairs it holds are counted as read, not searched; with
+        ``null_journal``, the runs whose matched null it holds are left out of the null's bound.
         """
         from analyses.bypass.journal import Journal
+        from analyses.knockout.null_journal import NullJournal
+        from analyses.replication.plan import journal_words
 
         s, out = self.settings, []
         byp = self._bypass_plans(where)
         journal = Journal(bypass_journal, flag="--bypass-journal") if bypass_journal is not None else None
+        null_held = NullJournal(null_journal).runs if null_journal is not None and s.knockouts else frozenset()
         for which, runs in enumerate(self.runs):
             engine = self.pair.engines[which]
             rate = sum(r.seconds for r in runs.runs) / max(1, sum(r.evaluations for r in runs.runs))
             counted = replication_plan(restrict(runs, [x for x in self.labels(which) if has_body(runs, x)]),
                                        rescoring=False, knockouts=s.knockouts,
-                                       null=s.null if s.knockouts else None)
+                                       null=s.null if s.knockouts else None, journaled=null_held)
             slip = 2 * sum(r.walker for r in runs.runs)
             out.append(PartPlan("slip rule", engine, slip // 2, slip, slip * rate, "2 simulations a real walker"))
             if s.knockouts and counted.null is not None:
@@ -240,7 +253,8 @@ class EnginesStudy:
                 out.append(PartPlan("knockouts", engine, most, most, most * rate,
                                     f"{counted.improvements} improvements, {counted.null.events} body-editing; at "
                                     f"least {counted.knockout_evaluations + counted.null.fewest:,} (the matched "
-                                    "null keeps drawing until its children beat the previous best)"))
+                                    "null keeps drawing until its children beat the previous best)"
+                                    + (f"; {journal_words(counted.null)}" if counted.null.read else "")))
             if s.chaos:
                 evaluations, simulations = s.chaos_settings.evaluations(len(runs.runs))
                 out.append(PartPlan("chaos", engine, evaluations, simulations, simulations * rate,

@@ -58,6 +58,11 @@ class NullJournal(LineJournal):
                          flag="--null-journal")
         self.restored = 0
 
+    @property
+    def runs(self) -> frozenset[str]:
+        """The runs (archive file names) whose null the journal holds, under some key (for a plan)."""
+        return frozenset(str(r["run"]) for r in self.lines.values() if "run" in r)
+
     def get(self, key: str, settings: NullSettings) -> MatchedNull | None:
         """The run's null, if the journal holds it."""
         record = self.lines.get(key)

@@ -6,7 +6,7 @@ holds them, at any stage of the study.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -151,8 +151,11 @@ class StudyRuns:
 
     @property
     def stage_text(self) -> str:
-        """``10, 10, 10, 10 and 10 runs of 30, 30, 20, 20 and 30`` (per set, in the file's order)."""
-        labels = [s.label for s in self.study.sets]
+        """``runs so far per set (1, 2, 3, 4, 1t): 10, 10, 10, 10, 10 of 30, 30, 20, 20, 30`` (the file's order)."""
+        return self.stage_of([s.label for s in self.study.sets])
+
+    def stage_of(self, labels: Sequence[str]) -> str:
+        """:attr:`stage_text` of these sets only (a report that reads only some of the study's sets)."""
         done = ", ".join(str(len(self.of(x))) for x in labels)
         of = ", ".join(str(self.planned[x]) for x in labels)
         return f"runs so far per set ({', '.join(labels)}): {done} of {of}"

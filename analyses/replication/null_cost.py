@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Collection
 from dataclasses import dataclass
 
 import numpy as np
@@ -75,14 +76,19 @@ class NullCost:
 
 
 def null_cost(runs: StudyRuns, *, labels: tuple[str, ...] = ("2", "4"), tries: int = 40, events: int = 12,
-              settings: NullSettings | None = None, seed: int = 1) -> NullCost:
-    """Samples ``events`` body-editing improvements of each set, ``tries`` random children each (see the module)."""
+              settings: NullSettings | None = None, seed: int = 1, journaled: Collection[str] = ()) -> NullCost:
+    """Samples ``events`` body-editing improvements of each set, ``tries`` random children each (see the module).
+
+    ``journaled``: archive file names whose null a journal holds; they are neither sampled nor counted.
+    """
     settings = settings or NullSettings()
     rng = np.random.default_rng(seed)
     out, evaluations, cpu = [], 0, 0.0
     for label in labels:
         found = []
         for run in runs.of(label):
+            if run.path.name in journaled:
+                continue
             with Lineage(run.path) as lin:
                 problem = lin.rebuild(0)
                 for i in improvements(lin):
@@ -119,7 +125,9 @@ def cost_lines(cost: NullCost) -> list[str]:
              f"({s.kept / (s.sampled * cost.tries):.3f}; {s.none_kept} of {s.sampled} events kept none); "
              f"{s.events} body-editing events need about {s.tries_needed:,.0f} tries and {s.parts_needed:,.0f} parts"
              for s in cost.sets]
-    per = cost.cpu_seconds / max(cost.evaluations, 1)
+    if not cost.evaluations:
+        return [*lines, "nothing to sample: no body-editing event left to draw"]
+    per = cost.cpu_seconds / cost.evaluations
     lines.append(f"in all about {cost.needed:,.0f} evaluations for {cost.settings.draws} kept an event (at most "
                  f"{cost.settings.max_tries} tried); the sample's {cost.evaluations} took {per * 1000:.1f} ms of CPU "
                  f"each here: {cost.needed * per / 60:,.0f} min of one core")

@@ -23,11 +23,13 @@ its archives' evaluation seconds over their evaluations (wall time of the study'
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass
 
 from analyses.knockout.edits import plan as subsets
 from analyses.knockout.matched_null import NullSettings
 from analyses.knockout.study import edits_of, improvements
+from analyses.output.tables import plural
 from analyses.replication.collect import StudyRuns
 from analyses.replication.gaits import film_choices
 from analyses.replication.null_cost import NullCost, cost_lines
@@ -45,12 +47,17 @@ class NullBounds:
         fewest: At least: every event keeps its ``draws`` in its first batches (their parts not counted).
         most: At most: every event spends ``max_tries``, and each kept child of an event with both kinds
             costs 2 evaluations more.
+        read: Runs whose null a journal holds, left out of the other fields: read, not drawn, when
+            their knockouts measure as they did (a line's key is checked only then).
+        read_events: Their body-editing events.
     """
 
     events: int
     both: int
     fewest: int
     most: int
+    read: int = 0
+    read_events: int = 0
 
 
 @dataclass(frozen=True)
@@ -92,17 +99,21 @@ class ReplicationPlan:
 
 
 def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True, knockouts: bool = False,
-                     gaits: bool = False, null: NullSettings | None = None, sample: NullCost | None = None
-                     ) -> ReplicationPlan:
-    """Counts the report's evaluations from the archives (nothing is simulated)."""
+                     gaits: bool = False, null: NullSettings | None = None, sample: NullCost | None = None,
+                     journaled: Collection[str] = ()) -> ReplicationPlan:
+    """Counts the report's evaluations from the archives (nothing is simulated).
+
+    ``journaled``: the archives' file names whose matched null a journal holds (counted as read).
+    """
     biped = bool(runs.runs) and all(biped_description(r.problem) is not None for r in runs.runs)
     rescoring = rescoring and biped
     variable = sum(bool(r.body_genes.size) for r in runs.runs)
     evaluations = (len(runs.runs) + 2 * variable) if rescoring else 0  # as replicate: the biped's alone
     simulations = (len(runs.runs) * starts + variable * (1 + starts)) if rescoring else 0
-    found = knocked = body = both = 0
+    found = knocked = body = both = read = read_events = 0
     drawn: set[str] = set()  # the sets with a body-editing improvement: their Fig. 5 paths are drawn
     for run in runs.runs if knockouts else ():
+        held, edited = run.path.name in journaled, 0  # edited: the run's body-editing events
         with Lineage(run.path) as lin:
             layout = lin.rebuild(0).layout
             for i in improvements(lin):
@@ -112,21 +123,30 @@ def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True
                 found += 1
                 kinds = {e.kind for e in edits}
                 knocked += n * (2 if "morphology" in kinds else 1)  # a body-editing event: its unselected null too
-                body += "morphology" in kinds
                 if "morphology" in kinds:
                     drawn.add(run.label)
-                both += kinds == {"morphology", "control"}
+                    edited += 1
+                both += kinds == {"morphology", "control"} and not held
+        body += 0 if held else edited
+        read += held and edited > 0
+        read_events += edited if held else 0
     bounds = None
     if null is not None and knockouts:
         first = min(null.max_tries, -(-null.draws // null.batch) * null.batch)  # whole batches
         bounds = NullBounds(events=body, both=both, fewest=body * first,
-                            most=body * null.max_tries + 2 * null.draws * both)
+                            most=body * null.max_tries + 2 * null.draws * both, read=read, read_events=read_events)
     seconds = sum(r.seconds for r in runs.runs) / max(1, sum(r.evaluations for r in runs.runs))
     return ReplicationPlan(runs=len(runs.runs), starts=starts, rescore_evaluations=evaluations,
                            rescore_simulations=simulations, improvements=found, knockout_evaluations=knocked,
                            films=len(film_choices(runs.runs)) if gaits else 0, null=bounds, sample=sample,
                            seconds_per_evaluation=seconds, paths=3 * len(drawn),
                            slip=2 * sum(r.walker for r in runs.runs) if biped else 0)
+
+
+def journal_words(n: NullBounds) -> str:
+    """``the null of 29 runs (138 events) read from the journal, not counted above``."""
+    return (f"the null of {plural(n.read, 'run')} ({plural(n.read_events, 'event')}) read from the journal, not "
+            "counted above (a run is drawn again if its knockouts measure otherwise)")
 
 
 def _time(evaluations: float, rate: float) -> str:
@@ -156,10 +176,12 @@ def plan_lines(p: ReplicationPlan) -> list[str]:
     if p.null is not None:
         n = p.null
         lines.append(f"matched null: {n.events:,} body-editing events ({n.both:,} with control edits too): between "
-                     f"{n.fewest:,} and {n.most:,} evaluations, {_time(n.fewest, rate)} to {_time(n.most, rate)}")
+                     f"{n.fewest:,} and {n.most:,} evaluations, {_time(n.fewest, rate)} to {_time(n.most, rate)}"
+                     + (f"; {journal_words(n)}" if n.read else ""))
     if p.sample is not None:
         lines += [f"matched null, sampled: {line}" for line in cost_lines(p.sample)]
-        lines.append(f"matched null, sampled: about {p.sample.needed:,.0f} evaluations, {_time(p.sample.needed, rate)}"
-                     " at the study's rate")
+        if p.sample.evaluations:
+            lines.append(f"matched null, sampled: about {p.sample.needed:,.0f} evaluations, "
+                         f"{_time(p.sample.needed, rate)} at the study's rate")
     lines.append(f"in all, outside the matched null: {p.simulations:,} simulations, about {_time(p.simulations, rate)}")
     return lines

@@ -32,3 +32,8 @@ def test_the_estimate_extrapolates_the_sampled_acceptance_to_every_event(tmp_pat
     assert s.none_kept * 50 <= s.tries_needed / s.events * s.sampled <= 50 * s.sampled  # between the cap's bounds
     assert cost.needed == s.tries_needed + s.parts_needed and s.parts_needed <= 2 * 4 * s.events
     assert f"{s.events} body-editing events need about" in cost_lines(cost)[0]
+    every = {r.path.name for r in runs.runs}
+    held = null_cost(runs, labels=("2",), tries=10, events=3, settings=NullSettings(draws=4, max_tries=50),
+                     journaled=every)
+    assert held.sets == () and held.evaluations == 0  # a journal holding every run leaves nothing to sample
+    assert cost_lines(held) == ["nothing to sample: no body-editing event left to draw"]

@@ -1,5 +1,7 @@
 """The report's cost, counted from the archives before anything is simulated, against what the report then spends."""
 
+from dataclasses import replace
+
 import pytest
 
 from analyses.cli.main import main
@@ -73,5 +75,22 @@ def test_a_dry_run_counts_the_null_journals_lines_and_says_when_they_are_read(st
     assert main(["report-replication", str(study.path), "--dry-run", "--knockouts", "--null-draws", "4",
                  "--null-journal", str(journal)]) == 0
     err = capsys.readouterr().err
-    assert f"matched null journal {journal}: {lines} lines, each a run's null" in err
+    assert f"matched null journal {journal}: {lines} runs' null, left out of the count above" in err
     assert "known only once the knockouts are run" in err
+    full = replication_plan(collect(study), knockouts=True, null=null).null
+    assert f"the null of {lines} runs ({full.events} events) read from the journal" in err
+
+
+def test_the_runs_a_null_journal_holds_leave_the_nulls_bound_and_the_rest_stay(study):
+    null = NullSettings(draws=4, max_tries=60, batch=10)
+    runs = collect(study)
+    full = replication_plan(runs, knockouts=True, null=null)
+    edited = [r.path.name for r in runs.runs
+              if replication_plan(replace(runs, runs=(r,)), knockouts=True, null=null).null.events]
+    assert len(edited) >= 2  # the study has runs with body-editing events to hold and to leave
+    part = replication_plan(runs, knockouts=True, null=null, journaled={edited[0], "not-a-run.lineage"})
+    one = replication_plan(replace(runs, runs=tuple(r for r in runs.runs if r.path.name == edited[0])),
+                           knockouts=True, null=null).null
+    assert (part.null.read, part.null.read_events) == (1, one.events)
+    assert part.null.events == full.null.events - one.events and part.null.most == full.null.most - one.most
+    assert part.knockout_evaluations == full.knockout_evaluations  # the knockouts are measured all the same
