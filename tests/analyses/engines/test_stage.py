@@ -3,15 +3,9 @@
 from analyses.engines.study import EngineSide
 from analyses.replication.collect import collect
 from evolve.study_file import read_study
+from tests.small_study import small_study
 
-STUDY = """
-[study]
-name = "small"
-archive = "archive"
-work = "work"
-[protocol]
-population = 10
-generations = 6
+STUDY = small_study("""
 [sets.1]
 problem = {factory = "bypass", args = {n_control = 6}}
 seeds = "11-13"
@@ -24,7 +18,7 @@ seeds = "31-32"
 [sets.4]
 problem = {factory = "bypass", args = {n_control = 5}}
 seeds = "41-44"
-"""
+""")
 
 
 def test_the_stage_counts_the_sets_read_and_names_the_rest(tmp_path):

@@ -12,22 +12,16 @@ from evolve import SerialExecutor
 from evolve.study import run_study
 from evolve.study_file import read_study
 from landscape.errors import InputError
+from tests.small_study import small_study
 
-STUDY = """
-[study]
-name = "small"
-archive = "archive"
-work = "work"
-[protocol]
-population = 8
-generations = 2
+STUDY = small_study("""
 [sets.1]
 problem = {factory = "rugged", args = {n_control = 6, k = 3}}
 seeds = "SEEDS"
 [sets.2]
 problem = {factory = "bypass", args = {n_control = 6}}
 seeds = "11-12"
-"""
+""", population=8, generations=2)
 
 
 def _study(folder, seeds):

@@ -6,19 +6,13 @@ from analyses.replication.null_cost import cost_lines, null_cost
 from evolve import SerialExecutor
 from evolve.study import run_study
 from evolve.study_file import read_study
+from tests.small_study import small_study
 
-STUDY = """
-[study]
-name = "small"
-archive = "archive"
-work = "work"
-[protocol]
-population = 10
-generations = 6
+STUDY = small_study("""
 [sets.2]
 problem = {factory = "bypass", args = {n_control = 6}}
 seeds = "11-13"
-"""
+""")
 
 
 def test_the_estimate_extrapolates_the_sampled_acceptance_to_every_event(tmp_path):

@@ -12,22 +12,16 @@ from analyses.replication.study_result import replicate
 from evolve import SerialExecutor
 from evolve.study import run_study
 from evolve.study_file import read_study
+from tests.small_study import small_study
 
-STUDY = """
-[study]
-name = "small"
-archive = "archive"
-work = "work"
-[protocol]
-population = 10
-generations = 6
+STUDY = small_study("""
 [sets.2]
 problem = {factory = "bypass", args = {n_control = 6}}
 seeds = "11-13"
 [sets.4]
 problem = {factory = "bypass", args = {n_control = 5}}
 seeds = "41-42"
-"""
+""")
 
 
 @pytest.fixture(scope="module")
