@@ -171,6 +171,7 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
              progress: Callable[[str, int], None] | None, journal: Journal | None, figures: bool) -> RunSetVerdict:
     started = time.perf_counter()
     results = []
+    added: set[str] = set()  # the keys this call journaled: a later pair of the same key is read, yet counts as done
     with contextlib.ExitStack() as stack:
         ev = stack.enter_context(Evaluator(plan.searched, cache, where=where))
         mv = stack.enter_context(Evaluator(plan.measured, cache, where=where)) if plan.measured is not None else None
@@ -179,10 +180,12 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
             key = _key(plan, s, choice.a.genome, al.genome)
             figure = figures and k < FIGURES
             kept = journal.get(key, figure=figure) if journal is not None else None
+            what = f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})"
             if kept is not None:
                 results.append(PairResult(choice, kept[0], kept[1]))
+                if progress is not None and key in added:
+                    progress(what, 1)
                 continue
-            what = f"{plan.run_set.name}: pair {k + 1} of {len(plan.pairs)} ({choice.label()})"
             if progress is not None:
                 progress(what, 0)
             d = detect(ev, choice.a.genome, al.genome, replicates=s.replicates, settings=_path(plan),
@@ -190,6 +193,7 @@ def _verdict(plan: RunSetPlan, s: BypassTestSettings, cache: EvaluationCache, wh
             results.append(PairResult(choice, d, bool(al.applies)))
             if journal is not None:
                 journal.add(key, plan.run_set.name, choice.label(), d, bool(al.applies), figure=figure)
+                added.add(key)
             if progress is not None:
                 progress(what, 1)
     detections = [r.detection for r in results]
@@ -224,8 +228,10 @@ def run_bypass_test(plan: BypassTestPlan, *, stores: Sequence[str] = (), where: 
     With a journal, a pair it holds is read from it, not searched, and each pair searched is added
     to it as it finishes (:mod:`analyses.bypass.journal`). ``progress`` is called with a searched
     pair's label and 0 as its search starts, and with 1 once it is done; a pair read is not reported,
-    so that a rate counts only the pairs this process searched. With ``figures`` off (a caller that
-    draws no pair, as ``report-engines``), a journal's line serves without its figure's paths.
+    so that a rate counts only the pairs this process searched, unless this call journaled its key
+    (a pair repeated in the plan): that one is reported done, so that a bar ends at its total. With
+    ``figures`` off (a caller that draws no pair, as ``report-engines``), a journal's line serves
+    without its figure's paths.
     """
     own = not isinstance(cache, EvaluationCache)
     shared = EvaluationCache(cache) if own else cache

@@ -170,3 +170,33 @@ def test_each_run_set_may_have_its_own_budget(tmp_path):
         plan_bypass_test(stores, BypassTestSettings(budgets=((3, 2961),)), timed=False)
     with pytest.raises(InputError, match="--budget 4=0"):
         BypassTestSettings(budgets=((4, 0),))
+
+
+def test_a_pair_that_repeats_one_searched_counts_once_searched_and_once_done(tmp_path):
+    """Runs A, B, A, B: two pairs of final bests with one journal key; the second is read from the line the first
+    wrote, and the progress still counts it done, so that a bar ends at its total."""
+    import json
+
+    from analyses.bypass.journal import Journal
+    from analyses.cli.main import main
+    from landscape.synthetic import bypass_family_peaks
+    from tests.analyses.bypass.run_set_stores import spec
+
+    problem = member("ridge")
+    a, b = bypass_family_peaks(problem)
+    fa, fb = (float(problem.evaluate(g).fitness) for g in (a, b))
+    rows = [{"id": i, "run": i, "generation": 0, "genome": g.tolist(), "fitness": f, "populations": [0]}
+            for i, (g, f) in enumerate([(a, fa), (b, fb), (a, fa), (b, fb)])]
+    (tmp_path / "twice.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    db = tmp_path / "twice.db"
+    assert main(["import", str(tmp_path / "twice.jsonl"), "--problem", spec("ridge"), "--db", str(db)]) == 0
+    plan = plan_bypass_test([str(db)], BypassTestSettings(budget=800, replicates=2, improvements=0, finals=2),
+                            timed=False)
+    assert len(plan.run_sets[0].pairs) == 2
+    calls = []
+    journal = Journal(tmp_path / "journal.jsonl")
+    result = run_bypass_test(plan, progress=lambda what, n: calls.append(n), journal=journal)
+    assert calls == [0, 1, 1]  # the first searched (started, done), the second read and done
+    assert len((tmp_path / "journal.jsonl").read_text().splitlines()) == 1
+    first, second = (r.detection for r in result.verdicts[0].pairs)
+    assert first.verdict == second.verdict and first.evaluations == second.evaluations
