@@ -37,15 +37,22 @@ def run(args: argparse.Namespace) -> int:
     study = LandscapeReportStudy(tuple(args.db), settings_of(S, args, batch=max(1, args.workers if args.dask_workers
                                                                                is None else args.dask_workers)),
                                  args.run_set)
-    print_plan(study.plan(where_of(args)))
+    plan = study.plan(where_of(args))
+    print_plan(plan)
     if args.dry_run:
         return 0
-    with progress(None, "report-landscape", "analysis") as bar:
-        def step(name: str) -> None:
+    # in the plan's evaluations: an analysis counts its planned ones once done, so the rate and ETA weigh a
+    # bypass pair (minutes on the biped) above a walk set; "about", as the plan is (the cache answers some)
+    with progress(plan.evaluations, "report-landscape", "planned evaluation") as bar:
+        running = [0]  # the planned evaluations of the analysis in progress
+
+        def step(name: str, planned: int) -> None:
+            bar.update(running[0])
+            running[0] = planned
             bar.set_description(name[:100])
-            bar.update(1)
 
         result = study.run(where_of(args), cache=args.cache or ":memory:", progress=step)
+        bar.update(running[0])
     with staged_folder(args.out) as out:
         path = write_landscape_report(result, out, command=command_line())
     print(f"landscape report written to {Path(args.out) / path.name}")

@@ -20,6 +20,7 @@ from analyses.bypass.align import align_hidden
 from analyses.bypass.detector import Detection, detect
 from analyses.bypass.pairs import PairsTest, pairs_test
 from analyses.bypass.path import PathSettings, detection_evaluations
+from analyses.output.tables import plural
 from analyses.projection.plane import PlaneSample, axis, grid_for, plane_along, sample_plane
 from analyses.report.conclusions import Finding, bypass_finding, paired_finding
 from analyses.walks.steps import GaussianStep, ReplaceStep
@@ -149,13 +150,29 @@ def _walks(problem: Problem, finals: Sequence[Individual],
                                          batch=s.batch), from_finals))
 
 
+def _walk_count(w: WalkSettings, starts: Sequence[Any], spaces: tuple[str, ...]) -> int:
+    """A walk set's evaluations (:mod:`analyses.budget.counts`' count: a ridge walk at its patience a step)."""
+    return len(starts) * len(spaces) * walk_evaluations(w.kind, w.length, w.budget, w.patience, w.batch)
+
+
+def _plane_count(problem: Problem, finals: Sequence[Individual], s: Any) -> int:
+    """The Fig. 6 plane's grid points."""
+    xs, ys = grid_for(_plane_of(problem, finals)[2], s.grid)
+    return len(xs) * len(ys)
+
+
+def _pair_count(s: Any) -> int:
+    """A bypass detection's evaluations at its typical length."""
+    return sum(detection_evaluations(s.budget, s.replicates))
+
+
 def _walk_sets(problem: Problem, finals: Sequence[Individual], spaces: tuple[str, ...], s: Any, cache: EvaluationCache,
-               where: Where | None, say: Callable[[str], None], costs: list[Cost],
+               where: Where | None, say: Callable[[str, int], None], costs: list[Cost],
                findings: list[Finding]) -> tuple[WalkSet, ...]:
     sets = []
     for label, settings, from_ in _walks(problem, finals, s):
         kind, step = settings.kind, settings.step
-        say(label)
+        say(label, _walk_count(settings, from_, spaces))
         t = time.perf_counter()
         done = run_walks(problem, from_, settings, spaces=spaces, where=where, cache=cache)
         walks = tuple(w for w, _ in done)
@@ -197,14 +214,14 @@ def _plane(problem: Problem, finals: Sequence[Individual], s: Any, cache: Evalua
 
 
 def _bypass(problem: Problem, pairs: Sequence[tuple[Individual, Individual, str]], s: Any, cache: EvaluationCache,
-            where: Where | None, costs: list[Cost], say: Callable[[str], None]) -> BypassStudy:
+            where: Where | None, costs: list[Cost], say: Callable[[str, int], None]) -> BypassStudy:
     t = time.perf_counter()
     found: list[Detection] = []
     with Evaluator(problem, cache, where=where) as ev:
         for k, (pa, pb, _) in enumerate(pairs):
             if k:  # a detection takes minutes on the biped: the log says which pair it is on
                 pace = (time.perf_counter() - t) / k / 60
-                say(f"bypass verdicts, pair {k + 1} of {len(pairs)} ({pace:.1f} min a pair so far)")
+                say(f"bypass verdicts, pair {k + 1} of {len(pairs)} ({pace:.1f} min a pair so far)", _pair_count(s))
             genome_b = align_hidden(problem.layout, pa.genome, pb.genome).genome
             found.append(detect(ev, pa.genome, genome_b, replicates=s.replicates,
                                 settings=PathSettings(budget=s.budget), seed=s.seed))
@@ -234,19 +251,17 @@ def group_evaluations(problem: Problem, finals: Sequence[Individual],
     walk at its patience a step, a detection's searches at their typical length: about, not at most).
     """
     s, spaces = settings, _spaces(problem)
-    n = sum(len(starts) * len(spaces) * walk_evaluations(w.kind, w.length, w.budget, w.patience, w.batch)
-            for _, w, starts in _walks(problem, finals, s))
+    n = sum(_walk_count(w, starts, spaces) for _, w, starts in _walks(problem, finals, s))
     if len(spaces) > 1 and len(finals) >= 2:
-        xs, ys = grid_for(_plane_of(problem, finals)[2], s.grid)
-        n += len(xs) * len(ys)
+        n += _plane_count(problem, finals, s)
     pairs = len(_pairs(steps, s)) if len(spaces) > 1 else 0
-    return n + pairs * sum(detection_evaluations(s.budget, s.replicates)), pairs
+    return n + pairs * _pair_count(s), pairs
 
 
 def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Sequence[Individual],
                   steps: Sequence[tuple[Individual, Individual, float]], *, settings: Any, cache: EvaluationCache,
                   where: Where | None = None, physics: dict[str, Any] | None = None,
-                  progress: Callable[[str], None] | None = None) -> GroupStudy:
+                  progress: Callable[[str, int], None] | None = None) -> GroupStudy:
     """Runs the walks, the plane and the bypass verdicts of one group on one landscape.
 
     Args:
@@ -260,7 +275,8 @@ def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Seq
         cache: The evaluation cache every analysis shares (keyed by problem, so landscapes do not mix).
         where: Where evaluations run.
         physics: The physics to state (a biped run set's).
-        progress: Called with the name of each analysis as it starts.
+        progress: Called with the name of each analysis as it starts and the evaluations
+            :func:`group_evaluations` plans for it (so that a bar has a total and an ETA).
     """
     s = settings
     has_body = problem.layout.morphology_loci.size > 0
@@ -268,20 +284,20 @@ def analyse_group(problem: Problem, name: str, tag: str, title: str, finals: Seq
     costs: list[Cost] = []
     findings: list[Finding] = []
 
-    def say(what: str) -> None:
+    def say(what: str, planned: int) -> None:
         if progress is not None:
-            progress(f"{name}: {what}")
+            progress(f"{name}: {what}", planned)
 
     walks = _walk_sets(problem, finals, spaces, s, cache, where, say, costs, findings)
     plane = None
     if has_body and len(finals) >= 2:
-        say("plane")
+        say("plane", _plane_count(problem, finals, s))
         plane = _plane(problem, finals, s, cache, where, costs)
     bypass = None
     if has_body:
         pairs = _pairs(steps, s)
         if pairs:
-            say(f"bypass verdicts over {len(pairs)} pairs")
+            say(f"bypass verdicts over {plural(len(pairs), 'pair')}", _pair_count(s))
             bypass = _bypass(problem, pairs, s, cache, where, costs, say)
             findings.append(bypass.finding)
     return GroupStudy(name, tag, title, len(finals), physics, isinstance(problem, Simulated),

@@ -207,6 +207,16 @@ def read_groups(stores: Sequence[str], run_set: int | None = None) -> dict[Any, 
     return {k: StoredGroup(g["problem"], tuple(g["finals"]), tuple(g["steps"])) for k, g in found.items()}
 
 
+def _smoothing_count(groups: dict[Any, StoredGroup], s: LandscapeSettings) -> int:
+    """The smoothing study's simulations, as the plan counts them (0 when it does not run)."""
+    from analyses.budget.counts import smoothing_evaluations
+
+    if not s.choose:
+        return 0
+    return sum(smoothing_evaluations(len(g.finals), s.smoothing_neighbours, s.smoothing().starts)
+               for g in groups.values() if isinstance(g.problem, Smoothable))
+
+
 def _smoothing(groups: dict[Any, StoredGroup], s: LandscapeSettings, cache: EvaluationCache,
                where: Where | None) -> Smoothing | None:
     biped = [g for g in groups.values() if isinstance(g.problem, Smoothable)]
@@ -260,7 +270,7 @@ def with_families(landscapes: Sequence[Landscape]) -> tuple[tuple[Landscape, ...
 
 
 def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where: Where | None = None,
-                    cache: str | Path = MEMORY, progress: Callable[[str], None] | None = None,
+                    cache: str | Path = MEMORY, progress: Callable[[str, int], None] | None = None,
                     run_set: int | None = None) -> LandscapeStudy:
     """Runs every analysis on every group of the stores and landscape.
 
@@ -269,7 +279,8 @@ def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where
         settings: Budgets and landscapes.
         where: Where evaluations run.
         cache: The evaluation cache (a file keeps what a killed study simulated).
-        progress: Called with the name of each analysis as it starts.
+        progress: Called with the name of each analysis as it starts and the simulations the plan
+            counts for it (a K-start evaluation counts K): they sum to the plan's total.
         run_set: Only the stores' runs of this run set.
 
     Raises:
@@ -283,7 +294,7 @@ def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where
     shared = EvaluationCache(cache)
     try:
         if progress is not None and s.choose:
-            progress("smoothing study")
+            progress("smoothing study", _smoothing_count(groups, s))
         smoothing = _smoothing(groups, s, shared, where)
         lineages = _lineages(stores, run_set)
         for k in s.starts:
@@ -295,7 +306,7 @@ def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where
                 physics = problem.config.to_dict() if isinstance(group_of(group), RunSetGroup) else None
                 studies.append(analyse_group(problem, name, tag, title, g.finals, g.steps, settings=s, cache=shared,
                                              where=where, physics=physics, progress=None if progress is None else
-                                             (lambda text, k=k: progress(f"K={k} {text}"))))
+                                             (lambda text, n, k=k: progress(f"K={k} {text}", n * k))))
             landscapes.append(Landscape(k, landscape_name(k), tuple(studies)))
     finally:
         shared.close()
@@ -328,7 +339,6 @@ class LandscapeReportStudy:
             InputError: What the run refuses first, before any work: no evaluated run, or K > 1 starts
                 of a problem without starts.
         """
-        from analyses.budget.counts import smoothing_evaluations
         from analyses.bypass.validated import budget_warning, landscape_for
 
         s = self.settings
@@ -342,8 +352,7 @@ class LandscapeReportStudy:
             for k in s.starts:
                 evaluations, pairs = group_evaluations(landscapes[(group, k)], g.finals, g.steps, s)
                 n += evaluations * k
-            if s.choose and isinstance(g.problem, Smoothable):
-                n += smoothing_evaluations(len(g.finals), s.smoothing_neighbours, s.smoothing().starts)
+            n += _smoothing_count({group: g}, s)
             parts.append(Part(g.problem, n, [f.genome for f in g.finals]))
             loci = int(g.problem.layout.morphology_loci.size)
             if loci:
@@ -356,7 +365,7 @@ class LandscapeReportStudy:
                          timed_on="the final bests (an evaluation over K starts counted as K)")
 
     def run(self, where: Where | None = None, *, cache: str | Path = MEMORY,
-            progress: Callable[[str], None] | None = None) -> LandscapeStudy:
+            progress: Callable[[str, int], None] | None = None) -> LandscapeStudy:
         """Every analysis of every group and landscape (:func:`study_landscape`)."""
         return study_landscape(self.stores, settings=self.settings, where=where, cache=cache, progress=progress,
                                run_set=self.run_set)

@@ -29,7 +29,10 @@ def test_the_landscape_plan_bounds_what_its_run_spends_and_counts_each_random_wa
     settings = LandscapeSettings(walks=2, length=10, grid=5, budget=60, replicates=2, improvements=3)
     study = LandscapeReportStudy((store,), settings)
     plan = study.plan(HERE)
-    result = study.run(HERE)
+    said: list[tuple[str, int]] = []
+    result = study.run(HERE, progress=lambda name, n: said.append((name, n)))
+    assert sum(n for _, n in said) == plan.evaluations  # the progress's total and ETA are the plan's
+    assert [name.split(": ")[-1] for name, _ in said][:3] == ["random walks", "ridge walks", "plane"]
     spent = {c.analysis.split(": ")[-1]: c.evaluations for c in result.costs()}
     assert plan.command == "report-landscape" and plan.bound == "about"
     assert sum(spent.values()) <= plan.evaluations
