@@ -54,7 +54,8 @@ def _comparison(r: GroupComparison | PairedComparison, family: HolmFamily | None
     if isinstance(r, GroupComparison):
         effect, sizes = r.a12, f"n = {r.n[0]}/{r.n[1]}"
     else:
-        effect, sizes = r.r_rb, f"{r.nonzero} nonzero pairs" + (f" of {r.pairs}" if r.nonzero != r.pairs else "")
+        effect, sizes = r.r_rb, (f"{r.nonzero} nonzero pair" + ("" if r.nonzero == 1 else "s")
+                          + (f" of {r.pairs}" if r.nonzero != r.pairs else ""))
     name = effect.name
     head = (f"{r.label}: {_effect(effect)}, p = {_p(r.p)} ({r.method})"
             f"{_holm(r.label, family)}")
