@@ -52,4 +52,4 @@ def test_the_share_is_bounded_at_a_joint_confidence():
     b = share_bound(0, 7, rate=(20, 20))
     assert f"at most {b.share_upper:.2f} hold a bypass" in text and "together at 95%" in text
     assert f"at most {b.verdict_upper:.2f} of such pairs would get a bypass verdict" in text
-    assert b.share_upper > 0.40  # the ratio of two 95 % bounds said 0.40 for 0 of 7 (reports/landscape-structure)
+    assert b.share_upper > 0.40  # a ratio of two 95 % bounds said 0.40 for 0 of 7 (landscape-structure, first made)
