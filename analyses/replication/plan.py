@@ -146,7 +146,7 @@ def replication_plan(runs: StudyRuns, *, starts: int = 5, rescoring: bool = True
 def journal_words(n: NullBounds) -> str:
     """``the null of 29 runs (138 events) read from the journal, not counted above``."""
     return (f"the null of {plural(n.read, 'run')} ({plural(n.read_events, 'event')}) read from the journal, not "
-            "counted above (a run is drawn again if its knockouts measure otherwise)")
+            "counted above (a run is drawn again if its knockouts or the null's settings differ from its line's)")
 
 
 def _time(evaluations: float, rate: float) -> str:

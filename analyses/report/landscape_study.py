@@ -15,7 +15,7 @@ so that a killed study run again simulates nothing it had already simulated).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -207,14 +207,14 @@ def read_groups(stores: Sequence[str], run_set: int | None = None) -> dict[Any, 
     return {k: StoredGroup(g["problem"], tuple(g["finals"]), tuple(g["steps"])) for k, g in found.items()}
 
 
-def _smoothing_count(groups: dict[Any, StoredGroup], s: LandscapeSettings) -> int:
+def _smoothing_count(groups: Iterable[StoredGroup], s: LandscapeSettings) -> int:
     """The smoothing study's simulations, as the plan counts them (0 when it does not run)."""
     from analyses.budget.counts import smoothing_evaluations
 
     if not s.choose:
         return 0
     return sum(smoothing_evaluations(len(g.finals), s.smoothing_neighbours, s.smoothing().starts)
-               for g in groups.values() if isinstance(g.problem, Smoothable))
+               for g in groups if isinstance(g.problem, Smoothable))
 
 
 def _smoothing(groups: dict[Any, StoredGroup], s: LandscapeSettings, cache: EvaluationCache,
@@ -294,7 +294,7 @@ def study_landscape(stores: Sequence[str], *, settings: LandscapeSettings, where
     shared = EvaluationCache(cache)
     try:
         if progress is not None and s.choose:
-            progress("smoothing study", _smoothing_count(groups, s))
+            progress("smoothing study", _smoothing_count(groups.values(), s))
         smoothing = _smoothing(groups, s, shared, where)
         lineages = _lineages(stores, run_set)
         for k in s.starts:
@@ -352,7 +352,7 @@ class LandscapeReportStudy:
             for k in s.starts:
                 evaluations, pairs = group_evaluations(landscapes[(group, k)], g.finals, g.steps, s)
                 n += evaluations * k
-            n += _smoothing_count({group: g}, s)
+            n += _smoothing_count([g], s)
             parts.append(Part(g.problem, n, [f.genome for f in g.finals]))
             loci = int(g.problem.layout.morphology_loci.size)
             if loci:

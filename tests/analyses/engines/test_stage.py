@@ -5,20 +5,9 @@ from analyses.replication.collect import collect
 from evolve.study_file import read_study
 from tests.small_study import small_study
 
-STUDY = small_study("""
-[sets.1]
-problem = {factory = "bypass", args = {n_control = 6}}
-seeds = "11-13"
-[sets.2]
-problem = {factory = "bypass", args = {n_control = 6}}
-seeds = "21-22"
-[sets.3]
-problem = {factory = "bypass", args = {n_control = 5}}
-seeds = "31-32"
-[sets.4]
-problem = {factory = "bypass", args = {n_control = 5}}
-seeds = "41-44"
-""")
+SET = '[sets.{}]\nproblem = {{factory = "bypass", args = {{n_control = 6}}}}\nseeds = "{}"\n'
+STUDY = small_study("".join(SET.format(x, seeds) for x, seeds in (("1", "11-13"), ("2", "21-22"), ("3", "31-32"),
+                                                                     ("4", "41-44"))))
 
 
 def test_the_stage_counts_the_sets_read_and_names_the_rest(tmp_path):
