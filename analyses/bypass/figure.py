@@ -144,7 +144,8 @@ def plot_power(points: Sequence[PowerPoint], ax: Axes, *, target: float = 0.9, f
     over = f"{seeds[0]}" if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}" if seeds else "0"
     ax.set_title(f"bypass detectors' power over {over} seeds" + (" a point" if len(seeds) > 1 else ""))
     ax.grid(True, alpha=0.3, which="both")
-    ax.legend(fontsize=8, loc="center right")
+    # below the axes: inside, it hid the climb of a curve that rises late (width 0.05)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
     return ax
 
 

@@ -156,7 +156,7 @@ def write_cases(cases: Cases, folder: str | Path) -> None:
     save_figure(fig, out.file("cases.png"))
     curved = [c for c in cases.curves if len({t["budget"] for t in c["trials"]}) > 1]
     if curved:  # the cases measured at several budgets: their power curves, one panel each
-        fig, axes = plt.subplots(1, len(curved), figsize=(7 * len(curved), 4.8), layout="constrained", squeeze=False)
+        fig, axes = plt.subplots(1, len(curved), figsize=(7 * len(curved), 5.5), layout="constrained", squeeze=False)
         for ax, curve in zip(axes[0], curved, strict=True):
             plot_power(curve_points(curve), ax)
             ax.set_title(f"{family_label(curve['family'])}: {ax.get_title()}", fontsize=10)

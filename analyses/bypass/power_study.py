@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -28,6 +28,7 @@ from analyses.bypass.power import (
     DEFAULT_KINDS,
     DETECTORS,
     PowerCurve,
+    PowerPoint,
     Trial,
     check_request,
     family_problem,
@@ -190,10 +191,6 @@ class PowerStudy:
 
 def write_power(result: PowerResult, folder: str | Path) -> None:
     """``power.json`` (the trials too), ``power.csv`` (a row a detector and budget), ``trials.csv``, ``power.png``."""
-    import matplotlib.pyplot as plt
-
-    from analyses.bypass.figure import plot_power
-    from analyses.output.figures import save_figure
     from analyses.output.report_folder import ReportFolder
 
     out, curve, kinds = ReportFolder(folder), result.curve, result.settings.kinds
@@ -208,10 +205,19 @@ def write_power(result: PowerResult, folder: str | Path) -> None:
                                  "low", "high"],
                   [[t.detector, t.budget, t.kind, t.seed, t.verdict, t.right, t.evaluations, t.relative, t.low, t.high]
                    for t in curve.trials])
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    plot_power(curve.points, ax)
-    fig.tight_layout()
-    save_figure(fig, out.file("power.png"))
+    write_power_figure(curve.points, out.file("power.png"))
+
+
+def write_power_figure(points: Sequence[PowerPoint], path: str | Path) -> Path:
+    """``power.png``: the curve's points drawn (also redrawn from a held ``power.json``, so figures follow the code)."""
+    import matplotlib.pyplot as plt
+
+    from analyses.bypass.figure import plot_power
+    from analyses.output.figures import save_figure
+
+    fig, ax = plt.subplots(figsize=(7, 5.2), layout="constrained")
+    plot_power(points, ax)
+    return save_figure(fig, path)
 
 
 def _rate(rate: float | None, interval: tuple[float, float] | None) -> str:

@@ -78,8 +78,8 @@ def run_suite(args: argparse.Namespace, *, most: int, check_scale: Callable[[Pow
     ``most`` is the most evaluations a suite may ask for in all, and ``check_scale`` what one curve
     is checked by (``bypass-power``'s own: each case is one of its curves).
     """
-    from analyses.bypass.power_cases import cases_table, write_cases
-    from analyses.bypass.power_study import write_power
+    from analyses.bypass.power_cases import cases_table, curve_points, write_cases
+    from analyses.bypass.power_study import write_power, write_power_figure
 
     given = [flag for flag, name in _SET_BY_SUITE if getattr(args, name, None) is not None]
     if given:
@@ -113,6 +113,8 @@ def run_suite(args: argparse.Namespace, *, most: int, check_scale: Callable[[Pow
     todo = sum(study.settings.detections for case, study in suite.studies if case.name not in held)
     with progress(todo, "bypass-power suite", "detection") as bar:
         result = suite.run(held=lambda case: held.get(case.name), done=write, progress=lambda _: bar.update(1))
+    for name, curve in held.items():  # derived, like the collection: drawn by today's code from the case's numbers
+        write_power_figure(curve_points(curve), out / name / "power.png")
     collected = result.cases(tuple(folders))
     with staged_folder(out / ".collected-new") as folder:  # then in place of the old, whole: no stale figure kept
         write_cases(collected, folder)

@@ -53,8 +53,11 @@ def test_every_case_is_written_then_collected_and_a_rerun_reads_them(capsys, tmp
                                                       ("n_control=16,n_morphology=2,peak_width=0.3,bend=0.1", "ridge")]
     again = tmp_path / "again"
     _copy(out, again, ("ridge", "bent"))
+    (again / "ridge" / "power.png").unlink()  # a figure is derived: the rerun draws it again from power.json
     code, text, err = run(capsys, "bypass-power", *ARGS, "--out", str(again))
     assert code == 0 and "2 held" in err and "0 cases run" in text, err  # nothing run again
+    assert (again / "ridge" / "power.png").stat().st_size > 0
+    assert (again / "ridge" / "power.json").read_bytes() == (out / "ridge" / "power.json").read_bytes()
     assert (again / "collected" / "cases.csv").read_text() == (out / "collected" / "cases.csv").read_text()
 
 
