@@ -11,6 +11,8 @@ way from the end's body (0) to the dip's (1): a few shares about the prediction'
 tried, each by the mean of its value and of bodies 1e-4 from it (each copy draws the chaos
 afresh), and the best mean is kept. A body found off the line by the dip's seed is still reached
 (``s = 1``); what the line cannot hold is a ridge whose body curves between the dip and the end.
+On a smooth fitness the same line is searched with no copies, one evaluation a share: there
+CMA-ES holds the tube but its 80 evaluations a step in 8 loci run the march out of budget.
 """
 
 from __future__ import annotations

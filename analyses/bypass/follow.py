@@ -18,11 +18,12 @@ is the same continuation, a predictor-corrector march from the dip to each end, 
    at 128 points), so a body ridge along a random direction of a few loci is found where it can be
    found at all, and on a smooth fitness a narrow ridge's march keeps the steps it needs.
 
-3. **On a chaotic fitness** (the means rule) a march step is judged by its segment's mean, CMA-ES's
-   body is kept only if its neighbourhood beats the prediction's, and with 4 body loci or more the
-   step's body is searched along the line from the end's body to the dip's instead
-   (:mod:`analyses.bypass.body_line`): in 8 loci CMA-ES's luckiest draws walk the loci the ridge
-   does not use off its tube.
+3. **On a chaotic fitness** (the means rule) a march step is judged by its segment's mean, and CMA-ES's
+   body is kept only if its neighbourhood beats the prediction's. **With 4 body loci or more** the
+   step's body is searched along the line from the end's body to the dip's instead of by CMA-ES
+   (:mod:`analyses.bypass.body_line`), on any fitness: in 8 loci CMA-ES's luckiest draws walk the
+   loci the ridge does not use off its tube under the chaos, and on a smooth fitness its 80
+   evaluations a step run the march out of budget before the ends.
 
 4. **Where the dip shows only the background**, the body's box is sampled again at a quarter and at
    three quarters of the way (``sites``): a crest bent some three widths from the straight line

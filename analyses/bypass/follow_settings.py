@@ -43,6 +43,9 @@ class FollowSettings:
         along_loci: The body size from which the line replaces CMA-ES: on the chaotic twin CMA-ES
             held the tube in 3 loci (20 of 20, the line 15) and lost it in 8 (1 of 20, the line 17);
             sizes between were not measured, and take the line.
+        along_smooth: The line on a smooth fitness too, one evaluation a body (no copies): in 8 body
+            loci a step's CMA-ES costs 80 evaluations, and the march ran out of budget before the ends
+            (the detour along one locus: 9 of 20 at 20,000 a detection; on the line 20 of 20 from 5,000).
         sites: Shares of the path's length where the body's box is sampled again, in this order, when
             nothing at the dip lifts it by the graze: a crest that bends away from the straight line
             in the middle must come back to it near A and B, so where the dip shows only the
@@ -75,6 +78,7 @@ class FollowSettings:
     along: int = 8
     along_step: float = 0.05
     along_loci: int = 4
+    along_smooth: bool = True
     sites: tuple[float, ...] = (0.25, 0.75)
     site_share: float = 0.5
     graze: float = 0.1

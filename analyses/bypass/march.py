@@ -110,9 +110,11 @@ def march(c: Follow, rng: np.random.Generator, t: float, body: np.ndarray, offse
     here = c.point(t, body, offset)
     sigma = s.local_step / np.sqrt(c.morph.size)
     local = s.local_budget * c.morph.size
-    on_line = noise > 0 and s.along > 0 and c.morph.size >= s.along_loci  # the end-dip line, by neighbourhood means
+    # the end-dip line: by neighbourhood means on a chaotic fitness, by one value a body on a smooth one
+    on_line = (noise > 0 or s.along_smooth) and s.along > 0 and c.morph.size >= s.along_loci
+    copies = s.copies if noise > 0 else 0
     dip_body, end_body = np.array(body, dtype=float), np.array(end_genome[c.morph], dtype=float)
-    cost = (s.along * (s.copies + 1) if on_line else local) + s.density
+    cost = (s.along * (copies + 1) if on_line else local) + s.density
     gradient = c.ctrl.size + 8
     allowed = int(s.correction_share * c.left() / gradient)  # corrections this half may pay for
     futile = 0  # corrections in a row that did not save their step
@@ -132,7 +134,7 @@ def march(c: Follow, rng: np.random.Generator, t: float, body: np.ndarray, offse
             bodies = c.bodies_at(t_new, o_guess)
             if on_line:
                 f_new, b_new, _ = along_line(bodies, guess, dip_body, end_body, points=s.along, step=s.along_step,
-                                             copies=s.copies, rng=rng)
+                                             copies=copies, rng=rng)
             else:
                 f_new, b_new, _ = maximise(bodies, guess, sigma, local, rng, popsize=6)
             if noise > 0:  # CMA-ES's best is the highest of many draws of the noise: kept if its neighbourhood beats

@@ -252,6 +252,18 @@ def test_in_eight_body_loci_on_a_chaotic_fitness_the_march_holds_the_crest_along
 
 
 
+def test_in_eight_body_loci_on_a_smooth_fitness_the_march_reaches_the_ends_along_the_end_dip_line():
+    # a step's CMA-ES over 8 body loci costs 80 evaluations, and the march ran out before the ends (lowest point
+    # 0.061 of the ridge's 1 in this seed, 0.003-0.089 on seeds 0-4); on the line it costs 8 and the path crosses
+    p = bypass_family_problem(60, 8, kind="ridge", seed=0)
+    a, b = bypass_family_peaks(p)
+    with Evaluator(p) as ev:
+        base = _straight(ev, a, b)
+        low = {line: float(follow(ev, base, tolerance=0.075, budget=2961, seed=0,
+                                  settings=FollowSettings(along_smooth=line)).fitness.min()) for line in (True, False)}
+    assert low[True] > 0.9 > 0.2 > low[False] > float(base.fitness.min())
+
+
 def test_where_the_dip_shows_only_the_background_the_search_starts_where_a_bent_crest_nears_the_line():
     # the widened family's bend of 3 widths, seed 6, as its power curve tries it at 20,000 a detection: at the
     # dip the crest lifts the frozen path by no more than the background's ripple, so a search that samples
