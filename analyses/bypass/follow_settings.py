@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
+from typing import Any
 
 from landscape.errors import InputError
 
@@ -104,6 +105,19 @@ class FollowSettings:
         if self.along < 0 or not 0 < self.along_step <= 1 or self.along_loci < 1:
             raise InputError(f"along {self.along}, along_step {self.along_step}, along_loci {self.along_loci}: "
                              "expected 0 or more bodies a step, spaced by a share in (0, 1], from 1 body locus or more")
+
+
+    def keyed(self, body_loci: int) -> dict[str, Any]:
+        """The fields a journal keys a search of ``body_loci`` body loci by: those that can act on it.
+
+        ``along_smooth`` acts only where the line is searched (``along`` bodies and ``along_loci`` body
+        loci or more); elsewhere it is left out, so that a line journaled before the field (the biped
+        test's run set 2, 3 body loci) still serves a search that it cannot change.
+        """
+        fields = asdict(self)
+        if self.along == 0 or body_loci < self.along_loci:
+            del fields["along_smooth"]
+        return fields
 
 
 def chaotic(noise: float, tolerance: float, settings: FollowSettings | None = None) -> bool:

@@ -152,7 +152,8 @@ def _key(plan: RunSetPlan, s: BypassTestSettings, a: np.ndarray, b: np.ndarray) 
                                                          "search": s.search, "quantile": s.quantile, "seed": s.seed,
                                                          "alpha": s.alpha, "path": asdict(_path(plan)),
                                                          "curve": asdict(CurveSettings()),
-                                                         "follow": asdict(FollowSettings())})
+                                                         "follow": FollowSettings().keyed(
+                                                             plan.searched.layout.morphology_loci.size)})
 
 
 def _path(plan: RunSetPlan) -> PathSettings:

@@ -326,3 +326,12 @@ def test_on_a_chaotic_fitness_the_sites_are_not_tried():
         smooth = [follow(ev, base, tolerance=0.07, budget=3000, seed=1,
                          settings=FollowSettings(sites=sites)).evaluations for sites in ((), (0.25, 0.75))]
     assert spent[0] == spent[1] and smooth[1] > smooth[0]
+
+
+def test_a_journal_keys_along_smooth_only_where_the_line_can_act():
+    # run set 2's body has 3 loci: the lines its test journaled before the field existed keep serving
+    old = {k: v for k, v in FollowSettings().keyed(8).items() if k != "along_smooth"}
+    assert FollowSettings().keyed(3) == FollowSettings(along_smooth=False).keyed(3) == old
+    assert FollowSettings(along=0).keyed(8) == FollowSettings(along=0, along_smooth=False).keyed(8)
+    assert FollowSettings().keyed(8) != FollowSettings(along_smooth=False).keyed(8)
+    assert FollowSettings().keyed(8)["along_smooth"] is True
