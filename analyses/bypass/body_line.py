@@ -1,4 +1,4 @@
-"""The march's body on a chaotic fitness: searched along one line, by neighbourhood means (issue 29).
+"""The march's body in 4 body loci or more: searched along one line, by neighbourhood means when chaotic (issue 29).
 
 On the twin as chaotic as today's biped, a march step's CMA-ES over 8 body loci (80 evaluations)
 picks its luckiest draw, and the jitter, a fifth of the ridge's height, drives the 7 loci the ridge
@@ -26,7 +26,7 @@ from landscape.genome import GENE_HIGH, GENE_LOW
 
 def along_line(f: Callable[[np.ndarray], np.ndarray], guess: np.ndarray, dip: np.ndarray, end: np.ndarray, *,
                points: int, step: float, copies: int, rng: np.random.Generator) -> tuple[float, np.ndarray, int]:
-    """The body of best neighbourhood mean among ``points`` on the end-dip line about ``guess``'s projection.
+    """The body of best neighbourhood mean (with no copies, best value) among ``points`` on the end-dip line.
 
     Args:
         f: Values of a batch of bodies (rows), evaluated in order.

@@ -37,9 +37,10 @@ class FollowSettings:
             on the twin as chaotic as today's biped, one point cannot tell the ridge from the gulf).
         recheck: Under the means rule, the dip's best bodies whose neighbourhoods are measured.
         copies: Bodies 1e-4 from each of them that are evaluated (:func:`analyses.bypass.march.steady`).
-        along: Under the means rule, with ``along_loci`` body loci or more, the bodies a march step tries
-            on the line from the end's body to the dip's, instead of CMA-ES over every body locus
-            (:mod:`analyses.bypass.body_line`; 0: CMA-ES at every size).
+        along: With ``along_loci`` body loci or more, the bodies a march step tries on the line from the
+            end's body to the dip's, instead of CMA-ES over every body locus (under the means rule; on a
+            smooth fitness too with ``along_smooth``; :mod:`analyses.bypass.body_line`; 0: CMA-ES at every
+            size).
         along_step: Their spacing, as a share of that line.
         along_loci: The body size from which the line replaces CMA-ES: on the chaotic twin CMA-ES
             held the tube in 3 loci (20 of 20, the line 15) and lost it in 8 (1 of 20, the line 17);
