@@ -138,3 +138,25 @@ def test_a_caller_that_draws_no_pair_reads_lines_without_figures_and_writes_them
     again = Journal(tmp_path / "bare.jsonl")
     assert journaled(plan, again, figures=False) == 3 and journaled(plan, again) == 3 - min(FIGURES, 3)
     assert _numbers(run_bypass_test(plan, journal=again, figures=False)) == _numbers(result) and again.restored == 3
+
+
+def test_a_setting_that_cannot_act_on_a_pair_does_not_change_its_key(whole, tmp_path, monkeypatch):
+    # the end-dip line acts from 4 body loci: on this store's body the lines of a journal made with it off
+    # (as every line was before the setting existed) serve; with 8 body loci they would not
+    from dataclasses import replace
+
+    from analyses.bypass import run_set_test
+    from analyses.bypass.follow_settings import FollowSettings
+
+    store, plan, _, path = whole
+    assert plan.run_sets[0].searched.layout.morphology_loci.size < FollowSettings().along_loci
+    copy = tmp_path / "copy.jsonl"
+    copy.write_text(path.read_text())
+    monkeypatch.setattr(run_set_test, "FollowSettings", lambda: replace(FollowSettings(), along_smooth=False))
+    assert journaled(plan, Journal(copy)) == 3
+    wide = str(peak_store(tmp_path, "ridge", name="wide", n_morphology=8))
+    wide_plan = plan_bypass_test([wide], FAST, timed=False)
+    lines = tmp_path / "wide-pairs.jsonl"
+    run_bypass_test(wide_plan, journal=Journal(lines))
+    monkeypatch.undo()
+    assert journaled(wide_plan, Journal(lines)) == 0  # made with the line off: refused where it acts
