@@ -148,7 +148,7 @@ def test_a_setting_that_cannot_act_on_a_pair_does_not_change_its_key(whole, tmp_
     from analyses.bypass import run_set_test
     from analyses.bypass.follow_settings import FollowSettings
 
-    store, plan, _, path = whole
+    _, plan, _, path = whole
     assert plan.run_sets[0].searched.layout.morphology_loci.size < FollowSettings().along_loci
     copy = tmp_path / "copy.jsonl"
     copy.write_text(path.read_text())
