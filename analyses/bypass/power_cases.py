@@ -156,10 +156,14 @@ def write_cases(cases: Cases, folder: str | Path) -> None:
     save_figure(fig, out.file("cases.png"))
     curved = [c for c in cases.curves if len({t["budget"] for t in c["trials"]}) > 1]
     if curved:  # the cases measured at several budgets: their power curves, one panel each
-        fig, axes = plt.subplots(1, len(curved), figsize=(7 * len(curved), 5.5), layout="constrained", squeeze=False)
-        for ax, curve in zip(axes[0], curved, strict=True):
+        cols = min(4, len(curved))  # a grid: a suite's 12 curves in one row were 10,920 pixels wide
+        rows = -(-len(curved) // cols)
+        fig, axes = plt.subplots(rows, cols, figsize=(6 * cols, 5.2 * rows), layout="constrained", squeeze=False)
+        for ax, curve in zip(axes.flat, curved, strict=False):
             plot_power(curve_points(curve), ax)
-            ax.set_title(f"{family_label(curve['family'])}: {ax.get_title()}", fontsize=10)
+            ax.set_title(f"{family_label(curve['family'])}: {ax.get_title()}", fontsize=9)
+        for ax in list(axes.flat)[len(curved):]:
+            ax.set_visible(False)
         save_figure(fig, out.file("curves.png"))
 
 
