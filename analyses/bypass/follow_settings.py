@@ -107,7 +107,6 @@ class FollowSettings:
             raise InputError(f"along {self.along}, along_step {self.along_step}, along_loci {self.along_loci}: "
                              "expected 0 or more bodies a step, spaced by a share in (0, 1], from 1 body locus or more")
 
-
     def keyed(self, body_loci: int) -> dict[str, Any]:
         """The fields a journal keys a search of ``body_loci`` body loci by: those that can act on it.
 

@@ -139,8 +139,8 @@ def march(c: Follow, rng: np.random.Generator, t: float, body: np.ndarray, offse
                 f_new, b_new, _ = maximise(bodies, guess, sigma, local, rng, popsize=6)
             if noise > 0:  # CMA-ES's best is the highest of many draws of the noise: kept if its neighbourhood beats
                 (f_guess,) = c.fit([c.point(t_new, guess, o_guess)])  # the prediction's
-                if steady(c, t_new, guess, float(f_guess), s.copies, rng, o_guess) >= steady(
-                        c, t_new, b_new, float(f_new), s.copies, rng, o_guess):
+                if steady(c, t_new, guess, float(f_guess), copies, rng, o_guess) >= steady(
+                        c, t_new, b_new, float(f_new), copies, rng, o_guess):
                     f_new, b_new = float(f_guess), guess
             if f_new < floor and allowed > 0 and futile < s.futile and c.left() > gradient + cost + s.density:
                 o_new, f_new = c.correct(t_new, b_new, o_guess, f_new)  # the crest may have left the controller

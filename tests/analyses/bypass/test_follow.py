@@ -251,7 +251,6 @@ def test_in_eight_body_loci_on_a_chaotic_fitness_the_march_holds_the_crest_along
         FollowSettings(along_loci=0)
 
 
-
 def test_in_eight_body_loci_on_a_smooth_fitness_the_march_reaches_the_ends_along_the_end_dip_line():
     # a step's CMA-ES over 8 body loci costs 80 evaluations, and the march ran out before the ends (lowest point
     # 0.061 of the ridge's 1 in this seed, 0.003-0.089 on seeds 0-4); on the line it costs 8 and the path crosses

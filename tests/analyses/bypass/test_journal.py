@@ -159,4 +159,4 @@ def test_a_setting_that_cannot_act_on_a_pair_does_not_change_its_key(whole, tmp_
     lines = tmp_path / "wide-pairs.jsonl"
     run_bypass_test(wide_plan, journal=Journal(lines))
     monkeypatch.undo()
-    assert journaled(wide_plan, Journal(lines)) == 0  # made with the line off: refused where it acts
+    assert journaled(wide_plan, Journal(lines)) == 0  # keyed with the line off: refused where it acts
